@@ -1,0 +1,382 @@
+#include "spectrad/scene/geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "spectrad/numeric/warp.h"
+
+namespace spectrad::scene {
+
+namespace {
+constexpr double kPi = warp::kPi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Hit make_hit(const Ray& ray, double t, const Vec3& ng) {
+  Hit h;
+  h.t = t;
+  h.p = ray.o + t * ray.d;
+  h.ng = h.ns = ng;
+  h.front = ray.d.dot(ng) < 0.0;
+  return h;
+}
+
+// Ray-plane parameter for the plane through p with normal n (not necessarily unit).
+std::optional<double> plane_t(const Ray& ray, const Vec3& p, const Vec3& n) {
+  const double den = n.dot(ray.d);
+  if (den == 0.0) return std::nullopt;
+  const double t = n.dot(p - ray.o) / den;
+  if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+  return t;
+}
+}  // namespace
+
+const char* to_string(ShapeKind k) {
+  switch (k) {
+    case ShapeKind::Sphere: return "sphere";
+    case ShapeKind::Quad: return "quad";
+    case ShapeKind::Disk: return "disk";
+    case ShapeKind::Plane: return "plane";
+    case ShapeKind::Triangle: return "triangle";
+  }
+  return "?";
+}
+
+double Shape::area() const {
+  switch (kind) {
+    case ShapeKind::Sphere: return 4.0 * kPi * r * r;
+    case ShapeKind::Quad: return u.cross(v).norm();
+    case ShapeKind::Disk: return kPi * r * r;
+    case ShapeKind::Plane: return kInf;
+    case ShapeKind::Triangle: return 0.5 * u.cross(v).norm();
+  }
+  return 0.0;
+}
+
+std::optional<Hit> intersect(const Shape& s, const Ray& ray) {
+  switch (s.kind) {
+    case ShapeKind::Sphere: {
+      // Hearn & Baker's form with the discriminant computed as r^2 - |f - (f.d) d|^2
+      // (Haines et al., Ray Tracing Gems ch. 7), which keeps precision for small spheres
+      // far away.
+      const Vec3 f = ray.o - s.p;
+      const double b = -f.dot(ray.d);
+      const Vec3 l = f + b * ray.d;
+      const double disc = s.r * s.r - l.squaredNorm();
+      if (disc < 0.0) return std::nullopt;
+      const double q = std::sqrt(disc);
+      // t = b -+ q, computed without cancellation (c = |f|^2 - r^2 = t0 t1).
+      const double c = f.squaredNorm() - s.r * s.r;
+      const double tq = b >= 0.0 ? b + q : b - q;
+      double t0 = tq != 0.0 ? c / tq : 0.0, t1 = tq;
+      if (t0 > t1) std::swap(t0, t1);
+      double t = t0;
+      if (!(t > ray.t_min && t < ray.t_max)) {
+        t = t1;
+        if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+      }
+      const Vec3 p = ray.o + t * ray.d;
+      Hit h = make_hit(ray, t, (p - s.p).normalized());
+      h.p = s.p + s.r * h.ng;  // re-project onto the surface
+      return h;
+    }
+    case ShapeKind::Plane: {
+      const auto t = plane_t(ray, s.p, s.n);
+      if (!t) return std::nullopt;
+      return make_hit(ray, *t, s.n);
+    }
+    case ShapeKind::Disk: {
+      const auto t = plane_t(ray, s.p, s.n);
+      if (!t) return std::nullopt;
+      const Vec3 q = ray.o + *t * ray.d;
+      if ((q - s.p).squaredNorm() > s.r * s.r) return std::nullopt;
+      return make_hit(ray, *t, s.n);
+    }
+    case ShapeKind::Quad: {
+      const Vec3 n = s.u.cross(s.v);
+      const auto t = plane_t(ray, s.p, n);
+      if (!t) return std::nullopt;
+      const Vec3 q = ray.o + *t * ray.d - s.p;
+      const Vec3 w = n / n.squaredNorm();
+      const double a = w.dot(q.cross(s.v)), b = w.dot(s.u.cross(q));
+      if (a < 0.0 || a > 1.0 || b < 0.0 || b > 1.0) return std::nullopt;
+      return make_hit(ray, *t, n.normalized());
+    }
+    case ShapeKind::Triangle: {
+      // Moller & Trumbore 1997.
+      const Vec3 pv = ray.d.cross(s.v);
+      const double det = s.u.dot(pv);
+      if (det == 0.0 || !std::isfinite(det)) return std::nullopt;
+      const double inv = 1.0 / det;
+      const Vec3 tv = ray.o - s.p;
+      const double a = tv.dot(pv) * inv;
+      if (a < 0.0 || a > 1.0) return std::nullopt;
+      const Vec3 qv = tv.cross(s.u);
+      const double b = ray.d.dot(qv) * inv;
+      if (b < 0.0 || a + b > 1.0) return std::nullopt;
+      const double t = s.v.dot(qv) * inv;
+      if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+      Hit h = make_hit(ray, t, s.u.cross(s.v).normalized());
+      if (s.has_vertex_normals) {
+        const Vec3 ns = (1.0 - a - b) * s.n0 + a * s.n1 + b * s.n2;
+        const double len = ns.norm();
+        if (len > 0.0 && std::isfinite(len)) h.ns = ns / len;
+      }
+      return h;
+    }
+  }
+  return std::nullopt;
+}
+
+AreaSample sample_area(const Shape& s, const Vec2& u) {
+  AreaSample a;
+  switch (s.kind) {
+    case ShapeKind::Sphere: {
+      const Vec3 w = warp::spherical(1.0 - 2.0 * u[0], 2.0 * kPi * u[1]);
+      a.p = s.p + s.r * w;
+      a.n = w;
+      break;
+    }
+    case ShapeKind::Quad:
+      a.p = s.p + u[0] * s.u + u[1] * s.v;
+      a.n = s.u.cross(s.v).normalized();
+      break;
+    case ShapeKind::Disk: {
+      const Vec2 d = warp::concentric_disk(u);
+      Vec3 t, b;
+      warp::orthonormal_basis(s.n, t, b);
+      a.p = s.p + s.r * (d[0] * t + d[1] * b);
+      a.n = s.n;
+      break;
+    }
+    case ShapeKind::Triangle: {
+      // Uniform barycentrics (Osada et al. 2002; pbrt's square-root map).
+      const double su = std::sqrt(u[0]);
+      const double b0 = 1.0 - su, b1 = u[1] * su;
+      a.p = s.p + b0 * s.u + b1 * s.v;
+      a.n = s.u.cross(s.v).normalized();
+      break;
+    }
+    case ShapeKind::Plane:
+      a.pdf_area = 0.0;
+      return a;
+  }
+  a.pdf_area = 1.0 / s.area();
+  return a;
+}
+
+DirectionSample sample_direction(const Shape& s, const Vec3& ref, const Vec2& u) {
+  DirectionSample d;
+  if (s.kind == ShapeKind::Plane) return d;
+  if (s.kind == ShapeKind::Sphere) {
+    const Vec3 to_c = s.p - ref;
+    const double dc2 = to_c.squaredNorm();
+    if (dc2 > s.r * s.r * (1.0 + 1e-9)) {
+      // Uniform in the cone subtended by the sphere (pbrt-v3 Sphere::Sample(ref)).
+      const double dc = std::sqrt(dc2);
+      const double sin2_max = s.r * s.r / dc2;
+      const double cos_max = std::sqrt(std::max(0.0, 1.0 - sin2_max));
+      const double one_minus = sin2_max / (1.0 + cos_max);  // 1 - cos_max without cancellation
+      const double cos_t = 1.0 - u[0] * one_minus;
+      const Vec3 w_local = warp::spherical(cos_t, 2.0 * kPi * u[1]);
+      Vec3 t, b;
+      const Vec3 axis = to_c / dc;
+      warp::orthonormal_basis(axis, t, b);
+      d.wi = (w_local.x() * t + w_local.y() * b + w_local.z() * axis).normalized();
+      // The point on the sphere along wi (closest root).
+      Ray r{ref, d.wi, 0.0, kInf};
+      const auto h = intersect(s, r);
+      if (h) {
+        d.p = h->p;
+        d.n = h->ng;
+        d.dist = h->t;
+      } else {  // tangent ray lost to rounding: use the tangent point
+        d.dist = std::sqrt(std::max(0.0, dc2 - s.r * s.r));
+        d.p = ref + d.dist * d.wi;
+        d.n = (d.p - s.p).normalized();
+      }
+      d.pdf = 1.0 / (2.0 * kPi * one_minus);
+      return d;
+    }
+  }
+  const AreaSample a = sample_area(s, u);
+  const Vec3 to = a.p - ref;
+  const double dist2 = to.squaredNorm();
+  if (dist2 == 0.0) return d;
+  d.dist = std::sqrt(dist2);
+  d.wi = to / d.dist;
+  d.p = a.p;
+  d.n = a.n;
+  const double cos_l = std::abs(a.n.dot(d.wi));
+  if (cos_l == 0.0) return d;
+  d.pdf = a.pdf_area * dist2 / cos_l;
+  return d;
+}
+
+double pdf_direction(const Shape& s, const Vec3& ref, const Vec3& p, const Vec3& n) {
+  if (s.kind == ShapeKind::Plane) return 0.0;
+  if (s.kind == ShapeKind::Sphere) {
+    const double dc2 = (s.p - ref).squaredNorm();
+    if (dc2 > s.r * s.r * (1.0 + 1e-9)) {
+      const double sin2_max = s.r * s.r / dc2;
+      const double cos_max = std::sqrt(std::max(0.0, 1.0 - sin2_max));
+      return 1.0 / (2.0 * kPi * (sin2_max / (1.0 + cos_max)));
+    }
+  }
+  const Vec3 to = p - ref;
+  const double dist2 = to.squaredNorm();
+  const double cos_l = std::abs(n.dot(to)) / std::sqrt(dist2);
+  if (cos_l == 0.0 || dist2 == 0.0) return 0.0;
+  return dist2 / (cos_l * s.area());
+}
+
+Bounds bounds(const Shape& s) {
+  Bounds b;
+  switch (s.kind) {
+    case ShapeKind::Sphere:
+      b.extend(s.p - Vec3::Constant(s.r));
+      b.extend(s.p + Vec3::Constant(s.r));
+      break;
+    case ShapeKind::Quad:
+      b.extend(s.p);
+      b.extend(s.p + s.u);
+      b.extend(s.p + s.v);
+      b.extend(s.p + s.u + s.v);
+      break;
+    case ShapeKind::Triangle:
+      b.extend(s.p);
+      b.extend(s.p + s.u);
+      b.extend(s.p + s.v);
+      break;
+    case ShapeKind::Disk: {
+      // Extent of a disk along axis i: r sqrt(1 - n_i^2).
+      const Vec3 e = (Vec3::Ones() - s.n.cwiseProduct(s.n)).cwiseMax(0.0).cwiseSqrt() * s.r;
+      b.extend(s.p - e);
+      b.extend(s.p + e);
+      break;
+    }
+    case ShapeKind::Plane:
+      b.extend(Vec3::Constant(-kInf));
+      b.extend(Vec3::Constant(kInf));
+      break;
+  }
+  return b;
+}
+
+namespace {
+// Slab test (Kay & Kajiya 1986) with the reciprocal direction; NaN-safe ordering.
+bool hit_box(const Bounds& b, const Vec3& o, const Vec3& inv_d, double t0, double t1) {
+  for (int i = 0; i < 3; ++i) {
+    double tn = (b.lo[i] - o[i]) * inv_d[i];
+    double tf = (b.hi[i] - o[i]) * inv_d[i];
+    if (tn > tf) std::swap(tn, tf);
+    // Robust traversal: enlarge tf by 2 gamma(3) (Ize 2013; pbrt-v3 Bounds3::IntersectP).
+    tf *= 1.0 + 2.0 * 3.0 * 1.1102230246251565e-16 / (1.0 - 3.0 * 1.1102230246251565e-16);
+    t0 = tn > t0 ? tn : t0;
+    t1 = tf < t1 ? tf : t1;
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+}  // namespace
+
+Accelerator::Accelerator(const std::vector<Shape>* shapes) : shapes_(shapes->data()) {
+  std::vector<Bounds> b;
+  for (std::uint32_t i = 0; i < shapes->size(); ++i) {
+    if ((*shapes)[i].bounded()) {
+      prims_.push_back(i);
+      b.push_back(bounds((*shapes)[i]));
+    } else {
+      unbounded_.push_back(i);
+    }
+  }
+  if (!prims_.empty()) {
+    nodes_.reserve(2 * prims_.size());
+    build(0, static_cast<std::uint32_t>(prims_.size()), b);
+  }
+}
+
+std::uint32_t Accelerator::build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b) {
+  const auto index = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back({});
+  Bounds box, cbox;
+  for (std::uint32_t i = first; i < first + count; ++i) {
+    box.extend(b[i]);
+    cbox.extend(b[i].centre());
+  }
+  nodes_[index].box = box;
+  if (count <= 4) {
+    nodes_[index].first = first;
+    nodes_[index].count = count;
+    return index;
+  }
+  const Vec3 ext = cbox.hi - cbox.lo;
+  int axis = 0;
+  if (ext[1] > ext[axis]) axis = 1;
+  if (ext[2] > ext[axis]) axis = 2;
+  const std::uint32_t mid = first + count / 2;
+  // Sort the primitive indices and their boxes together by centroid along the axis.
+  std::vector<std::uint32_t> order(count);
+  std::iota(order.begin(), order.end(), first);
+  std::nth_element(order.begin(), order.begin() + (mid - first), order.end(),
+                   [&](std::uint32_t x, std::uint32_t y) { return b[x].centre()[axis] < b[y].centre()[axis]; });
+  std::vector<std::uint32_t> p2(count);
+  std::vector<Bounds> b2(count);
+  for (std::uint32_t k = 0; k < count; ++k) {
+    p2[k] = prims_[order[k]];
+    b2[k] = b[order[k]];
+  }
+  std::copy(p2.begin(), p2.end(), prims_.begin() + first);
+  std::copy(b2.begin(), b2.end(), b.begin() + first);
+  const std::uint32_t l = build(first, mid - first, b);
+  const std::uint32_t r = build(mid, first + count - mid, b);
+  nodes_[index].left = l;
+  nodes_[index].right = r;
+  return index;
+}
+
+template <bool AnyHit>
+std::optional<Hit> Accelerator::traverse(const Ray& ray_in) const {
+  Ray ray = ray_in;
+  std::optional<Hit> best;
+  auto test = [&](std::uint32_t i) {
+    if (auto h = scene::intersect(shapes_[i], ray)) {
+      h->shape = static_cast<int>(i);
+      ray.t_max = h->t;
+      best = h;
+    }
+  };
+  for (std::uint32_t i : unbounded_) {
+    test(i);
+    if (AnyHit && best) return best;
+  }
+  if (nodes_.empty()) return best;
+  const Vec3 inv_d = ray.d.cwiseInverse();
+  std::uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (!hit_box(n.box, ray.o, inv_d, ray.t_min, ray.t_max)) continue;
+    if (n.count > 0) {
+      for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
+        test(prims_[k]);
+        if (AnyHit && best) return best;
+      }
+    } else if (top < 126) {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+  }
+  return best;
+}
+
+std::optional<Hit> Accelerator::intersect(const Ray& ray) const { return traverse<false>(ray); }
+bool Accelerator::occluded(const Ray& ray) const { return traverse<true>(ray).has_value(); }
+
+Vec3 offset_origin(const Vec3& p, const Vec3& n, double sign) {
+  const double scale = std::max(1.0, p.cwiseAbs().maxCoeff());
+  return p + sign * (1e-6 * scale) * n;
+}
+
+}  // namespace spectrad::scene

@@ -1,0 +1,124 @@
+#pragma once
+// Ray-scene geometry: the shapes of a scene, their intersection, area sampling for
+// emitters, and a bounding volume hierarchy over everything bounded.
+//
+// Conventions: world space is right-handed, lengths in metres. A ray is o + t d with d
+// unit length and t in (t_min, t_max). A hit reports the geometric normal ng (for
+// triangles and planes the face normal, for spheres outward) and the shading normal ns
+// (interpolated vertex normals for meshes that have them, otherwise ng); neither is
+// flipped towards the ray: `front` says whether the ray arrived on ng's side.
+//
+// Sampling densities are with respect to area [1/m^2] (sample_area) or solid angle seen
+// from a reference point [1/sr] (pdf_solid_angle), converted by
+//   p_omega = p_A r^2 / |cos(theta_light)|   (Veach 1997, eq. 8.10).
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace spectrad::scene {
+
+using Vec3 = Eigen::Vector3d;
+using Vec2 = Eigen::Vector2d;
+
+struct Ray {
+  Vec3 o, d;
+  double t_min = 0.0;
+  double t_max = std::numeric_limits<double>::infinity();
+};
+
+enum class ShapeKind { Sphere, Quad, Disk, Plane, Triangle };
+const char* to_string(ShapeKind k);
+
+/// One primitive. Quad: corner p, edges u and v (normal u x v / |u x v|). Disk: centre p,
+/// normal n, radius r. Sphere: centre p, radius r. Plane: a point p, normal n (infinite).
+/// Triangle: vertices p, p + u, p + v; optional vertex normals n0..n2 (shading).
+struct Shape {
+  ShapeKind kind = ShapeKind::Sphere;
+  Vec3 p = Vec3::Zero(), u = Vec3::Zero(), v = Vec3::Zero(), n = Vec3::UnitZ();
+  double r = 0.0;
+  bool has_vertex_normals = false;
+  Vec3 n0 = Vec3::Zero(), n1 = Vec3::Zero(), n2 = Vec3::Zero();
+  int material = -1;  ///< index into Scene::materials
+  int emitter = -1;   ///< index into Scene::area_lights, -1 if it does not emit
+  int object = -1;    ///< index of the scene object (JSON shapes[i]) it came from
+
+  double area() const;  ///< [m^2]; infinite for planes
+  bool bounded() const { return kind != ShapeKind::Plane; }
+};
+
+struct Hit {
+  double t = 0.0;
+  Vec3 p = Vec3::Zero();
+  Vec3 ng = Vec3::UnitZ(), ns = Vec3::UnitZ();
+  bool front = true;  ///< dot(ray.d, ng) < 0
+  int shape = -1;
+};
+
+/// The intersection of `ray` with `s` in (t_min, t_max), or nothing.
+std::optional<Hit> intersect(const Shape& s, const Ray& ray);
+
+struct AreaSample {
+  Vec3 p, n;          ///< point and its (outward / front) normal
+  double pdf_area = 0;  ///< [1/m^2]
+};
+/// A point uniformly distributed by area (quad, disk, triangle, sphere).
+AreaSample sample_area(const Shape& s, const Vec2& u);
+
+/// Direction sampling of a shape seen from `ref`: for spheres uniform in the subtended
+/// cone (pdf 1 / (2 pi (1 - cos theta_max))), otherwise by area converted to solid angle.
+struct DirectionSample {
+  Vec3 wi;          ///< unit, from ref towards the point
+  Vec3 p, n;
+  double dist = 0;
+  double pdf = 0;   ///< [1/sr]; 0 = no sample
+};
+DirectionSample sample_direction(const Shape& s, const Vec3& ref, const Vec2& u);
+/// The density sample_direction would give to the point `hit` of `s` seen from `ref`.
+double pdf_direction(const Shape& s, const Vec3& ref, const Vec3& p, const Vec3& n);
+
+/// Axis-aligned box.
+struct Bounds {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void extend(const Vec3& q) { lo = lo.cwiseMin(q); hi = hi.cwiseMax(q); }
+  void extend(const Bounds& b) { lo = lo.cwiseMin(b.lo); hi = hi.cwiseMax(b.hi); }
+  Vec3 centre() const { return 0.5 * (lo + hi); }
+};
+Bounds bounds(const Shape& s);
+
+/// Bounding volume hierarchy (median split on the longest centroid axis; leaves of at most
+/// 4 primitives) over the bounded shapes; unbounded ones (planes) are tested linearly.
+class Accelerator {
+ public:
+  Accelerator() = default;
+  /// Over `shapes`, which must not be resized afterwards (moving the vector is fine).
+  explicit Accelerator(const std::vector<Shape>* shapes);
+  /// Closest hit.
+  std::optional<Hit> intersect(const Ray& ray) const;
+  /// True if anything lies strictly between t_min and t_max (shadow rays).
+  bool occluded(const Ray& ray) const;
+  std::size_t node_count() const { return nodes_.size(); }
+
+ private:
+  struct Node {
+    Bounds box;
+    std::uint32_t first = 0, count = 0;  ///< leaf: range in prims_; interior: count 0
+    std::uint32_t left = 0, right = 0;
+  };
+  std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b);
+  template <bool AnyHit>
+  std::optional<Hit> traverse(const Ray& ray) const;
+  const Shape* shapes_ = nullptr;  ///< the vector's buffer (survives moves of the vector)
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> prims_, unbounded_;
+};
+
+/// An offset origin for a ray leaving `p` on the side of `n` (sign +1) or against it (-1):
+/// p + sign 1e-6 max(1, |p|_inf) n (a simplified form of
+/// Wachter & Binder 2019's error-bound offset).
+Vec3 offset_origin(const Vec3& p, const Vec3& n, double sign);
+
+}  // namespace spectrad::scene
