@@ -1,0 +1,149 @@
+#pragma once
+// A scene: camera, materials, shapes, lights, and the colour settings of the comparison.
+//
+// Every material and light parameter is held in both colour models at once (Param):
+// the spectral function of wavelength, and its RGB-model value in the working space
+// (docs/conventions.md "The RGB model"). A scene is therefore rendered by the same
+// transport code in either model; only the BRDF instances and emission values differ.
+//
+// Units: lengths in metres; spectral radiance of area lights and the environment
+// [W m^-2 sr^-1 nm^-1], spectral intensity of point and spot lights [W sr^-1 nm^-1],
+// spectral irradiance of directional lights on a surface facing them [W m^-2 nm^-1].
+// RGB-model emission values are K_m times the linear working-space RGB of the emission's
+// XYZ (CIE 15:2004 eq. 7.3), so Y of an RGB render is in the photometric unit (cd m^-2).
+//
+// The JSON scene format is documented in docs/scene-format.md with a JSON Schema in
+// docs/scene.schema.json. Errors name the JSON path of the bad field
+// ("materials[2].alpha: must be > 0").
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "spectrad/brdf/brdf.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/types.h"
+#include "spectrad/render/upsample.h"
+#include "spectrad/scene/geometry.h"
+#include "spectrad/spectrum/spectrum.h"
+
+namespace spectrad::scene {
+
+/// A parameter in both colour models.
+struct Param {
+  Spectrum spectral;                             ///< function of wavelength [nm]
+  Eigen::Vector3d rgb = Eigen::Vector3d::Zero(); ///< RGB-model value (working space)
+  std::string description;                       ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
+  /// For RGB inputs upsampled to a spectrum: the round trip's CIEDE2000 (else < 0).
+  double upsample_delta_e2000 = -1.0;
+};
+
+struct Material {
+  std::string name;
+  std::string type;  ///< the JSON "type"
+  brdf::BrdfPtr spectral, rgb;
+  /// Transmissive materials seen from inside (relative index inverted); null otherwise.
+  brdf::BrdfPtr spectral_inside, rgb_inside;
+  /// The transmitted direction depends on wavelength (a dispersive dielectric): spectral
+  /// paths through it keep only their hero wavelength (pbrt-v4 TerminateSecondary).
+  bool dispersive = false;
+  std::vector<std::pair<std::string, Param>> params;  ///< for reports
+};
+
+enum class LightKind { Point, Spot, Directional, Environment };
+const char* to_string(LightKind k);
+
+/// A light that is not a shape. Spot: full intensity inside cos_inner, smooth falloff
+/// (pbrt-v4's smoothstep) to zero at cos_outer.
+struct Light {
+  LightKind kind = LightKind::Point;
+  std::string name;
+  Vec3 position = Vec3::Zero();
+  Vec3 direction = -Vec3::UnitZ();  ///< the direction the light travels (spot axis; directional)
+  double cos_inner = 1.0, cos_outer = 0.0;
+  Param emission;  ///< intensity / irradiance / radiance per kind (header comment)
+  /// Falloff factor of a spot light for the unit direction `w` leaving the light.
+  double spot_factor(const Vec3& w) const;
+};
+
+/// An emitting shape: uniform radiance on the front side (quad, disk, triangle: the side
+/// of the normal; sphere: outward), or both sides.
+struct AreaLight {
+  std::string name;
+  std::vector<int> shapes;  ///< indices into Scene::shapes (a mesh emits from all its triangles)
+  Param radiance;
+  bool two_sided = false;
+  double area = 0.0;  ///< total [m^2]
+};
+
+struct Camera {
+  Vec3 eye = Vec3(0, -5, 1), look_at = Vec3::Zero(), up = Vec3::UnitZ();
+  double fov_deg = 40.0;  ///< vertical field of view
+  int width = 320, height = 240;
+  /// The primary ray through image position (x, y) in pixels (0,0 = top left corner).
+  Ray ray(double x, double y) const;
+};
+
+/// Render settings a scene may carry (the command line overrides them).
+struct RenderDefaults {
+  int spp = 16;
+  int bounces = 4;
+  int wavelengths = 4;
+  std::uint64_t seed = 1;
+};
+
+/// A scene object as the user wrote it (one JSON shapes[] entry), for per-object reports.
+struct Object {
+  std::string name;
+  int material = -1;
+  int light = -1;  ///< area light index, -1 if none
+};
+
+class Scene {
+ public:
+  Scene() = default;
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+  Scene(Scene&&) = default;
+  Scene& operator=(Scene&&) = default;
+
+  std::string source;  ///< file path or "<builtin:default>"
+  Camera camera;
+  RenderDefaults defaults;
+  RgbSpace space = RgbSpace::LinRec709;
+  ObserverId observer = ObserverId::Cie1931_2;
+  UpsampleMethod upsampling = UpsampleMethod::JakobHanika2019;
+  /// The white of CIELAB for Delta E: its chromaticity from this spectrum; its Y from
+  /// white_Y when given, else the 99th percentile of the spectral render's Y.
+  Spectrum reference_white;
+  std::optional<double> white_Y;
+
+  std::vector<Material> materials;
+  std::vector<Shape> shapes;
+  std::vector<Object> objects;
+  std::vector<Light> lights;
+  std::vector<AreaLight> area_lights;
+
+  /// Builds the accelerator; call after shapes are final.
+  void finalize();
+  const Accelerator& accel() const { return accel_; }
+  bool has_environment() const;
+
+ private:
+  Accelerator accel_;
+};
+
+/// Parses a scene from JSON text. `source` names it in messages; relative file names
+/// inside it (spectra, meshes, BRDF tables) resolve against `base_dir`. InputError with
+/// the JSON path on any bad field.
+Scene parse_scene(std::string_view json_text, const std::string& source, const std::string& base_dir = ".");
+Scene load_scene(const std::string& path);
+/// The built-in default scene (docs/scene-format.md describes it).
+Scene default_scene();
+/// Its JSON text.
+std::string_view default_scene_json();
+
+}  // namespace spectrad::scene

@@ -1,0 +1,746 @@
+// The JSON scene reader (docs/scene-format.md). Every value is checked where it is read and
+// an InputError names its JSON path; unknown keys are errors (a typo must not be ignored).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "spectrad/brdf/merl.h"
+#include "spectrad/brdf/microfacet.h"
+#include "spectrad/brdf/table.h"
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/tristimulus.h"
+#include "spectrad/error.h"
+#include "spectrad/io/mesh.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/optics/dispersion.h"
+#include "spectrad/optics/metals.h"
+#include "spectrad/radiometry/photometry.h"
+#include "spectrad/render/diverge.h"
+#include "spectrad/scene/scene.h"
+#include "spectrad/scene/scene_params.h"
+#include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/cgats.h"
+
+namespace spectrad::scene {
+
+namespace {
+
+using json = nlohmann::json;
+constexpr double kPi = 3.14159265358979323846;
+
+// A JSON object being read: tracks its path and the keys used, so unknown keys are reported.
+class Obj {
+ public:
+  Obj(const json& j, std::string path, const std::string& source) : j_(j), path_(std::move(path)), source_(source) {
+    if (!j.is_object()) fail("must be an object");
+  }
+  [[noreturn]] void fail(const std::string& msg, const std::string& key = "") const {
+    throw InputError({source_, 0, key.empty() ? path_ : at(key)}, msg);
+  }
+  std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const std::string& path() const { return path_; }
+  const std::string& source() const { return source_; }
+  bool has(const std::string& key) const { return j_.contains(key); }
+  const json& raw(const std::string& key) {
+    used_.insert(key);
+    if (!j_.contains(key)) fail("is required", key);
+    return j_.at(key);
+  }
+  double num(const std::string& key, std::optional<double> def = std::nullopt) {
+    used_.insert(key);
+    if (!j_.contains(key)) {
+      if (def) return *def;
+      fail("is required", key);
+    }
+    const json& v = j_.at(key);
+    if (!v.is_number()) fail("must be a number", key);
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail("must be finite", key);
+    return d;
+  }
+  double positive(const std::string& key, std::optional<double> def = std::nullopt) {
+    const double d = num(key, def);
+    if (!(d > 0.0)) fail("must be > 0", key);
+    return d;
+  }
+  int integer(const std::string& key, int def, int lo, int hi) {
+    const double d = num(key, def);
+    if (d != std::floor(d) || d < lo || d > hi)
+      fail("must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", key);
+    return static_cast<int>(d);
+  }
+  std::string str(const std::string& key, std::optional<std::string> def = std::nullopt) {
+    used_.insert(key);
+    if (!j_.contains(key)) {
+      if (def) return *def;
+      fail("is required", key);
+    }
+    if (!j_.at(key).is_string()) fail("must be a string", key);
+    return j_.at(key).get<std::string>();
+  }
+  bool boolean(const std::string& key, bool def) {
+    used_.insert(key);
+    if (!j_.contains(key)) return def;
+    if (!j_.at(key).is_boolean()) fail("must be true or false", key);
+    return j_.at(key).get<bool>();
+  }
+  Vec3 vec3(const std::string& key, std::optional<Vec3> def = std::nullopt) {
+    used_.insert(key);
+    if (!j_.contains(key)) {
+      if (def) return *def;
+      fail("is required", key);
+    }
+    const json& v = j_.at(key);
+    if (!v.is_array() || v.size() != 3) fail("must be an array of 3 numbers", key);
+    Vec3 out;
+    for (int k = 0; k < 3; ++k) {
+      if (!v[k].is_number() || !std::isfinite(v[k].get<double>())) fail("must be an array of 3 finite numbers", key);
+      out[k] = v[k].get<double>();
+    }
+    return out;
+  }
+  Vec3 unit(const std::string& key, std::optional<Vec3> def = std::nullopt) {
+    const Vec3 v = vec3(key, def);
+    const double n = v.norm();
+    if (!(n > 0.0)) fail("must not be the zero vector", key);
+    return v / n;
+  }
+  /// Reports the first key that was not read.
+  void done() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      if (!used_.count(it.key())) fail("unknown key", it.key());
+  }
+  void mark(const std::string& key) { used_.insert(key); }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& source_;
+  std::set<std::string> used_;
+};
+
+struct Context {
+  std::string source, base_dir;
+  RgbSpace space = RgbSpace::LinRec709;
+  ObserverId observer = ObserverId::Cie1931_2;
+  UpsampleMethod upsampling = UpsampleMethod::JakobHanika2019;
+};
+
+// A spectrum name or a file path; relative paths resolve against the scene's folder.
+Spectrum named_spectrum(const Context& c, const std::string& name, const std::string& path) {
+  std::string n = name;
+  const std::string file = name.substr(0, name.rfind('#'));
+  if (!file.empty() && !std::filesystem::path(file).is_absolute()) {
+    const auto candidate = std::filesystem::path(c.base_dir) / name;
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::path(c.base_dir) / file, ec)) n = candidate.string();
+  }
+  try {
+    return resolve_spectrum(n, path);
+  } catch (const InputError& e) {
+    throw InputError({c.source, 0, path}, e.what());
+  }
+}
+
+std::string rgb_text(const Eigen::Vector3d& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "rgb(%.6g,%.6g,%.6g)", v[0], v[1], v[2]);
+  return buf;
+}
+
+Eigen::Vector3d rgb_triple(const json& v, const std::string& path, const std::string& source) {
+  if (!v.is_array() || v.size() != 3) throw InputError({source, 0, path}, "must be an array of 3 numbers");
+  Eigen::Vector3d out;
+  for (int k = 0; k < 3; ++k) {
+    if (!v[k].is_number() || !std::isfinite(v[k].get<double>()) || v[k].get<double>() < 0.0)
+      throw InputError({source, 0, path}, "must be 3 finite numbers >= 0");
+    out[k] = v[k].get<double>();
+  }
+  return out;
+}
+
+enum class Role { Reflectance, Index, Emission };
+
+// The spectral function of a parameter (before scaling), from any of its JSON forms.
+// `rgb_given` is set when the user gave RGB (then the RGB model value is that RGB).
+Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& path, Role role,
+                            std::optional<Eigen::Vector3d>& rgb_given, std::string& desc, double& upsample_de,
+                            bool extra_keys = false) {
+  if (v.is_number()) {
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw InputError({c.source, 0, path}, "must be finite");
+    if (role != Role::Index && d < 0.0) throw InputError({c.source, 0, path}, "must be >= 0");
+    desc = "constant " + std::to_string(d);
+    return constant_spectrum(d);
+  }
+  if (v.is_string()) {
+    const std::string name = v.get<std::string>();
+    desc = name;
+    if (role == Role::Index && !name.empty()) {
+      for (const auto& g : glass_catalogue())
+        if (g.name == name || (name == "BK7" && g.name == "N-BK7")) {
+          const SellmeierGlass gl = glass(name);
+          return Spectrum::analytic([gl](double nm) { return gl.index(nm); }, gl.min_nm, gl.max_nm,
+                                    Extrapolation::Clamp, {name, "refractive index", "1", gl.source});
+        }
+    }
+    return named_spectrum(c, name, path);
+  }
+  if (!v.is_object()) throw InputError({c.source, 0, path}, "must be a number, a spectrum name or file, or an object");
+  Obj o(v, path, c.source);
+  int forms = 0;
+  for (const char* k : {"spectrum", "rgb", "blackbody_K", "constant"}) forms += o.has(k) ? 1 : 0;
+  if (forms != 1) o.fail("needs exactly one of spectrum, rgb, blackbody_K, constant");
+  Spectrum s;
+  if (o.has("spectrum")) {
+    s = parameter_spectrum(c, o.raw("spectrum"), o.at("spectrum"), role, rgb_given, desc, upsample_de);
+  } else if (o.has("constant")) {
+    const double d = o.num("constant");
+    if (role != Role::Index && d < 0.0) o.fail("must be >= 0", "constant");
+    s = constant_spectrum(d);
+    desc = "constant " + std::to_string(d);
+  } else if (o.has("blackbody_K")) {
+    const double T = o.positive("blackbody_K");
+    s = blackbody_spectrum(T);
+    desc = "blackbody " + std::to_string(T) + " K";
+  } else {
+    Eigen::Vector3d rgb = rgb_triple(o.raw("rgb"), o.at("rgb"), c.source);
+    const UpsampleMethod m = o.has("upsampling") ? parse_upsample_method(o.str("upsampling"), o.at("upsampling")) : c.upsampling;
+    if (role == Role::Index) o.fail("an index of refraction cannot be given as RGB", "rgb");
+    if (role == Role::Reflectance) {
+      if (m == UpsampleMethod::JakobHanika2019 && rgb.maxCoeff() > 1.0) o.fail("RGB reflectance must be in [0, 1] for jakob-hanika2019", "rgb");
+      s = upsample_rgb(rgb, m, o.at("rgb"));
+      upsample_de = round_trip(rgb, s, c.observer).delta_e2000;
+      rgb_given = rgb;
+    } else {
+      // An RGB emission: the upsampled reflectance of rgb / max times the working space's
+      // white illuminant (D65), normalised so the spectral light's RGB model is rgb
+      // (Mitsuba 3's treatment of RGB emitters).
+      const double mx = rgb.maxCoeff();
+      if (!(mx > 0.0)) o.fail("must not be black", "rgb");
+      const Spectrum refl = upsample_rgb(rgb / mx, m, o.at("rgb"));
+      const Spectrum d65 = resolve_spectrum("D65");
+      const Eigen::Vector3d unit = rgb_to_native_xyz_matrix(c.space).inverse() *
+                                   Eigen::Vector3d(emissive_xyz(d65, observer(c.observer)).X,
+                                                   emissive_xyz(d65, observer(c.observer)).Y,
+                                                   emissive_xyz(d65, observer(c.observer)).Z);
+      const double k = mx / unit[1];  // RGB model of D65 is (Y, Y, Y) in a D65-white space
+      s = Spectrum::analytic([refl, d65, k](double nm) { return k * refl(nm) * d65(nm); }, 300.0, 830.0,
+                             Extrapolation::Zero, {"rgb emission", "spectral radiance", "", "upsampled"});
+      upsample_de = round_trip(rgb / mx, refl, c.observer).delta_e2000;
+      rgb_given = rgb;
+    }
+    desc = rgb_text(rgb) + " via " + to_string(m);
+  }
+  if (role != Role::Emission && o.has("scale")) {
+    const double k = o.positive("scale");
+    s = s.scaled(k);
+    if (rgb_given) *rgb_given *= k;
+    desc += " x " + std::to_string(k);
+  }
+  if (!extra_keys) o.done();  // else the caller checks the remaining keys
+  return s;
+}
+
+Eigen::Vector3d project_reflectance(const Context& c, const Spectrum& s) {
+  return rgb_model_reflectance(s, c.space, c.observer);
+}
+
+Param reflectance_param(const Context& c, const json& v, const std::string& path) {
+  Param p;
+  std::optional<Eigen::Vector3d> given;
+  p.spectral = parameter_spectrum(c, v, path, Role::Reflectance, given, p.description, p.upsample_delta_e2000);
+  p.rgb = given ? *given : project_reflectance(c, p.spectral);
+  return p;
+}
+
+Param index_param(const Context& c, const json& v, const std::string& path) {
+  Param p;
+  std::optional<Eigen::Vector3d> given;
+  p.spectral = parameter_spectrum(c, v, path, Role::Index, given, p.description, p.upsample_delta_e2000);
+  p.rgb = project_reflectance(c, p.spectral);
+  return p;
+}
+
+Param metal_param(const Context& c, const std::string& name, const std::string& path, bool k_part) {
+  if (!is_metal(name)) {
+    try {
+      (void)metal(name);
+    } catch (const InputError& e) {
+      throw InputError({c.source, 0, path}, e.reason());
+    }
+  }
+  const auto [n, k] = metal(name).index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
+  Param p;
+  p.spectral = (k_part ? k : n).with_extrapolation(Extrapolation::Clamp);
+  p.rgb = project_reflectance(c, p.spectral);
+  p.description = name + (k_part ? " k (Rakic 1998)" : " n (Rakic 1998)");
+  return p;
+}
+
+/// A spectrum with constant value per RGB channel, for the RGB model's pseudo-wavelengths 0, 1, 2.
+Spectrum channels(const Eigen::Vector3d& rgb) { return channel_spectrum(rgb); }
+
+// ---- emission --------------------------------------------------------------------------
+
+enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };
+
+struct EmissionGeometry {
+  EmitterGeometry kind;
+  double spot_solid_factor = 0.0;  ///< spot: integral of the falloff over solid angle [sr]
+  double area = 0.0;               ///< area lights: total area x sides
+};
+
+Param emission_param(const Context& c, const json& v, const std::string& path, const EmissionGeometry& g) {
+  Param p;
+  std::optional<Eigen::Vector3d> given;
+  const bool is_obj = v.is_object();
+  Spectrum s = parameter_spectrum(c, v, path, Role::Emission, given, p.description, p.upsample_delta_e2000, is_obj);
+  if (is_obj) {
+    Obj o(v, path, c.source);
+    for (const char* k : {"spectrum", "rgb", "blackbody_K", "constant", "upsampling"}) o.mark(k);
+    struct Norm {
+      const char* key;
+      bool photometric;
+      double geometric;  ///< total = geometric * integral of the spectrum
+    };
+    std::vector<Norm> allowed;
+    switch (g.kind) {
+      case EmitterGeometry::Point:
+        allowed = {{"power_W", false, 4.0 * kPi}, {"flux_lm", true, 4.0 * kPi}, {"intensity_W_sr", false, 1.0}, {"intensity_cd", true, 1.0}};
+        break;
+      case EmitterGeometry::Spot:
+        allowed = {{"power_W", false, g.spot_solid_factor}, {"flux_lm", true, g.spot_solid_factor},
+                   {"intensity_W_sr", false, 1.0}, {"intensity_cd", true, 1.0}};
+        break;
+      case EmitterGeometry::Directional:
+        allowed = {{"irradiance_W_m2", false, 1.0}, {"illuminance_lx", true, 1.0}};
+        break;
+      case EmitterGeometry::Environment:
+        allowed = {{"radiance_W_m2_sr", false, 1.0}, {"luminance_cd_m2", true, 1.0}};
+        break;
+      case EmitterGeometry::Area:
+        allowed = {{"power_W", false, kPi * g.area}, {"flux_lm", true, kPi * g.area},
+                   {"radiance_W_m2_sr", false, 1.0}, {"luminance_cd_m2", true, 1.0}};
+        break;
+    }
+    int count = o.has("scale") ? 1 : 0;
+    double factor = o.has("scale") ? o.positive("scale") : 1.0;
+    for (const Norm& n : allowed) {
+      if (!o.has(n.key)) continue;
+      ++count;
+      const double target = o.positive(n.key);
+      const double total = n.geometric * (n.photometric ? photometric_total(s) : radiometric_total(s, 300.0, 1e6));
+      if (!(total > 0.0)) o.fail("the spectrum has no " + std::string(n.photometric ? "luminous" : "radiant") + " power to scale", n.key);
+      factor = target / total;
+      p.description += std::string(", ") + n.key + " " + std::to_string(target);
+    }
+    if (count > 1) o.fail("give at most one of scale and the photometric/radiometric totals");
+    o.done();
+    s = s.scaled(factor);
+  }
+  const XYZ xyz = emissive_xyz(s, observer(c.observer));
+  p.rgb = rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(xyz.X, xyz.Y, xyz.Z);
+  p.spectral = s;
+  return p;
+}
+
+// ---- materials -----------------------------------------------------------------------------
+
+brdf::FresnelSpec fresnel_of(const Context& c, Obj& o, const std::string& key, Material& m, bool rgb) {
+  if (!o.has(key)) return brdf::FresnelSpec::none();
+  const json& f = o.raw(key);
+  Obj fo(f, o.at(key), c.source);
+  const std::string type = fo.str("type");
+  brdf::FresnelSpec out;
+  auto add = [&](const std::string& n, const Param& p) {
+    if (!rgb) m.params.emplace_back(n, p);
+    return rgb ? channels(p.rgb) : p.spectral;
+  };
+  if (type == "none") {
+    out = brdf::FresnelSpec::none();
+  } else if (type == "schlick") {
+    out = brdf::FresnelSpec::schlick(add("f0", reflectance_param(c, fo.raw("f0"), fo.at("f0"))));
+  } else if (type == "dielectric") {
+    out = brdf::FresnelSpec::dielectric(add("eta", index_param(c, fo.raw("eta"), fo.at("eta"))));
+  } else if (type == "conductor") {
+    if (fo.has("metal")) {
+      const std::string name = fo.str("metal");
+      out = brdf::FresnelSpec::conductor(add("eta", metal_param(c, name, fo.at("metal"), false)),
+                                         add("k", metal_param(c, name, fo.at("metal"), true)));
+    } else {
+      out = brdf::FresnelSpec::conductor(add("eta", index_param(c, fo.raw("eta"), fo.at("eta"))),
+                                         add("k", index_param(c, fo.raw("k"), fo.at("k"))));
+    }
+  } else {
+    fo.fail("must be none, schlick, dielectric or conductor", "type");
+  }
+  fo.done();
+  return out;
+}
+
+// Builds the material's BRDF in one colour model (rgb = false: spectral parameters).
+brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& path, Material& m, bool rgb) {
+  Obj o(j, path, c.source);
+  o.mark("name");
+  const std::string type = o.str("type");
+  auto refl = [&](const std::string& key, std::optional<double> def = std::nullopt) {
+    Param p;
+    if (!o.has(key) && def) {
+      p.spectral = constant_spectrum(*def);
+      p.rgb = Eigen::Vector3d::Constant(*def);
+      p.description = "constant " + std::to_string(*def) + " (default)";
+    } else {
+      p = reflectance_param(c, o.raw(key), o.at(key));
+    }
+    if (!rgb) m.params.emplace_back(key, p);
+    return rgb ? channels(p.rgb) : p.spectral;
+  };
+  auto alpha_pair = [&]() -> std::pair<double, double> {
+    if (o.has("alpha")) {
+      const double a = o.positive("alpha");
+      return {a, a};
+    }
+    return {o.positive("alpha_x"), o.positive("alpha_y")};
+  };
+  brdf::BrdfPtr b;
+  if (type == "lambert") {
+    b = brdf::make_lambert(refl("albedo"));
+  } else if (type == "oren-nayar") {
+    b = brdf::make_oren_nayar(refl("albedo"), o.num("sigma_deg") * kPi / 180.0);
+  } else if (type == "phong-classic" || type == "phong-normalized" || type == "blinn-phong") {
+    const Spectrum kd = refl("kd", 0.0), ks = refl("ks", 0.0);
+    const double n = o.positive("exponent");
+    b = type == "phong-classic"      ? brdf::make_phong_classic(kd, ks, n)
+        : type == "phong-normalized" ? brdf::make_phong_normalized(kd, ks, n)
+                                     : brdf::make_blinn_phong(kd, ks, n);
+  } else if (type == "ward") {
+    const Spectrum d = refl("rho_d", 0.0), s = refl("rho_s", 0.0);
+    const auto [ax, ay] = alpha_pair();
+    b = brdf::make_ward(d, s, ax, ay);
+  } else if (type == "ggx" || type == "beckmann" || type == "conductor") {
+    brdf::MicrofacetParams p;
+    p.distribution = type == "beckmann" ? brdf::Distribution::Beckmann : brdf::Distribution::GGX;
+    const auto [ax, ay] = alpha_pair();
+    p.alpha_x = ax;
+    p.alpha_y = ay;
+    const std::string mask = o.str("masking", "height-correlated");
+    if (mask == "separable") p.masking = brdf::Masking::Separable;
+    else if (mask != "height-correlated") o.fail("must be height-correlated or separable", "masking");
+    if (type == "conductor") {
+      // Shorthand: GGX with a conductor's Fresnel from "metal" or "eta" + "k".
+      auto add = [&](const std::string& n, const Param& q) {
+        if (!rgb) m.params.emplace_back(n, q);
+        return rgb ? channels(q.rgb) : q.spectral;
+      };
+      if (o.has("metal")) {
+        const std::string name = o.str("metal");
+        p.fresnel = brdf::FresnelSpec::conductor(add("eta", metal_param(c, name, o.at("metal"), false)),
+                                                 add("k", metal_param(c, name, o.at("metal"), true)));
+      } else {
+        p.fresnel = brdf::FresnelSpec::conductor(add("eta", index_param(c, o.raw("eta"), o.at("eta"))),
+                                                 add("k", index_param(c, o.raw("k"), o.at("k"))));
+      }
+    } else {
+      p.fresnel = fresnel_of(c, o, "fresnel", m, rgb);
+    }
+    b = brdf::make_microfacet(p);
+  } else if (type == "mirror") {
+    b = brdf::make_mirror(refl("reflectance", 1.0));
+  } else if (type == "dielectric") {
+    const Param eta = index_param(c, o.raw("eta"), o.at("eta"));
+    if (eta.spectral.defined_on(360.0, 830.0)) {
+      for (double nm = 360.0; nm <= 830.0; nm += 10.0)
+        if (!(eta.spectral(nm) > 0.0)) o.fail("index of refraction must be > 0", "eta");
+    }
+    if (!rgb) {
+      m.params.emplace_back("eta", eta);
+      const Spectrum s = eta.spectral;
+      double lo = s(360.0), hi = lo;
+      for (double nm = 360.0; nm <= 830.0; nm += 5.0) {
+        lo = std::min(lo, s(nm));
+        hi = std::max(hi, s(nm));
+      }
+      m.dispersive = hi - lo > 1e-12;
+      m.spectral_inside = brdf::make_smooth_dielectric(
+          Spectrum::analytic([s](double nm) { return 1.0 / s(nm); }, s.domain_min(), s.domain_max(), Extrapolation::Clamp), 1.0);
+      b = brdf::make_smooth_dielectric(s, 1.0);
+    } else {
+      // RGB renderers specify glass by one index: the value at the Fraunhofer d line
+      // (587.5618 nm; ISO 7944), so the RGB model has no dispersion.
+      const double nd = eta.spectral(587.5618);
+      m.rgb_inside = brdf::make_smooth_dielectric(constant_spectrum(1.0 / nd), 1.0);
+      b = brdf::make_smooth_dielectric(constant_spectrum(nd), 1.0);
+    }
+  } else if (type == "merl" || type == "table") {
+    std::string file = o.str("file");
+    if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
+    brdf::BrdfPtr spectral = type == "merl" ? brdf::make_merl(file) : brdf::read_brdf_table(file);
+    b = rgb ? make_rgb_projected(spectral, c.space, c.observer) : spectral;
+    if (!rgb) m.params.emplace_back("file", Param{constant_spectrum(0.0), Eigen::Vector3d::Zero(), file, -1.0});
+  } else {
+    o.fail("unknown material type '" + type +
+               "' (lambert, oren-nayar, phong-classic, phong-normalized, blinn-phong, ward, ggx, beckmann, conductor, "
+               "mirror, dielectric, merl, table)",
+           "type");
+  }
+  o.done();
+  return b;
+}
+
+Material parse_material(const Context& c, const json& j, const std::string& path, int index) {
+  Material m;
+  Obj o(j, path, c.source);
+  m.name = o.str("name", "material" + std::to_string(index));
+  m.type = o.str("type");
+  m.spectral = build_brdf(c, j, path, m, false);
+  m.rgb = build_brdf(c, j, path, m, true);
+  return m;
+}
+
+// ---- shapes ------------------------------------------------------------------------------
+
+void parse_shape(const Context& c, const json& j, const std::string& path, Scene& s,
+                 const std::vector<std::string>& material_names) {
+  Obj o(j, path, c.source);
+  const std::string type = o.str("type");
+  Object obj;
+  obj.name = o.str("name", type + std::to_string(s.objects.size()));
+  const std::string mat = o.str("material", "");
+  if (!mat.empty()) {
+    const auto it = std::find(material_names.begin(), material_names.end(), mat);
+    if (it == material_names.end()) o.fail("no material named '" + mat + "'", "material");
+    obj.material = static_cast<int>(it - material_names.begin());
+  }
+  const std::size_t first = s.shapes.size();
+  Shape sh;
+  sh.material = obj.material;
+  sh.object = static_cast<int>(s.objects.size());
+  if (type == "sphere") {
+    sh.kind = ShapeKind::Sphere;
+    sh.p = o.vec3("center");
+    sh.r = o.positive("radius");
+    s.shapes.push_back(sh);
+  } else if (type == "quad") {
+    sh.kind = ShapeKind::Quad;
+    sh.p = o.vec3("corner");
+    sh.u = o.vec3("edge_u");
+    sh.v = o.vec3("edge_v");
+    if (!(sh.u.cross(sh.v).norm() > 0.0)) o.fail("edges must not be parallel or zero", "edge_v");
+    s.shapes.push_back(sh);
+  } else if (type == "disk") {
+    sh.kind = ShapeKind::Disk;
+    sh.p = o.vec3("center");
+    sh.n = o.unit("normal");
+    sh.r = o.positive("radius");
+    s.shapes.push_back(sh);
+  } else if (type == "plane") {
+    sh.kind = ShapeKind::Plane;
+    sh.p = o.vec3("point");
+    sh.n = o.unit("normal");
+    s.shapes.push_back(sh);
+  } else if (type == "mesh") {
+    std::string file = o.str("file");
+    if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
+    const double scale = o.positive("scale", 1.0);
+    const Vec3 t = o.vec3("translate", Vec3::Zero());
+    const io::Mesh mesh = io::read_mesh(file);
+    const bool normals = !mesh.normals.empty() && o.boolean("smooth", true);
+    if (!o.has("smooth")) o.mark("smooth");
+    for (const auto& tri : mesh.triangles) {
+      const Vec3 a = scale * mesh.positions[tri[0]] + t, b = scale * mesh.positions[tri[1]] + t, d = scale * mesh.positions[tri[2]] + t;
+      Shape tr = sh;
+      tr.kind = ShapeKind::Triangle;
+      tr.p = a;
+      tr.u = b - a;
+      tr.v = d - a;
+      if (!(tr.u.cross(tr.v).norm() > 0.0)) continue;  // degenerate triangles hold no area
+      if (normals) {
+        tr.has_vertex_normals = true;
+        tr.n0 = mesh.normals[tri[0]].normalized();
+        tr.n1 = mesh.normals[tri[1]].normalized();
+        tr.n2 = mesh.normals[tri[2]].normalized();
+        if (!tr.n0.allFinite() || !tr.n1.allFinite() || !tr.n2.allFinite()) tr.has_vertex_normals = false;
+      }
+      s.shapes.push_back(tr);
+    }
+    if (s.shapes.size() == first) o.fail("the mesh has no triangle with non-zero area", "file");
+  } else {
+    o.fail("unknown shape type '" + type + "' (sphere, quad, disk, plane, mesh)", "type");
+  }
+  if (o.has("emission")) {
+    if (type == "plane") o.fail("an infinite plane cannot emit (use an environment light)", "emission");
+    AreaLight al;
+    al.name = obj.name;
+    al.two_sided = o.boolean("two_sided", false);
+    for (std::size_t i = first; i < s.shapes.size(); ++i) {
+      al.shapes.push_back(static_cast<int>(i));
+      al.area += s.shapes[i].area();
+    }
+    EmissionGeometry g{EmitterGeometry::Area, 0.0, al.area * (al.two_sided ? 2.0 : 1.0)};
+    al.radiance = emission_param(c, o.raw("emission"), o.at("emission"), g);
+    obj.light = static_cast<int>(s.area_lights.size());
+    for (std::size_t i = first; i < s.shapes.size(); ++i) s.shapes[i].emitter = obj.light;
+    s.area_lights.push_back(std::move(al));
+  } else {
+    o.mark("two_sided");
+  }
+  if (obj.material < 0 && obj.light < 0) o.fail("a shape needs a material, an emission, or both", "material");
+  o.done();
+  s.objects.push_back(obj);
+}
+
+Light parse_light(const Context& c, const json& j, const std::string& path, int index) {
+  Obj o(j, path, c.source);
+  const std::string type = o.str("type");
+  Light l;
+  l.name = o.str("name", type + std::to_string(index));
+  EmissionGeometry g{EmitterGeometry::Point, 0.0, 0.0};
+  std::string key;
+  if (type == "point") {
+    l.kind = LightKind::Point;
+    l.position = o.vec3("position");
+    key = "intensity";
+  } else if (type == "spot") {
+    l.kind = LightKind::Spot;
+    l.position = o.vec3("position");
+    if (o.has("look_at")) {
+      const Vec3 d = o.vec3("look_at") - l.position;
+      if (!(d.norm() > 0.0)) o.fail("must differ from position", "look_at");
+      l.direction = d.normalized();
+    } else {
+      l.direction = o.unit("direction");
+    }
+    const double cone = o.num("cone_deg");
+    const double falloff = o.num("falloff_deg", 0.0);
+    if (!(cone > 0.0 && cone <= 90.0)) o.fail("must be in (0, 90]", "cone_deg");
+    if (!(falloff >= 0.0 && falloff <= cone)) o.fail("must be in [0, cone_deg]", "falloff_deg");
+    l.cos_outer = std::cos(cone * kPi / 180.0);
+    l.cos_inner = std::cos((cone - falloff) * kPi / 180.0);
+    // Solid-angle integral of the falloff: 2 pi [(1 - cos_inner) + (cos_inner - cos_outer) / 2]
+    // (the smoothstep integrates to 1/2 over its interval).
+    g = {EmitterGeometry::Spot, 2.0 * kPi * ((1.0 - l.cos_inner) + 0.5 * (l.cos_inner - l.cos_outer)), 0.0};
+    key = "intensity";
+  } else if (type == "directional") {
+    l.kind = LightKind::Directional;
+    l.direction = o.unit("direction");
+    g.kind = EmitterGeometry::Directional;
+    key = "irradiance";
+  } else if (type == "environment") {
+    l.kind = LightKind::Environment;
+    g.kind = EmitterGeometry::Environment;
+    key = "radiance";
+  } else {
+    o.fail("unknown light type '" + type + "' (point, spot, directional, environment; area lights are shapes with \"emission\")",
+           "type");
+  }
+  l.emission = emission_param(c, o.raw(key), o.at(key), g);
+  o.done();
+  return l;
+}
+
+}  // namespace
+
+Scene parse_scene(std::string_view text, const std::string& source, const std::string& base_dir) {
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    // nlohmann reports the byte offset; turn it into a line number.
+    const std::size_t off = std::min<std::size_t>(e.byte, text.size());
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(off), '\n'));
+    std::string msg = e.what();
+    const auto colon = msg.find("syntax error");
+    throw InputError({source, line, "json"}, colon == std::string::npos ? msg : msg.substr(colon));
+  }
+  Scene s;
+  s.source = source;
+  Context c{source, base_dir};
+  Obj top(root, "", source);
+  top.mark("description");
+  if (top.has("description") && !root.at("description").is_string()) top.fail("must be a string", "description");
+  if (top.has("spectrad_scene")) {
+    if (top.integer("spectrad_scene", 1, 1, 1) != 1) top.fail("unsupported version", "spectrad_scene");
+  }
+  std::string white_name;
+  if (top.has("color")) {
+    Obj col(top.raw("color"), "color", source);
+    if (col.has("space")) c.space = parse_rgb_space(col.str("space"), col.at("space"));
+    if (col.has("observer")) c.observer = parse_observer(col.str("observer"), col.at("observer"));
+    if (col.has("upsampling")) c.upsampling = parse_upsample_method(col.str("upsampling"), col.at("upsampling"));
+    white_name = col.str("reference_white", "");
+    if (!white_name.empty()) s.reference_white = named_spectrum(c, white_name, col.at("reference_white"));
+    if (col.has("white_Y")) s.white_Y = col.positive("white_Y");
+    col.done();
+  }
+  s.space = c.space;
+  s.observer = c.observer;
+  s.upsampling = c.upsampling;
+  if (top.has("camera")) {
+    Obj cam(top.raw("camera"), "camera", source);
+    s.camera.eye = cam.vec3("eye");
+    s.camera.look_at = cam.vec3("look_at");
+    s.camera.up = cam.unit("up", Vec3::UnitZ());
+    s.camera.fov_deg = cam.num("fov_deg", 40.0);
+    if (!(s.camera.fov_deg > 0.0 && s.camera.fov_deg < 180.0)) cam.fail("must be in (0, 180)", "fov_deg");
+    s.camera.width = cam.integer("width", 320, 1, 16384);
+    s.camera.height = cam.integer("height", 240, 1, 16384);
+    if (static_cast<long>(s.camera.width) * s.camera.height > 64L * 1024 * 1024) cam.fail("more than 64 Mpixel", "width");
+    const Vec3 fwd = s.camera.look_at - s.camera.eye;
+    if (!(fwd.norm() > 0.0)) cam.fail("must differ from eye", "look_at");
+    if (!(fwd.normalized().cross(s.camera.up).norm() > 1e-9)) cam.fail("must not be parallel to the view direction", "up");
+    cam.done();
+  } else {
+    top.fail("is required", "camera");
+  }
+  if (top.has("render")) {
+    Obj r(top.raw("render"), "render", source);
+    s.defaults.spp = r.integer("spp", s.defaults.spp, 1, 1 << 20);
+    s.defaults.bounces = r.integer("bounces", s.defaults.bounces, 0, 1000);
+    s.defaults.wavelengths = r.integer("wavelengths", s.defaults.wavelengths, 1, 1000);
+    s.defaults.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+    r.done();
+  }
+  std::vector<std::string> names;
+  if (top.has("materials")) {
+    const json& ms = top.raw("materials");
+    if (!ms.is_array()) top.fail("must be an array", "materials");
+    for (std::size_t i = 0; i < ms.size(); ++i) {
+      const std::string p = "materials[" + std::to_string(i) + "]";
+      s.materials.push_back(parse_material(c, ms[i], p, static_cast<int>(i)));
+      if (std::find(names.begin(), names.end(), s.materials.back().name) != names.end())
+        throw InputError({source, 0, p + ".name"}, "duplicate material name '" + s.materials.back().name + "'");
+      names.push_back(s.materials.back().name);
+    }
+  }
+  {
+    const json& sh = top.raw("shapes");
+    if (!sh.is_array()) top.fail("must be an array", "shapes");
+    for (std::size_t i = 0; i < sh.size(); ++i) parse_shape(c, sh[i], "shapes[" + std::to_string(i) + "]", s, names);
+  }
+  if (top.has("lights")) {
+    const json& ls = top.raw("lights");
+    if (!ls.is_array()) top.fail("must be an array", "lights");
+    for (std::size_t i = 0; i < ls.size(); ++i)
+      s.lights.push_back(parse_light(c, ls[i], "lights[" + std::to_string(i) + "]", static_cast<int>(i)));
+  }
+  top.done();
+  if (s.lights.empty() && s.area_lights.empty()) top.fail("the scene has no light (lights[] or a shape with emission)", "lights");
+  if (white_name.empty()) {
+    s.reference_white = !s.lights.empty() ? s.lights.front().emission.spectral : s.area_lights.front().radiance.spectral;
+  }
+  s.finalize();
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  const std::string text = read_text_file(path);
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return parse_scene(text, path, dir.empty() ? "." : dir);
+}
+
+}  // namespace spectrad::scene
