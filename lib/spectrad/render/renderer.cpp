@@ -1,0 +1,585 @@
+#include "spectrad/render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/warp.h"
+#include "spectrad/scene/scene_params.h"
+
+namespace spectrad::render {
+
+using scene::Hit;
+using scene::Ray;
+using scene::Scene;
+using scene::Vec3;
+using Values = brdf::Values;
+
+namespace {
+
+constexpr double kPi = warp::kPi;
+// Shape of the visible-wavelength density (Radziszewski et al. 2009; pbrt-v4).
+constexpr double kVisA = 0.0072, kVisC = 538.0;
+
+// SplitMix64 (Steele, Lea & Flood 2014): the per-pixel generator and the seed hash.
+struct Rng {
+  std::uint64_t s;
+  explicit Rng(std::uint64_t seed) : s(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  Eigen::Vector2d uv() {
+    const double a = uniform();
+    return {a, uniform()};
+  }
+};
+
+std::uint64_t pixel_seed(std::uint64_t seed, int x, int y, std::uint64_t stream) {
+  Rng r(seed * 0x9e3779b97f4a7c15ULL ^ (static_cast<std::uint64_t>(y) << 32 | static_cast<std::uint32_t>(x)));
+  r.next();
+  return r.next() ^ (stream * 0xd1b54a32d192ed03ULL);
+}
+
+double power_heuristic(double a, double b) {
+  const double a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0.0 ? a2 / (a2 + b2) : 0.0;
+}
+
+// The per-model view of the scene's parameters.
+struct ModelView {
+  bool rgb = false;
+  Values emission(const scene::Param& p, const brdf::Wavelengths& l) const {
+    if (rgb) return Values(Eigen::Array3d(p.rgb[0], p.rgb[1], p.rgb[2]));
+    return brdf::at(p.spectral, l);
+  }
+  const brdf::Brdf* material(const scene::Material& m, bool inside) const {
+    if (inside) return (rgb ? m.rgb_inside : m.spectral_inside).get();
+    return (rgb ? m.rgb : m.spectral).get();
+  }
+};
+
+struct Frame {
+  Vec3 t, b, n;
+  Vec3 to_local(const Vec3& v) const { return {v.dot(t), v.dot(b), v.dot(n)}; }
+  Vec3 to_world(const Vec3& v) const { return v.x() * t + v.y() * b + v.z() * n; }
+};
+
+class Integrator {
+ public:
+  Integrator(const Scene& s, const RenderOptions& o, bool rgb) : s_(s), o_(o) { view_.rgb = rgb; }
+
+  // Radiance along `ray` at the wavelengths `l` (or channels). `terminate_secondary`:
+  // multi-wavelength sets follow only l[0] through dispersive interfaces.
+  Values radiance(Ray ray, const brdf::Wavelengths& l, Rng& rng, Counters& c) const {
+    const auto n = static_cast<Eigen::Index>(l.size());
+    Values L = Values::Zero(n), beta = Values::Ones(n);
+    bool prev_delta = true, secondary_terminated = false;
+    double prev_pdf = 0.0;
+    Vec3 prev_p = ray.o;
+    for (int depth = 0;; ++depth) {
+      ++c.rays;
+      const auto hit = s_.accel().intersect(ray);
+      if (!hit) {
+        for (const auto& light : s_.lights) {
+          if (light.kind != scene::LightKind::Environment) continue;
+          const double w = prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
+          L += beta * view_.emission(light.emission, l) * w;
+        }
+        break;
+      }
+      const scene::Shape& shape = s_.shapes[static_cast<std::size_t>(hit->shape)];
+      if (shape.emitter >= 0) {
+        const auto& al = s_.area_lights[static_cast<std::size_t>(shape.emitter)];
+        if (hit->front || al.two_sided || shape.kind == scene::ShapeKind::Sphere) {
+          const bool facing = shape.kind == scene::ShapeKind::Sphere ? hit->front : (hit->front || al.two_sided);
+          if (facing) {
+            double w = 1.0;
+            if (!prev_delta) {
+              const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
+              w = power_heuristic(prev_pdf, lp);
+            }
+            L += beta * view_.emission(al.radiance, l) * w;
+          }
+        }
+      }
+      if (shape.material < 0 || depth >= o_.bounces + 1) break;
+      const scene::Material& mat = s_.materials[static_cast<std::size_t>(shape.material)];
+      const bool transmits = (mat.spectral->flags() & brdf::kTransmits) != 0;
+      const Vec3 wo = -ray.d;
+      Vec3 ng = hit->ng, ns = hit->ns;
+      bool inside = false;
+      if (!hit->front) {
+        // Opaque surfaces are two-sided; transmissive ones are seen from inside.
+        ng = -ng;
+        ns = -ns;
+        inside = transmits;
+      }
+      if (ns.dot(wo) <= 0.0) ns = ng;  // shading normal facing away: use the geometric one
+      const brdf::Brdf* b = view_.material(mat, inside && transmits);
+      if (b == nullptr) b = view_.material(mat, false);
+      Frame f;
+      f.n = ns;
+      warp::orthonormal_basis(ns, f.t, f.b);
+      const Vec3 wo_l = f.to_local(wo);
+      const Vec3 p = hit->p;
+      const unsigned flags = b->flags();
+
+      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c);
+
+      const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
+      if (!smp.valid) break;
+      if (!smp.delta && !(smp.pdf > 0.0)) {
+        ++c.zero_pdf;
+        break;
+      }
+      beta *= smp.weight;
+      const Vec3 wi = f.to_world(smp.wi).normalized();
+      const bool transmitted = wi.dot(ng) < 0.0;
+      if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
+      if (transmitted && mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated) {
+        beta.tail(n - 1) = 0.0;
+        beta[0] *= static_cast<double>(n);
+        secondary_terminated = true;
+      }
+      prev_delta = smp.delta;
+      prev_pdf = smp.pdf;
+      prev_p = p;
+      ray = Ray{scene::offset_origin(p, ng, transmitted ? -1.0 : 1.0), wi};
+      if (depth >= 2) {
+        const double q = std::min(0.95, beta.maxCoeff());
+        if (!(q > 0.0) || rng.uniform() >= q) break;
+        beta /= q;
+      }
+    }
+    return L;
+  }
+
+ private:
+  bool visible(const Vec3& p, const Vec3& ng, const Vec3& wi, double dist, Counters& c) const {
+    ++c.rays;
+    Ray r{scene::offset_origin(p, ng, 1.0), wi, 0.0, dist};
+    return !s_.accel().occluded(r);
+  }
+
+  Values direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
+                const brdf::Wavelengths& l, Rng& rng, Counters& c) const {
+    const auto n = static_cast<Eigen::Index>(l.size());
+    Values L = Values::Zero(n);
+    for (const auto& light : s_.lights) {
+      Vec3 wi;
+      double dist = std::numeric_limits<double>::infinity(), scale = 1.0;
+      switch (light.kind) {
+        case scene::LightKind::Point:
+        case scene::LightKind::Spot: {
+          const Vec3 d = light.position - p;
+          dist = d.norm();
+          if (!(dist > 0.0)) continue;
+          wi = d / dist;
+          scale = light.spot_factor(-wi) / (dist * dist);  // intensity -> irradiance, inverse square
+          dist *= 1.0 - 1e-9;
+          break;
+        }
+        case scene::LightKind::Directional:
+          wi = -light.direction;
+          break;
+        case scene::LightKind::Environment: {
+          // Uniform sphere sampling, pdf 1 / (4 pi) [1/sr], MIS with the BRDF.
+          wi = warp::spherical(1.0 - 2.0 * rng.uniform(), 2.0 * kPi * rng.uniform());
+          const Vec3 wl = f.to_local(wi);
+          if (wl.z() <= 0.0 || wi.dot(ng) <= 0.0) continue;
+          const double lp = 1.0 / (4.0 * kPi);
+          const double w = power_heuristic(lp, b.pdf(wl, wo_l));
+          if (!visible(p, ng, wi, dist, c)) continue;
+          L += b.eval(wl, wo_l, l) * wl.z() * view_.emission(light.emission, l) * (w / lp);
+          continue;
+        }
+      }
+      if (scale <= 0.0) continue;
+      const Vec3 wl = f.to_local(wi);
+      if (wl.z() <= 0.0 || wi.dot(ng) <= 0.0) continue;
+      if (!visible(p, ng, wi, dist, c)) continue;
+      L += b.eval(wl, wo_l, l) * (wl.z() * scale) * view_.emission(light.emission, l);
+    }
+    for (const auto& al : s_.area_lights) {
+      // One shape of the light, chosen by area, then a direction towards it.
+      double u = rng.uniform() * al.area;
+      std::size_t k = 0;
+      while (k + 1 < al.shapes.size() && u >= s_.shapes[static_cast<std::size_t>(al.shapes[k])].area()) {
+        u -= s_.shapes[static_cast<std::size_t>(al.shapes[k])].area();
+        ++k;
+      }
+      const scene::Shape& sh = s_.shapes[static_cast<std::size_t>(al.shapes[k])];
+      const scene::DirectionSample ds = scene::sample_direction(sh, p, rng.uv());
+      if (!(ds.pdf > 0.0)) continue;
+      if (!al.two_sided && ds.n.dot(ds.wi) >= 0.0) continue;  // the back of the emitter
+      const Vec3 wl = f.to_local(ds.wi);
+      if (wl.z() <= 0.0 || ds.wi.dot(ng) <= 0.0) continue;
+      const double lp = sh.area() / al.area * ds.pdf;
+      if (!visible(p, ng, ds.wi, ds.dist * (1.0 - 1e-7), c)) continue;
+      const double w = (b.flags() & brdf::kDelta) ? 1.0 : power_heuristic(lp, b.pdf(wl, wo_l));
+      L += b.eval(wl, wo_l, l) * view_.emission(al.radiance, l) * (wl.z() * w / lp);
+    }
+    return L;
+  }
+
+  const Scene& s_;
+  const RenderOptions& o_;
+  ModelView view_;
+};
+
+// Wavelength sets and their XYZ weights per model.
+class WavelengthModel {
+ public:
+  WavelengthModel(const Scene& s, const RenderOptions& o) : o_(o), obs_(observer(s.observer)) {
+    if (o.model == ColorModel::Spectral && o.density == WavelengthDensity::Scene) build_scene_density(s);
+    if (o.model == ColorModel::Bands) {
+      const int n = o.wavelengths;
+      const double w = (o.lambda_max - o.lambda_min) / n;
+      for (int j = 0; j < n; ++j) {
+        const double lo = o.lambda_min + j * w, hi = lo + w;
+        band_nm_.push_back(0.5 * (lo + hi));
+        // K_m times the band's CMF integral, by a 0.05 nm midpoint rule (the CMF tables
+        // are piecewise linear at 5 nm; the rule's error is below 1e-6 relative).
+        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+        const int m = std::max(1, static_cast<int>(std::ceil(w / 0.05)));
+        for (int k = 0; k < m; ++k) {
+          const double x = lo + (k + 0.5) * w / m;
+          acc += Eigen::Vector3d(obs_.x(x), obs_.y(x), obs_.z(x));
+        }
+        band_w_.push_back(acc * (w / m) * constants::kKm);
+      }
+    }
+  }
+  // The wavelengths of one camera sample and the XYZ weight of each.
+  // inv[j]: 1 / (p(lambda_j) N) for hero sampling, the band width for bands [nm].
+  // `u0`: the sample's offset in [0, 1) (stratified over a pixel's samples by the caller).
+  void draw(double u0, Rng& rng, brdf::Wavelengths& l, std::vector<Eigen::Vector3d>& w, std::vector<double>& inv) const {
+    const int n = o_.wavelengths;
+    l.nm.resize(static_cast<std::size_t>(n));
+    w.resize(static_cast<std::size_t>(n));
+    inv.resize(static_cast<std::size_t>(n));
+    if (o_.model == ColorModel::Bands) {
+      const int r = static_cast<int>(rng.uniform() * n) % n;  // the leading band, rotated
+      (void)u0;
+      for (int j = 0; j < n; ++j) {
+        const auto k = static_cast<std::size_t>((j + r) % n);
+        l.nm[static_cast<std::size_t>(j)] = band_nm_[k];
+        w[static_cast<std::size_t>(j)] = band_w_[k];
+        inv[static_cast<std::size_t>(j)] = (o_.lambda_max - o_.lambda_min) / n;
+      }
+      return;
+    }
+    const double u = u0;
+    for (int j = 0; j < n; ++j) {
+      double uj = u + static_cast<double>(j) / n;
+      if (uj >= 1.0) uj -= 1.0;
+      double nm, pdf;
+      if (cdf_.empty()) {
+        nm = sample_visible_wavelength(uj, o_.lambda_min, o_.lambda_max);
+        pdf = visible_wavelength_pdf(nm, o_.lambda_min, o_.lambda_max);
+      } else {
+        nm = uj < kMix ? sample_table(uj / kMix) : sample_visible_wavelength((uj - kMix) / (1.0 - kMix), o_.lambda_min, o_.lambda_max);
+        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * visible_wavelength_pdf(nm, o_.lambda_min, o_.lambda_max);
+      }
+      l.nm[static_cast<std::size_t>(j)] = nm;
+      w[static_cast<std::size_t>(j)] = Eigen::Vector3d(obs_.x(nm), obs_.y(nm), obs_.z(nm)) * (constants::kKm / (pdf * n));
+      inv[static_cast<std::size_t>(j)] = 1.0 / (pdf * n);
+    }
+  }
+
+ private:
+  static constexpr double kMix = 0.8;
+  void build_scene_density(const Scene& s) {
+    std::vector<const Spectrum*> em;
+    for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
+    for (const auto& a : s.area_lights) em.push_back(&a.radiance.spectral);
+    const int nb = std::max(1, static_cast<int>(std::round(o_.lambda_max - o_.lambda_min)));
+    step_ = (o_.lambda_max - o_.lambda_min) / nb;
+    std::vector<double> dens(static_cast<std::size_t>(nb), 0.0);
+    for (const Spectrum* e : em) {
+      // Luminance-normalised emission x (x-bar + y-bar + z-bar), bin averages by 4 points.
+      std::vector<double> d(static_cast<std::size_t>(nb));
+      double Y = 0.0;
+      for (int b = 0; b < nb; ++b) {
+        double acc = 0.0, y = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          const double x = o_.lambda_min + (b + (k + 0.5) / 4.0) * step_;
+          const double v = std::max(0.0, (*e)(x));
+          acc += v * (obs_.x(x) + obs_.y(x) + obs_.z(x));
+          y += v * obs_.y(x);
+        }
+        d[static_cast<std::size_t>(b)] = acc;
+        Y += y;
+      }
+      if (!(Y > 0.0) || !std::isfinite(Y)) continue;
+      for (int b = 0; b < nb; ++b) dens[static_cast<std::size_t>(b)] += d[static_cast<std::size_t>(b)] / Y;
+    }
+    double total = 0.0;
+    for (double v : dens) total += v;
+    if (!(total > 0.0) || !std::isfinite(total)) return;  // no usable emission: the visible density alone
+    cdf_.assign(static_cast<std::size_t>(nb) + 1, 0.0);
+    pdf_.resize(static_cast<std::size_t>(nb));
+    for (int b = 0; b < nb; ++b) {
+      pdf_[static_cast<std::size_t>(b)] = dens[static_cast<std::size_t>(b)] / (total * step_);
+      cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + dens[static_cast<std::size_t>(b)] / total;
+    }
+    cdf_.back() = 1.0;
+  }
+  double sample_table(double u) const {
+    const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+    std::size_t b = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cdf_.begin())) - 1;
+    b = std::min(b, pdf_.size() - 1);
+    while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
+    const double width = cdf_[b + 1] - cdf_[b];
+    const double f = width > 0.0 ? std::clamp((u - cdf_[b]) / width, 0.0, 1.0) : 0.5;
+    return std::min(o_.lambda_min + (static_cast<double>(b) + f) * step_, o_.lambda_max);
+  }
+  double table_pdf(double nm) const {
+    if (nm < o_.lambda_min || nm > o_.lambda_max) return 0.0;
+    const auto b = std::min(pdf_.size() - 1, static_cast<std::size_t>((nm - o_.lambda_min) / step_));
+    return pdf_[b];
+  }
+  const RenderOptions& o_;
+  const Observer& obs_;
+  std::vector<double> cdf_, pdf_;
+  double step_ = 1.0;
+  std::vector<double> band_nm_;
+  std::vector<Eigen::Vector3d> band_w_;
+};
+
+void check_options(const RenderOptions& o) {
+  auto bad = [](const std::string& f, const std::string& m) { throw InputError({"render options", 0, f}, m); };
+  if (o.spp < 1) bad("spp", "must be >= 1");
+  if (o.bounces < 0) bad("bounces", "must be >= 0");
+  if (o.wavelengths < 1 || o.wavelengths > 1000) bad("wavelengths", "must be in [1, 1000]");
+  if (!(o.lambda_min >= 300.0 && o.lambda_max <= 900.0 && o.lambda_min < o.lambda_max))
+    bad("lambda", "range must lie in [300, 900] nm with min < max");
+  if (o.threads < 0) bad("threads", "must be >= 0");
+  if (o.tile < 1) bad("tile", "must be >= 1");
+}
+
+}  // namespace
+
+ColorModel parse_color_model(std::string_view name, const std::string& option) {
+  if (name == "rgb") return ColorModel::Rgb;
+  if (name == "bands") return ColorModel::Bands;
+  if (name == "spectral") return ColorModel::Spectral;
+  throw InputError({option, 0, option}, "'" + std::string(name) + "' is not a colour model (rgb, bands, spectral)");
+}
+
+const char* to_string(ColorModel m) {
+  switch (m) {
+    case ColorModel::Rgb: return "rgb";
+    case ColorModel::Bands: return "bands";
+    case ColorModel::Spectral: return "spectral";
+  }
+  return "?";
+}
+
+WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& option) {
+  if (name == "visible") return WavelengthDensity::Visible;
+  if (name == "scene") return WavelengthDensity::Scene;
+  throw InputError({option, 0, option}, "'" + std::string(name) + "' is not a wavelength density (visible, scene)");
+}
+
+const char* to_string(WavelengthDensity d) { return d == WavelengthDensity::Visible ? "visible" : "scene"; }
+
+Counters& Counters::operator+=(const Counters& o) {
+  nan += o.nan;
+  inf += o.inf;
+  zero_pdf += o.zero_pdf;
+  samples += o.samples;
+  rays += o.rays;
+  return *this;
+}
+
+double visible_wavelength_pdf(double nm, double lo, double hi) {
+  if (nm < lo || nm > hi) return 0.0;
+  const double norm = (std::tanh(kVisA * (hi - kVisC)) - std::tanh(kVisA * (lo - kVisC))) / kVisA;
+  const double c = std::cosh(kVisA * (nm - kVisC));
+  return 1.0 / (c * c * norm);
+}
+
+double sample_visible_wavelength(double u, double lo, double hi) {
+  const double a = std::tanh(kVisA * (lo - kVisC)), b = std::tanh(kVisA * (hi - kVisC));
+  const double nm = kVisC + std::atanh(a + u * (b - a)) / kVisA;
+  return std::clamp(nm, lo, hi);
+}
+
+Image render(const Scene& s, const RenderOptions& o) {
+  check_options(o);
+  const auto t0 = std::chrono::steady_clock::now();
+  Image img;
+  img.width = s.camera.width;
+  img.height = s.camera.height;
+  img.model = o.model;
+  img.spp = o.spp;
+  const std::size_t npix = static_cast<std::size_t>(img.width) * img.height;
+  img.xyz.assign(npix, XYZ{});
+  if (o.spp >= 2) img.xyz_odd.assign(npix, XYZ{});
+  const bool rgb = o.model == ColorModel::Rgb;
+  if (rgb) img.rgb.assign(npix, Eigen::Vector3d::Zero());
+  const int nb = rgb ? 0 : o.spectral_bins;
+  const double bin_w = nb > 0 ? (o.lambda_max - o.lambda_min) / nb : 1.0;
+  img.bin_count = nb;
+  if (nb > 0) img.bins.assign(npix * static_cast<std::size_t>(nb), 0.0f);
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(s.space);
+  const Integrator integ(s, o, rgb);
+  const WavelengthModel wm(s, o);
+
+  const int tx = (img.width + o.tile - 1) / o.tile, ty = (img.height + o.tile - 1) / o.tile;
+  const int tiles = tx * ty;
+  std::atomic<int> next{0}, done{0};
+  std::atomic<bool> cancelled{false};
+  std::mutex mu;
+  Counters total;
+  unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int nthreads = std::max(1, std::min(o.threads > 0 ? o.threads : static_cast<int>(hw), tiles));
+  img.threads_used = nthreads;
+  std::exception_ptr error;
+
+  auto worker = [&]() {
+    Counters c;
+    brdf::Wavelengths l;
+    std::vector<Eigen::Vector3d> w;
+    std::vector<double> inv, bins(static_cast<std::size_t>(std::max(nb, 0)));
+    try {
+      for (;;) {
+        if (o.cancel && o.cancel->load()) {
+          cancelled = true;
+          break;
+        }
+        const int t = next++;
+        if (t >= tiles) break;
+        const int x0 = (t % tx) * o.tile, y0 = (t / tx) * o.tile;
+        for (int y = y0; y < std::min(y0 + o.tile, img.height); ++y)
+          for (int x = x0; x < std::min(x0 + o.tile, img.width); ++x) {
+            Rng path(pixel_seed(o.seed, x, y, 0)), lam(pixel_seed(o.seed, x, y, 1));
+            Eigen::Vector3d acc = Eigen::Vector3d::Zero(), odd = Eigen::Vector3d::Zero();
+            std::fill(bins.begin(), bins.end(), 0.0);
+            // Wavelength offsets stratified over the pixel's samples: a Weyl sequence
+            // (k / golden ratio mod 1) with a random per-pixel rotation (Cranley &
+            // Patterson 1976), so each sample's offset is uniform and the set is spread.
+            const double rot = lam.uniform();
+            for (int k = 0; k < o.spp; ++k) {
+              ++c.samples;
+              const Eigen::Vector2d j = path.uv();
+              const Ray ray = s.camera.ray(x + j[0], y + j[1]);
+              Eigen::Vector3d v;
+              if (rgb) {
+                const Values L = integ.radiance(ray, scene::rgb_channels(), path, c);
+                v = Eigen::Vector3d(L[0], L[1], L[2]);
+              } else {
+                double u0 = rot + 0.6180339887498949 * k;
+                u0 -= std::floor(u0);
+                wm.draw(u0, lam, l, w, inv);
+                const Values L = integ.radiance(ray, l, path, c);
+                v.setZero();
+                for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * w[q];
+                if (nb > 0 && L.allFinite())
+                  for (std::size_t q = 0; q < l.size(); ++q) {
+                    const int b = std::clamp(static_cast<int>((l.nm[q] - o.lambda_min) / bin_w), 0, nb - 1);
+                    bins[static_cast<std::size_t>(b)] += L[static_cast<Eigen::Index>(q)] * inv[q] / bin_w;
+                  }
+              }
+              if (v.hasNaN()) {
+                ++c.nan;
+                continue;
+              }
+              if (!v.allFinite()) {
+                ++c.inf;
+                continue;
+              }
+              acc += v;
+              if (k % 2 == 1) odd += v;
+            }
+            acc /= o.spp;
+            if (o.spp >= 2) {
+              odd /= static_cast<double>(o.spp / 2);
+              const Eigen::Vector3d X = rgb ? Eigen::Vector3d(N * odd) : odd;
+              img.xyz_odd[static_cast<std::size_t>(y) * img.width + x] = XYZ{X[0], X[1], X[2]};
+            }
+            const std::size_t i = static_cast<std::size_t>(y) * img.width + x;
+            if (rgb) {
+              img.rgb[i] = acc;
+              const Eigen::Vector3d X = N * acc;
+              img.xyz[i] = XYZ{X[0], X[1], X[2]};
+            } else {
+              img.xyz[i] = XYZ{acc[0], acc[1], acc[2]};
+              for (int b = 0; b < nb; ++b)
+                img.bins[i * static_cast<std::size_t>(nb) + static_cast<std::size_t>(b)] =
+                    static_cast<float>(bins[static_cast<std::size_t>(b)] / o.spp);
+            }
+          }
+        const int d = ++done;
+        if (o.progress) {
+          std::lock_guard<std::mutex> g(mu);
+          o.progress(d, tiles);
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> g(mu);
+      if (!error) error = std::current_exception();
+      cancelled = true;
+    }
+    std::lock_guard<std::mutex> g(mu);
+    total += c;
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < nthreads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+  if (cancelled) throw Cancelled("render cancelled");
+  img.counters = total;
+  img.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return img;
+}
+
+std::vector<int> object_ids(const Scene& s) {
+  std::vector<int> ids(static_cast<std::size_t>(s.camera.width) * s.camera.height, -1);
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      const auto h = s.accel().intersect(s.camera.ray(x + 0.5, y + 0.5));
+      if (h) ids[static_cast<std::size_t>(y) * s.camera.width + x] = s.shapes[static_cast<std::size_t>(h->shape)].object;
+    }
+  return ids;
+}
+
+std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vector<double>& nm, const RenderOptions& o) {
+  check_options(o);
+  if (x < 0 || y < 0 || x >= s.camera.width || y >= s.camera.height)
+    throw InputError({"--probe", 0, "probe"}, "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                                                  std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) + " image");
+  // One wavelength at a time (so dispersive paths need no hero termination), each with
+  // the pixel's camera seeds.
+  const Integrator integ(s, o, false);
+  Counters c;
+  std::vector<double> out(nm.size(), 0.0);
+  for (std::size_t q = 0; q < nm.size(); ++q) {
+    const brdf::Wavelengths l = brdf::Wavelengths::single(nm[q]);
+    Rng path(pixel_seed(o.seed, x, y, 0));
+    double acc = 0.0;
+    int used = 0;
+    for (int k = 0; k < o.spp; ++k) {
+      const Eigen::Vector2d j = path.uv();
+      const Values L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, path, c);
+      if (!L.allFinite()) continue;
+      acc += L[0];
+      ++used;
+    }
+    out[q] = used > 0 ? acc / used : 0.0;
+  }
+  return out;
+}
+
+}  // namespace spectrad::render
