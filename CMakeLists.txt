@@ -39,6 +39,7 @@ find_package(PkgConfig REQUIRED)
 # where find_package() does not look: pkg-config finds it reliably.
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR>=3.1)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng>=1.6)
 
 add_subdirectory(lib)
 if(SPECTRAD_BUILD_APPS)

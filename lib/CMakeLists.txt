@@ -25,6 +25,9 @@ foreach(t glasses_sellmeier.csv metals_rakic1998.csv smits1999_basis.csv)
   list(APPEND _embed_sources "spectrad/${name}=${PROJECT_SOURCE_DIR}/spectra/${t}")
   list(APPEND _embed_deps "${PROJECT_SOURCE_DIR}/spectra/${t}")
 endforeach()
+# The built-in default scene (scenes/default.json).
+list(APPEND _embed_sources "spectrad/scene_default=${PROJECT_SOURCE_DIR}/scenes/default.json")
+list(APPEND _embed_deps "${PROJECT_SOURCE_DIR}/scenes/default.json")
 set(_embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_tables.cpp)
 add_custom_command(OUTPUT ${_embedded_cpp}
   COMMAND ${CMAKE_COMMAND} "-DOUT=${_embedded_cpp}" "-DSOURCES=${_embed_sources}"
@@ -78,6 +81,16 @@ add_library(spectrad
   spectrad/brdf/check.cpp
   spectrad/numeric/statistics.cpp
   spectrad/io/numeric_csv.cpp
+  spectrad/io/mesh.cpp
+  spectrad/scene/geometry.cpp
+  spectrad/scene/scene.cpp
+  spectrad/scene/scene_json.cpp
+  spectrad/scene/scene_params.cpp
+  spectrad/render/renderer.cpp
+  spectrad/render/compare.cpp
+  spectrad/render/preview.cpp
+  spectrad/render/output.cpp
+  spectrad/io/png.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)
@@ -85,7 +98,7 @@ target_include_directories(spectrad PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(spectrad PUBLIC cxx_std_20)
-target_link_libraries(spectrad PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR $<BUILD_INTERFACE:spectrad::warnings>)
+target_link_libraries(spectrad PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:spectrad::warnings>)
 
 install(TARGETS spectrad EXPORT spectradTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
