@@ -46,5 +46,6 @@ void register_radiometry(CLI::App& app);
 void register_optics(CLI::App& app);
 void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
+void register_render(CLI::App& app);
 
 }  // namespace spectrad::cli

@@ -1,10 +1,11 @@
 // spectrad: the command-line tool. Thin: each subcommand parses options, calls the
 // library and prints. Exit codes: 0 success, 2 bad usage or bad input (message on
-// stderr naming what is wrong), 1 internal failure.
+// stderr naming what is wrong), 1 internal failure, 130 interrupted (SIGINT/SIGTERM).
 #include <iostream>
 
 #include "cli_common.h"
 #include "spectrad/error.h"
+#include "spectrad/render/renderer.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"spectrad: spectral radiometry and colorimetry, and where RGB diverges from the spectrum"};
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   spectrad::cli::register_optics(app);
   spectrad::cli::register_brdf(app);
   spectrad::cli::register_shade(app);
+  spectrad::cli::register_render(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -27,6 +29,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const spectrad::render::Cancelled& e) {
+    std::cerr << "spectrad: " << e.what() << "; no output was written\n";
+    return 130;
   } catch (const spectrad::InputError& e) {
     std::cerr << "spectrad: error: " << e.what() << "\n";
     return 2;

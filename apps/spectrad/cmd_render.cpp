@@ -1,0 +1,348 @@
+// spectrad render: RGB vs spectral renders of a scene, the Delta E map, EXR + PNG + summary.
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli_common.h"
+#include "spectrad/color/color_space.h"
+#include "spectrad/error.h"
+#include "spectrad/io/exr.h"
+#include "spectrad/io/png.h"
+#include "spectrad/render/compare.h"
+#include "spectrad/render/diverge.h"
+#include "spectrad/render/output.h"
+#include "spectrad/render/preview.h"
+#include "spectrad/render/renderer.h"
+#include "spectrad/scene/scene.h"
+
+namespace spectrad::cli {
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted = true; }
+
+struct Options {
+  CommonOptions common;
+  std::string scene, out, mode = "both", model = "spectral", density = "scene";
+  int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
+  long seed = -1;
+  double lambda_min = 360.0, lambda_max = 830.0;
+  std::vector<std::string> probes;
+  bool force = false, no_png = false, quiet = false, dump = false;
+};
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+Json xyz_json(const XYZ& c) { return Json::array({c.X, c.Y, c.Z}); }
+Json vec_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
+
+Json stats_json(const render::DeltaEStats& s) {
+  return Json{{"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
+}
+
+// A progress bar on stderr, shown once a render has taken more than a second.
+class Progress {
+ public:
+  Progress(std::string label, bool quiet) : label_(std::move(label)), quiet_(quiet), t0_(Clock::now()) {}
+  void operator()(int done, int total) {
+    if (quiet_ || since(t0_) < 1.0) return;
+    const double now = since(t0_);
+    if (done < total && now - last_ < 0.2) return;
+    last_ = now;
+    const int width = 30, fill = total > 0 ? width * done / total : width;
+    std::cerr << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
+              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (100 * done / std::max(total, 1)) << "% "
+              << fmt(now, 3) << " s" << (done == total ? "\n" : "") << std::flush;
+    shown_ = true;
+  }
+
+ private:
+  std::string label_;
+  bool quiet_;
+  Clock::time_point t0_;
+  double last_ = -1.0;
+  bool shown_ = false;
+};
+
+void run(const Options& o) {
+  const auto t_start = Clock::now();
+  if (o.dump) {
+    std::cout << scene::default_scene_json();
+    return;
+  }
+  if (o.mode != "both" && o.mode != "spectral" && o.mode != "rgb")
+    throw InputError({"--mode", 0, o.mode}, "must be both, spectral or rgb");
+  const render::ColorModel spectral_model = render::parse_color_model(o.model, "--model");
+  if (spectral_model == render::ColorModel::Rgb) throw InputError({"--model", 0, o.model}, "the spectral side is spectral or bands");
+
+  // Outputs, checked before any work so an existing file is not found out after the render.
+  std::string exr = o.out;
+  if (exr.empty()) exr = o.scene.empty() ? "spectrad-default.exr" : std::filesystem::path(o.scene).stem().string() + ".exr";
+  if (std::filesystem::path(exr).extension() != ".exr") throw InputError({"-o", 0, exr}, "the output must end in .exr");
+  const std::string stem = exr.substr(0, exr.size() - 4);
+  const bool both = o.mode == "both";
+  std::vector<std::string> outputs{exr};
+  if (!o.no_png) {
+    outputs.push_back(stem + (both ? "-compare.png" : ".png"));
+    if (both) outputs.push_back(stem + "-deltaE.png");
+  }
+  outputs.push_back(stem + "-summary.json");
+  for (const auto& p : outputs)
+    if (!o.force && std::filesystem::exists(p)) throw InputError({"-o", 0, p}, "exists; pass --force to replace it");
+
+  const auto t_load = Clock::now();
+  scene::Scene sc = o.scene.empty() ? scene::default_scene() : scene::load_scene(o.scene);
+  const double load_s = since(t_load);
+
+  render::RenderOptions ro;
+  ro.spp = o.spp > 0 ? o.spp : sc.defaults.spp;
+  ro.bounces = o.bounces >= 0 ? o.bounces : sc.defaults.bounces;
+  ro.wavelengths = o.wavelengths > 0 ? o.wavelengths : sc.defaults.wavelengths;
+  ro.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : sc.defaults.seed;
+  ro.threads = o.threads;
+  ro.lambda_min = o.lambda_min;
+  ro.lambda_max = o.lambda_max;
+  ro.cancel = &g_interrupted;
+  ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
+
+  std::vector<std::pair<int, int>> probes;
+  for (const auto& p : o.probes) {
+    const auto v = parse_numbers(p, 2, "probe");
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) throw InputError({"--probe", 0, p}, "pixel coordinates must be integers");
+    const int x = static_cast<int>(v[0]), y = static_cast<int>(v[1]);
+    if (x < 0 || y < 0 || x >= sc.camera.width || y >= sc.camera.height)
+      throw InputError({"--probe", 0, p}, "outside the " + std::to_string(sc.camera.width) + "x" + std::to_string(sc.camera.height) + " image");
+    probes.emplace_back(x, y);
+  }
+
+  g_interrupted = false;
+  auto old_int = std::signal(SIGINT, on_signal);
+  auto old_term = std::signal(SIGTERM, on_signal);
+  struct Restore {
+    void (*i)(int);
+    void (*t)(int);
+    ~Restore() {
+      std::signal(SIGINT, i);
+      std::signal(SIGTERM, t);
+    }
+  } restore{old_int, old_term};
+
+  std::optional<render::Image> spectral, rgb;
+  if (o.mode != "rgb") {
+    render::RenderOptions so = ro;
+    so.model = spectral_model;
+    so.spectral_bins = o.spectral_channels;
+    Progress bar(std::string(render::to_string(spectral_model)) + " ", o.quiet);
+    so.progress = [&bar](int d, int t) { bar(d, t); };
+    spectral = render::render(sc, so);
+  }
+  if (o.mode != "spectral") {
+    render::RenderOptions rr = ro;
+    rr.model = render::ColorModel::Rgb;
+    Progress bar("rgb      ", o.quiet);
+    rr.progress = [&bar](int d, int t) { bar(d, t); };
+    rgb = render::render(sc, rr);
+  }
+
+  const auto t_cmp = Clock::now();
+  const std::vector<int> ids = render::object_ids(sc);
+  std::optional<render::Comparison> cmp;
+  if (spectral && rgb) cmp = render::compare(sc, *spectral, *rgb, ids);
+  const XYZ white = cmp ? cmp->white : render::scene_white(sc, spectral ? *spectral : *rgb);
+  const double cmp_s = since(t_cmp);
+
+  // Probes: the spectral radiance at 5 nm, and the pixel's values in both renders.
+  Json probes_json = Json::array();
+  std::vector<double> nm;
+  for (double l = ro.lambda_min; l <= ro.lambda_max + 1e-9; l += 5.0) nm.push_back(l);
+  const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(sc.space).inverse();
+  for (const auto& [x, y] : probes) {
+    const std::size_t i = static_cast<std::size_t>(y) * sc.camera.width + x;
+    Json p{{"x", x}, {"y", y}};
+    p["radiance"] = Json{{"unit", "W m^-2 sr^-1 nm^-1"}, {"nm", nm}, {"values", render::probe_spectrum(sc, x, y, nm, ro)}};
+    if (spectral) {
+      p["XYZ"] = xyz_json(spectral->xyz[i]);
+      p["rgb_spectral"] = vec_json(Ninv * Eigen::Vector3d(spectral->xyz[i].X, spectral->xyz[i].Y, spectral->xyz[i].Z));
+    }
+    if (rgb) {
+      p["XYZ_rgb"] = xyz_json(rgb->xyz[i]);
+      p["rgb_rgb"] = vec_json(rgb->rgb[i]);
+    }
+    if (cmp) p["delta_e2000"] = cmp->delta_e2000[i];
+    const int id = ids[i];
+    p["object"] = id >= 0 ? sc.objects[static_cast<std::size_t>(id)].name : "background";
+    probes_json.push_back(p);
+  }
+
+  // Outputs.
+  const auto t_write = Clock::now();
+  const OcioPipeline ocio = pipeline_from_environment();
+  std::map<std::string, std::string> attrs{
+      {"spectrad.scene", sc.source},
+      {"spectrad.observer", observer(sc.observer).name},
+      {"spectrad.workingSpace", to_string(sc.space)},
+      {"spectrad.upsampling", to_string(sc.upsampling)},
+      {"spectrad.spectralModel", render::to_string(spectral_model)},
+      {"spectrad.wavelengthSampling",
+       spectral_model == render::ColorModel::Spectral
+           ? std::to_string(ro.wavelengths) + " hero wavelengths per sample, visible-wavelength density on [" +
+                 fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"
+           : std::to_string(ro.wavelengths) + " equal bands on [" + fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"},
+      {"spectrad.spp", std::to_string(ro.spp)},
+      {"spectrad.bounces", std::to_string(ro.bounces)},
+      {"spectrad.units", "absolute: Y in cd m^-2 (K_m = 683 lm/W)"},
+      {"spectrad.rgbModel", rgb_model_definition(sc.space)},
+      {"spectrad.deltaEWhite", fmt(white.X, 9) + " " + fmt(white.Y, 9) + " " + fmt(white.Z, 9)},
+      {"spectrad.ocioConfig", ocio.origin()}};
+  io::write_exr(exr, render::make_exr(sc, spectral ? &*spectral : nullptr, rgb ? &*rgb : nullptr, cmp ? &*cmp : nullptr, ocio,
+                                      attrs, ro.lambda_min, ro.lambda_max),
+                true);
+  if (!o.no_png) {
+    const int w = sc.camera.width, h = sc.camera.height;
+    if (both) {
+      const auto a = render::display_image(spectral->xyz, w, h, white, ocio);
+      const auto b = render::display_image(rgb->xyz, w, h, white, ocio);
+      const auto sb = render::side_by_side(a, b, "SPECTRAL", "RGB");
+      io::write_png(outputs[1], sb.width, sb.height, sb.rgb, true);
+      const auto m = render::delta_e_map(cmp->delta_e2000, w, h);
+      io::write_png(outputs[2], m.width, m.height, m.rgb, true);
+    } else {
+      const auto a = render::display_image((spectral ? *spectral : *rgb).xyz, w, h, white, ocio);
+      io::write_png(outputs[1], a.width, a.height, a.rgb, true);
+    }
+  }
+
+  Json j;
+  j["scene"] = sc.source;
+  j["width"] = sc.camera.width;
+  j["height"] = sc.camera.height;
+  j["mode"] = o.mode;
+  j["spectral_model"] = render::to_string(spectral_model);
+  j["spp"] = ro.spp;
+  j["wavelengths"] = ro.wavelengths;
+  j["wavelength_density"] = render::to_string(ro.density);
+  j["bounces"] = ro.bounces;
+  j["seed"] = ro.seed;
+  j["threads"] = spectral ? spectral->threads_used : rgb->threads_used;
+  j["observer"] = observer(sc.observer).name;
+  j["space"] = to_string(sc.space);
+  j["upsampling"] = to_string(sc.upsampling);
+  j["rgb_model"] = rgb_model_definition(sc.space);
+  j["white"] = Json{{"XYZ", xyz_json(white)}, {"source", cmp ? cmp->white_source : "scene white"}};
+  if (cmp) {
+    j["delta_e2000"] = stats_json(cmp->stats);
+    Json rows = Json::array();
+    for (const auto& r : cmp->per_material) {
+      Json x = stats_json(r.stats);
+      x["material"] = r.material;
+      x["pixels"] = r.stats.pixels;
+      x["delta_e2000_of_mean"] = r.delta_e2000_of_mean;
+      rows.push_back(x);
+    }
+    j["per_material"] = rows;
+    if (cmp->noise)
+      j["noise_delta_e2000"] = Json{{"spectral", stats_json(cmp->noise->spectral)},
+                                    {"rgb", stats_json(cmp->noise->rgb)},
+                                    {"combined", stats_json(cmp->noise->combined)}};
+  }
+  Json ups = Json::array();
+  for (const auto& m : sc.materials)
+    for (const auto& [name, p] : m.params)
+      if (p.upsample_delta_e2000 >= 0.0)
+        ups.push_back(Json{{"material", m.name}, {"param", name}, {"input", p.description}, {"round_trip_delta_e2000", p.upsample_delta_e2000}});
+  j["upsampling_round_trip"] = ups;
+  j["outputs"] = outputs;
+  Json timing{{"load", load_s}};
+  double render_s = 0.0;
+  if (spectral) {
+    timing["render_spectral"] = spectral->seconds;
+    render_s += spectral->seconds;
+  }
+  if (rgb) {
+    timing["render_rgb"] = rgb->seconds;
+    render_s += rgb->seconds;
+  }
+  timing["render"] = render_s;
+  timing["compare"] = cmp_s;
+  render::Counters total;
+  if (spectral) total += spectral->counters;
+  if (rgb) total += rgb->counters;
+  j["samples"] = total.samples;
+  j["rays"] = total.rays;
+  j["counters"] = Json{{"nan", total.nan}, {"inf", total.inf}, {"zero_pdf", total.zero_pdf}};
+  j["probes"] = probes_json;
+  timing["write"] = since(t_write);
+  timing["total"] = since(t_start);
+  j["timing_s"] = timing;
+  require_finite(j);
+  write_file_atomically(outputs.back(), j.dump(1) + "\n", true);
+
+  if (o.common.json) {
+    print_json(j);
+    return;
+  }
+  std::cout << "scene: " << sc.source << "  " << sc.camera.width << "x" << sc.camera.height << ", " << ro.spp << " spp, "
+            << ro.bounces << " bounces, " << render::to_string(spectral_model) << " with " << ro.wavelengths
+            << " wavelengths, " << to_string(sc.space) << ", " << observer(sc.observer).name << "\n";
+  if (cmp) {
+    const auto& s = cmp->stats;
+    std::cout << "RGB vs spectral, CIEDE2000 (white: " << cmp->white_source << ")\n"
+              << "  mean " << fmt(s.mean, 4) << "  p95 " << fmt(s.p95, 4) << "  max " << fmt(s.max, 4) << "  >1: "
+              << fmt(100 * s.frac_gt_1, 3) << " %  >2.3: " << fmt(100 * s.frac_gt_2_3, 3) << " %\n";
+    if (cmp->noise)
+      std::cout << "  Monte Carlo noise alone would give: mean " << fmt(cmp->noise->combined.mean, 4) << "  p95 "
+                << fmt(cmp->noise->combined.p95, 4) << " (spectral " << fmt(cmp->noise->spectral.mean, 3) << ", rgb "
+                << fmt(cmp->noise->rgb.mean, 3) << "; from even/odd sample halves)\n";
+    std::cout << "  per material (per-pixel statistics; 'of mean' = Delta E of the material's mean colours):\n";
+    for (const auto& r : cmp->per_material) {
+      std::string name = r.material;
+      name.resize(std::max<std::size_t>(name.size(), 18), ' ');
+      std::cout << "    " << name << " mean " << fmt(r.stats.mean, 4) << "  p95 " << fmt(r.stats.p95, 4) << "  max "
+                << fmt(r.stats.max, 4) << "  of mean " << fmt(r.delta_e2000_of_mean, 4) << "  (" << r.stats.pixels << " px)\n";
+    }
+  }
+  for (const auto& p : probes_json)
+    std::cout << "probe (" << p["x"] << ", " << p["y"] << ") " << p["object"].get<std::string>() << ": "
+              << (p.contains("XYZ") ? "XYZ " + p["XYZ"].dump() : std::string()) << (p.contains("rgb_rgb") ? "  rgb " + p["rgb_rgb"].dump() : std::string())
+              << "\n";
+  std::cout << "timing: render " << fmt(render_s, 3) << " s, total " << fmt(since(t_start), 3) << " s; counters: nan "
+            << total.nan << ", inf " << total.inf << ", zero_pdf " << total.zero_pdf << "\n";
+  std::cout << "wrote:";
+  for (const auto& p : outputs) std::cout << " " << p;
+  std::cout << "\n";
+}
+
+}  // namespace
+
+void register_render(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("render", "Render a scene spectrally and with the RGB model; EXR, PNG previews, Delta E summary");
+  cmd->add_option("scene", o->scene, "Scene JSON (docs/scene-format.md); none = the built-in default scene");
+  cmd->add_option("-o,--output", o->out, "EXR output (default spectrad-default.exr, or <scene>.exr); PNGs and the summary go beside it");
+  cmd->add_option("--mode", o->mode, "both | spectral | rgb")->capture_default_str();
+  cmd->add_option("--model", o->model, "The spectral side: spectral (hero wavelengths) | bands")->capture_default_str();
+  cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
+      ->capture_default_str();
+  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)");
+  cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)");
+  cmd->add_option("--bounces", o->bounces, "Reflections followed (0 = direct light only; default: the scene's)");
+  cmd->add_option("--seed", o->seed, "Random seed (default: the scene's)");
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--lambda-min", o->lambda_min, "Shortest wavelength [nm]")->capture_default_str();
+  cmd->add_option("--lambda-max", o->lambda_max, "Longest wavelength [nm]")->capture_default_str();
+  cmd->add_option("--spectral-channels", o->spectral_channels,
+                  "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
+  cmd->add_option("--probe", o->probes, "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
+  cmd->add_flag("--no-png", o->no_png, "Do not write the PNG previews");
+  cmd->add_flag("--force", o->force, "Replace existing outputs");
+  cmd->add_flag("--quiet", o->quiet, "No progress bar");
+  cmd->add_flag("--print-default-scene", o->dump, "Print the built-in default scene's JSON and exit");
+  add_json_flag(*cmd, o->common);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace spectrad::cli
