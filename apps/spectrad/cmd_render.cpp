@@ -17,6 +17,7 @@
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::cli {
 namespace {
@@ -26,7 +27,7 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 struct Options {
   CommonOptions common;
-  std::string scene, out, mode = "both", model = "spectral", density = "scene";
+  std::string scene, out, mode = "both", model = "spectral", density = "scene", size;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double lambda_min = 360.0, lambda_max = 830.0;
@@ -97,6 +98,14 @@ void run(const Options& o) {
   const auto t_load = Clock::now();
   scene::Scene sc = o.scene.empty() ? scene::default_scene() : scene::load_scene(o.scene);
   const double load_s = since(t_load);
+  if (!o.size.empty()) {
+    const auto x = o.size.find('x');
+    const auto w = parse_finite_double(o.size.substr(0, x)), h = x == std::string::npos ? std::nullopt : parse_finite_double(o.size.substr(x + 1));
+    if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
+      throw InputError({"--size", 0, o.size}, "must be WIDTHxHEIGHT with integers in [1, 16384]");
+    sc.camera.width = static_cast<int>(*w);
+    sc.camera.height = static_cast<int>(*h);
+  }
 
   render::RenderOptions ro;
   ro.spp = o.spp > 0 ? o.spp : sc.defaults.spp;
@@ -327,6 +336,7 @@ void register_render(CLI::App& app) {
   cmd->add_option("--model", o->model, "The spectral side: spectral (hero wavelengths) | bands")->capture_default_str();
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
       ->capture_default_str();
+  cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)");
   cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)");
   cmd->add_option("--bounces", o->bounces, "Reflections followed (0 = direct light only; default: the scene's)");

@@ -99,16 +99,13 @@ class Integrator {
       const scene::Shape& shape = s_.shapes[static_cast<std::size_t>(hit->shape)];
       if (shape.emitter >= 0) {
         const auto& al = s_.area_lights[static_cast<std::size_t>(shape.emitter)];
-        if (hit->front || al.two_sided || shape.kind == scene::ShapeKind::Sphere) {
-          const bool facing = shape.kind == scene::ShapeKind::Sphere ? hit->front : (hit->front || al.two_sided);
-          if (facing) {
-            double w = 1.0;
-            if (!prev_delta) {
-              const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
-              w = power_heuristic(prev_pdf, lp);
-            }
-            L += beta * view_.emission(al.radiance, l) * w;
+        if (hit->front || al.two_sided) {
+          double w = 1.0;
+          if (!prev_delta) {
+            const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
+            w = power_heuristic(prev_pdf, lp);
           }
+          L += beta * view_.emission(al.radiance, l) * w;
         }
       }
       if (shape.material < 0 || depth >= o_.bounces + 1) break;
@@ -164,9 +161,16 @@ class Integrator {
   }
 
  private:
+  // Shadow ray from p (offset along ng) in direction wi, up to `dist` from p. The end is
+  // pulled in by 1e-5 relative plus twice the origin offset, so a target point on a
+  // surface (an area light) is not found as its own occluder.
   bool visible(const Vec3& p, const Vec3& ng, const Vec3& wi, double dist, Counters& c) const {
     ++c.rays;
-    Ray r{scene::offset_origin(p, ng, 1.0), wi, 0.0, dist};
+    const Vec3 o = scene::offset_origin(p, ng, 1.0);
+    double t_max = dist;
+    if (std::isfinite(dist)) t_max = dist * (1.0 - 1e-5) - 2.0 * (o - p).norm();
+    if (!(t_max > 0.0)) return true;
+    Ray r{o, wi, 0.0, t_max};
     return !s_.accel().occluded(r);
   }
 
@@ -185,7 +189,6 @@ class Integrator {
           if (!(dist > 0.0)) continue;
           wi = d / dist;
           scale = light.spot_factor(-wi) / (dist * dist);  // intensity -> irradiance, inverse square
-          dist *= 1.0 - 1e-9;
           break;
         }
         case scene::LightKind::Directional:
@@ -224,7 +227,7 @@ class Integrator {
       const Vec3 wl = f.to_local(ds.wi);
       if (wl.z() <= 0.0 || ds.wi.dot(ng) <= 0.0) continue;
       const double lp = sh.area() / al.area * ds.pdf;
-      if (!visible(p, ng, ds.wi, ds.dist * (1.0 - 1e-7), c)) continue;
+      if (!visible(p, ng, ds.wi, ds.dist, c)) continue;
       const double w = (b.flags() & brdf::kDelta) ? 1.0 : power_heuristic(lp, b.pdf(wl, wo_l));
       L += b.eval(wl, wo_l, l) * view_.emission(al.radiance, l) * (wl.z() * w / lp);
     }
@@ -472,7 +475,7 @@ Image render(const Scene& s, const RenderOptions& o) {
             const double rot = lam.uniform();
             for (int k = 0; k < o.spp; ++k) {
               ++c.samples;
-              const Eigen::Vector2d j = path.uv();
+              const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
               const Ray ray = s.camera.ray(x + j[0], y + j[1]);
               Eigen::Vector3d v;
               if (rgb) {
@@ -571,7 +574,7 @@ std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vect
     double acc = 0.0;
     int used = 0;
     for (int k = 0; k < o.spp; ++k) {
-      const Eigen::Vector2d j = path.uv();
+      const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
       const Values L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, path, c);
       if (!L.allFinite()) continue;
       acc += L[0];

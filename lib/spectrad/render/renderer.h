@@ -72,6 +72,7 @@ struct RenderOptions {
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0: all hardware threads
   int tile = 16;    ///< tile edge [pixels]
+  bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)
   /// > 0: also estimate the mean spectral radiance in this many equal bins over
   /// [lambda_min, lambda_max] per pixel (Image::bins), for spectral EXR channels.
   int spectral_bins = 0;

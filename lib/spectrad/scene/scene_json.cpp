@@ -343,7 +343,11 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
     o.done();
     s = s.scaled(factor);
   }
-  const XYZ xyz = emissive_xyz(s, observer(c.observer));
+  // The light's RGB-model colour by exact integration of the piecewise-linear spectrum:
+  // the same integral the spectral renderer estimates (the CIE 5 nm summation would differ
+  // by up to 1e-3 relative for line spectra such as F11, a quadrature convention, not an
+  // RGB-vs-spectral divergence; docs/conventions.md).
+  const XYZ xyz = emissive_xyz(s, observer(c.observer), {TristimulusMethod::Exact});
   p.rgb = rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(xyz.X, xyz.Y, xyz.Z);
   p.spectral = s;
   return p;

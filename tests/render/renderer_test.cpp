@@ -1,0 +1,296 @@
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <Eigen/LU>
+
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/delta_e.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/ocio_pipeline.h"
+#include "spectrad/color/tristimulus.h"
+#include "spectrad/io/exr.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/render/compare.h"
+#include "spectrad/render/output.h"
+#include "spectrad/render/renderer.h"
+#include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/integrate.h"
+
+using namespace spectrad;
+using namespace spectrad::render;
+using scene::Vec3;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// K_m times the CMF integrals over [lo, hi] (spectrum/integrate, independent of the renderer).
+Eigen::Vector3d cmf_integrals(double lo = 360.0, double hi = 830.0) {
+  const Observer& o = observer(ObserverId::Cie1931_2);
+  return constants::kKm * Eigen::Vector3d(integrate(o.x, lo, hi), integrate(o.y, lo, hi), integrate(o.z, lo, hi));
+}
+
+// A Lambertian plane z = 0 of albedo 0.6 under a point light of constant spectral
+// intensity 0.02 W sr^-1 nm^-1 at (0.3, -0.2, 1.5).
+const char* kPlane = R"({
+  "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "fov_deg": 50, "width": 16, "height": 12},
+  "materials": [{"name": "matte", "type": "lambert", "albedo": 0.6}],
+  "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "matte"}],
+  "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"constant": 0.02}}]
+})";
+
+// The closed form L = rho / pi * I cos(theta) / r^2 at the plane point a pixel centre sees.
+std::optional<double> plane_radiance(const scene::Scene& s, int x, int y) {
+  const scene::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+  if (!(r.d.z() < 0.0)) return std::nullopt;
+  const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
+  const Vec3 to = Vec3(0.3, -0.2, 1.5) - p;
+  const double r2 = to.squaredNorm();
+  return 0.6 / kPi * 0.02 * (to.z() / std::sqrt(r2)) / r2;
+}
+
+RenderOptions exact_options(ColorModel m) {
+  RenderOptions o;
+  o.model = m;
+  o.spp = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  o.wavelengths = m == ColorModel::Bands ? 470 : 4;
+  return o;
+}
+
+struct MeanSe {
+  double mean, se;
+};
+MeanSe mean_se(const std::vector<double>& v) {
+  double s = 0, s2 = 0;
+  for (double x : v) {
+    s += x;
+    s2 += x * x;
+  }
+  const double n = static_cast<double>(v.size()), m = s / n;
+  return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / (n - 1))};
+}
+
+}  // namespace
+
+TEST_CASE("render: Lambertian plane under a point light gives rho/pi I cos/r^2", "[render]") {
+  const scene::Scene s = scene::parse_scene(kPlane, "plane.json");
+  const Eigen::Vector3d K = cmf_integrals();
+  const Image bands = render::render(s, exact_options(ColorModel::Bands));
+  const Image rgb = render::render(s, exact_options(ColorModel::Rgb));
+  int checked = 0;
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      const auto L = plane_radiance(s, x, y);
+      const std::size_t i = static_cast<std::size_t>(y) * s.camera.width + x;
+      if (!L) {
+        CHECK(bands.xyz[i].Y == 0.0);
+        continue;
+      }
+      ++checked;
+      // Bands: 1 nm bands, each band's CMF integral by a 0.05 nm rule: 1e-6 relative.
+      CHECK(bands.xyz[i].X == Approx(*L * K[0]).epsilon(1e-6));
+      CHECK(bands.xyz[i].Y == Approx(*L * K[1]).epsilon(1e-6));
+      CHECK(bands.xyz[i].Z == Approx(*L * K[2]).epsilon(1e-6));
+      // The RGB model of a constant albedo and a constant light is exact; its light colour
+      // is an exact integral of the CMF table (tristimulus.h's Gauss panels here, the
+      // trapezoid of integrate() in the test: both exact for piecewise-linear data, they
+      // agree to rounding).
+      CHECK(rgb.xyz[i].Y == Approx(*L * K[1]).epsilon(1e-9));
+      CHECK(rgb.xyz[i].Z == Approx(*L * K[2]).epsilon(1e-9));
+    }
+  CHECK(checked > 100);
+  // The probe's spectral radiance is the closed form at every wavelength.
+  const auto L = plane_radiance(s, 5, 9);
+  REQUIRE(L);
+  for (double v : probe_spectrum(s, 5, 9, {380.0, 555.0, 700.0}, exact_options(ColorModel::Spectral)))
+    CHECK(v == Approx(*L).epsilon(1e-12));
+  CHECK(bands.counters.nan + bands.counters.inf + bands.counters.zero_pdf == 0);
+}
+
+TEST_CASE("render: hero-wavelength XYZ is unbiased (t-test against the closed form)", "[render][statistics]") {
+  // Constant radiance per pixel, so every deviation is wavelength-sampling noise; both
+  // densities. 4 sigma on the mean of the per-pixel ratios (fixed seed).
+  const scene::Scene s = scene::parse_scene(kPlane, "plane.json");
+  const Eigen::Vector3d K = cmf_integrals();
+  for (const auto density : {WavelengthDensity::Visible, WavelengthDensity::Scene}) {
+    RenderOptions o = exact_options(ColorModel::Spectral);
+    o.density = density;
+    o.spp = 4;
+    o.seed = 11;
+    const Image im = render::render(s, o);
+    std::vector<double> rx, ry, rz;
+    for (int y = 0; y < s.camera.height; ++y)
+      for (int x = 0; x < s.camera.width; ++x)
+        if (const auto L = plane_radiance(s, x, y)) {
+          const XYZ& c = im.xyz[static_cast<std::size_t>(y) * s.camera.width + x];
+          rx.push_back(c.X / (*L * K[0]));
+          ry.push_back(c.Y / (*L * K[1]));
+          rz.push_back(c.Z / (*L * K[2]));
+        }
+    for (const auto& r : {rx, ry, rz}) {
+      const MeanSe m = mean_se(r);
+      INFO(to_string(density) << ": mean ratio " << m.mean << " +- " << m.se);
+      CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se);
+      CHECK(m.se < 0.05);
+    }
+  }
+}
+
+TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^k", "[render][statistics]") {
+  // Inside a sphere of albedo rho emitting Le on both sides, radiance is Le / (1 - rho)
+  // for unlimited bounces and Le (1 + rho + ... + rho^(B+1)) with B indirect bounces
+  // (direct lighting is one reflection). Statistical check over pixels, 4 sigma.
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 0], "look_at": [0, 1, 0], "fov_deg": 60, "width": 12, "height": 12},
+    "materials": [{"name": "grey", "type": "lambert", "albedo": 0.5}],
+    "shapes": [{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "grey",
+                "emission": {"constant": 0.1}, "two_sided": true}]})";
+  const scene::Scene s = scene::parse_scene(json, "furnace.json");
+  const Eigen::Vector3d K = cmf_integrals();
+  struct Case {
+    ColorModel model;
+    int bounces;
+    double expected;
+  };
+  for (const Case c : {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
+                       Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
+    RenderOptions o;
+    o.model = c.model;
+    o.bounces = c.bounces;
+    o.spp = 16;
+    o.wavelengths = 8;
+    o.seed = 5;
+    const Image im = render::render(s, o);
+    std::vector<double> r;
+    for (const XYZ& x : im.xyz) r.push_back(x.Y / (c.expected * K[1]));
+    const MeanSe m = mean_se(r);
+    INFO(to_string(c.model) << " bounces " << c.bounces << ": " << m.mean << " +- " << m.se);
+    CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se + 2e-6);
+    CHECK(m.se < 0.01);
+    CHECK(im.counters.nan + im.counters.inf + im.counters.zero_pdf == 0);
+  }
+}
+
+TEST_CASE("render: a flat reflectance under D65 gives Delta E ~ 0 between the models", "[render]") {
+  const char* json = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 12, "height": 9},
+    "color": {"reference_white": "D65"},
+    "materials": [{"name": "grey", "type": "lambert", "albedo": 0.5}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "grey"}],
+    "lights": [{"type": "directional", "direction": [0.2, 0.3, -1], "irradiance": {"spectrum": "D65", "illuminance_lx": 1000}}]})";
+  const scene::Scene s = scene::parse_scene(json, "d65.json");
+  const Image a = render::render(s, exact_options(ColorModel::Bands));
+  const Image b = render::render(s, exact_options(ColorModel::Rgb));
+  const Comparison c = compare(s, a, b, object_ids(s));
+  // Both integrate the same piecewise-linear D65: exactly (RGB model) and by 1 nm bands
+  // (the bands model: radiance at the band centre, a 2nd-order error of ~1e-5 relative).
+  INFO("max Delta E " << c.stats.max);
+  CHECK(c.stats.max < 2e-3);
+  REQUIRE(!c.per_material.empty());
+  CHECK(c.per_material[0].material == "grey");
+  // Hero sampling agrees with the deterministic bands within its noise (t-test on the
+  // per-pixel ratios, 4 sigma).
+  RenderOptions h = exact_options(ColorModel::Spectral);
+  h.spp = 16;
+  const Image hs = render::render(s, h);
+  std::vector<double> rx, rz;
+  for (std::size_t i = 0; i < hs.xyz.size(); ++i)
+    if (a.xyz[i].Y > 0.0) {
+      rx.push_back(hs.xyz[i].X / a.xyz[i].X);
+      rz.push_back(hs.xyz[i].Z / a.xyz[i].Z);
+    }
+  for (const auto& r : {rx, rz}) {
+    const MeanSe m = mean_se(r);
+    INFO("hero / bands " << m.mean << " +- " << m.se);
+    CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se);
+  }
+}
+
+TEST_CASE("render: an emitter seen directly is its radiance; threads and scheduling do not change pixels", "[render]") {
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 0], "look_at": [0, 0, 1], "up": [0, 1, 0], "fov_deg": 30, "width": 20, "height": 20},
+    "shapes": [{"type": "quad", "corner": [-5, -5, 3], "edge_u": [0, 10, 0], "edge_v": [10, 0, 0],
+                "emission": {"blackbody_K": 4000, "scale": 1e-6}},
+               {"type": "sphere", "center": [0, 0, 2], "radius": 0.3,
+                "material": "m"}],
+    "materials": [{"name": "m", "type": "conductor", "metal": "Cu", "alpha": 0.2}]})";
+  const scene::Scene s = scene::parse_scene(json, "emitter.json");
+  RenderOptions o = exact_options(ColorModel::Bands);
+  const Image im = render::render(s, o);
+  const XYZ want = emissive_xyz(s.area_lights[0].radiance.spectral, observer(ObserverId::Cie1931_2));
+  // Corner pixel: sees the quad (its front faces -z, towards the camera).
+  CHECK(im.xyz[0].Y == Approx(want.Y).epsilon(1e-4));
+  RenderOptions p = o;
+  p.jitter = true;
+  p.spp = 3;
+  p.bounces = 3;
+  p.threads = 1;
+  p.tile = 7;
+  const Image one = render::render(s, p);
+  p.threads = 2;
+  p.tile = 5;
+  const Image two = render::render(s, p);
+  for (std::size_t i = 0; i < one.xyz.size(); ++i) REQUIRE(one.xyz[i].Y == two.xyz[i].Y);
+  std::atomic<bool> stop{true};
+  p.cancel = &stop;
+  CHECK_THROWS_AS(render::render(s, p), Cancelled);
+}
+
+TEST_CASE("render: EXR layers and attributes read back", "[render][io][exr]") {
+  const scene::Scene s = scene::parse_scene(kPlane, "plane.json");
+  RenderOptions o = exact_options(ColorModel::Bands);
+  o.spectral_bins = 47;
+  const Image a = render::render(s, o);
+  const Image b = render::render(s, exact_options(ColorModel::Rgb));
+  const Comparison c = compare(s, a, b, object_ids(s));
+  const OcioPipeline ocio = OcioPipeline::builtin();
+  write_exr("spectrad_render_test.exr", make_exr(s, &a, &b, &c, ocio, {{"spectrad.observer", "cie1931-2"}}));
+  const io::ExrImage e = io::read_exr("spectrad_render_test.exr");
+  std::remove("spectrad_render_test.exr");
+  CHECK(e.width == 16);
+  for (const char* ch : {"spectral.R", "spectral.G", "spectral.B", "rgb.R", "rgb.G", "rgb.B", "XYZ.X", "XYZ.Y", "XYZ.Z",
+                         "deltaE2000", "S0.365,000000nm", "S0.825,000000nm"})
+    CHECK(e.channels.count(ch) == 1);
+  CHECK(e.attributes.at("spectralLayoutVersion") == "1.0");
+  CHECK(e.attributes.at("emissiveUnits") == "W.m^-2.sr^-1");
+  CHECK(e.attributes.at("spectrad.observer") == "cie1931-2");
+  CHECK(spectral_channel_name(555.5) == "S0.555,500000nm");
+  const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(RgbSpace::LinRec709).inverse();
+  int checked = 0;
+  for (int y = 0; y < 12; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const auto L = plane_radiance(s, x, y);
+      if (!L) continue;
+      ++checked;
+      const std::size_t i = static_cast<std::size_t>(y) * 16 + x;
+      CHECK(e.channels.at("XYZ.Y")[i] == static_cast<float>(a.xyz[i].Y));
+      // The spectral bins hold the (constant) spectral radiance; float32 storage.
+      CHECK(e.channels.at("S0.555,000000nm")[i] == Approx(*L).epsilon(1e-5));
+      // spectral.R is the working-space red of XYZ through OCIO (float32, 1e-4).
+      const Eigen::Vector3d rgb = Ninv * Eigen::Vector3d(a.xyz[i].X, a.xyz[i].Y, a.xyz[i].Z);
+      CHECK(e.channels.at("spectral.R")[i] == Approx(rgb[0]).epsilon(2e-4));
+      CHECK(e.channels.at("rgb.G")[i] == Approx(b.rgb[i][1]).epsilon(1e-6));
+    }
+  CHECK(checked > 100);
+}
+
+TEST_CASE("render: the visible-wavelength density is normalised and its sampling inverts its CDF", "[render]") {
+  double total = 0.0;
+  const int n = 47000;
+  for (int i = 0; i < n; ++i) total += visible_wavelength_pdf(360.0 + (i + 0.5) * 470.0 / n) * 470.0 / n;
+  CHECK(total == Approx(1.0).epsilon(1e-9));
+  for (double u : {0.0, 0.1, 0.37, 0.5, 0.9, 0.999999}) {
+    const double nm = sample_visible_wavelength(u);
+    double cdf = 0.0;
+    const int m = 20000;
+    for (int i = 0; i < m; ++i) cdf += visible_wavelength_pdf(360.0 + (i + 0.5) * (nm - 360.0) / m) * (nm - 360.0) / m;
+    CHECK(cdf == Approx(u).epsilon(0).margin(1e-8));
+  }
+}

@@ -1,0 +1,216 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "spectrad/error.h"
+#include "spectrad/io/mesh.h"
+#include "spectrad/radiometry/solid_angle.h"
+#include "spectrad/scene/geometry.h"
+
+using namespace spectrad;
+using namespace spectrad::scene;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Shape sphere(Vec3 c, double r) {
+  Shape s;
+  s.kind = ShapeKind::Sphere;
+  s.p = c;
+  s.r = r;
+  return s;
+}
+Shape quad(Vec3 p, Vec3 u, Vec3 v) {
+  Shape s;
+  s.kind = ShapeKind::Quad;
+  s.p = p;
+  s.u = u;
+  s.v = v;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("geometry: ray-shape intersections against hand-computed hits", "[scene][geometry]") {
+  // Sphere of radius 1 at (0, 0, 5), ray along +z from the origin: hits at t = 4, normal -z.
+  const auto h = intersect(sphere({0, 0, 5}, 1.0), Ray{Vec3::Zero(), Vec3::UnitZ()});
+  REQUIRE(h);
+  CHECK(h->t == Approx(4.0).epsilon(1e-14));
+  CHECK(h->ng.z() == Approx(-1.0).epsilon(1e-14));
+  CHECK(h->front);
+  // From inside: the far side, back face.
+  const auto in = intersect(sphere({0, 0, 0}, 2.0), Ray{Vec3::Zero(), Vec3::UnitX()});
+  REQUIRE(in);
+  CHECK(in->t == Approx(2.0).epsilon(1e-14));
+  CHECK_FALSE(in->front);
+  // A tiny far sphere keeps precision (the discriminant form of Ray Tracing Gems ch. 7).
+  const auto far = intersect(sphere({0, 0, 1e6}, 1e-3), Ray{Vec3::Zero(), Vec3::UnitZ()});
+  REQUIRE(far);
+  CHECK(far->t == Approx(1e6 - 1e-3).epsilon(1e-12));
+  // Miss by 1e-9 outside the radius.
+  CHECK_FALSE(intersect(sphere({0, 1.0 + 1e-9, 5}, 1.0), Ray{Vec3::Zero(), Vec3::UnitZ()}));
+
+  // Quad in z = 2 spanning [0,1] x [0,2]: inside and just outside.
+  const Shape q = quad({0, 0, 2}, {1, 0, 0}, {0, 2, 0});
+  const auto hq = intersect(q, Ray{Vec3(0.5, 1.9, 0), Vec3::UnitZ()});
+  REQUIRE(hq);
+  CHECK(hq->t == Approx(2.0).epsilon(1e-14));
+  CHECK(hq->ng.z() == Approx(1.0));
+  CHECK_FALSE(hq->front);  // the ray arrives from below, the normal u x v is +z
+  CHECK_FALSE(intersect(q, Ray{Vec3(0.5, 2.01, 0), Vec3::UnitZ()}));
+  CHECK(q.area() == Approx(2.0));
+
+  // Disk and triangle.
+  Shape d;
+  d.kind = ShapeKind::Disk;
+  d.p = {0, 0, 1};
+  d.n = Vec3::UnitZ();
+  d.r = 0.5;
+  CHECK(intersect(d, Ray{Vec3(0.49, 0, 0), Vec3::UnitZ()}));
+  CHECK_FALSE(intersect(d, Ray{Vec3(0.36, 0.36, 0), Vec3::UnitZ()}));  // radius 0.509
+  Shape t;
+  t.kind = ShapeKind::Triangle;
+  t.p = {0, 0, 3};
+  t.u = {1, 0, 0};
+  t.v = {0, 1, 0};
+  CHECK(intersect(t, Ray{Vec3(0.2, 0.2, 0), Vec3::UnitZ()}));
+  CHECK_FALSE(intersect(t, Ray{Vec3(0.6, 0.6, 0), Vec3::UnitZ()}));
+  CHECK(t.area() == Approx(0.5));
+  // t range respected.
+  CHECK_FALSE(intersect(t, Ray{Vec3(0.2, 0.2, 0), Vec3::UnitZ(), 0.0, 2.9}));
+}
+
+TEST_CASE("geometry: light sampling densities integrate to the closed-form solid angle", "[scene][geometry]") {
+  // E[1 / pdf] over the sampled directions is the solid angle the shape subtends; the
+  // closed forms come from radiometry/solid_angle (independent code).
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  const Vec3 ref(0.1, -0.2, 0.0);
+  struct Case {
+    Shape s;
+    double omega;
+  };
+  Shape disk;
+  disk.kind = ShapeKind::Disk;
+  disk.p = {0.3, 0.2, 1.5};
+  disk.n = Vec3(0.2, 0.1, -1.0).normalized();
+  disk.r = 0.7;
+  const Shape sph = sphere({0.5, 0.0, 2.0}, 0.6);
+  const Shape qd = quad({-0.5, -0.4, 1.2}, {1.0, 0.1, 0.0}, {0.0, 0.8, 0.3});
+  const std::vector<Case> cases = {
+      {sph, solid_angle_sphere(sph.p, sph.r, ref)},
+      {qd, solid_angle_rectangle(qd.p, qd.u, qd.v, ref)},
+      {disk, solid_angle_disk(disk.p, disk.n, disk.r, ref)},
+  };
+  for (const auto& c : cases) {
+    const int n = 200000;
+    double sum = 0.0, sum2 = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const DirectionSample d = sample_direction(c.s, ref, {U(rng), U(rng)});
+      REQUIRE(d.pdf > 0.0);
+      // The reported density agrees with pdf_direction for the same point.
+      if (i < 100) CHECK(pdf_direction(c.s, ref, d.p, d.n) == Approx(d.pdf).epsilon(1e-9));
+      const double x = 1.0 / d.pdf;
+      sum += x;
+      sum2 += x * x;
+    }
+    const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
+    INFO(to_string(c.s.kind) << " omega " << c.omega << " estimate " << mean << " +- " << se);
+    CHECK(std::abs(mean - c.omega) <= 4.0 * se + 1e-9 * c.omega);  // the sphere's cone sampling has zero variance (summation rounding)
+  }
+}
+
+TEST_CASE("geometry: the BVH finds the same closest hits as brute force", "[scene][geometry]") {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::vector<Shape> shapes;
+  for (int i = 0; i < 500; ++i) {
+    Shape t;
+    t.kind = ShapeKind::Triangle;
+    t.p = Vec3(U(rng), U(rng), U(rng)) * 3.0;
+    t.u = Vec3(U(rng), U(rng), U(rng)) * 0.3;
+    t.v = Vec3(U(rng), U(rng), U(rng)) * 0.3;
+    shapes.push_back(t);
+  }
+  shapes.push_back(sphere({0, 0, 0}, 0.4));
+  Shape plane;
+  plane.kind = ShapeKind::Plane;
+  plane.p = {0, 0, -2.5};
+  plane.n = Vec3::UnitZ();
+  shapes.push_back(plane);
+  const Accelerator acc(&shapes);
+  int hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    Ray r{Vec3(U(rng), U(rng), U(rng)) * 4.0, Vec3(U(rng), U(rng), U(rng)).normalized()};
+    std::optional<Hit> best;
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      if (auto h = intersect(shapes[i], r); h && (!best || h->t < best->t)) {
+        best = h;
+        best->shape = static_cast<int>(i);
+      }
+    const auto h = acc.intersect(r);
+    REQUIRE(h.has_value() == best.has_value());
+    if (h) {
+      ++hits;
+      CHECK(h->shape == best->shape);
+      CHECK(h->t == best->t);
+      CHECK(acc.occluded(Ray{r.o, r.d, 0.0, h->t * 1.0001}));
+      CHECK_FALSE(acc.occluded(Ray{r.o, r.d, 0.0, h->t * 0.9999}));
+    }
+  }
+  CHECK(hits > 500);
+}
+
+TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad files named", "[io][mesh]") {
+  {
+    std::ofstream f("spectrad_mesh_test.obj");
+    f << "# a unit square as a quad face, with normals\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
+  }
+  const io::Mesh m = io::read_mesh("spectrad_mesh_test.obj");
+  REQUIRE(m.triangles.size() == 2);
+  REQUIRE(m.normals.size() == m.positions.size());
+  CHECK(m.positions[m.triangles[1][2]].isApprox(Eigen::Vector3d(0, 1, 0)));
+  {
+    std::ofstream f("spectrad_mesh_test.ply");
+    f << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+         "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+  }
+  const io::Mesh p = io::read_mesh("spectrad_mesh_test.ply");
+  REQUIRE(p.triangles.size() == 2);
+  CHECK(p.normals.empty());
+  {
+    std::ofstream f("spectrad_mesh_test_bin.ply", std::ios::binary);
+    f << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+         "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+    const double v[9] = {0, 0, 0, 2, 0, 0, 0, 2, 0};
+    f.write(reinterpret_cast<const char*>(v), sizeof v);
+    const unsigned char n = 3;
+    const std::uint32_t idx[3] = {0, 1, 2};
+    f.write(reinterpret_cast<const char*>(&n), 1);
+    f.write(reinterpret_cast<const char*>(idx), sizeof idx);
+  }
+  const io::Mesh b = io::read_mesh("spectrad_mesh_test_bin.ply");
+  REQUIRE(b.triangles.size() == 1);
+  CHECK(b.positions[1].x() == 2.0);
+  {
+    std::ofstream f("spectrad_mesh_bad.obj");
+    f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n";
+  }
+  try {
+    io::read_mesh("spectrad_mesh_bad.obj");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 4);
+    CHECK(std::string(e.what()).find("out of range") != std::string::npos);
+  }
+  {
+    std::ofstream f("spectrad_mesh_bad.ply");
+    f << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n";
+  }
+  CHECK_THROWS_AS(io::read_mesh("spectrad_mesh_bad.ply"), InputError);
+  for (const char* f : {"spectrad_mesh_test.obj", "spectrad_mesh_test.ply", "spectrad_mesh_test_bin.ply", "spectrad_mesh_bad.obj",
+                        "spectrad_mesh_bad.ply"})
+    std::remove(f);
+}
