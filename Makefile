@@ -17,9 +17,10 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: the RGB-vs-spectral report of the built-in samples and illuminants.
+# The main job: render the built-in default scene both ways and print the RGB-vs-spectral
+# report (writes spectrad-default.exr, the PNG previews and the JSON summary here).
 demo: build
-	$(BUILD)/apps/spectrad diverge
+	$(BUILD)/apps/spectrad render --force
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

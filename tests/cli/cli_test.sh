@@ -162,6 +162,39 @@ expect_error "missing file" 2 "/nonexistent/x.csv: no such file" -- color xyz --
 OCIO=/nonexistent/config.ocio "$BIN" diverge --json >"$TMP/out" 2>"$TMP/err"; rc=$?
 { [ "$rc" -eq 2 ] && [ ! -s "$TMP/out" ] && grep -q "/nonexistent/config.ocio" "$TMP/err"; } && ok || bad "bad \$OCIO: rc $rc"
 
+# --- render ----------------------------------------------------------------------------
+# The default scene, small: the JSON summary's keys are the contract.
+expect_json "render default scene summary keys" 'set(["mean","p95","max","frac_gt_1","frac_gt_2_3"]) <= d["delta_e2000"].keys() and len(d["outputs"])==4 and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and "render" in d["timing_s"] and len(d["per_material"])>=18 and d["probes"][0]["object"]=="wall" and len(d["probes"][0]["radiance"]["values"])==95 and len(d["probes"][0]["rgb_rgb"])==3 and len(d["probes"][0]["XYZ"])==3' -- render --size 64x48 --spp 2 --quiet --probe 32,2 -o "$TMP/def.exr" --json
+[ -s "$TMP/def.exr" ] && [ -s "$TMP/def-compare.png" ] && [ -s "$TMP/def-deltaE.png" ] && [ -s "$TMP/def-summary.json" ] && ok || bad "render outputs written"
+expect_error "render refuses to replace outputs" 2 "--force" -- render --size 8x6 --spp 1 --quiet -o "$TMP/def.exr" --json
+cat >"$TMP/plane.json" <<'EOF2'
+{"camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 160, "height": 120},
+ "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
+ "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+ "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"constant": 0.01}}]}
+EOF2
+# Probe at the image centre: the camera looks at the origin, so the ray hits (0,0,0): r = 2,
+# cos = 1, L = 0.6/pi * 0.01 / 4 at every wavelength. The probe averages jittered rays over
+# the pixel (0.02 m at this resolution), where L ~ 1/r^3 varies by < 1e-3.
+expect_json "render probe matches rho/pi I cos/r^2" 'all(abs(v-0.6/math.pi*0.01/4)/(0.6/math.pi*0.01/4)<1e-3 for v in d["probes"][0]["radiance"]["values"])' -- render "$TMP/plane.json" --spp 16 --bounces 0 --quiet --probe 79,59 --probe 80,60 -o "$TMP/plane.exr" --json
+expect_json "render spectral only" '"delta_e2000" not in d and len(d["outputs"])==3' -- render "$TMP/plane.json" --mode spectral --spp 1 --quiet -o "$TMP/sp.exr" --spectral-channels 10 --json
+sed 's/"albedo": 0.6/"albedo": -1/' "$TMP/plane.json" >"$TMP/badm.json"
+expect_error "render bad material names the JSON path" 2 "materials[0].albedo" -- render "$TMP/badm.json" -o "$TMP/x.exr" --json
+printf '{"camera": {"eye": [0,0,0],, }}' >"$TMP/syntax.json"
+expect_error "render JSON syntax error names the line" 2 "syntax.json:1" -- render "$TMP/syntax.json" -o "$TMP/y.exr" --json
+expect_error "render probe outside the image" 2 "--probe" -- render "$TMP/plane.json" --probe 999,0 -o "$TMP/z.exr" --json
+[ ! -e "$TMP/x.exr" ] && [ ! -e "$TMP/y.exr" ] && [ ! -e "$TMP/z.exr" ] && ok || bad "failed renders leave no output"
+# Interrupted: SIGINT mid-render exits 130 and leaves no output file, not even a temporary.
+mkdir -p "$TMP/int"
+"$BIN" render --size 320x240 --spp 256 --quiet -o "$TMP/int/int.exr" >"$TMP/int.out" 2>"$TMP/int.err" &
+pid=$!
+sleep 1.5
+kill -INT "$pid"
+wait "$pid"
+rc=$?
+{ [ "$rc" -eq 130 ] && [ -z "$(ls -A "$TMP/int")" ] && grep -q "no output" "$TMP/int.err"; } && ok || bad "interrupted render: rc $rc, files: $(ls -A "$TMP/int")"
+"$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
+
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
