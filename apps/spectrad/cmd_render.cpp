@@ -8,6 +8,8 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/render/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/io/exr.h"
 #include "spectrad/io/png.h"
@@ -27,7 +29,7 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 struct Options {
   CommonOptions common;
-  std::string scene, out, mode = "both", model = "spectral", density = "scene", size;
+  std::string scene, out, mode = "both", model = "spectral", density = "scene", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double lambda_min = 360.0, lambda_max = 830.0;
@@ -96,7 +98,11 @@ void run(const Options& o) {
     if (!o.force && std::filesystem::exists(p)) throw InputError({"-o", 0, p}, "exists; pass --force to replace it");
 
   const auto t_load = Clock::now();
-  scene::Scene sc = o.scene.empty() ? scene::default_scene() : scene::load_scene(o.scene);
+  scene::SceneOverrides ov;
+  if (!o.observer.empty()) ov.observer = parse_observer(o.observer, "--observer");
+  if (!o.space.empty()) ov.space = parse_rgb_space(o.space, "--space");
+  if (!o.upsampling.empty()) ov.upsampling = parse_upsample_method(o.upsampling, "--upsampling");
+  scene::Scene sc = o.scene.empty() ? scene::default_scene(ov) : scene::load_scene(o.scene, ov);
   const double load_s = since(t_load);
   if (!o.size.empty()) {
     const auto x = o.size.find('x');
@@ -336,6 +342,9 @@ void register_render(CLI::App& app) {
   cmd->add_option("--model", o->model, "The spectral side: spectral (hero wavelengths) | bands")->capture_default_str();
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
       ->capture_default_str();
+  cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
+  cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65 (overrides the scene's)");
+  cmd->add_option("--upsampling", o->upsampling, "RGB inputs -> spectra: smits1999 | jakob-hanika2019 (overrides the scene's)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)");
   cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)");

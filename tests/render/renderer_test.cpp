@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include <Eigen/LU>
@@ -293,4 +294,102 @@ TEST_CASE("render: the visible-wavelength density is normalised and its sampling
     for (int i = 0; i < m; ++i) cdf += visible_wavelength_pdf(360.0 + (i + 0.5) * (nm - 360.0) / m) * (nm - 360.0) / m;
     CHECK(cdf == Approx(u).epsilon(0).margin(1e-8));
   }
+}
+
+TEST_CASE("render: spot light cone and smoothstep falloff; uniform environment on a plane", "[render]") {
+  // Spot straight down from (0, 0, 2), cone 30 deg, falloff 10 deg: inside 20 deg the
+  // plane receives I / r^2 cos, beyond 30 deg nothing, between the smoothstep.
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 80, "width": 41, "height": 41},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 1.0}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "spot", "position": [0, 0, 2], "look_at": [0, 0, 0], "cone_deg": 30, "falloff_deg": 10,
+                "intensity": {"constant": 1.0}}]})";
+  const scene::Scene s = scene::parse_scene(json, "spot.json");
+  const Image im = render::render(s, exact_options(ColorModel::Bands));
+  const Eigen::Vector3d K = cmf_integrals();
+  int inside = 0, outside = 0, ramp = 0;
+  for (int y = 0; y < 41; ++y)
+    for (int x = 0; x < 41; ++x) {
+      const scene::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+      const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
+      const Vec3 to = Vec3(0, 0, 2) - p;
+      const double d = to.norm(), c = to.z() / d;
+      const double ang = std::acos(c) * 180.0 / kPi;
+      double f = 0.0;
+      if (ang <= 20.0) f = 1.0, ++inside;
+      else if (ang >= 30.0) ++outside;
+      else {
+        const double t = (c - std::cos(30.0 * kPi / 180.0)) / (std::cos(20.0 * kPi / 180.0) - std::cos(30.0 * kPi / 180.0));
+        f = t * t * (3.0 - 2.0 * t);
+        ++ramp;
+      }
+      const double L = 1.0 / kPi * f * c / (d * d);
+      CHECK(im.xyz[static_cast<std::size_t>(y) * 41 + x].Y == Approx(L * K[1]).epsilon(1e-6).margin(1e-12));
+    }
+  CHECK(inside > 20);
+  CHECK(outside > 20);
+  CHECK(ramp > 20);
+
+  // A Lambertian plane under a uniform environment of radiance Le (nothing occludes the
+  // upper hemisphere): L = rho Le, by MIS of environment and BRDF samples.
+  const char* env = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 16, "height": 12},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.7}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "environment", "radiance": {"constant": 0.05}}]})";
+  const scene::Scene e = scene::parse_scene(env, "env.json");
+  RenderOptions o;
+  o.model = ColorModel::Rgb;
+  o.spp = 16;
+  o.bounces = 0;
+  const Image ei = render::render(e, o);
+  std::vector<double> r;
+  for (std::size_t i = 0; i < ei.xyz.size(); ++i) {
+    const scene::Ray ray = e.camera.ray(0.5 + static_cast<double>(i % 16), 0.5 + static_cast<double>(i / 16));
+    // Pixels that see the sky show Le itself; those that see the plane rho Le.
+    r.push_back(ei.xyz[i].Y / ((ray.d.z() < 0.0 ? 0.7 : 1.0) * 0.05 * K[1]));
+  }
+  const MeanSe m = mean_se(r);
+  INFO("environment: " << m.mean << " +- " << m.se);
+  CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se + 1e-6);
+}
+
+TEST_CASE("render: a mesh area light matches the same quad as a primitive", "[render][statistics]") {
+  // The same emitter as two OBJ triangles and as one quad: equal images within noise.
+  {
+    std::ofstream f("spectrad_lamp.obj");
+    f << "v -0.5 -0.5 2\nv 0.5 -0.5 2\nv 0.5 0.5 2\nv -0.5 0.5 2\nf 1 4 3 2\n";  // wound so the normal is -z
+  }
+  const std::string base = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 16, "height": 12},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.5}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}, LAMP]})";
+  auto scene_with = [&](const std::string& lamp) {
+    std::string j = base;
+    j.replace(j.find("LAMP"), 4, lamp);
+    return scene::parse_scene(j, "lamp.json", ".");
+  };
+  const scene::Scene a = scene_with(R"({"type": "mesh", "file": "spectrad_lamp.obj", "emission": {"constant": 1.0}})");
+  const scene::Scene b = scene_with(
+      R"({"type": "quad", "corner": [-0.5, -0.5, 2], "edge_u": [0, 1, 0], "edge_v": [1, 0, 0], "emission": {"constant": 1.0}})");
+  std::remove("spectrad_lamp.obj");
+  REQUIRE(a.area_lights.size() == 1);
+  CHECK(a.area_lights[0].shapes.size() == 2);
+  CHECK(a.area_lights[0].area == Approx(1.0));
+  RenderOptions o;
+  o.model = ColorModel::Rgb;
+  o.spp = 32;
+  o.bounces = 0;
+  const Image ia = render::render(a, o), ib = render::render(b, o);
+  std::vector<double> d;
+  double mean_b = 0.0;
+  for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
+    d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
+    mean_b += ib.xyz[i].Y / static_cast<double>(ia.xyz.size());
+  }
+  const MeanSe m = mean_se(d);
+  INFO("mesh - quad: " << m.mean << " +- " << m.se << " (mean " << mean_b << ")");
+  CHECK(mean_b > 0.0);
+  CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-9 * mean_b);
 }

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <limits>
 #include <string>
 
@@ -165,6 +167,16 @@ Spectrum sigmoid_polynomial_spectrum(const Eigen::Vector3d& c) {
 
 SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field) {
   check_channels(rgb, field, 1.0, "jakob-hanika2019");
+  // The coefficient table is filled at first use, colour by colour, and cached for the
+  // process (a scene's RGB parameters are constants, so the colours a run needs are few;
+  // a solve costs about 1 ms). Keyed by the exact input.
+  static std::mutex mu;
+  static std::map<std::array<double, 3>, SigmoidFit> cache;
+  const std::array<double, 3> key{rgb[0], rgb[1], rgb[2]};
+  {
+    std::lock_guard<std::mutex> g(mu);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
   SigmoidFit fit;
   Eigen::Vector3d c = Eigen::Vector3d::Zero();  // R = 1/2: grey
   const Eigen::Vector3d grey = Eigen::Vector3d::Constant(0.5);
@@ -203,6 +215,8 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
     fit.delta_e76 = r.norm();
   }
   fit.coefficients = c;
+  std::lock_guard<std::mutex> g(mu);
+  cache.emplace(key, fit);
   return fit;
 }
 

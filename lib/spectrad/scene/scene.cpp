@@ -50,6 +50,6 @@ bool Scene::has_environment() const {
 
 std::string_view default_scene_json() { return embedded::table("spectrad/scene_default").text; }
 
-Scene default_scene() { return parse_scene(default_scene_json(), "<builtin:default>", "."); }
+Scene default_scene(const SceneOverrides& o) { return parse_scene(default_scene_json(), "<builtin:default>", ".", o); }
 
 }  // namespace spectrad::scene

@@ -136,13 +136,22 @@ class Scene {
   Accelerator accel_;
 };
 
+/// Run-time choices that override the scene's "color" block (the command line's
+/// --observer, --space, --upsampling): every RGB-model value is computed with them.
+struct SceneOverrides {
+  std::optional<ObserverId> observer;
+  std::optional<RgbSpace> space;
+  std::optional<UpsampleMethod> upsampling;
+};
+
 /// Parses a scene from JSON text. `source` names it in messages; relative file names
 /// inside it (spectra, meshes, BRDF tables) resolve against `base_dir`. InputError with
 /// the JSON path on any bad field.
-Scene parse_scene(std::string_view json_text, const std::string& source, const std::string& base_dir = ".");
-Scene load_scene(const std::string& path);
+Scene parse_scene(std::string_view json_text, const std::string& source, const std::string& base_dir = ".",
+                  const SceneOverrides& overrides = {});
+Scene load_scene(const std::string& path, const SceneOverrides& overrides = {});
 /// The built-in default scene (docs/scene-format.md describes it).
-Scene default_scene();
+Scene default_scene(const SceneOverrides& overrides = {});
 /// Its JSON text.
 std::string_view default_scene_json();
 

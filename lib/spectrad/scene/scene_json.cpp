@@ -649,7 +649,8 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
 
 }  // namespace
 
-Scene parse_scene(std::string_view text, const std::string& source, const std::string& base_dir) {
+Scene parse_scene(std::string_view text, const std::string& source, const std::string& base_dir,
+                  const SceneOverrides& overrides) {
   json root;
   try {
     root = json::parse(text.begin(), text.end());
@@ -681,6 +682,9 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     if (col.has("white_Y")) s.white_Y = col.positive("white_Y");
     col.done();
   }
+  if (overrides.space) c.space = *overrides.space;
+  if (overrides.observer) c.observer = *overrides.observer;
+  if (overrides.upsampling) c.upsampling = *overrides.upsampling;
   s.space = c.space;
   s.observer = c.observer;
   s.upsampling = c.upsampling;
@@ -741,10 +745,10 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
   return s;
 }
 
-Scene load_scene(const std::string& path) {
+Scene load_scene(const std::string& path, const SceneOverrides& overrides) {
   const std::string text = read_text_file(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse_scene(text, path, dir.empty() ? "." : dir);
+  return parse_scene(text, path, dir.empty() ? "." : dir, overrides);
 }
 
 }  // namespace spectrad::scene
