@@ -167,7 +167,7 @@ void run(const Options& o) {
   const std::vector<int> ids = render::object_ids(sc);
   std::optional<render::Comparison> cmp;
   if (spectral && rgb) cmp = render::compare(sc, *spectral, *rgb, ids);
-  const XYZ white = cmp ? cmp->white : render::scene_white(sc, spectral ? *spectral : *rgb);
+  const XYZ white = cmp ? cmp->white : render::scene_white(sc, spectral ? *spectral : *rgb, &ids);
   const double cmp_s = since(t_cmp);
 
   // Probes: the spectral radiance at 5 nm, and the pixel's values in both renders.

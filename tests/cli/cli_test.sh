@@ -193,6 +193,21 @@ kill -INT "$pid"
 wait "$pid"
 rc=$?
 { [ "$rc" -eq 130 ] && [ -z "$(ls -A "$TMP/int")" ] && grep -q "no output" "$TMP/int.err"; } && ok || bad "interrupted render: rc $rc, files: $(ls -A "$TMP/int")"
+# The scene schema (docs/scene.schema.json) accepts the shipped scenes and rejects bad ones;
+# the example scenes also render.
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+PYJS=""
+for p in python3 /usr/bin/python3; do if "$p" -c "import jsonschema" 2>/dev/null; then PYJS="$p"; break; fi; done
+if [ -z "$PYJS" ]; then bad "no python3 with jsonschema (make deps installs python3-jsonschema)"; else
+  "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" "$ROOT/scenes/default.json" "$ROOT"/scenes/examples/*.json "$TMP/plane.json" && ok || bad "schema rejects a valid scene"
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "materails": [], "shapes": []}' >"$TMP/s1.json"
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}' >"$TMP/s2.json"
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [], "lights": [{"type": "point", "position": [0,0,1], "intensity": {"spectrum": "A", "rgb": [1,1,1]}}]}' >"$TMP/s3.json"
+  "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" --invalid "$TMP/s1.json" "$TMP/s2.json" "$TMP/s3.json" && ok || bad "schema accepts an invalid scene"
+fi
+for f in "$ROOT"/scenes/examples/*.json; do
+  expect_json "example $(basename "$f") renders" 'd["counters"]["nan"]==0 and d["delta_e2000"]["max"]>=0' -- render "$f" --size 40x30 --spp 2 --quiet -o "$TMP/ex-$(basename "$f" .json).exr" --json
+done
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"

@@ -34,7 +34,7 @@ DeltaEStats delta_e_stats(std::vector<double> v) {
   return s;
 }
 
-XYZ scene_white(const scene::Scene& s, const Image& spectral, std::string* source) {
+XYZ scene_white(const scene::Scene& s, const Image& spectral, const std::vector<int>* ids, std::string* source) {
   const XYZ w = emissive_xyz(s.reference_white, observer(s.observer));
   double Y = 1.0;
   if (s.white_Y) {
@@ -43,13 +43,16 @@ XYZ scene_white(const scene::Scene& s, const Image& spectral, std::string* sourc
   } else {
     std::vector<double> ys;
     ys.reserve(spectral.xyz.size());
-    for (const XYZ& c : spectral.xyz) ys.push_back(c.Y);
+    for (std::size_t i = 0; i < spectral.xyz.size(); ++i) {
+      if (ids && i < ids->size() && (*ids)[i] >= 0 && s.objects[static_cast<std::size_t>((*ids)[i])].light >= 0) continue;
+      ys.push_back(spectral.xyz[i].Y);
+    }
     if (!ys.empty()) {
       const std::size_t k = static_cast<std::size_t>(std::max(0.0, std::ceil(0.99 * static_cast<double>(ys.size())) - 1.0));
       std::nth_element(ys.begin(), ys.begin() + static_cast<long>(k), ys.end());
       if (ys[k] > 0.0) Y = ys[k];
     }
-    if (source) *source = "99th percentile of the spectral image's Y";
+    if (source) *source = "99th percentile of the spectral image's Y (emitters excluded)";
   }
   if (!(w.Y > 0.0)) return XYZ{0.9505 * Y, Y, 1.089 * Y};
   return XYZ{w.X / w.Y * Y, Y, w.Z / w.Y * Y};
@@ -59,7 +62,7 @@ Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const 
   if (a.xyz.size() != b.xyz.size() || a.xyz.size() != ids.size())
     throw Error("compare: images of different sizes");
   Comparison c;
-  c.white = scene_white(s, a, &c.white_source);
+  c.white = scene_white(s, a, &ids, &c.white_source);
   c.white_source = "chromaticity of " + s.reference_white.name() + ", Y from the " + c.white_source;
   c.delta_e2000.resize(a.xyz.size());
   std::vector<double> all(a.xyz.size());

@@ -4,7 +4,8 @@
 //
 // The white: chromaticity of Scene::reference_white (its emissive XYZ), luminance Y_w =
 // Scene::white_Y when the scene gives it, else the 99th percentile of the spectral
-// image's Y (an exposure choice: the brightest diffuse surfaces come out near L* = 100,
+// image's Y over the pixels that do not see an emitter directly (an exposure choice: the
+// brightest diffuse surfaces come out near L* = 100,
 // as a photographer exposes; emitters and highlights above it give L* > 100, which
 // CIELAB and CIEDE2000 accept). Both renders use the same white.
 #include <optional>
@@ -51,7 +52,9 @@ struct Comparison {
 
 Comparison compare(const scene::Scene& scene, const Image& spectral, const Image& rgb, const std::vector<int>& object_ids);
 
-/// The Lab white for a scene given its spectral image (see the header comment).
-XYZ scene_white(const scene::Scene& scene, const Image& spectral, std::string* source = nullptr);
+/// The Lab white for a scene given its spectral image (see the header comment). With
+/// `object_ids`, pixels that see an emitter directly are left out of the percentile.
+XYZ scene_white(const scene::Scene& scene, const Image& spectral, const std::vector<int>* object_ids = nullptr,
+                std::string* source = nullptr);
 
 }  // namespace spectrad::render
