@@ -91,6 +91,8 @@ add_library(spectrad
   spectrad/render/preview.cpp
   spectrad/render/output.cpp
   spectrad/io/png.cpp
+  spectrad/color/xyz_kernel.cpp
+  spectrad/perf/bench_suite.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

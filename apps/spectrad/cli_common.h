@@ -47,5 +47,6 @@ void register_optics(CLI::App& app);
 void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
 void register_render(CLI::App& app);
+void register_bench(CLI::App& app);
 
 }  // namespace spectrad::cli

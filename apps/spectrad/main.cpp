@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   spectrad::cli::register_brdf(app);
   spectrad::cli::register_shade(app);
   spectrad::cli::register_render(app);
+  spectrad::cli::register_bench(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -208,6 +208,10 @@ fi
 for f in "$ROOT"/scenes/examples/*.json; do
   expect_json "example $(basename "$f") renders" 'd["counters"]["nan"]==0 and d["delta_e2000"]["max"]>=0' -- render "$f" --size 40x30 --spp 2 --quiet -o "$TMP/ex-$(basename "$f" .json).exr" --json
 done
+# --- bench ----------------------------------------------------------------------------
+expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and d["render"]["spectral8_over_rgb"]>0 and len(d["outputs"]["plots"])>=6' -- bench --quick -o "$TMP/bench" --json
+[ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
+expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"

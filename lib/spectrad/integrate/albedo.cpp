@@ -184,6 +184,7 @@ Values lobe(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, int
 // spacing) and then report a small difference between two such misses. Cross-check with
 // 4096 BRDF-sampled MC samples and widen the error to cover any disagreement.
 void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o) {
+  if (!o.sampling_check) return;
   Options mc = o;
   mc.method = Method::McBrdf;
   mc.samples = 4096;

@@ -50,6 +50,10 @@ struct Options {
   std::uint64_t seed = 1;   ///< MC/QMC seed (reported)
   double tolerance = 1e-6;  ///< adaptive: target absolute error
   long max_evaluations = 4'000'000;  ///< adaptive: budget
+  /// The 4096-sample BRDF-sampled cross-check that widens the error of gauss, adaptive,
+  /// mc-uniform and mc-cosine (above). Off only to time a method alone (spectrad bench):
+  /// their own error estimate can then miss a narrow lobe.
+  bool sampling_check = true;
 };
 
 struct Estimate {

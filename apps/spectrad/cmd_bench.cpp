@@ -1,0 +1,287 @@
+// spectrad bench: run time against error for the integrals, kernel throughput against the
+// machine's arithmetic bound, and the renderer's cost per colour model and thread count.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_common.h"
+#include "spectrad/brdf/microfacet.h"
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/delta_e.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/xyz_kernel.h"
+#include "spectrad/error.h"
+#include "spectrad/optics/metals.h"
+#include "spectrad/perf/bench_suite.h"
+#include "spectrad/render/renderer.h"
+#include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/catalog.h"
+
+namespace spectrad::cli {
+namespace {
+
+struct Options {
+  CommonOptions common;
+  bool quick = false, force = false, no_render = false;
+  std::vector<std::string> cases, methods;
+  std::string out = "spectrad-bench";
+};
+
+using Clock = std::chrono::steady_clock;
+
+// The core's peak for the instruction set this build targets: 2 vector pipes, `width`
+// doubles per vector, x2 with fused multiply-add; 2 vector loads per cycle (AMD Zen and
+// Intel since Haswell). The clock is read from /proc/cpuinfo here, in the application.
+struct Machine {
+  double hz = 0;
+  int width = 1;
+  bool fma = false;
+  std::string isa;
+  double flops_per_cycle() const { return 2.0 * width * (fma ? 2.0 : 1.0); }
+  double loads_per_cycle() const { return 2.0 * width; }
+};
+
+Machine machine() {
+  Machine m;
+#if defined(__AVX512F__)
+  m.width = 8, m.isa = "avx512";
+#elif defined(__AVX__)
+  m.width = 4, m.isa = "avx";
+#elif defined(__SSE2__)
+  m.width = 2, m.isa = "sse2";
+#else
+  m.width = 1, m.isa = "scalar";
+#endif
+#if defined(__FMA__)
+  m.fma = true;
+  m.isa += "+fma";
+#endif
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("cpu MHz", 0) == 0) {
+      m.hz = std::stod(line.substr(line.find(':') + 1)) * 1e6;
+      break;
+    }
+  return m;
+}
+
+template <class F>
+double per_second(F&& f, double min_time = 0.2) {
+  long n = 0;
+  const auto t0 = Clock::now();
+  double t = 0.0;
+  do {
+    for (int i = 0; i < 1000; ++i) f();
+    n += 1000;
+    t = std::chrono::duration<double>(Clock::now() - t0).count();
+  } while (t < min_time);
+  return static_cast<double>(n) / t;
+}
+
+volatile double g_sink = 0.0;
+
+Json kernels(const Machine& mc) {
+  Json out = Json::array();
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  for (double step : {5.0, 1.0}) {
+    const WavelengthGrid g = WavelengthGrid::regular(360.0, 830.0, step);
+    const TristimulusWeights W = TristimulusWeights::emissive(g, obs);
+    std::vector<double> v(g.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1.0 + 0.001 * static_cast<double>(i);
+    const double per_s = per_second([&] { g_sink = g_sink + W.apply(v).Y; });
+    // 3N multiplies + 3N adds; 4N loads (3N weights, N values).
+    const double n = static_cast<double>(g.size());
+    const double cycles = std::max(6.0 * n / mc.flops_per_cycle(), 4.0 * n / mc.loads_per_cycle());
+    Json k{{"name", "spectrum_to_xyz_" + std::to_string(g.size())}, {"per_s", per_s}, {"flops", 6.0 * n}, {"loads", 4.0 * n}};
+    if (mc.hz > 0) {
+      k["bound_per_s"] = mc.hz / cycles;
+      k["fraction_of_bound"] = per_s / (mc.hz / cycles);
+    }
+    out.push_back(k);
+  }
+  const Lab a{50, 2.6772, -79.7751}, b{50, 0, -82.7485};
+  out.push_back(Json{{"name", "delta_e2000"}, {"per_s", per_second([&] { g_sink = g_sink + delta_e_2000(a, b); })}});
+  const auto [n_au, k_au] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
+  brdf::MicrofacetParams p;
+  p.alpha_x = p.alpha_y = 0.2;
+  p.fresnel = brdf::FresnelSpec::conductor(n_au.with_extrapolation(Extrapolation::Clamp), k_au.with_extrapolation(Extrapolation::Clamp));
+  const auto ggx = brdf::make_microfacet(p);
+  const brdf::Vec3 wi = brdf::Vec3(0.3, 0.2, 0.9).normalized(), wo = brdf::Vec3(-0.4, 0.1, 0.8).normalized();
+  for (int nw : {4, 8}) {
+    brdf::Wavelengths l;
+    for (int j = 0; j < nw; ++j) l.nm.push_back(400.0 + 300.0 * j / nw);
+    out.push_back(Json{{"name", "ggx_conductor_eval_" + std::to_string(nw) + "wl"},
+                       {"per_s", per_second([&] { g_sink = g_sink + ggx->eval(wi, wo, l)[0]; })}});
+    double u = 0.1;
+    out.push_back(Json{{"name", "ggx_conductor_sample_" + std::to_string(nw) + "wl"}, {"per_s", per_second([&] {
+                         u = u + 0.618;
+                         u -= std::floor(u);
+                         const brdf::Sample smp = ggx->sample(wo, brdf::Vec2(u, 1.0 - u), l);
+                         g_sink = g_sink + (smp.weight.size() > 0 ? smp.weight[0] : 0.0);
+                       })}});
+    out.push_back(Json{{"name", "fresnel_conductor_" + std::to_string(nw) + "wl"},
+                       {"per_s", per_second([&] { g_sink = g_sink + p.fresnel.eval(0.7, l)[0]; })}});
+  }
+  const scene::Scene sc = scene::default_scene();
+  double x = 0.0;
+  out.push_back(Json{{"name", "ray_scene_intersection_default"}, {"per_s", per_second([&] {
+                       x = x + 0.37;
+                       if (x > 320.0) x -= 320.0;
+                       const auto h = sc.accel().intersect(sc.camera.ray(x, 0.61 * x));
+                       g_sink = g_sink + (h ? h->t : 0.0);
+                     })}});
+  return out;
+}
+
+// The renderer: time per sample of the default scene (96 x 72, 8 spp) per colour model,
+// and 1 vs 2 threads for the spectral model with 8 wavelengths.
+Json render_bench(bool quick) {
+  scene::Scene sc = scene::default_scene();
+  sc.camera.width = quick ? 64 : 160;
+  sc.camera.height = quick ? 48 : 120;
+  Json rows = Json::array();
+  auto run = [&](render::ColorModel m, int wl, int threads) {
+    render::RenderOptions o;
+    o.model = m;
+    o.spp = quick ? 4 : 16;
+    o.wavelengths = wl;
+    o.bounces = sc.defaults.bounces;
+    o.threads = threads;
+    const render::Image im = render::render(sc, o);
+    const double per_sample = im.seconds / static_cast<double>(im.counters.samples);
+    rows.push_back(Json{{"model", render::to_string(m)}, {"wavelengths", m == render::ColorModel::Rgb ? 3 : wl},
+                        {"threads", im.threads_used}, {"samples", im.counters.samples}, {"time_s", im.seconds},
+                        {"time_per_sample_s", per_sample}});
+    return per_sample;
+  };
+  const double rgb = run(render::ColorModel::Rgb, 3, 0);
+  const double s4 = run(render::ColorModel::Spectral, 4, 0);
+  const double s8 = run(render::ColorModel::Spectral, 8, 0);
+  const double s8_1 = run(render::ColorModel::Spectral, 8, 1);
+  return Json{{"rows", rows},
+              {"spectral4_over_rgb", s4 / rgb},
+              {"spectral8_over_rgb", s8 / rgb},
+              {"speedup_1_to_2_threads", s8_1 / s8}};
+}
+
+void run(const Options& o) {
+  const Machine mc = machine();
+  std::filesystem::create_directories(o.out);
+  const std::string csv = o.out + "/bench.csv", json_path = o.out + "/bench.json";
+  for (const auto& p : {csv, json_path})
+    if (!o.force && std::filesystem::exists(p)) throw InputError({"-o", 0, p}, "exists; pass --force to replace it");
+
+  perf::SuiteOptions so;
+  so.quick = o.quick;
+  so.cases = o.cases;
+  so.methods = o.methods;
+  so.progress = [&](int d, int t) {
+    if (!o.common.json) std::cerr << "\rintegrals " << d << "/" << t << std::flush;
+  };
+  const auto t0 = Clock::now();
+  const perf::SuiteResult res = perf::run_integral_suite(so);
+  if (!o.common.json) std::cerr << "\n";
+
+  Json j;
+  Json rows = Json::array();
+  for (const auto& r : res.rows)
+    rows.push_back(Json{{"case", r.case_name}, {"method", r.method}, {"budget", r.budget}, {"budget_kind", r.budget_kind},
+                        {"time_s", r.time_s}, {"error", r.error}, {"error_estimate", r.error_estimate},
+                        {"evaluations", r.evaluations}, {"value", r.value}, {"reference", r.reference}});
+  j["rows"] = rows;
+  Json cases = Json::array();
+  for (const auto& c : res.cases)
+    cases.push_back(Json{{"case", c.name}, {"reference", c.reference}, {"reference_error", c.reference_error}, {"source", c.reference_source}});
+  j["cases"] = cases;
+  j["kernels"] = kernels(mc);
+  j["machine"] = Json{{"clock_hz", mc.hz}, {"isa", mc.isa}, {"flops_per_cycle", mc.flops_per_cycle()}, {"loads_per_cycle", mc.loads_per_cycle()}};
+  if (!o.no_render && o.cases.empty()) j["render"] = render_bench(o.quick);
+
+  // Targets of issue 6 that the rows answer.
+  Json targets = Json::object();
+  const std::string ggx = "ggx_a0.1_t60";
+  double best_det_err = 1.0;
+  long best_det_evals = 0;
+  double t_best = 1e300, t_uniform = 1e300;
+  for (const auto& r : res.rows) {
+    if (r.case_name != ggx) continue;
+    const bool det = r.method == "gauss" || r.method == "lobe" || r.method == "adaptive";
+    if (det && r.evaluations <= 10000 && r.error < best_det_err) {
+      best_det_err = r.error;
+      best_det_evals = r.evaluations;
+    }
+    if (r.error <= 1e-3) t_best = std::min(t_best, r.time_s);
+    // Plain uniform MC: its time to 1e-3 from the error's 1/sqrt(N) law at its largest budget.
+    if (r.method == "mc-uniform" && r.error > 0) t_uniform = std::min(t_uniform, r.time_s * std::pow(r.error / 1e-3, 2.0));
+  }
+  if (best_det_evals > 0) targets["ggx_a0.1_t60_best_deterministic_error_within_1e4_evaluations"] = best_det_err;
+  if (t_best < 1e300 && t_uniform < 1e300) targets["ggx_a0.1_t60_time_to_1e-3_uniform_mc_over_best"] = t_uniform / t_best;
+  j["targets"] = targets;
+  j["timing_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  require_finite(j);
+
+  std::ostringstream c;
+  c.precision(17);
+  c << "case,method,budget_kind,budget,time_s,error,error_estimate,evaluations\n";
+  for (const auto& r : res.rows)
+    c << r.case_name << "," << r.method << "," << r.budget_kind << "," << r.budget << "," << r.time_s << "," << r.error << ","
+      << r.error_estimate << "," << r.evaluations << "\n";
+  write_file_atomically(csv, c.str(), true);
+  write_file_atomically(json_path, j.dump(1) + "\n", true);
+  std::vector<std::string> plots;
+  for (const auto& ci : res.cases) {
+    std::vector<perf::BenchRow> rs;
+    for (const auto& r : res.rows)
+      if (r.case_name == ci.name) rs.push_back(r);
+    const std::string svg = o.out + "/" + ci.name + ".svg";
+    write_file_atomically(svg, perf::error_time_svg(ci.name, rs), true);
+    plots.push_back(svg);
+  }
+  j["outputs"] = Json{{"csv", csv}, {"json", json_path}, {"plots", plots}};
+  if (o.common.json) {
+    print_json(j);
+    return;
+  }
+  std::cout << "case                 method        budget      time [s]   rel. error  estimate   evals\n";
+  for (const auto& r : res.rows) {
+    std::string cn = r.case_name, m = r.method;
+    cn.resize(std::max<std::size_t>(cn.size(), 20), ' ');
+    m.resize(std::max<std::size_t>(m.size(), 12), ' ');
+    std::cout << cn << " " << m << "  " << fmt(r.budget, 4) << "\t" << fmt(r.time_s, 3) << "\t" << fmt(r.error, 3) << "\t"
+              << fmt(r.error_estimate, 3) << "\t" << r.evaluations << "\n";
+  }
+  std::cout << "kernels:\n";
+  for (const auto& k : j["kernels"]) {
+    std::cout << "  " << k["name"].get<std::string>() << ": " << fmt(k["per_s"].get<double>(), 4) << " /s";
+    if (k.contains("bound_per_s"))
+      std::cout << " (bound " << fmt(k["bound_per_s"].get<double>(), 4) << " /s, " << fmt(100 * k["fraction_of_bound"].get<double>(), 3) << " %)";
+    std::cout << "\n";
+  }
+  if (j.contains("render"))
+    std::cout << "render: spectral(4)/rgb " << fmt(j["render"]["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
+              << fmt(j["render"]["spectral8_over_rgb"].get<double>(), 3) << ", 1->2 threads "
+              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3) << "x\n";
+  for (auto it = targets.begin(); it != targets.end(); ++it) std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
+  std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  auto* cmd = app.add_subcommand("bench", "Run time against error of the integrals; kernel throughput; renderer cost");
+  cmd->add_flag("--quick", o->quick, "A subset that finishes in under a minute");
+  cmd->add_option("--case", o->cases, "Only this case, e.g. ggx_a0.1_t60 (repeatable; skips the render benchmark)");
+  cmd->add_option("--method", o->methods, "Only this method, e.g. lobe (repeatable)");
+  cmd->add_option("-o,--output", o->out, "Folder for bench.csv, bench.json and the SVG plots")->capture_default_str();
+  cmd->add_flag("--no-render", o->no_render, "Skip the render benchmark");
+  cmd->add_flag("--force", o->force, "Replace existing outputs");
+  add_json_flag(*cmd, o->common);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace spectrad::cli
