@@ -179,12 +179,14 @@ void run(const Options& o) {
   so.quick = o.quick;
   so.cases = o.cases;
   so.methods = o.methods;
+  auto last = Clock::now();
   so.progress = [&](int d, int t) {
-    if (!o.common.json) std::cerr << "\rintegrals " << d << "/" << t << std::flush;
+    if (o.common.json || (d < t && std::chrono::duration<double>(Clock::now() - last).count() < 0.5)) return;
+    last = Clock::now();
+    std::cerr << "\rintegrals " << d << "/" << t << (d == t ? "\n" : "") << std::flush;
   };
   const auto t0 = Clock::now();
   const perf::SuiteResult res = perf::run_integral_suite(so);
-  if (!o.common.json) std::cerr << "\n";
 
   Json j;
   Json rows = Json::array();

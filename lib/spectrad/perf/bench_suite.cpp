@@ -197,7 +197,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
           to, &info.reference_error);
       info.reference_source = "graded quadrature";
       const bool measured = c.name.rfind("merl", 0) == 0;  // piecewise constant: slower convergence
-      if (!measured && info.reference_error > 1e-9 * std::abs(info.reference))
+      if (!measured && info.reference_error > 1e-6 * std::abs(info.reference))
         throw Error("bench: the reference for " + c.name + " did not converge (" + num(info.reference_error) + ")");
     }
     res.cases.push_back(info);

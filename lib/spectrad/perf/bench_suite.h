@@ -12,8 +12,10 @@
 // Reference for the albedo cases without a closed form: a product Gauss-Legendre rule on
 // (theta_i, phi_i) with panels graded geometrically towards the mirror direction
 // (theta_o, phi_o + pi) down to 1e-7 rad, 24 nodes per panel; its error is the difference
-// to the same panels with 12 nodes (reported; the suite refuses a reference whose error
-// exceeds 1e-9 relative). Reference for the XYZ cases: the exact integral of the product of
+// to the same panels with 12 nodes, an upper bound for the 24-node rule (reported per case;
+// typically < 1e-12, up to 1.5e-7 for the needle lobes; the suite refuses a reference whose
+// estimate exceeds 1e-6 relative, and a row's error below its case's reference error is
+// not resolved). Reference for the XYZ cases: the exact integral of the product of
 // the piecewise-linear tables (spectrum/integrate), cross-checked by a 0.01 nm trapezoid.
 //
 // Each row: one method at one budget on one case: time per call [s] (best of repeats
