@@ -243,6 +243,13 @@ class Integrator {
 class WavelengthModel {
  public:
   WavelengthModel(const Scene& s, const RenderOptions& o) : o_(o), obs_(observer(s.observer)) {
+    vis_a_ = std::tanh(kVisA * (o.lambda_min - kVisC));
+    vis_b_ = std::tanh(kVisA * (o.lambda_max - kVisC));
+    vis_norm_ = kVisA / (vis_b_ - vis_a_);
+    // The CMFs on a uniform 1 nm lattice: their tables are piecewise linear at 5 nm, so
+    // interpolating this lattice linearly reproduces them exactly (the 5 nm knots are on it)
+    // without a binary search per wavelength.
+    for (double nm = 300.0; nm <= 900.0 + 1e-9; nm += 1.0) cmf_.emplace_back(obs_.x(nm), obs_.y(nm), obs_.z(nm));
     if (o.model == ColorModel::Spectral && o.density == WavelengthDensity::Scene) build_scene_density(s);
     if (o.model == ColorModel::Bands) {
       const int n = o.wavelengths;
@@ -287,20 +294,38 @@ class WavelengthModel {
       if (uj >= 1.0) uj -= 1.0;
       double nm, pdf;
       if (cdf_.empty()) {
-        nm = sample_visible_wavelength(uj, o_.lambda_min, o_.lambda_max);
-        pdf = visible_wavelength_pdf(nm, o_.lambda_min, o_.lambda_max);
+        nm = sample_vis(uj);
+        pdf = vis_pdf(nm);
       } else {
-        nm = uj < kMix ? sample_table(uj / kMix) : sample_visible_wavelength((uj - kMix) / (1.0 - kMix), o_.lambda_min, o_.lambda_max);
-        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * visible_wavelength_pdf(nm, o_.lambda_min, o_.lambda_max);
+        nm = uj < kMix ? sample_table(uj / kMix) : sample_vis((uj - kMix) / (1.0 - kMix));
+        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * vis_pdf(nm);
       }
       l.nm[static_cast<std::size_t>(j)] = nm;
-      w[static_cast<std::size_t>(j)] = Eigen::Vector3d(obs_.x(nm), obs_.y(nm), obs_.z(nm)) * (constants::kKm / (pdf * n));
+      w[static_cast<std::size_t>(j)] = cmf(nm) * (constants::kKm / (pdf * n));
       inv[static_cast<std::size_t>(j)] = 1.0 / (pdf * n);
     }
   }
 
  private:
   static constexpr double kMix = 0.8;
+  // The visible density and its inverse CDF with the range's constants precomputed (the
+  // same formulas as visible_wavelength_pdf / sample_visible_wavelength).
+  double vis_pdf(double nm) const {
+    if (nm < o_.lambda_min || nm > o_.lambda_max) return 0.0;
+    const double t = std::tanh(kVisA * (nm - kVisC));
+    return vis_norm_ * (1.0 - t * t);  // sech^2 = 1 - tanh^2
+  }
+  double sample_vis(double u) const {
+    return std::clamp(kVisC + std::atanh(vis_a_ + u * (vis_b_ - vis_a_)) / kVisA, o_.lambda_min, o_.lambda_max);
+  }
+  Eigen::Vector3d cmf(double nm) const {
+    const double x = std::clamp(nm, 300.0, 900.0) - 300.0;
+    const auto i = std::min(static_cast<std::size_t>(x), cmf_.size() - 2);
+    const double f = x - static_cast<double>(i);
+    return (1.0 - f) * cmf_[i] + f * cmf_[i + 1];
+  }
+  double vis_a_ = 0, vis_b_ = 0, vis_norm_ = 0;
+  std::vector<Eigen::Vector3d> cmf_;
   void build_scene_density(const Scene& s) {
     std::vector<const Spectrum*> em;
     for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
