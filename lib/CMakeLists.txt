@@ -87,6 +87,7 @@ add_library(spectrad
   spectrad/scene/scene_json.cpp
   spectrad/scene/scene_params.cpp
   spectrad/render/renderer.cpp
+  spectrad/render/plan.cpp
   spectrad/render/compare.cpp
   spectrad/render/preview.cpp
   spectrad/render/output.cpp

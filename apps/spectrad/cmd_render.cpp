@@ -16,6 +16,7 @@
 #include "spectrad/render/compare.h"
 #include "spectrad/render/diverge.h"
 #include "spectrad/render/output.h"
+#include "spectrad/render/plan.h"
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
@@ -34,7 +35,7 @@ struct Options {
   long seed = -1;
   double lambda_min = 360.0, lambda_max = 830.0;
   std::vector<std::string> probes;
-  bool force = false, no_png = false, quiet = false, dump = false;
+  bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -124,6 +125,19 @@ void run(const Options& o) {
   ro.cancel = &g_interrupted;
   ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
 
+  ro.use_plan = !o.no_plan;
+  if (o.plan) {
+    // The plan alone (a dry run): what the render would skip, and why.
+    const render::Plan p = render::make_plan(sc, ro.lambda_min, ro.lambda_max);
+    if (o.common.json) {
+      print_json(Json{{"scene", sc.source}, {"plan", p.notes}, {"shadow_rays", p.shadow_rays},
+                      {"lambda_min", p.lambda_min}, {"lambda_max", p.lambda_max}});
+    } else {
+      std::cout << "plan for " << sc.source << ":\n";
+      for (const auto& n : p.notes) std::cout << "  " << n << "\n";
+    }
+    return;
+  }
   std::vector<std::pair<int, int>> probes;
   for (const auto& p : o.probes) {
     const auto v = parse_numbers(p, 2, "probe");
@@ -290,6 +304,7 @@ void run(const Options& o) {
   j["rays"] = total.rays;
   j["counters"] = Json{{"nan", total.nan}, {"inf", total.inf}, {"zero_pdf", total.zero_pdf}};
   j["probes"] = probes_json;
+  j["plan"] = (spectral ? spectral->plan : rgb->plan);
   timing["write"] = since(t_write);
   timing["total"] = since(t_start);
   j["timing_s"] = timing;
@@ -357,6 +372,8 @@ void register_render(CLI::App& app) {
                   "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
   cmd->add_option("--probe", o->probes, "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG previews");
+  cmd->add_flag("--plan", o->plan, "Print what the render would skip and why (render/plan.h), and exit");
+  cmd->add_flag("--no-plan", o->no_plan, "Do the full computation (no skipped work), for comparisons");
   cmd->add_flag("--force", o->force, "Replace existing outputs");
   cmd->add_flag("--quiet", o->quiet, "No progress bar");
   cmd->add_flag("--print-default-scene", o->dump, "Print the built-in default scene's JSON and exit");

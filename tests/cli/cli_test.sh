@@ -177,6 +177,8 @@ EOF2
 # cos = 1, L = 0.6/pi * 0.01 / 4 at every wavelength. The probe averages jittered rays over
 # the pixel (0.02 m at this resolution), where L ~ 1/r^3 varies by < 1e-3.
 expect_json "render probe matches rho/pi I cos/r^2" 'all(abs(v-0.6/math.pi*0.01/4)/(0.6/math.pi*0.01/4)<1e-3 for v in d["probes"][0]["radiance"]["values"])' -- render "$TMP/plane.json" --spp 16 --bounces 0 --quiet --probe 79,59 --probe 80,60 -o "$TMP/plane.exr" --json
+expect_json "render --plan skips shadow rays for one plane" 'd["shadow_rays"]==False and any("shadow rays skipped" in n for n in d["plan"])' -- render "$TMP/plane.json" --plan --json
+expect_json "render summary carries the plan" 'len(d["plan"])>=3' -- render "$TMP/plane.json" --spp 1 --quiet -o "$TMP/plan.exr" --json
 expect_json "render spectral only" '"delta_e2000" not in d and len(d["outputs"])==3' -- render "$TMP/plane.json" --mode spectral --spp 1 --quiet -o "$TMP/sp.exr" --spectral-channels 10 --json
 sed 's/"albedo": 0.6/"albedo": -1/' "$TMP/plane.json" >"$TMP/badm.json"
 expect_error "render bad material names the JSON path" 2 "materials[0].albedo" -- render "$TMP/badm.json" -o "$TMP/x.exr" --json

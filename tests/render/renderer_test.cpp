@@ -18,6 +18,7 @@
 #include "spectrad/numeric/constants.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/output.h"
+#include "spectrad/render/plan.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
@@ -343,6 +344,7 @@ TEST_CASE("render: spot light cone and smoothstep falloff; uniform environment o
   o.model = ColorModel::Rgb;
   o.spp = 16;
   o.bounces = 0;
+  o.use_plan = false;  // sample the environment (the plan would use the closed form here)
   const Image ei = render::render(e, o);
   std::vector<double> r;
   for (std::size_t i = 0; i < ei.xyz.size(); ++i) {
@@ -392,4 +394,75 @@ TEST_CASE("render: a mesh area light matches the same quad as a primitive", "[re
   INFO("mesh - quad: " << m.mean << " +- " << m.se << " (mean " << mean_b << ")");
   CHECK(mean_b > 0.0);
   CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-9 * mean_b);
+}
+
+TEST_CASE("plan: each skip gives the full computation's answer and saves work", "[render][plan]") {
+  // 1. One plane under a point light and a uniform environment: no shadow rays, and the
+  //    environment on the Lambertian plane in closed form. Same image (the point light
+  //    exactly, the environment within the sampled render's noise), fewer rays.
+  const char* json = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 16, "height": 12},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"constant": 0.02}},
+               {"type": "environment", "radiance": {"constant": 0.001}}]})";
+  const scene::Scene s = scene::parse_scene(json, "plan.json");
+  const Plan p = make_plan(s, 360.0, 830.0);
+  CHECK_FALSE(p.shadow_rays);
+  CHECK(p.lambert_environment_closed_form);
+  RenderOptions o;
+  o.model = ColorModel::Rgb;
+  o.spp = 16;
+  o.bounces = 0;
+  const Image fast = render::render(s, o);
+  o.use_plan = false;
+  const Image full = render::render(s, o);
+  std::vector<double> d;
+  for (std::size_t i = 0; i < fast.xyz.size(); ++i) d.push_back(fast.xyz[i].Y - full.xyz[i].Y);
+  const MeanSe m = mean_se(d);
+  INFO("plan - full: " << m.mean << " +- " << m.se << "; rays " << fast.counters.rays << " vs " << full.counters.rays);
+  CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-12);
+  CHECK(fast.counters.rays < full.counters.rays / 2);
+  // The default scene needs its shadows and its whole range (F11 and D65 span it).
+  const scene::Scene def = scene::default_scene();
+  const Plan pd = make_plan(def, 360.0, 830.0);
+  CHECK(pd.shadow_rays);
+  CHECK(pd.lambda_min == 360.0);
+  CHECK(pd.lambda_max == 830.0);
+
+  // 2. A narrow-band emitter (Gaussian, 530 nm, sigma 8 nm): the range shrinks, the mean
+  //    agrees with the full range (t-test), and the colour noise falls.
+  const char* led = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 16, "height": 12},
+    "materials": [{"name": "m", "type": "lambert", "albedo": "TCS05"}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"spectrum": "led.csv", "scale": 1}}]})";
+  {
+    std::ofstream f("led.csv");
+    f << "# spectrad-spectra 1\n# quantity: spectral intensity\n# unit: W sr^-1 nm^-1\n# source: test Gaussian, 530 nm, sigma 8 nm\nwavelength_nm,led\n";
+    for (int nm = 300; nm <= 900; ++nm) f << nm << "," << std::exp(-0.5 * (nm - 530.0) * (nm - 530.0) / 64.0) << "\n";
+  }
+  const scene::Scene ls = scene::parse_scene(led, "led.json", ".");
+  std::remove("led.csv");
+  const Plan pl = make_plan(ls, 360.0, 830.0);
+  INFO("pruned to " << pl.lambda_min << " - " << pl.lambda_max);
+  CHECK(pl.lambda_min > 460.0);
+  CHECK(pl.lambda_max < 600.0);
+  RenderOptions h;
+  h.model = ColorModel::Spectral;
+  h.density = WavelengthDensity::Visible;  // the scene density would already find the line
+  h.spp = 4;
+  h.bounces = 0;
+  const Image a = render::render(ls, h);
+  h.use_plan = false;
+  const Image b = render::render(ls, h);
+  std::vector<double> ra, rb;
+  for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+    ra.push_back(a.xyz[i].X / a.xyz[i].Y);
+    rb.push_back(b.xyz[i].X / b.xyz[i].Y);
+  }
+  const MeanSe ma = mean_se(ra), mb = mean_se(rb);
+  INFO("x/y pruned " << ma.mean << " +- " << ma.se << ", full " << mb.mean << " +- " << mb.se);
+  CHECK(std::abs(ma.mean - mb.mean) < 4.0 * std::hypot(ma.se, mb.se));
+  CHECK(ma.se < mb.se);
 }

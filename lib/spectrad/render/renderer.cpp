@@ -10,6 +10,7 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
+#include "spectrad/render/plan.h"
 #include "spectrad/scene/scene_params.h"
 
 namespace spectrad::render {
@@ -75,14 +76,14 @@ struct Frame {
 
 class Integrator {
  public:
-  Integrator(const Scene& s, const RenderOptions& o, bool rgb) : s_(s), o_(o) { view_.rgb = rgb; }
+  Integrator(const Scene& s, const RenderOptions& o, bool rgb, const Plan& plan) : s_(s), o_(o), plan_(plan) { view_.rgb = rgb; }
 
   // Radiance along `ray` at the wavelengths `l` (or channels). `terminate_secondary`:
   // multi-wavelength sets follow only l[0] through dispersive interfaces.
   Values radiance(Ray ray, const brdf::Wavelengths& l, Rng& rng, Counters& c) const {
     const auto n = static_cast<Eigen::Index>(l.size());
     Values L = Values::Zero(n), beta = Values::Ones(n);
-    bool prev_delta = true, secondary_terminated = false;
+    bool prev_delta = true, secondary_terminated = false, prev_env_exact = false;
     double prev_pdf = 0.0;
     Vec3 prev_p = ray.o;
     for (int depth = 0;; ++depth) {
@@ -91,7 +92,9 @@ class Integrator {
       if (!hit) {
         for (const auto& light : s_.lights) {
           if (light.kind != scene::LightKind::Environment) continue;
-          const double w = prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
+          // After a vertex whose environment light was added in closed form, the escaping
+          // BRDF sample carries none of it (it was counted exactly).
+          const double w = prev_env_exact ? 0.0 : prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
           L += beta * view_.emission(light.emission, l) * w;
         }
         break;
@@ -130,8 +133,15 @@ class Integrator {
       const Vec3 p = hit->p;
       const unsigned flags = b->flags();
 
-      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c);
+      const bool env_exact = plan_.lambert_environment_closed_form && mat.type == "lambert";
+      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c, env_exact);
 
+      // At the last vertex the continuation ray can only find emission (area lights, the
+      // environment by MIS); with neither left to find, the plan does not trace it. Delta
+      // materials are excluded: their continuation carries the direct light they get.
+      if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
+          (!plan_.environment || env_exact))
+        break;
       const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
       if (!smp.valid) break;
       if (!smp.delta && !(smp.pdf > 0.0)) {
@@ -148,6 +158,7 @@ class Integrator {
         secondary_terminated = true;
       }
       prev_delta = smp.delta;
+      prev_env_exact = env_exact;
       prev_pdf = smp.pdf;
       prev_p = p;
       ray = Ray{scene::offset_origin(p, ng, transmitted ? -1.0 : 1.0), wi};
@@ -165,6 +176,7 @@ class Integrator {
   // pulled in by 1e-5 relative plus twice the origin offset, so a target point on a
   // surface (an area light) is not found as its own occluder.
   bool visible(const Vec3& p, const Vec3& ng, const Vec3& wi, double dist, Counters& c) const {
+    if (!plan_.shadow_rays) return true;  // the plan proved that nothing can occlude
     ++c.rays;
     const Vec3 o = scene::offset_origin(p, ng, 1.0);
     double t_max = dist;
@@ -175,7 +187,7 @@ class Integrator {
   }
 
   Values direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
-                const brdf::Wavelengths& l, Rng& rng, Counters& c) const {
+                const brdf::Wavelengths& l, Rng& rng, Counters& c, bool env_exact) const {
     const auto n = static_cast<Eigen::Index>(l.size());
     Values L = Values::Zero(n);
     for (const auto& light : s_.lights) {
@@ -195,6 +207,12 @@ class Integrator {
           wi = -light.direction;
           break;
         case scene::LightKind::Environment: {
+          if (env_exact) {
+            // Lambert under an unoccluded uniform environment: the hemisphere integral of
+            // (rho / pi) cos L_env is rho L_env; rho is the BRDF times pi.
+            L += b.eval(Vec3::UnitZ(), wo_l, l) * kPi * view_.emission(light.emission, l);
+            continue;
+          }
           // Uniform sphere sampling, pdf 1 / (4 pi) [1/sr], MIS with the BRDF.
           wi = warp::spherical(1.0 - 2.0 * rng.uniform(), 2.0 * kPi * rng.uniform());
           const Vec3 wl = f.to_local(wi);
@@ -236,6 +254,7 @@ class Integrator {
 
   const Scene& s_;
   const RenderOptions& o_;
+  const Plan& plan_;
   ModelView view_;
 };
 
@@ -461,8 +480,16 @@ Image render(const Scene& s, const RenderOptions& o) {
   img.bin_count = nb;
   if (nb > 0) img.bins.assign(npix * static_cast<std::size_t>(nb), 0.0f);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(s.space);
-  const Integrator integ(s, o, rgb);
-  const WavelengthModel wm(s, o);
+  Plan plan;
+  plan.lambda_min = o.lambda_min;
+  plan.lambda_max = o.lambda_max;
+  if (o.use_plan) plan = make_plan(s, o.lambda_min, o.lambda_max);
+  img.plan = plan.notes;
+  RenderOptions eff = o;  // the wavelength range the plan kept
+  eff.lambda_min = plan.lambda_min;
+  eff.lambda_max = plan.lambda_max;
+  const Integrator integ(s, o, rgb, plan);
+  const WavelengthModel wm(s, eff);
 
   const int tx = (img.width + o.tile - 1) / o.tile, ty = (img.height + o.tile - 1) / o.tile;
   const int tiles = tx * ty;
@@ -590,7 +617,9 @@ std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vect
                                                   std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) + " image");
   // One wavelength at a time (so dispersive paths need no hero termination), each with
   // the pixel's camera seeds.
-  const Integrator integ(s, o, false);
+  Plan plan;
+  if (o.use_plan) plan = make_plan(s, o.lambda_min, o.lambda_max);
+  const Integrator integ(s, o, false, plan);
   Counters c;
   std::vector<double> out(nm.size(), 0.0);
   for (std::size_t q = 0; q < nm.size(); ++q) {

@@ -73,6 +73,9 @@ struct RenderOptions {
   int threads = 0;  ///< 0: all hardware threads
   int tile = 16;    ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)
+  /// Apply the plan (render/plan.h): skip shadow rays, environment sampling and
+  /// wavelengths a scene does not need. false: the full computation (for comparisons).
+  bool use_plan = true;
   /// > 0: also estimate the mean spectral radiance in this many equal bins over
   /// [lambda_min, lambda_max] per pixel (Image::bins), for spectral EXR channels.
   int spectral_bins = 0;
@@ -109,6 +112,7 @@ struct Image {
   Counters counters;
   double seconds = 0.0;
   int threads_used = 0;
+  std::vector<std::string> plan;  ///< what the plan skipped or kept, and why
 };
 
 Image render(const scene::Scene& scene, const RenderOptions& options);

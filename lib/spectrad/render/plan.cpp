@@ -1,0 +1,92 @@
+#include "spectrad/render/plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "spectrad/color/observer.h"
+
+namespace spectrad::render {
+
+namespace {
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+}  // namespace
+
+Plan make_plan(const scene::Scene& s, double lo, double hi) {
+  Plan p;
+  p.lambda_min = lo;
+  p.lambda_max = hi;
+  for (const auto& l : s.lights) {
+    if (l.kind == scene::LightKind::Environment) p.environment = true;
+    else ++p.delta_lights;
+  }
+  p.area_lights = static_cast<int>(s.area_lights.size());
+  p.notes.push_back(std::to_string(p.delta_lights) + " delta light(s): summed exactly, one shadow ray each, no sampling");
+
+  // Occluders: the shapes that do not emit.
+  int surfaces = 0;
+  bool convex = true;
+  int objects_with_surfaces = 0;
+  std::vector<int> seen;
+  for (const auto& sh : s.shapes) {
+    if (sh.emitter >= 0) continue;
+    ++surfaces;
+    if (std::find(seen.begin(), seen.end(), sh.object) == seen.end()) {
+      seen.push_back(sh.object);
+      ++objects_with_surfaces;
+    }
+    if (sh.kind == scene::ShapeKind::Triangle) convex = false;
+  }
+  if (p.area_lights == 0 && surfaces == 1 && convex) {
+    p.shadow_rays = false;
+    p.notes.push_back("shadow rays skipped: one convex surface and no area lights, so nothing can occlude a light");
+  } else {
+    p.notes.push_back("shadow rays traced: " + std::to_string(objects_with_surfaces) + " surface object(s)" +
+                      (p.area_lights ? ", " + std::to_string(p.area_lights) + " area light(s)" : std::string()));
+  }
+  if (p.environment && !p.shadow_rays) {
+    p.lambert_environment_closed_form = true;
+    p.notes.push_back("uniform environment on Lambertian surfaces: rho L_env exactly (no occluder), not sampled");
+  } else if (p.environment) {
+    p.notes.push_back("environment sampled (uniform sphere, MIS with the BRDF)");
+  }
+
+  if (p.area_lights == 0 && (!p.environment || p.lambert_environment_closed_form))
+    p.notes.push_back("last-vertex continuation rays skipped at non-delta surfaces: nothing emissive is left for them to find");
+  // Wavelength range: where some emission x (x + y + z) is above 1e-10 of its maximum.
+  const Observer& obs = observer(s.observer);
+  std::vector<const Spectrum*> em;
+  for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
+  for (const auto& a : s.area_lights) em.push_back(&a.radiance.spectral);
+  const int n = static_cast<int>(std::round((hi - lo) / 0.1));
+  std::vector<double> v(static_cast<std::size_t>(n) + 1, 0.0);
+  double peak = 0.0;
+  for (const Spectrum* e : em) {
+    for (int i = 0; i <= n; ++i) {
+      const double x = lo + (hi - lo) * i / n;
+      const double c = std::max(0.0, (*e)(x)) * (obs.x(x) + obs.y(x) + obs.z(x));
+      v[static_cast<std::size_t>(i)] = std::max(v[static_cast<std::size_t>(i)], c);
+    }
+  }
+  for (double c : v) peak = std::max(peak, c);
+  if (peak > 0.0 && std::isfinite(peak)) {
+    int a = 0, b = n;
+    while (a < n && v[static_cast<std::size_t>(a)] <= 1e-10 * peak) ++a;
+    while (b > 0 && v[static_cast<std::size_t>(b)] <= 1e-10 * peak) --b;
+    const double na = std::max(lo, lo + (hi - lo) * (a - 1) / n), nb = std::min(hi, lo + (hi - lo) * (b + 1) / n);
+    if (nb - na < (hi - lo) - 1e-9 && nb > na) {
+      p.lambda_min = na;
+      p.lambda_max = nb;
+      p.notes.push_back("wavelength range pruned to [" + fmt(na) + ", " + fmt(nb) + "] nm: the emission x CMF is below 1e-10 of its peak outside");
+    } else {
+      p.notes.push_back("wavelength range kept: [" + fmt(lo) + ", " + fmt(hi) + "] nm (emission across all of it)");
+    }
+  }
+  return p;
+}
+
+}  // namespace spectrad::render

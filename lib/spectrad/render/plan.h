@@ -1,0 +1,45 @@
+#pragma once
+// The render plan: what a scene does not need, decided before rendering.
+//
+// Each rule skips work only when the skipped computation cannot change the result (or
+// changes it by less than a stated bound), and says why:
+//   delta lights      point, spot and directional lights are summed exactly (one shadow ray
+//                     each), never sampled: they have no integral.
+//   shadow rays       skipped when nothing can occlude: the only non-emitting shape is one
+//                     convex primitive (sphere, quad, disk, plane) and there are no area
+//                     lights (a convex body never blocks the hemisphere above its own
+//                     tangent plane, the only one next-event estimation uses).
+//   Lambert x uniform environment
+//                     with no occluder, the environment's direct contribution at a Lambertian
+//                     point is rho L_env exactly (the hemisphere integral of rho/pi cos); the
+//                     environment is then not sampled there, and BRDF-sampled rays that
+//                     escape from that point carry no environment radiance (MIS weight 0).
+//   last continuation with no area light and no sampled environment, the BRDF ray at the
+//                     last vertex could only find emission that is not there: not traced.
+//   wavelength range  lambda_min/max shrink to where some emission spectrum times
+//                     (x-bar + y-bar + z-bar) exceeds 1e-10 of its maximum (a 0.1 nm scan);
+//                     light outside carries < 1e-10 of the peak per nm, a relative bias below
+//                     1e-10 x (range / emission width). Reflectances do not widen the range:
+//                     they only scale what the emitters send.
+#include <string>
+#include <vector>
+
+#include "spectrad/scene/scene.h"
+
+namespace spectrad::render {
+
+struct RenderOptions;
+
+struct Plan {
+  int delta_lights = 0, area_lights = 0;
+  bool environment = false;
+  bool shadow_rays = true;
+  bool lambert_environment_closed_form = false;
+  double lambda_min = 360.0, lambda_max = 830.0;
+  /// One line per rule: what is skipped or kept, and why.
+  std::vector<std::string> notes;
+};
+
+Plan make_plan(const scene::Scene& scene, double lambda_min, double lambda_max);
+
+}  // namespace spectrad::render
