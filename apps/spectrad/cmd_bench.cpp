@@ -16,6 +16,7 @@
 #include "spectrad/error.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/perf/bench_suite.h"
+#include "spectrad/render/compare.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
@@ -162,10 +163,54 @@ Json render_bench(bool quick) {
   const double s4 = run(render::ColorModel::Spectral, 4, 0);
   const double s8 = run(render::ColorModel::Spectral, 8, 0);
   const double s8_1 = run(render::ColorModel::Spectral, 8, 1);
+
+  // Equal colour noise: each model against its own converged render (a different seed and
+  // 16x the largest budget), mean CIEDE2000 over the pixels at the scene white; time to a
+  // mean Delta E of 1 from the 1/sqrt(time) law at the largest budget.
+  scene::Scene small = scene::default_scene();
+  small.camera.width = 32;
+  small.camera.height = 24;
+  const std::vector<int> budgets = quick ? std::vector<int>{4, 16} : std::vector<int>{4, 16, 64};
+  const int ref_spp = 16 * budgets.back();
+  Json noise = Json::array();
+  Json to_one = Json::object();
+  struct M {
+    render::ColorModel m;
+    int wl;
+    const char* name;
+  };
+  XYZ white{};
+  for (const M& m : {M{render::ColorModel::Spectral, 8, "spectral8"}, M{render::ColorModel::Spectral, 4, "spectral4"},
+                     M{render::ColorModel::Rgb, 3, "rgb"}}) {
+    render::RenderOptions o;
+    o.model = m.m;
+    o.wavelengths = m.wl;
+    o.bounces = small.defaults.bounces;
+    o.spp = ref_spp;
+    o.seed = 1000003;
+    const render::Image ref = render::render(small, o);
+    if (white.Y == 0.0) white = render::scene_white(small, ref);
+    double last_t = 0.0, last_de = 0.0;
+    for (int spp : budgets) {
+      o.spp = spp;
+      o.seed = 7;
+      const render::Image im = render::render(small, o);
+      double sum = 0.0;
+      for (std::size_t i = 0; i < im.xyz.size(); ++i) sum += delta_e_2000(to_Lab(im.xyz[i], white), to_Lab(ref.xyz[i], white));
+      const double de = sum / static_cast<double>(im.xyz.size());
+      noise.push_back(Json{{"model", m.name}, {"spp", spp}, {"time_s", im.seconds}, {"delta_e_vs_reference", de}});
+      last_t = im.seconds;
+      last_de = de;
+    }
+    to_one[m.name] = last_t * last_de * last_de;  // t(dE = 1) = t (dE / 1)^2
+  }
   return Json{{"rows", rows},
               {"spectral4_over_rgb", s4 / rgb},
               {"spectral8_over_rgb", s8 / rgb},
-              {"speedup_1_to_2_threads", s8_1 / s8}};
+              {"speedup_1_to_2_threads", s8_1 / s8},
+              {"equal_noise", noise},
+              {"time_to_mean_delta_e_1_s", to_one},
+              {"equal_noise_spectral8_over_rgb", to_one["spectral8"].get<double>() / to_one["rgb"].get<double>()}};
 }
 
 void run(const Options& o) {
@@ -266,7 +311,8 @@ void run(const Options& o) {
   if (j.contains("render"))
     std::cout << "render: spectral(4)/rgb " << fmt(j["render"]["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
               << fmt(j["render"]["spectral8_over_rgb"].get<double>(), 3) << ", 1->2 threads "
-              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3) << "x\n";
+              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3) << "x; at equal colour noise (mean dE 1) spectral(8)/rgb "
+              << fmt(j["render"]["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "\n";
   for (auto it = targets.begin(); it != targets.end(); ++it) std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
   std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";
 }
