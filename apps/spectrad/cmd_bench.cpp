@@ -180,7 +180,7 @@ Json render_bench(bool quick) {
     const char* name;
   };
   XYZ white{};
-  for (const M& m : {M{render::ColorModel::Spectral, 8, "spectral8"}, M{render::ColorModel::Spectral, 4, "spectral4"},
+  for (const M& m : {M{render::ColorModel::Spectral, 16, "spectral16"}, M{render::ColorModel::Spectral, 8, "spectral8"}, M{render::ColorModel::Spectral, 4, "spectral4"},
                      M{render::ColorModel::Rgb, 3, "rgb"}}) {
     render::RenderOptions o;
     o.model = m.m;
