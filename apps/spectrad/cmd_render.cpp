@@ -33,6 +33,7 @@ struct Options {
   std::string scene, out, mode = "both", model = "spectral", density = "scene", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
+  double target_delta_e = 0.0;
   double lambda_min = 360.0, lambda_max = 830.0;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
@@ -126,6 +127,12 @@ void run(const Options& o) {
   ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
 
   ro.use_plan = !o.no_plan;
+  std::optional<render::WavelengthChoice> choice;
+  if (o.target_delta_e != 0.0) {
+    if (o.wavelengths > 0) throw InputError({"--target-delta-e", 0, "--wavelengths"}, "give either --wavelengths or --target-delta-e");
+    choice = render::choose_wavelength_count(sc, ro, o.target_delta_e);
+    ro.wavelengths = choice->wavelengths;
+  }
   if (o.plan) {
     // The plan alone (a dry run): what the render would skip, and why.
     const render::Plan p = render::make_plan(sc, ro.lambda_min, ro.lambda_max);
@@ -305,6 +312,12 @@ void run(const Options& o) {
   j["counters"] = Json{{"nan", total.nan}, {"inf", total.inf}, {"zero_pdf", total.zero_pdf}};
   j["probes"] = probes_json;
   j["plan"] = (spectral ? spectral->plan : rgb->plan);
+  if (choice) {
+    Json tried = Json::array();
+    for (const auto& [n, de] : choice->tried) tried.push_back(Json{{"wavelengths", n}, {"delta_e2000", de}});
+    j["wavelength_choice"] = Json{{"target_delta_e", choice->target_delta_e}, {"wavelengths", choice->wavelengths},
+                                  {"predicted_delta_e", choice->predicted_delta_e}, {"tried", tried}};
+  }
   timing["write"] = since(t_write);
   timing["total"] = since(t_start);
   j["timing_s"] = timing;
@@ -355,6 +368,8 @@ void register_render(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "EXR output (default spectrad-default.exr, or <scene>.exr); PNGs and the summary go beside it");
   cmd->add_option("--mode", o->mode, "both | spectral | rgb")->capture_default_str();
   cmd->add_option("--model", o->model, "The spectral side: spectral (hero wavelengths) | bands")->capture_default_str();
+  cmd->add_option("--target-delta-e", o->target_delta_e,
+                  "Choose the hero-wavelength count so the wavelength sampling's colour error is at most this (CIEDE2000)");
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
       ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");

@@ -466,3 +466,44 @@ TEST_CASE("plan: each skip gives the full computation's answer and saves work", 
   CHECK(std::abs(ma.mean - mb.mean) < 4.0 * std::hypot(ma.se, mb.se));
   CHECK(ma.se < mb.se);
 }
+
+TEST_CASE("plan: the wavelength count follows the target colour error and the spectra's smoothness", "[render][plan]") {
+  auto scene_with = [](const std::string& emission) {
+    std::string j = R"({"camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 8, "height": 6},
+      "materials": [{"name": "m", "type": "lambert", "albedo": 0.5}],
+      "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+      "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": EMISSION}]})";
+    j.replace(j.find("EMISSION"), 8, emission);
+    return scene::parse_scene(j, "t.json");
+  };
+  RenderOptions o;
+  o.spp = 4;
+  o.density = WavelengthDensity::Visible;
+  const scene::Scene spiky = scene_with(R"({"spectrum": "F11", "illuminance_lx": 100})");
+  const scene::Scene smooth = scene_with(R"({"blackbody_K": 4000, "illuminance_lx": 100})");
+  const WavelengthChoice a = choose_wavelength_count(spiky, o, 0.5), b = choose_wavelength_count(smooth, o, 0.5);
+  INFO("F11: " << a.wavelengths << " (" << a.predicted_delta_e << "), 4000 K: " << b.wavelengths << " (" << b.predicted_delta_e << ")");
+  CHECK(a.predicted_delta_e <= 0.5);
+  CHECK(b.predicted_delta_e <= 0.5);
+  CHECK(a.wavelengths > b.wavelengths);
+  // A tighter target never needs fewer wavelengths.
+  CHECK(choose_wavelength_count(spiky, o, 0.1).wavelengths >= a.wavelengths);
+  // The prediction holds in a render: mean Delta E of the plane (uniformly lit, so every
+  // pixel is the pilot's situation with reflectance 0.5) against its exact colour.
+  o.wavelengths = a.wavelengths;
+  o.model = ColorModel::Spectral;
+  o.bounces = 0;
+  const Image im = render::render(spiky, o);
+  const XYZ exact = emissive_xyz(spiky.lights[0].emission.spectral, observer(ObserverId::Cie1931_2), {TristimulusMethod::Exact});
+  double sum = 0.0;
+  const double scale = im.xyz[0].Y > 0 ? 1.0 : 1.0;
+  (void)scale;
+  // Normalise both to Y = 1 so the comparison is of chromaticity and relative lightness.
+  double Ymean = 0.0;
+  for (const XYZ& c : im.xyz) Ymean += c.Y / static_cast<double>(im.xyz.size());
+  const XYZ w{exact.X / exact.Y, 1.0, exact.Z / exact.Y};
+  for (const XYZ& c : im.xyz) sum += delta_e_2000(to_Lab(XYZ{c.X / Ymean, c.Y / Ymean, c.Z / Ymean}, w), to_Lab(w, w));
+  const double mean = sum / static_cast<double>(im.xyz.size());
+  INFO("rendered mean Delta E " << mean);
+  CHECK(mean < 2.0 * 0.5);
+}

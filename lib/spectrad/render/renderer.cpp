@@ -7,6 +7,8 @@
 #include <thread>
 
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
@@ -291,7 +293,9 @@ class WavelengthModel {
   // The wavelengths of one camera sample and the XYZ weight of each.
   // inv[j]: 1 / (p(lambda_j) N) for hero sampling, the band width for bands [nm].
   // `u0`: the sample's offset in [0, 1) (stratified over a pixel's samples by the caller).
-  void draw(double u0, Rng& rng, brdf::Wavelengths& l, std::vector<Eigen::Vector3d>& w, std::vector<double>& inv) const {
+  // `u_lead` in [0, 1) picks which stratum leads (also from a low-discrepancy sequence).
+  void draw(double u0, double u_lead, Rng& rng, brdf::Wavelengths& l, std::vector<Eigen::Vector3d>& w,
+            std::vector<double>& inv) const {
     const int n = o_.wavelengths;
     l.nm.resize(static_cast<std::size_t>(n));
     w.resize(static_cast<std::size_t>(n));
@@ -308,9 +312,17 @@ class WavelengthModel {
       return;
     }
     const double u = u0;
-    for (int j = 0; j < n; ++j) {
-      double uj = u + static_cast<double>(j) / n;
-      if (uj >= 1.0) uj -= 1.0;
+    // Which stratum leads (index 0, the hero that dispersive interfaces keep) is rotated by
+    // u_lead, so the hero's marginal density is p itself and, over a pixel's samples, the
+    // heroes spread over the strata.
+    const int lead = std::min(n - 1, static_cast<int>(u_lead * n));
+    for (int jj = 0; jj < n; ++jj) {
+      const int j = (jj + lead) % n;
+      // Stratum j of n, at the sample's offset u within it: over a pixel's samples u runs
+      // through a rotated golden-ratio sequence, so each stratum is filled evenly. (Shifting
+      // u by j / n instead would place the points at frac(n u) within the strata, which
+      // clusters the golden-ratio points for n > 1.)
+      const double uj = (static_cast<double>(j) + u) / n;
       double nm, pdf;
       if (cdf_.empty()) {
         nm = sample_vis(uj);
@@ -319,9 +331,9 @@ class WavelengthModel {
         nm = uj < kMix ? sample_table(uj / kMix) : sample_vis((uj - kMix) / (1.0 - kMix));
         pdf = kMix * table_pdf(nm) + (1.0 - kMix) * vis_pdf(nm);
       }
-      l.nm[static_cast<std::size_t>(j)] = nm;
-      w[static_cast<std::size_t>(j)] = cmf(nm) * (constants::kKm / (pdf * n));
-      inv[static_cast<std::size_t>(j)] = 1.0 / (pdf * n);
+      l.nm[static_cast<std::size_t>(jj)] = nm;
+      w[static_cast<std::size_t>(jj)] = cmf(nm) * (constants::kKm / (pdf * n));
+      inv[static_cast<std::size_t>(jj)] = 1.0 / (pdf * n);
     }
   }
 
@@ -524,7 +536,7 @@ Image render(const Scene& s, const RenderOptions& o) {
             // Wavelength offsets stratified over the pixel's samples: a Weyl sequence
             // (k / golden ratio mod 1) with a random per-pixel rotation (Cranley &
             // Patterson 1976), so each sample's offset is uniform and the set is spread.
-            const double rot = lam.uniform();
+            const double rot = lam.uniform(), rot2 = lam.uniform();
             for (int k = 0; k < o.spp; ++k) {
               ++c.samples;
               const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
@@ -534,9 +546,10 @@ Image render(const Scene& s, const RenderOptions& o) {
                 const Values L = integ.radiance(ray, scene::rgb_channels(), path, c);
                 v = Eigen::Vector3d(L[0], L[1], L[2]);
               } else {
-                double u0 = rot + 0.6180339887498949 * k;
+                double u0 = rot + 0.6180339887498949 * k, ul = rot2 + 0.41421356237309503 * k;
                 u0 -= std::floor(u0);
-                wm.draw(u0, lam, l, w, inv);
+                ul -= std::floor(ul);
+                wm.draw(u0, ul, lam, l, w, inv);
                 const Values L = integ.radiance(ray, l, path, c);
                 v.setZero();
                 for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * w[q];
@@ -608,6 +621,70 @@ std::vector<int> object_ids(const Scene& s) {
       if (h) ids[static_cast<std::size_t>(y) * s.camera.width + x] = s.shapes[static_cast<std::size_t>(h->shape)].object;
     }
   return ids;
+}
+
+WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o, double target_delta_e) {
+  check_options(o);
+  if (!(target_delta_e > 0.0)) throw InputError({"--target-delta-e", 0, "target"}, "must be > 0");
+  // The pilot pixel: a white Lambertian reflector lit by every emitter at once (each
+  // normalised to unit luminance), so L(lambda) is the scene's emission mix. Its exact XYZ
+  // comes from a 0.1 nm rule; the estimate is the renderer's wavelength estimator with
+  // spp samples of N hero wavelengths, offsets rotated per trial.
+  const Plan plan = o.use_plan ? make_plan(s, o.lambda_min, o.lambda_max) : Plan{};
+  RenderOptions eff = o;
+  eff.model = ColorModel::Spectral;
+  if (o.use_plan) {
+    eff.lambda_min = plan.lambda_min;
+    eff.lambda_max = plan.lambda_max;
+  }
+  const Observer& obs = observer(s.observer);
+  std::vector<std::pair<const Spectrum*, double>> em;
+  for (const auto& l : s.lights) em.emplace_back(&l.emission.spectral, 0.0);
+  for (const auto& a : s.area_lights) em.emplace_back(&a.radiance.spectral, 0.0);
+  for (auto& [e, k] : em) {
+    double Y = 0.0;
+    for (double x = eff.lambda_min; x <= eff.lambda_max; x += 0.1) Y += std::max(0.0, (*e)(x)) * obs.y(x) * 0.1;
+    k = Y > 0.0 ? 1.0 / Y : 0.0;
+  }
+  auto mix = [&](double nm) {
+    double v = 0.0;
+    for (const auto& [e, k] : em) v += k * std::max(0.0, (*e)(nm));
+    return v;
+  };
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();
+  for (double x = eff.lambda_min + 0.05; x < eff.lambda_max; x += 0.1)
+    truth += mix(x) * Eigen::Vector3d(obs.x(x), obs.y(x), obs.z(x)) * 0.1;
+  const XYZ white{truth[0] / truth[1], 1.0, truth[2] / truth[1]};
+  WavelengthChoice out;
+  out.target_delta_e = target_delta_e;
+  for (int n = 1; n <= 256; n *= 2) {
+    eff.wavelengths = n;
+    const WavelengthModel wm(s, eff);
+    Rng rng(pixel_seed(o.seed, 0, 0, 7));
+    brdf::Wavelengths l;
+    std::vector<Eigen::Vector3d> w;
+    std::vector<double> inv;
+    double sum = 0.0;
+    const int trials = 32;
+    for (int t = 0; t < trials; ++t) {
+      const double rot = rng.uniform(), rot2 = rng.uniform();
+      Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+      for (int k = 0; k < o.spp; ++k) {
+        double u0 = rot + 0.6180339887498949 * k, ul = rot2 + 0.41421356237309503 * k;
+        u0 -= std::floor(u0);
+        ul -= std::floor(ul);
+        wm.draw(u0, ul, rng, l, w, inv);
+        for (std::size_t q = 0; q < l.size(); ++q) acc += mix(l.nm[q]) * w[q] / constants::kKm;
+      }
+      acc /= o.spp;
+      sum += delta_e_2000(to_Lab(XYZ{acc[0] / truth[1], acc[1] / truth[1], acc[2] / truth[1]}, white), to_Lab(white, white));
+    }
+    out.tried.emplace_back(n, sum / trials);
+    out.wavelengths = n;
+    out.predicted_delta_e = sum / trials;
+    if (out.predicted_delta_e <= target_delta_e) break;
+  }
+  return out;
 }
 
 std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vector<double>& nm, const RenderOptions& o) {

@@ -16,7 +16,8 @@
 //             band centre, weighted with K_m times the band's CMF integral. Deterministic
 //             in wavelength.
 //   spectral  hero-wavelength sampling (Wilkie et al. 2014): N wavelengths per camera
-//             sample, stratified in u (u_j = u + j / N mod 1) and mapped through the
+//             sample, stratified in u (u_j = (j + u) / N, u from a rotated golden-ratio
+//             sequence over the pixel's samples) and mapped through the
 //             visible-wavelength density p(lambda) proportional to sech^2(0.0072 (lambda - 538))
 //             (Radziszewski et al. 2009, as pbrt-v4 SampleVisibleWavelengths), normalised
 //             on [lambda_min, lambda_max] in closed form (the tanh antiderivative), so
@@ -125,6 +126,20 @@ std::vector<int> object_ids(const scene::Scene& scene);
 /// per-pixel seeds: the input of a hand calculation (--probe).
 std::vector<double> probe_spectrum(const scene::Scene& scene, int x, int y, const std::vector<double>& nm,
                                    const RenderOptions& options);
+
+/// The hero-wavelength count for a target colour error (--target-delta-e): the smallest
+/// N in 1, 2, 4, ..., 256 whose wavelength-sampling error on a pilot pixel — a white
+/// reflector under the scene's emission mix, spp samples of N wavelengths with the
+/// renderer's own estimator (density, stratification) — has a mean CIEDE2000 (32 trials,
+/// at the pilot's own white) at most the target. Spiky emission (line spectra) needs more
+/// wavelengths than smooth emission. It bounds the wavelength part of the error only: path
+/// noise (light positions, bounces) is the same in every colour model.
+struct WavelengthChoice {
+  int wavelengths = 0;
+  double target_delta_e = 0, predicted_delta_e = 0;
+  std::vector<std::pair<int, double>> tried;  ///< (N, mean Delta E)
+};
+WavelengthChoice choose_wavelength_count(const scene::Scene& scene, const RenderOptions& options, double target_delta_e);
 
 /// The visible-wavelength density and its sampling on [lo, hi] (header comment).
 double visible_wavelength_pdf(double nm, double lo = 360.0, double hi = 830.0);
