@@ -213,6 +213,7 @@ done
 # --- bench ----------------------------------------------------------------------------
 expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and d["render"]["spectral8_over_rgb"]>0 and len(d["outputs"]["plots"])>=6' -- bench --quick -o "$TMP/bench" --json
 [ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
+expect_error "bench unknown case" 2 "known: " -- bench --case ggx_a0.2_t60 -o "$TMP/bench2" --json
 expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 

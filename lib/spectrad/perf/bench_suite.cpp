@@ -127,18 +127,20 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   SuiteResult res;
   // ---- cases ---------------------------------------------------------------------------
   std::vector<AlbedoCase> albedo;
-  const std::vector<double> thetas = o.quick ? std::vector<double>{60.0} : std::vector<double>{0.0, 60.0, 85.0};
-  for (double t : o.quick ? std::vector<double>{60.0} : thetas)
+  // --quick shrinks the default set; cases named explicitly come from the full set.
+  const bool subset = o.quick && o.cases.empty();
+  const std::vector<double> thetas = subset ? std::vector<double>{60.0} : std::vector<double>{0.0, 60.0, 85.0};
+  for (double t : thetas)
     albedo.push_back({"lambert_t" + num(t), brdf::make_lambert(constant_spectrum(0.8)), t, 0.8});
-  for (double n : o.quick ? std::vector<double>{100.0} : std::vector<double>{10.0, 100.0, 1e4})
+  for (double n : subset ? std::vector<double>{100.0} : std::vector<double>{10.0, 100.0, 1e4})
     for (double t : thetas)
       albedo.push_back({"phong_n" + num(n) + "_t" + num(t),
                         brdf::make_phong_normalized(constant_spectrum(0.0), constant_spectrum(1.0), n), t,
                         t == 0.0 ? std::optional<double>(1.0) : std::nullopt});
   for (const auto dist : {brdf::Distribution::GGX, brdf::Distribution::Beckmann}) {
     const char* dn = dist == brdf::Distribution::GGX ? "ggx" : "beckmann";
-    const std::vector<double> alphas = o.quick ? (dist == brdf::Distribution::GGX ? std::vector<double>{0.1, 0.01} : std::vector<double>{})
-                                               : std::vector<double>{0.5, 0.1, 0.01};
+    const std::vector<double> alphas = subset ? (dist == brdf::Distribution::GGX ? std::vector<double>{0.1, 0.01} : std::vector<double>{})
+                                              : std::vector<double>{0.5, 0.1, 0.01};
     for (double a : alphas)
       for (double t : thetas) {
         brdf::MicrofacetParams p;
@@ -148,7 +150,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       }
   }
   std::string merl_path;
-  if (!o.quick && wanted(o.cases, "merl_ggx_a0.2_t60")) {
+  if (!subset && wanted(o.cases, "merl_ggx_a0.2_t60")) {
     brdf::MicrofacetParams p;
     p.alpha_x = p.alpha_y = 0.2;
     merl_path = (std::filesystem::temp_directory_path() / ("spectrad-bench-" + std::to_string(o.seed) + ".binary")).string();
@@ -173,6 +175,22 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       {integrators::Method::QmcSobol, "samples", q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384}},
       {integrators::Method::QmcHalton, "samples", q ? std::vector<double>{} : std::vector<double>{64, 256, 1024, 4096, 16384}},
   };
+  {
+    std::vector<std::string> known_cases{"merl_ggx_a0.2_t60", "xyz_smooth", "xyz_f11"};
+    for (const auto& c : albedo) known_cases.push_back(c.name);
+    std::vector<std::string> known_methods{"cie-sum", "trapezoid", "mc-uniform", "mc-stratified"};
+    for (const auto& m : methods) known_methods.push_back(integrators::to_string(m.m));
+    auto check = [](const std::vector<std::string>& asked, const std::vector<std::string>& known, const char* what) {
+      for (const auto& a : asked)
+        if (std::find(known.begin(), known.end(), a) == known.end()) {
+          std::string list;
+          for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+          throw InputError({std::string("--") + what, 0, a}, "unknown " + std::string(what) + "; known: " + list);
+        }
+    };
+    check(o.cases, known_cases, "case");
+    check(o.methods, known_methods, "method");
+  }
   int total = 0, done = 0;
   for (const auto& c : albedo)
     if (wanted(o.cases, c.name))
