@@ -378,7 +378,7 @@ void register_render(CLI::App& app) {
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)");
   cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)");
-  cmd->add_option("--bounces", o->bounces, "Reflections followed (0 = direct light only; default: the scene's)");
+  cmd->add_option("--bounces", o->bounces, "Indirect bounces (0 = direct light only, one reflection; default: the scene's)");
   cmd->add_option("--seed", o->seed, "Random seed (default: the scene's)");
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--lambda-min", o->lambda_min, "Shortest wavelength [nm]")->capture_default_str();

@@ -10,6 +10,7 @@
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/analytic.h"
 
 using namespace spectrad;
@@ -297,4 +298,29 @@ TEST_CASE("MIS albedo and the closed-form harness check", "[brdf][integrate][che
   const auto r = check_brdf(*make_lambert(c(0.4)));
   CHECK(find(r, "closed_form").passed);
   CHECK(find(r, "closed_form").figure < 1e-12);
+}
+
+TEST_CASE("zero-weight lobes: skipping them leaves eval, pdf and samples unchanged", "[brdf][plan]") {
+  using namespace spectrad::brdf;
+  const Wavelengths l{{450.0, 550.0, 650.0}};
+  const Vec3 wi = Vec3(0.3, -0.2, 0.9).normalized(), wo = Vec3(-0.4, 0.1, 0.8).normalized();
+  const double n = 30.0;
+  const double c = std::max(0.0, Vec3(-wi.x(), -wi.y(), wi.z()).dot(wo));
+  const double inv_pi = 1.0 / 3.14159265358979323846;
+  // k_s = 0: only the diffuse lobe, k_d / pi; k_d = 0: only the normalised Phong lobe.
+  const auto diffuse_only = make_phong_normalized(spectrad::constant_spectrum(0.6), spectrad::constant_spectrum(0.0), n);
+  const auto glossy_only = make_phong_normalized(spectrad::constant_spectrum(0.0), spectrad::constant_spectrum(0.7), n);
+  CHECK(diffuse_only->eval(wi, wo, l)[1] == Approx(0.6 * inv_pi).epsilon(1e-15));
+  CHECK(glossy_only->eval(wi, wo, l)[1] == Approx(0.7 * (n + 2.0) / 2.0 * inv_pi * std::pow(c, n)).epsilon(1e-13));
+  CHECK(diffuse_only->pdf(wi, wo) == Approx(wi.z() * inv_pi).epsilon(1e-15));
+  const auto blinn = make_blinn_phong(spectrad::constant_spectrum(0.5), spectrad::constant_spectrum(0.0), n);
+  CHECK(blinn->eval(wi, wo, l)[2] == Approx(0.5 * inv_pi).epsilon(1e-15));
+  // A tabulated k_s that is zero on part of the range is not skipped.
+  const auto tcs = make_phong_normalized(spectrad::constant_spectrum(0.0), spectrad::resolve_spectrum("TCS09"), n);
+  CHECK(tcs->eval(wi, wo, l)[2] > 0.0);
+  for (int k = 0; k < 64; ++k) {
+    const Sample s = diffuse_only->sample(wo, Vec2((k + 0.5) / 64.0, 0.37), l);
+    REQUIRE(s.valid);
+    CHECK(s.weight[0] == Approx(0.6).epsilon(1e-12));  // f cos / pdf = rho for a cosine sample
+  }
 }

@@ -61,6 +61,11 @@ class LobedBase : public Brdf {
     // pdf() needs no wavelengths): any positive split is unbiased; this one tracks energy.
     const double d = integrate(kd_, 380.0, 780.0), g = integrate(ks_, 380.0, 780.0);
     pd_ = (d + g) > 0.0 ? std::clamp(d / (d + g), 0.0, 1.0) : 0.5;
+    // A lobe whose coefficient is zero everywhere is never evaluated (a zero-weight lobe
+    // adds exactly 0; the plan of docs/performance.md). The check covers 300-900 nm, the
+    // renderer's widest range, so no wavelength a call can use is skipped wrongly.
+    has_d_ = integrate(kd_, 300.0, 900.0) != 0.0 || kd_.domain_min() > 300.0 || kd_.domain_max() < 900.0;
+    has_s_ = integrate(ks_, 300.0, 900.0) != 0.0 || ks_.domain_min() > 300.0 || ks_.domain_max() < 900.0;
   }
   Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
     Sample s;
@@ -84,16 +89,24 @@ class LobedBase : public Brdf {
   }
   double pdf(const Vec3& wi, const Vec3& wo) const override {
     if (wi.z() <= 0.0 || wo.z() <= 0.0) return 0.0;
-    return pd_ * warp::cosine_hemisphere_pdf(wi) + (1.0 - pd_) * glossy_pdf(wi, wo);
+    const double d = pd_ > 0.0 ? pd_ * warp::cosine_hemisphere_pdf(wi) : 0.0;
+    return pd_ < 1.0 ? d + (1.0 - pd_) * glossy_pdf(wi, wo) : d;
   }
   std::vector<double> sample_breaks() const override { return {pd_}; }
 
  protected:
   virtual Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& pdf) const = 0;
   virtual double glossy_pdf(const Vec3& wi, const Vec3& wo) const = 0;
+  /// k_d / pi + k_s * glossy(), leaving out a lobe whose coefficient is identically zero.
+  Values lobes(const Wavelengths& l, double glossy) const {
+    if (!has_s_) return at(kd_, l) * kInvPi;
+    if (!has_d_) return at(ks_, l) * glossy;
+    return at(kd_, l) * kInvPi + at(ks_, l) * glossy;
+  }
   Spectrum kd_, ks_;
   double n_;
   double pd_ = 0.5;  ///< probability of sampling the diffuse lobe
+  bool has_d_ = true, has_s_ = true;
 };
 
 class PhongClassic final : public LobedBase {
@@ -104,7 +117,7 @@ class PhongClassic final : public LobedBase {
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
-    return at(kd_, l) * kInvPi + at(ks_, l) * (std::pow(c, n_) * kInvPi / wi.z());
+    return lobes(l, has_s_ ? std::pow(c, n_) * kInvPi / wi.z() : 0.0);
   }
 
  protected:
@@ -120,7 +133,7 @@ class PhongNormalized final : public LobedBase {
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
-    return at(kd_, l) * kInvPi + at(ks_, l) * ((n_ + 2.0) / (2.0 * kPi) * std::pow(c, n_));
+    return lobes(l, has_s_ ? (n_ + 2.0) / (2.0 * kPi) * std::pow(c, n_) : 0.0);
   }
   std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
     // At normal incidence the lobe integrates to exactly 1: rho = k_d + k_s.
@@ -140,8 +153,9 @@ class BlinnPhong final : public LobedBase {
   unsigned flags() const override { return kReciprocal; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (!has_s_) return lobes(l, 0.0);
     const Vec3 h = (wi + wo).normalized();
-    return at(kd_, l) * kInvPi + at(ks_, l) * ((n_ + 8.0) / (8.0 * kPi) * std::pow(std::max(0.0, h.z()), n_));
+    return lobes(l, (n_ + 8.0) / (8.0 * kPi) * std::pow(std::max(0.0, h.z()), n_));
   }
 
  protected:
