@@ -202,6 +202,8 @@ PYJS=""
 for p in python3 /usr/bin/python3; do if "$p" -c "import jsonschema" 2>/dev/null; then PYJS="$p"; break; fi; done
 if [ -z "$PYJS" ]; then bad "no python3 with jsonschema (make deps installs python3-jsonschema)"; else
   "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" "$ROOT/scenes/default.json" "$ROOT"/scenes/examples/*.json "$TMP/plane.json" && ok || bad "schema rejects a valid scene"
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [], "lights": [{"type": "point", "position": [0,0,1], "intensity": {"spectrum": "A", "lines": [[546.07, 0.5]]}}]}' >"$TMP/s0.json"
+  "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" "$TMP/s0.json" && ok || bad "schema rejects a line emission"
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "materails": [], "shapes": []}' >"$TMP/s1.json"
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}' >"$TMP/s2.json"
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [], "lights": [{"type": "point", "position": [0,0,1], "intensity": {"spectrum": "A", "rgb": [1,1,1]}}]}' >"$TMP/s3.json"

@@ -507,3 +507,92 @@ TEST_CASE("plan: the wavelength count follows the target colour error and the sp
   INFO("rendered mean Delta E " << mean);
   CHECK(mean < 2.0 * 0.5);
 }
+
+TEST_CASE("render: a laser line is integrated exactly at its wavelength", "[render][plan]") {
+  // A point light emitting only a 532 nm line of 0.01 W/sr above a Lambertian plane:
+  // XYZ = K_m cmf(532) rho/pi I cos/r^2 exactly, with no wavelength noise, in the spectral
+  // and bands models; the RGB model gets the same XYZ (a flat reflectance).
+  const char* json = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 16, "height": 12},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"lines": [[532.0, 0.02]]}}]})";
+  const scene::Scene s = scene::parse_scene(json, "laser.json");
+  REQUIRE(s.lights[0].emission.lines.size() == 1);
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  const Eigen::Vector3d K = constants::kKm * Eigen::Vector3d(obs.x(532.0), obs.y(532.0), obs.z(532.0));
+  for (const ColorModel m : {ColorModel::Spectral, ColorModel::Bands, ColorModel::Rgb}) {
+    RenderOptions o = exact_options(m);
+    o.wavelengths = m == ColorModel::Bands ? 10 : 2;
+    o.spp = 3;
+    const Image im = render::render(s, o);
+    int checked = 0;
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 16; ++x)
+        if (const auto L = plane_radiance(s, x, y)) {
+          const XYZ& c = im.xyz[static_cast<std::size_t>(y) * 16 + x];
+          INFO(to_string(m) << " pixel " << x << "," << y);
+          CHECK(c.X == Approx(*L * K[0]).epsilon(1e-9));
+          CHECK(c.Y == Approx(*L * K[1]).epsilon(1e-9));
+          CHECK(c.Z == Approx(*L * K[2]).epsilon(1e-9));
+          ++checked;
+        }
+    CHECK(checked > 100);
+  }
+  // flux_lm normalises the line: 1000 lm over 4 pi sr -> I_v = K_m V(532) I.
+  std::string j2 = json;
+  const std::string from = R"({"lines": [[532.0, 0.02]]})";
+  j2.replace(j2.find(from), from.size(), R"({"lines": [[532.0, 1.0]], "flux_lm": 1000})");
+  const scene::Scene t = scene::parse_scene(j2, "laser2.json");
+  CHECK(constants::kKm * obs.y(532.0) * t.lights[0].emission.lines[0].second * 4.0 * kPi == Approx(1000.0).epsilon(1e-12));
+}
+
+TEST_CASE("render: a line seen through dispersive glass matches a narrow continuum", "[render][statistics]") {
+  // Pixels that see the plane through an N-BK7 sphere pass a dispersive vertex, where a
+  // path with a line slot keeps one slot at random. The line (exact) and a 0.3 nm Gaussian
+  // of the same power (sampled by the scene density) must give the same image within noise.
+  const std::string base = R"({
+    "camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0.4], "width": 24, "height": 18},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}, {"name": "g", "type": "dielectric", "eta": "N-BK7"}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"},
+               {"type": "sphere", "center": [0, 0, 0.5], "radius": 0.45, "material": "g"}],
+    "lights": [{"type": "point", "position": [1.0, -1.5, 2.5], "intensity": EMISSION}]})";
+  auto with = [&](const std::string& e) {
+    std::string j = base;
+    j.replace(j.find("EMISSION"), 8, e);
+    return scene::parse_scene(j, "glassline.json");
+  };
+  {
+    std::ofstream f("gauss.csv");
+    f << "# spectrad-spectra 1\n# quantity: spectral intensity\n# unit: W sr^-1 nm^-1\n"
+         "# source: test Gaussian, 550 nm, sigma 0.3 nm, 1 W sr^-1 in total\nwavelength_nm,g\n";
+    f.precision(17);
+    const double sg = 0.3;
+    for (int i = 0; i <= 12000; ++i) {
+      const double nm = 300.0 + 0.05 * i;
+      f << nm << "," << std::exp(-0.5 * (nm - 550.0) * (nm - 550.0) / (sg * sg)) / (sg * std::sqrt(2.0 * kPi)) << "\n";
+    }
+  }
+  const scene::Scene a = with(R"({"lines": [[550.0, 1.0]]})");
+  const scene::Scene b = with(R"({"spectrum": "gauss.csv", "scale": 1})");
+  std::remove("gauss.csv");
+  RenderOptions o;
+  o.model = ColorModel::Spectral;
+  o.spp = 16;
+  o.bounces = 3;
+  o.wavelengths = 4;
+  const Image ia = render::render(a, o);
+  o.seed = 2;
+  const Image ib = render::render(b, o);
+  std::vector<double> d;
+  double mean_a = 0.0;
+  for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
+    d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
+    mean_a += ia.xyz[i].Y / static_cast<double>(ia.xyz.size());
+  }
+  const MeanSe m = mean_se(d);
+  INFO("line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
+  CHECK(mean_a > 0.0);
+  // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
+  CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-4 * mean_a);
+}

@@ -57,6 +57,11 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
 
   if (p.area_lights == 0 && (!p.environment || p.lambert_environment_closed_form))
     p.notes.push_back("last-vertex continuation rays skipped at non-delta surfaces: nothing emissive is left for them to find");
+  std::size_t lines = 0;
+  for (const auto& l : s.lights) lines += l.emission.lines.size();
+  for (const auto& a : s.area_lights) lines += a.radiance.lines.size();
+  if (lines > 0)
+    p.notes.push_back(std::to_string(lines) + " spectral line(s): evaluated exactly at their wavelengths on every path, not sampled");
   // Wavelength range: where some emission x (x + y + z) is above 1e-10 of its maximum.
   const Observer& obs = observer(s.observer);
   std::vector<const Spectrum*> em;

@@ -16,6 +16,10 @@
 //                     escape from that point carry no environment radiance (MIS weight 0).
 //   last continuation with no area light and no sampled environment, the BRDF ray at the
 //                     last vertex could only find emission that is not there: not traced.
+//   spectral lines    emission lines ({"lines": ...}) are evaluated exactly at their
+//                     wavelengths: one deterministic slot each on every path, weighted
+//                     K_m cmf(lambda), never sampled; through dispersive glass the kept slot is
+//                     chosen uniformly among hero and line slots (unbiased).
 //   wavelength range  lambda_min/max shrink to where some emission spectrum times
 //                     (x-bar + y-bar + z-bar) exceeds 1e-10 of its maximum (a 0.1 nm scan);
 //                     light outside carries < 1e-10 of the peak per nm, a relative bias below

@@ -60,9 +60,23 @@ double power_heuristic(double a, double b) {
 // The per-model view of the scene's parameters.
 struct ModelView {
   bool rgb = false;
-  Values emission(const scene::Param& p, const brdf::Wavelengths& l) const {
+  // `line[q]`: slot q is a spectral line (its value is the line's integrated emission, not
+  // a density); empty: every slot is a continuum wavelength.
+  Values emission(const scene::Param& p, const brdf::Wavelengths& l, const std::vector<char>& line) const {
     if (rgb) return Values(Eigen::Array3d(p.rgb[0], p.rgb[1], p.rgb[2]));
-    return brdf::at(p.spectral, l);
+    if (line.empty()) return brdf::at(p.spectral, l);
+    Values v(static_cast<Eigen::Index>(l.size()));
+    for (std::size_t q = 0; q < l.size(); ++q) {
+      if (!line[q]) {
+        v[static_cast<Eigen::Index>(q)] = p.spectral(l.nm[q]);
+        continue;
+      }
+      double sum = 0.0;
+      for (const auto& [nm, val] : p.lines)
+        if (nm == l.nm[q]) sum += val;
+      v[static_cast<Eigen::Index>(q)] = sum;
+    }
+    return v;
   }
   const brdf::Brdf* material(const scene::Material& m, bool inside) const {
     if (inside) return (rgb ? m.rgb_inside : m.spectral_inside).get();
@@ -82,8 +96,16 @@ class Integrator {
 
   // Radiance along `ray` at the wavelengths `l` (or channels). `terminate_secondary`:
   // multi-wavelength sets follow only l[0] through dispersive interfaces.
-  Values radiance(Ray ray, const brdf::Wavelengths& l, Rng& rng, Counters& c) const {
+  // The last `n_lines` slots of `l_in` are spectral lines (exact, no density).
+  Values radiance(Ray ray, const brdf::Wavelengths& l_in, std::size_t n_lines, Rng& rng, Counters& c) const {
+    brdf::Wavelengths l = l_in;  // reordered when a dispersive interface keeps one slot
     const auto n = static_cast<Eigen::Index>(l.size());
+    std::vector<char> line;
+    if (n_lines > 0) {
+      line.assign(l.size(), 0);
+      for (std::size_t q = l.size() - n_lines; q < l.size(); ++q) line[q] = 1;
+    }
+    std::vector<int> order;  // order[q]: the caller's slot now at q (empty: unpermuted)
     Values L = Values::Zero(n), beta = Values::Ones(n);
     bool prev_delta = true, secondary_terminated = false, prev_env_exact = false;
     double prev_pdf = 0.0;
@@ -97,7 +119,7 @@ class Integrator {
           // After a vertex whose environment light was added in closed form, the escaping
           // BRDF sample carries none of it (it was counted exactly).
           const double w = prev_env_exact ? 0.0 : prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
-          L += beta * view_.emission(light.emission, l) * w;
+          L += beta * view_.emission(light.emission, l, line) * w;
         }
         break;
       }
@@ -110,7 +132,7 @@ class Integrator {
             const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
             w = power_heuristic(prev_pdf, lp);
           }
-          L += beta * view_.emission(al.radiance, l) * w;
+          L += beta * view_.emission(al.radiance, l, line) * w;
         }
       }
       if (shape.material < 0 || depth >= o_.bounces + 1) break;
@@ -136,7 +158,7 @@ class Integrator {
       const unsigned flags = b->flags();
 
       const bool env_exact = plan_.lambert_environment_closed_form && mat.type == "lambert";
-      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c, env_exact);
+      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, line, rng, c, env_exact);
 
       // At the last vertex the continuation ray can only find emission (area lights, the
       // environment by MIS); with neither left to find, the plan does not trace it. Delta
@@ -144,6 +166,26 @@ class Integrator {
       if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
           (!plan_.environment || env_exact))
         break;
+      if (mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated && !line.empty()) {
+        // A dispersive interface refracts each wavelength its own way: if it transmits, the
+        // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
+        // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
+        // the slot uniformly among all (hero, continuum or line) and move it to the front,
+        // where the BRDF takes the refraction's wavelength: keeping it with weight x n is
+        // unbiased for any mix of sampled and exact slots.
+        const auto keep = static_cast<Eigen::Index>(std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n))));
+        if (keep != 0) {
+          if (order.empty()) {
+            order.resize(l.size());
+            for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
+          }
+          std::swap(l.nm[0], l.nm[static_cast<std::size_t>(keep)]);
+          std::swap(beta[0], beta[keep]);
+          std::swap(L[0], L[keep]);
+          std::swap(order[0], order[static_cast<std::size_t>(keep)]);
+          if (!line.empty()) std::swap(line[0], line[static_cast<std::size_t>(keep)]);
+        }
+      }
       const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
       if (!smp.valid) break;
       if (!smp.delta && !(smp.pdf > 0.0)) {
@@ -170,6 +212,11 @@ class Integrator {
         beta /= q;
       }
     }
+    if (!order.empty()) {
+      Values out(n);
+      for (Eigen::Index q = 0; q < n; ++q) out[order[static_cast<std::size_t>(q)]] = L[q];
+      return out;
+    }
     return L;
   }
 
@@ -189,7 +236,7 @@ class Integrator {
   }
 
   Values direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
-                const brdf::Wavelengths& l, Rng& rng, Counters& c, bool env_exact) const {
+                const brdf::Wavelengths& l, const std::vector<char>& line, Rng& rng, Counters& c, bool env_exact) const {
     const auto n = static_cast<Eigen::Index>(l.size());
     Values L = Values::Zero(n);
     for (const auto& light : s_.lights) {
@@ -212,7 +259,7 @@ class Integrator {
           if (env_exact) {
             // Lambert under an unoccluded uniform environment: the hemisphere integral of
             // (rho / pi) cos L_env is rho L_env; rho is the BRDF times pi.
-            L += b.eval(Vec3::UnitZ(), wo_l, l) * kPi * view_.emission(light.emission, l);
+            L += b.eval(Vec3::UnitZ(), wo_l, l) * kPi * view_.emission(light.emission, l, line);
             continue;
           }
           // Uniform sphere sampling, pdf 1 / (4 pi) [1/sr], MIS with the BRDF.
@@ -222,7 +269,7 @@ class Integrator {
           const double lp = 1.0 / (4.0 * kPi);
           const double w = power_heuristic(lp, b.pdf(wl, wo_l));
           if (!visible(p, ng, wi, dist, c)) continue;
-          L += b.eval(wl, wo_l, l) * wl.z() * view_.emission(light.emission, l) * (w / lp);
+          L += b.eval(wl, wo_l, l) * wl.z() * view_.emission(light.emission, l, line) * (w / lp);
           continue;
         }
       }
@@ -230,7 +277,7 @@ class Integrator {
       const Vec3 wl = f.to_local(wi);
       if (wl.z() <= 0.0 || wi.dot(ng) <= 0.0) continue;
       if (!visible(p, ng, wi, dist, c)) continue;
-      L += b.eval(wl, wo_l, l) * (wl.z() * scale) * view_.emission(light.emission, l);
+      L += b.eval(wl, wo_l, l) * (wl.z() * scale) * view_.emission(light.emission, l, line);
     }
     for (const auto& al : s_.area_lights) {
       // One shape of the light, chosen by area, then a direction towards it.
@@ -249,7 +296,7 @@ class Integrator {
       const double lp = sh.area() / al.area * ds.pdf;
       if (!visible(p, ng, ds.wi, ds.dist, c)) continue;
       const double w = (b.flags() & brdf::kDelta) ? 1.0 : power_heuristic(lp, b.pdf(wl, wo_l));
-      L += b.eval(wl, wo_l, l) * view_.emission(al.radiance, l) * (wl.z() * w / lp);
+      L += b.eval(wl, wo_l, l) * view_.emission(al.radiance, l, line) * (wl.z() * w / lp);
     }
     return L;
   }
@@ -502,6 +549,22 @@ Image render(const Scene& s, const RenderOptions& o) {
   eff.lambda_max = plan.lambda_max;
   const Integrator integ(s, o, rgb, plan);
   const WavelengthModel wm(s, eff);
+  // Spectral lines of the emitters inside the range: one exact slot each on every path,
+  // weighted K_m cmf(lambda_line) (their values are integrals over the line).
+  std::vector<double> line_nm;
+  std::vector<Eigen::Vector3d> line_w;
+  if (!rgb) {
+    auto add = [&](const scene::Param& p) {
+      for (const auto& ln : p.lines)
+        if (ln.first >= o.lambda_min && ln.first <= o.lambda_max &&
+            std::find(line_nm.begin(), line_nm.end(), ln.first) == line_nm.end())
+          line_nm.push_back(ln.first);
+    };
+    for (const auto& li : s.lights) add(li.emission);
+    for (const auto& a : s.area_lights) add(a.radiance);
+    const Observer& obs = observer(s.observer);
+    for (double nm : line_nm) line_w.push_back(constants::kKm * Eigen::Vector3d(obs.x(nm), obs.y(nm), obs.z(nm)));
+  }
 
   const int tx = (img.width + o.tile - 1) / o.tile, ty = (img.height + o.tile - 1) / o.tile;
   const int tiles = tx * ty;
@@ -543,14 +606,19 @@ Image render(const Scene& s, const RenderOptions& o) {
               const Ray ray = s.camera.ray(x + j[0], y + j[1]);
               Eigen::Vector3d v;
               if (rgb) {
-                const Values L = integ.radiance(ray, scene::rgb_channels(), path, c);
+                const Values L = integ.radiance(ray, scene::rgb_channels(), 0, path, c);
                 v = Eigen::Vector3d(L[0], L[1], L[2]);
               } else {
                 double u0 = rot + 0.6180339887498949 * k, ul = rot2 + 0.41421356237309503 * k;
                 u0 -= std::floor(u0);
                 ul -= std::floor(ul);
                 wm.draw(u0, ul, lam, l, w, inv);
-                const Values L = integ.radiance(ray, l, path, c);
+                for (std::size_t q = 0; q < line_nm.size(); ++q) {  // spectral lines: exact slots
+                  l.nm.push_back(line_nm[q]);
+                  w.push_back(line_w[q]);
+                  inv.push_back(1.0);
+                }
+                const Values L = integ.radiance(ray, l, line_nm.size(), path, c);
                 v.setZero();
                 for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * w[q];
                 if (nb > 0 && L.allFinite())
@@ -706,7 +774,7 @@ std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vect
     int used = 0;
     for (int k = 0; k < o.spp; ++k) {
       const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
-      const Values L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, path, c);
+      const Values L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, 0, path, c);
       if (!L.allFinite()) continue;
       acc += L[0];
       ++used;

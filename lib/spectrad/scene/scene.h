@@ -39,6 +39,10 @@ struct Param {
   std::string description;                       ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
   /// For RGB inputs upsampled to a spectrum: the round trip's CIEDE2000 (else < 0).
   double upsample_delta_e2000 = -1.0;
+  /// Emission only: spectral lines (wavelength [nm], integrated value in the light's unit
+  /// without the per-nm: W sr^-1, W m^-2 or W m^-2 sr^-1), added to `spectral` (the
+  /// continuum). The spectral renderer evaluates them exactly at their wavelengths.
+  std::vector<std::pair<double, double>> lines;
 };
 
 struct Material {

@@ -299,10 +299,29 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
   Param p;
   std::optional<Eigen::Vector3d> given;
   const bool is_obj = v.is_object();
-  Spectrum s = parameter_spectrum(c, v, path, Role::Emission, given, p.description, p.upsample_delta_e2000, is_obj);
+  // {"lines": [[nm, value], ...]} alone, or with a continuum form beside it.
+  const bool lines_only = is_obj && v.contains("lines") && !v.contains("spectrum") && !v.contains("rgb") &&
+                          !v.contains("blackbody_K") && !v.contains("constant");
+  Spectrum s = lines_only ? constant_spectrum(0.0)
+                          : parameter_spectrum(c, v, path, Role::Emission, given, p.description, p.upsample_delta_e2000, is_obj);
+  if (is_obj && v.contains("lines")) {
+    const json& ls = v.at("lines");
+    const std::string lp = path + ".lines";
+    if (!ls.is_array() || ls.empty()) throw InputError({c.source, 0, lp}, "must be a non-empty array of [nm, value] pairs");
+    for (std::size_t i = 0; i < ls.size(); ++i) {
+      const std::string ip = lp + "[" + std::to_string(i) + "]";
+      if (!ls[i].is_array() || ls[i].size() != 2 || !ls[i][0].is_number() || !ls[i][1].is_number())
+        throw InputError({c.source, 0, ip}, "must be [wavelength_nm, value]");
+      const double nm = ls[i][0].get<double>(), val = ls[i][1].get<double>();
+      if (!(nm >= 300.0 && nm <= 900.0)) throw InputError({c.source, 0, ip}, "wavelength must be in [300, 900] nm");
+      if (!(val >= 0.0) || !std::isfinite(val)) throw InputError({c.source, 0, ip}, "value must be finite and >= 0");
+      p.lines.emplace_back(nm, val);
+    }
+    p.description += (p.description.empty() ? "" : " + ") + std::to_string(ls.size()) + " line(s)";
+  }
   if (is_obj) {
     Obj o(v, path, c.source);
-    for (const char* k : {"spectrum", "rgb", "blackbody_K", "constant", "upsampling"}) o.mark(k);
+    for (const char* k : {"spectrum", "rgb", "blackbody_K", "constant", "upsampling", "lines"}) o.mark(k);
     struct Norm {
       const char* key;
       bool photometric;
@@ -334,7 +353,10 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
       if (!o.has(n.key)) continue;
       ++count;
       const double target = o.positive(n.key);
-      const double total = n.geometric * (n.photometric ? photometric_total(s) : radiometric_total(s, 300.0, 1e6));
+      double line_total = 0.0;
+      for (const auto& [nm, val] : p.lines)
+        line_total += n.photometric ? constants::kKm * observer(ObserverId::Cie1931_2).y(nm) * val : val;
+      const double total = n.geometric * ((lines_only ? 0.0 : (n.photometric ? photometric_total(s) : radiometric_total(s, 300.0, 1e6))) + line_total);
       if (!(total > 0.0)) o.fail("the spectrum has no " + std::string(n.photometric ? "luminous" : "radiant") + " power to scale", n.key);
       factor = target / total;
       p.description += std::string(", ") + n.key + " " + std::to_string(target);
@@ -342,13 +364,17 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
     if (count > 1) o.fail("give at most one of scale and the photometric/radiometric totals");
     o.done();
     s = s.scaled(factor);
+    for (auto& line : p.lines) line.second *= factor;
   }
   // The light's RGB-model colour by exact integration of the piecewise-linear spectrum:
   // the same integral the spectral renderer estimates (the CIE 5 nm summation would differ
   // by up to 1e-3 relative for line spectra such as F11, a quadrature convention, not an
   // RGB-vs-spectral divergence; docs/conventions.md).
   const XYZ xyz = emissive_xyz(s, observer(c.observer), {TristimulusMethod::Exact});
-  p.rgb = rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(xyz.X, xyz.Y, xyz.Z);
+  Eigen::Vector3d X(xyz.X, xyz.Y, xyz.Z);
+  const Observer& ob = observer(c.observer);
+  for (const auto& [nm, val] : p.lines) X += constants::kKm * val * Eigen::Vector3d(ob.x(nm), ob.y(nm), ob.z(nm));
+  p.rgb = rgb_to_native_xyz_matrix(c.space).inverse() * X;
   p.spectral = s;
   return p;
 }
@@ -485,7 +511,7 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
     if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
     brdf::BrdfPtr spectral = type == "merl" ? brdf::make_merl(file) : brdf::read_brdf_table(file);
     b = rgb ? make_rgb_projected(spectral, c.space, c.observer) : spectral;
-    if (!rgb) m.params.emplace_back("file", Param{constant_spectrum(0.0), Eigen::Vector3d::Zero(), file, -1.0});
+    if (!rgb) m.params.emplace_back("file", Param{constant_spectrum(0.0), Eigen::Vector3d::Zero(), file, -1.0, {}});
   } else {
     o.fail("unknown material type '" + type +
                "' (lambert, oren-nayar, phong-classic, phong-normalized, blinn-phong, ward, ggx, beckmann, conductor, "
