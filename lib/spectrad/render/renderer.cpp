@@ -98,12 +98,15 @@ class Integrator {
   // multi-wavelength sets follow only l[0] through dispersive interfaces.
   // The last `n_lines` slots of `l_in` are spectral lines (exact, no density).
   Values radiance(Ray ray, const brdf::Wavelengths& l_in, std::size_t n_lines, Rng& rng, Counters& c) const {
-    brdf::Wavelengths l = l_in;  // reordered when a dispersive interface keeps one slot
-    const auto n = static_cast<Eigen::Index>(l.size());
+    // The path's wavelengths; copied (and reordered) only when a dispersive interface keeps
+    // one slot, so ordinary paths allocate nothing here.
+    brdf::Wavelengths reordered;
+    const brdf::Wavelengths* lw = &l_in;
+    const auto n = static_cast<Eigen::Index>(l_in.size());
     std::vector<char> line;
     if (n_lines > 0) {
-      line.assign(l.size(), 0);
-      for (std::size_t q = l.size() - n_lines; q < l.size(); ++q) line[q] = 1;
+      line.assign(l_in.size(), 0);
+      for (std::size_t q = l_in.size() - n_lines; q < l_in.size(); ++q) line[q] = 1;
     }
     std::vector<int> order;  // order[q]: the caller's slot now at q (empty: unpermuted)
     Values L = Values::Zero(n), beta = Values::Ones(n);
@@ -119,7 +122,7 @@ class Integrator {
           // After a vertex whose environment light was added in closed form, the escaping
           // BRDF sample carries none of it (it was counted exactly).
           const double w = prev_env_exact ? 0.0 : prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
-          L += beta * view_.emission(light.emission, l, line) * w;
+          L += beta * view_.emission(light.emission, *lw, line) * w;
         }
         break;
       }
@@ -132,7 +135,7 @@ class Integrator {
             const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
             w = power_heuristic(prev_pdf, lp);
           }
-          L += beta * view_.emission(al.radiance, l, line) * w;
+          L += beta * view_.emission(al.radiance, *lw, line) * w;
         }
       }
       if (shape.material < 0 || depth >= o_.bounces + 1) break;
@@ -158,7 +161,7 @@ class Integrator {
       const unsigned flags = b->flags();
 
       const bool env_exact = plan_.lambert_environment_closed_form && mat.type == "lambert";
-      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, line, rng, c, env_exact);
+      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, *lw, line, rng, c, env_exact);
 
       // At the last vertex the continuation ray can only find emission (area lights, the
       // environment by MIS); with neither left to find, the plan does not trace it. Delta
@@ -175,18 +178,22 @@ class Integrator {
         // unbiased for any mix of sampled and exact slots.
         const auto keep = static_cast<Eigen::Index>(std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n))));
         if (keep != 0) {
+          if (lw == &l_in) {
+            reordered = l_in;
+            lw = &reordered;
+          }
           if (order.empty()) {
-            order.resize(l.size());
+            order.resize(reordered.size());
             for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
           }
-          std::swap(l.nm[0], l.nm[static_cast<std::size_t>(keep)]);
+          std::swap(reordered.nm[0], reordered.nm[static_cast<std::size_t>(keep)]);
           std::swap(beta[0], beta[keep]);
           std::swap(L[0], L[keep]);
           std::swap(order[0], order[static_cast<std::size_t>(keep)]);
           if (!line.empty()) std::swap(line[0], line[static_cast<std::size_t>(keep)]);
         }
       }
-      const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
+      const brdf::Sample smp = b->sample(wo_l, rng.uv(), *lw);
       if (!smp.valid) break;
       if (!smp.delta && !(smp.pdf > 0.0)) {
         ++c.zero_pdf;
