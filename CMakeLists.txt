@@ -5,6 +5,7 @@ option(SPECTRAD_BUILD_APPS "Build the spectrad command-line tool" ON)
 option(SPECTRAD_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SPECTRAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 option(SPECTRAD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(SPECTRAD_NATIVE "Compile for this machine's instruction set (-march=native): wider SIMD, not portable" OFF)
 set(SPECTRAD_COLORD_DIR "/usr/share/colord" CACHE PATH
     "Folder of Debian's colord-data CGATS tables (cmf/, illuminant/, ref/), embedded at build time")
 
@@ -30,6 +31,9 @@ target_compile_options(spectrad_warnings INTERFACE
 # FMA only where the code writes it (pbrt builds with the same flag): results do
 # not change with the compiler's contraction choices.
 add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+if(SPECTRAD_NATIVE)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
+endif()
 
 # ---- dependencies (Debian packages; `make deps` installs them) ---------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

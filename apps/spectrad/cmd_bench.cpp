@@ -33,16 +33,21 @@ struct Options {
 
 using Clock = std::chrono::steady_clock;
 
-// The core's peak for the instruction set this build targets: 2 vector pipes, `width`
-// doubles per vector, x2 with fused multiply-add; 2 vector loads per cycle (AMD Zen and
-// Intel since Haswell). The clock is read from /proc/cpuinfo here, in the application.
+// The core's peak for the instruction set this build targets, by the model of this
+// project's machine (AMD EPYC, Zen 4; AMD's Software Optimization Guide for family 19h):
+// four floating-point pipes (two multiply/FMA, two add) on a 256-bit datapath (512-bit
+// operations are split in two) and three loads per cycle (two when they are 512-bit). So per cycle 4 x w vector-lane
+// flops (two multiplies and two adds, or two FMAs of 2 flops) and 3 x w loads, with w the
+// build's vector width in doubles capped at 4. The clock comes from /proc/cpuinfo, read
+// here in the application.
 struct Machine {
   double hz = 0;
   int width = 1;
   bool fma = false;
   std::string isa;
-  double flops_per_cycle() const { return 2.0 * width * (fma ? 2.0 : 1.0); }
-  double loads_per_cycle() const { return 2.0 * width; }
+  int lanes() const { return std::min(width, 4); }
+  double flops_per_cycle() const { return 4.0 * lanes(); }
+  double loads_per_cycle() const { return width >= 8 ? 16.0 : 3.0 * lanes(); }  // two 512-bit loads per cycle
 };
 
 Machine machine() {
@@ -94,10 +99,11 @@ Json kernels(const Machine& mc) {
     std::vector<double> v(g.size());
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1.0 + 0.001 * static_cast<double>(i);
     const double per_s = per_second([&] { g_sink = g_sink + W.apply(v).Y; });
-    // 3N multiplies + 3N adds; 4N loads (3N weights, N values).
+    // 3N multiplies + 3N adds; 6N loads (3N weights, the N values once per row: three
+    // contiguous dot products).
     const double n = static_cast<double>(g.size());
-    const double cycles = std::max(6.0 * n / mc.flops_per_cycle(), 4.0 * n / mc.loads_per_cycle());
-    Json k{{"name", "spectrum_to_xyz_" + std::to_string(g.size())}, {"per_s", per_s}, {"flops", 6.0 * n}, {"loads", 4.0 * n}};
+    const double cycles = std::max(6.0 * n / mc.flops_per_cycle(), 6.0 * n / mc.loads_per_cycle());
+    Json k{{"name", "spectrum_to_xyz_" + std::to_string(g.size())}, {"per_s", per_s}, {"flops", 6.0 * n}, {"loads", 6.0 * n}};
     if (mc.hz > 0) {
       k["bound_per_s"] = mc.hz / cycles;
       k["fraction_of_bound"] = per_s / (mc.hz / cycles);
@@ -245,7 +251,8 @@ void run(const Options& o) {
     cases.push_back(Json{{"case", c.name}, {"reference", c.reference}, {"reference_error", c.reference_error}, {"source", c.reference_source}});
   j["cases"] = cases;
   j["kernels"] = kernels(mc);
-  j["machine"] = Json{{"clock_hz", mc.hz}, {"isa", mc.isa}, {"flops_per_cycle", mc.flops_per_cycle()}, {"loads_per_cycle", mc.loads_per_cycle()}};
+  j["machine"] = Json{{"clock_hz", mc.hz}, {"isa", mc.isa}, {"flops_per_cycle", mc.flops_per_cycle()}, {"loads_per_cycle", mc.loads_per_cycle()},
+                      {"model", "AMD Zen 4: 2 mul/FMA + 2 add pipes, 256-bit datapath, 3 loads per cycle (2 x 512-bit)"}};
   if (!o.no_render && o.cases.empty()) j["render"] = render_bench(o.quick);
 
   // Targets of issue 6 that the rows answer.

@@ -48,9 +48,8 @@ TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const
 
 XYZ TristimulusWeights::apply(std::span<const double> v) const {
   if (v.size() != size()) throw std::invalid_argument("TristimulusWeights::apply: size mismatch");
-  const Eigen::Map<const Eigen::VectorXd> s(v.data(), static_cast<Eigen::Index>(v.size()));
-  const Eigen::Vector3d r = W_ * s;
-  return {r[0], r[1], r[2]};
+  const Eigen::Map<const Eigen::RowVectorXd> s(v.data(), static_cast<Eigen::Index>(v.size()));
+  return {W_.row(0).dot(s), W_.row(1).dot(s), W_.row(2).dot(s)};
 }
 
 }  // namespace spectrad

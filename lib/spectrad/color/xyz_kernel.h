@@ -5,7 +5,9 @@
 // CIE 15:2004 eq. 7.1 or an exact piecewise-linear integral are linear in the spectrum's
 // values: XYZ = W s with a 3 x N weight matrix W computed once per set (the CMFs times the
 // quadrature weights, times an illuminant and the normalisation k for reflectances). The
-// product is 6N flops (N fused multiply-adds per row) and 4N loads; Eigen vectorises it.
+// product is 6N flops (N multiply-adds per row); W is stored row-major so that each row is
+// one contiguous dot product with the values, which vectorises at any SIMD width (a 3 x N
+// column-major product packs 3 doubles per column and wastes 8-wide vectors).
 #include <span>
 
 #include <Eigen/Core>
@@ -28,10 +30,10 @@ class TristimulusWeights {
   /// XYZ of the values on the grid (values.size() == size(); std::invalid_argument otherwise).
   XYZ apply(std::span<const double> values) const;
   std::size_t size() const { return static_cast<std::size_t>(W_.cols()); }
-  const Eigen::Matrix<double, 3, Eigen::Dynamic>& matrix() const { return W_; }
+  const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>& matrix() const { return W_; }
 
  private:
-  Eigen::Matrix<double, 3, Eigen::Dynamic> W_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> W_;
 };
 
 }  // namespace spectrad
