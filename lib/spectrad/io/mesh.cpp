@@ -124,7 +124,9 @@ double decode(const char* b, const std::string& t) {
   return v;
 }
 
-Mesh read_ply(const std::string& path) {
+}  // namespace
+
+Mesh read_ply(const std::string& path, bool require_faces) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, ""}, "cannot open file");
   std::string line;
@@ -178,7 +180,7 @@ Mesh read_ply(const std::string& path) {
   Mesh m;
   bool have_vertex = false, have_face = false;
   for (const Element& e : elements) {
-    if (have_vertex && have_face) break;  // later elements are ignored
+    if (have_vertex && (have_face || !require_faces)) break;  // later elements are ignored
     int ix[6] = {-1, -1, -1, -1, -1, -1};
     int fi = -1;
     static const char* names[6] = {"x", "y", "z", "nx", "ny", "nz"};
@@ -250,11 +252,9 @@ Mesh read_ply(const std::string& path) {
     have_face = have_face || is_face;
   }
   if (!have_vertex) throw InputError({path, 0, "element vertex"}, "no vertex element");
-  if (m.triangles.empty()) throw InputError({path, 0, "element face"}, "no faces");
+  if (require_faces && m.triangles.empty()) throw InputError({path, 0, "element face"}, "no faces");
   return m;
 }
-
-}  // namespace
 
 Mesh read_mesh(const std::string& path) {
   const std::string ext = lower_extension(path);

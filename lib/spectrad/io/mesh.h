@@ -27,4 +27,9 @@ struct Mesh {
 /// field for malformed input: bad numbers, out-of-range indices, non-finite coordinates.
 Mesh read_mesh(const std::string& path);
 
+/// A PLY file's vertices (positions, and normals when the vertex element has nx ny nz) and,
+/// when present, faces; `require_faces` false accepts a vertex-only file (point sets, the
+/// per-vertex shading job).
+Mesh read_ply(const std::string& path, bool require_faces = true);
+
 }  // namespace spectrad::io

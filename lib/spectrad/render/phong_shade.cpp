@@ -16,6 +16,7 @@
 #include "spectrad/error.h"
 #include "spectrad/render/diverge.h"
 #include "spectrad/io/atomic_file.h"
+#include "spectrad/io/mesh.h"
 #include "spectrad/io/numeric_csv.h"
 #include "spectrad/io/text.h"
 #include "spectrad/spectrum/cgats.h"
@@ -139,91 +140,14 @@ SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& 
 
 namespace {
 
+// PLY through the shared reader (io/mesh.h): the vertex element must carry normals.
 std::vector<Vertex> read_ply(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, ""}, "cannot open file");
-  std::string line;
-  int lineno = 0;
-  std::getline(in, line);
-  ++lineno;
-  if (text::trim(line) != "ply") throw InputError({path, 1, "magic"}, "not a PLY file");
-  bool binary = false;
-  long count = -1;
-  std::vector<std::pair<std::string, std::string>> props;  // (type, name) of the vertex element
-  bool in_vertex = false;
-  while (std::getline(in, line)) {
-    ++lineno;
-    const std::string t = text::trim(line);
-    std::istringstream ss(t);
-    std::string w;
-    ss >> w;
-    if (w == "format") {
-      std::string f;
-      ss >> f;
-      if (f == "binary_little_endian") binary = true;
-      else if (f != "ascii") throw InputError({path, lineno, "format"}, "only ascii and binary_little_endian PLY are supported");
-    } else if (w == "element") {
-      std::string name;
-      ss >> name;
-      in_vertex = name == "vertex";
-      if (in_vertex) {
-        ss >> count;
-        if (count < 0 || count > 50'000'000) throw InputError({path, lineno, "element vertex"}, "vertex count must be in [0, 5e7]");
-      }
-    } else if (w == "property" && in_vertex) {
-      std::string type, name;
-      ss >> type >> name;
-      if (type == "list") throw InputError({path, lineno, "property"}, "list properties in the vertex element are not supported");
-      props.emplace_back(type, name);
-    } else if (w == "end_header") {
-      break;
-    }
-  }
-  if (count < 0) throw InputError({path, lineno, "element vertex"}, "no vertex element");
-  int ix[6] = {-1, -1, -1, -1, -1, -1};
-  const char* names[6] = {"x", "y", "z", "nx", "ny", "nz"};
-  for (std::size_t j = 0; j < props.size(); ++j)
-    for (int k = 0; k < 6; ++k)
-      if (props[j].second == names[k]) ix[k] = static_cast<int>(j);
-  for (int k = 0; k < 6; ++k)
-    if (ix[k] < 0) throw InputError({path, 0, names[k]}, "vertex property missing (need x y z nx ny nz)");
-  auto size_of = [&](const std::string& t) -> int {
-    if (t == "float" || t == "float32" || t == "int" || t == "int32" || t == "uint" || t == "uint32") return 4;
-    if (t == "double" || t == "float64") return 8;
-    if (t == "uchar" || t == "uint8" || t == "char" || t == "int8") return 1;
-    if (t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
-    throw InputError({path, 0, t}, "unknown PLY property type");
-  };
+  const io::Mesh m = io::read_ply(path, false);
+  if (m.normals.size() != m.positions.size())
+    throw InputError({path, 0, "nx"}, "vertex property missing (need x y z nx ny nz)");
   std::vector<Vertex> v;
-  v.reserve(static_cast<std::size_t>(count));
-  for (long i = 0; i < count; ++i) {
-    std::vector<double> vals(props.size());
-    if (binary) {
-      for (std::size_t j = 0; j < props.size(); ++j) {
-        const std::string& t = props[j].first;
-        char buf[8];
-        const int s = size_of(t);
-        if (!in.read(buf, s)) throw InputError({path, 0, "vertex " + std::to_string(i)}, "file ends inside the vertex data");
-        if (t == "float" || t == "float32") { float f; std::memcpy(&f, buf, 4); vals[j] = f; }
-        else if (t == "double" || t == "float64") { double d; std::memcpy(&d, buf, 8); vals[j] = d; }
-        else vals[j] = 0.0;  // other properties are skipped
-      }
-    } else {
-      if (!std::getline(in, line)) throw InputError({path, lineno, "vertex " + std::to_string(i)}, "file ends before all vertices");
-      ++lineno;
-      std::istringstream ss(line);
-      for (std::size_t j = 0; j < props.size(); ++j) {
-        std::string tok;
-        ss >> tok;
-        auto x = parse_finite_double(tok);
-        if (!x) throw InputError({path, lineno, props[j].second}, "'" + tok + "' is not a finite number");
-        vals[j] = *x;
-      }
-    }
-    for (int k : {ix[0], ix[1], ix[2], ix[3], ix[4], ix[5]})
-      if (!std::isfinite(vals[k])) throw InputError({path, binary ? 0 : lineno, props[k].second}, "not finite (vertex " + std::to_string(i) + ")");
-    v.push_back({Vec3(vals[ix[0]], vals[ix[1]], vals[ix[2]]), Vec3(vals[ix[3]], vals[ix[4]], vals[ix[5]])});
-  }
+  v.reserve(m.positions.size());
+  for (std::size_t i = 0; i < m.positions.size(); ++i) v.push_back({m.positions[i], m.normals[i]});
   return v;
 }
 
