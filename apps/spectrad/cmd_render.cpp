@@ -62,7 +62,6 @@ class Progress {
     std::cerr << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
               << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (100 * done / std::max(total, 1)) << "% "
               << fmt(now, 3) << " s" << (done == total ? "\n" : "") << std::flush;
-    shown_ = true;
   }
 
  private:
@@ -70,7 +69,6 @@ class Progress {
   bool quiet_;
   Clock::time_point t0_;
   double last_ = -1.0;
-  bool shown_ = false;
 };
 
 void run(const Options& o) {

@@ -23,8 +23,8 @@ TEST_CASE("bench: the graded reference quadrature reproduces closed forms", "[pe
   // about the normal, (n + 2)/(2 pi) * 2 pi / (n + 2) = 1); a cosine power about an
   // off-normal axis fully above the horizon integrates to 2 pi / (n + 1).
   double err = 0.0;
-  CHECK(reference_albedo([](double, double) { return 0.8 / kPi * 1.0; }, 1.0, &err) * 1.0 ==
-        Approx(0.8 * 2.0).epsilon(1e-13));  // integrand f alone (no cos): 0.8/pi * 2 pi
+  // A constant 0.8/pi over the hemisphere (no cosine) integrates to 0.8/pi * 2 pi.
+  CHECK(reference_albedo([](double, double) { return 0.8 / kPi; }, 1.0, &err) == Approx(0.8 * 2.0).epsilon(1e-13));
   for (double n : {10.0, 1e4}) {
     const auto f = brdf::make_phong_normalized(constant_spectrum(0.0), constant_spectrum(1.0), n);
     const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);

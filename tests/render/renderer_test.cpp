@@ -496,8 +496,6 @@ TEST_CASE("plan: the wavelength count follows the target colour error and the sp
   const Image im = render::render(spiky, o);
   const XYZ exact = emissive_xyz(spiky.lights[0].emission.spectral, observer(ObserverId::Cie1931_2), {TristimulusMethod::Exact});
   double sum = 0.0;
-  const double scale = im.xyz[0].Y > 0 ? 1.0 : 1.0;
-  (void)scale;
   // Normalise both to Y = 1 so the comparison is of chromaticity and relative lightness.
   double Ymean = 0.0;
   for (const XYZ& c : im.xyz) Ymean += c.Y / static_cast<double>(im.xyz.size());

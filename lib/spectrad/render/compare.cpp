@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/tristimulus.h"
@@ -54,7 +55,12 @@ XYZ scene_white(const scene::Scene& s, const Image& spectral, const std::vector<
     }
     if (source) *source = "99th percentile of the spectral image's Y (emitters excluded)";
   }
-  if (!(w.Y > 0.0)) return XYZ{0.9505 * Y, Y, 1.089 * Y};
+  if (!(w.Y > 0.0)) {
+    // A reference white without luminance (e.g. pure UV or IR): fall back to the D65 of the
+    // interchange space (Rec. 709's 0.3127, 0.3290).
+    const XYZ d = interchange_white();
+    return XYZ{d.X / d.Y * Y, Y, d.Z / d.Y * Y};
+  }
   return XYZ{w.X / w.Y * Y, Y, w.Z / w.Y * Y};
 }
 

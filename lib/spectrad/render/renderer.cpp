@@ -29,6 +29,21 @@ constexpr double kPi = warp::kPi;
 // Shape of the visible-wavelength density (Radziszewski et al. 2009; pbrt-v4).
 constexpr double kVisA = 0.0072, kVisC = 538.0;
 
+// p(lambda) = a / (tanh(a (hi - c)) - tanh(a (lo - c))) sech^2(a (lambda - c)) on [lo, hi]
+// [1/nm] and its inverse CDF, with the range's constants computed once.
+struct VisibleDensity {
+  double lo, hi, ta, tb, norm;
+  VisibleDensity(double lo_nm, double hi_nm)
+      : lo(lo_nm), hi(hi_nm), ta(std::tanh(kVisA * (lo_nm - kVisC))), tb(std::tanh(kVisA * (hi_nm - kVisC))),
+        norm(kVisA / (tb - ta)) {}
+  double pdf(double nm) const {
+    if (nm < lo || nm > hi) return 0.0;
+    const double t = std::tanh(kVisA * (nm - kVisC));
+    return norm * (1.0 - t * t);  // sech^2 = 1 - tanh^2
+  }
+  double sample(double u) const { return std::clamp(kVisC + std::atanh(ta + u * (tb - ta)) / kVisA, lo, hi); }
+};
+
 // SplitMix64 (Steele, Lea & Flood 2014): the per-pixel generator and the seed hash.
 struct Rng {
   std::uint64_t s;
@@ -317,10 +332,7 @@ class Integrator {
 // Wavelength sets and their XYZ weights per model.
 class WavelengthModel {
  public:
-  WavelengthModel(const Scene& s, const RenderOptions& o) : o_(o), obs_(observer(s.observer)) {
-    vis_a_ = std::tanh(kVisA * (o.lambda_min - kVisC));
-    vis_b_ = std::tanh(kVisA * (o.lambda_max - kVisC));
-    vis_norm_ = kVisA / (vis_b_ - vis_a_);
+  WavelengthModel(const Scene& s, const RenderOptions& o) : o_(o), obs_(observer(s.observer)), vis_(o.lambda_min, o.lambda_max) {
     // The CMFs on a uniform 1 nm lattice: their tables are piecewise linear at 5 nm, so
     // interpolating this lattice linearly reproduces them exactly (the 5 nm knots are on it)
     // without a binary search per wavelength.
@@ -379,11 +391,11 @@ class WavelengthModel {
       const double uj = (static_cast<double>(j) + u) / n;
       double nm, pdf;
       if (cdf_.empty()) {
-        nm = sample_vis(uj);
-        pdf = vis_pdf(nm);
+        nm = vis_.sample(uj);
+        pdf = vis_.pdf(nm);
       } else {
-        nm = uj < kMix ? sample_table(uj / kMix) : sample_vis((uj - kMix) / (1.0 - kMix));
-        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * vis_pdf(nm);
+        nm = uj < kMix ? sample_table(uj / kMix) : vis_.sample((uj - kMix) / (1.0 - kMix));
+        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * vis_.pdf(nm);
       }
       l.nm[static_cast<std::size_t>(jj)] = nm;
       w[static_cast<std::size_t>(jj)] = cmf(nm) * (constants::kKm / (pdf * n));
@@ -393,23 +405,12 @@ class WavelengthModel {
 
  private:
   static constexpr double kMix = 0.8;
-  // The visible density and its inverse CDF with the range's constants precomputed (the
-  // same formulas as visible_wavelength_pdf / sample_visible_wavelength).
-  double vis_pdf(double nm) const {
-    if (nm < o_.lambda_min || nm > o_.lambda_max) return 0.0;
-    const double t = std::tanh(kVisA * (nm - kVisC));
-    return vis_norm_ * (1.0 - t * t);  // sech^2 = 1 - tanh^2
-  }
-  double sample_vis(double u) const {
-    return std::clamp(kVisC + std::atanh(vis_a_ + u * (vis_b_ - vis_a_)) / kVisA, o_.lambda_min, o_.lambda_max);
-  }
   Eigen::Vector3d cmf(double nm) const {
     const double x = std::clamp(nm, 300.0, 900.0) - 300.0;
     const auto i = std::min(static_cast<std::size_t>(x), cmf_.size() - 2);
     const double f = x - static_cast<double>(i);
     return (1.0 - f) * cmf_[i] + f * cmf_[i + 1];
   }
-  double vis_a_ = 0, vis_b_ = 0, vis_norm_ = 0;
   std::vector<Eigen::Vector3d> cmf_;
   void build_scene_density(const Scene& s) {
     std::vector<const Spectrum*> em;
@@ -463,6 +464,7 @@ class WavelengthModel {
   }
   const RenderOptions& o_;
   const Observer& obs_;
+  VisibleDensity vis_;
   std::vector<double> cdf_, pdf_;
   double step_ = 1.0;
   std::vector<double> band_nm_;
@@ -515,18 +517,9 @@ Counters& Counters::operator+=(const Counters& o) {
   return *this;
 }
 
-double visible_wavelength_pdf(double nm, double lo, double hi) {
-  if (nm < lo || nm > hi) return 0.0;
-  const double norm = (std::tanh(kVisA * (hi - kVisC)) - std::tanh(kVisA * (lo - kVisC))) / kVisA;
-  const double c = std::cosh(kVisA * (nm - kVisC));
-  return 1.0 / (c * c * norm);
-}
+double visible_wavelength_pdf(double nm, double lo, double hi) { return VisibleDensity(lo, hi).pdf(nm); }
 
-double sample_visible_wavelength(double u, double lo, double hi) {
-  const double a = std::tanh(kVisA * (lo - kVisC)), b = std::tanh(kVisA * (hi - kVisC));
-  const double nm = kVisC + std::atanh(a + u * (b - a)) / kVisA;
-  return std::clamp(nm, lo, hi);
-}
+double sample_visible_wavelength(double u, double lo, double hi) { return VisibleDensity(lo, hi).sample(u); }
 
 Image render(const Scene& s, const RenderOptions& o) {
   check_options(o);

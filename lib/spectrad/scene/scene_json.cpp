@@ -224,10 +224,9 @@ Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& 
       if (!(mx > 0.0)) o.fail("must not be black", "rgb");
       const Spectrum refl = upsample_rgb(rgb / mx, m, o.at("rgb"));
       const Spectrum d65 = resolve_spectrum("D65");
-      const Eigen::Vector3d unit = rgb_to_native_xyz_matrix(c.space).inverse() *
-                                   Eigen::Vector3d(emissive_xyz(d65, observer(c.observer)).X,
-                                                   emissive_xyz(d65, observer(c.observer)).Y,
-                                                   emissive_xyz(d65, observer(c.observer)).Z);
+      const XYZ d65_xyz = emissive_xyz(d65, observer(c.observer));
+      const Eigen::Vector3d unit =
+          rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(d65_xyz.X, d65_xyz.Y, d65_xyz.Z);
       const double k = mx / unit[1];  // RGB model of D65 is (Y, Y, Y) in a D65-white space
       s = Spectrum::analytic([refl, d65, k](double nm) { return k * refl(nm) * d65(nm); }, 300.0, 830.0,
                              Extrapolation::Zero, {"rgb emission", "spectral radiance", "", "upsampled"});
@@ -281,9 +280,6 @@ Param metal_param(const Context& c, const std::string& name, const std::string& 
   p.description = name + (k_part ? " k (Rakic 1998)" : " n (Rakic 1998)");
   return p;
 }
-
-/// A spectrum with constant value per RGB channel, for the RGB model's pseudo-wavelengths 0, 1, 2.
-Spectrum channels(const Eigen::Vector3d& rgb) { return channel_spectrum(rgb); }
 
 // ---- emission --------------------------------------------------------------------------
 
@@ -389,7 +385,7 @@ brdf::FresnelSpec fresnel_of(const Context& c, Obj& o, const std::string& key, M
   brdf::FresnelSpec out;
   auto add = [&](const std::string& n, const Param& p) {
     if (!rgb) m.params.emplace_back(n, p);
-    return rgb ? channels(p.rgb) : p.spectral;
+    return rgb ? channel_spectrum(p.rgb) : p.spectral;
   };
   if (type == "none") {
     out = brdf::FresnelSpec::none();
@@ -428,7 +424,7 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
       p = reflectance_param(c, o.raw(key), o.at(key));
     }
     if (!rgb) m.params.emplace_back(key, p);
-    return rgb ? channels(p.rgb) : p.spectral;
+    return rgb ? channel_spectrum(p.rgb) : p.spectral;
   };
   auto alpha_pair = [&]() -> std::pair<double, double> {
     if (o.has("alpha")) {
@@ -465,7 +461,7 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
       // Shorthand: GGX with a conductor's Fresnel from "metal" or "eta" + "k".
       auto add = [&](const std::string& n, const Param& q) {
         if (!rgb) m.params.emplace_back(n, q);
-        return rgb ? channels(q.rgb) : q.spectral;
+        return rgb ? channel_spectrum(q.rgb) : q.spectral;
       };
       if (o.has("metal")) {
         const std::string name = o.str("metal");
