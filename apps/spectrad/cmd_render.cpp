@@ -165,22 +165,19 @@ void run(const Options& o) {
     }
   } restore{old_int, old_term};
 
+  // One render per colour model, each with its progress bar.
+  auto render_model = [&](render::ColorModel m, int bins, const std::string& label) {
+    render::RenderOptions mo = ro;
+    mo.model = m;
+    mo.spectral_bins = bins;
+    Progress bar(label, o.quiet);
+    mo.progress = [&bar](int d, int t) { bar(d, t); };
+    return render::render(sc, mo);
+  };
   std::optional<render::Image> spectral, rgb;
-  if (o.mode != "rgb") {
-    render::RenderOptions so = ro;
-    so.model = spectral_model;
-    so.spectral_bins = o.spectral_channels;
-    Progress bar(std::string(render::to_string(spectral_model)) + " ", o.quiet);
-    so.progress = [&bar](int d, int t) { bar(d, t); };
-    spectral = render::render(sc, so);
-  }
-  if (o.mode != "spectral") {
-    render::RenderOptions rr = ro;
-    rr.model = render::ColorModel::Rgb;
-    Progress bar("rgb      ", o.quiet);
-    rr.progress = [&bar](int d, int t) { bar(d, t); };
-    rgb = render::render(sc, rr);
-  }
+  if (o.mode != "rgb")
+    spectral = render_model(spectral_model, o.spectral_channels, std::string(render::to_string(spectral_model)) + " ");
+  if (o.mode != "spectral") rgb = render_model(render::ColorModel::Rgb, 0, "rgb      ");
 
   const auto t_cmp = Clock::now();
   const std::vector<int> ids = render::object_ids(sc);
