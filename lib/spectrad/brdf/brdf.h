@@ -23,14 +23,21 @@ namespace spectrad::brdf {
 
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
+/// The most wavelengths one call evaluates at. Values keep their storage inline (a
+/// dynamic size with fixed maximum capacity), so evaluating a BRDF or a spectrum per path
+/// vertex allocates nothing on the heap (issue 6); every entry point that builds a
+/// Wavelengths set from input checks its size with check_size().
+inline constexpr int kMaxWavelengths = 1024;
 /// Values per wavelength of a Wavelengths set.
-using Values = Eigen::ArrayXd;
+using Values = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxWavelengths, 1>;
 
 /// The wavelengths [nm] a call evaluates at.
 struct Wavelengths {
   std::vector<double> nm;
   std::size_t size() const { return nm.size(); }
   static Wavelengths single(double nm) { return {{nm}}; }
+  /// Throws std::invalid_argument naming `what` unless 1 <= size() <= kMaxWavelengths.
+  void check_size(const char* what) const;
 };
 
 /// Evaluates a spectrum at every wavelength of the set.

@@ -204,7 +204,14 @@ class Mirror final : public Brdf {
 
 }  // namespace
 
+void Wavelengths::check_size(const char* what) const {
+  if (nm.empty() || nm.size() > static_cast<std::size_t>(kMaxWavelengths))
+    throw std::invalid_argument(std::string(what) + ": " + std::to_string(nm.size()) + " wavelengths; 1 to " +
+                                std::to_string(kMaxWavelengths) + " are supported");
+}
+
 Values at(const Spectrum& s, const Wavelengths& l) {
+  l.check_size("brdf::at");
   Values v(l.size());
   for (std::size_t i = 0; i < l.size(); ++i) v[static_cast<Eigen::Index>(i)] = s(l.nm[i]);
   return v;

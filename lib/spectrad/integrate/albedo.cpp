@@ -229,6 +229,7 @@ const char* to_string(Method m) {
 }
 
 Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::Wavelengths& l, const Options& o) {
+  l.check_size("directional_albedo");
   if (o.samples < 2 || o.samples > 100'000'000) throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in [2, 1e8]");
   if (o.gauss_n < 2 || o.gauss_n > 64) throw InputError({"--gauss-n", 0, std::to_string(o.gauss_n)}, "must be in [2, 64]");
   const Vec3 wo = wo_in.normalized();
@@ -337,6 +338,7 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
 }
 
 Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, const Options& o) {
+  l.check_size("hemispherical_albedo");
   auto outer = [&](int n, Values& err_sum, long& evals) {
     const auto& r = numeric::gauss_legendre(n);
     constexpr int kPhi = 8;
@@ -365,6 +367,7 @@ Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, c
 }
 
 Values reflected_directional(const brdf::Brdf& f, const Vec3& wi, const Vec3& wo, const Values& E, const brdf::Wavelengths& l) {
+  l.check_size("reflected_directional");
   const Vec3 a = wi.normalized();
   if (a.z() <= 0.0) return Values::Zero(l.size());
   return f.eval(a, wo.normalized(), l) * E * a.z();

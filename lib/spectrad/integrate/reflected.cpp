@@ -28,6 +28,7 @@ ReflectMethod parse_reflect_method(std::string_view n) {
 
 Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo_in, const brdf::Wavelengths& l,
                             const ReflectOptions& o) {
+  l.check_size("reflected_radiance");
   const Vec3 wo = wo_in.normalized();
   const std::size_t k = l.size();
   Estimate e;
@@ -129,6 +130,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
 
 Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<Light>& lights, const Vec3& wo,
                             const brdf::Wavelengths& l, const ReflectOptions& o) {
+  l.check_size("reflected_radiance");
   Estimate total;
   total.value = total.error = Values::Zero(l.size());
   total.variance = Values::Zero(l.size());

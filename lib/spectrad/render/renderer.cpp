@@ -22,6 +22,9 @@ using scene::Ray;
 using scene::Scene;
 using scene::Vec3;
 using Values = brdf::Values;
+// Per-slot flags and permutations of a path's wavelengths, stored inline like Values.
+using LineMask = Eigen::Array<char, Eigen::Dynamic, 1, Eigen::ColMajor, brdf::kMaxWavelengths, 1>;
+using SlotOrder = Eigen::Array<int, Eigen::Dynamic, 1, Eigen::ColMajor, brdf::kMaxWavelengths, 1>;
 
 namespace {
 
@@ -77,12 +80,12 @@ struct ModelView {
   bool rgb = false;
   // `line[q]`: slot q is a spectral line (its value is the line's integrated emission, not
   // a density); empty: every slot is a continuum wavelength.
-  Values emission(const scene::Param& p, const brdf::Wavelengths& l, const std::vector<char>& line) const {
+  Values emission(const scene::Param& p, const brdf::Wavelengths& l, const LineMask& line) const {
     if (rgb) return Values(Eigen::Array3d(p.rgb[0], p.rgb[1], p.rgb[2]));
-    if (line.empty()) return brdf::at(p.spectral, l);
+    if (line.size() == 0) return brdf::at(p.spectral, l);
     Values v(static_cast<Eigen::Index>(l.size()));
     for (std::size_t q = 0; q < l.size(); ++q) {
-      if (!line[q]) {
+      if (!line[static_cast<Eigen::Index>(q)]) {
         v[static_cast<Eigen::Index>(q)] = p.spectral(l.nm[q]);
         continue;
       }
@@ -118,12 +121,12 @@ class Integrator {
     brdf::Wavelengths reordered;
     const brdf::Wavelengths* lw = &l_in;
     const auto n = static_cast<Eigen::Index>(l_in.size());
-    std::vector<char> line;
+    LineMask line;
     if (n_lines > 0) {
-      line.assign(l_in.size(), 0);
-      for (std::size_t q = l_in.size() - n_lines; q < l_in.size(); ++q) line[q] = 1;
+      line = LineMask::Zero(n);
+      line.tail(static_cast<Eigen::Index>(n_lines)) = 1;
     }
-    std::vector<int> order;  // order[q]: the caller's slot now at q (empty: unpermuted)
+    SlotOrder order;  // order[q]: the caller's slot now at q (empty: unpermuted)
     Values L = Values::Zero(n), beta = Values::Ones(n);
     bool prev_delta = true, secondary_terminated = false, prev_env_exact = false;
     double prev_pdf = 0.0;
@@ -184,7 +187,7 @@ class Integrator {
       if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
           (!plan_.environment || env_exact))
         break;
-      if (mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated && !line.empty()) {
+      if (mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated && line.size() > 0) {
         // A dispersive interface refracts each wavelength its own way: if it transmits, the
         // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
         // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
@@ -197,15 +200,12 @@ class Integrator {
             reordered = l_in;
             lw = &reordered;
           }
-          if (order.empty()) {
-            order.resize(reordered.size());
-            for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
-          }
+          if (order.size() == 0) order = SlotOrder::LinSpaced(n, 0, static_cast<int>(n - 1));
           std::swap(reordered.nm[0], reordered.nm[static_cast<std::size_t>(keep)]);
           std::swap(beta[0], beta[keep]);
           std::swap(L[0], L[keep]);
-          std::swap(order[0], order[static_cast<std::size_t>(keep)]);
-          if (!line.empty()) std::swap(line[0], line[static_cast<std::size_t>(keep)]);
+          std::swap(order[0], order[keep]);
+          std::swap(line[0], line[keep]);
         }
       }
       const brdf::Sample smp = b->sample(wo_l, rng.uv(), *lw);
@@ -234,9 +234,9 @@ class Integrator {
         beta /= q;
       }
     }
-    if (!order.empty()) {
+    if (order.size() > 0) {
       Values out(n);
-      for (Eigen::Index q = 0; q < n; ++q) out[order[static_cast<std::size_t>(q)]] = L[q];
+      for (Eigen::Index q = 0; q < n; ++q) out[order[q]] = L[q];
       return out;
     }
     return L;
@@ -258,7 +258,7 @@ class Integrator {
   }
 
   Values direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
-                const brdf::Wavelengths& l, const std::vector<char>& line, Rng& rng, Counters& c, bool env_exact) const {
+                const brdf::Wavelengths& l, const LineMask& line, Rng& rng, Counters& c, bool env_exact) const {
     const auto n = static_cast<Eigen::Index>(l.size());
     Values L = Values::Zero(n);
     for (const auto& light : s_.lights) {
@@ -394,8 +394,8 @@ class WavelengthModel {
         nm = vis_.sample(uj);
         pdf = vis_.pdf(nm);
       } else {
-        nm = uj < kMix ? sample_table(uj / kMix) : vis_.sample((uj - kMix) / (1.0 - kMix));
-        pdf = kMix * table_pdf(nm) + (1.0 - kMix) * vis_.pdf(nm);
+        nm = sample_table(uj);
+        pdf = table_pdf(nm);
       }
       l.nm[static_cast<std::size_t>(jj)] = nm;
       w[static_cast<std::size_t>(jj)] = cmf(nm) * (constants::kKm / (pdf * n));
@@ -440,11 +440,19 @@ class WavelengthModel {
     double total = 0.0;
     for (double v : dens) total += v;
     if (!(total > 0.0) || !std::isfinite(total)) return;  // no usable emission: the visible density alone
+    // One piecewise-constant table holds both parts of the mixture: kMix of the emission
+    // table plus (1 - kMix) of the visible density's mass in each bin (exact, from its CDF).
+    // Sampling and pdf are then a table lookup each, with no transcendental per wavelength,
+    // and the stratified u maps monotonically onto the whole range.
     cdf_.assign(static_cast<std::size_t>(nb) + 1, 0.0);
     pdf_.resize(static_cast<std::size_t>(nb));
+    const double vis_norm = 1.0 / (vis_.tb - vis_.ta);
     for (int b = 0; b < nb; ++b) {
-      pdf_[static_cast<std::size_t>(b)] = dens[static_cast<std::size_t>(b)] / (total * step_);
-      cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + dens[static_cast<std::size_t>(b)] / total;
+      const double x0 = o_.lambda_min + b * step_, x1 = b + 1 == nb ? o_.lambda_max : x0 + step_;
+      const double vis_mass = (std::tanh(kVisA * (x1 - kVisC)) - std::tanh(kVisA * (x0 - kVisC))) * vis_norm;
+      const double mass = kMix * dens[static_cast<std::size_t>(b)] / total + (1.0 - kMix) * vis_mass;
+      pdf_[static_cast<std::size_t>(b)] = mass / step_;
+      cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + mass;
     }
     cdf_.back() = 1.0;
   }
@@ -565,6 +573,10 @@ Image render(const Scene& s, const RenderOptions& o) {
     const Observer& obs = observer(s.observer);
     for (double nm : line_nm) line_w.push_back(constants::kKm * Eigen::Vector3d(obs.x(nm), obs.y(nm), obs.z(nm)));
   }
+  if (o.wavelengths + static_cast<int>(line_nm.size()) > brdf::kMaxWavelengths)
+    throw InputError({"render options", 0, "wavelengths"},
+                     std::to_string(o.wavelengths) + " sampled wavelengths + " + std::to_string(line_nm.size()) +
+                         " emission lines exceed the " + std::to_string(brdf::kMaxWavelengths) + " a path carries");
 
   const int tx = (img.width + o.tile - 1) / o.tile, ty = (img.height + o.tile - 1) / o.tile;
   const int tiles = tx * ty;
