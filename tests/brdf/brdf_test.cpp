@@ -324,3 +324,22 @@ TEST_CASE("zero-weight lobes: skipping them leaves eval, pdf and samples unchang
     CHECK(s.weight[0] == Approx(0.6).epsilon(1e-12));  // f cos / pdf = rho for a cosine sample
   }
 }
+
+TEST_CASE("wavelength sets: 1 to kMaxWavelengths evaluate, more are refused before any storage is touched", "[brdf]") {
+  // Values keep their storage inline (no allocation per path vertex); a set beyond their
+  // capacity must be an error, not an overflow.
+  const auto f = make_lambert(c(0.8));
+  Wavelengths full;
+  for (int j = 0; j < kMaxWavelengths; ++j) full.nm.push_back(380.0 + 0.4 * j);
+  I::Options o;
+  o.method = I::Method::Gauss;
+  const auto e = I::directional_albedo(*f, dir(30.0), full, o);
+  REQUIRE(e.value.size() == kMaxWavelengths);
+  CHECK(e.value.minCoeff() == Approx(0.8).epsilon(1e-12));
+  CHECK(e.value.maxCoeff() == Approx(0.8).epsilon(1e-12));
+  Wavelengths over = full;
+  over.nm.push_back(800.0);
+  CHECK_THROWS_AS(I::directional_albedo(*f, dir(30.0), over, o), std::invalid_argument);
+  CHECK_THROWS_AS(at(Spectrum(), over), std::invalid_argument);
+  CHECK_THROWS_AS(at(Spectrum(), Wavelengths{}), std::invalid_argument);
+}

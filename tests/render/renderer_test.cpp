@@ -594,3 +594,20 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
   // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
   CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-4 * mean_a);
 }
+
+TEST_CASE("render: sampled wavelengths plus emission lines beyond a path's capacity are an input error", "[render]") {
+  std::string lines;
+  for (int k = 0; k < 40; ++k) lines += (k ? ", [" : "[") + std::to_string(400 + 5 * k) + ", 0.001]";
+  const std::string json = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 4, "height": 3},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+    "lights": [{"type": "point", "position": [0, 0, 1.5], "intensity": {"lines": [)" + lines + "]}}]}";
+  const scene::Scene s = scene::parse_scene(json, "many-lines.json");
+  REQUIRE(s.lights[0].emission.lines.size() == 40);
+  RenderOptions o = exact_options(ColorModel::Spectral);
+  o.wavelengths = 1000;
+  CHECK_THROWS_AS(render::render(s, o), InputError);
+  o.wavelengths = 984;  // 984 + 40 = 1024: exactly the capacity
+  CHECK_NOTHROW(render::render(s, o));
+}
