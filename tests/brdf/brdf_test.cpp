@@ -343,3 +343,33 @@ TEST_CASE("wavelength sets: 1 to kMaxWavelengths evaluate, more are refused befo
   CHECK_THROWS_AS(at(Spectrum(), over), std::invalid_argument);
   CHECK_THROWS_AS(at(Spectrum(), Wavelengths{}), std::invalid_argument);
 }
+
+TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weighted by F(cos theta_o)", "[brdf][microfacet]") {
+  const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10));
+  const Wavelengths l{{450.0, 550.0, 650.0}};
+  for (const Distribution d : {Distribution::GGX, Distribution::Beckmann}) {
+    MicrofacetParams p;
+    p.distribution = d;
+    p.alpha_x = p.alpha_y = 0.0;
+    p.fresnel = FresnelSpec::conductor(n, k);
+    const auto f = make_microfacet(p);
+    CHECK((f->flags() & kDelta) != 0);
+    for (double t : {0.0, 40.0, 80.0, 89.999}) {
+      const Vec3 wo = dir(t);
+      const Sample s = f->sample(wo, Vec2(0.3, 0.7), l);
+      REQUIRE(s.valid);
+      CHECK(s.delta);
+      CHECK((s.wi - Vec3(-wo.x(), -wo.y(), wo.z())).norm() < 1e-15);
+      for (std::size_t q = 0; q < l.size(); ++q) {
+        // At normal incidence the closed form ((n-1)^2 + k^2) / ((n+1)^2 + k^2) (Born & Wolf
+        // 14.2); at oblique angles the optics module's conductor Fresnel (tests/optics).
+        const double nn = n(l.nm[q]), kk = k(l.nm[q]);
+        const double R = t == 0.0 ? ((nn - 1) * (nn - 1) + kk * kk) / ((nn + 1) * (nn + 1) + kk * kk)
+                                  : fresnel_conductor(wo.z(), 1.0, {nn, kk}).R;
+        CHECK(s.weight[static_cast<Eigen::Index>(q)] == Approx(R).epsilon(1e-12));
+      }
+      CHECK(f->eval(s.wi, wo, l).maxCoeff() == 0.0);
+    }
+    CHECK_FALSE(f->sample(dir(30.0).cwiseProduct(Vec3(1, 1, -1)), Vec2(0.5, 0.5), l).valid);
+  }
+}

@@ -55,7 +55,9 @@ TEST_CASE("scene JSON: a minimal scene parses with its defaults", "[scene]") {
 
 TEST_CASE("scene JSON: errors name the JSON path of the bad field", "[scene][errors]") {
   CHECK(error_of(with(R"("albedo": 0.5)", R"("albedo": -0.5)")).find("materials[0].albedo") != std::string::npos);
-  CHECK(error_of(with(R"("type": "lambert", "albedo": 0.5)", R"("type": "ggx", "alpha": 0)"))
+  CHECK(error_of(with(R"("type": "lambert", "albedo": 0.5)", R"("type": "ggx", "alpha": -0.1)"))
+            .find("materials[0].alpha: must be >= 0") != std::string::npos);
+  CHECK(error_of(with(R"("type": "lambert", "albedo": 0.5)", R"("type": "ward", "rho_s": 0.5, "alpha": 0)"))
             .find("materials[0].alpha: must be > 0") != std::string::npos);
   CHECK(error_of(with(R"("material": "white")", R"("material": "black")")).find("shapes[0].material") != std::string::npos);
   CHECK(error_of(with(R"("normal": [0, 0, 1])", R"("normal": [0, 0, 0])")).find("shapes[0].normal") != std::string::npos);

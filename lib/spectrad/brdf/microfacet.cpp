@@ -11,7 +11,7 @@
 namespace spectrad::brdf {
 namespace {
 constexpr double kPi = warp::kPi;
-constexpr double kMinAlpha = 1e-4;
+constexpr double kMinAlpha = 1e-7;
 
 double tan2(const Vec3& w) {
   const double c2 = w.z() * w.z();
@@ -186,7 +186,40 @@ Sample Microfacet::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) c
   return s;
 }
 
-BrdfPtr make_microfacet(MicrofacetParams p) { return std::make_shared<Microfacet>(std::move(p)); }
+namespace {
+// The alpha -> 0 limit of a microfacet reflector: D becomes a Dirac delta at h = n and
+// G -> 1, so the BRDF is a specular reflection with the microfacet's Fresnel factor,
+// F(cos theta_o) (Walter et al. 2007, sec. 5; pbrt-v4's "effectively smooth" case).
+class SmoothReflector final : public Brdf {
+ public:
+  SmoothReflector(std::string name, FresnelSpec f) : name_(std::move(name)), f_(std::move(f)) {}
+  std::string name() const override { return name_; }
+  unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving; }
+  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Zero(l.size()); }
+  double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
+  Sample sample(const Vec3& wo, const Vec2&, const Wavelengths& l) const override {
+    Sample s;
+    if (!(wo.z() > 0.0)) return s;
+    s.valid = s.delta = true;
+    s.wi = Vec3(-wo.x(), -wo.y(), wo.z());
+    s.weight = f_.eval(wo.z(), l);
+    return s;
+  }
+  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
+    return wo.z() > 0.0 ? f_.eval(wo.z(), l) : Values::Zero(l.size());
+  }
+
+ private:
+  std::string name_;
+  FresnelSpec f_;
+};
+}  // namespace
+
+BrdfPtr make_microfacet(MicrofacetParams p) {
+  if (p.alpha_x == 0.0 && p.alpha_y == 0.0)
+    return std::make_shared<SmoothReflector>(p.distribution == Distribution::GGX ? "ggx" : "beckmann", std::move(p.fresnel));
+  return std::make_shared<Microfacet>(std::move(p));
+}
 
 namespace {
 class SmoothDielectric final : public Brdf {

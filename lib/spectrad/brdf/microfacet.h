@@ -4,8 +4,9 @@
 //   f(wi, wo) = D(h) F(wo . h) G2(wi, wo) / (4 cos(theta_i) cos(theta_o)),  h = (wi + wo) / |wi + wo|
 //
 // D: GGX / Trowbridge-Reitz or Beckmann, anisotropic with roughness alpha_x, alpha_y
-// (alpha clamped to >= 1e-4, below which the lobe is narrower than double precision can
-// sample: pbrt's fix for the alpha -> 0 NaN).
+// (alpha clamped to >= 1e-7, below which the lobe is narrower than double precision can
+// sample: pbrt's fix for the alpha -> 0 NaN). make_microfacet with alpha_x = alpha_y = 0
+// returns the limit itself: a specular (delta) reflection weighted by F(cos theta_o).
 // Smith masking: G1 = 1 / (1 + Lambda); G2 separable G1(wi) G1(wo) or height-correlated
 // 1 / (1 + Lambda(wi) + Lambda(wo)) (Heitz 2014, eqs. 43 and 99).
 //   GGX:      Lambda = (-1 + sqrt(1 + alpha^2 tan^2 theta)) / 2

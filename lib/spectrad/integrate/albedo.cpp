@@ -85,9 +85,11 @@ Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths
 
 // h-adaptive cubature over (mu, phi) in [0,1] x [0, 2 pi).
 Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o, Values& err, long& evals) {
+  // Cells live in a growing list: their sums are heap arrays (Values' inline capacity of
+  // kMaxWavelengths would make each cell 16 KB to move).
   struct Cell {
     double m0, m1, p0, p1;
-    Values g8, g4;
+    Eigen::ArrayXd g8, g4;
     double e;
   };
   const auto& r8 = numeric::gauss_legendre(8);
@@ -116,8 +118,9 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
   // directions inside its lobes; the cells holding them are split down to 1/1024 of the
   // domain so that no narrow lobe can fall between the nodes of the initial rules.
   auto split = [&](std::size_t i) {
-    const Cell c = cells[i];
-    cells.erase(cells.begin() + static_cast<long>(i));
+    const Cell c = std::move(cells[i]);
+    cells[i] = std::move(cells.back());  // order is irrelevant: O(1) removal
+    cells.pop_back();
     const double mm = 0.5 * (c.m0 + c.m1), pm = 0.5 * (c.p0 + c.p1);
     cells.push_back(make(c.m0, mm, c.p0, pm));
     cells.push_back(make(mm, c.m1, c.p0, pm));

@@ -67,6 +67,11 @@ class Obj {
     if (!(d > 0.0)) fail("must be > 0", key);
     return d;
   }
+  double non_negative(const std::string& key) {
+    const double d = num(key);
+    if (!(d >= 0.0)) fail("must be >= 0", key);
+    return d;
+  }
   int integer(const std::string& key, int def, int lo, int hi) {
     const double d = num(key, def);
     if (d != std::floor(d) || d < lo || d > hi)
@@ -426,12 +431,14 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
     if (!rgb) m.params.emplace_back(key, p);
     return rgb ? channel_spectrum(p.rgb) : p.spectral;
   };
-  auto alpha_pair = [&]() -> std::pair<double, double> {
+  // Microfacet roughness may be 0 (the specular limit, brdf/microfacet.h); Ward's may not.
+  auto alpha_pair = [&](bool zero_ok) -> std::pair<double, double> {
+    auto get = [&](const char* k) { return zero_ok ? o.non_negative(k) : o.positive(k); };
     if (o.has("alpha")) {
-      const double a = o.positive("alpha");
+      const double a = get("alpha");
       return {a, a};
     }
-    return {o.positive("alpha_x"), o.positive("alpha_y")};
+    return {get("alpha_x"), get("alpha_y")};
   };
   brdf::BrdfPtr b;
   if (type == "lambert") {
@@ -446,12 +453,12 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
                                      : brdf::make_blinn_phong(kd, ks, n);
   } else if (type == "ward") {
     const Spectrum d = refl("rho_d", 0.0), s = refl("rho_s", 0.0);
-    const auto [ax, ay] = alpha_pair();
+    const auto [ax, ay] = alpha_pair(false);
     b = brdf::make_ward(d, s, ax, ay);
   } else if (type == "ggx" || type == "beckmann" || type == "conductor") {
     brdf::MicrofacetParams p;
     p.distribution = type == "beckmann" ? brdf::Distribution::Beckmann : brdf::Distribution::GGX;
-    const auto [ax, ay] = alpha_pair();
+    const auto [ax, ay] = alpha_pair(true);
     p.alpha_x = ax;
     p.alpha_y = ay;
     const std::string mask = o.str("masking", "height-correlated");
