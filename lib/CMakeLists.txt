@@ -94,6 +94,7 @@ add_library(spectrad
   spectrad/io/png.cpp
   spectrad/color/xyz_kernel.cpp
   spectrad/perf/bench_suite.cpp
+  spectrad/stress/stress.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -35,7 +35,8 @@ add_executable(spectrad_tests
   scene/geometry_test.cpp
   scene/scene_test.cpp
   render/renderer_test.cpp
-  perf/bench_suite_test.cpp)
+  perf/bench_suite_test.cpp
+  stress/stress_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spectrad_tests PRIVATE

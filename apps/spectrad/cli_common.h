@@ -48,5 +48,6 @@ void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
 void register_render(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_stress(CLI::App& app);
 
 }  // namespace spectrad::cli

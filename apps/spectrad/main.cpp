@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   spectrad::cli::register_shade(app);
   spectrad::cli::register_render(app);
   spectrad::cli::register_bench(app);
+  spectrad::cli::register_stress(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -31,6 +31,15 @@ inline constexpr int kMaxWavelengths = 1024;
 /// Values per wavelength of a Wavelengths set.
 using Values = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxWavelengths, 1>;
 
+/// Directions within this cosine of the horizon count as on it: every model returns f = 0,
+/// pdf = 0 and no sample there. The set has measure zero (no integral changes), and below
+/// it the models' 1/cos factors (microfacet 1/(4 cos_i cos_o), the lecture's Phong, Ward's
+/// 1/sqrt(cos_i cos_o), tan^2 = sin^2/cos^2) overflow to Inf and 0 Inf = NaN
+/// (`spectrad stress` found this at the denormal cosine 4.9e-324).
+inline constexpr double kHorizonCos = 1e-150;
+/// True for a direction at or below the horizon (also for a NaN direction).
+inline bool below_horizon(const Eigen::Vector3d& w) { return !(w.z() > kHorizonCos); }
+
 /// The wavelengths [nm] a call evaluates at.
 struct Wavelengths {
   std::vector<double> nm;

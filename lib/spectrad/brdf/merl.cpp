@@ -36,7 +36,7 @@ class Merl final : public Brdf {
   unsigned flags() const override { return kNone; }  // measured: nothing holds by construction
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     Values v = Values::Zero(l.size());
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return v;
+    if (below_horizon(wi) || below_horizon(wo)) return v;
     const auto a = half_diff_angles(wi, wo);
     const std::size_t idx = merl_index(a[0], a[2], a[3]);
     for (std::size_t i = 0; i < l.size(); ++i) {
@@ -127,7 +127,7 @@ void write_merl(const Brdf& model, const std::string& path) {
         Vec3 wi, wo;
         merl_cell_directions(i, j, k, wi, wo);
         const std::size_t idx = static_cast<std::size_t>(k) + kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i));
-        if (wi.z() <= 0.0 || wo.z() <= 0.0) {
+        if (below_horizon(wi) || below_horizon(wo)) {
           for (auto& c : rgb) c[idx] = -1.0;  // below the horizon: not measurable
           continue;
         }

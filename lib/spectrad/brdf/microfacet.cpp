@@ -121,12 +121,15 @@ double Microfacet::G2(const Vec3& wi, const Vec3& wo) const {
 }
 
 Values Microfacet::eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const {
-  if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+  if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
   const Vec3 hs = wi + wo;
   if (hs.squaredNorm() == 0.0) return Values::Zero(l.size());
   const Vec3 h = hs.normalized();
   const double common = D(h) * G2(wi, wo) / (4.0 * wi.z() * wo.z());
-  return p_.fresnel.eval(wo.dot(h), l) * common;
+  // wi . h = wo . h exactly, but not in rounding: near grazing, opposite directions make
+  // one of them cancel badly. Their mean is symmetric, so f stays reciprocal to the last
+  // bit (spectrad stress found f(wi, wo) != f(wo, wi) by 1e-9 at cos 1e-12).
+  return p_.fresnel.eval(0.5 * (wo.dot(h) + wi.dot(h)), l) * common;
 }
 
 Vec3 Microfacet::sample_normal(const Vec3& wo, const Vec2& u) const {
@@ -161,7 +164,7 @@ Vec3 Microfacet::sample_normal(const Vec3& wo, const Vec2& u) const {
 }
 
 double Microfacet::pdf(const Vec3& wi, const Vec3& wo) const {
-  if (wi.z() <= 0.0 || wo.z() <= 0.0) return 0.0;
+  if (below_horizon(wi) || below_horizon(wo)) return 0.0;
   const Vec3 hs = wi + wo;
   if (hs.squaredNorm() == 0.0) return 0.0;
   const Vec3 h = hs.normalized();
@@ -173,12 +176,12 @@ double Microfacet::pdf(const Vec3& wi, const Vec3& wo) const {
 
 Sample Microfacet::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
   Sample s;
-  if (wo.z() <= 0.0) return s;
+  if (below_horizon(wo)) return s;
   const Vec3 h = sample_normal(wo, u);
   const double d = wo.dot(h);
   if (d <= 0.0) return s;
   s.wi = 2.0 * d * h - wo;
-  if (s.wi.z() <= 0.0) return s;
+  if (below_horizon(s.wi)) return s;
   s.pdf = pdf(s.wi, wo);
   if (!(s.pdf > 0.0) || !std::isfinite(s.pdf)) return s;
   s.weight = eval(s.wi, wo, l) * s.wi.z() / s.pdf;
@@ -199,14 +202,14 @@ class SmoothReflector final : public Brdf {
   double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
   Sample sample(const Vec3& wo, const Vec2&, const Wavelengths& l) const override {
     Sample s;
-    if (!(wo.z() > 0.0)) return s;
+    if (below_horizon(wo)) return s;
     s.valid = s.delta = true;
     s.wi = Vec3(-wo.x(), -wo.y(), wo.z());
     s.weight = f_.eval(wo.z(), l);
     return s;
   }
   std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return wo.z() > 0.0 ? f_.eval(wo.z(), l) : Values::Zero(l.size());
+    return !below_horizon(wo) ? f_.eval(wo.z(), l) : Values::Zero(l.size());
   }
 
  private:
@@ -234,7 +237,7 @@ class SmoothDielectric final : public Brdf {
     // carries F / P or (1 - F) / (1 - P) per wavelength. The transmitted direction uses
     // the first wavelength's index (a hero wavelength; dispersion is per wavelength).
     Sample s;
-    if (wo.z() <= 0.0) return s;
+    if (below_horizon(wo)) return s;
     const Values F = f_.eval(wo.z(), l);
     const double P = std::clamp(F.mean(), 1e-6, 1.0);
     s.valid = s.delta = true;

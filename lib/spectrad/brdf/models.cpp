@@ -39,11 +39,11 @@ class Lambert final : public Brdf {
   std::string name() const override { return "lambert"; }
   unsigned flags() const override { return kReciprocal | kEnergyConserving; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     return at(rho_, l) * kInvPi;
   }
   std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return wo.z() > 0.0 ? at(rho_, l) : Values::Zero(l.size());
+    return !below_horizon(wo) ? at(rho_, l) : Values::Zero(l.size());
   }
 
  private:
@@ -69,7 +69,7 @@ class LobedBase : public Brdf {
   }
   Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
     Sample s;
-    if (wo.z() <= 0.0) return s;
+    if (below_horizon(wo)) return s;
     Vec2 u = u_in;
     const double pd = pd_;
     if (u[0] < pd) {
@@ -80,7 +80,7 @@ class LobedBase : public Brdf {
       double p;
       s.wi = glossy_sample(wo, u, p);
     }
-    if (s.wi.z() <= 0.0) return s;
+    if (below_horizon(s.wi)) return s;
     s.pdf = pdf(s.wi, wo);
     if (!(s.pdf > 0.0)) return s;
     s.weight = eval(s.wi, wo, l) * s.wi.z() / s.pdf;
@@ -88,7 +88,7 @@ class LobedBase : public Brdf {
     return s;
   }
   double pdf(const Vec3& wi, const Vec3& wo) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return 0.0;
+    if (below_horizon(wi) || below_horizon(wo)) return 0.0;
     const double d = pd_ > 0.0 ? pd_ * warp::cosine_hemisphere_pdf(wi) : 0.0;
     return pd_ < 1.0 ? d + (1.0 - pd_) * glossy_pdf(wi, wo) : d;
   }
@@ -115,7 +115,7 @@ class PhongClassic final : public LobedBase {
   std::string name() const override { return "phong-classic"; }
   unsigned flags() const override { return kNone; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
     return lobes(l, has_s_ ? std::pow(c, n_) * kInvPi / wi.z() : 0.0);
   }
@@ -131,7 +131,7 @@ class PhongNormalized final : public LobedBase {
   std::string name() const override { return "phong-normalized"; }
   unsigned flags() const override { return kReciprocal | kEnergyConserving; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
     return lobes(l, has_s_ ? (n_ + 2.0) / (2.0 * kPi) * std::pow(c, n_) : 0.0);
   }
@@ -152,7 +152,7 @@ class BlinnPhong final : public LobedBase {
   std::string name() const override { return "blinn-phong"; }
   unsigned flags() const override { return kReciprocal; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     if (!has_s_) return lobes(l, 0.0);
     const Vec3 h = (wi + wo).normalized();
     return lobes(l, (n_ + 8.0) / (8.0 * kPi) * std::pow(std::max(0.0, h.z()), n_));
@@ -188,14 +188,14 @@ class Mirror final : public Brdf {
   double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
   Sample sample(const Vec3& wo, const Vec2&, const Wavelengths& l) const override {
     Sample s;
-    if (wo.z() <= 0.0) return s;
+    if (below_horizon(wo)) return s;
     s.valid = s.delta = true;
     s.wi = mirror(wo);
     s.weight = at(r_, l);
     return s;
   }
   std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return wo.z() > 0.0 ? at(r_, l) : Values::Zero(l.size());
+    return !below_horizon(wo) ? at(r_, l) : Values::Zero(l.size());
   }
 
  private:
@@ -218,12 +218,12 @@ Values at(const Spectrum& s, const Wavelengths& l) {
 }
 
 double Brdf::pdf(const Vec3& wi, const Vec3& wo) const {
-  return wo.z() > 0.0 ? warp::cosine_hemisphere_pdf(wi) : 0.0;
+  return !below_horizon(wo) ? warp::cosine_hemisphere_pdf(wi) : 0.0;
 }
 
 Sample Brdf::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
   Sample s;
-  if (wo.z() <= 0.0) return s;
+  if (below_horizon(wo)) return s;
   s.wi = warp::cosine_hemisphere(u);
   s.pdf = warp::cosine_hemisphere_pdf(s.wi);
   if (!(s.pdf > 0.0)) return s;

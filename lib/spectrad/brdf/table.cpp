@@ -37,7 +37,7 @@ class Tabulated final : public Brdf {
   unsigned flags() const override { return kReciprocal; }  // the (theta_h, theta_d, phi_d) lookup is symmetric
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     Values out = Values::Zero(l.size());
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return out;
+    if (below_horizon(wi) || below_horizon(wo)) return out;
     const auto a = half_diff_angles(wi, wo);
     double pd = a[3] < 0.0 ? a[3] + kPi : a[3];
     const double x = std::sqrt(std::max(0.0, a[0]) / (0.5 * kPi)) * (t_.n1 - 1);
@@ -56,7 +56,7 @@ class Tabulated final : public Brdf {
     return out;
   }
   double pdf(const Vec3& wi, const Vec3& wo) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return 0.0;
+    if (below_horizon(wi) || below_horizon(wo)) return 0.0;
     const int r = row(wo);
     double dphi = std::atan2(wi.y(), wi.x()) - std::atan2(wo.y(), wo.x());
     dphi -= 2.0 * kPi * std::floor(dphi / (2.0 * kPi));
@@ -67,7 +67,7 @@ class Tabulated final : public Brdf {
   }
   Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
     Sample s;
-    if (wo.z() <= 0.0) return s;
+    if (below_horizon(wo)) return s;
     Vec2 u = u_in;
     if (u[0] < kCosineMix) {
       u[0] /= kCosineMix;
@@ -84,7 +84,7 @@ class Tabulated final : public Brdf {
       const double mu = (im + fr) / kMu, ph = (ip + u[1]) / kPhi * 2.0 * kPi + std::atan2(wo.y(), wo.x());
       s.wi = warp::spherical(std::clamp(mu, 1e-12, 1.0), ph);
     }
-    if (s.wi.z() <= 0.0) return s;
+    if (below_horizon(s.wi)) return s;
     s.pdf = pdf(s.wi, wo);
     if (!(s.pdf > 0.0)) return s;
     s.weight = eval(s.wi, wo, l) * s.wi.z() / s.pdf;
@@ -161,7 +161,7 @@ void write_brdf_table(const Brdf& model, const std::string& path, const TableRes
         const Vec3 wi(c * d.x() + s * d.z(), d.y(), -s * d.x() + c * d.z());
         const Vec3 h(s, 0.0, c);
         const Vec3 wo = 2.0 * h.dot(wi) * h - wi;
-        Values f = (wi.z() > 0.0 && wo.z() > 0.0) ? model.eval(wi, wo, l) : Values::Zero(l.size());
+        Values f = (!below_horizon(wi) && !below_horizon(wo)) ? model.eval(wi, wo, l) : Values::Zero(l.size());
         for (Eigen::Index w = 0; w < f.size(); ++w) v.push_back(f[w]);
       }
   io::write_file_atomically(path, [&](std::ostream& out) {

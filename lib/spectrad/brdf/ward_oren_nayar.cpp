@@ -28,12 +28,12 @@ class Ward final : public Brdf {
   std::string name() const override { return ax_ == ay_ ? "ward" : "ward-anisotropic"; }
   unsigned flags() const override { return kReciprocal; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     const Vec3 h = (wi + wo).normalized();
     return at(rd_, l) / kPi + at(rs_, l) * (lobe(h) / (4.0 * kPi * ax_ * ay_ * std::sqrt(wi.z() * wo.z())));
   }
   double pdf(const Vec3& wi, const Vec3& wo) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return 0.0;
+    if (below_horizon(wi) || below_horizon(wo)) return 0.0;
     const Vec3 h = (wi + wo).normalized();
     const double d = h.dot(wo);
     const double ps = d > 0.0 ? lobe(h) / (4.0 * kPi * ax_ * ay_ * h.z() * h.z() * h.z() * d) : 0.0;
@@ -42,7 +42,7 @@ class Ward final : public Brdf {
   std::vector<double> sample_breaks() const override { return {pd_}; }
   Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
     Sample s;
-    if (wo.z() <= 0.0) return s;
+    if (below_horizon(wo)) return s;
     Vec2 u = u_in;
     if (u[0] < pd_) {
       u[0] /= pd_;
@@ -59,7 +59,7 @@ class Ward final : public Brdf {
       if (d <= 0.0) return s;
       s.wi = 2.0 * d * h - wo;
     }
-    if (s.wi.z() <= 0.0) return s;
+    if (below_horizon(s.wi)) return s;
     s.pdf = pdf(s.wi, wo);
     if (!(s.pdf > 0.0)) return s;
     s.weight = eval(s.wi, wo, l) * s.wi.z() / s.pdf;
@@ -94,7 +94,7 @@ class OrenNayar final : public Brdf {
   std::string name() const override { return "oren-nayar"; }
   unsigned flags() const override { return kReciprocal; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (wi.z() <= 0.0 || wo.z() <= 0.0) return Values::Zero(l.size());
+    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
     const double si = std::sqrt(std::max(0.0, 1.0 - wi.z() * wi.z())), so = std::sqrt(std::max(0.0, 1.0 - wo.z() * wo.z()));
     double cdphi = 0.0;
     if (si > 1e-12 && so > 1e-12) cdphi = std::max(0.0, (wi.x() * wo.x() + wi.y() * wo.y()) / (si * so));

@@ -1,5 +1,6 @@
 #include "spectrad/optics/optics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "spectrad/error.h"
@@ -18,14 +19,19 @@ Refraction refract(const Vec3& wi, const Vec3& n, double eta_i, double eta_t) {
   check_ior(eta_i, eta_t);
   const double eta = eta_i / eta_t;
   const double cos_i = std::min(1.0, std::max(0.0, n.dot(wi)));  // rounding can push it past 1 or below 0
-  const double sin2_t = eta * eta * std::max(0.0, 1.0 - cos_i * cos_i);
+  // cos^2(theta_t) = 1 - eta^2 (1 - cos_i^2), without cancellation for nearby indices (as
+  // in fresnel_dielectric): ((eta_i cos_i)^2 - (eta_i - eta_t)(eta_i + eta_t)) / eta_t^2.
+  const double cos2_t = ((eta_i * cos_i) * (eta_i * cos_i) - (eta_i - eta_t) * (eta_i + eta_t)) / (eta_t * eta_t);
   Refraction r;
-  if (sin2_t >= 1.0) {
+  if (cos2_t <= 0.0 && eta_i != eta_t) {
     r.total_internal_reflection = true;
     return r;
   }
-  r.cos_t = std::sqrt(1.0 - sin2_t);
-  r.direction = (-eta * wi + (eta * cos_i - r.cos_t) * n).normalized();
+  r.cos_t = std::sqrt(std::clamp(cos2_t, 0.0, 1.0));
+  // wt = -eta (tangential part of wi) - cos_t n: with the tangential part taken from the
+  // unclamped n . wi, wt . n = -cos_t <= 0 even for an input a rounding below the surface.
+  const Vec3 tangential = wi - n.dot(wi) * n;
+  r.direction = (-eta * tangential - r.cos_t * n).normalized();
   return r;
 }
 
