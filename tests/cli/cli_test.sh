@@ -217,6 +217,11 @@ expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","ti
 [ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
 expect_error "bench unknown case" 2 "known: " -- bench --case ggx_a0.2_t60 -o "$TMP/bench2" --json
 expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json
+# --- stress ---------------------------------------------------------------------------
+expect_json "stress --quick JSON contract, no failures" 'd["cases"]>=10000 and d["failures"]==0 and d["nan"]==0 and d["inf"]==0 and all(set(["name","cases","failures","worst_rel_error"]) <= f.keys() for f in d["families"]) and any(f["name"].startswith("brdf.ggx") for f in d["families"])' -- stress --quick --json
+expect_json "stress --family selects" 'all(f["name"].startswith("optics") for f in d["families"]) and len(d["families"])==1' -- stress --quick --family optics --json
+expect_error "stress unknown family" 2 "no stress family" -- stress --family nope --json
+"$BIN" stress --list | grep -q "^integrator$" && ok || bad "stress --list"
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"
