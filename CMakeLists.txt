@@ -6,6 +6,8 @@ option(SPECTRAD_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(SPECTRAD_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" OFF)
 option(SPECTRAD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPECTRAD_NATIVE "Compile for this machine's instruction set (-march=native): wider SIMD, not portable" OFF)
+option(SPECTRAD_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
+option(SPECTRAD_FUZZ "Build the libFuzzer targets (clang; make fuzz): everything instrumented for coverage, ASan and UBSan" OFF)
 set(SPECTRAD_COLORD_DIR "/usr/share/colord" CACHE PATH
     "Folder of Debian's colord-data CGATS tables (cmf/, illuminant/, ref/), embedded at build time")
 
@@ -31,6 +33,19 @@ target_compile_options(spectrad_warnings INTERFACE
 # FMA only where the code writes it (pbrt builds with the same flag): results do
 # not change with the compiler's contraction choices.
 add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+# Sanitizers: any UB report is an error (no recovery), so a finding fails the test that hit it.
+set(SPECTRAD_SAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+if(SPECTRAD_SANITIZE OR SPECTRAD_FUZZ)
+  if(SPECTRAD_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "SPECTRAD_FUZZ needs clang (CXX=clang++); libFuzzer is part of compiler-rt")
+    endif()
+    # Coverage instrumentation for the library; the targets link libFuzzer's main.
+    list(APPEND SPECTRAD_SAN_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${SPECTRAD_SAN_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(SPECTRAD_NATIVE)
   add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
 endif()
@@ -54,6 +69,7 @@ if(SPECTRAD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(tests/fuzz)
 if(SPECTRAD_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

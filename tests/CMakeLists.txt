@@ -51,8 +51,11 @@ if(SPECTRAD_BUILD_APPS)
 endif()
 
 # Consumer test: install the tree into a scratch prefix, then build a tiny program
-# against it with find_package(spectrad).
+# against it with find_package(spectrad). (Not in sanitizer builds: the installed static
+# library would need the sanitizer runtimes in the consumer's link.)
+if(NOT SPECTRAD_SANITIZE)
 add_test(NAME consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer PROPERTIES LABELS install)
+endif()

@@ -109,6 +109,8 @@ void run(const Options& o) {
     const auto w = parse_finite_double(o.size.substr(0, x)), h = x == std::string::npos ? std::nullopt : parse_finite_double(o.size.substr(x + 1));
     if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
       throw InputError({"--size", 0, o.size}, "must be WIDTHxHEIGHT with integers in [1, 16384]");
+    if (*w * *h > static_cast<double>(scene::kMaxPixels))
+      throw InputError({"--size", 0, o.size}, "more than 16 Mpixel (4096 x 4096): each pixel holds both renders, their XYZ and the Delta E map");
     sc.camera.width = static_cast<int>(*w);
     sc.camera.height = static_cast<int>(*h);
   }
@@ -371,11 +373,14 @@ void register_render(CLI::App& app) {
   cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65 (overrides the scene's)");
   cmd->add_option("--upsampling", o->upsampling, "RGB inputs -> spectra: smits1999 | jakob-hanika2019 (overrides the scene's)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
-  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)");
-  cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)");
-  cmd->add_option("--bounces", o->bounces, "Indirect bounces (0 = direct light only, one reflection; default: the scene's)");
+  // Explicit values are checked here: 0 and negatives mean "unset" inside, never silently.
+  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--bounces", o->bounces, "Indirect bounces (0 = direct light only, one reflection; default: the scene's)")
+      ->check(CLI::Range(0, 1000));
   cmd->add_option("--seed", o->seed, "Random seed (default: the scene's)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
   cmd->add_option("--lambda-min", o->lambda_min, "Shortest wavelength [nm]")->capture_default_str();
   cmd->add_option("--lambda-max", o->lambda_max, "Longest wavelength [nm]")->capture_default_str();
   cmd->add_option("--spectral-channels", o->spectral_channels,

@@ -74,6 +74,14 @@ TEST_CASE("spectral BRDF table: bad input names file, line and field", "[brdf][t
   CHECK_THROWS_WITH(read_brdf_table(path), Catch::Contains("wavelengths"));
   write("spectrad-brdf-table 1\ntheta_h 2\ntheta_d 2\nphi_d 2\nwavelengths 500\nend\n12345678");
   CHECK_THROWS_WITH(read_brdf_table(path), Catch::Contains("truncated"));
+  // A header asking for 512^3 x 1024 values (1.1 PB) is refused from the file size, before
+  // anything is allocated.
+  {
+    std::string nm;
+    for (int j = 1; j <= 1024; ++j) nm += (j > 1 ? "," : "") + std::to_string(300 + j);
+    write("spectrad-brdf-table 1\ntheta_h 512\ntheta_d 512\nphi_d 512\nwavelengths " + nm + "\nend\n12345678");
+    CHECK_THROWS_WITH(read_brdf_table(path), Catch::Contains("truncated") && Catch::Contains("values"));
+  }
   write("spectrad-brdf-table 1\ntheta_h 2\ntheta_d 2\nphi_d 2\nbogus 3\nend\n");
   CHECK_THROWS_WITH(read_brdf_table(path), Catch::Contains("bogus"));
   std::remove(path.c_str());

@@ -217,6 +217,31 @@ expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","ti
 [ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
 expect_error "bench unknown case" 2 "known: " -- bench --case ggx_a0.2_t60 -o "$TMP/bench2" --json
 expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json
+# --- bad input: every reader (docs/validation.md, "Bad input") -------------------------
+mesh_scene() {  # a scene whose only shape is the mesh file $1
+  printf '{"camera": {"eye": [0,-3,2], "look_at": [0,0,0], "width": 8, "height": 6},
+ "materials": [{"name": "m", "type": "lambert", "albedo": 0.5}],
+ "shapes": [{"type": "mesh", "file": "%s", "material": "m"}],
+ "lights": [{"type": "point", "position": [0,0,2], "intensity": {"constant": 0.01}}]}' "$1"
+}
+printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' >"$TMP/badidx.obj"
+mesh_scene "$TMP/badidx.obj" >"$TMP/badobj.json"
+expect_error "OBJ face index out of range names file and line" 2 "badidx.obj:3" -- render "$TMP/badobj.json" -o "$TMP/bo.exr" --json
+printf 'v 0 0 zz\n' >"$TMP/badnum.obj"
+mesh_scene "$TMP/badnum.obj" >"$TMP/badnum.json"
+expect_error "OBJ non-numeric coordinate" 2 "badnum.obj:1" -- render "$TMP/badnum.json" -o "$TMP/bn.exr" --json
+printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0123456789' >"$TMP/trunc.ply"
+mesh_scene "$TMP/trunc.ply" >"$TMP/trunc.json"
+expect_error "PLY truncated binary body" 2 "trunc.ply" -- render "$TMP/trunc.json" -o "$TMP/tp.exr" --json
+printf 'ply\nformat ascii 1.0\nelement vertex 99999999999\nproperty float x\nend_header\n' >"$TMP/huge.ply"
+mesh_scene "$TMP/huge.ply" >"$TMP/huge.json"
+expect_error "PLY vertex count over the limit, before allocating" 2 "element vertex" -- render "$TMP/huge.json" -o "$TMP/hp.exr" --json
+printf 'spectrad-brdf-table 1\ntheta_h 512\ntheta_d 512\nphi_d 512\nwavelengths 400,500,600\nend\n12345678' >"$TMP/huge.sbrdf"
+expect_error "BRDF table asking for 3e9 values with 8 bytes of data" 2 "truncated" -- brdf albedo --model "table:$TMP/huge.sbrdf" --json
+expect_error "render --size over 16 Mpixel" 2 "16 Mpixel" -- render --size 16384x16384 -o "$TMP/big.exr" --json
+expect_error "render --spp 0" 2 "spp" -- render --spp 0 -o "$TMP/s0.exr" --json
+expect_error "render --wavelengths 5000" 2 "wavelengths" -- render --wavelengths 5000 -o "$TMP/w.exr" --json
+for f in bo bn tp hp big s0 w; do [ ! -e "$TMP/$f.exr" ] || bad "a rejected render left $f.exr"; done
 # --- stress ---------------------------------------------------------------------------
 expect_json "stress --quick JSON contract, no failures" 'd["cases"]>=10000 and d["failures"]==0 and d["nan"]==0 and d["inf"]==0 and all(set(["name","cases","failures","worst_rel_error"]) <= f.keys() for f in d["families"]) and any(f["name"].startswith("brdf.ggx") for f in d["families"])' -- stress --quick --json
 expect_json "stress --family selects" 'all(f["name"].startswith("optics") for f in d["families"]) and len(d["families"])==1' -- stress --quick --family optics --json

@@ -217,8 +217,17 @@ BrdfPtr read_brdf_table(const std::string& path) {
   if (!ended) throw InputError({path, lineno, "end"}, "header has no 'end' line");
   if (!t.n1 || !t.n2 || !t.n3 || t.nm.empty()) throw InputError({path, lineno, "header"}, "needs theta_h, theta_d, phi_d and wavelengths");
   const std::size_t n = static_cast<std::size_t>(t.n1) * t.n2 * t.n3 * t.nm.size();
-  t.v.resize(n);
   const auto offset = static_cast<long long>(in.tellg());
+  // The data's size is checked against the file before anything is allocated (a header
+  // can ask for 512^3 x 1024 values).
+  std::error_code ec;
+  const auto file_size = std::filesystem::file_size(path, ec);
+  if (ec || offset < 0) throw InputError({path, 0, "data"}, "cannot determine the file size");
+  const auto have = static_cast<std::uintmax_t>(file_size) - static_cast<std::uintmax_t>(offset);
+  if (have != n * sizeof(double))
+    throw InputError({path, 0, "data"}, std::string(have < n * sizeof(double) ? "truncated" : "trailing bytes") + ": the header asks for " + std::to_string(n) + " values (" + std::to_string(n * sizeof(double)) +
+                                            " bytes) after byte " + std::to_string(offset) + "; the file has " + std::to_string(have));
+  t.v.resize(n);
   in.read(reinterpret_cast<char*>(t.v.data()), static_cast<std::streamsize>(n * sizeof(double)));
   if (!in) throw InputError({path, 0, "data"}, "truncated: expected " + std::to_string(n) + " values after byte " + std::to_string(offset));
   for (std::size_t i = 0; i < n; ++i)

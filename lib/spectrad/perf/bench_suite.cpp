@@ -251,7 +251,10 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   // ---- spectrum -> XYZ (relative Y of TCS09 under D65 and F11) --------------------------
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Spectrum R = resolve_spectrum("TCS09");
-  for (const auto& [cname, illum] : std::vector<std::pair<std::string, std::string>>{{"xyz_smooth", "D65"}, {"xyz_f11", "F11"}}) {
+  for (const auto& case_illum : std::vector<std::pair<std::string, std::string>>{{"xyz_smooth", "D65"}, {"xyz_f11", "F11"}}) {
+    // Named copies, not structured bindings: lambdas below capture them (clang < 16).
+    const std::string& cname = case_illum.first;
+    const std::string& illum = case_illum.second;
     if (!wanted(o.cases, cname)) continue;
     const Spectrum S = resolve_spectrum(illum);
     // The CMF table's range; tables shorter than it are held at their ends (Extrapolation::Clamp,

@@ -32,6 +32,11 @@
 
 namespace spectrad::scene {
 
+/// The largest image a scene or `--size` may ask for (pixels): both colour models, their
+/// XYZ, the Delta E map and the EXR layers take about 200 bytes per pixel, so 16 Mpixel stays
+/// near 3 GiB.
+inline constexpr long kMaxPixels = 4096L * 4096L;
+
 /// A parameter in both colour models.
 struct Param {
   Spectrum spectral;                             ///< function of wavelength [nm]

@@ -726,7 +726,7 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     if (!(s.camera.fov_deg > 0.0 && s.camera.fov_deg < 180.0)) cam.fail("must be in (0, 180)", "fov_deg");
     s.camera.width = cam.integer("width", 320, 1, 16384);
     s.camera.height = cam.integer("height", 240, 1, 16384);
-    if (static_cast<long>(s.camera.width) * s.camera.height > 64L * 1024 * 1024) cam.fail("more than 64 Mpixel", "width");
+    if (static_cast<long>(s.camera.width) * s.camera.height > scene::kMaxPixels) cam.fail("more than 16 Mpixel (4096 x 4096)", "width");
     const Vec3 fwd = s.camera.look_at - s.camera.eye;
     if (!(fwd.norm() > 0.0)) cam.fail("must differ from eye", "look_at");
     if (!(fwd.normalized().cross(s.camera.up).norm() > 1e-9)) cam.fail("must not be parallel to the view direction", "up");
