@@ -231,21 +231,38 @@ void run(const Options& o) {
       {"spectrad.rgbModel", rgb_model_definition(sc.space)},
       {"spectrad.deltaEWhite", fmt(white.X, 9) + " " + fmt(white.Y, 9) + " " + fmt(white.Z, 9)},
       {"spectrad.ocioConfig", ocio.origin()}};
+  // A signal during the writes stops before the next file: each file is atomic (temporary +
+  // rename), so every output is either complete and new, or the previous one, or absent.
+  std::vector<std::string> written;
+  auto before_write = [&](const std::string& next) {
+    if (!g_interrupted) return;
+    std::string done;
+    for (const auto& w : written) done += (done.empty() ? "" : ", ") + w;
+    throw render::Cancelled("interrupted before writing " + next + (done.empty() ? "; no output was written" : "; complete: " + done));
+  };
+  before_write(exr);
   io::write_exr(exr, render::make_exr(sc, spectral ? &*spectral : nullptr, rgb ? &*rgb : nullptr, cmp ? &*cmp : nullptr, ocio,
                                       attrs, ro.lambda_min, ro.lambda_max),
                 true);
+  written.push_back(exr);
   if (!o.no_png) {
     const int w = sc.camera.width, h = sc.camera.height;
     if (both) {
       const auto a = render::display_image(spectral->xyz, w, h, white, ocio);
       const auto b = render::display_image(rgb->xyz, w, h, white, ocio);
       const auto sb = render::side_by_side(a, b, "SPECTRAL", "RGB");
+      before_write(outputs[1]);
       io::write_png(outputs[1], sb.width, sb.height, sb.rgb, true);
+      written.push_back(outputs[1]);
       const auto m = render::delta_e_map(cmp->delta_e2000, w, h);
+      before_write(outputs[2]);
       io::write_png(outputs[2], m.width, m.height, m.rgb, true);
+      written.push_back(outputs[2]);
     } else {
       const auto a = render::display_image((spectral ? *spectral : *rgb).xyz, w, h, white, ocio);
+      before_write(outputs[1]);
       io::write_png(outputs[1], a.width, a.height, a.rgb, true);
+      written.push_back(outputs[1]);
     }
   }
 
@@ -319,6 +336,7 @@ void run(const Options& o) {
   timing["total"] = since(t_start);
   j["timing_s"] = timing;
   require_finite(j);
+  before_write(outputs.back());
   write_file_atomically(outputs.back(), j.dump(1) + "\n", true);
 
   if (o.common.json) {

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   } catch (const spectrad::render::Cancelled& e) {
-    std::cerr << "spectrad: " << e.what() << "; no output was written\n";
+    std::cerr << "spectrad: " << e.what() << "\n";
     return 130;
   } catch (const spectrad::InputError& e) {
     std::cerr << "spectrad: error: " << e.what() << "\n";

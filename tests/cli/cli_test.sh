@@ -195,6 +195,31 @@ kill -INT "$pid"
 wait "$pid"
 rc=$?
 { [ "$rc" -eq 130 ] && [ -z "$(ls -A "$TMP/int")" ] && grep -q "no output" "$TMP/int.err"; } && ok || bad "interrupted render: rc $rc, files: $(ls -A "$TMP/int")"
+# Interrupted while writing: kill -TERM at times spread over the end of a render that
+# replaces existing outputs. Every output must then be byte-identical to the previous run's
+# or to a complete new run's (renders are deterministic), and no temporary may remain.
+mkdir -p "$TMP/iw" "$TMP/iwnew"
+"$BIN" render --size 160x120 --spp 2 --quiet -o "$TMP/iw/o.exr" >/dev/null 2>&1
+t0=$(date +%s.%N)
+"$BIN" render --size 160x120 --spp 6 --quiet -o "$TMP/iwnew/o.exr" >/dev/null 2>&1
+t1=$(date +%s.%N)
+old_sums=$(cd "$TMP/iw" && md5sum o.exr o-compare.png o-deltaE.png | cut -c1-32)
+new_sums=$(cd "$TMP/iwnew" && md5sum o.exr o-compare.png o-deltaE.png | cut -c1-32)
+iw_ok=1
+for frac in 0.55 0.7 0.8 0.86 0.9 0.94 0.97 1.0; do
+  d=$(python3 -c "print(max(0.05, ($t1 - $t0) * $frac))")
+  "$BIN" render --size 160x120 --spp 6 --quiet --force -o "$TMP/iw/o.exr" >/dev/null 2>"$TMP/iw.err" &
+  pid=$!
+  sleep "$d"
+  kill -TERM "$pid" 2>/dev/null
+  wait "$pid"
+  for f in o.exr o-compare.png o-deltaE.png; do
+    sum=$(md5sum "$TMP/iw/$f" | cut -c1-32)
+    grep -qx "$sum" <<<"$old_sums"$'\n'"$new_sums" || { iw_ok=0; echo "interrupted write at ${d}s left a mixed or truncated $f"; }
+  done
+  [ "$(ls -A "$TMP/iw" | grep -c tmp)" -eq 0 ] || { iw_ok=0; echo "temporary left: $(ls -A "$TMP/iw")"; }
+done
+[ "$iw_ok" -eq 1 ] && ok || bad "interrupted writes"
 # The scene schema (docs/scene.schema.json) accepts the shipped scenes and rejects bad ones;
 # the example scenes also render.
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <string>
 
 #include "spectrad/error.h"
 #include "spectrad/io/exr.h"
@@ -45,4 +47,29 @@ TEST_CASE("EXR: bad input is refused before anything is written", "[io][exr][bad
   }
   CHECK_THROWS_AS(read_exr("spectrad_junk.exr"), spectrad::InputError);
   std::remove("spectrad_junk.exr");
+}
+
+TEST_CASE("EXR: truncated files and images over the pixel limit are InputErrors", "[io][exr][bad-input]") {
+  ExrImage im;
+  im.width = 64;
+  im.height = 48;
+  for (int i = 0; i < 64 * 48; ++i) im.channels["Y"].push_back(static_cast<float>(i % 97) * 0.01f);
+  write_exr("spectrad_trunc.exr", im);
+  CHECK_THROWS_WITH(read_exr("spectrad_trunc.exr", 1000), Catch::Contains("limit"));  // 3072 pixels > 1000
+  std::string bytes;
+  {
+    std::ifstream f("spectrad_trunc.exr", std::ios::binary);
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    bytes = ss.str();
+  }
+  for (const std::size_t keep : {std::size_t{8}, bytes.size() / 3, bytes.size() - 16}) {
+    {
+      std::ofstream f("spectrad_trunc.exr", std::ios::binary | std::ios::trunc);
+      f.write(bytes.data(), static_cast<std::streamsize>(keep));
+    }
+    INFO("kept " << keep << " of " << bytes.size() << " bytes");
+    CHECK_THROWS_AS(read_exr("spectrad_trunc.exr"), spectrad::InputError);
+  }
+  std::remove("spectrad_trunc.exr");
 }

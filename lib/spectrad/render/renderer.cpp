@@ -687,7 +687,7 @@ Image render(const Scene& s, const RenderOptions& o) {
   worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
-  if (cancelled) throw Cancelled("render cancelled");
+  if (cancelled) throw Cancelled("render cancelled; no output was written");
   img.counters = total;
   img.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return img;
