@@ -204,10 +204,12 @@ t0=$(date +%s.%N)
 "$BIN" render --size 160x120 --spp 6 --quiet -o "$TMP/iwnew/o.exr" >/dev/null 2>&1
 t1=$(date +%s.%N)
 old_sums=$(cd "$TMP/iw" && md5sum o.exr o-compare.png o-deltaE.png | cut -c1-32)
+cp -r "$TMP/iw" "$TMP/iwold"
 new_sums=$(cd "$TMP/iwnew" && md5sum o.exr o-compare.png o-deltaE.png | cut -c1-32)
 iw_ok=1
 for frac in 0.55 0.7 0.8 0.86 0.9 0.94 0.97 1.0; do
   d=$(python3 -c "print(max(0.05, ($t1 - $t0) * $frac))")
+  rm -rf "$TMP/iw" && cp -r "$TMP/iwold" "$TMP/iw"  # the previous outputs, each time
   "$BIN" render --size 160x120 --spp 6 --quiet --force -o "$TMP/iw/o.exr" >/dev/null 2>"$TMP/iw.err" &
   pid=$!
   sleep "$d"
