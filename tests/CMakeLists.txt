@@ -45,6 +45,11 @@ target_compile_definitions(spectrad_tests PRIVATE
 catch_discover_tests(spectrad_tests PROPERTIES LABELS unit)
 
 if(SPECTRAD_BUILD_APPS)
+  # Every ```sh block of docs/ run mechanically, and every ```check block's numbers checked.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py
+           --bin $<TARGET_FILE:spectrad_cli> --docs ${PROJECT_SOURCE_DIR}/docs)
+  set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 1200)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:spectrad_cli>
            ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
   set_tests_properties(cli PROPERTIES LABELS cli)
