@@ -5,7 +5,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-sanitize fuzz fuzz-smoke clean
+.PHONY: all deps configure build demo test test-sanitize fuzz fuzz-smoke docs-plots clean
 
 all: build
 
@@ -55,6 +55,12 @@ fuzz: deps
 	done
 fuzz-smoke:
 	$(MAKE) fuzz FUZZ_SECONDS=20
+
+# Runs the docs' commands and copies the experiments' plots into docs/experiments/img.
+docs-plots: build
+	rm -rf $(BUILD)/docs-run
+	python3 tests/docs/run_docs.py --bin $(BUILD)/apps/spectrad --docs docs --only experiments --keep $(BUILD)/docs-run
+	cp $(BUILD)/docs-run/*/[0-9][0-9]-*.svg docs/experiments/img/
 
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)
