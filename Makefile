@@ -27,13 +27,14 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
-# fails its test). Debug-level optimisation keeps the reports readable.
+# fails its test). The docs label (the docs' commands, covered by the cli test under the
+# sanitizers too) is left to `make test`.
 SAN_BUILD ?= build-sanitize
 test-sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
+	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE docs
 
 # libFuzzer targets (clang): each runs FUZZ_SECONDS from its corpus in tests/fuzz/corpus;
 # new interesting inputs go to $(FUZZ_BUILD)/corpus-<target> (copy the useful ones, and

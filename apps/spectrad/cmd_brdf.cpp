@@ -186,6 +186,7 @@ void run_albedo(const AlbedoOptions& o) {
   j["error_estimate"] = values(e.error, single);
   j["evaluations"] = e.evaluations;
   j["invalid_samples"] = e.invalid_samples;
+  j["counters"] = Json{{"invalid", e.invalid_samples}, {"nan", e.nan_samples}, {"inf", e.inf_samples}};
   if (e.effective_samples > 0.0) j["effective_samples"] = e.effective_samples;
   if (e.variance.size()) j["variance"] = values(e.variance, single);
   j["seed"] = o.seed;

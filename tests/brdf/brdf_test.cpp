@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/check.h"
@@ -371,5 +372,38 @@ TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weight
       CHECK(f->eval(s.wi, wo, l).maxCoeff() == 0.0);
     }
     CHECK_FALSE(f->sample(dir(30.0).cwiseProduct(Vec3(1, 1, -1)), Vec2(0.5, 0.5), l).valid);
+  }
+}
+
+namespace {
+// A deliberately broken model: NaN weights for u < 0.25, infinite ones for 0.25 <= u < 0.5.
+class BrokenBrdf final : public Brdf {
+ public:
+  std::string name() const override { return "broken"; }
+  unsigned flags() const override { return kNone; }
+  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Constant(l.size(), 0.1); }
+  Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const override {
+    Sample s = Brdf::sample(wo, u, l);
+    if (u[0] < 0.25) s.weight = Values::Constant(l.size(), std::nan(""));
+    else if (u[0] < 0.5) s.weight = Values::Constant(l.size(), std::numeric_limits<double>::infinity());
+    return s;
+  }
+};
+}  // namespace
+
+TEST_CASE("integrators count NaN and infinite contributions and keep the estimate finite", "[brdf][integrate]") {
+  const BrokenBrdf f;
+  for (I::Method m : {I::Method::McBrdf, I::Method::QmcSobol}) {
+    I::Options o;
+    o.method = m;
+    o.samples = 4000;
+    const auto e = I::directional_albedo(f, dir(20.0), k550, o);
+    INFO(I::to_string(m));
+    CHECK(std::isfinite(e.value[0]));
+    // About a quarter of the samples each (u uniform); the binomial sd is ~ 27 of 4000 (MC).
+    const double n = static_cast<double>(e.evaluations);
+    CHECK(std::abs(e.nan_samples / n - 0.25) < 0.03);
+    CHECK(std::abs(e.inf_samples / n - 0.25) < 0.03);
+    CHECK(e.invalid_samples == e.nan_samples + e.inf_samples);
   }
 }

@@ -43,6 +43,12 @@ struct Accum {
   }
 };
 
+// The numerical counters: a discarded contribution that was NaN or infinite.
+void count_non_finite(Estimate& e, const Values& c) {
+  if (c.isNaN().any()) ++e.nan_samples;
+  else if (!c.allFinite()) ++e.inf_samples;
+}
+
 // One sample's contribution f cos / pdf with the chosen strategy.
 Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, Method m, const Vec2& u, bool& ok,
                     const Vec2* u2 = nullptr) {
@@ -287,6 +293,7 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
         const Values c = contribution(f, wo, l, o.method, u, ok, &u2);
         if (!ok || !c.allFinite()) {
           ++a.invalid;
+          count_non_finite(e, c);
           a.add(Values::Zero(k));
         } else {
           a.add(c);
@@ -320,9 +327,10 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
                                                       : Vec2(halton_rotated(static_cast<std::uint32_t>(i), shift));
           bool ok;
           const Values c = contribution(f, wo, l, Method::McBrdf, u, ok);
-          if (!ok || !c.allFinite())
+          if (!ok || !c.allFinite()) {
             ++e.invalid_samples;
-          else
+            count_non_finite(e, c);
+          } else
             sum += c;
           ++e.evaluations;
         }

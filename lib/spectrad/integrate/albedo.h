@@ -62,6 +62,8 @@ struct Estimate {
   brdf::Values variance;  ///< of the mean (MC/QMC); empty for quadrature
   long evaluations = 0;   ///< BRDF evaluations or samples
   long invalid_samples = 0;  ///< samples with pdf 0 or a non-finite weight (counted as 0)
+  long nan_samples = 0;      ///< of those, samples whose contribution was NaN
+  long inf_samples = 0;      ///< of those, samples whose contribution was infinite
   double effective_samples = 0.0;  ///< MC: (sum w)^2 / sum w^2 at the first wavelength
   std::string method;
 };
