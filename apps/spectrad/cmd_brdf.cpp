@@ -160,12 +160,13 @@ struct AlbedoOptions {
   int samples = 4096, gauss_n = 64;
   std::uint64_t seed = 1;
   double tol = 1e-6;
-  bool hemispherical = false;
+  bool hemispherical = false, incident = false;
 };
 
 void run_albedo(const AlbedoOptions& o) {
   if (!(o.theta_o >= 0.0 && o.theta_o <= 90.0)) throw InputError({"--theta-o-deg", 0, std::to_string(o.theta_o)}, "must be in [0, 90]");
-  const BrdfPtr f = make_model(o.model);
+  if (o.incident && o.hemispherical) throw InputError({"--incident", 0, ""}, "give either --incident or --hemispherical");
+  const BrdfPtr f = o.incident ? make_transposed(make_model(o.model)) : make_model(o.model);
   const Wavelengths l = wavelengths(o.wavelength);
   integrators::Options io;
   io.method = integrators::parse_method(o.method);
@@ -190,7 +191,7 @@ void run_albedo(const AlbedoOptions& o) {
   if (e.effective_samples > 0.0) j["effective_samples"] = e.effective_samples;
   if (e.variance.size()) j["variance"] = values(e.variance, single);
   j["seed"] = o.seed;
-  j["kind"] = o.hemispherical ? "hemispherical-hemispherical" : "directional";
+  j["kind"] = o.hemispherical ? "hemispherical-hemispherical" : o.incident ? "directional-incident" : "directional";
   if (o.model.model.rfind("merl:", 0) == 0) j["rgb_to_spectral"] = merl_promotion();
   if (!o.hemispherical)
     if (auto a = f->albedo(warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l)) j["closed_form"] = values(*a, single);
@@ -301,6 +302,9 @@ void register_brdf(CLI::App& app) {
       ->capture_default_str();
   al->add_option("--tol", ao->tol, "adaptive: target absolute error")->capture_default_str();
   al->add_flag("--hemispherical", ao->hemispherical, "Hemispherical-hemispherical albedo instead of directional");
+  al->add_flag("--incident", ao->incident,
+               "The reflected fraction of light arriving from --theta-o-deg (integral over the outgoing directions); "
+               "differs from the directional albedo only for non-reciprocal models");
   al->add_option("--samples", ao->samples, "MC / QMC samples")->capture_default_str();
   al->add_option("--gauss-n", ao->gauss_n, "Gauss-Legendre nodes in cos(theta)")->capture_default_str();
   al->add_option("--seed", ao->seed, "Random seed")->capture_default_str();

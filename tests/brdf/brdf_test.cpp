@@ -407,3 +407,29 @@ TEST_CASE("integrators count NaN and infinite contributions and keep the estimat
     CHECK(e.invalid_samples == e.nan_samples + e.inf_samples);
   }
 }
+
+TEST_CASE("transposed models: the incident albedo of the lecture's Phong is 2 k_s / (n + 2) and diverges at grazing", "[brdf][integrate]") {
+  // rho_i(theta_i) = integral of f(wi, wo) cos(theta_o) d wo; for f = k_s cos^n(alpha) / (pi cos theta_i)
+  // at theta_i = 0 the lobe is around the normal: k_s / pi * 2 pi / (n + 2).
+  I::Options o;
+  o.method = I::Method::Adaptive;
+  for (double n : {1.0, 10.0}) {
+    const auto f = make_transposed(make_phong_classic(c(0.0), c(0.9), n));
+    CHECK(I::directional_albedo(*f, dir(0.0), k550, o).value[0] == Approx(1.8 / (n + 2.0)).epsilon(1e-9));
+  }
+  const auto lecture = make_transposed(make_phong_classic(c(0.0), c(0.9), 1.0));
+  const double r80 = I::directional_albedo(*lecture, dir(80.0), k550, o).value[0];
+  const double r89 = I::directional_albedo(*lecture, dir(89.0), k550, o).value[0];
+  CHECK(r80 > 1.0);  // more light out than in
+  // Towards grazing incidence the integral over wo tends to a constant, so rho_i ~ 1/cos(theta_i).
+  const double r899 = I::directional_albedo(*lecture, dir(89.9), k550, o).value[0];
+  CHECK(r89 > 10.0);
+  CHECK(r899 / r89 == Approx(std::cos(89.0 * warp::kPi / 180.0) / std::cos(89.9 * warp::kPi / 180.0)).epsilon(0.05));
+  // A reciprocal model: transposing changes nothing.
+  MicrofacetParams p;
+  p.alpha_x = p.alpha_y = 0.3;
+  const auto g = make_microfacet(p);
+  CHECK(I::directional_albedo(*make_transposed(g), dir(60.0), k550, o).value[0] ==
+        Approx(I::directional_albedo(*g, dir(60.0), k550, o).value[0]).epsilon(1e-6));
+  CHECK_THROWS_AS(make_transposed(make_mirror(c(0.9))), InputError);
+}

@@ -1,5 +1,6 @@
 # Experiment 1: irradiance on the axis of a Lambertian disk, closed form vs point source.
 # usage: gnuplot -e "data='e1.csv'; out='01-inverse-square.svg'" 01-inverse-square.gp
+set encoding utf8
 set terminal svg size 720,420 dynamic font "sans,12"
 set output out
 set datafile separator ","

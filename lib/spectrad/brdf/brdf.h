@@ -110,6 +110,12 @@ BrdfPtr make_ward(Spectrum rho_d, Spectrum rho_s, double alpha_x, double alpha_y
 BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad);
 /// A smooth mirror with a spectral reflectance (delta).
 BrdfPtr make_mirror(Spectrum reflectance);
+/// The model with its directions swapped, f'(wi, wo) = f(wo, wi). Its directional albedo at
+/// w is the fraction of the light arriving from w that the original reflects,
+/// integral of f(w, wo) cos(theta_o) d wo (the energy balance for incident light); for a
+/// reciprocal model it equals the ordinary albedo. Sampled cosine-weighted (the original's
+/// sampler is for the other argument). InputError for delta models.
+BrdfPtr make_transposed(BrdfPtr f);
 
 std::string describe_flags(unsigned flags);
 

@@ -202,7 +202,24 @@ class Mirror final : public Brdf {
   Spectrum r_;
 };
 
+class Transposed final : public Brdf {
+ public:
+  explicit Transposed(BrdfPtr f) : f_(std::move(f)) {}
+  std::string name() const override { return f_->name() + " (transposed)"; }
+  unsigned flags() const override { return f_->flags() & (kReciprocal | kTransmits); }
+  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override { return f_->eval(wo, wi, l); }
+
+ private:
+  BrdfPtr f_;
+};
+
 }  // namespace
+
+BrdfPtr make_transposed(BrdfPtr f) {
+  if (!f) throw std::invalid_argument("make_transposed: null model");
+  if (f->flags() & kDelta) throw InputError({"brdf", 0, "model"}, "a delta model has no transposed density; its reflectance is symmetric already");
+  return std::make_shared<Transposed>(std::move(f));
+}
 
 void Wavelengths::check_size(const char* what) const {
   if (nm.empty() || nm.size() > static_cast<std::size_t>(kMaxWavelengths))
