@@ -433,3 +433,23 @@ TEST_CASE("transposed models: the incident albedo of the lecture's Phong is 2 k_
         Approx(I::directional_albedo(*g, dir(60.0), k550, o).value[0]).epsilon(1e-6));
   CHECK_THROWS_AS(make_transposed(make_mirror(c(0.9))), InputError);
 }
+
+TEST_CASE("MIS keeps the cosine sample when the BRDF sample finds no direction (GGX alpha 0.5 at 60 deg)", "[brdf][integrate]") {
+  // Reference: the adaptive cubature to 1e-9 (a deterministic, independent method). At 60 deg
+  // a fifth of GGX's visible-normal samples fall below the horizon; discarding the whole MIS
+  // pair for them biased the estimate by -8 %.
+  MicrofacetParams p;
+  p.alpha_x = p.alpha_y = 0.5;
+  const auto f = make_microfacet(p);
+  I::Options ref;
+  ref.method = I::Method::Adaptive;
+  ref.tolerance = 1e-9;
+  const double truth = I::directional_albedo(*f, dir(60.0), k550, ref).value[0];
+  I::Options o;
+  o.method = I::Method::Mis;
+  o.samples = 65536;
+  const auto e = I::directional_albedo(*f, dir(60.0), k550, o);
+  INFO(e.value[0] << " +- " << e.error[0] << " vs " << truth);
+  CHECK(std::abs(e.value[0] - truth) <= e.error[0]);
+  CHECK(e.invalid_samples == 0);
+}

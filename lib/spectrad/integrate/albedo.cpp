@@ -56,12 +56,13 @@ Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths
   if (m == Method::Mis) {
     // BRDF sample with u, cosine sample with u2; power heuristic on the two pdfs.
     Values c = Values::Zero(l.size());
+    // A BRDF sample that finds no direction (below the horizon, the sampler's dead region)
+    // contributes 0 for its strategy only: the cosine sample below still counts. (Discarding
+    // the whole pair biased MIS by -8 % on GGX alpha 0.5 at 60 deg; spectrad bench found it.)
     const brdf::Sample s = f.sample(wo, u, l);
     if (s.valid && !s.delta && s.wi.z() > 0.0) {
       const double pb = s.pdf, pc = warp::cosine_hemisphere_pdf(s.wi);
       c += s.weight * (pb * pb / (pb * pb + pc * pc));
-    } else if (!s.valid) {
-      ok = false;
     }
     const Vec3 wi = warp::cosine_hemisphere(*u2);
     const double pc = warp::cosine_hemisphere_pdf(wi), pb = f.pdf(wi, wo);
