@@ -254,6 +254,9 @@ mesh_scene() {  # a scene whose only shape is the mesh file $1
 printf 'v 0 0 0\nv 1 0 0\nf 1 2 9\n' >"$TMP/badidx.obj"
 mesh_scene "$TMP/badidx.obj" >"$TMP/badobj.json"
 expect_error "OBJ face index out of range names file and line" 2 "badidx.obj:3" -- render "$TMP/badobj.json" -o "$TMP/bo.exr" --json
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3%0150d\n' 0 >"$TMP/hugeidx.obj"
+mesh_scene "$TMP/hugeidx.obj" >"$TMP/hugeidx.json"
+expect_error "OBJ face index beyond any integer type (the fuzzer's find)" 2 "out of range" -- render "$TMP/hugeidx.json" -o "$TMP/hi.exr" --json
 printf 'v 0 0 zz\n' >"$TMP/badnum.obj"
 mesh_scene "$TMP/badnum.obj" >"$TMP/badnum.json"
 expect_error "OBJ non-numeric coordinate" 2 "badnum.obj:1" -- render "$TMP/badnum.json" -o "$TMP/bn.exr" --json

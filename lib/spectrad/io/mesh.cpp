@@ -71,6 +71,10 @@ Mesh read_obj(const std::string& path) {
           const auto d = parse_finite_double(s);
           if (!d || *d != std::floor(*d) || *d == 0.0)
             throw InputError({path, ln, "f"}, "bad " + std::string(what) + " reference '" + ref + "'");
+          // Range first: converting a double beyond long's range is undefined (the fuzzer's
+          // first find: a 150-digit index).
+          if (std::abs(*d) > static_cast<double>(count))
+            throw InputError({path, ln, "f"}, "face reference '" + ref + "' is out of range");
           long i = static_cast<long>(*d);
           i = i < 0 ? static_cast<long>(count) + i : i - 1;
           if (i < 0 || i >= static_cast<long>(count))
