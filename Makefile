@@ -38,9 +38,10 @@ test-sanitize: deps
 
 # libFuzzer targets (clang): each runs FUZZ_SECONDS from its corpus in tests/fuzz/corpus;
 # new interesting inputs go to $(FUZZ_BUILD)/corpus-<target> (copy the useful ones, and
-# every crash, into the corpus). `make fuzz-smoke` is CI's short run.
+# every crash, into the corpus). `make fuzz-smoke` is CI's short, reproducible run.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 300
+FUZZ_FLAGS ?=
 FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON \
@@ -49,13 +50,15 @@ fuzz: deps
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus-$$t $(FUZZ_BUILD)/artifacts; \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
-	  $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+	  $(FUZZ_BUILD)/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 -max_len=65536 $(FUZZ_FLAGS) \
 	    -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/artifacts/$$t- \
 	    $(FUZZ_BUILD)/corpus-$$t tests/fuzz/corpus/$$t 2>&1 | tail -12; \
 	  test $${PIPESTATUS[0]} -eq 0; \
 	done
+# CI's run is reproducible: a fixed seed and a fixed number of executions per target (the
+# time limit is only a guard), so a finding fails every run of the same commit, not one in N.
 fuzz-smoke:
-	$(MAKE) fuzz FUZZ_SECONDS=20
+	$(MAKE) fuzz FUZZ_SECONDS=120 FUZZ_FLAGS="-seed=1 -runs=100000"
 
 # Runs the docs' commands and copies the experiments' plots into docs/experiments/img.
 docs-plots: build
