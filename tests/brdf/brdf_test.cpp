@@ -402,8 +402,8 @@ TEST_CASE("integrators count NaN and infinite contributions and keep the estimat
     CHECK(std::isfinite(e.value[0]));
     // About a quarter of the samples each (u uniform); the binomial sd is ~ 27 of 4000 (MC).
     const double n = static_cast<double>(e.evaluations);
-    CHECK(std::abs(e.nan_samples / n - 0.25) < 0.03);
-    CHECK(std::abs(e.inf_samples / n - 0.25) < 0.03);
+    CHECK(std::abs(static_cast<double>(e.nan_samples) / n - 0.25) < 0.03);
+    CHECK(std::abs(static_cast<double>(e.inf_samples) / n - 0.25) < 0.03);
     CHECK(e.invalid_samples == e.nan_samples + e.inf_samples);
   }
 }

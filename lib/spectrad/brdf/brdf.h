@@ -9,6 +9,7 @@
 // fraction of energy reflected into the delta direction).
 //
 // Every colour parameter is a Spectrum, evaluated at the wavelength set of the call.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +111,11 @@ BrdfPtr make_ward(Spectrum rho_d, Spectrum rho_s, double alpha_x, double alpha_y
 BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad);
 /// A smooth mirror with a spectral reflectance (delta).
 BrdfPtr make_mirror(Spectrum reflectance);
+/// The reflectance of a specular reflector at cos(theta_o) and the given wavelengths.
+using SpecularReflectance = std::function<Values(double cos_theta_o, const Wavelengths& l)>;
+/// A delta reflection into the mirror direction weighted by r(cos theta_o, l): the mirror
+/// (r constant in angle) and the microfacet models' alpha = 0 limit (r = Fresnel).
+BrdfPtr make_specular_reflector(std::string name, SpecularReflectance r);
 /// The model with its directions swapped, f'(wi, wo) = f(wo, wi). Its directional albedo at
 /// w is the fraction of the light arriving from w that the original reflects,
 /// integral of f(w, wo) cos(theta_o) d wo (the energy balance for incident light); for a

@@ -189,38 +189,12 @@ Sample Microfacet::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) c
   return s;
 }
 
-namespace {
-// The alpha -> 0 limit of a microfacet reflector: D becomes a Dirac delta at h = n and
-// G -> 1, so the BRDF is a specular reflection with the microfacet's Fresnel factor,
-// F(cos theta_o) (Walter et al. 2007, sec. 5; pbrt-v4's "effectively smooth" case).
-class SmoothReflector final : public Brdf {
- public:
-  SmoothReflector(std::string name, FresnelSpec f) : name_(std::move(name)), f_(std::move(f)) {}
-  std::string name() const override { return name_; }
-  unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving; }
-  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Zero(l.size()); }
-  double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
-  Sample sample(const Vec3& wo, const Vec2&, const Wavelengths& l) const override {
-    Sample s;
-    if (below_horizon(wo)) return s;
-    s.valid = s.delta = true;
-    s.wi = Vec3(-wo.x(), -wo.y(), wo.z());
-    s.weight = f_.eval(wo.z(), l);
-    return s;
-  }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return !below_horizon(wo) ? f_.eval(wo.z(), l) : Values::Zero(l.size());
-  }
-
- private:
-  std::string name_;
-  FresnelSpec f_;
-};
-}  // namespace
-
 BrdfPtr make_microfacet(MicrofacetParams p) {
+  // alpha -> 0: D becomes a Dirac delta at h = n and G -> 1, leaving a specular reflection
+  // weighted by the microfacet's Fresnel factor F(cos theta_o) (Walter et al. 2007, sec. 5).
   if (p.alpha_x == 0.0 && p.alpha_y == 0.0)
-    return std::make_shared<SmoothReflector>(p.distribution == Distribution::GGX ? "ggx" : "beckmann", std::move(p.fresnel));
+    return make_specular_reflector(p.distribution == Distribution::GGX ? "ggx" : "beckmann",
+                                   [f = std::move(p.fresnel)](double c, const Wavelengths& l) { return f.eval(c, l); });
   return std::make_shared<Microfacet>(std::move(p));
 }
 

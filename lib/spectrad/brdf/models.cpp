@@ -179,10 +179,12 @@ class BlinnPhong final : public LobedBase {
   }
 };
 
-class Mirror final : public Brdf {
+// A specular (delta) reflection with a reflectance that may depend on cos(theta_o) and
+// wavelength: the mirror, and the alpha -> 0 limit of the microfacet models.
+class SpecularReflector final : public Brdf {
  public:
-  explicit Mirror(Spectrum r) : r_(std::move(r)) {}
-  std::string name() const override { return "mirror"; }
+  SpecularReflector(std::string name, SpecularReflectance r) : name_(std::move(name)), r_(std::move(r)) {}
+  std::string name() const override { return name_; }
   unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving; }
   Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Zero(l.size()); }
   double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
@@ -191,15 +193,16 @@ class Mirror final : public Brdf {
     if (below_horizon(wo)) return s;
     s.valid = s.delta = true;
     s.wi = mirror(wo);
-    s.weight = at(r_, l);
+    s.weight = r_(wo.z(), l);
     return s;
   }
   std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return !below_horizon(wo) ? at(r_, l) : Values::Zero(l.size());
+    return !below_horizon(wo) ? r_(wo.z(), l) : Values::Zero(l.size());
   }
 
  private:
-  Spectrum r_;
+  std::string name_;
+  SpecularReflectance r_;
 };
 
 class Transposed final : public Brdf {
@@ -257,7 +260,12 @@ BrdfPtr make_phong_normalized(Spectrum kd, Spectrum ks, double n) {
   return std::make_shared<PhongNormalized>(std::move(kd), std::move(ks), n);
 }
 BrdfPtr make_blinn_phong(Spectrum kd, Spectrum ks, double n) { return std::make_shared<BlinnPhong>(std::move(kd), std::move(ks), n); }
-BrdfPtr make_mirror(Spectrum r) { return std::make_shared<Mirror>(std::move(r)); }
+BrdfPtr make_specular_reflector(std::string name, SpecularReflectance r) {
+  return std::make_shared<SpecularReflector>(std::move(name), std::move(r));
+}
+BrdfPtr make_mirror(Spectrum r) {
+  return make_specular_reflector("mirror", [r = std::move(r)](double, const Wavelengths& l) { return at(r, l); });
+}
 
 std::string describe_flags(unsigned f) {
   std::ostringstream s;
