@@ -238,10 +238,7 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
     for (double u0 : edge_u(o.quick))
       for (double u1 : edge_u(o.quick)) {
         const brdf::Sample s = b.sample(wo, Vec2(u0, u1), l);
-        if (!s.valid) {
-          t.check(true, "invalid sample");
-          continue;
-        }
+        if (!s.valid) continue;  // no direction: nothing to check (and not counted as a case)
         const std::string at = m.name + " sample at cos_o " + Tally::num(wo.z()) + ", u (" + Tally::num(u0) + ", " + Tally::num(u1) + ")";
         values(s.weight, at + " weight");
         t.finite(s.pdf, at + " pdf", true);
