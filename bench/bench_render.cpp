@@ -22,7 +22,8 @@ brdf::BrdfPtr gold_ggx() {
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
   brdf::MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.2;
-  p.fresnel = brdf::FresnelSpec::conductor(n.with_extrapolation(Extrapolation::Clamp), k.with_extrapolation(Extrapolation::Clamp));
+  p.fresnel = brdf::FresnelSpec::conductor(n.with_extrapolation(Extrapolation::Clamp),
+                                           k.with_extrapolation(Extrapolation::Clamp));
   return brdf::make_microfacet(p);
 }
 
@@ -58,7 +59,8 @@ BENCHMARK(BM_GgxSample)->Arg(4)->Arg(8);
 
 void BM_FresnelConductor(benchmark::State& state) {
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
-  const auto F = brdf::FresnelSpec::conductor(n.with_extrapolation(Extrapolation::Clamp), k.with_extrapolation(Extrapolation::Clamp));
+  const auto F = brdf::FresnelSpec::conductor(n.with_extrapolation(Extrapolation::Clamp),
+                                              k.with_extrapolation(Extrapolation::Clamp));
   const brdf::Wavelengths l = wavelengths(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(F.eval(0.7, l));
 }

@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,7 +8,6 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <unistd.h>
 
 #include "spectrad/error.h"
 #include "spectrad/io/atomic_file.h"
@@ -42,7 +42,8 @@ OcioPipeline pipeline_from_environment() {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text, bool force) {
-  io::write_file_atomically(path, [&](std::ostream& out) { out << text; }, force);
+  io::write_file_atomically(
+      path, [&](std::ostream& out) { out << text; }, force);
 }
 
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option) {
@@ -53,8 +54,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
     v.push_back(*x);
   }
   if (v.size() != count)
-    throw InputError({"--" + option, 0, text}, "expected " + std::to_string(count) + " comma-separated numbers, got " +
-                                                   std::to_string(v.size()));
+    throw InputError({"--" + option, 0, text},
+                     "expected " + std::to_string(count) + " comma-separated numbers, got " + std::to_string(v.size()));
   return v;
 }
 

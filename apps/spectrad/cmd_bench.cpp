@@ -103,7 +103,10 @@ Json kernels(const Machine& mc) {
     // contiguous dot products).
     const double n = static_cast<double>(g.size());
     const double cycles = std::max(6.0 * n / mc.flops_per_cycle(), 6.0 * n / mc.loads_per_cycle());
-    Json k{{"name", "spectrum_to_xyz_" + std::to_string(g.size())}, {"per_s", per_s}, {"flops", 6.0 * n}, {"loads", 6.0 * n}};
+    Json k{{"name", "spectrum_to_xyz_" + std::to_string(g.size())},
+           {"per_s", per_s},
+           {"flops", 6.0 * n},
+           {"loads", 6.0 * n}};
     if (mc.hz > 0) {
       k["bound_per_s"] = mc.hz / cycles;
       k["fraction_of_bound"] = per_s / (mc.hz / cycles);
@@ -115,7 +118,8 @@ Json kernels(const Machine& mc) {
   const auto [n_au, k_au] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
   brdf::MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.2;
-  p.fresnel = brdf::FresnelSpec::conductor(n_au.with_extrapolation(Extrapolation::Clamp), k_au.with_extrapolation(Extrapolation::Clamp));
+  p.fresnel = brdf::FresnelSpec::conductor(n_au.with_extrapolation(Extrapolation::Clamp),
+                                           k_au.with_extrapolation(Extrapolation::Clamp));
   const auto ggx = brdf::make_microfacet(p);
   const brdf::Vec3 wi = brdf::Vec3(0.3, 0.2, 0.9).normalized(), wo = brdf::Vec3(-0.4, 0.1, 0.8).normalized();
   for (int nw : {4, 8}) {
@@ -124,23 +128,25 @@ Json kernels(const Machine& mc) {
     out.push_back(Json{{"name", "ggx_conductor_eval_" + std::to_string(nw) + "wl"},
                        {"per_s", per_second([&] { g_sink = g_sink + ggx->eval(wi, wo, l)[0]; })}});
     double u = 0.1;
-    out.push_back(Json{{"name", "ggx_conductor_sample_" + std::to_string(nw) + "wl"}, {"per_s", per_second([&] {
-                         u = u + 0.618;
-                         u -= std::floor(u);
-                         const brdf::Sample smp = ggx->sample(wo, brdf::Vec2(u, 1.0 - u), l);
-                         g_sink = g_sink + (smp.weight.size() > 0 ? smp.weight[0] : 0.0);
-                       })}});
+    out.push_back(Json{{"name", "ggx_conductor_sample_" + std::to_string(nw) + "wl"},
+                       {"per_s", per_second([&] {
+                          u = u + 0.618;
+                          u -= std::floor(u);
+                          const brdf::Sample smp = ggx->sample(wo, brdf::Vec2(u, 1.0 - u), l);
+                          g_sink = g_sink + (smp.weight.size() > 0 ? smp.weight[0] : 0.0);
+                        })}});
     out.push_back(Json{{"name", "fresnel_conductor_" + std::to_string(nw) + "wl"},
                        {"per_s", per_second([&] { g_sink = g_sink + p.fresnel.eval(0.7, l)[0]; })}});
   }
   const scene::Scene sc = scene::default_scene();
   double x = 0.0;
   out.push_back(Json{{"name", "ray_scene_intersection_default"}, {"per_s", per_second([&] {
-                       x = x + 0.37;
-                       if (x > 320.0) x -= 320.0;
-                       const auto h = sc.accel().intersect(sc.camera.ray(x, 0.61 * x));
-                       g_sink = g_sink + (h ? h->t : 0.0);
-                     })}});
+                                                                    x = x + 0.37;
+                                                                    if (x > 320.0) x -= 320.0;
+                                                                    const auto h = sc.accel().intersect(
+                                                                        sc.camera.ray(x, 0.61 * x));
+                                                                    g_sink = g_sink + (h ? h->t : 0.0);
+                                                                  })}});
   return out;
 }
 
@@ -160,8 +166,11 @@ Json render_bench(bool quick) {
     o.threads = threads;
     const render::Image im = render::render(sc, o);
     const double per_sample = im.seconds / static_cast<double>(im.counters.samples);
-    rows.push_back(Json{{"model", render::to_string(m)}, {"wavelengths", m == render::ColorModel::Rgb ? 3 : wl},
-                        {"threads", im.threads_used}, {"samples", im.counters.samples}, {"time_s", im.seconds},
+    rows.push_back(Json{{"model", render::to_string(m)},
+                        {"wavelengths", m == render::ColorModel::Rgb ? 3 : wl},
+                        {"threads", im.threads_used},
+                        {"samples", im.counters.samples},
+                        {"time_s", im.seconds},
                         {"time_per_sample_s", per_sample}});
     return per_sample;
   };
@@ -186,8 +195,8 @@ Json render_bench(bool quick) {
     const char* name;
   };
   XYZ white{};
-  for (const M& m : {M{render::ColorModel::Spectral, 16, "spectral16"}, M{render::ColorModel::Spectral, 8, "spectral8"}, M{render::ColorModel::Spectral, 4, "spectral4"},
-                     M{render::ColorModel::Rgb, 3, "rgb"}}) {
+  for (const M& m : {M{render::ColorModel::Spectral, 16, "spectral16"}, M{render::ColorModel::Spectral, 8, "spectral8"},
+                     M{render::ColorModel::Spectral, 4, "spectral4"}, M{render::ColorModel::Rgb, 3, "rgb"}}) {
     render::RenderOptions o;
     o.model = m.m;
     o.wavelengths = m.wl;
@@ -202,7 +211,8 @@ Json render_bench(bool quick) {
       o.seed = 7;
       const render::Image im = render::render(small, o);
       double sum = 0.0;
-      for (std::size_t i = 0; i < im.xyz.size(); ++i) sum += delta_e_2000(to_Lab(im.xyz[i], white), to_Lab(ref.xyz[i], white));
+      for (std::size_t i = 0; i < im.xyz.size(); ++i)
+        sum += delta_e_2000(to_Lab(im.xyz[i], white), to_Lab(ref.xyz[i], white));
       const double de = sum / static_cast<double>(im.xyz.size());
       noise.push_back(Json{{"model", m.name}, {"spp", spp}, {"time_s", im.seconds}, {"delta_e_vs_reference", de}});
       last_t = im.seconds;
@@ -242,17 +252,31 @@ void run(const Options& o) {
   Json j;
   Json rows = Json::array();
   for (const auto& r : res.rows)
-    rows.push_back(Json{{"case", r.case_name}, {"method", r.method}, {"budget", r.budget}, {"budget_kind", r.budget_kind},
-                        {"time_s", r.time_s}, {"error", r.error}, {"error_estimate", r.error_estimate},
-                        {"evaluations", r.evaluations}, {"value", r.value}, {"reference", r.reference}});
+    rows.push_back(Json{{"case", r.case_name},
+                        {"method", r.method},
+                        {"budget", r.budget},
+                        {"budget_kind", r.budget_kind},
+                        {"time_s", r.time_s},
+                        {"error", r.error},
+                        {"error_estimate", r.error_estimate},
+                        {"evaluations", r.evaluations},
+                        {"value", r.value},
+                        {"reference", r.reference}});
   j["rows"] = rows;
   Json cases = Json::array();
   for (const auto& c : res.cases)
-    cases.push_back(Json{{"case", c.name}, {"reference", c.reference}, {"reference_error", c.reference_error}, {"source", c.reference_source}});
+    cases.push_back(Json{{"case", c.name},
+                         {"reference", c.reference},
+                         {"reference_error", c.reference_error},
+                         {"source", c.reference_source}});
   j["cases"] = cases;
   j["kernels"] = kernels(mc);
-  j["machine"] = Json{{"clock_hz", mc.hz}, {"isa", mc.isa}, {"flops_per_cycle", mc.flops_per_cycle()}, {"loads_per_cycle", mc.loads_per_cycle()},
-                      {"model", "AMD Zen 4: 2 mul/FMA + 2 add pipes, 256-bit datapath, 3 loads per cycle (2 x 512-bit)"}};
+  j["machine"] =
+      Json{{"clock_hz", mc.hz},
+           {"isa", mc.isa},
+           {"flops_per_cycle", mc.flops_per_cycle()},
+           {"loads_per_cycle", mc.loads_per_cycle()},
+           {"model", "AMD Zen 4: 2 mul/FMA + 2 add pipes, 256-bit datapath, 3 loads per cycle (2 x 512-bit)"}};
   if (!o.no_render && o.cases.empty()) j["render"] = render_bench(o.quick);
 
   // Targets of issue 6 that the rows answer.
@@ -270,10 +294,12 @@ void run(const Options& o) {
     }
     if (r.error <= 1e-3) t_best = std::min(t_best, r.time_s);
     // Plain uniform MC: its time to 1e-3 from the error's 1/sqrt(N) law at its largest budget.
-    if (r.method == "mc-uniform" && r.error > 0) t_uniform = std::min(t_uniform, r.time_s * std::pow(r.error / 1e-3, 2.0));
+    if (r.method == "mc-uniform" && r.error > 0)
+      t_uniform = std::min(t_uniform, r.time_s * std::pow(r.error / 1e-3, 2.0));
   }
   if (best_det_evals > 0) targets["ggx_a0.1_t60_best_deterministic_error_within_1e4_evaluations"] = best_det_err;
-  if (t_best < 1e300 && t_uniform < 1e300) targets["ggx_a0.1_t60_time_to_1e-3_uniform_mc_over_best"] = t_uniform / t_best;
+  if (t_best < 1e300 && t_uniform < 1e300)
+    targets["ggx_a0.1_t60_time_to_1e-3_uniform_mc_over_best"] = t_uniform / t_best;
   j["targets"] = targets;
   j["timing_s"] = std::chrono::duration<double>(Clock::now() - t0).count();
   require_finite(j);
@@ -282,8 +308,8 @@ void run(const Options& o) {
   c.precision(17);
   c << "case,method,budget_kind,budget,time_s,error,error_estimate,evaluations\n";
   for (const auto& r : res.rows)
-    c << r.case_name << "," << r.method << "," << r.budget_kind << "," << r.budget << "," << r.time_s << "," << r.error << ","
-      << r.error_estimate << "," << r.evaluations << "\n";
+    c << r.case_name << "," << r.method << "," << r.budget_kind << "," << r.budget << "," << r.time_s << "," << r.error
+      << "," << r.error_estimate << "," << r.evaluations << "\n";
   write_file_atomically(csv, c.str(), true);
   write_file_atomically(json_path, j.dump(1) + "\n", true);
   std::vector<std::string> plots;
@@ -305,22 +331,25 @@ void run(const Options& o) {
     std::string cn = r.case_name, m = r.method;
     cn.resize(std::max<std::size_t>(cn.size(), 20), ' ');
     m.resize(std::max<std::size_t>(m.size(), 12), ' ');
-    std::cout << cn << " " << m << "  " << fmt(r.budget, 4) << "\t" << fmt(r.time_s, 3) << "\t" << fmt(r.error, 3) << "\t"
-              << fmt(r.error_estimate, 3) << "\t" << r.evaluations << "\n";
+    std::cout << cn << " " << m << "  " << fmt(r.budget, 4) << "\t" << fmt(r.time_s, 3) << "\t" << fmt(r.error, 3)
+              << "\t" << fmt(r.error_estimate, 3) << "\t" << r.evaluations << "\n";
   }
   std::cout << "kernels:\n";
   for (const auto& k : j["kernels"]) {
     std::cout << "  " << k["name"].get<std::string>() << ": " << fmt(k["per_s"].get<double>(), 4) << " /s";
     if (k.contains("bound_per_s"))
-      std::cout << " (bound " << fmt(k["bound_per_s"].get<double>(), 4) << " /s, " << fmt(100 * k["fraction_of_bound"].get<double>(), 3) << " %)";
+      std::cout << " (bound " << fmt(k["bound_per_s"].get<double>(), 4) << " /s, "
+                << fmt(100 * k["fraction_of_bound"].get<double>(), 3) << " %)";
     std::cout << "\n";
   }
   if (j.contains("render"))
-    std::cout << "render: spectral(4)/rgb " << fmt(j["render"]["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
-              << fmt(j["render"]["spectral8_over_rgb"].get<double>(), 3) << ", 1->2 threads "
-              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3) << "x; at equal colour noise (mean dE 1) spectral(8)/rgb "
+    std::cout << "render: spectral(4)/rgb " << fmt(j["render"]["spectral4_over_rgb"].get<double>(), 3)
+              << ", spectral(8)/rgb " << fmt(j["render"]["spectral8_over_rgb"].get<double>(), 3) << ", 1->2 threads "
+              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3)
+              << "x; at equal colour noise (mean dE 1) spectral(8)/rgb "
               << fmt(j["render"]["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "\n";
-  for (auto it = targets.begin(); it != targets.end(); ++it) std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
+  for (auto it = targets.begin(); it != targets.end(); ++it)
+    std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
   std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";
 }
 

@@ -9,8 +9,8 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/check.h"
 #include "spectrad/brdf/merl.h"
-#include "spectrad/brdf/table.h"
 #include "spectrad/brdf/microfacet.h"
+#include "spectrad/brdf/table.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/warp.h"
@@ -39,9 +39,12 @@ Spectrum param(const std::string& text, const std::string& option) {
 }
 
 void add_model_options(CLI::App& cmd, ModelOptions& m) {
-  cmd.add_option("--model", m.model, "lambert | phong-classic | phong-normalized | blinn-phong | ward | oren-nayar | ggx | beckmann | mirror | dielectric")
+  cmd.add_option("--model", m.model,
+                 "lambert | phong-classic | phong-normalized | blinn-phong | ward | oren-nayar | ggx | beckmann | "
+                 "mirror | dielectric")
       ->capture_default_str();
-  cmd.add_option("--albedo", m.albedo, "Lambert/mirror reflectance: a number or a spectrum (e.g. TCS09)")->capture_default_str();
+  cmd.add_option("--albedo", m.albedo, "Lambert/mirror reflectance: a number or a spectrum (e.g. TCS09)")
+      ->capture_default_str();
   cmd.add_option("--kd", m.kd, "Diffuse coefficient (number or spectrum)")->capture_default_str();
   cmd.add_option("--ks", m.ks, "Specular coefficient (number or spectrum)")->capture_default_str();
   cmd.add_option("--exponent", m.exponent, "Phong / Blinn-Phong exponent")->capture_default_str();
@@ -50,7 +53,8 @@ void add_model_options(CLI::App& cmd, ModelOptions& m) {
   cmd.add_option("--alpha-y", m.alpha_y, "Anisotropic roughness along y");
   cmd.add_option("--ior", m.ior, "n (dielectric) or n,k (conductor) for Fresnel");
   cmd.add_option("--material", m.material, "Au | Ag | Cu | Al | BK7 | fused-silica (spectral Fresnel)");
-  cmd.add_option("--fresnel", m.fresnel, "none | dielectric | conductor | schlick | auto (from --ior/--material)")->capture_default_str();
+  cmd.add_option("--fresnel", m.fresnel, "none | dielectric | conductor | schlick | auto (from --ior/--material)")
+      ->capture_default_str();
   cmd.add_option("--masking", m.masking, "height-correlated | separable")->capture_default_str();
   cmd.add_option("--sigma", m.sigma_deg, "Oren-Nayar facet slope deviation [deg]")->capture_default_str();
 }
@@ -58,16 +62,19 @@ void add_model_options(CLI::App& cmd, ModelOptions& m) {
 FresnelSpec make_fresnel_from_index(const ModelOptions& m);
 
 FresnelSpec make_fresnel(const ModelOptions& m) {
-  if (m.fresnel != "auto" && m.fresnel != "none" && m.fresnel != "dielectric" && m.fresnel != "conductor" && m.fresnel != "schlick")
+  if (m.fresnel != "auto" && m.fresnel != "none" && m.fresnel != "dielectric" && m.fresnel != "conductor" &&
+      m.fresnel != "schlick")
     throw InputError({"--fresnel", 0, m.fresnel}, "use auto, none, dielectric, conductor or schlick");
   if (m.fresnel == "none") return FresnelSpec::none();
-  if (!m.material.empty() && !m.ior.empty()) throw InputError({"--material", 0, ""}, "--material and --ior exclude each other");
+  if (!m.material.empty() && !m.ior.empty())
+    throw InputError({"--material", 0, ""}, "--material and --ior exclude each other");
   const FresnelSpec f = make_fresnel_from_index(m);
   using K = FresnelSpec::Kind;
   if (m.fresnel == "dielectric" && f.kind != K::Dielectric)
     throw InputError({"--fresnel", 0, "dielectric"}, "needs a real index (--ior N or a glass --material)");
   if (m.fresnel == "conductor" && f.kind != K::Conductor)
-    throw InputError({"--fresnel", 0, "conductor"}, "needs a complex index (--ior n,k with k > 0 or a metal --material)");
+    throw InputError({"--fresnel", 0, "conductor"},
+                     "needs a complex index (--ior n,k with k > 0 or a metal --material)");
   return f;
 }
 
@@ -81,12 +88,14 @@ FresnelSpec make_fresnel_from_index(const ModelOptions& m) {
     const WavelengthGrid gg = WavelengthGrid::regular(std::max(300.0, gl.min_nm), std::min(1000.0, gl.max_nm), 5);
     std::vector<double> v;
     for (double x : gg.nm()) v.push_back(gl.index(x));
-    return FresnelSpec::dielectric(Spectrum(gg, v, Extrapolation::Error, {gl.name, "refractive index", "1", gl.source}));
+    return FresnelSpec::dielectric(
+        Spectrum(gg, v, Extrapolation::Error, {gl.name, "refractive index", "1", gl.source}));
   }
   if (!m.ior.empty()) {
     const std::size_t commas = std::count(m.ior.begin(), m.ior.end(), ',');
     const auto v = parse_numbers(m.ior, commas + 1, "ior");
-    if (v.size() > 2 || v[0] <= 0.0 || (v.size() == 2 && v[1] < 0.0)) throw InputError({"--ior", 0, m.ior}, "give n > 0 or n,k with k >= 0");
+    if (v.size() > 2 || v[0] <= 0.0 || (v.size() == 2 && v[1] < 0.0))
+      throw InputError({"--ior", 0, m.ior}, "give n > 0 or n,k with k >= 0");
     if (v.size() == 2 && v[1] > 0.0) return FresnelSpec::conductor(constant_spectrum(v[0]), constant_spectrum(v[1]));
     if (m.fresnel == "schlick") {
       const double r0 = ((v[0] - 1) / (v[0] + 1)) * ((v[0] - 1) / (v[0] + 1));
@@ -112,7 +121,8 @@ BrdfPtr make_model(const ModelOptions& m) {
   if (m.model == "oren-nayar") return make_oren_nayar(param(m.albedo, "albedo"), m.sigma_deg * kDeg);
   if (m.model == "dielectric") {
     const FresnelSpec f = make_fresnel(m);
-    if (f.kind != FresnelSpec::Kind::Dielectric) throw InputError({"--ior", 0, ""}, "a smooth dielectric needs --ior N or a glass --material");
+    if (f.kind != FresnelSpec::Kind::Dielectric)
+      throw InputError({"--ior", 0, ""}, "a smooth dielectric needs --ior N or a glass --material");
     return make_smooth_dielectric(f.eta);
   }
   if (m.model == "ggx" || m.model == "beckmann") {
@@ -120,9 +130,12 @@ BrdfPtr make_model(const ModelOptions& m) {
     p.distribution = m.model == "ggx" ? Distribution::GGX : Distribution::Beckmann;
     p.alpha_x = std::isnan(m.alpha_x) ? m.alpha : m.alpha_x;
     p.alpha_y = std::isnan(m.alpha_y) ? m.alpha : m.alpha_y;
-    if (m.masking == "height-correlated") p.masking = Masking::HeightCorrelated;
-    else if (m.masking == "separable") p.masking = Masking::Separable;
-    else throw InputError({"--masking", 0, m.masking}, "use height-correlated or separable");
+    if (m.masking == "height-correlated")
+      p.masking = Masking::HeightCorrelated;
+    else if (m.masking == "separable")
+      p.masking = Masking::Separable;
+    else
+      throw InputError({"--masking", 0, m.masking}, "use height-correlated or separable");
     p.fresnel = make_fresnel(m);
     return make_microfacet(p);
   }
@@ -164,8 +177,10 @@ struct AlbedoOptions {
 };
 
 void run_albedo(const AlbedoOptions& o) {
-  if (!(o.theta_o >= 0.0 && o.theta_o <= 90.0)) throw InputError({"--theta-o-deg", 0, std::to_string(o.theta_o)}, "must be in [0, 90]");
-  if (o.incident && o.hemispherical) throw InputError({"--incident", 0, ""}, "give either --incident or --hemispherical");
+  if (!(o.theta_o >= 0.0 && o.theta_o <= 90.0))
+    throw InputError({"--theta-o-deg", 0, std::to_string(o.theta_o)}, "must be in [0, 90]");
+  if (o.incident && o.hemispherical)
+    throw InputError({"--incident", 0, ""}, "give either --incident or --hemispherical");
   const BrdfPtr f = o.incident ? make_transposed(make_model(o.model)) : make_model(o.model);
   const Wavelengths l = wavelengths(o.wavelength);
   integrators::Options io;
@@ -174,15 +189,18 @@ void run_albedo(const AlbedoOptions& o) {
   io.gauss_n = o.gauss_n;
   io.seed = o.seed;
   io.tolerance = o.tol;
-  const auto e = o.hemispherical ? integrators::hemispherical_albedo(*f, l, io)
-                                 : integrators::directional_albedo(*f, warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l, io);
+  const auto e = o.hemispherical
+                     ? integrators::hemispherical_albedo(*f, l, io)
+                     : integrators::directional_albedo(*f, warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l, io);
   const bool single = l.size() == 1;
   Json j;
   j["model"] = f->name();
   j["method"] = e.method;
   j["theta_o_deg"] = o.theta_o;
-  if (!single) j["wavelengths_nm"] = l.nm;
-  else j["wavelength_nm"] = l.nm[0];
+  if (!single)
+    j["wavelengths_nm"] = l.nm;
+  else
+    j["wavelength_nm"] = l.nm[0];
   j["albedo"] = values(e.value, single);
   j["error_estimate"] = values(e.error, single);
   j["evaluations"] = e.evaluations;
@@ -196,7 +214,8 @@ void run_albedo(const AlbedoOptions& o) {
   if (!o.hemispherical)
     if (auto a = f->albedo(warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l)) j["closed_form"] = values(*a, single);
   if (o.common.json) return print_json(j);
-  std::cout << f->name() << " albedo at theta_o = " << fmt(o.theta_o) << " deg (" << e.method << ", " << e.evaluations << " evaluations)\n";
+  std::cout << f->name() << " albedo at theta_o = " << fmt(o.theta_o) << " deg (" << e.method << ", " << e.evaluations
+            << " evaluations)\n";
   for (std::size_t i = 0; i < l.size(); ++i)
     std::cout << "  " << fmt(l.nm[i]) << " nm: " << fmt(e.value[static_cast<Eigen::Index>(i)], 8) << " +- "
               << fmt(e.error[static_cast<Eigen::Index>(i)], 2) << "\n";
@@ -219,7 +238,8 @@ void run_eval(const EvalOptions& o) {
   j["unit"] = "1/sr";
   if (l.size() > 1) j["wavelengths_nm"] = l.nm;
   if (o.common.json) return print_json(j);
-  for (std::size_t i = 0; i < l.size(); ++i) std::cout << fmt(l.nm[i]) << " nm: f = " << fmt(v[static_cast<Eigen::Index>(i)], 8) << " 1/sr\n";
+  for (std::size_t i = 0; i < l.size(); ++i)
+    std::cout << fmt(l.nm[i]) << " nm: f = " << fmt(v[static_cast<Eigen::Index>(i)], 8) << " 1/sr\n";
 }
 
 struct CheckCliOptions {
@@ -241,7 +261,8 @@ int run_check(const CheckCliOptions& o) {
   Json checks = Json::array();
   bool unexpected = false;
   for (const auto& c : r) {
-    checks.push_back({{"name", c.name}, {"passed", c.passed}, {"expected", c.expected}, {"figure", c.figure}, {"detail", c.detail}});
+    checks.push_back(
+        {{"name", c.name}, {"passed", c.passed}, {"expected", c.expected}, {"figure", c.figure}, {"detail", c.detail}});
     if (c.expected && !c.passed) unexpected = true;
   }
   j["checks"] = checks;
@@ -254,8 +275,8 @@ int run_check(const CheckCliOptions& o) {
   } else {
     std::cout << f->name() << " (" << describe_flags(f->flags()) << ")\n";
     for (const auto& c : r)
-      std::cout << "  " << (c.passed ? "pass" : (c.expected ? "FAIL" : "fail (expected: the model does not claim it)")) << "  "
-                << c.name << "  " << fmt(c.figure, 4) << "  " << c.detail << "\n";
+      std::cout << "  " << (c.passed ? "pass" : (c.expected ? "FAIL" : "fail (expected: the model does not claim it)"))
+                << "  " << c.name << "  " << fmt(c.figure, 4) << "  " << c.detail << "\n";
   }
   return unexpected ? 1 : 0;
 }
@@ -269,7 +290,8 @@ struct TabulateOptions {
 void run_tabulate(const TabulateOptions& o) {
   if (o.format != "merl" && o.format != "table") throw InputError({"--format", 0, o.format}, "use merl or table");
   std::error_code ec;
-  if (std::filesystem::exists(o.out, ec) && !o.force) throw InputError({o.out, 0, "-o"}, "exists; pass --force to replace it");
+  if (std::filesystem::exists(o.out, ec) && !o.force)
+    throw InputError({o.out, 0, "-o"}, "exists; pass --force to replace it");
   const BrdfPtr f = make_model(o.model);
   if (o.format == "merl") {
     write_merl(*f, o.out);
@@ -290,7 +312,8 @@ void run_tabulate(const TabulateOptions& o) {
 }  // namespace
 
 void register_brdf(CLI::App& app) {
-  auto* b = app.add_subcommand("brdf", "BRDF evaluation, directional albedo by several integrators, consistency checks");
+  auto* b =
+      app.add_subcommand("brdf", "BRDF evaluation, directional albedo by several integrators, consistency checks");
   b->require_subcommand(1);
 
   auto ao = std::make_shared<AlbedoOptions>();
@@ -298,7 +321,8 @@ void register_brdf(CLI::App& app) {
   add_model_options(*al, ao->model);
   al->add_option("--theta-o-deg", ao->theta_o, "Viewing angle [deg]")->capture_default_str();
   al->add_option("--wavelength-nm", ao->wavelength, "One wavelength (default: 400-700 nm every 20 nm)");
-  al->add_option("--method", ao->method, "gauss | adaptive | lobe | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
+  al->add_option("--method", ao->method,
+                 "gauss | adaptive | lobe | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
       ->capture_default_str();
   al->add_option("--tol", ao->tol, "adaptive: target absolute error")->capture_default_str();
   al->add_flag("--hemispherical", ao->hemispherical, "Hemispherical-hemispherical albedo instead of directional");

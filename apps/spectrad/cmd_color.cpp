@@ -36,10 +36,14 @@ struct XyzOptions {
 void run_xyz(const XyzOptions& o) {
   const Observer& obs = observer(parse_observer(o.observer));
   TristimulusOptions topt;
-  if (o.method == "auto") topt.method = TristimulusMethod::Auto;
-  else if (o.method == "exact") topt.method = TristimulusMethod::Exact;
-  else if (o.method == "cie15-sum") topt.method = TristimulusMethod::Cie15Sum;
-  else throw InputError({"--method", 0, o.method}, "use auto, exact or cie15-sum");
+  if (o.method == "auto")
+    topt.method = TristimulusMethod::Auto;
+  else if (o.method == "exact")
+    topt.method = TristimulusMethod::Exact;
+  else if (o.method == "cie15-sum")
+    topt.method = TristimulusMethod::Cie15Sum;
+  else
+    throw InputError({"--method", 0, o.method}, "use auto, exact or cie15-sum");
   const AdaptationMethod adapt = parse_adaptation(o.adapt);
   const Spectrum s = resolve_spectrum(o.spectrum, "spectrum");
   Json j;
@@ -47,11 +51,16 @@ void run_xyz(const XyzOptions& o) {
   j["observer"] = obs.name;
   const auto range = o.illuminant.empty() ? tristimulus_range({&s}, obs) : std::pair<double, double>{};
   if (o.illuminant.empty()) {
-    if (o.absolute && o.relative) throw InputError({"--absolute", 0, ""}, "--absolute and --relative exclude each other");
+    if (o.absolute && o.relative)
+      throw InputError({"--absolute", 0, ""}, "--absolute and --relative exclude each other");
     const bool absolute = o.absolute || (!o.relative && s.info().quantity == "spectral radiance");
     const XYZ c = absolute ? emissive_xyz(s, obs, topt) : emission_xyz_relative(s, obs, 100.0, topt);
     const xyY p = to_xyY(c);
-    j["X"] = c.X; j["Y"] = c.Y; j["Z"] = c.Z; j["x"] = p.x; j["y"] = p.y;
+    j["X"] = c.X;
+    j["Y"] = c.Y;
+    j["Z"] = c.Z;
+    j["x"] = p.x;
+    j["y"] = p.y;
     j["mode"] = "emissive";
     j["method"] = to_string(resolve_method(topt.method, {&s}, obs));
     j["normalisation"] = absolute ? "absolute: K_m = 683 lm/W times the integral; Y in cd/m^2 for W m^-2 sr^-1 nm^-1"
@@ -88,8 +97,14 @@ void run_xyz(const XyzOptions& o) {
     transform = "ocio:" + pipe.origin();
   }
   j["illuminant"] = illum.name();
-  j["X"] = c.X; j["Y"] = c.Y; j["Z"] = c.Z; j["x"] = p.x; j["y"] = p.y;
-  j["L"] = lab.L; j["a"] = lab.a; j["b"] = lab.b;
+  j["X"] = c.X;
+  j["Y"] = c.Y;
+  j["Z"] = c.Z;
+  j["x"] = p.x;
+  j["y"] = p.y;
+  j["L"] = lab.L;
+  j["a"] = lab.a;
+  j["b"] = lab.b;
   j["rgb_linear"] = lin;
   j["srgb"] = srgb;
   j["mode"] = "reflectance";
@@ -119,7 +134,9 @@ double delta_e(const DeltaEOptions& o, const Lab& a, const Lab& b) {
   if (o.formula == "2000") return delta_e_2000(a, b, {o.kL, o.kC, o.kH});
   if (o.formula == "94") {
     DeltaE94Params p;
-    p.kL = o.kL; p.kC = o.kC; p.kH = o.kH;
+    p.kL = o.kL;
+    p.kC = o.kC;
+    p.kH = o.kH;
     return delta_e_94(a, b, p);
   }
   return delta_e_76(a, b);
@@ -142,7 +159,8 @@ void run_delta_e(const DeltaEOptions& o) {
     for (double d : out) std::cout << fmt(d, 8) << "\n";
     return;
   }
-  if (o.lab1.empty() || o.lab2.empty()) throw InputError({"--lab1", 0, ""}, "give --lab1 and --lab2, or --pairs FILE.csv");
+  if (o.lab1.empty() || o.lab2.empty())
+    throw InputError({"--lab1", 0, ""}, "give --lab1 and --lab2, or --pairs FILE.csv");
   const double d = delta_e(o, parse_lab(o.lab1, "lab1"), parse_lab(o.lab2, "lab2"));
   j["delta_e"] = d;
   if (o.common.json) return print_json(j);
@@ -232,8 +250,8 @@ void run_upsample(const UpsampleOptions& o) {
                      {"observer", o.observer},
                      {"reference_white", "D65"}};
   if (o.common.json) return print_json(j);
-  std::cout << "Upsampled linear Rec. 709 RGB (" << fmt(rgb.x(), 6) << ", " << fmt(rgb.y(), 6) << ", " << fmt(rgb.z(), 6)
-            << ") with " << to_string(m) << " (reflectance per bin):\n";
+  std::cout << "Upsampled linear Rec. 709 RGB (" << fmt(rgb.x(), 6) << ", " << fmt(rgb.y(), 6) << ", "
+            << fmt(rgb.z(), 6) << ") with " << to_string(m) << " (reflectance per bin):\n";
   for (const auto& b : bins) {
     const double lo = b["from_nm"].get<double>(), hi = b["to_nm"].get<double>();
     std::cout << "  " << fmt(lo, 4) << (hi > lo ? "-" + fmt(hi, 4) : std::string()) << " nm  "
@@ -266,11 +284,14 @@ void register_color(CLI::App& app) {
 
   auto xo = std::make_shared<XyzOptions>();
   auto* xyz = color->add_subcommand("xyz", "Spectrum -> CIE XYZ (emissive, or a reflectance under an illuminant)");
-  xyz->add_option("--spectrum", xo->spectrum, "Name (D65, A, F1..F12, TCS01.., D<cct>, blackbody:<K>) or file")->required();
+  xyz->add_option("--spectrum", xo->spectrum, "Name (D65, A, F1..F12, TCS01.., D<cct>, blackbody:<K>) or file")
+      ->required();
   xyz->add_option("--illuminant", xo->illuminant, "Reflectance mode: the illuminant (name or file)");
   xyz->add_option("--observer", xo->observer, "cie1931-2 | cie1964-10")->capture_default_str();
-  xyz->add_option("--method", xo->method, "auto | exact (piecewise-linear product) | cie15-sum (CIE 5 nm summation)")->capture_default_str();
-  xyz->add_option("--adapt", xo->adapt, "Adapt to D65 before RGB: none | von-kries | bradford | cat02")->capture_default_str();
+  xyz->add_option("--method", xo->method, "auto | exact (piecewise-linear product) | cie15-sum (CIE 5 nm summation)")
+      ->capture_default_str();
+  xyz->add_option("--adapt", xo->adapt, "Adapt to D65 before RGB: none | von-kries | bradford | cat02")
+      ->capture_default_str();
   xyz->add_flag("--absolute", xo->absolute, "Emissive: absolute XYZ (K_m = 683 lm/W) whatever the spectrum's unit");
   xyz->add_flag("--relative", xo->relative, "Emissive: normalise to Y = 100");
   xyz->add_flag("--double", xo->double_precision, "RGB through the double-precision path instead of OCIO (float32)");
@@ -303,7 +324,9 @@ void register_color(CLI::App& app) {
   cri->callback([ro] { run_cri(*ro); });
 
   auto uo = std::make_shared<UpsampleOptions>();
-  auto* up = color->add_subcommand("upsample", "RGB reflectance -> reflectance spectrum (Smits 1999 or Jakob-Hanika 2019), with its round-trip error");
+  auto* up = color->add_subcommand(
+      "upsample",
+      "RGB reflectance -> reflectance spectrum (Smits 1999 or Jakob-Hanika 2019), with its round-trip error");
   up->add_option("--rgb", uo->rgb, "Linear Rec. 709 RGB reflectance r,g,b (each >= 0)")->required();
   up->add_option("--method", uo->method, "smits1999 | jakob-hanika2019")->capture_default_str();
   up->add_option("--observer", uo->observer, "cie1931-2 | cie1964-10 (round trip)")->capture_default_str();

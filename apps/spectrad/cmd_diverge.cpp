@@ -90,7 +90,8 @@ void run(const Options& o) {
   }
   std::cout << "RGB vs spectral: CIEDE2000 between the 3-sample model and the spectral truth\n"
             << rgb_model_definition(d.space) << "\n"
-            << "Display colours: " << r.display_transform << ", adaptation " << to_string(d.display_adaptation) << "\n\n";
+            << "Display colours: " << r.display_transform << ", adaptation " << to_string(d.display_adaptation)
+            << "\n\n";
   std::string current;
   for (const auto& row : r.rows) {
     if (row.illuminant != current) {
@@ -109,7 +110,8 @@ void run(const Options& o) {
     std::cout << line;
   }
   char line[160];
-  std::snprintf(line, sizeof line, "  %-10s %7.3f %7.3f  %s\n", "all", r.overall.mean, r.overall.max, r.overall.worst.c_str());
+  std::snprintf(line, sizeof line, "  %-10s %7.3f %7.3f  %s\n", "all", r.overall.mean, r.overall.max,
+                r.overall.worst.c_str());
   std::cout << line;
 }
 
@@ -119,10 +121,13 @@ void register_diverge(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("diverge", "RGB vs spectral: Delta E 2000 for samples x illuminants");
   cmd->add_option("--illuminant", o->illuminants, "Illuminants (names or files); default D65 A F2 F7 F11");
-  cmd->add_option("--samples", o->samples, "Reflectances (names or files, all spectra of a file); default TCS01..TCS14");
-  cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65")->capture_default_str();
+  cmd->add_option("--samples", o->samples,
+                  "Reflectances (names or files, all spectra of a file); default TCS01..TCS14");
+  cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65")
+      ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10")->capture_default_str();
-  cmd->add_option("--adapt", o->adapt, "Display adaptation to D65: none | von-kries | bradford | cat02")->capture_default_str();
+  cmd->add_option("--adapt", o->adapt, "Display adaptation to D65: none | von-kries | bradford | cat02")
+      ->capture_default_str();
   cmd->add_flag("--double", o->double_precision, "Display colours through the double path instead of OCIO");
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });

@@ -19,7 +19,8 @@ namespace {
 constexpr double kDeg = constants::kPi / 180.0;
 
 double check_angle(double deg) {
-  if (!(deg >= 0.0 && deg <= 90.0)) throw InputError({"--angle-deg", 0, std::to_string(deg)}, "incidence angle must be in [0, 90] degrees");
+  if (!(deg >= 0.0 && deg <= 90.0))
+    throw InputError({"--angle-deg", 0, std::to_string(deg)}, "incidence angle must be in [0, 90] degrees");
   return deg * kDeg;
 }
 
@@ -30,7 +31,8 @@ struct FresnelOptions {
 };
 
 void run_fresnel(const FresnelOptions& o) {
-  if (o.ior.empty() == o.material.empty()) throw InputError({"--ior", 0, ""}, "give exactly one of --ior and --material");
+  if (o.ior.empty() == o.material.empty())
+    throw InputError({"--ior", 0, ""}, "give exactly one of --ior and --material");
   const double theta = check_angle(o.angle_deg);
   if (!(o.outside > 0.0)) throw InputError({"--outside-ior", 0, std::to_string(o.outside)}, "must be > 0");
   std::complex<double> eta;
@@ -52,7 +54,8 @@ void run_fresnel(const FresnelOptions& o) {
   }
   const double c = std::cos(theta);
   const bool conductor = eta.imag() > 0.0;
-  const FresnelResult f = conductor ? fresnel_conductor(c, o.outside, eta) : fresnel_dielectric(c, o.outside, eta.real());
+  const FresnelResult f =
+      conductor ? fresnel_conductor(c, o.outside, eta) : fresnel_dielectric(c, o.outside, eta.real());
   Json j;
   j["R_s"] = f.Rs;
   j["R_p"] = f.Rp;
@@ -66,8 +69,8 @@ void run_fresnel(const FresnelOptions& o) {
   j["T_meaning"] = conductor ? "absorbed by the conductor (1 - R)" : "transmitted (1 - R)";
   if (o.common.json) return print_json(j);
   std::cout << "Fresnel, " << what << " (outside " << fmt(o.outside) << "), " << fmt(o.angle_deg) << " deg:\n"
-            << "  R_s = " << fmt(f.Rs, 8) << "  R_p = " << fmt(f.Rp, 8) << "  R = " << fmt(f.R, 8) << "  T = " << fmt(f.T, 8)
-            << (f.total_internal_reflection ? "  (total internal reflection)" : "") << "\n";
+            << "  R_s = " << fmt(f.Rs, 8) << "  R_p = " << fmt(f.Rp, 8) << "  R = " << fmt(f.R, 8)
+            << "  T = " << fmt(f.T, 8) << (f.total_internal_reflection ? "  (total internal reflection)" : "") << "\n";
   if (!conductor) std::cout << "  Schlick: R = " << fmt(fresnel_schlick(c, o.outside, eta.real()), 8) << "\n";
 }
 
@@ -86,7 +89,8 @@ void run_refract(const RefractOptions& o) {
   j["brewster_angle_deg"] = brewster_angle(o.n_in, o.n_out) / kDeg;
   if (o.common.json) return print_json(j);
   if (s.total_internal_reflection)
-    std::cout << "total internal reflection (critical angle " << fmt(*critical_angle(o.n_in, o.n_out) / kDeg, 8) << " deg)\n";
+    std::cout << "total internal reflection (critical angle " << fmt(*critical_angle(o.n_in, o.n_out) / kDeg, 8)
+              << " deg)\n";
   else
     std::cout << "refracted at " << fmt(s.theta_t_rad / kDeg, 10) << " deg\n";
 }

@@ -42,9 +42,11 @@ struct SolidAngleOptions {
 };
 
 void run_solid_angle(const SolidAngleOptions& o) {
-  const int given = !std::isnan(o.cone_deg) + !o.triangle.empty() + !o.rectangle.empty() + !o.disk.empty() + !o.sphere.empty();
+  const int given =
+      !std::isnan(o.cone_deg) + !o.triangle.empty() + !o.rectangle.empty() + !o.disk.empty() + !o.sphere.empty();
   if (given != 1)
-    throw InputError({"solid-angle", 0, ""}, "give exactly one of --cone-half-angle-deg, --triangle, --rectangle, --disk, --sphere");
+    throw InputError({"solid-angle", 0, ""},
+                     "give exactly one of --cone-half-angle-deg, --triangle, --rectangle, --disk, --sphere");
   const Vec3 p = vec(o.point, "point");
   double omega = 0.0;
   std::function<bool(const Vec3&)> hit;
@@ -103,7 +105,9 @@ void run_solid_angle(const SolidAngleOptions& o) {
   }
   if (o.common.json) return print_json(j);
   std::cout << shape << ": " << fmt(omega, 12) << " sr";
-  if (o.check) std::cout << "   (numerical check: " << fmt(e.value, 8) << " +- " << fmt(e.error, 2) << " sr, 95 %, n = " << e.evaluations << ")";
+  if (o.check)
+    std::cout << "   (numerical check: " << fmt(e.value, 8) << " +- " << fmt(e.error, 2)
+              << " sr, 95 %, n = " << e.evaluations << ")";
   std::cout << "\n";
 }
 
@@ -126,25 +130,30 @@ void run_irradiance(const IrradianceOptions& o) {
   double E = 0.0;
   if (o.source == "point") {
     const Vec3 s = vec(need_s(o.position, "position"), "position");
-    if ((s - p).dot(n) <= 0.0) throw InputError({"--position", 0, o.position}, "the point source is behind the surface (or in its plane)");
+    if ((s - p).dot(n) <= 0.0)
+      throw InputError({"--position", 0, o.position}, "the point source is behind the surface (or in its plane)");
     E = irradiance_point(need(o.intensity, "intensity"), s, p, n);
   } else if (o.source == "directional") {
     const Vec3 l = vec(need_s(o.direction, "direction"), "direction");
     if (l.dot(n) <= 0.0) throw InputError({"--direction", 0, o.direction}, "the light comes from behind the surface");
     E = irradiance_directional(need(o.irradiance, "irradiance"), l, n);
   } else if (o.source == "disk") {
-    const Vec3 c = vec(need_s(o.position, "position"), "position"), dn = vec(need_s(o.source_normal, "source-normal"), "source-normal");
-    if (dn.dot(p - c) <= 0.0) throw InputError({"--source-normal", 0, o.source_normal}, "the disk faces away from the point");
+    const Vec3 c = vec(need_s(o.position, "position"), "position"),
+               dn = vec(need_s(o.source_normal, "source-normal"), "source-normal");
+    if (dn.dot(p - c) <= 0.0)
+      throw InputError({"--source-normal", 0, o.source_normal}, "the disk faces away from the point");
     E = irradiance_disk(need(o.radiance, "radiance"), c, dn, need(o.radius, "radius"), p, n);
     if (E == 0.0) throw InputError({"--position", 0, o.position}, "the disk is entirely behind the surface");
   } else if (o.source == "sphere") {
-    E = irradiance_sphere(need(o.radiance, "radiance"), vec(need_s(o.position, "position"), "position"), need(o.radius, "radius"), p, n);
+    E = irradiance_sphere(need(o.radiance, "radiance"), vec(need_s(o.position, "position"), "position"),
+                          need(o.radius, "radius"), p, n);
     if (E == 0.0) throw InputError({"--position", 0, o.position}, "the sphere is entirely behind the surface");
   } else if (o.source == "polygon") {
     const std::string& text = need_s(o.vertices, "vertices");
     std::size_t count = 1;
     for (char ch : text) count += ch == ',';
-    if (count % 3 != 0 || count < 9) throw InputError({"--vertices", 0, text}, "need x,y,z for each of at least 3 vertices");
+    if (count % 3 != 0 || count < 9)
+      throw InputError({"--vertices", 0, text}, "need x,y,z for each of at least 3 vertices");
     const auto v = parse_numbers(text, count, "vertices");
     std::vector<Vec3> poly;
     for (std::size_t i = 0; i < v.size(); i += 3) poly.emplace_back(v[i], v[i + 1], v[i + 2]);
@@ -172,7 +181,8 @@ void run_blackbody(const BlackbodyOptions& o) {
   j["temperature_K"] = o.T;
   j["exitance_W_m2"] = blackbody_exitance(o.T);
   j["exitance_integrated_W_m2"] = I.total();
-  j["integration"] = {{"band_nm", {100.0, 1e5}}, {"in_band", I.in_band}, {"tail_below", I.tail_below}, {"tail_above", I.tail_above}};
+  j["integration"] = {
+      {"band_nm", {100.0, 1e5}}, {"in_band", I.in_band}, {"tail_below", I.tail_below}, {"tail_above", I.tail_above}};
   j["peak_nm"] = blackbody_peak_nm(o.T);
   j["luminous_efficacy_lm_W"] = blackbody_luminous_efficacy(o.T);
   j["x"] = c.x;
@@ -194,7 +204,8 @@ void register_radiometry(CLI::App& app) {
   r->require_subcommand(1);
 
   auto so = std::make_shared<SolidAngleOptions>();
-  auto* sa = r->add_subcommand("solid-angle", "Solid angle [sr] of a cone, triangle, rectangle, disk or sphere seen from a point");
+  auto* sa = r->add_subcommand("solid-angle",
+                               "Solid angle [sr] of a cone, triangle, rectangle, disk or sphere seen from a point");
   sa->add_option("--cone-half-angle-deg", so->cone_deg, "Cone half-angle [deg]");
   sa->add_option("--triangle", so->triangle, "x1,y1,z1,x2,y2,z2,x3,y3,z3");
   sa->add_option("--rectangle", so->rectangle, "corner x,y,z, edge1 x,y,z, edge2 x,y,z");

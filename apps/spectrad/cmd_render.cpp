@@ -9,7 +9,6 @@
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/observer.h"
-#include "spectrad/render/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/io/exr.h"
 #include "spectrad/io/png.h"
@@ -19,6 +18,7 @@
 #include "spectrad/render/plan.h"
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
+#include "spectrad/render/upsample.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/cgats.h"
 
@@ -46,7 +46,8 @@ Json xyz_json(const XYZ& c) { return Json::array({c.X, c.Y, c.Z}); }
 Json vec_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
 
 Json stats_json(const render::DeltaEStats& s) {
-  return Json{{"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
+  return Json{
+      {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
 }
 
 // A progress bar on stderr, shown once a render has taken more than a second.
@@ -60,8 +61,8 @@ class Progress {
     last_ = now;
     const int width = 30, fill = total > 0 ? width * done / total : width;
     std::cerr << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
-              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (100 * done / std::max(total, 1)) << "% "
-              << fmt(now, 3) << " s" << (done == total ? "\n" : "") << std::flush;
+              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (100 * done / std::max(total, 1))
+              << "% " << fmt(now, 3) << " s" << (done == total ? "\n" : "") << std::flush;
   }
 
  private:
@@ -80,11 +81,13 @@ void run(const Options& o) {
   if (o.mode != "both" && o.mode != "spectral" && o.mode != "rgb")
     throw InputError({"--mode", 0, o.mode}, "must be both, spectral or rgb");
   const render::ColorModel spectral_model = render::parse_color_model(o.model, "--model");
-  if (spectral_model == render::ColorModel::Rgb) throw InputError({"--model", 0, o.model}, "the spectral side is spectral or bands");
+  if (spectral_model == render::ColorModel::Rgb)
+    throw InputError({"--model", 0, o.model}, "the spectral side is spectral or bands");
 
   // Outputs, checked before any work so an existing file is not found out after the render.
   std::string exr = o.out;
-  if (exr.empty()) exr = o.scene.empty() ? "spectrad-default.exr" : std::filesystem::path(o.scene).stem().string() + ".exr";
+  if (exr.empty())
+    exr = o.scene.empty() ? "spectrad-default.exr" : std::filesystem::path(o.scene).stem().string() + ".exr";
   if (std::filesystem::path(exr).extension() != ".exr") throw InputError({"-o", 0, exr}, "the output must end in .exr");
   const std::string stem = exr.substr(0, exr.size() - 4);
   const bool both = o.mode == "both";
@@ -106,11 +109,14 @@ void run(const Options& o) {
   const double load_s = since(t_load);
   if (!o.size.empty()) {
     const auto x = o.size.find('x');
-    const auto w = parse_finite_double(o.size.substr(0, x)), h = x == std::string::npos ? std::nullopt : parse_finite_double(o.size.substr(x + 1));
+    const auto w = parse_finite_double(o.size.substr(0, x)),
+               h = x == std::string::npos ? std::nullopt : parse_finite_double(o.size.substr(x + 1));
     if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
       throw InputError({"--size", 0, o.size}, "must be WIDTHxHEIGHT with integers in [1, 16384]");
     if (*w * *h > static_cast<double>(scene::kMaxPixels))
-      throw InputError({"--size", 0, o.size}, "more than 16 Mpixel (4096 x 4096): each pixel holds both renders, their XYZ and the Delta E map");
+      throw InputError(
+          {"--size", 0, o.size},
+          "more than 16 Mpixel (4096 x 4096): each pixel holds both renders, their XYZ and the Delta E map");
     sc.camera.width = static_cast<int>(*w);
     sc.camera.height = static_cast<int>(*h);
   }
@@ -129,7 +135,8 @@ void run(const Options& o) {
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;
   if (o.target_delta_e != 0.0) {
-    if (o.wavelengths > 0) throw InputError({"--target-delta-e", 0, "--wavelengths"}, "give either --wavelengths or --target-delta-e");
+    if (o.wavelengths > 0)
+      throw InputError({"--target-delta-e", 0, "--wavelengths"}, "give either --wavelengths or --target-delta-e");
     choice = render::choose_wavelength_count(sc, ro, o.target_delta_e);
     ro.wavelengths = choice->wavelengths;
   }
@@ -137,8 +144,11 @@ void run(const Options& o) {
     // The plan alone (a dry run): what the render would skip, and why.
     const render::Plan p = render::make_plan(sc, ro.lambda_min, ro.lambda_max);
     if (o.common.json) {
-      print_json(Json{{"scene", sc.source}, {"plan", p.notes}, {"shadow_rays", p.shadow_rays},
-                      {"lambda_min", p.lambda_min}, {"lambda_max", p.lambda_max}});
+      print_json(Json{{"scene", sc.source},
+                      {"plan", p.notes},
+                      {"shadow_rays", p.shadow_rays},
+                      {"lambda_min", p.lambda_min},
+                      {"lambda_max", p.lambda_max}});
     } else {
       std::cout << "plan for " << sc.source << ":\n";
       for (const auto& n : p.notes) std::cout << "  " << n << "\n";
@@ -148,10 +158,12 @@ void run(const Options& o) {
   std::vector<std::pair<int, int>> probes;
   for (const auto& p : o.probes) {
     const auto v = parse_numbers(p, 2, "probe");
-    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1])) throw InputError({"--probe", 0, p}, "pixel coordinates must be integers");
+    if (v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
+      throw InputError({"--probe", 0, p}, "pixel coordinates must be integers");
     const int x = static_cast<int>(v[0]), y = static_cast<int>(v[1]);
     if (x < 0 || y < 0 || x >= sc.camera.width || y >= sc.camera.height)
-      throw InputError({"--probe", 0, p}, "outside the " + std::to_string(sc.camera.width) + "x" + std::to_string(sc.camera.height) + " image");
+      throw InputError({"--probe", 0, p}, "outside the " + std::to_string(sc.camera.width) + "x" +
+                                              std::to_string(sc.camera.height) + " image");
     probes.emplace_back(x, y);
   }
 
@@ -196,7 +208,8 @@ void run(const Options& o) {
   for (const auto& [x, y] : probes) {
     const std::size_t i = static_cast<std::size_t>(y) * sc.camera.width + x;
     Json p{{"x", x}, {"y", y}};
-    p["radiance"] = Json{{"unit", "W m^-2 sr^-1 nm^-1"}, {"nm", nm}, {"values", render::probe_spectrum(sc, x, y, nm, ro)}};
+    p["radiance"] =
+        Json{{"unit", "W m^-2 sr^-1 nm^-1"}, {"nm", nm}, {"values", render::probe_spectrum(sc, x, y, nm, ro)}};
     if (spectral) {
       p["XYZ"] = xyz_json(spectral->xyz[i]);
       p["rgb_spectral"] = vec_json(Ninv * Eigen::Vector3d(spectral->xyz[i].X, spectral->xyz[i].Y, spectral->xyz[i].Z));
@@ -220,11 +233,12 @@ void run(const Options& o) {
       {"spectrad.workingSpace", to_string(sc.space)},
       {"spectrad.upsampling", to_string(sc.upsampling)},
       {"spectrad.spectralModel", render::to_string(spectral_model)},
-      {"spectrad.wavelengthSampling",
-       spectral_model == render::ColorModel::Spectral
-           ? std::to_string(ro.wavelengths) + " hero wavelengths per sample, visible-wavelength density on [" +
-                 fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"
-           : std::to_string(ro.wavelengths) + " equal bands on [" + fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"},
+      {"spectrad.wavelengthSampling", spectral_model == render::ColorModel::Spectral
+                                          ? std::to_string(ro.wavelengths) +
+                                                " hero wavelengths per sample, visible-wavelength density on [" +
+                                                fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"
+                                          : std::to_string(ro.wavelengths) + " equal bands on [" + fmt(ro.lambda_min) +
+                                                ", " + fmt(ro.lambda_max) + "] nm"},
       {"spectrad.spp", std::to_string(ro.spp)},
       {"spectrad.bounces", std::to_string(ro.bounces)},
       {"spectrad.units", "absolute: Y in cd m^-2 (K_m = 683 lm/W)"},
@@ -238,11 +252,13 @@ void run(const Options& o) {
     if (!g_interrupted) return;
     std::string done;
     for (const auto& w : written) done += (done.empty() ? "" : ", ") + w;
-    throw render::Cancelled("interrupted before writing " + next + (done.empty() ? "; no output was written" : "; complete: " + done));
+    throw render::Cancelled("interrupted before writing " + next +
+                            (done.empty() ? "; no output was written" : "; complete: " + done));
   };
   before_write(exr);
-  io::write_exr(exr, render::make_exr(sc, spectral ? &*spectral : nullptr, rgb ? &*rgb : nullptr, cmp ? &*cmp : nullptr, ocio,
-                                      attrs, ro.lambda_min, ro.lambda_max),
+  io::write_exr(exr,
+                render::make_exr(sc, spectral ? &*spectral : nullptr, rgb ? &*rgb : nullptr, cmp ? &*cmp : nullptr,
+                                 ocio, attrs, ro.lambda_min, ro.lambda_max),
                 true);
   written.push_back(exr);
   if (!o.no_png) {
@@ -303,7 +319,10 @@ void run(const Options& o) {
   for (const auto& m : sc.materials)
     for (const auto& [name, p] : m.params)
       if (p.upsample_delta_e2000 >= 0.0)
-        ups.push_back(Json{{"material", m.name}, {"param", name}, {"input", p.description}, {"round_trip_delta_e2000", p.upsample_delta_e2000}});
+        ups.push_back(Json{{"material", m.name},
+                           {"param", name},
+                           {"input", p.description},
+                           {"round_trip_delta_e2000", p.upsample_delta_e2000}});
   j["upsampling_round_trip"] = ups;
   j["outputs"] = outputs;
   Json timing{{"load", load_s}};
@@ -329,8 +348,10 @@ void run(const Options& o) {
   if (choice) {
     Json tried = Json::array();
     for (const auto& [n, de] : choice->tried) tried.push_back(Json{{"wavelengths", n}, {"delta_e2000", de}});
-    j["wavelength_choice"] = Json{{"target_delta_e", choice->target_delta_e}, {"wavelengths", choice->wavelengths},
-                                  {"predicted_delta_e", choice->predicted_delta_e}, {"tried", tried}};
+    j["wavelength_choice"] = Json{{"target_delta_e", choice->target_delta_e},
+                                  {"wavelengths", choice->wavelengths},
+                                  {"predicted_delta_e", choice->predicted_delta_e},
+                                  {"tried", tried}};
   }
   timing["write"] = since(t_write);
   timing["total"] = since(t_start);
@@ -343,14 +364,14 @@ void run(const Options& o) {
     print_json(j);
     return;
   }
-  std::cout << "scene: " << sc.source << "  " << sc.camera.width << "x" << sc.camera.height << ", " << ro.spp << " spp, "
-            << ro.bounces << " bounces, " << render::to_string(spectral_model) << " with " << ro.wavelengths
+  std::cout << "scene: " << sc.source << "  " << sc.camera.width << "x" << sc.camera.height << ", " << ro.spp
+            << " spp, " << ro.bounces << " bounces, " << render::to_string(spectral_model) << " with " << ro.wavelengths
             << " wavelengths, " << to_string(sc.space) << ", " << observer(sc.observer).name << "\n";
   if (cmp) {
     const auto& s = cmp->stats;
     std::cout << "RGB vs spectral, CIEDE2000 (white: " << cmp->white_source << ")\n"
-              << "  mean " << fmt(s.mean, 4) << "  p95 " << fmt(s.p95, 4) << "  max " << fmt(s.max, 4) << "  >1: "
-              << fmt(100 * s.frac_gt_1, 3) << " %  >2.3: " << fmt(100 * s.frac_gt_2_3, 3) << " %\n";
+              << "  mean " << fmt(s.mean, 4) << "  p95 " << fmt(s.p95, 4) << "  max " << fmt(s.max, 4)
+              << "  >1: " << fmt(100 * s.frac_gt_1, 3) << " %  >2.3: " << fmt(100 * s.frac_gt_2_3, 3) << " %\n";
     if (cmp->noise)
       std::cout << "  Monte Carlo noise alone would give: mean " << fmt(cmp->noise->combined.mean, 4) << "  p95 "
                 << fmt(cmp->noise->combined.p95, 4) << " (spectral " << fmt(cmp->noise->spectral.mean, 3) << ", rgb "
@@ -360,13 +381,14 @@ void run(const Options& o) {
       std::string name = r.material;
       name.resize(std::max<std::size_t>(name.size(), 18), ' ');
       std::cout << "    " << name << " mean " << fmt(r.stats.mean, 4) << "  p95 " << fmt(r.stats.p95, 4) << "  max "
-                << fmt(r.stats.max, 4) << "  of mean " << fmt(r.delta_e2000_of_mean, 4) << "  (" << r.stats.pixels << " px)\n";
+                << fmt(r.stats.max, 4) << "  of mean " << fmt(r.delta_e2000_of_mean, 4) << "  (" << r.stats.pixels
+                << " px)\n";
     }
   }
   for (const auto& p : probes_json)
     std::cout << "probe (" << p["x"] << ", " << p["y"] << ") " << p["object"].get<std::string>() << ": "
-              << (p.contains("XYZ") ? "XYZ " + p["XYZ"].dump() : std::string()) << (p.contains("rgb_rgb") ? "  rgb " + p["rgb_rgb"].dump() : std::string())
-              << "\n";
+              << (p.contains("XYZ") ? "XYZ " + p["XYZ"].dump() : std::string())
+              << (p.contains("rgb_rgb") ? "  rgb " + p["rgb_rgb"].dump() : std::string()) << "\n";
   std::cout << "timing: render " << fmt(render_s, 3) << " s, total " << fmt(since(t_start), 3) << " s; counters: nan "
             << total.nan << ", inf " << total.inf << ", zero_pdf " << total.zero_pdf << "\n";
   std::cout << "wrote:";
@@ -378,32 +400,42 @@ void run(const Options& o) {
 
 void register_render(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("render", "Render a scene spectrally and with the RGB model; EXR, PNG previews, Delta E summary");
+  auto* cmd = app.add_subcommand(
+      "render", "Render a scene spectrally and with the RGB model; EXR, PNG previews, Delta E summary");
   cmd->add_option("scene", o->scene, "Scene JSON (docs/scene-format.md); none = the built-in default scene");
-  cmd->add_option("-o,--output", o->out, "EXR output (default spectrad-default.exr, or <scene>.exr); PNGs and the summary go beside it");
+  cmd->add_option("-o,--output", o->out,
+                  "EXR output (default spectrad-default.exr, or <scene>.exr); PNGs and the summary go beside it");
   cmd->add_option("--mode", o->mode, "both | spectral | rgb")->capture_default_str();
   cmd->add_option("--model", o->model, "The spectral side: spectral (hero wavelengths) | bands")->capture_default_str();
-  cmd->add_option("--target-delta-e", o->target_delta_e,
-                  "Choose the hero-wavelength count so the wavelength sampling's colour error is at most this (CIEDE2000)");
+  cmd->add_option(
+      "--target-delta-e", o->target_delta_e,
+      "Choose the hero-wavelength count so the wavelength sampling's colour error is at most this (CIEDE2000)");
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
       ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
-  cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65 (overrides the scene's)");
-  cmd->add_option("--upsampling", o->upsampling, "RGB inputs -> spectra: smits1999 | jakob-hanika2019 (overrides the scene's)");
+  cmd->add_option("--space", o->space,
+                  "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65 (overrides the scene's)");
+  cmd->add_option("--upsampling", o->upsampling,
+                  "RGB inputs -> spectra: smits1999 | jakob-hanika2019 (overrides the scene's)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   // Explicit values are checked here: 0 and negatives mean "unset" inside, never silently.
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
-  cmd->add_option("--wavelengths", o->wavelengths, "Hero wavelengths per sample, or the band count (default: the scene's)")
+  cmd->add_option("--wavelengths", o->wavelengths,
+                  "Hero wavelengths per sample, or the band count (default: the scene's)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--bounces", o->bounces, "Indirect bounces (0 = direct light only, one reflection; default: the scene's)")
+  cmd->add_option("--bounces", o->bounces,
+                  "Indirect bounces (0 = direct light only, one reflection; default: the scene's)")
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--seed", o->seed, "Random seed (default: the scene's)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::Range(0, 4096));
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
   cmd->add_option("--lambda-min", o->lambda_min, "Shortest wavelength [nm]")->capture_default_str();
   cmd->add_option("--lambda-max", o->lambda_max, "Longest wavelength [nm]")->capture_default_str();
   cmd->add_option("--spectral-channels", o->spectral_channels,
                   "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
-  cmd->add_option("--probe", o->probes, "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
+  cmd->add_option("--probe", o->probes,
+                  "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG previews");
   cmd->add_flag("--plan", o->plan, "Print what the render would skip and why (render/plan.h), and exit");
   cmd->add_flag("--no-plan", o->no_plan, "Do the full computation (no skipped work), for comparisons");

@@ -5,11 +5,11 @@
 #include <memory>
 
 #include "cli_common.h"
-#include "spectrad/render/upsample.h"
-#include "spectrad/error.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/error.h"
 #include "spectrad/render/diverge.h"
 #include "spectrad/render/phong_shade.h"
+#include "spectrad/render/upsample.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
@@ -28,7 +28,8 @@ shade::RGB3 rgb(const std::string& text, const std::string& option) {
 std::pair<bool, Vec3> place(const std::string& text, const std::string& option) {
   bool infinity = true;
   std::string rest = text;
-  if (text.rfind("dir:", 0) == 0) rest = text.substr(4);
+  if (text.rfind("dir:", 0) == 0)
+    rest = text.substr(4);
   else if (text.rfind("pos:", 0) == 0) {
     infinity = false;
     rest = text.substr(4);
@@ -41,7 +42,8 @@ std::pair<bool, Vec3> place(const std::string& text, const std::string& option) 
 
 struct Options {
   CommonOptions common;
-  std::string vertices, view = "dir:0,0,1", ambient = "0,0,0", diffuse = "0,0,0", specular = "0,0,0", global_ambient = "1,1,1", out;
+  std::string vertices, view = "dir:0,0,1", ambient = "0,0,0", diffuse = "0,0,0", specular = "0,0,0",
+                        global_ambient = "1,1,1", out;
   std::vector<std::string> lights;
   double shininess = 1.0;
   bool hdr = false, force = false, spectral = false;
@@ -56,9 +58,10 @@ Spectrum param_spectrum(const std::string& text, const std::string& option, cons
     const auto v = parse_numbers(text, 3, option);
     if (v[0] != v[1] || v[1] != v[2]) {
       if (upsample.empty())
-        throw InputError({"--" + option, 0, text},
-                         "the spectral variant takes a number or a spectrum, not an RGB triple (or give --upsample METHOD "
-                         "for material colours)");
+        throw InputError(
+            {"--" + option, 0, text},
+            "the spectral variant takes a number or a spectrum, not an RGB triple (or give --upsample METHOD "
+            "for material colours)");
       if (space != "lin_rec709")
         throw InputError({"--upsample", 0, upsample}, "upsampling takes linear Rec. 709 RGB; use --space lin_rec709");
       return upsample_rgb({v[0], v[1], v[2]}, parse_upsample_method(upsample, "upsample"), "--" + option);
@@ -107,7 +110,8 @@ void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, con
   std::vector<shade::SpectralLight> lights;
   for (const auto& spec : o.lights) {
     const auto parts = split_colon(spec);
-    if (parts.size() < 3 || parts.size() > 4 || (parts[0] != "dir" && parts[0] != "pos") || (parts[0] == "dir" && parts.size() == 4))
+    if (parts.size() < 3 || parts.size() > 4 || (parts[0] != "dir" && parts[0] != "pos") ||
+        (parts[0] == "dir" && parts.size() == 4))
       throw InputError({"--light", 0, spec}, "use dir:x,y,z:SPECTRUM[*scale] or pos:x,y,z:SPECTRUM[*scale][:a,b,c]");
     shade::SpectralLight L;
     std::tie(L.at_infinity, L.vector) = place(parts[0] + ":" + parts[1], "light");
@@ -119,7 +123,8 @@ void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, con
                             param_spectrum(o.diffuse, "diffuse", o.upsample, o.space),
                             param_spectrum(o.specular, "specular", o.upsample, o.space), o.shininess};
   const std::string ga = o.global_ambient == "1,1,1" ? "D65" : o.global_ambient;
-  const auto r = shade::shade_spectral(verts, eye, lights, m, param_spectrum(ga, "global-ambient"), parse_rgb_space(o.space), o.vertices);
+  const auto r = shade::shade_spectral(verts, eye, lights, m, param_spectrum(ga, "global-ambient"),
+                                       parse_rgb_space(o.space), o.vertices);
   if (!o.out.empty()) {
     std::vector<shade::RGB3> c = r.rgb_spectral;
     if (!o.hdr)
@@ -144,12 +149,13 @@ void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, con
   if (o.common.json) {
     Json rows = Json::array();
     for (std::size_t i = 0; i < verts.size() && i < 100000; ++i)
-      rows.push_back({{"rgb_spectral", r.rgb_spectral[i]}, {"rgb_rgb", r.rgb_model[i]}, {"delta_e2000", r.delta_e2000[i]}});
+      rows.push_back(
+          {{"rgb_spectral", r.rgb_spectral[i]}, {"rgb_rgb", r.rgb_model[i]}, {"delta_e2000", r.delta_e2000[i]}});
     j["per_vertex"] = rows;
     return print_json(j);
   }
-  std::cout << "spectral shade of " << verts.size() << " vertices: dE2000 vs the RGB model mean " << fmt(mean, 4) << ", max " << fmt(mx, 4)
-            << (o.out.empty() ? "" : "; wrote " + o.out) << "\n";
+  std::cout << "spectral shade of " << verts.size() << " vertices: dE2000 vs the RGB model mean " << fmt(mean, 4)
+            << ", max " << fmt(mx, 4) << (o.out.empty() ? "" : "; wrote " + o.out) << "\n";
 }
 
 void run(const Options& o) {
@@ -165,7 +171,8 @@ void run(const Options& o) {
   for (const auto& spec : o.lights) {
     // dir:x,y,z:r,g,b  or  pos:x,y,z:r,g,b[:a,b,c]
     const auto parts = split_colon(spec);
-    if (parts.size() < 3 || (parts[0] != "dir" && parts[0] != "pos") || parts.size() > 4 || (parts[0] == "dir" && parts.size() == 4))
+    if (parts.size() < 3 || (parts[0] != "dir" && parts[0] != "pos") || parts.size() > 4 ||
+        (parts[0] == "dir" && parts.size() == 4))
       throw InputError({"--light", 0, spec}, "use dir:x,y,z:r,g,b or pos:x,y,z:r,g,b[:a,b,c]");
     shade::Light L;
     std::tie(L.at_infinity, L.vector) = place(parts[0] + ":" + parts[1], "light");
@@ -195,11 +202,12 @@ void run(const Options& o) {
     return print_json(j);
   }
   std::cout << "shaded " << verts.size() << " vertices with " << lights.size() << " lights (" << r.renormalised
-            << " normals renormalised, " << r.clamped << " channels clamped)" << (o.out.empty() ? "" : ": wrote " + o.out) << "\n";
+            << " normals renormalised, " << r.clamped << " channels clamped)"
+            << (o.out.empty() ? "" : ": wrote " + o.out) << "\n";
   if (o.out.empty())
     for (std::size_t i = 0; i < verts.size() && i < 20; ++i)
-      std::cout << "  " << fmt(verts[i].p.x()) << "," << fmt(verts[i].p.y()) << "," << fmt(verts[i].p.z()) << " -> " << fmt(r.colour[i][0])
-                << "," << fmt(r.colour[i][1]) << "," << fmt(r.colour[i][2]) << "\n";
+      std::cout << "  " << fmt(verts[i].p.x()) << "," << fmt(verts[i].p.y()) << "," << fmt(verts[i].p.z()) << " -> "
+                << fmt(r.colour[i][0]) << "," << fmt(r.colour[i][1]) << "," << fmt(r.colour[i][2]) << "\n";
 }
 
 }  // namespace
@@ -207,7 +215,8 @@ void run(const Options& o) {
 void register_shade(CLI::App& app) {
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("shade", "The lecture's per-vertex Phong job: [x,y,z,nx,ny,nz] -> [x,y,z,r,g,b]");
-  cmd->add_option("vertices", o->vertices, "Vertices: .csv (x,y,z,nx,ny,nz), .ply (ascii or binary) or .obj")->required();
+  cmd->add_option("vertices", o->vertices, "Vertices: .csv (x,y,z,nx,ny,nz), .ply (ascii or binary) or .obj")
+      ->required();
   cmd->add_option("--view", o->view, "dir:x,y,z (camera at infinity) or pos:x,y,z")->capture_default_str();
   cmd->add_option("--light", o->lights, "dir:x,y,z:r,g,b or pos:x,y,z:r,g,b[:a,b,c] (repeatable)");
   cmd->add_option("--ambient", o->ambient, "Material ambient r,g,b")->capture_default_str();
@@ -218,8 +227,9 @@ void register_shade(CLI::App& app) {
   cmd->add_option("-o,--output", o->out, "Write .csv or .ply (with vertex colours)");
   cmd->add_flag("--hdr", o->hdr, "Keep values outside [0, 1] (PLY colours as float)");
   cmd->add_flag("--force", o->force, "Replace an existing output");
-  cmd->add_flag("--spectral", o->spectral,
-                "Spectral variant: lights SPECTRUM[*scale], material numbers or spectra; reports dE2000 against the RGB model");
+  cmd->add_flag(
+      "--spectral", o->spectral,
+      "Spectral variant: lights SPECTRUM[*scale], material numbers or spectra; reports dE2000 against the RGB model");
   cmd->add_option("--space", o->space, "Spectral variant: RGB working space")->capture_default_str();
   cmd->add_option("--upsample", o->upsample,
                   "Spectral variant: turn RGB material colours into spectra with smits1999 | jakob-hanika2019");

@@ -64,29 +64,35 @@ void run(const Options& o) {
       n.resize(std::max<std::size_t>(n.size(), 40), ' ');
       std::cout << n << " " << f.cases << "  " << f.failures << "  " << f.nan << "  " << f.inf << "  "
                 << fmt(f.worst_rel_error, 3);
-      if (f.documented_energy_violations) std::cout << "  (documented energy > 1: " << f.documented_energy_violations << ")";
+      if (f.documented_energy_violations)
+        std::cout << "  (documented energy > 1: " << f.documented_energy_violations << ")";
       if (f.clear_errors) std::cout << "  (clear errors: " << f.clear_errors << ")";
       std::cout << "\n";
       for (const auto& e : f.examples) std::cout << "    " << e << "\n";
     }
     long clean = 0, clean_cases = 0;
     for (const auto& f : r.families)
-      if (f.name.rfind("brdf.", 0) == 0 && f.failures == 0 && f.documented_energy_violations == 0 && f.clear_errors == 0) {
+      if (f.name.rfind("brdf.", 0) == 0 && f.failures == 0 && f.documented_energy_violations == 0 &&
+          f.clear_errors == 0) {
         ++clean;
         clean_cases += f.cases;
       }
-    if (!o.verbose && clean) std::cout << "(" << clean << " BRDF families without findings, " << clean_cases << " cases; --verbose lists them)\n";
+    if (!o.verbose && clean)
+      std::cout << "(" << clean << " BRDF families without findings, " << clean_cases
+                << " cases; --verbose lists them)\n";
     std::cout << r.cases << " cases, " << r.failures << " failures, " << r.nan << " NaN, " << r.inf << " Inf in "
               << fmt(r.seconds, 3) << " s\n";
   }
-  if (r.failures > 0) throw Error("stress: " + std::to_string(r.failures) + " of " + std::to_string(r.cases) + " cases failed");
+  if (r.failures > 0)
+    throw Error("stress: " + std::to_string(r.failures) + " of " + std::to_string(r.cases) + " cases failed");
 }
 
 }  // namespace
 
 void register_stress(CLI::App& app) {
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("stress", "Numerical stability sweep: grazing angles, sharp lobes, extreme indices and radiances");
+  auto* cmd = app.add_subcommand(
+      "stress", "Numerical stability sweep: grazing angles, sharp lobes, extreme indices and radiances");
   cmd->add_flag("--quick", o->quick, "The CI sweep (>= 1e4 cases, seconds)");
   cmd->add_option("--family", o->family, "Only families whose name starts with this (see --list)");
   cmd->add_flag("--list", o->list, "List the families and exit");

@@ -11,8 +11,8 @@
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
-#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/catalog.h"
 
 using namespace spectrad;
 using namespace spectrad::brdf;
@@ -53,8 +53,8 @@ TEST_CASE("warps: densities integrate to 1 and grazing u never gives NaN", "[brd
 
 TEST_CASE("Lambert: every integrator reproduces rho and its error estimate covers the truth", "[brdf][integrate]") {
   const auto f = make_lambert(c(0.8));
-  for (I::Method m : {I::Method::Gauss, I::Method::McUniform, I::Method::McCosine, I::Method::McBrdf, I::Method::QmcSobol,
-                      I::Method::QmcHalton})
+  for (I::Method m : {I::Method::Gauss, I::Method::McUniform, I::Method::McCosine, I::Method::McBrdf,
+                      I::Method::QmcSobol, I::Method::QmcHalton})
     for (double t : {0.0, 45.0, 89.0}) {
       I::Options o;
       o.method = m;
@@ -97,7 +97,8 @@ TEST_CASE("harness: every physically based model passes every check", "[brdf][ch
   const Spectrum au_n = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10)).first;
   const Spectrum au_k = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10)).second;
   std::vector<BrdfPtr> models = {make_lambert(c(0.5)), make_phong_normalized(c(0.3), c(0.6), 30.0),
-                                 make_blinn_phong(c(0.3), c(0.5), 30.0), make_mirror(c(0.9)), make_smooth_dielectric(c(1.5))};
+                                 make_blinn_phong(c(0.3), c(0.5), 30.0), make_mirror(c(0.9)),
+                                 make_smooth_dielectric(c(1.5))};
   for (Distribution d : {Distribution::GGX, Distribution::Beckmann})
     for (Masking mk : {Masking::HeightCorrelated, Masking::Separable})
       for (double a : {0.1, 0.5}) {
@@ -144,7 +145,8 @@ TEST_CASE("microfacet: weak white furnace and G2 <= G1", "[brdf][microfacet]") {
   CHECK(Microfacet(p).Lambda(Vec3(1, 0, 1).normalized()) == Approx(0.5 * (std::sqrt(2.0) - 1.0)).epsilon(1e-14));
 }
 
-TEST_CASE("metal vs plastic: the highlight takes the metal's colour but the light's colour on plastic", "[brdf][microfacet]") {
+TEST_CASE("metal vs plastic: the highlight takes the metal's colour but the light's colour on plastic",
+          "[brdf][microfacet]") {
   // Specular lobe only: a gold conductor reflects red far more than blue at the highlight;
   // a dielectric (n = 1.5) reflects them equally.
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10));
@@ -203,14 +205,15 @@ TEST_CASE("grazing angles and bad parameters: never NaN, clear errors", "[brdf][
   p.alpha_x = -1;
   CHECK_THROWS_AS(Microfacet(p), InputError);
   CHECK_THROWS_AS(I::parse_method("simpson"), InputError);
-  CHECK(I::reflected_directional(*make_lambert(c(1.0)), Vec3::UnitZ(), Vec3::UnitZ(), Values::Constant(1, 2.0), k550)[0] ==
-        Approx(2.0 / warp::kPi));
+  CHECK(I::reflected_directional(*make_lambert(c(1.0)), Vec3::UnitZ(), Vec3::UnitZ(), Values::Constant(1, 2.0),
+                                 k550)[0] == Approx(2.0 / warp::kPi));
 }
 
 TEST_CASE("Ward and Oren-Nayar: harness, Lambert limit, normal-incidence closed form", "[brdf][check]") {
   CheckOptions o;
   o.chi2_samples = 100000;
-  for (const auto& f : {make_ward(c(0.3), c(0.4), 0.2, 0.2), make_ward(c(0.3), c(0.4), 0.1, 0.4), make_oren_nayar(c(0.8), 0.5)})
+  for (const auto& f :
+       {make_ward(c(0.3), c(0.4), 0.2, 0.2), make_ward(c(0.3), c(0.4), 0.1, 0.4), make_oren_nayar(c(0.8), 0.5)})
     for (const auto& r : check_brdf(*f, o)) {
       INFO(f->name() << " " << r.name << ": " << r.detail);
       if (r.expected) CHECK(r.passed);
@@ -255,7 +258,8 @@ TEST_CASE("adaptive and lobe-aligned quadrature: closed forms and hard cases", "
   q.samples = 1 << 15;
   const auto ref = I::directional_albedo(g, dir(80), k550, q);
   const auto gl = I::directional_albedo(g, dir(80), k550, lo);
-  INFO("ggx 0.01 @ 80: lobe " << gl.value[0] << " +- " << gl.error[0] << ", qmc " << ref.value[0] << " +- " << ref.error[0]);
+  INFO("ggx 0.01 @ 80: lobe " << gl.value[0] << " +- " << gl.error[0] << ", qmc " << ref.value[0] << " +- "
+                              << ref.error[0]);
   CHECK(std::abs(gl.value[0] - ref.value[0]) <= gl.error[0] + ref.error[0]);
 }
 
@@ -309,7 +313,8 @@ TEST_CASE("zero-weight lobes: skipping them leaves eval, pdf and samples unchang
   const double c = std::max(0.0, Vec3(-wi.x(), -wi.y(), wi.z()).dot(wo));
   const double inv_pi = 1.0 / 3.14159265358979323846;
   // k_s = 0: only the diffuse lobe, k_d / pi; k_d = 0: only the normalised Phong lobe.
-  const auto diffuse_only = make_phong_normalized(spectrad::constant_spectrum(0.6), spectrad::constant_spectrum(0.0), n);
+  const auto diffuse_only =
+      make_phong_normalized(spectrad::constant_spectrum(0.6), spectrad::constant_spectrum(0.0), n);
   const auto glossy_only = make_phong_normalized(spectrad::constant_spectrum(0.0), spectrad::constant_spectrum(0.7), n);
   CHECK(diffuse_only->eval(wi, wo, l)[1] == Approx(0.6 * inv_pi).epsilon(1e-15));
   CHECK(glossy_only->eval(wi, wo, l)[1] == Approx(0.7 * (n + 2.0) / 2.0 * inv_pi * std::pow(c, n)).epsilon(1e-13));
@@ -345,7 +350,8 @@ TEST_CASE("wavelength sets: 1 to kMaxWavelengths evaluate, more are refused befo
   CHECK_THROWS_AS(at(Spectrum(), Wavelengths{}), std::invalid_argument);
 }
 
-TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weighted by F(cos theta_o)", "[brdf][microfacet]") {
+TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weighted by F(cos theta_o)",
+          "[brdf][microfacet]") {
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10));
   const Wavelengths l{{450.0, 550.0, 650.0}};
   for (const Distribution d : {Distribution::GGX, Distribution::Beckmann}) {
@@ -384,8 +390,10 @@ class BrokenBrdf final : public Brdf {
   Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Constant(l.size(), 0.1); }
   Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const override {
     Sample s = Brdf::sample(wo, u, l);
-    if (u[0] < 0.25) s.weight = Values::Constant(l.size(), std::nan(""));
-    else if (u[0] < 0.5) s.weight = Values::Constant(l.size(), std::numeric_limits<double>::infinity());
+    if (u[0] < 0.25)
+      s.weight = Values::Constant(l.size(), std::nan(""));
+    else if (u[0] < 0.5)
+      s.weight = Values::Constant(l.size(), std::numeric_limits<double>::infinity());
     return s;
   }
 };
@@ -408,7 +416,8 @@ TEST_CASE("integrators count NaN and infinite contributions and keep the estimat
   }
 }
 
-TEST_CASE("transposed models: the incident albedo of the lecture's Phong is 2 k_s / (n + 2) and diverges at grazing", "[brdf][integrate]") {
+TEST_CASE("transposed models: the incident albedo of the lecture's Phong is 2 k_s / (n + 2) and diverges at grazing",
+          "[brdf][integrate]") {
   // rho_i(theta_i) = integral of f(wi, wo) cos(theta_o) d wo; for f = k_s cos^n(alpha) / (pi cos theta_i)
   // at theta_i = 0 the lobe is around the normal: k_s / pi * 2 pi / (n + 2).
   I::Options o;
@@ -434,7 +443,8 @@ TEST_CASE("transposed models: the incident albedo of the lecture's Phong is 2 k_
   CHECK_THROWS_AS(make_transposed(make_mirror(c(0.9))), InputError);
 }
 
-TEST_CASE("MIS keeps the cosine sample when the BRDF sample finds no direction (GGX alpha 0.5 at 60 deg)", "[brdf][integrate]") {
+TEST_CASE("MIS keeps the cosine sample when the BRDF sample finds no direction (GGX alpha 0.5 at 60 deg)",
+          "[brdf][integrate]") {
   // Reference: the adaptive cubature to 1e-9 (a deterministic, independent method). At 60 deg
   // a fifth of GGX's visible-normal samples fall below the horizon; discarding the whole MIS
   // pair for them biased the estimate by -8 %.

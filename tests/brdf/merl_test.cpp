@@ -25,7 +25,8 @@ TEST_CASE("MERL indexing: cell centres map back to their own cell", "[brdf][merl
         const auto a = half_diff_angles(wi, wo);
         INFO(i << " " << j << " " << k);
         CHECK(merl_index(a[0], a[2], a[3]) ==
-              static_cast<std::size_t>(k) + kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i)));
+              static_cast<std::size_t>(k) +
+                  kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i)));
       }
   // theta_h = 0 is the first row; phi_d folds into [0, pi).
   CHECK(merl_index(0.0, 0.0, -0.1) == merl_index(0.0, 0.0, warp::kPi - 0.1));

@@ -19,7 +19,8 @@ const Wavelengths k550 = Wavelengths::single(550.0);
 constexpr double kPi = warp::kPi;
 }  // namespace
 
-TEST_CASE("Lambertian surface under area lights: every method against the closed-form irradiance", "[integrate][lights]") {
+TEST_CASE("Lambertian surface under area lights: every method against the closed-form irradiance",
+          "[integrate][lights]") {
   // L_r = (rho / pi) E, with E from radiometry/analytic_sources (independent closed forms).
   const double rho = 0.7, L = 2.0;
   const auto f = brdf::make_lambert(c(rho));
@@ -32,14 +33,16 @@ TEST_CASE("Lambertian surface under area lights: every method against the closed
     double E;
   };
   const std::vector<Case> cases = {
-      {"disk", DiskLight{{0.3, 0.2, 1.0}, {0, 0, -1}, 0.5, c(L)}, irradiance_disk(L, {0.3, 0.2, 1.0}, {0, 0, -1}, 0.5, o, n)},
+      {"disk", DiskLight{{0.3, 0.2, 1.0}, {0, 0, -1}, 0.5, c(L)},
+       irradiance_disk(L, {0.3, 0.2, 1.0}, {0, 0, -1}, 0.5, o, n)},
       {"sphere", SphereLight{{1.0, 0.5, 2.0}, 0.6, c(L)}, irradiance_sphere(L, {1.0, 0.5, 2.0}, 0.6, o, n)},
       {"polygon", PolygonLight{quad_facing_down, c(L)}, irradiance_polygon(L, quad, o, n)},
       {"cone", ConeLight{{0, 0, 1}, 0.4, c(L)}, kPi * L * std::pow(std::sin(0.4), 2)},
       {"environment", EnvironmentLight{c(L)}, kPi * L},
   };
   for (const auto& cs : cases)
-    for (ReflectMethod m : {ReflectMethod::McBrdf, ReflectMethod::McLight, ReflectMethod::MisBalance, ReflectMethod::MisPower}) {
+    for (ReflectMethod m :
+         {ReflectMethod::McBrdf, ReflectMethod::McLight, ReflectMethod::MisBalance, ReflectMethod::MisPower}) {
       if (std::holds_alternative<EnvironmentLight>(cs.light) && m == ReflectMethod::McLight) continue;
       ReflectOptions ro;
       ro.method = m;

@@ -40,7 +40,8 @@ TEST_CASE("spectral BRDF table: round trip, interpolation, tabulated vs analytic
     const auto a = I::directional_albedo(g, wo, l, o);
     const auto b = I::directional_albedo(*t, wo, l, o);
     for (int c = 0; c < 3; ++c) {
-      INFO(deg << " deg, " << l.nm[c] << " nm: analytic " << a.value[c] << ", table " << b.value[c] << " +- " << b.error[c]);
+      INFO(deg << " deg, " << l.nm[c] << " nm: analytic " << a.value[c] << ", table " << b.value[c] << " +- "
+               << b.error[c]);
       // Trilinear interpolation of a smooth lobe on this grid: within 2 %, plus MC error.
       CHECK(std::abs(b.value[c] - a.value[c]) <= 0.02 * a.value[c] + a.error[c] + b.error[c]);
     }
@@ -54,8 +55,10 @@ TEST_CASE("spectral BRDF table: round trip, interpolation, tabulated vs analytic
   co.chi2_samples = 50000;
   for (const auto& c : check_brdf(*t, co)) {
     INFO(c.name << ": " << c.figure << " " << c.detail);
-    if (c.name != "energy") CHECK(c.passed);
-    else CHECK(c.figure < 1.0);
+    if (c.name != "energy")
+      CHECK(c.passed);
+    else
+      CHECK(c.figure < 1.0);
   }
   std::remove(path.c_str());
 }

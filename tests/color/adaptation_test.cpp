@@ -10,7 +10,7 @@ using namespace spectrad;
 
 namespace {
 XYZ white(double x, double y) { return to_XYZ(xyY{x, y, 1.0}); }
-}
+}  // namespace
 
 TEST_CASE("adaptation maps the source white to the destination white", "[color][adaptation]") {
   const XYZ a = white(0.44758, 0.40745), d65 = white(0.31272, 0.32903);
@@ -27,11 +27,10 @@ TEST_CASE("adaptation maps the source white to the destination white", "[color][
 TEST_CASE("Bradford D65 -> D50 matches Lindbloom's published matrix", "[color][adaptation][validation]") {
   // B. Lindbloom, "Chromatic Adaptation" (brucelindbloom.com), Bradford, D65 -> D50,
   // with whites X,Z = 0.95047, 1.08883 and 0.96422, 0.82521; 7 decimals published.
-  const Eigen::Matrix3d M = adaptation_matrix(AdaptationMethod::Bradford, XYZ{0.95047, 1.0, 1.08883}, XYZ{0.96422, 1.0, 0.82521});
+  const Eigen::Matrix3d M =
+      adaptation_matrix(AdaptationMethod::Bradford, XYZ{0.95047, 1.0, 1.08883}, XYZ{0.96422, 1.0, 0.82521});
   Eigen::Matrix3d ref;
-  ref << 1.0478112, 0.0228866, -0.0501270,
-         0.0295424, 0.9904844, -0.0170491,
-        -0.0092345, 0.0150436, 0.7521316;
+  ref << 1.0478112, 0.0228866, -0.0501270, 0.0295424, 0.9904844, -0.0170491, -0.0092345, 0.0150436, 0.7521316;
   CHECK((M - ref).cwiseAbs().maxCoeff() < 5e-8);
 }
 
@@ -41,7 +40,8 @@ TEST_CASE("adaptation names parse, and bad names are input errors", "[color][ada
   CHECK_THROWS_AS(parse_adaptation("cat16"), InputError);
 }
 
-TEST_CASE("adaptation of NaN stays NaN; von Kries and CAT02 use their published sensor matrices", "[color][adaptation]") {
+TEST_CASE("adaptation of NaN stays NaN; von Kries and CAT02 use their published sensor matrices",
+          "[color][adaptation]") {
   const XYZ d65{0.95047, 1.0, 1.08883}, d50{0.96422, 1.0, 0.82521};
   CHECK(std::isnan(adapt(XYZ{std::nan(""), 1, 1}, AdaptationMethod::Bradford, d65, d50).X));
   // CIE 159:2004 M_CAT02 row sums are 1, 1, 1 (so the equi-energy white is fixed);

@@ -45,7 +45,10 @@ TEST_CASE("Duv: a point offset perpendicular to the locus has that Duv and the l
       const double du = b.u - a.u, dv = b.v - a.v, n = std::hypot(du, dv);
       // Unit normal to the locus pointing to larger v (above the locus = positive Duv).
       double nu = -dv / n, nv = du / n;
-      if (nv < 0) { nu = -nu; nv = -nv; }
+      if (nv < 0) {
+        nu = -nu;
+        nv = -nv;
+      }
       const UV1960 q{p.u + duv * nu, p.v + duv * nv};
       const CctResult r = cct_from_uv(q, CctMethod::Ohno2013);
       INFO("T = " << T << ", Duv = " << duv);

@@ -12,9 +12,7 @@ using namespace spectrad;
 TEST_CASE("Rec.709 matrix matches IEC 61966-2-1 (4 decimals)", "[color][rgb][validation]") {
   const Eigen::Matrix3d M = rgb_to_xyz_matrix(RgbSpace::LinRec709);
   Eigen::Matrix3d ref;  // IEC 61966-2-1:1999 eq. (F.7)
-  ref << 0.4124, 0.3576, 0.1805,
-         0.2126, 0.7152, 0.0722,
-         0.0193, 0.1192, 0.9505;
+  ref << 0.4124, 0.3576, 0.1805, 0.2126, 0.7152, 0.0722, 0.0193, 0.1192, 0.9505;
   CHECK((M - ref).cwiseAbs().maxCoeff() < 5e-5);
 }
 
@@ -29,9 +27,8 @@ TEST_CASE("luminance rows match the published luma coefficients", "[color][rgb][
 TEST_CASE("ACEScg native matrix matches Academy S-2014-004", "[color][rgb][validation]") {
   // S-2014-004 Sec. 4.1.3, AP1 -> XYZ (ACES white), published to 10 decimals.
   Eigen::Matrix3d ref;
-  ref << 0.6624541811, 0.1340042065, 0.1561876870,
-         0.2722287168, 0.6740817658, 0.0536895174,
-        -0.0055746495, 0.0040607335, 1.0103391003;
+  ref << 0.6624541811, 0.1340042065, 0.1561876870, 0.2722287168, 0.6740817658, 0.0536895174, -0.0055746495,
+      0.0040607335, 1.0103391003;
   CHECK((rgb_to_native_xyz_matrix(RgbSpace::AcesCg) - ref).cwiseAbs().maxCoeff() < 1e-9);
 }
 

@@ -11,8 +11,9 @@ using namespace spectrad;
 TEST_CASE("CRI of the reference illuminants themselves is 100 for every sample", "[color][cri]") {
   // CIE 13.3: R_i = 100 when the test source is its own reference. The CCT solver's
   // precision (1e-6 relative) bounds the residue.
-  for (const Spectrum& s : {blackbody_spectrum(2000.0, constants::kC2Cie), blackbody_spectrum(2700.0, constants::kC2Cie),
-                            blackbody_spectrum(4500.0, constants::kC2Cie)}) {
+  for (const Spectrum& s :
+       {blackbody_spectrum(2000.0, constants::kC2Cie), blackbody_spectrum(2700.0, constants::kC2Cie),
+        blackbody_spectrum(4500.0, constants::kC2Cie)}) {
     const CriResult r = colour_rendering_index(s);
     INFO(s.name());
     CHECK(r.Ra == Approx(100.0).epsilon(0).margin(1e-3));

@@ -28,7 +28,8 @@ TEST_CASE("CIE 15 Table T.3 white points, both observers", "[color][tristimulus]
   }
 }
 
-TEST_CASE("CIE 15 chromaticities of F1-F12 (5 nm summation, as the CIE defines them)", "[color][tristimulus][validation]") {
+TEST_CASE("CIE 15 chromaticities of F1-F12 (5 nm summation, as the CIE defines them)",
+          "[color][tristimulus][validation]") {
   const auto t = test::load_reference("cie15_fluorescent.csv");
   const Observer& obs = observer(ObserverId::Cie1931_2);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -88,8 +89,10 @@ TEST_CASE("Exact and summation methods agree for smooth spectra and differ for l
 
 TEST_CASE("user spectra must cover 380-780 nm; mismatched ranges are input errors", "[color][tristimulus][bad-input]") {
   const Observer& obs = observer(ObserverId::Cie1931_2);
-  const Spectrum narrow(WavelengthGrid::irregular({400, 700}), {1, 1}, Extrapolation::Error, {"narrow", "", "", "n.csv"});
-  CHECK_THROWS_WITH(reflectance_xyz(narrow, resolve_spectrum("D65"), obs), Catch::Contains("narrow") && Catch::Contains("380-780"));
+  const Spectrum narrow(WavelengthGrid::irregular({400, 700}), {1, 1}, Extrapolation::Error,
+                        {"narrow", "", "", "n.csv"});
+  CHECK_THROWS_WITH(reflectance_xyz(narrow, resolve_spectrum("D65"), obs),
+                    Catch::Contains("narrow") && Catch::Contains("380-780"));
   const Spectrum ok(WavelengthGrid::irregular({380, 780}), {1, 1}, Extrapolation::Error, {"ok", "", "", "ok.csv"});
   CHECK(reflectance_xyz(ok, resolve_spectrum("D65"), obs).Y == Approx(100.0));
   CHECK_THROWS_AS(white_point(constant_spectrum(0.0), obs), InputError);

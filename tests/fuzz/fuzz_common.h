@@ -9,13 +9,13 @@
 //   otherwise: the corpus replay (fuzz_replay <name> <folder>), a ctest per target in every
 //     build, so each input in tests/fuzz/corpus/<name>/ -- seeds and past crashes -- is
 //     a regression test.
+#include <unistd.h>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
-#include <unistd.h>
 
 #include "spectrad/error.h"
 
@@ -30,18 +30,20 @@ inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
 
 /// The bytes in a scratch file of this process (for the readers that take a path).
 inline std::string scratch_file(const std::uint8_t* data, std::size_t size, const std::string& ext) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("spectrad-fuzz-" + std::to_string(::getpid()) + ext)).string();
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("spectrad-fuzz-" + std::to_string(::getpid()) + ext)).string();
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }
 
 }  // namespace spectrad::fuzz
 
 #ifdef SPECTRAD_LIBFUZZER
-#define SPECTRAD_FUZZ_EXPORT(name)                                                  \
+#define SPECTRAD_FUZZ_EXPORT(name)                                                    \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
-    fuzz_body_##name(data, size);                                                   \
-    return 0;                                                                       \
+    fuzz_body_##name(data, size);                                                     \
+    return 0;                                                                         \
   }
 #else
 #define SPECTRAD_FUZZ_EXPORT(name) \
@@ -49,13 +51,13 @@ inline std::string scratch_file(const std::uint8_t* data, std::size_t size, cons
 #endif
 
 // Defines target `name`: the body runs the reader; InputError is the accepted rejection.
-#define SPECTRAD_FUZZ_TARGET(name)                                             \
-  static void fuzz_run_##name(const std::uint8_t* data, std::size_t size);    \
-  static void fuzz_body_##name(const std::uint8_t* data, std::size_t size) {  \
-    try {                                                                      \
-      fuzz_run_##name(data, size);                                             \
-    } catch (const spectrad::InputError&) {                                    \
-    }                                                                          \
-  }                                                                            \
-  SPECTRAD_FUZZ_EXPORT(name)                                                   \
+#define SPECTRAD_FUZZ_TARGET(name)                                           \
+  static void fuzz_run_##name(const std::uint8_t* data, std::size_t size);   \
+  static void fuzz_body_##name(const std::uint8_t* data, std::size_t size) { \
+    try {                                                                    \
+      fuzz_run_##name(data, size);                                           \
+    } catch (const spectrad::InputError&) {                                  \
+    }                                                                        \
+  }                                                                          \
+  SPECTRAD_FUZZ_EXPORT(name)                                                 \
   static void fuzz_run_##name(const std::uint8_t* data, std::size_t size)

@@ -9,8 +9,10 @@
 using namespace spectrad;
 
 namespace {
-double normal_R(std::complex<double> n) { return ((n.real() - 1) * (n.real() - 1) + n.imag() * n.imag()) /
-                                                 ((n.real() + 1) * (n.real() + 1) + n.imag() * n.imag()); }
+double normal_R(std::complex<double> n) {
+  return ((n.real() - 1) * (n.real() - 1) + n.imag() * n.imag()) /
+         ((n.real() + 1) * (n.real() + 1) + n.imag() * n.imag());
+}
 }  // namespace
 
 TEST_CASE("photon energy: hc/e = 1239.841984 eV nm (CODATA 2018)", "[optics][metals]") {
@@ -33,7 +35,8 @@ TEST_CASE("Lorentz-Drude metals: absorbing (k > 0), metallic (Re eps < 0) across
   CHECK_THROWS_AS(metal("Fe"), InputError);
 }
 
-TEST_CASE("metal colours: gold and copper reflect red more than blue; silver and aluminium are flat", "[optics][metals]") {
+TEST_CASE("metal colours: gold and copper reflect red more than blue; silver and aluminium are flat",
+          "[optics][metals]") {
   CHECK(normal_R(metal("Au").index(650)) - normal_R(metal("Au").index(450)) > 0.4);
   CHECK(normal_R(metal("Cu").index(650)) - normal_R(metal("Cu").index(450)) > 0.3);
   CHECK(std::abs(normal_R(metal("Ag").index(650)) - normal_R(metal("Ag").index(500))) < 0.05);
@@ -52,7 +55,10 @@ TEST_CASE("the model agrees with an independent measurement (Hagemann et al. 197
   // (n, k at photon energies converted to wavelength). Different samples and methods from the
   // data Rakic fitted: compared on normal-incidence reflectance, where the published
   // measurements of these metals spread by a few percent: 0.05.
-  struct Point { const char* metal; double nm, n, k; };
+  struct Point {
+    const char* metal;
+    double nm, n, k;
+  };
   const Point pts[] = {{"Au", 413.2, 1.950, 1.86}, {"Au", 619.9, 0.487, 3.31}, {"Au", 826.5, 0.418, 5.13},
                        {"Ag", 413.3, 0.226, 2.28}, {"Ag", 619.9, 0.269, 4.18}, {"Ag", 826.6, 0.271, 5.80},
                        {"Cu", 413.3, 1.184, 2.21}, {"Cu", 619.9, 0.272, 3.24}};

@@ -99,7 +99,8 @@ TEST_CASE("Schlick's approximation: exact at 0 and 90 degrees, close in between"
   CHECK(fresnel_schlick(0.1, 1.5, 1.0) == 1.0);
 }
 
-TEST_CASE("Sellmeier glasses reproduce the makers' indices at the Fraunhofer lines", "[optics][dispersion][validation]") {
+TEST_CASE("Sellmeier glasses reproduce the makers' indices at the Fraunhofer lines",
+          "[optics][dispersion][validation]") {
   // SCHOTT N-BK7 data sheet: n_d 1.51680, n_F 1.52238, n_C 1.51432, n_e 1.51872, nu_d 64.17 (5 decimals).
   const SellmeierGlass& bk7 = glass("BK7");
   CHECK(bk7.index(587.5618) == Approx(1.51680).epsilon(0).margin(5e-6));

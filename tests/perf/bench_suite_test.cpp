@@ -5,8 +5,8 @@
 
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/color/observer.h"
-#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/perf/bench_suite.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"

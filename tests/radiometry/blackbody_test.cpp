@@ -49,7 +49,8 @@ TEST_CASE("band exitance: additive, complete, and equal to an independent quadra
   CHECK(blackbody_band_exitance(T, 400, 700) == Approx(s).epsilon(1e-12));
   // Both branches of the fractional function meet (switch at x = c2 / (lambda T) = 0.5).
   const double lam = constants::kC2 / (0.5 * T) * 1e9;
-  CHECK(blackbody_band_exitance(T, 0, lam * (1 - 1e-9)) == Approx(blackbody_band_exitance(T, 0, lam * (1 + 1e-9))).epsilon(1e-8));
+  CHECK(blackbody_band_exitance(T, 0, lam * (1 - 1e-9)) ==
+        Approx(blackbody_band_exitance(T, 0, lam * (1 + 1e-9))).epsilon(1e-8));
 }
 
 TEST_CASE("blackbody bad input", "[radiometry][blackbody][bad-input]") {
@@ -82,7 +83,8 @@ TEST_CASE("blackbody luminous efficacy and chromaticity", "[radiometry][blackbod
   CHECK(p.y == Approx(0.40745).epsilon(0).margin(3.5e-5));
 }
 
-TEST_CASE("photometric constants: 540 THz, 555.016 nm in air, K_m at V's peak", "[radiometry][photometry][validation]") {
+TEST_CASE("photometric constants: 540 THz, 555.016 nm in air, K_m at V's peak",
+          "[radiometry][photometry][validation]") {
   CHECK(km_reference_wavelength_vacuum_nm() == Approx(299792458.0 / 540e12 * 1e9).epsilon(1e-15));
   // CIE: 540 THz is 555.016 nm in standard air (3 decimals). Birch & Downs' dry air at
   // 15 C, 101.325 kPa gives n - 1 = 2.774e-4 and 555.0171 nm; the CIE's figure implies
@@ -100,12 +102,15 @@ TEST_CASE("photons: E = h c / lambda and photon counts", "[radiometry][photons]"
   const Spectrum flat = constant_spectrum(1.0);
   const double hc = constants::kPlanck * constants::kSpeedOfLight;
   CHECK(photon_total(flat, 500, 501) == Approx(0.5 * (501.0 * 501.0 - 500.0 * 500.0) * 1e-9 / hc).epsilon(1e-12));
-  CHECK(photometric_total(flat) == Approx(683.0 * [] {
-          const Observer& o = observer(ObserverId::Cie1931_2);
-          double s = 0.0;
-          const auto v = o.y.values();
-          for (std::size_t i = 0; i + 1 < v.size(); ++i) s += 2.5 * (v[i] + v[i + 1]);  // trapezoid = exact for linear
-          return s;
-        }()).epsilon(1e-12));
+  CHECK(photometric_total(flat) == Approx(683.0 *
+                                          [] {
+                                            const Observer& o = observer(ObserverId::Cie1931_2);
+                                            double s = 0.0;
+                                            const auto v = o.y.values();
+                                            for (std::size_t i = 0; i + 1 < v.size(); ++i)
+                                              s += 2.5 * (v[i] + v[i + 1]);  // trapezoid = exact for linear
+                                            return s;
+                                          }())
+                                       .epsilon(1e-12));
   CHECK(std::string(units_of(RadiometricQuantity::Radiance).photometric) == "cd m^-2");
 }

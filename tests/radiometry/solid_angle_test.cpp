@@ -38,7 +38,8 @@ TEST_CASE("cone: 2 pi (1 - cos alpha), hemisphere, sphere, tiny angles", "[radio
 
 TEST_CASE("spherical triangle and polygons: octant, cube faces, non-convex", "[radiometry][solid-angle]") {
   CHECK(solid_angle_triangle(Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()) == Approx(kPi / 2).epsilon(1e-14));
-  CHECK(solid_angle_triangle(2 * Vec3::UnitX(), 5 * Vec3::UnitY(), 0.1 * Vec3::UnitZ()) == Approx(kPi / 2).epsilon(1e-14));
+  CHECK(solid_angle_triangle(2 * Vec3::UnitX(), 5 * Vec3::UnitY(), 0.1 * Vec3::UnitZ()) ==
+        Approx(kPi / 2).epsilon(1e-14));
   // A face of a cube seen from its centre: 4 pi / 6.
   const Vec3 face[4] = {{1, -1, -1}, {1, 1, -1}, {1, 1, 1}, {1, -1, 1}};
   CHECK(solid_angle_polygon(face, Vec3::Zero()) == Approx(4 * kPi / 6).epsilon(1e-13));
@@ -95,7 +96,9 @@ TEST_CASE("the numerical check covers the closed forms within its own error esti
 TEST_CASE("a closed surface subtends 4 pi from inside and 0 from outside", "[radiometry][solid-angle]") {
   // The six faces of the unit cube, seen from an interior and an exterior point.
   const Vec3 o(0, 0, 0), x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
-  struct Face { Vec3 c, e1, e2; };
+  struct Face {
+    Vec3 c, e1, e2;
+  };
   const Face faces[6] = {{o, y, x}, {z, x, y}, {o, x, z}, {y, z, x}, {o, z, y}, {x, y, z}};
   for (const Vec3& p : {Vec3(0.5, 0.5, 0.5), Vec3(0.1, 0.8, 0.3)}) {
     double s = 0.0;
@@ -105,8 +108,9 @@ TEST_CASE("a closed surface subtends 4 pi from inside and 0 from outside", "[rad
   // Outside: the visible faces' solid angles equal the hidden ones' (signed sum 0), so the
   // unsigned sum is twice the cube's apparent solid angle; check the symmetry of a pair.
   const Vec3 q(3.0, 0.5, 0.5);
-  CHECK(solid_angle_rectangle(x, y, z, q) == Approx(solid_angle_rectangle(o, z, y, q) +
-                                                    solid_angle_rectangle(o, y, x, q) + solid_angle_rectangle(z, x, y, q) +
-                                                    solid_angle_rectangle(o, x, z, q) + solid_angle_rectangle(y, z, x, q))
-                                                 .epsilon(1e-12));
+  CHECK(solid_angle_rectangle(x, y, z, q) ==
+        Approx(solid_angle_rectangle(o, z, y, q) + solid_angle_rectangle(o, y, x, q) +
+               solid_angle_rectangle(z, x, y, q) + solid_angle_rectangle(o, x, z, q) +
+               solid_angle_rectangle(y, z, x, q))
+            .epsilon(1e-12));
 }

@@ -38,11 +38,13 @@ TEST_CASE("point and directional sources: inverse square and cosine law", "[radi
   CHECK_THROWS_AS(irradiance_point(1.0, Vec3::Zero(), Vec3::Zero(), n), InputError);
 }
 
-TEST_CASE("Lambertian disk: on axis pi L r^2 / (r^2 + d^2); tilted against quadrature; far field", "[radiometry][sources]") {
+TEST_CASE("Lambertian disk: on axis pi L r^2 / (r^2 + d^2); tilted against quadrature; far field",
+          "[radiometry][sources]") {
   const double L = 3.0, r = 0.5;
   const Vec3 dn(0, 0, -1), c(0, 0, 1);  // disk at height 1 facing down
   for (double d : {0.2, 1.0, 5.0})
-    CHECK(irradiance_disk(L, {0, 0, d}, dn, r, Vec3::Zero(), {0, 0, 1}) == Approx(kPi * L * r * r / (r * r + d * d)).epsilon(1e-13));
+    CHECK(irradiance_disk(L, {0, 0, d}, dn, r, Vec3::Zero(), {0, 0, 1}) ==
+          Approx(kPi * L * r * r / (r * r + d * d)).epsilon(1e-13));
   auto hit = [&](const Vec3& p, const Vec3& w) {
     const double den = w.dot(dn);
     if (den >= 0) return false;
@@ -61,7 +63,8 @@ TEST_CASE("Lambertian disk: on axis pi L r^2 / (r^2 + d^2); tilted against quadr
   CHECK(irradiance_disk(L, {0, 0, 1}, {0, 0, 1}, r, Vec3::Zero(), {0, 0, 1}) == 0.0);  // seen from behind
 }
 
-TEST_CASE("Lambertian sphere: above the horizon pi L cos / H^2; partly below against quadrature", "[radiometry][sources]") {
+TEST_CASE("Lambertian sphere: above the horizon pi L cos / H^2; partly below against quadrature",
+          "[radiometry][sources]") {
   const double L = 2.0, R = 1.0;
   const Vec3 c(0, 0, 3);
   CHECK(irradiance_sphere(L, c, R, Vec3::Zero(), {0, 0, 1}) == Approx(kPi * L / 9.0).epsilon(1e-14));
@@ -74,7 +77,8 @@ TEST_CASE("Lambertian sphere: above the horizon pi L cos / H^2; partly below aga
     const double t = tilt_deg * kPi / 180.0;
     const Vec3 nn(std::sin(t), 0.0, std::cos(t));
     INFO("tilt " << tilt_deg);
-    CHECK(irradiance_sphere(L, c, R, Vec3::Zero(), nn) == Approx(numeric_irradiance(L, Vec3::Zero(), nn, hit, 800)).epsilon(1e-2));
+    CHECK(irradiance_sphere(L, c, R, Vec3::Zero(), nn) ==
+          Approx(numeric_irradiance(L, Vec3::Zero(), nn, hit, 800)).epsilon(1e-2));
   }
   CHECK(irradiance_sphere(L, c, R, Vec3::Zero(), {0, 0, -1}) == 0.0);
   CHECK_THROWS_AS(irradiance_sphere(L, c, R, {0, 0, 2.5}, {0, 0, 1}), InputError);
@@ -95,7 +99,8 @@ TEST_CASE("Lambertian polygon: Lambert's formula, horizon clipping, M = pi L", "
   };
   for (const Vec3& nn : {Vec3(1, 0, 0), Vec3(0.3, 0, 1).normalized(), Vec3(0, 0, 1)}) {
     INFO("normal " << nn.transpose());
-    CHECK(irradiance_polygon(L, wall, Vec3::Zero(), nn) == Approx(numeric_irradiance(L, Vec3::Zero(), nn, hit, 800)).epsilon(1e-2));
+    CHECK(irradiance_polygon(L, wall, Vec3::Zero(), nn) ==
+          Approx(numeric_irradiance(L, Vec3::Zero(), nn, hit, 800)).epsilon(1e-2));
   }
   // Facing the wall squarely: the closed form of a square seen on axis (unit distance,
   // half-side 1): E = 4 L (a / sqrt(1 + a^2)) atan(a / sqrt(1 + a^2)) with a = 1.

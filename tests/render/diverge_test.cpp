@@ -13,7 +13,8 @@
 using namespace spectrad;
 
 namespace {
-DivergeOptions options(std::vector<Spectrum> illum, std::vector<Spectrum> samples, RgbSpace space = RgbSpace::LinRec709) {
+DivergeOptions options(std::vector<Spectrum> illum, std::vector<Spectrum> samples,
+                       RgbSpace space = RgbSpace::LinRec709) {
   DivergeOptions o;
   o.illuminants = std::move(illum);
   o.samples = std::move(samples);
@@ -37,8 +38,9 @@ TEST_CASE("under the working space's reference white the RGB model is exact", "[
 }
 
 TEST_CASE("spectrally flat reflectances never diverge, under any light", "[diverge]") {
-  const DivergeReport r = diverge(options({resolve_spectrum("A"), resolve_spectrum("F11"), blackbody_spectrum(1800)},
-                                          {constant_spectrum(1.0, {"white", "", "", ""}), constant_spectrum(0.3, {"grey", "", "", ""})}));
+  const DivergeReport r =
+      diverge(options({resolve_spectrum("A"), resolve_spectrum("F11"), blackbody_spectrum(1800)},
+                      {constant_spectrum(1.0, {"white", "", "", ""}), constant_spectrum(0.3, {"grey", "", "", ""})}));
   for (const auto& row : r.rows) {
     CHECK(row.delta_e2000 == Approx(0.0).epsilon(0).margin(1e-9));
     CHECK(row.lab_spectral.a == Approx(0.0).epsilon(0).margin(1e-9));

@@ -34,7 +34,11 @@ TEST_CASE("per-vertex Phong against a hand-computed table", "[shade]") {
                                  {{4, 0, 0}, {0, 0, 2}}};  // not unit: renormalised, as vertex 0
   const Light L{true, {0, 0, 1}, {1, 1, 1}};
   const auto r = shade(v, {true, {0, 0, 1}}, {L}, mat());
-  const double expect[5][3] = {{0.8, 0.7, 0.6}, {0.1 + 0.5 * s, 0.1 + 0.4 * s, 0.1 + 0.3 * s}, {0.1, 0.1, 0.1}, {0.1, 0.1, 0.1}, {0.8, 0.7, 0.6}};
+  const double expect[5][3] = {{0.8, 0.7, 0.6},
+                               {0.1 + 0.5 * s, 0.1 + 0.4 * s, 0.1 + 0.3 * s},
+                               {0.1, 0.1, 0.1},
+                               {0.1, 0.1, 0.1},
+                               {0.8, 0.7, 0.6}};
   for (int i = 0; i < 5; ++i)
     for (int k = 0; k < 3; ++k) CHECK(r.colour[i][k] == Approx(expect[i][k]).epsilon(1e-14));
   CHECK(r.renormalised == 1);
@@ -80,7 +84,8 @@ TEST_CASE("vertices from CSV, ascii and binary PLY; output PLY round trip", "[sh
   }
   {
     std::ofstream f("shade_test_bin.ply", std::ios::binary);
-    f << "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+    f << "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float "
+         "z\n"
          "property float nx\nproperty float ny\nproperty float nz\nend_header\n";
     const float data[12] = {0, 0, 0, 0, 0, 1, 1, 2, 3, 0, 1, 0};
     f.write(reinterpret_cast<const char*>(data), sizeof data);
@@ -106,7 +111,8 @@ TEST_CASE("vertices from CSV, ascii and binary PLY; output PLY round trip", "[sh
   CHECK(all.find("0 0 0 128 255 0") != std::string::npos);
   {
     std::ofstream f("shade_bad.ply");
-    f << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n";
+    f << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 "
+         "0 0\n";
   }
   CHECK_THROWS_WITH(read_vertices("shade_bad.ply"), Catch::Contains("nx"));
   {
@@ -114,12 +120,13 @@ TEST_CASE("vertices from CSV, ascii and binary PLY; output PLY round trip", "[sh
     f << "v 0 0 0\nv 1 x 0\n";
   }
   CHECK_THROWS_WITH(read_vertices("shade_bad.obj"), Catch::Contains("shade_bad.obj:2") && Catch::Contains("v.y"));
-  for (const char* p : {"shade_test.csv", "shade_test_ascii.ply", "shade_test_bin.ply", "shade_test.obj", "shade_out.ply",
-                        "shade_bad.ply", "shade_bad.obj"})
+  for (const char* p : {"shade_test.csv", "shade_test_ascii.ply", "shade_test_bin.ply", "shade_test.obj",
+                        "shade_out.ply", "shade_bad.ply", "shade_bad.obj"})
     std::remove(p);
 }
 
-TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloured samples under F11 diverge", "[shade][spectral]") {
+TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloured samples under F11 diverge",
+          "[shade][spectral]") {
   using spectrad::constant_spectrum;
   using spectrad::resolve_spectrum;
   const double s = std::sqrt(0.5);

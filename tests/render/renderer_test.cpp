@@ -161,8 +161,9 @@ TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^
     int bounces;
     double expected;
   };
-  for (const Case c : {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
-                       Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
+  for (const Case c :
+       {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
+        Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
     RenderOptions o;
     o.model = c.model;
     o.bounces = c.bounces;
@@ -318,10 +319,13 @@ TEST_CASE("render: spot light cone and smoothstep falloff; uniform environment o
       const double d = to.norm(), c = to.z() / d;
       const double ang = std::acos(c) * 180.0 / kPi;
       double f = 0.0;
-      if (ang <= 20.0) f = 1.0, ++inside;
-      else if (ang >= 30.0) ++outside;
+      if (ang <= 20.0)
+        f = 1.0, ++inside;
+      else if (ang >= 30.0)
+        ++outside;
       else {
-        const double t = (c - std::cos(30.0 * kPi / 180.0)) / (std::cos(20.0 * kPi / 180.0) - std::cos(30.0 * kPi / 180.0));
+        const double t =
+            (c - std::cos(30.0 * kPi / 180.0)) / (std::cos(20.0 * kPi / 180.0) - std::cos(30.0 * kPi / 180.0));
         f = t * t * (3.0 - 2.0 * t);
         ++ramp;
       }
@@ -439,7 +443,8 @@ TEST_CASE("plan: each skip gives the full computation's answer and saves work", 
     "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"spectrum": "led.csv", "scale": 1}}]})";
   {
     std::ofstream f("led.csv");
-    f << "# spectrad-spectra 1\n# quantity: spectral intensity\n# unit: W sr^-1 nm^-1\n# source: test Gaussian, 530 nm, sigma 8 nm\nwavelength_nm,led\n";
+    f << "# spectrad-spectra 1\n# quantity: spectral intensity\n# unit: W sr^-1 nm^-1\n# source: test Gaussian, 530 "
+         "nm, sigma 8 nm\nwavelength_nm,led\n";
     for (int nm = 300; nm <= 900; ++nm) f << nm << "," << std::exp(-0.5 * (nm - 530.0) * (nm - 530.0) / 64.0) << "\n";
   }
   const scene::Scene ls = scene::parse_scene(led, "led.json", ".");
@@ -482,7 +487,8 @@ TEST_CASE("plan: the wavelength count follows the target colour error and the sp
   const scene::Scene spiky = scene_with(R"({"spectrum": "F11", "illuminance_lx": 100})");
   const scene::Scene smooth = scene_with(R"({"blackbody_K": 4000, "illuminance_lx": 100})");
   const WavelengthChoice a = choose_wavelength_count(spiky, o, 0.5), b = choose_wavelength_count(smooth, o, 0.5);
-  INFO("F11: " << a.wavelengths << " (" << a.predicted_delta_e << "), 4000 K: " << b.wavelengths << " (" << b.predicted_delta_e << ")");
+  INFO("F11: " << a.wavelengths << " (" << a.predicted_delta_e << "), 4000 K: " << b.wavelengths << " ("
+               << b.predicted_delta_e << ")");
   CHECK(a.predicted_delta_e <= 0.5);
   CHECK(b.predicted_delta_e <= 0.5);
   CHECK(a.wavelengths > b.wavelengths);
@@ -494,7 +500,8 @@ TEST_CASE("plan: the wavelength count follows the target colour error and the sp
   o.model = ColorModel::Spectral;
   o.bounces = 0;
   const Image im = render::render(spiky, o);
-  const XYZ exact = emissive_xyz(spiky.lights[0].emission.spectral, observer(ObserverId::Cie1931_2), {TristimulusMethod::Exact});
+  const XYZ exact =
+      emissive_xyz(spiky.lights[0].emission.spectral, observer(ObserverId::Cie1931_2), {TristimulusMethod::Exact});
   double sum = 0.0;
   // Normalise both to Y = 1 so the comparison is of chromaticity and relative lightness.
   double Ymean = 0.0;
@@ -542,7 +549,8 @@ TEST_CASE("render: a laser line is integrated exactly at its wavelength", "[rend
   const std::string from = R"({"lines": [[532.0, 0.02]]})";
   j2.replace(j2.find(from), from.size(), R"({"lines": [[532.0, 1.0]], "flux_lm": 1000})");
   const scene::Scene t = scene::parse_scene(j2, "laser2.json");
-  CHECK(constants::kKm * obs.y(532.0) * t.lights[0].emission.lines[0].second * 4.0 * kPi == Approx(1000.0).epsilon(1e-12));
+  CHECK(constants::kKm * obs.y(532.0) * t.lights[0].emission.lines[0].second * 4.0 * kPi ==
+        Approx(1000.0).epsilon(1e-12));
 }
 
 TEST_CASE("render: a line seen through dispersive glass matches a narrow continuum", "[render][statistics]") {
@@ -602,7 +610,8 @@ TEST_CASE("render: sampled wavelengths plus emission lines beyond a path's capac
     "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 4, "height": 3},
     "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
     "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
-    "lights": [{"type": "point", "position": [0, 0, 1.5], "intensity": {"lines": [)" + lines + "]}}]}";
+    "lights": [{"type": "point", "position": [0, 0, 1.5], "intensity": {"lines": [)" +
+                           lines + "]}}]}";
   const scene::Scene s = scene::parse_scene(json, "many-lines.json");
   REQUIRE(s.lights[0].emission.lines.size() == 40);
   RenderOptions o = exact_options(ColorModel::Spectral);

@@ -28,12 +28,12 @@ TEST_CASE("Smits 1999: the primaries reproduce Table 1 bin by bin", "[upsample]"
   const Spectrum blue = upsample_rgb(v(0, 0, 1));
   const Spectrum white = upsample_rgb(v(1, 1, 1));
   CHECK(red(397) == Approx(0.1012).epsilon(0).margin(1e-12));
-  CHECK(red(650) == Approx(1.0149).epsilon(0).margin(1e-12));   // bin 618-652
-  CHECK(red(653) == Approx(1.0149).epsilon(0).margin(1e-12));   // bin 652-686
+  CHECK(red(650) == Approx(1.0149).epsilon(0).margin(1e-12));  // bin 618-652
+  CHECK(red(653) == Approx(1.0149).epsilon(0).margin(1e-12));  // bin 652-686
   CHECK(green(540) == Approx(1.0000).epsilon(0).margin(1e-12));
-  CHECK(green(500) == Approx(0.7937).epsilon(0).margin(1e-12)); // bin 482-516
-  CHECK(blue(470) == Approx(0.8916).epsilon(0).margin(1e-12));  // bin 448-482
-  CHECK(white(530) == Approx(0.9992).epsilon(0).margin(1e-12)); // bin 516-550
+  CHECK(green(500) == Approx(0.7937).epsilon(0).margin(1e-12));  // bin 482-516
+  CHECK(blue(470) == Approx(0.8916).epsilon(0).margin(1e-12));   // bin 448-482
+  CHECK(white(530) == Approx(0.9992).epsilon(0).margin(1e-12));  // bin 516-550
   // Bins are constant: both ends of the 584-618 bin give the same value.
   CHECK(red(584.5) == red(617.5));
   CHECK(red(601) == Approx(0.8325).epsilon(0).margin(1e-12));
@@ -100,7 +100,8 @@ TEST_CASE("Smits 1999: round trip through the RGB model", "[upsample]") {
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(RgbSpace::LinRec709).inverse();
   auto rgb_of = [&](const Spectrum& s) {
-    const XYZ x = reflectance_xyz(s.sampled(WavelengthGrid::regular(360, 830, 0.05)), d65, obs, {TristimulusMethod::Exact});
+    const XYZ x =
+        reflectance_xyz(s.sampled(WavelengthGrid::regular(360, 830, 0.05)), d65, obs, {TristimulusMethod::Exact});
     return Eigen::Vector3d(Ninv * Eigen::Vector3d(x.X, x.Y, x.Z));
   };
   const Eigen::Vector3d w = rgb_of(Spectrum::analytic([](double) { return 1.0; }, 300, 900, Extrapolation::Clamp));

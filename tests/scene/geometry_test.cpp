@@ -118,7 +118,8 @@ TEST_CASE("geometry: light sampling densities integrate to the closed-form solid
     }
     const double mean = sum / n, se = std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n);
     INFO(to_string(c.s.kind) << " omega " << c.omega << " estimate " << mean << " +- " << se);
-    CHECK(std::abs(mean - c.omega) <= 4.0 * se + 1e-9 * c.omega);  // the sphere's cone sampling has zero variance (summation rounding)
+    CHECK(std::abs(mean - c.omega) <=
+          4.0 * se + 1e-9 * c.omega);  // the sphere's cone sampling has zero variance (summation rounding)
   }
 }
 
@@ -166,7 +167,8 @@ TEST_CASE("geometry: the BVH finds the same closest hits as brute force", "[scen
 TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad files named", "[io][mesh]") {
   {
     std::ofstream f("spectrad_mesh_test.obj");
-    f << "# a unit square as a quad face, with normals\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n";
+    f << "# a unit square as a quad face, with normals\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1 "
+         "4//1\n";
   }
   const io::Mesh m = io::read_mesh("spectrad_mesh_test.obj");
   REQUIRE(m.triangles.size() == 2);
@@ -182,7 +184,8 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   CHECK(p.normals.empty());
   {
     std::ofstream f("spectrad_mesh_test_bin.ply", std::ios::binary);
-    f << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+    f << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty "
+         "double z\n"
          "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
     const double v[9] = {0, 0, 0, 2, 0, 0, 0, 2, 0};
     f.write(reinterpret_cast<const char*>(v), sizeof v);
@@ -207,10 +210,11 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   }
   {
     std::ofstream f("spectrad_mesh_bad.ply");
-    f << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n";
+    f << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 "
+         "0 0\n";
   }
   CHECK_THROWS_AS(io::read_mesh("spectrad_mesh_bad.ply"), InputError);
-  for (const char* f : {"spectrad_mesh_test.obj", "spectrad_mesh_test.ply", "spectrad_mesh_test_bin.ply", "spectrad_mesh_bad.obj",
-                        "spectrad_mesh_bad.ply"})
+  for (const char* f : {"spectrad_mesh_test.obj", "spectrad_mesh_test.ply", "spectrad_mesh_test_bin.ply",
+                        "spectrad_mesh_bad.obj", "spectrad_mesh_bad.ply"})
     std::remove(f);
 }

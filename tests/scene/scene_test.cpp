@@ -59,11 +59,15 @@ TEST_CASE("scene JSON: errors name the JSON path of the bad field", "[scene][err
             .find("materials[0].alpha: must be >= 0") != std::string::npos);
   CHECK(error_of(with(R"("type": "lambert", "albedo": 0.5)", R"("type": "ward", "rho_s": 0.5, "alpha": 0)"))
             .find("materials[0].alpha: must be > 0") != std::string::npos);
-  CHECK(error_of(with(R"("material": "white")", R"("material": "black")")).find("shapes[0].material") != std::string::npos);
-  CHECK(error_of(with(R"("normal": [0, 0, 1])", R"("normal": [0, 0, 0])")).find("shapes[0].normal") != std::string::npos);
+  CHECK(error_of(with(R"("material": "white")", R"("material": "black")")).find("shapes[0].material") !=
+        std::string::npos);
+  CHECK(error_of(with(R"("normal": [0, 0, 1])", R"("normal": [0, 0, 0])")).find("shapes[0].normal") !=
+        std::string::npos);
   CHECK(error_of(with(R"("width": 8)", R"("widht": 8)")).find("camera.widht: unknown key") != std::string::npos);
-  CHECK(error_of(with(R"("position": [0, 0, 2])", R"("position": [0, 0])")).find("lights[0].position") != std::string::npos);
-  CHECK(error_of(with(R"("spectrum": "D65")", R"("spectrum": "D66")")).find("lights[0].intensity") != std::string::npos);
+  CHECK(error_of(with(R"("position": [0, 0, 2])", R"("position": [0, 0])")).find("lights[0].position") !=
+        std::string::npos);
+  CHECK(error_of(with(R"("spectrum": "D65")", R"("spectrum": "D66")")).find("lights[0].intensity") !=
+        std::string::npos);
   CHECK(error_of(with(R"("type": "point")", R"("type": "laser")")).find("lights[0].type") != std::string::npos);
   CHECK(error_of(with(R"("albedo": 0.5)", R"("albedo": {"rgb": [0.2, 1.5, 0.1]})")).find("materials[0].albedo") !=
         std::string::npos);
@@ -86,10 +90,12 @@ TEST_CASE("scene JSON: emission normalised to a photometric or radiometric total
   // A point light of 1000 lm: luminous intensity 1000 / (4 pi) cd, so its RGB-model Y
   // (K_m times the y-bar integral) equals that, and 4 pi times the radiometric integral
   // of the spectral intensity reproduces power_W.
-  const Scene a = parse_scene(with(R"({"spectrum": "D65", "scale": 0.01})", R"({"spectrum": "F11", "flux_lm": 1000})"), "t");
+  const Scene a =
+      parse_scene(with(R"({"spectrum": "D65", "scale": 0.01})", R"({"spectrum": "F11", "flux_lm": 1000})"), "t");
   const double I_v = photometric_total(a.lights[0].emission.spectral);
   CHECK(I_v * 4.0 * 3.14159265358979323846 == Approx(1000.0).epsilon(1e-9));
-  const Scene b = parse_scene(with(R"({"spectrum": "D65", "scale": 0.01})", R"({"spectrum": "A", "power_W": 60})"), "t");
+  const Scene b =
+      parse_scene(with(R"({"spectrum": "D65", "scale": 0.01})", R"({"spectrum": "A", "power_W": 60})"), "t");
   CHECK(radiometric_total(b.lights[0].emission.spectral, 300.0, 1e6) * 4.0 * 3.14159265358979323846 ==
         Approx(60.0).epsilon(1e-9));
   // An area light with luminance: its RGB model's Y is the luminance.

@@ -2,14 +2,14 @@
 
 #include <cmath>
 
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/tristimulus.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
-#include "spectrad/color/coordinates.h"
-#include "spectrad/color/observer.h"
-#include "spectrad/color/tristimulus.h"
 
 using namespace spectrad;
 
@@ -27,7 +27,10 @@ TEST_CASE("Planck: Wien's displacement law (CODATA 2018 b = 2.897771955e-3 m K)"
     const double g = (std::sqrt(5.0) - 1.0) / 2.0;
     for (int i = 0; i < 200; ++i) {
       const double a = hi - g * (hi - lo), c = lo + g * (hi - lo);
-      if (planck_radiance_per_m(a, T) > planck_radiance_per_m(c, T)) hi = c; else lo = a;
+      if (planck_radiance_per_m(a, T) > planck_radiance_per_m(c, T))
+        hi = c;
+      else
+        lo = a;
     }
     CHECK(0.5 * (lo + hi) == Approx(b / T * 1e9).epsilon(1e-7));
   }

@@ -9,7 +9,8 @@ using namespace spectrad;
 using Catch::Contains;
 
 TEST_CASE("catalogue names resolve", "[catalog]") {
-  for (const char* n : {"A", "C", "D50", "D55", "D65", "D75", "E", "F1", "F7", "F12", "TCS01", "TCS14", "D5000", "blackbody:3000"})
+  for (const char* n :
+       {"A", "C", "D50", "D55", "D65", "D75", "E", "F1", "F7", "F12", "TCS01", "TCS14", "D5000", "blackbody:3000"})
     CHECK(resolve_spectrum(n).name().size() > 0);
   CHECK(resolve_spectrum("F11").name() == "F11");
   CHECK(resolve_spectrum("D75").name() == "D75");
@@ -17,7 +18,8 @@ TEST_CASE("catalogue names resolve", "[catalog]") {
 }
 
 TEST_CASE("catalogue errors are input errors naming the option", "[catalog][bad-input]") {
-  CHECK_THROWS_WITH(resolve_spectrum("F13", "illuminant"), Contains("--illuminant") && Contains("unknown spectrum 'F13'"));
+  CHECK_THROWS_WITH(resolve_spectrum("F13", "illuminant"),
+                    Contains("--illuminant") && Contains("unknown spectrum 'F13'"));
   CHECK_THROWS_AS(resolve_spectrum("D3000"), InputError);
   CHECK_THROWS_AS(resolve_spectrum("D30000"), InputError);
   CHECK_THROWS_AS(resolve_spectrum("blackbody:-5"), InputError);

@@ -47,7 +47,9 @@ TEST_CASE("CGATS: keywords, fields over several lines, sets that wrap", "[cgats]
   CHECK(s[0].grid().size() == 3);
 }
 
-std::vector<Spectrum> load(const std::string& text) { return cgats_spectra(parse_cgats(text, "f.sp"), Extrapolation::Zero); }
+std::vector<Spectrum> load(const std::string& text) {
+  return cgats_spectra(parse_cgats(text, "f.sp"), Extrapolation::Zero);
+}
 
 TEST_CASE("CGATS: malformed files name file, line and field", "[cgats][bad-input]") {
   CHECK_THROWS_WITH(load(replace(kGood, "0.2", "abc")), Contains("f.sp:14") && Contains("SPEC_410") && Contains("abc"));
@@ -55,12 +57,15 @@ TEST_CASE("CGATS: malformed files name file, line and field", "[cgats][bad-input
   CHECK_THROWS_WITH(load(replace(kGood, "0.2", "inf")), Contains("not a finite number"));
   CHECK_THROWS_WITH(load(replace(kGood, "SPEC_410", "SPEC_390")), Contains("out of order") && Contains("SPEC_390"));
   CHECK_THROWS_WITH(load(replace(kGood, "NUMBER_OF_SETS	2", "NUMBER_OF_SETS	3")), Contains("NUMBER_OF_SETS"));
-  CHECK_THROWS_WITH(load(replace(kGood, "NUMBER_OF_FIELDS	4", "NUMBER_OF_FIELDS	5")), Contains("NUMBER_OF_FIELDS"));
-  CHECK_THROWS_WITH(load(replace(kGood, "SPECTRAL_END_NM	420", "SPECTRAL_END_NM	430")), Contains("SPECTRAL_END_NM"));
+  CHECK_THROWS_WITH(load(replace(kGood, "NUMBER_OF_FIELDS	4", "NUMBER_OF_FIELDS	5")),
+                    Contains("NUMBER_OF_FIELDS"));
+  CHECK_THROWS_WITH(load(replace(kGood, "SPECTRAL_END_NM	420", "SPECTRAL_END_NM	430")),
+                    Contains("SPECTRAL_END_NM"));
   CHECK_THROWS_WITH(load(replace(kGood, "blue 0.5 0.4\n0.3\n", "blue 0.5 0.4\n")), Contains("middle of a set"));
   CHECK_THROWS_WITH(load(replace(kGood, "END_DATA\n", "")), Contains("END_DATA missing"));
   CHECK_THROWS_WITH(load(replace(kGood, "END_DATA_FORMAT", "XX")), Contains("END_DATA_FORMAT missing"));
-  CHECK_THROWS_WITH(load(replace(kGood, "\"two samples\"", "\"two samples")), Contains("f.sp:2") && Contains("unterminated"));
+  CHECK_THROWS_WITH(load(replace(kGood, "\"two samples\"", "\"two samples")),
+                    Contains("f.sp:2") && Contains("unterminated"));
   CHECK_THROWS_WITH(load(std::string(kGood) + "stray\n"), Contains("after END_DATA"));
   CHECK_THROWS_WITH(load(""), Contains("empty file"));
   CHECK_THROWS_WITH(load(std::string("SPECT\nBEGIN_DATA\n1\nEND_DATA\n")), Contains("BEGIN_DATA_FORMAT"));

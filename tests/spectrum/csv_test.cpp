@@ -29,7 +29,8 @@ TEST_CASE("CSV spectra round-trip through the writer", "[csv]") {
 }
 
 TEST_CASE("CSV spectra: bad input names file, line and field", "[csv][bad-input]") {
-  CHECK_THROWS_WITH(parse("wavelength_nm,a\n400,0.1\n390,0.2\n"), Contains("t.csv:7") && Contains("wavelength_nm") && Contains("out of order"));
+  CHECK_THROWS_WITH(parse("wavelength_nm,a\n400,0.1\n390,0.2\n"),
+                    Contains("t.csv:7") && Contains("wavelength_nm") && Contains("out of order"));
   CHECK_THROWS_WITH(parse("wavelength_nm,a\n400,0.1\n410,NaN\n"), Contains("t.csv:7") && Contains("field 'a'"));
   CHECK_THROWS_WITH(parse("wavelength_nm,a\n400,0.1\n410,x\n"), Contains("not a finite number"));
   CHECK_THROWS_WITH(parse("wavelength_nm,a\n400,0.1\n410\n"), Contains("t.csv:7") && Contains("expected 2 cells"));

@@ -44,7 +44,8 @@ TEST_CASE("grids reject bad input", "[spectrum][grid][bad-input]") {
 }
 
 TEST_CASE("merge is the sorted union", "[spectrum][grid]") {
-  const auto m = WavelengthGrid::merge(WavelengthGrid::regular(400, 420, 10), WavelengthGrid::irregular({405, 410, 430}));
+  const auto m =
+      WavelengthGrid::merge(WavelengthGrid::regular(400, 420, 10), WavelengthGrid::irregular({405, 410, 430}));
   REQUIRE(m.size() == 5);
   CHECK(m[0] == 400);
   CHECK(m[1] == 405);

@@ -36,9 +36,10 @@ TEST_CASE("stress findings: BRDFs at a denormal cosine are finite", "[stress][br
   const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
   brdf::MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.5;
-  for (const brdf::BrdfPtr& f : {brdf::make_microfacet(p), brdf::make_ward(constant_spectrum(0.3), constant_spectrum(0.6), 0.5, 0.5),
-                                 brdf::make_phong_classic(constant_spectrum(0.3), constant_spectrum(0.6), 10.0),
-                                 brdf::make_oren_nayar(constant_spectrum(0.8), 0.3)}) {
+  for (const brdf::BrdfPtr& f :
+       {brdf::make_microfacet(p), brdf::make_ward(constant_spectrum(0.3), constant_spectrum(0.6), 0.5, 0.5),
+        brdf::make_phong_classic(constant_spectrum(0.3), constant_spectrum(0.6), 10.0),
+        brdf::make_oren_nayar(constant_spectrum(0.8), 0.3)}) {
     INFO(f->name());
     for (const auto& o : {wo, wo2, graze}) {
       CHECK(std::isfinite(f->eval(graze, o, l)[0]));
@@ -53,12 +54,14 @@ TEST_CASE("stress findings: microfacet Fresnel is reciprocal to the last bit nea
   p.alpha_x = p.alpha_y = 1.0;
   p.fresnel = brdf::FresnelSpec::conductor(n, k);
   const auto f = brdf::make_microfacet(p);
-  const brdf::Vec3 a = brdf::Vec3(1.0, 0.0, 9.9999999958385301e-13).normalized(), b = brdf::Vec3(-1.0, 1e-7, 1e-12).normalized();
+  const brdf::Vec3 a = brdf::Vec3(1.0, 0.0, 9.9999999958385301e-13).normalized(),
+                   b = brdf::Vec3(-1.0, 1e-7, 1e-12).normalized();
   const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
   CHECK(f->eval(a, b, l)[0] == f->eval(b, a, l)[0]);
 }
 
-TEST_CASE("stress findings: Fresnel at matched indices, n < 1 conductors, nearby indices at their critical angle", "[stress][optics]") {
+TEST_CASE("stress findings: Fresnel at matched indices, n < 1 conductors, nearby indices at their critical angle",
+          "[stress][optics]") {
   // Matched indices: no interface, R = 0 even at grazing incidence (was 1 for the
   // dielectric and NaN for the conductor).
   CHECK(fresnel_dielectric(0.0, 1.5, 1.5).R == 0.0);

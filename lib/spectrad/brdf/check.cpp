@@ -130,8 +130,10 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
         if (!s.valid || s.delta) continue;
         const double ref = f.eval(s.wi, wo, l)[0] * s.wi.z() / f.pdf(s.wi, wo);
         const double err = std::abs(s.weight[0] - ref) / std::max(std::abs(ref), 1e-300);
-        if (std::isfinite(ref)) w.figure = std::max(w.figure, err);
-        else w.figure = std::numeric_limits<double>::infinity();
+        if (std::isfinite(ref))
+          w.figure = std::max(w.figure, err);
+        else
+          w.figure = std::numeric_limits<double>::infinity();
       }
     w.passed = w.figure < 1e-6;
     w.detail = "max relative |weight - f cos / pdf|";

@@ -69,11 +69,13 @@ std::array<double, 4> half_diff_angles(const Vec3& wi, const Vec3& wo) {
 
 std::size_t merl_index(double theta_h, double theta_d, double phi_d) {
   int i = 0;
-  if (theta_h > 0.0) i = std::clamp(static_cast<int>(std::sqrt(theta_h / (0.5 * kPi)) * kMerlThetaH), 0, kMerlThetaH - 1);
+  if (theta_h > 0.0)
+    i = std::clamp(static_cast<int>(std::sqrt(theta_h / (0.5 * kPi)) * kMerlThetaH), 0, kMerlThetaH - 1);
   const int j = std::clamp(static_cast<int>(theta_d / (0.5 * kPi) * kMerlThetaD), 0, kMerlThetaD - 1);
   if (phi_d < 0.0) phi_d += kPi;
   const int k = std::clamp(static_cast<int>(phi_d / kPi * kMerlPhiD), 0, kMerlPhiD - 1);
-  return static_cast<std::size_t>(k) + kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i));
+  return static_cast<std::size_t>(k) +
+         kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i));
 }
 
 void merl_cell_directions(int i, int j, int k, Vec3& wi, Vec3& wo) {
@@ -99,10 +101,11 @@ MerlData read_merl(const std::string& path) {
   in.read(reinterpret_cast<char*>(dims), sizeof dims);
   if (!in) throw InputError({path, 0, "header"}, "file too short for the MERL header");
   if (dims[0] != kMerlThetaH || dims[1] != kMerlThetaD || dims[2] != kMerlPhiD)
-    throw InputError({path, 0, "header"}, "dimensions " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) + " x " +
-                                               std::to_string(dims[2]) + "; MERL files are 90 x 90 x 180");
+    throw InputError({path, 0, "header"}, "dimensions " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+                                              " x " + std::to_string(dims[2]) + "; MERL files are 90 x 90 x 180");
   if (size != expect)
-    throw InputError({path, 0, "data"}, "file is " + std::to_string(size) + " bytes; a MERL file is " + std::to_string(expect));
+    throw InputError({path, 0, "data"},
+                     "file is " + std::to_string(size) + " bytes; a MERL file is " + std::to_string(expect));
   MerlData d;
   for (auto& c : d.rgb) {
     c.resize(kCount);
@@ -126,7 +129,8 @@ void write_merl(const Brdf& model, const std::string& path) {
       for (int k = 0; k < kMerlPhiD; ++k) {
         Vec3 wi, wo;
         merl_cell_directions(i, j, k, wi, wo);
-        const std::size_t idx = static_cast<std::size_t>(k) + kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i));
+        const std::size_t idx = static_cast<std::size_t>(k) +
+                                kMerlPhiD * (static_cast<std::size_t>(j) + kMerlThetaD * static_cast<std::size_t>(i));
         if (below_horizon(wi) || below_horizon(wo)) {
           for (auto& c : rgb) c[idx] = -1.0;  // below the horizon: not measurable
           continue;
@@ -137,7 +141,8 @@ void write_merl(const Brdf& model, const std::string& path) {
   io::write_file_atomically(path, [&](std::ostream& out) {
     const std::int32_t dims[3] = {kMerlThetaH, kMerlThetaD, kMerlPhiD};
     out.write(reinterpret_cast<const char*>(dims), sizeof dims);
-    for (const auto& c : rgb) out.write(reinterpret_cast<const char*>(c.data()), static_cast<std::streamsize>(c.size() * sizeof(double)));
+    for (const auto& c : rgb)
+      out.write(reinterpret_cast<const char*>(c.data()), static_cast<std::streamsize>(c.size() * sizeof(double)));
   });
 }
 

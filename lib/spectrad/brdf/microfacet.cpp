@@ -74,7 +74,8 @@ FresnelSpec FresnelSpec::schlick(Spectrum f0) {
 
 Microfacet::Microfacet(MicrofacetParams p) : p_(std::move(p)) {
   for (double a : {p_.alpha_x, p_.alpha_y})
-    if (!(a >= 0.0) || !std::isfinite(a)) throw InputError({"brdf", 0, "alpha"}, "roughness alpha must be finite and >= 0");
+    if (!(a >= 0.0) || !std::isfinite(a))
+      throw InputError({"brdf", 0, "alpha"}, "roughness alpha must be finite and >= 0");
   p_.alpha_x = std::max(p_.alpha_x, kMinAlpha);
   p_.alpha_y = std::max(p_.alpha_y, kMinAlpha);
 }
@@ -234,6 +235,8 @@ class SmoothDielectric final : public Brdf {
 };
 }  // namespace
 
-BrdfPtr make_smooth_dielectric(Spectrum eta, double outside) { return std::make_shared<SmoothDielectric>(std::move(eta), outside); }
+BrdfPtr make_smooth_dielectric(Spectrum eta, double outside) {
+  return std::make_shared<SmoothDielectric>(std::move(eta), outside);
+}
 
 }  // namespace spectrad::brdf

@@ -25,9 +25,9 @@ enum class Masking { HeightCorrelated, Separable };
 /// The Fresnel factor of a microfacet or smooth interface, per wavelength.
 struct FresnelSpec {
   enum class Kind { None, Dielectric, Conductor, Schlick } kind = Kind::None;
-  Spectrum eta;       ///< Dielectric/Conductor: real part of the far side's index
-  Spectrum k;         ///< Conductor: extinction coefficient
-  Spectrum f0;        ///< Schlick: reflectance at normal incidence
+  Spectrum eta;          ///< Dielectric/Conductor: real part of the far side's index
+  Spectrum k;            ///< Conductor: extinction coefficient
+  Spectrum f0;           ///< Schlick: reflectance at normal incidence
   double outside = 1.0;  ///< index of the incident medium
   Values eval(double cos_theta, const Wavelengths& l) const;
   static FresnelSpec none();

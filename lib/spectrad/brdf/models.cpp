@@ -16,7 +16,8 @@ constexpr double kInvPi = 1.0 / kPi;
 Vec3 mirror(const Vec3& w) { return {-w.x(), -w.y(), w.z()}; }
 
 void check_exponent(double n) {
-  if (!(n >= 0.0) || !std::isfinite(n)) throw InputError({"brdf", 0, "exponent"}, "the exponent must be finite and >= 0");
+  if (!(n >= 0.0) || !std::isfinite(n))
+    throw InputError({"brdf", 0, "exponent"}, "the exponent must be finite and >= 0");
 }
 
 // Samples a lobe cos^n(alpha) around axis `a` (pdf (n + 1) / (2 pi) cos^n alpha).
@@ -121,7 +122,9 @@ class PhongClassic final : public LobedBase {
   }
 
  protected:
-  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override { return sample_lobe(mirror(wo), n_, u, p); }
+  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override {
+    return sample_lobe(mirror(wo), n_, u, p);
+  }
   double glossy_pdf(const Vec3& wi, const Vec3& wo) const override { return lobe_pdf(mirror(wo), n_, wi); }
 };
 
@@ -142,7 +145,9 @@ class PhongNormalized final : public LobedBase {
   }
 
  protected:
-  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override { return sample_lobe(mirror(wo), n_, u, p); }
+  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override {
+    return sample_lobe(mirror(wo), n_, u, p);
+  }
   double glossy_pdf(const Vec3& wi, const Vec3& wo) const override { return lobe_pdf(mirror(wo), n_, wi); }
 };
 
@@ -220,7 +225,9 @@ class Transposed final : public Brdf {
 
 BrdfPtr make_transposed(BrdfPtr f) {
   if (!f) throw std::invalid_argument("make_transposed: null model");
-  if (f->flags() & kDelta) throw InputError({"brdf", 0, "model"}, "a delta model has no transposed density; its reflectance is symmetric already");
+  if (f->flags() & kDelta)
+    throw InputError({"brdf", 0, "model"},
+                     "a delta model has no transposed density; its reflectance is symmetric already");
   return std::make_shared<Transposed>(std::move(f));
 }
 
@@ -255,11 +262,15 @@ Sample Brdf::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
 std::optional<Values> Brdf::albedo(const Vec3&, const Wavelengths&) const { return std::nullopt; }
 
 BrdfPtr make_lambert(Spectrum a) { return std::make_shared<Lambert>(std::move(a)); }
-BrdfPtr make_phong_classic(Spectrum kd, Spectrum ks, double n) { return std::make_shared<PhongClassic>(std::move(kd), std::move(ks), n); }
+BrdfPtr make_phong_classic(Spectrum kd, Spectrum ks, double n) {
+  return std::make_shared<PhongClassic>(std::move(kd), std::move(ks), n);
+}
 BrdfPtr make_phong_normalized(Spectrum kd, Spectrum ks, double n) {
   return std::make_shared<PhongNormalized>(std::move(kd), std::move(ks), n);
 }
-BrdfPtr make_blinn_phong(Spectrum kd, Spectrum ks, double n) { return std::make_shared<BlinnPhong>(std::move(kd), std::move(ks), n); }
+BrdfPtr make_blinn_phong(Spectrum kd, Spectrum ks, double n) {
+  return std::make_shared<BlinnPhong>(std::move(kd), std::move(ks), n);
+}
 BrdfPtr make_specular_reflector(std::string name, SpecularReflectance r) {
   return std::make_shared<SpecularReflector>(std::move(name), std::move(r));
 }

@@ -104,7 +104,9 @@ class Tabulated final : public Brdf {
           r += (a ? fx : 1 - fx) * (b ? fy : 1 - fy) * (c ? fz : 1 - fz) * t_.at(i + a, j + b, k + c, w);
     return r;
   }
-  int row(const Vec3& wo) const { return std::clamp(static_cast<int>(std::acos(std::clamp(wo.z(), 0.0, 1.0)) / (0.5 * kPi) * kRows), 0, kRows - 1); }
+  int row(const Vec3& wo) const {
+    return std::clamp(static_cast<int>(std::acos(std::clamp(wo.z(), 0.0, 1.0)) / (0.5 * kPi) * kRows), 0, kRows - 1);
+  }
   void build_cdfs() {
     const Wavelengths mid = Wavelengths::single(t_.nm[t_.nm.size() / 2]);
     for (int r = 0; r < kRows; ++r) {
@@ -140,9 +142,11 @@ class Tabulated final : public Brdf {
 void write_brdf_table(const Brdf& model, const std::string& path, const TableResolution& r, const std::string& source) {
   if (r.theta_h < 2 || r.theta_d < 2 || r.phi_d < 2 || r.theta_h > 512 || r.theta_d > 512 || r.phi_d > 512)
     throw InputError({"--resolution", 0, ""}, "each angle needs 2 to 512 nodes");
-  if (r.wavelengths_nm.empty() || r.wavelengths_nm.size() > 1024) throw InputError({"--wavelengths", 0, ""}, "1 to 1024 wavelengths");
+  if (r.wavelengths_nm.empty() || r.wavelengths_nm.size() > 1024)
+    throw InputError({"--wavelengths", 0, ""}, "1 to 1024 wavelengths");
   for (std::size_t i = 1; i < r.wavelengths_nm.size(); ++i)
-    if (!(r.wavelengths_nm[i] > r.wavelengths_nm[i - 1])) throw InputError({"--wavelengths", 0, ""}, "must increase strictly");
+    if (!(r.wavelengths_nm[i] > r.wavelengths_nm[i - 1]))
+      throw InputError({"--wavelengths", 0, ""}, "must increase strictly");
   const Wavelengths l{r.wavelengths_nm};
   std::vector<double> v;
   v.reserve(static_cast<std::size_t>(r.theta_h) * r.theta_d * r.phi_d * l.size());
@@ -165,7 +169,8 @@ void write_brdf_table(const Brdf& model, const std::string& path, const TableRes
         for (Eigen::Index w = 0; w < f.size(); ++w) v.push_back(f[w]);
       }
   io::write_file_atomically(path, [&](std::ostream& out) {
-    out << "spectrad-brdf-table 1\ntheta_h " << r.theta_h << "\ntheta_d " << r.theta_d << "\nphi_d " << r.phi_d << "\nwavelengths ";
+    out << "spectrad-brdf-table 1\ntheta_h " << r.theta_h << "\ntheta_d " << r.theta_d << "\nphi_d " << r.phi_d
+        << "\nwavelengths ";
     out.precision(17);
     for (std::size_t i = 0; i < l.size(); ++i) out << (i ? "," : "") << l.nm[i];
     out << "\nsource " << source << "\nend\n";
@@ -181,7 +186,8 @@ BrdfPtr read_brdf_table(const std::string& path) {
   Table t{0, 0, 0, {}, {}, ""};
   auto need_int = [&](const std::string& key, const std::string& val) {
     auto x = parse_finite_double(val);
-    if (!x || *x != std::floor(*x) || *x < 2 || *x > 512) throw InputError({path, lineno, key}, "must be an integer in [2, 512]");
+    if (!x || *x != std::floor(*x) || *x < 2 || *x > 512)
+      throw InputError({path, lineno, key}, "must be an integer in [2, 512]");
     return static_cast<int>(*x);
   };
   bool ended = false;
@@ -198,15 +204,20 @@ BrdfPtr read_brdf_table(const std::string& path) {
     }
     const auto sp = line.find(' ');
     const std::string key = line.substr(0, sp), val = sp == std::string::npos ? "" : line.substr(sp + 1);
-    if (key == "theta_h") t.n1 = need_int(key, val);
-    else if (key == "theta_d") t.n2 = need_int(key, val);
-    else if (key == "phi_d") t.n3 = need_int(key, val);
-    else if (key == "source") t.source = val;
+    if (key == "theta_h")
+      t.n1 = need_int(key, val);
+    else if (key == "theta_d")
+      t.n2 = need_int(key, val);
+    else if (key == "phi_d")
+      t.n3 = need_int(key, val);
+    else if (key == "source")
+      t.source = val;
     else if (key == "wavelengths") {
       for (const auto& c : text::split_cells(val)) {
         auto x = parse_finite_double(c);
         if (!x || *x <= 0.0) throw InputError({path, lineno, "wavelengths"}, "'" + c + "' is not a wavelength in nm");
-        if (!t.nm.empty() && !(*x > t.nm.back())) throw InputError({path, lineno, "wavelengths"}, "must increase strictly");
+        if (!t.nm.empty() && !(*x > t.nm.back()))
+          throw InputError({path, lineno, "wavelengths"}, "must increase strictly");
         t.nm.push_back(*x);
       }
       if (t.nm.empty() || t.nm.size() > 1024) throw InputError({path, lineno, "wavelengths"}, "1 to 1024 wavelengths");
@@ -215,7 +226,8 @@ BrdfPtr read_brdf_table(const std::string& path) {
     }
   }
   if (!ended) throw InputError({path, lineno, "end"}, "header has no 'end' line");
-  if (!t.n1 || !t.n2 || !t.n3 || t.nm.empty()) throw InputError({path, lineno, "header"}, "needs theta_h, theta_d, phi_d and wavelengths");
+  if (!t.n1 || !t.n2 || !t.n3 || t.nm.empty())
+    throw InputError({path, lineno, "header"}, "needs theta_h, theta_d, phi_d and wavelengths");
   const std::size_t n = static_cast<std::size_t>(t.n1) * t.n2 * t.n3 * t.nm.size();
   const auto offset = static_cast<long long>(in.tellg());
   // The data's size is checked against the file before anything is allocated (a header
@@ -225,14 +237,19 @@ BrdfPtr read_brdf_table(const std::string& path) {
   if (ec || offset < 0) throw InputError({path, 0, "data"}, "cannot determine the file size");
   const auto have = static_cast<std::uintmax_t>(file_size) - static_cast<std::uintmax_t>(offset);
   if (have != n * sizeof(double))
-    throw InputError({path, 0, "data"}, std::string(have < n * sizeof(double) ? "truncated" : "trailing bytes") + ": the header asks for " + std::to_string(n) + " values (" + std::to_string(n * sizeof(double)) +
-                                            " bytes) after byte " + std::to_string(offset) + "; the file has " + std::to_string(have));
+    throw InputError({path, 0, "data"}, std::string(have < n * sizeof(double) ? "truncated" : "trailing bytes") +
+                                            ": the header asks for " + std::to_string(n) + " values (" +
+                                            std::to_string(n * sizeof(double)) + " bytes) after byte " +
+                                            std::to_string(offset) + "; the file has " + std::to_string(have));
   t.v.resize(n);
   in.read(reinterpret_cast<char*>(t.v.data()), static_cast<std::streamsize>(n * sizeof(double)));
-  if (!in) throw InputError({path, 0, "data"}, "truncated: expected " + std::to_string(n) + " values after byte " + std::to_string(offset));
+  if (!in)
+    throw InputError({path, 0, "data"},
+                     "truncated: expected " + std::to_string(n) + " values after byte " + std::to_string(offset));
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(t.v[i]) || t.v[i] < 0.0)
-      throw InputError({path, 0, "data"}, "value at byte " + std::to_string(offset + static_cast<long long>(i * sizeof(double))) +
+      throw InputError({path, 0, "data"}, "value at byte " +
+                                              std::to_string(offset + static_cast<long long>(i * sizeof(double))) +
                                               " is negative or not finite");
   char extra;
   if (in.read(&extra, 1)) throw InputError({path, 0, "data"}, "trailing bytes after the data");

@@ -15,8 +15,8 @@ constexpr double kPi = warp::kPi;
 // Cornell PCG-05-06 (2005):
 //   f = rho_d / pi + rho_s exp(-tan^2 theta_h (cos^2 phi_h / ax^2 + sin^2 phi_h / ay^2))
 //                    / (4 pi ax ay sqrt(cos theta_i cos theta_o))
-// half-vector sampling: phi_h = atan(ay / ax tan(2 pi u1)), tan^2 theta_h = -ln(u0) / (cos^2 phi_h / ax^2 + sin^2 phi_h / ay^2),
-// p(h) = exp(...) / (4 pi ax ay ... ) -> p(wi) = exp(-tan^2 theta_h (..)) / (4 pi ax ay (h.n)^3 (h.wo)).
+// half-vector sampling: phi_h = atan(ay / ax tan(2 pi u1)), tan^2 theta_h = -ln(u0) / (cos^2 phi_h / ax^2 + sin^2 phi_h
+// / ay^2), p(h) = exp(...) / (4 pi ax ay ... ) -> p(wi) = exp(-tan^2 theta_h (..)) / (4 pi ax ay (h.n)^3 (h.wo)).
 class Ward final : public Brdf {
  public:
   Ward(Spectrum rd, Spectrum rs, double ax, double ay) : rd_(std::move(rd)), rs_(std::move(rs)), ax_(ax), ay_(ay) {
@@ -50,8 +50,10 @@ class Ward final : public Brdf {
     } else {
       u[0] = (u[0] - pd_) / (1.0 - pd_);
       double phi = std::atan(ay_ / ax_ * std::tan(2.0 * kPi * u[1]));
-      if (u[1] > 0.25 && u[1] <= 0.75) phi += kPi;
-      else if (u[1] > 0.75) phi += 2.0 * kPi;
+      if (u[1] > 0.25 && u[1] <= 0.75)
+        phi += kPi;
+      else if (u[1] > 0.75)
+        phi += 2.0 * kPi;
       const double cp = std::cos(phi), sp = std::sin(phi);
       const double t2 = -std::log(std::max(u[0], 1e-300)) / (cp * cp / (ax_ * ax_) + sp * sp / (ay_ * ay_));
       const Vec3 h = warp::spherical(1.0 / std::sqrt(1.0 + t2), phi);
@@ -86,7 +88,8 @@ class Ward final : public Brdf {
 class OrenNayar final : public Brdf {
  public:
   OrenNayar(Spectrum rho, double sigma_rad) : rho_(std::move(rho)) {
-    if (!(sigma_rad >= 0.0) || !std::isfinite(sigma_rad)) throw InputError({"brdf", 0, "sigma"}, "sigma must be finite and >= 0");
+    if (!(sigma_rad >= 0.0) || !std::isfinite(sigma_rad))
+      throw InputError({"brdf", 0, "sigma"}, "sigma must be finite and >= 0");
     const double s2 = sigma_rad * sigma_rad;
     A_ = 1.0 - 0.5 * s2 / (s2 + 0.33);
     B_ = 0.45 * s2 / (s2 + 0.09);
@@ -95,7 +98,8 @@ class OrenNayar final : public Brdf {
   unsigned flags() const override { return kReciprocal; }
   Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
     if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
-    const double si = std::sqrt(std::max(0.0, 1.0 - wi.z() * wi.z())), so = std::sqrt(std::max(0.0, 1.0 - wo.z() * wo.z()));
+    const double si = std::sqrt(std::max(0.0, 1.0 - wi.z() * wi.z())),
+                 so = std::sqrt(std::max(0.0, 1.0 - wo.z() * wo.z()));
     double cdphi = 0.0;
     if (si > 1e-12 && so > 1e-12) cdphi = std::max(0.0, (wi.x() * wo.x() + wi.y() * wo.y()) / (si * so));
     // alpha = the larger polar angle (smaller cosine), beta = the smaller one.
@@ -118,6 +122,8 @@ class OrenNayar final : public Brdf {
 BrdfPtr make_ward(Spectrum rho_d, Spectrum rho_s, double alpha_x, double alpha_y) {
   return std::make_shared<Ward>(std::move(rho_d), std::move(rho_s), alpha_x, alpha_y);
 }
-BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad) { return std::make_shared<OrenNayar>(std::move(rho), sigma_rad); }
+BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad) {
+  return std::make_shared<OrenNayar>(std::move(rho), sigma_rad);
+}
 
 }  // namespace spectrad::brdf

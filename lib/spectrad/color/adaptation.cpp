@@ -11,19 +11,13 @@ Eigen::Matrix3d adaptation_sensor_matrix(AdaptationMethod m) {
   switch (m) {
     case AdaptationMethod::None: return Eigen::Matrix3d::Identity();
     case AdaptationMethod::VonKries:  // Hunt-Pointer-Estevez, D65-normalised
-      M << 0.40024, 0.70760, -0.08081,
-          -0.22630, 1.16532, 0.04570,
-           0.00000, 0.00000, 0.91822;
+      M << 0.40024, 0.70760, -0.08081, -0.22630, 1.16532, 0.04570, 0.00000, 0.00000, 0.91822;
       return M;
     case AdaptationMethod::Bradford:  // Lam 1985
-      M << 0.8951, 0.2664, -0.1614,
-          -0.7502, 1.7135, 0.0367,
-           0.0389, -0.0685, 1.0296;
+      M << 0.8951, 0.2664, -0.1614, -0.7502, 1.7135, 0.0367, 0.0389, -0.0685, 1.0296;
       return M;
     case AdaptationMethod::Cat02:  // CIE 159:2004
-      M << 0.7328, 0.4296, -0.1624,
-          -0.7036, 1.6975, 0.0061,
-           0.0030, 0.0136, 0.9834;
+      M << 0.7328, 0.4296, -0.1624, -0.7036, 1.6975, 0.0061, 0.0030, 0.0136, 0.9834;
       return M;
   }
   return Eigen::Matrix3d::Identity();

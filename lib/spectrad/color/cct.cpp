@@ -8,8 +8,8 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/numeric/constants.h"
-#include "spectrad/spectrum/analytic.h"
 #include "spectrad/numeric/quadrature.h"
+#include "spectrad/spectrum/analytic.h"
 
 namespace spectrad {
 namespace {
@@ -31,7 +31,9 @@ UV1960 planckian_uv(double T, TristimulusMethod locus) {
   const Observer& o = observer(ObserverId::Cie1931_2);
   const auto& g = o.y.grid();
   const bool inf = std::isinf(T);
-  auto planck = [&](double nm) { return inf ? 1e12 / (nm * nm * nm * nm) : planck_radiance_per_nm(nm, T, constants::kC2Cie); };
+  auto planck = [&](double nm) {
+    return inf ? 1e12 / (nm * nm * nm * nm) : planck_radiance_per_nm(nm, T, constants::kC2Cie);
+  };
   double X = 0.0, Y = 0.0, Z = 0.0;
   if (locus == TristimulusMethod::Cie15Sum) {
     const auto v = o.y.values();

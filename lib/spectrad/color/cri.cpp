@@ -37,8 +37,9 @@ Spectrum cri_reference_illuminant(double cct) {
                      "Planck's law, c2 = 1.4388e-2 m K, sampled at 5 nm"});
   }
   if (cct > 25000.0)
-    throw InputError({"cri", 0, "cct"}, "CCT " + std::to_string(cct) +
-                                            " K is above 25000 K, where CIE daylight (the CIE 13.3 reference) is undefined");
+    throw InputError(
+        {"cri", 0, "cct"},
+        "CCT " + std::to_string(cct) + " K is above 25000 K, where CIE daylight (the CIE 13.3 reference) is undefined");
   return daylight_spectrum(cct, /*round_m=*/false);
 }
 

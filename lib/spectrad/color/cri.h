@@ -26,8 +26,8 @@ struct CriResult {
   std::array<double, 14> R{};  ///< R1..R14
   double cct_K = 0.0;
   double duv = 0.0;
-  double dc = 0.0;             ///< CIE 13.3 DC, in CIE 1960 (u, v)
-  bool dc_ok = true;           ///< dc < 5.4e-3
+  double dc = 0.0;    ///< CIE 13.3 DC, in CIE 1960 (u, v)
+  bool dc_ok = true;  ///< dc < 5.4e-3
   bool daylight_reference = false;
 };
 

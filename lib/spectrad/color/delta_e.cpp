@@ -44,17 +44,22 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
   double dh = 0.0;
   if (C1 * C2 != 0.0) {
     dh = h2 - h1;
-    if (dh > 180.0) dh -= 360.0;
-    else if (dh < -180.0) dh += 360.0;
+    if (dh > 180.0)
+      dh -= 360.0;
+    else if (dh < -180.0)
+      dh += 360.0;
   }
   const double dH = 2.0 * std::sqrt(C1 * C2) * std::sin(0.5 * dh * kDeg);
 
   const double Lbar = 0.5 * (c1.L + c2.L), Cb = 0.5 * (C1 + C2);
   double hbar = h1 + h2;
   if (C1 * C2 != 0.0) {
-    if (std::abs(h1 - h2) <= 180.0) hbar *= 0.5;
-    else if (h1 + h2 < 360.0) hbar = 0.5 * (h1 + h2 + 360.0);
-    else hbar = 0.5 * (h1 + h2 - 360.0);
+    if (std::abs(h1 - h2) <= 180.0)
+      hbar *= 0.5;
+    else if (h1 + h2 < 360.0)
+      hbar = 0.5 * (h1 + h2 + 360.0);
+    else
+      hbar = 0.5 * (h1 + h2 - 360.0);
   }
   const double T = 1.0 - 0.17 * std::cos((hbar - 30.0) * kDeg) + 0.24 * std::cos(2.0 * hbar * kDeg) +
                    0.32 * std::cos((3.0 * hbar + 6.0) * kDeg) - 0.20 * std::cos((4.0 * hbar - 63.0) * kDeg);

@@ -123,7 +123,8 @@ OcioPipeline OcioPipeline::from_file(const std::string& path) {
     else if (auto ref = cfg->getColorSpace(OCIO::ROLE_REFERENCE))
       xyz = ref->getName();
     else
-      throw InputError({path, 0, "roles.reference"}, "config has neither a 'CIE-XYZ-D65' colour space nor a reference role");
+      throw InputError({path, 0, "roles.reference"},
+                       "config has neither a 'CIE-XYZ-D65' colour space nor a reference role");
     p.impl_ = std::make_shared<const Impl>(Impl{cfg, path, xyz});
   } catch (const OCIO::Exception& e) {
     throw InputError({path, 0, ""}, std::string("OpenColorIO cannot load this config: ") + e.what());
@@ -141,7 +142,8 @@ const std::string& OcioPipeline::xyz_space() const { return impl_->xyz_space; }
 
 std::vector<std::string> OcioPipeline::color_spaces() const {
   std::vector<std::string> out;
-  for (int i = 0; i < impl_->config->getNumColorSpaces(); ++i) out.emplace_back(impl_->config->getColorSpaceNameByIndex(i));
+  for (int i = 0; i < impl_->config->getNumColorSpaces(); ++i)
+    out.emplace_back(impl_->config->getColorSpaceNameByIndex(i));
   return out;
 }
 

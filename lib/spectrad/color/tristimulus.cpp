@@ -14,8 +14,8 @@ namespace {
 constexpr double kMinLo = 380.0, kMinHi = 780.0;  // CIE 15:2004 Sec. 7.1
 
 // Integrals of (product of `spectra`) x {x-bar, y-bar, z-bar} over [lo, hi].
-XYZ integrate_xyz(std::initializer_list<const Spectrum*> spectra, std::pair<double, double> range,
-                  const Observer& obs, TristimulusOptions opt) {
+XYZ integrate_xyz(std::initializer_list<const Spectrum*> spectra, std::pair<double, double> range, const Observer& obs,
+                  TristimulusOptions opt) {
   const auto [lo, hi] = range;
   opt.method = resolve_method(opt.method, spectra, obs);
   XYZ r;

@@ -14,8 +14,9 @@ Eigen::VectorXd weights(const WavelengthGrid& g, TristimulusWeights::Rule rule) 
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   for (std::size_t i = 0; i < n; ++i) {
     const double left = i > 0 ? g[i] - g[i - 1] : 0.0, right = i + 1 < n ? g[i + 1] - g[i] : 0.0;
-    w[static_cast<Eigen::Index>(i)] =
-        rule == TristimulusWeights::Rule::Trapezoid ? 0.5 * (left + right) : (n > 1 ? (g[n - 1] - g[0]) / static_cast<double>(n - 1) : 1.0);
+    w[static_cast<Eigen::Index>(i)] = rule == TristimulusWeights::Rule::Trapezoid
+                                          ? 0.5 * (left + right)
+                                          : (n > 1 ? (g[n - 1] - g[0]) / static_cast<double>(n - 1) : 1.0);
   }
   return w;
 }
@@ -32,7 +33,8 @@ TristimulusWeights TristimulusWeights::emissive(const WavelengthGrid& g, const O
   return t;
 }
 
-TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const Spectrum& S, const Observer& obs, Rule rule) {
+TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const Spectrum& S, const Observer& obs,
+                                                  Rule rule) {
   TristimulusWeights t;
   const Eigen::VectorXd w = weights(g, rule);
   t.W_.resize(3, static_cast<Eigen::Index>(g.size()));

@@ -45,8 +45,10 @@ struct Accum {
 
 // The numerical counters: a discarded contribution that was NaN or infinite.
 void count_non_finite(Estimate& e, const Values& c) {
-  if (c.isNaN().any()) ++e.nan_samples;
-  else if (!c.allFinite()) ++e.inf_samples;
+  if (c.isNaN().any())
+    ++e.nan_samples;
+  else if (!c.allFinite())
+    ++e.inf_samples;
 }
 
 // One sample's contribution f cos / pdf with the chosen strategy.
@@ -91,7 +93,8 @@ Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths
 }
 
 // h-adaptive cubature over (mu, phi) in [0,1] x [0, 2 pi).
-Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o, Values& err, long& evals) {
+Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o, Values& err,
+                long& evals) {
   // Cells live in a growing list: their sums are heap arrays (Values' inline capacity of
   // kMaxWavelengths would make each cell 16 KB to move).
   struct Cell {
@@ -120,7 +123,8 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
   };
   std::vector<Cell> cells;
   for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 8; ++j) cells.push_back(make(i / 4.0, (i + 1) / 4.0, 2.0 * kPi * j / 8, 2.0 * kPi * (j + 1) / 8));
+    for (int j = 0; j < 8; ++j)
+      cells.push_back(make(i / 4.0, (i + 1) / 4.0, 2.0 * kPi * j / 8, 2.0 * kPi * (j + 1) / 8));
   // Lobe probes: a deterministic 8 x 8 grid through the BRDF's sampling map gives
   // directions inside its lobes; the cells holding them are split down to 1/1024 of the
   // domain so that no narrow lobe can fall between the nodes of the initial rules.
@@ -143,8 +147,11 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
       const double mu = smp.wi.z();
       for (int guard = 0; guard < 64 && evals < o.max_evaluations; ++guard) {
         std::size_t k = 0;
-        while (k < cells.size() && !(mu >= cells[k].m0 && mu <= cells[k].m1 && ph >= cells[k].p0 && ph <= cells[k].p1)) ++k;
-        if (k == cells.size() || (cells[k].m1 - cells[k].m0 <= 1.0 / 1024 && cells[k].p1 - cells[k].p0 <= 2.0 * kPi / 1024)) break;
+        while (k < cells.size() && !(mu >= cells[k].m0 && mu <= cells[k].m1 && ph >= cells[k].p0 && ph <= cells[k].p1))
+          ++k;
+        if (k == cells.size() ||
+            (cells[k].m1 - cells[k].m0 <= 1.0 / 1024 && cells[k].p1 - cells[k].p0 <= 2.0 * kPi / 1024))
+          break;
         split(k);
       }
     }
@@ -193,7 +200,8 @@ Values lobe(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, int
 // A deterministic rule can miss what its nodes never see (a lobe narrower than the node
 // spacing) and then report a small difference between two such misses. Cross-check with
 // 4096 BRDF-sampled MC samples and widen the error to cover any disagreement.
-void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o) {
+void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
+                             const Options& o) {
   if (!o.sampling_check) return;
   Options mc = o;
   mc.method = Method::McBrdf;
@@ -240,8 +248,10 @@ const char* to_string(Method m) {
 
 Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::Wavelengths& l, const Options& o) {
   l.check_size("directional_albedo");
-  if (o.samples < 2 || o.samples > 100'000'000) throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in [2, 1e8]");
-  if (o.gauss_n < 2 || o.gauss_n > 64) throw InputError({"--gauss-n", 0, std::to_string(o.gauss_n)}, "must be in [2, 64]");
+  if (o.samples < 2 || o.samples > 100'000'000)
+    throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in [2, 1e8]");
+  if (o.gauss_n < 2 || o.gauss_n > 64)
+    throw InputError({"--gauss-n", 0, std::to_string(o.gauss_n)}, "must be in [2, 64]");
   const Vec3 wo = wo_in.normalized();
   Estimate e;
   e.method = to_string(o.method);
@@ -378,7 +388,8 @@ Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, c
   return e;
 }
 
-Values reflected_directional(const brdf::Brdf& f, const Vec3& wi, const Vec3& wo, const Values& E, const brdf::Wavelengths& l) {
+Values reflected_directional(const brdf::Brdf& f, const Vec3& wi, const Vec3& wo, const Values& E,
+                             const brdf::Wavelengths& l) {
   l.check_size("reflected_directional");
   const Vec3 a = wi.normalized();
   if (a.z() <= 0.0) return Values::Zero(l.size());

@@ -45,10 +45,10 @@ const char* to_string(Method m);
 
 struct Options {
   Method method = Method::Gauss;
-  int samples = 4096;       ///< MC/QMC samples (per replica for QMC)
-  int gauss_n = 64;         ///< Gauss-Legendre nodes in cos(theta)
-  std::uint64_t seed = 1;   ///< MC/QMC seed (reported)
-  double tolerance = 1e-6;  ///< adaptive: target absolute error
+  int samples = 4096;                ///< MC/QMC samples (per replica for QMC)
+  int gauss_n = 64;                  ///< Gauss-Legendre nodes in cos(theta)
+  std::uint64_t seed = 1;            ///< MC/QMC seed (reported)
+  double tolerance = 1e-6;           ///< adaptive: target absolute error
   long max_evaluations = 4'000'000;  ///< adaptive: budget
   /// The 4096-sample BRDF-sampled cross-check that widens the error of gauss, adaptive,
   /// mc-uniform and mc-cosine (above). Off only to time a method alone (spectrad bench):
@@ -58,12 +58,12 @@ struct Options {
 
 struct Estimate {
   brdf::Values value;
-  brdf::Values error;     ///< the method's own error estimate (see above)
-  brdf::Values variance;  ///< of the mean (MC/QMC); empty for quadrature
-  long evaluations = 0;   ///< BRDF evaluations or samples
-  long invalid_samples = 0;  ///< samples with pdf 0 or a non-finite weight (counted as 0)
-  long nan_samples = 0;      ///< of those, samples whose contribution was NaN
-  long inf_samples = 0;      ///< of those, samples whose contribution was infinite
+  brdf::Values error;              ///< the method's own error estimate (see above)
+  brdf::Values variance;           ///< of the mean (MC/QMC); empty for quadrature
+  long evaluations = 0;            ///< BRDF evaluations or samples
+  long invalid_samples = 0;        ///< samples with pdf 0 or a non-finite weight (counted as 0)
+  long nan_samples = 0;            ///< of those, samples whose contribution was NaN
+  long inf_samples = 0;            ///< of those, samples whose contribution was infinite
   double effective_samples = 0.0;  ///< MC: (sum w)^2 / sum w^2 at the first wavelength
   std::string method;
 };

@@ -68,21 +68,29 @@ bool is_delta(const Light& l) {
 }
 
 Values incident_radiance(const Light& light, const Vec3& w, const brdf::Wavelengths& lam) {
-  return std::visit(overloaded{
-                        [&](const EnvironmentLight& e) -> Values { return w.z() > 0 ? brdf::at(e.radiance, lam) : Values::Zero(lam.size()); },
-                        [&](const DirectionalLight&) -> Values { return Values::Zero(lam.size()); },
-                        [&](const PointLight&) -> Values { return Values::Zero(lam.size()); },
-                        [&](const ConeLight& c) -> Values {
-                          return w.dot(c.axis.normalized()) >= std::cos(c.half_angle_rad) ? brdf::at(c.radiance, lam) : Values::Zero(lam.size());
-                        },
-                        [&](const SphereLight& s) -> Values {
-                          const double b = -w.dot(s.center), disc = b * b - (s.center.squaredNorm() - s.radius * s.radius);
-                          return (disc >= 0.0 && -b - std::sqrt(disc) > 0.0) ? brdf::at(s.radiance, lam) : Values::Zero(lam.size());
-                        },
-                        [&](const DiskLight& d) -> Values { return hit_disk(d, w) > 0 ? brdf::at(d.radiance, lam) : Values::Zero(lam.size()); },
-                        [&](const PolygonLight& p) -> Values { return hit_polygon(p, w) > 0 ? brdf::at(p.radiance, lam) : Values::Zero(lam.size()); },
-                    },
-                    light);
+  return std::visit(
+      overloaded{
+          [&](const EnvironmentLight& e) -> Values {
+            return w.z() > 0 ? brdf::at(e.radiance, lam) : Values::Zero(lam.size());
+          },
+          [&](const DirectionalLight&) -> Values { return Values::Zero(lam.size()); },
+          [&](const PointLight&) -> Values { return Values::Zero(lam.size()); },
+          [&](const ConeLight& c) -> Values {
+            return w.dot(c.axis.normalized()) >= std::cos(c.half_angle_rad) ? brdf::at(c.radiance, lam)
+                                                                            : Values::Zero(lam.size());
+          },
+          [&](const SphereLight& s) -> Values {
+            const double b = -w.dot(s.center), disc = b * b - (s.center.squaredNorm() - s.radius * s.radius);
+            return (disc >= 0.0 && -b - std::sqrt(disc) > 0.0) ? brdf::at(s.radiance, lam) : Values::Zero(lam.size());
+          },
+          [&](const DiskLight& d) -> Values {
+            return hit_disk(d, w) > 0 ? brdf::at(d.radiance, lam) : Values::Zero(lam.size());
+          },
+          [&](const PolygonLight& p) -> Values {
+            return hit_polygon(p, w) > 0 ? brdf::at(p.radiance, lam) : Values::Zero(lam.size());
+          },
+      },
+      light);
 }
 
 LightSample sample_light(const Light& light, const Vec2& u) {

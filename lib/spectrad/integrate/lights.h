@@ -25,15 +25,39 @@ using brdf::Values;
 using brdf::Vec2;
 using brdf::Vec3;
 
-struct EnvironmentLight { Spectrum radiance; };
-struct DirectionalLight { Vec3 to_light; Spectrum irradiance; };
-struct PointLight { Vec3 position; Spectrum intensity; };
-struct ConeLight { Vec3 axis; double half_angle_rad; Spectrum radiance; };
-struct SphereLight { Vec3 center; double radius; Spectrum radiance; };
-struct DiskLight { Vec3 center, normal; double radius; Spectrum radiance; };
-struct PolygonLight { std::vector<Vec3> vertices; Spectrum radiance; };
+struct EnvironmentLight {
+  Spectrum radiance;
+};
+struct DirectionalLight {
+  Vec3 to_light;
+  Spectrum irradiance;
+};
+struct PointLight {
+  Vec3 position;
+  Spectrum intensity;
+};
+struct ConeLight {
+  Vec3 axis;
+  double half_angle_rad;
+  Spectrum radiance;
+};
+struct SphereLight {
+  Vec3 center;
+  double radius;
+  Spectrum radiance;
+};
+struct DiskLight {
+  Vec3 center, normal;
+  double radius;
+  Spectrum radiance;
+};
+struct PolygonLight {
+  std::vector<Vec3> vertices;
+  Spectrum radiance;
+};
 
-using Light = std::variant<EnvironmentLight, DirectionalLight, PointLight, ConeLight, SphereLight, DiskLight, PolygonLight>;
+using Light =
+    std::variant<EnvironmentLight, DirectionalLight, PointLight, ConeLight, SphereLight, DiskLight, PolygonLight>;
 
 bool is_delta(const Light& l);
 

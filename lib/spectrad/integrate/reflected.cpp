@@ -91,7 +91,8 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
   const bool delta_brdf = f.flags() & brdf::kDelta;
   for (int i = 0; i < o.samples; ++i) {
     Values c = Values::Zero(k);
-    if (o.method == ReflectMethod::McBrdf || o.method == ReflectMethod::MisBalance || o.method == ReflectMethod::MisPower) {
+    if (o.method == ReflectMethod::McBrdf || o.method == ReflectMethod::MisBalance ||
+        o.method == ReflectMethod::MisPower) {
       const brdf::Sample s = f.sample(wo, Vec2(U(rng), U(rng)), l);
       if (s.valid && s.wi.z() > 0.0) {
         double w = 1.0;
@@ -101,7 +102,8 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
         ++e.invalid_samples;
       }
     }
-    if (!delta_brdf && (o.method == ReflectMethod::McLight || o.method == ReflectMethod::MisBalance || o.method == ReflectMethod::MisPower)) {
+    if (!delta_brdf && (o.method == ReflectMethod::McLight || o.method == ReflectMethod::MisBalance ||
+                        o.method == ReflectMethod::MisPower)) {
       const LightSample ls = sample_light(light, Vec2(U(rng), U(rng)));
       if (ls.valid && ls.pdf > 0.0 && ls.w.z() > 0.0) {
         double w = 1.0;

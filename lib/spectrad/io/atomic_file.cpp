@@ -1,8 +1,8 @@
 #include "spectrad/io/atomic_file.h"
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "spectrad/error.h"
 
@@ -42,7 +42,8 @@ void write_file_atomically(const std::string& path, const std::function<void(std
       [&](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
         if (!out)
-          throw InputError({path, 0, "-o"}, "cannot write to folder " + std::filesystem::path(tmp).parent_path().string());
+          throw InputError({path, 0, "-o"},
+                           "cannot write to folder " + std::filesystem::path(tmp).parent_path().string());
         write(out);
         out.flush();
         if (!out) throw Error("write failed for " + tmp);

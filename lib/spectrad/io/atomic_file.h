@@ -17,6 +17,7 @@ namespace spectrad::io {
 void write_path_atomically(const std::string& path, const std::function<void(const std::string& tmp)>& write,
                            bool overwrite = true, const std::string& suffix = "");
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool overwrite = true);
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                           bool overwrite = true);
 
 }  // namespace spectrad::io

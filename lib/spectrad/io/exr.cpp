@@ -21,10 +21,13 @@ void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
   if (im.channels.empty()) throw InputError({path, 0, "channels"}, "no channels");
   const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
   for (const auto& [name, data] : im.channels) {
-    if (data.size() != n) throw InputError({path, 0, name}, "channel has " + std::to_string(data.size()) + " values for " + std::to_string(n) + " pixels");
+    if (data.size() != n)
+      throw InputError({path, 0, name},
+                       "channel has " + std::to_string(data.size()) + " values for " + std::to_string(n) + " pixels");
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(data[i]))
-        throw InputError({path, 0, name}, "non-finite value at pixel (" + std::to_string(i % im.width) + ", " + std::to_string(i / im.width) + ")");
+        throw InputError({path, 0, name}, "non-finite value at pixel (" + std::to_string(i % im.width) + ", " +
+                                              std::to_string(i / im.width) + ")");
   }
   write_path_atomically(
       path,
@@ -58,21 +61,25 @@ ExrImage read_exr(const std::string& path, long max_pixels) {
     im.width = dw.max.x - dw.min.x + 1;
     im.height = dw.max.y - dw.min.y + 1;
     if (im.width <= 0 || im.height <= 0 || static_cast<long>(im.width) * im.height > max_pixels)
-      throw InputError({path, 0, "dataWindow"}, "image of " + std::to_string(im.width) + " x " + std::to_string(im.height) +
-                                                    " pixels exceeds the limit of " + std::to_string(max_pixels));
+      throw InputError({path, 0, "dataWindow"}, "image of " + std::to_string(im.width) + " x " +
+                                                    std::to_string(im.height) + " pixels exceeds the limit of " +
+                                                    std::to_string(max_pixels));
     const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
     Imf::FrameBuffer fb;
     for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
       auto& v = im.channels[it.name()];
       v.assign(n, 0.0f);
       char* base = reinterpret_cast<char*>(v.data()) -
-                   (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * im.width) * static_cast<std::ptrdiff_t>(sizeof(float));
-      fb.insert(it.name(), Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(im.width)));
+                   (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * im.width) *
+                       static_cast<std::ptrdiff_t>(sizeof(float));
+      fb.insert(it.name(),
+                Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(im.width)));
     }
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     for (auto it = file.header().begin(); it != file.header().end(); ++it)
-      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) im.attributes[it.name()] = s->value();
+      if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+        im.attributes[it.name()] = s->value();
     return im;
   } catch (const InputError&) {
     throw;

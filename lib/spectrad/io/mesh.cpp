@@ -118,11 +118,31 @@ int type_size(const std::string& t, const std::string& path, int line) {
 double decode(const char* b, const std::string& t) {
   if (t == "char" || t == "int8") return static_cast<signed char>(b[0]);
   if (t == "uchar" || t == "uint8") return static_cast<unsigned char>(b[0]);
-  if (t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-  if (t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-  if (t == "uint" || t == "uint32") { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-  if (t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return v; }
+  if (t == "short" || t == "int16") {
+    std::int16_t v;
+    std::memcpy(&v, b, 2);
+    return v;
+  }
+  if (t == "ushort" || t == "uint16") {
+    std::uint16_t v;
+    std::memcpy(&v, b, 2);
+    return v;
+  }
+  if (t == "int" || t == "int32") {
+    std::int32_t v;
+    std::memcpy(&v, b, 4);
+    return v;
+  }
+  if (t == "uint" || t == "uint32") {
+    std::uint32_t v;
+    std::memcpy(&v, b, 4);
+    return v;
+  }
+  if (t == "float" || t == "float32") {
+    float v;
+    std::memcpy(&v, b, 4);
+    return v;
+  }
   double v;
   std::memcpy(&v, b, 8);
   return v;
@@ -151,17 +171,22 @@ Mesh read_ply(const std::string& path, bool require_faces) {
     if (w == "format") {
       std::string f;
       ss >> f;
-      if (f == "binary_little_endian") binary = true;
-      else if (f != "ascii") throw InputError({path, lineno, "format"}, "only ascii and binary_little_endian PLY are supported");
+      if (f == "binary_little_endian")
+        binary = true;
+      else if (f != "ascii")
+        throw InputError({path, lineno, "format"}, "only ascii and binary_little_endian PLY are supported");
     } else if (w == "element") {
       Element e;
       std::string count;
       ss >> e.name >> count;
       const auto c = parse_finite_double(count);
-      if (!c || *c < 0 || *c != std::floor(*c) || *c > 1e9) throw InputError({path, lineno, "element " + e.name}, "bad count '" + count + "'");
+      if (!c || *c < 0 || *c != std::floor(*c) || *c > 1e9)
+        throw InputError({path, lineno, "element " + e.name}, "bad count '" + count + "'");
       e.count = static_cast<long>(*c);
-      if (e.name == "vertex" && e.count > static_cast<long>(kMaxVertices)) throw InputError({path, lineno, "element vertex"}, "more than 5e7 vertices");
-      if (e.name == "face" && e.count > static_cast<long>(kMaxTriangles)) throw InputError({path, lineno, "element face"}, "more than 1e8 faces");
+      if (e.name == "vertex" && e.count > static_cast<long>(kMaxVertices))
+        throw InputError({path, lineno, "element vertex"}, "more than 5e7 vertices");
+      if (e.name == "face" && e.count > static_cast<long>(kMaxTriangles))
+        throw InputError({path, lineno, "element face"}, "more than 1e8 faces");
       elements.push_back(e);
     } else if (w == "property") {
       if (elements.empty()) throw InputError({path, lineno, "property"}, "property before any element");
@@ -191,7 +216,8 @@ Mesh read_ply(const std::string& path, bool require_faces) {
     for (std::size_t j = 0; j < e.props.size(); ++j) {
       for (int k = 0; k < 6; ++k)
         if (e.props[j].name == names[k] && !e.props[j].list) ix[k] = static_cast<int>(j);
-      if (e.props[j].list && (e.props[j].name == "vertex_indices" || e.props[j].name == "vertex_index")) fi = static_cast<int>(j);
+      if (e.props[j].list && (e.props[j].name == "vertex_indices" || e.props[j].name == "vertex_index"))
+        fi = static_cast<int>(j);
     }
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     if (is_vertex) {
@@ -205,14 +231,16 @@ Mesh read_ply(const std::string& path, bool require_faces) {
       const std::string where = e.name + " " + std::to_string(i);
       std::istringstream row;
       if (!binary) {
-        if (!std::getline(in, line)) throw InputError({path, lineno, where}, "file ends inside the " + e.name + " data");
+        if (!std::getline(in, line))
+          throw InputError({path, lineno, where}, "file ends inside the " + e.name + " data");
         ++lineno;
         row.str(line);
       }
       auto read_value = [&](const std::string& type, const std::string& field) -> double {
         if (binary) {
           char buf[8];
-          if (!in.read(buf, type_size(type, path, 0))) throw InputError({path, 0, where}, "file ends inside the " + e.name + " data");
+          if (!in.read(buf, type_size(type, path, 0)))
+            throw InputError({path, 0, where}, "file ends inside the " + e.name + " data");
           return decode(buf, type);
         }
         std::string tok;
@@ -230,7 +258,8 @@ Mesh read_ply(const std::string& path, bool require_faces) {
           continue;
         }
         const double n = read_value(p.count_type, p.name);
-        if (n < 0 || n > 1000 || n != std::floor(n)) throw InputError({path, binary ? 0 : lineno, p.name}, "bad list length (" + where + ")");
+        if (n < 0 || n > 1000 || n != std::floor(n))
+          throw InputError({path, binary ? 0 : lineno, p.name}, "bad list length (" + where + ")");
         for (int k = 0; k < static_cast<int>(n); ++k) {
           const double idx = read_value(p.type, p.name);
           if (static_cast<int>(j) == fi) {

@@ -23,8 +23,8 @@ NumericTable parse_numeric_csv(std::string_view text, const std::string& source,
       return;
     }
     if (cells.size() != columns.size())
-      throw InputError({source, line, ""}, "expected " + std::to_string(columns.size()) + " cells, found " +
-                                               std::to_string(cells.size()));
+      throw InputError({source, line, ""},
+                       "expected " + std::to_string(columns.size()) + " cells, found " + std::to_string(cells.size()));
     std::vector<double> row;
     for (std::size_t k = 0; k < cells.size(); ++k) {
       auto v = parse_finite_double(cells[k]);

@@ -21,7 +21,8 @@ struct FileCloser {
 
 void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb, bool overwrite) {
   if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
-    throw InputError({path, 0, "image"}, "PNG pixel buffer does not match " + std::to_string(width) + "x" + std::to_string(height));
+    throw InputError({path, 0, "image"},
+                     "PNG pixel buffer does not match " + std::to_string(width) + "x" + std::to_string(height));
   write_path_atomically(
       path,
       [&](const std::string& tmp) {
@@ -40,12 +41,11 @@ void write_png(const std::string& path, int width, int height, const std::vector
           throw Error("libpng failed writing " + path);
         }
         png_init_io(png, f.get());
-        png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
-                     PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+        png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+                     PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
         png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
         png_write_info(png, info);
-        for (int y = 0; y < height; ++y)
-          png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * width * 3);
+        for (int y = 0; y < height; ++y) png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * width * 3);
         png_write_end(png, nullptr);
         png_destroy_write_struct(&png, &info);
         if (std::fflush(f.get()) != 0) throw Error("cannot write " + tmp);

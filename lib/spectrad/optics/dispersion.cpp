@@ -11,8 +11,9 @@ namespace spectrad {
 
 double SellmeierGlass::index(double nm) const {
   if (!(nm >= min_nm && nm <= max_nm))
-    throw InputError({name, 0, "wavelength_nm"}, "wavelength " + std::to_string(nm) + " nm is outside the published range " +
-                                                     std::to_string(min_nm) + "-" + std::to_string(max_nm) + " nm");
+    throw InputError({name, 0, "wavelength_nm"}, "wavelength " + std::to_string(nm) +
+                                                     " nm is outside the published range " + std::to_string(min_nm) +
+                                                     "-" + std::to_string(max_nm) + " nm");
   const double l2 = (nm * 1e-3) * (nm * 1e-3);
   double n2 = 1.0;
   for (int i = 0; i < 3; ++i) n2 += B[i] * l2 / (l2 - C_um2[i]);
@@ -42,21 +43,38 @@ std::vector<SellmeierGlass> parse_glass_catalogue(std::string_view text, const s
     std::array<double, 3> K{};
     for (std::size_t j = 0; j < cells.size(); ++j) {
       const std::string& h = header[j];
-      if (h == "name") { g.name = cells[j]; continue; }
-      if (h == "source") { g.source = cells[j]; continue; }
-      if (h == "form") { form = cells[j]; continue; }
+      if (h == "name") {
+        g.name = cells[j];
+        continue;
+      }
+      if (h == "source") {
+        g.source = cells[j];
+        continue;
+      }
+      if (h == "form") {
+        form = cells[j];
+        continue;
+      }
       auto v = parse_finite_double(cells[j]);
       if (!v) throw InputError({source, line, h}, "'" + cells[j] + "' is not a finite number");
-      if (h == "B1" || h == "B2" || h == "B3") g.B[h[1] - '1'] = *v;
-      else if (h == "K1" || h == "K2" || h == "K3") K[h[1] - '1'] = *v;
-      else if (h == "min_nm") g.min_nm = *v;
-      else if (h == "max_nm") g.max_nm = *v;
-      else throw InputError({source, 1, h}, "unknown column");
+      if (h == "B1" || h == "B2" || h == "B3")
+        g.B[h[1] - '1'] = *v;
+      else if (h == "K1" || h == "K2" || h == "K3")
+        K[h[1] - '1'] = *v;
+      else if (h == "min_nm")
+        g.min_nm = *v;
+      else if (h == "max_nm")
+        g.max_nm = *v;
+      else
+        throw InputError({source, 1, h}, "unknown column");
     }
     for (int i = 0; i < 3; ++i) {
-      if (form == "C_um2") g.C_um2[i] = K[i];
-      else if (form == "L_um") g.C_um2[i] = K[i] * K[i];
-      else throw InputError({source, line, "form"}, "form must be C_um2 or L_um");
+      if (form == "C_um2")
+        g.C_um2[i] = K[i];
+      else if (form == "L_um")
+        g.C_um2[i] = K[i] * K[i];
+      else
+        throw InputError({source, line, "form"}, "form must be C_um2 or L_um");
     }
     out.push_back(std::move(g));
   });

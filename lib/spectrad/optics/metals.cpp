@@ -20,8 +20,9 @@ double photon_energy_eV(double nm) {
 
 std::complex<double> LorentzDrudeMetal::permittivity(double nm) const {
   if (!(nm >= min_nm && nm <= max_nm))
-    throw InputError({name, 0, "wavelength_nm"}, "wavelength " + std::to_string(nm) + " nm is outside the model's range " +
-                                                     std::to_string(min_nm) + "-" + std::to_string(max_nm) + " nm");
+    throw InputError({name, 0, "wavelength_nm"}, "wavelength " + std::to_string(nm) +
+                                                     " nm is outside the model's range " + std::to_string(min_nm) +
+                                                     "-" + std::to_string(max_nm) + " nm");
   using C = std::complex<double>;
   const double w = photon_energy_eV(nm), wp2 = omega_p_eV * omega_p_eV;
   C eps(1.0, 0.0);
@@ -63,7 +64,8 @@ std::vector<LorentzDrudeMetal> parse_metal_catalogue(std::string_view text, cons
     auto cells = text::split_cells(s);
     if (header.empty()) {
       header = cells;
-      if (header != std::vector<std::string>{"metal", "omega_p_eV", "min_nm", "max_nm", "term", "f", "Gamma_eV", "omega_eV"})
+      if (header !=
+          std::vector<std::string>{"metal", "omega_p_eV", "min_nm", "max_nm", "term", "f", "Gamma_eV", "omega_eV"})
         throw InputError({source, line, ""}, "unexpected header");
       return;
     }

@@ -50,12 +50,14 @@ double graded_rule(const std::function<double(double, double)>& g, double theta_
   for (std::size_t i = 0; i + 1 < tb.size(); ++i)
     for (int k = 0; k < n; ++k) {
       const double h = 0.5 * (tb[i + 1] - tb[i]);
-      tn.emplace_back(tb[i] + h * (r.nodes[static_cast<std::size_t>(k)] + 1.0), h * r.weights[static_cast<std::size_t>(k)]);
+      tn.emplace_back(tb[i] + h * (r.nodes[static_cast<std::size_t>(k)] + 1.0),
+                      h * r.weights[static_cast<std::size_t>(k)]);
     }
   for (std::size_t i = 0; i + 1 < pb.size(); ++i)
     for (int k = 0; k < n; ++k) {
       const double h = 0.5 * (pb[i + 1] - pb[i]);
-      pn.emplace_back(pb[i] + h * (r.nodes[static_cast<std::size_t>(k)] + 1.0), h * r.weights[static_cast<std::size_t>(k)]);
+      pn.emplace_back(pb[i] + h * (r.nodes[static_cast<std::size_t>(k)] + 1.0),
+                      h * r.weights[static_cast<std::size_t>(k)]);
     }
   numeric::CompensatedSum sum;
   for (const auto& [t, wt] : tn) {
@@ -130,8 +132,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   // --quick shrinks the default set; cases named explicitly come from the full set.
   const bool subset = o.quick && o.cases.empty();
   const std::vector<double> thetas = subset ? std::vector<double>{60.0} : std::vector<double>{0.0, 60.0, 85.0};
-  for (double t : thetas)
-    albedo.push_back({"lambert_t" + num(t), brdf::make_lambert(constant_spectrum(0.8)), t, 0.8});
+  for (double t : thetas) albedo.push_back({"lambert_t" + num(t), brdf::make_lambert(constant_spectrum(0.8)), t, 0.8});
   for (double n : subset ? std::vector<double>{100.0} : std::vector<double>{10.0, 100.0, 1e4})
     for (double t : thetas)
       albedo.push_back({"phong_n" + num(n) + "_t" + num(t),
@@ -139,8 +140,9 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
                         t == 0.0 ? std::optional<double>(1.0) : std::nullopt});
   for (const auto dist : {brdf::Distribution::GGX, brdf::Distribution::Beckmann}) {
     const char* dn = dist == brdf::Distribution::GGX ? "ggx" : "beckmann";
-    const std::vector<double> alphas = subset ? (dist == brdf::Distribution::GGX ? std::vector<double>{0.1, 0.01} : std::vector<double>{})
-                                              : std::vector<double>{0.5, 0.1, 0.01};
+    const std::vector<double> alphas =
+        subset ? (dist == brdf::Distribution::GGX ? std::vector<double>{0.1, 0.01} : std::vector<double>{})
+               : std::vector<double>{0.5, 0.1, 0.01};
     for (double a : alphas)
       for (double t : thetas) {
         brdf::MicrofacetParams p;
@@ -153,7 +155,8 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   if (!subset && wanted(o.cases, "merl_ggx_a0.2_t60")) {
     brdf::MicrofacetParams p;
     p.alpha_x = p.alpha_y = 0.2;
-    merl_path = (std::filesystem::temp_directory_path() / ("spectrad-bench-" + std::to_string(o.seed) + ".binary")).string();
+    merl_path =
+        (std::filesystem::temp_directory_path() / ("spectrad-bench-" + std::to_string(o.seed) + ".binary")).string();
     brdf::write_merl(*brdf::make_microfacet(p), merl_path);
     albedo.push_back({"merl_ggx_a0.2_t60", brdf::make_merl(merl_path), 60.0, std::nullopt});
   }
@@ -167,13 +170,19 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   const std::vector<Method> methods = {
       {integrators::Method::Gauss, "nodes", q ? std::vector<double>{8, 32, 64} : std::vector<double>{4, 8, 16, 32, 64}},
       {integrators::Method::Lobe, "nodes", q ? std::vector<double>{8, 32, 64} : std::vector<double>{4, 8, 16, 32, 64}},
-      {integrators::Method::Adaptive, "tolerance", q ? std::vector<double>{1e-3, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8}},
-      {integrators::Method::McUniform, "samples", q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
-      {integrators::Method::McCosine, "samples", q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
-      {integrators::Method::McBrdf, "samples", q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
+      {integrators::Method::Adaptive, "tolerance",
+       q ? std::vector<double>{1e-3, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8}},
+      {integrators::Method::McUniform, "samples",
+       q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
+      {integrators::Method::McCosine, "samples",
+       q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
+      {integrators::Method::McBrdf, "samples",
+       q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
       {integrators::Method::Mis, "samples", q ? std::vector<double>{4096} : std::vector<double>{256, 4096, 65536}},
-      {integrators::Method::QmcSobol, "samples", q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384}},
-      {integrators::Method::QmcHalton, "samples", q ? std::vector<double>{} : std::vector<double>{64, 256, 1024, 4096, 16384}},
+      {integrators::Method::QmcSobol, "samples",
+       q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384}},
+      {integrators::Method::QmcHalton, "samples",
+       q ? std::vector<double>{} : std::vector<double>{64, 256, 1024, 4096, 16384}},
   };
   {
     std::vector<std::string> known_cases{"merl_ggx_a0.2_t60", "xyz_smooth", "xyz_f11"};
@@ -226,9 +235,12 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
         opt.method = m.m;
         opt.seed = o.seed;
         opt.sampling_check = false;  // time the method alone; its own error estimate is reported
-        if (m.kind == "nodes") opt.gauss_n = static_cast<int>(b);
-        else if (m.kind == "samples") opt.samples = static_cast<int>(b);
-        else opt.tolerance = b;
+        if (m.kind == "nodes")
+          opt.gauss_n = static_cast<int>(b);
+        else if (m.kind == "samples")
+          opt.samples = static_cast<int>(b);
+        else
+          opt.tolerance = b;
         const Timed t = time_albedo(*c.f, wo, opt, o.min_time_s);
         BenchRow r;
         r.case_name = c.name;
@@ -251,7 +263,8 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   // ---- spectrum -> XYZ (relative Y of TCS09 under D65 and F11) --------------------------
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Spectrum R = resolve_spectrum("TCS09");
-  for (const auto& case_illum : std::vector<std::pair<std::string, std::string>>{{"xyz_smooth", "D65"}, {"xyz_f11", "F11"}}) {
+  for (const auto& case_illum :
+       std::vector<std::pair<std::string, std::string>>{{"xyz_smooth", "D65"}, {"xyz_f11", "F11"}}) {
     // Named copies, not structured bindings: lambdas below capture them (clang < 16).
     const std::string& cname = case_illum.first;
     const std::string& illum = case_illum.second;
@@ -276,8 +289,11 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       info.reference_error = std::abs(100.0 * a.value() / d.value() - info.reference);
     }
     res.cases.push_back(info);
-    auto add_row = [&](const std::string& method, const std::string& kind, double budget, double t, double v, double est, long evals) {
-      BenchRow r{cname, method, budget, kind, t, std::abs(v - info.reference) / info.reference, est / info.reference, evals, v, info.reference};
+    auto add_row = [&](const std::string& method, const std::string& kind, double budget, double t, double v,
+                       double est, long evals) {
+      BenchRow r{
+          cname, method, budget,        kind, t, std::abs(v - info.reference) / info.reference, est / info.reference,
+          evals, v,      info.reference};
       res.rows.push_back(r);
     };
     // Summation / trapezoid on a regular grid through the precomputed weight matrix (the
@@ -359,19 +375,25 @@ std::string error_time_svg(const std::string& case_name, const std::vector<Bench
   const double le0 = std::floor(std::log10(emin)), le1 = std::max(le0 + 1, std::ceil(std::log10(emax)));
   auto X = [&](double t) { return ml + (std::log10(t) - lt0) / (lt1 - lt0) * (W - ml - mr); };
   auto Y = [&](double e) { return H - mb - (std::log10(std::max(e, efloor)) - le0) / (le1 - le0) * (H - mt - mb); };
-  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  static const char* colours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                  "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
   std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+    << "\" font-family=\"sans-serif\" font-size=\"11\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  s << "<text x=\"" << ml << "\" y=\"18\" font-size=\"14\">" << case_name << ": relative error against time per call</text>\n";
+  s << "<text x=\"" << ml << "\" y=\"18\" font-size=\"14\">" << case_name
+    << ": relative error against time per call</text>\n";
   for (double k = lt0; k <= lt1; ++k)
-    s << "<line x1=\"" << X(std::pow(10, k)) << "\" y1=\"" << mt << "\" x2=\"" << X(std::pow(10, k)) << "\" y2=\"" << H - mb
-      << "\" stroke=\"#ddd\"/><text x=\"" << X(std::pow(10, k)) - 12 << "\" y=\"" << H - mb + 16 << "\">1e" << k << "</text>\n";
+    s << "<line x1=\"" << X(std::pow(10, k)) << "\" y1=\"" << mt << "\" x2=\"" << X(std::pow(10, k)) << "\" y2=\""
+      << H - mb << "\" stroke=\"#ddd\"/><text x=\"" << X(std::pow(10, k)) - 12 << "\" y=\"" << H - mb + 16 << "\">1e"
+      << k << "</text>\n";
   for (double k = le0; k <= le1; ++k)
-    s << "<line x1=\"" << ml << "\" y1=\"" << Y(std::pow(10, k)) << "\" x2=\"" << W - mr << "\" y2=\"" << Y(std::pow(10, k))
-      << "\" stroke=\"#ddd\"/><text x=\"" << ml - 40 << "\" y=\"" << Y(std::pow(10, k)) + 4 << "\">1e" << k << "</text>\n";
+    s << "<line x1=\"" << ml << "\" y1=\"" << Y(std::pow(10, k)) << "\" x2=\"" << W - mr << "\" y2=\""
+      << Y(std::pow(10, k)) << "\" stroke=\"#ddd\"/><text x=\"" << ml - 40 << "\" y=\"" << Y(std::pow(10, k)) + 4
+      << "\">1e" << k << "</text>\n";
   s << "<text x=\"" << (ml + W - mr) / 2 - 30 << "\" y=\"" << H - 12 << "\">time [s]</text>\n";
-  s << "<text x=\"14\" y=\"" << (mt + H - mb) / 2 << "\" transform=\"rotate(-90 14 " << (mt + H - mb) / 2 << ")\">relative error</text>\n";
+  s << "<text x=\"14\" y=\"" << (mt + H - mb) / 2 << "\" transform=\"rotate(-90 14 " << (mt + H - mb) / 2
+    << ")\">relative error</text>\n";
   std::map<std::string, std::vector<const BenchRow*>> by;
   std::vector<std::string> order;
   for (const auto& r : rows) {
@@ -384,12 +406,15 @@ std::string error_time_svg(const std::string& case_name, const std::vector<Bench
     s << "<polyline fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.5\" points=\"";
     for (const BenchRow* r : by[m]) s << X(r->time_s) << "," << Y(r->error) << " ";
     s << "\"/>\n";
-    for (const BenchRow* r : by[m]) s << "<circle cx=\"" << X(r->time_s) << "\" cy=\"" << Y(r->error) << "\" r=\"2.5\" fill=\"" << col << "\"/>\n";
-    s << "<text x=\"" << W - mr + 10 << "\" y=\"" << mt + 14 * ci + 10 << "\" fill=\"" << col << "\">" << m << "</text>\n";
+    for (const BenchRow* r : by[m])
+      s << "<circle cx=\"" << X(r->time_s) << "\" cy=\"" << Y(r->error) << "\" r=\"2.5\" fill=\"" << col << "\"/>\n";
+    s << "<text x=\"" << W - mr + 10 << "\" y=\"" << mt + 14 * ci + 10 << "\" fill=\"" << col << "\">" << m
+      << "</text>\n";
     ++ci;
   }
   for (std::size_t i : pareto_front(rows))
-    s << "<circle cx=\"" << X(rows[i].time_s) << "\" cy=\"" << Y(rows[i].error) << "\" r=\"6\" fill=\"none\" stroke=\"black\"/>\n";
+    s << "<circle cx=\"" << X(rows[i].time_s) << "\" cy=\"" << Y(rows[i].error)
+      << "\" r=\"6\" fill=\"none\" stroke=\"black\"/>\n";
   s << "<text x=\"" << W - mr + 10 << "\" y=\"" << mt + 14 * ci + 16 << "\">&#9675; Pareto front</text>\n";
   s << "</svg>\n";
   return s.str();

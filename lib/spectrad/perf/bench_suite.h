@@ -48,7 +48,7 @@ struct SuiteOptions {
   std::vector<std::string> cases;    ///< empty: all (of the quick or full set)
   std::vector<std::string> methods;  ///< empty: all
   std::uint64_t seed = 1;
-  double min_time_s = 0.02;          ///< repeat each row until this much time has passed
+  double min_time_s = 0.02;  ///< repeat each row until this much time has passed
   std::function<void(int, int)> progress;
 };
 

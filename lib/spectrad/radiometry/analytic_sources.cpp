@@ -14,7 +14,8 @@ using constants::kPi;
 
 Vec3 unit(const Vec3& v, const char* field) {
   const double l = v.norm();
-  if (!(l > 0.0) || !std::isfinite(l)) throw InputError({"irradiance", 0, field}, "direction must be non-zero and finite");
+  if (!(l > 0.0) || !std::isfinite(l))
+    throw InputError({"irradiance", 0, field}, "direction must be non-zero and finite");
   return v / l;
 }
 
@@ -44,7 +45,8 @@ void basis(const Vec3& n, Vec3& u, Vec3& w) {
 }  // namespace
 
 double irradiance_point(double I, const Vec3& s, const Vec3& p, const Vec3& n_in) {
-  if (!std::isfinite(I) || I < 0.0) throw InputError({"irradiance", 0, "intensity"}, "intensity must be finite and >= 0");
+  if (!std::isfinite(I) || I < 0.0)
+    throw InputError({"irradiance", 0, "intensity"}, "intensity must be finite and >= 0");
   const Vec3 n = unit(n_in, "normal");
   const Vec3 d = s - p;
   const double r2 = d.squaredNorm();
@@ -54,7 +56,8 @@ double irradiance_point(double I, const Vec3& s, const Vec3& p, const Vec3& n_in
 }
 
 double irradiance_directional(double e, const Vec3& l, const Vec3& n) {
-  if (!std::isfinite(e) || e < 0.0) throw InputError({"irradiance", 0, "irradiance"}, "irradiance must be finite and >= 0");
+  if (!std::isfinite(e) || e < 0.0)
+    throw InputError({"irradiance", 0, "irradiance"}, "irradiance must be finite and >= 0");
   return e * std::max(0.0, unit(n, "normal").dot(unit(l, "direction")));
 }
 

@@ -36,16 +36,17 @@ double fraction_below(double x) {
     double s = 0.0;
     for (int n = 1; n <= 200; ++n) {
       const double dn = n;
-      const double term = std::exp(-dn * x) / dn * (x * x * x + 3.0 * x * x / dn + 6.0 * x / (dn * dn) + 6.0 / (dn * dn * dn));
+      const double term =
+          std::exp(-dn * x) / dn * (x * x * x + 3.0 * x * x / dn + 6.0 * x / (dn * dn) + 6.0 / (dn * dn * dn));
       s += term;
       if (term < 1e-18 * s) break;
     }
     return c * s;
   }
   const double x2 = x * x;
-  return 1.0 - c * x * x2 * (1.0 / 3.0 - x / 8.0 + x2 / 60.0 - x2 * x2 / 5040.0 + x2 * x2 * x2 / 272160.0 -
-                             x2 * x2 * x2 * x2 / 13305600.0 +
-                             x2 * x2 * x2 * x2 * x2 / 622702080.0);
+  return 1.0 - c * x * x2 *
+                   (1.0 / 3.0 - x / 8.0 + x2 / 60.0 - x2 * x2 / 5040.0 + x2 * x2 * x2 / 272160.0 -
+                    x2 * x2 * x2 * x2 / 13305600.0 + x2 * x2 * x2 * x2 * x2 / 622702080.0);
 }
 
 double x_of(double nm, double T) { return constants::kC2 / (nm * 1e-9 * T); }

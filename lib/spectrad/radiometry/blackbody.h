@@ -34,8 +34,7 @@ struct BlackbodyIntegral {
   double tail_above = 0.0;  ///< [hi_nm, inf], exact series
   double total() const { return in_band + tail_below + tail_above; }
 };
-BlackbodyIntegral blackbody_exitance_by_integration(double temperature_K, double lo_nm = 100.0,
-                                                    double hi_nm = 1e5);
+BlackbodyIntegral blackbody_exitance_by_integration(double temperature_K, double lo_nm = 100.0, double hi_nm = 1e5);
 
 /// Luminous efficacy of blackbody radiation [lm/W]: K_m integral M_lambda V / (sigma T^4).
 double blackbody_luminous_efficacy(double temperature_K);

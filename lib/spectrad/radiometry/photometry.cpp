@@ -37,9 +37,7 @@ double km_reference_wavelength_air_nm() {
   return vac / standard_air_refractive_index(vac);
 }
 
-double km_for_v_peak() {
-  return constants::kKm / observer(ObserverId::Cie1931_2).y(km_reference_wavelength_air_nm());
-}
+double km_for_v_peak() { return constants::kKm / observer(ObserverId::Cie1931_2).y(km_reference_wavelength_air_nm()); }
 
 double radiometric_total(const Spectrum& s, double lo, double hi) {
   const double a = std::max(lo, s.domain_min()), b = std::min(hi, s.domain_max());

@@ -45,11 +45,13 @@ XYZ scene_white(const scene::Scene& s, const Image& spectral, const std::vector<
     std::vector<double> ys;
     ys.reserve(spectral.xyz.size());
     for (std::size_t i = 0; i < spectral.xyz.size(); ++i) {
-      if (ids && i < ids->size() && (*ids)[i] >= 0 && s.objects[static_cast<std::size_t>((*ids)[i])].light >= 0) continue;
+      if (ids && i < ids->size() && (*ids)[i] >= 0 && s.objects[static_cast<std::size_t>((*ids)[i])].light >= 0)
+        continue;
       ys.push_back(spectral.xyz[i].Y);
     }
     if (!ys.empty()) {
-      const std::size_t k = static_cast<std::size_t>(std::max(0.0, std::ceil(0.99 * static_cast<double>(ys.size())) - 1.0));
+      const std::size_t k =
+          static_cast<std::size_t>(std::max(0.0, std::ceil(0.99 * static_cast<double>(ys.size())) - 1.0));
       std::nth_element(ys.begin(), ys.begin() + static_cast<long>(k), ys.end());
       if (ys[k] > 0.0) Y = ys[k];
     }
@@ -65,8 +67,7 @@ XYZ scene_white(const scene::Scene& s, const Image& spectral, const std::vector<
 }
 
 Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const std::vector<int>& ids) {
-  if (a.xyz.size() != b.xyz.size() || a.xyz.size() != ids.size())
-    throw Error("compare: images of different sizes");
+  if (a.xyz.size() != b.xyz.size() || a.xyz.size() != ids.size()) throw Error("compare: images of different sizes");
   Comparison c;
   c.white = scene_white(s, a, &ids, &c.white_source);
   c.white_source = "chromaticity of " + s.reference_white.name() + ", Y from the " + c.white_source;
@@ -117,7 +118,8 @@ Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const 
     if (it == groups.end()) continue;
     const auto& sm = sums.at(g);
     const auto k = static_cast<double>(it->second.size());
-    const XYZ ma{sm.first[0] / k, sm.first[1] / k, sm.first[2] / k}, mb{sm.second[0] / k, sm.second[1] / k, sm.second[2] / k};
+    const XYZ ma{sm.first[0] / k, sm.first[1] / k, sm.first[2] / k},
+        mb{sm.second[0] / k, sm.second[1] / k, sm.second[2] / k};
     c.per_material.push_back({g, delta_e_stats(it->second), delta_e_2000(to_Lab(ma, c.white), to_Lab(mb, c.white))});
   }
   return c;

@@ -50,7 +50,8 @@ struct Comparison {
   std::optional<NoiseEstimate> noise;
 };
 
-Comparison compare(const scene::Scene& scene, const Image& spectral, const Image& rgb, const std::vector<int>& object_ids);
+Comparison compare(const scene::Scene& scene, const Image& spectral, const Image& rgb,
+                   const std::vector<int>& object_ids);
 
 /// The Lab white for a scene given its spectral image (see the header comment). With
 /// `object_ids`, pixels that see an emitter directly are left out of the percentile.

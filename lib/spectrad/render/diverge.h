@@ -71,7 +71,8 @@ DivergeReport diverge(const DivergeOptions& options);
 
 /// The RGB model's pieces (definition above), for other users of the model (spectrad shade):
 /// a reflectance's rho, and a light's e (its emission normalised to Y = 1), in `space`.
-Eigen::Vector3d rgb_model_reflectance(const Spectrum& reflectance, RgbSpace space, ObserverId obs = ObserverId::Cie1931_2);
+Eigen::Vector3d rgb_model_reflectance(const Spectrum& reflectance, RgbSpace space,
+                                      ObserverId obs = ObserverId::Cie1931_2);
 Eigen::Vector3d rgb_model_light(const Spectrum& emission, RgbSpace space, ObserverId obs = ObserverId::Cie1931_2);
 
 /// The definition above in one paragraph, for reports.

@@ -15,8 +15,9 @@ std::string spectral_channel_name(double nm) {
   return "S0." + s + "nm";
 }
 
-io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, const Comparison* cmp, const OcioPipeline& ocio,
-                      const std::map<std::string, std::string>& attributes, double lambda_min, double lambda_max) {
+io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, const Comparison* cmp,
+                      const OcioPipeline& ocio, const std::map<std::string, std::string>& attributes, double lambda_min,
+                      double lambda_max) {
   io::ExrImage e;
   e.width = s.camera.width;
   e.height = s.camera.height;
@@ -49,7 +50,8 @@ io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, c
       const double w = (lambda_max - lambda_min) / sp->bin_count;
       for (int b = 0; b < sp->bin_count; ++b) {
         std::vector<float> ch(n);
-        for (std::size_t i = 0; i < n; ++i) ch[i] = sp->bins[i * static_cast<std::size_t>(sp->bin_count) + static_cast<std::size_t>(b)];
+        for (std::size_t i = 0; i < n; ++i)
+          ch[i] = sp->bins[i * static_cast<std::size_t>(sp->bin_count) + static_cast<std::size_t>(b)];
         e.channels[spectral_channel_name(lambda_min + (b + 0.5) * w)] = std::move(ch);
       }
       e.attributes["spectralLayoutVersion"] = "1.0";

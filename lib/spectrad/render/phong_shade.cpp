@@ -14,11 +14,11 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/io/atomic_file.h"
 #include "spectrad/io/mesh.h"
 #include "spectrad/io/numeric_csv.h"
 #include "spectrad/io/text.h"
+#include "spectrad/render/diverge.h"
 #include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::shade {
@@ -32,7 +32,8 @@ std::pair<Vec3, double> light_direction(const L& light, const Vec3& p, const std
 
 ShadeResult shade(const std::vector<Vertex>& vs, const Viewer& eye, const std::vector<Light>& lights, const Material& m,
                   const RGB3& ga, bool clamp, const std::string& source) {
-  if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess)) throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
+  if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess))
+    throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
   for (const auto& l : lights)
     if (!(l.a >= 0 && l.b >= 0 && l.c >= 0) || l.a + l.b + l.c <= 0)
       throw InputError({source, 0, "attenuation"}, "a, b, c must be >= 0 and not all 0");
@@ -69,7 +70,8 @@ namespace {
 Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source, std::size_t i) {
   if (eye.at_infinity) return eye.vector.normalized();
   const Vec3 e = eye.vector - p;
-  if (e.norm() == 0.0) throw InputError({source, static_cast<int>(i + 1), "view"}, "the camera is at vertex " + std::to_string(i));
+  if (e.norm() == 0.0)
+    throw InputError({source, static_cast<int>(i + 1), "view"}, "the camera is at vertex " + std::to_string(i));
   return e.normalized();
 }
 
@@ -80,23 +82,27 @@ std::pair<Vec3, double> light_direction(const L& light, const Vec3& p, const std
   if (light.at_infinity) return {light.vector.normalized(), 1.0};
   Vec3 l = light.vector - p;
   const double d = l.norm();
-  if (d == 0.0) throw InputError({source, static_cast<int>(i + 1), "light"}, "a light is at vertex " + std::to_string(i));
+  if (d == 0.0)
+    throw InputError({source, static_cast<int>(i + 1), "light"}, "a light is at vertex " + std::to_string(i));
   return {l / d, 1.0 / (light.a + light.b * d + light.c * d * d)};
 }
 
 Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long& renormalised) {
   const double len = v.n.norm();
   if (!(len > 0.0) || !std::isfinite(len))
-    throw InputError({source, static_cast<int>(i + 1), "normal"}, "vertex " + std::to_string(i) + " has a zero or non-finite normal");
+    throw InputError({source, static_cast<int>(i + 1), "normal"},
+                     "vertex " + std::to_string(i) + " has a zero or non-finite normal");
   if (std::abs(len - 1.0) > 1e-9) ++renormalised;
   return v.n / len;
 }
 
 }  // namespace
 
-SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& eye, const std::vector<SpectralLight>& lights,
-                                   const SpectralMaterial& m, const Spectrum& ga, RgbSpace space, const std::string& source) {
-  if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess)) throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
+SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& eye,
+                                   const std::vector<SpectralLight>& lights, const SpectralMaterial& m,
+                                   const Spectrum& ga, RgbSpace space, const std::string& source) {
+  if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess))
+    throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(space), Ni = N.inverse();
   auto v3 = [](const XYZ& c) { return Eigen::Vector3d(c.X, c.Y, c.Z); };
@@ -105,7 +111,8 @@ SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& 
   const Eigen::Vector3d xa = v3(reflectance_xyz(m.ambient, ga, obs)) / 100.0;
   const Eigen::Vector3d ra = rgb_model_reflectance(m.ambient, space).cwiseProduct(rgb_model_light(ga, space));
   std::vector<Eigen::Vector3d> xd, xs, rd, rs;
-  const Eigen::Vector3d rho_d = rgb_model_reflectance(m.diffuse, space), rho_s = rgb_model_reflectance(m.specular, space);
+  const Eigen::Vector3d rho_d = rgb_model_reflectance(m.diffuse, space),
+                        rho_s = rgb_model_reflectance(m.specular, space);
   for (const auto& l : lights) {
     if (!(l.a >= 0 && l.b >= 0 && l.c >= 0) || l.a + l.b + l.c <= 0)
       throw InputError({source, 0, "attenuation"}, "a, b, c must be >= 0 and not all 0");
@@ -133,7 +140,8 @@ SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& 
     const Eigen::Vector3d xm = N * C;
     r.rgb_spectral.push_back({cs[0], cs[1], cs[2]});
     r.rgb_model.push_back({C[0], C[1], C[2]});
-    r.delta_e2000.push_back(delta_e_2000(to_Lab(XYZ{X[0], X[1], X[2]}, white), to_Lab(XYZ{xm[0], xm[1], xm[2]}, white)));
+    r.delta_e2000.push_back(
+        delta_e_2000(to_Lab(XYZ{X[0], X[1], X[2]}, white), to_Lab(XYZ{xm[0], xm[1], xm[2]}, white)));
   }
   return r;
 }
@@ -233,7 +241,8 @@ void write_shaded(const std::string& path, const std::vector<Vertex>& v, const s
     if (ext == ".csv") {
       out << "x,y,z,r,g,b\n";
       for (std::size_t i = 0; i < v.size(); ++i)
-        out << v[i].p.x() << "," << v[i].p.y() << "," << v[i].p.z() << "," << c[i][0] << "," << c[i][1] << "," << c[i][2] << "\n";
+        out << v[i].p.x() << "," << v[i].p.y() << "," << v[i].p.z() << "," << c[i][0] << "," << c[i][1] << ","
+            << c[i][2] << "\n";
       return;
     }
     out << "ply\nformat ascii 1.0\ncomment spectrad shade: per-vertex Phong colours\nelement vertex " << v.size()
@@ -243,8 +252,10 @@ void write_shaded(const std::string& path, const std::vector<Vertex>& v, const s
     for (std::size_t i = 0; i < v.size(); ++i) {
       out << v[i].p.x() << " " << v[i].p.y() << " " << v[i].p.z();
       for (int k = 0; k < 3; ++k) {
-        if (hdr) out << " " << c[i][k];
-        else out << " " << static_cast<int>(std::lround(std::clamp(c[i][k], 0.0, 1.0) * 255.0));
+        if (hdr)
+          out << " " << c[i][k];
+        else
+          out << " " << static_cast<int>(std::lround(std::clamp(c[i][k], 0.0, 1.0) * 255.0));
       }
       out << "\n";
     }

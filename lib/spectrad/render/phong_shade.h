@@ -78,8 +78,9 @@ struct SpectralShadeResult {
   std::vector<double> delta_e2000;
   long renormalised = 0;
 };
-SpectralShadeResult shade_spectral(const std::vector<Vertex>& v, const Viewer& eye, const std::vector<SpectralLight>& lights,
-                                   const SpectralMaterial& m, const Spectrum& global_ambient, RgbSpace space,
+SpectralShadeResult shade_spectral(const std::vector<Vertex>& v, const Viewer& eye,
+                                   const std::vector<SpectralLight>& lights, const SpectralMaterial& m,
+                                   const Spectrum& global_ambient, RgbSpace space,
                                    const std::string& source = "vertices");
 
 /// Reads vertices from CSV (header x,y,z,nx,ny,nz), PLY (ascii 1.0, or

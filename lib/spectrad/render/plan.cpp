@@ -21,11 +21,14 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   p.lambda_min = lo;
   p.lambda_max = hi;
   for (const auto& l : s.lights) {
-    if (l.kind == scene::LightKind::Environment) p.environment = true;
-    else ++p.delta_lights;
+    if (l.kind == scene::LightKind::Environment)
+      p.environment = true;
+    else
+      ++p.delta_lights;
   }
   p.area_lights = static_cast<int>(s.area_lights.size());
-  p.notes.push_back(std::to_string(p.delta_lights) + " delta light(s): summed exactly, one shadow ray each, no sampling");
+  p.notes.push_back(std::to_string(p.delta_lights) +
+                    " delta light(s): summed exactly, one shadow ray each, no sampling");
 
   // Occluders: the shapes that do not emit.
   int surfaces = 0;
@@ -56,12 +59,14 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   }
 
   if (p.area_lights == 0 && (!p.environment || p.lambert_environment_closed_form))
-    p.notes.push_back("last-vertex continuation rays skipped at non-delta surfaces: nothing emissive is left for them to find");
+    p.notes.push_back(
+        "last-vertex continuation rays skipped at non-delta surfaces: nothing emissive is left for them to find");
   std::size_t lines = 0;
   for (const auto& l : s.lights) lines += l.emission.lines.size();
   for (const auto& a : s.area_lights) lines += a.radiance.lines.size();
   if (lines > 0)
-    p.notes.push_back(std::to_string(lines) + " spectral line(s): evaluated exactly at their wavelengths on every path, not sampled");
+    p.notes.push_back(std::to_string(lines) +
+                      " spectral line(s): evaluated exactly at their wavelengths on every path, not sampled");
   // Wavelength range: where some emission x (x + y + z) is above 1e-10 of its maximum.
   const Observer& obs = observer(s.observer);
   std::vector<const Spectrum*> em;
@@ -86,7 +91,8 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
     if (nb - na < (hi - lo) - 1e-9 && nb > na) {
       p.lambda_min = na;
       p.lambda_max = nb;
-      p.notes.push_back("wavelength range pruned to [" + fmt(na) + ", " + fmt(nb) + "] nm: the emission x CMF is below 1e-10 of its peak outside");
+      p.notes.push_back("wavelength range pruned to [" + fmt(na) + ", " + fmt(nb) +
+                        "] nm: the emission x CMF is below 1e-10 of its peak outside");
     } else {
       p.notes.push_back("wavelength range kept: [" + fmt(lo) + ", " + fmt(hi) + "] nm (emission across all of it)");
     }

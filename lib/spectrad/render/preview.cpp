@@ -76,7 +76,8 @@ Raster display_image(const std::vector<XYZ>& xyz, int width, int height, const X
   }
   ocio.convert(buf, ocio.xyz_space(), "srgb");
   Raster r{width, height, std::vector<std::uint8_t>(buf.size())};
-  for (std::size_t i = 0; i < buf.size(); ++i) r.rgb[i] = to8(std::isfinite(buf[i]) ? static_cast<double>(buf[i]) : 0.0);
+  for (std::size_t i = 0; i < buf.size(); ++i)
+    r.rgb[i] = to8(std::isfinite(buf[i]) ? static_cast<double>(buf[i]) : 0.0);
   return r;
 }
 
@@ -85,8 +86,8 @@ Raster side_by_side(const Raster& a, const Raster& b, const char* ca, const char
   Raster r{a.width + gap + b.width, std::max(a.height, b.height) + top, {}};
   r.rgb.assign(static_cast<std::size_t>(r.width) * r.height * 3, 24);
   for (int y = 0; y < a.height; ++y)
-    std::memcpy(&r.rgb[(static_cast<std::size_t>(y + top) * r.width) * 3], &a.rgb[static_cast<std::size_t>(y) * a.width * 3],
-                static_cast<std::size_t>(a.width) * 3);
+    std::memcpy(&r.rgb[(static_cast<std::size_t>(y + top) * r.width) * 3],
+                &a.rgb[static_cast<std::size_t>(y) * a.width * 3], static_cast<std::size_t>(a.width) * 3);
   for (int y = 0; y < b.height; ++y)
     std::memcpy(&r.rgb[(static_cast<std::size_t>(y + top) * r.width + a.width + gap) * 3],
                 &b.rgb[static_cast<std::size_t>(y) * b.width * 3], static_cast<std::size_t>(b.width) * 3);
@@ -97,7 +98,8 @@ Raster side_by_side(const Raster& a, const Raster& b, const char* ca, const char
 
 std::array<std::uint8_t, 3> ramp_colour(double t) {
   // Control points of the ramp (sRGB), equally spaced in t.
-  static const double c[5][3] = {{0.05, 0.03, 0.30}, {0.10, 0.40, 0.60}, {0.20, 0.70, 0.45}, {0.95, 0.85, 0.15}, {0.85, 0.10, 0.10}};
+  static const double c[5][3] = {
+      {0.05, 0.03, 0.30}, {0.10, 0.40, 0.60}, {0.20, 0.70, 0.45}, {0.95, 0.85, 0.15}, {0.85, 0.10, 0.10}};
   t = std::clamp(t, 0.0, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double f = t - i;
@@ -134,7 +136,8 @@ Raster delta_e_map(const std::vector<float>& de, int width, int height, double s
     const int x = x0 + (x1 - x0) * k / 4;
     for (int y = y0 + 8; y < y0 + 11; ++y) put(r, x, y, {230, 230, 230});
     const std::string s = label(scale_max * k / 4);
-    text(r, std::clamp(x - 3 * static_cast<int>(s.size()), 0, width - 6 * static_cast<int>(s.size())), y0 + 13, s, {230, 230, 230});
+    text(r, std::clamp(x - 3 * static_cast<int>(s.size()), 0, width - 6 * static_cast<int>(s.size())), y0 + 13, s,
+         {230, 230, 230});
   }
   text(r, x1 + 2, y0 + 13, ">", {230, 230, 230});
   return r;

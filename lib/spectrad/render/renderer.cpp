@@ -37,7 +37,10 @@ constexpr double kVisA = 0.0072, kVisC = 538.0;
 struct VisibleDensity {
   double lo, hi, ta, tb, norm;
   VisibleDensity(double lo_nm, double hi_nm)
-      : lo(lo_nm), hi(hi_nm), ta(std::tanh(kVisA * (lo_nm - kVisC))), tb(std::tanh(kVisA * (hi_nm - kVisC))),
+      : lo(lo_nm),
+        hi(hi_nm),
+        ta(std::tanh(kVisA * (lo_nm - kVisC))),
+        tb(std::tanh(kVisA * (hi_nm - kVisC))),
         norm(kVisA / (tb - ta)) {}
   double pdf(double nm) const {
     if (nm < lo || nm > hi) return 0.0;
@@ -110,7 +113,9 @@ struct Frame {
 
 class Integrator {
  public:
-  Integrator(const Scene& s, const RenderOptions& o, bool rgb, const Plan& plan) : s_(s), o_(o), plan_(plan) { view_.rgb = rgb; }
+  Integrator(const Scene& s, const RenderOptions& o, bool rgb, const Plan& plan) : s_(s), o_(o), plan_(plan) {
+    view_.rgb = rgb;
+  }
 
   // Radiance along `ray` at the wavelengths `l` (or channels). `terminate_secondary`:
   // multi-wavelength sets follow only l[0] through dispersive interfaces.
@@ -194,7 +199,8 @@ class Integrator {
         // the slot uniformly among all (hero, continuum or line) and move it to the front,
         // where the BRDF takes the refraction's wavelength: keeping it with weight x n is
         // unbiased for any mix of sampled and exact slots.
-        const auto keep = static_cast<Eigen::Index>(std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n))));
+        const auto keep = static_cast<Eigen::Index>(
+            std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n))));
         if (keep != 0) {
           if (lw == &l_in) {
             reordered = l_in;
@@ -274,9 +280,7 @@ class Integrator {
           scale = light.spot_factor(-wi) / (dist * dist);  // intensity -> irradiance, inverse square
           break;
         }
-        case scene::LightKind::Directional:
-          wi = -light.direction;
-          break;
+        case scene::LightKind::Directional: wi = -light.direction; break;
         case scene::LightKind::Environment: {
           if (env_exact) {
             // Lambert under an unoccluded uniform environment: the hemisphere integral of
@@ -332,7 +336,8 @@ class Integrator {
 // Wavelength sets and their XYZ weights per model.
 class WavelengthModel {
  public:
-  WavelengthModel(const Scene& s, const RenderOptions& o) : o_(o), obs_(observer(s.observer)), vis_(o.lambda_min, o.lambda_max) {
+  WavelengthModel(const Scene& s, const RenderOptions& o)
+      : o_(o), obs_(observer(s.observer)), vis_(o.lambda_min, o.lambda_max) {
     // The CMFs on a uniform 1 nm lattice: their tables are piecewise linear at 5 nm, so
     // interpolating this lattice linearly reproduces them exactly (the 5 nm knots are on it)
     // without a binary search per wavelength.
@@ -698,7 +703,8 @@ std::vector<int> object_ids(const Scene& s) {
   for (int y = 0; y < s.camera.height; ++y)
     for (int x = 0; x < s.camera.width; ++x) {
       const auto h = s.accel().intersect(s.camera.ray(x + 0.5, y + 0.5));
-      if (h) ids[static_cast<std::size_t>(y) * s.camera.width + x] = s.shapes[static_cast<std::size_t>(h->shape)].object;
+      if (h)
+        ids[static_cast<std::size_t>(y) * s.camera.width + x] = s.shapes[static_cast<std::size_t>(h->shape)].object;
     }
   return ids;
 }
@@ -757,7 +763,8 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
         for (std::size_t q = 0; q < l.size(); ++q) acc += mix(l.nm[q]) * w[q] / constants::kKm;
       }
       acc /= o.spp;
-      sum += delta_e_2000(to_Lab(XYZ{acc[0] / truth[1], acc[1] / truth[1], acc[2] / truth[1]}, white), to_Lab(white, white));
+      sum += delta_e_2000(to_Lab(XYZ{acc[0] / truth[1], acc[1] / truth[1], acc[2] / truth[1]}, white),
+                          to_Lab(white, white));
     }
     out.tried.emplace_back(n, sum / trials);
     out.wavelengths = n;
@@ -767,11 +774,13 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
   return out;
 }
 
-std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vector<double>& nm, const RenderOptions& o) {
+std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vector<double>& nm,
+                                   const RenderOptions& o) {
   check_options(o);
   if (x < 0 || y < 0 || x >= s.camera.width || y >= s.camera.height)
-    throw InputError({"--probe", 0, "probe"}, "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
-                                                  std::to_string(s.camera.width) + "x" + std::to_string(s.camera.height) + " image");
+    throw InputError({"--probe", 0, "probe"}, "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                                  ") is outside the " + std::to_string(s.camera.width) + "x" +
+                                                  std::to_string(s.camera.height) + " image");
   // One wavelength at a time (so dispersive paths need no hero termination), each with
   // the pixel's camera seeds.
   Plan plan;

@@ -71,8 +71,8 @@ struct RenderOptions {
   double lambda_min = 360.0, lambda_max = 830.0;
   WavelengthDensity density = WavelengthDensity::Scene;
   std::uint64_t seed = 1;
-  int threads = 0;  ///< 0: all hardware threads
-  int tile = 16;    ///< tile edge [pixels]
+  int threads = 0;     ///< 0: all hardware threads
+  int tile = 16;       ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)
   /// Apply the plan (render/plan.h): skip shadow rays, environment sampling and
   /// wavelengths a scene does not need. false: the full computation (for comparisons).
@@ -139,7 +139,8 @@ struct WavelengthChoice {
   double target_delta_e = 0, predicted_delta_e = 0;
   std::vector<std::pair<int, double>> tried;  ///< (N, mean Delta E)
 };
-WavelengthChoice choose_wavelength_count(const scene::Scene& scene, const RenderOptions& options, double target_delta_e);
+WavelengthChoice choose_wavelength_count(const scene::Scene& scene, const RenderOptions& options,
+                                         double target_delta_e);
 
 /// The visible-wavelength density and its sampling on [lo, hi] (header comment).
 double visible_wavelength_pdf(double nm, double lo = 360.0, double hi = 830.0);

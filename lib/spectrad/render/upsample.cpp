@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <mutex>
-#include <limits>
 #include <string>
 
 #include "spectrad/color/color_space.h"
@@ -35,12 +35,12 @@ const BasisTable& smits_basis() {
   static const BasisTable table = [] {
     const embedded::Table& t = embedded::table("spectrad/smits1999_basis");
     const SpectraCsv csv = parse_spectra_csv(t.text, t.origin, Extrapolation::Clamp);
-    static constexpr std::array<const char*, kBasisCount> names{"white", "cyan", "magenta", "yellow",
+    static constexpr std::array<const char*, kBasisCount> names{"white", "cyan",  "magenta", "yellow",
                                                                 "red",   "green", "blue"};
     BasisTable out{};
     for (int k = 0; k < kBasisCount; ++k) {
-      const auto it = std::find_if(csv.spectra.begin(), csv.spectra.end(),
-                                   [&](const Spectrum& s) { return s.name() == names[k]; });
+      const auto it =
+          std::find_if(csv.spectra.begin(), csv.spectra.end(), [&](const Spectrum& s) { return s.name() == names[k]; });
       if (it == csv.spectra.end()) throw InputError({t.origin, 0, names[k]}, "column missing");
       if (it->grid().size() != kBins) throw InputError({t.origin, 0, names[k]}, "expected 10 bins");
       for (int i = 0; i < kBins; ++i) {
@@ -62,16 +62,31 @@ Spectrum smits(const Eigen::Vector3d& c) {
   // Smits 1999, Sec. 3 (the decomposition by the smallest, then the larger, channel).
   if (r <= g && r <= b) {
     w[White] = r;
-    if (g <= b) { w[Cyan] = g - r; w[Blue] = b - g; }
-    else        { w[Cyan] = b - r; w[Green] = g - b; }
+    if (g <= b) {
+      w[Cyan] = g - r;
+      w[Blue] = b - g;
+    } else {
+      w[Cyan] = b - r;
+      w[Green] = g - b;
+    }
   } else if (g <= r && g <= b) {
     w[White] = g;
-    if (r <= b) { w[Magenta] = r - g; w[Blue] = b - r; }
-    else        { w[Magenta] = b - g; w[Red] = r - b; }
+    if (r <= b) {
+      w[Magenta] = r - g;
+      w[Blue] = b - r;
+    } else {
+      w[Magenta] = b - g;
+      w[Red] = r - b;
+    }
   } else {
     w[White] = b;
-    if (r <= g) { w[Yellow] = r - b; w[Green] = g - r; }
-    else        { w[Yellow] = g - b; w[Red] = r - g; }
+    if (r <= g) {
+      w[Yellow] = r - b;
+      w[Green] = g - r;
+    } else {
+      w[Yellow] = g - b;
+      w[Red] = r - g;
+    }
   }
   std::array<double, kBins> bins{};
   for (int k = 0; k < kBasisCount; ++k)
@@ -146,9 +161,9 @@ Eigen::Vector3d jh_lab(const Eigen::Vector3d& c) {
 void check_channels(const Eigen::Vector3d& rgb, const std::string& field, double max, const char* method) {
   for (int c = 0; c < 3; ++c) {
     if (!std::isfinite(rgb[c]) || rgb[c] < 0.0 || rgb[c] > max)
-      throw InputError({field, 0, std::string(1, "rgb"[c])},
-                       std::string(method) + " takes RGB reflectance " +
-                           (std::isinf(max) ? "finite and >= 0" : "in [0, 1]") + " (got " + std::to_string(rgb[c]) + ")");
+      throw InputError({field, 0, std::string(1, "rgb"[c])}, std::string(method) + " takes RGB reflectance " +
+                                                                 (std::isinf(max) ? "finite and >= 0" : "in [0, 1]") +
+                                                                 " (got " + std::to_string(rgb[c]) + ")");
   }
 }
 
@@ -205,7 +220,10 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
         const Eigen::Vector3d cn = c - A.ldlt().solve(g);
         const Eigen::Vector3d rn = jh_lab(cn) - target;
         if (cn.allFinite() && rn.norm() < r.norm()) {
-          c = cn; r = rn; lambda = std::max(lambda * 0.3, 1e-9); improved = true;
+          c = cn;
+          r = rn;
+          lambda = std::max(lambda * 0.3, 1e-9);
+          improved = true;
         } else {
           lambda *= 10.0;
         }

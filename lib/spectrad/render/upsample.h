@@ -55,14 +55,15 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
 Spectrum sigmoid_polynomial_spectrum(const Eigen::Vector3d& c);
 
 struct UpsampleRoundTrip {
-  Eigen::Vector3d input;      ///< linear Rec. 709 RGB reflectance given
-  Eigen::Vector3d output;     ///< the RGB model's reflectance of the upsampled spectrum
-  double max_abs_error = 0;   ///< max_c |output_c - input_c|
-  double delta_e2000 = 0;     ///< CIEDE2000 between the two, CIELAB under D65 (perfect diffuser = white)
+  Eigen::Vector3d input;     ///< linear Rec. 709 RGB reflectance given
+  Eigen::Vector3d output;    ///< the RGB model's reflectance of the upsampled spectrum
+  double max_abs_error = 0;  ///< max_c |output_c - input_c|
+  double delta_e2000 = 0;    ///< CIEDE2000 between the two, CIELAB under D65 (perfect diffuser = white)
 };
 
 /// The round trip of an already upsampled `spectrum` of `rgb` (no second solve).
-UpsampleRoundTrip round_trip(const Eigen::Vector3d& rgb, const Spectrum& spectrum, ObserverId obs = ObserverId::Cie1931_2);
+UpsampleRoundTrip round_trip(const Eigen::Vector3d& rgb, const Spectrum& spectrum,
+                             ObserverId obs = ObserverId::Cie1931_2);
 
 /// Upsample `rgb`, then take the spectrum back to RGB with the project's RGB model.
 UpsampleRoundTrip upsample_round_trip(const Eigen::Vector3d& rgb, UpsampleMethod method = UpsampleMethod::Smits1999,

@@ -157,9 +157,7 @@ AreaSample sample_area(const Shape& s, const Vec2& u) {
       a.n = s.u.cross(s.v).normalized();
       break;
     }
-    case ShapeKind::Plane:
-      a.pdf_area = 0.0;
-      return a;
+    case ShapeKind::Plane: a.pdf_area = 0.0; return a;
   }
   a.pdf_area = 1.0 / s.area();
   return a;

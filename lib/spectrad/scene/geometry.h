@@ -61,7 +61,7 @@ struct Hit {
 std::optional<Hit> intersect(const Shape& s, const Ray& ray);
 
 struct AreaSample {
-  Vec3 p, n;          ///< point and its (outward / front) normal
+  Vec3 p, n;            ///< point and its (outward / front) normal
   double pdf_area = 0;  ///< [1/m^2]
 };
 /// A point uniformly distributed by area (quad, disk, triangle, sphere).
@@ -70,10 +70,10 @@ AreaSample sample_area(const Shape& s, const Vec2& u);
 /// Direction sampling of a shape seen from `ref`: for spheres uniform in the subtended
 /// cone (pdf 1 / (2 pi (1 - cos theta_max))), otherwise by area converted to solid angle.
 struct DirectionSample {
-  Vec3 wi;          ///< unit, from ref towards the point
+  Vec3 wi;  ///< unit, from ref towards the point
   Vec3 p, n;
   double dist = 0;
-  double pdf = 0;   ///< [1/sr]; 0 = no sample
+  double pdf = 0;  ///< [1/sr]; 0 = no sample
 };
 DirectionSample sample_direction(const Shape& s, const Vec3& ref, const Vec2& u);
 /// The density sample_direction would give to the point `hit` of `s` seen from `ref`.
@@ -83,8 +83,14 @@ double pdf_direction(const Shape& s, const Vec3& ref, const Vec3& p, const Vec3&
 struct Bounds {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  void extend(const Vec3& q) { lo = lo.cwiseMin(q); hi = hi.cwiseMax(q); }
-  void extend(const Bounds& b) { lo = lo.cwiseMin(b.lo); hi = hi.cwiseMax(b.hi); }
+  void extend(const Vec3& q) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  void extend(const Bounds& b) {
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+  }
   Vec3 centre() const { return 0.5 * (lo + hi); }
 };
 Bounds bounds(const Shape& s);

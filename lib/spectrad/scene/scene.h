@@ -39,9 +39,9 @@ inline constexpr long kMaxPixels = 4096L * 4096L;
 
 /// A parameter in both colour models.
 struct Param {
-  Spectrum spectral;                             ///< function of wavelength [nm]
-  Eigen::Vector3d rgb = Eigen::Vector3d::Zero(); ///< RGB-model value (working space)
-  std::string description;                       ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
+  Spectrum spectral;                              ///< function of wavelength [nm]
+  Eigen::Vector3d rgb = Eigen::Vector3d::Zero();  ///< RGB-model value (working space)
+  std::string description;                        ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
   /// For RGB inputs upsampled to a spectrum: the round trip's CIEDE2000 (else < 0).
   double upsample_delta_e2000 = -1.0;
   /// Emission only: spectral lines (wavelength [nm], integrated value in the light's unit

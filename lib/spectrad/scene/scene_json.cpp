@@ -214,10 +214,12 @@ Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& 
     desc = "blackbody " + std::to_string(T) + " K";
   } else {
     Eigen::Vector3d rgb = rgb_triple(o.raw("rgb"), o.at("rgb"), c.source);
-    const UpsampleMethod m = o.has("upsampling") ? parse_upsample_method(o.str("upsampling"), o.at("upsampling")) : c.upsampling;
+    const UpsampleMethod m =
+        o.has("upsampling") ? parse_upsample_method(o.str("upsampling"), o.at("upsampling")) : c.upsampling;
     if (role == Role::Index) o.fail("an index of refraction cannot be given as RGB", "rgb");
     if (role == Role::Reflectance) {
-      if (m == UpsampleMethod::JakobHanika2019 && rgb.maxCoeff() > 1.0) o.fail("RGB reflectance must be in [0, 1] for jakob-hanika2019", "rgb");
+      if (m == UpsampleMethod::JakobHanika2019 && rgb.maxCoeff() > 1.0)
+        o.fail("RGB reflectance must be in [0, 1] for jakob-hanika2019", "rgb");
       s = upsample_rgb(rgb, m, o.at("rgb"));
       upsample_de = round_trip(rgb, s, c.observer).delta_e2000;
       rgb_given = rgb;
@@ -303,12 +305,14 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
   // {"lines": [[nm, value], ...]} alone, or with a continuum form beside it.
   const bool lines_only = is_obj && v.contains("lines") && !v.contains("spectrum") && !v.contains("rgb") &&
                           !v.contains("blackbody_K") && !v.contains("constant");
-  Spectrum s = lines_only ? constant_spectrum(0.0)
-                          : parameter_spectrum(c, v, path, Role::Emission, given, p.description, p.upsample_delta_e2000, is_obj);
+  Spectrum s =
+      lines_only ? constant_spectrum(0.0)
+                 : parameter_spectrum(c, v, path, Role::Emission, given, p.description, p.upsample_delta_e2000, is_obj);
   if (is_obj && v.contains("lines")) {
     const json& ls = v.at("lines");
     const std::string lp = path + ".lines";
-    if (!ls.is_array() || ls.empty()) throw InputError({c.source, 0, lp}, "must be a non-empty array of [nm, value] pairs");
+    if (!ls.is_array() || ls.empty())
+      throw InputError({c.source, 0, lp}, "must be a non-empty array of [nm, value] pairs");
     for (std::size_t i = 0; i < ls.size(); ++i) {
       const std::string ip = lp + "[" + std::to_string(i) + "]";
       if (!ls[i].is_array() || ls[i].size() != 2 || !ls[i][0].is_number() || !ls[i][1].is_number())
@@ -331,11 +335,16 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
     std::vector<Norm> allowed;
     switch (g.kind) {
       case EmitterGeometry::Point:
-        allowed = {{"power_W", false, 4.0 * kPi}, {"flux_lm", true, 4.0 * kPi}, {"intensity_W_sr", false, 1.0}, {"intensity_cd", true, 1.0}};
+        allowed = {{"power_W", false, 4.0 * kPi},
+                   {"flux_lm", true, 4.0 * kPi},
+                   {"intensity_W_sr", false, 1.0},
+                   {"intensity_cd", true, 1.0}};
         break;
       case EmitterGeometry::Spot:
-        allowed = {{"power_W", false, g.spot_solid_factor}, {"flux_lm", true, g.spot_solid_factor},
-                   {"intensity_W_sr", false, 1.0}, {"intensity_cd", true, 1.0}};
+        allowed = {{"power_W", false, g.spot_solid_factor},
+                   {"flux_lm", true, g.spot_solid_factor},
+                   {"intensity_W_sr", false, 1.0},
+                   {"intensity_cd", true, 1.0}};
         break;
       case EmitterGeometry::Directional:
         allowed = {{"irradiance_W_m2", false, 1.0}, {"illuminance_lx", true, 1.0}};
@@ -344,8 +353,10 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
         allowed = {{"radiance_W_m2_sr", false, 1.0}, {"luminance_cd_m2", true, 1.0}};
         break;
       case EmitterGeometry::Area:
-        allowed = {{"power_W", false, kPi * g.area}, {"flux_lm", true, kPi * g.area},
-                   {"radiance_W_m2_sr", false, 1.0}, {"luminance_cd_m2", true, 1.0}};
+        allowed = {{"power_W", false, kPi * g.area},
+                   {"flux_lm", true, kPi * g.area},
+                   {"radiance_W_m2_sr", false, 1.0},
+                   {"luminance_cd_m2", true, 1.0}};
         break;
     }
     int count = o.has("scale") ? 1 : 0;
@@ -357,8 +368,11 @@ Param emission_param(const Context& c, const json& v, const std::string& path, c
       double line_total = 0.0;
       for (const auto& [nm, val] : p.lines)
         line_total += n.photometric ? constants::kKm * observer(ObserverId::Cie1931_2).y(nm) * val : val;
-      const double total = n.geometric * ((lines_only ? 0.0 : (n.photometric ? photometric_total(s) : radiometric_total(s, 300.0, 1e6))) + line_total);
-      if (!(total > 0.0)) o.fail("the spectrum has no " + std::string(n.photometric ? "luminous" : "radiant") + " power to scale", n.key);
+      const double total =
+          n.geometric *
+          ((lines_only ? 0.0 : (n.photometric ? photometric_total(s) : radiometric_total(s, 300.0, 1e6))) + line_total);
+      if (!(total > 0.0))
+        o.fail("the spectrum has no " + std::string(n.photometric ? "luminous" : "radiant") + " power to scale", n.key);
       factor = target / total;
       p.description += std::string(", ") + n.key + " " + std::to_string(target);
     }
@@ -462,8 +476,10 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
     p.alpha_x = ax;
     p.alpha_y = ay;
     const std::string mask = o.str("masking", "height-correlated");
-    if (mask == "separable") p.masking = brdf::Masking::Separable;
-    else if (mask != "height-correlated") o.fail("must be height-correlated or separable", "masking");
+    if (mask == "separable")
+      p.masking = brdf::Masking::Separable;
+    else if (mask != "height-correlated")
+      o.fail("must be height-correlated or separable", "masking");
     if (type == "conductor") {
       // Shorthand: GGX with a conductor's Fresnel from "metal" or "eta" + "k".
       auto add = [&](const std::string& n, const Param& q) {
@@ -499,8 +515,10 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
         hi = std::max(hi, s(nm));
       }
       m.dispersive = hi - lo > 1e-12;
-      m.spectral_inside = brdf::make_smooth_dielectric(
-          Spectrum::analytic([s](double nm) { return 1.0 / s(nm); }, s.domain_min(), s.domain_max(), Extrapolation::Clamp), 1.0);
+      m.spectral_inside =
+          brdf::make_smooth_dielectric(Spectrum::analytic([s](double nm) { return 1.0 / s(nm); }, s.domain_min(),
+                                                          s.domain_max(), Extrapolation::Clamp),
+                                       1.0);
       b = brdf::make_smooth_dielectric(s, 1.0);
     } else {
       // RGB renderers specify glass by one index: the value at the Fraunhofer d line
@@ -585,7 +603,8 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     const bool normals = !mesh.normals.empty() && o.boolean("smooth", true);
     if (!o.has("smooth")) o.mark("smooth");
     for (const auto& tri : mesh.triangles) {
-      const Vec3 a = scale * mesh.positions[tri[0]] + t, b = scale * mesh.positions[tri[1]] + t, d = scale * mesh.positions[tri[2]] + t;
+      const Vec3 a = scale * mesh.positions[tri[0]] + t, b = scale * mesh.positions[tri[1]] + t,
+                 d = scale * mesh.positions[tri[2]] + t;
       Shape tr = sh;
       tr.kind = ShapeKind::Triangle;
       tr.p = a;
@@ -668,7 +687,8 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
     g.kind = EmitterGeometry::Environment;
     key = "radiance";
   } else {
-    o.fail("unknown light type '" + type + "' (point, spot, directional, environment; area lights are shapes with \"emission\")",
+    o.fail("unknown light type '" + type +
+               "' (point, spot, directional, environment; area lights are shapes with \"emission\")",
            "type");
   }
   l.emission = emission_param(c, o.raw(key), o.at(key), g);
@@ -726,10 +746,12 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     if (!(s.camera.fov_deg > 0.0 && s.camera.fov_deg < 180.0)) cam.fail("must be in (0, 180)", "fov_deg");
     s.camera.width = cam.integer("width", 320, 1, 16384);
     s.camera.height = cam.integer("height", 240, 1, 16384);
-    if (static_cast<long>(s.camera.width) * s.camera.height > scene::kMaxPixels) cam.fail("more than 16 Mpixel (4096 x 4096)", "width");
+    if (static_cast<long>(s.camera.width) * s.camera.height > scene::kMaxPixels)
+      cam.fail("more than 16 Mpixel (4096 x 4096)", "width");
     const Vec3 fwd = s.camera.look_at - s.camera.eye;
     if (!(fwd.norm() > 0.0)) cam.fail("must differ from eye", "look_at");
-    if (!(fwd.normalized().cross(s.camera.up).norm() > 1e-9)) cam.fail("must not be parallel to the view direction", "up");
+    if (!(fwd.normalized().cross(s.camera.up).norm() > 1e-9))
+      cam.fail("must not be parallel to the view direction", "up");
     cam.done();
   } else {
     top.fail("is required", "camera");
@@ -766,9 +788,11 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
       s.lights.push_back(parse_light(c, ls[i], "lights[" + std::to_string(i) + "]", static_cast<int>(i)));
   }
   top.done();
-  if (s.lights.empty() && s.area_lights.empty()) top.fail("the scene has no light (lights[] or a shape with emission)", "lights");
+  if (s.lights.empty() && s.area_lights.empty())
+    top.fail("the scene has no light (lights[] or a shape with emission)", "lights");
   if (white_name.empty()) {
-    s.reference_white = !s.lights.empty() ? s.lights.front().emission.spectral : s.area_lights.front().radiance.spectral;
+    s.reference_white =
+        !s.lights.empty() ? s.lights.front().emission.spectral : s.area_lights.front().radiance.spectral;
   }
   s.finalize();
   return s;

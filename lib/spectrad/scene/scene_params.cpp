@@ -15,9 +15,8 @@ const brdf::Wavelengths& rgb_channels() {
 
 Spectrum channel_spectrum(const Eigen::Vector3d& rgb) {
   const Eigen::Vector3d c = rgb;
-  return Spectrum::analytic(
-      [c](double x) { return c[static_cast<int>(std::clamp(std::lround(x), 0L, 2L))]; }, 0.0, 2.0, Extrapolation::Clamp,
-      {"rgb", "RGB-model channels", "", "working space"});
+  return Spectrum::analytic([c](double x) { return c[static_cast<int>(std::clamp(std::lround(x), 0L, 2L))]; }, 0.0, 2.0,
+                            Extrapolation::Clamp, {"rgb", "RGB-model channels", "", "working space"});
 }
 
 namespace {
@@ -31,8 +30,8 @@ class RgbProjected final : public brdf::Brdf {
     P_.resize(3, static_cast<Eigen::Index>(bands_.size()));
     for (std::size_t j = 0; j < bands_.size(); ++j) {
       const double lo = bands_.nm[j] - 5.0, hi = bands_.nm[j] + 5.0;
-      const Spectrum box = Spectrum::analytic([lo, hi](double x) { return x >= lo && x < hi ? 1.0 : 0.0; }, 300.0, 900.0,
-                                              Extrapolation::Zero, {}, {lo, hi});
+      const Spectrum box = Spectrum::analytic([lo, hi](double x) { return x >= lo && x < hi ? 1.0 : 0.0; }, 300.0,
+                                              900.0, Extrapolation::Zero, {}, {lo, hi});
       P_.col(static_cast<Eigen::Index>(j)) = rgb_model_reflectance(box, space, obs);
     }
   }
@@ -44,8 +43,10 @@ class RgbProjected final : public brdf::Brdf {
   double pdf(const brdf::Vec3& wi, const brdf::Vec3& wo) const override { return s_->pdf(wi, wo); }
   brdf::Sample sample(const brdf::Vec3& wo, const brdf::Vec2& u, const brdf::Wavelengths&) const override {
     brdf::Sample s = s_->sample(wo, u, bands_);
-    if (s.weight.size() == static_cast<Eigen::Index>(bands_.size())) s.weight = project(s.weight);
-    else s.weight = brdf::Values::Zero(3);
+    if (s.weight.size() == static_cast<Eigen::Index>(bands_.size()))
+      s.weight = project(s.weight);
+    else
+      s.weight = brdf::Values::Zero(3);
     return s;
   }
 

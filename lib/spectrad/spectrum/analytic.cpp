@@ -30,14 +30,12 @@ double planck_radiance_per_nm(double wavelength_nm, double T) {
 }
 
 Spectrum blackbody_spectrum(double T, double c2) {
-  if (!(T > 0.0) || !std::isfinite(T))
-    throw std::invalid_argument("blackbody: temperature must be finite and > 0 K");
+  if (!(T > 0.0) || !std::isfinite(T)) throw std::invalid_argument("blackbody: temperature must be finite and > 0 K");
   std::ostringstream n;
   n << "blackbody:" << T;
-  return Spectrum::analytic([T, c2](double nm) { return planck_radiance_per_nm(nm, T, c2); }, 1e-3,
-                            1e9, Extrapolation::Zero,
-                            {n.str(), "spectral radiance", "W m^-2 sr^-1 nm^-1",
-                             "Planck's law, c2 = " + std::to_string(c2) + " m K"});
+  return Spectrum::analytic(
+      [T, c2](double nm) { return planck_radiance_per_nm(nm, T, c2); }, 1e-3, 1e9, Extrapolation::Zero,
+      {n.str(), "spectral radiance", "W m^-2 sr^-1 nm^-1", "Planck's law, c2 = " + std::to_string(c2) + " m K"});
 }
 Spectrum blackbody_spectrum(double T) { return blackbody_spectrum(T, constants::kC2); }
 
@@ -58,10 +56,8 @@ Spectrum gaussian_spectrum(double mean, double sigma, double peak, SpectrumInfo 
 Spectrum constant_spectrum(double value, SpectrumInfo info) {
   if (!std::isfinite(value)) throw std::invalid_argument("constant spectrum: value not finite");
   if (info.name.empty()) info.name = "constant";
-  return Spectrum::analytic([value](double) { return value; },
-                            -std::numeric_limits<double>::infinity(),
-                            std::numeric_limits<double>::infinity(), Extrapolation::Zero,
-                            std::move(info));
+  return Spectrum::analytic([value](double) { return value; }, -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), Extrapolation::Zero, std::move(info));
 }
 
 Spectrum cie_illuminant_a_formula(const WavelengthGrid& grid) {
@@ -75,8 +71,7 @@ Spectrum cie_illuminant_a_formula(const WavelengthGrid& grid) {
     v[i] = 100.0 * std::pow(560.0 / l, 5.0) * e560 / std::expm1(c2 / (T * l * 1e-9));
   }
   return Spectrum(grid, std::move(v), Extrapolation::Zero,
-                  {"A(formula)", "relative spectral power", "1 (100 at 560 nm)",
-                   "CIE 15:2004 eq. 3.1"});
+                  {"A(formula)", "relative spectral power", "1 (100 at 560 nm)", "CIE 15:2004 eq. 3.1"});
 }
 
 std::pair<double, double> daylight_chromaticity(double T) {
@@ -91,7 +86,7 @@ std::pair<double, double> daylight_chromaticity(double T) {
     x = -4.6070e9 * t * t * t + 2.9678e6 * t * t + 0.09911e3 * t + 0.244063;  // eq. 3.3
   else
     x = -2.0064e9 * t * t * t + 1.9018e6 * t * t + 0.24748e3 * t + 0.237040;  // eq. 3.4
-  const double y = -3.000 * x * x + 2.870 * x - 0.275;  // eq. 3.2
+  const double y = -3.000 * x * x + 2.870 * x - 0.275;                        // eq. 3.2
   return {x, y};
 }
 

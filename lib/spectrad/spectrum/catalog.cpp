@@ -17,8 +17,8 @@ constexpr Extrapolation kBuiltinExtrapolation = Extrapolation::Clamp;
 // Tables taken verbatim from colord-data. D50, D55 and D75 are generated instead (see
 // resolve_spectrum): colord's D50/D55 tables stop at 380-780 nm, while the CIE defines
 // them over 300-830 nm from the daylight basis, which is what the generator computes.
-const char* const kIlluminants[] = {"A",  "C",  "D65", "E",  "F1",  "F2",  "F3",  "F4", "F5",
-                                    "F6", "F7", "F8",  "F9", "F10", "F11", "F12"};
+const char* const kIlluminants[] = {"A",  "C",  "D65", "E",  "F1", "F2",  "F3",  "F4",
+                                    "F5", "F6", "F7",  "F8", "F9", "F10", "F11", "F12"};
 const char* const kGeneratedDaylight[] = {"D50", "D55", "D75"};
 
 Spectrum embedded_illuminant(std::string_view name) {
@@ -69,8 +69,8 @@ const std::array<Spectrum, 3>& daylight_basis() {
 }
 
 const std::vector<Spectrum>& cie_test_colour_samples() {
-  static const std::vector<Spectrum> tcs = cgats_spectra(
-      embedded_table("ref/CIE-TCS"), kBuiltinExtrapolation, {"", "reflectance", "1", ""});
+  static const std::vector<Spectrum> tcs =
+      cgats_spectra(embedded_table("ref/CIE-TCS"), kBuiltinExtrapolation, {"", "reflectance", "1", ""});
   return tcs;
 }
 
@@ -139,8 +139,8 @@ Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
       throw InputError({path, 0, pick}, "no spectrum named '" + pick + "' in this file");
     }
     if (spectra.size() != 1)
-      throw InputError({path, 0, ""}, "holds " + std::to_string(spectra.size()) +
-                                          " spectra; pick one with " + path + "#NAME");
+      throw InputError({path, 0, ""},
+                       "holds " + std::to_string(spectra.size()) + " spectra; pick one with " + path + "#NAME");
     return spectra[0];
   }
   if (name.find('/') != std::string::npos ||
@@ -148,7 +148,8 @@ Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
     throw InputError({path, 0, ""}, "no such file (given as --" + option + ")");
   std::string known;
   for (const auto& n : builtin_spectrum_names()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError(where, "unknown spectrum '" + name + "' (not a built-in name nor an existing file); known: " + known);
+  throw InputError(where,
+                   "unknown spectrum '" + name + "' (not a built-in name nor an existing file); known: " + known);
 }
 
 }  // namespace spectrad

@@ -30,15 +30,13 @@ std::vector<std::string> split_line(std::string_view line, const std::string& so
     if (c == '#') break;
     if (c == '"') {
       const std::size_t end = line.find('"', i + 1);
-      if (end == std::string_view::npos)
-        throw InputError({source, lineno, ""}, "unterminated quoted string");
+      if (end == std::string_view::npos) throw InputError({source, lineno, ""}, "unterminated quoted string");
       out.emplace_back(line.substr(i + 1, end - i - 1));
       i = end + 1;
       continue;
     }
     std::size_t j = i;
-    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' && line[j] != '#')
-      ++j;
+    while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r' && line[j] != '#') ++j;
     out.emplace_back(line.substr(i, j - i));
     i = j;
   }
@@ -78,8 +76,8 @@ std::string read_text_file(const std::filesystem::path& path, std::size_t max_by
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError({path.string(), 0, ""}, "cannot read file size: " + ec.message());
   if (size > max_bytes)
-    throw InputError({path.string(), 0, ""}, "file is " + std::to_string(size) +
-                                                 " bytes; the limit is " + std::to_string(max_bytes));
+    throw InputError({path.string(), 0, ""},
+                     "file is " + std::to_string(size) + " bytes; the limit is " + std::to_string(max_bytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path.string(), 0, ""}, "cannot open file");
   std::ostringstream s;
@@ -108,13 +106,18 @@ CgatsTable parse_cgats(std::string_view text, const std::string& source) {
         if (toks[0] == "BEGIN_DATA_FORMAT") {
           state = State::Format;
           for (std::size_t i = 1; i < toks.size(); ++i) {
-            if (toks[i] == "END_DATA_FORMAT") { saw_format_end = true; state = State::Header; break; }
+            if (toks[i] == "END_DATA_FORMAT") {
+              saw_format_end = true;
+              state = State::Header;
+              break;
+            }
             t.fields.push_back(toks[i]);
             t.field_lines.push_back(lineno);
           }
         } else if (toks[0] == "BEGIN_DATA") {
           if (!saw_format_end)
-            throw InputError({source, lineno, "BEGIN_DATA"}, "data before a BEGIN_DATA_FORMAT ... END_DATA_FORMAT block");
+            throw InputError({source, lineno, "BEGIN_DATA"},
+                             "data before a BEGIN_DATA_FORMAT ... END_DATA_FORMAT block");
           state = State::Data;
           data_line = lineno;
           for (std::size_t i = 1; i < toks.size(); ++i) data.push_back({toks[i], lineno});
@@ -126,24 +129,29 @@ CgatsTable parse_cgats(std::string_view text, const std::string& source) {
         break;
       case State::Format:
         for (const auto& tok : toks) {
-          if (tok == "END_DATA_FORMAT") { saw_format_end = true; state = State::Header; break; }
+          if (tok == "END_DATA_FORMAT") {
+            saw_format_end = true;
+            state = State::Header;
+            break;
+          }
           t.fields.push_back(tok);
           t.field_lines.push_back(lineno);
         }
         break;
       case State::Data:
         for (const auto& tok : toks) {
-          if (tok == "END_DATA") { state = State::Done; break; }
+          if (tok == "END_DATA") {
+            state = State::Done;
+            break;
+          }
           data.push_back({tok, lineno});
         }
         break;
-      case State::Done:
-        throw InputError({source, lineno, toks[0]}, "unexpected content after END_DATA");
+      case State::Done: throw InputError({source, lineno, toks[0]}, "unexpected content after END_DATA");
     }
   });
   if (t.file_type.empty()) throw InputError({source, 0, ""}, "empty file (no CGATS file-type line)");
-  if (state == State::Format)
-    throw InputError({source, lineno, "BEGIN_DATA_FORMAT"}, "END_DATA_FORMAT missing");
+  if (state == State::Format) throw InputError({source, lineno, "BEGIN_DATA_FORMAT"}, "END_DATA_FORMAT missing");
   if (state == State::Data) throw InputError({source, lineno, "BEGIN_DATA"}, "END_DATA missing");
   if (state != State::Done) throw InputError({source, lineno, "BEGIN_DATA"}, "no BEGIN_DATA section");
   if (t.fields.empty()) throw InputError({source, data_line, "BEGIN_DATA_FORMAT"}, "no fields declared");
@@ -183,8 +191,7 @@ CgatsTable read_cgats_file(const std::filesystem::path& path) {
   return parse_cgats(read_text_file(path), path.string());
 }
 
-std::vector<Spectrum> cgats_spectra(const CgatsTable& t, Extrapolation extrapolation,
-                                    const SpectrumInfo& base) {
+std::vector<Spectrum> cgats_spectra(const CgatsTable& t, Extrapolation extrapolation, const SpectrumInfo& base) {
   std::vector<std::size_t> spec_idx;
   std::vector<double> nm;
   std::optional<std::size_t> name_idx;
@@ -195,7 +202,8 @@ std::vector<Spectrum> cgats_spectra(const CgatsTable& t, Extrapolation extrapola
       const int line = j < t.field_lines.size() ? t.field_lines[j] : 0;
       if (!w || *w <= 0.0) throw InputError({t.source, line, f}, "field name does not give a wavelength in nm");
       if (!nm.empty() && !(*w > nm.back()))
-        throw InputError({t.source, line, f}, "wavelengths out of order: " + f + " follows " + t.fields[spec_idx.back()]);
+        throw InputError({t.source, line, f},
+                         "wavelengths out of order: " + f + " follows " + t.fields[spec_idx.back()]);
       spec_idx.push_back(j);
       nm.push_back(*w);
     } else if (f == "SAMPLE_ID" || f == "SAMPLE_NAME") {

@@ -15,8 +15,8 @@
 namespace spectrad {
 
 struct CgatsTable {
-  std::string source;     ///< file path or pseudo-name, used in error messages
-  std::string file_type;  ///< first token of the file, e.g. "CMF", "SPECT", "CTI3"
+  std::string source;                                         ///< file path or pseudo-name, used in error messages
+  std::string file_type;                                      ///< first token of the file, e.g. "CMF", "SPECT", "CTI3"
   std::vector<std::pair<std::string, std::string>> keywords;  ///< in file order, unquoted
   std::vector<std::string> fields;
   std::vector<int> field_lines;                ///< line of each field name (1-based)

@@ -39,7 +39,8 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
         throw InputError({source, lineno, cells[0]}, "the first column must be 'wavelength_nm'");
       if (cells.size() < 2) throw InputError({source, lineno, ""}, "no spectrum columns after wavelength_nm");
       for (std::size_t j = 1; j < cells.size(); ++j) {
-        if (cells[j].empty()) throw InputError({source, lineno, "column " + std::to_string(j + 1)}, "empty column name");
+        if (cells[j].empty())
+          throw InputError({source, lineno, "column " + std::to_string(j + 1)}, "empty column name");
         if (std::count(cells.begin() + 1, cells.begin() + static_cast<long>(j), cells[j]))
           throw InputError({source, lineno, cells[j]}, "duplicate column name");
       }
@@ -57,8 +58,8 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
     if (!w) throw InputError({source, lineno, "wavelength_nm"}, "'" + cells[0] + "' is not a finite number");
     if (*w <= 0.0) throw InputError({source, lineno, "wavelength_nm"}, "wavelength must be > 0 nm");
     if (!nm.empty() && !(*w > nm.back()))
-      throw InputError({source, lineno, "wavelength_nm"}, "wavelengths out of order: " + cells[0] +
-                                                            " nm does not exceed the previous row");
+      throw InputError({source, lineno, "wavelength_nm"},
+                       "wavelengths out of order: " + cells[0] + " nm does not exceed the previous row");
     nm.push_back(*w);
     for (std::size_t j = 0; j < columns.size(); ++j) {
       auto v = parse_finite_double(cells[j + 1]);

@@ -15,9 +15,8 @@ double integrate_product(std::span<const Spectrum* const> factors, double lo, do
   if (hi == lo || factors.empty()) return 0.0;
   for (const Spectrum* f : factors)
     if (!f->defined_on(lo, hi))
-      throw RangeError("spectrum '" + f->name() + "' is defined on [" +
-                       std::to_string(f->domain_min()) + ", " + std::to_string(f->domain_max()) +
-                       "] nm but the integral needs [" + std::to_string(lo) + ", " +
+      throw RangeError("spectrum '" + f->name() + "' is defined on [" + std::to_string(f->domain_min()) + ", " +
+                       std::to_string(f->domain_max()) + "] nm but the integral needs [" + std::to_string(lo) + ", " +
                        std::to_string(hi) + "] nm");
 
   std::vector<double> bp{lo, hi};
@@ -38,8 +37,7 @@ double integrate_product(std::span<const Spectrum* const> factors, double lo, do
     }
   }
   std::sort(bp.begin(), bp.end());
-  bp.erase(std::unique(bp.begin(), bp.end(), [](double a, double b) { return b - a < 1e-12; }),
-           bp.end());
+  bp.erase(std::unique(bp.begin(), bp.end(), [](double a, double b) { return b - a < 1e-12; }), bp.end());
 
   const int n_points = any_analytic ? 12 : std::max(1, (tabulated + 2) / 2);
   const auto& rule = numeric::gauss_legendre(n_points);

@@ -49,16 +49,15 @@ Spectrum::Spectrum() {
   impl_ = std::move(impl);
 }
 
-Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation,
-                   SpectrumInfo info) {
+Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation, SpectrumInfo info) {
   if (grid.empty()) throw std::invalid_argument("spectrum '" + info.name + "': empty grid");
   if (values.size() != grid.size())
-    throw std::invalid_argument("spectrum '" + info.name + "': " + std::to_string(values.size()) +
-                                " values for " + std::to_string(grid.size()) + " wavelengths");
+    throw std::invalid_argument("spectrum '" + info.name + "': " + std::to_string(values.size()) + " values for " +
+                                std::to_string(grid.size()) + " wavelengths");
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
-      throw std::invalid_argument("spectrum '" + info.name + "': value at " +
-                                  std::to_string(grid[i]) + " nm is not finite");
+      throw std::invalid_argument("spectrum '" + info.name + "': value at " + std::to_string(grid[i]) +
+                                  " nm is not finite");
   auto impl = std::make_shared<Impl>();
   impl->tabulated = true;
   impl->lo = grid.front();
@@ -70,8 +69,8 @@ Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolatio
   impl_ = std::move(impl);
 }
 
-Spectrum Spectrum::analytic(Function f, double lo_nm, double hi_nm, Extrapolation extrapolation,
-                            SpectrumInfo info, std::vector<double> knots) {
+Spectrum Spectrum::analytic(Function f, double lo_nm, double hi_nm, Extrapolation extrapolation, SpectrumInfo info,
+                            std::vector<double> knots) {
   if (!f) throw std::invalid_argument("analytic spectrum: empty function");
   if (!(hi_nm >= lo_nm)) throw std::invalid_argument("analytic spectrum: empty domain");
   auto impl = std::make_shared<Impl>();
@@ -107,8 +106,8 @@ double Spectrum::operator()(double nm) const {
     case Extrapolation::Error: break;
   }
   std::ostringstream m;
-  m << "spectrum '" << s.info.name << "' is defined on [" << s.lo << ", " << s.hi
-    << "] nm only; it was evaluated at " << nm << " nm";
+  m << "spectrum '" << s.info.name << "' is defined on [" << s.lo << ", " << s.hi << "] nm only; it was evaluated at "
+    << nm << " nm";
   throw RangeError(m.str());
 }
 

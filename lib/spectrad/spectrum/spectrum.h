@@ -48,14 +48,13 @@ class Spectrum {
 
   /// Tabulated, piecewise linear. values.size() must equal grid.size(); values must be
   /// finite (std::invalid_argument otherwise).
-  Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation,
-           SpectrumInfo info = {});
+  Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation, SpectrumInfo info = {});
 
   /// Analytic on [lo_nm, hi_nm]; `extrapolation` applies outside. `f` must be pure
   /// and thread-safe. `knots` are wavelengths where integrals should split the range
   /// (features narrower than the integrator's 1 nm panels, e.g. a narrow Gaussian).
-  static Spectrum analytic(Function f, double lo_nm, double hi_nm, Extrapolation extrapolation,
-                           SpectrumInfo info = {}, std::vector<double> knots = {});
+  static Spectrum analytic(Function f, double lo_nm, double hi_nm, Extrapolation extrapolation, SpectrumInfo info = {},
+                           std::vector<double> knots = {});
 
   /// Integration knots of an analytic spectrum (empty for tabulated ones).
   std::span<const double> knots() const noexcept;

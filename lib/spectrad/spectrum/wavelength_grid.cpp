@@ -26,20 +26,17 @@ WavelengthGrid WavelengthGrid::irregular(std::vector<double> nm) {
   if (nm.empty()) throw std::invalid_argument("wavelength grid: no wavelengths");
   for (std::size_t i = 0; i < nm.size(); ++i) {
     if (!std::isfinite(nm[i]))
-      throw std::invalid_argument("wavelength grid: wavelength #" + std::to_string(i + 1) +
-                                  " is not finite");
+      throw std::invalid_argument("wavelength grid: wavelength #" + std::to_string(i + 1) + " is not finite");
     if (i > 0 && !(nm[i] > nm[i - 1]))
-      throw std::invalid_argument("wavelength grid: wavelengths must increase strictly (#" +
-                                  std::to_string(i + 1) + " = " + std::to_string(nm[i]) +
-                                  " nm after " + std::to_string(nm[i - 1]) + " nm)");
+      throw std::invalid_argument("wavelength grid: wavelengths must increase strictly (#" + std::to_string(i + 1) +
+                                  " = " + std::to_string(nm[i]) + " nm after " + std::to_string(nm[i - 1]) + " nm)");
   }
   WavelengthGrid g;
   g.nm_ = std::move(nm);
   if (g.nm_.size() > 1) {
     const double h = (g.nm_.back() - g.nm_.front()) / static_cast<double>(g.nm_.size() - 1);
     bool uniform = true;
-    for (std::size_t i = 1; i < g.nm_.size() && uniform; ++i)
-      uniform = std::abs((g.nm_[i] - g.nm_[i - 1]) - h) < 1e-9;
+    for (std::size_t i = 1; i < g.nm_.size() && uniform; ++i) uniform = std::abs((g.nm_[i] - g.nm_[i - 1]) - h) < 1e-9;
     g.step_ = uniform ? h : 0.0;
   }
   return g;

@@ -34,7 +34,7 @@ namespace I = integrators;
 
 constexpr double kPi = warp::kPi;
 constexpr double kDenormal = 4.9406564584124654e-324;  // the smallest positive double
-const double kOneMinus = 1.0 - 0x1.0p-53;               // the largest double below 1
+const double kOneMinus = 1.0 - 0x1.0p-53;              // the largest double below 1
 
 // One family's tally.
 class Tally {
@@ -160,7 +160,8 @@ std::vector<Model> models(bool quick) {
   m.push_back({"lambert", make_lambert(constant_spectrum(0.8))});
   m.push_back({"oren-nayar_s20", make_oren_nayar(constant_spectrum(0.8), 20.0 * kPi / 180.0)});
   m.push_back({"oren-nayar_s0", make_oren_nayar(constant_spectrum(0.8), 0.0)});
-  const std::vector<double> ns = quick ? std::vector<double>{1.0, 1e2, 1e6} : std::vector<double>{0.0, 1.0, 10.0, 1e2, 1e4, 1e6};
+  const std::vector<double> ns =
+      quick ? std::vector<double>{1.0, 1e2, 1e6} : std::vector<double>{0.0, 1.0, 10.0, 1e2, 1e4, 1e6};
   for (double n : ns) {
     const std::string s = "_n" + Tally::num(n);
     m.push_back({"phong-classic" + s, make_phong_classic(kd, ks, n)});
@@ -192,13 +193,15 @@ std::vector<Model> models(bool quick) {
   aniso.alpha_y = 1e-5;
   m.push_back({"ggx_anisotropic_0.5_1e-5", make_microfacet(aniso)});
   m.push_back({"mirror", make_mirror(constant_spectrum(0.9))});
-  for (double eta : {1.0 + 1e-9, 1.5, 10.0}) m.push_back({"dielectric_eta" + Tally::num(eta), make_smooth_dielectric(constant_spectrum(eta))});
+  for (double eta : {1.0 + 1e-9, 1.5, 10.0})
+    m.push_back({"dielectric_eta" + Tally::num(eta), make_smooth_dielectric(constant_spectrum(eta))});
   return m;
 }
 
 void brdf_family(Family& f, const Model& m, const Options& o) {
   Tally t(f);
-  f.tolerance = "values finite and >= 0; unit sampled directions (1e-9); reciprocity 1e-9 relative; albedo <= 1 + its error";
+  f.tolerance =
+      "values finite and >= 0; unit sampled directions (1e-9); reciprocity 1e-9 relative; albedo <= 1 + its error";
   const brdf::Brdf& b = *m.f;
   const unsigned flags = b.flags();
   const brdf::Wavelengths l{{360.0, 550.0, 830.0}};
@@ -212,25 +215,26 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
   for (double c : cs)
     for (double p : phis) dirs.push_back(dir(c, p));
   // Near-mirror partners probe the peak of sharp lobes.
-  auto near_mirror = [](const Vec3& wo, double eps) {
-    return Vec3(-wo.x() + eps, -wo.y(), wo.z()).normalized();
-  };
+  auto near_mirror = [](const Vec3& wo, double eps) { return Vec3(-wo.x() + eps, -wo.y(), wo.z()).normalized(); };
   for (const Vec3& wo : dirs) {
     std::vector<Vec3> partners = dirs;
     for (double e : {0.0, 1e-9, 1e-6, 1e-3}) partners.push_back(near_mirror(wo, e));
-    for (int r = 0; r < (o.quick ? 4 : 16); ++r) partners.push_back(dir(2.0 * rng.uniform() - 1.0, 2.0 * kPi * rng.uniform()));
+    for (int r = 0; r < (o.quick ? 4 : 16); ++r)
+      partners.push_back(dir(2.0 * rng.uniform() - 1.0, 2.0 * kPi * rng.uniform()));
     for (const Vec3& wi : partners) {
       const brdf::Values a = b.eval(wi, wo, l);
-      const std::string pair = " at wi (" + Tally::num(wi.x()) + ", " + Tally::num(wi.y()) + ", " + Tally::num(wi.z()) + "), wo (" +
-                               Tally::num(wo.x()) + ", " + Tally::num(wo.y()) + ", " + Tally::num(wo.z()) + ")";
+      const std::string pair = " at wi (" + Tally::num(wi.x()) + ", " + Tally::num(wi.y()) + ", " + Tally::num(wi.z()) +
+                               "), wo (" + Tally::num(wo.x()) + ", " + Tally::num(wo.y()) + ", " + Tally::num(wo.z()) +
+                               ")";
       values(a, m.name + " eval" + pair);
       t.finite(b.pdf(wi, wo), m.name + " pdf" + pair, true);
       if ((flags & brdf::kReciprocal) && (flags & brdf::kDelta) == 0) {
         const brdf::Values r = b.eval(wo, wi, l);
         const double scale = std::max(a.abs().maxCoeff(), r.abs().maxCoeff());
         if (std::isfinite(scale)) {
-          const bool ok = t.check((a - r).abs().maxCoeff() <= 1e-9 * scale, m.name + ": f(wi, wo) != f(wo, wi) at cos " +
-                                                                                   Tally::num(wi.z()) + ", " + Tally::num(wo.z()));
+          const bool ok =
+              t.check((a - r).abs().maxCoeff() <= 1e-9 * scale,
+                      m.name + ": f(wi, wo) != f(wo, wi) at cos " + Tally::num(wi.z()) + ", " + Tally::num(wo.z()));
           if (!ok) ++f.reciprocity_errors;
         }
       }
@@ -239,7 +243,8 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
       for (double u1 : edge_u(o.quick)) {
         const brdf::Sample s = b.sample(wo, Vec2(u0, u1), l);
         if (!s.valid) continue;  // no direction: nothing to check (and not counted as a case)
-        const std::string at = m.name + " sample at cos_o " + Tally::num(wo.z()) + ", u (" + Tally::num(u0) + ", " + Tally::num(u1) + ")";
+        const std::string at =
+            m.name + " sample at cos_o " + Tally::num(wo.z()) + ", u (" + Tally::num(u0) + ", " + Tally::num(u1) + ")";
         values(s.weight, at + " weight");
         t.finite(s.pdf, at + " pdf", true);
         t.near(s.wi.norm(), 1.0, 0.0, 1e-9, at + " |wi|");
@@ -260,7 +265,8 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
       if (e.value[q] - e.error[q] > 1.0 + 1e-12) {
         if (flags & brdf::kEnergyConserving) {
           ++f.energy_violations;
-          t.fail(m.name + ": albedo " + Tally::num(e.value[q]) + " +- " + Tally::num(e.error[q]) + " > 1 at theta_o " + Tally::num(deg));
+          t.fail(m.name + ": albedo " + Tally::num(e.value[q]) + " +- " + Tally::num(e.error[q]) + " > 1 at theta_o " +
+                 Tally::num(deg));
         } else {
           ++f.documented_energy_violations;
         }
@@ -280,17 +286,20 @@ void integrator_family(Family& f, const Options& o) {
     double theta_deg, reference;
   };
   std::vector<Case> cases;
-  for (double deg : {0.0, 60.0, 89.9}) cases.push_back({"lambert", brdf::make_lambert(constant_spectrum(0.8)), deg, 0.8});
+  for (double deg : {0.0, 60.0, 89.9})
+    cases.push_back({"lambert", brdf::make_lambert(constant_spectrum(0.8)), deg, 0.8});
   cases.push_back({"oren-nayar_s0", brdf::make_oren_nayar(constant_spectrum(0.7), 0.0), 45.0, 0.7});
   // Normalised Phong at normal incidence: the lobe (n + 2) / (2 pi) cos^n lies wholly above
   // the horizon and integrates to k_s; with k_d the albedo is k_d + k_s.
   for (double n : {10.0, 1e3, 1e6})
-    cases.push_back({"phong-normalized_n" + Tally::num(n), brdf::make_phong_normalized(constant_spectrum(0.1), constant_spectrum(0.8), n), 0.0, 0.9});
+    cases.push_back({"phong-normalized_n" + Tally::num(n),
+                     brdf::make_phong_normalized(constant_spectrum(0.1), constant_spectrum(0.8), n), 0.0, 0.9});
   cases.push_back({"mirror", brdf::make_mirror(constant_spectrum(0.9)), 30.0, 0.9});
   const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
   for (const Case& c : cases)
-    for (I::Method m : {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::McUniform, I::Method::McCosine,
-                        I::Method::McBrdf, I::Method::Mis, I::Method::QmcSobol, I::Method::QmcHalton}) {
+    for (I::Method m :
+         {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::McUniform, I::Method::McCosine,
+          I::Method::McBrdf, I::Method::Mis, I::Method::QmcSobol, I::Method::QmcHalton}) {
       I::Options io;
       io.method = m;
       io.samples = o.quick ? 4096 : 65536;
@@ -300,8 +309,8 @@ void integrator_family(Family& f, const Options& o) {
       if (!t.finite(e.value[0], what) || !t.finite(e.error[0], what + " error", true)) continue;
       const double d = std::abs(e.value[0] - c.reference);
       f.worst_rel_error = std::max(f.worst_rel_error, d / c.reference);
-      if (!t.check(d <= e.error[0] + 1e-12, what + ": " + Tally::num(e.value[0]) + " +- " + Tally::num(e.error[0]) + " misses " +
-                                                   Tally::num(c.reference)))
+      if (!t.check(d <= e.error[0] + 1e-12, what + ": " + Tally::num(e.value[0]) + " +- " + Tally::num(e.error[0]) +
+                                                " misses " + Tally::num(c.reference)))
         ++f.integrator_failures;
     }
 }
@@ -335,8 +344,10 @@ std::vector<std::pair<double, bool>> tir_boundary(double eta_i, double eta_t) {
 
 void fresnel_family(Family& f, const Options& o) {
   Tally t(f);
-  f.tolerance = "R, Rs, Rp in [0, 1]; normal incidence vs ((n1 - n2)/(n1 + n2))^2 to 1e-6 rel + 1e-18; long-double Fresnel to 1e-9; Stokes R(i) = R(t) to 1e-9 rel + 1e-12; "
-                "conductor k = 0 vs dielectric to 1e-12; TIR flag on the right side of cos_c +- 1e-12";
+  f.tolerance =
+      "R, Rs, Rp in [0, 1]; normal incidence vs ((n1 - n2)/(n1 + n2))^2 to 1e-6 rel + 1e-18; long-double Fresnel to "
+      "1e-9; Stokes R(i) = R(t) to 1e-9 rel + 1e-12; "
+      "conductor k = 0 vs dielectric to 1e-12; TIR flag on the right side of cos_c +- 1e-12";
   for (const auto& [ni, nt] : index_pairs(o.quick)) {
     std::vector<std::pair<double, int>> cs;  // cosine, expected TIR (-1: no expectation)
     for (double c : edge_cosines(o.quick)) cs.emplace_back(c, -1);
@@ -350,14 +361,16 @@ void fresnel_family(Family& f, const Options& o) {
       t.in_range(r.Rs, 0.0, 1.0, at + " Rs");
       t.in_range(r.Rp, 0.0, 1.0, at + " Rp");
       t.in_range(r.T, 0.0, 1.0, at + " T");
-      if (tir >= 0) t.check(r.total_internal_reflection == (tir == 1), at + ": TIR flag on the wrong side of the critical angle");
+      if (tir >= 0)
+        t.check(r.total_internal_reflection == (tir == 1), at + ": TIR flag on the wrong side of the critical angle");
       // The Fresnel equations in long double, written here independently (Hecht, Optics,
       // eqs. 4.42-4.43): the routine must agree to 1e-9 everywhere, incl. at cos_c + 1e-12.
       {
         const long double ci = std::clamp(static_cast<long double>(c), 0.0L, 1.0L), a = ni, b = nt;
         const long double ct2 = ((a * ci) * (a * ci) - (a - b) * (a + b)) / (b * b);  // 1 - sin^2(theta_t)
         long double R = 1.0L;
-        if (a == b) R = 0.0L;
+        if (a == b)
+          R = 0.0L;
         else if (ct2 > 0.0L) {
           const long double ct = std::sqrt(ct2);
           const long double rs = (a * ci - b * ct) / (a * ci + b * ct), rp = (b * ci - a * ct) / (b * ci + a * ct);
@@ -377,9 +390,11 @@ void fresnel_family(Family& f, const Options& o) {
       }
       // Stokes' relation: the reflectance is the same from either side along a refracted pair.
       if (c > 1e-6 && !r.total_internal_reflection) {
-        const long double s2 = (static_cast<long double>(ni) / nt) * (ni / nt) * (1.0L - static_cast<long double>(c) * c);
+        const long double s2 =
+            (static_cast<long double>(ni) / nt) * (ni / nt) * (1.0L - static_cast<long double>(c) * c);
         const double ct = static_cast<double>(std::sqrt(1.0L - s2));
-        if (ct > 1e-6) t.near(fresnel_dielectric(ct, nt, ni).R, r.R, 1e-9, 1e-12 + 2.0 * cond, at + " Stokes reciprocity");
+        if (ct > 1e-6)
+          t.near(fresnel_dielectric(ct, nt, ni).R, r.R, 1e-9, 1e-12 + 2.0 * cond, at + " Stokes reciprocity");
       }
       const double s = fresnel_schlick(c, ni, nt);
       t.in_range(s, 0.0, 1.0, "fresnel_schlick at cos " + Tally::num(c) + pair);
@@ -391,9 +406,13 @@ void fresnel_family(Family& f, const Options& o) {
         const Vec3 rv = reflect(wi, n);
         t.near(rv.norm(), wi.norm(), 0.0, 1e-12, "reflect |R|");
         t.near(rv.z(), wi.z(), 0.0, 1e-15, "reflect R . n");
-        const long double sin2 = (static_cast<long double>(ni) / nt) * (ni / nt) * (1.0L - std::clamp(static_cast<long double>(c), 0.0L, 1.0L) * std::clamp(static_cast<long double>(c), 0.0L, 1.0L));
-        if (tir >= 0) t.check(rf.total_internal_reflection == (tir == 1), ra + ": TIR flag");
-        else if (std::abs(sin2 - 1.0L) > 1e-15L) t.check(rf.total_internal_reflection == (sin2 > 1.0L), ra + ": TIR flag");
+        const long double sin2 = (static_cast<long double>(ni) / nt) * (ni / nt) *
+                                 (1.0L - std::clamp(static_cast<long double>(c), 0.0L, 1.0L) *
+                                             std::clamp(static_cast<long double>(c), 0.0L, 1.0L));
+        if (tir >= 0)
+          t.check(rf.total_internal_reflection == (tir == 1), ra + ": TIR flag");
+        else if (std::abs(sin2 - 1.0L) > 1e-15L)
+          t.check(rf.total_internal_reflection == (sin2 > 1.0L), ra + ": TIR flag");
         if (rf.total_internal_reflection) continue;
         const Vec3& w = rf.direction;
         for (int k = 0; k < 3; ++k) t.finite(w[k], ra);
@@ -406,19 +425,24 @@ void fresnel_family(Family& f, const Options& o) {
     }
   }
   // Conductors, n + i k.
-  const std::vector<double> ns = o.quick ? std::vector<double>{0.05, 1.0, 1.5, 10.0} : std::vector<double>{0.05, 0.2, 1.0, 1.5, 3.0, 10.0};
-  const std::vector<double> ks = o.quick ? std::vector<double>{0.0, 1e-9, 3.0, 10.0} : std::vector<double>{0.0, 1e-9, 0.5, 3.0, 10.0};
+  const std::vector<double> ns =
+      o.quick ? std::vector<double>{0.05, 1.0, 1.5, 10.0} : std::vector<double>{0.05, 0.2, 1.0, 1.5, 3.0, 10.0};
+  const std::vector<double> ks =
+      o.quick ? std::vector<double>{0.0, 1e-9, 3.0, 10.0} : std::vector<double>{0.0, 1e-9, 0.5, 3.0, 10.0};
   for (double n : ns)
     for (double k : ks)
       for (double c : edge_cosines(o.quick)) {
-        const std::string at = "fresnel_conductor at cos " + Tally::num(c) + " (n " + Tally::num(n) + ", k " + Tally::num(k) + ")";
+        const std::string at =
+            "fresnel_conductor at cos " + Tally::num(c) + " (n " + Tally::num(n) + ", k " + Tally::num(k) + ")";
         const FresnelResult r = fresnel_conductor(c, 1.0, {n, k});
         t.in_range(r.R, 0.0, 1.0, at + " R");
         t.in_range(r.Rs, 0.0, 1.0, at + " Rs");
         t.in_range(r.Rp, 0.0, 1.0, at + " Rp");
         if (c == 1.0)  // Born & Wolf 14.2: ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2)
-          t.near(r.R, ((n - 1) * (n - 1) + k * k) / ((n + 1) * (n + 1) + k * k), 1e-12, 1e-18, at + " vs the normal-incidence closed form");
-        if (k == 0.0 && n >= 1.0) t.near(r.R, fresnel_dielectric(c, 1.0, n).R, 1e-9, 1e-12, at + " vs the dielectric formula");
+          t.near(r.R, ((n - 1) * (n - 1) + k * k) / ((n + 1) * (n + 1) + k * k), 1e-12, 1e-18,
+                 at + " vs the normal-incidence closed form");
+        if (k == 0.0 && n >= 1.0)
+          t.near(r.R, fresnel_dielectric(c, 1.0, n).R, 1e-9, 1e-12, at + " vs the dielectric formula");
       }
 }
 
@@ -427,7 +451,8 @@ void fresnel_family(Family& f, const Options& o) {
 void spectrum_family(Family& f, const Options& o) {
   Tally t(f);
   f.tolerance = "finite and >= 0, or a clear error; Planck increasing in T";
-  std::vector<double> nms = {360.0, 360.0 - 1e-9, 360.0 + 1e-9, 555.0, 830.0, 830.0 - 1e-9, 830.0 + 1e-9, 300.0, 1000.0, 0.0, -1.0, 1e9, kDenormal};
+  std::vector<double> nms = {360.0, 360.0 - 1e-9, 360.0 + 1e-9, 555.0, 830.0, 830.0 - 1e-9, 830.0 + 1e-9,
+                             300.0, 1000.0,       0.0,          -1.0,  1e9,   kDenormal};
   if (!o.quick)
     for (double x : {380.0, 780.0, 100.0, 2500.0, 1e-300}) nms.push_back(x);
   for (const ObserverId id : {ObserverId::Cie1931_2, ObserverId::Cie1964_10}) {
@@ -476,7 +501,9 @@ void spectrum_family(Family& f, const Options& o) {
 // Colour: linearity over 60 decades, Lab invariance, round trips, float vs double.
 void color_family(Family& f, const Options& o) {
   Tally t(f);
-  f.tolerance = "XYZ(k s) = k XYZ(s) to 1e-12; Lab of (k c, k white) to 1e-9; sRGB round trip 1e-12; OCIO float vs double 2e-4 of the largest channel";
+  f.tolerance =
+      "XYZ(k s) = k XYZ(s) to 1e-12; Lab of (k c, k white) to 1e-9; sRGB round trip 1e-12; OCIO float vs double 2e-4 "
+      "of the largest channel";
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Spectrum d65 = resolve_spectrum("D65");
   std::vector<Spectrum> spectra = {d65, resolve_spectrum("F11"), resolve_spectrum("A")};
@@ -546,7 +573,8 @@ struct FamilyDef {
 std::vector<FamilyDef> definitions(bool quick) {
   std::vector<FamilyDef> d;
   d.push_back({"warp", warps});
-  for (const Model& m : models(quick)) d.push_back({"brdf." + m.name, [m](Family& f, const Options& o) { brdf_family(f, m, o); }});
+  for (const Model& m : models(quick))
+    d.push_back({"brdf." + m.name, [m](Family& f, const Options& o) { brdf_family(f, m, o); }});
   d.push_back({"integrator", integrator_family});
   d.push_back({"optics.fresnel_refraction", fresnel_family});
   d.push_back({"spectrum", spectrum_family});
@@ -585,7 +613,8 @@ Report run(const Options& o) {
     r.inf += f.inf;
     r.families.push_back(std::move(f));
   }
-  if (!any) throw InputError({"--family", 0, o.family}, "no stress family starts with this; see spectrad stress --list");
+  if (!any)
+    throw InputError({"--family", 0, o.family}, "no stress family starts with this; see spectrad stress --list");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -30,11 +30,11 @@ struct Family {
   long energy_violations = 0;             ///< beyond the model's documented ones (failures)
   long documented_energy_violations = 0;  ///< models that do not claim energy conservation
   long reciprocity_errors = 0;
-  long integrator_failures = 0;           ///< error estimate not covering the reference
-  long clear_errors = 0;                  ///< out-of-domain input refused with a spectrad::Error
-  double worst_rel_error = 0.0;           ///< against the family's references
-  std::string tolerance;                  ///< what "failure" means for the references
-  std::vector<std::string> examples;      ///< the first few failures, for the report
+  long integrator_failures = 0;       ///< error estimate not covering the reference
+  long clear_errors = 0;              ///< out-of-domain input refused with a spectrad::Error
+  double worst_rel_error = 0.0;       ///< against the family's references
+  std::string tolerance;              ///< what "failure" means for the references
+  std::vector<std::string> examples;  ///< the first few failures, for the report
 };
 
 struct Report {
@@ -44,8 +44,8 @@ struct Report {
 };
 
 struct Options {
-  bool quick = true;           ///< the CI sweep (>= 1e4 cases, seconds); false: the full grids
-  std::string family;          ///< run only families whose name starts with this ("" = all)
+  bool quick = true;              ///< the CI sweep (>= 1e4 cases, seconds); false: the full grids
+  std::string family;             ///< run only families whose name starts with this ("" = all)
   std::uint64_t seed = 20261214;  ///< for the random direction pairs (reported)
 };
 
