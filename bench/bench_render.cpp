@@ -12,9 +12,9 @@ using namespace spectrad;
 
 namespace {
 
-brdf::Wavelengths wavelengths(int n) {
-  brdf::Wavelengths l;
-  for (int j = 0; j < n; ++j) l.nm.push_back(400.0 + 300.0 * j / n);
+SampledWavelengths wavelengths(int n) {
+  SampledWavelengths l;
+  for (int j = 0; j < n; ++j) l.add(400.0 + 300.0 * j / n, 1.0);
   return l;
 }
 
@@ -38,7 +38,7 @@ BENCHMARK(BM_XyzKernel)->Arg(95)->Arg(471);
 
 void BM_GgxEval(benchmark::State& state) {
   const auto f = gold_ggx();
-  const brdf::Wavelengths l = wavelengths(static_cast<int>(state.range(0)));
+  const SampledWavelengths l = wavelengths(static_cast<int>(state.range(0)));
   const brdf::Vec3 wi = brdf::Vec3(0.3, 0.2, 0.9).normalized(), wo = brdf::Vec3(-0.4, 0.1, 0.8).normalized();
   for (auto _ : state) benchmark::DoNotOptimize(f->eval(wi, wo, l));
 }
@@ -46,7 +46,7 @@ BENCHMARK(BM_GgxEval)->Arg(4)->Arg(8);
 
 void BM_GgxSample(benchmark::State& state) {
   const auto f = gold_ggx();
-  const brdf::Wavelengths l = wavelengths(static_cast<int>(state.range(0)));
+  const SampledWavelengths l = wavelengths(static_cast<int>(state.range(0)));
   const brdf::Vec3 wo = brdf::Vec3(-0.4, 0.1, 0.8).normalized();
   double u = 0.1;
   for (auto _ : state) {
@@ -61,7 +61,7 @@ void BM_FresnelConductor(benchmark::State& state) {
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
   const auto F = brdf::FresnelSpec::conductor(n.with_extrapolation(Extrapolation::Clamp),
                                               k.with_extrapolation(Extrapolation::Clamp));
-  const brdf::Wavelengths l = wavelengths(static_cast<int>(state.range(0)));
+  const SampledWavelengths l = wavelengths(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(F.eval(0.7, l));
 }
 BENCHMARK(BM_FresnelConductor)->Arg(4)->Arg(8);

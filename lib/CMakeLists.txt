@@ -39,6 +39,8 @@ add_library(spectrad
   spectrad/error.cpp
   spectrad/numeric/quadrature.cpp
   spectrad/spectrum/wavelength_grid.cpp
+  spectrad/spectrum/sampled.cpp
+  spectrad/spectrum/param.cpp
   spectrad/spectrum/spectrum.cpp
   spectrad/spectrum/integrate.cpp
   spectrad/spectrum/analytic.cpp
@@ -54,8 +56,9 @@ add_library(spectrad
   spectrad/color/cri.cpp
   spectrad/color/color_space.cpp
   spectrad/color/ocio_pipeline.cpp
+  spectrad/color/rgb_model.cpp
   spectrad/render/diverge.cpp
-  spectrad/render/upsample.cpp
+  spectrad/color/upsample.cpp
   spectrad/render/phong_shade.cpp
   spectrad/io/text.cpp
   spectrad/io/atomic_file.cpp
@@ -74,6 +77,7 @@ add_library(spectrad
   spectrad/brdf/ward_oren_nayar.cpp
   spectrad/brdf/merl.cpp
   spectrad/brdf/table.cpp
+  spectrad/brdf/rgb_projected.cpp
   spectrad/integrate/sequences.cpp
   spectrad/integrate/albedo.cpp
   spectrad/integrate/lights.cpp
@@ -85,7 +89,6 @@ add_library(spectrad
   spectrad/scene/geometry.cpp
   spectrad/scene/scene.cpp
   spectrad/scene/scene_json.cpp
-  spectrad/scene/scene_params.cpp
   spectrad/render/renderer.cpp
   spectrad/render/plan.cpp
   spectrad/render/compare.cpp

@@ -5,6 +5,7 @@ add_executable(spectrad_tests
   main.cpp
   support/reference_data.cpp
   spectrum/wavelength_grid_test.cpp
+  spectrum/sampled_test.cpp
   spectrum/spectrum_test.cpp
   spectrum/integrate_test.cpp
   spectrum/analytic_test.cpp
@@ -22,7 +23,7 @@ add_executable(spectrad_tests
   io/numeric_csv_test.cpp
   io/exr_test.cpp
   render/phong_shade_test.cpp
-  render/upsample_test.cpp
+  color/upsample_test.cpp
   radiometry/blackbody_test.cpp
   radiometry/solid_angle_test.cpp
   radiometry/sources_test.cpp
@@ -32,6 +33,7 @@ add_executable(spectrad_tests
   brdf/reflected_test.cpp
   brdf/merl_test.cpp
   brdf/table_test.cpp
+  brdf/rgb_model_test.cpp
   scene/geometry_test.cpp
   scene/scene_test.cpp
   render/renderer_test.cpp

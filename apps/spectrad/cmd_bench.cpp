@@ -123,8 +123,8 @@ Json kernels(const Machine& mc) {
   const auto ggx = brdf::make_microfacet(p);
   const brdf::Vec3 wi = brdf::Vec3(0.3, 0.2, 0.9).normalized(), wo = brdf::Vec3(-0.4, 0.1, 0.8).normalized();
   for (int nw : {4, 8}) {
-    brdf::Wavelengths l;
-    for (int j = 0; j < nw; ++j) l.nm.push_back(400.0 + 300.0 * j / nw);
+    SampledWavelengths l;
+    for (int j = 0; j < nw; ++j) l.add(400.0 + 300.0 * j / nw, 1.0);
     out.push_back(Json{{"name", "ggx_conductor_eval_" + std::to_string(nw) + "wl"},
                        {"per_s", per_second([&] { g_sink = g_sink + ggx->eval(wi, wo, l)[0]; })}});
     double u = 0.1;

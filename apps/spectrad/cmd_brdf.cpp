@@ -148,17 +148,17 @@ Vec3 direction(const std::string& text, const std::string& option) {
   return warp::spherical(std::cos(v[0] * kDeg), v[1] * kDeg);
 }
 
-Wavelengths wavelengths(double single) {
+SampledWavelengths wavelengths(double single) {
   if (!std::isnan(single)) {
     if (!(single > 0.0)) throw InputError({"--wavelength-nm", 0, std::to_string(single)}, "must be > 0");
-    return Wavelengths::single(single);
+    return SampledWavelengths::single(single);
   }
-  Wavelengths l;
-  for (double x = 400.0; x <= 700.0; x += 20.0) l.nm.push_back(x);
+  SampledWavelengths l;
+  for (double x = 400.0; x <= 700.0; x += 20.0) l.add(x, 1.0);
   return l;
 }
 
-Json values(const Values& v, bool single) {
+Json values(const SampledSpectrum& v, bool single) {
   if (single) return v[0];
   Json a = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
@@ -182,7 +182,7 @@ void run_albedo(const AlbedoOptions& o) {
   if (o.incident && o.hemispherical)
     throw InputError({"--incident", 0, ""}, "give either --incident or --hemispherical");
   const BrdfPtr f = o.incident ? make_transposed(make_model(o.model)) : make_model(o.model);
-  const Wavelengths l = wavelengths(o.wavelength);
+  const SampledWavelengths l = wavelengths(o.wavelength);
   integrators::Options io;
   io.method = integrators::parse_method(o.method);
   io.samples = o.samples;
@@ -198,9 +198,9 @@ void run_albedo(const AlbedoOptions& o) {
   j["method"] = e.method;
   j["theta_o_deg"] = o.theta_o;
   if (!single)
-    j["wavelengths_nm"] = l.nm;
+    j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
   else
-    j["wavelength_nm"] = l.nm[0];
+    j["wavelength_nm"] = l.nm(0);
   j["albedo"] = values(e.value, single);
   j["error_estimate"] = values(e.error, single);
   j["evaluations"] = e.evaluations;
@@ -217,7 +217,7 @@ void run_albedo(const AlbedoOptions& o) {
   std::cout << f->name() << " albedo at theta_o = " << fmt(o.theta_o) << " deg (" << e.method << ", " << e.evaluations
             << " evaluations)\n";
   for (std::size_t i = 0; i < l.size(); ++i)
-    std::cout << "  " << fmt(l.nm[i]) << " nm: " << fmt(e.value[static_cast<Eigen::Index>(i)], 8) << " +- "
+    std::cout << "  " << fmt(l.nm(i)) << " nm: " << fmt(e.value[static_cast<Eigen::Index>(i)], 8) << " +- "
               << fmt(e.error[static_cast<Eigen::Index>(i)], 2) << "\n";
 }
 
@@ -230,16 +230,16 @@ struct EvalOptions {
 
 void run_eval(const EvalOptions& o) {
   const BrdfPtr f = make_model(o.model);
-  const Wavelengths l = wavelengths(o.wavelength);
-  const Values v = f->eval(direction(o.wi, "wi"), direction(o.wo, "wo"), l);
+  const SampledWavelengths l = wavelengths(o.wavelength);
+  const SampledSpectrum v = f->eval(direction(o.wi, "wi"), direction(o.wo, "wo"), l);
   Json j;
   j["model"] = f->name();
   j["f"] = values(v, l.size() == 1);
   j["unit"] = "1/sr";
-  if (l.size() > 1) j["wavelengths_nm"] = l.nm;
+  if (l.size() > 1) j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
   if (o.common.json) return print_json(j);
   for (std::size_t i = 0; i < l.size(); ++i)
-    std::cout << fmt(l.nm[i]) << " nm: f = " << fmt(v[static_cast<Eigen::Index>(i)], 8) << " 1/sr\n";
+    std::cout << fmt(l.nm(i)) << " nm: f = " << fmt(v[static_cast<Eigen::Index>(i)], 8) << " 1/sr\n";
 }
 
 struct CheckCliOptions {

@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/observer.h"
+#include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/io/exr.h"
 #include "spectrad/io/png.h"
@@ -18,7 +19,6 @@
 #include "spectrad/render/plan.h"
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
-#include "spectrad/render/upsample.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/cgats.h"
 

@@ -6,10 +6,10 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/render/diverge.h"
 #include "spectrad/render/phong_shade.h"
-#include "spectrad/render/upsample.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"

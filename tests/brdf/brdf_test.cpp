@@ -21,7 +21,7 @@ namespace I = spectrad::integrators;
 namespace {
 Spectrum c(double v) { return constant_spectrum(v); }
 Vec3 dir(double theta_deg) { return warp::spherical(std::cos(theta_deg * warp::kPi / 180.0), 0.3); }
-const Wavelengths k550 = Wavelengths::single(550.0);
+const SampledWavelengths k550 = SampledWavelengths::single(550.0);
 
 const CheckResult& find(const std::vector<CheckResult>& r, const std::string& n) {
   for (const auto& x : r)
@@ -155,9 +155,9 @@ TEST_CASE("metal vs plastic: the highlight takes the metal's colour but the ligh
   gold.fresnel = FresnelSpec::conductor(n, k);
   MicrofacetParams plastic = gold;
   plastic.fresnel = FresnelSpec::dielectric(c(1.5));
-  const Wavelengths rgbish{{450.0, 550.0, 650.0}};
+  const SampledWavelengths rgbish = SampledWavelengths::at({450.0, 550.0, 650.0});
   const Vec3 wo = dir(30), wi = Vec3(-wo.x(), -wo.y(), wo.z());
-  const Values g = Microfacet(gold).eval(wi, wo, rgbish), q = Microfacet(plastic).eval(wi, wo, rgbish);
+  const SampledSpectrum g = Microfacet(gold).eval(wi, wo, rgbish), q = Microfacet(plastic).eval(wi, wo, rgbish);
   CHECK(g[2] / g[0] > 2.0);
   CHECK(q[2] / q[0] == Approx(1.0).epsilon(1e-12));
 }
@@ -205,7 +205,7 @@ TEST_CASE("grazing angles and bad parameters: never NaN, clear errors", "[brdf][
   p.alpha_x = -1;
   CHECK_THROWS_AS(Microfacet(p), InputError);
   CHECK_THROWS_AS(I::parse_method("simpson"), InputError);
-  CHECK(I::reflected_directional(*make_lambert(c(1.0)), Vec3::UnitZ(), Vec3::UnitZ(), Values::Constant(1, 2.0),
+  CHECK(I::reflected_directional(*make_lambert(c(1.0)), Vec3::UnitZ(), Vec3::UnitZ(), SampledSpectrum::Constant(1, 2.0),
                                  k550)[0] == Approx(2.0 / warp::kPi));
 }
 
@@ -307,7 +307,7 @@ TEST_CASE("MIS albedo and the closed-form harness check", "[brdf][integrate][che
 
 TEST_CASE("zero-weight lobes: skipping them leaves eval, pdf and samples unchanged", "[brdf][plan]") {
   using namespace spectrad::brdf;
-  const Wavelengths l{{450.0, 550.0, 650.0}};
+  const SampledWavelengths l = SampledWavelengths::at({450.0, 550.0, 650.0});
   const Vec3 wi = Vec3(0.3, -0.2, 0.9).normalized(), wo = Vec3(-0.4, 0.1, 0.8).normalized();
   const double n = 30.0;
   const double c = std::max(0.0, Vec3(-wi.x(), -wi.y(), wi.z()).dot(wo));
@@ -332,28 +332,27 @@ TEST_CASE("zero-weight lobes: skipping them leaves eval, pdf and samples unchang
 }
 
 TEST_CASE("wavelength sets: 1 to kMaxWavelengths evaluate, more are refused before any storage is touched", "[brdf]") {
-  // Values keep their storage inline (no allocation per path vertex); a set beyond their
+  // SampledSpectrum keeps its storage inline (no allocation per path vertex); a set beyond its
   // capacity must be an error, not an overflow.
   const auto f = make_lambert(c(0.8));
-  Wavelengths full;
-  for (int j = 0; j < kMaxWavelengths; ++j) full.nm.push_back(380.0 + 0.4 * j);
+  SampledWavelengths full;
+  for (int j = 0; j < kMaxWavelengths; ++j) full.add(380.0 + 0.4 * j, 1.0);
   I::Options o;
   o.method = I::Method::Gauss;
   const auto e = I::directional_albedo(*f, dir(30.0), full, o);
   REQUIRE(e.value.size() == kMaxWavelengths);
   CHECK(e.value.minCoeff() == Approx(0.8).epsilon(1e-12));
   CHECK(e.value.maxCoeff() == Approx(0.8).epsilon(1e-12));
-  Wavelengths over = full;
-  over.nm.push_back(800.0);
-  CHECK_THROWS_AS(I::directional_albedo(*f, dir(30.0), over, o), std::invalid_argument);
-  CHECK_THROWS_AS(at(Spectrum(), over), std::invalid_argument);
-  CHECK_THROWS_AS(at(Spectrum(), Wavelengths{}), std::invalid_argument);
+  SampledWavelengths over = full;
+  over.add(800.0, 1.0);
+  CHECK_THROWS_AS(I::directional_albedo(*f, dir(30.0), over, o), InputError);
+  CHECK_THROWS_AS(Param(Spectrum()).at(over), std::logic_error);
 }
 
 TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weighted by F(cos theta_o)",
           "[brdf][microfacet]") {
   const auto [n, k] = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10));
-  const Wavelengths l{{450.0, 550.0, 650.0}};
+  const SampledWavelengths l = SampledWavelengths::at({450.0, 550.0, 650.0});
   for (const Distribution d : {Distribution::GGX, Distribution::Beckmann}) {
     MicrofacetParams p;
     p.distribution = d;
@@ -370,7 +369,7 @@ TEST_CASE("microfacet alpha = 0 is the specular limit: a delta reflection weight
       for (std::size_t q = 0; q < l.size(); ++q) {
         // At normal incidence the closed form ((n-1)^2 + k^2) / ((n+1)^2 + k^2) (Born & Wolf
         // 14.2); at oblique angles the optics module's conductor Fresnel (tests/optics).
-        const double nn = n(l.nm[q]), kk = k(l.nm[q]);
+        const double nn = n(l.nm(q)), kk = k(l.nm(q));
         const double R = t == 0.0 ? ((nn - 1) * (nn - 1) + kk * kk) / ((nn + 1) * (nn + 1) + kk * kk)
                                   : fresnel_conductor(wo.z(), 1.0, {nn, kk}).R;
         CHECK(s.weight[static_cast<Eigen::Index>(q)] == Approx(R).epsilon(1e-12));
@@ -387,13 +386,15 @@ class BrokenBrdf final : public Brdf {
  public:
   std::string name() const override { return "broken"; }
   unsigned flags() const override { return kNone; }
-  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Constant(l.size(), 0.1); }
-  Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const override {
+  SampledSpectrum eval(const Vec3&, const Vec3&, const SampledWavelengths& l) const override {
+    return SampledSpectrum::Constant(l.size(), 0.1);
+  }
+  Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override {
     Sample s = Brdf::sample(wo, u, l);
     if (u[0] < 0.25)
-      s.weight = Values::Constant(l.size(), std::nan(""));
+      s.weight = SampledSpectrum::Constant(l.size(), std::nan(""));
     else if (u[0] < 0.5)
-      s.weight = Values::Constant(l.size(), std::numeric_limits<double>::infinity());
+      s.weight = SampledSpectrum::Constant(l.size(), std::numeric_limits<double>::infinity());
     return s;
   }
 };

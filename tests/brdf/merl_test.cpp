@@ -37,11 +37,11 @@ TEST_CASE("MERL write/read round trip and tabulated-vs-analytic albedo", "[brdf]
   const auto lam = make_lambert(constant_spectrum(0.7));
   write_merl(*lam, path);
   const auto t = make_merl(path);
-  const Wavelengths rgb{{650.0, 550.0, 440.0}};
+  const SampledWavelengths rgb = SampledWavelengths::at({650.0, 550.0, 440.0});
   const Vec3 wi = warp::spherical(0.8, 0.3), wo = warp::spherical(0.6, 2.0);
-  const Values f = t->eval(wi, wo, rgb);
+  const SampledSpectrum f = t->eval(wi, wo, rgb);
   for (int c = 0; c < 3; ++c) CHECK(f[c] == Approx(0.7 / warp::kPi).epsilon(1e-12));
-  CHECK(t->eval(wi, wo, Wavelengths::single(300.0))[0] == 0.0);  // outside the promoted bands
+  CHECK(t->eval(wi, wo, SampledWavelengths::single(300.0))[0] == 0.0);  // outside the promoted bands
 
   MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.3;
@@ -53,8 +53,8 @@ TEST_CASE("MERL write/read round trip and tabulated-vs-analytic albedo", "[brdf]
     I::Options o;
     o.method = I::Method::McCosine;
     o.samples = 200000;
-    const auto a = I::directional_albedo(g, v, Wavelengths::single(550.0), o);
-    const auto b = I::directional_albedo(*tg, v, Wavelengths::single(550.0), o);
+    const auto a = I::directional_albedo(g, v, SampledWavelengths::single(550.0), o);
+    const auto b = I::directional_albedo(*tg, v, SampledWavelengths::single(550.0), o);
     INFO(deg << " deg: analytic " << a.value[0] << ", MERL " << b.value[0]);
     // Nearest-cell lookup quantises the lobe: agreement to a few percent.
     CHECK(b.value[0] == Approx(a.value[0]).epsilon(0.05));

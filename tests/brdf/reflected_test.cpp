@@ -11,11 +11,10 @@
 
 using namespace spectrad;
 using namespace spectrad::integrators;
-using brdf::Wavelengths;
 
 namespace {
 Spectrum c(double v) { return constant_spectrum(v); }
-const Wavelengths k550 = Wavelengths::single(550.0);
+const SampledWavelengths k550 = SampledWavelengths::single(550.0);
 constexpr double kPi = warp::kPi;
 }  // namespace
 

@@ -31,7 +31,7 @@ TEST_CASE("spectral BRDF table: round trip, interpolation, tabulated vs analytic
   write_brdf_table(g, path, r, "test: GGX 0.4 copper");
   const auto t = read_brdf_table(path);
   // Lambert-exact cases: the tabulated value at a node equals the model.
-  const Wavelengths l{{450.0, 550.0, 650.0}};
+  const SampledWavelengths l = SampledWavelengths::at({450.0, 550.0, 650.0});
   for (double deg : {0.0, 30.0, 60.0}) {
     const Vec3 wo = warp::spherical(std::cos(deg * warp::kPi / 180), 0.0);
     I::Options o;
@@ -40,7 +40,7 @@ TEST_CASE("spectral BRDF table: round trip, interpolation, tabulated vs analytic
     const auto a = I::directional_albedo(g, wo, l, o);
     const auto b = I::directional_albedo(*t, wo, l, o);
     for (int c = 0; c < 3; ++c) {
-      INFO(deg << " deg, " << l.nm[c] << " nm: analytic " << a.value[c] << ", table " << b.value[c] << " +- "
+      INFO(deg << " deg, " << l.nm(c) << " nm: analytic " << a.value[c] << ", table " << b.value[c] << " +- "
                << b.error[c]);
       // Trilinear interpolation of a smooth lobe on this grid: within 2 %, plus MC error.
       CHECK(std::abs(b.value[c] - a.value[c]) <= 0.02 * a.value[c] + a.error[c] + b.error[c]);
@@ -50,7 +50,7 @@ TEST_CASE("spectral BRDF table: round trip, interpolation, tabulated vs analytic
   const auto e = I::directional_albedo(*t, Vec3::UnitZ(), l, {});
   CHECK(e.value[2] > e.value[0] + 0.2);
   // Outside the table's wavelengths: 0.
-  CHECK(t->eval(warp::spherical(0.7, 0.0), warp::spherical(0.7, 3.0), Wavelengths::single(300.0))[0] == 0.0);
+  CHECK(t->eval(warp::spherical(0.7, 0.0), warp::spherical(0.7, 3.0), SampledWavelengths::single(300.0))[0] == 0.0);
   CheckOptions co;
   co.chi2_samples = 50000;
   for (const auto& c : check_brdf(*t, co)) {

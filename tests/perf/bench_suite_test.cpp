@@ -27,7 +27,7 @@ TEST_CASE("bench: the graded reference quadrature reproduces closed forms", "[pe
   CHECK(reference_albedo([](double, double) { return 0.8 / kPi; }, 1.0, &err) == Approx(0.8 * 2.0).epsilon(1e-13));
   for (double n : {10.0, 1e4}) {
     const auto f = brdf::make_phong_normalized(constant_spectrum(0.0), constant_spectrum(1.0), n);
-    const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+    const SampledWavelengths l = SampledWavelengths::single(550.0);
     const brdf::Vec3 wo(0, 0, 1);
     const double v = reference_albedo(
         [&](double t, double p) {

@@ -216,6 +216,45 @@ TEST_CASE("render: a flat reflectance under D65 gives Delta E ~ 0 between the mo
   }
 }
 
+TEST_CASE("render: a coloured glossy surface lit only indirectly by D65 agrees between the models", "[render][rgb]") {
+  // A glossy quad facing down over a white floor; the D65 light travels straight down, so the
+  // quad's underside, which the camera sees, receives light only from the floor. Its light
+  // therefore arrives through BRDF sampling alone (next-event estimation finds no light
+  // there), which is where an RGB model with a wrong lobe choice went dark (issue 13).
+  // Under D65 the RGB model of an RGB-given reflectance is exact up to the upsampling's round
+  // trip, so the two models' mean colours must agree within noise.
+  const char* json = R"({
+    "camera": {"eye": [0, -2.0, 0.4], "look_at": [0, 0, 1.1], "fov_deg": 60, "width": 32, "height": 24},
+    "color": {"reference_white": "D65"},
+    "materials": [{"name": "floor", "type": "lambert", "albedo": 0.8},
+                  {"name": "glossy", "type": "phong-normalized", "kd": {"rgb": [0.8, 0.2, 0.0]}, "ks": 0.2,
+                   "exponent": 30}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "floor"},
+               {"name": "glossy", "type": "quad", "corner": [-1, -1, 1.2], "edge_u": [0, 2, 0], "edge_v": [2, 0, 0],
+                "material": "glossy"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": {"spectrum": "D65", "illuminance_lx": 1000}}]
+  })";
+  const scene::Scene s = scene::parse_scene(json, "indirect.json");
+  RenderOptions o;
+  o.spp = 64;
+  o.bounces = 2;
+  o.wavelengths = 8;
+  o.model = ColorModel::Spectral;
+  const Image sp = render::render(s, o);
+  o.model = ColorModel::Rgb;
+  const Image rgb = render::render(s, o);
+  const Comparison c = compare(s, sp, rgb, object_ids(s));
+  bool found = false;
+  for (const auto& row : c.per_material)
+    if (row.material == "glossy") {
+      found = true;
+      INFO("glossy: Delta E of the mean colours " << row.delta_e2000_of_mean << " over " << row.stats.pixels << " px");
+      CHECK(row.stats.pixels > 100);
+      CHECK(row.delta_e2000_of_mean < 1.0);
+    }
+  CHECK(found);
+}
+
 TEST_CASE("render: an emitter seen directly is its radiance; threads and scheduling do not change pixels", "[render]") {
   const char* json = R"({
     "camera": {"eye": [0, 0, 0], "look_at": [0, 0, 1], "up": [0, 1, 0], "fov_deg": 30, "width": 20, "height": 20},

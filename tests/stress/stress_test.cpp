@@ -33,7 +33,7 @@ TEST_CASE("stress: the quick sweep runs >= 1e4 cases with no failure, NaN or Inf
 TEST_CASE("stress findings: BRDFs at a denormal cosine are finite", "[stress][brdf]") {
   const double tiny = std::numeric_limits<double>::denorm_min();
   const brdf::Vec3 graze(1.0, 0.0, tiny), wo(0.8660254037844386, 0.0, 0.5), wo2(-1.0, 0.0, 1e-6);
-  const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
   brdf::MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.5;
   for (const brdf::BrdfPtr& f :
@@ -56,7 +56,7 @@ TEST_CASE("stress findings: microfacet Fresnel is reciprocal to the last bit nea
   const auto f = brdf::make_microfacet(p);
   const brdf::Vec3 a = brdf::Vec3(1.0, 0.0, 9.9999999958385301e-13).normalized(),
                    b = brdf::Vec3(-1.0, 1e-7, 1e-12).normalized();
-  const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
   CHECK(f->eval(a, b, l)[0] == f->eval(b, a, l)[0]);
 }
 

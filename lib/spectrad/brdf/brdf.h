@@ -8,7 +8,10 @@
 // the weight f_r cos(theta_i) / pdf (for delta components, the weight alone: the
 // fraction of energy reflected into the delta direction).
 //
-// Every colour parameter is a Spectrum, evaluated at the wavelength set of the call.
+// Every colour parameter is a Param (spectrum/param.h) in one colour model, evaluated at the
+// slots of the call's SampledWavelengths set: wavelengths, or the RGB model's channels. A
+// model instance is built for one colour model; whatever it reduces from its parameters at
+// construction (lobe probabilities, zero lobes) is computed in that model.
 #include <functional>
 #include <memory>
 #include <optional>
@@ -18,20 +21,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "spectrad/spectrum/param.h"
+#include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::brdf {
 
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
-/// The most wavelengths one call evaluates at. Values keep their storage inline (a
-/// dynamic size with fixed maximum capacity), so evaluating a BRDF or a spectrum per path
-/// vertex allocates nothing on the heap (issue 6); every entry point that builds a
-/// Wavelengths set from input checks its size with check_size().
-inline constexpr int kMaxWavelengths = 1024;
-/// Values per wavelength of a Wavelengths set.
-using Values = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxWavelengths, 1>;
-
 /// Directions within this cosine of the horizon count as on it: every model returns f = 0,
 /// pdf = 0 and no sample there. The set has measure zero (no integral changes), and below
 /// it the models' 1/cos factors (microfacet 1/(4 cos_i cos_o), the lecture's Phong, Ward's
@@ -40,18 +37,6 @@ using Values = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxWave
 inline constexpr double kHorizonCos = 1e-150;
 /// True for a direction at or below the horizon (also for a NaN direction).
 inline bool below_horizon(const Eigen::Vector3d& w) { return !(w.z() > kHorizonCos); }
-
-/// The wavelengths [nm] a call evaluates at.
-struct Wavelengths {
-  std::vector<double> nm;
-  std::size_t size() const { return nm.size(); }
-  static Wavelengths single(double nm) { return {{nm}}; }
-  /// Throws std::invalid_argument naming `what` unless 1 <= size() <= kMaxWavelengths.
-  void check_size(const char* what) const;
-};
-
-/// Evaluates a spectrum at every wavelength of the set.
-Values at(const Spectrum& s, const Wavelengths& l);
 
 enum Flag : unsigned {
   kNone = 0,
@@ -65,8 +50,8 @@ struct Sample {
   bool valid = false;  ///< false: no direction (e.g. pdf 0 at the warp's edge); weight is 0
   bool delta = false;
   Vec3 wi = Vec3::UnitZ();
-  double pdf = 0.0;  ///< w.r.t. solid angle (0 for delta samples)
-  Values weight;     ///< f cos / pdf, or the delta component's reflectance
+  double pdf = 0.0;        ///< w.r.t. solid angle (0 for delta samples)
+  SampledSpectrum weight;  ///< f cos / pdf, or the delta component's reflectance
 };
 
 class Brdf {
@@ -75,13 +60,13 @@ class Brdf {
   virtual std::string name() const = 0;
   virtual unsigned flags() const = 0;
   /// f_r(wi, wo) [1/sr]; 0 when either direction is below the surface.
-  virtual Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const = 0;
+  virtual SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const = 0;
   /// Density of sample()'s wi given wo, w.r.t. solid angle (non-delta part).
   virtual double pdf(const Vec3& wi, const Vec3& wo) const;
   /// Default: cosine-weighted hemisphere sampling.
-  virtual Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const;
+  virtual Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const;
   /// Directional albedo rho(wo) in closed form, where one exists.
-  virtual std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const;
+  virtual std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const;
   /// Values of u[0] where sample() switches between lobes (the sampling map is
   /// discontinuous there); quadrature over the sampling map splits at them.
   virtual std::vector<double> sample_breaks() const { return {}; }
@@ -90,29 +75,29 @@ class Brdf {
 using BrdfPtr = std::shared_ptr<const Brdf>;
 
 /// Reflectance parameters of the analytic models.
-BrdfPtr make_lambert(Spectrum albedo);
+BrdfPtr make_lambert(Param albedo);
 /// The lecture's Phong model exactly as taught: reflected radiance for a directional light
 /// of normal irradiance E is L = (E / pi) (k_d (n . l) + k_s max(0, e . r)^n), with r the
 /// mirror of l, e the eye direction; as a BRDF: f = k_d / pi + k_s max(0, e . r)^n / (pi cos theta_i).
 /// Not reciprocal, not energy-conserving (the harness reports it).
-BrdfPtr make_phong_classic(Spectrum kd, Spectrum ks, double exponent);
+BrdfPtr make_phong_classic(Param kd, Param ks, double exponent);
 /// Normalised modified Phong (Lafortune & Willems 1994):
 /// f = k_d / pi + k_s (n + 2) / (2 pi) max(0, r . wo)^n, r the mirror of wi. Reciprocal;
 /// energy-conserving for k_d + k_s <= 1.
-BrdfPtr make_phong_normalized(Spectrum kd, Spectrum ks, double exponent);
+BrdfPtr make_phong_normalized(Param kd, Param ks, double exponent);
 /// Normalised Blinn-Phong: f = k_d / pi + k_s (n + 8) / (8 pi) (n . h)^n (the common (n+8)/8pi
 /// normalisation, Akenine-Moller et al., Real-Time Rendering, 3rd ed., Sec. 7.6); reciprocal;
 /// not exactly energy-conserving.
-BrdfPtr make_blinn_phong(Spectrum kd, Spectrum ks, double exponent);
+BrdfPtr make_blinn_phong(Param kd, Param ks, double exponent);
 /// Ward, anisotropic, with Walter's 2005 normalisation and sampling; reciprocal, not
 /// energy-conserving at grazing angles.
-BrdfPtr make_ward(Spectrum rho_d, Spectrum rho_s, double alpha_x, double alpha_y);
+BrdfPtr make_ward(Param rho_d, Param rho_s, double alpha_x, double alpha_y);
 /// Oren-Nayar qualitative model (Oren & Nayar 1994, eq. 30), sigma = facet slope deviation [rad].
-BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad);
+BrdfPtr make_oren_nayar(Param rho, double sigma_rad);
 /// A smooth mirror with a spectral reflectance (delta).
-BrdfPtr make_mirror(Spectrum reflectance);
+BrdfPtr make_mirror(Param reflectance);
 /// The reflectance of a specular reflector at cos(theta_o) and the given wavelengths.
-using SpecularReflectance = std::function<Values(double cos_theta_o, const Wavelengths& l)>;
+using SpecularReflectance = std::function<SampledSpectrum(double cos_theta_o, const SampledWavelengths& l)>;
 /// A delta reflection into the mirror direction weighted by r(cos theta_o, l): the mirror
 /// (r constant in angle) and the microfacet models' alpha = 0 limit (r = Fresnel).
 BrdfPtr make_specular_reflector(std::string name, SpecularReflectance r);

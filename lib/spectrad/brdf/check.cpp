@@ -21,7 +21,7 @@ Vec3 dir_deg(double theta_deg, double phi_deg = 0.0) {
 
 double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint64_t seed, std::string& detail) {
   const int nt = o.theta_bins, np = o.phi_bins, nb = nt * np;
-  const Wavelengths l = Wavelengths::single(o.wavelength_nm);
+  const SampledWavelengths l = SampledWavelengths::single(o.wavelength_nm);
   std::vector<double> obs(nb + 1, 0.0), exp(nb + 1, 0.0);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -100,7 +100,7 @@ double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint6
 
 std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
   std::vector<CheckResult> out;
-  const Wavelengths l = Wavelengths::single(o.wavelength_nm);
+  const SampledWavelengths l = SampledWavelengths::single(o.wavelength_nm);
   const bool delta = f.flags() & kDelta;
 
   if (!delta) {

@@ -34,13 +34,13 @@ class Merl final : public Brdf {
   Merl(MerlData d, std::string path) : d_(std::move(d)), path_(std::move(path)) {}
   std::string name() const override { return "merl:" + path_; }
   unsigned flags() const override { return kNone; }  // measured: nothing holds by construction
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    Values v = Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    SampledSpectrum v = SampledSpectrum::Zero(l.size());
     if (below_horizon(wi) || below_horizon(wo)) return v;
     const auto a = half_diff_angles(wi, wo);
     const std::size_t idx = merl_index(a[0], a[2], a[3]);
     for (std::size_t i = 0; i < l.size(); ++i) {
-      const int b = band(l.nm[i]);
+      const int b = band(l.nm(i));
       if (b < 0) continue;
       const double s = d_.rgb[b][idx];
       v[static_cast<Eigen::Index>(i)] = s > 0.0 ? s * kMerlScale[b] : 0.0;
@@ -121,7 +121,7 @@ MerlData read_merl(const std::string& path) {
 }
 
 void write_merl(const Brdf& model, const std::string& path) {
-  const Wavelengths l{{kMerlWavelengths[0], kMerlWavelengths[1], kMerlWavelengths[2]}};
+  const SampledWavelengths l = SampledWavelengths::at({kMerlWavelengths[0], kMerlWavelengths[1], kMerlWavelengths[2]});
   std::vector<double> rgb[3];
   for (auto& c : rgb) c.assign(kCount, 0.0);
   for (int i = 0; i < kMerlThetaH; ++i)
@@ -135,7 +135,7 @@ void write_merl(const Brdf& model, const std::string& path) {
           for (auto& c : rgb) c[idx] = -1.0;  // below the horizon: not measurable
           continue;
         }
-        const Values f = model.eval(wi, wo, l);
+        const SampledSpectrum f = model.eval(wi, wo, l);
         for (int c = 0; c < 3; ++c) rgb[c][idx] = f[c] / kMerlScale[c];
       }
   io::write_file_atomically(path, [&](std::ostream& out) {

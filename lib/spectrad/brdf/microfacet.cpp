@@ -30,34 +30,40 @@ void cs2(const Vec3& w, double& c2, double& s2) {
 }
 }  // namespace
 
-Values FresnelSpec::eval(double c, const Wavelengths& l) const {
-  Values v = Values::Ones(l.size());
+SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
+  const auto n = static_cast<Eigen::Index>(l.size());
   c = std::clamp(c, 0.0, 1.0);
-  for (std::size_t i = 0; i < l.size(); ++i) {
-    const auto j = static_cast<Eigen::Index>(i);
-    switch (kind) {
-      case Kind::None: break;
-      case Kind::Dielectric: v[j] = fresnel_dielectric(c, outside, eta(l.nm[i])).R; break;
-      case Kind::Conductor: v[j] = fresnel_conductor(c, outside, {eta(l.nm[i]), k(l.nm[i])}).R; break;
-      case Kind::Schlick: {
-        const double f = f0(l.nm[i]), m = 1.0 - c;
-        v[j] = f + (1.0 - f) * m * m * m * m * m;
-        break;
-      }
+  switch (kind) {
+    case Kind::None: return SampledSpectrum::Ones(n);
+    case Kind::Dielectric: {
+      SampledSpectrum v = eta.at(l);
+      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_dielectric(c, outside, v[j]).R;
+      return v;
+    }
+    case Kind::Conductor: {
+      SampledSpectrum v = eta.at(l);
+      const SampledSpectrum kk = k.at(l);
+      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor(c, outside, {v[j], kk[j]}).R;
+      return v;
+    }
+    case Kind::Schlick: {
+      const double m = 1.0 - c, m5 = m * m * m * m * m;
+      const SampledSpectrum f = f0.at(l);
+      return f + (1.0 - f) * m5;
     }
   }
-  return v;
+  return SampledSpectrum::Ones(n);
 }
 
 FresnelSpec FresnelSpec::none() { return {}; }
-FresnelSpec FresnelSpec::dielectric(Spectrum eta, double outside) {
+FresnelSpec FresnelSpec::dielectric(Param eta, double outside) {
   FresnelSpec f;
   f.kind = Kind::Dielectric;
   f.eta = std::move(eta);
   f.outside = outside;
   return f;
 }
-FresnelSpec FresnelSpec::conductor(Spectrum n, Spectrum k, double outside) {
+FresnelSpec FresnelSpec::conductor(Param n, Param k, double outside) {
   FresnelSpec f;
   f.kind = Kind::Conductor;
   f.eta = std::move(n);
@@ -65,7 +71,7 @@ FresnelSpec FresnelSpec::conductor(Spectrum n, Spectrum k, double outside) {
   f.outside = outside;
   return f;
 }
-FresnelSpec FresnelSpec::schlick(Spectrum f0) {
+FresnelSpec FresnelSpec::schlick(Param f0) {
   FresnelSpec f;
   f.kind = Kind::Schlick;
   f.f0 = std::move(f0);
@@ -121,10 +127,10 @@ double Microfacet::G2(const Vec3& wi, const Vec3& wo) const {
   return 1.0 / (1.0 + Lambda(wi) + Lambda(wo));
 }
 
-Values Microfacet::eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const {
-  if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+SampledSpectrum Microfacet::eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const {
+  if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
   const Vec3 hs = wi + wo;
-  if (hs.squaredNorm() == 0.0) return Values::Zero(l.size());
+  if (hs.squaredNorm() == 0.0) return SampledSpectrum::Zero(l.size());
   const Vec3 h = hs.normalized();
   const double common = D(h) * G2(wi, wo) / (4.0 * wi.z() * wo.z());
   // wi . h = wo . h exactly, but not in rounding: near grazing, opposite directions make
@@ -175,7 +181,7 @@ double Microfacet::pdf(const Vec3& wi, const Vec3& wo) const {
   return D(h) * h.z() / (4.0 * d);
 }
 
-Sample Microfacet::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
+Sample Microfacet::sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const {
   Sample s;
   if (below_horizon(wo)) return s;
   const Vec3 h = sample_normal(wo, u);
@@ -194,26 +200,30 @@ BrdfPtr make_microfacet(MicrofacetParams p) {
   // alpha -> 0: D becomes a Dirac delta at h = n and G -> 1, leaving a specular reflection
   // weighted by the microfacet's Fresnel factor F(cos theta_o) (Walter et al. 2007, sec. 5).
   if (p.alpha_x == 0.0 && p.alpha_y == 0.0)
-    return make_specular_reflector(p.distribution == Distribution::GGX ? "ggx" : "beckmann",
-                                   [f = std::move(p.fresnel)](double c, const Wavelengths& l) { return f.eval(c, l); });
+    return make_specular_reflector(
+        p.distribution == Distribution::GGX ? "ggx" : "beckmann",
+        [f = std::move(p.fresnel)](double c, const SampledWavelengths& l) { return f.eval(c, l); });
   return std::make_shared<Microfacet>(std::move(p));
 }
 
 namespace {
 class SmoothDielectric final : public Brdf {
  public:
-  SmoothDielectric(Spectrum eta, double outside) : f_(FresnelSpec::dielectric(std::move(eta), outside)) {}
+  SmoothDielectric(Param eta, double outside) : f_(FresnelSpec::dielectric(std::move(eta), outside)) {}
   std::string name() const override { return "smooth-dielectric"; }
   unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving | kTransmits; }
-  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Zero(l.size()); }
+  SampledSpectrum eval(const Vec3&, const Vec3&, const SampledWavelengths& l) const override {
+    return SampledSpectrum::Zero(l.size());
+  }
   double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
-  Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const override {
+  Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override {
     // Reflection vs transmission chosen by the mean F over the wavelengths; the weight
     // carries F / P or (1 - F) / (1 - P) per wavelength. The transmitted direction uses
-    // the first wavelength's index (a hero wavelength; dispersion is per wavelength).
+    // the index at the set's hero slot (dispersion is per wavelength; the caller keeps only
+    // the hero on a transmitted path, SampledWavelengths::terminate_secondary).
     Sample s;
     if (below_horizon(wo)) return s;
-    const Values F = f_.eval(wo.z(), l);
+    const SampledSpectrum F = f_.eval(wo.z(), l);
     const double P = std::clamp(F.mean(), 1e-6, 1.0);
     s.valid = s.delta = true;
     if (u[0] < P) {
@@ -221,21 +231,23 @@ class SmoothDielectric final : public Brdf {
       s.weight = F / P;
       return s;
     }
-    const double eta = f_.outside / f_.eta(l.nm.at(0));
+    const double eta = f_.outside / f_.eta.at(l, l.hero());
     const double sin2 = eta * eta * std::max(0.0, 1.0 - wo.z() * wo.z());
     const double ct = std::sqrt(std::max(0.0, 1.0 - sin2));
     s.wi = (-eta * wo + (eta * wo.z() - ct) * Vec3::UnitZ()).normalized();
     s.weight = (1.0 - F) / (1.0 - P);
     return s;
   }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override { return f_.eval(wo.z(), l); }
+  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
+    return f_.eval(wo.z(), l);
+  }
 
  private:
   FresnelSpec f_;
 };
 }  // namespace
 
-BrdfPtr make_smooth_dielectric(Spectrum eta, double outside) {
+BrdfPtr make_smooth_dielectric(Param eta, double outside) {
   return std::make_shared<SmoothDielectric>(std::move(eta), outside);
 }
 

@@ -22,18 +22,19 @@ namespace spectrad::brdf {
 enum class Distribution { GGX, Beckmann };
 enum class Masking { HeightCorrelated, Separable };
 
-/// The Fresnel factor of a microfacet or smooth interface, per wavelength.
+/// The Fresnel factor of a microfacet or smooth interface, per slot of the call's set (the
+/// indices are Params: spectra for the spectral models, per-channel values for the RGB model).
 struct FresnelSpec {
   enum class Kind { None, Dielectric, Conductor, Schlick } kind = Kind::None;
-  Spectrum eta;          ///< Dielectric/Conductor: real part of the far side's index
-  Spectrum k;            ///< Conductor: extinction coefficient
-  Spectrum f0;           ///< Schlick: reflectance at normal incidence
+  Param eta;             ///< Dielectric/Conductor: real part of the far side's index
+  Param k;               ///< Conductor: extinction coefficient
+  Param f0;              ///< Schlick: reflectance at normal incidence
   double outside = 1.0;  ///< index of the incident medium
-  Values eval(double cos_theta, const Wavelengths& l) const;
+  SampledSpectrum eval(double cos_theta, const SampledWavelengths& l) const;
   static FresnelSpec none();
-  static FresnelSpec dielectric(Spectrum eta, double outside = 1.0);
-  static FresnelSpec conductor(Spectrum n, Spectrum k, double outside = 1.0);
-  static FresnelSpec schlick(Spectrum f0);
+  static FresnelSpec dielectric(Param eta, double outside = 1.0);
+  static FresnelSpec conductor(Param n, Param k, double outside = 1.0);
+  static FresnelSpec schlick(Param f0);
 };
 
 struct MicrofacetParams {
@@ -48,9 +49,9 @@ class Microfacet final : public Brdf {
   explicit Microfacet(MicrofacetParams p);
   std::string name() const override;
   unsigned flags() const override;
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override;
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override;
   double pdf(const Vec3& wi, const Vec3& wo) const override;
-  Sample sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const override;
+  Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override;
 
   double D(const Vec3& h) const;
   double Lambda(const Vec3& w) const;
@@ -68,6 +69,7 @@ BrdfPtr make_microfacet(MicrofacetParams p);
 
 /// A smooth dielectric interface (delta reflection with probability F, delta transmission
 /// otherwise; wi below the surface for transmission). Its albedo (reflection) is F(theta_o).
-BrdfPtr make_smooth_dielectric(Spectrum eta, double outside = 1.0);
+/// The transmitted direction follows the index at the set's hero slot.
+BrdfPtr make_smooth_dielectric(Param eta, double outside = 1.0);
 
 }  // namespace spectrad::brdf

@@ -5,7 +5,6 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/warp.h"
-#include "spectrad/spectrum/integrate.h"
 
 namespace spectrad::brdf {
 namespace {
@@ -36,19 +35,19 @@ double lobe_pdf(const Vec3& a, double n, const Vec3& w) {
 
 class Lambert final : public Brdf {
  public:
-  explicit Lambert(Spectrum rho) : rho_(std::move(rho)) {}
+  explicit Lambert(Param rho) : rho_(std::move(rho)) {}
   std::string name() const override { return "lambert"; }
   unsigned flags() const override { return kReciprocal | kEnergyConserving; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
-    return at(rho_, l) * kInvPi;
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
+    return rho_.at(l) * kInvPi;
   }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return !below_horizon(wo) ? at(rho_, l) : Values::Zero(l.size());
+  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
+    return !below_horizon(wo) ? rho_.at(l) : SampledSpectrum::Zero(l.size());
   }
 
  private:
-  Spectrum rho_;
+  Param rho_;
 };
 
 // Diffuse + glossy lobe models share the sampling strategy: choose the lobe in proportion
@@ -56,19 +55,19 @@ class Lambert final : public Brdf {
 // mixture pdf).
 class LobedBase : public Brdf {
  public:
-  LobedBase(Spectrum kd, Spectrum ks, double n) : kd_(std::move(kd)), ks_(std::move(ks)), n_(n) {
+  LobedBase(Param kd, Param ks, double n) : kd_(std::move(kd)), ks_(std::move(ks)), n_(n) {
     check_exponent(n);
-    // Lobe-selection probability from the parameters' means over 380-780 nm (fixed, so
-    // pdf() needs no wavelengths): any positive split is unbiased; this one tracks energy.
-    const double d = integrate(kd_, 380.0, 780.0), g = integrate(ks_, 380.0, 780.0);
+    // Lobe-selection probability from the parameters' means in their own colour model (over
+    // 380-780 nm for spectra, over the channels for RGB; fixed, so pdf() needs no
+    // wavelengths): any positive split is unbiased; this one tracks the lobes' energy.
+    const double d = kd_.mean(), g = ks_.mean();
     pd_ = (d + g) > 0.0 ? std::clamp(d / (d + g), 0.0, 1.0) : 0.5;
-    // A lobe whose coefficient is zero everywhere is never evaluated (a zero-weight lobe
-    // adds exactly 0; the plan of docs/performance.md). The check covers 300-900 nm, the
-    // renderer's widest range, so no wavelength a call can use is skipped wrongly.
-    has_d_ = integrate(kd_, 300.0, 900.0) != 0.0 || kd_.domain_min() > 300.0 || kd_.domain_max() < 900.0;
-    has_s_ = integrate(ks_, 300.0, 900.0) != 0.0 || ks_.domain_min() > 300.0 || ks_.domain_max() < 900.0;
+    // A lobe whose coefficient is zero wherever a path can evaluate it is never evaluated
+    // (a zero-weight lobe adds exactly 0; the plan of docs/performance.md).
+    has_d_ = !kd_.is_zero();
+    has_s_ = !ks_.is_zero();
   }
-  Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
+  Sample sample(const Vec3& wo, const Vec2& u_in, const SampledWavelengths& l) const override {
     Sample s;
     if (below_horizon(wo)) return s;
     Vec2 u = u_in;
@@ -99,12 +98,12 @@ class LobedBase : public Brdf {
   virtual Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& pdf) const = 0;
   virtual double glossy_pdf(const Vec3& wi, const Vec3& wo) const = 0;
   /// k_d / pi + k_s * glossy(), leaving out a lobe whose coefficient is identically zero.
-  Values lobes(const Wavelengths& l, double glossy) const {
-    if (!has_s_) return at(kd_, l) * kInvPi;
-    if (!has_d_) return at(ks_, l) * glossy;
-    return at(kd_, l) * kInvPi + at(ks_, l) * glossy;
+  SampledSpectrum lobes(const SampledWavelengths& l, double glossy) const {
+    if (!has_s_) return kd_.at(l) * kInvPi;
+    if (!has_d_) return ks_.at(l) * glossy;
+    return kd_.at(l) * kInvPi + ks_.at(l) * glossy;
   }
-  Spectrum kd_, ks_;
+  Param kd_, ks_;
   double n_;
   double pd_ = 0.5;  ///< probability of sampling the diffuse lobe
   bool has_d_ = true, has_s_ = true;
@@ -115,8 +114,8 @@ class PhongClassic final : public LobedBase {
   using LobedBase::LobedBase;
   std::string name() const override { return "phong-classic"; }
   unsigned flags() const override { return kNone; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
     return lobes(l, has_s_ ? std::pow(c, n_) * kInvPi / wi.z() : 0.0);
   }
@@ -133,15 +132,15 @@ class PhongNormalized final : public LobedBase {
   using LobedBase::LobedBase;
   std::string name() const override { return "phong-normalized"; }
   unsigned flags() const override { return kReciprocal | kEnergyConserving; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     const double c = std::max(0.0, mirror(wi).dot(wo));
     return lobes(l, has_s_ ? (n_ + 2.0) / (2.0 * kPi) * std::pow(c, n_) : 0.0);
   }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
+  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
     // At normal incidence the lobe integrates to exactly 1: rho = k_d + k_s.
     if (std::abs(wo.z() - 1.0) > 1e-15) return std::nullopt;
-    return at(kd_, l) + at(ks_, l);
+    return kd_.at(l) + ks_.at(l);
   }
 
  protected:
@@ -156,8 +155,8 @@ class BlinnPhong final : public LobedBase {
   using LobedBase::LobedBase;
   std::string name() const override { return "blinn-phong"; }
   unsigned flags() const override { return kReciprocal; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     if (!has_s_) return lobes(l, 0.0);
     const Vec3 h = (wi + wo).normalized();
     return lobes(l, (n_ + 8.0) / (8.0 * kPi) * std::pow(std::max(0.0, h.z()), n_));
@@ -191,9 +190,11 @@ class SpecularReflector final : public Brdf {
   SpecularReflector(std::string name, SpecularReflectance r) : name_(std::move(name)), r_(std::move(r)) {}
   std::string name() const override { return name_; }
   unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving; }
-  Values eval(const Vec3&, const Vec3&, const Wavelengths& l) const override { return Values::Zero(l.size()); }
+  SampledSpectrum eval(const Vec3&, const Vec3&, const SampledWavelengths& l) const override {
+    return SampledSpectrum::Zero(l.size());
+  }
   double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
-  Sample sample(const Vec3& wo, const Vec2&, const Wavelengths& l) const override {
+  Sample sample(const Vec3& wo, const Vec2&, const SampledWavelengths& l) const override {
     Sample s;
     if (below_horizon(wo)) return s;
     s.valid = s.delta = true;
@@ -201,8 +202,8 @@ class SpecularReflector final : public Brdf {
     s.weight = r_(wo.z(), l);
     return s;
   }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
-    return !below_horizon(wo) ? r_(wo.z(), l) : Values::Zero(l.size());
+  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
+    return !below_horizon(wo) ? r_(wo.z(), l) : SampledSpectrum::Zero(l.size());
   }
 
  private:
@@ -215,7 +216,9 @@ class Transposed final : public Brdf {
   explicit Transposed(BrdfPtr f) : f_(std::move(f)) {}
   std::string name() const override { return f_->name() + " (transposed)"; }
   unsigned flags() const override { return f_->flags() & (kReciprocal | kTransmits); }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override { return f_->eval(wo, wi, l); }
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    return f_->eval(wo, wi, l);
+  }
 
  private:
   BrdfPtr f_;
@@ -231,24 +234,11 @@ BrdfPtr make_transposed(BrdfPtr f) {
   return std::make_shared<Transposed>(std::move(f));
 }
 
-void Wavelengths::check_size(const char* what) const {
-  if (nm.empty() || nm.size() > static_cast<std::size_t>(kMaxWavelengths))
-    throw std::invalid_argument(std::string(what) + ": " + std::to_string(nm.size()) + " wavelengths; 1 to " +
-                                std::to_string(kMaxWavelengths) + " are supported");
-}
-
-Values at(const Spectrum& s, const Wavelengths& l) {
-  l.check_size("brdf::at");
-  Values v(l.size());
-  for (std::size_t i = 0; i < l.size(); ++i) v[static_cast<Eigen::Index>(i)] = s(l.nm[i]);
-  return v;
-}
-
 double Brdf::pdf(const Vec3& wi, const Vec3& wo) const {
   return !below_horizon(wo) ? warp::cosine_hemisphere_pdf(wi) : 0.0;
 }
 
-Sample Brdf::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
+Sample Brdf::sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const {
   Sample s;
   if (below_horizon(wo)) return s;
   s.wi = warp::cosine_hemisphere(u);
@@ -259,23 +249,23 @@ Sample Brdf::sample(const Vec3& wo, const Vec2& u, const Wavelengths& l) const {
   return s;
 }
 
-std::optional<Values> Brdf::albedo(const Vec3&, const Wavelengths&) const { return std::nullopt; }
+std::optional<SampledSpectrum> Brdf::albedo(const Vec3&, const SampledWavelengths&) const { return std::nullopt; }
 
-BrdfPtr make_lambert(Spectrum a) { return std::make_shared<Lambert>(std::move(a)); }
-BrdfPtr make_phong_classic(Spectrum kd, Spectrum ks, double n) {
+BrdfPtr make_lambert(Param a) { return std::make_shared<Lambert>(std::move(a)); }
+BrdfPtr make_phong_classic(Param kd, Param ks, double n) {
   return std::make_shared<PhongClassic>(std::move(kd), std::move(ks), n);
 }
-BrdfPtr make_phong_normalized(Spectrum kd, Spectrum ks, double n) {
+BrdfPtr make_phong_normalized(Param kd, Param ks, double n) {
   return std::make_shared<PhongNormalized>(std::move(kd), std::move(ks), n);
 }
-BrdfPtr make_blinn_phong(Spectrum kd, Spectrum ks, double n) {
+BrdfPtr make_blinn_phong(Param kd, Param ks, double n) {
   return std::make_shared<BlinnPhong>(std::move(kd), std::move(ks), n);
 }
 BrdfPtr make_specular_reflector(std::string name, SpecularReflectance r) {
   return std::make_shared<SpecularReflector>(std::move(name), std::move(r));
 }
-BrdfPtr make_mirror(Spectrum r) {
-  return make_specular_reflector("mirror", [r = std::move(r)](double, const Wavelengths& l) { return at(r, l); });
+BrdfPtr make_mirror(Param r) {
+  return make_specular_reflector("mirror", [r = std::move(r)](double, const SampledWavelengths& l) { return r.at(l); });
 }
 
 std::string describe_flags(unsigned f) {

@@ -35,8 +35,8 @@ class Tabulated final : public Brdf {
   Tabulated(Table t, std::string path) : t_(std::move(t)), path_(std::move(path)) { build_cdfs(); }
   std::string name() const override { return "table:" + path_; }
   unsigned flags() const override { return kReciprocal; }  // the (theta_h, theta_d, phi_d) lookup is symmetric
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    Values out = Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    SampledSpectrum out = SampledSpectrum::Zero(l.size());
     if (below_horizon(wi) || below_horizon(wo)) return out;
     const auto a = half_diff_angles(wi, wo);
     double pd = a[3] < 0.0 ? a[3] + kPi : a[3];
@@ -44,7 +44,7 @@ class Tabulated final : public Brdf {
     const double y = a[2] / (0.5 * kPi) * (t_.n2 - 1);
     const double z = pd / kPi * (t_.n3 - 1);
     for (std::size_t q = 0; q < l.size(); ++q) {
-      const double lam = l.nm[q];
+      const double lam = l.nm(q);
       if (lam < t_.nm.front() || lam > t_.nm.back()) continue;
       std::size_t w = 0;
       while (w + 2 < t_.nm.size() && lam > t_.nm[w + 1]) ++w;
@@ -65,7 +65,7 @@ class Tabulated final : public Brdf {
     const double cell = pmf_[r][im * kPhi + ip] / ((1.0 / kMu) * (2.0 * kPi / kPhi));
     return kCosineMix * warp::cosine_hemisphere_pdf(wi) + (1.0 - kCosineMix) * cell;
   }
-  Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
+  Sample sample(const Vec3& wo, const Vec2& u_in, const SampledWavelengths& l) const override {
     Sample s;
     if (below_horizon(wo)) return s;
     Vec2 u = u_in;
@@ -108,7 +108,7 @@ class Tabulated final : public Brdf {
     return std::clamp(static_cast<int>(std::acos(std::clamp(wo.z(), 0.0, 1.0)) / (0.5 * kPi) * kRows), 0, kRows - 1);
   }
   void build_cdfs() {
-    const Wavelengths mid = Wavelengths::single(t_.nm[t_.nm.size() / 2]);
+    const SampledWavelengths mid = SampledWavelengths::single(t_.nm[t_.nm.size() / 2]);
     for (int r = 0; r < kRows; ++r) {
       const double to = (r + 0.5) / kRows * 0.5 * kPi;
       const Vec3 wo = warp::spherical(std::cos(to), 0.0);
@@ -147,7 +147,7 @@ void write_brdf_table(const Brdf& model, const std::string& path, const TableRes
   for (std::size_t i = 1; i < r.wavelengths_nm.size(); ++i)
     if (!(r.wavelengths_nm[i] > r.wavelengths_nm[i - 1]))
       throw InputError({"--wavelengths", 0, ""}, "must increase strictly");
-  const Wavelengths l{r.wavelengths_nm};
+  const SampledWavelengths l = SampledWavelengths::at(r.wavelengths_nm);
   std::vector<double> v;
   v.reserve(static_cast<std::size_t>(r.theta_h) * r.theta_d * r.phi_d * l.size());
   for (int i = 0; i < r.theta_h; ++i)
@@ -165,14 +165,15 @@ void write_brdf_table(const Brdf& model, const std::string& path, const TableRes
         const Vec3 wi(c * d.x() + s * d.z(), d.y(), -s * d.x() + c * d.z());
         const Vec3 h(s, 0.0, c);
         const Vec3 wo = 2.0 * h.dot(wi) * h - wi;
-        Values f = (!below_horizon(wi) && !below_horizon(wo)) ? model.eval(wi, wo, l) : Values::Zero(l.size());
+        SampledSpectrum f =
+            (!below_horizon(wi) && !below_horizon(wo)) ? model.eval(wi, wo, l) : SampledSpectrum::Zero(l.size());
         for (Eigen::Index w = 0; w < f.size(); ++w) v.push_back(f[w]);
       }
   io::write_file_atomically(path, [&](std::ostream& out) {
     out << "spectrad-brdf-table 1\ntheta_h " << r.theta_h << "\ntheta_d " << r.theta_d << "\nphi_d " << r.phi_d
         << "\nwavelengths ";
     out.precision(17);
-    for (std::size_t i = 0; i < l.size(); ++i) out << (i ? "," : "") << l.nm[i];
+    for (std::size_t i = 0; i < l.size(); ++i) out << (i ? "," : "") << l.nm(i);
     out << "\nsource " << source << "\nend\n";
     out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
   });

@@ -5,7 +5,6 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/warp.h"
-#include "spectrad/spectrum/integrate.h"
 
 namespace spectrad::brdf {
 namespace {
@@ -19,18 +18,19 @@ constexpr double kPi = warp::kPi;
 // / ay^2), p(h) = exp(...) / (4 pi ax ay ... ) -> p(wi) = exp(-tan^2 theta_h (..)) / (4 pi ax ay (h.n)^3 (h.wo)).
 class Ward final : public Brdf {
  public:
-  Ward(Spectrum rd, Spectrum rs, double ax, double ay) : rd_(std::move(rd)), rs_(std::move(rs)), ax_(ax), ay_(ay) {
+  Ward(Param rd, Param rs, double ax, double ay) : rd_(std::move(rd)), rs_(std::move(rs)), ax_(ax), ay_(ay) {
     if (!(ax > 0.0) || !(ay > 0.0) || !std::isfinite(ax) || !std::isfinite(ay))
       throw InputError({"brdf", 0, "alpha"}, "Ward roughness must be finite and > 0");
-    const double d = integrate(rd_, 380.0, 780.0), g = integrate(rs_, 380.0, 780.0);
+    // Lobe selection from the coefficients' means in their own colour model (brdf.h).
+    const double d = rd_.mean(), g = rs_.mean();
     pd_ = (d + g) > 0.0 ? std::clamp(d / (d + g), 0.0, 1.0) : 0.5;
   }
   std::string name() const override { return ax_ == ay_ ? "ward" : "ward-anisotropic"; }
   unsigned flags() const override { return kReciprocal; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     const Vec3 h = (wi + wo).normalized();
-    return at(rd_, l) / kPi + at(rs_, l) * (lobe(h) / (4.0 * kPi * ax_ * ay_ * std::sqrt(wi.z() * wo.z())));
+    return rd_.at(l) / kPi + rs_.at(l) * (lobe(h) / (4.0 * kPi * ax_ * ay_ * std::sqrt(wi.z() * wo.z())));
   }
   double pdf(const Vec3& wi, const Vec3& wo) const override {
     if (below_horizon(wi) || below_horizon(wo)) return 0.0;
@@ -40,7 +40,7 @@ class Ward final : public Brdf {
     return pd_ * warp::cosine_hemisphere_pdf(wi) + (1.0 - pd_) * ps;
   }
   std::vector<double> sample_breaks() const override { return {pd_}; }
-  Sample sample(const Vec3& wo, const Vec2& u_in, const Wavelengths& l) const override {
+  Sample sample(const Vec3& wo, const Vec2& u_in, const SampledWavelengths& l) const override {
     Sample s;
     if (below_horizon(wo)) return s;
     Vec2 u = u_in;
@@ -77,7 +77,7 @@ class Ward final : public Brdf {
     const double t2 = r2 / (h.z() * h.z());
     return std::exp(-t2 * (h.x() * h.x() / r2 / (ax_ * ax_) + h.y() * h.y() / r2 / (ay_ * ay_)));
   }
-  Spectrum rd_, rs_;
+  Param rd_, rs_;
   double ax_, ay_, pd_ = 0.5;
 };
 
@@ -87,7 +87,7 @@ class Ward final : public Brdf {
 // Reciprocal; sigma = 0 is Lambert.
 class OrenNayar final : public Brdf {
  public:
-  OrenNayar(Spectrum rho, double sigma_rad) : rho_(std::move(rho)) {
+  OrenNayar(Param rho, double sigma_rad) : rho_(std::move(rho)) {
     if (!(sigma_rad >= 0.0) || !std::isfinite(sigma_rad))
       throw InputError({"brdf", 0, "sigma"}, "sigma must be finite and >= 0");
     const double s2 = sigma_rad * sigma_rad;
@@ -96,8 +96,8 @@ class OrenNayar final : public Brdf {
   }
   std::string name() const override { return "oren-nayar"; }
   unsigned flags() const override { return kReciprocal; }
-  Values eval(const Vec3& wi, const Vec3& wo, const Wavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return Values::Zero(l.size());
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     const double si = std::sqrt(std::max(0.0, 1.0 - wi.z() * wi.z())),
                  so = std::sqrt(std::max(0.0, 1.0 - wo.z() * wo.z()));
     double cdphi = 0.0;
@@ -105,25 +105,23 @@ class OrenNayar final : public Brdf {
     // alpha = the larger polar angle (smaller cosine), beta = the smaller one.
     const double sin_a = wi.z() < wo.z() ? si : so;
     const double tan_b = wi.z() < wo.z() ? so / wo.z() : si / wi.z();
-    return at(rho_, l) / kPi * (A_ + B_ * cdphi * sin_a * tan_b);
+    return rho_.at(l) / kPi * (A_ + B_ * cdphi * sin_a * tan_b);
   }
-  std::optional<Values> albedo(const Vec3& wo, const Wavelengths& l) const override {
+  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
     // At normal incidence beta = theta_o = 0, so tan(beta) = 0 and f = rho A / pi: rho A.
     if (std::abs(wo.z() - 1.0) > 1e-15) return std::nullopt;
-    return at(rho_, l) * A_;
+    return rho_.at(l) * A_;
   }
 
  private:
-  Spectrum rho_;
+  Param rho_;
   double A_ = 1.0, B_ = 0.0;
 };
 }  // namespace
 
-BrdfPtr make_ward(Spectrum rho_d, Spectrum rho_s, double alpha_x, double alpha_y) {
+BrdfPtr make_ward(Param rho_d, Param rho_s, double alpha_x, double alpha_y) {
   return std::make_shared<Ward>(std::move(rho_d), std::move(rho_s), alpha_x, alpha_y);
 }
-BrdfPtr make_oren_nayar(Spectrum rho, double sigma_rad) {
-  return std::make_shared<OrenNayar>(std::move(rho), sigma_rad);
-}
+BrdfPtr make_oren_nayar(Param rho, double sigma_rad) { return std::make_shared<OrenNayar>(std::move(rho), sigma_rad); }
 
 }  // namespace spectrad::brdf

@@ -12,15 +12,14 @@
 namespace spectrad::integrators {
 namespace {
 
-using brdf::Values;
 using brdf::Vec2;
 using brdf::Vec3;
 constexpr double kPi = warp::kPi;
 
-Values gauss(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, int n, long& evals) {
+SampledSpectrum gauss(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals) {
   const auto& r = numeric::gauss_legendre(n);
   const int m = 2 * n;
-  Values sum = Values::Zero(l.size());
+  SampledSpectrum sum = SampledSpectrum::Zero(l.size());
   for (int i = 0; i < n; ++i) {
     const double mu = 0.5 * (r.nodes[i] + 1.0), w_mu = 0.5 * r.weights[i];
     for (int j = 0; j < m; ++j) {
@@ -33,10 +32,10 @@ Values gauss(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, in
 }
 
 struct Accum {
-  Values sum, sum2;
+  SampledSpectrum sum, sum2;
   long n = 0, invalid = 0;
-  explicit Accum(std::size_t k) : sum(Values::Zero(k)), sum2(Values::Zero(k)) {}
-  void add(const Values& v) {
+  explicit Accum(std::size_t k) : sum(SampledSpectrum::Zero(k)), sum2(SampledSpectrum::Zero(k)) {}
+  void add(const SampledSpectrum& v) {
     sum += v;
     sum2 += v * v;
     ++n;
@@ -44,7 +43,7 @@ struct Accum {
 };
 
 // The numerical counters: a discarded contribution that was NaN or infinite.
-void count_non_finite(Estimate& e, const Values& c) {
+void count_non_finite(Estimate& e, const SampledSpectrum& c) {
   if (c.isNaN().any())
     ++e.nan_samples;
   else if (!c.allFinite())
@@ -52,12 +51,12 @@ void count_non_finite(Estimate& e, const Values& c) {
 }
 
 // One sample's contribution f cos / pdf with the chosen strategy.
-Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, Method m, const Vec2& u, bool& ok,
-                    const Vec2* u2 = nullptr) {
+SampledSpectrum contribution(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, Method m, const Vec2& u,
+                             bool& ok, const Vec2* u2 = nullptr) {
   ok = true;
   if (m == Method::Mis) {
     // BRDF sample with u, cosine sample with u2; power heuristic on the two pdfs.
-    Values c = Values::Zero(l.size());
+    SampledSpectrum c = SampledSpectrum::Zero(l.size());
     // A BRDF sample that finds no direction (below the horizon, the sampler's dead region)
     // contributes 0 for its strategy only: the cosine sample below still counts. (Discarding
     // the whole pair biased MIS by -8 % on GGX alpha 0.5 at 60 deg; spectrad bench found it.)
@@ -80,22 +79,22 @@ Values contribution(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths
     const double p = warp::cosine_hemisphere_pdf(wi);
     if (!(p > 0.0)) {
       ok = false;
-      return Values::Zero(l.size());
+      return SampledSpectrum::Zero(l.size());
     }
     return f.eval(wi, wo, l) * (wi.z() / p);
   }
   const brdf::Sample s = f.sample(wo, u, l);
   if (!s.valid || s.delta || s.wi.z() <= 0.0) {
     ok = s.valid || s.wi.z() > 0.0;
-    return Values::Zero(l.size());
+    return SampledSpectrum::Zero(l.size());
   }
   return s.weight;
 }
 
 // h-adaptive cubature over (mu, phi) in [0,1] x [0, 2 pi).
-Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, const Options& o, Values& err,
-                long& evals) {
-  // Cells live in a growing list: their sums are heap arrays (Values' inline capacity of
+SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o,
+                         SampledSpectrum& err, long& evals) {
+  // Cells live in a growing list: their sums are heap arrays (SampledSpectrum's inline capacity of
   // kMaxWavelengths would make each cell 16 KB to move).
   struct Cell {
     double m0, m1, p0, p1;
@@ -105,7 +104,7 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
   const auto& r8 = numeric::gauss_legendre(8);
   const auto& r4 = numeric::gauss_legendre(4);
   auto rule = [&](const numeric::GaussLegendreRule& r, double m0, double m1, double p0, double p1) {
-    Values s = Values::Zero(l.size());
+    SampledSpectrum s = SampledSpectrum::Zero(l.size());
     const int n = static_cast<int>(r.nodes.size());
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) {
@@ -114,7 +113,7 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
         s += f.eval(warp::spherical(mu, ph), wo, l) * (mu * r.weights[a] * r.weights[b]);
         ++evals;
       }
-    return Values(s * (0.25 * (m1 - m0) * (p1 - p0)));
+    return SampledSpectrum(s * (0.25 * (m1 - m0) * (p1 - p0)));
   };
   auto make = [&](double m0, double m1, double p0, double p1) {
     Cell c{m0, m1, p0, p1, rule(r8, m0, m1, p0, p1), rule(r4, m0, m1, p0, p1), 0.0};
@@ -164,8 +163,8 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
     auto worst = std::max_element(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.e < b.e; });
     split(static_cast<std::size_t>(worst - cells.begin()));
   }
-  Values v = Values::Zero(l.size());
-  err = Values::Zero(l.size());
+  SampledSpectrum v = SampledSpectrum::Zero(l.size());
+  err = SampledSpectrum::Zero(l.size());
   for (const auto& c : cells) {
     v += c.g8;
     err += (c.g8 - c.g4).abs();
@@ -174,13 +173,13 @@ Values adaptive(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
 }
 
 // Quadrature over the BRDF's sampling map.
-Values lobe(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, int n, long& evals) {
+SampledSpectrum lobe(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals) {
   std::vector<double> edges{0.0};
   for (double b : f.sample_breaks())
     if (b > 0.0 && b < 1.0) edges.push_back(b);
   edges.push_back(1.0);
   const auto& r = numeric::gauss_legendre(n);
-  Values s = Values::Zero(l.size());
+  SampledSpectrum s = SampledSpectrum::Zero(l.size());
   for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
     const double a = edges[e], b = edges[e + 1];
     for (int i = 0; i < n; ++i)
@@ -200,7 +199,7 @@ Values lobe(const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l, int
 // A deterministic rule can miss what its nodes never see (a lobe narrower than the node
 // spacing) and then report a small difference between two such misses. Cross-check with
 // 4096 BRDF-sampled MC samples and widen the error to cover any disagreement.
-void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const brdf::Wavelengths& l,
+void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l,
                              const Options& o) {
   if (!o.sampling_check) return;
   Options mc = o;
@@ -246,7 +245,7 @@ const char* to_string(Method m) {
   return "?";
 }
 
-Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::Wavelengths& l, const Options& o) {
+Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o) {
   l.check_size("directional_albedo");
   if (o.samples < 2 || o.samples > 100'000'000)
     throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in [2, 1e8]");
@@ -260,20 +259,20 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
     // No integral: the delta component's weight (reflection only) is the albedo.
     e.method += " (delta: exact)";
     auto a = f.albedo(wo, l);
-    e.value = a ? *a : Values::Zero(k);
-    e.error = Values::Zero(k);
+    e.value = a ? *a : SampledSpectrum::Zero(k);
+    e.error = SampledSpectrum::Zero(k);
     e.evaluations = 1;
     return e;
   }
   if (wo.z() <= 0.0) {
-    e.value = e.error = Values::Zero(k);
+    e.value = e.error = SampledSpectrum::Zero(k);
     return e;
   }
   switch (o.method) {
     case Method::Gauss: {
       const int n = o.gauss_n;
       e.value = gauss(f, wo, l, n, e.evaluations);
-      const Values coarse = gauss(f, wo, l, std::max(1, n / 2), e.evaluations);
+      const SampledSpectrum coarse = gauss(f, wo, l, std::max(1, n / 2), e.evaluations);
       e.error = (e.value - coarse).abs();
       widen_by_sampling_check(e, f, wo, l, o);
       return e;
@@ -301,11 +300,11 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
         bool ok;
         const Vec2 u(U(rng), U(rng));
         const Vec2 u2 = o.method == Method::Mis ? Vec2(U(rng), U(rng)) : Vec2(0.5, 0.5);
-        const Values c = contribution(f, wo, l, o.method, u, ok, &u2);
+        const SampledSpectrum c = contribution(f, wo, l, o.method, u, ok, &u2);
         if (!ok || !c.allFinite()) {
           ++a.invalid;
           count_non_finite(e, c);
-          a.add(Values::Zero(k));
+          a.add(SampledSpectrum::Zero(k));
         } else {
           a.add(c);
         }
@@ -328,16 +327,16 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
       constexpr int kReplicas = 8;
       std::mt19937_64 rng(o.seed);
       std::uniform_real_distribution<double> U(0.0, 1.0);
-      std::vector<Values> means;
+      std::vector<SampledSpectrum> means;
       for (int r = 0; r < kReplicas; ++r) {
         const auto seed = static_cast<std::uint32_t>(rng());
         const Vec2 shift(U(rng), U(rng));
-        Values sum = Values::Zero(k);
+        SampledSpectrum sum = SampledSpectrum::Zero(k);
         for (int i = 0; i < o.samples; ++i) {
           const Vec2 u = o.method == Method::QmcSobol ? Vec2(sobol_owen(static_cast<std::uint32_t>(i), seed))
                                                       : Vec2(halton_rotated(static_cast<std::uint32_t>(i), shift));
           bool ok;
-          const Values c = contribution(f, wo, l, Method::McBrdf, u, ok);
+          const SampledSpectrum c = contribution(f, wo, l, Method::McBrdf, u, ok);
           if (!ok || !c.allFinite()) {
             ++e.invalid_samples;
             count_non_finite(e, c);
@@ -347,9 +346,9 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
         }
         means.push_back(sum / o.samples);
       }
-      e.value = Values::Zero(k);
+      e.value = SampledSpectrum::Zero(k);
       for (const auto& m : means) e.value += m / kReplicas;
-      Values var = Values::Zero(k);
+      SampledSpectrum var = SampledSpectrum::Zero(k);
       for (const auto& m : means) var += (m - e.value) * (m - e.value) / (kReplicas - 1);
       e.variance = var / kReplicas;
       e.error = 3.5 * e.variance.sqrt();
@@ -359,13 +358,13 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const brdf::
   return e;
 }
 
-Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, const Options& o) {
+Estimate hemispherical_albedo(const brdf::Brdf& f, const SampledWavelengths& l, const Options& o) {
   l.check_size("hemispherical_albedo");
-  auto outer = [&](int n, Values& err_sum, long& evals) {
+  auto outer = [&](int n, SampledSpectrum& err_sum, long& evals) {
     const auto& r = numeric::gauss_legendre(n);
     constexpr int kPhi = 8;
-    Values s = Values::Zero(l.size());
-    err_sum = Values::Zero(l.size());
+    SampledSpectrum s = SampledSpectrum::Zero(l.size());
+    err_sum = SampledSpectrum::Zero(l.size());
     for (int i = 0; i < n; ++i) {
       const double mu = 0.5 * (r.nodes[i] + 1.0), w = 0.5 * r.weights[i];
       for (int j = 0; j < kPhi; ++j) {
@@ -377,22 +376,22 @@ Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, c
     }
     // (1/pi) * (2 pi / kPhi per phi node) * the mu rule.
     err_sum *= 2.0 / kPhi;
-    return Values(s * (2.0 / kPhi));
+    return SampledSpectrum(s * (2.0 / kPhi));
   };
   Estimate e;
   e.method = std::string("hemispherical (") + to_string(o.method) + ")";
-  Values err_fine, err_coarse;
+  SampledSpectrum err_fine, err_coarse;
   e.value = outer(12, err_fine, e.evaluations);
-  const Values coarse = outer(6, err_coarse, e.evaluations);
+  const SampledSpectrum coarse = outer(6, err_coarse, e.evaluations);
   e.error = err_fine + (e.value - coarse).abs();
   return e;
 }
 
-Values reflected_directional(const brdf::Brdf& f, const Vec3& wi, const Vec3& wo, const Values& E,
-                             const brdf::Wavelengths& l) {
+SampledSpectrum reflected_directional(const brdf::Brdf& f, const Vec3& wi, const Vec3& wo, const SampledSpectrum& E,
+                                      const SampledWavelengths& l) {
   l.check_size("reflected_directional");
   const Vec3 a = wi.normalized();
-  if (a.z() <= 0.0) return Values::Zero(l.size());
+  if (a.z() <= 0.0) return SampledSpectrum::Zero(l.size());
   return f.eval(a, wo.normalized(), l) * E * a.z();
 }
 

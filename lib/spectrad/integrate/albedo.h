@@ -57,9 +57,9 @@ struct Options {
 };
 
 struct Estimate {
-  brdf::Values value;
-  brdf::Values error;              ///< the method's own error estimate (see above)
-  brdf::Values variance;           ///< of the mean (MC/QMC); empty for quadrature
+  SampledSpectrum value;
+  SampledSpectrum error;           ///< the method's own error estimate (see above)
+  SampledSpectrum variance;        ///< of the mean (MC/QMC); empty for quadrature
   long evaluations = 0;            ///< BRDF evaluations or samples
   long invalid_samples = 0;        ///< samples with pdf 0 or a non-finite weight (counted as 0)
   long nan_samples = 0;            ///< of those, samples whose contribution was NaN
@@ -68,22 +68,22 @@ struct Estimate {
   std::string method;
 };
 
-Estimate directional_albedo(const brdf::Brdf& f, const brdf::Vec3& wo, const brdf::Wavelengths& l, const Options& o);
+Estimate directional_albedo(const brdf::Brdf& f, const brdf::Vec3& wo, const SampledWavelengths& l, const Options& o);
 
 /// Widens e.error where e disagrees with a 4096-sample BRDF-sampled MC estimate by more
 /// than both errors (used by the deterministic rules).
-void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const brdf::Vec3& wo, const brdf::Wavelengths& l,
+void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const brdf::Vec3& wo, const SampledWavelengths& l,
                              const Options& o);
 
 /// Hemispherical-hemispherical albedo rho_hh = (1/pi) integral rho(wo) cos(theta_o) d wo, by
 /// 12-point Gauss-Legendre in cos(theta_o) x 8-point trapezoid in phi_o over directional
 /// albedos computed with `o`; error = the cosine-weighted mean of their errors plus the
 /// outer rule's |I(12) - I(6)|.
-Estimate hemispherical_albedo(const brdf::Brdf& f, const brdf::Wavelengths& l, const Options& o);
+Estimate hemispherical_albedo(const brdf::Brdf& f, const SampledWavelengths& l, const Options& o);
 
 /// Reflected radiance from a directional light (delta: no integral) of normal irradiance
 /// E(lambda) arriving from `wi`: L_r = f(wi, wo) E cos(theta_i).
-brdf::Values reflected_directional(const brdf::Brdf& f, const brdf::Vec3& wi, const brdf::Vec3& wo,
-                                   const brdf::Values& irradiance, const brdf::Wavelengths& l);
+SampledSpectrum reflected_directional(const brdf::Brdf& f, const brdf::Vec3& wi, const brdf::Vec3& wo,
+                                      const SampledSpectrum& irradiance, const SampledWavelengths& l);
 
 }  // namespace spectrad::integrators

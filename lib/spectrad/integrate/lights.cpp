@@ -67,27 +67,27 @@ bool is_delta(const Light& l) {
   return std::holds_alternative<DirectionalLight>(l) || std::holds_alternative<PointLight>(l);
 }
 
-Values incident_radiance(const Light& light, const Vec3& w, const brdf::Wavelengths& lam) {
+SampledSpectrum incident_radiance(const Light& light, const Vec3& w, const SampledWavelengths& lam) {
   return std::visit(
       overloaded{
-          [&](const EnvironmentLight& e) -> Values {
-            return w.z() > 0 ? brdf::at(e.radiance, lam) : Values::Zero(lam.size());
+          [&](const EnvironmentLight& e) -> SampledSpectrum {
+            return w.z() > 0 ? e.radiance.at(lam) : SampledSpectrum::Zero(lam.size());
           },
-          [&](const DirectionalLight&) -> Values { return Values::Zero(lam.size()); },
-          [&](const PointLight&) -> Values { return Values::Zero(lam.size()); },
-          [&](const ConeLight& c) -> Values {
-            return w.dot(c.axis.normalized()) >= std::cos(c.half_angle_rad) ? brdf::at(c.radiance, lam)
-                                                                            : Values::Zero(lam.size());
+          [&](const DirectionalLight&) -> SampledSpectrum { return SampledSpectrum::Zero(lam.size()); },
+          [&](const PointLight&) -> SampledSpectrum { return SampledSpectrum::Zero(lam.size()); },
+          [&](const ConeLight& c) -> SampledSpectrum {
+            return w.dot(c.axis.normalized()) >= std::cos(c.half_angle_rad) ? c.radiance.at(lam)
+                                                                            : SampledSpectrum::Zero(lam.size());
           },
-          [&](const SphereLight& s) -> Values {
+          [&](const SphereLight& s) -> SampledSpectrum {
             const double b = -w.dot(s.center), disc = b * b - (s.center.squaredNorm() - s.radius * s.radius);
-            return (disc >= 0.0 && -b - std::sqrt(disc) > 0.0) ? brdf::at(s.radiance, lam) : Values::Zero(lam.size());
+            return (disc >= 0.0 && -b - std::sqrt(disc) > 0.0) ? s.radiance.at(lam) : SampledSpectrum::Zero(lam.size());
           },
-          [&](const DiskLight& d) -> Values {
-            return hit_disk(d, w) > 0 ? brdf::at(d.radiance, lam) : Values::Zero(lam.size());
+          [&](const DiskLight& d) -> SampledSpectrum {
+            return hit_disk(d, w) > 0 ? d.radiance.at(lam) : SampledSpectrum::Zero(lam.size());
           },
-          [&](const PolygonLight& p) -> Values {
-            return hit_polygon(p, w) > 0 ? brdf::at(p.radiance, lam) : Values::Zero(lam.size());
+          [&](const PolygonLight& p) -> SampledSpectrum {
+            return hit_polygon(p, w) > 0 ? p.radiance.at(lam) : SampledSpectrum::Zero(lam.size());
           },
       },
       light);

@@ -21,39 +21,38 @@
 
 namespace spectrad::integrators {
 
-using brdf::Values;
 using brdf::Vec2;
 using brdf::Vec3;
 
 struct EnvironmentLight {
-  Spectrum radiance;
+  Param radiance;
 };
 struct DirectionalLight {
   Vec3 to_light;
-  Spectrum irradiance;
+  Param irradiance;
 };
 struct PointLight {
   Vec3 position;
-  Spectrum intensity;
+  Param intensity;
 };
 struct ConeLight {
   Vec3 axis;
   double half_angle_rad;
-  Spectrum radiance;
+  Param radiance;
 };
 struct SphereLight {
   Vec3 center;
   double radius;
-  Spectrum radiance;
+  Param radiance;
 };
 struct DiskLight {
   Vec3 center, normal;
   double radius;
-  Spectrum radiance;
+  Param radiance;
 };
 struct PolygonLight {
   std::vector<Vec3> vertices;
-  Spectrum radiance;
+  Param radiance;
 };
 
 using Light =
@@ -62,7 +61,7 @@ using Light =
 bool is_delta(const Light& l);
 
 /// Radiance arriving from direction w (0 outside the light), for non-delta lights.
-Values incident_radiance(const Light& light, const Vec3& w, const brdf::Wavelengths& l);
+SampledSpectrum incident_radiance(const Light& light, const Vec3& w, const SampledWavelengths& l);
 
 struct LightSample {
   bool valid = false;

@@ -26,28 +26,28 @@ ReflectMethod parse_reflect_method(std::string_view n) {
   throw InputError({"--method", 0, std::string(n)}, "use gauss, mc-brdf, mc-light, mis (power) or mis-balance");
 }
 
-Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo_in, const brdf::Wavelengths& l,
+Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo_in, const SampledWavelengths& l,
                             const ReflectOptions& o) {
   l.check_size("reflected_radiance");
   const Vec3 wo = wo_in.normalized();
   const std::size_t k = l.size();
   Estimate e;
   if (wo.z() <= 0.0) {
-    e.value = e.error = Values::Zero(k);
+    e.value = e.error = SampledSpectrum::Zero(k);
     return e;
   }
   if (auto d = std::get_if<DirectionalLight>(&light)) {
     e.method = "exact (delta light)";
-    e.value = reflected_directional(f, d->to_light, wo, brdf::at(d->irradiance, l), l);
-    e.error = Values::Zero(k);
+    e.value = reflected_directional(f, d->to_light, wo, d->irradiance.at(l), l);
+    e.error = SampledSpectrum::Zero(k);
     e.evaluations = 1;
     return e;
   }
   if (auto p = std::get_if<PointLight>(&light)) {
     e.method = "exact (delta light)";
     const double r2 = p->position.squaredNorm();
-    e.value = reflected_directional(f, p->position, wo, brdf::at(p->intensity, l) / r2, l);
-    e.error = Values::Zero(k);
+    e.value = reflected_directional(f, p->position, wo, p->intensity.at(l) / r2, l);
+    e.error = SampledSpectrum::Zero(k);
     e.evaluations = 1;
     return e;
   }
@@ -59,7 +59,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
     ao.seed = o.seed;
     ao.method = o.method == ReflectMethod::Gauss ? Method::Gauss : Method::McBrdf;
     Estimate a = directional_albedo(f, wo, l, ao);
-    const Values L = brdf::at(env->radiance, l);
+    const SampledSpectrum L = env->radiance.at(l);
     a.value *= L;
     a.error *= L;
     if (a.variance.size()) a.variance *= L * L;
@@ -70,7 +70,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
     auto run = [&](int n) {
       const auto& r = numeric::gauss_legendre(n);
       const int m = 2 * n;
-      Values s = Values::Zero(k);
+      SampledSpectrum s = SampledSpectrum::Zero(k);
       for (int i = 0; i < n; ++i) {
         const double mu = 0.5 * (r.nodes[i] + 1.0), w = 0.5 * r.weights[i];
         for (int j = 0; j < m; ++j) {
@@ -79,7 +79,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
           ++e.evaluations;
         }
       }
-      return Values(s * (2.0 * kPi / m));
+      return SampledSpectrum(s * (2.0 * kPi / m));
     };
     e.value = run(o.gauss_n);
     e.error = (e.value - run(std::max(1, o.gauss_n / 2))).abs();
@@ -87,10 +87,10 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
   }
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  Values sum = Values::Zero(k), sum2 = Values::Zero(k);
+  SampledSpectrum sum = SampledSpectrum::Zero(k), sum2 = SampledSpectrum::Zero(k);
   const bool delta_brdf = f.flags() & brdf::kDelta;
   for (int i = 0; i < o.samples; ++i) {
-    Values c = Values::Zero(k);
+    SampledSpectrum c = SampledSpectrum::Zero(k);
     if (o.method == ReflectMethod::McBrdf || o.method == ReflectMethod::MisBalance ||
         o.method == ReflectMethod::MisPower) {
       const brdf::Sample s = f.sample(wo, Vec2(U(rng), U(rng)), l);
@@ -115,7 +115,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
     }
     if (!c.allFinite()) {
       ++e.invalid_samples;
-      c = Values::Zero(k);
+      c = SampledSpectrum::Zero(k);
     }
     sum += c;
     sum2 += c * c;
@@ -131,11 +131,11 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
 }
 
 Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<Light>& lights, const Vec3& wo,
-                            const brdf::Wavelengths& l, const ReflectOptions& o) {
+                            const SampledWavelengths& l, const ReflectOptions& o) {
   l.check_size("reflected_radiance");
   Estimate total;
-  total.value = total.error = Values::Zero(l.size());
-  total.variance = Values::Zero(l.size());
+  total.value = total.error = SampledSpectrum::Zero(l.size());
+  total.variance = SampledSpectrum::Zero(l.size());
   total.method = "sum over " + std::to_string(lights.size()) + " lights";
   ReflectOptions oi = o;
   for (std::size_t i = 0; i < lights.size(); ++i) {

@@ -25,11 +25,11 @@ struct ReflectOptions {
   std::uint64_t seed = 1;
 };
 
-Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo, const brdf::Wavelengths& l,
+Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo, const SampledWavelengths& l,
                             const ReflectOptions& o);
 
 /// The sum over a set of lights; variances add (independent seeds per light), errors add.
 Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<Light>& lights, const Vec3& wo,
-                            const brdf::Wavelengths& l, const ReflectOptions& o);
+                            const SampledWavelengths& l, const ReflectOptions& o);
 
 }  // namespace spectrad::integrators

@@ -80,7 +80,7 @@ struct Timed {
 };
 
 Timed time_albedo(const brdf::Brdf& f, const brdf::Vec3& wo, const integrators::Options& opt, double min_time) {
-  const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
   const auto t0 = Clock::now();
   integrators::Estimate e = integrators::directional_albedo(f, wo, l, opt);
   double t = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -215,7 +215,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       info.reference = *c.closed_form;
       info.reference_source = "closed form";
     } else {
-      const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+      const SampledWavelengths l = SampledWavelengths::single(550.0);
       info.reference = reference_albedo(
           [&](double t, double p) {
             const brdf::Vec3 wi(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));

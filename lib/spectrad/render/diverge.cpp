@@ -6,6 +6,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/ocio_pipeline.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
@@ -14,47 +15,11 @@
 namespace spectrad {
 namespace {
 
-Spectrum reference_white_spectrum(RgbSpace space) {
-  if (space == RgbSpace::AcesCg) {
-    // The ACES white is the chromaticity of CIE daylight at 6000 K nominal (SMPTE ST 2065-1).
-    Spectrum d = daylight_spectrum(6000.0 * constants::kC2Cie / constants::kC2Daylight1967, true);
-    SpectrumInfo i = d.info();
-    i.name = "D60";
-    return d.with_info(i);
-  }
-  return resolve_spectrum("D65");
-}
-
 Eigen::Vector3d v3(const XYZ& c) { return {c.X, c.Y, c.Z}; }
 XYZ xyz3(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
 XYZ scaled(const XYZ& c, double k) { return {c.X * k, c.Y * k, c.Z * k}; }
 
 }  // namespace
-
-Eigen::Vector3d rgb_model_reflectance(const Spectrum& R, RgbSpace space, ObserverId id) {
-  const Observer& obs = observer(id);
-  const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(space).inverse();
-  const Spectrum ref = reference_white_spectrum(space);
-  // Numerator and denominator by the same integration method, so a constant R = k gives
-  // exactly k (Auto would pick the CIE sum for the white alone but the exact quadrature
-  // for an analytic R, and the two differ by ~1e-4).
-  const TristimulusOptions opt{resolve_method(TristimulusMethod::Auto, {&R, &ref}, obs)};
-  const Eigen::Vector3d rho_white = Ninv * v3(white_point(ref, obs, opt)) / 100.0;
-  return (Ninv * v3(reflectance_xyz(R, ref, obs, opt)) / 100.0).cwiseQuotient(rho_white);
-}
-
-Eigen::Vector3d rgb_model_light(const Spectrum& L, RgbSpace space, ObserverId id) {
-  return rgb_to_native_xyz_matrix(space).inverse() * v3(white_point(L, observer(id))) / 100.0;
-}
-
-std::string rgb_model_definition(RgbSpace space) {
-  return std::string("RGB model in ") + to_string(space) +
-         ": reflectance = linear RGB of the reflectance under the space's reference white (" +
-         reference_white_spectrum(space).name() +
-         "), normalised so the perfect diffuser is (1,1,1); light = linear RGB of its emission "
-         "(Y = 1); reflected = channel-wise product. Native RGB<->XYZ matrix, no chromatic "
-         "adaptation. Delta E 2000 in CIELAB relative to the illuminant's own white.";
-}
 
 std::vector<Spectrum> default_diverge_samples() {
   const auto& t = cie_test_colour_samples();
@@ -71,7 +36,7 @@ DivergeReport diverge(const DivergeOptions& o) {
   const Observer& obs = observer(o.observer);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(o.space);
   const Eigen::Matrix3d Ninv = N.inverse();
-  const Spectrum ref = reference_white_spectrum(o.space);
+  const Spectrum ref = rgb_model_reference_white(o.space);
   const XYZ d65 = interchange_white();
 
   DivergeReport rep;

@@ -4,16 +4,9 @@
 // Spectral truth: XYZ_true = integral S R cmf / integral S y-bar (Y = 1 for the perfect
 // diffuser under S), exactly integrated.
 //
-// The 3-sample (RGB) model, in working space W with native matrix N (linear RGB -> XYZ
-// in W's own white, SMPTE RP 177) and spectral reference white S_W (D65 for the D65
-// spaces, CIE daylight at the ACES white's 6000 K nominal for ACEScg):
-//   reflectance  rho = (N^-1 XYZ(R under S_W)) / (N^-1 XYZ(perfect diffuser under S_W))
-//                (channel-wise; so R = 1 gives rho = (1, 1, 1) exactly)
-//   light        e   = N^-1 XYZ(S) / Y(S)
-//   reflected    c   = rho (x) e  (channel-wise product), XYZ_rgb = N c.
-// N is the space's native matrix, without chromatic adaptation, so no white balancing
-// enters either side. Delta E 2000 is taken in CIELAB relative to the illuminant's own
-// white XYZ(S)/Y(S) (for which both models agree exactly).
+// The 3-sample (RGB) model is the one of color/rgb_model.h (reflectance rho under the
+// space's reference white, light e, reflected rho (x) e). Delta E 2000 is taken in CIELAB
+// relative to the illuminant's own white XYZ(S)/Y(S) (for which both models agree exactly).
 //
 // Display colours (srgb_*) are the IEC 61966-2-1 encodings of the two XYZ, through the
 // D65 interchange without adaptation (what a camera without white balance records)
@@ -27,6 +20,7 @@
 
 #include "spectrad/color/adaptation.h"
 #include "spectrad/color/observer.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/color/types.h"
 #include "spectrad/spectrum/spectrum.h"
 
@@ -68,15 +62,6 @@ struct DivergeReport {
 };
 
 DivergeReport diverge(const DivergeOptions& options);
-
-/// The RGB model's pieces (definition above), for other users of the model (spectrad shade):
-/// a reflectance's rho, and a light's e (its emission normalised to Y = 1), in `space`.
-Eigen::Vector3d rgb_model_reflectance(const Spectrum& reflectance, RgbSpace space,
-                                      ObserverId obs = ObserverId::Cie1931_2);
-Eigen::Vector3d rgb_model_light(const Spectrum& emission, RgbSpace space, ObserverId obs = ObserverId::Cie1931_2);
-
-/// The definition above in one paragraph, for reports.
-std::string rgb_model_definition(RgbSpace space);
 
 /// Default inputs of `spectrad diverge`: TCS01..TCS14 and D65, A, F2, F7, F11.
 std::vector<Spectrum> default_diverge_samples();

@@ -13,7 +13,6 @@
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/render/plan.h"
-#include "spectrad/scene/scene_params.h"
 
 namespace spectrad::render {
 
@@ -21,10 +20,6 @@ using scene::Hit;
 using scene::Ray;
 using scene::Scene;
 using scene::Vec3;
-using Values = brdf::Values;
-// Per-slot flags and permutations of a path's wavelengths, stored inline like Values.
-using LineMask = Eigen::Array<char, Eigen::Dynamic, 1, Eigen::ColMajor, brdf::kMaxWavelengths, 1>;
-using SlotOrder = Eigen::Array<int, Eigen::Dynamic, 1, Eigen::ColMajor, brdf::kMaxWavelengths, 1>;
 
 namespace {
 
@@ -78,27 +73,9 @@ double power_heuristic(double a, double b) {
   return a2 + b2 > 0.0 ? a2 / (a2 + b2) : 0.0;
 }
 
-// The per-model view of the scene's parameters.
+// The per-model view of the scene's materials.
 struct ModelView {
   bool rgb = false;
-  // `line[q]`: slot q is a spectral line (its value is the line's integrated emission, not
-  // a density); empty: every slot is a continuum wavelength.
-  Values emission(const scene::Param& p, const brdf::Wavelengths& l, const LineMask& line) const {
-    if (rgb) return Values(Eigen::Array3d(p.rgb[0], p.rgb[1], p.rgb[2]));
-    if (line.size() == 0) return brdf::at(p.spectral, l);
-    Values v(static_cast<Eigen::Index>(l.size()));
-    for (std::size_t q = 0; q < l.size(); ++q) {
-      if (!line[static_cast<Eigen::Index>(q)]) {
-        v[static_cast<Eigen::Index>(q)] = p.spectral(l.nm[q]);
-        continue;
-      }
-      double sum = 0.0;
-      for (const auto& [nm, val] : p.lines)
-        if (nm == l.nm[q]) sum += val;
-      v[static_cast<Eigen::Index>(q)] = sum;
-    }
-    return v;
-  }
   const brdf::Brdf* material(const scene::Material& m, bool inside) const {
     if (inside) return (rgb ? m.rgb_inside : m.spectral_inside).get();
     return (rgb ? m.rgb : m.spectral).get();
@@ -117,23 +94,12 @@ class Integrator {
     view_.rgb = rgb;
   }
 
-  // Radiance along `ray` at the wavelengths `l` (or channels). `terminate_secondary`:
-  // multi-wavelength sets follow only l[0] through dispersive interfaces.
-  // The last `n_lines` slots of `l_in` are spectral lines (exact, no density).
-  Values radiance(Ray ray, const brdf::Wavelengths& l_in, std::size_t n_lines, Rng& rng, Counters& c) const {
-    // The path's wavelengths; copied (and reordered) only when a dispersive interface keeps
-    // one slot, so ordinary paths allocate nothing here.
-    brdf::Wavelengths reordered;
-    const brdf::Wavelengths* lw = &l_in;
-    const auto n = static_cast<Eigen::Index>(l_in.size());
-    LineMask line;
-    if (n_lines > 0) {
-      line = LineMask::Zero(n);
-      line.tail(static_cast<Eigen::Index>(n_lines)) = 1;
-    }
-    SlotOrder order;  // order[q]: the caller's slot now at q (empty: unpermuted)
-    Values L = Values::Zero(n), beta = Values::Ones(n);
-    bool prev_delta = true, secondary_terminated = false, prev_env_exact = false;
+  // Radiance along `ray` at the slots of `l` (wavelengths, lines or the RGB channels).
+  // Through a dispersive interface the path keeps one slot (l.terminate_secondary()).
+  SampledSpectrum radiance(Ray ray, SampledWavelengths& l, Rng& rng, Counters& c) const {
+    const auto n = static_cast<Eigen::Index>(l.size());
+    SampledSpectrum L = SampledSpectrum::Zero(n), beta = SampledSpectrum::Ones(n);
+    bool prev_delta = true, prev_env_exact = false;
     double prev_pdf = 0.0;
     Vec3 prev_p = ray.o;
     for (int depth = 0;; ++depth) {
@@ -145,7 +111,7 @@ class Integrator {
           // After a vertex whose environment light was added in closed form, the escaping
           // BRDF sample carries none of it (it was counted exactly).
           const double w = prev_env_exact ? 0.0 : prev_delta ? 1.0 : power_heuristic(prev_pdf, 1.0 / (4.0 * kPi));
-          L += beta * view_.emission(light.emission, *lw, line) * w;
+          L += beta * light.emission.emission(l) * w;
         }
         break;
       }
@@ -158,7 +124,7 @@ class Integrator {
             const double lp = shape.area() / al.area * scene::pdf_direction(shape, prev_p, hit->p, hit->ng);
             w = power_heuristic(prev_pdf, lp);
           }
-          L += beta * view_.emission(al.radiance, *lw, line) * w;
+          L += beta * al.radiance.emission(l) * w;
         }
       }
       if (shape.material < 0 || depth >= o_.bounces + 1) break;
@@ -184,7 +150,7 @@ class Integrator {
       const unsigned flags = b->flags();
 
       const bool env_exact = plan_.lambert_environment_closed_form && mat.type == "lambert";
-      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, *lw, line, rng, c, env_exact);
+      if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c, env_exact);
 
       // At the last vertex the continuation ray can only find emission (area lights, the
       // environment by MIS); with neither left to find, the plan does not trace it. Delta
@@ -192,29 +158,17 @@ class Integrator {
       if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
           (!plan_.environment || env_exact))
         break;
-      if (mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated && line.size() > 0) {
+      if (mat.dispersive && !view_.rgb && n > 1 && !l.secondary_terminated() && l.has_lines()) {
         // A dispersive interface refracts each wavelength its own way: if it transmits, the
         // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
         // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
-        // the slot uniformly among all (hero, continuum or line) and move it to the front,
-        // where the BRDF takes the refraction's wavelength: keeping it with weight x n is
-        // unbiased for any mix of sampled and exact slots.
-        const auto keep = static_cast<Eigen::Index>(
-            std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n))));
-        if (keep != 0) {
-          if (lw == &l_in) {
-            reordered = l_in;
-            lw = &reordered;
-          }
-          if (order.size() == 0) order = SlotOrder::LinSpaced(n, 0, static_cast<int>(n - 1));
-          std::swap(reordered.nm[0], reordered.nm[static_cast<std::size_t>(keep)]);
-          std::swap(beta[0], beta[keep]);
-          std::swap(L[0], L[keep]);
-          std::swap(order[0], order[keep]);
-          std::swap(line[0], line[keep]);
-        }
+        // the slot uniformly among all (hero, continuum or line): the BRDF refracts at the
+        // set's hero slot, and keeping it with weight x n is unbiased for any mix of sampled
+        // and exact slots.
+        l.set_hero(static_cast<std::size_t>(
+            std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n)))));
       }
-      const brdf::Sample smp = b->sample(wo_l, rng.uv(), *lw);
+      const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
       if (!smp.valid) break;
       if (!smp.delta && !(smp.pdf > 0.0)) {
         ++c.zero_pdf;
@@ -224,11 +178,7 @@ class Integrator {
       const Vec3 wi = f.to_world(smp.wi).normalized();
       const bool transmitted = wi.dot(ng) < 0.0;
       if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
-      if (transmitted && mat.dispersive && !view_.rgb && n > 1 && !secondary_terminated) {
-        beta.tail(n - 1) = 0.0;
-        beta[0] *= static_cast<double>(n);
-        secondary_terminated = true;
-      }
+      if (transmitted && mat.dispersive && !view_.rgb && n > 1) beta *= l.terminate_secondary();
       prev_delta = smp.delta;
       prev_env_exact = env_exact;
       prev_pdf = smp.pdf;
@@ -239,11 +189,6 @@ class Integrator {
         if (!(q > 0.0) || rng.uniform() >= q) break;
         beta /= q;
       }
-    }
-    if (order.size() > 0) {
-      Values out(n);
-      for (Eigen::Index q = 0; q < n; ++q) out[order[q]] = L[q];
-      return out;
     }
     return L;
   }
@@ -263,10 +208,10 @@ class Integrator {
     return !s_.accel().occluded(r);
   }
 
-  Values direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
-                const brdf::Wavelengths& l, const LineMask& line, Rng& rng, Counters& c, bool env_exact) const {
+  SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng, const Vec3& wo_l,
+                         const SampledWavelengths& l, Rng& rng, Counters& c, bool env_exact) const {
     const auto n = static_cast<Eigen::Index>(l.size());
-    Values L = Values::Zero(n);
+    SampledSpectrum L = SampledSpectrum::Zero(n);
     for (const auto& light : s_.lights) {
       Vec3 wi;
       double dist = std::numeric_limits<double>::infinity(), scale = 1.0;
@@ -285,7 +230,7 @@ class Integrator {
           if (env_exact) {
             // Lambert under an unoccluded uniform environment: the hemisphere integral of
             // (rho / pi) cos L_env is rho L_env; rho is the BRDF times pi.
-            L += b.eval(Vec3::UnitZ(), wo_l, l) * kPi * view_.emission(light.emission, l, line);
+            L += b.eval(Vec3::UnitZ(), wo_l, l) * kPi * light.emission.emission(l);
             continue;
           }
           // Uniform sphere sampling, pdf 1 / (4 pi) [1/sr], MIS with the BRDF.
@@ -295,7 +240,7 @@ class Integrator {
           const double lp = 1.0 / (4.0 * kPi);
           const double w = power_heuristic(lp, b.pdf(wl, wo_l));
           if (!visible(p, ng, wi, dist, c)) continue;
-          L += b.eval(wl, wo_l, l) * wl.z() * view_.emission(light.emission, l, line) * (w / lp);
+          L += b.eval(wl, wo_l, l) * wl.z() * light.emission.emission(l) * (w / lp);
           continue;
         }
       }
@@ -303,7 +248,7 @@ class Integrator {
       const Vec3 wl = f.to_local(wi);
       if (wl.z() <= 0.0 || wi.dot(ng) <= 0.0) continue;
       if (!visible(p, ng, wi, dist, c)) continue;
-      L += b.eval(wl, wo_l, l) * (wl.z() * scale) * view_.emission(light.emission, l, line);
+      L += b.eval(wl, wo_l, l) * (wl.z() * scale) * light.emission.emission(l);
     }
     for (const auto& al : s_.area_lights) {
       // One shape of the light, chosen by area, then a direction towards it.
@@ -322,7 +267,7 @@ class Integrator {
       const double lp = sh.area() / al.area * ds.pdf;
       if (!visible(p, ng, ds.wi, ds.dist, c)) continue;
       const double w = (b.flags() & brdf::kDelta) ? 1.0 : power_heuristic(lp, b.pdf(wl, wo_l));
-      L += b.eval(wl, wo_l, l) * view_.emission(al.radiance, l, line) * (wl.z() * w / lp);
+      L += b.eval(wl, wo_l, l) * al.radiance.emission(l) * (wl.z() * w / lp);
     }
     return L;
   }
@@ -361,24 +306,23 @@ class WavelengthModel {
       }
     }
   }
-  // The wavelengths of one camera sample and the XYZ weight of each.
-  // inv[j]: 1 / (p(lambda_j) N) for hero sampling, the band width for bands [nm].
+  // The wavelengths of one camera sample, each with its estimator weight (1 / (p N) for
+  // hero sampling, the band width for bands), and per slot K_m times the colour-matching
+  // functions there (the band mean for bands), so XYZ = sum_j L_j cmf_j weight_j.
   // `u0`: the sample's offset in [0, 1) (stratified over a pixel's samples by the caller).
   // `u_lead` in [0, 1) picks which stratum leads (also from a low-discrepancy sequence).
-  void draw(double u0, double u_lead, Rng& rng, brdf::Wavelengths& l, std::vector<Eigen::Vector3d>& w,
-            std::vector<double>& inv) const {
+  void draw(double u0, double u_lead, Rng& rng, SampledWavelengths& l, std::vector<Eigen::Vector3d>& cmf_km) const {
     const int n = o_.wavelengths;
-    l.nm.resize(static_cast<std::size_t>(n));
-    w.resize(static_cast<std::size_t>(n));
-    inv.resize(static_cast<std::size_t>(n));
+    l.clear();
+    cmf_km.clear();
     if (o_.model == ColorModel::Bands) {
       const int r = static_cast<int>(rng.uniform() * n) % n;  // the leading band, rotated
       (void)u0;
+      const double width = (o_.lambda_max - o_.lambda_min) / n;
       for (int j = 0; j < n; ++j) {
         const auto k = static_cast<std::size_t>((j + r) % n);
-        l.nm[static_cast<std::size_t>(j)] = band_nm_[k];
-        w[static_cast<std::size_t>(j)] = band_w_[k];
-        inv[static_cast<std::size_t>(j)] = (o_.lambda_max - o_.lambda_min) / n;
+        l.add(band_nm_[k], width);
+        cmf_km.push_back(band_w_[k] / width);
       }
       return;
     }
@@ -402,9 +346,8 @@ class WavelengthModel {
         nm = sample_table(uj);
         pdf = table_pdf(nm);
       }
-      l.nm[static_cast<std::size_t>(jj)] = nm;
-      w[static_cast<std::size_t>(jj)] = cmf(nm) * (constants::kKm / (pdf * n));
-      inv[static_cast<std::size_t>(jj)] = 1.0 / (pdf * n);
+      l.add(nm, 1.0 / (pdf * n));
+      cmf_km.push_back(cmf(nm) * constants::kKm);
     }
   }
 
@@ -567,7 +510,7 @@ Image render(const Scene& s, const RenderOptions& o) {
   std::vector<double> line_nm;
   std::vector<Eigen::Vector3d> line_w;
   if (!rgb) {
-    auto add = [&](const scene::Param& p) {
+    auto add = [&](const scene::ParamPair& p) {
       for (const auto& ln : p.lines)
         if (ln.first >= o.lambda_min && ln.first <= o.lambda_max &&
             std::find(line_nm.begin(), line_nm.end(), ln.first) == line_nm.end())
@@ -578,10 +521,10 @@ Image render(const Scene& s, const RenderOptions& o) {
     const Observer& obs = observer(s.observer);
     for (double nm : line_nm) line_w.push_back(constants::kKm * Eigen::Vector3d(obs.x(nm), obs.y(nm), obs.z(nm)));
   }
-  if (o.wavelengths + static_cast<int>(line_nm.size()) > brdf::kMaxWavelengths)
+  if (o.wavelengths + static_cast<int>(line_nm.size()) > kMaxWavelengths)
     throw InputError({"render options", 0, "wavelengths"},
                      std::to_string(o.wavelengths) + " sampled wavelengths + " + std::to_string(line_nm.size()) +
-                         " emission lines exceed the " + std::to_string(brdf::kMaxWavelengths) + " a path carries");
+                         " emission lines exceed the " + std::to_string(kMaxWavelengths) + " a path carries");
 
   const int tx = (img.width + o.tile - 1) / o.tile, ty = (img.height + o.tile - 1) / o.tile;
   const int tiles = tx * ty;
@@ -596,9 +539,9 @@ Image render(const Scene& s, const RenderOptions& o) {
 
   auto worker = [&]() {
     Counters c;
-    brdf::Wavelengths l;
+    SampledWavelengths l, channels = SampledWavelengths::rgb();
     std::vector<Eigen::Vector3d> w;
-    std::vector<double> inv, bins(static_cast<std::size_t>(std::max(nb, 0)));
+    std::vector<double> bins(static_cast<std::size_t>(std::max(nb, 0)));
     try {
       for (;;) {
         if (o.cancel && o.cancel->load()) {
@@ -623,25 +566,24 @@ Image render(const Scene& s, const RenderOptions& o) {
               const Ray ray = s.camera.ray(x + j[0], y + j[1]);
               Eigen::Vector3d v;
               if (rgb) {
-                const Values L = integ.radiance(ray, scene::rgb_channels(), 0, path, c);
+                const SampledSpectrum L = integ.radiance(ray, channels, path, c);
                 v = Eigen::Vector3d(L[0], L[1], L[2]);
               } else {
                 double u0 = rot + 0.6180339887498949 * k, ul = rot2 + 0.41421356237309503 * k;
                 u0 -= std::floor(u0);
                 ul -= std::floor(ul);
-                wm.draw(u0, ul, lam, l, w, inv);
+                wm.draw(u0, ul, lam, l, w);
                 for (std::size_t q = 0; q < line_nm.size(); ++q) {  // spectral lines: exact slots
-                  l.nm.push_back(line_nm[q]);
+                  l.add(line_nm[q], 1.0, true);
                   w.push_back(line_w[q]);
-                  inv.push_back(1.0);
                 }
-                const Values L = integ.radiance(ray, l, line_nm.size(), path, c);
+                const SampledSpectrum L = integ.radiance(ray, l, path, c);
                 v.setZero();
-                for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * w[q];
+                for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * l.weight(q) * w[q];
                 if (nb > 0 && L.allFinite())
                   for (std::size_t q = 0; q < l.size(); ++q) {
-                    const int b = std::clamp(static_cast<int>((l.nm[q] - o.lambda_min) / bin_w), 0, nb - 1);
-                    bins[static_cast<std::size_t>(b)] += L[static_cast<Eigen::Index>(q)] * inv[q] / bin_w;
+                    const int b = std::clamp(static_cast<int>((l.nm(q) - o.lambda_min) / bin_w), 0, nb - 1);
+                    bins[static_cast<std::size_t>(b)] += L[static_cast<Eigen::Index>(q)] * l.weight(q) / bin_w;
                   }
               }
               if (v.hasNaN()) {
@@ -747,9 +689,8 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
     eff.wavelengths = n;
     const WavelengthModel wm(s, eff);
     Rng rng(pixel_seed(o.seed, 0, 0, 7));
-    brdf::Wavelengths l;
+    SampledWavelengths l;
     std::vector<Eigen::Vector3d> w;
-    std::vector<double> inv;
     double sum = 0.0;
     const int trials = 32;
     for (int t = 0; t < trials; ++t) {
@@ -759,8 +700,8 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
         double u0 = rot + 0.6180339887498949 * k, ul = rot2 + 0.41421356237309503 * k;
         u0 -= std::floor(u0);
         ul -= std::floor(ul);
-        wm.draw(u0, ul, rng, l, w, inv);
-        for (std::size_t q = 0; q < l.size(); ++q) acc += mix(l.nm[q]) * w[q] / constants::kKm;
+        wm.draw(u0, ul, rng, l, w);
+        for (std::size_t q = 0; q < l.size(); ++q) acc += mix(l.nm(q)) * l.weight(q) * w[q] / constants::kKm;
       }
       acc /= o.spp;
       sum += delta_e_2000(to_Lab(XYZ{acc[0] / truth[1], acc[1] / truth[1], acc[2] / truth[1]}, white),
@@ -789,13 +730,13 @@ std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vect
   Counters c;
   std::vector<double> out(nm.size(), 0.0);
   for (std::size_t q = 0; q < nm.size(); ++q) {
-    const brdf::Wavelengths l = brdf::Wavelengths::single(nm[q]);
+    SampledWavelengths l = SampledWavelengths::single(nm[q]);
     Rng path(pixel_seed(o.seed, x, y, 0));
     double acc = 0.0;
     int used = 0;
     for (int k = 0; k < o.spp; ++k) {
       const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
-      const Values L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, 0, path, c);
+      const SampledSpectrum L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, path, c);
       if (!L.allFinite()) continue;
       acc += L[0];
       ++used;

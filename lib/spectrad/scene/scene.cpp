@@ -17,6 +17,30 @@ const char* to_string(LightKind k) {
   return "?";
 }
 
+Param ParamPair::in(bool rgb_model) const {
+  if (constant) return Param(*constant);
+  return rgb_model ? Param::rgb(rgb) : Param(spectral);
+}
+
+SampledSpectrum ParamPair::emission(const SampledWavelengths& l) const {
+  if (l.is_rgb()) return SampledSpectrum(rgb.array());
+  const auto n = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum v(n);
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const auto slot = static_cast<std::size_t>(q);
+    const double nm = l.nm(slot);
+    if (!l.is_line(slot)) {
+      v[q] = spectral(nm);
+      continue;
+    }
+    double sum = 0.0;
+    for (const auto& [line_nm, value] : lines)
+      if (line_nm == nm) sum += value;
+    v[q] = sum;
+  }
+  return v;
+}
+
 double Light::spot_factor(const Vec3& w) const {
   if (kind != LightKind::Spot) return 1.0;
   const double c = w.dot(direction);

@@ -1,7 +1,7 @@
 #pragma once
 // A scene: camera, materials, shapes, lights, and the colour settings of the comparison.
 //
-// Every material and light parameter is held in both colour models at once (Param):
+// Every material and light parameter is held in both colour models at once (ParamPair):
 // the spectral function of wavelength, and its RGB-model value in the working space
 // (docs/conventions.md "The RGB model"). A scene is therefore rendered by the same
 // transport code in either model; only the BRDF instances and emission values differ.
@@ -26,8 +26,10 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/types.h"
-#include "spectrad/render/upsample.h"
+#include "spectrad/color/upsample.h"
 #include "spectrad/scene/geometry.h"
+#include "spectrad/spectrum/param.h"
+#include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::scene {
@@ -37,29 +39,41 @@ namespace spectrad::scene {
 /// near 3 GiB.
 inline constexpr long kMaxPixels = 4096L * 4096L;
 
-/// A parameter in both colour models.
-struct Param {
+/// A material or light parameter in both colour models at once.
+struct ParamPair {
   Spectrum spectral;                              ///< function of wavelength [nm]
   Eigen::Vector3d rgb = Eigen::Vector3d::Zero();  ///< RGB-model value (working space)
-  std::string description;                        ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
+  /// A number given for a reflectance or an index: the same value in both models (the
+  /// RGB model of a constant reflectance is that constant in every channel exactly).
+  std::optional<double> constant;
+  std::string description;  ///< where it came from, e.g. "TCS01", "rgb(0.8,0.1,0.1) smits1999"
   /// For RGB inputs upsampled to a spectrum: the round trip's CIEDE2000 (else < 0).
   double upsample_delta_e2000 = -1.0;
   /// Emission only: spectral lines (wavelength [nm], integrated value in the light's unit
   /// without the per-nm: W sr^-1, W m^-2 or W m^-2 sr^-1), added to `spectral` (the
   /// continuum). The spectral renderer evaluates them exactly at their wavelengths.
   std::vector<std::pair<double, double>> lines;
+
+  /// The parameter in one colour model (a material parameter; the constant in both).
+  Param in(bool rgb_model) const;
+  /// Emission at the slots of `l`: the RGB-model channels for an RGB set; else the
+  /// continuum at each wavelength slot and, at a line slot, the sum of the lines at its
+  /// wavelength (an integral over the line, not a density).
+  SampledSpectrum emission(const SampledWavelengths& l) const;
 };
 
 struct Material {
   std::string name;
   std::string type;  ///< the JSON "type"
+  /// The model built in each colour model: `spectral` (spectral and bands renders) with
+  /// spectral parameters, `rgb` with their RGB-model values (ParamPair::in).
   brdf::BrdfPtr spectral, rgb;
   /// Transmissive materials seen from inside (relative index inverted); null otherwise.
   brdf::BrdfPtr spectral_inside, rgb_inside;
   /// The transmitted direction depends on wavelength (a dispersive dielectric): spectral
   /// paths through it keep only their hero wavelength (pbrt-v4 TerminateSecondary).
   bool dispersive = false;
-  std::vector<std::pair<std::string, Param>> params;  ///< for reports
+  std::vector<std::pair<std::string, ParamPair>> params;  ///< for reports
 };
 
 enum class LightKind { Point, Spot, Directional, Environment };
@@ -73,7 +87,7 @@ struct Light {
   Vec3 position = Vec3::Zero();
   Vec3 direction = -Vec3::UnitZ();  ///< the direction the light travels (spot axis; directional)
   double cos_inner = 1.0, cos_outer = 0.0;
-  Param emission;  ///< intensity / irradiance / radiance per kind (header comment)
+  ParamPair emission;  ///< intensity / irradiance / radiance per kind (header comment)
   /// Falloff factor of a spot light for the unit direction `w` leaving the light.
   double spot_factor(const Vec3& w) const;
 };
@@ -83,7 +97,7 @@ struct Light {
 struct AreaLight {
   std::string name;
   std::vector<int> shapes;  ///< indices into Scene::shapes (a mesh emits from all its triangles)
-  Param radiance;
+  ParamPair radiance;
   bool two_sided = false;
   double area = 0.0;  ///< total [m^2]
 };

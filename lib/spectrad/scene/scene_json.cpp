@@ -9,8 +9,10 @@
 
 #include "spectrad/brdf/merl.h"
 #include "spectrad/brdf/microfacet.h"
+#include "spectrad/brdf/rgb_projected.h"
 #include "spectrad/brdf/table.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
 #include "spectrad/io/mesh.h"
@@ -18,9 +20,7 @@
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/radiometry/photometry.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/scene/scene.h"
-#include "spectrad/scene/scene_params.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
@@ -256,23 +256,40 @@ Eigen::Vector3d project_reflectance(const Context& c, const Spectrum& s) {
   return rgb_model_reflectance(s, c.space, c.observer);
 }
 
-Param reflectance_param(const Context& c, const json& v, const std::string& path) {
-  Param p;
+// The value of a parameter given as a number (a number, {"constant": c} or {"spectrum": c},
+// times any "scale"); nullopt for every other form. Called after parameter_spectrum has
+// validated `v`.
+std::optional<double> constant_value(const json& v) {
+  if (v.is_number()) return v.get<double>();
+  if (!v.is_object()) return std::nullopt;
+  std::optional<double> c;
+  if (v.contains("constant"))
+    c = v.at("constant").get<double>();
+  else if (v.contains("spectrum"))
+    c = constant_value(v.at("spectrum"));
+  if (c && v.contains("scale")) *c *= v.at("scale").get<double>();
+  return c;
+}
+
+ParamPair reflectance_param(const Context& c, const json& v, const std::string& path) {
+  ParamPair p;
   std::optional<Eigen::Vector3d> given;
   p.spectral = parameter_spectrum(c, v, path, Role::Reflectance, given, p.description, p.upsample_delta_e2000);
-  p.rgb = given ? *given : project_reflectance(c, p.spectral);
+  p.constant = constant_value(v);
+  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant) : given ? *given : project_reflectance(c, p.spectral);
   return p;
 }
 
-Param index_param(const Context& c, const json& v, const std::string& path) {
-  Param p;
+ParamPair index_param(const Context& c, const json& v, const std::string& path) {
+  ParamPair p;
   std::optional<Eigen::Vector3d> given;
   p.spectral = parameter_spectrum(c, v, path, Role::Index, given, p.description, p.upsample_delta_e2000);
-  p.rgb = project_reflectance(c, p.spectral);
+  p.constant = constant_value(v);
+  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant) : project_reflectance(c, p.spectral);
   return p;
 }
 
-Param metal_param(const Context& c, const std::string& name, const std::string& path, bool k_part) {
+ParamPair metal_param(const Context& c, const std::string& name, const std::string& path, bool k_part) {
   if (!is_metal(name)) {
     try {
       (void)metal(name);
@@ -281,7 +298,7 @@ Param metal_param(const Context& c, const std::string& name, const std::string& 
     }
   }
   const auto [n, k] = metal(name).index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
-  Param p;
+  ParamPair p;
   p.spectral = (k_part ? k : n).with_extrapolation(Extrapolation::Clamp);
   p.rgb = project_reflectance(c, p.spectral);
   p.description = name + (k_part ? " k (Rakic 1998)" : " n (Rakic 1998)");
@@ -298,8 +315,8 @@ struct EmissionGeometry {
   double area = 0.0;               ///< area lights: total area x sides
 };
 
-Param emission_param(const Context& c, const json& v, const std::string& path, const EmissionGeometry& g) {
-  Param p;
+ParamPair emission_param(const Context& c, const json& v, const std::string& path, const EmissionGeometry& g) {
+  ParamPair p;
   std::optional<Eigen::Vector3d> given;
   const bool is_obj = v.is_object();
   // {"lines": [[nm, value], ...]} alone, or with a continuum form beside it.
@@ -402,9 +419,9 @@ brdf::FresnelSpec fresnel_of(const Context& c, Obj& o, const std::string& key, M
   Obj fo(f, o.at(key), c.source);
   const std::string type = fo.str("type");
   brdf::FresnelSpec out;
-  auto add = [&](const std::string& n, const Param& p) {
+  auto add = [&](const std::string& n, const ParamPair& p) {
     if (!rgb) m.params.emplace_back(n, p);
-    return rgb ? channel_spectrum(p.rgb) : p.spectral;
+    return p.in(rgb);
   };
   if (type == "none") {
     out = brdf::FresnelSpec::none();
@@ -434,16 +451,17 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
   o.mark("name");
   const std::string type = o.str("type");
   auto refl = [&](const std::string& key, std::optional<double> def = std::nullopt) {
-    Param p;
+    ParamPair p;
     if (!o.has(key) && def) {
       p.spectral = constant_spectrum(*def);
+      p.constant = *def;
       p.rgb = Eigen::Vector3d::Constant(*def);
       p.description = "constant " + std::to_string(*def) + " (default)";
     } else {
       p = reflectance_param(c, o.raw(key), o.at(key));
     }
     if (!rgb) m.params.emplace_back(key, p);
-    return rgb ? channel_spectrum(p.rgb) : p.spectral;
+    return p.in(rgb);
   };
   // Microfacet roughness may be 0 (the specular limit, brdf/microfacet.h); Ward's may not.
   auto alpha_pair = [&](bool zero_ok) -> std::pair<double, double> {
@@ -460,13 +478,13 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
   } else if (type == "oren-nayar") {
     b = brdf::make_oren_nayar(refl("albedo"), o.num("sigma_deg") * kPi / 180.0);
   } else if (type == "phong-classic" || type == "phong-normalized" || type == "blinn-phong") {
-    const Spectrum kd = refl("kd", 0.0), ks = refl("ks", 0.0);
+    const Param kd = refl("kd", 0.0), ks = refl("ks", 0.0);
     const double n = o.positive("exponent");
     b = type == "phong-classic"      ? brdf::make_phong_classic(kd, ks, n)
         : type == "phong-normalized" ? brdf::make_phong_normalized(kd, ks, n)
                                      : brdf::make_blinn_phong(kd, ks, n);
   } else if (type == "ward") {
-    const Spectrum d = refl("rho_d", 0.0), s = refl("rho_s", 0.0);
+    const Param d = refl("rho_d", 0.0), s = refl("rho_s", 0.0);
     const auto [ax, ay] = alpha_pair(false);
     b = brdf::make_ward(d, s, ax, ay);
   } else if (type == "ggx" || type == "beckmann" || type == "conductor") {
@@ -482,9 +500,9 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
       o.fail("must be height-correlated or separable", "masking");
     if (type == "conductor") {
       // Shorthand: GGX with a conductor's Fresnel from "metal" or "eta" + "k".
-      auto add = [&](const std::string& n, const Param& q) {
+      auto add = [&](const std::string& n, const ParamPair& q) {
         if (!rgb) m.params.emplace_back(n, q);
-        return rgb ? channel_spectrum(q.rgb) : q.spectral;
+        return q.in(rgb);
       };
       if (o.has("metal")) {
         const std::string name = o.str("metal");
@@ -501,7 +519,7 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
   } else if (type == "mirror") {
     b = brdf::make_mirror(refl("reflectance", 1.0));
   } else if (type == "dielectric") {
-    const Param eta = index_param(c, o.raw("eta"), o.at("eta"));
+    const ParamPair eta = index_param(c, o.raw("eta"), o.at("eta"));
     if (eta.spectral.defined_on(360.0, 830.0)) {
       for (double nm = 360.0; nm <= 830.0; nm += 10.0)
         if (!(eta.spectral(nm) > 0.0)) o.fail("index of refraction must be > 0", "eta");
@@ -524,15 +542,17 @@ brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& pat
       // RGB renderers specify glass by one index: the value at the Fraunhofer d line
       // (587.5618 nm; ISO 7944), so the RGB model has no dispersion.
       const double nd = eta.spectral(587.5618);
-      m.rgb_inside = brdf::make_smooth_dielectric(constant_spectrum(1.0 / nd), 1.0);
-      b = brdf::make_smooth_dielectric(constant_spectrum(nd), 1.0);
+      m.rgb_inside = brdf::make_smooth_dielectric(Param(1.0 / nd), 1.0);
+      b = brdf::make_smooth_dielectric(Param(nd), 1.0);
     }
   } else if (type == "merl" || type == "table") {
     std::string file = o.str("file");
     if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
     brdf::BrdfPtr spectral = type == "merl" ? brdf::make_merl(file) : brdf::read_brdf_table(file);
-    b = rgb ? make_rgb_projected(spectral, c.space, c.observer) : spectral;
-    if (!rgb) m.params.emplace_back("file", Param{constant_spectrum(0.0), Eigen::Vector3d::Zero(), file, -1.0, {}});
+    b = rgb ? brdf::make_rgb_projected(spectral, c.space, c.observer) : spectral;
+    if (!rgb)
+      m.params.emplace_back("file",
+                            ParamPair{constant_spectrum(0.0), Eigen::Vector3d::Zero(), std::nullopt, file, -1.0, {}});
   } else {
     o.fail("unknown material type '" + type +
                "' (lambert, oren-nayar, phong-classic, phong-normalized, blinn-phong, ward, ggx, beckmann, conductor, "

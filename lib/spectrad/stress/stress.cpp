@@ -204,11 +204,11 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
       "values finite and >= 0; unit sampled directions (1e-9); reciprocity 1e-9 relative; albedo <= 1 + its error";
   const brdf::Brdf& b = *m.f;
   const unsigned flags = b.flags();
-  const brdf::Wavelengths l{{360.0, 550.0, 830.0}};
+  const SampledWavelengths l = SampledWavelengths::at({360.0, 550.0, 830.0});
   const auto cs = edge_cosines(o.quick);
   const std::vector<double> phis = o.quick ? std::vector<double>{0.0, 2.0} : std::vector<double>{0.0, 0.7, 2.0, kPi};
   Rng rng{o.seed};
-  auto values = [&](const brdf::Values& v, const std::string& what) {
+  auto values = [&](const SampledSpectrum& v, const std::string& what) {
     for (Eigen::Index q = 0; q < v.size(); ++q) t.finite(v[q], what, true);
   };
   std::vector<Vec3> dirs;
@@ -222,14 +222,14 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
     for (int r = 0; r < (o.quick ? 4 : 16); ++r)
       partners.push_back(dir(2.0 * rng.uniform() - 1.0, 2.0 * kPi * rng.uniform()));
     for (const Vec3& wi : partners) {
-      const brdf::Values a = b.eval(wi, wo, l);
+      const SampledSpectrum a = b.eval(wi, wo, l);
       const std::string pair = " at wi (" + Tally::num(wi.x()) + ", " + Tally::num(wi.y()) + ", " + Tally::num(wi.z()) +
                                "), wo (" + Tally::num(wo.x()) + ", " + Tally::num(wo.y()) + ", " + Tally::num(wo.z()) +
                                ")";
       values(a, m.name + " eval" + pair);
       t.finite(b.pdf(wi, wo), m.name + " pdf" + pair, true);
       if ((flags & brdf::kReciprocal) && (flags & brdf::kDelta) == 0) {
-        const brdf::Values r = b.eval(wo, wi, l);
+        const SampledSpectrum r = b.eval(wo, wi, l);
         const double scale = std::max(a.abs().maxCoeff(), r.abs().maxCoeff());
         if (std::isfinite(scale)) {
           const bool ok =
@@ -295,7 +295,7 @@ void integrator_family(Family& f, const Options& o) {
     cases.push_back({"phong-normalized_n" + Tally::num(n),
                      brdf::make_phong_normalized(constant_spectrum(0.1), constant_spectrum(0.8), n), 0.0, 0.9});
   cases.push_back({"mirror", brdf::make_mirror(constant_spectrum(0.9)), 30.0, 0.9});
-  const brdf::Wavelengths l = brdf::Wavelengths::single(550.0);
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
   for (const Case& c : cases)
     for (I::Method m :
          {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::McUniform, I::Method::McCosine,

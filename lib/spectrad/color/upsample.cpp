@@ -1,4 +1,4 @@
-#include "spectrad/render/upsample.h"
+#include "spectrad/color/upsample.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -13,8 +13,8 @@
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/error.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/csv.h"
 #include "spectrad/spectrum/embedded_tables.h"
@@ -109,7 +109,7 @@ constexpr int kJhSamples = 471;                   // 1 nm
 
 double sigmoid(double x) { return 0.5 + x / (2.0 * std::sqrt(1.0 + x * x)); }
 
-// rho(R) = sum_i W_i R(lambda_i): the RGB model (render/diverge.h) on a 1 nm grid, the
+// rho(R) = sum_i W_i R(lambda_i): the RGB model (color/rgb_model.h) on a 1 nm grid, the
 // trapezoid rule, normalised so R = 1 gives (1, 1, 1) exactly.
 struct JhModel {
   std::array<Eigen::Vector3d, kJhSamples> w;

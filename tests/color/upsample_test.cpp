@@ -11,8 +11,8 @@
 
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
-#include "spectrad/render/upsample.h"
 #include "spectrad/spectrum/catalog.h"
 
 using namespace spectrad;

@@ -23,7 +23,7 @@
 //
 // The Smits basis was fitted for primaries (0.64, 0.33), (0.30, 0.60), (0.15, 0.06), i.e. the
 // Rec. 709 / sRGB primaries, so the input is linear Rec. 709 RGB reflectance. The
-// round trip goes back through the project's RGB model (render/diverge.h: the
+// round trip goes back through the project's RGB model (color/rgb_model.h: the
 // reflectance's linear RGB under the space's reference white, normalised so the perfect
 // diffuser is (1, 1, 1)); its error is what the method costs, reported, not hidden.
 #include <Eigen/Core>

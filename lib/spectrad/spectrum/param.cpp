@@ -1,0 +1,119 @@
+#include "spectrad/spectrum/param.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/integrate.h"
+
+namespace spectrad {
+namespace {
+// [lo, hi] intersected with where `s` may be evaluated.
+std::pair<double, double> usable(const Spectrum& s, double lo, double hi) {
+  if (s.extrapolation() != Extrapolation::Error) return {lo, hi};
+  return {std::max(lo, s.domain_min()), std::min(hi, s.domain_max())};
+}
+[[noreturn]] void mismatch(const char* what) { throw std::logic_error(std::string("Param::at: ") + what); }
+}  // namespace
+
+Param::Param(double constant) : kind_(Kind::Constant), constant_(constant) {}
+
+Param::Param(Spectrum spectrum) : kind_(Kind::Spectral), spectrum_(std::move(spectrum)) {}
+
+Param Param::rgb(const Eigen::Vector3d& channels) {
+  Param p;
+  p.kind_ = Kind::Rgb;
+  p.rgb_ = channels;
+  return p;
+}
+
+SampledSpectrum Param::at(const SampledWavelengths& l) const {
+  if (l.size() > static_cast<std::size_t>(kMaxWavelengths))  // entry points check input sets
+    throw std::logic_error("Param::at: more slots than a SampledSpectrum holds");
+  const auto n = static_cast<Eigen::Index>(l.size());
+  switch (kind_) {
+    case Kind::Constant: return SampledSpectrum::Constant(n, constant_);
+    case Kind::Rgb:
+      if (!l.is_rgb()) mismatch("an RGB-model parameter evaluated at wavelengths");
+      return SampledSpectrum(rgb_.array());
+    case Kind::Spectral: {
+      if (l.is_rgb()) mismatch("a spectral parameter evaluated at the RGB model's channels");
+      SampledSpectrum v(n);
+      const std::span<const double> nm = l.nm();
+      for (Eigen::Index i = 0; i < n; ++i) v[i] = spectrum_(nm[static_cast<std::size_t>(i)]);
+      return v;
+    }
+  }
+  return SampledSpectrum::Zero(n);
+}
+
+double Param::at(const SampledWavelengths& l, std::size_t slot) const {
+  switch (kind_) {
+    case Kind::Constant: return constant_;
+    case Kind::Rgb:
+      if (!l.is_rgb()) mismatch("an RGB-model parameter evaluated at wavelengths");
+      return rgb_[static_cast<Eigen::Index>(slot)];
+    case Kind::Spectral:
+      if (l.is_rgb()) mismatch("a spectral parameter evaluated at the RGB model's channels");
+      return spectrum_(l.nm(slot));
+  }
+  return 0.0;
+}
+
+double Param::mean() const {
+  switch (kind_) {
+    case Kind::Constant: return constant_;
+    case Kind::Rgb: return rgb_.mean();
+    case Kind::Spectral: {
+      const auto [lo, hi] = usable(spectrum_, 380.0, 780.0);
+      return hi > lo ? integrate(spectrum_, lo, hi) / (hi - lo) : 0.0;
+    }
+  }
+  return 0.0;
+}
+
+bool Param::is_zero() const {
+  switch (kind_) {
+    case Kind::Constant: return constant_ == 0.0;
+    case Kind::Rgb: return (rgb_.array() == 0.0).all();
+    case Kind::Spectral: {
+      if (!spectrum_.defined_on(300.0, 900.0)) return false;
+      if (integrate(spectrum_, 300.0, 900.0) != 0.0) return false;
+      for (double nm = 300.0; nm <= 900.0; nm += 1.0)
+        if (spectrum_(nm) != 0.0) return false;
+      return true;
+    }
+  }
+  return false;
+}
+
+double Param::min() const {
+  if (kind_ == Kind::Constant) return constant_;
+  if (kind_ == Kind::Rgb) return rgb_.minCoeff();
+  const auto [lo, hi] = usable(spectrum_, 360.0, 830.0);
+  double m = spectrum_(lo);
+  for (double nm = lo; nm <= hi; nm += 1.0) m = std::min(m, spectrum_(nm));
+  return std::min(m, spectrum_(hi));
+}
+
+double Param::max() const {
+  if (kind_ == Kind::Constant) return constant_;
+  if (kind_ == Kind::Rgb) return rgb_.maxCoeff();
+  const auto [lo, hi] = usable(spectrum_, 360.0, 830.0);
+  double m = spectrum_(lo);
+  for (double nm = lo; nm <= hi; nm += 1.0) m = std::max(m, spectrum_(nm));
+  return std::max(m, spectrum_(hi));
+}
+
+Spectrum Param::spectrum() const {
+  if (kind_ == Kind::Rgb) throw std::logic_error("Param::spectrum: an RGB-model parameter has no spectrum");
+  return kind_ == Kind::Constant ? constant_spectrum(constant_) : spectrum_;
+}
+
+Eigen::Vector3d Param::channels() const {
+  if (kind_ == Kind::Spectral) throw std::logic_error("Param::channels: a spectral parameter has no RGB channels");
+  return kind_ == Kind::Constant ? Eigen::Vector3d::Constant(constant_) : rgb_;
+}
+
+}  // namespace spectrad

@@ -1,0 +1,69 @@
+#pragma once
+// A material parameter in one colour model: a reflectance, a transmittance, an index of
+// refraction, an extinction coefficient.
+//
+//   constant   the same number in every colour model (a grey reflectance, alpha-free IOR);
+//   spectral   a Spectrum, evaluated at the wavelengths of a set (spectral and bands models);
+//   rgb        the RGB model's three channel values in the working space
+//              (docs/conventions.md, "The RGB model").
+//
+// at() evaluates the parameter at the slots of a SampledWavelengths set of the matching
+// kind; an RGB parameter at wavelengths, or a spectrum at RGB channels, is a programming
+// error (std::logic_error), never a silent reinterpretation. Every reduction a model
+// computes once from its parameters (the lobe-selection probability, "is this lobe zero")
+// is taken in the parameter's own model by mean() and is_zero().
+#include <string>
+
+#include <Eigen/Core>
+
+#include "spectrad/spectrum/sampled.h"
+#include "spectrad/spectrum/spectrum.h"
+
+namespace spectrad {
+
+class Param {
+ public:
+  enum class Kind { Constant, Spectral, Rgb };
+
+  /// A constant (dimension as the parameter's).
+  Param(double constant = 0.0);  // NOLINT(google-explicit-constructor): a number is a parameter
+  /// A spectral parameter.
+  Param(Spectrum spectrum);  // NOLINT(google-explicit-constructor): a spectrum is a parameter
+  /// The RGB model's channel values.
+  static Param rgb(const Eigen::Vector3d& channels);
+
+  Kind kind() const noexcept { return kind_; }
+  bool is_constant() const noexcept { return kind_ == Kind::Constant; }
+
+  /// SampledSpectrum at every slot of `l`. std::logic_error when the kinds do not match (header).
+  SampledSpectrum at(const SampledWavelengths& l) const;
+  /// The value at one slot of `l` (same rule).
+  double at(const SampledWavelengths& l, std::size_t slot) const;
+
+  /// The mean in the parameter's own model: a constant's value; a spectrum's mean over
+  /// 380-780 nm (CIE 15:2004 Sec. 7.1's minimum range for colorimetry); the RGB channels'
+  /// arithmetic mean.
+  double mean() const;
+  /// True when the parameter is 0 wherever a path can evaluate it: a constant 0, RGB
+  /// (0, 0, 0), or a spectrum that is zero over 300-900 nm (the renderer's widest range;
+  /// false for a spectrum not defined on all of it, so nothing is skipped wrongly).
+  bool is_zero() const;
+  /// The smallest and largest value in the parameter's own model (a spectrum sampled every
+  /// 1 nm over 360-830 nm, within its domain).
+  double min() const;
+  double max() const;
+
+  /// The spectrum (Kind::Spectral) or the constant as a spectrum (Kind::Constant);
+  /// std::logic_error for an RGB parameter.
+  Spectrum spectrum() const;
+  /// The channels (Kind::Rgb) or the constant three times; std::logic_error for a spectrum.
+  Eigen::Vector3d channels() const;
+
+ private:
+  Kind kind_ = Kind::Constant;
+  double constant_ = 0.0;
+  Spectrum spectrum_;
+  Eigen::Vector3d rgb_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace spectrad

@@ -1,0 +1,76 @@
+#include "spectrad/spectrum/sampled.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "spectrad/error.h"
+
+namespace spectrad {
+
+SampledWavelengths SampledWavelengths::rgb() {
+  SampledWavelengths s;
+  s.rgb_ = true;
+  return s;
+}
+
+SampledWavelengths SampledWavelengths::at(std::span<const double> nm) {
+  SampledWavelengths s;
+  s.nm_.assign(nm.begin(), nm.end());
+  s.weight_.assign(nm.size(), 1.0);
+  s.line_.assign(nm.size(), 0);
+  return s;
+}
+
+SampledWavelengths SampledWavelengths::at(std::initializer_list<double> nm) {
+  return at(std::span<const double>(nm.begin(), nm.size()));
+}
+
+double SampledWavelengths::nm(std::size_t i) const {
+  if (rgb_) throw std::logic_error("SampledWavelengths::nm: an RGB-model channel is not a wavelength");
+  return nm_[i];
+}
+
+std::span<const double> SampledWavelengths::nm() const {
+  if (rgb_) throw std::logic_error("SampledWavelengths::nm: an RGB-model channel set has no wavelengths");
+  return nm_;
+}
+
+void SampledWavelengths::set_hero(std::size_t i) {
+  if (i >= size()) throw std::logic_error("SampledWavelengths::set_hero: slot out of range");
+  hero_ = i;
+}
+
+SampledSpectrum SampledWavelengths::terminate_secondary() {
+  if (rgb_) throw std::logic_error("SampledWavelengths::terminate_secondary: the RGB model has no dispersion");
+  const auto n = static_cast<Eigen::Index>(size());
+  if (terminated_) return SampledSpectrum::Ones(n);
+  terminated_ = true;
+  SampledSpectrum keep = SampledSpectrum::Zero(n);
+  keep[static_cast<Eigen::Index>(hero_)] = static_cast<double>(n);
+  return keep;
+}
+
+void SampledWavelengths::clear() {
+  rgb_ = false;
+  nm_.clear();
+  weight_.clear();
+  line_.clear();
+  lines_ = hero_ = 0;
+  terminated_ = false;
+}
+
+void SampledWavelengths::add(double nm, double weight_nm, bool line) {
+  if (rgb_) throw std::logic_error("SampledWavelengths::add: an RGB-model set holds its three channels only");
+  nm_.push_back(nm);
+  weight_.push_back(weight_nm);
+  line_.push_back(line ? 1 : 0);
+  if (line) ++lines_;
+}
+
+void SampledWavelengths::check_size(const char* what) const {
+  if (empty() || size() > static_cast<std::size_t>(kMaxWavelengths))
+    throw InputError({what, 0, "wavelengths"}, std::to_string(size()) + " wavelengths; 1 to " +
+                                                   std::to_string(kMaxWavelengths) + " are supported");
+}
+
+}  // namespace spectrad
