@@ -93,6 +93,25 @@ TEST_CASE("harness: the lecture's Phong is reported non-reciprocal and, for larg
   CHECK(find(r, "weight_identity").passed);
 }
 
+TEST_CASE("harness: energy is checked on the incident side for a non-reciprocal model, for any k_s > 0",
+          "[brdf][check]") {
+  // The outgoing-side albedo of the lecture's Phong with k_d 0.2, k_s 0.9, n 20 is below 1
+  // everywhere (0.29 at most), but the reflected fraction of light arriving at theta_i is
+  // k_d + k_s I(theta_i) / (pi cos theta_i), I the lobe's cosine-weighted integral, which
+  // diverges at grazing incidence (experiment 3): the harness must flag it.
+  for (double ks : {0.9, 1e-3}) {
+    const auto r = check_brdf(*make_phong_classic(c(0.2), c(ks), 20.0));
+    INFO("k_s " << ks << ": " << find(r, "energy").detail);
+    CHECK_FALSE(find(r, "energy").passed);
+    CHECK_FALSE(find(r, "energy").expected);
+    CHECK(find(r, "energy").figure > 1.0);
+  }
+  // k_s = 0 leaves a Lambertian k_d, which reflects k_d of the light from every direction.
+  const auto lambert_like = check_brdf(*make_phong_classic(c(0.2), c(0.0), 20.0));
+  CHECK(find(lambert_like, "energy").passed);
+  CHECK(find(lambert_like, "energy").figure == Approx(0.2).epsilon(1e-9));
+}
+
 TEST_CASE("harness: every physically based model passes every check", "[brdf][check]") {
   const Spectrum au_n = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10)).first;
   const Spectrum au_k = metal("Au").index_spectra(WavelengthGrid::regular(400, 700, 10)).second;

@@ -157,22 +157,48 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
   }
 
   {
+    // Energy conservation bounds the fraction of the light arriving from each direction that
+    // is reflected, integral f(wi, wo) cos(theta_o) d wo <= 1 for every wi: the incident side.
+    // For a reciprocal model it equals the directional albedo (the outgoing side); for one
+    // that is not (the lecture's Phong) only the transposed model's albedo measures it, and
+    // it is taken up to grazing incidence, cos(theta_i) down to 1e-12, where a 1/cos(theta_i)
+    // factor shows itself for any coefficient > 0.
     CheckResult e{"energy", true, (f.flags() & kEnergyConserving) != 0, 0.0, ""};
+    const bool reciprocal = (f.flags() & kReciprocal) != 0;
     integrators::Options io;
     io.method = integrators::Method::Gauss;
     io.gauss_n = 64;
-    double worst_theta = 0.0, worst_err = 0.0;
-    for (double t = 0.0; t <= 89.0; t += 1.0) {
-      const auto est = integrators::directional_albedo(f, dir_deg(t, 20.0), l, io);
-      if (est.value[0] > e.figure) {
-        e.figure = est.value[0];
-        worst_theta = t;
-        worst_err = est.error[0];
+    struct Worst {
+      double albedo = 0.0, cos_theta = 1.0, error = 0.0;
+    };
+    std::vector<double> cosines;
+    for (double t = 0.0; t <= 89.0; t += 1.0) cosines.push_back(std::cos(t * kPi / 180.0));
+    auto sweep = [&](const Brdf& g, bool to_grazing) {
+      std::vector<double> cs = cosines;
+      if (to_grazing)
+        for (double c = 1e-2; c >= 1e-12; c *= 0.1) cs.push_back(c);
+      Worst w;
+      for (double c : cs) {
+        const auto est = integrators::directional_albedo(g, warp::spherical(c, 20.0 * kPi / 180.0), l, io);
+        if (est.value[0] > w.albedo) w = {est.value[0], c, est.error[0]};
       }
-    }
-    e.passed = e.figure <= 1.0 + worst_err + 1e-9;
+      return w;
+    };
+    const Worst out_side = sweep(f, false);
+    const Worst in_side = reciprocal || delta ? out_side : sweep(*make_transposed(BrdfPtr(&f, [](const Brdf*) {})), true);
+    const Worst& worst = in_side.albedo > out_side.albedo ? in_side : out_side;
+    e.figure = worst.albedo;
+    e.passed = worst.albedo <= 1.0 + worst.error + 1e-9;
     std::ostringstream d;
-    d << "max directional albedo " << e.figure << " (+- " << worst_err << ") at theta_o = " << worst_theta << " deg";
+    if (reciprocal || delta) {
+      d << "max directional albedo " << out_side.albedo << " (+- " << out_side.error
+        << ") at cos theta_o = " << out_side.cos_theta << " (reciprocal: the incident side is the same)";
+    } else {
+      d << "max reflected fraction of incident light " << in_side.albedo << " (+- " << in_side.error
+        << ") at cos theta_i = " << in_side.cos_theta
+        << " (non-reciprocal: the incident side, swept to cos theta_i = 1e-12); max directional albedo "
+        << out_side.albedo << " at cos theta_o = " << out_side.cos_theta;
+    }
     e.detail = d.str();
     out.push_back(e);
   }
