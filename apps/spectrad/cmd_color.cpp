@@ -73,8 +73,10 @@ void run_xyz(const XyzOptions& o) {
     return;
   }
   const Spectrum illum = resolve_spectrum(o.illuminant, "illuminant");
-  const XYZ c = reflectance_xyz(s, illum, obs, topt);
-  const XYZ w = white_point(illum, obs, topt);
+  // Sample and white by the same weights: one method for both (a flat reflectance is white).
+  const TristimulusWeights weights = TristimulusWeights::reflectance(illum, {&s}, obs, topt.method);
+  const XYZ c = weights.apply(s);
+  const XYZ w = weights.white();
   const xyY p = to_xyY(c);
   const Lab lab = to_Lab(c, w);
   // Display values: XYZ/100 into the D65 interchange (optionally adapted from the
@@ -108,7 +110,7 @@ void run_xyz(const XyzOptions& o) {
   j["rgb_linear"] = lin;
   j["srgb"] = srgb;
   j["mode"] = "reflectance";
-  j["method"] = to_string(resolve_method(topt.method, {&s, &illum}, obs));
+  j["method"] = to_string(weights.method());
   j["normalisation"] = "relative: Y = 100 for the perfect diffuser; CIELAB relative to the illuminant's white";
   j["white"] = {w.X, w.Y, w.Z};
   j["rgb_space"] = "lin_rec709";

@@ -38,6 +38,8 @@ expect_error() {
 expect_json "xyz D65 emissive" 'set(["X","Y","Z","x","y"]) <= d.keys() and abs(d["x"]-0.31272)<2e-5 and abs(d["Y"]-100)<1e-9' -- color xyz --spectrum D65 --json
 expect_json "xyz reflectance keys" 'set(["X","Y","Z","x","y","L","a","b","rgb_linear","srgb"]) <= d.keys() and len(d["srgb"])==3' -- color xyz --spectrum TCS01 --illuminant D65 --json
 expect_json "xyz perfect white under D65 is L=100" 'abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
+expect_json "xyz 1 nm perfect white under F11 is the white (one method for sample and white)" 'abs(d["Y"]-100)<1e-9 and abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9 and abs(d["b"])<1e-9 and d["method"]=="exact"' -- color xyz --spectrum "$DATA/white_1nm.csv" --illuminant F11 --json
+expect_json "diverge: a 1 nm flat reflectance does not diverge" 'all(r["delta_e2000"]<1e-9 for r in d["rows"])' -- diverge --samples "$DATA/white_1nm.csv" --json
 expect_json "xyz white -> srgb (1,1,1) through OCIO" 'all(abs(v-1)<1e-3 for v in d["srgb"])' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
 expect_json "xyz 10 degree observer" 'abs(d["x"]-0.31381)<2e-5' -- color xyz --spectrum D65 --observer cie1964-10 --json
 expect_json "xyz blackbody absolute luminance is finite and positive" 'd["Y"]>0 and "absolute" in d["normalisation"]' -- color xyz --spectrum blackbody:2856 --json

@@ -4,9 +4,11 @@
 
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/integrate.h"
 #include "support/reference_data.h"
 
 using namespace spectrad;
@@ -96,4 +98,62 @@ TEST_CASE("user spectra must cover 380-780 nm; mismatched ranges are input error
   const Spectrum ok(WavelengthGrid::irregular({380, 780}), {1, 1}, Extrapolation::Error, {"ok", "", "", "ok.csv"});
   CHECK(reflectance_xyz(ok, resolve_spectrum("D65"), obs).Y == Approx(100.0));
   CHECK_THROWS_AS(white_point(constant_spectrum(0.0), obs), InputError);
+}
+
+TEST_CASE("a 1 nm perfect diffuser is the white under every catalogue illuminant (auto: one method for both)",
+          "[color][tristimulus]") {
+  // Issue 13: Auto used to resolve the method separately for the sample (1 nm: exact) and the
+  // white (5 nm: CIE summation), giving Y = 99.944 and Delta E 0.37 under F11.
+  std::vector<double> nm, ones;
+  for (int x = 360; x <= 830; ++x) {
+    nm.push_back(x);
+    ones.push_back(1.0);
+  }
+  const Spectrum white1(WavelengthGrid::irregular(nm), ones, Extrapolation::Clamp,
+                        {"white 1 nm", "reflectance", "1", "test"});
+  std::vector<std::string> names = {"A", "C", "D50", "D55", "D65", "D75", "E"};
+  for (int i = 1; i <= 12; ++i) names.push_back("F" + std::to_string(i));
+  for (const ObserverId id : {ObserverId::Cie1931_2, ObserverId::Cie1964_10})
+    for (const auto& name : names) {
+      const Observer& obs = observer(id);
+      const Spectrum S = resolve_spectrum(name);
+      const TristimulusWeights w = TristimulusWeights::reflectance(S, {&white1}, obs);
+      const XYZ c = w.apply(white1), wp = w.white();
+      INFO(name << " " << obs.name << ": Y = " << c.Y << " (" << to_string(w.method()) << ")");
+      CHECK(w.method() == TristimulusMethod::Exact);  // the 1 nm sample decides for both
+      CHECK(c.Y == Approx(100.0).epsilon(1e-13));
+      CHECK(std::abs(c.X - wp.X) < 1e-12 * wp.X);
+      CHECK(std::abs(c.Z - wp.Z) < 1e-12 * std::max(wp.Z, 1.0));
+      // The convenience function resolves for both too.
+      CHECK(reflectance_xyz(white1, S, obs).Y == Approx(100.0).epsilon(1e-13));
+    }
+}
+
+TEST_CASE("tristimulus weights: exact rules integrate products of the spectra they were built for exactly",
+          "[color][tristimulus]") {
+  // Reference: integrate_product (spectrum/integrate.h, itself checked against closed forms in
+  // tests/spectrum/integrate_test.cpp) of the sample, the illuminant and each CMF.
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  std::vector<double> nm, v;
+  for (double x = 360.0; x <= 830.0; x += 1.7) {
+    nm.push_back(x);
+    v.push_back(0.5 + 0.4 * std::sin(x / 37.0));
+  }
+  const Spectrum R(WavelengthGrid::irregular(nm), v, Extrapolation::Clamp, {"wavy", "reflectance", "1", "test"});
+  const Spectrum S = resolve_spectrum("F11");
+  const TristimulusWeights w = TristimulusWeights::reflectance(S, {&R}, obs);
+  REQUIRE(w.method() == TristimulusMethod::Exact);
+  const Spectrum* fy[] = {&S, &obs.y};
+  const double k = 100.0 / integrate_product(fy, 360.0, 830.0);
+  const Spectrum* fx[] = {&R, &S, &obs.x};
+  const Spectrum* fz[] = {&R, &S, &obs.z};
+  const XYZ c = w.apply(R);
+  CHECK(c.X == Approx(k * integrate_product(fx, 360.0, 830.0)).epsilon(1e-12));
+  CHECK(c.Z == Approx(k * integrate_product(fz, 360.0, 830.0)).epsilon(1e-12));
+  // Binned integrals add up to the whole (the bands of the renderer, the plan's bins).
+  const std::vector<XYZ> bins = binned_tristimulus(&S, obs, 400.0, 700.0, 37);
+  double sum = 0.0;
+  for (const XYZ& b : bins) sum += b.Y;
+  const Spectrum* fs[] = {&S, &obs.y};
+  CHECK(sum == Approx(integrate_product(fs, 400.0, 700.0)).epsilon(1e-12));
 }

@@ -84,3 +84,21 @@ TEST_CASE("the RGB model follows its documented definition", "[diverge]") {
   CHECK(row.xyz_spectral.Y == Approx(reflectance_xyz(R, A, obs).Y / 100.0).epsilon(1e-12));
   CHECK(row.delta_e2000 > 1.0);  // TCS09 (strong red) under A: the model is visibly off
 }
+
+TEST_CASE("a flat reflectance tabulated at 1 nm does not diverge under any default light", "[diverge]") {
+  // The white of CIELAB, the sample and the light's RGB-model colour come from one set of
+  // tristimulus weights, so the quadrature convention cannot pose as a model difference.
+  std::vector<double> nm, v;
+  for (int x = 360; x <= 830; ++x) {
+    nm.push_back(x);
+    v.push_back(0.37);
+  }
+  const Spectrum flat(WavelengthGrid::irregular(nm), v, Extrapolation::Clamp,
+                      {"flat 1 nm", "reflectance", "1", "test"});
+  const DivergeReport r = diverge(options(default_diverge_illuminants(), {flat}));
+  REQUIRE(r.rows.size() == 5);
+  for (const auto& row : r.rows) {
+    INFO(row.illuminant << ": " << row.delta_e2000);
+    CHECK(row.delta_e2000 < 1e-9);
+  }
+}

@@ -6,7 +6,7 @@
 
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/observer.h"
-#include "spectrad/color/tristimulus.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/spectrum/analytic.h"
@@ -26,37 +26,33 @@ UV1960 locus_at_mired(double m) { return planckian_uv(m <= 0.0 ? std::numeric_li
 UV1960 planckian_uv(double T, TristimulusMethod locus) {
   // On each 5 nm segment of the CMF table the CMFs are linear and Planck's law is smooth
   // (analytic, no zero crossings), so a 6-point Gauss-Legendre rule (exact to degree 11)
-  // reaches rounding level; Planck is evaluated once per node for all three CMFs.
-  // tests/color/cct_test.cpp checks this against integrate_product() to 1e-12.
-  const Observer& o = observer(ObserverId::Cie1931_2);
-  const auto& g = o.y.grid();
+  // reaches rounding level; the weights are built once (the CMFs times the rule) and Planck
+  // is evaluated once per node. tests/color/cct_test.cpp checks this against
+  // integrate_product() to 1e-12. Cie15Sum: the CMF table's points (CIE 15 eq. 7.1).
+  static const TristimulusWeights exact = [] {
+    const Observer& o = observer(ObserverId::Cie1931_2);
+    const auto& g = o.y.grid();
+    const auto& rule = numeric::gauss_legendre(6);
+    std::vector<double> nodes, weights;
+    for (std::size_t i = 0; i + 1 < g.size(); ++i) {
+      const double half = 0.5 * (g[i + 1] - g[i]), mid = 0.5 * (g[i] + g[i + 1]);
+      for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
+        nodes.push_back(mid + half * rule.nodes[k]);
+        weights.push_back(rule.weights[k] * half);
+      }
+    }
+    return TristimulusWeights::emissive(std::move(nodes), weights, o);
+  }();
+  static const TristimulusWeights sum = TristimulusWeights::emissive(
+      observer(ObserverId::Cie1931_2).y.grid(), observer(ObserverId::Cie1931_2), TristimulusWeights::Rule::Cie15Sum);
+  const TristimulusWeights& w = locus == TristimulusMethod::Cie15Sum ? sum : exact;
   const bool inf = std::isinf(T);
-  auto planck = [&](double nm) {
-    return inf ? 1e12 / (nm * nm * nm * nm) : planck_radiance_per_nm(nm, T, constants::kC2Cie);
-  };
-  double X = 0.0, Y = 0.0, Z = 0.0;
-  if (locus == TristimulusMethod::Cie15Sum) {
-    const auto v = o.y.values();
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      const double p = planck(g[i]);
-      X += p * o.x.values()[i];
-      Y += p * v[i];
-      Z += p * o.z.values()[i];
-    }
-    return to_uv1960(XYZ{X, Y, Z});
+  std::vector<double> v(w.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const double nm = w.nodes()[k];
+    v[k] = inf ? 1e12 / (nm * nm * nm * nm) : planck_radiance_per_nm(nm, T, constants::kC2Cie);
   }
-  const auto& rule = numeric::gauss_legendre(6);
-  for (std::size_t i = 0; i + 1 < g.size(); ++i) {
-    const double a = g[i], b = g[i + 1], half = 0.5 * (b - a), mid = 0.5 * (a + b);
-    for (std::size_t k = 0; k < rule.nodes.size(); ++k) {
-      const double nm = mid + half * rule.nodes[k];
-      const double w = rule.weights[k] * half * planck(nm);
-      X += w * o.x(nm);
-      Y += w * o.y(nm);
-      Z += w * o.z(nm);
-    }
-  }
-  return to_uv1960(XYZ{X, Y, Z});
+  return to_uv1960(w.apply(v));
 }
 
 const std::vector<IsotemperatureLine>& robertson_isotemperature_lines() {

@@ -13,9 +13,24 @@ Observer load(ObserverId id, const char* table, const char* name) {
     info.name = std::string(name) + ":" + comp[i];
     s[i] = s[i].with_info(info);
   }
+  if (!s[0].is_tabulated() || s[0].grid().nm().size() != s[1].grid().nm().size() ||
+      s[0].grid().nm().size() != s[2].grid().nm().size() || !s[1].grid().is_regular())
+    throw Error(std::string(table) + ": x, y, z must share one regular grid");
   return Observer{id, name, s[0], s[1], s[2]};
 }
 }  // namespace
+
+XYZ Observer::at(double nm) const {
+  const WavelengthGrid& g = y.grid();
+  if (!(nm >= g.front() && nm <= g.back())) return {};
+  const std::size_t i = g.size() > 1 ? g.segment(nm) : 0;
+  const double t = g.size() > 1 ? (nm - g[i]) / (g[i + 1] - g[i]) : 0.0;
+  auto lerp = [&](const Spectrum& s) {
+    const auto v = s.values();
+    return g.size() > 1 ? v[i] + t * (v[i + 1] - v[i]) : v[0];
+  };
+  return {lerp(x), lerp(y), lerp(z)};
+}
 
 const Observer& observer(ObserverId id) {
   static const Observer o2 = load(ObserverId::Cie1931_2, "cmf/CIE1931-2deg-XYZ", "cie1931-2");

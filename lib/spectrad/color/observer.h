@@ -6,6 +6,7 @@
 #include <string>
 #include <string_view>
 
+#include "spectrad/color/types.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad {
@@ -15,9 +16,12 @@ enum class ObserverId { Cie1931_2, Cie1964_10 };
 struct Observer {
   ObserverId id;
   std::string name;  ///< "cie1931-2" or "cie1964-10"
-  Spectrum x, y, z;  ///< dimensionless, Extrapolation::Zero
+  Spectrum x, y, z;  ///< dimensionless, Extrapolation::Zero, on one regular grid
   double min_nm() const { return y.domain_min(); }
   double max_nm() const { return y.domain_max(); }
+  /// (x-bar, y-bar, z-bar) at `nm` in one lookup of the shared grid (0 outside the table):
+  /// the per-wavelength evaluation of hot loops (the renderer's film).
+  XYZ at(double nm) const;
 };
 
 /// The observer (parsed from the embedded table once; immutable; thread-safe).

@@ -4,6 +4,7 @@
 
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
@@ -25,15 +26,10 @@ Spectrum rgb_model_reference_white(RgbSpace space) {
 }
 
 Eigen::Vector3d rgb_model_reflectance(const Spectrum& R, RgbSpace space, ObserverId id) {
-  const Observer& obs = observer(id);
   const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(space).inverse();
-  const Spectrum ref = rgb_model_reference_white(space);
-  // Numerator and denominator by the same integration method, so a constant R = k gives
-  // exactly k (Auto would pick the CIE sum for the white alone but the exact quadrature
-  // for an analytic R, and the two differ by ~1e-4).
-  const TristimulusOptions opt{resolve_method(TristimulusMethod::Auto, {&R, &ref}, obs)};
-  const Eigen::Vector3d rho_white = Ninv * v3(white_point(ref, obs, opt)) / 100.0;
-  return (Ninv * v3(reflectance_xyz(R, ref, obs, opt)) / 100.0).cwiseQuotient(rho_white);
+  // Reflectance and white by the same weights, so a constant R = k gives exactly k.
+  const TristimulusWeights w = TristimulusWeights::reflectance(rgb_model_reference_white(space), {&R}, observer(id));
+  return (Ninv * v3(w.apply(R))).cwiseQuotient(Ninv * v3(w.white()));
 }
 
 Eigen::Vector3d rgb_model_light(const Spectrum& L, RgbSpace space, ObserverId id) {

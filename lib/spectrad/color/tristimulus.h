@@ -10,41 +10,25 @@
 //   X = k * integral S(lambda) R(lambda) x-bar d lambda,  k = 100 / integral S y-bar d lambda,
 // so the perfect diffuser has Y = 100. k is computed from the data in use.
 //
-// Integration runs over the CMF table (360-830 nm) intersected with the domain of every
-// spectrum whose extrapolation is Error; that intersection must include 380-780 nm (CIE
-// 15:2004 Sec. 7.1: the minimum range for colorimetry), else InputError.
-//
-// Methods:
-//   Exact    - the piecewise-linear product integrated exactly (integrate_product);
-//   Cie15Sum - the CIE summation X = k sum S R x-bar delta-lambda at the CMF table's
-//              5 nm points (CIE 15:2004 eq. 7.1), which is how the CIE defines and
-//              publishes tristimulus values of 5 nm tables;
-//   Auto     - Cie15Sum when every tabulated input lies on the CMFs' 5 nm lattice (the
-//              CIE tables: their values are 5 nm band samples, and for the line spectra
-//              of the F series the two methods differ by up to 3e-4 in y), Exact
-//              otherwise (1 nm or irregular data, analytic spectra). See
-//              docs/conventions.md.
+// All of them are TristimulusWeights (color/xyz_kernel.h, the one spectrum -> XYZ path) with
+// the method resolved once per call for every spectrum involved: Auto is the CIE 15 summation
+// when every tabulated input lies on the CMFs' 5 nm lattice (the CIE tables: their values are
+// 5 nm band samples, and for the line spectra of the F series the two methods differ by up to
+// 3e-4 in y), exact integration of the piecewise-linear product otherwise (1 nm or irregular
+// data, analytic spectra). The range is the CMF table intersected with every spectrum whose
+// extrapolation is Error (at least 380-780 nm, CIE 15:2004 Sec. 7.1). See docs/conventions.md.
 #include <utility>
 
 #include "spectrad/color/observer.h"
 #include "spectrad/color/types.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad {
 
-enum class TristimulusMethod { Auto, Exact, Cie15Sum };
-
 struct TristimulusOptions {
   TristimulusMethod method = TristimulusMethod::Auto;
 };
-
-/// The method Auto resolves to for these spectra.
-TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<const Spectrum*> spectra,
-                                 const Observer& obs);
-const char* to_string(TristimulusMethod m);
-
-/// The wavelength range [nm] the integrals use for these spectra and this observer.
-std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum*> spectra, const Observer& obs);
 
 /// Absolute XYZ of a spectral radiance (or irradiance, intensity...): K_m times the
 /// integral; Y has the photometric unit matching the radiometric one (cd/m^2 for
@@ -56,11 +40,14 @@ XYZ emission_xyz_relative(const Spectrum& spd, const Observer& obs, double white
                           TristimulusOptions opt = {});
 
 /// XYZ of a reflectance (or transmittance) under an illuminant, relative: Y = 100 for
-/// the perfect diffuser.
+/// the perfect diffuser. Its white is white_point(illuminant, obs, {method for both}):
+/// pass the resolved method, or use TristimulusWeights::reflectance for both at once.
 XYZ reflectance_xyz(const Spectrum& reflectance, const Spectrum& illuminant, const Observer& obs,
                     TristimulusOptions opt = {});
 
-/// The illuminant's white point: reflectance_xyz of the perfect diffuser (Y = 100).
+/// The illuminant's white point: reflectance_xyz of the perfect diffuser (Y = 100), with the
+/// method resolved for the illuminant alone (pass the method of the samples it is a white
+/// for, or use TristimulusWeights::reflectance).
 XYZ white_point(const Spectrum& illuminant, const Observer& obs, TristimulusOptions opt = {});
 
 }  // namespace spectrad

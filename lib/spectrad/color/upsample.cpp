@@ -14,6 +14,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/rgb_model.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/csv.h"
@@ -125,10 +126,10 @@ const JhModel& jh_model() {
     out.N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
     const Eigen::Matrix3d Ninv = out.N.inverse();
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    const TristimulusWeights W = TristimulusWeights::reflective(
+        WavelengthGrid::regular(kJhLo, kJhLo + kJhSamples - 1, 1.0), d65, obs, TristimulusWeights::Rule::Trapezoid);
     for (int i = 0; i < kJhSamples; ++i) {
-      const double nm = kJhLo + i, trap = (i == 0 || i == kJhSamples - 1) ? 0.5 : 1.0;
-      const double s = d65(nm) * trap;
-      out.w[i] = Ninv * Eigen::Vector3d(s * obs.x(nm), s * obs.y(nm), s * obs.z(nm));
+      out.w[i] = Ninv * W.matrix().col(i);
       sum += out.w[i];
     }
     for (auto& wi : out.w) wi = wi.cwiseQuotient(sum);

@@ -1,57 +1,215 @@
 #include "spectrad/color/xyz_kernel.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
+#include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/spectrum/integrate.h"
 
 namespace spectrad {
-
 namespace {
-// Quadrature weights on the grid: the CIE sum (the grid step, CIE 15 eq. 7.1, uniform grids)
-// or the trapezoid (exact for the piecewise-linear product's linear part).
-Eigen::VectorXd weights(const WavelengthGrid& g, TristimulusWeights::Rule rule) {
+
+constexpr double kMinLo = 380.0, kMinHi = 780.0;  // CIE 15:2004 Sec. 7.1
+
+// The rule of `method` (resolved) for the factors over [lo, hi]; the CMFs are one more
+// tabulated factor of the product.
+WavelengthRule rule_for(TristimulusMethod method, std::span<const Spectrum* const> factors, const Observer& obs,
+                        std::pair<double, double> range) {
+  if (method == TristimulusMethod::Cie15Sum)
+    return summation_rule(WavelengthGrid::regular(range.first, range.second, obs.y.grid().step()));
+  std::vector<const Spectrum*> f(factors.begin(), factors.end());
+  f.push_back(&obs.y);
+  return product_rule(f, range.first, range.second);
+}
+
+// Fixed-grid rules: the CIE sum (the grid step, CIE 15 eq. 7.1, uniform grids) or the
+// trapezoid (exact for the piecewise-linear product's linear part).
+std::vector<double> grid_weights(const WavelengthGrid& g, TristimulusWeights::Rule rule) {
   const std::size_t n = g.size();
-  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
+  std::vector<double> w(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double left = i > 0 ? g[i] - g[i - 1] : 0.0, right = i + 1 < n ? g[i + 1] - g[i] : 0.0;
-    w[static_cast<Eigen::Index>(i)] = rule == TristimulusWeights::Rule::Trapezoid
-                                          ? 0.5 * (left + right)
-                                          : (n > 1 ? (g[n - 1] - g[0]) / static_cast<double>(n - 1) : 1.0);
+    w[i] = rule == TristimulusWeights::Rule::Trapezoid ? 0.5 * (left + right)
+                                                       : (n > 1 ? (g[n - 1] - g[0]) / static_cast<double>(n - 1) : 1.0);
   }
   return w;
 }
+
 }  // namespace
 
-TristimulusWeights TristimulusWeights::emissive(const WavelengthGrid& g, const Observer& obs, Rule rule) {
-  TristimulusWeights t;
-  const Eigen::VectorXd w = weights(g, rule);
-  t.W_.resize(3, static_cast<Eigen::Index>(g.size()));
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    t.W_.col(k) = constants::kKm * w[k] * Eigen::Vector3d(obs.x(g[i]), obs.y(g[i]), obs.z(g[i]));
+const char* to_string(TristimulusMethod m) {
+  switch (m) {
+    case TristimulusMethod::Auto: return "auto";
+    case TristimulusMethod::Exact: return "exact";
+    case TristimulusMethod::Cie15Sum: return "cie15-sum";
   }
+  return "?";
+}
+
+TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs) {
+  if (m != TristimulusMethod::Auto) return m;
+  const double step = obs.y.grid().step(), origin = obs.y.grid().front();
+  for (const Spectrum* s : spectra) {
+    if (!s->is_tabulated()) {
+      // Constants (the perfect diffuser) are exact under either rule; other analytic
+      // spectra are integrated exactly.
+      if (s->domain_min() == -std::numeric_limits<double>::infinity() &&
+          s->domain_max() == std::numeric_limits<double>::infinity())
+        continue;
+      return TristimulusMethod::Exact;
+    }
+    for (double x : s->grid().nm()) {
+      const double k = (x - origin) / step;
+      if (std::abs(k - std::round(k)) > 1e-9) return TristimulusMethod::Exact;
+    }
+  }
+  return TristimulusMethod::Cie15Sum;
+}
+
+TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<const Spectrum*> spectra,
+                                 const Observer& obs) {
+  return resolve_method(m, std::span<const Spectrum* const>(spectra.begin(), spectra.size()), obs);
+}
+
+std::pair<double, double> tristimulus_range(std::span<const Spectrum* const> spectra, const Observer& obs) {
+  double lo = obs.min_nm(), hi = obs.max_nm();
+  for (const Spectrum* s : spectra)
+    if (s->extrapolation() == Extrapolation::Error) {
+      lo = std::max(lo, s->domain_min());
+      hi = std::min(hi, s->domain_max());
+    }
+  if (lo > kMinLo + 1e-9 || hi < kMinHi - 1e-9) {
+    for (const Spectrum* s : spectra)
+      if (s->extrapolation() == Extrapolation::Error &&
+          (s->domain_min() > kMinLo + 1e-9 || s->domain_max() < kMinHi - 1e-9)) {
+        std::ostringstream m;
+        m << "spectrum '" << s->name() << "' covers " << s->domain_min() << "-" << s->domain_max()
+          << " nm; colorimetry needs at least 380-780 nm (CIE 15:2004 Sec. 7.1)";
+        throw InputError({s->info().source, 0, s->name()}, m.str());
+      }
+  }
+  return {lo, hi};
+}
+
+std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum*> spectra, const Observer& obs) {
+  return tristimulus_range(std::span<const Spectrum* const>(spectra.begin(), spectra.size()), obs);
+}
+
+TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
+                                                TristimulusMethod method) {
+  const std::span<const Spectrum* const> sp(spectra.begin(), spectra.size());
+  TristimulusWeights t;
+  t.method_ = resolve_method(method, sp, obs);
+  const WavelengthRule r = rule_for(t.method_, sp, obs, tristimulus_range(sp, obs));
+  t.nodes_ = r.nodes;
+  t.W_.resize(3, static_cast<Eigen::Index>(r.nodes.size()));
+  for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+    const double x = r.nodes[k];
+    t.W_.col(static_cast<Eigen::Index>(k)) =
+        constants::kKm * r.weights[k] * Eigen::Vector3d(obs.x(x), obs.y(x), obs.z(x));
+  }
+  return t;
+}
+
+TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initializer_list<const Spectrum*> samples,
+                                                   const Observer& obs, TristimulusMethod method) {
+  std::vector<const Spectrum*> all{&S};
+  all.insert(all.end(), samples.begin(), samples.end());
+  TristimulusWeights t;
+  t.method_ = resolve_method(method, all, obs);
+  const WavelengthRule r = rule_for(t.method_, all, obs, tristimulus_range(all, obs));
+  t.nodes_ = r.nodes;
+  t.W_.resize(3, static_cast<Eigen::Index>(r.nodes.size()));
+  double norm = 0.0;
+  for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+    const double x = r.nodes[k], ws = r.weights[k] * S(x);
+    const auto c = static_cast<Eigen::Index>(k);
+    t.W_.col(c) = ws * Eigen::Vector3d(obs.x(x), obs.y(x), obs.z(x));
+    norm += t.W_(1, c);
+  }
+  if (!(norm > 0.0)) throw InputError({S.info().source, 0, S.name()}, "illuminant has no luminance (Y <= 0)");
+  t.W_ *= 100.0 / norm;
+  return t;
+}
+
+TristimulusWeights TristimulusWeights::emissive(std::vector<double> nodes, const std::vector<double>& weights,
+                                                const Observer& obs) {
+  if (nodes.size() != weights.size()) throw std::invalid_argument("TristimulusWeights::emissive: size mismatch");
+  TristimulusWeights t;
+  t.W_.resize(3, static_cast<Eigen::Index>(nodes.size()));
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const double x = nodes[k];
+    t.W_.col(static_cast<Eigen::Index>(k)) =
+        constants::kKm * weights[k] * Eigen::Vector3d(obs.x(x), obs.y(x), obs.z(x));
+  }
+  t.nodes_ = std::move(nodes);
+  return t;
+}
+
+TristimulusWeights TristimulusWeights::emissive(const WavelengthGrid& g, const Observer& obs, Rule rule) {
+  TristimulusWeights t = emissive(std::vector<double>(g.nm().begin(), g.nm().end()), grid_weights(g, rule), obs);
+  t.method_ = rule == Rule::Cie15Sum ? TristimulusMethod::Cie15Sum : TristimulusMethod::Exact;
   return t;
 }
 
 TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const Spectrum& S, const Observer& obs,
                                                   Rule rule) {
   TristimulusWeights t;
-  const Eigen::VectorXd w = weights(g, rule);
+  t.method_ = rule == Rule::Cie15Sum ? TristimulusMethod::Cie15Sum : TristimulusMethod::Exact;
+  const std::vector<double> w = grid_weights(g, rule);
+  t.nodes_.assign(g.nm().begin(), g.nm().end());
   t.W_.resize(3, static_cast<Eigen::Index>(g.size()));
   double norm = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i) {
     const auto k = static_cast<Eigen::Index>(i);
-    t.W_.col(k) = w[k] * S(g[i]) * Eigen::Vector3d(obs.x(g[i]), obs.y(g[i]), obs.z(g[i]));
+    t.W_.col(k) = w[i] * S(g[i]) * Eigen::Vector3d(obs.x(g[i]), obs.y(g[i]), obs.z(g[i]));
     norm += t.W_(1, k);
   }
+  if (!(norm > 0.0)) throw InputError({S.info().source, 0, S.name()}, "illuminant has no luminance (Y <= 0)");
   t.W_ *= 100.0 / norm;
   return t;
+}
+
+std::vector<XYZ> binned_tristimulus(const Spectrum* e, const Observer& obs, double lo, double hi, int bins) {
+  if (bins < 1 || !(hi > lo)) throw std::invalid_argument("binned_tristimulus: need bins >= 1 and hi > lo");
+  const double width = (hi - lo) / bins;
+  std::vector<double> edges;
+  for (int b = 1; b < bins; ++b) edges.push_back(lo + b * width);
+  const Spectrum* f[] = {e, &obs.y};
+  const WavelengthRule r = product_rule(f, lo, hi, edges);
+  std::vector<XYZ> out(static_cast<std::size_t>(bins));
+  for (std::size_t k = 0; k < r.nodes.size(); ++k) {
+    const double x = r.nodes[k];
+    // Nodes lie strictly between breakpoints, which include the edges: compare, not divide.
+    const auto b = static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), x) - edges.begin());
+    const double w = r.weights[k] * (e ? (*e)(x) : 1.0);
+    const XYZ c = obs.at(x);
+    out[b].X += w * c.X;
+    out[b].Y += w * c.Y;
+    out[b].Z += w * c.Z;
+  }
+  return out;
 }
 
 XYZ TristimulusWeights::apply(std::span<const double> v) const {
   if (v.size() != size()) throw std::invalid_argument("TristimulusWeights::apply: size mismatch");
   const Eigen::Map<const Eigen::RowVectorXd> s(v.data(), static_cast<Eigen::Index>(v.size()));
   return {W_.row(0).dot(s), W_.row(1).dot(s), W_.row(2).dot(s)};
+}
+
+XYZ TristimulusWeights::apply(const Spectrum& s) const {
+  std::vector<double> v(nodes_.size());
+  for (std::size_t k = 0; k < nodes_.size(); ++k) v[k] = s(nodes_[k]);
+  return apply(v);
+}
+
+XYZ TristimulusWeights::white() const {
+  const Eigen::Vector3d w = W_.rowwise().sum();
+  return {w[0], w[1], w[2]};
 }
 
 }  // namespace spectrad

@@ -1,14 +1,29 @@
 #pragma once
-// Spectrum -> XYZ as one small matrix-vector product, for hot loops.
+// Spectrum -> XYZ as weights at wavelength nodes: the one tristimulus path of spectrad.
 //
-// For a fixed wavelength set lambda_1..N (e.g. a 5 nm table's grid) the tristimulus sums of
-// CIE 15:2004 eq. 7.1 or an exact piecewise-linear integral are linear in the spectrum's
-// values: XYZ = W s with a 3 x N weight matrix W computed once per set (the CMFs times the
-// quadrature weights, times an illuminant and the normalisation k for reflectances). The
-// product is 6N flops (N multiply-adds per row); W is stored row-major so that each row is
-// one contiguous dot product with the values, which vectorises at any SIMD width (a 3 x N
-// column-major product packs 3 doubles per column and wastes 8-wide vectors).
+// Every tristimulus value (color/tristimulus.h, the RGB model, CCT, CRI, the renderer's
+// light colours and its wavelength tables, the plan) is XYZ = W s: the spectrum s sampled
+// at the nodes lambda_k of a quadrature rule, times a 3 x N weight matrix
+//   W(:, k) = w_k [S(lambda_k)] (x-bar, y-bar, z-bar)(lambda_k) * norm
+// (w_k the rule's weight [nm], S an illuminant for reflectances, norm K_m for absolute
+// emission or 100 / sum_k w_k S y-bar for reflectances, so the perfect diffuser has Y = 100,
+// CIE 15:2004 eqs. 7.1-7.3). The rule is
+//   Cie15Sum  the CMF table's 5 nm points, each weighted by the step (CIE 15:2004 eq. 7.1:
+//             how the CIE defines and publishes tristimulus values of 5 nm tables);
+//   Exact     Gauss-Legendre nodes between the breakpoints of every spectrum involved
+//             (spectrum/integrate.h product_rule), so the piecewise-linear product is
+//             integrated exactly (analytic spectra: 12 points per nm);
+//   Auto      resolved once for all the spectra of one computation (sample, illuminant and
+//             white together): Cie15Sum when every tabulated one lies on the CMFs' lattice,
+//             Exact otherwise. A white is therefore integrated like the samples measured
+//             against it: a flat reflectance has exactly the white's chromaticity and
+//             Y = 100 (docs/conventions.md).
+// W is stored row-major so each row is one contiguous dot product with the values, which
+// vectorises at any SIMD width (issue 6's measurement: 93 % of the SSE2 bound).
+#include <initializer_list>
 #include <span>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,21 +34,66 @@
 
 namespace spectrad {
 
+enum class TristimulusMethod { Auto, Exact, Cie15Sum };
+const char* to_string(TristimulusMethod m);
+
+/// The method Auto resolves to for these spectra together (header comment).
+TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs);
+TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<const Spectrum*> spectra,
+                                 const Observer& obs);
+
+/// The wavelength range [nm] the integrals use: the CMF table (360-830 nm) intersected with
+/// the domain of every spectrum whose extrapolation is Error; it must include 380-780 nm
+/// (CIE 15:2004 Sec. 7.1, the minimum range for colorimetry), else InputError.
+std::pair<double, double> tristimulus_range(std::span<const Spectrum* const> spectra, const Observer& obs);
+std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum*> spectra, const Observer& obs);
+
 class TristimulusWeights {
  public:
   enum class Rule { Cie15Sum, Trapezoid };
-  /// Emissive weights (X = K_m sum w_i s_i x-bar_i): values in W m^-2 sr^-1 nm^-1 give cd m^-2.
+
+  /// Absolute emission (X = K_m integral s x-bar): values in W m^-2 sr^-1 nm^-1 give cd m^-2.
+  /// The method is resolved for `spectra` together, the nodes integrate each of them exactly.
+  static TristimulusWeights emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
+                                     TristimulusMethod method = TristimulusMethod::Auto);
+  /// Reflectances under `illuminant`, normalised so the perfect diffuser has Y = 100; the
+  /// method is resolved for the illuminant and `samples` together.
+  static TristimulusWeights reflectance(const Spectrum& illuminant, std::initializer_list<const Spectrum*> samples,
+                                        const Observer& obs, TristimulusMethod method = TristimulusMethod::Auto);
+  /// Absolute emission weights on a fixed grid (hot loops over many spectra sampled on it).
   static TristimulusWeights emissive(const WavelengthGrid& grid, const Observer& obs, Rule rule = Rule::Trapezoid);
-  /// Reflective weights under `illuminant` (Y = 100 for the perfect diffuser, CIE 15 eq. 7.2).
+  /// Reflective weights on a fixed grid under `illuminant` (Y = 100 for the perfect diffuser).
   static TristimulusWeights reflective(const WavelengthGrid& grid, const Spectrum& illuminant, const Observer& obs,
                                        Rule rule = Rule::Cie15Sum);
-  /// XYZ of the values on the grid (values.size() == size(); std::invalid_argument otherwise).
+  /// Absolute emission weights for any quadrature `rule` (e.g. one with breakpoints at bin
+  /// edges, so its nodes can be grouped by bin).
+  static TristimulusWeights emissive(std::vector<double> nodes, const std::vector<double>& weights,
+                                     const Observer& obs);
+
+  /// XYZ of the values at the nodes (values.size() == size(); std::invalid_argument otherwise).
   XYZ apply(std::span<const double> values) const;
-  std::size_t size() const { return static_cast<std::size_t>(W_.cols()); }
+  /// XYZ of a spectrum (evaluated at the nodes).
+  XYZ apply(const Spectrum& s) const;
+  /// XYZ of the constant 1: the white (Y = 100 for reflectance weights).
+  XYZ white() const;
+
+  std::size_t size() const { return nodes_.size(); }
+  std::span<const double> nodes() const { return nodes_; }
   const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>& matrix() const { return W_; }
+  /// The method the weights realise (Cie15Sum or Exact; the fixed-grid builders report Exact
+  /// for the trapezoid rule).
+  TristimulusMethod method() const { return method_; }
 
  private:
+  std::vector<double> nodes_;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> W_;
+  TristimulusMethod method_ = TristimulusMethod::Exact;
 };
+
+/// The integrals of e(lambda) (x-bar, y-bar, z-bar)(lambda) over each of `bins` equal bins
+/// of [lo_nm, hi_nm] (no K_m; e = nullptr: the CMFs alone), exactly for piecewise-linear e:
+/// the rule's breakpoints include the bin edges, so every node lies in one bin. The
+/// renderer's band weights and wavelength density and the plan's range come from it.
+std::vector<XYZ> binned_tristimulus(const Spectrum* e, const Observer& obs, double lo_nm, double hi_nm, int bins);
 
 }  // namespace spectrad

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spectrad/color/observer.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/integrate.h"
 
@@ -46,9 +47,9 @@ double radiometric_total(const Spectrum& s, double lo, double hi) {
 }
 
 double photometric_total(const Spectrum& s) {
-  const Observer& o = observer(ObserverId::Cie1931_2);
-  const Spectrum* f[] = {&s, &o.y};
-  return constants::kKm * integrate_product(f, o.min_nm(), o.max_nm());
+  // K_m times the integral of s y-bar over the CMF table: Y of the one tristimulus path,
+  // integrated exactly (no CIE summation: a photometric total is not a colorimetric table).
+  return TristimulusWeights::emission({&s}, observer(ObserverId::Cie1931_2), TristimulusMethod::Exact).apply(s).Y;
 }
 
 double photon_energy_J(double nm) { return constants::kPlanck * constants::kSpeedOfLight / (nm * 1e-9); }

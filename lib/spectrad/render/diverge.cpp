@@ -57,15 +57,19 @@ DivergeReport diverge(const DivergeOptions& o) {
   rep.overall.max = -1.0;
   double overall_sum = 0.0;
   for (const Spectrum& S : o.illuminants) {
-    const XYZ white = scaled(white_point(S, obs), 0.01);
-    const Eigen::Vector3d e = rgb_model_light(S, o.space, o.observer);
     DivergeStats st;
     st.max = -1.0;
     for (std::size_t i = 0; i < o.samples.size(); ++i) {
       DivergeRow row;
       row.sample = o.samples[i].name();
       row.illuminant = S.name();
-      row.xyz_spectral = scaled(reflectance_xyz(o.samples[i], S, obs), 0.01);
+      // The sample, the white of CIELAB and the light's RGB-model colour by the same weights
+      // (one tristimulus method for all three), so a flat reflectance has exactly the white's
+      // colour in both models and the table shows only the models' difference.
+      const TristimulusWeights w = TristimulusWeights::reflectance(S, {&o.samples[i]}, obs);
+      const XYZ white = scaled(w.white(), 0.01);
+      const Eigen::Vector3d e = Ninv * v3(white);  // rgb_model_light(S): the light at Y = 1
+      row.xyz_spectral = scaled(w.apply(o.samples[i]), 0.01);
       const Eigen::Vector3d c = rho[i].cwiseProduct(e);
       row.xyz_rgb = xyz3(N * c);
       const Eigen::Vector3d cs = Ninv * v3(row.xyz_spectral);

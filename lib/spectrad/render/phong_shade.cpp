@@ -13,6 +13,7 @@
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
 #include "spectrad/io/atomic_file.h"
 #include "spectrad/io/mesh.h"
@@ -107,20 +108,29 @@ SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& 
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(space), Ni = N.inverse();
   auto v3 = [](const XYZ& c) { return Eigen::Vector3d(c.X, c.Y, c.Z); };
   // By linearity each term's XYZ is a constant times a vertex-dependent factor:
-  // XYZ(light L normalised to Y = 1, times coefficient R) = reflectance_xyz(R, L) / 100.
-  const Eigen::Vector3d xa = v3(reflectance_xyz(m.ambient, ga, obs)) / 100.0;
-  const Eigen::Vector3d ra = rgb_model_reflectance(m.ambient, space).cwiseProduct(rgb_model_light(ga, space));
+  // XYZ(light L normalised to Y = 1, times coefficient R) = reflectance_xyz(R, L) / 100. The
+  // light's RGB-model colour comes from the same weights as the term (one tristimulus method
+  // for both), so a white coefficient gives the same colour in both models.
+  struct Term {
+    Eigen::Vector3d xyz, rgb;
+  };
+  auto term = [&](const Spectrum& coefficient, const Spectrum& light, double scale) {
+    const TristimulusWeights w = TristimulusWeights::reflectance(light, {&coefficient}, obs);
+    const Eigen::Vector3d e = Ni * v3(w.white()) / 100.0;  // the light at Y = 1 (rgb_model_light)
+    return Term{scale * v3(w.apply(coefficient)) / 100.0,
+                scale * e.cwiseProduct(rgb_model_reflectance(coefficient, space))};
+  };
+  const Term ambient = term(m.ambient, ga, 1.0);
+  const Eigen::Vector3d xa = ambient.xyz, ra = ambient.rgb;
   std::vector<Eigen::Vector3d> xd, xs, rd, rs;
-  const Eigen::Vector3d rho_d = rgb_model_reflectance(m.diffuse, space),
-                        rho_s = rgb_model_reflectance(m.specular, space);
   for (const auto& l : lights) {
     if (!(l.a >= 0 && l.b >= 0 && l.c >= 0) || l.a + l.b + l.c <= 0)
       throw InputError({source, 0, "attenuation"}, "a, b, c must be >= 0 and not all 0");
-    xd.push_back(l.scale * v3(reflectance_xyz(m.diffuse, l.emission, obs)) / 100.0);
-    xs.push_back(l.scale * v3(reflectance_xyz(m.specular, l.emission, obs)) / 100.0);
-    const Eigen::Vector3d e = l.scale * rgb_model_light(l.emission, space);
-    rd.push_back(e.cwiseProduct(rho_d));
-    rs.push_back(e.cwiseProduct(rho_s));
+    const Term d = term(m.diffuse, l.emission, l.scale), sp = term(m.specular, l.emission, l.scale);
+    xd.push_back(d.xyz);
+    xs.push_back(sp.xyz);
+    rd.push_back(d.rgb);
+    rs.push_back(sp.rgb);
   }
   const XYZ white = interchange_white();
   SpectralShadeResult r;

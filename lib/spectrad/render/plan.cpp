@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "spectrad/color/observer.h"
+#include "spectrad/color/xyz_kernel.h"
 
 namespace spectrad::render {
 
@@ -67,27 +68,30 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   if (lines > 0)
     p.notes.push_back(std::to_string(lines) +
                       " spectral line(s): evaluated exactly at their wavelengths on every path, not sampled");
-  // Wavelength range: where some emission x (x + y + z) is above 1e-10 of its maximum.
+  // Wavelength range: the 0.1 nm bins where some emission's integral of e (x + y + z) is
+  // above 1e-10 of the largest such bin (color/xyz_kernel.h binned_tristimulus: exact, so a
+  // narrow feature between two scan points cannot be missed).
   const Observer& obs = observer(s.observer);
   std::vector<const Spectrum*> em;
   for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
   for (const auto& a : s.area_lights) em.push_back(&a.radiance.spectral);
   const int n = static_cast<int>(std::round((hi - lo) / 0.1));
-  std::vector<double> v(static_cast<std::size_t>(n) + 1, 0.0);
+  std::vector<double> v(static_cast<std::size_t>(n), 0.0);
   double peak = 0.0;
   for (const Spectrum* e : em) {
-    for (int i = 0; i <= n; ++i) {
-      const double x = lo + (hi - lo) * i / n;
-      const double c = std::max(0.0, (*e)(x)) * (obs.x(x) + obs.y(x) + obs.z(x));
-      v[static_cast<std::size_t>(i)] = std::max(v[static_cast<std::size_t>(i)], c);
+    const std::vector<XYZ> bins = binned_tristimulus(e, obs, lo, hi, n);
+    for (int i = 0; i < n; ++i) {
+      const XYZ& c = bins[static_cast<std::size_t>(i)];
+      v[static_cast<std::size_t>(i)] = std::max(v[static_cast<std::size_t>(i)], c.X + c.Y + c.Z);
     }
   }
   for (double c : v) peak = std::max(peak, c);
   if (peak > 0.0 && std::isfinite(peak)) {
-    int a = 0, b = n;
-    while (a < n && v[static_cast<std::size_t>(a)] <= 1e-10 * peak) ++a;
+    int a = 0, b = n - 1;
+    while (a < n - 1 && v[static_cast<std::size_t>(a)] <= 1e-10 * peak) ++a;
     while (b > 0 && v[static_cast<std::size_t>(b)] <= 1e-10 * peak) --b;
-    const double na = std::max(lo, lo + (hi - lo) * (a - 1) / n), nb = std::min(hi, lo + (hi - lo) * (b + 1) / n);
+    // Keep one bin of margin on each side (the bins are 0.1 nm wide).
+    const double na = std::max(lo, lo + (hi - lo) * (a - 1) / n), nb = std::min(hi, lo + (hi - lo) * (b + 2) / n);
     if (nb - na < (hi - lo) - 1e-9 && nb > na) {
       p.lambda_min = na;
       p.lambda_max = nb;

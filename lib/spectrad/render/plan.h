@@ -20,9 +20,10 @@
 //                     wavelengths: one deterministic slot each on every path, weighted
 //                     K_m cmf(lambda), never sampled; through dispersive glass the kept slot is
 //                     chosen uniformly among hero and line slots (unbiased).
-//   wavelength range  lambda_min/max shrink to where some emission spectrum times
-//                     (x-bar + y-bar + z-bar) exceeds 1e-10 of its maximum (a 0.1 nm scan);
-//                     light outside carries < 1e-10 of the peak per nm, a relative bias below
+//   wavelength range  lambda_min/max shrink to the 0.1 nm bins where some emission spectrum's
+//                     integral times (x-bar + y-bar + z-bar) exceeds 1e-10 of its largest bin's
+//                     (exact bin integrals, color/xyz_kernel.h), plus one bin of margin; each
+//                     bin left out carries < 1e-10 of the peak bin, a relative bias below
 //                     1e-10 x (range / emission width). Reflectances do not widen the range:
 //                     they only scale what the emitters send.
 #include <string>

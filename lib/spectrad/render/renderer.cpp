@@ -10,6 +10,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
+#include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/render/plan.h"
@@ -283,26 +284,16 @@ class WavelengthModel {
  public:
   WavelengthModel(const Scene& s, const RenderOptions& o)
       : o_(o), obs_(observer(s.observer)), vis_(o.lambda_min, o.lambda_max) {
-    // The CMFs on a uniform 1 nm lattice: their tables are piecewise linear at 5 nm, so
-    // interpolating this lattice linearly reproduces them exactly (the 5 nm knots are on it)
-    // without a binary search per wavelength.
-    for (double nm = 300.0; nm <= 900.0 + 1e-9; nm += 1.0) cmf_.emplace_back(obs_.x(nm), obs_.y(nm), obs_.z(nm));
     if (o.model == ColorModel::Spectral && o.density == WavelengthDensity::Scene) build_scene_density(s);
     if (o.model == ColorModel::Bands) {
+      // K_m times each band's CMF integrals (exact: color/xyz_kernel.h binned_tristimulus).
       const int n = o.wavelengths;
       const double w = (o.lambda_max - o.lambda_min) / n;
+      const std::vector<XYZ> bands = binned_tristimulus(nullptr, obs_, o.lambda_min, o.lambda_max, n);
       for (int j = 0; j < n; ++j) {
-        const double lo = o.lambda_min + j * w, hi = lo + w;
-        band_nm_.push_back(0.5 * (lo + hi));
-        // K_m times the band's CMF integral, by a 0.05 nm midpoint rule (the CMF tables
-        // are piecewise linear at 5 nm; the rule's error is below 1e-6 relative).
-        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-        const int m = std::max(1, static_cast<int>(std::ceil(w / 0.05)));
-        for (int k = 0; k < m; ++k) {
-          const double x = lo + (k + 0.5) * w / m;
-          acc += Eigen::Vector3d(obs_.x(x), obs_.y(x), obs_.z(x));
-        }
-        band_w_.push_back(acc * (w / m) * constants::kKm);
+        band_nm_.push_back(o.lambda_min + (j + 0.5) * w);
+        const XYZ& b = bands[static_cast<std::size_t>(j)];
+        band_w_.push_back(constants::kKm * Eigen::Vector3d(b.X, b.Y, b.Z));
       }
     }
   }
@@ -347,19 +338,13 @@ class WavelengthModel {
         pdf = table_pdf(nm);
       }
       l.add(nm, 1.0 / (pdf * n));
-      cmf_km.push_back(cmf(nm) * constants::kKm);
+      const XYZ c = obs_.at(nm);
+      cmf_km.push_back(constants::kKm * Eigen::Vector3d(c.X, c.Y, c.Z));
     }
   }
 
  private:
   static constexpr double kMix = 0.8;
-  Eigen::Vector3d cmf(double nm) const {
-    const double x = std::clamp(nm, 300.0, 900.0) - 300.0;
-    const auto i = std::min(static_cast<std::size_t>(x), cmf_.size() - 2);
-    const double f = x - static_cast<double>(i);
-    return (1.0 - f) * cmf_[i] + f * cmf_[i + 1];
-  }
-  std::vector<Eigen::Vector3d> cmf_;
   void build_scene_density(const Scene& s) {
     std::vector<const Spectrum*> em;
     for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
@@ -368,22 +353,15 @@ class WavelengthModel {
     step_ = (o_.lambda_max - o_.lambda_min) / nb;
     std::vector<double> dens(static_cast<std::size_t>(nb), 0.0);
     for (const Spectrum* e : em) {
-      // Luminance-normalised emission x (x-bar + y-bar + z-bar), bin averages by 4 points.
-      std::vector<double> d(static_cast<std::size_t>(nb));
+      // Luminance-normalised emission x (x-bar + y-bar + z-bar): each bin's exact integral.
+      const std::vector<XYZ> bins = binned_tristimulus(e, obs_, o_.lambda_min, o_.lambda_max, nb);
       double Y = 0.0;
-      for (int b = 0; b < nb; ++b) {
-        double acc = 0.0, y = 0.0;
-        for (int k = 0; k < 4; ++k) {
-          const double x = o_.lambda_min + (b + (k + 0.5) / 4.0) * step_;
-          const double v = std::max(0.0, (*e)(x));
-          acc += v * (obs_.x(x) + obs_.y(x) + obs_.z(x));
-          y += v * obs_.y(x);
-        }
-        d[static_cast<std::size_t>(b)] = acc;
-        Y += y;
-      }
+      for (const XYZ& b : bins) Y += b.Y;
       if (!(Y > 0.0) || !std::isfinite(Y)) continue;
-      for (int b = 0; b < nb; ++b) dens[static_cast<std::size_t>(b)] += d[static_cast<std::size_t>(b)] / Y;
+      for (int b = 0; b < nb; ++b) {
+        const XYZ& c = bins[static_cast<std::size_t>(b)];
+        dens[static_cast<std::size_t>(b)] += std::max(0.0, c.X + c.Y + c.Z) / Y;  // a density is >= 0
+      }
     }
     double total = 0.0;
     for (double v : dens) total += v;
@@ -519,7 +497,10 @@ Image render(const Scene& s, const RenderOptions& o) {
     for (const auto& li : s.lights) add(li.emission);
     for (const auto& a : s.area_lights) add(a.radiance);
     const Observer& obs = observer(s.observer);
-    for (double nm : line_nm) line_w.push_back(constants::kKm * Eigen::Vector3d(obs.x(nm), obs.y(nm), obs.z(nm)));
+    for (double nm : line_nm) {
+      const XYZ c = obs.at(nm);
+      line_w.push_back(constants::kKm * Eigen::Vector3d(c.X, c.Y, c.Z));
+    }
   }
   if (o.wavelengths + static_cast<int>(line_nm.size()) > kMaxWavelengths)
     throw InputError({"render options", 0, "wavelengths"},
@@ -655,8 +636,8 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
   check_options(o);
   if (!(target_delta_e > 0.0)) throw InputError({"--target-delta-e", 0, "target"}, "must be > 0");
   // The pilot pixel: a white Lambertian reflector lit by every emitter at once (each
-  // normalised to unit luminance), so L(lambda) is the scene's emission mix. Its exact XYZ
-  // comes from a 0.1 nm rule; the estimate is the renderer's wavelength estimator with
+  // normalised to unit luminance), so L(lambda) is the scene's emission mix. Its XYZ
+  // is exact (color/xyz_kernel.h); the estimate is the renderer's wavelength estimator with
   // spp samples of N hero wavelengths, offsets rotated per trial.
   const Plan plan = o.use_plan ? make_plan(s, o.lambda_min, o.lambda_max) : Plan{};
   RenderOptions eff = o;
@@ -669,19 +650,18 @@ WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o,
   std::vector<std::pair<const Spectrum*, double>> em;
   for (const auto& l : s.lights) em.emplace_back(&l.emission.spectral, 0.0);
   for (const auto& a : s.area_lights) em.emplace_back(&a.radiance.spectral, 0.0);
+  // Each emitter normalised to unit Y over the range; the mix's XYZ is their sum (exact).
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();
   for (auto& [e, k] : em) {
-    double Y = 0.0;
-    for (double x = eff.lambda_min; x <= eff.lambda_max; x += 0.1) Y += std::max(0.0, (*e)(x)) * obs.y(x) * 0.1;
-    k = Y > 0.0 ? 1.0 / Y : 0.0;
+    const XYZ c = binned_tristimulus(e, obs, eff.lambda_min, eff.lambda_max, 1).front();
+    k = c.Y > 0.0 ? 1.0 / c.Y : 0.0;
+    truth += k * Eigen::Vector3d(c.X, c.Y, c.Z);
   }
   auto mix = [&](double nm) {
     double v = 0.0;
     for (const auto& [e, k] : em) v += k * std::max(0.0, (*e)(nm));
     return v;
   };
-  Eigen::Vector3d truth = Eigen::Vector3d::Zero();
-  for (double x = eff.lambda_min + 0.05; x < eff.lambda_max; x += 0.1)
-    truth += mix(x) * Eigen::Vector3d(obs.x(x), obs.y(x), obs.z(x)) * 0.1;
   const XYZ white{truth[0] / truth[1], 1.0, truth[2] / truth[1]};
   WavelengthChoice out;
   out.target_delta_e = target_delta_e;

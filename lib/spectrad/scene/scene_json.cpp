@@ -405,7 +405,10 @@ ParamPair emission_param(const Context& c, const json& v, const std::string& pat
   const XYZ xyz = emissive_xyz(s, observer(c.observer), {TristimulusMethod::Exact});
   Eigen::Vector3d X(xyz.X, xyz.Y, xyz.Z);
   const Observer& ob = observer(c.observer);
-  for (const auto& [nm, val] : p.lines) X += constants::kKm * val * Eigen::Vector3d(ob.x(nm), ob.y(nm), ob.z(nm));
+  for (const auto& [nm, val] : p.lines) {
+    const XYZ cmf = ob.at(nm);
+    X += constants::kKm * val * Eigen::Vector3d(cmf.X, cmf.Y, cmf.Z);
+  }
   p.rgb = rgb_to_native_xyz_matrix(c.space).inverse() * X;
   p.spectral = s;
   return p;

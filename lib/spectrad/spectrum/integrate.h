@@ -1,6 +1,7 @@
 #pragma once
 // Integrals of products of spectra over wavelength.
 #include <span>
+#include <vector>
 
 #include "spectrad/spectrum/spectrum.h"
 
@@ -20,6 +21,24 @@ namespace spectrad {
 ///
 /// Throws RangeError when a factor with Extrapolation::Error does not cover [lo, hi].
 double integrate_product(std::span<const Spectrum* const> factors, double lo_nm, double hi_nm);
+
+/// A quadrature rule over wavelength: integral g d lambda ~= sum_k weights[k] g(nodes[k]).
+struct WavelengthRule {
+  std::vector<double> nodes;    ///< [nm], increasing
+  std::vector<double> weights;  ///< [nm]
+};
+
+/// The rule integrate_product() uses for these factors over [lo_nm, hi_nm], so that any
+/// product of them (and of further factors whose knots are in `extra_breaks`, counted in
+/// `extra_tabulated`) is integrated exactly by it: Gauss-Legendre nodes between the
+/// breakpoints (the factors' grids, knots, analytic domain ends, `extra_breaks`). `factors`
+/// may hold null pointers (skipped). Throws RangeError like integrate_product().
+WavelengthRule product_rule(std::span<const Spectrum* const> factors, double lo_nm, double hi_nm,
+                            std::span<const double> extra_breaks = {}, int extra_tabulated = 0);
+
+/// The CIE 15:2004 eq. (7.1) summation as a rule: the points of a regular `grid`, each
+/// weighted by the grid's step (std::invalid_argument for an irregular grid).
+WavelengthRule summation_rule(const WavelengthGrid& grid);
 
 /// Integral of one spectrum over [lo_nm, hi_nm].
 double integrate(const Spectrum& s, double lo_nm, double hi_nm);
