@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,6 +43,9 @@ OcioPipeline pipeline_from_environment() {
 }
 
 void write_file_atomically(const std::string& path, const std::string& text, bool force) {
+  std::error_code ec;
+  if (!force && std::filesystem::exists(path, ec))
+    throw InputError({path, 0, "-o"}, "exists; pass --force to replace it");
   io::write_file_atomically(
       path, [&](std::ostream& out) { out << text; }, force);
 }
@@ -57,6 +61,33 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
     throw InputError({"--" + option, 0, text},
                      "expected " + std::to_string(count) + " comma-separated numbers, got " + std::to_string(v.size()));
   return v;
+}
+
+namespace {
+// The subcommand that ran: the deepest one the parse selected.
+const CLI::App* selected(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands())
+    if (sub->parsed()) return selected(*sub);
+  return &app;
+}
+}  // namespace
+
+std::string input_error_message(const InputError& e, const CLI::App& app) {
+  // The library names fields ("samples", "gauss_n"), never flags; where the subcommand that
+  // ran has an option for the field, the message names that option.
+  const InputLocation& w = e.where();
+  if (w.line > 0 || w.field.empty()) return e.what();
+  std::string flag = w.field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  const CLI::App* cmd = selected(app);
+  for (const std::string& name : {"--" + flag, "--" + w.field})
+    if (cmd->get_option_no_throw(name) != nullptr) {
+      // A file the option named comes first; a library context (no path) follows the flag.
+      const bool file = w.source.find_first_of("/.") != std::string::npos;
+      if (file) return w.source + ": " + e.reason() + " (" + name + ")";
+      return name + ": " + e.reason() + (w.source.empty() ? std::string() : " (" + w.source + ")");
+    }
+  return e.what();
 }
 
 std::string fmt(double v, int digits) {

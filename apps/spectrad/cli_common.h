@@ -6,6 +6,7 @@
 #include <string>
 
 #include "spectrad/color/ocio_pipeline.h"
+#include "spectrad/error.h"
 
 namespace spectrad::cli {
 
@@ -33,6 +34,10 @@ OcioPipeline pipeline_from_environment();
 /// Writes `text` to `path` atomically: a temporary file in the same folder, then a
 /// rename. Refuses to replace an existing file unless `force`.
 void write_file_atomically(const std::string& path, const std::string& text, bool force);
+
+/// The message for an input error: the library's fields mapped to the flags of the
+/// subcommand that ran (e.g. field 'samples' -> --samples), else the library's message.
+std::string input_error_message(const InputError& e, const CLI::App& app);
 
 /// Formats a double for human-readable output with `digits` significant digits.
 std::string fmt(double v, int digits = 6);

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     std::cerr << "spectrad: " << e.what() << "\n";
     return 130;
   } catch (const spectrad::InputError& e) {
-    std::cerr << "spectrad: error: " << e.what() << "\n";
+    std::cerr << "spectrad: error: " << spectrad::cli::input_error_message(e, app) << "\n";
     return 2;
   } catch (const spectrad::Error& e) {
     std::cerr << "spectrad: internal error: " << e.what() << "\n";

@@ -91,7 +91,7 @@ expect_error "negative radius" 2 "radius" -- radiometry solid-angle --disk 0,0,1
 expect_error "angle beyond 90 (|cos| > 1)" 2 "--angle-deg" -- optics fresnel --ior 1.5 --angle-deg 120 --json
 expect_error "point source behind" 2 "behind" -- radiometry irradiance --source point --position 0,0,-2 --intensity 10 --json
 expect_error "sphere behind" 2 "behind" -- radiometry irradiance --source sphere --position 0,0,-3 --radius 1 --radiance 1 --json
-expect_error "unknown material" 2 "unknown glass" -- optics fresnel --material unobtainium --angle-deg 10 --json
+expect_error "unknown material" 2 "not a known glass" -- optics fresnel --material unobtainium --angle-deg 10 --json
 expect_error "wavelength outside the table" 2 "outside the published range" -- optics fresnel --material BK7 --wavelength-nm 200 --angle-deg 10 --json
 expect_error "bad vector" 2 "--point" -- radiometry solid-angle --cone-half-angle-deg 10 --point 1,2 --json
 expect_error "two shapes" 2 "exactly one" -- radiometry solid-angle --cone-half-angle-deg 10 --disk 0,0,1,0,0,1,1 --json

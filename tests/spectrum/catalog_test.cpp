@@ -17,9 +17,14 @@ TEST_CASE("catalogue names resolve", "[catalog]") {
   CHECK(resolve_spectrum("blackbody:3000").info().unit == "W m^-2 sr^-1 nm^-1");
 }
 
-TEST_CASE("catalogue errors are input errors naming the option", "[catalog][bad-input]") {
+TEST_CASE("catalogue errors are input errors naming the field, not a command-line flag", "[catalog][bad-input]") {
   CHECK_THROWS_WITH(resolve_spectrum("F13", "illuminant"),
-                    Contains("--illuminant") && Contains("unknown spectrum 'F13'"));
+                    Contains("field 'illuminant'") && Contains("unknown spectrum 'F13'") && !Contains("--"));
+  try {
+    (void)resolve_spectrum("F13", "illuminant");
+  } catch (const InputError& e) {
+    CHECK(e.where().field == "illuminant");
+  }
   CHECK_THROWS_AS(resolve_spectrum("D3000"), InputError);
   CHECK_THROWS_AS(resolve_spectrum("D30000"), InputError);
   CHECK_THROWS_AS(resolve_spectrum("blackbody:-5"), InputError);

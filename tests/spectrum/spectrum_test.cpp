@@ -33,9 +33,9 @@ TEST_CASE("extrapolation follows the chosen policy, never silently", "[spectrum]
 
 TEST_CASE("tabulated spectra reject non-finite values and size mismatches", "[spectrum][bad-input]") {
   const auto g = WavelengthGrid::irregular({400, 500});
-  CHECK_THROWS_AS(Spectrum(g, {1.0, std::nan("")}, Extrapolation::Zero), std::invalid_argument);
-  CHECK_THROWS_AS(Spectrum(g, {1.0, HUGE_VAL}, Extrapolation::Zero), std::invalid_argument);
-  CHECK_THROWS_AS(Spectrum(g, {1.0}, Extrapolation::Zero), std::invalid_argument);
+  CHECK_THROWS_AS(Spectrum(g, {1.0, std::nan("")}, Extrapolation::Zero), spectrad::InputError);
+  CHECK_THROWS_AS(Spectrum(g, {1.0, HUGE_VAL}, Extrapolation::Zero), spectrad::InputError);
+  CHECK_THROWS_AS(Spectrum(g, {1.0}, Extrapolation::Zero), spectrad::InputError);
 }
 
 TEST_CASE("resampling averages when it coarsens and interpolates when it refines", "[spectrum][resample]") {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "spectrad/error.h"
 #include "spectrad/spectrum/wavelength_grid.h"
 
 using spectrad::WavelengthGrid;
@@ -31,15 +32,15 @@ TEST_CASE("irregular grid: strictly increasing, finite, located by bisection", "
 }
 
 TEST_CASE("grids reject bad input", "[spectrum][grid][bad-input]") {
-  CHECK_THROWS_AS(WavelengthGrid::irregular({}), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::irregular({400, 400}), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::irregular({500, 400}), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::irregular({400, std::nan("")}), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::irregular({400, std::numeric_limits<double>::infinity()}), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::regular(400, 700, 0), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::regular(400, 700, -5), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::regular(700, 400, 5), std::invalid_argument);
-  CHECK_THROWS_AS(WavelengthGrid::regular(400, std::nan(""), 5), std::invalid_argument);
+  CHECK_THROWS_AS(WavelengthGrid::irregular({}), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::irregular({400, 400}), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::irregular({500, 400}), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::irregular({400, std::nan("")}), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::irregular({400, std::numeric_limits<double>::infinity()}), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::regular(400, 700, 0), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::regular(400, 700, -5), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::regular(700, 400, 5), spectrad::InputError);
+  CHECK_THROWS_AS(WavelengthGrid::regular(400, std::nan(""), 5), spectrad::InputError);
   CHECK_THROWS_WITH(WavelengthGrid::irregular({400, 450, 420}), Catch::Contains("#3"));
 }
 

@@ -141,12 +141,12 @@ class Tabulated final : public Brdf {
 
 void write_brdf_table(const Brdf& model, const std::string& path, const TableResolution& r, const std::string& source) {
   if (r.theta_h < 2 || r.theta_d < 2 || r.phi_d < 2 || r.theta_h > 512 || r.theta_d > 512 || r.phi_d > 512)
-    throw InputError({"--resolution", 0, ""}, "each angle needs 2 to 512 nodes");
+    throw InputError({"brdf table", 0, "resolution"}, "each angle needs 2 to 512 nodes");
   if (r.wavelengths_nm.empty() || r.wavelengths_nm.size() > 1024)
-    throw InputError({"--wavelengths", 0, ""}, "1 to 1024 wavelengths");
+    throw InputError({"brdf table", 0, "wavelengths"}, "1 to 1024 wavelengths");
   for (std::size_t i = 1; i < r.wavelengths_nm.size(); ++i)
     if (!(r.wavelengths_nm[i] > r.wavelengths_nm[i - 1]))
-      throw InputError({"--wavelengths", 0, ""}, "must increase strictly");
+      throw InputError({"brdf table", 0, "wavelengths"}, "must increase strictly");
   const SampledWavelengths l = SampledWavelengths::at(r.wavelengths_nm);
   std::vector<double> v;
   v.reserve(static_cast<std::size_t>(r.theta_h) * r.theta_d * r.phi_d * l.size());

@@ -39,7 +39,8 @@ AdaptationMethod parse_adaptation(std::string_view name, const std::string& opti
   if (name == "von-kries" || name == "vonkries") return AdaptationMethod::VonKries;
   if (name == "bradford") return AdaptationMethod::Bradford;
   if (name == "cat02") return AdaptationMethod::Cat02;
-  throw InputError({"--" + option, 0, std::string(name)}, "unknown adaptation; use none, von-kries, bradford or cat02");
+  throw InputError({"adaptation", 0, option},
+                   "'" + std::string(name) + "' is not an adaptation; use none, von-kries, bradford or cat02");
 }
 
 const char* to_string(AdaptationMethod m) {

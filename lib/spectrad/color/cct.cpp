@@ -197,7 +197,8 @@ CctResult cct_of_spectrum(const Spectrum& spd, CctMethod method) {
 CctMethod parse_cct_method(std::string_view name, const std::string& option) {
   if (name == "ohno2013" || name == "ohno") return CctMethod::Ohno2013;
   if (name == "robertson1968" || name == "robertson") return CctMethod::Robertson1968;
-  throw InputError({"--" + option, 0, std::string(name)}, "unknown CCT method; use ohno2013 or robertson1968");
+  throw InputError({"cct", 0, option},
+                   "'" + std::string(name) + "' is not a CCT method; use ohno2013 or robertson1968");
 }
 
 const char* to_string(CctMethod m) { return m == CctMethod::Ohno2013 ? "ohno2013" : "robertson1968"; }

@@ -47,8 +47,8 @@ const RgbSpaceInfo& rgb_space_info(RgbSpace s) {
 RgbSpace parse_rgb_space(std::string_view name, const std::string& option) {
   for (const auto& i : kSpaces)
     if (name == i.name) return i.id;
-  throw InputError({"--" + option, 0, std::string(name)},
-                   "unknown RGB space; use lin_rec709, acescg, lin_rec2020 or lin_p3d65");
+  throw InputError({"colour space", 0, option},
+                   "'" + std::string(name) + "' is not an RGB space; use lin_rec709, acescg, lin_rec2020 or lin_p3d65");
 }
 const char* to_string(RgbSpace s) { return rgb_space_info(s).name; }
 

@@ -41,7 +41,8 @@ const Observer& observer(ObserverId id) {
 ObserverId parse_observer(std::string_view name, const std::string& option) {
   if (name == "cie1931-2" || name == "2" || name == "cie1931") return ObserverId::Cie1931_2;
   if (name == "cie1964-10" || name == "10" || name == "cie1964") return ObserverId::Cie1964_10;
-  throw InputError({"--" + option, 0, std::string(name)}, "unknown observer; use cie1931-2 or cie1964-10");
+  throw InputError({"observer", 0, option},
+                   "'" + std::string(name) + "' is not an observer; use cie1931-2 or cie1964-10");
 }
 
 }  // namespace spectrad

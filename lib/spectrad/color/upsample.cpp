@@ -242,7 +242,8 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
 UpsampleMethod parse_upsample_method(std::string_view name, const std::string& option) {
   if (name == "smits1999" || name == "smits") return UpsampleMethod::Smits1999;
   if (name == "jakob-hanika2019" || name == "jakob2019") return UpsampleMethod::JakobHanika2019;
-  throw InputError({option, 0, std::string(name)}, "unknown upsampling method; known: smits1999, jakob-hanika2019");
+  throw InputError({"upsampling", 0, option},
+                   "'" + std::string(name) + "' is not an upsampling method; known: smits1999, jakob-hanika2019");
 }
 
 const char* to_string(UpsampleMethod m) {

@@ -138,7 +138,8 @@ TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initi
 
 TristimulusWeights TristimulusWeights::emissive(std::vector<double> nodes, const std::vector<double>& weights,
                                                 const Observer& obs) {
-  if (nodes.size() != weights.size()) throw std::invalid_argument("TristimulusWeights::emissive: size mismatch");
+  if (nodes.size() != weights.size())
+    throw InputError({"tristimulus weights", 0, "weights"}, "one weight per node is needed");
   TristimulusWeights t;
   t.W_.resize(3, static_cast<Eigen::Index>(nodes.size()));
   for (std::size_t k = 0; k < nodes.size(); ++k) {
@@ -175,7 +176,7 @@ TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const
 }
 
 std::vector<XYZ> binned_tristimulus(const Spectrum* e, const Observer& obs, double lo, double hi, int bins) {
-  if (bins < 1 || !(hi > lo)) throw std::invalid_argument("binned_tristimulus: need bins >= 1 and hi > lo");
+  if (bins < 1 || !(hi > lo)) throw InputError({"binned tristimulus", 0, "bins"}, "need bins >= 1 and hi > lo");
   const double width = (hi - lo) / bins;
   std::vector<double> edges;
   for (int b = 1; b < bins; ++b) edges.push_back(lo + b * width);
@@ -196,7 +197,9 @@ std::vector<XYZ> binned_tristimulus(const Spectrum* e, const Observer& obs, doub
 }
 
 XYZ TristimulusWeights::apply(std::span<const double> v) const {
-  if (v.size() != size()) throw std::invalid_argument("TristimulusWeights::apply: size mismatch");
+  if (v.size() != size())
+    throw InputError({"tristimulus weights", 0, "values"},
+                     std::to_string(v.size()) + " values for " + std::to_string(size()) + " wavelength nodes");
   const Eigen::Map<const Eigen::RowVectorXd> s(v.data(), static_cast<Eigen::Index>(v.size()));
   return {W_.row(0).dot(s), W_.row(1).dot(s), W_.row(2).dot(s)};
 }

@@ -226,8 +226,9 @@ Method parse_method(std::string_view n) {
   if (n == "mis") return Method::Mis;
   if (n == "qmc-sobol") return Method::QmcSobol;
   if (n == "qmc-halton") return Method::QmcHalton;
-  throw InputError({"--method", 0, std::string(n)},
-                   "use gauss, adaptive, lobe, mc-uniform, mc-cosine, mc-brdf, mis, qmc-sobol or qmc-halton");
+  throw InputError({"albedo", 0, "method"},
+                   "'" + std::string(n) + "' is not an albedo method; " +
+                       "use gauss, adaptive, lobe, mc-uniform, mc-cosine, mc-brdf, mis, qmc-sobol or qmc-halton");
 }
 
 const char* to_string(Method m) {
@@ -248,9 +249,9 @@ const char* to_string(Method m) {
 Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o) {
   l.check_size("directional_albedo");
   if (o.samples < 2 || o.samples > 100'000'000)
-    throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in [2, 1e8]");
+    throw InputError({"albedo options", 0, "samples"}, std::to_string(o.samples) + ": must be in [2, 1e8]");
   if (o.gauss_n < 2 || o.gauss_n > 64)
-    throw InputError({"--gauss-n", 0, std::to_string(o.gauss_n)}, "must be in [2, 64]");
+    throw InputError({"albedo options", 0, "gauss_n"}, std::to_string(o.gauss_n) + ": must be in [2, 64]");
   const Vec3 wo = wo_in.normalized();
   Estimate e;
   e.method = to_string(o.method);
@@ -278,7 +279,8 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
       return e;
     }
     case Method::Adaptive: {
-      if (!(o.tolerance > 0.0)) throw InputError({"--tol", 0, std::to_string(o.tolerance)}, "must be > 0");
+      if (!(o.tolerance > 0.0))
+        throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
       e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
       widen_by_sampling_check(e, f, wo, l, o);
       return e;

@@ -23,7 +23,9 @@ ReflectMethod parse_reflect_method(std::string_view n) {
   if (n == "mc-light") return ReflectMethod::McLight;
   if (n == "mis" || n == "mis-power") return ReflectMethod::MisPower;
   if (n == "mis-balance") return ReflectMethod::MisBalance;
-  throw InputError({"--method", 0, std::string(n)}, "use gauss, mc-brdf, mc-light, mis (power) or mis-balance");
+  throw InputError(
+      {"reflected radiance", 0, "method"},
+      "'" + std::string(n) + "' is not a method; use gauss, mc-brdf, mc-light, mis (power) or mis-balance");
 }
 
 Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo_in, const SampledWavelengths& l,

@@ -12,7 +12,7 @@ void write_path_atomically(const std::string& path, const std::function<void(con
                            bool overwrite, const std::string& suffix) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!overwrite && fs::exists(path, ec)) throw InputError({path, 0, "-o"}, "exists; pass --force to replace it");
+  if (!overwrite && fs::exists(path, ec)) throw InputError({path, 0, "output"}, "exists; overwrite is not allowed");
   const fs::path target(path);
   fs::path dir = target.parent_path();
   if (dir.empty()) dir = ".";

@@ -96,7 +96,8 @@ const SellmeierGlass& glass(std::string_view name) {
     if (g.name == n) return g;
     known += (known.empty() ? "" : ", ") + g.name;
   }
-  throw InputError({"--material", 0, std::string(name)}, "unknown glass; known: " + known + ", BK7");
+  throw InputError({"glasses", 0, "material"},
+                   "'" + std::string(name) + "' is not a known glass; known: " + known + ", BK7");
 }
 
 double abbe_number(const SellmeierGlass& g) {

@@ -104,7 +104,7 @@ const LorentzDrudeMetal& metal(std::string_view name) {
     if (m.name == name) return m;
     known += (known.empty() ? "" : ", ") + m.name;
   }
-  throw InputError({"--material", 0, std::string(name)}, "unknown metal; known: " + known);
+  throw InputError({"metals", 0, "material"}, "'" + std::string(name) + "' is not a known metal; known: " + known);
 }
 
 }  // namespace spectrad

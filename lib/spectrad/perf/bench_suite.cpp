@@ -194,7 +194,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
         if (std::find(known.begin(), known.end(), a) == known.end()) {
           std::string list;
           for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-          throw InputError({std::string("--") + what, 0, a}, "unknown " + std::string(what) + "; known: " + list);
+          throw InputError({"bench", 0, what}, "unknown " + std::string(what) + " '" + a + "'; known: " + list);
         }
     };
     check(o.cases, known_cases, "case");

@@ -422,7 +422,8 @@ ColorModel parse_color_model(std::string_view name, const std::string& option) {
   if (name == "rgb") return ColorModel::Rgb;
   if (name == "bands") return ColorModel::Bands;
   if (name == "spectral") return ColorModel::Spectral;
-  throw InputError({option, 0, option}, "'" + std::string(name) + "' is not a colour model (rgb, bands, spectral)");
+  throw InputError({"render options", 0, option},
+                   "'" + std::string(name) + "' is not a colour model (rgb, bands, spectral)");
 }
 
 const char* to_string(ColorModel m) {
@@ -437,7 +438,8 @@ const char* to_string(ColorModel m) {
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& option) {
   if (name == "visible") return WavelengthDensity::Visible;
   if (name == "scene") return WavelengthDensity::Scene;
-  throw InputError({option, 0, option}, "'" + std::string(name) + "' is not a wavelength density (visible, scene)");
+  throw InputError({"render options", 0, option},
+                   "'" + std::string(name) + "' is not a wavelength density (visible, scene)");
 }
 
 const char* to_string(WavelengthDensity d) { return d == WavelengthDensity::Visible ? "visible" : "scene"; }
@@ -634,7 +636,7 @@ std::vector<int> object_ids(const Scene& s) {
 
 WavelengthChoice choose_wavelength_count(const Scene& s, const RenderOptions& o, double target_delta_e) {
   check_options(o);
-  if (!(target_delta_e > 0.0)) throw InputError({"--target-delta-e", 0, "target"}, "must be > 0");
+  if (!(target_delta_e > 0.0)) throw InputError({"render options", 0, "target_delta_e"}, "must be > 0");
   // The pilot pixel: a white Lambertian reflector lit by every emitter at once (each
   // normalised to unit luminance), so L(lambda) is the scene's emission mix. Its XYZ
   // is exact (color/xyz_kernel.h); the estimate is the renderer's wavelength estimator with
@@ -699,9 +701,9 @@ std::vector<double> probe_spectrum(const Scene& s, int x, int y, const std::vect
                                    const RenderOptions& o) {
   check_options(o);
   if (x < 0 || y < 0 || x >= s.camera.width || y >= s.camera.height)
-    throw InputError({"--probe", 0, "probe"}, "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                                                  ") is outside the " + std::to_string(s.camera.width) + "x" +
-                                                  std::to_string(s.camera.height) + " image");
+    throw InputError({"render options", 0, "probe"}, "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                                         ") is outside the " + std::to_string(s.camera.width) + "x" +
+                                                         std::to_string(s.camera.height) + " image");
   // One wavelength at a time (so dispersive paths need no hero termination), each with
   // the pixel's camera seeds.
   Plan plan;

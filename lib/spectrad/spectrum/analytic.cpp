@@ -30,7 +30,8 @@ double planck_radiance_per_nm(double wavelength_nm, double T) {
 }
 
 Spectrum blackbody_spectrum(double T, double c2) {
-  if (!(T > 0.0) || !std::isfinite(T)) throw std::invalid_argument("blackbody: temperature must be finite and > 0 K");
+  if (!(T > 0.0) || !std::isfinite(T))
+    throw InputError({"blackbody", 0, "temperature_K"}, "temperature must be finite and > 0 K");
   std::ostringstream n;
   n << "blackbody:" << T;
   return Spectrum::analytic(
@@ -41,7 +42,7 @@ Spectrum blackbody_spectrum(double T) { return blackbody_spectrum(T, constants::
 
 Spectrum gaussian_spectrum(double mean, double sigma, double peak, SpectrumInfo info) {
   if (!(sigma > 0.0) || !std::isfinite(mean) || !std::isfinite(peak))
-    throw std::invalid_argument("gaussian spectrum: sigma must be > 0, mean and peak finite");
+    throw InputError({"gaussian spectrum", 0, "sigma_nm"}, "sigma must be > 0, mean and peak finite");
   if (info.name.empty()) info.name = "gaussian";
   std::vector<double> knots;
   for (int k = -16; k <= 16; ++k) knots.push_back(mean + 0.5 * k * sigma);
@@ -54,7 +55,7 @@ Spectrum gaussian_spectrum(double mean, double sigma, double peak, SpectrumInfo 
 }
 
 Spectrum constant_spectrum(double value, SpectrumInfo info) {
-  if (!std::isfinite(value)) throw std::invalid_argument("constant spectrum: value not finite");
+  if (!std::isfinite(value)) throw InputError({"constant spectrum", 0, "value"}, "the value must be finite");
   if (info.name.empty()) info.name = "constant";
   return Spectrum::analytic([value](double) { return value; }, -std::numeric_limits<double>::infinity(),
                             std::numeric_limits<double>::infinity(), Extrapolation::Zero, std::move(info));

@@ -90,7 +90,7 @@ std::vector<Spectrum> read_spectra_file(const std::string& path, Extrapolation e
 
 Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
   const std::string name(name_in);
-  const InputLocation where{"--" + option, 0, name};
+  const InputLocation where{"catalogue", 0, option};
   if (name.empty()) throw InputError(where, "empty spectrum name");
   for (const char* n : kIlluminants)
     if (name == n) return embedded_illuminant(name);
@@ -145,7 +145,7 @@ Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
   }
   if (name.find('/') != std::string::npos ||
       has_extension(path, {".csv", ".sp", ".cmf", ".cgats", ".it8", ".ti3", ".txt"}))
-    throw InputError({path, 0, ""}, "no such file (given as --" + option + ")");
+    throw InputError({path, 0, option}, "no such file");
   std::string known;
   for (const auto& n : builtin_spectrum_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError(where,

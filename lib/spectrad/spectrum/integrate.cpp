@@ -6,13 +6,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "spectrad/error.h"
 #include "spectrad/numeric/quadrature.h"
 
 namespace spectrad {
 
 WavelengthRule product_rule(std::span<const Spectrum* const> factors, double lo, double hi,
                             std::span<const double> extra_breaks, int extra_tabulated) {
-  if (!(hi >= lo)) throw std::invalid_argument("product_rule: hi < lo");
+  if (!(hi >= lo)) throw InputError({"integral", 0, "range"}, "the upper limit is below the lower one");
   WavelengthRule r;
   if (hi == lo) return r;
   for (const Spectrum* f : factors)
@@ -66,7 +67,7 @@ WavelengthRule product_rule(std::span<const Spectrum* const> factors, double lo,
 }
 
 WavelengthRule summation_rule(const WavelengthGrid& grid) {
-  if (!grid.is_regular()) throw std::invalid_argument("summation_rule: grid must be regular");
+  if (!grid.is_regular()) throw InputError({"integral", 0, "grid"}, "the CIE summation needs a regular grid");
   WavelengthRule r;
   r.nodes.assign(grid.nm().begin(), grid.nm().end());
   r.weights.assign(grid.size(), grid.step());
@@ -74,7 +75,7 @@ WavelengthRule summation_rule(const WavelengthGrid& grid) {
 }
 
 double integrate_product(std::span<const Spectrum* const> factors, double lo, double hi) {
-  if (!(hi >= lo)) throw std::invalid_argument("integrate_product: hi < lo");
+  if (!(hi >= lo)) throw InputError({"integral", 0, "range"}, "the upper limit is below the lower one");
   if (hi == lo || factors.empty()) return 0.0;
   const WavelengthRule r = product_rule(factors, lo, hi);
   numeric::CompensatedSum total;

@@ -50,14 +50,13 @@ Spectrum::Spectrum() {
 }
 
 Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation, SpectrumInfo info) {
-  if (grid.empty()) throw std::invalid_argument("spectrum '" + info.name + "': empty grid");
+  if (grid.empty()) throw InputError({info.source, 0, info.name}, "a spectrum needs at least one wavelength");
   if (values.size() != grid.size())
-    throw std::invalid_argument("spectrum '" + info.name + "': " + std::to_string(values.size()) + " values for " +
-                                std::to_string(grid.size()) + " wavelengths");
+    throw InputError({info.source, 0, info.name},
+                     std::to_string(values.size()) + " values for " + std::to_string(grid.size()) + " wavelengths");
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i]))
-      throw std::invalid_argument("spectrum '" + info.name + "': value at " + std::to_string(grid[i]) +
-                                  " nm is not finite");
+      throw InputError({info.source, 0, info.name}, "value at " + std::to_string(grid[i]) + " nm is not finite");
   auto impl = std::make_shared<Impl>();
   impl->tabulated = true;
   impl->lo = grid.front();
@@ -72,7 +71,7 @@ Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolatio
 Spectrum Spectrum::analytic(Function f, double lo_nm, double hi_nm, Extrapolation extrapolation, SpectrumInfo info,
                             std::vector<double> knots) {
   if (!f) throw std::invalid_argument("analytic spectrum: empty function");
-  if (!(hi_nm >= lo_nm)) throw std::invalid_argument("analytic spectrum: empty domain");
+  if (!(hi_nm >= lo_nm)) throw InputError({info.source, 0, info.name}, "empty domain (the end precedes the start)");
   auto impl = std::make_shared<Impl>();
   impl->f = std::move(f);
   std::sort(knots.begin(), knots.end());

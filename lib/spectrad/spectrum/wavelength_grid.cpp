@@ -1,5 +1,7 @@
 #include "spectrad/spectrum/wavelength_grid.h"
 
+#include "spectrad/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -9,12 +11,12 @@ namespace spectrad {
 
 WavelengthGrid WavelengthGrid::regular(double start_nm, double end_nm, double step_nm) {
   if (!std::isfinite(start_nm) || !std::isfinite(end_nm) || !std::isfinite(step_nm))
-    throw std::invalid_argument("wavelength grid: start, end and step must be finite");
-  if (step_nm <= 0.0) throw std::invalid_argument("wavelength grid: step must be > 0 nm");
-  if (end_nm < start_nm) throw std::invalid_argument("wavelength grid: end must be >= start");
+    throw InputError({"wavelength grid", 0, "step"}, "start, end and step must be finite");
+  if (step_nm <= 0.0) throw InputError({"wavelength grid", 0, "step"}, "step must be > 0 nm");
+  if (end_nm < start_nm) throw InputError({"wavelength grid", 0, "end"}, "end must be >= start");
   const double span = (end_nm - start_nm) / step_nm;
   const auto n = static_cast<std::size_t>(std::floor(span + 1e-9)) + 1;
-  if (n > 10'000'000) throw std::invalid_argument("wavelength grid: more than 1e7 samples");
+  if (n > 10'000'000) throw InputError({"wavelength grid", 0, "step"}, "more than 1e7 samples");
   WavelengthGrid g;
   g.nm_.resize(n);
   for (std::size_t i = 0; i < n; ++i) g.nm_[i] = start_nm + static_cast<double>(i) * step_nm;
@@ -23,13 +25,15 @@ WavelengthGrid WavelengthGrid::regular(double start_nm, double end_nm, double st
 }
 
 WavelengthGrid WavelengthGrid::irregular(std::vector<double> nm) {
-  if (nm.empty()) throw std::invalid_argument("wavelength grid: no wavelengths");
+  if (nm.empty()) throw InputError({"wavelength grid", 0, "wavelengths"}, "no wavelengths");
   for (std::size_t i = 0; i < nm.size(); ++i) {
     if (!std::isfinite(nm[i]))
-      throw std::invalid_argument("wavelength grid: wavelength #" + std::to_string(i + 1) + " is not finite");
+      throw InputError({"wavelength grid", 0, "wavelengths"},
+                       "wavelength #" + std::to_string(i + 1) + " is not finite");
     if (i > 0 && !(nm[i] > nm[i - 1]))
-      throw std::invalid_argument("wavelength grid: wavelengths must increase strictly (#" + std::to_string(i + 1) +
-                                  " = " + std::to_string(nm[i]) + " nm after " + std::to_string(nm[i - 1]) + " nm)");
+      throw InputError({"wavelength grid", 0, "wavelengths"},
+                       "wavelengths must increase strictly (#" + std::to_string(i + 1) + " = " + std::to_string(nm[i]) +
+                           " nm after " + std::to_string(nm[i - 1]) + " nm)");
   }
   WavelengthGrid g;
   g.nm_ = std::move(nm);

@@ -614,7 +614,8 @@ Report run(const Options& o) {
     r.families.push_back(std::move(f));
   }
   if (!any)
-    throw InputError({"--family", 0, o.family}, "no stress family starts with this; see spectrad stress --list");
+    throw InputError({"stress", 0, "family"},
+                     "no stress family starts with '" + o.family + "' (list_families() names them)");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
