@@ -80,15 +80,24 @@ add_library(spectrad
   spectrad/brdf/rgb_projected.cpp
   spectrad/integrate/sequences.cpp
   spectrad/integrate/albedo.cpp
-  spectrad/integrate/lights.cpp
+  spectrad/light/light.cpp
+  spectrad/light/delta.cpp
+  spectrad/light/infinite.cpp
+  spectrad/light/shape_light.cpp
   spectrad/integrate/reflected.cpp
   spectrad/brdf/check.cpp
   spectrad/numeric/statistics.cpp
   spectrad/io/numeric_csv.cpp
   spectrad/io/mesh.cpp
-  spectrad/scene/geometry.cpp
+  spectrad/geometry/shape.cpp
+  spectrad/geometry/bvh.cpp
   spectrad/scene/scene.cpp
   spectrad/scene/scene_json.cpp
+  spectrad/render/options.cpp
+  spectrad/render/wavelengths.cpp
+  spectrad/render/path.cpp
+  spectrad/render/film.cpp
+  spectrad/render/tools.cpp
   spectrad/render/renderer.cpp
   spectrad/render/plan.cpp
   spectrad/render/compare.cpp

@@ -30,11 +30,12 @@ add_executable(spectrad_tests
   optics/optics_test.cpp
   optics/metals_test.cpp
   brdf/brdf_test.cpp
-  brdf/reflected_test.cpp
+  integrate/reflected_test.cpp
+  light/light_test.cpp
   brdf/merl_test.cpp
   brdf/table_test.cpp
   brdf/rgb_model_test.cpp
-  scene/geometry_test.cpp
+  geometry/shape_test.cpp
   scene/scene_test.cpp
   render/renderer_test.cpp
   perf/bench_suite_test.cpp

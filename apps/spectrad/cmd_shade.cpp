@@ -6,8 +6,12 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/tristimulus.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
+#include "spectrad/light/delta.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/render/diverge.h"
 #include "spectrad/render/phong_shade.h"
 #include "spectrad/spectrum/analytic.h"
@@ -85,13 +89,18 @@ std::pair<Spectrum, double> emission(const std::string& text) {
   return {param_spectrum(name, "light"), scale};
 }
 
-// The a,b,c of 1/(a + b r + c r^2) for either light type.
-template <class L>
-void set_attenuation(L& light, const std::string& text) {
-  const auto a = parse_numbers(text, 3, "light");
-  light.a = a[0];
-  light.b = a[1];
-  light.c = a[2];
+// The a,b,c of 1/(a + b r + c r^2); the lecture's default is no attenuation (1, 0, 0).
+light::Attenuation attenuation(const std::vector<std::string>& parts) {
+  if (parts.size() < 4) return {1.0, 0.0, 0.0};
+  const auto a = parse_numbers(parts[3], 3, "light");
+  return {a[0], a[1], a[2]};
+}
+
+// A light of the lecture: at infinity (`dir:`) or at a position (`pos:`), with its emission.
+light::LightPtr make_light(const std::vector<std::string>& parts, light::Emission emission) {
+  const auto [at_infinity, v] = place(parts[0] + ":" + parts[1], "light");
+  if (at_infinity) return std::make_shared<light::DirectionalLight>(v, std::move(emission));
+  return std::make_shared<light::PointLight>(v, std::move(emission), std::nullopt, attenuation(parts));
 }
 
 std::vector<std::string> split_colon(const std::string& spec) {
@@ -107,17 +116,18 @@ std::vector<std::string> split_colon(const std::string& spec) {
 }
 
 void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, const shade::Viewer& eye) {
-  std::vector<shade::SpectralLight> lights;
+  std::vector<light::LightPtr> lights;
   for (const auto& spec : o.lights) {
     const auto parts = split_colon(spec);
     if (parts.size() < 3 || parts.size() > 4 || (parts[0] != "dir" && parts[0] != "pos") ||
         (parts[0] == "dir" && parts.size() == 4))
       throw InputError({"--light", 0, spec}, "use dir:x,y,z:SPECTRUM[*scale] or pos:x,y,z:SPECTRUM[*scale][:a,b,c]");
-    shade::SpectralLight L;
-    std::tie(L.at_infinity, L.vector) = place(parts[0] + ":" + parts[1], "light");
-    std::tie(L.emission, L.scale) = emission(parts[2]);
-    if (parts.size() == 4) set_attenuation(L, parts[3]);
-    lights.push_back(L);
+    // The spectrum scaled so its Y (integral of c y-bar, no K_m) is `scale`: a light of
+    // scale 1 matches an RGB light of luminance 1.
+    const auto [e, scale] = emission(parts[2]);
+    const double Y = emissive_xyz(e, observer(ObserverId::Cie1931_2)).Y / constants::kKm;
+    if (!(Y > 0.0)) throw InputError({"--light", 0, spec}, "the emission spectrum has no luminance");
+    lights.push_back(make_light(parts, light::Emission(e.scaled(scale / Y))));
   }
   shade::SpectralMaterial m{param_spectrum(o.ambient, "ambient", o.upsample, o.space),
                             param_spectrum(o.diffuse, "diffuse", o.upsample, o.space),
@@ -167,18 +177,15 @@ void run(const Options& o) {
     if (std::filesystem::exists(o.out, ec)) throw InputError({o.out, 0, "-o"}, "exists; pass --force to replace it");
   }
   if (o.spectral) return run_spectral(o, verts, eye);
-  std::vector<shade::Light> lights;
+  std::vector<light::LightPtr> lights;
   for (const auto& spec : o.lights) {
     // dir:x,y,z:r,g,b  or  pos:x,y,z:r,g,b[:a,b,c]
     const auto parts = split_colon(spec);
     if (parts.size() < 3 || (parts[0] != "dir" && parts[0] != "pos") || parts.size() > 4 ||
         (parts[0] == "dir" && parts.size() == 4))
       throw InputError({"--light", 0, spec}, "use dir:x,y,z:r,g,b or pos:x,y,z:r,g,b[:a,b,c]");
-    shade::Light L;
-    std::tie(L.at_infinity, L.vector) = place(parts[0] + ":" + parts[1], "light");
-    L.intensity = rgb(parts[2], "light");
-    if (parts.size() == 4) set_attenuation(L, parts[3]);
-    lights.push_back(L);
+    const shade::RGB3 c = rgb(parts[2], "light");
+    lights.push_back(make_light(parts, light::Emission::rgb_only(Eigen::Vector3d(c[0], c[1], c[2]))));
   }
   shade::Material m;
   m.ambient = rgb(o.ambient, "ambient");

@@ -6,14 +6,37 @@
 #include <fstream>
 #include <sstream>
 
+#include "spectrad/color/observer.h"
+#include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
+#include "spectrad/light/delta.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/render/phong_shade.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 
 using namespace spectrad::shade;
+using spectrad::light::LightPtr;
 
 namespace {
+// The lecture's lights: RGB intensity, at infinity (towards `v`) or at a position with the
+// attenuation 1 / (a + b r + c r^2) (default none).
+LightPtr dir(const Vec3& v, const RGB3& c) {
+  return std::make_shared<spectrad::light::DirectionalLight>(
+      v, spectrad::light::Emission::rgb_only(Eigen::Vector3d(c[0], c[1], c[2])));
+}
+LightPtr pos(const Vec3& v, const RGB3& c, double a = 1.0, double b = 0.0, double cc = 0.0) {
+  return std::make_shared<spectrad::light::PointLight>(
+      v, spectrad::light::Emission::rgb_only(Eigen::Vector3d(c[0], c[1], c[2])), std::nullopt,
+      spectrad::light::Attenuation{a, b, cc});
+}
+// A spectral light at infinity with Y (integral of c y-bar) = 1.
+LightPtr dir_spectral(const Vec3& v, const spectrad::Spectrum& s) {
+  const double Y =
+      spectrad::emissive_xyz(s, spectrad::observer(spectrad::ObserverId::Cie1931_2)).Y / spectrad::constants::kKm;
+  return std::make_shared<spectrad::light::DirectionalLight>(v, spectrad::light::Emission(s.scaled(1.0 / Y)));
+}
+
 Material mat() {
   Material m;
   m.ambient = {0.1, 0.1, 0.1};
@@ -32,8 +55,7 @@ TEST_CASE("per-vertex Phong against a hand-computed table", "[shade]") {
                                  {{2, 0, 0}, {0, 0, -1}},  // back-facing: ambient only
                                  {{3, 0, 0}, {1, 0, 0}},   // grazing (n.l = 0): ambient only
                                  {{4, 0, 0}, {0, 0, 2}}};  // not unit: renormalised, as vertex 0
-  const Light L{true, {0, 0, 1}, {1, 1, 1}};
-  const auto r = shade(v, {true, {0, 0, 1}}, {L}, mat());
+  const auto r = shade(v, {true, {0, 0, 1}}, {dir({0, 0, 1}, {1, 1, 1})}, mat());
   const double expect[5][3] = {{0.8, 0.7, 0.6},
                                {0.1 + 0.5 * s, 0.1 + 0.4 * s, 0.1 + 0.3 * s},
                                {0.1, 0.1, 0.1},
@@ -46,11 +68,11 @@ TEST_CASE("per-vertex Phong against a hand-computed table", "[shade]") {
 
 TEST_CASE("positional lights: attenuation 1 / (a + b r + c r^2); several lights add; clamping", "[shade]") {
   const std::vector<Vertex> v = {{{0, 0, 0}, {0, 0, 1}}};
-  Light p{false, {0, 0, 2}, {2, 2, 2}, 1.0, 0.0, 0.25};  // r = 2: att = 1 / (1 + 1) = 0.5
+  const LightPtr p = pos({0, 0, 2}, {2, 2, 2}, 1.0, 0.0, 0.25);  // r = 2: att = 1 / (1 + 1) = 0.5
   auto r = shade(v, {true, {0, 0, 1}}, {p}, mat());
   CHECK(r.colour[0][0] == Approx(0.1 + 0.5 * 2 * (0.5 + 0.2)).epsilon(1e-14));
   // A specular highlight seen off the mirror direction: e at 30 degrees from r = +z.
-  const Light d{true, {0, 0, 1}, {1, 1, 1}};
+  const LightPtr d = dir({0, 0, 1}, {1, 1, 1});
   r = shade(v, {true, {std::sin(0.5236), 0, std::cos(0.5236)}}, {d}, mat());
   CHECK(r.colour[0][1] == Approx(0.1 + 0.4 + 0.2 * std::pow(std::cos(0.5236), 10)).epsilon(1e-12));
   // Two lights: the sum; with clamping the result stays in [0, 1].
@@ -68,8 +90,9 @@ TEST_CASE("positional lights: attenuation 1 / (a + b r + c r^2); several lights 
 TEST_CASE("shade bad input: zero normals name the vertex; bad attenuation", "[shade][bad-input]") {
   const std::vector<Vertex> v = {{{0, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, 0, 0}}};
   CHECK_THROWS_WITH(shade(v, {true, {0, 0, 1}}, {}, mat(), {1, 1, 1}, true, "v.csv"), Catch::Contains("vertex 1"));
-  Light bad{false, {0, 0, 1}, {1, 1, 1}, 0, 0, 0};
-  CHECK_THROWS_AS(shade({v[0]}, {true, {0, 0, 1}}, {bad}, mat()), spectrad::InputError);
+  CHECK_THROWS_AS(pos({0, 0, 1}, {1, 1, 1}, 0, 0, 0), spectrad::InputError);
+  CHECK_THROWS_WITH(shade({v[0]}, {true, {0, 0, 1}}, {pos({0, 0, 0}, {1, 1, 1})}, mat(), {1, 1, 1}, true, "v.csv"),
+                    Catch::Contains("light is at vertex 0"));
 }
 
 TEST_CASE("vertices from CSV, ascii and binary PLY; output PLY round trip", "[shade]") {
@@ -132,14 +155,11 @@ TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloure
   const double s = std::sqrt(0.5);
   const std::vector<Vertex> v = {{{0, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, s, s}}, {{2, 0, 0}, {0, 0, -1}}};
   const Viewer eye{true, {0, 0, 1}};
-  SpectralLight L;
-  L.vector = {0, 0, 1};
-  L.emission = resolve_spectrum("D65");
-  L.scale = 1.0;
   SpectralMaterial m{constant_spectrum(0.1), constant_spectrum(0.5), constant_spectrum(0.2), 10.0};
-  const auto r = shade_spectral(v, eye, {L}, m, resolve_spectrum("D65"), spectrad::RgbSpace::LinRec709);
+  const auto r = shade_spectral(v, eye, {dir_spectral({0, 0, 1}, resolve_spectrum("D65"))}, m, resolve_spectrum("D65"),
+                                spectrad::RgbSpace::LinRec709);
   const Material rgb{{0.1, 0.1, 0.1}, {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0};
-  const auto q = shade(v, eye, {Light{true, {0, 0, 1}, {1, 1, 1}}}, rgb, {1, 1, 1}, false);
+  const auto q = shade(v, eye, {dir({0, 0, 1}, {1, 1, 1})}, rgb, {1, 1, 1}, false);
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       // The D65 table's chromaticity (0.31271, 0.32901) is not exactly the working space's
@@ -149,10 +169,9 @@ TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloure
     }
     CHECK(r.delta_e2000[i] < 1e-9);
   }
-  SpectralLight f = L;
-  f.emission = resolve_spectrum("F11");
   SpectralMaterial red{constant_spectrum(0.1), resolve_spectrum("TCS09"), constant_spectrum(0.2), 10.0};
-  const auto d = shade_spectral(v, eye, {f}, red, resolve_spectrum("D65"), spectrad::RgbSpace::LinRec709);
+  const auto d = shade_spectral(v, eye, {dir_spectral({0, 0, 1}, resolve_spectrum("F11"))}, red,
+                                resolve_spectrum("D65"), spectrad::RgbSpace::LinRec709);
   CHECK(d.delta_e2000[0] > 1.0);
   CHECK(d.delta_e2000[2] < 1e-9);  // unlit: ambient only, flat k_a under the D65 ambient
 }

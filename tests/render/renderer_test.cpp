@@ -48,7 +48,7 @@ const char* kPlane = R"({
 
 // The closed form L = rho / pi * I cos(theta) / r^2 at the plane point a pixel centre sees.
 std::optional<double> plane_radiance(const scene::Scene& s, int x, int y) {
-  const scene::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+  const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
   if (!(r.d.z() < 0.0)) return std::nullopt;
   const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
   const Vec3 to = Vec3(0.3, -0.2, 1.5) - p;
@@ -352,7 +352,7 @@ TEST_CASE("render: spot light cone and smoothstep falloff; uniform environment o
   int inside = 0, outside = 0, ramp = 0;
   for (int y = 0; y < 41; ++y)
     for (int x = 0; x < 41; ++x) {
-      const scene::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+      const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
       const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
       const Vec3 to = Vec3(0, 0, 2) - p;
       const double d = to.norm(), c = to.z() / d;
@@ -391,7 +391,7 @@ TEST_CASE("render: spot light cone and smoothstep falloff; uniform environment o
   const Image ei = render::render(e, o);
   std::vector<double> r;
   for (std::size_t i = 0; i < ei.xyz.size(); ++i) {
-    const scene::Ray ray = e.camera.ray(0.5 + static_cast<double>(i % 16), 0.5 + static_cast<double>(i / 16));
+    const geometry::Ray ray = e.camera.ray(0.5 + static_cast<double>(i % 16), 0.5 + static_cast<double>(i / 16));
     // Pixels that see the sky show Le itself; those that see the plane rho Le.
     r.push_back(ei.xyz[i].Y / ((ray.d.z() < 0.0 ? 0.7 : 1.0) * 0.05 * K[1]));
   }

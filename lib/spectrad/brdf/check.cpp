@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <sstream>
 
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/quadrature.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/numeric/statistics.h"
 #include "spectrad/numeric/warp.h"
 
@@ -23,10 +23,9 @@ double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint6
   const int nt = o.theta_bins, np = o.phi_bins, nb = nt * np;
   const SampledWavelengths l = SampledWavelengths::single(o.wavelength_nm);
   std::vector<double> obs(nb + 1, 0.0), exp(nb + 1, 0.0);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
+  numeric::Rng rng(seed);
   for (int i = 0; i < o.chi2_samples; ++i) {
-    const Sample s = f.sample(wo, Vec2(U(rng), U(rng)), l);
+    const Sample s = f.sample(wo, rng.uv(), l);
     if (!s.valid || s.delta || s.wi.z() <= 0.0) {
       obs[nb] += 1.0;
       continue;
@@ -121,12 +120,11 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
     out.push_back(c);
 
     CheckResult w{"weight_identity", true, true, 0.0, ""};
-    std::mt19937_64 rng(o.seed);
-    std::uniform_real_distribution<double> U(0.0, 1.0);
+    numeric::Rng rng(o.seed);
     for (double t : o.theta_o_deg)
       for (int i = 0; i < 2000; ++i) {
         const Vec3 wo = dir_deg(t, 20.0);
-        const Sample s = f.sample(wo, Vec2(U(rng), U(rng)), l);
+        const Sample s = f.sample(wo, rng.uv(), l);
         if (!s.valid || s.delta) continue;
         const double ref = f.eval(s.wi, wo, l)[0] * s.wi.z() / f.pdf(s.wi, wo);
         const double err = std::abs(s.weight[0] - ref) / std::max(std::abs(ref), 1e-300);
@@ -143,10 +141,9 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
   {
     CheckResult r{"reciprocity", true, (f.flags() & kReciprocal) != 0, 0.0, "max |f(wi,wo) - f(wo,wi)| / max(f)"};
     if (!delta) {
-      std::mt19937_64 rng(o.seed + 99);
-      std::uniform_real_distribution<double> U(0.0, 1.0);
+      numeric::Rng rng(o.seed + 99);
       for (int i = 0; i < 5000; ++i) {
-        const Vec3 a = warp::cosine_hemisphere(Vec2(U(rng), U(rng))), b = warp::cosine_hemisphere(Vec2(U(rng), U(rng)));
+        const Vec3 a = warp::cosine_hemisphere(rng.uv()), b = warp::cosine_hemisphere(rng.uv());
         const double fab = f.eval(a, b, l)[0], fba = f.eval(b, a, l)[0];
         const double m = std::max(std::abs(fab), std::abs(fba));
         if (m > 0.0) r.figure = std::max(r.figure, std::abs(fab - fba) / m);
@@ -185,7 +182,8 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
       return w;
     };
     const Worst out_side = sweep(f, false);
-    const Worst in_side = reciprocal || delta ? out_side : sweep(*make_transposed(BrdfPtr(&f, [](const Brdf*) {})), true);
+    const Worst in_side =
+        reciprocal || delta ? out_side : sweep(*make_transposed(BrdfPtr(&f, [](const Brdf*) {})), true);
     const Worst& worst = in_side.albedo > out_side.albedo ? in_side : out_side;
     e.figure = worst.albedo;
     e.passed = worst.albedo <= 1.0 + worst.error + 1e-9;

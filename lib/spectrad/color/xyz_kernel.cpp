@@ -103,6 +103,7 @@ TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spec
                                                 TristimulusMethod method) {
   const std::span<const Spectrum* const> sp(spectra.begin(), spectra.size());
   TristimulusWeights t;
+  t.scale_ = constants::kKm;
   t.method_ = resolve_method(method, sp, obs);
   const WavelengthRule r = rule_for(t.method_, sp, obs, tristimulus_range(sp, obs));
   t.nodes_ = r.nodes;
@@ -132,7 +133,8 @@ TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initi
     norm += t.W_(1, c);
   }
   if (!(norm > 0.0)) throw InputError({S.info().source, 0, S.name()}, "illuminant has no luminance (Y <= 0)");
-  t.W_ *= 100.0 / norm;
+  t.scale_ = 100.0 / norm;
+  t.W_ *= t.scale_;
   return t;
 }
 
@@ -141,6 +143,7 @@ TristimulusWeights TristimulusWeights::emissive(std::vector<double> nodes, const
   if (nodes.size() != weights.size())
     throw InputError({"tristimulus weights", 0, "weights"}, "one weight per node is needed");
   TristimulusWeights t;
+  t.scale_ = constants::kKm;
   t.W_.resize(3, static_cast<Eigen::Index>(nodes.size()));
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const double x = nodes[k];
@@ -171,7 +174,8 @@ TristimulusWeights TristimulusWeights::reflective(const WavelengthGrid& g, const
     norm += t.W_(1, k);
   }
   if (!(norm > 0.0)) throw InputError({S.info().source, 0, S.name()}, "illuminant has no luminance (Y <= 0)");
-  t.W_ *= 100.0 / norm;
+  t.scale_ = 100.0 / norm;
+  t.W_ *= t.scale_;
   return t;
 }
 

@@ -80,6 +80,10 @@ class TristimulusWeights {
   std::size_t size() const { return nodes_.size(); }
   std::span<const double> nodes() const { return nodes_; }
   const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>& matrix() const { return W_; }
+  /// The factor the weights carry beyond the rule and the CMFs: K_m for emission weights,
+  /// 100 / sum_k w_k S y-bar for reflectance weights (so apply(R) / scale() is the
+  /// un-normalised integral of S R cmf).
+  double scale() const { return scale_; }
   /// The method the weights realise (Cie15Sum or Exact; the fixed-grid builders report Exact
   /// for the trapezoid rule).
   TristimulusMethod method() const { return method_; }
@@ -88,6 +92,7 @@ class TristimulusWeights {
   std::vector<double> nodes_;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> W_;
   TristimulusMethod method_ = TristimulusMethod::Exact;
+  double scale_ = 1.0;
 };
 
 /// The integrals of e(lambda) (x-bar, y-bar, z-bar)(lambda) over each of `bins` equal bins

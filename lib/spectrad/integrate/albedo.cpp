@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "spectrad/error.h"
 #include "spectrad/integrate/sequences.h"
 #include "spectrad/numeric/quadrature.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::integrators {
@@ -295,13 +295,12 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
     case Method::McCosine:
     case Method::McBrdf:
     case Method::Mis: {
-      std::mt19937_64 rng(o.seed);
-      std::uniform_real_distribution<double> U(0.0, 1.0);
+      numeric::Rng rng(o.seed);
       Accum a(k);
       for (int i = 0; i < o.samples; ++i) {
         bool ok;
-        const Vec2 u(U(rng), U(rng));
-        const Vec2 u2 = o.method == Method::Mis ? Vec2(U(rng), U(rng)) : Vec2(0.5, 0.5);
+        const Vec2 u(rng.uniform(), rng.uniform());
+        const Vec2 u2 = o.method == Method::Mis ? rng.uv() : Vec2(0.5, 0.5);
         const SampledSpectrum c = contribution(f, wo, l, o.method, u, ok, &u2);
         if (!ok || !c.allFinite()) {
           ++a.invalid;
@@ -327,12 +326,11 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
     case Method::QmcSobol:
     case Method::QmcHalton: {
       constexpr int kReplicas = 8;
-      std::mt19937_64 rng(o.seed);
-      std::uniform_real_distribution<double> U(0.0, 1.0);
+      numeric::Rng rng(o.seed);
       std::vector<SampledSpectrum> means;
       for (int r = 0; r < kReplicas; ++r) {
-        const auto seed = static_cast<std::uint32_t>(rng());
-        const Vec2 shift(U(rng), U(rng));
+        const auto seed = static_cast<std::uint32_t>(rng.next());
+        const Vec2 shift(rng.uniform(), rng.uniform());
         SampledSpectrum sum = SampledSpectrum::Zero(k);
         for (int i = 0; i < o.samples; ++i) {
           const Vec2 u = o.method == Method::QmcSobol ? Vec2(sobol_owen(static_cast<std::uint32_t>(i), seed))

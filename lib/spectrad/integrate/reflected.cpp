@@ -1,19 +1,23 @@
 #include "spectrad/integrate/reflected.h"
 
 #include <cmath>
-#include <random>
 
 #include "spectrad/error.h"
+#include "spectrad/light/infinite.h"
+#include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/quadrature.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::integrators {
 namespace {
+using brdf::Vec2;
+using brdf::Vec3;
 constexpr double kPi = warp::kPi;
+const Vec3 kOrigin = Vec3::Zero();
 
 double heuristic(ReflectMethod m, double a, double b) {
-  if (m == ReflectMethod::MisPower) return a * a / (a * a + b * b);
-  return a / (a + b);
+  return m == ReflectMethod::MisPower ? numeric::power_heuristic(a, b) : numeric::balance_heuristic(a, b);
 }
 }  // namespace
 
@@ -28,32 +32,26 @@ ReflectMethod parse_reflect_method(std::string_view n) {
       "'" + std::string(n) + "' is not a method; use gauss, mc-brdf, mc-light, mis (power) or mis-balance");
 }
 
-Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo_in, const SampledWavelengths& l,
-                            const ReflectOptions& o) {
+Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, const Vec3& wo_in,
+                            const SampledWavelengths& l, const ReflectOptions& o) {
   l.check_size("reflected_radiance");
   const Vec3 wo = wo_in.normalized();
-  const std::size_t k = l.size();
+  const auto k = static_cast<Eigen::Index>(l.size());
   Estimate e;
   if (wo.z() <= 0.0) {
     e.value = e.error = SampledSpectrum::Zero(k);
     return e;
   }
-  if (auto d = std::get_if<DirectionalLight>(&light)) {
+  if (light.is_delta()) {
     e.method = "exact (delta light)";
-    e.value = reflected_directional(f, d->to_light, wo, d->irradiance.at(l), l);
+    const light::LightSample s = light.sample(kOrigin, Vec2(0.5, 0.5), l);
+    e.value = s.valid && s.wi.z() > 0.0 ? SampledSpectrum(f.eval(s.wi, wo, l) * s.L * s.wi.z())
+                                        : SampledSpectrum(SampledSpectrum::Zero(k));
     e.error = SampledSpectrum::Zero(k);
     e.evaluations = 1;
     return e;
   }
-  if (auto p = std::get_if<PointLight>(&light)) {
-    e.method = "exact (delta light)";
-    const double r2 = p->position.squaredNorm();
-    e.value = reflected_directional(f, p->position, wo, p->intensity.at(l) / r2, l);
-    e.error = SampledSpectrum::Zero(k);
-    e.evaluations = 1;
-    return e;
-  }
-  if (auto env = std::get_if<EnvironmentLight>(&light)) {
+  if (dynamic_cast<const light::EnvironmentLight*>(&light) != nullptr) {
     // Uniform radiance: L_r = rho(wo) L, the albedo integral.
     Options ao;
     ao.samples = o.samples;
@@ -61,7 +59,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
     ao.seed = o.seed;
     ao.method = o.method == ReflectMethod::Gauss ? Method::Gauss : Method::McBrdf;
     Estimate a = directional_albedo(f, wo, l, ao);
-    const SampledSpectrum L = env->radiance.at(l);
+    const SampledSpectrum L = light.emission().at(l);
     a.value *= L;
     a.error *= L;
     if (a.variance.size()) a.variance *= L * L;
@@ -77,7 +75,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
         const double mu = 0.5 * (r.nodes[i] + 1.0), w = 0.5 * r.weights[i];
         for (int j = 0; j < m; ++j) {
           const Vec3 wi = warp::spherical(mu, 2.0 * kPi * (j + 0.5) / m);
-          s += f.eval(wi, wo, l) * incident_radiance(light, wi, l) * (mu * w);
+          s += f.eval(wi, wo, l) * light.radiance(kOrigin, wi, l) * (mu * w);
           ++e.evaluations;
         }
       }
@@ -87,30 +85,28 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
     e.error = (e.value - run(std::max(1, o.gauss_n / 2))).abs();
     return e;
   }
-  std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
+  numeric::Rng rng(o.seed);
   SampledSpectrum sum = SampledSpectrum::Zero(k), sum2 = SampledSpectrum::Zero(k);
   const bool delta_brdf = f.flags() & brdf::kDelta;
+  const bool use_brdf = o.method != ReflectMethod::McLight, use_light = o.method != ReflectMethod::McBrdf;
   for (int i = 0; i < o.samples; ++i) {
     SampledSpectrum c = SampledSpectrum::Zero(k);
-    if (o.method == ReflectMethod::McBrdf || o.method == ReflectMethod::MisBalance ||
-        o.method == ReflectMethod::MisPower) {
-      const brdf::Sample s = f.sample(wo, Vec2(U(rng), U(rng)), l);
+    if (use_brdf) {
+      const brdf::Sample s = f.sample(wo, rng.uv(), l);
       if (s.valid && s.wi.z() > 0.0) {
         double w = 1.0;
-        if (!s.delta && o.method != ReflectMethod::McBrdf) w = heuristic(o.method, s.pdf, light_pdf(light, s.wi));
-        c += s.weight * incident_radiance(light, s.wi, l) * w;
+        if (!s.delta && use_light) w = heuristic(o.method, s.pdf, light.pdf(kOrigin, s.wi));
+        c += s.weight * light.radiance(kOrigin, s.wi, l) * w;
       } else if (!s.valid) {
         ++e.invalid_samples;
       }
     }
-    if (!delta_brdf && (o.method == ReflectMethod::McLight || o.method == ReflectMethod::MisBalance ||
-                        o.method == ReflectMethod::MisPower)) {
-      const LightSample ls = sample_light(light, Vec2(U(rng), U(rng)));
-      if (ls.valid && ls.pdf > 0.0 && ls.w.z() > 0.0) {
+    if (!delta_brdf && use_light) {
+      const light::LightSample ls = light.sample(kOrigin, rng.uv(), l);
+      if (ls.valid && ls.pdf > 0.0 && ls.wi.z() > 0.0) {
         double w = 1.0;
-        if (o.method != ReflectMethod::McLight) w = heuristic(o.method, ls.pdf, f.pdf(ls.w, wo));
-        c += f.eval(ls.w, wo, l) * incident_radiance(light, ls.w, l) * (ls.w.z() / ls.pdf * w);
+        if (use_brdf) w = heuristic(o.method, ls.pdf, f.pdf(ls.wi, wo));
+        c += f.eval(ls.wi, wo, l) * ls.L * (ls.wi.z() / ls.pdf * w);
       } else if (!ls.valid) {
         ++e.invalid_samples;
       }
@@ -132,17 +128,17 @@ Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3&
   return e;
 }
 
-Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<Light>& lights, const Vec3& wo,
+Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<light::LightPtr>& lights, const Vec3& wo,
                             const SampledWavelengths& l, const ReflectOptions& o) {
   l.check_size("reflected_radiance");
   Estimate total;
-  total.value = total.error = SampledSpectrum::Zero(l.size());
-  total.variance = SampledSpectrum::Zero(l.size());
+  total.value = total.error = SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
+  total.variance = SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
   total.method = "sum over " + std::to_string(lights.size()) + " lights";
   ReflectOptions oi = o;
   for (std::size_t i = 0; i < lights.size(); ++i) {
-    oi.seed = o.seed + 7919 * i;  // independent streams per light
-    const Estimate e = reflected_radiance(f, lights[i], wo, l, oi);
+    oi.seed = numeric::make_seed(o.seed, i, 0, 11);  // independent streams per light
+    const Estimate e = reflected_radiance(f, *lights[i], wo, l, oi);
     total.value += e.value;
     total.error += e.error;
     if (e.variance.size()) total.variance += e.variance;

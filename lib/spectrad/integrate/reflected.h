@@ -1,17 +1,20 @@
 #pragma once
-// Reflected radiance L_r(wo) = integral f_r(wi, wo) L_i(wi) cos(theta_i) d wi for one light,
-// per wavelength [the light's radiance unit], by:
+// Reflected radiance L_r(wo) = integral f_r(wi, wo) L_i(wi) cos(theta_i) d wi for one light
+// (light/light.h), per slot of the set [the light's radiance unit], at a surface point at the
+// origin with normal +z (the local shading frame; the light is placed in that frame), by:
 //   exact       delta lights (directional, point): no integral
 //   gauss       product Gauss-Legendre x trapezoid on the hemisphere (see albedo.h)
 //   mc-brdf     BRDF sampling
-//   mc-light    light sampling (area lights)
+//   mc-light    light sampling
 //   mis         one BRDF and one light sample per iteration, balance or power heuristic
 //               (Veach 1997, Sec. 9.2)
-// MC errors are 3 standard errors; counters of invalid samples are reported.
+// A uniform environment is the directional albedo times its radiance (albedo.h, with the
+// method's own error). MC errors are 3 standard errors; invalid samples are counted.
 #include <string>
+#include <vector>
 
 #include "spectrad/integrate/albedo.h"
-#include "spectrad/integrate/lights.h"
+#include "spectrad/light/light.h"
 
 namespace spectrad::integrators {
 
@@ -25,11 +28,11 @@ struct ReflectOptions {
   std::uint64_t seed = 1;
 };
 
-Estimate reflected_radiance(const brdf::Brdf& f, const Light& light, const Vec3& wo, const SampledWavelengths& l,
-                            const ReflectOptions& o);
+Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, const brdf::Vec3& wo,
+                            const SampledWavelengths& l, const ReflectOptions& o);
 
 /// The sum over a set of lights; variances add (independent seeds per light), errors add.
-Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<Light>& lights, const Vec3& wo,
+Estimate reflected_radiance(const brdf::Brdf& f, const std::vector<light::LightPtr>& lights, const brdf::Vec3& wo,
                             const SampledWavelengths& l, const ReflectOptions& o);
 
 }  // namespace spectrad::integrators

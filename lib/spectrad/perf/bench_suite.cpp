@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <random>
 #include <set>
 #include <sstream>
 
@@ -18,6 +17,7 @@
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/quadrature.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/integrate.h"
@@ -321,13 +321,12 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       if (!wanted(o.methods, method)) continue;
       for (double nb : q ? std::vector<double>{64, 1024} : std::vector<double>{16, 64, 256, 1024, 4096, 16384}) {
         const int n = static_cast<int>(nb);
-        std::mt19937_64 rng(o.seed);
-        std::uniform_real_distribution<double> U(0.0, 1.0);
+        numeric::Rng rng(o.seed);
         auto estimate = [&]() {
           numeric::CompensatedSum acc;
-          const double u0 = U(rng);
+          const double u0 = rng.uniform();
           for (int i = 0; i < n; ++i) {
-            const double u = method == "mc-uniform" ? U(rng) : std::fmod(u0 + static_cast<double>(i) / n, 1.0);
+            const double u = method == "mc-uniform" ? rng.uniform() : std::fmod(u0 + static_cast<double>(i) / n, 1.0);
             const double x = lo + u * (hi - lo);
             acc.add(S(x) * R(x) * obs.y(x) * (hi - lo));
           }

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include <Eigen/Geometry>
 
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/random.h"
 
 namespace spectrad {
 namespace {
@@ -103,15 +103,14 @@ NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit,
   // 8 independent jittered (stratified) replicas: each is unbiased; their spread gives the
   // error of the mean. Fixed seed: results are reproducible.
   constexpr int kReplicas = 8;
-  std::mt19937_64 rng(0x5eed5eedULL);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
+  numeric::Rng rng(0x5eed5eedULL);
   NumericEstimate e;
   double v[kReplicas];
   for (int r = 0; r < kReplicas; ++r) {
     long hits = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < 2 * n; ++j) {
-        const double z = -1.0 + (i + U(rng)) * 2.0 / n, ph = (j + U(rng)) * kPi / n;
+        const double z = -1.0 + (i + rng.uniform()) * 2.0 / n, ph = (j + rng.uniform()) * kPi / n;
         const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
         hits += hit(Vec3(s * std::cos(ph), s * std::sin(ph), z)) ? 1 : 0;
         ++e.evaluations;

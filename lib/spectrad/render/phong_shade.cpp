@@ -25,19 +25,42 @@
 namespace spectrad::shade {
 
 namespace {
-Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source, std::size_t i);
-Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long& renormalised);
-template <class L>
-std::pair<Vec3, double> light_direction(const L& light, const Vec3& p, const std::string& source, std::size_t i);
+
+// e = normalize(eye - p) or the fixed direction.
+Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source, std::size_t i) {
+  if (eye.at_infinity) return eye.vector.normalized();
+  const Vec3 e = eye.vector - p;
+  if (e.norm() == 0.0)
+    throw InputError({source, static_cast<int>(i + 1), "view"}, "the camera is at vertex " + std::to_string(i));
+  return e.normalized();
+}
+
+Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long& renormalised) {
+  const double len = v.n.norm();
+  if (!(len > 0.0) || !std::isfinite(len))
+    throw InputError({source, static_cast<int>(i + 1), "normal"},
+                     "vertex " + std::to_string(i) + " has a zero or non-finite normal");
+  if (std::abs(len - 1.0) > 1e-9) ++renormalised;
+  return v.n / len;
+}
+
+// The light's direction and colour at vertex i: a delta light, one sample, no randomness.
+light::LightSample light_at(const light::Light& light, const Vec3& p, const SampledWavelengths& l,
+                            const std::string& source, std::size_t i) {
+  if (!light.is_delta()) throw InputError({source, 0, "light"}, "the Phong job takes point and directional lights");
+  const light::LightSample s = light.sample(p, Eigen::Vector2d(0.5, 0.5), l);
+  if (!s.valid)
+    throw InputError({source, static_cast<int>(i + 1), "light"}, "a light is at vertex " + std::to_string(i));
+  return s;
+}
+
 }  // namespace
 
-ShadeResult shade(const std::vector<Vertex>& vs, const Viewer& eye, const std::vector<Light>& lights, const Material& m,
-                  const RGB3& ga, bool clamp, const std::string& source) {
+ShadeResult shade(const std::vector<Vertex>& vs, const Viewer& eye, const std::vector<light::LightPtr>& lights,
+                  const Material& m, const RGB3& ga, bool clamp, const std::string& source) {
   if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess))
     throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
-  for (const auto& l : lights)
-    if (!(l.a >= 0 && l.b >= 0 && l.c >= 0) || l.a + l.b + l.c <= 0)
-      throw InputError({source, 0, "attenuation"}, "a, b, c must be >= 0 and not all 0");
+  const SampledWavelengths rgb = SampledWavelengths::rgb();
   ShadeResult r;
   r.colour.reserve(vs.size());
   for (std::size_t i = 0; i < vs.size(); ++i) {
@@ -45,13 +68,14 @@ ShadeResult shade(const std::vector<Vertex>& vs, const Viewer& eye, const std::v
     const Vec3 e = eye_direction(eye, vs[i].p, source, i);
     RGB3 c{};
     for (int k = 0; k < 3; ++k) c[k] = ga[k] * m.ambient[k];
-    for (const Light& L : lights) {
-      const auto [l, att] = light_direction(L, vs[i].p, source, i);
+    for (const auto& L : lights) {
+      const light::LightSample s = light_at(*L, vs[i].p, rgb, source, i);  // s.L = L_l att_l
+      const Vec3& l = s.wi;
       const double nl = n.dot(l);
       if (nl <= 0.0) continue;  // the light does not reach a surface facing away from it
       const Vec3 refl = 2.0 * nl * n - l;
       const double spec = std::pow(std::max(0.0, e.dot(refl)), m.shininess);
-      for (int k = 0; k < 3; ++k) c[k] += att * L.intensity[k] * (m.diffuse[k] * nl + m.specular[k] * spec);
+      for (int k = 0; k < 3; ++k) c[k] += s.L[k] * (m.diffuse[k] * nl + m.specular[k] * spec);
     }
     if (clamp)
       for (double& x : c)
@@ -64,87 +88,51 @@ ShadeResult shade(const std::vector<Vertex>& vs, const Viewer& eye, const std::v
   return r;
 }
 
-namespace {
-
-// e = normalize(eye - p) or the fixed direction; l, attenuation for a light; shared by both
-// variants.
-Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source, std::size_t i) {
-  if (eye.at_infinity) return eye.vector.normalized();
-  const Vec3 e = eye.vector - p;
-  if (e.norm() == 0.0)
-    throw InputError({source, static_cast<int>(i + 1), "view"}, "the camera is at vertex " + std::to_string(i));
-  return e.normalized();
-}
-
-// l (unit, towards the light) and the attenuation 1/(a + b r + c r^2) (1 at infinity), for
-// either light type (both carry at_infinity, vector, a, b, c).
-template <class L>
-std::pair<Vec3, double> light_direction(const L& light, const Vec3& p, const std::string& source, std::size_t i) {
-  if (light.at_infinity) return {light.vector.normalized(), 1.0};
-  Vec3 l = light.vector - p;
-  const double d = l.norm();
-  if (d == 0.0)
-    throw InputError({source, static_cast<int>(i + 1), "light"}, "a light is at vertex " + std::to_string(i));
-  return {l / d, 1.0 / (light.a + light.b * d + light.c * d * d)};
-}
-
-Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long& renormalised) {
-  const double len = v.n.norm();
-  if (!(len > 0.0) || !std::isfinite(len))
-    throw InputError({source, static_cast<int>(i + 1), "normal"},
-                     "vertex " + std::to_string(i) + " has a zero or non-finite normal");
-  if (std::abs(len - 1.0) > 1e-9) ++renormalised;
-  return v.n / len;
-}
-
-}  // namespace
-
 SpectralShadeResult shade_spectral(const std::vector<Vertex>& vs, const Viewer& eye,
-                                   const std::vector<SpectralLight>& lights, const SpectralMaterial& m,
+                                   const std::vector<light::LightPtr>& lights, const SpectralMaterial& m,
                                    const Spectrum& ga, RgbSpace space, const std::string& source) {
   if (!(m.shininess >= 0.0) || !std::isfinite(m.shininess))
     throw InputError({source, 0, "shininess"}, "must be finite and >= 0");
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(space), Ni = N.inverse();
   auto v3 = [](const XYZ& c) { return Eigen::Vector3d(c.X, c.Y, c.Z); };
-  // By linearity each term's XYZ is a constant times a vertex-dependent factor:
-  // XYZ(light L normalised to Y = 1, times coefficient R) = reflectance_xyz(R, L) / 100. The
-  // light's RGB-model colour comes from the same weights as the term (one tristimulus method
-  // for both), so a white coefficient gives the same colour in both models.
+  // By linearity each term's XYZ is a constant times a vertex-dependent factor (the light's
+  // falloff and the cosines): the integral of c R cmf for a light continuum c and coefficient
+  // R (the ambient light normalised to Y = 1). The light's RGB-model colour comes from the
+  // same weights as the term (one tristimulus method for both), so a white coefficient gives
+  // the same colour in both models.
   struct Term {
     Eigen::Vector3d xyz, rgb;
   };
-  auto term = [&](const Spectrum& coefficient, const Spectrum& light, double scale) {
+  auto term = [&](const Spectrum& coefficient, const Spectrum& light, bool unit_luminance) {
     const TristimulusWeights w = TristimulusWeights::reflectance(light, {&coefficient}, obs);
-    const Eigen::Vector3d e = Ni * v3(w.white()) / 100.0;  // the light at Y = 1 (rgb_model_light)
-    return Term{scale * v3(w.apply(coefficient)) / 100.0,
-                scale * e.cwiseProduct(rgb_model_reflectance(coefficient, space))};
+    const double k = unit_luminance ? 0.01 : 1.0 / w.scale();  // Y = 1, or the light's own Y
+    const Eigen::Vector3d e = Ni * v3(w.white()) * k;          // the light's RGB-model value
+    return Term{v3(w.apply(coefficient)) * k, e.cwiseProduct(rgb_model_reflectance(coefficient, space))};
   };
-  const Term ambient = term(m.ambient, ga, 1.0);
-  const Eigen::Vector3d xa = ambient.xyz, ra = ambient.rgb;
-  std::vector<Eigen::Vector3d> xd, xs, rd, rs;
+  const Term ambient = term(m.ambient, ga, true);
+  std::vector<Term> diffuse, specular;
   for (const auto& l : lights) {
-    if (!(l.a >= 0 && l.b >= 0 && l.c >= 0) || l.a + l.b + l.c <= 0)
-      throw InputError({source, 0, "attenuation"}, "a, b, c must be >= 0 and not all 0");
-    const Term d = term(m.diffuse, l.emission, l.scale), sp = term(m.specular, l.emission, l.scale);
-    xd.push_back(d.xyz);
-    xs.push_back(sp.xyz);
-    rd.push_back(d.rgb);
-    rs.push_back(sp.rgb);
+    if (!l->emission().has_spectrum())
+      throw InputError({source, 0, "light"}, "the spectral Phong job needs lights with an emission spectrum");
+    diffuse.push_back(term(m.diffuse, l->emission().continuum(), false));
+    specular.push_back(term(m.specular, l->emission().continuum(), false));
   }
+  const SampledWavelengths probe = SampledWavelengths::single(560.0);  // for the geometry (s.scale) only
   const XYZ white = interchange_white();
   SpectralShadeResult r;
   for (std::size_t i = 0; i < vs.size(); ++i) {
     const Vec3 n = unit_normal(vs[i], source, i, r.renormalised);
     const Vec3 e = eye_direction(eye, vs[i].p, source, i);
-    Eigen::Vector3d X = xa, C = ra;
+    Eigen::Vector3d X = ambient.xyz, C = ambient.rgb;
     for (std::size_t k = 0; k < lights.size(); ++k) {
-      const auto [l, att] = light_direction(lights[k], vs[i].p, source, i);
+      const light::LightSample s = light_at(*lights[k], vs[i].p, probe, source, i);
+      const Vec3& l = s.wi;
       const double nl = n.dot(l);
       if (nl <= 0.0) continue;
       const double spec = std::pow(std::max(0.0, e.dot(2.0 * nl * n - l)), m.shininess);
-      X += att * (nl * xd[k] + spec * xs[k]);
-      C += att * (nl * rd[k] + spec * rs[k]);
+      X += s.scale * (nl * diffuse[k].xyz + spec * specular[k].xyz);
+      C += s.scale * (nl * diffuse[k].rgb + spec * specular[k].rgb);
     }
     const Eigen::Vector3d cs = Ni * X;
     const Eigen::Vector3d xm = N * C;

@@ -2,11 +2,13 @@
 // The per-vertex Phong job of the lecture (spectrad shade).
 //
 // For each vertex p with unit normal n, viewer direction e (towards the camera: a fixed
-// direction for a camera at infinity, or normalize(camera - p)) and lights l (direction
-// towards the light: fixed, or normalize(light - p) at distance r):
+// direction for a camera at infinity, or normalize(camera - p)) and lights (light/light.h:
+// light::DirectionalLight for a light at infinity, light::PointLight at a position, each
+// sampled at p for its direction l towards the light and its colour at p):
 //
-//   L = A (.) k_a + sum_lights att_l L_l (.) ( k_d max(0, n . l) + k_s max(0, e . r)^s ),
-//   r = 2 (n . l) n - l,   att_l = 1 / (a + b r + c r^2)  (1 for lights at infinity),
+//   L = A (.) k_a + sum_lights E_l (.) ( k_d max(0, n . l) + k_s max(0, e . r)^s ),
+//   r = 2 (n . l) n - l,   E_l = L_l att_l,  att_l = 1 / (a + b r + c r^2) (light::Attenuation;
+//                                            1 for lights at infinity),
 //
 // (.) the channel-wise product, A the global ambient light (default (1, 1, 1), so the
 // ambient term is k_a as written in the lecture), s the shininess. A light behind the
@@ -20,19 +22,13 @@
 #include <Eigen/Core>
 
 #include "spectrad/color/types.h"
+#include "spectrad/light/light.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::shade {
 
 using Vec3 = Eigen::Vector3d;
 using RGB3 = std::array<double, 3>;
-
-struct Light {
-  bool at_infinity = true;
-  Vec3 vector = Vec3::UnitZ();  ///< direction towards the light (at infinity) or position
-  RGB3 intensity{1, 1, 1};
-  double a = 1.0, b = 0.0, c = 0.0;  ///< attenuation 1 / (a + b r + c r^2)
-};
 
 struct Material {
   RGB3 ambient{0, 0, 0}, diffuse{0, 0, 0}, specular{0, 0, 0};
@@ -54,21 +50,18 @@ struct ShadeResult {
   long clamped = 0;       ///< channels clamped to [0, 1] (when clamping)
 };
 
-ShadeResult shade(const std::vector<Vertex>& v, const Viewer& eye, const std::vector<Light>& lights, const Material& m,
-                  const RGB3& global_ambient = {1, 1, 1}, bool clamp = true, const std::string& source = "vertices");
+/// The lights' emission is their RGB value (light::Emission::rgb_only).
+ShadeResult shade(const std::vector<Vertex>& v, const Viewer& eye, const std::vector<light::LightPtr>& lights,
+                  const Material& m, const RGB3& global_ambient = {1, 1, 1}, bool clamp = true,
+                  const std::string& source = "vertices");
 
 /// The spectral variant: the same equation per wavelength, with spectra for the lights'
-/// emission (each normalised to Y = 1, then times `scale`), the global ambient light and the
-/// material's coefficients (reflectance-like spectra), integrated to XYZ; and the 3-sample
-/// RGB model of render/diverge.h applied to the same inputs. Per vertex: both linear RGBs
-/// in `space` and CIEDE2000 between them in CIELAB relative to the D65 white (Y = 1).
-struct SpectralLight {
-  bool at_infinity = true;
-  Vec3 vector = Vec3::UnitZ();
-  Spectrum emission;
-  double scale = 1.0;
-  double a = 1.0, b = 0.0, c = 0.0;
-};
+/// emission (each light's continuum c; its strength Y = integral c y-bar d lambda, so a light
+/// of Y = 1 matches an RGB light of luminance 1), the global ambient light (normalised to
+/// Y = 1) and the material's coefficients (reflectance-like spectra), integrated to XYZ; and
+/// the 3-sample RGB model of color/rgb_model.h applied to the same inputs (each light's RGB
+/// from the same tristimulus weights as its spectral term). Per vertex: both linear RGBs in
+/// `space` and CIEDE2000 between them in CIELAB relative to the D65 white (Y = 1).
 struct SpectralMaterial {
   Spectrum ambient, diffuse, specular;
   double shininess = 1.0;
@@ -79,7 +72,7 @@ struct SpectralShadeResult {
   long renormalised = 0;
 };
 SpectralShadeResult shade_spectral(const std::vector<Vertex>& v, const Viewer& eye,
-                                   const std::vector<SpectralLight>& lights, const SpectralMaterial& m,
+                                   const std::vector<light::LightPtr>& lights, const SpectralMaterial& m,
                                    const Spectrum& global_ambient, RgbSpace space,
                                    const std::string& source = "vertices");
 

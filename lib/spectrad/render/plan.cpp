@@ -21,11 +21,9 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   Plan p;
   p.lambda_min = lo;
   p.lambda_max = hi;
-  for (const auto& l : s.lights) {
-    if (l.kind == scene::LightKind::Environment)
-      p.environment = true;
-    else
-      ++p.delta_lights;
+  for (const auto& e : s.emitters()) {
+    if (e->is_infinite()) p.environment = true;
+    if (e->is_delta()) ++p.delta_lights;
   }
   p.area_lights = static_cast<int>(s.area_lights.size());
   p.notes.push_back(std::to_string(p.delta_lights) +
@@ -43,7 +41,7 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
       seen.push_back(sh.object);
       ++objects_with_surfaces;
     }
-    if (sh.kind == scene::ShapeKind::Triangle) convex = false;
+    if (sh.kind == geometry::ShapeKind::Triangle) convex = false;
   }
   if (p.area_lights == 0 && surfaces == 1 && convex) {
     p.shadow_rays = false;
@@ -63,8 +61,7 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
     p.notes.push_back(
         "last-vertex continuation rays skipped at non-delta surfaces: nothing emissive is left for them to find");
   std::size_t lines = 0;
-  for (const auto& l : s.lights) lines += l.emission.lines.size();
-  for (const auto& a : s.area_lights) lines += a.radiance.lines.size();
+  for (const auto& e : s.emitters()) lines += e->emission().lines().size();
   if (lines > 0)
     p.notes.push_back(std::to_string(lines) +
                       " spectral line(s): evaluated exactly at their wavelengths on every path, not sampled");
@@ -72,14 +69,12 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   // above 1e-10 of the largest such bin (color/xyz_kernel.h binned_tristimulus: exact, so a
   // narrow feature between two scan points cannot be missed).
   const Observer& obs = observer(s.observer);
-  std::vector<const Spectrum*> em;
-  for (const auto& l : s.lights) em.push_back(&l.emission.spectral);
-  for (const auto& a : s.area_lights) em.push_back(&a.radiance.spectral);
   const int n = static_cast<int>(std::round((hi - lo) / 0.1));
   std::vector<double> v(static_cast<std::size_t>(n), 0.0);
   double peak = 0.0;
-  for (const Spectrum* e : em) {
-    const std::vector<XYZ> bins = binned_tristimulus(e, obs, lo, hi, n);
+  for (const auto& e : s.emitters()) {
+    if (!e->emission().has_spectrum()) continue;
+    const std::vector<XYZ> bins = binned_tristimulus(&e->emission().continuum(), obs, lo, hi, n);
     for (int i = 0; i < n; ++i) {
       const XYZ& c = bins[static_cast<std::size_t>(i)];
       v[static_cast<std::size_t>(i)] = std::max(v[static_cast<std::size_t>(i)], c.X + c.Y + c.Z);

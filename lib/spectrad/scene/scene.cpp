@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spectrad/light/delta.h"
+#include "spectrad/light/infinite.h"
+#include "spectrad/light/shape_light.h"
 #include "spectrad/spectrum/embedded_tables.h"
 
 namespace spectrad::scene {
@@ -22,34 +25,7 @@ Param ParamPair::in(bool rgb_model) const {
   return rgb_model ? Param::rgb(rgb) : Param(spectral);
 }
 
-SampledSpectrum ParamPair::emission(const SampledWavelengths& l) const {
-  if (l.is_rgb()) return SampledSpectrum(rgb.array());
-  const auto n = static_cast<Eigen::Index>(l.size());
-  SampledSpectrum v(n);
-  for (Eigen::Index q = 0; q < n; ++q) {
-    const auto slot = static_cast<std::size_t>(q);
-    const double nm = l.nm(slot);
-    if (!l.is_line(slot)) {
-      v[q] = spectral(nm);
-      continue;
-    }
-    double sum = 0.0;
-    for (const auto& [line_nm, value] : lines)
-      if (line_nm == nm) sum += value;
-    v[q] = sum;
-  }
-  return v;
-}
-
-double Light::spot_factor(const Vec3& w) const {
-  if (kind != LightKind::Spot) return 1.0;
-  const double c = w.dot(direction);
-  if (c >= cos_inner) return 1.0;
-  if (c <= cos_outer) return 0.0;
-  // Smoothstep between the outer and inner cone (pbrt-v4 SpotLight::I).
-  const double t = (c - cos_outer) / (cos_inner - cos_outer);
-  return t * t * (3.0 - 2.0 * t);
-}
+light::Emission ParamPair::emission() const { return light::Emission(spectral, lines, rgb); }
 
 Ray Camera::ray(double x, double y) const {
   // Pinhole: the image plane at unit distance spans tan(fov/2) vertically.
@@ -66,7 +42,37 @@ Ray Camera::ray(double x, double y) const {
   return r;
 }
 
-void Scene::finalize() { accel_ = Accelerator(&shapes); }
+void Scene::finalize() {
+  accel_ = Accelerator(&shapes);
+  emitters_.clear();
+  for (const Light& l : lights) {
+    switch (l.kind) {
+      case LightKind::Point:
+        emitters_.push_back(std::make_shared<light::PointLight>(l.position, l.emission.emission(), std::nullopt,
+                                                                light::Attenuation{}, l.name));
+        break;
+      case LightKind::Spot:
+        emitters_.push_back(std::make_shared<light::PointLight>(l.position, l.emission.emission(),
+                                                                light::SpotCone{l.direction, l.cos_inner, l.cos_outer},
+                                                                light::Attenuation{}, l.name));
+        break;
+      case LightKind::Directional:
+        // The scene gives the direction light travels; the light takes the one towards it.
+        emitters_.push_back(std::make_shared<light::DirectionalLight>(-l.direction, l.emission.emission(), l.name));
+        break;
+      case LightKind::Environment:
+        emitters_.push_back(std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name));
+        break;
+    }
+  }
+  for (const AreaLight& a : area_lights) {
+    // An area light's shapes are consecutive in `shapes` (one JSON shape or mesh).
+    std::vector<Shape> own;
+    for (int k : a.shapes) own.push_back(shapes[static_cast<std::size_t>(k)]);
+    emitters_.push_back(std::make_shared<light::ShapeLight>(std::move(own), a.radiance.emission(), a.two_sided,
+                                                            a.shapes.front(), a.name));
+  }
+}
 
 bool Scene::has_environment() const {
   return std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.kind == LightKind::Environment; });

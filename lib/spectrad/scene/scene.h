@@ -27,12 +27,23 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/types.h"
 #include "spectrad/color/upsample.h"
-#include "spectrad/scene/geometry.h"
+#include "spectrad/geometry/bvh.h"
+#include "spectrad/geometry/shape.h"
+#include "spectrad/light/light.h"
 #include "spectrad/spectrum/param.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::scene {
+
+// The scene's shapes are geometry's primitives.
+using geometry::Accelerator;
+using geometry::Hit;
+using geometry::Ray;
+using geometry::Shape;
+using geometry::ShapeKind;
+using geometry::Vec2;
+using geometry::Vec3;
 
 /// The largest image a scene or `--size` may ask for (pixels): both colour models, their
 /// XYZ, the Delta E map and the EXR layers take about 200 bytes per pixel, so 16 Mpixel stays
@@ -56,10 +67,8 @@ struct ParamPair {
 
   /// The parameter in one colour model (a material parameter; the constant in both).
   Param in(bool rgb_model) const;
-  /// Emission at the slots of `l`: the RGB-model channels for an RGB set; else the
-  /// continuum at each wavelength slot and, at a line slot, the sum of the lines at its
-  /// wavelength (an integral over the line, not a density).
-  SampledSpectrum emission(const SampledWavelengths& l) const;
+  /// As a light's emission (both models: the continuum with its lines, and the RGB value).
+  light::Emission emission() const;
 };
 
 struct Material {
@@ -79,8 +88,9 @@ struct Material {
 enum class LightKind { Point, Spot, Directional, Environment };
 const char* to_string(LightKind k);
 
-/// A light that is not a shape. Spot: full intensity inside cos_inner, smooth falloff
-/// (pbrt-v4's smoothstep) to zero at cos_outer.
+/// A light that is not a shape, as the scene file describes it (Scene::emitters() holds the
+/// light::Light the transport uses). Spot: full intensity inside cos_inner, smooth falloff
+/// (pbrt-v4's smoothstep, light::SpotCone) to zero at cos_outer.
 struct Light {
   LightKind kind = LightKind::Point;
   std::string name;
@@ -88,8 +98,6 @@ struct Light {
   Vec3 direction = -Vec3::UnitZ();  ///< the direction the light travels (spot axis; directional)
   double cos_inner = 1.0, cos_outer = 0.0;
   ParamPair emission;  ///< intensity / irradiance / radiance per kind (header comment)
-  /// Falloff factor of a spot light for the unit direction `w` leaving the light.
-  double spot_factor(const Vec3& w) const;
 };
 
 /// An emitting shape: uniform radiance on the front side (quad, disk, triangle: the side
@@ -150,13 +158,19 @@ class Scene {
   std::vector<Light> lights;
   std::vector<AreaLight> area_lights;
 
-  /// Builds the accelerator; call after shapes are final.
+  /// Builds the accelerator and the lights; call after shapes and lights are final.
   void finalize();
   const Accelerator& accel() const { return accel_; }
   bool has_environment() const;
+  /// The lights as the transport sees them (light/light.h): one per entry of `lights`, in
+  /// order, then one light::ShapeLight per area light.
+  const std::vector<light::LightPtr>& emitters() const { return emitters_; }
+  /// The light of area light k (Shape::emitter).
+  const light::Light& area_emitter(int k) const { return *emitters_[lights.size() + static_cast<std::size_t>(k)]; }
 
  private:
   Accelerator accel_;
+  std::vector<light::LightPtr> emitters_;
 };
 
 /// Run-time choices that override the scene's "color" block (the command line's

@@ -88,22 +88,18 @@ bool Param::is_zero() const {
   return false;
 }
 
-double Param::min() const {
-  if (kind_ == Kind::Constant) return constant_;
-  if (kind_ == Kind::Rgb) return rgb_.minCoeff();
+// The smallest and largest value in the parameter's own model.
+std::pair<double, double> Param::extrema() const {
+  if (kind_ == Kind::Constant) return {constant_, constant_};
+  if (kind_ == Kind::Rgb) return {rgb_.minCoeff(), rgb_.maxCoeff()};
   const auto [lo, hi] = usable(spectrum_, 360.0, 830.0);
-  double m = spectrum_(lo);
-  for (double nm = lo; nm <= hi; nm += 1.0) m = std::min(m, spectrum_(nm));
-  return std::min(m, spectrum_(hi));
-}
-
-double Param::max() const {
-  if (kind_ == Kind::Constant) return constant_;
-  if (kind_ == Kind::Rgb) return rgb_.maxCoeff();
-  const auto [lo, hi] = usable(spectrum_, 360.0, 830.0);
-  double m = spectrum_(lo);
-  for (double nm = lo; nm <= hi; nm += 1.0) m = std::max(m, spectrum_(nm));
-  return std::max(m, spectrum_(hi));
+  double a = spectrum_(hi), b = a;
+  for (double nm = lo; nm <= hi; nm += 1.0) {
+    const double v = spectrum_(nm);
+    a = std::min(a, v);
+    b = std::max(b, v);
+  }
+  return {a, b};
 }
 
 Spectrum Param::spectrum() const {

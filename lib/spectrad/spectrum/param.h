@@ -13,6 +13,7 @@
 // computes once from its parameters (the lobe-selection probability, "is this lobe zero")
 // is taken in the parameter's own model by mean() and is_zero().
 #include <string>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -50,8 +51,8 @@ class Param {
   bool is_zero() const;
   /// The smallest and largest value in the parameter's own model (a spectrum sampled every
   /// 1 nm over 360-830 nm, within its domain).
-  double min() const;
-  double max() const;
+  double min() const { return extrema().first; }
+  double max() const { return extrema().second; }
 
   /// The spectrum (Kind::Spectral) or the constant as a spectrum (Kind::Constant);
   /// std::logic_error for an RGB parameter.
@@ -60,6 +61,7 @@ class Param {
   Eigen::Vector3d channels() const;
 
  private:
+  std::pair<double, double> extrema() const;
   Kind kind_ = Kind::Constant;
   double constant_ = 0.0;
   Spectrum spectrum_;

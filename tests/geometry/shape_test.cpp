@@ -6,12 +6,13 @@
 #include <random>
 
 #include "spectrad/error.h"
+#include "spectrad/geometry/bvh.h"
+#include "spectrad/geometry/shape.h"
 #include "spectrad/io/mesh.h"
 #include "spectrad/radiometry/solid_angle.h"
-#include "spectrad/scene/geometry.h"
 
 using namespace spectrad;
-using namespace spectrad::scene;
+using namespace spectrad::geometry;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -33,7 +34,7 @@ Shape quad(Vec3 p, Vec3 u, Vec3 v) {
 }
 }  // namespace
 
-TEST_CASE("geometry: ray-shape intersections against hand-computed hits", "[scene][geometry]") {
+TEST_CASE("geometry: ray-shape intersections against hand-computed hits", "[geometry]") {
   // Sphere of radius 1 at (0, 0, 5), ray along +z from the origin: hits at t = 4, normal -z.
   const auto h = intersect(sphere({0, 0, 5}, 1.0), Ray{Vec3::Zero(), Vec3::UnitZ()});
   REQUIRE(h);
@@ -82,7 +83,7 @@ TEST_CASE("geometry: ray-shape intersections against hand-computed hits", "[scen
   CHECK_FALSE(intersect(t, Ray{Vec3(0.2, 0.2, 0), Vec3::UnitZ(), 0.0, 2.9}));
 }
 
-TEST_CASE("geometry: light sampling densities integrate to the closed-form solid angle", "[scene][geometry]") {
+TEST_CASE("geometry: light sampling densities integrate to the closed-form solid angle", "[geometry]") {
   // E[1 / pdf] over the sampled directions is the solid angle the shape subtends; the
   // closed forms come from radiometry/solid_angle (independent code).
   std::mt19937_64 rng(7);
@@ -123,7 +124,7 @@ TEST_CASE("geometry: light sampling densities integrate to the closed-form solid
   }
 }
 
-TEST_CASE("geometry: the BVH finds the same closest hits as brute force", "[scene][geometry]") {
+TEST_CASE("geometry: the BVH finds the same closest hits as brute force", "[geometry]") {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   std::vector<Shape> shapes;

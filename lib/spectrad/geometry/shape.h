@@ -1,6 +1,7 @@
 #pragma once
-// Ray-scene geometry: the shapes of a scene, their intersection, area sampling for
-// emitters, and a bounding volume hierarchy over everything bounded.
+// Geometry: the primitive shapes (sphere, quad, disk, plane, triangle), their ray
+// intersection, and area and solid-angle sampling (for area lights, light/shape_light.h).
+// The bounding volume hierarchy over many shapes is geometry/bvh.h.
 //
 // Conventions: world space is right-handed, lengths in metres. A ray is o + t d with d
 // unit length and t in (t_min, t_max). A hit reports the geometric normal ng (for
@@ -18,7 +19,7 @@
 
 #include <Eigen/Core>
 
-namespace spectrad::scene {
+namespace spectrad::geometry {
 
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
@@ -42,7 +43,7 @@ struct Shape {
   bool has_vertex_normals = false;
   Vec3 n0 = Vec3::Zero(), n1 = Vec3::Zero(), n2 = Vec3::Zero();
   int material = -1;  ///< index into Scene::materials
-  int emitter = -1;   ///< index into Scene::area_lights, -1 if it does not emit
+  int emitter = -1;   ///< the scene's area light it belongs to (Scene::area_lights), -1 if it does not emit
   int object = -1;    ///< index of the scene object (JSON shapes[i]) it came from
 
   double area() const;  ///< [m^2]; infinite for planes
@@ -79,52 +80,9 @@ DirectionSample sample_direction(const Shape& s, const Vec3& ref, const Vec2& u)
 /// The density sample_direction would give to the point `hit` of `s` seen from `ref`.
 double pdf_direction(const Shape& s, const Vec3& ref, const Vec3& p, const Vec3& n);
 
-/// Axis-aligned box.
-struct Bounds {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  void extend(const Vec3& q) {
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
-  void extend(const Bounds& b) {
-    lo = lo.cwiseMin(b.lo);
-    hi = hi.cwiseMax(b.hi);
-  }
-  Vec3 centre() const { return 0.5 * (lo + hi); }
-};
-Bounds bounds(const Shape& s);
-
-/// Bounding volume hierarchy (median split on the longest centroid axis; leaves of at most
-/// 4 primitives) over the bounded shapes; unbounded ones (planes) are tested linearly.
-class Accelerator {
- public:
-  Accelerator() = default;
-  /// Over `shapes`, which must not be resized afterwards (moving the vector is fine).
-  explicit Accelerator(const std::vector<Shape>* shapes);
-  /// Closest hit.
-  std::optional<Hit> intersect(const Ray& ray) const;
-  /// True if anything lies strictly between t_min and t_max (shadow rays).
-  bool occluded(const Ray& ray) const;
-  std::size_t node_count() const { return nodes_.size(); }
-
- private:
-  struct Node {
-    Bounds box;
-    std::uint32_t first = 0, count = 0;  ///< leaf: range in prims_; interior: count 0
-    std::uint32_t left = 0, right = 0;
-  };
-  std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b);
-  template <bool AnyHit>
-  std::optional<Hit> traverse(const Ray& ray) const;
-  const Shape* shapes_ = nullptr;  ///< the vector's buffer (survives moves of the vector)
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> prims_, unbounded_;
-};
-
 /// An offset origin for a ray leaving `p` on the side of `n` (sign +1) or against it (-1):
 /// p + sign 1e-6 max(1, |p|_inf) n (a simplified form of
 /// Wachter & Binder 2019's error-bound offset).
 Vec3 offset_origin(const Vec3& p, const Vec3& n, double sign);
 
-}  // namespace spectrad::scene
+}  // namespace spectrad::geometry

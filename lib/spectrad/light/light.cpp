@@ -1,0 +1,48 @@
+#include "spectrad/light/light.h"
+
+#include <stdexcept>
+
+namespace spectrad::light {
+
+Emission::Emission(Spectrum continuum) : continuum_(std::move(continuum)), has_spectrum_(true) {}
+
+Emission::Emission(Spectrum continuum, std::vector<std::pair<double, double>> lines, std::optional<Eigen::Vector3d> rgb)
+    : continuum_(std::move(continuum)), lines_(std::move(lines)), rgb_(std::move(rgb)), has_spectrum_(true) {}
+
+Emission Emission::rgb_only(const Eigen::Vector3d& rgb) {
+  Emission e;
+  e.rgb_ = rgb;
+  return e;
+}
+
+const Eigen::Vector3d& Emission::rgb() const {
+  if (!rgb_) throw std::logic_error("light::Emission: this emission has no RGB-model value");
+  return *rgb_;
+}
+
+SampledSpectrum Emission::at(const SampledWavelengths& l) const {
+  if (l.is_rgb()) return SampledSpectrum(rgb().array());
+  if (!has_spectrum_) throw std::logic_error("light::Emission: an RGB-only emission evaluated at wavelengths");
+  const auto n = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum v(n);
+  for (Eigen::Index q = 0; q < n; ++q) {
+    const auto slot = static_cast<std::size_t>(q);
+    const double nm = l.nm(slot);
+    if (!l.is_line(slot)) {
+      v[q] = continuum_(nm);
+      continue;
+    }
+    // A line slot carries the integral over the lines at its wavelength (no density).
+    double sum = 0.0;
+    for (const auto& [line_nm, value] : lines_)
+      if (line_nm == nm) sum += value;
+    v[q] = sum;
+  }
+  return v;
+}
+
+std::optional<SampledSpectrum> Light::irradiance(const Vec3&, const Vec3&, const SampledWavelengths&) const {
+  return std::nullopt;
+}
+
+}  // namespace spectrad::light

@@ -1,0 +1,65 @@
+#pragma once
+// The renderer's options and colour models (render/renderer.h describes the transport).
+//
+// Colour models (the same transport code, different parameter instances and wavelength sets):
+//   rgb       the working space's R, G, B channels (SampledWavelengths::rgb()); materials and
+//             lights use their RGB-model values (scene/scene.h, docs/conventions.md).
+//   bands     N fixed bands of equal width over [lambda_min, lambda_max]; radiance at the
+//             band centre, weighted with K_m times the band's CMF integral. Deterministic
+//             in wavelength.
+//   spectral  hero-wavelength sampling (Wilkie et al. 2014), render/wavelengths.h.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+
+#include "spectrad/error.h"
+
+namespace spectrad::render {
+
+enum class ColorModel { Rgb, Bands, Spectral };
+/// The hero-wavelength density (render/wavelengths.h): Visible = the sech^2 density of
+/// Radziszewski et al. 2009; Scene = a mixture, 0.8 of a 1 nm piecewise-constant density
+/// proportional to the sum of the scene's emission spectra (each normalised to unit
+/// luminance) times x-bar + y-bar + z-bar, and 0.2 of Visible (so every wavelength keeps a
+/// positive density). Line spectra such as the CIE F series then get their samples where
+/// their power is.
+enum class WavelengthDensity { Visible, Scene };
+WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field = "density");
+const char* to_string(WavelengthDensity d);
+ColorModel parse_color_model(std::string_view name, const std::string& field = "model");
+const char* to_string(ColorModel m);
+
+/// Thrown when RenderOptions::cancel is set during a render.
+class Cancelled : public Error {
+ public:
+  using Error::Error;
+};
+
+struct RenderOptions {
+  ColorModel model = ColorModel::Spectral;
+  int spp = 16;
+  int bounces = 4;
+  int wavelengths = 4;  ///< per sample (spectral) or in total (bands)
+  double lambda_min = 360.0, lambda_max = 830.0;
+  WavelengthDensity density = WavelengthDensity::Scene;
+  std::uint64_t seed = 1;
+  int threads = 0;     ///< 0: all hardware threads
+  int tile = 16;       ///< tile edge [pixels]
+  bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)
+  /// Apply the plan (render/plan.h): skip shadow rays, environment sampling and
+  /// wavelengths a scene does not need. false: the full computation (for comparisons).
+  bool use_plan = true;
+  /// > 0: also estimate the mean spectral radiance in this many equal bins over
+  /// [lambda_min, lambda_max] per pixel (Image::bins), for spectral EXR channels.
+  int spectral_bins = 0;
+  /// Called from worker threads (serialised) with (tiles done, tiles total).
+  std::function<void(int, int)> progress;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// InputError (context "render options", the field) for an option out of range.
+void check_options(const RenderOptions& o);
+
+}  // namespace spectrad::render

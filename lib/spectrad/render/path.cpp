@@ -1,0 +1,166 @@
+#include "spectrad/render/path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "spectrad/numeric/mis.h"
+#include "spectrad/numeric/warp.h"
+
+namespace spectrad::render {
+
+using geometry::Ray;
+using scene::Vec3;
+
+struct PathIntegrator::Frame {
+  Vec3 t, b, n;
+  Vec3 to_local(const Vec3& v) const { return {v.dot(t), v.dot(b), v.dot(n)}; }
+  Vec3 to_world(const Vec3& v) const { return v.x() * t + v.y() * b + v.z() * n; }
+};
+
+PathIntegrator::PathIntegrator(const scene::Scene& s, const RenderOptions& o, bool rgb, const Plan& plan)
+    : s_(s), o_(o), plan_(plan), rgb_(rgb) {}
+
+const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside) const {
+  if (inside) {
+    const brdf::Brdf* b = (rgb_ ? m.rgb_inside : m.spectral_inside).get();
+    if (b != nullptr) return b;
+  }
+  return (rgb_ ? m.rgb : m.spectral).get();
+}
+
+SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric::Rng& rng, Counters& c) const {
+  const auto n = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum L = SampledSpectrum::Zero(n), beta = SampledSpectrum::Ones(n);
+  bool prev_delta = true, prev_closed_form = false;
+  double prev_pdf = 0.0;
+  Vec3 prev_p = ray.o;
+  for (int depth = 0;; ++depth) {
+    ++c.rays;
+    const auto hit = s_.accel().intersect(ray);
+    if (!hit) {
+      for (const auto& e : s_.emitters()) {
+        if (!e->is_infinite()) continue;
+        // After a vertex whose infinite lights were added in closed form, the escaping BRDF
+        // sample carries none of them (they were counted exactly).
+        const double w = prev_closed_form ? 0.0
+                         : prev_delta     ? 1.0
+                                          : numeric::power_heuristic(prev_pdf, e->pdf(prev_p, ray.d));
+        if (w > 0.0) L += beta * e->radiance(prev_p, ray.d, l) * w;
+      }
+      break;
+    }
+    const geometry::Shape& shape = s_.shapes[static_cast<std::size_t>(hit->shape)];
+    if (shape.emitter >= 0) {
+      const light::Light& e = s_.area_emitter(shape.emitter);
+      const light::SurfacePoint sp{hit->p, hit->ng, hit->shape};
+      const double w = prev_delta ? 1.0 : numeric::power_heuristic(prev_pdf, e.pdf(prev_p, ray.d, &sp));
+      L += beta * e.radiance(prev_p, ray.d, l, &sp) * w;
+    }
+    if (shape.material < 0 || depth >= o_.bounces + 1) break;
+    const scene::Material& mat = s_.materials[static_cast<std::size_t>(shape.material)];
+    const bool transmits = (mat.spectral->flags() & brdf::kTransmits) != 0;
+    const Vec3 wo = -ray.d;
+    Vec3 ng = hit->ng, ns = hit->ns;
+    bool inside = false;
+    if (!hit->front) {
+      // Opaque surfaces are two-sided; transmissive ones are seen from inside.
+      ng = -ng;
+      ns = -ns;
+      inside = transmits;
+    }
+    if (ns.dot(wo) <= 0.0) ns = ng;  // shading normal facing away: use the geometric one
+    const brdf::Brdf* b = material(mat, inside);
+    Frame f;
+    f.n = ns;
+    warp::orthonormal_basis(ns, f.t, f.b);
+    const Vec3 wo_l = f.to_local(wo);
+    const Vec3 p = hit->p;
+    const unsigned flags = b->flags();
+
+    const bool closed_form = plan_.lambert_environment_closed_form && mat.type == "lambert";
+    if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c, closed_form);
+
+    // At the last vertex the continuation ray can only find emission (area lights, the
+    // environment by MIS); with neither left to find, the plan does not trace it. Delta
+    // materials are excluded: their continuation carries the direct light they get.
+    if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
+        (!plan_.environment || closed_form))
+      break;
+    if (mat.dispersive && !rgb_ && n > 1 && !l.secondary_terminated() && l.has_lines()) {
+      // A dispersive interface refracts each wavelength its own way: if it transmits, the
+      // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
+      // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
+      // the slot uniformly among all (hero, continuum or line): the BRDF refracts at the
+      // set's hero slot, and keeping it with weight x n is unbiased for any mix of sampled
+      // and exact slots.
+      l.set_hero(static_cast<std::size_t>(
+          std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n)))));
+    }
+    const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
+    if (!smp.valid) break;
+    if (!smp.delta && !(smp.pdf > 0.0)) {
+      ++c.zero_pdf;
+      break;
+    }
+    beta *= smp.weight;
+    const Vec3 wi = f.to_world(smp.wi).normalized();
+    const bool transmitted = wi.dot(ng) < 0.0;
+    if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
+    if (transmitted && mat.dispersive && !rgb_ && n > 1) beta *= l.terminate_secondary();
+    prev_delta = smp.delta;
+    prev_closed_form = closed_form;
+    prev_pdf = smp.pdf;
+    prev_p = p;
+    ray = Ray{geometry::offset_origin(p, ng, transmitted ? -1.0 : 1.0), wi};
+    if (depth >= 2) {
+      const double q = std::min(0.95, beta.maxCoeff());
+      if (!(q > 0.0) || rng.uniform() >= q) break;
+      beta /= q;
+    }
+  }
+  return L;
+}
+
+// Shadow ray from p (offset along ng) in direction wi, up to `dist` from p. The end is
+// pulled in by 1e-5 relative plus twice the origin offset, so a target point on a surface
+// (an area light) is not found as its own occluder.
+bool PathIntegrator::visible(const Vec3& p, const Vec3& ng, const Vec3& wi, double dist, Counters& c) const {
+  if (!plan_.shadow_rays) return true;  // the plan proved that nothing can occlude
+  ++c.rays;
+  const Vec3 o = geometry::offset_origin(p, ng, 1.0);
+  double t_max = dist;
+  if (std::isfinite(dist)) t_max = dist * (1.0 - 1e-5) - 2.0 * (o - p).norm();
+  if (!(t_max > 0.0)) return true;
+  return !s_.accel().occluded(Ray{o, wi, 0.0, t_max});
+}
+
+SampledSpectrum PathIntegrator::direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng,
+                                       const Vec3& wo_l, const SampledWavelengths& l, numeric::Rng& rng, Counters& c,
+                                       bool closed_form_infinite) const {
+  const auto n = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum L = SampledSpectrum::Zero(n);
+  const bool delta_brdf = (b.flags() & brdf::kDelta) != 0;
+  for (const auto& e : s_.emitters()) {
+    if (closed_form_infinite && e->is_infinite()) {
+      // Lambert under unoccluded infinite lights (the plan's rule): the hemisphere integral
+      // of (rho / pi) cos L is (rho / pi) E with E the light's closed-form irradiance.
+      if (const auto E = e->irradiance(p, f.n, l)) {
+        L += b.eval(Vec3::UnitZ(), wo_l, l) * *E;
+        continue;
+      }
+    }
+    // Delta lights need no random numbers; the others take two.
+    const Eigen::Vector2d u = e->is_delta() ? Eigen::Vector2d(0.5, 0.5) : rng.uv();
+    const light::LightSample s = e->sample(p, u, l);
+    if (!s.valid || s.scale == 0.0) continue;  // no direction, the back of an emitter, outside a spot
+    const Vec3 wl = f.to_local(s.wi);
+    if (wl.z() <= 0.0 || s.wi.dot(ng) <= 0.0) continue;
+    if (!visible(p, ng, s.wi, s.dist, c)) continue;
+    const double w = s.delta || delta_brdf ? 1.0 : numeric::power_heuristic(s.pdf, b.pdf(wl, wo_l));
+    L += b.eval(wl, wo_l, l) * s.L * (wl.z() * w / s.pdf);
+  }
+  return L;
+}
+
+}  // namespace spectrad::render

@@ -1,0 +1,191 @@
+#include "spectrad/render/wavelengths.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "spectrad/color/xyz_kernel.h"
+#include "spectrad/numeric/constants.h"
+
+namespace spectrad::render {
+namespace {
+
+// Shape of the visible-wavelength density (Radziszewski et al. 2009; pbrt-v4).
+constexpr double kVisA = 0.0072, kVisC = 538.0;
+// The scene density's share of the mixture (options.h).
+constexpr double kMix = 0.8;
+
+Eigen::Vector3d km_cmf(const Observer& obs, double nm) {
+  const XYZ c = obs.at(nm);
+  return constants::kKm * Eigen::Vector3d(c.X, c.Y, c.Z);
+}
+
+}  // namespace
+
+// p(lambda) = a / (tanh(a (hi - c)) - tanh(a (lo - c))) sech^2(a (lambda - c)) on [lo, hi].
+VisibleDensity::VisibleDensity(double lo_nm, double hi_nm)
+    : lo(lo_nm),
+      hi(hi_nm),
+      ta(std::tanh(kVisA * (lo_nm - kVisC))),
+      tb(std::tanh(kVisA * (hi_nm - kVisC))),
+      norm(kVisA / (tb - ta)) {}
+
+double VisibleDensity::pdf(double nm) const {
+  if (nm < lo || nm > hi) return 0.0;
+  const double t = std::tanh(kVisA * (nm - kVisC));
+  return norm * (1.0 - t * t);  // sech^2 = 1 - tanh^2
+}
+
+double VisibleDensity::sample(double u) const {
+  return std::clamp(kVisC + std::atanh(ta + u * (tb - ta)) / kVisA, lo, hi);
+}
+
+double VisibleDensity::mass(double a, double b) const {
+  return (std::tanh(kVisA * (b - kVisC)) - std::tanh(kVisA * (a - kVisC))) / (tb - ta);
+}
+
+double visible_wavelength_pdf(double nm, double lo, double hi) { return VisibleDensity(lo, hi).pdf(nm); }
+
+double sample_visible_wavelength(double u, double lo, double hi) { return VisibleDensity(lo, hi).sample(u); }
+
+WavelengthSampler::WavelengthSampler(const scene::Scene& s, const RenderOptions& o, bool lines,
+                                     std::pair<double, double> line_range)
+    : o_(o), obs_(observer(s.observer)), vis_(o.lambda_min, o.lambda_max) {
+  if (o.model == ColorModel::Spectral && o.density == WavelengthDensity::Scene) build_scene_density(s);
+  if (o.model == ColorModel::Bands) {
+    // K_m times each band's CMF integrals (exact: color/xyz_kernel.h binned_tristimulus).
+    const int n = o.wavelengths;
+    const double w = (o.lambda_max - o.lambda_min) / n;
+    const std::vector<XYZ> bands = binned_tristimulus(nullptr, obs_, o.lambda_min, o.lambda_max, n);
+    for (int j = 0; j < n; ++j) {
+      band_nm_.push_back(o.lambda_min + (j + 0.5) * w);
+      const XYZ& b = bands[static_cast<std::size_t>(j)];
+      band_w_.push_back(constants::kKm * Eigen::Vector3d(b.X, b.Y, b.Z));
+    }
+  }
+  if (lines && o.model != ColorModel::Rgb) {
+    // Emission lines inside the range: one exact slot each on every path, weighted K_m
+    // cmf(lambda_line) (their values are integrals over the line).
+    for (const auto& e : s.emitters())
+      for (const auto& [nm, value] : e->emission().lines())
+        if (nm >= line_range.first && nm <= line_range.second &&
+            std::find(line_nm_.begin(), line_nm_.end(), nm) == line_nm_.end())
+          line_nm_.push_back(nm);
+    for (double nm : line_nm_) line_w_.push_back(km_cmf(obs_, nm));
+  }
+  if (o.wavelengths + static_cast<int>(line_nm_.size()) > kMaxWavelengths)
+    throw InputError({"render options", 0, "wavelengths"},
+                     std::to_string(o.wavelengths) + " sampled wavelengths + " + std::to_string(line_nm_.size()) +
+                         " emission lines exceed the " + std::to_string(kMaxWavelengths) + " a path carries");
+}
+
+WavelengthSampler::Offsets WavelengthSampler::offsets(numeric::Rng& rng) {
+  Offsets o;
+  o.rot = rng.uniform();
+  o.rot2 = rng.uniform();
+  return o;
+}
+
+double WavelengthSampler::Offsets::u0(int k) const {
+  const double u = rot + 0.6180339887498949 * k;  // 1 / golden ratio
+  return u - std::floor(u);
+}
+
+double WavelengthSampler::Offsets::lead(int k) const {
+  const double u = rot2 + 0.41421356237309503 * k;  // sqrt(2) - 1
+  return u - std::floor(u);
+}
+
+void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, SampledWavelengths& l,
+                             std::vector<Eigen::Vector3d>& cmf_km) const {
+  const int n = o_.wavelengths;
+  l.clear();
+  cmf_km.clear();
+  if (o_.model == ColorModel::Bands) {
+    const int r = static_cast<int>(rng.uniform() * n) % n;  // the leading band, rotated
+    const double width = (o_.lambda_max - o_.lambda_min) / n;
+    for (int j = 0; j < n; ++j) {
+      const auto b = static_cast<std::size_t>((j + r) % n);
+      l.add(band_nm_[b], width);
+      cmf_km.push_back(band_w_[b] / width);
+    }
+  } else {
+    const double u = off.u0(k);
+    const int lead = std::min(n - 1, static_cast<int>(off.lead(k) * n));
+    for (int jj = 0; jj < n; ++jj) {
+      const int j = (jj + lead) % n;
+      // Stratum j of n, at the sample's offset u within it: over a pixel's samples u runs
+      // through a rotated golden-ratio sequence, so each stratum is filled evenly. (Shifting
+      // u by j / n instead would place the points at frac(n u) within the strata, which
+      // clusters the golden-ratio points for n > 1.)
+      const double uj = (static_cast<double>(j) + u) / n;
+      double nm, pdf;
+      if (cdf_.empty()) {
+        nm = vis_.sample(uj);
+        pdf = vis_.pdf(nm);
+      } else {
+        nm = sample_table(uj);
+        pdf = table_pdf(nm);
+      }
+      l.add(nm, 1.0 / (pdf * n));
+      cmf_km.push_back(km_cmf(obs_, nm));
+    }
+  }
+  for (std::size_t q = 0; q < line_nm_.size(); ++q) {
+    l.add(line_nm_[q], 1.0, true);
+    cmf_km.push_back(line_w_[q]);
+  }
+}
+
+void WavelengthSampler::build_scene_density(const scene::Scene& s) {
+  const int nb = std::max(1, static_cast<int>(std::round(o_.lambda_max - o_.lambda_min)));
+  step_ = (o_.lambda_max - o_.lambda_min) / nb;
+  std::vector<double> dens(static_cast<std::size_t>(nb), 0.0);
+  for (const auto& e : s.emitters()) {
+    if (!e->emission().has_spectrum()) continue;
+    // Luminance-normalised emission x (x-bar + y-bar + z-bar): each bin's exact integral.
+    const std::vector<XYZ> bins =
+        binned_tristimulus(&e->emission().continuum(), obs_, o_.lambda_min, o_.lambda_max, nb);
+    double Y = 0.0;
+    for (const XYZ& b : bins) Y += b.Y;
+    if (!(Y > 0.0) || !std::isfinite(Y)) continue;
+    for (int b = 0; b < nb; ++b) {
+      const XYZ& c = bins[static_cast<std::size_t>(b)];
+      dens[static_cast<std::size_t>(b)] += std::max(0.0, c.X + c.Y + c.Z) / Y;  // a density is >= 0
+    }
+  }
+  double total = 0.0;
+  for (double v : dens) total += v;
+  if (!(total > 0.0) || !std::isfinite(total)) return;  // no usable emission: the visible density alone
+  // One piecewise-constant table holds both parts of the mixture: kMix of the emission
+  // table plus (1 - kMix) of the visible density's mass in each bin (exact, from its CDF).
+  // Sampling and pdf are then a table lookup each, with no transcendental per wavelength,
+  // and the stratified u maps monotonically onto the whole range.
+  cdf_.assign(static_cast<std::size_t>(nb) + 1, 0.0);
+  pdf_.resize(static_cast<std::size_t>(nb));
+  for (int b = 0; b < nb; ++b) {
+    const double x0 = o_.lambda_min + b * step_, x1 = b + 1 == nb ? o_.lambda_max : x0 + step_;
+    const double mass = kMix * dens[static_cast<std::size_t>(b)] / total + (1.0 - kMix) * vis_.mass(x0, x1);
+    pdf_[static_cast<std::size_t>(b)] = mass / step_;
+    cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + mass;
+  }
+  cdf_.back() = 1.0;
+}
+
+double WavelengthSampler::sample_table(double u) const {
+  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
+  std::size_t b = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cdf_.begin())) - 1;
+  b = std::min(b, pdf_.size() - 1);
+  while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
+  const double width = cdf_[b + 1] - cdf_[b];
+  const double f = width > 0.0 ? std::clamp((u - cdf_[b]) / width, 0.0, 1.0) : 0.5;
+  return std::min(o_.lambda_min + (static_cast<double>(b) + f) * step_, o_.lambda_max);
+}
+
+double WavelengthSampler::table_pdf(double nm) const {
+  if (nm < o_.lambda_min || nm > o_.lambda_max) return 0.0;
+  const auto b = std::min(pdf_.size() - 1, static_cast<std::size_t>((nm - o_.lambda_min) / step_));
+  return pdf_[b];
+}
+
+}  // namespace spectrad::render
