@@ -72,9 +72,19 @@ add_library(spectrad
   spectrad/optics/dispersion.cpp
   spectrad/optics/metals.cpp
   spectrad/numeric/warp.cpp
-  spectrad/brdf/models.cpp
+  spectrad/brdf/brdf.cpp
+  spectrad/brdf/lobed.cpp
+  spectrad/brdf/lambert.cpp
+  spectrad/brdf/oren_nayar.cpp
+  spectrad/brdf/phong_classic.cpp
+  spectrad/brdf/phong_normalized.cpp
+  spectrad/brdf/blinn_phong.cpp
+  spectrad/brdf/ward.cpp
+  spectrad/brdf/mirror.cpp
+  spectrad/brdf/dielectric.cpp
+  spectrad/brdf/registry.cpp
+  spectrad/brdf/fresnel.cpp
   spectrad/brdf/microfacet.cpp
-  spectrad/brdf/ward_oren_nayar.cpp
   spectrad/brdf/merl.cpp
   spectrad/brdf/table.cpp
   spectrad/brdf/rgb_projected.cpp

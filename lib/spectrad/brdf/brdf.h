@@ -38,6 +38,10 @@ inline constexpr double kHorizonCos = 1e-150;
 /// True for a direction at or below the horizon (also for a NaN direction).
 inline bool below_horizon(const Eigen::Vector3d& w) { return !(w.z() > kHorizonCos); }
 
+/// The mirror direction of `w` about the normal in the local frame: (-x, -y, z)
+/// (R = 2 (N . V) N - V with N = +z).
+inline Vec3 mirror(const Vec3& w) { return {-w.x(), -w.y(), w.z()}; }
+
 enum Flag : unsigned {
   kNone = 0,
   kDelta = 1u << 0,             ///< has a Dirac component (mirror, smooth dielectric)

@@ -1,5 +1,8 @@
 #include "spectrad/brdf/merl.h"
 
+#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/rgb_projected.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -147,5 +150,23 @@ void write_merl(const Brdf& model, const std::string& path) {
 }
 
 BrdfPtr make_merl(const std::string& path) { return std::make_shared<Merl>(read_merl(path), path); }
+
+ModelSpec specs::merl() {
+  ModelSpec m;
+  m.name = "merl";
+  m.summary =
+      "a measured BRDF in MERL binary format (Matusik et al. 2003); RGB model: projected per evaluation on 10 nm bands";
+  ParamSpec file;
+  file.name = "file";
+  file.kind = ParamKind::File;
+  file.meaning = "the data file (relative paths: to the scene's folder)";
+  m.params = {file};
+  m.make = [](const ModelArgs& a) {
+    const BrdfPtr spectral = make_merl(a.text("file"));
+    return BuiltModel{a.rgb_model() ? make_rgb_projected(spectral, a.space(), a.observer()) : spectral, nullptr, false};
+  };
+  m.measured = true;
+  return m;
+}
 
 }  // namespace spectrad::brdf

@@ -1,5 +1,10 @@
 #include "spectrad/brdf/microfacet.h"
 
+#include <string>
+
+#include "spectrad/brdf/model_specs.h"
+#include "spectrad/optics/metals.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -29,54 +34,6 @@ void cs2(const Vec3& w, double& c2, double& s2) {
   s2 = w.y() * w.y() / r2;
 }
 }  // namespace
-
-SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
-  const auto n = static_cast<Eigen::Index>(l.size());
-  c = std::clamp(c, 0.0, 1.0);
-  switch (kind) {
-    case Kind::None: return SampledSpectrum::Ones(n);
-    case Kind::Dielectric: {
-      SampledSpectrum v = eta.at(l);
-      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_dielectric(c, outside, v[j]).R;
-      return v;
-    }
-    case Kind::Conductor: {
-      SampledSpectrum v = eta.at(l);
-      const SampledSpectrum kk = k.at(l);
-      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor(c, outside, {v[j], kk[j]}).R;
-      return v;
-    }
-    case Kind::Schlick: {
-      const double m = 1.0 - c, m5 = m * m * m * m * m;
-      const SampledSpectrum f = f0.at(l);
-      return f + (1.0 - f) * m5;
-    }
-  }
-  return SampledSpectrum::Ones(n);
-}
-
-FresnelSpec FresnelSpec::none() { return {}; }
-FresnelSpec FresnelSpec::dielectric(Param eta, double outside) {
-  FresnelSpec f;
-  f.kind = Kind::Dielectric;
-  f.eta = std::move(eta);
-  f.outside = outside;
-  return f;
-}
-FresnelSpec FresnelSpec::conductor(Param n, Param k, double outside) {
-  FresnelSpec f;
-  f.kind = Kind::Conductor;
-  f.eta = std::move(n);
-  f.k = std::move(k);
-  f.outside = outside;
-  return f;
-}
-FresnelSpec FresnelSpec::schlick(Param f0) {
-  FresnelSpec f;
-  f.kind = Kind::Schlick;
-  f.f0 = std::move(f0);
-  return f;
-}
 
 Microfacet::Microfacet(MicrofacetParams p) : p_(std::move(p)) {
   for (double a : {p_.alpha_x, p_.alpha_y})
@@ -206,49 +163,97 @@ BrdfPtr make_microfacet(MicrofacetParams p) {
   return std::make_shared<Microfacet>(std::move(p));
 }
 
-namespace {
-class SmoothDielectric final : public Brdf {
- public:
-  SmoothDielectric(Param eta, double outside) : f_(FresnelSpec::dielectric(std::move(eta), outside)) {}
-  std::string name() const override { return "smooth-dielectric"; }
-  unsigned flags() const override { return kDelta | kReciprocal | kEnergyConserving | kTransmits; }
-  SampledSpectrum eval(const Vec3&, const Vec3&, const SampledWavelengths& l) const override {
-    return SampledSpectrum::Zero(l.size());
-  }
-  double pdf(const Vec3&, const Vec3&) const override { return 0.0; }
-  Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override {
-    // Reflection vs transmission chosen by the mean F over the wavelengths; the weight
-    // carries F / P or (1 - F) / (1 - P) per wavelength. The transmitted direction uses
-    // the index at the set's hero slot (dispersion is per wavelength; the caller keeps only
-    // the hero on a transmitted path, SampledWavelengths::terminate_secondary).
-    Sample s;
-    if (below_horizon(wo)) return s;
-    const SampledSpectrum F = f_.eval(wo.z(), l);
-    const double P = std::clamp(F.mean(), 1e-6, 1.0);
-    s.valid = s.delta = true;
-    if (u[0] < P) {
-      s.wi = Vec3(-wo.x(), -wo.y(), wo.z());
-      s.weight = F / P;
-      return s;
-    }
-    const double eta = f_.outside / f_.eta.at(l, l.hero());
-    const double sin2 = eta * eta * std::max(0.0, 1.0 - wo.z() * wo.z());
-    const double ct = std::sqrt(std::max(0.0, 1.0 - sin2));
-    s.wi = (-eta * wo + (eta * wo.z() - ct) * Vec3::UnitZ()).normalized();
-    s.weight = (1.0 - F) / (1.0 - P);
-    return s;
-  }
-  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
-    return f_.eval(wo.z(), l);
-  }
+std::vector<ParamSpec> specs::roughness(double min, bool exclusive) {
+  const char* m = "roughness: the GGX / Beckmann alpha, or Ward's slope deviation";
+  return {number("alpha", "1", std::string(m) + " (isotropic)", std::nullopt, min, kInf, exclusive),
+          number("alpha_x", "1", "roughness along the tangent x (anisotropic)", std::nullopt, min, kInf, exclusive),
+          number("alpha_y", "1", "roughness along the bitangent y (anisotropic)", std::nullopt, min, kInf, exclusive)};
+}
 
- private:
-  FresnelSpec f_;
-};
+namespace {
+
+MicrofacetParams microfacet_args(const ModelArgs& a, Distribution d) {
+  MicrofacetParams p;
+  p.distribution = d;
+  const bool iso = a.given("alpha");
+  p.alpha_x = a.number(iso ? "alpha" : "alpha_x");
+  p.alpha_y = a.number(iso ? "alpha" : "alpha_y");
+  p.masking = a.text("masking") == "separable" ? Masking::Separable : Masking::HeightCorrelated;
+  return p;
+}
+
+ModelSpec microfacet_spec(const char* name, Distribution d) {
+  ModelSpec m;
+  m.name = name;
+  m.summary = std::string(d == Distribution::GGX ? "GGX / Trowbridge-Reitz" : "Beckmann") +
+              " microfacet BRDF with Smith masking (Walter et al. 2007, Heitz 2014); alpha 0 is the specular limit";
+  m.params = specs::roughness(0.0, false);
+  m.params.push_back(
+      specs::choice("masking", "Smith masking-shadowing", {"height-correlated", "separable"}, "height-correlated"));
+  ParamSpec f;
+  f.name = "fresnel";
+  f.kind = ParamKind::Fresnel;
+  f.meaning = "the Fresnel factor: none, schlick (f0), dielectric (eta), conductor (metal, or eta and k)";
+  f.default_value = "none";
+  m.params.push_back(f);
+  m.alternatives = {{{{"alpha"}, {"alpha_x", "alpha_y"}}}};
+  m.make = [d](const ModelArgs& a) {
+    MicrofacetParams p = microfacet_args(a, d);
+    p.fresnel = a.fresnel("fresnel");
+    return BuiltModel{make_microfacet(p), nullptr, false};
+  };
+  const bool quick = true, full = false;
+  for (const char* al : {"1", "0.1", "1e-3", "1e-5", "0"}) {
+    m.edges.push_back({std::string("_a") + al, {{"alpha", al}}, quick});
+    m.edges.push_back(
+        {std::string("_a") + al + "_Au", {{"alpha", al}, {"fresnel", "conductor"}, {"metal", "Au"}}, quick});
+  }
+  for (const char* al : {"1", "0.5", "0.1", "0.01", "1e-3", "1e-4", "1e-5", "0"}) {
+    m.edges.push_back(
+        {std::string("_a") + al + "_glass", {{"alpha", al}, {"fresnel", "dielectric"}, {"eta", "1.5"}}, full});
+    m.edges.push_back({std::string("_a") + al + "_glass_separable",
+                       {{"alpha", al}, {"fresnel", "dielectric"}, {"eta", "1.5"}, {"masking", "separable"}},
+                       full});
+  }
+  if (d == Distribution::GGX)
+    m.edges.push_back({"_anisotropic_0.5_1e-5", {{"alpha_x", "0.5"}, {"alpha_y", "1e-5"}}, quick});
+  return m;
+}
+
 }  // namespace
 
-BrdfPtr make_smooth_dielectric(Param eta, double outside) {
-  return std::make_shared<SmoothDielectric>(std::move(eta), outside);
+ModelSpec specs::ggx() { return microfacet_spec("ggx", Distribution::GGX); }
+ModelSpec specs::beckmann() { return microfacet_spec("beckmann", Distribution::Beckmann); }
+
+ModelSpec specs::conductor() {
+  ModelSpec m;
+  m.name = "conductor";
+  m.summary = "GGX with a conductor's Fresnel factor (shorthand); metals from Rakic et al. 1998";
+  m.params = roughness(0.0, false);
+  m.params.push_back(
+      choice("masking", "Smith masking-shadowing", {"height-correlated", "separable"}, "height-correlated"));
+  ParamSpec metal;
+  metal.name = "metal";
+  metal.kind = ParamKind::Metal;
+  metal.meaning = "a metal of the Lorentz-Drude catalogue (Rakic et al. 1998)";
+  for (const auto& mm : metal_catalogue()) metal.choices.push_back(mm.name);
+  m.params.push_back(metal);
+  m.params.push_back(index("eta", "real part n of the complex index"));
+  m.params.push_back(index("k", "extinction coefficient k"));
+  m.alternatives = {{{{"alpha"}, {"alpha_x", "alpha_y"}}}, {{{"metal"}, {"eta", "k"}}}};
+  m.make = [](const ModelArgs& a) {
+    MicrofacetParams p = microfacet_args(a, Distribution::GGX);
+    if (a.given("metal")) {
+      const auto [n, k] = a.metal("metal");
+      p.fresnel = FresnelSpec::conductor(n.in(a.rgb_model()), k.in(a.rgb_model()));
+    } else {
+      p.fresnel = FresnelSpec::conductor(a.param("eta"), a.param("k"));
+    }
+    return BuiltModel{make_microfacet(p), nullptr, false};
+  };
+  m.edges = {{"_Au", {{"alpha", "0.2"}, {"metal", "Au"}}, true},
+             {"_nk", {{"alpha", "0.01"}, {"eta", "0.2"}, {"k", "3"}}, false}};
+  return m;
 }
 
 }  // namespace spectrad::brdf

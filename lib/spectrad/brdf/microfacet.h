@@ -16,26 +16,12 @@
 // pdf(wi) = G1(wo) D(h) / (4 cos theta_o); Beckmann by D(h) cos(theta_h) (Walter 2007),
 // pdf(wi) = D(h) cos(theta_h) / (4 |wo . h|).
 #include "spectrad/brdf/brdf.h"
+#include "spectrad/brdf/fresnel.h"
 
 namespace spectrad::brdf {
 
 enum class Distribution { GGX, Beckmann };
 enum class Masking { HeightCorrelated, Separable };
-
-/// The Fresnel factor of a microfacet or smooth interface, per slot of the call's set (the
-/// indices are Params: spectra for the spectral models, per-channel values for the RGB model).
-struct FresnelSpec {
-  enum class Kind { None, Dielectric, Conductor, Schlick } kind = Kind::None;
-  Param eta;             ///< Dielectric/Conductor: real part of the far side's index
-  Param k;               ///< Conductor: extinction coefficient
-  Param f0;              ///< Schlick: reflectance at normal incidence
-  double outside = 1.0;  ///< index of the incident medium
-  SampledSpectrum eval(double cos_theta, const SampledWavelengths& l) const;
-  static FresnelSpec none();
-  static FresnelSpec dielectric(Param eta, double outside = 1.0);
-  static FresnelSpec conductor(Param n, Param k, double outside = 1.0);
-  static FresnelSpec schlick(Param f0);
-};
 
 struct MicrofacetParams {
   Distribution distribution = Distribution::GGX;

@@ -1,5 +1,8 @@
 #include "spectrad/brdf/table.h"
 
+#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/rgb_projected.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -255,6 +258,23 @@ BrdfPtr read_brdf_table(const std::string& path) {
   char extra;
   if (in.read(&extra, 1)) throw InputError({path, 0, "data"}, "trailing bytes after the data");
   return std::make_shared<Tabulated>(std::move(t), path);
+}
+
+ModelSpec specs::table() {
+  ModelSpec m;
+  m.name = "table";
+  m.summary = "spectrad's spectral BRDF table; RGB model: projected per evaluation on 10 nm bands";
+  ParamSpec file;
+  file.name = "file";
+  file.kind = ParamKind::File;
+  file.meaning = "the data file (relative paths: to the scene's folder)";
+  m.params = {file};
+  m.make = [](const ModelArgs& a) {
+    const BrdfPtr spectral = read_brdf_table(a.text("file"));
+    return BuiltModel{a.rgb_model() ? make_rgb_projected(spectral, a.space(), a.observer()) : spectral, nullptr, false};
+  };
+  m.measured = true;
+  return m;
 }
 
 }  // namespace spectrad::brdf

@@ -7,10 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "spectrad/brdf/merl.h"
-#include "spectrad/brdf/microfacet.h"
-#include "spectrad/brdf/rgb_projected.h"
-#include "spectrad/brdf/table.h"
+#include "spectrad/brdf/registry.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/rgb_model.h"
 #include "spectrad/color/tristimulus.h"
@@ -289,22 +286,6 @@ ParamPair index_param(const Context& c, const json& v, const std::string& path) 
   return p;
 }
 
-ParamPair metal_param(const Context& c, const std::string& name, const std::string& path, bool k_part) {
-  if (!is_metal(name)) {
-    try {
-      (void)metal(name);
-    } catch (const InputError& e) {
-      throw InputError({c.source, 0, path}, e.reason());
-    }
-  }
-  const auto [n, k] = metal(name).index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
-  ParamPair p;
-  p.spectral = (k_part ? k : n).with_extrapolation(Extrapolation::Clamp);
-  p.rgb = project_reflectance(c, p.spectral);
-  p.description = name + (k_part ? " k (Rakic 1998)" : " n (Rakic 1998)");
-  return p;
-}
-
 // ---- emission --------------------------------------------------------------------------
 
 enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };
@@ -416,163 +397,106 @@ ParamPair emission_param(const Context& c, const json& v, const std::string& pat
 
 // ---- materials -----------------------------------------------------------------------------
 
-brdf::FresnelSpec fresnel_of(const Context& c, Obj& o, const std::string& key, Material& m, bool rgb) {
-  if (!o.has(key)) return brdf::FresnelSpec::none();
-  const json& f = o.raw(key);
-  Obj fo(f, o.at(key), c.source);
-  const std::string type = fo.str("type");
-  brdf::FresnelSpec out;
-  auto add = [&](const std::string& n, const ParamPair& p) {
-    if (!rgb) m.params.emplace_back(n, p);
-    return p.in(rgb);
-  };
-  if (type == "none") {
-    out = brdf::FresnelSpec::none();
-  } else if (type == "schlick") {
-    out = brdf::FresnelSpec::schlick(add("f0", reflectance_param(c, fo.raw("f0"), fo.at("f0"))));
-  } else if (type == "dielectric") {
-    out = brdf::FresnelSpec::dielectric(add("eta", index_param(c, fo.raw("eta"), fo.at("eta"))));
-  } else if (type == "conductor") {
-    if (fo.has("metal")) {
-      const std::string name = fo.str("metal");
-      out = brdf::FresnelSpec::conductor(add("eta", metal_param(c, name, fo.at("metal"), false)),
-                                         add("k", metal_param(c, name, fo.at("metal"), true)));
-    } else {
-      out = brdf::FresnelSpec::conductor(add("eta", index_param(c, fo.raw("eta"), fo.at("eta"))),
-                                         add("k", index_param(c, fo.raw("k"), fo.at("k"))));
-    }
-  } else {
-    fo.fail("must be none, schlick, dielectric or conductor", "type");
+// Runs `f`, turning an input error of the library (which names a field, not where in the
+// scene it was) into one that names the scene and the JSON path.
+template <class F>
+auto at_path(const Context& c, const std::string& path, F&& f) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    if (e.where().source == c.source) throw;
+    throw InputError({c.source, 0, path}, e.reason());
   }
+}
+
+brdf::DualParam dual(const ParamPair& p) { return {p.in(false), p.in(true)}; }
+
+// The Fresnel object {"type": ..., "f0" | "eta" | "k" | "metal"} of a microfacet model.
+brdf::FresnelArgs fresnel_args(const Context& c, const json& v, const std::string& path, Material& m) {
+  Obj fo(v, path, c.source);
+  brdf::FresnelArgs f;
+  f.type = fo.str("type");
+  auto pair = [&](const char* key, bool index) {
+    const ParamPair p = index ? index_param(c, fo.raw(key), fo.at(key)) : reflectance_param(c, fo.raw(key), fo.at(key));
+    m.params.emplace_back(std::string("fresnel.") + key, p);
+    return dual(p);
+  };
+  if (fo.has("f0")) f.f0 = pair("f0", false);
+  if (fo.has("eta")) f.eta = pair("eta", true);
+  if (fo.has("k")) f.k = pair("k", true);
+  if (fo.has("metal")) f.metal = fo.str("metal");
   fo.done();
-  return out;
+  return f;
 }
 
-// Builds the material's BRDF in one colour model (rgb = false: spectral parameters).
-brdf::BrdfPtr build_brdf(const Context& c, const json& j, const std::string& path, Material& m, bool rgb) {
-  Obj o(j, path, c.source);
-  o.mark("name");
-  const std::string type = o.str("type");
-  auto refl = [&](const std::string& key, std::optional<double> def = std::nullopt) {
-    ParamPair p;
-    if (!o.has(key) && def) {
-      p.spectral = constant_spectrum(*def);
-      p.constant = *def;
-      p.rgb = Eigen::Vector3d::Constant(*def);
-      p.description = "constant " + std::to_string(*def) + " (default)";
-    } else {
-      p = reflectance_param(c, o.raw(key), o.at(key));
-    }
-    if (!rgb) m.params.emplace_back(key, p);
-    return p.in(rgb);
-  };
-  // Microfacet roughness may be 0 (the specular limit, brdf/microfacet.h); Ward's may not.
-  auto alpha_pair = [&](bool zero_ok) -> std::pair<double, double> {
-    auto get = [&](const char* k) { return zero_ok ? o.non_negative(k) : o.positive(k); };
-    if (o.has("alpha")) {
-      const double a = get("alpha");
-      return {a, a};
-    }
-    return {get("alpha_x"), get("alpha_y")};
-  };
-  brdf::BrdfPtr b;
-  if (type == "lambert") {
-    b = brdf::make_lambert(refl("albedo"));
-  } else if (type == "oren-nayar") {
-    b = brdf::make_oren_nayar(refl("albedo"), o.num("sigma_deg") * kPi / 180.0);
-  } else if (type == "phong-classic" || type == "phong-normalized" || type == "blinn-phong") {
-    const Param kd = refl("kd", 0.0), ks = refl("ks", 0.0);
-    const double n = o.positive("exponent");
-    b = type == "phong-classic"      ? brdf::make_phong_classic(kd, ks, n)
-        : type == "phong-normalized" ? brdf::make_phong_normalized(kd, ks, n)
-                                     : brdf::make_blinn_phong(kd, ks, n);
-  } else if (type == "ward") {
-    const Param d = refl("rho_d", 0.0), s = refl("rho_s", 0.0);
-    const auto [ax, ay] = alpha_pair(false);
-    b = brdf::make_ward(d, s, ax, ay);
-  } else if (type == "ggx" || type == "beckmann" || type == "conductor") {
-    brdf::MicrofacetParams p;
-    p.distribution = type == "beckmann" ? brdf::Distribution::Beckmann : brdf::Distribution::GGX;
-    const auto [ax, ay] = alpha_pair(true);
-    p.alpha_x = ax;
-    p.alpha_y = ay;
-    const std::string mask = o.str("masking", "height-correlated");
-    if (mask == "separable")
-      p.masking = brdf::Masking::Separable;
-    else if (mask != "height-correlated")
-      o.fail("must be height-correlated or separable", "masking");
-    if (type == "conductor") {
-      // Shorthand: GGX with a conductor's Fresnel from "metal" or "eta" + "k".
-      auto add = [&](const std::string& n, const ParamPair& q) {
-        if (!rgb) m.params.emplace_back(n, q);
-        return q.in(rgb);
-      };
-      if (o.has("metal")) {
-        const std::string name = o.str("metal");
-        p.fresnel = brdf::FresnelSpec::conductor(add("eta", metal_param(c, name, o.at("metal"), false)),
-                                                 add("k", metal_param(c, name, o.at("metal"), true)));
-      } else {
-        p.fresnel = brdf::FresnelSpec::conductor(add("eta", index_param(c, o.raw("eta"), o.at("eta"))),
-                                                 add("k", index_param(c, o.raw("k"), o.at("k"))));
-      }
-    } else {
-      p.fresnel = fresnel_of(c, o, "fresnel", m, rgb);
-    }
-    b = brdf::make_microfacet(p);
-  } else if (type == "mirror") {
-    b = brdf::make_mirror(refl("reflectance", 1.0));
-  } else if (type == "dielectric") {
-    const ParamPair eta = index_param(c, o.raw("eta"), o.at("eta"));
-    if (eta.spectral.defined_on(360.0, 830.0)) {
-      for (double nm = 360.0; nm <= 830.0; nm += 10.0)
-        if (!(eta.spectral(nm) > 0.0)) o.fail("index of refraction must be > 0", "eta");
-    }
-    if (!rgb) {
-      m.params.emplace_back("eta", eta);
-      const Spectrum s = eta.spectral;
-      double lo = s(360.0), hi = lo;
-      for (double nm = 360.0; nm <= 830.0; nm += 5.0) {
-        lo = std::min(lo, s(nm));
-        hi = std::max(hi, s(nm));
-      }
-      m.dispersive = hi - lo > 1e-12;
-      m.spectral_inside =
-          brdf::make_smooth_dielectric(Spectrum::analytic([s](double nm) { return 1.0 / s(nm); }, s.domain_min(),
-                                                          s.domain_max(), Extrapolation::Clamp),
-                                       1.0);
-      b = brdf::make_smooth_dielectric(s, 1.0);
-    } else {
-      // RGB renderers specify glass by one index: the value at the Fraunhofer d line
-      // (587.5618 nm; ISO 7944), so the RGB model has no dispersion.
-      const double nd = eta.spectral(587.5618);
-      m.rgb_inside = brdf::make_smooth_dielectric(Param(1.0 / nd), 1.0);
-      b = brdf::make_smooth_dielectric(Param(nd), 1.0);
-    }
-  } else if (type == "merl" || type == "table") {
-    std::string file = o.str("file");
-    if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
-    brdf::BrdfPtr spectral = type == "merl" ? brdf::make_merl(file) : brdf::read_brdf_table(file);
-    b = rgb ? brdf::make_rgb_projected(spectral, c.space, c.observer) : spectral;
-    if (!rgb)
-      m.params.emplace_back("file",
-                            ParamPair{constant_spectrum(0.0), Eigen::Vector3d::Zero(), std::nullopt, file, -1.0, {}});
-  } else {
-    o.fail("unknown material type '" + type +
-               "' (lambert, oren-nayar, phong-classic, phong-normalized, blinn-phong, ward, ggx, beckmann, conductor, "
-               "mirror, dielectric, merl, table)",
-           "type");
-  }
-  o.done();
-  return b;
-}
-
+// A material through the BRDF registry (brdf/registry.h): every parameter read once, the
+// model built in both colour models from the same values.
 Material parse_material(const Context& c, const json& j, const std::string& path, int index) {
   Material m;
   Obj o(j, path, c.source);
   m.name = o.str("name", "material" + std::to_string(index));
   m.type = o.str("type");
-  m.spectral = build_brdf(c, j, path, m, false);
-  m.rgb = build_brdf(c, j, path, m, true);
+  const brdf::ModelSpec& spec =
+      at_path(c, o.at("type"), [&]() -> const brdf::ModelSpec& { return brdf::model(m.type); });
+  brdf::ModelArgs spectral(spec, false, c.space, c.observer), rgb(spec, true, c.space, c.observer);
+  auto both = [&](const std::string& key, auto value) {
+    at_path(c, o.at(key), [&] {
+      spectral.set(key, value);
+      rgb.set(key, value);
+      return 0;
+    });
+  };
+  for (const brdf::ParamSpec& p : spec.params) {
+    const std::string& key = p.name;
+    if (!o.has(key)) {
+      if (p.kind == brdf::ParamKind::Colour && p.default_value) {
+        ParamPair d;
+        const double v = std::stod(*p.default_value);
+        d.spectral = constant_spectrum(v);
+        d.constant = v;
+        d.rgb = Eigen::Vector3d::Constant(v);
+        d.description = "constant " + *p.default_value + " (default)";
+        m.params.emplace_back(key, d);
+      }
+      continue;
+    }
+    switch (p.kind) {
+      case brdf::ParamKind::Colour:
+      case brdf::ParamKind::Index: {
+        const ParamPair q = p.kind == brdf::ParamKind::Colour ? reflectance_param(c, o.raw(key), o.at(key))
+                                                              : index_param(c, o.raw(key), o.at(key));
+        m.params.emplace_back(key, q);
+        both(key, dual(q));
+        break;
+      }
+      case brdf::ParamKind::Number: both(key, o.num(key)); break;
+      case brdf::ParamKind::Choice:
+      case brdf::ParamKind::Metal: both(key, o.str(key)); break;
+      case brdf::ParamKind::File: {
+        std::string file = o.str(key);
+        if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
+        m.params.emplace_back(key,
+                              ParamPair{constant_spectrum(0.0), Eigen::Vector3d::Zero(), std::nullopt, file, -1.0, {}});
+        both(key, file);
+        break;
+      }
+      case brdf::ParamKind::Fresnel: both(key, fresnel_args(c, o.raw(key), o.at(key), m)); break;
+    }
+  }
+  o.done();  // every key read: anything else is not a parameter of the model
+  const brdf::BuiltModel bs = at_path(c, path, [&] {
+    spectral.check();
+    return spec.make(spectral);
+  });
+  const brdf::BuiltModel br = at_path(c, path, [&] {
+    rgb.check();
+    return spec.make(rgb);
+  });
+  m.spectral = bs.outside;
+  m.spectral_inside = bs.inside;
+  m.dispersive = bs.dispersive;
+  m.rgb = br.outside;
+  m.rgb_inside = br.inside;
   return m;
 }
 

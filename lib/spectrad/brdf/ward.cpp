@@ -1,8 +1,8 @@
-// Ward (anisotropic, Walter 2005 normalisation) and Oren-Nayar (qualitative model).
+// Ward, anisotropic, with Walter 2005's normalisation and sampling (brdf.h).
 #include <algorithm>
 #include <cmath>
 
-#include "spectrad/brdf/brdf.h"
+#include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/warp.h"
 
@@ -81,47 +81,28 @@ class Ward final : public Brdf {
   double ax_, ay_, pd_ = 0.5;
 };
 
-// Oren & Nayar 1994, the qualitative model (their eq. 30):
-//   f = rho / pi (A + B max(0, cos(phi_i - phi_o)) sin(alpha) tan(beta)),
-//   A = 1 - 0.5 s^2 / (s^2 + 0.33), B = 0.45 s^2 / (s^2 + 0.09), alpha = max, beta = min of theta_i, theta_o.
-// Reciprocal; sigma = 0 is Lambert.
-class OrenNayar final : public Brdf {
- public:
-  OrenNayar(Param rho, double sigma_rad) : rho_(std::move(rho)) {
-    if (!(sigma_rad >= 0.0) || !std::isfinite(sigma_rad))
-      throw InputError({"brdf", 0, "sigma"}, "sigma must be finite and >= 0");
-    const double s2 = sigma_rad * sigma_rad;
-    A_ = 1.0 - 0.5 * s2 / (s2 + 0.33);
-    B_ = 0.45 * s2 / (s2 + 0.09);
-  }
-  std::string name() const override { return "oren-nayar"; }
-  unsigned flags() const override { return kReciprocal; }
-  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
-    if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
-    const double si = std::sqrt(std::max(0.0, 1.0 - wi.z() * wi.z())),
-                 so = std::sqrt(std::max(0.0, 1.0 - wo.z() * wo.z()));
-    double cdphi = 0.0;
-    if (si > 1e-12 && so > 1e-12) cdphi = std::max(0.0, (wi.x() * wo.x() + wi.y() * wo.y()) / (si * so));
-    // alpha = the larger polar angle (smaller cosine), beta = the smaller one.
-    const double sin_a = wi.z() < wo.z() ? si : so;
-    const double tan_b = wi.z() < wo.z() ? so / wo.z() : si / wi.z();
-    return rho_.at(l) / kPi * (A_ + B_ * cdphi * sin_a * tan_b);
-  }
-  std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
-    // At normal incidence beta = theta_o = 0, so tan(beta) = 0 and f = rho A / pi: rho A.
-    if (std::abs(wo.z() - 1.0) > 1e-15) return std::nullopt;
-    return rho_.at(l) * A_;
-  }
-
- private:
-  Param rho_;
-  double A_ = 1.0, B_ = 0.0;
-};
 }  // namespace
 
 BrdfPtr make_ward(Param rho_d, Param rho_s, double alpha_x, double alpha_y) {
   return std::make_shared<Ward>(std::move(rho_d), std::move(rho_s), alpha_x, alpha_y);
 }
-BrdfPtr make_oren_nayar(Param rho, double sigma_rad) { return std::make_shared<OrenNayar>(std::move(rho), sigma_rad); }
+
+ModelSpec specs::ward() {
+  ModelSpec m;
+  m.name = "ward";
+  m.summary = "Ward 1992, anisotropic, Walter 2005 normalisation and sampling";
+  m.params = {colour("rho_d", "diffuse reflectance", "0"), colour("rho_s", "specular reflectance", "0")};
+  for (ParamSpec& p : roughness(0.0, true)) m.params.push_back(std::move(p));
+  m.alternatives = {{{{"alpha"}, {"alpha_x", "alpha_y"}}}};
+  m.make = [](const ModelArgs& a) {
+    const bool iso = a.given("alpha");
+    return BuiltModel{make_ward(a.param("rho_d"), a.param("rho_s"), a.number(iso ? "alpha" : "alpha_x"),
+                                a.number(iso ? "alpha" : "alpha_y")),
+                      nullptr, false};
+  };
+  for (const char* al : {"0.5", "0.05", "1e-3"})
+    m.edges.push_back({std::string("_a") + al, {{"rho_d", "0.3"}, {"rho_s", "0.6"}, {"alpha", al}}, true});
+  return m;
+}
 
 }  // namespace spectrad::brdf

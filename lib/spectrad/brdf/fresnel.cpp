@@ -1,0 +1,57 @@
+#include "spectrad/brdf/fresnel.h"
+
+#include <algorithm>
+
+#include "spectrad/optics/fresnel.h"
+
+namespace spectrad::brdf {
+
+SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
+  const auto n = static_cast<Eigen::Index>(l.size());
+  c = std::clamp(c, 0.0, 1.0);
+  switch (kind) {
+    case Kind::None: return SampledSpectrum::Ones(n);
+    case Kind::Dielectric: {
+      SampledSpectrum v = eta.at(l);
+      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_dielectric(c, outside, v[j]).R;
+      return v;
+    }
+    case Kind::Conductor: {
+      SampledSpectrum v = eta.at(l);
+      const SampledSpectrum kk = k.at(l);
+      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor(c, outside, {v[j], kk[j]}).R;
+      return v;
+    }
+    case Kind::Schlick: {
+      const double m = 1.0 - c, m5 = m * m * m * m * m;
+      const SampledSpectrum f = f0.at(l);
+      return f + (1.0 - f) * m5;
+    }
+  }
+  return SampledSpectrum::Ones(n);
+}
+
+FresnelSpec FresnelSpec::none() { return {}; }
+FresnelSpec FresnelSpec::dielectric(Param eta, double outside) {
+  FresnelSpec f;
+  f.kind = Kind::Dielectric;
+  f.eta = std::move(eta);
+  f.outside = outside;
+  return f;
+}
+FresnelSpec FresnelSpec::conductor(Param n, Param k, double outside) {
+  FresnelSpec f;
+  f.kind = Kind::Conductor;
+  f.eta = std::move(n);
+  f.k = std::move(k);
+  f.outside = outside;
+  return f;
+}
+FresnelSpec FresnelSpec::schlick(Param f0) {
+  FresnelSpec f;
+  f.kind = Kind::Schlick;
+  f.f0 = std::move(f0);
+  return f;
+}
+
+}  // namespace spectrad::brdf
