@@ -28,6 +28,9 @@ target_compile_options(spectrad_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wnull-dereference
     -Wdouble-promotion -Wimplicit-fallthrough>
+  # GCC 12 reports std::string copies inlined at -O2 as overlapping memcpy (a false
+  # positive: GCC bugs 105329 and 105651, fixed in GCC 13).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
   $<$<BOOL:${SPECTRAD_WARNINGS_AS_ERRORS}>:-Werror>)
 
 # FMA only where the code writes it (pbrt builds with the same flag): results do
