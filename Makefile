@@ -5,7 +5,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-sanitize fuzz fuzz-smoke docs-plots clean
+.PHONY: all deps configure build demo test test-sanitize fuzz fuzz-smoke docs-plots docs-registry clean
 
 all: build
 
@@ -65,6 +65,11 @@ docs-plots: build
 	rm -rf $(BUILD)/docs-run
 	python3 tests/docs/run_docs.py --bin $(BUILD)/apps/spectrad --docs docs --only experiments --keep $(BUILD)/docs-run
 	cp $(BUILD)/docs-run/*/[0-9][0-9]-*.svg docs/experiments/img/
+
+# Rewrites the docs' BRDF tables and the scene schema's material definitions from the
+# registry (a test fails when they differ).
+docs-registry: build
+	python3 scripts/registry_docs.py $(BUILD)/apps/spectrad docs
 
 clean:
 	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)

@@ -53,6 +53,10 @@ if(SPECTRAD_BUILD_APPS)
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py
            --bin $<TARGET_FILE:spectrad_cli> --docs ${PROJECT_SOURCE_DIR}/docs)
   set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 1200)
+  # The docs' BRDF tables and the schema's material definitions equal the registry's.
+  add_test(NAME registry-docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/registry_docs.py
+           $<TARGET_FILE:spectrad_cli> ${PROJECT_SOURCE_DIR}/docs --check)
+  set_tests_properties(registry-docs PROPERTIES LABELS docs)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:spectrad_cli>
            ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
   set_tests_properties(cli PROPERTIES LABELS cli)

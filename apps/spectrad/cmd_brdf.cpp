@@ -3,13 +3,16 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <sstream>
 
 #include "cli_common.h"
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/check.h"
 #include "spectrad/brdf/merl.h"
 #include "spectrad/brdf/microfacet.h"
+#include "spectrad/brdf/registry.h"
 #include "spectrad/brdf/table.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
@@ -24,122 +27,106 @@ namespace spectrad::cli {
 namespace {
 
 using namespace spectrad::brdf;
+namespace registry = spectrad::brdf;
 constexpr double kDeg = warp::kPi / 180.0;
 
+// The model options of every brdf subcommand come from the registry (brdf/registry.h): one
+// option per parameter name, as text; --model picks the model, and only its parameters may
+// be given. --ior and --material are command-line shorthands for eta / k / metal.
 struct ModelOptions {
-  std::string model = "lambert", albedo = "0.8", kd = "0.5", ks = "0.5", ior, material, fresnel = "auto",
-              masking = "height-correlated";
-  double exponent = 20.0, alpha = 0.3, alpha_x = std::nan(""), alpha_y = std::nan(""), sigma_deg = 20.0;
+  std::string model = "lambert", ior, material, f0;
+  std::map<std::string, std::string> values;  ///< parameter -> text, as given
 };
 
-// A number or a spectrum name/file.
-Spectrum param(const std::string& text, const std::string& option) {
-  if (auto v = parse_finite_double(text)) return constant_spectrum(*v, {text, "", "1", "--" + option});
-  return resolve_spectrum(text, option);
+// "--rho-d,--rho_d" for "rho_d": the field's name with hyphens, and as written.
+std::string flag_names(const std::string& name) {
+  std::string h = name;
+  std::replace(h.begin(), h.end(), '_', '-');
+  return h == name ? "--" + name : "--" + h + ",--" + name;
 }
 
 void add_model_options(CLI::App& cmd, ModelOptions& m) {
-  cmd.add_option("--model", m.model,
-                 "lambert | phong-classic | phong-normalized | blinn-phong | ward | oren-nayar | ggx | beckmann | "
-                 "mirror | dielectric")
+  std::string names;
+  for (const auto& spec : registry::models()) names += (names.empty() ? "" : " | ") + spec.name;
+  cmd.add_option("--model", m.model, names + " (merl:FILE and table:FILE are shorthands for --file)")
       ->capture_default_str();
-  cmd.add_option("--albedo", m.albedo, "Lambert/mirror reflectance: a number or a spectrum (e.g. TCS09)")
-      ->capture_default_str();
-  cmd.add_option("--kd", m.kd, "Diffuse coefficient (number or spectrum)")->capture_default_str();
-  cmd.add_option("--ks", m.ks, "Specular coefficient (number or spectrum)")->capture_default_str();
-  cmd.add_option("--exponent", m.exponent, "Phong / Blinn-Phong exponent")->capture_default_str();
-  cmd.add_option("--alpha", m.alpha, "Microfacet roughness")->capture_default_str();
-  cmd.add_option("--alpha-x", m.alpha_x, "Anisotropic roughness along x");
-  cmd.add_option("--alpha-y", m.alpha_y, "Anisotropic roughness along y");
-  cmd.add_option("--ior", m.ior, "n (dielectric) or n,k (conductor) for Fresnel");
-  cmd.add_option("--material", m.material, "Au | Ag | Cu | Al | BK7 | fused-silica (spectral Fresnel)");
-  cmd.add_option("--fresnel", m.fresnel, "none | dielectric | conductor | schlick | auto (from --ior/--material)")
-      ->capture_default_str();
-  cmd.add_option("--masking", m.masking, "height-correlated | separable")->capture_default_str();
-  cmd.add_option("--sigma", m.sigma_deg, "Oren-Nayar facet slope deviation [deg]")->capture_default_str();
+  // One option per distinct parameter name, described by the first model that has it.
+  std::map<std::string, std::vector<std::string>> used_by;
+  std::vector<const registry::ParamSpec*> order;
+  for (const auto& spec : registry::models())
+    for (const auto& p : spec.params) {
+      if (used_by[p.name].empty()) order.push_back(&p);
+      used_by[p.name].push_back(spec.name);
+    }
+  for (const registry::ParamSpec* p : order) {
+    std::string help = p->meaning;
+    if (!p->unit.empty() && p->unit != "1") help += " [" + p->unit + "]";
+    if (p->kind == registry::ParamKind::Fresnel) help += "; auto: from --metal, --eta/--k, --f0 or --ior";
+    std::string models;
+    for (const auto& n : used_by[p->name]) models += (models.empty() ? "" : ", ") + n;
+    help += " (" + models + (p->default_value ? "; default " + *p->default_value : std::string()) + ")";
+    const std::string name = p->name;
+    cmd.add_option_function<std::string>(
+        flag_names(name), [&m, name](const std::string& v) { m.values[name] = v; }, help);
+  }
+  cmd.add_option("--f0", m.f0, "Schlick Fresnel: reflectance at normal incidence (with --fresnel schlick)");
+  cmd.add_option("--ior", m.ior, "shorthand: n (a dielectric's eta) or n,k (a conductor's eta and k)");
+  cmd.add_option("--material", m.material,
+                 "shorthand: a metal (Au, Ag, Cu, Al: --metal) or a glass (N-BK7, BK7, fused-silica: --eta)");
 }
 
-FresnelSpec make_fresnel_from_index(const ModelOptions& m);
-
-FresnelSpec make_fresnel(const ModelOptions& m) {
-  if (m.fresnel != "auto" && m.fresnel != "none" && m.fresnel != "dielectric" && m.fresnel != "conductor" &&
-      m.fresnel != "schlick")
-    throw InputError({"--fresnel", 0, m.fresnel}, "use auto, none, dielectric, conductor or schlick");
-  if (m.fresnel == "none") return FresnelSpec::none();
+// The model and its parameters as text, with the shorthands expanded and the Fresnel type
+// of a microfacet model resolved from what was given (--fresnel auto, the default).
+std::pair<const registry::ModelSpec*, std::map<std::string, std::string>> model_values(const ModelOptions& m) {
+  std::string name = m.model;
+  std::map<std::string, std::string> v = m.values;
+  for (const char* prefix : {"merl:", "table:"})
+    if (name.rfind(prefix, 0) == 0) {
+      v["file"] = name.substr(std::string(prefix).size());
+      name = std::string(prefix).substr(0, std::string(prefix).size() - 1);
+    }
+  const registry::ModelSpec& spec = registry::model(name);
   if (!m.material.empty() && !m.ior.empty())
-    throw InputError({"--material", 0, ""}, "--material and --ior exclude each other");
-  const FresnelSpec f = make_fresnel_from_index(m);
-  using K = FresnelSpec::Kind;
-  if (m.fresnel == "dielectric" && f.kind != K::Dielectric)
-    throw InputError({"--fresnel", 0, "dielectric"}, "needs a real index (--ior N or a glass --material)");
-  if (m.fresnel == "conductor" && f.kind != K::Conductor)
-    throw InputError({"--fresnel", 0, "conductor"},
-                     "needs a complex index (--ior n,k with k > 0 or a metal --material)");
-  return f;
-}
-
-FresnelSpec make_fresnel_from_index(const ModelOptions& m) {
+    throw InputError({"--material", 0, m.material}, "--material and --ior exclude each other");
   if (!m.material.empty()) {
     if (is_metal(m.material)) {
-      const auto [n, k] = metal(m.material).index_spectra(WavelengthGrid::regular(300, 1000, 5));
-      return FresnelSpec::conductor(n, k);
+      v["metal"] = m.material;
+    } else {
+      (void)glass(m.material);  // InputError for a name that is neither
+      v["eta"] = m.material;
     }
-    const SellmeierGlass& gl = glass(m.material);
-    const WavelengthGrid gg = WavelengthGrid::regular(std::max(300.0, gl.min_nm), std::min(1000.0, gl.max_nm), 5);
-    std::vector<double> v;
-    for (double x : gg.nm()) v.push_back(gl.index(x));
-    return FresnelSpec::dielectric(
-        Spectrum(gg, v, Extrapolation::Error, {gl.name, "refractive index", "1", gl.source}));
   }
   if (!m.ior.empty()) {
     const std::size_t commas = std::count(m.ior.begin(), m.ior.end(), ',');
-    const auto v = parse_numbers(m.ior, commas + 1, "ior");
-    if (v.size() > 2 || v[0] <= 0.0 || (v.size() == 2 && v[1] < 0.0))
+    const auto n = parse_numbers(m.ior, commas + 1, "ior");
+    if (n.size() > 2 || n[0] <= 0.0 || (n.size() == 2 && n[1] < 0.0))
       throw InputError({"--ior", 0, m.ior}, "give n > 0 or n,k with k >= 0");
-    if (v.size() == 2 && v[1] > 0.0) return FresnelSpec::conductor(constant_spectrum(v[0]), constant_spectrum(v[1]));
-    if (m.fresnel == "schlick") {
-      const double r0 = ((v[0] - 1) / (v[0] + 1)) * ((v[0] - 1) / (v[0] + 1));
-      return FresnelSpec::schlick(constant_spectrum(r0));
-    }
-    return FresnelSpec::dielectric(constant_spectrum(v[0]));
+    v["eta"] = fmt(n[0], 17);
+    if (n.size() == 2 && n[1] > 0.0) v["k"] = fmt(n[1], 17);
   }
-  if (m.fresnel != "auto") throw InputError({"--fresnel", 0, m.fresnel}, "needs --ior or --material");
-  return FresnelSpec::none();
+  if (!m.f0.empty()) v["f0"] = m.f0;
+  if (spec.param("fresnel") != nullptr) {
+    std::string& type = v["fresnel"];
+    if (type.empty() || type == "auto") {
+      type = v.count("metal") || v.count("k") ? "conductor"
+             : v.count("f0")                  ? "schlick"
+             : v.count("eta")                 ? "dielectric"
+                                              : "none";
+    } else if (type == "schlick" && !v.count("f0") && v.count("eta")) {
+      // Schlick from an index: F0 = ((n - 1) / (n + 1))^2.
+      const auto n = parse_finite_double(v["eta"]);
+      if (!n) throw InputError({"--ior", 0, v["eta"]}, "Schlick's F0 from an index needs a number");
+      v["f0"] = fmt(((*n - 1) / (*n + 1)) * ((*n - 1) / (*n + 1)), 17);
+    }
+    if (type == "none")
+      for (const char* field : {"eta", "k", "metal", "f0"}) v.erase(field);
+  }
+  return {&spec, v};
 }
 
 BrdfPtr make_model(const ModelOptions& m) {
-  if (m.model.rfind("merl:", 0) == 0) return make_merl(m.model.substr(5));
-  if (m.model.rfind("table:", 0) == 0) return read_brdf_table(m.model.substr(6));
-  if (m.model == "lambert") return make_lambert(param(m.albedo, "albedo"));
-  if (m.model == "phong-classic") return make_phong_classic(param(m.kd, "kd"), param(m.ks, "ks"), m.exponent);
-  if (m.model == "phong-normalized") return make_phong_normalized(param(m.kd, "kd"), param(m.ks, "ks"), m.exponent);
-  if (m.model == "blinn-phong") return make_blinn_phong(param(m.kd, "kd"), param(m.ks, "ks"), m.exponent);
-  if (m.model == "mirror") return make_mirror(param(m.albedo, "albedo"));
-  if (m.model == "ward")
-    return make_ward(param(m.kd, "kd"), param(m.ks, "ks"), std::isnan(m.alpha_x) ? m.alpha : m.alpha_x,
-                     std::isnan(m.alpha_y) ? m.alpha : m.alpha_y);
-  if (m.model == "oren-nayar") return make_oren_nayar(param(m.albedo, "albedo"), m.sigma_deg * kDeg);
-  if (m.model == "dielectric") {
-    const FresnelSpec f = make_fresnel(m);
-    if (f.kind != FresnelSpec::Kind::Dielectric)
-      throw InputError({"--ior", 0, ""}, "a smooth dielectric needs --ior N or a glass --material");
-    return make_smooth_dielectric(f.eta);
-  }
-  if (m.model == "ggx" || m.model == "beckmann") {
-    MicrofacetParams p;
-    p.distribution = m.model == "ggx" ? Distribution::GGX : Distribution::Beckmann;
-    p.alpha_x = std::isnan(m.alpha_x) ? m.alpha : m.alpha_x;
-    p.alpha_y = std::isnan(m.alpha_y) ? m.alpha : m.alpha_y;
-    if (m.masking == "height-correlated")
-      p.masking = Masking::HeightCorrelated;
-    else if (m.masking == "separable")
-      p.masking = Masking::Separable;
-    else
-      throw InputError({"--masking", 0, m.masking}, "use height-correlated or separable");
-    p.fresnel = make_fresnel(m);
-    return make_microfacet(p);
-  }
-  throw InputError({"--model", 0, m.model}, "unknown model");
+  const auto [spec, values] = model_values(m);
+  return registry::build_from_text(*spec, values, false).outside;
 }
 
 Vec3 direction(const std::string& text, const std::string& option) {
@@ -309,6 +296,198 @@ void run_tabulate(const TabulateOptions& o) {
   std::cout << "wrote " << o.out << " (spectrad-brdf-table 1, " << f->name() << ")\n";
 }
 
+// ---- brdf list: the registry as text, JSON, the docs' tables and the scene schema ----
+
+struct ListOptions {
+  CommonOptions common;
+  std::string format = "text";
+};
+
+std::string number_text(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt(v, 17);
+}
+
+// The parameters of a model as the docs write them: `name` (default), alternatives as
+// `a` or `b` + `c`.
+std::string params_markdown(const registry::ModelSpec& m) {
+  std::vector<std::string> parts, done;
+  for (const auto& p : m.params) {
+    if (std::find(done.begin(), done.end(), p.name) != done.end()) continue;
+    const registry::ModelSpec::OneOf* one = nullptr;
+    for (const auto& o : m.alternatives)
+      for (const auto& g : o.groups)
+        if (std::find(g.begin(), g.end(), p.name) != g.end()) one = &o;
+    if (one) {
+      std::string t;
+      for (const auto& g : one->groups) {
+        std::string gs;
+        for (const auto& n : g) {
+          gs += (gs.empty() ? "" : " + ") + ("`" + n + "`");
+          done.push_back(n);
+        }
+        t += (t.empty() ? "" : " or ") + gs;
+      }
+      parts.push_back(t);
+      continue;
+    }
+    parts.push_back("`" + p.name + "`" + (p.default_value ? " (" + *p.default_value + ")" : std::string()));
+    done.push_back(p.name);
+  }
+  std::string out;
+  for (const auto& x : parts) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+std::string range_text(const registry::ParamSpec& p) {
+  if (p.kind == registry::ParamKind::Number) {
+    std::string r = std::isinf(p.min) ? "" : (p.min_exclusive ? "> " : ">= ") + number_text(p.min);
+    if (!std::isinf(p.max)) r += (r.empty() ? "" : ", ") + ("<= " + number_text(p.max));
+    return r;
+  }
+  std::string c;
+  for (const auto& x : p.choices) c += (c.empty() ? "" : ", ") + ("`" + x + "`");
+  return c;
+}
+
+Json param_schema(const registry::ParamSpec& p) {
+  switch (p.kind) {
+    case registry::ParamKind::Colour:
+    case registry::ParamKind::Index: return Json{{"$ref", "#/$defs/spectrum"}};
+    case registry::ParamKind::Metal:
+    case registry::ParamKind::Choice: return Json{{"enum", p.choices}};
+    case registry::ParamKind::File: return Json{{"type", "string"}};
+    case registry::ParamKind::Fresnel: return Json{{"$ref", "#/$defs/fresnel"}};
+    case registry::ParamKind::Number: {
+      Json j{{"type", "number"}};
+      if (!std::isinf(p.min)) j[p.min_exclusive ? "exclusiveMinimum" : "minimum"] = p.min;
+      if (!std::isinf(p.max)) j["maximum"] = p.max;
+      return j;
+    }
+  }
+  return Json::object();
+}
+
+// $defs.material and $defs.fresnel of docs/scene.schema.json (JSON Schema 2020-12): each
+// model's keys under an if/then on its type; unevaluatedProperties rejects the others.
+Json material_schema() {
+  Json types = Json::array(), all_of = Json::array();
+  for (const auto& m : registry::models()) {
+    types.push_back(m.name);
+    Json props = Json::object(), required = Json::array();
+    for (const auto& p : m.params) {
+      props[p.name] = param_schema(p);
+      bool grouped = false;
+      for (const auto& o : m.alternatives)
+        for (const auto& g : o.groups) grouped = grouped || std::find(g.begin(), g.end(), p.name) != g.end();
+      if (!p.default_value && !grouped) required.push_back(p.name);
+    }
+    Json then{{"properties", props}};
+    if (!required.empty()) then["required"] = required;
+    Json one_ofs = Json::array();
+    for (const auto& o : m.alternatives) {
+      Json alts = Json::array();
+      for (const auto& g : o.groups) alts.push_back(Json{{"required", g}});
+      one_ofs.push_back(Json{{"oneOf", alts}});
+    }
+    if (!one_ofs.empty()) then["allOf"] = one_ofs;
+    all_of.push_back(Json{{"if", {{"properties", {{"type", {{"const", m.name}}}}}}}, {"then", then}});
+  }
+  Json material{{"type", "object"},
+                {"required", {"type"}},
+                {"properties", {{"name", {{"type", "string"}}}, {"type", {{"enum", types}}}}},
+                {"allOf", all_of},
+                {"unevaluatedProperties", false}};
+  std::vector<std::string> metals;
+  for (const auto& mm : metal_catalogue()) metals.push_back(mm.name);
+  Json fresnel{{"type", "object"},
+               {"additionalProperties", false},
+               {"required", {"type"}},
+               {"properties",
+                {{"type", {{"enum", {"none", "schlick", "dielectric", "conductor"}}}},
+                 {"f0", {{"$ref", "#/$defs/spectrum"}}},
+                 {"eta", {{"$ref", "#/$defs/spectrum"}}},
+                 {"k", {{"$ref", "#/$defs/spectrum"}}},
+                 {"metal", {{"enum", metals}}}}}};
+  return Json{{"material", material}, {"fresnel", fresnel}};
+}
+
+void run_list(const ListOptions& o) {
+  const std::string format = o.common.json ? "json" : o.format;
+  if (format == "json") {
+    Json j = Json::array();
+    for (const auto& m : registry::models()) {
+      Json ps = Json::array();
+      for (const auto& p : m.params) {
+        Json q{{"name", p.name}, {"kind", registry::to_string(p.kind)}, {"unit", p.unit}, {"meaning", p.meaning}};
+        q["default"] = p.default_value ? Json(*p.default_value) : Json(nullptr);
+        if (p.kind == registry::ParamKind::Number) {
+          q["min"] = number_text(p.min);
+          q["max"] = number_text(p.max);
+          q["min_exclusive"] = p.min_exclusive;
+        }
+        if (!p.choices.empty()) q["choices"] = p.choices;
+        ps.push_back(q);
+      }
+      Json alts = Json::array();
+      for (const auto& a : m.alternatives) alts.push_back(a.groups);
+      j.push_back({{"name", m.name},
+                   {"summary", m.summary},
+                   {"parameters", ps},
+                   {"alternatives", alts},
+                   {"measured", m.measured}});
+    }
+    return print_json(Json{{"models", j}});
+  }
+  if (format == "schema") {
+    std::cout << material_schema().dump(1) << "\n";
+    return;
+  }
+  if (format == "markdown") {
+    std::cout << "| type | parameters (defaults) | model |\n|---|---|---|\n";
+    for (const auto& m : registry::models())
+      std::cout << "| `" << m.name << "` | " << params_markdown(m) << " | " << m.summary << " |\n";
+    return;
+  }
+  if (format == "markdown-params") {
+    // One row per parameter and meaning/range: a name several models share with the same
+    // meaning and range is one row listing them.
+    std::cout << "| parameter | kind | unit | range or values | default | meaning | models "
+                 "|\n|---|---|---|---|---|---|---|\n";
+    struct Row {
+      std::string key, text;
+      std::vector<std::string> models;
+    };
+    std::vector<Row> rows;
+    for (const auto& m : registry::models())
+      for (const auto& p : m.params) {
+        std::ostringstream r;
+        r << "| `" << p.name << "` | " << registry::to_string(p.kind) << " | " << p.unit << " | " << range_text(p)
+          << " | " << (p.default_value ? *p.default_value : "") << " | " << p.meaning << " | ";
+        const std::string key = r.str();
+        auto it = std::find_if(rows.begin(), rows.end(), [&](const Row& x) { return x.key == key; });
+        if (it == rows.end())
+          rows.push_back({key, key, {m.name}});
+        else
+          it->models.push_back(m.name);
+      }
+    for (const auto& r : rows) {
+      std::string users;
+      for (const auto& n : r.models) users += (users.empty() ? "" : ", ") + n;
+      std::cout << r.text << users << " |\n";
+    }
+    return;
+  }
+  if (format != "text")
+    throw InputError({"--format", 0, format}, "use text, json, markdown, markdown-params or schema");
+  for (const auto& m : registry::models()) {
+    std::cout << m.name << ": " << m.summary << "\n";
+    for (const auto& p : m.params)
+      std::cout << "  " << flag_names(p.name) << "  " << p.meaning
+                << (p.default_value ? " (default " + *p.default_value + ")" : std::string()) << "\n";
+  }
+}
+
 }  // namespace
 
 void register_brdf(CLI::App& app) {
@@ -353,6 +532,12 @@ void register_brdf(CLI::App& app) {
   ch->callback([co] {
     if (run_check(*co) != 0) throw Error("a check the model claims to pass failed (see the report)");
   });
+
+  auto lo = std::make_shared<ListOptions>();
+  auto* ls = b->add_subcommand("list", "The BRDF registry: every model, its parameters, defaults and ranges");
+  ls->add_option("--format", lo->format, "text | json | markdown | markdown-params | schema")->capture_default_str();
+  add_json_flag(*ls, lo->common);
+  ls->callback([lo] { run_list(*lo); });
 
   auto to = std::make_shared<TabulateOptions>();
   auto* tb = b->add_subcommand("tabulate", "Write a model as a MERL .binary file or a spectral BRDF table");

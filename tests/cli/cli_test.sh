@@ -114,13 +114,17 @@ expect_json "brdf albedo of the tabulated file (within 5 % of the analytic model
 expect_json "brdf albedo of the spectral table is gold-coloured" 'd["albedo"][-1]>d["albedo"][0]+0.2' -- brdf albedo --model "table:$TMP/au.sbrdf" --method mc-brdf --samples 4000 --json
 expect_error "brdf tabulate refuses to overwrite" 2 "--force" -- brdf tabulate --model lambert -o "$TMP/ggx.binary"
 expect_error "brdf bad merl file" 2 "MERL" -- brdf albedo --model "merl:$DATA/pairs.csv" --json
-NOFRESNEL=$("$BIN" brdf eval --model ggx --wi 20,0 --wo 20,180 --wavelength-nm 550 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["f"])')
-expect_json "brdf --fresnel none overrides the index" "d['f']==$NOFRESNEL" -- brdf eval --model ggx --ior 1.5 --fresnel none --wi 20,0 --wo 20,180 --wavelength-nm 550 --json
-expect_json "brdf dielectric Fresnel lowers the lobe" "d['f']<0.1*$NOFRESNEL" -- brdf eval --model ggx --ior 1.5 --wi 20,0 --wo 20,180 --wavelength-nm 550 --json
-expect_error "brdf conductor needs k" 2 "complex index" -- brdf albedo --model ggx --ior 1.5 --fresnel conductor --json
+NOFRESNEL=$("$BIN" brdf eval --model ggx --alpha 0.3 --wi 20,0 --wo 20,180 --wavelength-nm 550 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["f"])')
+expect_json "brdf --fresnel none overrides the index" "d['f']==$NOFRESNEL" -- brdf eval --model ggx --alpha 0.3 --ior 1.5 --fresnel none --wi 20,0 --wo 20,180 --wavelength-nm 550 --json
+expect_json "brdf dielectric Fresnel lowers the lobe" "d['f']<0.1*$NOFRESNEL" -- brdf eval --model ggx --alpha 0.3 --ior 1.5 --wi 20,0 --wo 20,180 --wavelength-nm 550 --json
+expect_error "brdf conductor needs k" 2 "needs metal, or eta and k" -- brdf albedo --model ggx --alpha 0.3 --ior 1.5 --fresnel conductor --json
 expect_error "brdf unknown model" 2 "unknown model" -- brdf albedo --model cook --json
-expect_error "brdf bad method" 2 "--method" -- brdf albedo --model lambert --method simpson --json
-expect_error "brdf bad theta" 2 "theta" -- brdf eval --model lambert --wi 95,0 --wo 10,0 --json
+expect_error "brdf bad method" 2 "--method" -- brdf albedo --model lambert --albedo 0.5 --method simpson --json
+expect_error "brdf bad theta" 2 "theta" -- brdf eval --model lambert --albedo 0.5 --wi 95,0 --wo 10,0 --json
+expect_error "brdf: a parameter the model does not have" 2 "is not a parameter of lambert" -- brdf eval --model lambert --albedo 0.5 --exponent 3 --wi 10,0 --wo 10,0 --json
+expect_error "brdf: a required parameter" 2 "--exponent: is required" -- brdf eval --model phong-normalized --ks 0.5 --wi 10,0 --wo 10,0 --json
+expect_error "brdf: both alpha and alpha_x" 2 "one of them" -- brdf eval --model ggx --alpha 0.3 --alpha-x 0.2 --wi 10,0 --wo 10,0 --json
+expect_json "brdf: the scene's parameter names are the flags (ward rho_d, rho_s)" 'd["f"]>0' -- brdf eval --model ward --rho-d 0.3 --rho_s 0.2 --alpha 0.2 --wi 10,0 --wo 10,180 --wavelength-nm 550 --json
 expect_error "brdf negative alpha" 2 "alpha" -- brdf albedo --model ggx --alpha -1 --json
 
 # --- shade -----------------------------------------------------------------------------
@@ -236,7 +240,10 @@ if [ -z "$PYJS" ]; then bad "no python3 with jsonschema (make deps installs pyth
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "materails": [], "shapes": []}' >"$TMP/s1.json"
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [{"type": "sphere", "center": [0,0,0], "material": "m"}]}' >"$TMP/s2.json"
   printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "shapes": [], "lights": [{"type": "point", "position": [0,0,1], "intensity": {"spectrum": "A", "rgb": [1,1,1]}}]}' >"$TMP/s3.json"
-  "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" --invalid "$TMP/s1.json" "$TMP/s2.json" "$TMP/s3.json" && ok || bad "schema accepts an invalid scene"
+  # A key of another model, and both alpha and alpha_x + alpha_y (the registry's alternatives).
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "materials": [{"type": "ggx", "alpha": 0.2, "kd": 0.5}], "shapes": []}' >"$TMP/s4.json"
+  printf '{"camera": {"eye": [0,0,0], "look_at": [0,1,0]}, "materials": [{"type": "ward", "alpha": 0.2, "alpha_x": 0.1, "alpha_y": 0.1}], "shapes": []}' >"$TMP/s5.json"
+  "$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" --invalid "$TMP/s1.json" "$TMP/s2.json" "$TMP/s3.json" "$TMP/s4.json" "$TMP/s5.json" && ok || bad "schema accepts an invalid scene"
 fi
 for f in "$ROOT"/scenes/examples/*.json; do
   expect_json "example $(basename "$f") renders" 'd["counters"]["nan"]==0 and d["delta_e2000"]["max"]>=0' -- render "$f" --size 40x30 --spp 2 --quiet -o "$TMP/ex-$(basename "$f" .json).exr" --json

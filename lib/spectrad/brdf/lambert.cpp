@@ -35,7 +35,7 @@ ModelSpec specs::lambert() {
   ModelSpec m;
   m.name = "lambert";
   m.summary = "Lambert, f = rho / pi (Lambert 1760)";
-  m.params = {colour("albedo", "reflectance rho (the directional albedo)")};
+  m.params = {colour("albedo", "reflectance rho")};
   m.make = [](const ModelArgs& a) { return BuiltModel{make_lambert(a.param("albedo")), nullptr, false}; };
   m.edges = {{"", {{"albedo", "0.8"}}, true}};
   return m;

@@ -9,6 +9,7 @@
 
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/microfacet.h"
+#include "spectrad/brdf/registry.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
@@ -153,48 +154,15 @@ struct Model {
   brdf::BrdfPtr f;
 };
 
+// Every model of the registry (brdf/registry.h) at the edge cases it declares, in the
+// spectral model; measured models need a file and are left to their own tests.
 std::vector<Model> models(bool quick) {
-  using namespace brdf;
-  const Spectrum kd = constant_spectrum(0.3), ks = constant_spectrum(0.6);
   std::vector<Model> m;
-  m.push_back({"lambert", make_lambert(constant_spectrum(0.8))});
-  m.push_back({"oren-nayar_s20", make_oren_nayar(constant_spectrum(0.8), 20.0 * kPi / 180.0)});
-  m.push_back({"oren-nayar_s0", make_oren_nayar(constant_spectrum(0.8), 0.0)});
-  const std::vector<double> ns =
-      quick ? std::vector<double>{1.0, 1e2, 1e6} : std::vector<double>{0.0, 1.0, 10.0, 1e2, 1e4, 1e6};
-  for (double n : ns) {
-    const std::string s = "_n" + Tally::num(n);
-    m.push_back({"phong-classic" + s, make_phong_classic(kd, ks, n)});
-    m.push_back({"phong-normalized" + s, make_phong_normalized(kd, ks, n)});
-    m.push_back({"blinn-phong" + s, make_blinn_phong(kd, ks, n)});
+  for (const brdf::ModelSpec& spec : brdf::models()) {
+    if (spec.measured) continue;
+    for (const auto& e : spec.edges)
+      if (e.quick || !quick) m.push_back({spec.name + e.suffix, brdf::build_from_text(spec, e.values, false).outside});
   }
-  for (double a : {0.5, 0.05, 1e-3}) m.push_back({"ward_a" + Tally::num(a), make_ward(kd, ks, a, a)});
-  const auto [au_n, au_k] = metal("Au").index_spectra(WavelengthGrid::regular(300, 900, 5));
-  const std::vector<double> alphas = quick ? std::vector<double>{1.0, 0.1, 1e-3, 1e-5, 0.0}
-                                           : std::vector<double>{1.0, 0.5, 0.1, 0.01, 1e-3, 1e-4, 1e-5, 0.0};
-  for (const Distribution d : {Distribution::GGX, Distribution::Beckmann})
-    for (double a : alphas) {
-      const std::string base = std::string(d == Distribution::GGX ? "ggx" : "beckmann") + "_a" + Tally::num(a);
-      MicrofacetParams p;
-      p.distribution = d;
-      p.alpha_x = p.alpha_y = a;
-      m.push_back({base, make_microfacet(p)});
-      p.fresnel = FresnelSpec::conductor(au_n, au_k);
-      m.push_back({base + "_Au", make_microfacet(p)});
-      if (!quick) {
-        p.fresnel = FresnelSpec::dielectric(constant_spectrum(1.5));
-        m.push_back({base + "_glass", make_microfacet(p)});
-        p.masking = Masking::Separable;
-        m.push_back({base + "_glass_separable", make_microfacet(p)});
-      }
-    }
-  MicrofacetParams aniso;
-  aniso.alpha_x = 0.5;
-  aniso.alpha_y = 1e-5;
-  m.push_back({"ggx_anisotropic_0.5_1e-5", make_microfacet(aniso)});
-  m.push_back({"mirror", make_mirror(constant_spectrum(0.9))});
-  for (double eta : {1.0 + 1e-9, 1.5, 10.0})
-    m.push_back({"dielectric_eta" + Tally::num(eta), make_smooth_dielectric(constant_spectrum(eta))});
   return m;
 }
 
