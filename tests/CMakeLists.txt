@@ -31,6 +31,7 @@ add_executable(spectrad_tests
   optics/metals_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
+  integrate/error_estimates_test.cpp
   light/light_test.cpp
   brdf/merl_test.cpp
   brdf/table_test.cpp

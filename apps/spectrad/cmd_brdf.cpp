@@ -190,6 +190,8 @@ void run_albedo(const AlbedoOptions& o) {
     j["wavelength_nm"] = l.nm(0);
   j["albedo"] = values(e.value, single);
   j["error_estimate"] = values(e.error, single);
+  j["error_basis"] = e.error_basis;
+  j["error_is_bound"] = e.error_is_bound;
   j["evaluations"] = e.evaluations;
   j["invalid_samples"] = e.invalid_samples;
   j["counters"] = Json{{"invalid", e.invalid_samples}, {"nan", e.nan_samples}, {"inf", e.inf_samples}};
@@ -206,6 +208,7 @@ void run_albedo(const AlbedoOptions& o) {
   for (std::size_t i = 0; i < l.size(); ++i)
     std::cout << "  " << fmt(l.nm(i)) << " nm: " << fmt(e.value[static_cast<Eigen::Index>(i)], 8) << " +- "
               << fmt(e.error[static_cast<Eigen::Index>(i)], 2) << "\n";
+  std::cout << "  error: " << e.error_basis << (e.error_is_bound ? "" : " (not a bound)") << "\n";
 }
 
 struct EvalOptions {

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "spectrad/error.h"
+#include "spectrad/integrate/error.h"
 #include "spectrad/integrate/sequences.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/random.h"
@@ -91,6 +93,29 @@ SampledSpectrum contribution(const brdf::Brdf& f, const Vec3& wo, const SampledW
   return s.weight;
 }
 
+// What a rule cannot see between its outermost node and the edge of its domain: the
+// integral over that strip of |h(x) - h(x_node)|, h the integrand along the axis at the
+// node's other coordinates, on 13 points graded geometrically towards the edge (distance
+// d 4^-k, k = 0..12; trapezoid, the last piece held). A rule takes the integrand in the strip
+// as what its outermost node sees; a steep layer or a cut within the strip (a lobe's tail
+// leaving the hemisphere, the Phong maps' power laws, a microfacet lobe at the horizon) shows
+// here and nowhere in |G(n) - G(n/2)|.
+template <class H>
+SampledSpectrum strip_deviation(const H& h, double node, double edge, Eigen::Index k) {
+  const SampledSpectrum at_node = h(node);
+  const double d = std::abs(node - edge), dir = edge < node ? -1.0 : 1.0;
+  SampledSpectrum dev = SampledSpectrum::Zero(k), prev = SampledSpectrum::Zero(k);
+  double x_prev = d;
+  for (int q = 1; q <= 12; ++q) {
+    const double x = d * std::ldexp(1.0, -2 * q);
+    const SampledSpectrum cur = (h(edge - dir * x) - at_node).abs();
+    dev += 0.5 * (prev + cur) * (x_prev - x);
+    prev = cur;
+    x_prev = x;
+  }
+  return dev + prev * x_prev;
+}
+
 // h-adaptive cubature over (mu, phi) in [0,1] x [0, 2 pi).
 SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o,
                          SampledSpectrum& err, long& evals) {
@@ -98,7 +123,7 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
   // kMaxWavelengths would make each cell 16 KB to move).
   struct Cell {
     double m0, m1, p0, p1;
-    Eigen::ArrayXd g8, g4;
+    Eigen::ArrayXd g8, g4, layer;  ///< layer: the horizon strip's estimate (cells at mu = 0)
     double e;
   };
   const auto& r8 = numeric::gauss_legendre(8);
@@ -115,18 +140,31 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
       }
     return SampledSpectrum(s * (0.25 * (m1 - m0) * (p1 - p0)));
   };
+  const auto nk = static_cast<Eigen::Index>(l.size());
   auto make = [&](double m0, double m1, double p0, double p1) {
-    Cell c{m0, m1, p0, p1, rule(r8, m0, m1, p0, p1), rule(r4, m0, m1, p0, p1), 0.0};
-    c.e = (c.g8 - c.g4).abs().maxCoeff();
+    Cell c{m0, m1, p0, p1, rule(r8, m0, m1, p0, p1), rule(r4, m0, m1, p0, p1), Eigen::ArrayXd::Zero(nk), 0.0};
+    if (m0 == 0.0) {
+      // A cell on the horizon: the layer between mu = 0 and its lowest mu node.
+      const double mu_node = 0.5 * m1 * (1.0 - r8.nodes.back());
+      for (int b = 0; b < 8; ++b) {
+        const double ph = 0.5 * (p0 + p1) + 0.5 * (p1 - p0) * r8.nodes[b];
+        const auto h = [&](double mu) {
+          ++evals;
+          return SampledSpectrum(f.eval(warp::spherical(mu, ph), wo, l) * mu);
+        };
+        c.layer += (strip_deviation(h, mu_node, 0.0, nk) * (0.5 * (p1 - p0) * r8.weights[b])).matrix().array();
+      }
+    }
+    c.e = ((c.g8 - c.g4).abs() + c.layer).maxCoeff();
     return c;
   };
   std::vector<Cell> cells;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 8; ++j)
       cells.push_back(make(i / 4.0, (i + 1) / 4.0, 2.0 * kPi * j / 8, 2.0 * kPi * (j + 1) / 8));
-  // Lobe probes: a deterministic 8 x 8 grid through the BRDF's sampling map gives
-  // directions inside its lobes; the cells holding them are split down to 1/1024 of the
-  // domain so that no narrow lobe can fall between the nodes of the initial rules.
+  // Lobe probes: deterministic points of the BRDF's sampling map give directions inside its
+  // lobes; the cells holding them are split down to 1/1024 of the domain so that no narrow
+  // lobe can fall between the nodes of the initial rules.
   auto split = [&](std::size_t i) {
     const Cell c = std::move(cells[i]);
     cells[i] = std::move(cells.back());  // order is irrelevant: O(1) removal
@@ -137,9 +175,18 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
     cells.push_back(make(c.m0, mm, pm, c.p1));
     cells.push_back(make(mm, c.m1, pm, c.p1));
   };
-  for (int a = 0; a < 8; ++a)
+  // The probes: the 8 x 8 cell centres of the map, and its tails (u[0] within 1e-1, 1e-2,
+  // 1e-3 of either end, where a lobe's far reaches are: a microfacet lobe at grazing
+  // incidence stretches in azimuth along the horizon).
+  std::vector<double> u0s;
+  for (int a = 0; a < 8; ++a) u0s.push_back((a + 0.5) / 8);
+  for (double t : {1e-1, 1e-2, 1e-3}) {
+    u0s.push_back(t);
+    u0s.push_back(1.0 - t);
+  }
+  for (double a : u0s)
     for (int b = 0; b < 8; ++b) {
-      const brdf::Sample smp = f.sample(wo, Vec2((a + 0.5) / 8, (b + 0.5) / 8), l);
+      const brdf::Sample smp = f.sample(wo, Vec2(a, (b + 0.5) / 8), l);
       if (!smp.valid || smp.delta || smp.wi.z() <= 0.0) continue;
       double ph = std::atan2(smp.wi.y(), smp.wi.x());
       if (ph < 0) ph += 2.0 * kPi;
@@ -167,29 +214,48 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
   err = SampledSpectrum::Zero(l.size());
   for (const auto& c : cells) {
     v += c.g8;
-    err += (c.g8 - c.g4).abs();
+    err += (c.g8 - c.g4).abs() + c.layer;
   }
   return v;
 }
 
-// Quadrature over the BRDF's sampling map.
-SampledSpectrum lobe(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals) {
+// The weight f cos / pdf of the BRDF's sample at u (0 where it finds no direction).
+SampledSpectrum map_weight(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Vec2& u,
+                           long& evals) {
+  const brdf::Sample smp = f.sample(wo, u, l);
+  ++evals;
+  if (smp.valid && !smp.delta && smp.wi.z() > 0.0 && smp.weight.allFinite()) return smp.weight;
+  return SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
+}
+
+// Quadrature over the BRDF's sampling map: product Gauss-Legendre on each u[0] segment
+// between the model's lobe breaks. `strip_error`, when given, receives strip_deviation for
+// the strips between each segment's ends and its outermost u[0] nodes (it catches a lobe tail
+// whose samples leave the hemisphere near the map's edge: GGX alpha 0.01, 1e-4 of the albedo).
+SampledSpectrum lobe(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals,
+                     SampledSpectrum* strip_error = nullptr) {
   std::vector<double> edges{0.0};
   for (double b : f.sample_breaks())
     if (b > 0.0 && b < 1.0) edges.push_back(b);
   edges.push_back(1.0);
   const auto& r = numeric::gauss_legendre(n);
-  SampledSpectrum s = SampledSpectrum::Zero(l.size());
+  const auto k = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum s = SampledSpectrum::Zero(k);
+  if (strip_error) *strip_error = SampledSpectrum::Zero(k);
   for (std::size_t e = 0; e + 1 < edges.size(); ++e) {
     const double a = edges[e], b = edges[e + 1];
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
         const Vec2 u(0.5 * (a + b) + 0.5 * (b - a) * r.nodes[i], 0.5 + 0.5 * r.nodes[j]);
-        const brdf::Sample smp = f.sample(wo, u, l);
-        ++evals;
-        if (smp.valid && !smp.delta && smp.wi.z() > 0.0 && smp.weight.allFinite())
-          s += smp.weight * (0.5 * (b - a) * r.weights[i] * 0.5 * r.weights[j]);
+        s += map_weight(f, wo, l, u, evals) * (0.5 * (b - a) * r.weights[i] * 0.5 * r.weights[j]);
       }
+    if (!strip_error) continue;
+    const double d = 0.5 * (b - a) * (1.0 - r.nodes[static_cast<std::size_t>(n - 1)]);
+    for (int j = 0; j < n; ++j) {
+      const double u1 = 0.5 + 0.5 * r.nodes[j];
+      const auto h = [&](double u0) { return map_weight(f, wo, l, Vec2(u0, u1), evals); };
+      *strip_error += (strip_deviation(h, a + d, a, k) + strip_deviation(h, b - d, b, k)) * (0.5 * r.weights[j]);
+    }
   }
   return s;
 }
@@ -200,20 +266,29 @@ SampledSpectrum lobe(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengt
 // spacing) and then report a small difference between two such misses. Cross-check with
 // 4096 BRDF-sampled MC samples and widen the error to cover any disagreement.
 void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l,
-                             const Options& o) {
-  if (!o.sampling_check) return;
+                             const Options& o, bool weak) {
+  if (!o.sampling_check) {
+    if (!weak) e.error_basis += "; without the sampling check (a lobe between the nodes goes unseen)";
+    return;
+  }
   Options mc = o;
   mc.method = Method::McBrdf;
-  mc.samples = 4096;
+  mc.samples = weak ? std::max(4096, o.samples) : 4096;
   const Estimate m = directional_albedo(f, wo, l, mc);
   e.evaluations += m.evaluations;
   for (Eigen::Index i = 0; i < e.value.size(); ++i) {
-    const double d = std::abs(e.value[i] - m.value[i]);
-    if (d > e.error[i] + m.error[i]) {
-      e.error[i] = d + m.error[i];
+    // |value - truth| <= |value - check| + |check - truth|: with the check's own error that
+    // bounds the method's error. A deterministic rule keeps its (much smaller) estimate unless
+    // the disagreement is significant; a weak estimator's variance cannot be trusted on a
+    // concentrated integrand, so the bound is its error.
+    const double d = std::abs(e.value[i] - m.value[i]), bound = d + m.error[i];
+    if (weak ? bound > e.error[i] : d > e.error[i] + m.error[i]) {
+      e.error[i] = bound;
       if (e.method.find("widened") == std::string::npos) e.method += " (error widened by the sampling check)";
     }
   }
+  e.error_basis += weak ? "; bounded by a BRDF-sampled check with " + std::to_string(mc.samples) + " samples"
+                        : "; checked against 4096 BRDF samples";
 }
 
 Method parse_method(std::string_view n) {
@@ -246,7 +321,20 @@ const char* to_string(Method m) {
   return "?";
 }
 
-Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o) {
+namespace {
+Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o);
+}  // namespace
+
+Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o) {
+  Estimate e = directional_albedo_of(f, wo, l, o);
+  // The delta models' albedo is their closed form, exact; every other value is a sum.
+  if (!(f.flags() & brdf::kDelta) && e.error.size() == e.value.size())
+    e.error = e.error.max(rounding_floor(e.value, e.evaluations));
+  return e;
+}
+
+namespace {
+Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o) {
   l.check_size("directional_albedo");
   if (o.samples < 2 || o.samples > 100'000'000)
     throw InputError({"albedo options", 0, "samples"}, std::to_string(o.samples) + ": must be in [2, 1e8]");
@@ -259,6 +347,7 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
   if (f.flags() & brdf::kDelta) {
     // No integral: the delta component's weight (reflection only) is the albedo.
     e.method += " (delta: exact)";
+    e.error_basis = "exact: the delta component's closed-form weight";
     auto a = f.albedo(wo, l);
     e.value = a ? *a : SampledSpectrum::Zero(k);
     e.error = SampledSpectrum::Zero(k);
@@ -273,8 +362,10 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
     case Method::Gauss: {
       const int n = o.gauss_n;
       e.value = gauss(f, wo, l, n, e.evaluations);
-      const SampledSpectrum coarse = gauss(f, wo, l, std::max(1, n / 2), e.evaluations);
-      e.error = (e.value - coarse).abs();
+      const SampledSpectrum half = gauss(f, wo, l, std::max(1, n / 2), e.evaluations);
+      const SampledSpectrum quarter = gauss(f, wo, l, std::max(1, n / 4), e.evaluations);
+      e.error = converged_difference(e.value, half, quarter, std::max(1, n / 4));
+      e.error_basis = "differences of the n, n/2 and n/4 rules";
       widen_by_sampling_check(e, f, wo, l, o);
       return e;
     }
@@ -282,13 +373,18 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
       if (!(o.tolerance > 0.0))
         throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
       e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
+      e.error_basis = "sum over cells of |G8 - G4| and the horizon layers";
       widen_by_sampling_check(e, f, wo, l, o);
       return e;
     }
     case Method::Lobe: {
       const int n = o.gauss_n;
-      e.value = lobe(f, wo, l, n, e.evaluations);
-      e.error = (e.value - lobe(f, wo, l, std::max(1, n / 2), e.evaluations)).abs();
+      SampledSpectrum strips;
+      e.value = lobe(f, wo, l, n, e.evaluations, &strips);
+      const SampledSpectrum half = lobe(f, wo, l, std::max(1, n / 2), e.evaluations);
+      const SampledSpectrum quarter = lobe(f, wo, l, std::max(1, n / 4), e.evaluations);
+      e.error = converged_difference(e.value, half, quarter, std::max(1, n / 4)).max(strips);
+      e.error_basis = "differences of the n, n/2 and n/4 rules over the sampling map, and its edge strips";
       return e;
     }
     case Method::McUniform:
@@ -299,7 +395,7 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
       Accum a(k);
       for (int i = 0; i < o.samples; ++i) {
         bool ok;
-        const Vec2 u(rng.uniform(), rng.uniform());
+        const Vec2 u = rng.uv();
         const Vec2 u2 = o.method == Method::Mis ? rng.uv() : Vec2(0.5, 0.5);
         const SampledSpectrum c = contribution(f, wo, l, o.method, u, ok, &u2);
         if (!ok || !c.allFinite()) {
@@ -313,14 +409,21 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
       const double n = static_cast<double>(a.n);
       e.value = a.sum / n;
       e.variance = ((a.sum2 / n - e.value * e.value).max(0.0)) / (n - 1.0);
-      e.error = 3.0 * e.variance.sqrt();
+      e.error = (3.0 * e.variance.sqrt()).max(unobserved(e.value, n));
       e.evaluations = a.n;
       e.invalid_samples = a.invalid;
       // Effective sample size (sum w)^2 / sum w^2 of the first wavelength.
       if (a.sum2[0] > 0.0) e.effective_samples = a.sum[0] * a.sum[0] / a.sum2[0];
       // Uniform and cosine sampling of a concentrated integrand rarely hit it, and their
       // sample variance then underestimates the error (heavy tails): cross-check.
-      if (o.method == Method::McUniform || o.method == Method::McCosine) widen_by_sampling_check(e, f, wo, l, o);
+      e.error_basis = "3 standard errors, at least 4.6 |mean| / N (what N samples cannot have seen)";
+      if (o.method == Method::McUniform || o.method == Method::McCosine) {
+        widen_by_sampling_check(e, f, wo, l, o, true);
+        if (!o.sampling_check) {
+          e.error_basis += "; without the sampling check no bound for a concentrated integrand";
+          e.error_is_bound = false;
+        }
+      }
       return e;
     }
     case Method::QmcSobol:
@@ -351,15 +454,19 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo_in, const Sample
       SampledSpectrum var = SampledSpectrum::Zero(k);
       for (const auto& m : means) var += (m - e.value) * (m - e.value) / (kReplicas - 1);
       e.variance = var / kReplicas;
-      e.error = 3.5 * e.variance.sqrt();
+      e.error = (3.5 * e.variance.sqrt()).max(unobserved(e.value, static_cast<double>(kReplicas) * o.samples));
+      e.error_basis = "3.5 standard errors of 8 randomised replicas (Student t, 99 %), at least 4.6 |mean| / N";
       return e;
     }
   }
   return e;
 }
 
+}  // namespace
+
 Estimate hemispherical_albedo(const brdf::Brdf& f, const SampledWavelengths& l, const Options& o) {
   l.check_size("hemispherical_albedo");
+  bool bound = true;
   auto outer = [&](int n, SampledSpectrum& err_sum, long& evals) {
     const auto& r = numeric::gauss_legendre(n);
     constexpr int kPhi = 8;
@@ -372,6 +479,7 @@ Estimate hemispherical_albedo(const brdf::Brdf& f, const SampledWavelengths& l, 
         s += d.value * (mu * w);
         err_sum += d.error * (mu * w);
         evals += d.evaluations;
+        bound = bound && d.error_is_bound;
       }
     }
     // (1/pi) * (2 pi / kPhi per phi node) * the mu rule.
@@ -380,10 +488,12 @@ Estimate hemispherical_albedo(const brdf::Brdf& f, const SampledWavelengths& l, 
   };
   Estimate e;
   e.method = std::string("hemispherical (") + to_string(o.method) + ")";
+  e.error_basis = "the cosine-weighted mean of the directional estimates' errors and the outer rule's |I(12) - I(6)|";
   SampledSpectrum err_fine, err_coarse;
   e.value = outer(12, err_fine, e.evaluations);
   const SampledSpectrum coarse = outer(6, err_coarse, e.evaluations);
   e.error = err_fine + (e.value - coarse).abs();
+  e.error_is_bound = bound;
   return e;
 }
 

@@ -5,32 +5,44 @@
 // rho L), by several methods, each reporting its own error.
 //
 //   gauss      product Gauss-Legendre in cos(theta) (n nodes) x periodic trapezoid in phi
-//              (2n nodes); error = |I(n) - I(n/2)| (an a-posteriori difference: reliable for
-//              smooth integrands, blind to lobes narrower than the node spacing, so it is
-//              widened by the same MC cross-check as `adaptive` when they disagree)
+//              (2n nodes)
 //   adaptive   h-adaptive cubature on (cos theta, phi): each cell by 8 x 8 and 4 x 4
-//              Gauss-Legendre, the cell with the largest |G8 - G4| split in four until the
-//              sum of |G8 - G4| (the reported error, conservative) is below `tolerance`;
-//              cells holding 64 directions drawn through the BRDF's sampling map are split
-//              first (narrow lobes otherwise fall between the nodes), and a 4096-sample
-//              BRDF-sampled MC cross-check widens the error if the two disagree
+//              Gauss-Legendre, the cell with the largest error split in four until the total
+//              is below `tolerance`; the cells holding directions drawn through the BRDF's
+//              sampling map (its 8 x 8 cell centres and its tails) are split first, so no
+//              narrow lobe falls between the nodes of the first rules
 //   lobe       lobe-aligned quadrature: the BRDF's own sampling map u -> wi is a change of
 //              variables centred on its lobe; the integrand f cos / pdf is integrated over the
-//              unit square by product Gauss-Legendre (split at the lobe-selection breaks);
-//              error = |I(n) - I(n/2)|
+//              unit square by product Gauss-Legendre (split at the lobe-selection breaks)
 //   mc-uniform, mc-cosine, mc-brdf
-//              Monte Carlo with uniform, cosine-weighted or the BRDF's own sampling;
-//              error = 3 standard errors (99.7 % for a normal mean); variance and effective
-//              sample size reported. Uniform and cosine sampling of a narrow lobe rarely hit
-//              it and their sample variance then underestimates the error: their error is
-//              widened by the BRDF-sampling cross-check too
+//              Monte Carlo with uniform, cosine-weighted or the BRDF's own sampling; variance
+//              and effective sample size reported
 //   mis        one BRDF sample and one cosine sample per iteration, power heuristic
 //              (Veach 1997): robust when the BRDF's sampler misses part of the integrand
 //   qmc-sobol, qmc-halton
 //              randomised QMC (Owen-scrambled Sobol' / Cranley-Patterson-rotated Halton) with
-//              the BRDF's sampling, 8 independent replicas; error = 3.5 standard errors of
-//              their mean (Student t, 7 d.o.f., 99 %)
+//              the BRDF's sampling, 8 independent replicas
 // Delta BRDFs have no integral: their albedo is their delta weight (exact).
+//
+// Every method reports its own error estimate, and Estimate::error_basis says what it rests
+// on. The contract, tested over a matrix of models, roughnesses and exponents, viewing angles
+// from normal to grazing and budgets (tests/integrate/error_estimates_test.cpp): the estimate
+// covers the true error in at least 95 % of cases and is never below a third of it. The
+// pieces (integrate/error.h):
+//   rules (gauss, lobe)  the differences of the n, n/2 and n/4 rules, the larger one unless
+//                        they fall 16-fold; lobe adds what its nodes cannot see near the map's
+//                        edges (a lobe's tail leaving the hemisphere, 1e-4 of GGX alpha 0.01);
+//   adaptive             the sum over cells of |G8 - G4| plus, for cells on the horizon, the
+//                        layer between mu = 0 and their lowest node;
+//   MC and QMC           3 standard errors (QMC: 3.5 over its 8 replicas, Student t, 99 %), and
+//                        at least 4.6 |mean| / N: what N samples cannot have seen;
+//   gauss, adaptive      widened when a 4096-sample BRDF-sampled check disagrees significantly;
+//   mc-uniform, cosine   their sample variance is no bound on a concentrated integrand: the
+//                        error is |value - check| + the check's error at least, the check with
+//                        as many BRDF samples;
+//   all                  at least the rounding of the sum, N u |value| (Higham 2002).
+// Options::sampling_check = false (spectrad bench, to time a method alone) drops the check,
+// and error_basis says that the estimate is then not a bound.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -50,9 +62,9 @@ struct Options {
   std::uint64_t seed = 1;            ///< MC/QMC seed (reported)
   double tolerance = 1e-6;           ///< adaptive: target absolute error
   long max_evaluations = 4'000'000;  ///< adaptive: budget
-  /// The 4096-sample BRDF-sampled cross-check that widens the error of gauss, adaptive,
-  /// mc-uniform and mc-cosine (above). Off only to time a method alone (spectrad bench):
-  /// their own error estimate can then miss a narrow lobe.
+  /// The BRDF-sampled cross-check of gauss, adaptive, mc-uniform and mc-cosine (above). Off
+  /// only to time a method alone (spectrad bench): their own error estimate can then miss a
+  /// narrow lobe (error_basis says so).
   bool sampling_check = true;
 };
 
@@ -66,14 +78,19 @@ struct Estimate {
   long inf_samples = 0;            ///< of those, samples whose contribution was infinite
   double effective_samples = 0.0;  ///< MC: (sum w)^2 / sum w^2 at the first wavelength
   std::string method;
+  /// What the error estimate rests on (header comment), and whether it is a bound the
+  /// contract holds for (false: reported for information, e.g. without the sampling check).
+  std::string error_basis;
+  bool error_is_bound = true;
 };
 
 Estimate directional_albedo(const brdf::Brdf& f, const brdf::Vec3& wo, const SampledWavelengths& l, const Options& o);
 
-/// Widens e.error where e disagrees with a 4096-sample BRDF-sampled MC estimate by more
-/// than both errors (used by the deterministic rules).
+/// Widens e.error by a BRDF-sampled MC cross-check: for a deterministic rule (4096 samples)
+/// where the two disagree by more than both errors; for a `weak` estimator (uniform and
+/// cosine sampling, max(4096, samples) samples) to at least |e - check| + the check's error.
 void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const brdf::Vec3& wo, const SampledWavelengths& l,
-                             const Options& o);
+                             const Options& o, bool weak = false);
 
 /// Hemispherical-hemispherical albedo rho_hh = (1/pi) integral rho(wo) cos(theta_o) d wo, by
 /// 12-point Gauss-Legendre in cos(theta_o) x 8-point trapezoid in phi_o over directional

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spectrad/error.h"
+#include "spectrad/integrate/error.h"
 #include "spectrad/light/infinite.h"
 #include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/quadrature.h"
@@ -82,7 +83,9 @@ Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, cons
       return SampledSpectrum(s * (2.0 * kPi / m));
     };
     e.value = run(o.gauss_n);
-    e.error = (e.value - run(std::max(1, o.gauss_n / 2))).abs();
+    const SampledSpectrum half = run(std::max(1, o.gauss_n / 2)), quarter = run(std::max(1, o.gauss_n / 4));
+    e.error = converged_difference(e.value, half, quarter, std::max(1, o.gauss_n / 4))
+                  .max(rounding_floor(e.value, e.evaluations));
     return e;
   }
   numeric::Rng rng(o.seed);
@@ -122,7 +125,7 @@ Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, cons
   const double n = o.samples;
   e.value = sum / n;
   e.variance = ((sum2 / n - e.value * e.value).max(0.0)) / (n - 1.0);
-  e.error = 3.0 * e.variance.sqrt();
+  e.error = (3.0 * e.variance.sqrt()).max(unobserved(e.value, n)).max(rounding_floor(e.value, e.evaluations));
   const char* names[] = {"gauss", "mc-brdf", "mc-light", "mis-balance", "mis-power"};
   e.method = names[static_cast<int>(o.method)];
   return e;

@@ -247,7 +247,10 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
 // Integrators: every method's error estimate must cover a closed-form reference.
 void integrator_family(Family& f, const Options& o) {
   Tally t(f);
-  f.tolerance = "|value - reference| <= the method's error estimate + 1e-12";
+  // The error-estimate contract: an estimate may miss (statistical estimates do, 0.3 % of the
+  // time at 3 sigma), but never by more than a factor 3; coverage itself is tested over a
+  // matrix in tests/integrate/error_estimates_test.cpp.
+  f.tolerance = "|value - reference| <= 3 x the method's error estimate + 1e-12";
   struct Case {
     std::string name;
     brdf::BrdfPtr f;
@@ -277,8 +280,9 @@ void integrator_family(Family& f, const Options& o) {
       if (!t.finite(e.value[0], what) || !t.finite(e.error[0], what + " error", true)) continue;
       const double d = std::abs(e.value[0] - c.reference);
       f.worst_rel_error = std::max(f.worst_rel_error, d / c.reference);
-      if (!t.check(d <= e.error[0] + 1e-12, what + ": " + Tally::num(e.value[0]) + " +- " + Tally::num(e.error[0]) +
-                                                " misses " + Tally::num(c.reference)))
+      if (!t.check(d <= 3.0 * e.error[0] + 1e-12, what + ": " + Tally::num(e.value[0]) + " +- " +
+                                                      Tally::num(e.error[0]) + " misses " + Tally::num(c.reference) +
+                                                      " by more than 3 error estimates"))
         ++f.integrator_failures;
     }
 }

@@ -1,0 +1,151 @@
+// Honest error estimates (issue 13): over a matrix of models x roughness / exponent x theta_o
+// (normal incidence to grazing) x budgets, every albedo method's own error estimate must
+// cover its true error in at least 95 % of the cases, and where it does not, the true error
+// may exceed the estimate by at most a factor 3. Truth: the closed forms, or the graded
+// reference quadrature of the bench (validate/bench_suite.h), whose own error is checked to
+// be negligible against the tolerance.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "spectrad/brdf/brdf.h"
+#include "spectrad/brdf/microfacet.h"
+#include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/warp.h"
+#include "spectrad/perf/bench_suite.h"
+
+using namespace spectrad;
+namespace I = spectrad::integrators;
+
+namespace {
+
+struct Case {
+  std::string name;
+  brdf::BrdfPtr f;
+  double theta_deg;
+  std::optional<double> closed_form;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const std::vector<double> thetas = {0.0, 30.0, 60.0, 85.0, 89.0};
+  for (double t : thetas) {
+    out.push_back({"lambert", brdf::make_lambert(Param(0.8)), t, 0.8});
+    for (double n : {10.0, 100.0, 1e4}) {
+      out.push_back({"phong-normalized_n" + std::to_string(static_cast<int>(n)),
+                     brdf::make_phong_normalized(Param(0.0), Param(1.0), n), t,
+                     t == 0.0 ? std::optional<double>(1.0) : std::nullopt});
+      out.push_back({"blinn-phong_n" + std::to_string(static_cast<int>(n)),
+                     brdf::make_blinn_phong(Param(0.0), Param(1.0), n), t, std::nullopt});
+    }
+    out.push_back({"phong-normalized_kd0.3_ks0.6_n100", brdf::make_phong_normalized(Param(0.3), Param(0.6), 100.0), t,
+                   t == 0.0 ? std::optional<double>(0.9) : std::nullopt});
+    out.push_back({"ward_a0.1", brdf::make_ward(Param(0.2), Param(0.7), 0.1, 0.1), t, std::nullopt});
+    for (const auto d : {brdf::Distribution::GGX, brdf::Distribution::Beckmann})
+      for (double a : {0.5, 0.1, 0.01}) {
+        brdf::MicrofacetParams p;
+        p.distribution = d;
+        p.alpha_x = p.alpha_y = a;
+        char name[64];
+        std::snprintf(name, sizeof name, "%s_a%g", d == brdf::Distribution::GGX ? "ggx" : "beckmann", a);
+        out.push_back({name, brdf::make_microfacet(p), t, std::nullopt});
+      }
+  }
+  return out;
+}
+
+struct Budget {
+  I::Method method;
+  double budget;  ///< nodes, samples or tolerance
+};
+
+std::vector<Budget> budgets() {
+  std::vector<Budget> b;
+  for (double n : {8.0, 16.0, 32.0, 64.0}) {
+    b.push_back({I::Method::Gauss, n});
+    b.push_back({I::Method::Lobe, n});
+  }
+  for (double t : {1e-3, 1e-5, 1e-7}) b.push_back({I::Method::Adaptive, t});
+  for (double n : {256.0, 4096.0, 65536.0})
+    for (const auto m : {I::Method::McUniform, I::Method::McCosine, I::Method::McBrdf, I::Method::Mis})
+      b.push_back({m, n});
+  for (double n : {256.0, 4096.0})
+    for (const auto m : {I::Method::QmcSobol, I::Method::QmcHalton}) b.push_back({m, n});
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a third)", "[integrate][error]") {
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
+  struct Tally {
+    int cases = 0, covered = 0;
+    double worst_ratio = 0.0;  ///< max true error / estimate
+    std::string worst;
+  };
+  std::map<std::string, Tally> by_method;
+  std::uint64_t seed = 4242;
+  for (const Case& c : cases()) {
+    const double to = c.theta_deg * warp::kPi / 180.0;
+    const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
+    double truth = 0.0, ref_error = 0.0;
+    if (c.closed_form) {
+      truth = *c.closed_form;
+    } else {
+      truth = perf::reference_albedo(
+          [&](double t, double p) {
+            const brdf::Vec3 wi(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+            return c.f->eval(wi, wo, l)[0] * wi.z();
+          },
+          to, &ref_error);
+    }
+    for (const Budget& b : budgets()) {
+      I::Options o;
+      o.method = b.method;
+      o.seed = seed++;
+      if (b.method == I::Method::Gauss || b.method == I::Method::Lobe)
+        o.gauss_n = static_cast<int>(b.budget);
+      else if (b.method == I::Method::Adaptive)
+        o.tolerance = b.budget;
+      else
+        o.samples = static_cast<int>(b.budget);
+      const I::Estimate e = I::directional_albedo(*c.f, wo, l, o);
+      const double err = std::abs(e.value[0] - truth), est = e.error[0];
+      // The truth is known to ref_error (the reference rule's own |I(24) - I(12)|); an
+      // estimate must cover what can be resolved.
+      REQUIRE(ref_error <= 1e-6 * std::abs(truth) + 1e-12);
+      const double resolved = std::max(0.0, err - ref_error);
+      Tally& t = by_method[I::to_string(b.method)];
+      ++t.cases;
+      if (resolved <= est) ++t.covered;
+      const double ratio =
+          est > 0.0 ? resolved / est : (resolved > 0.0 ? std::numeric_limits<double>::infinity() : 0.0);
+      if (ratio > t.worst_ratio) {
+        t.worst_ratio = ratio;
+        char d[256];
+        std::snprintf(d, sizeof d, "%s theta %g budget %g: value %.12g, truth %.12g, error %.3g, estimate %.3g",
+                      c.name.c_str(), c.theta_deg, b.budget, e.value[0], truth, err, est);
+        t.worst = d;
+      }
+      if (ratio > 3.0) {
+        INFO(I::to_string(b.method) << " on " << c.name << " at theta_o " << c.theta_deg << ", budget " << b.budget
+                                    << ": value " << e.value[0] << ", truth " << truth << ", error " << err
+                                    << ", estimate " << est);
+        CHECK(ratio <= 3.0);
+      }
+    }
+  }
+  for (const auto& [name, t] : by_method) {
+    const double coverage = static_cast<double>(t.covered) / t.cases;
+    INFO(name << ": " << t.covered << " / " << t.cases << " covered; worst true/estimate " << t.worst_ratio << " ("
+              << t.worst << ")");
+    CHECK(coverage >= 0.95);
+    std::printf("%-11s %4d/%4d covered (%.1f %%), worst error / estimate %.3g: %s\n", name.c_str(), t.covered, t.cases,
+                100.0 * coverage, t.worst_ratio, t.worst.c_str());
+  }
+}
