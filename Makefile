@@ -5,7 +5,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-sanitize fuzz fuzz-smoke docs-plots docs-registry clean
+.PHONY: all deps configure build demo test test-sanitize lint fuzz fuzz-smoke docs-plots docs-registry clean
 
 all: build
 
@@ -35,6 +35,12 @@ test-sanitize: deps
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE docs
+
+# clang-format check, the layer order of docs/architecture.md and clang-tidy (.clang-tidy's
+# checks) on lib/ and apps/; CI runs it. See scripts/lint.sh.
+LINT_BUILD ?= build-lint
+lint: deps
+	LINT_BUILD=$(LINT_BUILD) JOBS=$(JOBS) scripts/lint.sh
 
 # libFuzzer targets (clang): each runs FUZZ_SECONDS from its corpus in tests/fuzz/corpus;
 # new interesting inputs go to $(FUZZ_BUILD)/corpus-<target> (copy the useful ones, and
@@ -72,4 +78,4 @@ docs-registry: build
 	python3 scripts/registry_docs.py $(BUILD)/apps/spectrad docs
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(FUZZ_BUILD) $(LINT_BUILD)

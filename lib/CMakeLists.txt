@@ -57,7 +57,7 @@ add_library(spectrad
   spectrad/color/color_space.cpp
   spectrad/color/ocio_pipeline.cpp
   spectrad/color/rgb_model.cpp
-  spectrad/render/diverge.cpp
+  spectrad/color/diverge.cpp
   spectrad/color/upsample.cpp
   spectrad/render/phong_shade.cpp
   spectrad/io/text.cpp
@@ -95,7 +95,7 @@ add_library(spectrad
   spectrad/light/infinite.cpp
   spectrad/light/shape_light.cpp
   spectrad/integrate/reflected.cpp
-  spectrad/brdf/check.cpp
+  spectrad/validate/brdf_check.cpp
   spectrad/numeric/statistics.cpp
   spectrad/io/numeric_csv.cpp
   spectrad/io/mesh.cpp
@@ -115,8 +115,8 @@ add_library(spectrad
   spectrad/render/output.cpp
   spectrad/io/png.cpp
   spectrad/color/xyz_kernel.cpp
-  spectrad/perf/bench_suite.cpp
-  spectrad/stress/stress.cpp
+  spectrad/validate/bench_suite.cpp
+  spectrad/validate/stress.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -4,7 +4,7 @@ set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config python3
       libeigen3-dev libopenexr-dev libopencolorio-dev catch2 colord-data
       libcli11-dev nlohmann-json3-dev libpng-dev libtbb-dev python3-jsonschema
-      clang libclang-rt-dev gnuplot-nox)
+      clang libclang-rt-dev clang-format clang-tidy gnuplot-nox)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -19,7 +19,7 @@ add_executable(spectrad_tests
   color/cct_test.cpp
   color/cri_test.cpp
   color/color_space_test.cpp
-  render/diverge_test.cpp
+  color/diverge_test.cpp
   io/numeric_csv_test.cpp
   io/exr_test.cpp
   render/phong_shade_test.cpp
@@ -39,8 +39,8 @@ add_executable(spectrad_tests
   geometry/shape_test.cpp
   scene/scene_test.cpp
   render/renderer_test.cpp
-  perf/bench_suite_test.cpp
-  stress/stress_test.cpp)
+  validate/bench_suite_test.cpp
+  validate/stress_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spectrad_tests PRIVATE
@@ -58,6 +58,13 @@ if(SPECTRAD_BUILD_APPS)
   add_test(NAME registry-docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/registry_docs.py
            $<TARGET_FILE:spectrad_cli> ${PROJECT_SOURCE_DIR}/docs --check)
   set_tests_properties(registry-docs PROPERTIES LABELS docs)
+  # The layer order of docs/architecture.md holds for every include of lib/, and the library
+  # names no command-line flag; the self-test plants each kind of violation and must see it.
+  add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+           --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME layers-self-test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+           --self-test)
+  set_tests_properties(layers layers-self-test PROPERTIES LABELS unit)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:spectrad_cli>
            ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
   set_tests_properties(cli PROPERTIES LABELS cli)

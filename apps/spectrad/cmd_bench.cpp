@@ -15,11 +15,11 @@
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
 #include "spectrad/optics/metals.h"
-#include "spectrad/perf/bench_suite.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/validate/bench_suite.h"
 
 namespace spectrad::cli {
 namespace {

@@ -9,19 +9,19 @@
 
 #include "cli_common.h"
 #include "spectrad/brdf/brdf.h"
-#include "spectrad/brdf/check.h"
 #include "spectrad/brdf/merl.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/brdf/table.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/io/text.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
-#include "spectrad/spectrum/cgats.h"
+#include "spectrad/validate/brdf_check.h"
 
 namespace spectrad::cli {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
-#include "spectrad/render/diverge.h"
+#include "spectrad/color/diverge.h"
 #include "spectrad/spectrum/catalog.h"
 
 namespace spectrad::cli {

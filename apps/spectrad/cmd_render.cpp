@@ -8,19 +8,19 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/io/exr.h"
 #include "spectrad/io/png.h"
+#include "spectrad/io/text.h"
 #include "spectrad/render/compare.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/render/output.h"
 #include "spectrad/render/plan.h"
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
-#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::cli {
 namespace {

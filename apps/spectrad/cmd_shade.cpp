@@ -6,17 +6,17 @@
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
+#include "spectrad/io/text.h"
 #include "spectrad/light/delta.h"
 #include "spectrad/numeric/constants.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/render/phong_shade.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
-#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::cli {
 namespace {

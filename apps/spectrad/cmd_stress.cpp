@@ -1,10 +1,10 @@
-// spectrad stress: the numerical stability sweep (lib/spectrad/stress/stress.h).
+// spectrad stress: the numerical stability sweep (lib/spectrad/validate/stress.h).
 #include <iostream>
 #include <memory>
 
 #include "cli_common.h"
 #include "spectrad/error.h"
-#include "spectrad/stress/stress.h"
+#include "spectrad/validate/stress.h"
 
 namespace spectrad::cli {
 

@@ -7,20 +7,22 @@
 #include "spectrad/error.h"
 #include "spectrad/render/renderer.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   CLI::App app{"spectrad: spectral radiometry and colorimetry, and where RGB diverges from the spectrum"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "spectrad 0.1.0");
-  spectrad::cli::register_color(app);
-  spectrad::cli::register_diverge(app);
-  spectrad::cli::register_radiometry(app);
-  spectrad::cli::register_optics(app);
-  spectrad::cli::register_brdf(app);
-  spectrad::cli::register_shade(app);
-  spectrad::cli::register_render(app);
-  spectrad::cli::register_bench(app);
-  spectrad::cli::register_stress(app);
   try {
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "spectrad 0.1.0");
+    spectrad::cli::register_color(app);
+    spectrad::cli::register_diverge(app);
+    spectrad::cli::register_radiometry(app);
+    spectrad::cli::register_optics(app);
+    spectrad::cli::register_brdf(app);
+    spectrad::cli::register_shade(app);
+    spectrad::cli::register_render(app);
+    spectrad::cli::register_bench(app);
+    spectrad::cli::register_stress(app);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -43,6 +45,19 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "spectrad: internal error: " << e.what() << "\n";
     return 1;
+  } catch (...) {
+    std::cerr << "spectrad: internal error: an exception that is not a std::exception\n";
+    return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    return 1;  // only if reporting an error itself failed (e.g. writing to a closed stderr)
+  }
 }

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "spectrad/brdf/brdf.h"
-#include "spectrad/brdf/check.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/statistics.h"
@@ -13,6 +12,7 @@
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/validate/brdf_check.h"
 
 using namespace spectrad;
 using namespace spectrad::brdf;

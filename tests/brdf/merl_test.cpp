@@ -4,13 +4,13 @@
 #include <cstdio>
 #include <fstream>
 
-#include "spectrad/brdf/check.h"
 #include "spectrad/brdf/merl.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/spectrum/analytic.h"
+#include "spectrad/validate/brdf_check.h"
 
 using namespace spectrad;
 using namespace spectrad::brdf;

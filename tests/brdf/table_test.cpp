@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <fstream>
 
-#include "spectrad/brdf/check.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/brdf/table.h"
 #include "spectrad/error.h"
@@ -12,6 +11,7 @@
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/analytic.h"
+#include "spectrad/validate/brdf_check.h"
 
 using namespace spectrad;
 using namespace spectrad::brdf;

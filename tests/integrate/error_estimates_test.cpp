@@ -17,7 +17,7 @@
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/numeric/warp.h"
-#include "spectrad/perf/bench_suite.h"
+#include "spectrad/validate/bench_suite.h"
 
 using namespace spectrad;
 namespace I = spectrad::integrators;

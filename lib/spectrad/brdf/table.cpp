@@ -115,7 +115,7 @@ class Tabulated final : public Brdf {
     for (int r = 0; r < kRows; ++r) {
       const double to = (r + 0.5) / kRows * 0.5 * kPi;
       const Vec3 wo = warp::spherical(std::cos(to), 0.0);
-      std::vector<double> p(kMu * kPhi);
+      std::vector<double> p(static_cast<std::size_t>(kMu) * kPhi);
       double sum = 0.0;
       for (int im = 0; im < kMu; ++im)
         for (int ip = 0; ip < kPhi; ++ip) {

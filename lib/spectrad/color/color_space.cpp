@@ -67,7 +67,7 @@ Eigen::Matrix3d rgb_to_native_xyz_matrix(RgbSpace s) {
 }
 
 Eigen::Matrix3d rgb_to_xyz_matrix(RgbSpace s) {
-  const Eigen::Matrix3d M = rgb_to_native_xyz_matrix(s);
+  Eigen::Matrix3d M = rgb_to_native_xyz_matrix(s);
   const XYZ native = white_xyz(rgb_space_info(s).white);
   const XYZ d65 = interchange_white();
   if (std::abs(native.X - d65.X) < 1e-12 && std::abs(native.Z - d65.Z) < 1e-12) return M;

@@ -2,6 +2,7 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "spectrad/color/color_space.h"
@@ -142,6 +143,7 @@ const std::string& OcioPipeline::xyz_space() const { return impl_->xyz_space; }
 
 std::vector<std::string> OcioPipeline::color_spaces() const {
   std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(std::max(0, impl_->config->getNumColorSpaces())));
   for (int i = 0; i < impl_->config->getNumColorSpaces(); ++i)
     out.emplace_back(impl_->config->getColorSpaceNameByIndex(i));
   return out;

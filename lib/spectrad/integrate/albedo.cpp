@@ -179,6 +179,7 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
   // 1e-3 of either end, where a lobe's far reaches are: a microfacet lobe at grazing
   // incidence stretches in azimuth along the horizon).
   std::vector<double> u0s;
+  u0s.reserve(8 + 6);
   for (int a = 0; a < 8; ++a) u0s.push_back((a + 0.5) / 8);
   for (double t : {1e-1, 1e-2, 1e-3}) {
     u0s.push_back(t);

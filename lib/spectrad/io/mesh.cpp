@@ -9,7 +9,6 @@
 
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
-#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::io {
 
@@ -246,7 +245,13 @@ Mesh read_ply(const std::string& path, bool require_faces) {
         std::string tok;
         row >> tok;
         const auto d = parse_finite_double(tok);
-        if (!d) throw InputError({path, lineno, field}, "'" + tok + "' is not a finite number (" + where + ")");
+        if (!d) {
+          std::string msg = "'" + tok;
+          msg += "' is not a finite number (";
+          msg += where;
+          msg += ")";
+          throw InputError({path, lineno, field}, msg);
+        }
         return *d;
       };
       std::vector<double> vals(e.props.size(), 0.0);

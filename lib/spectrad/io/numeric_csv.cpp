@@ -2,7 +2,6 @@
 
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
-#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad {
 

@@ -1,6 +1,11 @@
 #include "spectrad/io/text.h"
 
 #include <cctype>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <system_error>
 
 #include "spectrad/error.h"
 
@@ -43,3 +48,34 @@ std::vector<std::string> split_cells(std::string_view line) {
 }
 
 }  // namespace spectrad::text
+
+namespace spectrad {
+
+std::optional<double> parse_finite_double(std::string_view t) {
+  if (t.empty()) return std::nullopt;
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if (*b == '+') ++b;  // from_chars rejects a leading '+'
+  double v = 0.0;
+  auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError({path.string(), 0, ""}, "no such file (or not a regular file)");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError({path.string(), 0, ""}, "cannot read file size: " + ec.message());
+  if (size > max_bytes)
+    throw InputError({path.string(), 0, ""},
+                     "file is " + std::to_string(size) + " bytes; the limit is " + std::to_string(max_bytes));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path.string(), 0, ""}, "cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace spectrad

@@ -1,6 +1,9 @@
 #pragma once
 // Small text-parsing helpers shared by the readers (CGATS, CSV spectra, numeric CSV).
+#include <cstddef>
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,3 +22,14 @@ std::string trim(std::string_view s);
 std::vector<std::string> split_cells(std::string_view line);
 
 }  // namespace spectrad::text
+
+namespace spectrad {
+
+/// Reads a whole text file, refusing files larger than `max_bytes` (InputError).
+std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes = 64u << 20);
+
+/// Parses a finite double from the whole of `token`; std::nullopt when it is not a
+/// number or is NaN/infinite.
+std::optional<double> parse_finite_double(std::string_view token);
+
+}  // namespace spectrad

@@ -100,7 +100,8 @@ Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const 
     auto half_noise = [&](const Image& im, std::size_t i) {
       // even mean = (spp * full - (spp/2) * odd) / (spp - spp/2)
       const std::vector<XYZ>& f = im.xyz;
-      const double n = static_cast<double>(im.spp), no = static_cast<double>(im.spp / 2), ne = n - no;
+      const int odd_samples = im.spp / 2;  // integer division intended: samples 1, 3, 5, ...
+      const double n = static_cast<double>(im.spp), no = static_cast<double>(odd_samples), ne = n - no;
       const XYZ ev{(n * f[i].X - no * im.xyz_odd[i].X) / ne, (n * f[i].Y - no * im.xyz_odd[i].Y) / ne,
                    (n * f[i].Z - no * im.xyz_odd[i].Z) / ne};
       return 0.5 * delta_e_2000(to_Lab(ev, c.white), to_Lab(im.xyz_odd[i], c.white));

@@ -75,7 +75,8 @@ void Film::write(int x, int y, const Pixel& px) {
       static_cast<std::size_t>(y) * static_cast<std::size_t>(img_.width) + static_cast<std::size_t>(x);
   const Eigen::Vector3d mean = px.sum / spp_;
   if (spp_ >= 2) {
-    const Eigen::Vector3d odd = px.odd / static_cast<double>(spp_ / 2);
+    const int odd_samples = spp_ / 2;  // samples 1, 3, 5, ... (integer division intended)
+    const Eigen::Vector3d odd = px.odd / static_cast<double>(odd_samples);
     const Eigen::Vector3d X = rgb ? Eigen::Vector3d(N_ * odd) : odd;
     img_.xyz_odd[i] = XYZ{X[0], X[1], X[2]};
   }

@@ -11,6 +11,7 @@
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
+#include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/xyz_kernel.h"
@@ -19,7 +20,6 @@
 #include "spectrad/io/mesh.h"
 #include "spectrad/io/numeric_csv.h"
 #include "spectrad/io/text.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::shade {
@@ -48,7 +48,7 @@ Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long
 light::LightSample light_at(const light::Light& light, const Vec3& p, const SampledWavelengths& l,
                             const std::string& source, std::size_t i) {
   if (!light.is_delta()) throw InputError({source, 0, "light"}, "the Phong job takes point and directional lights");
-  const light::LightSample s = light.sample(p, Eigen::Vector2d(0.5, 0.5), l);
+  light::LightSample s = light.sample(p, Eigen::Vector2d(0.5, 0.5), l);
   if (!s.valid)
     throw InputError({source, static_cast<int>(i + 1), "light"}, "a light is at vertex " + std::to_string(i));
   return s;

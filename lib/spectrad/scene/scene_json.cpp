@@ -13,6 +13,7 @@
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
 #include "spectrad/io/mesh.h"
+#include "spectrad/io/text.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
@@ -20,7 +21,6 @@
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
-#include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::scene {
 
@@ -90,7 +90,7 @@ class Obj {
     if (!j_.at(key).is_boolean()) fail("must be true or false", key);
     return j_.at(key).get<bool>();
   }
-  Vec3 vec3(const std::string& key, std::optional<Vec3> def = std::nullopt) {
+  Vec3 vec3(const std::string& key, const std::optional<Vec3>& def = std::nullopt) {
     used_.insert(key);
     if (!j_.contains(key)) {
       if (def) return *def;
@@ -105,7 +105,7 @@ class Obj {
     }
     return out;
   }
-  Vec3 unit(const std::string& key, std::optional<Vec3> def = std::nullopt) {
+  Vec3 unit(const std::string& key, const std::optional<Vec3>& def = std::nullopt) {
     const Vec3 v = vec3(key, def);
     const double n = v.norm();
     if (!(n > 0.0)) fail("must not be the zero vector", key);

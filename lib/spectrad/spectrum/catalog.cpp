@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "spectrad/io/text.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/csv.h"

@@ -39,11 +39,4 @@ CgatsTable read_cgats_file(const std::filesystem::path& path);
 std::vector<Spectrum> cgats_spectra(const CgatsTable& table, Extrapolation extrapolation,
                                     const SpectrumInfo& base = {});
 
-/// Reads a whole text file, refusing files larger than `max_bytes` (InputError).
-std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes = 64u << 20);
-
-/// Parses a finite double from the whole of `token`; std::nullopt when it is not a
-/// number or is NaN/infinite.
-std::optional<double> parse_finite_double(std::string_view token);
-
 }  // namespace spectrad

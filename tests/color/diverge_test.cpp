@@ -3,10 +3,10 @@
 #include <Eigen/LU>
 
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/numeric/constants.h"
-#include "spectrad/render/diverge.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 

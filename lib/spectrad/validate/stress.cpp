@@ -1,4 +1,4 @@
-#include "spectrad/stress/stress.h"
+#include "spectrad/validate/stress.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "spectrad/render/diverge.h"
+#include "spectrad/color/diverge.h"
 
 #include <Eigen/LU>
 

@@ -10,7 +10,7 @@
 #include "spectrad/optics/metals.h"
 #include "spectrad/optics/optics.h"
 #include "spectrad/spectrum/analytic.h"
-#include "spectrad/stress/stress.h"
+#include "spectrad/validate/stress.h"
 
 using namespace spectrad;
 

@@ -1,4 +1,4 @@
-#include "spectrad/perf/bench_suite.h"
+#include "spectrad/validate/bench_suite.h"
 
 #include <algorithm>
 #include <chrono>
@@ -132,6 +132,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   // --quick shrinks the default set; cases named explicitly come from the full set.
   const bool subset = o.quick && o.cases.empty();
   const std::vector<double> thetas = subset ? std::vector<double>{60.0} : std::vector<double>{0.0, 60.0, 85.0};
+  albedo.reserve(10 * thetas.size() + 1);  // per angle: Lambert, 3 Phong, 2 x 3 microfacet; MERL
   for (double t : thetas) albedo.push_back({"lambert_t" + num(t), brdf::make_lambert(constant_spectrum(0.8)), t, 0.8});
   for (double n : subset ? std::vector<double>{100.0} : std::vector<double>{10.0, 100.0, 1e4})
     for (double t : thetas)
@@ -193,8 +194,13 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
       for (const auto& a : asked)
         if (std::find(known.begin(), known.end(), a) == known.end()) {
           std::string list;
-          for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-          throw InputError({"bench", 0, what}, "unknown " + std::string(what) + " '" + a + "'; known: " + list);
+          for (const auto& k : known) {
+            if (!list.empty()) list += ", ";
+            list += k;
+          }
+          std::string msg = "unknown ";
+          msg.append(what).append(" '").append(a).append("'; known: ").append(list);
+          throw InputError({"bench", 0, what}, msg);
         }
     };
     check(o.cases, known_cases, "case");

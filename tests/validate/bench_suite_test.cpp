@@ -7,9 +7,9 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/xyz_kernel.h"
-#include "spectrad/perf/bench_suite.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/validate/bench_suite.h"
 
 using namespace spectrad;
 using namespace spectrad::perf;

@@ -1,4 +1,4 @@
-#include "spectrad/brdf/check.h"
+#include "spectrad/validate/brdf_check.h"
 
 #include <algorithm>
 #include <cmath>
