@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <Eigen/LU>
 
@@ -253,6 +254,84 @@ TEST_CASE("render: a coloured glossy surface lit only indirectly by D65 agrees b
       CHECK(row.delta_e2000_of_mean < 1.0);
     }
   CHECK(found);
+}
+
+TEST_CASE("render: where the two models agree (a grey box), the RGB model is not noisier than the spectral",
+          "[render][rgb][statistics]") {
+  // Issue 13's done-when: the RGB model carries no wavelength noise, so on a scene where the
+  // two colour models compute the same colours (spectrally flat reflectances: the RGB model
+  // is exact for them, docs/conventions.md) any extra variance of the RGB render would come
+  // from a transport decision taken differently in the two models (Russian roulette on the
+  // throughput, lobe or light selection). A Cornell-style box of grey Lambertian walls under
+  // a chromatic area lamp (F11: lines; A: red-heavy), 16 independent seeds per model: the
+  // per-pixel variance across seeds, relative to the pixel's mean squared, is compared pixel
+  // by pixel (paired: both renders of a seed share per-pixel seeds) in X, Y and Z. The RGB
+  // model's mean excess must be below 3 standard errors of the paired mean. (On coloured
+  // walls the RGB render's variance in X is 3-8 % higher: the colour arithmetic itself, see
+  // docs/performance.md, "RGB and spectral variance".)
+  const auto box = [](const std::string& lamp) {
+    return std::string(R"({
+      "camera": {"eye": [0, -3.2, 1], "look_at": [0, 0, 1], "fov_deg": 42, "width": 40, "height": 40},
+      "materials": [{"name": "white", "type": "lambert", "albedo": 0.75},
+                    {"name": "grey", "type": "lambert", "albedo": 0.63},
+                    {"name": "dark", "type": "lambert", "albedo": 0.3}],
+      "shapes": [
+        {"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "white"},
+        {"type": "quad", "corner": [-1, -1, 2], "edge_u": [0, 2, 0], "edge_v": [2, 0, 0], "material": "white"},
+        {"type": "quad", "corner": [-1, 1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 0, 2], "material": "white"},
+        {"type": "quad", "corner": [-1, -1, 0], "edge_u": [0, 2, 0], "edge_v": [0, 0, 2], "material": "grey"},
+        {"type": "quad", "corner": [1, -1, 0], "edge_u": [0, 0, 2], "edge_v": [0, 2, 0], "material": "dark"},
+        {"type": "quad", "corner": [-0.25, -0.25, 1.999], "edge_u": [0, 0.5, 0], "edge_v": [0.5, 0, 0],
+         "emission": {"spectrum": ")") +
+           lamp + R"(", "flux_lm": 2000}}]})";
+  };
+  constexpr int kSeeds = 16;
+  for (const std::string lamp : {"F11", "A"}) {
+    const scene::Scene s = scene::parse_scene(box(lamp), "grey-box.json");
+    std::vector<std::vector<Eigen::Vector3d>> sum(2), sum2(2);
+    for (int m = 0; m < 2; ++m) {
+      for (int k = 0; k < kSeeds; ++k) {
+        RenderOptions o;
+        o.model = m == 0 ? ColorModel::Rgb : ColorModel::Spectral;
+        o.spp = 8;
+        o.bounces = 5;
+        o.wavelengths = 4;
+        o.seed = 100 + static_cast<std::uint64_t>(k);
+        const Image im = render::render(s, o);
+        sum[m].resize(im.xyz.size(), Eigen::Vector3d::Zero());
+        sum2[m].resize(im.xyz.size(), Eigen::Vector3d::Zero());
+        for (std::size_t i = 0; i < im.xyz.size(); ++i) {
+          const Eigen::Vector3d v(im.xyz[i].X, im.xyz[i].Y, im.xyz[i].Z);
+          sum[m][i] += v;
+          sum2[m][i] += v.cwiseProduct(v);
+        }
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      double d = 0.0, d2 = 0.0, vr = 0.0, vs = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < sum[0].size(); ++i) {
+        const double mean = sum[1][i][c] / kSeeds;  // the spectral mean as the common scale
+        if (!(mean > 0.0)) continue;
+        double var[2];
+        for (int m = 0; m < 2; ++m) {
+          const double mu = sum[m][i][c] / kSeeds;
+          var[m] = (sum2[m][i][c] / kSeeds - mu * mu) * kSeeds / (kSeeds - 1) / (mean * mean);
+        }
+        vr += var[0];
+        vs += var[1];
+        d += var[0] - var[1];
+        d2 += (var[0] - var[1]) * (var[0] - var[1]);
+        ++n;
+      }
+      REQUIRE(n > 1000);
+      const double md = d / n, se = std::sqrt((d2 / n - md * md) / (n - 1));
+      INFO(lamp << " "
+                << "XYZ"[c] << ": relative variance rgb " << vr / n << ", spectral " << vs / n << ", paired excess "
+                << md << " +- " << se << " over " << n << " px");
+      CHECK(md < 3.0 * se);
+    }
+  }
 }
 
 TEST_CASE("render: an emitter seen directly is its radiance; threads and scheduling do not change pixels", "[render]") {
