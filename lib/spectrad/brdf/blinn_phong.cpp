@@ -50,21 +50,10 @@ BrdfPtr make_blinn_phong(Param kd, Param ks, double n) {
 }
 
 ModelSpec specs::blinn_phong() {
-  ModelSpec m;
-  m.name = "blinn-phong";
-  m.summary =
-      "normalised Blinn-Phong, f = k_d / pi + k_s (n + 8) / (8 pi) (n . h)^n (Real-Time Rendering 3rd ed. Sec. 7.6)";
-  m.params = {colour("kd", "diffuse coefficient k_d", "0"), colour("ks", "specular coefficient k_s", "0"),
-              number("exponent", "1", "lobe exponent n", std::nullopt, 0.0, kInf)};
-  m.make = [](const ModelArgs& a) {
-    return BuiltModel{make_blinn_phong(a.param("kd"), a.param("ks"), a.number("exponent")), nullptr, false};
-  };
-  // The exponent over eleven decades (spectrad stress).
-  for (const char* n : {"1", "100", "1e6"})
-    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, true});
-  for (const char* n : {"0", "10", "1e4"})
-    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, false});
-  return m;
+  return lobed_model(
+      "blinn-phong",
+      "normalised Blinn-Phong, f = k_d / pi + k_s (n + 8) / (8 pi) (n . h)^n (Real-Time Rendering 3rd ed. Sec. 7.6)",
+      make_blinn_phong);
 }
 
 }  // namespace spectrad::brdf

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
 
 namespace spectrad::brdf {
@@ -24,6 +25,23 @@ Vec3 sample_lobe(const Vec3& a, double n, const Vec2& u, double& pdf) {
 double lobe_pdf(const Vec3& a, double n, const Vec3& w) {
   const double c = a.dot(w);
   return c > 0.0 ? (n + 1.0) / (2.0 * warp::kPi) * std::pow(c, n) : 0.0;
+}
+
+ModelSpec specs::lobed_model(std::string name, std::string summary, BrdfPtr (*make)(Param kd, Param ks, double n)) {
+  ModelSpec m;
+  m.name = std::move(name);
+  m.summary = std::move(summary);
+  m.params = {colour("kd", "diffuse coefficient k_d", "0"), colour("ks", "specular coefficient k_s", "0"),
+              number("exponent", "1", "lobe exponent n", std::nullopt, 0.0, kInf)};
+  m.make = [make](const ModelArgs& a) {
+    return BuiltModel{make(a.param("kd"), a.param("ks"), a.number("exponent")), nullptr, false};
+  };
+  // The exponent over eleven decades (spectrad stress).
+  for (const char* n : {"1", "100", "1e6"})
+    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, true});
+  for (const char* n : {"0", "10", "1e4"})
+    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, false});
+  return m;
 }
 
 }  // namespace spectrad::brdf

@@ -75,4 +75,17 @@ class LobedBase : public Brdf {
   bool has_d_ = true, has_s_ = true;
 };
 
+/// A lobed model whose glossy lobe is sampled as cos^n around the mirror direction of wo
+/// (the two Phongs; Lafortune & Willems 1994): pdf = (n + 1) / (2 pi) max(0, r . wi)^n.
+class MirrorLobedBase : public LobedBase {
+ public:
+  using LobedBase::LobedBase;
+
+ protected:
+  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override {
+    return sample_lobe(mirror(wo), n_, u, p);
+  }
+  double glossy_pdf(const Vec3& wi, const Vec3& wo) const override { return lobe_pdf(mirror(wo), n_, wi); }
+};
+
 }  // namespace spectrad::brdf

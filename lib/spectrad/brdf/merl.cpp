@@ -152,21 +152,10 @@ void write_merl(const Brdf& model, const std::string& path) {
 BrdfPtr make_merl(const std::string& path) { return std::make_shared<Merl>(read_merl(path), path); }
 
 ModelSpec specs::merl() {
-  ModelSpec m;
-  m.name = "merl";
-  m.summary =
-      "a measured BRDF in MERL binary format (Matusik et al. 2003); RGB model: projected per evaluation on 10 nm bands";
-  ParamSpec file;
-  file.name = "file";
-  file.kind = ParamKind::File;
-  file.meaning = "the data file (relative paths: to the scene's folder)";
-  m.params = {file};
-  m.make = [](const ModelArgs& a) {
-    const BrdfPtr spectral = make_merl(a.text("file"));
-    return BuiltModel{a.rgb_model() ? make_rgb_projected(spectral, a.space(), a.observer()) : spectral, nullptr, false};
-  };
-  m.measured = true;
-  return m;
+  return measured_model(
+      "merl",
+      "a measured BRDF in MERL binary format (Matusik et al. 2003); RGB model: projected per evaluation on 10 nm bands",
+      make_merl);
 }
 
 }  // namespace spectrad::brdf

@@ -65,6 +65,14 @@ inline ParamSpec choice(std::string name, std::string meaning, std::vector<std::
   p.default_value = std::move(def);
   return p;
 }
+/// The registry entry of a diffuse + glossy lobe model (brdf/lobed.h): parameters kd, ks,
+/// exponent, and the stress edges over the exponent's eleven decades; `make` builds it.
+ModelSpec lobed_model(std::string name, std::string summary, BrdfPtr (*make)(Param kd, Param ks, double n));
+
+/// The registry entry of a measured model read from a file (parameter `file`): `read` builds
+/// the spectral instance; the RGB model projects it (brdf/rgb_projected.h).
+ModelSpec measured_model(std::string name, std::string summary, BrdfPtr (*read)(const std::string& path));
+
 /// The anisotropic roughness triple alpha | alpha_x + alpha_y (>= min; `exclusive`: > min).
 std::vector<ParamSpec> roughness(double min, bool exclusive);
 

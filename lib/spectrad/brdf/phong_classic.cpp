@@ -10,9 +10,9 @@ namespace spectrad::brdf {
 namespace {
 constexpr double kPi = warp::kPi;
 
-class PhongClassic final : public LobedBase {
+class PhongClassic final : public MirrorLobedBase {
  public:
-  using LobedBase::LobedBase;
+  using MirrorLobedBase::MirrorLobedBase;
   std::string name() const override { return "phong-classic"; }
   unsigned flags() const override { return kNone; }
   SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
@@ -20,12 +20,6 @@ class PhongClassic final : public LobedBase {
     const double c = std::max(0.0, mirror(wi).dot(wo));
     return lobes(l, has_s_ ? std::pow(c, n_) * kInvPi / wi.z() : 0.0);
   }
-
- protected:
-  Vec3 glossy_sample(const Vec3& wo, const Vec2& u, double& p) const override {
-    return sample_lobe(mirror(wo), n_, u, p);
-  }
-  double glossy_pdf(const Vec3& wi, const Vec3& wo) const override { return lobe_pdf(mirror(wo), n_, wi); }
 };
 
 }  // namespace
@@ -35,22 +29,11 @@ BrdfPtr make_phong_classic(Param kd, Param ks, double n) {
 }
 
 ModelSpec specs::phong_classic() {
-  ModelSpec m;
-  m.name = "phong-classic";
-  m.summary =
+  return lobed_model(
+      "phong-classic",
       "the lecture's Phong as taught, f = k_d / pi + k_s max(0, e . r)^n / (pi cos theta_i) (Phong 1975): not "
-      "reciprocal, not energy-conserving";
-  m.params = {colour("kd", "diffuse coefficient k_d", "0"), colour("ks", "specular coefficient k_s", "0"),
-              number("exponent", "1", "lobe exponent n", std::nullopt, 0.0, kInf)};
-  m.make = [](const ModelArgs& a) {
-    return BuiltModel{make_phong_classic(a.param("kd"), a.param("ks"), a.number("exponent")), nullptr, false};
-  };
-  // The exponent over eleven decades (spectrad stress).
-  for (const char* n : {"1", "100", "1e6"})
-    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, true});
-  for (const char* n : {"0", "10", "1e4"})
-    m.edges.push_back({std::string("_n") + n, {{"kd", "0.3"}, {"ks", "0.6"}, {"exponent", n}}, false});
-  return m;
+      "reciprocal, not energy-conserving",
+      make_phong_classic);
 }
 
 }  // namespace spectrad::brdf

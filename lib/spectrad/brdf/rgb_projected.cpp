@@ -1,5 +1,7 @@
 #include "spectrad/brdf/rgb_projected.h"
 
+#include "spectrad/brdf/model_specs.h"
+
 #include <stdexcept>
 
 #include "spectrad/color/rgb_model.h"
@@ -52,6 +54,23 @@ class RgbProjected final : public Brdf {
 
 BrdfPtr make_rgb_projected(BrdfPtr spectral, RgbSpace space, ObserverId obs) {
   return std::make_shared<RgbProjected>(std::move(spectral), space, obs);
+}
+
+ModelSpec specs::measured_model(std::string name, std::string summary, BrdfPtr (*read)(const std::string& path)) {
+  ModelSpec m;
+  m.name = std::move(name);
+  m.summary = std::move(summary);
+  ParamSpec file;
+  file.name = "file";
+  file.kind = ParamKind::File;
+  file.meaning = "the data file (relative paths: to the scene's folder)";
+  m.params = {file};
+  m.make = [read](const ModelArgs& a) {
+    const BrdfPtr spectral = read(a.text("file"));
+    return BuiltModel{a.rgb_model() ? make_rgb_projected(spectral, a.space(), a.observer()) : spectral, nullptr, false};
+  };
+  m.measured = true;
+  return m;
 }
 
 }  // namespace spectrad::brdf

@@ -261,20 +261,8 @@ BrdfPtr read_brdf_table(const std::string& path) {
 }
 
 ModelSpec specs::table() {
-  ModelSpec m;
-  m.name = "table";
-  m.summary = "spectrad's spectral BRDF table; RGB model: projected per evaluation on 10 nm bands";
-  ParamSpec file;
-  file.name = "file";
-  file.kind = ParamKind::File;
-  file.meaning = "the data file (relative paths: to the scene's folder)";
-  m.params = {file};
-  m.make = [](const ModelArgs& a) {
-    const BrdfPtr spectral = read_brdf_table(a.text("file"));
-    return BuiltModel{a.rgb_model() ? make_rgb_projected(spectral, a.space(), a.observer()) : spectral, nullptr, false};
-  };
-  m.measured = true;
-  return m;
+  return measured_model("table", "spectrad's spectral BRDF table; RGB model: projected per evaluation on 10 nm bands",
+                        read_brdf_table);
 }
 
 }  // namespace spectrad::brdf
