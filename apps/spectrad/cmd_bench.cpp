@@ -284,7 +284,7 @@ void run(const Options& o) {
   const std::string ggx = "ggx_a0.1_t60";
   double best_det_err = 1.0;
   long best_det_evals = 0;
-  double t_best = 1e300, t_uniform = 1e300;
+  double t_best = 1e300, t_uniform = 1e300, uniform_budget = 0.0;
   for (const auto& r : res.rows) {
     if (r.case_name != ggx) continue;
     const bool det = r.method == "gauss" || r.method == "lobe" || r.method == "adaptive";
@@ -293,9 +293,13 @@ void run(const Options& o) {
       best_det_evals = r.evaluations;
     }
     if (r.error <= 1e-3) t_best = std::min(t_best, r.time_s);
-    // Plain uniform MC: its time to 1e-3 from the error's 1/sqrt(N) law at its largest budget.
-    if (r.method == "mc-uniform" && r.error > 0)
-      t_uniform = std::min(t_uniform, r.time_s * std::pow(r.error / 1e-3, 2.0));
+    // Plain uniform MC: its time to an RMS error of 1e-3 from the 1/sqrt(N) law at its largest
+    // budget, with the standard error (its estimate is 3 standard errors) rather than the
+    // realised error, which is a single draw and made the ratio swing by 10x between runs.
+    if (r.method == "mc-uniform" && r.error_estimate > 0 && r.budget > uniform_budget) {
+      uniform_budget = r.budget;
+      t_uniform = r.time_s * std::pow(r.error_estimate / 3.0 / 1e-3, 2.0);
+    }
   }
   if (best_det_evals > 0) targets["ggx_a0.1_t60_best_deterministic_error_within_1e4_evaluations"] = best_det_err;
   if (t_best < 1e300 && t_uniform < 1e300)
