@@ -5,6 +5,8 @@
 #include <fstream>
 #include <random>
 
+#include <Eigen/Geometry>
+
 #include "spectrad/error.h"
 #include "spectrad/geometry/bvh.h"
 #include "spectrad/geometry/shape.h"
@@ -218,4 +220,131 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   for (const char* f : {"spectrad_mesh_test.obj", "spectrad_mesh_test.ply", "spectrad_mesh_test_bin.ply",
                         "spectrad_mesh_bad.obj", "spectrad_mesh_bad.ply"})
     std::remove(f);
+}
+
+namespace {
+// A closed, jittered UV sphere (rings x segments quads as triangle pairs, poles as fans)
+// with its vertex list, rotated and shifted so no coordinate is a round number.
+struct ClosedMesh {
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> f;
+};
+ClosedMesh closed_sphere(int rings, int segs, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> J(-0.02, 0.02);
+  ClosedMesh m;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Vec3(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  const Vec3 shift(0.137, -0.291, 0.613);
+  auto add = [&](Vec3 p) {
+    m.v.push_back(R * p + shift);
+    return static_cast<int>(m.v.size()) - 1;
+  };
+  const int top = add(Vec3(0, 0, 1)), bottom = add(Vec3(0, 0, -1));
+  std::vector<std::vector<int>> ring(static_cast<std::size_t>(rings - 1));
+  for (int i = 1; i < rings; ++i)
+    for (int j = 0; j < segs; ++j) {
+      const double th = M_PI * i / rings, ph = 2 * M_PI * j / segs, r = 1.0 + J(rng);
+      ring[static_cast<std::size_t>(i - 1)].push_back(
+          add(r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th))));
+    }
+  for (int j = 0; j < segs; ++j) {
+    const int k = (j + 1) % segs;
+    m.f.push_back({top, ring[0][static_cast<std::size_t>(j)], ring[0][static_cast<std::size_t>(k)]});
+    m.f.push_back({bottom, ring.back()[static_cast<std::size_t>(k)], ring.back()[static_cast<std::size_t>(j)]});
+    for (int i = 0; i + 1 < rings - 1; ++i) {
+      const auto& a = ring[static_cast<std::size_t>(i)];
+      const auto& b = ring[static_cast<std::size_t>(i + 1)];
+      m.f.push_back({a[static_cast<std::size_t>(j)], b[static_cast<std::size_t>(j)], b[static_cast<std::size_t>(k)]});
+      m.f.push_back({a[static_cast<std::size_t>(j)], b[static_cast<std::size_t>(k)], a[static_cast<std::size_t>(k)]});
+    }
+  }
+  return m;
+}
+}  // namespace
+
+TEST_CASE("geometry: watertight - rays at every shared edge and vertex of a closed mesh hit it", "[geometry]") {
+  // Woop, Benthin & Wald 2013: with the vertices shared exactly, a ray through an edge or a
+  // vertex hits one of the faces around it. Rays from interior points aimed exactly at
+  // every vertex, and at points along every edge (fractions 1/2, 1/3 and random), computed
+  // from the same vertex values the triangles hold.
+  const ClosedMesh m = closed_sphere(9, 17, 5);
+  std::vector<Shape> shapes;
+  for (const auto& t : m.f) shapes.push_back(make_triangle(m.v[t[0]], m.v[t[1]], m.v[t[2]]));
+  const Accelerator bvh(&shapes);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  long long rays = 0, missed_bvh = 0, missed_brute = 0;
+  auto shoot = [&](const Vec3& o, const Vec3& target) {
+    Ray r;
+    r.o = o;
+    r.d = (target - o).normalized();
+    ++rays;
+    missed_bvh += !bvh.intersect(r);
+    bool any = false;
+    for (const auto& s : shapes) any = any || intersect(s, r).has_value();
+    missed_brute += !any;
+  };
+  for (const Vec3& o : {Vec3(0.137, -0.291, 0.613), Vec3(0.4, -0.1, 0.5), Vec3(-0.2, -0.6, 0.9)}) {
+    for (const Vec3& v : m.v) shoot(o, v);
+    for (const auto& t : m.f)
+      for (int e = 0; e < 3; ++e) {
+        const Vec3 &a = m.v[t[e]], &b = m.v[t[(e + 1) % 3]];
+        for (double f : {0.5, 1.0 / 3.0, U(rng)}) shoot(o, a + f * (b - a));
+      }
+  }
+  INFO(rays << " rays: " << missed_brute << " missed (brute force), " << missed_bvh << " (BVH)");
+  CHECK(rays > 7000);
+  CHECK(missed_brute == 0);
+  CHECK(missed_bvh == 0);
+}
+
+TEST_CASE("geometry: watertight - a closed box of quads has no gap at its edges and corners", "[geometry]") {
+  // A box of six quads sharing their edges (corner + edge sums of the same values), with
+  // coordinates that are not round numbers. Rays from inside at every corner and along
+  // every edge (points at fractions), and rays that run exactly along an edge (origin on
+  // it, direction along it: they graze two faces and must hit the far corner's third).
+  const Vec3 lo(-0.71, -1.13, 0.07), hi(0.93, 0.87, 1.31);
+  const Vec3 ex(hi.x() - lo.x(), 0, 0), ey(0, hi.y() - lo.y(), 0), ez(0, 0, hi.z() - lo.z());
+  auto quad = [](const Vec3& p, const Vec3& u, const Vec3& v) {
+    Shape s;
+    s.kind = ShapeKind::Quad;
+    s.p = p;
+    s.u = u;
+    s.v = v;
+    return s;
+  };
+  std::vector<Shape> shapes{quad(lo, ey, ex),      quad(lo + ez, ex, ey), quad(lo, ex, ez),
+                            quad(lo + ey, ez, ex), quad(lo, ez, ey),      quad(lo + ex, ey, ez)};
+  const Accelerator bvh(&shapes);
+  std::vector<Vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.push_back(lo + (i & 1 ? ex : Vec3::Zero()) + (i & 2 ? ey : Vec3::Zero()) + (i & 4 ? ez : Vec3::Zero()));
+  long long rays = 0, missed = 0;
+  auto shoot = [&](const Vec3& o, const Vec3& d) {
+    Ray r;
+    r.o = o;
+    r.d = d.normalized();
+    ++rays;
+    const bool hit = bvh.intersect(r).has_value();
+    bool any = false;
+    for (const auto& s : shapes) any = any || intersect(s, r).has_value();
+    missed += !hit || !any;
+  };
+  const Vec3 o(0.11, -0.07, 0.69);
+  for (const Vec3& c : corners) shoot(o, c - o);
+  for (int i = 0; i < 8; ++i)
+    for (int j = i + 1; j < 8; ++j) {
+      const int diff = i ^ j;
+      if (diff != 1 && diff != 2 && diff != 4) continue;  // the 12 edges
+      for (double f : {0.5, 0.25, 1.0 / 3.0, 0.9}) shoot(o, corners[i] + f * (corners[j] - corners[i]) - o);
+      // Along the edge, from points on it.
+      for (double f : {0.3, 0.5, 0.77, 0.123}) {
+        const Vec3 start = corners[i] + f * (corners[j] - corners[i]);
+        shoot(start, corners[j] - corners[i]);
+        shoot(start, corners[i] - corners[j]);
+      }
+    }
+  INFO(rays << " rays, " << missed << " missed");
+  CHECK(rays == 8 + 12 * 12);
+  CHECK(missed == 0);
 }

@@ -21,6 +21,42 @@ Hit make_hit(const Ray& ray, double t, const Vec3& ng) {
   return h;
 }
 
+// The watertight ray-triangle test (Woop, Benthin & Wald 2013, JCGT 2(1), Sec. 3): the
+// vertices in a frame where the ray runs along +z from the origin (a permutation and a
+// shear), the 2D edge functions U, V, W there, long double when one of them is exactly 0.
+// Returns t and the barycentrics (b0, b1, b2) of a, b, c.
+struct TriHit {
+  double t, b0, b1, b2;
+};
+std::optional<TriHit> watertight(const Ray& ray, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3& d = ray.d;
+  int kz = 0;
+  if (std::abs(d[1]) > std::abs(d[kz])) kz = 1;
+  if (std::abs(d[2]) > std::abs(d[kz])) kz = 2;
+  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  if (d[kz] < 0.0) std::swap(kx, ky);  // keeps the winding
+  if (d[kz] == 0.0) return std::nullopt;
+  const double Sx = d[kx] / d[kz], Sy = d[ky] / d[kz], Sz = 1.0 / d[kz];
+  const Vec3 A = a - ray.o, B = b - ray.o, C = c - ray.o;
+  const double Ax = A[kx] - Sx * A[kz], Ay = A[ky] - Sy * A[kz];
+  const double Bx = B[kx] - Sx * B[kz], By = B[ky] - Sy * B[kz];
+  const double Cx = C[kx] - Sx * C[kz], Cy = C[ky] - Sy * C[kz];
+  double U = Cx * By - Cy * Bx, V = Ax * Cy - Ay * Cx, W = Bx * Ay - By * Ax;
+  if (U == 0.0 || V == 0.0 || W == 0.0) {
+    using L = long double;
+    U = static_cast<double>(static_cast<L>(Cx) * By - static_cast<L>(Cy) * Bx);
+    V = static_cast<double>(static_cast<L>(Ax) * Cy - static_cast<L>(Ay) * Cx);
+    W = static_cast<double>(static_cast<L>(Bx) * Ay - static_cast<L>(By) * Ax);
+  }
+  if ((U < 0.0 || V < 0.0 || W < 0.0) && (U > 0.0 || V > 0.0 || W > 0.0)) return std::nullopt;
+  const double det = U + V + W;
+  if (det == 0.0 || !std::isfinite(det)) return std::nullopt;
+  const double T = U * (Sz * A[kz]) + V * (Sz * B[kz]) + W * (Sz * C[kz]);
+  const double t = T / det;
+  if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
+  return TriHit{t, U / det, V / det, W / det};
+}
+
 // Ray-plane parameter for the plane through p with normal n (not necessarily unit).
 std::optional<double> plane_t(const Ray& ray, const Vec3& p, const Vec3& n) {
   const double den = n.dot(ray.d);
@@ -30,6 +66,18 @@ std::optional<double> plane_t(const Ray& ray, const Vec3& p, const Vec3& n) {
   return t;
 }
 }  // namespace
+
+Shape make_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  Shape s;
+  s.kind = ShapeKind::Triangle;
+  s.p = a;
+  s.u = b - a;
+  s.v = c - a;
+  s.has_vertices = true;
+  s.pb = b;
+  s.pc = c;
+  return s;
+}
 
 const char* to_string(ShapeKind k) {
   switch (k) {
@@ -93,32 +141,20 @@ std::optional<Hit> intersect(const Shape& s, const Ray& ray) {
       return make_hit(ray, *t, s.n);
     }
     case ShapeKind::Quad: {
-      const Vec3 n = s.u.cross(s.v);
-      const auto t = plane_t(ray, s.p, n);
-      if (!t) return std::nullopt;
-      const Vec3 q = ray.o + *t * ray.d - s.p;
-      const Vec3 w = n / n.squaredNorm();
-      const double a = w.dot(q.cross(s.v)), b = w.dot(s.u.cross(q));
-      if (a < 0.0 || a > 1.0 || b < 0.0 || b > 1.0) return std::nullopt;
-      return make_hit(ray, *t, n.normalized());
+      // Two triangles over the diagonal p -> p + u + v, from the same four corner points.
+      const Vec3 b = s.p + s.u, c = s.p + s.u + s.v, d = s.p + s.v;
+      auto h = watertight(ray, s.p, b, c);
+      if (!h) h = watertight(ray, s.p, c, d);
+      if (!h) return std::nullopt;
+      return make_hit(ray, h->t, s.u.cross(s.v).normalized());
     }
     case ShapeKind::Triangle: {
-      // Moller & Trumbore 1997.
-      const Vec3 pv = ray.d.cross(s.v);
-      const double det = s.u.dot(pv);
-      if (det == 0.0 || !std::isfinite(det)) return std::nullopt;
-      const double inv = 1.0 / det;
-      const Vec3 tv = ray.o - s.p;
-      const double a = tv.dot(pv) * inv;
-      if (a < 0.0 || a > 1.0) return std::nullopt;
-      const Vec3 qv = tv.cross(s.u);
-      const double b = ray.d.dot(qv) * inv;
-      if (b < 0.0 || a + b > 1.0) return std::nullopt;
-      const double t = s.v.dot(qv) * inv;
-      if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
-      Hit h = make_hit(ray, t, s.u.cross(s.v).normalized());
+      const Vec3 b = s.has_vertices ? s.pb : Vec3(s.p + s.u), c = s.has_vertices ? s.pc : Vec3(s.p + s.v);
+      const auto w = watertight(ray, s.p, b, c);
+      if (!w) return std::nullopt;
+      Hit h = make_hit(ray, w->t, s.u.cross(s.v).normalized());
       if (s.has_vertex_normals) {
-        const Vec3 ns = (1.0 - a - b) * s.n0 + a * s.n1 + b * s.n2;
+        const Vec3 ns = w->b0 * s.n0 + w->b1 * s.n1 + w->b2 * s.n2;
         const double len = ns.norm();
         if (len > 0.0 && std::isfinite(len)) h.ns = ns / len;
       }

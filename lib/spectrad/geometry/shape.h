@@ -35,16 +35,20 @@ const char* to_string(ShapeKind k);
 
 /// One primitive. Quad: corner p, edges u and v (normal u x v / |u x v|). Disk: centre p,
 /// normal n, radius r. Sphere: centre p, radius r. Plane: a point p, normal n (infinite).
-/// Triangle: vertices p, p + u, p + v; optional vertex normals n0..n2 (shading).
+/// Triangle: vertices p, p + u, p + v, or exactly p, pb, pc when has_vertices (make_triangle:
+/// a mesh's shared vertices stay bit-identical, which watertight intersection needs);
+/// optional vertex normals n0..n2 (shading).
 struct Shape {
   ShapeKind kind = ShapeKind::Sphere;
   Vec3 p = Vec3::Zero(), u = Vec3::Zero(), v = Vec3::Zero(), n = Vec3::UnitZ();
   double r = 0.0;
   bool has_vertex_normals = false;
   Vec3 n0 = Vec3::Zero(), n1 = Vec3::Zero(), n2 = Vec3::Zero();
-  int material = -1;  ///< index into Scene::materials
-  int emitter = -1;   ///< the scene's area light it belongs to (Scene::area_lights), -1 if it does not emit
-  int object = -1;    ///< index of the scene object (JSON shapes[i]) it came from
+  bool has_vertices = false;
+  Vec3 pb = Vec3::Zero(), pc = Vec3::Zero();  ///< a triangle's second and third vertices (has_vertices)
+  int material = -1;                          ///< index into Scene::materials
+  int emitter = -1;  ///< the scene's area light it belongs to (Scene::area_lights), -1 if it does not emit
+  int object = -1;   ///< index of the scene object (JSON shapes[i]) it came from
 
   double area() const;  ///< [m^2]; infinite for planes
   bool bounded() const { return kind != ShapeKind::Plane; }
@@ -58,7 +62,15 @@ struct Hit {
   int shape = -1;
 };
 
-/// The intersection of `ray` with `s` in (t_min, t_max), or nothing.
+/// A triangle with vertices a, b, c exactly (normal (b - a) x (c - a)).
+Shape make_triangle(const Vec3& a, const Vec3& b, const Vec3& c);
+
+/// The intersection of `ray` with `s` in (t_min, t_max), or nothing. Triangles and quads
+/// (as two triangles) by the watertight test of Woop, Benthin & Wald 2013 (JCGT 2(1)): the
+/// edge functions are computed in a ray-aligned frame from the vertices themselves and
+/// recomputed in long double when one is exactly zero, so that a ray through a shared edge
+/// or vertex hits at least one of the faces that share it (edges and vertices count as
+/// inside).
 std::optional<Hit> intersect(const Shape& s, const Ray& ray);
 
 struct AreaSample {

@@ -144,11 +144,7 @@ LightPtr make_polygon_light(const std::vector<Vec3>& v, Emission radiance) {
   if (v.size() < 3) throw InputError({"polygon light", 0, "vertices"}, "a polygon needs at least 3 vertices");
   std::vector<Shape> fan;
   for (std::size_t i = 1; i + 1 < v.size(); ++i) {
-    Shape t;
-    t.kind = ShapeKind::Triangle;
-    t.p = v[0];
-    t.u = v[i] - v[0];
-    t.v = v[i + 1] - v[0];
+    const Shape t = geometry::make_triangle(v[0], v[i], v[i + 1]);
     if (t.u.cross(t.v).norm() > 0.0) fan.push_back(t);
   }
   return std::make_shared<ShapeLight>(std::move(fan), std::move(radiance), false, 0, "polygon");

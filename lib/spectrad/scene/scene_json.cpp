@@ -552,11 +552,10 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     for (const auto& tri : mesh.triangles) {
       const Vec3 a = scale * mesh.positions[tri[0]] + t, b = scale * mesh.positions[tri[1]] + t,
                  d = scale * mesh.positions[tri[2]] + t;
-      Shape tr = sh;
-      tr.kind = ShapeKind::Triangle;
-      tr.p = a;
-      tr.u = b - a;
-      tr.v = d - a;
+      Shape tr = geometry::make_triangle(a, b, d);  // the mesh's vertices exactly (watertight)
+      tr.material = sh.material;
+      tr.emitter = sh.emitter;
+      tr.object = sh.object;
       if (!(tr.u.cross(tr.v).norm() > 0.0)) continue;  // degenerate triangles hold no area
       if (normals) {
         tr.has_vertex_normals = true;
