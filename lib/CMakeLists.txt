@@ -58,6 +58,7 @@ add_library(spectrad
   spectrad/color/ocio_pipeline.cpp
   spectrad/color/rgb_model.cpp
   spectrad/color/diverge.cpp
+  spectrad/color/difference.cpp
   spectrad/color/upsample.cpp
   spectrad/render/phong_shade.cpp
   spectrad/io/text.cpp
@@ -111,6 +112,7 @@ add_library(spectrad
   spectrad/render/renderer.cpp
   spectrad/render/plan.cpp
   spectrad/render/compare.cpp
+  spectrad/render/adaptive.cpp
   spectrad/render/preview.cpp
   spectrad/render/output.cpp
   spectrad/io/png.cpp

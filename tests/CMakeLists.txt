@@ -41,7 +41,8 @@ add_executable(spectrad_tests
   render/renderer_test.cpp
   validate/bench_suite_test.cpp
   validate/stress_test.cpp
-  numeric/statistics_test.cpp)
+  numeric/statistics_test.cpp
+  render/adaptive_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spectrad_tests PRIVATE

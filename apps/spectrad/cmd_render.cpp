@@ -15,6 +15,7 @@
 #include "spectrad/io/exr.h"
 #include "spectrad/io/png.h"
 #include "spectrad/io/text.h"
+#include "spectrad/render/adaptive.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/output.h"
 #include "spectrad/render/plan.h"
@@ -33,7 +34,8 @@ struct Options {
   std::string scene, out, mode = "both", model = "spectral", density = "scene", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
-  double target_delta_e = 0.0;
+  double target_delta_e = 0.0, target_noise = 0.0, time_limit = 0.0, delta_e_scale = 0.0;
+  int max_spp = 4096, pilot_spp = 16;
   double lambda_min = 360.0, lambda_max = 830.0;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
@@ -94,7 +96,10 @@ void run(const Options& o) {
   std::vector<std::string> outputs{exr};
   if (!o.no_png) {
     outputs.push_back(stem + (both ? "-compare.png" : ".png"));
-    if (both) outputs.push_back(stem + "-deltaE.png");
+    if (both) {
+      outputs.push_back(stem + "-deltaE.png");
+      outputs.push_back(stem + "-significant.png");
+    }
   }
   outputs.push_back(stem + "-summary.json");
   for (const auto& p : outputs)
@@ -139,6 +144,21 @@ void run(const Options& o) {
       throw InputError({"--target-delta-e", 0, "--wavelengths"}, "give either --wavelengths or --target-delta-e");
     choice = render::choose_wavelength_count(sc, ro, o.target_delta_e);
     ro.wavelengths = choice->wavelengths;
+  }
+  if (!(o.delta_e_scale >= 0.0) || !std::isfinite(o.delta_e_scale))
+    throw InputError({"--delta-e-scale", 0, fmt(o.delta_e_scale)}, "must be a positive number");
+  render::AdaptiveOptions ad;
+  const bool adaptive = o.target_noise != 0.0;
+  if (adaptive) {
+    if (!both)
+      throw InputError({"--target-noise", 0, o.mode}, "needs --mode both (the noise of the models' difference)");
+    if (o.spp > 0) throw InputError({"--target-noise", 0, "--spp"}, "give either --spp or --target-noise");
+    ad.target_noise = o.target_noise;
+    ad.max_spp = o.max_spp;
+    ad.pilot_spp = o.pilot_spp;
+    ad.min_spp = std::min(4, o.max_spp);
+    ad.time_limit_s = o.time_limit;
+    render::check_adaptive_options(ad);  // its fields are the flags' names
   }
   if (o.plan) {
     // The plan alone (a dry run): what the render would skip, and why.
@@ -189,14 +209,32 @@ void run(const Options& o) {
     return render::render(sc, mo);
   };
   std::optional<render::Image> spectral, rgb;
-  if (o.mode != "rgb")
+  std::optional<render::PairResult> pair;
+  std::optional<render::AdaptiveOptions> adapt;
+  if (adaptive) adapt = ad;
+  if (both) {
+    // Both models together, pixel by pixel (paired samples, render/adaptive.h).
+    render::RenderOptions so = ro, rgbo = ro;
+    so.model = spectral_model;
+    so.spectral_bins = o.spectral_channels;
+    rgbo.model = render::ColorModel::Rgb;
+    Progress bar(std::string(render::to_string(spectral_model)) + "+rgb ", o.quiet);
+    so.progress = [&bar](int d, int t) { bar(d, t); };
+    if (adaptive && !o.quiet)
+      std::cerr << "adaptive: a pilot of " << ad.pilot_spp << " spp, then each pixel to a noise of "
+                << fmt(ad.target_noise) << "\n";
+    pair = render::render_pair(sc, so, rgbo, adapt);
+    spectral = std::move(pair->spectral);
+    rgb = std::move(pair->rgb);
+  } else if (o.mode == "spectral") {
     spectral = render_model(spectral_model, o.spectral_channels, std::string(render::to_string(spectral_model)) + " ");
-  if (o.mode != "spectral") rgb = render_model(render::ColorModel::Rgb, 0, "rgb      ");
-
+  } else {
+    rgb = render_model(render::ColorModel::Rgb, 0, "rgb      ");
+  }
   const auto t_cmp = Clock::now();
   const std::vector<int> ids = render::object_ids(sc);
   std::optional<render::Comparison> cmp;
-  if (spectral && rgb) cmp = render::compare(sc, *spectral, *rgb, ids);
+  if (spectral && rgb) cmp = render::compare(sc, *spectral, *rgb, ids, pair ? &pair->cross : nullptr);
   const XYZ white = cmp ? cmp->white : render::scene_white(sc, spectral ? *spectral : *rgb, &ids);
   const double cmp_s = since(t_cmp);
 
@@ -239,7 +277,9 @@ void run(const Options& o) {
                                                 fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"
                                           : std::to_string(ro.wavelengths) + " equal bands on [" + fmt(ro.lambda_min) +
                                                 ", " + fmt(ro.lambda_max) + "] nm"},
-      {"spectrad.spp", std::to_string(ro.spp)},
+      {"spectrad.spp", adapt ? "adaptive to an RMS Delta E2000 noise of " + fmt(ad.target_noise) +
+                                   " per pixel (channels spp.spectral, spp.rgb)"
+                             : std::to_string(ro.spp)},
       {"spectrad.bounces", std::to_string(ro.bounces)},
       {"spectrad.units", "absolute: Y in cd m^-2 (K_m = 683 lm/W)"},
       {"spectrad.rgbModel", rgb_model_definition(sc.space)},
@@ -270,10 +310,20 @@ void run(const Options& o) {
       before_write(outputs[1]);
       io::write_png(outputs[1], sb.width, sb.height, sb.rgb, true);
       written.push_back(outputs[1]);
-      const auto m = render::delta_e_map(cmp->delta_e2000, w, h);
+      render::DeltaEMapStyle style;
+      style.scale_max = o.delta_e_scale;
+      const auto m = render::delta_e_map(cmp->delta_e2000, w, h, style);
       before_write(outputs[2]);
       io::write_png(outputs[2], m.width, m.height, m.rgb, true);
       written.push_back(outputs[2]);
+      // Significant divergence only: the pixels that pass the false-discovery-rate rule.
+      const std::vector<std::uint8_t> none(cmp->delta_e2000.size(), 0);
+      style.mask = cmp->significance ? &cmp->significance->map : &none;
+      style.title = "SIGNIFICANT DIVERGENCE (FDR 5 %)";
+      const auto ms = render::delta_e_map(cmp->delta_e2000, w, h, style);
+      before_write(outputs[3]);
+      io::write_png(outputs[3], ms.width, ms.height, ms.rgb, true);
+      written.push_back(outputs[3]);
     } else {
       const auto a = render::display_image((spectral ? *spectral : *rgb).xyz, w, h, white, ocio);
       before_write(outputs[1]);
@@ -288,7 +338,7 @@ void run(const Options& o) {
   j["height"] = sc.camera.height;
   j["mode"] = o.mode;
   j["spectral_model"] = render::to_string(spectral_model);
-  j["spp"] = ro.spp;
+  j["spp"] = adapt ? Json(nullptr) : Json(ro.spp);
   j["wavelengths"] = ro.wavelengths;
   j["wavelength_density"] = render::to_string(ro.density);
   j["bounces"] = ro.bounces;
@@ -307,13 +357,60 @@ void run(const Options& o) {
       x["material"] = r.material;
       x["pixels"] = r.stats.pixels;
       x["delta_e2000_of_mean"] = r.delta_e2000_of_mean;
+      if (cmp->noise) {
+        x["delta_e2000_of_mean_se"] = r.se;
+        x["delta_e2000_of_mean_ci95"] = Json::array({r.ci_low, r.ci_high});
+        x["delta_e2000_of_mean_z"] = r.z;
+        x["noise_share"] = r.noise_share;
+      }
       rows.push_back(x);
     }
     j["per_material"] = rows;
-    if (cmp->noise)
-      j["noise_delta_e2000"] = Json{{"spectral", stats_json(cmp->noise->spectral)},
-                                    {"rgb", stats_json(cmp->noise->rgb)},
-                                    {"combined", stats_json(cmp->noise->combined)}};
+    if (cmp->noise) {
+      Json nj{{"spectral", stats_json(cmp->noise->spectral)},
+              {"rgb", stats_json(cmp->noise->rgb)},
+              {"combined", stats_json(cmp->noise->combined)},
+              {"share", cmp->noise->share}};
+      if (adapt) {
+        long long above = 0;
+        for (float v : cmp->noise_map) above += v > ad.target_noise;
+        nj["target"] = ad.target_noise;
+        nj["frac_above_target"] = static_cast<double>(above) / static_cast<double>(cmp->noise_map.size());
+      }
+      j["noise_delta_e2000"] = nj;
+    }
+    if (cmp->significance) {
+      const auto& g = *cmp->significance;
+      j["significance"] = Json{{"alpha", g.alpha},
+                               {"frac_pixels_at_alpha", g.frac_at_alpha},
+                               {"fdr_q", g.fdr_q},
+                               {"p_threshold", g.p_threshold},
+                               {"significant_pixels", g.significant},
+                               {"frac_significant", static_cast<double>(g.significant) /
+                                                        static_cast<double>(std::max<std::size_t>(1, g.map.size()))}};
+    }
+  }
+  if (adapt) {
+    auto spp_json = [](const render::Image& im) {
+      double sum = 0;
+      int mx = 0;
+      for (int v : im.spp_map) {
+        sum += v;
+        mx = std::max(mx, v);
+      }
+      return Json{{"mean", sum / static_cast<double>(std::max<std::size_t>(1, im.spp_map.size()))}, {"max", mx}};
+    };
+    j["adaptive"] = Json{{"target_noise", ad.target_noise},
+                         {"pilot_spp", ad.pilot_spp},
+                         {"min_spp", ad.min_spp},
+                         {"max_spp", ad.max_spp},
+                         {"time_limit_s", ad.time_limit_s},
+                         {"spp", Json{{"spectral", spp_json(*spectral)}, {"rgb", spp_json(*rgb)}}},
+                         {"pixels_at_max_spp", pair->pixels_at_max},
+                         {"pixels_at_time_limit", pair->pixels_at_time_limit},
+                         {"rounds", pair->rounds},
+                         {"pilot_s", pair->pilot_seconds},
+                         {"main_s", pair->main_seconds}};
   }
   Json ups = Json::array();
   for (const auto& m : sc.materials)
@@ -364,25 +461,41 @@ void run(const Options& o) {
     print_json(j);
     return;
   }
-  std::cout << "scene: " << sc.source << "  " << sc.camera.width << "x" << sc.camera.height << ", " << ro.spp
-            << " spp, " << ro.bounces << " bounces, " << render::to_string(spectral_model) << " with " << ro.wavelengths
-            << " wavelengths, " << to_string(sc.space) << ", " << observer(sc.observer).name << "\n";
+  std::cout << "scene: " << sc.source << "  " << sc.camera.width << "x" << sc.camera.height << ", "
+            << (adapt ? "adaptive" : std::to_string(ro.spp)) << " spp, " << ro.bounces << " bounces, "
+            << render::to_string(spectral_model) << " with " << ro.wavelengths << " wavelengths, "
+            << to_string(sc.space) << ", " << observer(sc.observer).name << "\n";
   if (cmp) {
     const auto& s = cmp->stats;
-    std::cout << "RGB vs spectral, CIEDE2000 (white: " << cmp->white_source << ")\n"
-              << "  mean " << fmt(s.mean, 4) << "  p95 " << fmt(s.p95, 4) << "  max " << fmt(s.max, 4)
-              << "  >1: " << fmt(100 * s.frac_gt_1, 3) << " %  >2.3: " << fmt(100 * s.frac_gt_2_3, 3) << " %\n";
-    if (cmp->noise)
-      std::cout << "  Monte Carlo noise alone would give: mean " << fmt(cmp->noise->combined.mean, 4) << "  p95 "
-                << fmt(cmp->noise->combined.p95, 4) << " (spectral " << fmt(cmp->noise->spectral.mean, 3) << ", rgb "
-                << fmt(cmp->noise->rgb.mean, 3) << "; from even/odd sample halves)\n";
-    std::cout << "  per material (per-pixel statistics; 'of mean' = Delta E of the material's mean colours):\n";
+    std::cout << "RGB vs spectral, CIEDE2000 (white: " << cmp->white_source << ")\n";
+    // What is systematic first: the materials' mean colours, where the noise averages out.
+    std::cout << "  systematic, per material (Delta E of the mean colours"
+              << (cmp->noise ? ", 95 % interval, z = significance in sigmas" : "") << "):\n";
     for (const auto& r : cmp->per_material) {
       std::string name = r.material;
       name.resize(std::max<std::size_t>(name.size(), 18), ' ');
-      std::cout << "    " << name << " mean " << fmt(r.stats.mean, 4) << "  p95 " << fmt(r.stats.p95, 4) << "  max "
-                << fmt(r.stats.max, 4) << "  of mean " << fmt(r.delta_e2000_of_mean, 4) << "  (" << r.stats.pixels
-                << " px)\n";
+      std::cout << "    " << name << " " << fmt(r.delta_e2000_of_mean, 3);
+      if (cmp->noise) std::cout << "  [" << fmt(r.ci_low, 3) << ", " << fmt(r.ci_high, 3) << "]  z " << fmt(r.z, 3);
+      std::cout << "  (" << r.stats.pixels << " px)\n";
+    }
+    std::cout << "  per pixel: mean " << fmt(s.mean, 4) << "  p95 " << fmt(s.p95, 4) << "  max " << fmt(s.max, 4)
+              << "  >1: " << fmt(100 * s.frac_gt_1, 3) << " %  >2.3: " << fmt(100 * s.frac_gt_2_3, 3) << " %\n";
+    if (cmp->noise)
+      std::cout << "  noise (RMS Delta E of the difference): mean " << fmt(cmp->noise->combined.mean, 4) << "  p95 "
+                << fmt(cmp->noise->combined.p95, 4) << " (spectral " << fmt(cmp->noise->spectral.mean, 3) << ", rgb "
+                << fmt(cmp->noise->rgb.mean, 3) << "); noise share of the per-pixel Delta E^2 "
+                << fmt(100 * cmp->noise->share, 3) << " %\n";
+    if (cmp->significance)
+      std::cout << "  significant pixels (false-discovery rate 5 %): " << cmp->significance->significant << " of "
+                << cmp->significance->map.size() << "\n";
+    if (adapt) {
+      const Json& a = j["adaptive"];
+      std::cout << "  adaptive: target noise " << fmt(ad.target_noise) << ", "
+                << fmt(100 * j["noise_delta_e2000"]["frac_above_target"].get<double>(), 3)
+                << " % of pixels above it; spp spectral mean " << fmt(a["spp"]["spectral"]["mean"].get<double>(), 4)
+                << " max " << a["spp"]["spectral"]["max"] << ", rgb mean "
+                << fmt(a["spp"]["rgb"]["mean"].get<double>(), 4) << " max " << a["spp"]["rgb"]["max"] << "; at max spp "
+                << pair->pixels_at_max << ", at time limit " << pair->pixels_at_time_limit << " px\n";
     }
   }
   for (const auto& p : probes_json)
@@ -436,6 +549,22 @@ void register_render(CLI::App& app) {
                   "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
   cmd->add_option("--probe", o->probes,
                   "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
+  auto* tn =
+      cmd->add_option("--target-noise", o->target_noise,
+                      "Adaptive sampling: sample each pixel until the noise of its RGB-vs-spectral Delta E2000 is at "
+                      "most this (RMS; render/adaptive.h)");
+  cmd->add_option("--max-spp", o->max_spp, "Adaptive: the most samples per pixel and model")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1 << 20))
+      ->needs(tn);
+  cmd->add_option("--pilot-spp", o->pilot_spp, "Adaptive: the pilot's samples per pixel and model")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 1 << 16))
+      ->needs(tn);
+  cmd->add_option("--time-limit", o->time_limit, "Adaptive: stop adding samples after this many seconds (0 = none)")
+      ->needs(tn);
+  cmd->add_option("--delta-e-scale", o->delta_e_scale,
+                  "The Delta E map's full scale (default 10, fixed so maps compare between runs)");
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG previews");
   cmd->add_flag("--plan", o->plan, "Print what the render would skip and why (render/plan.h), and exit");
   cmd->add_flag("--no-plan", o->no_plan, "Do the full computation (no skipped work), for comparisons");

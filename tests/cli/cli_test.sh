@@ -170,8 +170,16 @@ OCIO=/nonexistent/config.ocio "$BIN" diverge --json >"$TMP/out" 2>"$TMP/err"; rc
 
 # --- render ----------------------------------------------------------------------------
 # The default scene, small: the JSON summary's keys are the contract.
-expect_json "render default scene summary keys" 'set(["mean","p95","max","frac_gt_1","frac_gt_2_3"]) <= d["delta_e2000"].keys() and len(d["outputs"])==4 and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and "render" in d["timing_s"] and len(d["per_material"])>=18 and d["probes"][0]["object"]=="wall" and len(d["probes"][0]["radiance"]["values"])==95 and len(d["probes"][0]["rgb_rgb"])==3 and len(d["probes"][0]["XYZ"])==3' -- render --size 64x48 --spp 2 --quiet --probe 32,2 -o "$TMP/def.exr" --json
-[ -s "$TMP/def.exr" ] && [ -s "$TMP/def-compare.png" ] && [ -s "$TMP/def-deltaE.png" ] && [ -s "$TMP/def-summary.json" ] && ok || bad "render outputs written"
+expect_json "render default scene summary keys" 'set(["mean","p95","max","frac_gt_1","frac_gt_2_3"]) <= d["delta_e2000"].keys() and len(d["outputs"])==5 and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and "render" in d["timing_s"] and len(d["per_material"])>=18 and d["probes"][0]["object"]=="wall" and len(d["probes"][0]["radiance"]["values"])==95 and len(d["probes"][0]["rgb_rgb"])==3 and len(d["probes"][0]["XYZ"])==3' -- render --size 64x48 --spp 2 --quiet --probe 32,2 -o "$TMP/def.exr" --json
+[ -s "$TMP/def.exr" ] && [ -s "$TMP/def-compare.png" ] && [ -s "$TMP/def-deltaE.png" ] && [ -s "$TMP/def-significant.png" ] && [ -s "$TMP/def-summary.json" ] && ok || bad "render outputs written"
+# Adaptive sampling: the summary's report, its limits, and its option errors.
+expect_json "render --target-noise reports spp, the noise against the target and significance" 'd["spp"] is None and d["adaptive"]["spp"]["spectral"]["max"]<=256 and d["adaptive"]["spp"]["spectral"]["mean"]>=4 and "frac_above_target" in d["noise_delta_e2000"] and d["noise_delta_e2000"]["target"]==3 and d["significance"]["fdr_q"]==0.05 and all(len(r["delta_e2000_of_mean_ci95"])==2 for r in d["per_material"]) and d["adaptive"]["pixels_at_time_limit"]==0' -- render --size 32x24 --target-noise 3 --max-spp 256 --quiet -o "$TMP/ad.exr" --json
+expect_error "render --target-noise must be positive" 2 "--target-noise" -- render --size 8x6 --target-noise -1 --quiet -o "$TMP/ad1.exr"
+expect_error "render --max-spp needs --target-noise" 2 "--target-noise" -- render --size 8x6 --max-spp 64 --quiet -o "$TMP/ad2.exr"
+expect_error "render --target-noise excludes --spp" 2 "--spp" -- render --size 8x6 --target-noise 1 --spp 4 --quiet -o "$TMP/ad3.exr"
+expect_error "render --target-noise needs both models" 2 "--mode both" -- render --size 8x6 --target-noise 1 --mode spectral --quiet -o "$TMP/ad4.exr"
+expect_error "render --delta-e-scale must be positive" 2 "--delta-e-scale" -- render --size 8x6 --spp 2 --delta-e-scale -2 --quiet -o "$TMP/ad5.exr"
+for f in ad1 ad2 ad3 ad4 ad5; do [ ! -e "$TMP/$f.exr" ] || bad "a rejected adaptive render left $f.exr"; done
 expect_error "render refuses to replace outputs" 2 "--force" -- render --size 8x6 --spp 1 --quiet -o "$TMP/def.exr" --json
 cat >"$TMP/plane.json" <<'EOF2'
 {"camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 160, "height": 120},

@@ -377,8 +377,11 @@ TEST_CASE("render: EXR layers and attributes read back", "[render][io][exr]") {
   std::remove("spectrad_render_test.exr");
   CHECK(e.width == 16);
   for (const char* ch : {"spectral.R", "spectral.G", "spectral.B", "rgb.R", "rgb.G", "rgb.B", "XYZ.X", "XYZ.Y", "XYZ.Z",
-                         "deltaE2000", "S0.365,000000nm", "S0.825,000000nm"})
+                         "deltaE2000", "S0.365,000000nm", "S0.825,000000nm", "spp.spectral", "spp.rgb"})
     CHECK(e.channels.count(ch) == 1);
+  CHECK(e.channels.at("spp.spectral")[5] == 1.0f);
+  // One sample has no covariance: no noise or significance channel then.
+  CHECK(e.channels.count("significance") == 0);
   CHECK(e.attributes.at("spectralLayoutVersion") == "1.0");
   CHECK(e.attributes.at("emissiveUnits") == "W.m^-2.sr^-1");
   CHECK(e.attributes.at("spectrad.observer") == "cie1931-2");

@@ -9,7 +9,9 @@
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
+#include "spectrad/color/difference.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/numeric/statistics.h"
 
 namespace spectrad::render {
 
@@ -66,63 +68,137 @@ XYZ scene_white(const scene::Scene& s, const Image& spectral, const std::vector<
   return XYZ{w.X / w.Y * Y, Y, w.Z / w.Y * Y};
 }
 
-Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const std::vector<int>& ids) {
-  if (a.xyz.size() != b.xyz.size() || a.xyz.size() != ids.size()) throw Error("compare: images of different sizes");
+Eigen::Matrix3d pixel_covariance(const Image& im, std::size_t i) {
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  if (i >= im.xyz_cov.size()) return C;
+  const auto& v = im.xyz_cov[i];
+  C << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], v[5];
+  return C;
+}
+
+Comparison compare_images(const Image& a, const Image& b, const XYZ& white, const std::vector<int>& group,
+                          const std::vector<std::string>& names, const std::vector<std::array<float, 9>>* cross) {
+  const std::size_t n = a.xyz.size();
+  if (b.xyz.size() != n || group.size() != n) throw Error("compare: images of different sizes");
   Comparison c;
-  c.white = scene_white(s, a, &ids, &c.white_source);
-  c.white_source = "chromaticity of " + s.reference_white.name() + ", Y from the " + c.white_source;
-  c.delta_e2000.resize(a.xyz.size());
-  std::vector<double> all(a.xyz.size());
-  std::map<std::string, std::vector<double>> groups;
-  std::map<std::string, std::pair<Eigen::Vector3d, Eigen::Vector3d>> sums;
-  std::vector<std::string> order;
-  auto group_of = [&](int id) -> std::string {
-    if (id < 0) return "background";
-    const scene::Object& o = s.objects[static_cast<std::size_t>(id)];
-    if (o.material >= 0) return s.materials[static_cast<std::size_t>(o.material)].name;
-    return "emitter:" + o.name;
+  c.white = white;
+  c.delta_e2000.resize(n);
+  // Covariances exist where a pixel has two replicates or more; the noise and the test need
+  // them at every pixel.
+  auto has_cov = [n](const Image& im) {
+    return im.xyz_cov.size() == n && im.replicate_map.size() == n &&
+           std::all_of(im.replicate_map.begin(), im.replicate_map.end(), [](int r) { return r >= 2; });
   };
-  for (const auto& m : s.materials) order.push_back(m.name);
-  for (std::size_t i = 0; i < a.xyz.size(); ++i) {
-    const double de = delta_e_2000(to_Lab(a.xyz[i], c.white), to_Lab(b.xyz[i], c.white));
+  const bool cov = has_cov(a) && has_cov(b);
+  std::vector<double> all(n), ns, nr, nc, pv;
+  if (cov) {
+    ns.resize(n);
+    nr.resize(n);
+    nc.resize(n);
+    pv.resize(n);
+    c.noise_map.resize(n);
+    c.significance_map.resize(n);
+  }
+  struct Group {
+    std::vector<double> de;
+    Eigen::Vector3d sa = Eigen::Vector3d::Zero(), sb = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d ca = Eigen::Matrix3d::Zero(), cb = Eigen::Matrix3d::Zero(), cab = Eigen::Matrix3d::Zero();
+    double noise2 = 0, de2 = 0;
+  };
+  std::vector<Group> groups(names.size());
+  double noise2 = 0, de2 = 0;
+  long long at_alpha = 0;
+  Significance sig;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double de = delta_e_2000(to_Lab(a.xyz[i], white), to_Lab(b.xyz[i], white));
     c.delta_e2000[i] = static_cast<float>(de);
     all[i] = de;
-    const std::string g = group_of(ids[i]);
-    if (std::find(order.begin(), order.end(), g) == order.end()) order.push_back(g);
-    groups[g].push_back(de);
-    auto& sm = sums.try_emplace(g, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()).first->second;
-    sm.first += Eigen::Vector3d(a.xyz[i].X, a.xyz[i].Y, a.xyz[i].Z);
-    sm.second += Eigen::Vector3d(b.xyz[i].X, b.xyz[i].Y, b.xyz[i].Z);
-  }
-  const bool halves = a.xyz_odd.size() == a.xyz.size() && b.xyz_odd.size() == b.xyz.size();
-  if (halves) {
-    std::vector<double> ns(a.xyz.size()), nr(a.xyz.size()), nc(a.xyz.size());
-    auto half_noise = [&](const Image& im, std::size_t i) {
-      // even mean = (spp * full - (spp/2) * odd) / (spp - spp/2)
-      const std::vector<XYZ>& f = im.xyz;
-      const int odd_samples = im.spp / 2;  // integer division intended: samples 1, 3, 5, ...
-      const double n = static_cast<double>(im.spp), no = static_cast<double>(odd_samples), ne = n - no;
-      const XYZ ev{(n * f[i].X - no * im.xyz_odd[i].X) / ne, (n * f[i].Y - no * im.xyz_odd[i].Y) / ne,
-                   (n * f[i].Z - no * im.xyz_odd[i].Z) / ne};
-      return 0.5 * delta_e_2000(to_Lab(ev, c.white), to_Lab(im.xyz_odd[i], c.white));
-    };
-    for (std::size_t i = 0; i < a.xyz.size(); ++i) {
-      ns[i] = half_noise(a, i);
-      nr[i] = half_noise(b, i);
-      nc[i] = std::hypot(ns[i], nr[i]);
+    const int gi = group[i];
+    if (gi < 0 || gi >= static_cast<int>(names.size())) throw Error("compare: pixel group out of range");
+    Group& g = groups[static_cast<std::size_t>(gi)];
+    g.de.push_back(de);
+    g.sa += Eigen::Vector3d(a.xyz[i].X, a.xyz[i].Y, a.xyz[i].Z);
+    g.sb += Eigen::Vector3d(b.xyz[i].X, b.xyz[i].Y, b.xyz[i].Z);
+    g.de2 += de * de;
+    de2 += de * de;
+    if (cov) {
+      const Eigen::Matrix3d Ca = pixel_covariance(a, i), Cb = pixel_covariance(b, i);
+      g.ca += Ca;
+      g.cb += Cb;
+      ns[i] = delta_e_noise(a.xyz[i], lab_covariance(a.xyz[i], Ca, white), white);
+      nr[i] = delta_e_noise(b.xyz[i], lab_covariance(b.xyz[i], Cb, white), white);
+      Eigen::Matrix3d X = Eigen::Matrix3d::Zero();
+      if (cross && cross->size() == n)
+        for (int r = 0; r < 3; ++r)
+          for (int q = 0; q < 3; ++q) X(r, q) = (*cross)[i][static_cast<std::size_t>(3 * r + q)];
+      g.cab += X;
+      // The covariances' degrees of freedom come from the replicates (render/film.h).
+      const DifferenceTest t = test_difference(a.xyz[i], Ca, a.replicate_map[i], b.xyz[i], Cb, b.replicate_map[i],
+                                               white, cross ? &X : nullptr);
+      nc[i] = t.noise;
+      pv[i] = t.p;
+      at_alpha += t.p < sig.alpha;
+      c.noise_map[i] = static_cast<float>(nc[i]);
+      c.significance_map[i] = static_cast<float>(t.z);
+      g.noise2 += nc[i] * nc[i];
+      noise2 += nc[i] * nc[i];
     }
-    c.noise = NoiseEstimate{delta_e_stats(ns), delta_e_stats(nr), delta_e_stats(nc)};
   }
   c.stats = delta_e_stats(all);
-  for (const std::string& g : order) {
-    auto it = groups.find(g);
-    if (it == groups.end()) continue;
-    const auto& sm = sums.at(g);
-    const auto k = static_cast<double>(it->second.size());
-    const XYZ ma{sm.first[0] / k, sm.first[1] / k, sm.first[2] / k},
-        mb{sm.second[0] / k, sm.second[1] / k, sm.second[2] / k};
-    c.per_material.push_back({g, delta_e_stats(it->second), delta_e_2000(to_Lab(ma, c.white), to_Lab(mb, c.white))});
+  if (cov) {
+    c.noise = NoiseEstimate{delta_e_stats(ns), delta_e_stats(nr), delta_e_stats(nc), de2 > 0 ? noise2 / de2 : 0.0};
+    sig.frac_at_alpha = n > 0 ? static_cast<double>(at_alpha) / static_cast<double>(n) : 0.0;
+    sig.p_threshold = numeric::benjamini_hochberg(pv, sig.fdr_q);
+    sig.map.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (sig.p_threshold > 0.0 && pv[i] <= sig.p_threshold) {
+        sig.map[i] = 1;
+        ++sig.significant;
+      }
+    c.significance = std::move(sig);
   }
+  for (std::size_t gi = 0; gi < names.size(); ++gi) {
+    const Group& g = groups[gi];
+    if (g.de.empty()) continue;
+    const auto k = static_cast<double>(g.de.size());
+    const XYZ ma{g.sa[0] / k, g.sa[1] / k, g.sa[2] / k}, mb{g.sb[0] / k, g.sb[1] / k, g.sb[2] / k};
+    MaterialRow r{names[gi], delta_e_stats(g.de), delta_e_2000(to_Lab(ma, white), to_Lab(mb, white))};
+    if (cov) {
+      const Eigen::Matrix3d X = g.cab / (k * k);
+      const DifferenceTest t =
+          test_difference(ma, g.ca / (k * k), 0, mb, g.cb / (k * k), 0, white, cross ? &X : nullptr);
+      r.se = t.se;
+      r.ci_low = std::max(0.0, r.delta_e2000_of_mean - 1.96 * t.se);
+      r.ci_high = r.delta_e2000_of_mean + 1.96 * t.se;
+      r.z = t.z;
+      r.noise_share = g.de2 > 0 ? g.noise2 / g.de2 : 0.0;
+    }
+    c.per_material.push_back(std::move(r));
+  }
+  return c;
+}
+
+Comparison compare(const scene::Scene& s, const Image& a, const Image& b, const std::vector<int>& ids,
+                   const std::vector<std::array<float, 9>>* cross) {
+  if (a.xyz.size() != b.xyz.size() || a.xyz.size() != ids.size()) throw Error("compare: images of different sizes");
+  std::string source;
+  const XYZ white = scene_white(s, a, &ids, &source);
+  // Groups: the materials in scene order, then emitters and the background as they appear.
+  std::vector<std::string> names;
+  for (const auto& m : s.materials) names.push_back(m.name);
+  std::vector<int> group(ids.size());
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    std::string g = "background";
+    if (ids[i] >= 0) {
+      const scene::Object& o = s.objects[static_cast<std::size_t>(ids[i])];
+      g = o.material >= 0 ? s.materials[static_cast<std::size_t>(o.material)].name : "emitter:" + o.name;
+    }
+    auto it = std::find(names.begin(), names.end(), g);
+    if (it == names.end()) it = names.insert(names.end(), g);
+    group[i] = static_cast<int>(it - names.begin());
+  }
+  Comparison c = compare_images(a, b, white, group, names, cross);
+  c.white_source = "chromaticity of " + s.reference_white.name() + ", Y from the " + source;
   return c;
 }
 

@@ -15,7 +15,6 @@ Counters& Counters::operator+=(const Counters& o) {
 
 Film::Film(int width, int height, const RenderOptions& o, const Eigen::Matrix3d& rgb_to_xyz)
     : N_(rgb_to_xyz),
-      spp_(o.spp),
       bins_(o.model == ColorModel::Rgb ? 0 : o.spectral_bins),
       lambda_min_(o.lambda_min),
       bin_width_(bins_ > 0 ? (o.lambda_max - o.lambda_min) / bins_ : 1.0) {
@@ -25,7 +24,9 @@ Film::Film(int width, int height, const RenderOptions& o, const Eigen::Matrix3d&
   img_.spp = o.spp;
   const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   img_.xyz.assign(n, XYZ{});
-  if (o.spp >= 2) img_.xyz_odd.assign(n, XYZ{});
+  img_.xyz_cov.assign(n, std::array<float, 6>{});
+  img_.spp_map.assign(n, 0);
+  img_.replicate_map.assign(n, 0);
   if (o.model == ColorModel::Rgb) img_.rgb.assign(n, Eigen::Vector3d::Zero());
   img_.bin_count = bins_;
   if (bins_ > 0) img_.bins.assign(n * static_cast<std::size_t>(bins_), 0.0f);
@@ -39,12 +40,18 @@ Film::Pixel Film::pixel() const {
 
 void Film::reset(Pixel& px) const {
   px.sum.setZero();
-  px.odd.setZero();
+  px.taken = 0;
+  px.rep_sum.setZero();
+  px.rep_taken = 0;
+  px.rep_sq.setZero();
+  px.replicates = 0;
   std::fill(px.bins.begin(), px.bins.end(), 0.0);
 }
 
-void Film::add(Pixel& px, int k, const SampledSpectrum& L, const SampledWavelengths& l,
-               const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const {
+Eigen::Vector3d Film::add(Pixel& px, const SampledSpectrum& L, const SampledWavelengths& l,
+                          const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const {
+  ++px.taken;
+  ++px.rep_taken;
   Eigen::Vector3d v;
   if (l.is_rgb()) {
     v = Eigen::Vector3d(L[0], L[1], L[2]);  // the channels; XYZ at write()
@@ -54,32 +61,51 @@ void Film::add(Pixel& px, int k, const SampledSpectrum& L, const SampledWaveleng
   }
   if (v.hasNaN()) {
     ++c.nan;
-    return;
+    return Eigen::Vector3d::Zero();
   }
   if (!v.allFinite()) {
     ++c.inf;
-    return;
+    return Eigen::Vector3d::Zero();
   }
   px.sum += v;
-  if (k % 2 == 1) px.odd += v;
+  px.rep_sum += v;
   if (bins_ > 0 && !l.is_rgb())
     for (std::size_t q = 0; q < l.size(); ++q) {
       const int b = std::clamp(static_cast<int>((l.nm(q) - lambda_min_) / bin_width_), 0, bins_ - 1);
       px.bins[static_cast<std::size_t>(b)] += L[static_cast<Eigen::Index>(q)] * l.weight(q) / bin_width_;
     }
+  return v;
 }
 
-void Film::write(int x, int y, const Pixel& px) {
+Eigen::Vector3d Film::end_replicate(Pixel& px) const {
+  if (px.rep_taken == 0) return Eigen::Vector3d::Zero();
+  const Eigen::Vector3d m = px.rep_sum / px.rep_taken;
+  px.rep_sq.noalias() += px.rep_taken * m * m.transpose();
+  ++px.replicates;
+  px.rep_sum.setZero();
+  px.rep_taken = 0;
+  return m;
+}
+
+void Film::write(int x, int y, Pixel px) {
+  end_replicate(px);
   const bool rgb = img_.model == ColorModel::Rgb;
   const std::size_t i =
       static_cast<std::size_t>(y) * static_cast<std::size_t>(img_.width) + static_cast<std::size_t>(x);
-  const Eigen::Vector3d mean = px.sum / spp_;
-  if (spp_ >= 2) {
-    const int odd_samples = spp_ / 2;  // samples 1, 3, 5, ... (integer division intended)
-    const Eigen::Vector3d odd = px.odd / static_cast<double>(odd_samples);
-    const Eigen::Vector3d X = rgb ? Eigen::Vector3d(N_ * odd) : odd;
-    img_.xyz_odd[i] = XYZ{X[0], X[1], X[2]};
+  img_.spp_map[i] = px.taken;
+  img_.replicate_map[i] = px.replicates;
+  if (px.taken == 0) return;
+  const double n = px.taken;
+  const Eigen::Vector3d mean = px.sum / n;
+  std::array<float, 6> cv{};
+  if (px.replicates >= 2) {
+    // The replicate estimator (header comment); for the RGB model in XYZ through N (N C N^T).
+    Eigen::Matrix3d C = (px.rep_sq - n * mean * mean.transpose()) / ((px.replicates - 1.0) * n);
+    if (rgb) C = N_ * C * N_.transpose();
+    cv = {static_cast<float>(C(0, 0)), static_cast<float>(C(0, 1)), static_cast<float>(C(0, 2)),
+          static_cast<float>(C(1, 1)), static_cast<float>(C(1, 2)), static_cast<float>(C(2, 2))};
   }
+  img_.xyz_cov[i] = cv;
   if (rgb) {
     img_.rgb[i] = mean;
     const Eigen::Vector3d X = N_ * mean;
@@ -88,7 +114,7 @@ void Film::write(int x, int y, const Pixel& px) {
     img_.xyz[i] = XYZ{mean[0], mean[1], mean[2]};
     for (int b = 0; b < bins_; ++b)
       img_.bins[i * static_cast<std::size_t>(bins_) + static_cast<std::size_t>(b)] =
-          static_cast<float>(px.bins[static_cast<std::size_t>(b)] / spp_);
+          static_cast<float>(px.bins[static_cast<std::size_t>(b)] / n);
   }
 }
 

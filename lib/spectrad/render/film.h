@@ -5,9 +5,21 @@
 // sum_j L_j cmf_km_j w_j (cmf_km the CMFs times K_m at the slot, w_j its estimator weight,
 // render/wavelengths.h); for the RGB model, N L with N the working space's RGB -> XYZ matrix.
 // Output radiance is absolute: XYZ with Y in cd m^-2. Samples whose XYZ is NaN or infinite
-// are counted and dropped. The film keeps the odd-numbered samples' mean beside the full
-// mean (the even and odd halves are independent estimates of the pixel, for the noise
-// estimate of render/compare.h), and optionally the spectral radiance in equal bins.
+// are counted and dropped (they count as zero in the mean, which divides by the samples
+// taken). Beside the mean the film keeps the covariance of the mean of each pixel's XYZ,
+// for the noise and significance of render/compare.h, from independent replicates: a
+// pixel's samples come in R groups, each drawn from its own random stream (its own
+// rotation of the stratified wavelength sequence, render/wavelengths.h), so the R group
+// means are independent while the samples within a group are not (stratification makes
+// a group's mean better than i.i.d. samples would). With group sizes n_r, means m_r and
+// N = sum n_r, the covariance of the mean is
+//   C = (sum_r n_r m_r m_r^T - N m m^T) / ((R - 1) N)
+// (the randomised-QMC replicate estimator, e.g. Owen, "Monte Carlo theory, methods and
+// examples", 2013, Sec. 17.2, weighted by group size), with R - 1 degrees of freedom;
+// an i.i.d. formula over the samples would overstate the noise of a stratified pixel (by
+// 9x in variance on a grey box under D65 at 32 samples, measured). Optionally the spectral
+// radiance in equal bins.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -31,12 +43,14 @@ struct Counters {
 
 struct Image {
   int width = 0, height = 0;
-  int spp = 0;
+  int spp = 0;  ///< samples per pixel (the largest count when adaptive: spp_map holds each pixel's)
   ColorModel model = ColorModel::Spectral;
   std::vector<XYZ> xyz;  ///< absolute, Y in cd m^-2, row-major from the top left
-  /// The mean of the odd-numbered samples only (spp >= 2), for the noise estimate: the
-  /// even and odd halves are independent estimates of the same pixel.
-  std::vector<XYZ> xyz_odd;
+  /// Per pixel, the covariance of the mean XYZ [(cd m^-2)^2] from the replicates (header
+  /// comment; upper triangle: XX, XY, XZ, YY, YZ, ZZ); zero with fewer than two replicates.
+  std::vector<std::array<float, 6>> xyz_cov;
+  /// Per pixel, the camera samples taken and the replicates they came in.
+  std::vector<int> spp_map, replicate_map;
   /// RGB model only: the linear working-space channels (K_m-scaled like xyz).
   std::vector<Eigen::Vector3d> rgb;
   /// spectral_bins > 0 (not the RGB model): per pixel, bins values of mean spectral radiance
@@ -58,23 +72,32 @@ class Film {
 
   /// One pixel's running sums (a worker keeps one and resets it per pixel).
   struct Pixel {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero(), odd = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int taken = 0;                                      ///< camera samples taken (dropped ones included)
+    Eigen::Vector3d rep_sum = Eigen::Vector3d::Zero();  ///< the open replicate's sum
+    int rep_taken = 0;
+    Eigen::Matrix3d rep_sq = Eigen::Matrix3d::Zero();  ///< sum over closed replicates of n_r m_r m_r^T
+    int replicates = 0;                                ///< closed replicates
     std::vector<double> bins;
   };
   Pixel pixel() const;
   void reset(Pixel& px) const;
-  /// Camera sample k of the pixel: radiance L at the slots of `l` (cmf_km per slot for
-  /// wavelengths; unused for the RGB model).
-  void add(Pixel& px, int k, const SampledSpectrum& L, const SampledWavelengths& l,
-           const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const;
-  /// Stores the pixel's means (distinct pixels may be written from different threads).
-  void write(int x, int y, const Pixel& px);
+  /// One camera sample of the pixel: radiance L at the slots of `l` (cmf_km per slot for
+  /// wavelengths; unused for the RGB model). Returns the value added (XYZ, or the RGB
+  /// model's channels), zero for a dropped sample.
+  Eigen::Vector3d add(Pixel& px, const SampledSpectrum& L, const SampledWavelengths& l,
+                      const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const;
+  /// Closes the pixel's open replicate; returns its mean (zero if it was empty).
+  Eigen::Vector3d end_replicate(Pixel& px) const;
+  /// Stores the pixel's means and covariance (an open replicate counts as closed; distinct
+  /// pixels may be written from different threads).
+  void write(int x, int y, Pixel px);
   Image& image() { return img_; }
 
  private:
   Image img_;
   Eigen::Matrix3d N_;
-  int spp_, bins_;
+  int bins_;
   double lambda_min_, bin_width_;
 };
 

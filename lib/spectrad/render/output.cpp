@@ -66,7 +66,19 @@ io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, c
     layer3("rgb", "RGB", c);
     layer3("rgbXYZ", "XYZ", xyz_buffer(*rg));
   }
-  if (cmp) e.channels["deltaE2000"] = cmp->delta_e2000;
+  if (cmp) {
+    e.channels["deltaE2000"] = cmp->delta_e2000;
+    if (!cmp->noise_map.empty()) e.channels["deltaE2000Noise"] = cmp->noise_map;
+    if (!cmp->significance_map.empty()) e.channels["significance"] = cmp->significance_map;
+  }
+  auto spp_channel = [&](const Image* im, const char* name) {
+    if (!im || im->spp_map.size() != n) return;
+    std::vector<float> ch(n);
+    for (std::size_t i = 0; i < n; ++i) ch[i] = static_cast<float>(im->spp_map[i]);
+    e.channels[name] = std::move(ch);
+  };
+  spp_channel(sp, "spp.spectral");
+  spp_channel(rg, "spp.rgb");
   for (const auto& [k, v] : attributes) e.attributes[k] = v;
   return e;
 }

@@ -4,7 +4,10 @@
 // Layers (float32): spectral.R/G/B - the spectral render's XYZ converted to the working
 // space through OCIO (the config's reference XYZ -> the working space's colour space);
 // rgb.R/G/B - the RGB model's channels as rendered; XYZ.X/Y/Z - the spectral render's XYZ;
-// rgbXYZ.X/Y/Z - the RGB render's XYZ (N c); deltaE2000 - per pixel. Absent models leave
+// rgbXYZ.X/Y/Z - the RGB render's XYZ (N c); deltaE2000 - per pixel; deltaE2000Noise - the
+// RMS Delta E2000 of the difference's noise; significance - the z-score of Hotelling's test
+// that the models agree (render/compare.h); spp.spectral, spp.rgb - each pixel's camera
+// samples per model (they differ per pixel when adaptive). Absent models leave
 // their layers out. With spectral channels, also S0.<lambda>nm (Fichet, Pacanowski &
 // Wilkie 2021, JCGT 10(3): "S0." then the wavelength with a comma as the decimal
 // separator, then "nm"), the mean spectral radiance per bin at the bin centre, with the

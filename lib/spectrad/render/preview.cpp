@@ -30,6 +30,16 @@ const std::map<char, const char*>& glyphs() {
       {'O', ".###.#...##...##...##...##...#.###."}, {'P', "####.#...##...#####.#....#....#...."},
       {'R', "####.#...##...#####.#.#..#..#.#...#"}, {'S', ".####.....#.....###.....#....#####."},
       {'T', "#####..#....#....#....#....#....#.."}, {'X', "#...##...#.#.#...#...#.#.#...##...#"},
+      {'F', "######....#....####.#....#....#...."}, {'H', "#...##...##...#######...##...##...#"},
+      {'I', ".###...#....#....#....#....#...###."}, {'J', "..###...#....#....#....#.#..#..##.."},
+      {'K', "#...##..#.#.#..##...#.#..#..#.#...#"}, {'N', "#...###..##.#.##..###...##...##...#"},
+      {'Q', ".###.#...##...##...##.#.##..#..##.#"}, {'U', "#...##...##...##...##...##...#.###."},
+      {'V', "#...##...##...##...##...#.#.#...#.."}, {'W', "#...##...##...##.#.##.#.##.#.#.#.#."},
+      {'Y', "#...##...#.#.#...#....#....#....#.."}, {'Z', "#####....#...#...#...#...#....#####"},
+      {':', "......##...##.........##...##......"}, {'/', "....#....#...#...#...#...#....#...."},
+      {'(', "...#...#...#....#....#.....#.....#."}, {')', ".#.....#.....#....#....#...#...#..."},
+      {'%', "##...##..#...#...#...#...#..##...##"}, {'=', "..........#####.....#####.........."},
+      {',', ".....................##...##...#..."}, {'+', ".......#....#..#####..#....#......."},
   };
   return g;
 }
@@ -57,9 +67,10 @@ void text(Raster& r, int x, int y, const std::string& s, std::array<std::uint8_t
 
 std::uint8_t to8(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
+// A tick label: the shortest of %g's forms (0, 2.5, 10, 0.25).
 std::string label(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, v >= 10 ? "%.0f" : "%.1f", v);
+  std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
 }
 
@@ -97,49 +108,79 @@ Raster side_by_side(const Raster& a, const Raster& b, const char* ca, const char
 }
 
 std::array<std::uint8_t, 3> ramp_colour(double t) {
-  // Control points of the ramp (sRGB), equally spaced in t.
-  static const double c[5][3] = {
-      {0.05, 0.03, 0.30}, {0.10, 0.40, 0.60}, {0.20, 0.70, 0.45}, {0.95, 0.85, 0.15}, {0.85, 0.10, 0.10}};
-  t = std::clamp(t, 0.0, 1.0) * 4.0;
-  const int i = std::min(3, static_cast<int>(t));
-  const double f = t - i;
+  // viridis (S. van der Walt & N. Smith 2015, matplotlib's perceptually uniform default
+  // colour map, CC0): its 256-entry sRGB table sampled at entries 0, 8, ..., 248 and 255,
+  // interpolated linearly (entry k at t = k / 255).
+  static const double c[33][3] = {
+      {0.267004, 0.004874, 0.329415}, {0.277018, 0.050344, 0.375715}, {0.282327, 0.094955, 0.417331},
+      {0.282884, 0.135920, 0.453427}, {0.278826, 0.175490, 0.483397}, {0.270595, 0.214069, 0.507052},
+      {0.258965, 0.251537, 0.524736}, {0.244972, 0.287675, 0.537260}, {0.229739, 0.322361, 0.545706},
+      {0.214298, 0.355619, 0.551184}, {0.199430, 0.387607, 0.554642}, {0.185556, 0.418570, 0.556753},
+      {0.172719, 0.448791, 0.557885}, {0.160665, 0.478540, 0.558115}, {0.149039, 0.508051, 0.557250},
+      {0.137770, 0.537492, 0.554906}, {0.127568, 0.566949, 0.550556}, {0.120565, 0.596422, 0.543611},
+      {0.120638, 0.625828, 0.533488}, {0.132268, 0.655014, 0.519661}, {0.157851, 0.683765, 0.501686},
+      {0.196571, 0.711827, 0.479221}, {0.246070, 0.738910, 0.452024}, {0.304148, 0.764704, 0.419943},
+      {0.369214, 0.788888, 0.382914}, {0.440137, 0.811138, 0.340967}, {0.515992, 0.831158, 0.294279},
+      {0.595839, 0.848717, 0.243329}, {0.678489, 0.863742, 0.189503}, {0.762373, 0.876424, 0.137064},
+      {0.845561, 0.887322, 0.099702}, {0.926106, 0.897330, 0.104071}, {0.993248, 0.906157, 0.143936}};
+  const double e = std::clamp(t, 0.0, 1.0) * 255.0;  // the entry position
+  const int i = std::min(31, static_cast<int>(e / 8.0));
+  const double e0 = 8.0 * i, e1 = i == 31 ? 255.0 : 8.0 * (i + 1);
+  const double f = (e - e0) / (e1 - e0);
   return {to8(c[i][0] + f * (c[i + 1][0] - c[i][0])), to8(c[i][1] + f * (c[i + 1][1] - c[i][1])),
           to8(c[i][2] + f * (c[i + 1][2] - c[i][2]))};
 }
 
-Raster delta_e_map(const std::vector<float>& de, int width, int height, double scale_max) {
-  if (!(scale_max > 0.0)) {
-    std::vector<float> v(de);
-    double p99 = 0.0;
-    if (!v.empty()) {
-      const auto k = static_cast<std::size_t>(std::max(0.0, std::ceil(0.99 * static_cast<double>(v.size())) - 1.0));
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-      p99 = v[k];
-    }
-    scale_max = std::max(5.0, std::ceil(p99));
-  }
-  const int legend = 34;
-  Raster r{width, height + legend, {}};
+Raster delta_e_map(const std::vector<float>& de, int width, int height, const DeltaEMapStyle& st) {
+  const double scale_max = st.scale_max > 0.0 ? st.scale_max : kDefaultDeltaEScale;
+  // Readable at any size: small images are enlarged by an integer factor (nearest
+  // neighbour) to at least 480 pixels across, and the text is drawn at twice the font size
+  // from 480 pixels on.
+  const int k = std::max(1, (480 + width - 1) / width);
+  const int W = width * k, H = height * k;
+  const int fs = W >= 480 ? 2 : 1, line = 9 * fs;
+  const int top = 2 * line + 8, legend = 3 * line + 12;
+  Raster r{W, top + H + legend, {}};
   r.rgb.assign(static_cast<std::size_t>(r.width) * r.height * 3, 24);
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const double v = de[static_cast<std::size_t>(y) * width + x];
-      put(r, x, y, v > scale_max ? std::array<std::uint8_t, 3>{255, 255, 255} : ramp_colour(v / scale_max));
+  const std::array<std::uint8_t, 3> fg{230, 230, 230}, masked{70, 70, 70};
+  text(r, 6, 4, st.title, fg, fs);
+  text(r, 6, 4 + line, st.subtitle, {170, 170, 170}, fs);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y / k) * width + static_cast<std::size_t>(x / k);
+      const double v = de[i];
+      std::array<std::uint8_t, 3> c = v > scale_max ? std::array<std::uint8_t, 3>{255, 255, 255}
+                                                    : ramp_colour(std::isfinite(v) ? v / scale_max : 0.0);
+      if (st.mask && i < st.mask->size() && !(*st.mask)[i]) c = masked;
+      put(r, x, top + y, c);
     }
   // The bar: 0 .. scale_max, then a white swatch for "above".
-  const int x0 = 8, x1 = std::max(x0 + 20, width - 40), y0 = height + 4;
+  const int bar = 4 * fs, y0 = top + H + 6;
+  const int x0 = 6 * fs, x1 = W - 6 * fs * 4 - 16;
   for (int x = x0; x <= x1; ++x)
-    for (int y = y0; y < y0 + 8; ++y) put(r, x, y, ramp_colour(static_cast<double>(x - x0) / (x1 - x0)));
-  for (int x = x1 + 6; x < x1 + 14; ++x)
-    for (int y = y0; y < y0 + 8; ++y) put(r, x, y, {255, 255, 255});
-  for (int k = 0; k <= 4; ++k) {
-    const int x = x0 + (x1 - x0) * k / 4;
-    for (int y = y0 + 8; y < y0 + 11; ++y) put(r, x, y, {230, 230, 230});
-    const std::string s = label(scale_max * k / 4);
-    text(r, std::clamp(x - 3 * static_cast<int>(s.size()), 0, width - 6 * static_cast<int>(s.size())), y0 + 13, s,
-         {230, 230, 230});
+    for (int y = y0; y < y0 + bar; ++y) put(r, x, y, ramp_colour(static_cast<double>(x - x0) / (x1 - x0)));
+  for (int x = x1 + 8; x < x1 + 8 + bar; ++x)
+    for (int y = y0; y < y0 + bar; ++y) put(r, x, y, {255, 255, 255});
+  text(r, x1 + 8 + bar + 3, y0 + bar + 3, ">", fg, fs);
+  // Ticks at a round step (1, 2 or 5 times a power of ten) giving at most 6 intervals.
+  double step = std::pow(10.0, std::floor(std::log10(scale_max / 6.0)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (scale_max / (step * m) <= 6.0) {
+      step *= m;
+      break;
+    }
+  for (int t = 0; t * step <= scale_max * (1 + 1e-9); ++t) {
+    const int x = x0 + static_cast<int>(std::lround((x1 - x0) * t * step / scale_max));
+    for (int y = y0 + bar; y < y0 + bar + 2 * fs; ++y) put(r, x, y, fg);
+    const std::string s = label(t * step);
+    const int tw = 6 * fs * static_cast<int>(s.size());
+    text(r, std::clamp(x - tw / 2, 0, W - tw), y0 + bar + 3 * fs, s, fg, fs);
   }
-  text(r, x1 + 2, y0 + 13, ">", {230, 230, 230});
+  if (st.mask) {
+    for (int x = x0; x < x0 + bar; ++x)
+      for (int y = y0 + bar + 3 * fs + line; y < y0 + 2 * bar + 3 * fs + line; ++y) put(r, x, y, masked);
+    text(r, x0 + bar + 4, y0 + bar + 3 * fs + line, "NOT SIGNIFICANT", fg, fs);
+  }
   return r;
 }
 

@@ -13,90 +13,133 @@
 
 namespace spectrad::render {
 
-Image render(const scene::Scene& s, const RenderOptions& o) {
+ModelRenderer::ModelRenderer(const scene::Scene& s, const RenderOptions& o)
+    : s_(s), o_(o), plan_(std::make_unique<Plan>()) {
   check_options(o);
-  const auto t0 = std::chrono::steady_clock::now();
-  const bool rgb = o.model == ColorModel::Rgb;
-  Film film(s.camera.width, s.camera.height, o, rgb_to_native_xyz_matrix(s.space));
-  Plan plan;
-  plan.lambda_min = o.lambda_min;
-  plan.lambda_max = o.lambda_max;
-  if (o.use_plan) plan = make_plan(s, o.lambda_min, o.lambda_max);
-  film.image().plan = plan.notes;
-  RenderOptions eff = o;  // the wavelength range the plan kept
-  eff.lambda_min = plan.lambda_min;
-  eff.lambda_max = plan.lambda_max;
-  const PathIntegrator integ(s, o, rgb, plan);
-  // Emission lines anywhere in the requested range are exact slots (not pruned with the
-  // continuum, which the plan's range is taken from).
-  const WavelengthSampler ws(s, eff, true, {o.lambda_min, o.lambda_max});
+  plan_->lambda_min = o.lambda_min;
+  plan_->lambda_max = o.lambda_max;
+  if (o.use_plan) *plan_ = make_plan(s, o.lambda_min, o.lambda_max);
+  integ_ = std::make_unique<PathIntegrator>(s, o_, o.model == ColorModel::Rgb, *plan_);
+  if (o.model != ColorModel::Rgb) {
+    RenderOptions eff = o;  // the wavelength range the plan kept
+    eff.lambda_min = plan_->lambda_min;
+    eff.lambda_max = plan_->lambda_max;
+    // Emission lines anywhere in the requested range are exact slots (not pruned with the
+    // continuum, which the plan's range is taken from).
+    ws_ = std::make_unique<WavelengthSampler>(s, eff, true, std::pair{o.lambda_min, o.lambda_max});
+  }
+}
 
-  const int width = s.camera.width, height = s.camera.height;
-  const int tx = (width + o.tile - 1) / o.tile, ty = (height + o.tile - 1) / o.tile;
+ModelRenderer::~ModelRenderer() = default;
+
+Film ModelRenderer::make_film() const {
+  Film f(s_.camera.width, s_.camera.height, o_, rgb_to_native_xyz_matrix(s_.space));
+  f.image().plan = plan_->notes;
+  return f;
+}
+
+const std::vector<std::string>& ModelRenderer::plan_notes() const { return plan_->notes; }
+
+ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, int replicate) const {
+  const auto ux = static_cast<std::uint64_t>(x), uy = static_cast<std::uint64_t>(y);
+  // Stream ids: two per (pass, replicate), replicates below 2^20 within a pass.
+  const std::uint64_t id = 2 * ((pass << 20) + static_cast<std::uint64_t>(replicate));
+  Stream st{numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id)),
+            numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id + 1)),
+            {},
+            0};
+  st.off = WavelengthSampler::offsets(st.lam);
+  return st;
+}
+
+Eigen::Vector3d ModelRenderer::add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& sc,
+                                          Counters& c) const {
+  ++c.samples;
+  const Eigen::Vector2d j = o_.jitter ? st.path.uv() : Eigen::Vector2d(0.5, 0.5);
+  const geometry::Ray ray = s_.camera.ray(x + j[0], y + j[1]);
+  if (ws_)
+    ws_->draw(st.off, st.k, st.lam, sc.l, sc.cmf_km);
+  else
+    sc.l = SampledWavelengths::rgb();
+  ++st.k;
+  const SampledSpectrum L = integ_->radiance(ray, sc.l, st.path, c);
+  return film.add(px, L, sc.l, sc.cmf_km, c);
+}
+
+void ModelRenderer::add_samples(const Film& film, int x, int y, int count, std::uint64_t pass, Film::Pixel& px,
+                                Scratch& sc, Counters& c) const {
+  const int reps = replicates_for(count);
+  for (int r = 0; r < reps; ++r) {
+    Stream st = stream(x, y, pass, r);
+    for (int k = 0, m = replicate_size(count, reps, r); k < m; ++k) add_sample(film, x, y, st, px, sc, c);
+    film.end_replicate(px);
+  }
+}
+
+int for_each_tile(int width, int height, int tile, int threads, const std::function<void(int, int, int, int)>& fn,
+                  const std::function<void(int, int)>& progress, const std::atomic<bool>* cancel,
+                  const std::function<bool()>& stop) {
+  const int tx = (width + tile - 1) / tile, ty = (height + tile - 1) / tile;
   const int tiles = tx * ty;
   std::atomic<int> next{0}, done{0};
-  std::atomic<bool> cancelled{false};
+  std::atomic<bool> halted{false};
   std::mutex mu;
-  Counters total;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int nthreads = std::max(1, std::min(o.threads > 0 ? o.threads : static_cast<int>(hw), tiles));
+  const int nthreads = std::max(1, std::min(threads > 0 ? threads : static_cast<int>(hw), tiles));
   std::exception_ptr error;
-
   auto worker = [&]() {
-    Counters c;
-    SampledWavelengths l;
-    std::vector<Eigen::Vector3d> cmf_km;
-    Film::Pixel px = film.pixel();
     try {
       for (;;) {
-        if (o.cancel && o.cancel->load()) {
-          cancelled = true;
-          break;
-        }
+        if ((cancel && cancel->load()) || halted || (stop && stop())) break;
         const int t = next++;
         if (t >= tiles) break;
-        const int x0 = (t % tx) * o.tile, y0 = (t / tx) * o.tile;
-        for (int y = y0; y < std::min(y0 + o.tile, height); ++y)
-          for (int x = x0; x < std::min(x0 + o.tile, width); ++x) {
-            const auto ux = static_cast<std::uint64_t>(x), uy = static_cast<std::uint64_t>(y);
-            numeric::Rng path(numeric::make_seed(o.seed, ux, uy, 0)), lam(numeric::make_seed(o.seed, ux, uy, 1));
-            film.reset(px);
-            const WavelengthSampler::Offsets off = WavelengthSampler::offsets(lam);
-            for (int k = 0; k < o.spp; ++k) {
-              ++c.samples;
-              const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
-              const geometry::Ray ray = s.camera.ray(x + j[0], y + j[1]);
-              if (rgb)
-                l = SampledWavelengths::rgb();
-              else
-                ws.draw(off, k, lam, l, cmf_km);
-              const SampledSpectrum L = integ.radiance(ray, l, path, c);
-              film.add(px, k, L, l, cmf_km, c);
-            }
-            film.write(x, y, px);
-          }
+        const int x0 = (t % tx) * tile, y0 = (t / tx) * tile;
+        fn(x0, y0, std::min(x0 + tile, width), std::min(y0 + tile, height));
         const int d = ++done;
-        if (o.progress) {
+        if (progress) {
           std::lock_guard<std::mutex> g(mu);
-          o.progress(d, tiles);
+          progress(d, tiles);
         }
       }
     } catch (...) {
       std::lock_guard<std::mutex> g(mu);
       if (!error) error = std::current_exception();
-      cancelled = true;
+      halted = true;
     }
-    std::lock_guard<std::mutex> g(mu);
-    total += c;
   };
   std::vector<std::thread> pool;
   for (int i = 1; i < nthreads; ++i) pool.emplace_back(worker);
   worker();
   for (auto& th : pool) th.join();
   if (error) std::rethrow_exception(error);
-  if (cancelled) throw Cancelled("render cancelled; no output was written");
+  return nthreads;
+}
+
+Image render(const scene::Scene& s, const RenderOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ModelRenderer mr(s, o);
+  Film film = mr.make_film();
+  std::mutex mu;
+  Counters total;
+  const int threads = for_each_tile(
+      s.camera.width, s.camera.height, o.tile, o.threads,
+      [&](int x0, int y0, int x1, int y1) {
+        Counters c;
+        ModelRenderer::Scratch sc;
+        Film::Pixel px = film.pixel();
+        for (int y = y0; y < y1; ++y)
+          for (int x = x0; x < x1; ++x) {
+            film.reset(px);
+            mr.add_samples(film, x, y, o.spp, 0, px, sc, c);
+            film.write(x, y, px);
+          }
+        std::lock_guard<std::mutex> g(mu);
+        total += c;
+      },
+      o.progress, o.cancel);
+  if (o.cancel && o.cancel->load()) throw Cancelled("render cancelled; no output was written");
   Image& img = film.image();
-  img.threads_used = nthreads;
+  img.threads_used = threads;
   img.counters = total;
   img.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return std::move(img);

@@ -6,14 +6,21 @@
 //   wavelengths.h  the wavelength set of each camera sample (hero sampling, bands, lines)
 //   path.h         the path integrator: radiance along a ray (NEE + MIS through light/light.h,
 //                  Russian roulette, dispersion)
-//   film.h         accumulation into the image (XYZ, the odd-sample half, spectral bins)
+//   film.h         accumulation into the image (XYZ, its covariance, spectral bins)
 //   plan.h         what a scene does not need (skipped shadow rays, closed forms, pruning)
 //   tools.h        object ids, the spectral probe, the wavelength-count choice
-//   renderer.h     this driver: tiles over threads, per-pixel seeds, progress, cancellation
+//   adaptive.h     both models sampled per pixel to a noise target
+//   renderer.h     this driver: a model's per-pixel sampling, tiles over threads, progress,
+//                  cancellation
 //
-// Determinism: every pixel's random numbers come from generators seeded by (seed, pixel)
-// (numeric/random.h), so the image does not depend on the thread count or scheduling; both
-// colour models use the same seeds, so their camera rays coincide.
+// Determinism: every pixel's random numbers come from generators seeded by (seed, pixel,
+// pass) (numeric/random.h), so the image does not depend on the thread count or
+// scheduling; both colour models use the same seeds, so their camera rays coincide.
+#include <algorithm>
+#include <functional>
+#include <memory>
+
+#include "spectrad/numeric/random.h"
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/tools.h"
@@ -25,5 +32,65 @@ namespace spectrad::render {
 /// The scene rendered in options.model (InputError for bad options; Cancelled when
 /// options.cancel is set).
 Image render(const scene::Scene& scene, const RenderOptions& options);
+
+/// The replicates a pixel's `count` samples come in (render/film.h): min(count, 8), so
+/// each pixel's covariance has up to 15 degrees of freedom.
+inline int replicates_for(int count) { return std::min(count, 8); }
+/// Replicate r's share of `count` samples in `reps` replicates.
+inline int replicate_size(int count, int reps, int r) { return count / reps + (r < count % reps ? 1 : 0); }
+
+class PathIntegrator;
+struct Plan;
+
+/// One colour model's camera samples of single pixels: the plan, the path integrator and
+/// the wavelength sampler built once for a scene and options (options.model), then
+/// used from any number of threads.
+class ModelRenderer {
+ public:
+  ModelRenderer(const scene::Scene& scene, const RenderOptions& options);
+  ~ModelRenderer();
+  ModelRenderer(const ModelRenderer&) = delete;
+  ModelRenderer& operator=(const ModelRenderer&) = delete;
+
+  /// A worker's scratch space (the wavelength set and its CMF weights).
+  struct Scratch {
+    SampledWavelengths l;
+    std::vector<Eigen::Vector3d> cmf_km;
+  };
+  /// The random numbers of one replicate of one pixel in one pass (pass 0 is render()'s;
+  /// distinct passes and replicates are independent sample sets; both models' streams of a
+  /// pixel, pass and replicate start alike).
+  struct Stream {
+    numeric::Rng path, lam;
+    WavelengthSampler::Offsets off;
+    int k = 0;  ///< samples drawn
+  };
+  Stream stream(int x, int y, std::uint64_t pass, int replicate) const;
+  /// The stream's next camera sample of pixel (x, y), added to `px` (of `film`, one from
+  /// make_film()); returns the value added (zero when dropped, Film::add).
+  Eigen::Vector3d add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& scratch,
+                             Counters& c) const;
+  /// `count` samples of pixel (x, y) from pass `pass`, as replicates_for(count) replicates
+  /// of sizes differing by at most one, each closed (Film::end_replicate).
+  void add_samples(const Film& film, int x, int y, int count, std::uint64_t pass, Film::Pixel& px, Scratch& scratch,
+                   Counters& c) const;
+  Film make_film() const;
+  const std::vector<std::string>& plan_notes() const;
+
+ private:
+  const scene::Scene& s_;
+  RenderOptions o_;
+  std::unique_ptr<Plan> plan_;
+  std::unique_ptr<PathIntegrator> integ_;
+  std::unique_ptr<WavelengthSampler> ws_;
+};
+
+/// Calls fn(x0, y0, x1, y1) for every tile of a width x height image (pixels [x0, x1) x
+/// [y0, y1)) on `threads` threads (0: all), reporting progress(tiles done, total) and
+/// stopping at the next tile when *cancel or stop() is true; returns the number of threads
+/// used. The first exception thrown by fn is rethrown after the workers stop.
+int for_each_tile(int width, int height, int tile, int threads, const std::function<void(int, int, int, int)>& fn,
+                  const std::function<void(int, int)>& progress = {}, const std::atomic<bool>* cancel = nullptr,
+                  const std::function<bool()>& stop = {});
 
 }  // namespace spectrad::render

@@ -1,0 +1,72 @@
+#pragma once
+// Both colour models sampled together, pixel by pixel: a fixed sample count, or adaptively
+// until the noise of their difference meets a target.
+//
+// Pairs: sample k of a pixel is drawn in both models from streams seeded alike
+// (ModelRenderer::stream), so the two share their camera ray and, until their paths part,
+// their random numbers; their errors are positively correlated and the difference is less
+// noisy than either render. The film of each model keeps its covariance of the mean; the
+// pair keeps the cross-covariance of the two means (film.h's estimator over the pairs'
+// replicates, the RGB side carried to XYZ), so compare.h tests the difference with its own
+// covariance.
+// With a fixed count the images equal render()'s of each model (same streams).
+//
+// Adaptive: the criterion is the RMS CIEDE2000 of the difference's noise per pixel
+// (color/difference.h) at most `target_noise`. Two stages keep the images unbiased (a
+// stopping rule that looks at the samples it averages biases the mean: a pixel whose early
+// samples happen to be quiet stops early):
+//   pilot  pilot_spp pairs per pixel (their own pass of random numbers, each pair its own
+//          replicate) give the per-pair noise s = pilot noise x sqrt(pilot_spp); the count
+//          is N = ceil(u max(s^2, its 5 x 5 neighbourhood's mean) / E^2), clamped to
+//          [min_spp, max_spp], with u = (m - 1) / chi2_0.10(m - 1) the one-sided 90 %
+//          upper confidence factor of a variance from m = pilot_spp samples (1.75 for 16):
+//          a 16-sample variance of heavy-tailed radiance is mostly below the true one. The
+//          pilot's samples are then set aside.
+//   main   fresh pairs (independent passes), in rounds of pilot_spp, 2 pilot_spp,
+//          4 pilot_spp, ... per pixel until each has its N, in replicates of N / 8 pairs
+//          (the covariance's estimator, render/film.h). The images are the means of
+//          these samples only: each count depends on the pilot and, with a time limit, on
+//          the clock, never on the samples averaged, so each pixel's mean is unbiased.
+// The time limit is checked between tiles once the first round is done (every pixel then
+// has min(N, pilot_spp) fresh pairs or more); pixels left short count as "at the time
+// limit". The pilot's white (compare.h's scene_white on the pilot) is the criterion's.
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "spectrad/render/film.h"
+#include "spectrad/render/options.h"
+#include "spectrad/scene/scene.h"
+
+namespace spectrad::render {
+
+struct AdaptiveOptions {
+  double target_noise = 1.0;  ///< RMS CIEDE2000 of the difference's noise per pixel
+  int pilot_spp = 16;
+  int min_spp = 4;
+  int max_spp = 4096;
+  double time_limit_s = 0.0;  ///< 0: none
+};
+
+struct PairResult {
+  Image spectral, rgb;  ///< spp_map holds each pixel's sample count; spp the largest
+  /// Per pixel, the cross-covariance of the two means in XYZ (row-major, spectral rows,
+  /// RGB-model columns) [(cd m^-2)^2]; zero with fewer than two pairs.
+  std::vector<std::array<float, 9>> cross;
+  // Adaptive only:
+  XYZ white;  ///< the criterion's white (from the pilot)
+  double pilot_seconds = 0, main_seconds = 0;
+  long long pixels_at_max = 0, pixels_at_time_limit = 0;
+  int rounds = 0;
+};
+
+/// Both models: `spectral` (Spectral or Bands) and `rgb` (Rgb) options, the same seed;
+/// `spectral.spp` pairs per pixel, or adaptive when `adaptive` is given (spp ignored).
+/// InputError for bad options; Cancelled when spectral.cancel is set.
+PairResult render_pair(const scene::Scene& scene, const RenderOptions& spectral, const RenderOptions& rgb,
+                       const std::optional<AdaptiveOptions>& adaptive = std::nullopt);
+
+/// InputError (context "adaptive options") for options out of range.
+void check_adaptive_options(const AdaptiveOptions& a);
+
+}  // namespace spectrad::render
