@@ -8,6 +8,7 @@ add_executable(spectrad_cli
   spectrad/cmd_brdf.cpp
   spectrad/cmd_shade.cpp
   spectrad/cmd_render.cpp
+  spectrad/cmd_compare.cpp
   spectrad/cmd_bench.cpp
   spectrad/cmd_stress.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)

@@ -52,6 +52,7 @@ void register_optics(CLI::App& app);
 void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
 void register_render(CLI::App& app);
+void register_compare(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_stress(CLI::App& app);
 

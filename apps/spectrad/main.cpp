@@ -21,6 +21,7 @@ int run(int argc, char** argv) {
     spectrad::cli::register_brdf(app);
     spectrad::cli::register_shade(app);
     spectrad::cli::register_render(app);
+    spectrad::cli::register_compare(app);
     spectrad::cli::register_bench(app);
     spectrad::cli::register_stress(app);
     app.parse(argc, argv);

@@ -172,6 +172,19 @@ OCIO=/nonexistent/config.ocio "$BIN" diverge --json >"$TMP/out" 2>"$TMP/err"; rc
 # The default scene, small: the JSON summary's keys are the contract.
 expect_json "render default scene summary keys" 'set(["mean","p95","max","frac_gt_1","frac_gt_2_3"]) <= d["delta_e2000"].keys() and len(d["outputs"])==5 and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and "render" in d["timing_s"] and len(d["per_material"])>=18 and d["probes"][0]["object"]=="wall" and len(d["probes"][0]["radiance"]["values"])==95 and len(d["probes"][0]["rgb_rgb"])==3 and len(d["probes"][0]["XYZ"])==3' -- render --size 64x48 --spp 2 --quiet --probe 32,2 -o "$TMP/def.exr" --json
 [ -s "$TMP/def.exr" ] && [ -s "$TMP/def-compare.png" ] && [ -s "$TMP/def-deltaE.png" ] && [ -s "$TMP/def-significant.png" ] && [ -s "$TMP/def-summary.json" ] && ok || bad "render outputs written"
+# compare: the render's own layers give the render's own Delta E (same white); two seeds per
+# side give noise and significance; errors name the file and field.
+"$BIN" render --size 32x24 --spp 8 --quiet -o "$TMP/cmp1.exr" --json >"$TMP/cmp1.json" 2>/dev/null
+"$BIN" render --size 32x24 --spp 8 --seed 2 --quiet -o "$TMP/cmp2.exr" --json >/dev/null 2>&1
+CW=$(python3 -c "import json; print(','.join(repr(v) for v in json.load(open('$TMP/cmp1.json'))['white']['XYZ']))")
+expect_json "compare XYZ vs rgbXYZ layers reproduces render's Delta E" "abs(d['delta_e2000']['mean']-$(python3 -c "import json; print(json.load(open('$TMP/cmp1.json'))['delta_e2000']['mean'])"))<1e-4 and len(d['per_region'])==16 and d['layer_a']=='XYZ'" -- compare "$TMP/cmp1.exr" "$TMP/cmp1.exr" --layer-a XYZ --layer-b rgbXYZ --white "$CW" -o "$TMP/cmpout.exr" --json
+expect_json "compare with two renders per side: noise and significance" '"significance" in d and d["significance"]["pooled_window"]==5 and d["noise_delta_e2000"]["combined"]["mean"]>0 and len(d["outputs"])==4' -- compare "$TMP/cmp1.exr" "$TMP/cmp1.exr" --a2 "$TMP/cmp2.exr" --b2 "$TMP/cmp2.exr" --layer-a XYZ --layer-b rgbXYZ --regions 2x2 -o "$TMP/cmpsig.exr" --json
+[ -s "$TMP/cmpsig-significant.png" ] && [ -s "$TMP/cmpsig-deltaE.png" ] && ok || bad "compare writes its maps"
+expect_error "compare: an ambiguous EXR names its layers" 2 "rgbXYZ" -- compare "$TMP/cmp1.exr" "$TMP/cmp1.exr" -o "$TMP/cmpbad.exr"
+expect_error "compare: a missing file is named" 2 "nope.exr" -- compare "$TMP/nope.exr" "$TMP/cmp1.exr" --layer-b XYZ -o "$TMP/cmpbad.exr"
+expect_error "compare: --a2 needs --b2" 2 "--b2" -- compare "$TMP/cmp1.exr" "$TMP/cmp1.exr" --layer-a XYZ --layer-b XYZ --a2 "$TMP/cmp2.exr" -o "$TMP/cmpbad.exr"
+expect_error "compare: bad --regions" 2 "--regions" -- compare "$TMP/cmp1.exr" "$TMP/cmp1.exr" --layer-a XYZ --layer-b XYZ --regions 0x3 -o "$TMP/cmpbad.exr"
+[ ! -e "$TMP/cmpbad.exr" ] && ok || bad "a rejected compare left its output"
 # Adaptive sampling: the summary's report, its limits, and its option errors.
 expect_json "render --target-noise reports spp, the noise against the target and significance" 'd["spp"] is None and d["adaptive"]["spp"]["spectral"]["max"]<=256 and d["adaptive"]["spp"]["spectral"]["mean"]>=4 and "frac_above_target" in d["noise_delta_e2000"] and d["noise_delta_e2000"]["target"]==3 and d["significance"]["fdr_q"]==0.05 and all(len(r["delta_e2000_of_mean_ci95"])==2 for r in d["per_material"]) and d["adaptive"]["pixels_at_time_limit"]==0' -- render --size 32x24 --target-noise 3 --max-spp 256 --quiet -o "$TMP/ad.exr" --json
 expect_error "render --target-noise must be positive" 2 "--target-noise" -- render --size 8x6 --target-noise -1 --quiet -o "$TMP/ad1.exr"

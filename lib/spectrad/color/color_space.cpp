@@ -54,16 +54,30 @@ const char* to_string(RgbSpace s) { return rgb_space_info(s).name; }
 
 XYZ interchange_white() { return white_xyz(rgb_space_info(RgbSpace::LinRec709).white); }
 
-Eigen::Matrix3d rgb_to_native_xyz_matrix(RgbSpace s) {
+Eigen::Matrix3d rgb_to_xyz_matrix(const std::array<Chromaticity, 3>& primaries, Chromaticity white) {
   // SMPTE RP 177: columns are the primaries' XYZ (Y = 1) scaled so RGB = 1 gives white.
-  const RgbSpaceInfo& i = rgb_space_info(s);
+  // Only y > 0 is required: some primaries lie outside the spectral locus (ACES AP1's red
+  // has x + y = 1.006, AP0's blue a negative y, which this refuses).
+  for (const Chromaticity& c : {primaries[0], primaries[1], primaries[2], white})
+    if (!(c.y > 0.0) || !std::isfinite(c.x) || !std::isfinite(c.y))
+      throw InputError({"rgb space", 0, "chromaticities"}, "each chromaticity needs a finite x and y > 0 (got " +
+                                                               std::to_string(c.x) + ", " + std::to_string(c.y) + ")");
   Eigen::Matrix3d P;
   for (int c = 0; c < 3; ++c) {
-    const XYZ p = to_XYZ(xyY{i.primaries[c].x, i.primaries[c].y, 1.0});
+    const XYZ p = to_XYZ(xyY{primaries[static_cast<std::size_t>(c)].x, primaries[static_cast<std::size_t>(c)].y, 1.0});
     P.col(c) << p.X, p.Y, p.Z;
   }
-  const Eigen::Vector3d S = P.inverse() * as_vector(white_xyz(i.white));
+  if (!(std::abs(P.determinant()) > 1e-9))
+    throw InputError({"rgb space", 0, "chromaticities"}, "the primaries are collinear");
+  const Eigen::Vector3d S = P.inverse() * as_vector(white_xyz(white));
+  if (!(S.minCoeff() > 0.0))
+    throw InputError({"rgb space", 0, "chromaticities"}, "the white lies outside the primaries' triangle");
   return P * S.asDiagonal();
+}
+
+Eigen::Matrix3d rgb_to_native_xyz_matrix(RgbSpace s) {
+  const RgbSpaceInfo& i = rgb_space_info(s);
+  return rgb_to_xyz_matrix(i.primaries, i.white);
 }
 
 Eigen::Matrix3d rgb_to_xyz_matrix(RgbSpace s) {

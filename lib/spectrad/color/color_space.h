@@ -43,6 +43,9 @@ XYZ interchange_white();
 
 /// Linear RGB -> XYZ in the space's own white (RGB (1,1,1) -> white with Y = 1).
 Eigen::Matrix3d rgb_to_native_xyz_matrix(RgbSpace s);
+/// The same for any primaries and white (SMPTE RP 177-1993); InputError (field
+/// "chromaticities") for a y <= 0, collinear primaries or a white outside their triangle.
+Eigen::Matrix3d rgb_to_xyz_matrix(const std::array<Chromaticity, 3>& primaries, Chromaticity white);
 /// Interchange XYZ (D65-relative, Y_white = 1) -> linear RGB of `s`.
 Eigen::Matrix3d xyz_to_rgb_matrix(RgbSpace s);
 /// Linear RGB of `s` -> interchange XYZ.

@@ -1,10 +1,12 @@
 #include "spectrad/io/exr.h"
 
 #include <ImfChannelList.h>
+#include <ImfChromaticitiesAttribute.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStandardAttributes.h>
 #include <ImfStringAttribute.h>
 
 #include <cmath>
@@ -35,6 +37,11 @@ void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
         try {
           Imf::Header header(im.width, im.height);
           for (const auto& [k, v] : im.attributes) header.insert(k, Imf::StringAttribute(v));
+          if (im.chromaticities) {
+            const auto& c = *im.chromaticities;
+            Imf::addChromaticities(header, Imf::Chromaticities(Imath::V2f(c[0], c[1]), Imath::V2f(c[2], c[3]),
+                                                               Imath::V2f(c[4], c[5]), Imath::V2f(c[6], c[7])));
+          }
           Imf::FrameBuffer fb;
           for (const auto& [c, data] : im.channels) {
             header.channels().insert(c, Imf::Channel(Imf::FLOAT));
@@ -80,6 +87,11 @@ ExrImage read_exr(const std::string& path, long max_pixels) {
     for (auto it = file.header().begin(); it != file.header().end(); ++it)
       if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
         im.attributes[it.name()] = s->value();
+    if (Imf::hasChromaticities(file.header())) {
+      const Imf::Chromaticities& c = Imf::chromaticities(file.header());
+      im.chromaticities =
+          std::array<float, 8>{c.red.x, c.red.y, c.green.x, c.green.y, c.blue.x, c.blue.y, c.white.x, c.white.y};
+    }
     return im;
   } catch (const InputError&) {
     throw;

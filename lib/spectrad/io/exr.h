@@ -3,7 +3,9 @@
 // layers such as spectral.R/G/B, rgb.R/G/B, deltaE2000, XYZ.X/Y/Z; attributes recording the
 // observer, wavelength sampling, working space...). Written to a temporary file in the
 // target folder and renamed when complete; read back for tests and tools.
+#include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,10 @@ struct ExrImage {
   int width = 0, height = 0;
   std::map<std::string, std::vector<float>> channels;  ///< row-major, width * height each
   std::map<std::string, std::string> attributes;
+  /// The standard `chromaticities` attribute (OpenEXR's Imf::Chromaticities): CIE 1931 xy
+  /// of the red, green and blue primaries and the white, in that order (rx, ry, gx, gy,
+  /// bx, by, wx, wy). Absent: RGB channels are Rec. 709 / D65 by the OpenEXR convention.
+  std::optional<std::array<float, 8>> chromaticities;
 };
 
 /// Throws InputError for inconsistent sizes, non-finite pixels (named by channel and

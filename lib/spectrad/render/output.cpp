@@ -1,8 +1,10 @@
 #include "spectrad/render/output.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "spectrad/color/color_space.h"
+#include "spectrad/error.h"
 
 namespace spectrad::render {
 
@@ -80,7 +82,76 @@ io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, c
   spp_channel(sp, "spp.spectral");
   spp_channel(rg, "spp.rgb");
   for (const auto& [k, v] : attributes) e.attributes[k] = v;
+  // The RGB layers are in the working space: say so in the standard attribute.
+  const RgbSpaceInfo& ws = rgb_space_info(s.space);
+  e.chromaticities = std::array<float, 8>{static_cast<float>(ws.primaries[0].x), static_cast<float>(ws.primaries[0].y),
+                                          static_cast<float>(ws.primaries[1].x), static_cast<float>(ws.primaries[1].y),
+                                          static_cast<float>(ws.primaries[2].x), static_cast<float>(ws.primaries[2].y),
+                                          static_cast<float>(ws.white.x),        static_cast<float>(ws.white.y)};
   return e;
+}
+
+LinearImage linear_image(const io::ExrImage& e, const std::string& layer, const std::string& path) {
+  auto has3 = [&](const std::string& prefix, const char* names) {
+    for (int k = 0; k < 3; ++k)
+      if (!e.channels.count(prefix + names[k])) return false;
+    return true;
+  };
+  // Layers that hold X/Y/Z or R/G/B.
+  std::vector<std::string> found;
+  for (const auto& [name, data] : e.channels) {
+    const auto dot = name.rfind('.');
+    const std::string prefix = dot == std::string::npos ? "" : name.substr(0, dot + 1);
+    if ((has3(prefix, "XYZ") || has3(prefix, "RGB")) && std::find(found.begin(), found.end(), prefix) == found.end())
+      found.push_back(prefix);
+  }
+  std::string list;
+  for (const auto& f : found)
+    list += (list.empty() ? "" : ", ") + (f.empty() ? std::string("(unprefixed)") : f.substr(0, f.size() - 1));
+  std::string prefix;
+  if (!layer.empty()) {
+    prefix = layer + ".";
+    if (!has3(prefix, "XYZ") && !has3(prefix, "RGB"))
+      throw InputError({path, 0, "layer"}, "no layer '" + layer + "' with X, Y, Z or R, G, B channels (layers: " +
+                                               (list.empty() ? "none" : list) + ")");
+  } else if (has3("", "XYZ") || has3("", "RGB")) {
+    prefix = "";
+  } else if (found.size() == 1) {
+    prefix = found[0];
+  } else {
+    throw InputError({path, 0, "layer"}, found.empty() ? "no X, Y, Z or R, G, B channels"
+                                                       : "several colour layers (" + list + "): choose one");
+  }
+  LinearImage im;
+  im.width = e.width;
+  im.height = e.height;
+  im.layer = prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1);
+  const std::size_t n = static_cast<std::size_t>(e.width) * static_cast<std::size_t>(e.height);
+  im.xyz.resize(n);
+  if (has3(prefix, "XYZ")) {
+    const auto &X = e.channels.at(prefix + "X"), &Y = e.channels.at(prefix + "Y"), &Z = e.channels.at(prefix + "Z");
+    for (std::size_t i = 0; i < n; ++i) im.xyz[i] = XYZ{X[i], Y[i], Z[i]};
+    return im;
+  }
+  im.rgb = true;
+  std::array<Chromaticity, 3> prim{Chromaticity{0.64, 0.33}, Chromaticity{0.30, 0.60}, Chromaticity{0.15, 0.06}};
+  if (e.chromaticities) {
+    const auto& c = *e.chromaticities;
+    prim = {Chromaticity{c[0], c[1]}, Chromaticity{c[2], c[3]}, Chromaticity{c[4], c[5]}};
+    im.white = Chromaticity{c[6], c[7]};
+  }
+  Eigen::Matrix3d M;
+  try {
+    M = rgb_to_xyz_matrix(prim, im.white);
+  } catch (const InputError& err) {
+    throw InputError({path, 0, "chromaticities"}, err.reason());
+  }
+  const auto &R = e.channels.at(prefix + "R"), &G = e.channels.at(prefix + "G"), &B = e.channels.at(prefix + "B");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d v = M * Eigen::Vector3d(R[i], G[i], B[i]);
+    im.xyz[i] = XYZ{v[0], v[1], v[2]};
+  }
+  return im;
 }
 
 }  // namespace spectrad::render

@@ -17,6 +17,7 @@
 #include <map>
 #include <string>
 
+#include "spectrad/color/color_space.h"
 #include "spectrad/color/ocio_pipeline.h"
 #include "spectrad/io/exr.h"
 #include "spectrad/render/compare.h"
@@ -27,6 +28,24 @@ namespace spectrad::render {
 /// The channel name of the Fichet et al. 2021 layout for an emissive, unpolarised
 /// wavelength, e.g. 555.5 -> "S0.555,500000nm".
 std::string spectral_channel_name(double nm);
+
+/// A linear image read back from an EXR layer, as XYZ (render/compare.h's input).
+struct LinearImage {
+  int width = 0, height = 0;
+  std::vector<XYZ> xyz;  ///< row-major, in the file's units
+  std::string layer;     ///< the layer read ("" for unprefixed channels)
+  bool rgb = false;      ///< RGB channels converted (else X, Y, Z read as they are)
+  /// The white of the file's RGB primaries (its chromaticities, Rec. 709 / D65 when it has
+  /// none), or D65 for XYZ layers: the default Lab white's chromaticity.
+  Chromaticity white{0.3127, 0.3290};
+};
+
+/// The XYZ of layer `layer` of `exr` (read from `path`, for messages): channels
+/// <layer>.X/.Y/.Z (X, Y, Z for layer ""), else <layer>.R/.G/.B through the file's
+/// `chromaticities` (SMPTE RP 177; OpenEXR's default Rec. 709 primaries and D65 white when
+/// absent). An empty `layer` picks the unprefixed channels, or the file's only XYZ or RGB
+/// layer; InputError naming the layers found when that is ambiguous or none exists.
+LinearImage linear_image(const io::ExrImage& exr, const std::string& layer, const std::string& path);
 
 /// Builds the EXR image. `spectral` or `rgb` may be null (one model only); `cmp` null
 /// leaves deltaE2000 out. `attributes` are added as string attributes.
