@@ -64,13 +64,6 @@ Eigen::Matrix3d cross_covariance(const PairPixel& p, const Eigen::Matrix3d& N) {
   return (p.cross - n * ms * mr.transpose()) / ((R - 1.0) * n) * N.transpose();
 }
 
-std::array<float, 9> to_floats(const Eigen::Matrix3d& C) {
-  std::array<float, 9> f{};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) f[static_cast<std::size_t>(3 * i + j)] = static_cast<float>(C(i, j));
-  return f;
-}
-
 }  // namespace
 
 void check_adaptive_options(const AdaptiveOptions& a) {
@@ -130,7 +123,7 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
               if (!acc) {
                 fs.write(x, y, p.s);
                 fr.write(x, y, p.r);
-                res.cross[i] = to_floats(cross_covariance(p, N));
+                res.cross[i] = floats_of(cross_covariance(p, N));
               }
             }
           std::lock_guard<std::mutex> g(mu);
@@ -169,9 +162,7 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
     std::vector<double> s2(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Image &is = ps.image(), &ir = pr.image();
-      Eigen::Matrix3d X;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) X(r, c) = res.cross[i][static_cast<std::size_t>(3 * r + c)];
+      const Eigen::Matrix3d X = matrix_of(res.cross[i]);
       const DifferenceTest t = test_difference(is.xyz[i], pixel_covariance(is, i), a.pilot_spp, ir.xyz[i],
                                                pixel_covariance(ir, i), a.pilot_spp, res.white, &X);
       s2[i] = t.noise * t.noise * static_cast<double>(a.pilot_spp);
@@ -223,7 +214,7 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
         const std::size_t i = index(x, y);
         fs.write(x, y, acc[i].s);
         fr.write(x, y, acc[i].r);
-        res.cross[i] = to_floats(cross_covariance(acc[i], N));
+        res.cross[i] = floats_of(cross_covariance(acc[i], N));
         res.pixels_at_time_limit += acc[i].s.taken < need[i];
       }
   }

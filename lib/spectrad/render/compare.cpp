@@ -127,10 +127,7 @@ Comparison compare_images(const Image& a, const Image& b, const XYZ& white, cons
       g.cb += Cb;
       ns[i] = delta_e_noise(a.xyz[i], lab_covariance(a.xyz[i], Ca, white), white);
       nr[i] = delta_e_noise(b.xyz[i], lab_covariance(b.xyz[i], Cb, white), white);
-      Eigen::Matrix3d X = Eigen::Matrix3d::Zero();
-      if (cross && cross->size() == n)
-        for (int r = 0; r < 3; ++r)
-          for (int q = 0; q < 3; ++q) X(r, q) = (*cross)[i][static_cast<std::size_t>(3 * r + q)];
+      const Eigen::Matrix3d X = cross && cross->size() == n ? matrix_of((*cross)[i]) : Eigen::Matrix3d::Zero();
       g.cab += X;
       // The covariances' degrees of freedom come from the replicates (render/film.h).
       const DifferenceTest t = test_difference(a.xyz[i], Ca, a.replicate_map[i], b.xyz[i], Cb, b.replicate_map[i],

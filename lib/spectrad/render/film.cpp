@@ -4,6 +4,19 @@
 
 namespace spectrad::render {
 
+Eigen::Matrix3d matrix_of(const std::array<float, 9>& f) {
+  Eigen::Matrix3d m;
+  for (std::size_t k = 0; k < 9; ++k) m(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = f[k];
+  return m;
+}
+
+std::array<float, 9> floats_of(const Eigen::Matrix3d& m) {
+  std::array<float, 9> f{};
+  for (std::size_t k = 0; k < 9; ++k)
+    f[k] = static_cast<float>(m(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)));
+  return f;
+}
+
 Counters& Counters::operator+=(const Counters& o) {
   nan += o.nan;
   inf += o.inf;
@@ -79,7 +92,7 @@ Eigen::Vector3d Film::add(Pixel& px, const SampledSpectrum& L, const SampledWave
 
 Eigen::Vector3d Film::end_replicate(Pixel& px) const {
   if (px.rep_taken == 0) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d m = px.rep_sum / px.rep_taken;
+  Eigen::Vector3d m = px.rep_sum / px.rep_taken;
   px.rep_sq.noalias() += px.rep_taken * m * m.transpose();
   ++px.replicates;
   px.rep_sum.setZero();

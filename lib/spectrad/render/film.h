@@ -64,6 +64,11 @@ struct Image {
   std::vector<std::string> plan;  ///< what the plan skipped or kept, and why
 };
 
+/// A 3 x 3 matrix stored row-major in floats (the pair's cross-covariances,
+/// render/adaptive.h), and back.
+Eigen::Matrix3d matrix_of(const std::array<float, 9>& f);
+std::array<float, 9> floats_of(const Eigen::Matrix3d& m);
+
 class Film {
  public:
   /// An image of `width` x `height` for options `o`; `rgb_to_xyz` is the working space's
