@@ -1,12 +1,14 @@
 #include "spectrad/geometry/bvh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numeric>
 
 namespace spectrad::geometry {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxSahDepth = 40;
 }  // namespace
 
 Bounds bounds(const Shape& s) {
@@ -24,8 +26,8 @@ Bounds bounds(const Shape& s) {
       break;
     case ShapeKind::Triangle:
       b.extend(s.p);
-      b.extend(s.p + s.u);
-      b.extend(s.p + s.v);
+      b.extend(s.has_vertices ? s.pb : Vec3(s.p + s.u));
+      b.extend(s.has_vertices ? s.pc : Vec3(s.p + s.v));
       break;
     case ShapeKind::Disk: {
       // Extent of a disk along axis i: r sqrt(1 - n_i^2).
@@ -59,7 +61,8 @@ bool hit_box(const Bounds& b, const Vec3& o, const Vec3& inv_d, double t0, doubl
 }
 }  // namespace
 
-Accelerator::Accelerator(const std::vector<Shape>* shapes) : shapes_(shapes->data()) {
+Accelerator::Accelerator(const std::vector<Shape>* shapes, BvhOptions options)
+    : opt_(options), shapes_(shapes->data()) {
   std::vector<Bounds> b;
   for (std::uint32_t i = 0; i < shapes->size(); ++i) {
     if ((*shapes)[i].bounded()) {
@@ -71,11 +74,11 @@ Accelerator::Accelerator(const std::vector<Shape>* shapes) : shapes_(shapes->dat
   }
   if (!prims_.empty()) {
     nodes_.reserve(2 * prims_.size());
-    build(0, static_cast<std::uint32_t>(prims_.size()), b);
+    build(0, static_cast<std::uint32_t>(prims_.size()), b, 0);
   }
 }
 
-std::uint32_t Accelerator::build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b) {
+std::uint32_t Accelerator::build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b, int depth) {
   const auto index = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back({});
   Bounds box, cbox;
@@ -84,41 +87,106 @@ std::uint32_t Accelerator::build(std::uint32_t first, std::uint32_t count, std::
     cbox.extend(b[i].centre());
   }
   nodes_[index].box = box;
-  if (count <= 4) {
+  auto leaf = [&] {
     nodes_[index].first = first;
     nodes_[index].count = count;
     return index;
-  }
+  };
   const Vec3 ext = cbox.hi - cbox.lo;
   int axis = 0;
   if (ext[1] > ext[axis]) axis = 1;
   if (ext[2] > ext[axis]) axis = 2;
-  const std::uint32_t mid = first + count / 2;
-  // Sort the primitive indices and their boxes together by centroid along the axis.
-  std::vector<std::uint32_t> order(count);
-  std::iota(order.begin(), order.end(), first);
-  std::nth_element(order.begin(), order.begin() + (mid - first), order.end(),
-                   [&](std::uint32_t x, std::uint32_t y) { return b[x].centre()[axis] < b[y].centre()[axis]; });
-  std::vector<std::uint32_t> p2(count);
-  std::vector<Bounds> b2(count);
-  for (std::uint32_t k = 0; k < count; ++k) {
-    p2[k] = prims_[order[k]];
-    b2[k] = b[order[k]];
+  if (count <= 2 || !(ext[axis] > 0.0)) return leaf();
+  // Binned SAH (header comment).
+  constexpr int kBins = 12;
+  struct Bin {
+    Bounds box;
+    std::uint32_t n = 0;
+  };
+  std::array<Bin, kBins> bins{};
+  auto bin_of = [&](const Bounds& x) {
+    const int k = static_cast<int>(kBins * ((x.centre()[axis] - cbox.lo[axis]) / ext[axis]));
+    return std::clamp(k, 0, kBins - 1);
+  };
+  for (std::uint32_t i = first; i < first + count; ++i) {
+    Bin& bn = bins[static_cast<std::size_t>(bin_of(b[i]))];
+    bn.box.extend(b[i]);
+    ++bn.n;
   }
-  std::copy(p2.begin(), p2.end(), prims_.begin() + first);
-  std::copy(b2.begin(), b2.end(), b.begin() + first);
-  const std::uint32_t l = build(first, mid - first, b);
-  const std::uint32_t r = build(mid, first + count - mid, b);
+  // Sweeps: the cost of splitting after bin k, for k = 0 .. kBins - 2.
+  std::array<double, kBins - 1> cost{};
+  Bounds acc;
+  std::uint32_t n_left = 0;
+  std::array<double, kBins - 1> left_area{};
+  std::array<std::uint32_t, kBins - 1> left_n{};
+  for (int k = 0; k < kBins - 1; ++k) {
+    acc.extend(bins[static_cast<std::size_t>(k)].box);
+    n_left += bins[static_cast<std::size_t>(k)].n;
+    left_area[static_cast<std::size_t>(k)] = n_left > 0 ? acc.area() : 0.0;
+    left_n[static_cast<std::size_t>(k)] = n_left;
+  }
+  acc = Bounds{};
+  std::uint32_t n_right = 0;
+  for (int k = kBins - 1; k >= 1; --k) {
+    acc.extend(bins[static_cast<std::size_t>(k)].box);
+    n_right += bins[static_cast<std::size_t>(k)].n;
+    const auto j = static_cast<std::size_t>(k - 1);
+    cost[j] = 0.125 + (left_n[j] * left_area[j] + n_right * (n_right > 0 ? acc.area() : 0.0)) / box.area();
+  }
+  int best = 0;
+  for (int k = 1; k < kBins - 1; ++k)
+    if (cost[static_cast<std::size_t>(k)] < cost[static_cast<std::size_t>(best)]) best = k;
+  const std::uint32_t nl = left_n[static_cast<std::size_t>(best)];
+  const bool sah_leaf =
+      opt_.sah ? count <= 4 && cost[static_cast<std::size_t>(best)] >= static_cast<double>(count) : count <= 4;
+  if (sah_leaf) return leaf();
+  std::uint32_t mid = first + nl;
+  if (!opt_.sah || nl == 0 || nl == count || depth >= kMaxSahDepth) {
+    // Every centroid in one bin (clustered), or deep enough: the median, which halves the
+    // count, so no path is longer than kMaxSahDepth + 32 nodes (the traversal stack holds
+    // one pending node per level).
+    mid = first + count / 2;
+    std::vector<std::uint32_t> order(count);
+    std::iota(order.begin(), order.end(), first);
+    std::nth_element(order.begin(), order.begin() + (mid - first), order.end(),
+                     [&](std::uint32_t x, std::uint32_t y) { return b[x].centre()[axis] < b[y].centre()[axis]; });
+    std::vector<std::uint32_t> p2(count);
+    std::vector<Bounds> b2(count);
+    for (std::uint32_t k = 0; k < count; ++k) {
+      p2[k] = prims_[order[k]];
+      b2[k] = b[order[k]];
+    }
+    std::copy(p2.begin(), p2.end(), prims_.begin() + first);
+    std::copy(b2.begin(), b2.end(), b.begin() + first);
+  } else {
+    // Partition the primitives (and their boxes, in step) by bin.
+    std::uint32_t i = first, j = first + count;
+    while (i < j) {
+      if (bin_of(b[i]) <= best) {
+        ++i;
+      } else {
+        --j;
+        std::swap(b[i], b[j]);
+        std::swap(prims_[i], prims_[j]);
+      }
+    }
+    mid = i;
+  }
+  nodes_[index].axis = axis;
+  const std::uint32_t l = build(first, mid - first, b, depth + 1);
+  const std::uint32_t r = build(mid, first + count - mid, b, depth + 1);
   nodes_[index].left = l;
   nodes_[index].right = r;
   return index;
 }
 
 template <bool AnyHit>
-std::optional<Hit> Accelerator::traverse(const Ray& ray_in) const {
+std::optional<Hit> Accelerator::traverse(const Ray& ray_in, TraversalStats* stats) const {
   Ray ray = ray_in;
   std::optional<Hit> best;
+  if (stats) ++stats->rays;
   auto test = [&](std::uint32_t i) {
+    if (stats) ++stats->primitive_tests;
     if (auto h = geometry::intersect(shapes_[i], ray)) {
       h->shape = static_cast<int>(i);
       ray.t_max = h->t;
@@ -136,21 +204,27 @@ std::optional<Hit> Accelerator::traverse(const Ray& ray_in) const {
   stack[top++] = 0;
   while (top > 0) {
     const Node& n = nodes_[stack[--top]];
+    if (stats) ++stats->box_tests;
     if (!hit_box(n.box, ray.o, inv_d, ray.t_min, ray.t_max)) continue;
     if (n.count > 0) {
       for (std::uint32_t k = n.first; k < n.first + n.count; ++k) {
         test(prims_[k]);
         if (AnyHit && best) return best;
       }
-    } else if (top < 126) {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
+    } else if (top < 126) {  // always: depth <= kMaxSahDepth + 32 (build)
+      // The far child below the near one on the stack: the near one is visited first.
+      const bool left_first = !opt_.near_first || ray.d[n.axis] >= 0.0;
+      stack[top++] = left_first ? n.right : n.left;
+      stack[top++] = left_first ? n.left : n.right;
     }
   }
   return best;
 }
 
-std::optional<Hit> Accelerator::intersect(const Ray& ray) const { return traverse<false>(ray); }
-bool Accelerator::occluded(const Ray& ray) const { return traverse<true>(ray).has_value(); }
+std::optional<Hit> Accelerator::intersect(const Ray& ray) const { return traverse<false>(ray, nullptr); }
+std::optional<Hit> Accelerator::intersect(const Ray& ray, TraversalStats& stats) const {
+  return traverse<false>(ray, &stats);
+}
+bool Accelerator::occluded(const Ray& ray) const { return traverse<true>(ray, nullptr).has_value(); }
 
 }  // namespace spectrad::geometry

@@ -1,6 +1,12 @@
 #pragma once
-// A bounding volume hierarchy over shapes (median split on the longest centroid axis;
-// leaves of at most 4 primitives); unbounded shapes (planes) are tested linearly.
+// A bounding volume hierarchy over shapes; unbounded shapes (planes) are tested linearly.
+//
+// Build: the surface-area heuristic with 12 centroid bins per node on the longest centroid
+// axis (MacDonald & Booth 1990; binning as Wald 2007, pbrt-v3 Sec. 4.3.2): a split costs
+// 1/8 + (N_L A_L + N_R A_R) / A (intersection cost 1 per primitive, A the box areas),
+// a leaf N; the node becomes a leaf when that is cheaper and N <= 4, or when the
+// centroids coincide. Traversal: the child nearer along the split axis first (the sign of
+// the ray's direction there), so the first hits found shorten t_max early.
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -23,6 +29,21 @@ struct Bounds {
     hi = hi.cwiseMax(b.hi);
   }
   Vec3 centre() const { return 0.5 * (lo + hi); }
+  double area() const {
+    const Vec3 e = (hi - lo).cwiseMax(0.0);
+    return 2.0 * (e.x() * e.y() + e.y() * e.z() + e.z() * e.x());
+  }
+};
+
+/// The build and traversal choices (both on by default; off for the benchmark's before/after).
+struct BvhOptions {
+  bool sah = true;         ///< false: median split on the longest centroid axis
+  bool near_first = true;  ///< false: always the left child first
+};
+
+/// Work done by traversals (for benchmarks): box and primitive tests, rays.
+struct TraversalStats {
+  long long rays = 0, box_tests = 0, primitive_tests = 0;
 };
 Bounds bounds(const Shape& s);
 
@@ -32,9 +53,10 @@ class Accelerator {
  public:
   Accelerator() = default;
   /// Over `shapes`, which must not be resized afterwards (moving the vector is fine).
-  explicit Accelerator(const std::vector<Shape>* shapes);
-  /// Closest hit.
+  explicit Accelerator(const std::vector<Shape>* shapes, BvhOptions options = {});
+  /// Closest hit; with `stats`, the work is counted there.
   std::optional<Hit> intersect(const Ray& ray) const;
+  std::optional<Hit> intersect(const Ray& ray, TraversalStats& stats) const;
   /// True if anything lies strictly between t_min and t_max (shadow rays).
   bool occluded(const Ray& ray) const;
   std::size_t node_count() const { return nodes_.size(); }
@@ -44,10 +66,12 @@ class Accelerator {
     Bounds box;
     std::uint32_t first = 0, count = 0;  ///< leaf: range in prims_; interior: count 0
     std::uint32_t left = 0, right = 0;
+    int axis = 0;  ///< interior: the split axis (left holds the lower centroids)
   };
-  std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b);
+  std::uint32_t build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b, int depth);
   template <bool AnyHit>
-  std::optional<Hit> traverse(const Ray& ray) const;
+  std::optional<Hit> traverse(const Ray& ray, TraversalStats* stats) const;
+  BvhOptions opt_;
   const Shape* shapes_ = nullptr;  ///< the vector's buffer (survives moves of the vector)
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> prims_, unbounded_;
