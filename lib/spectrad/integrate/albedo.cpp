@@ -1,6 +1,7 @@
 #include "spectrad/integrate/albedo.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -165,15 +166,16 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
   // Lobe probes: deterministic points of the BRDF's sampling map give directions inside its
   // lobes; the cells holding them are split down to 1/1024 of the domain so that no narrow
   // lobe can fall between the nodes of the initial rules.
+  auto children = [&](const Cell& c) {
+    const double mm = 0.5 * (c.m0 + c.m1), pm = 0.5 * (c.p0 + c.p1);
+    return std::array<Cell, 4>{make(c.m0, mm, c.p0, pm), make(mm, c.m1, c.p0, pm), make(c.m0, mm, pm, c.p1),
+                               make(mm, c.m1, pm, c.p1)};
+  };
   auto split = [&](std::size_t i) {
     const Cell c = std::move(cells[i]);
     cells[i] = std::move(cells.back());  // order is irrelevant: O(1) removal
     cells.pop_back();
-    const double mm = 0.5 * (c.m0 + c.m1), pm = 0.5 * (c.p0 + c.p1);
-    cells.push_back(make(c.m0, mm, c.p0, pm));
-    cells.push_back(make(mm, c.m1, c.p0, pm));
-    cells.push_back(make(c.m0, mm, pm, c.p1));
-    cells.push_back(make(mm, c.m1, pm, c.p1));
+    for (Cell& k : children(c)) cells.push_back(std::move(k));
   };
   // The probes: the 8 x 8 cell centres of the map, and its tails (u[0] within 1e-1, 1e-2,
   // 1e-3 of either end, where a lobe's far reaches are: a microfacet lobe at grazing
@@ -202,14 +204,31 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
         split(k);
       }
     }
+  // Refinement: the cells in a max-heap on their error and the total kept as a running sum
+  // (re-added exactly whenever it reaches the tolerance, so that rounding in the running sum
+  // cannot end the loop), so a split costs O(log n) rather than two scans of every cell.
   auto total_err = [&] {
     double t = 0.0;
     for (const auto& c : cells) t += c.e;
     return t;
   };
-  while (total_err() > o.tolerance && evals < o.max_evaluations) {
-    auto worst = std::max_element(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.e < b.e; });
-    split(static_cast<std::size_t>(worst - cells.begin()));
+  const auto by_error = [](const Cell& a, const Cell& b) { return a.e < b.e; };
+  std::make_heap(cells.begin(), cells.end(), by_error);
+  double total = total_err();
+  while (evals < o.max_evaluations) {
+    if (total <= o.tolerance) {
+      total = total_err();
+      if (total <= o.tolerance) break;
+    }
+    std::pop_heap(cells.begin(), cells.end(), by_error);
+    const Cell c = std::move(cells.back());
+    cells.pop_back();
+    total -= c.e;
+    for (Cell& k : children(c)) {
+      total += k.e;
+      cells.push_back(std::move(k));
+      std::push_heap(cells.begin(), cells.end(), by_error);
+    }
   }
   SampledSpectrum v = SampledSpectrum::Zero(l.size());
   err = SampledSpectrum::Zero(l.size());
