@@ -14,6 +14,9 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
+#include "spectrad/geometry/bvh.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/renderer.h"
@@ -150,6 +153,64 @@ Json kernels(const Machine& mc) {
   return out;
 }
 
+// The BVH on a generated mesh: a jittered sphere of `rings` x `segs` quads as triangles
+// (about 2 rings segs triangles), build time, rays per second and tests per ray for random
+// rays from inside (every ray hits), with each lever on and off (SAH build, near child
+// first).
+Json bvh_bench(bool quick) {
+  using constants::kPi;
+  const int rings = quick ? 150 : 500, segs = quick ? 300 : 1000;
+  std::vector<geometry::Vec3> v;
+  numeric::Rng jit(7);
+  v.reserve(static_cast<std::size_t>(rings + 1) * static_cast<std::size_t>(segs));
+  for (int i = 0; i <= rings; ++i)
+    for (int k = 0; k < segs; ++k) {
+      const double th = kPi * i / rings, ph = 2 * kPi * k / segs, r = 1.0 + 0.01 * (jit.uniform() - 0.5);
+      v.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
+    }
+  std::vector<geometry::Shape> tris;
+  auto at = [&](int i, int k) {
+    return v[static_cast<std::size_t>(i) * static_cast<std::size_t>(segs) + static_cast<std::size_t>(k % segs)];
+  };
+  for (int i = 0; i < rings; ++i)
+    for (int k = 0; k < segs; ++k) {
+      for (const auto& t : {std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k), at(i + 1, k + 1)},
+                            std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k + 1), at(i, k + 1)}})
+        if ((t[1] - t[0]).cross(t[2] - t[0]).norm() > 0.0) tris.push_back(geometry::make_triangle(t[0], t[1], t[2]));
+    }
+  Json rows = Json::array();
+  const int rays = quick ? 20000 : 200000;
+  for (const bool sah : {false, true})
+    for (const bool near : {false, true}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const geometry::Accelerator acc(&tris, geometry::BvhOptions{sah, near});
+      const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      numeric::Rng rng(11);
+      geometry::TraversalStats st;
+      long long hits = 0;
+      const auto t1 = std::chrono::steady_clock::now();
+      for (int r = 0; r < rays; ++r) {
+        geometry::Ray ray;
+        ray.o = geometry::Vec3(0.5 * (rng.uniform() - 0.5), 0.5 * (rng.uniform() - 0.5), 0.5 * (rng.uniform() - 0.5));
+        const Eigen::Vector2d u = rng.uv();
+        const double z = 1 - 2 * u[0], rr = std::sqrt(std::max(0.0, 1 - z * z));
+        ray.d = geometry::Vec3(rr * std::cos(2 * kPi * u[1]), rr * std::sin(2 * kPi * u[1]), z);
+        hits += acc.intersect(ray, st).has_value();
+      }
+      const double trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+      rows.push_back(Json{{"sah", sah},
+                          {"near_first", near},
+                          {"triangles", tris.size()},
+                          {"nodes", acc.node_count()},
+                          {"build_s", build_s},
+                          {"rays_per_s", rays / trace_s},
+                          {"box_tests_per_ray", static_cast<double>(st.box_tests) / rays},
+                          {"triangle_tests_per_ray", static_cast<double>(st.primitive_tests) / rays},
+                          {"hit_fraction", static_cast<double>(hits) / rays}});
+    }
+  return Json{{"rows", rows}};
+}
+
 // The renderer: time per sample of the default scene (96 x 72, 8 spp) per colour model,
 // and 1 vs 2 threads for the spectral model with 8 wavelengths.
 Json render_bench(bool quick) {
@@ -277,7 +338,10 @@ void run(const Options& o) {
            {"flops_per_cycle", mc.flops_per_cycle()},
            {"loads_per_cycle", mc.loads_per_cycle()},
            {"model", "AMD Zen 4: 2 mul/FMA + 2 add pipes, 256-bit datapath, 3 loads per cycle (2 x 512-bit)"}};
-  if (!o.no_render && o.cases.empty()) j["render"] = render_bench(o.quick);
+  if (!o.no_render && o.cases.empty()) {
+    j["render"] = render_bench(o.quick);
+    j["bvh"] = bvh_bench(o.quick);
+  }
 
   // Targets of issue 6 that the rows answer.
   Json targets = Json::object();
@@ -352,6 +416,13 @@ void run(const Options& o) {
               << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3)
               << "x; at equal colour noise (mean dE 1) spectral(8)/rgb "
               << fmt(j["render"]["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "\n";
+  if (j.contains("bvh"))
+    for (const auto& r : j["bvh"]["rows"])
+      std::cout << "bvh (" << r["triangles"] << " triangles, sah " << r["sah"] << ", near first " << r["near_first"]
+                << "): " << fmt(r["rays_per_s"].get<double>(), 4) << " rays/s, "
+                << fmt(r["box_tests_per_ray"].get<double>(), 4) << " boxes and "
+                << fmt(r["triangle_tests_per_ray"].get<double>(), 4) << " triangles per ray, build "
+                << fmt(r["build_s"].get<double>(), 3) << " s\n";
   for (auto it = targets.begin(); it != targets.end(); ++it)
     std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
   std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";

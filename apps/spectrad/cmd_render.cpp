@@ -156,7 +156,7 @@ void run(const Options& o) {
     ad.target_noise = o.target_noise;
     ad.max_spp = o.max_spp;
     ad.pilot_spp = o.pilot_spp;
-    ad.min_spp = std::min(4, o.max_spp);
+    ad.min_spp = std::min(16, o.max_spp);
     ad.time_limit_s = o.time_limit;
     render::check_adaptive_options(ad);  // its fields are the flags' names
   }
@@ -373,7 +373,7 @@ void run(const Options& o) {
               {"share", cmp->noise->share}};
       if (adapt) {
         long long above = 0;
-        for (float v : cmp->noise_map) above += v > ad.target_noise;
+        for (float v : cmp->noise_map) above += static_cast<double>(v) > ad.target_noise;
         nj["target"] = ad.target_noise;
         nj["frac_above_target"] = static_cast<double>(above) / static_cast<double>(cmp->noise_map.size());
       }

@@ -134,10 +134,11 @@ TEST_CASE("adaptive: unbiased against rho/pi I cos/r^2 on a plane under an F11 p
 
 TEST_CASE("significance: no false alarms beyond the rate where the models agree, the patch where they do not",
           "[render][adaptive][statistics]") {
-  // Flat spectra under D65: the RGB model is exact in expectation, only the noise differs.
+  // Flat spectra under D65: the RGB model is exact in expectation, only the noise differs
+  // (64 pairs: 8 replicates of 8).
   {
     const scene::Scene s = box("0.3", "D65");
-    auto [so, ro] = pair_options(32);
+    auto [so, ro] = pair_options(64);
     so.bounces = ro.bounces = 2;
     const PairResult p = render_pair(s, so, ro);
     const Comparison c = compare(s, p.spectral, p.rgb, object_ids(s), &p.cross);
@@ -147,7 +148,7 @@ TEST_CASE("significance: no false alarms beyond the rate where the models agree,
     // both models: z = -8 there, no evidence either way).
     double zs = 0, zz = 0, m = 0;
     for (std::size_t i = 0; i < c.significance_map.size(); ++i) {
-      if (!(c.noise_map[i] > 1e-3)) continue;
+      if (!(static_cast<double>(c.noise_map[i]) > 1e-3)) continue;
       const double z = c.significance_map[i];
       zs += z;
       zz += z * z;
@@ -169,7 +170,7 @@ TEST_CASE("significance: no false alarms beyond the rate where the models agree,
   // TCS12 (strong blue) under F11: the models differ there (the default scene's largest).
   {
     const scene::Scene s = box("\"TCS12\"", "F11");
-    auto [so, ro] = pair_options(32);
+    auto [so, ro] = pair_options(64);
     so.bounces = ro.bounces = 2;
     const PairResult p = render_pair(s, so, ro);
     const std::vector<int> ids = object_ids(s);
@@ -190,7 +191,7 @@ TEST_CASE("significance: no false alarms beyond the rate where the models agree,
     REQUIRE(e.channels.count("deltaE2000Noise") == 1);
     CHECK(e.channels.at("significance")[100] == c.significance_map[100]);
     CHECK(e.channels.at("deltaE2000Noise")[100] == c.noise_map[100]);
-    CHECK(e.channels.at("spp.rgb")[100] == 32.0f);
+    CHECK(e.channels.at("spp.rgb")[100] == 64.0f);
   }
 }
 
@@ -213,10 +214,10 @@ TEST_CASE("adaptive: --target-noise meets its target on the default scene", "[re
   long long m = 0;
   for (std::size_t i = 0; i < c.noise_map.size(); ++i)
     if (p.spectral.spp_map[i] < a.max_spp) {
-      s2 += static_cast<double>(c.noise_map[i]) * c.noise_map[i];
+      s2 += static_cast<double>(c.noise_map[i]) * static_cast<double>(c.noise_map[i]);
       ++m;
     }
-  INFO("RMS noise " << std::sqrt(s2 / m) << " over " << m << " px; p95 " << c.noise->combined.p95 << "; at max "
+  INFO("RMS noise " << std::sqrt(s2 / static_cast<double>(m)) << " over " << m << " px; p95 " << c.noise->combined.p95 << "; at max "
                     << p.pixels_at_max);
   CHECK(std::sqrt(s2 / static_cast<double>(m)) <= a.target_noise);
   CHECK(m > static_cast<long long>(0.9 * static_cast<double>(c.noise_map.size())));

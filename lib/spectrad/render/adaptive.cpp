@@ -196,12 +196,13 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
       for (std::size_t i = 0; i < n && !more; ++i) more = acc[i].s.taken < need[i];
       if (!more || (r > 0 && stop())) break;
       ++res.rounds;
-      // Replicates of need / 8 pairs (at least one), so each pixel ends with about 8.
+      // Replicates of the size replicates_for gives the pixel's final count.
       pass_over(
           fs, fr,
           [&](std::size_t i) {
             const int k = static_cast<int>(std::min<long long>(chunk, need[i] - acc[i].s.taken));
-            const int size = std::max(1, need[i] / 8);
+            const int reps_total = replicates_for(need[i]);
+            const int size = (need[i] + reps_total - 1) / reps_total;
             return std::pair{k, (k + size - 1) / size};
           },
           kMainPass + static_cast<std::uint64_t>(r), &acc,

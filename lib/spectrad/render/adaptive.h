@@ -23,7 +23,7 @@
 //          a 16-sample variance of heavy-tailed radiance is mostly below the true one. The
 //          pilot's samples are then set aside.
 //   main   fresh pairs (independent passes), in rounds of pilot_spp, 2 pilot_spp,
-//          4 pilot_spp, ... per pixel until each has its N, in replicates of N / 8 pairs
+//          4 pilot_spp, ... per pixel until each has its N, in replicates as a fixed count of N would have
 //          (the covariance's estimator, render/film.h). The images are the means of
 //          these samples only: each count depends on the pilot and, with a time limit, on
 //          the clock, never on the samples averaged, so each pixel's mean is unbiased.
@@ -43,7 +43,7 @@ namespace spectrad::render {
 struct AdaptiveOptions {
   double target_noise = 1.0;  ///< RMS CIEDE2000 of the difference's noise per pixel
   int pilot_spp = 16;
-  int min_spp = 4;
+  int min_spp = 16;  ///< at least 16 for a covariance (replicates_for)
   int max_spp = 4096;
   double time_limit_s = 0.0;  ///< 0: none
 };

@@ -82,7 +82,9 @@ Comparison compare_images(const Image& a, const Image& b, const XYZ& white, cons
   if (b.xyz.size() != n || group.size() != n) throw Error("compare: images of different sizes");
   Comparison c;
   c.white = white;
-  c.delta_e2000.resize(n);
+  // assign() rather than resize(): GCC 12 warns of a null dereference in resize's inlined
+  // construction (a false positive, GCC bug 106199).
+  c.delta_e2000.assign(n, 0.0f);
   // Covariances exist where a pixel has two replicates or more; the noise and the test need
   // them at every pixel.
   auto has_cov = [n](const Image& im) {
@@ -92,12 +94,12 @@ Comparison compare_images(const Image& a, const Image& b, const XYZ& white, cons
   const bool cov = has_cov(a) && has_cov(b);
   std::vector<double> all(n), ns, nr, nc, pv;
   if (cov) {
-    ns.resize(n);
-    nr.resize(n);
-    nc.resize(n);
-    pv.resize(n);
-    c.noise_map.resize(n);
-    c.significance_map.resize(n);
+    ns.assign(n, 0.0);
+    nr.assign(n, 0.0);
+    nc.assign(n, 0.0);
+    pv.assign(n, 1.0);
+    c.noise_map.assign(n, 0.0f);
+    c.significance_map.assign(n, 0.0f);
   }
   struct Group {
     std::vector<double> de;

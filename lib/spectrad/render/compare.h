@@ -76,7 +76,8 @@ struct Comparison {
   std::vector<float> delta_e2000;  ///< per pixel
   DeltaEStats stats;
   std::vector<MaterialRow> per_material;  ///< in the order materials first appear in the scene
-  /// Present when both images carry covariances (spp >= 2).
+  /// Present when both images carry covariances (every pixel 16 samples or more: two
+  /// replicates, renderer.h replicates_for).
   std::optional<NoiseEstimate> noise;
   std::optional<Significance> significance;
   std::vector<float> noise_map;         ///< per pixel, the difference's RMS noise (with `noise`)

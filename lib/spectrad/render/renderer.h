@@ -33,9 +33,12 @@ namespace spectrad::render {
 /// options.cancel is set).
 Image render(const scene::Scene& scene, const RenderOptions& options);
 
-/// The replicates a pixel's `count` samples come in (render/film.h): min(count, 8), so
-/// each pixel's covariance has up to 15 degrees of freedom.
-inline int replicates_for(int count) { return std::min(count, 8); }
+/// The replicates a pixel's `count` samples come in (render/film.h): one below 16 samples
+/// (no covariance), else min(8, count / 8), so every replicate keeps at least 8 samples of
+/// its stratified wavelength sequence and a pixel has up to 7 degrees of freedom. Smaller
+/// replicates cost stratification: with one replicate per sample, spectral rendering at
+/// equal colour noise cost 7.1x the RGB model's in `spectrad bench` against 3.4x.
+inline int replicates_for(int count) { return count < 16 ? 1 : std::min(8, count / 8); }
 /// Replicate r's share of `count` samples in `reps` replicates.
 inline int replicate_size(int count, int reps, int r) { return count / reps + (r < count % reps ? 1 : 0); }
 
