@@ -215,9 +215,11 @@ expect_error "render probe outside the image" 2 "--probe" -- render "$TMP/plane.
 [ ! -e "$TMP/x.exr" ] && [ ! -e "$TMP/y.exr" ] && [ ! -e "$TMP/z.exr" ] && ok || bad "failed renders leave no output"
 # Interrupted: SIGINT mid-render exits 130 and leaves no output file, not even a temporary.
 mkdir -p "$TMP/int"
-"$BIN" render --size 320x240 --spp 256 --quiet -o "$TMP/int/int.exr" >"$TMP/int.out" 2>"$TMP/int.err" &
+# The signal goes once the progress bar shows (the render has run a second), not after a
+# fixed delay, which a loaded machine could spend before the handler is installed.
+"$BIN" render --size 320x240 --spp 256 -o "$TMP/int/int.exr" >"$TMP/int.out" 2>"$TMP/int.err" &
 pid=$!
-sleep 1.5
+for _ in $(seq 300); do grep -q "%" "$TMP/int.err" 2>/dev/null && break; sleep 0.1; done
 kill -INT "$pid"
 wait "$pid"
 rc=$?
