@@ -217,8 +217,8 @@ TEST_CASE("adaptive: --target-noise meets its target on the default scene", "[re
       s2 += static_cast<double>(c.noise_map[i]) * static_cast<double>(c.noise_map[i]);
       ++m;
     }
-  INFO("RMS noise " << std::sqrt(s2 / static_cast<double>(m)) << " over " << m << " px; p95 " << c.noise->combined.p95 << "; at max "
-                    << p.pixels_at_max);
+  INFO("RMS noise " << std::sqrt(s2 / static_cast<double>(m)) << " over " << m << " px; p95 " << c.noise->combined.p95
+                    << "; at max " << p.pixels_at_max);
   CHECK(std::sqrt(s2 / static_cast<double>(m)) <= a.target_noise);
   CHECK(m > static_cast<long long>(0.9 * static_cast<double>(c.noise_map.size())));
 }
