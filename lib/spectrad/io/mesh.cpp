@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
@@ -32,25 +34,51 @@ void add_fan(Mesh& m, const std::vector<std::uint32_t>& poly, const std::string&
   }
 }
 
+// Whitespace-separated tokens of a line, as views into it (no allocation per token).
+class Tokens {
+ public:
+  explicit Tokens(std::string_view s) : s_(s) {}
+  bool next(std::string_view& tok) {
+    while (i_ < s_.size() && space(s_[i_])) ++i_;
+    if (i_ >= s_.size()) return false;
+    const std::size_t j = i_;
+    while (i_ < s_.size() && !space(s_[i_])) ++i_;
+    tok = s_.substr(j, i_ - j);
+    return true;
+  }
+
+ private:
+  // The C locale's white space, as istream's >> skips it.
+  static bool space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+  std::string_view s_;
+  std::size_t i_ = 0;
+};
+
+// The (position, normal) pair of a face corner, hashed for the corner map.
+struct CornerHash {
+  std::size_t operator()(const std::pair<long, long>& k) const noexcept {
+    return std::hash<long long>()(static_cast<long long>(k.first) * 0x9e3779b97f4a7c15LL ^ k.second);
+  }
+};
+
 Mesh read_obj(const std::string& path) {
   const std::string text = read_text_file(path, std::size_t{2} << 30);
   std::vector<Eigen::Vector3d> pos, nrm;
-  std::map<std::pair<long, long>, std::uint32_t> corner;  // (v, vn) -> output vertex
+  std::unordered_map<std::pair<long, long>, std::uint32_t, CornerHash> corner;  // (v, vn) -> output vertex
   Mesh m;
   bool any_normal = false, any_without = false;
+  std::vector<std::uint32_t> poly;
   text::for_each_line(text, path, [&](int ln, std::string_view raw) {
-    const std::string t = text::trim(raw);
-    if (t.empty() || t[0] == '#') return;
-    std::istringstream ss(t);
-    std::string w;
-    ss >> w;
+    Tokens ts(raw);
+    std::string_view w;
+    if (!ts.next(w) || w[0] == '#') return;
     auto vec = [&](const char* field) {
       Eigen::Vector3d x;
       for (int k = 0; k < 3; ++k) {
-        std::string tok;
-        ss >> tok;
+        std::string_view tok;
+        ts.next(tok);
         const auto d = parse_finite_double(tok);
-        if (!d) throw InputError({path, ln, field}, "'" + tok + "' is not a finite number");
+        if (!d) throw InputError({path, ln, field}, "'" + std::string(tok) + "' is not a finite number");
         x[k] = *d;
       }
       return x;
@@ -62,27 +90,28 @@ Mesh read_obj(const std::string& path) {
       if (nrm.size() >= kMaxVertices) throw InputError({path, ln, "vn"}, "more than 5e7 normals");
       nrm.push_back(vec("vn"));
     } else if (w == "f") {
-      std::vector<std::uint32_t> poly;
-      std::string ref;
-      while (ss >> ref) {
+      poly.clear();
+      std::string_view ref;
+      while (ts.next(ref)) {
         const auto a = ref.find('/'), b = ref.rfind('/');
-        auto index = [&](const std::string& s, std::size_t count, const char* what) -> long {
+        auto index = [&](std::string_view s, std::size_t count, const char* what) -> long {
           const auto d = parse_finite_double(s);
           if (!d || *d != std::floor(*d) || *d == 0.0)
-            throw InputError({path, ln, "f"}, "bad " + std::string(what) + " reference '" + ref + "'");
+            throw InputError({path, ln, "f"}, "bad " + std::string(what) + " reference '" + std::string(ref) + "'");
           // Range first: converting a double beyond long's range is undefined (the fuzzer's
           // first find: a 150-digit index).
           if (std::abs(*d) > static_cast<double>(count))
-            throw InputError({path, ln, "f"}, "face reference '" + ref + "' is out of range");
+            throw InputError({path, ln, "f"}, "face reference '" + std::string(ref) + "' is out of range");
           long i = static_cast<long>(*d);
           i = i < 0 ? static_cast<long>(count) + i : i - 1;
           if (i < 0 || i >= static_cast<long>(count))
-            throw InputError({path, ln, "f"}, "face reference '" + ref + "' is out of range");
+            throw InputError({path, ln, "f"}, "face reference '" + std::string(ref) + "' is out of range");
           return i;
         };
         const long v = index(ref.substr(0, a), pos.size(), "vertex");
         long n = -1;
-        if (a != std::string::npos && b != a && b + 1 < ref.size()) n = index(ref.substr(b + 1), nrm.size(), "normal");
+        if (a != std::string_view::npos && b != a && b + 1 < ref.size())
+          n = index(ref.substr(b + 1), nrm.size(), "normal");
         (n >= 0 ? any_normal : any_without) = true;
         auto [it, inserted] = corner.try_emplace({v, n}, static_cast<std::uint32_t>(m.positions.size()));
         if (inserted) {
