@@ -90,6 +90,11 @@ std::string input_error_message(const InputError& e, const CLI::App& app) {
   return e.what();
 }
 
+Json stats_json(const render::DeltaEStats& s) {
+  return Json{
+      {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
+}
+
 std::string fmt(double v, int digits) {
   std::ostringstream s;
   s.precision(digits);

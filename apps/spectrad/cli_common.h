@@ -7,6 +7,7 @@
 
 #include "spectrad/color/ocio_pipeline.h"
 #include "spectrad/error.h"
+#include "spectrad/render/compare.h"
 
 namespace spectrad::cli {
 
@@ -41,6 +42,10 @@ std::string input_error_message(const InputError& e, const CLI::App& app);
 
 /// Formats a double for human-readable output with `digits` significant digits.
 std::string fmt(double v, int digits = 6);
+
+/// A Delta E statistics block of the render and compare summaries: mean, p95, max,
+/// frac_gt_1, frac_gt_2_3.
+Json stats_json(const render::DeltaEStats& s);
 
 /// Parses "a,b,c,..." into exactly `count` finite numbers (InputError naming `option`).
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option);

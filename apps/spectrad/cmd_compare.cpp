@@ -28,11 +28,6 @@ struct Options {
   bool force = false, no_png = false;
 };
 
-Json stats_json(const render::DeltaEStats& s) {
-  return Json{
-      {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
-}
-
 render::LinearImage load(const std::string& path, const std::string& layer) {
   return render::linear_image(io::read_exr(path), layer, path);
 }

@@ -47,11 +47,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 Json xyz_json(const XYZ& c) { return Json::array({c.X, c.Y, c.Z}); }
 Json vec_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
 
-Json stats_json(const render::DeltaEStats& s) {
-  return Json{
-      {"mean", s.mean}, {"p95", s.p95}, {"max", s.max}, {"frac_gt_1", s.frac_gt_1}, {"frac_gt_2_3", s.frac_gt_2_3}};
-}
-
 // A progress bar on stderr, shown once a render has taken more than a second.
 class Progress {
  public:

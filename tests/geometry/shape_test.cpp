@@ -305,14 +305,6 @@ TEST_CASE("geometry: watertight - a closed box of quads has no gap at its edges 
   // it, direction along it: they graze two faces and must hit the far corner's third).
   const Vec3 lo(-0.71, -1.13, 0.07), hi(0.93, 0.87, 1.31);
   const Vec3 ex(hi.x() - lo.x(), 0, 0), ey(0, hi.y() - lo.y(), 0), ez(0, 0, hi.z() - lo.z());
-  auto quad = [](const Vec3& p, const Vec3& u, const Vec3& v) {
-    Shape s;
-    s.kind = ShapeKind::Quad;
-    s.p = p;
-    s.u = u;
-    s.v = v;
-    return s;
-  };
   std::vector<Shape> shapes{quad(lo, ey, ex),      quad(lo + ez, ex, ey), quad(lo, ex, ez),
                             quad(lo + ey, ez, ex), quad(lo, ez, ey),      quad(lo + ex, ey, ez)};
   const Accelerator bvh(&shapes);
