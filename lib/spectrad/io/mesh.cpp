@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -57,7 +58,8 @@ class Tokens {
 // The (position, normal) pair of a face corner, hashed for the corner map.
 struct CornerHash {
   std::size_t operator()(const std::pair<long, long>& k) const noexcept {
-    return std::hash<long long>()(static_cast<long long>(k.first) * 0x9e3779b97f4a7c15LL ^ k.second);
+    return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(k.first) * 0x9e3779b97f4a7c15ULL ^
+                                      static_cast<std::uint64_t>(k.second));
   }
 };
 
