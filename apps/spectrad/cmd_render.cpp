@@ -151,7 +151,7 @@ void run(const Options& o) {
     ad.target_noise = o.target_noise;
     ad.max_spp = o.max_spp;
     ad.pilot_spp = o.pilot_spp;
-    ad.min_spp = std::min(16, o.max_spp);
+    ad.min_spp = 16;
     ad.time_limit_s = o.time_limit;
     render::check_adaptive_options(ad);  // its fields are the flags' names
   }
@@ -483,7 +483,7 @@ void run(const Options& o) {
     if (cmp->significance)
       std::cout << "  significant pixels (false-discovery rate 5 %): " << cmp->significance->significant << " of "
                 << cmp->significance->map.size() << "\n";
-    if (adapt) {
+    if (adapt && j.contains("noise_delta_e2000")) {
       const Json& a = j["adaptive"];
       std::cout << "  adaptive: target noise " << fmt(ad.target_noise) << ", "
                 << fmt(100 * j["noise_delta_e2000"]["frac_above_target"].get<double>(), 3)
@@ -548,9 +548,9 @@ void register_render(CLI::App& app) {
       cmd->add_option("--target-noise", o->target_noise,
                       "Adaptive sampling: sample each pixel until the noise of its RGB-vs-spectral Delta E2000 is at "
                       "most this (RMS; render/adaptive.h)");
-  cmd->add_option("--max-spp", o->max_spp, "Adaptive: the most samples per pixel and model")
+  cmd->add_option("--max-spp", o->max_spp, "Adaptive: the most samples per pixel and model (>= 16)")
       ->capture_default_str()
-      ->check(CLI::Range(2, 1 << 20))
+      ->check(CLI::Range(16, 1 << 20))
       ->needs(tn);
   cmd->add_option("--pilot-spp", o->pilot_spp, "Adaptive: the pilot's samples per pixel and model")
       ->capture_default_str()

@@ -70,7 +70,7 @@ void check_adaptive_options(const AdaptiveOptions& a) {
   auto bad = [](const std::string& f, const std::string& m) { throw InputError({"adaptive options", 0, f}, m); };
   if (!(a.target_noise > 0.0) || !std::isfinite(a.target_noise)) bad("target_noise", "must be a positive number");
   if (a.pilot_spp < 4) bad("pilot_spp", "must be >= 4 (the pilot estimates a covariance)");
-  if (a.min_spp < 2) bad("min_spp", "must be >= 2 (each image carries its covariance)");
+  if (a.min_spp < 16) bad("min_spp", "must be >= 16 (two replicates of 8 samples give a covariance, renderer.h)");
   if (a.max_spp < a.min_spp) bad("max_spp", "must be >= min_spp");
   if (!(a.time_limit_s >= 0.0) || !std::isfinite(a.time_limit_s)) bad("time_limit", "must be >= 0 seconds");
 }
