@@ -28,6 +28,9 @@ endforeach()
 # The built-in default scene (scenes/default.json).
 list(APPEND _embed_sources "spectrad/scene_default=${PROJECT_SOURCE_DIR}/scenes/default.json")
 list(APPEND _embed_deps "${PROJECT_SOURCE_DIR}/scenes/default.json")
+# The Cornell box of scenes/examples (spectrad bench's second scene).
+list(APPEND _embed_sources "spectrad/scene_cornell_box=${PROJECT_SOURCE_DIR}/scenes/examples/cornell-box.json")
+list(APPEND _embed_deps "${PROJECT_SOURCE_DIR}/scenes/examples/cornell-box.json")
 set(_embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_tables.cpp)
 add_custom_command(OUTPUT ${_embedded_cpp}
   COMMAND ${CMAKE_COMMAND} "-DOUT=${_embedded_cpp}" "-DSOURCES=${_embed_sources}"
@@ -89,7 +92,7 @@ add_library(spectrad
   spectrad/brdf/merl.cpp
   spectrad/brdf/table.cpp
   spectrad/brdf/rgb_projected.cpp
-  spectrad/integrate/sequences.cpp
+  spectrad/numeric/sequences.cpp
   spectrad/integrate/albedo.cpp
   spectrad/light/light.cpp
   spectrad/light/delta.cpp

@@ -1,5 +1,6 @@
 // spectrad bench: run time against error for the integrals, kernel throughput against the
 // machine's arithmetic bound, and the renderer's cost per colour model and thread count.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "cli_common.h"
+#include "cmd_bench.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
@@ -30,7 +32,7 @@ namespace {
 struct Options {
   CommonOptions common;
   bool quick = false, force = false, no_render = false;
-  std::vector<std::string> cases, methods;
+  std::vector<std::string> cases, methods, only;
   std::string out = "spectrad-bench";
 };
 
@@ -153,143 +155,6 @@ Json kernels(const Machine& mc) {
   return out;
 }
 
-// The BVH on a generated mesh: a jittered sphere of `rings` x `segs` quads as triangles
-// (about 2 rings segs triangles), build time, rays per second and tests per ray for random
-// rays from inside (every ray hits), with each lever on and off (SAH build, near child
-// first).
-Json bvh_bench(bool quick) {
-  using constants::kPi;
-  const int rings = quick ? 150 : 500, segs = quick ? 300 : 1000;
-  std::vector<geometry::Vec3> v;
-  numeric::Rng jit(7);
-  v.reserve(static_cast<std::size_t>(rings + 1) * static_cast<std::size_t>(segs));
-  for (int i = 0; i <= rings; ++i)
-    for (int k = 0; k < segs; ++k) {
-      const double th = kPi * i / rings, ph = 2 * kPi * k / segs, r = 1.0 + 0.01 * (jit.uniform() - 0.5);
-      v.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
-    }
-  std::vector<geometry::Shape> tris;
-  auto at = [&](int i, int k) {
-    return v[static_cast<std::size_t>(i) * static_cast<std::size_t>(segs) + static_cast<std::size_t>(k % segs)];
-  };
-  for (int i = 0; i < rings; ++i)
-    for (int k = 0; k < segs; ++k) {
-      for (const auto& t : {std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k), at(i + 1, k + 1)},
-                            std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k + 1), at(i, k + 1)}})
-        if ((t[1] - t[0]).cross(t[2] - t[0]).norm() > 0.0) tris.push_back(geometry::make_triangle(t[0], t[1], t[2]));
-    }
-  Json rows = Json::array();
-  const int rays = quick ? 20000 : 200000;
-  for (const bool sah : {false, true})
-    for (const bool near : {false, true}) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const geometry::Accelerator acc(&tris, geometry::BvhOptions{sah, near});
-      const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      numeric::Rng rng(11);
-      geometry::TraversalStats st;
-      long long hits = 0;
-      const auto t1 = std::chrono::steady_clock::now();
-      for (int r = 0; r < rays; ++r) {
-        geometry::Ray ray;
-        ray.o = geometry::Vec3(0.5 * (rng.uniform() - 0.5), 0.5 * (rng.uniform() - 0.5), 0.5 * (rng.uniform() - 0.5));
-        const Eigen::Vector2d u = rng.uv();
-        const double z = 1 - 2 * u[0], rr = std::sqrt(std::max(0.0, 1 - z * z));
-        ray.d = geometry::Vec3(rr * std::cos(2 * kPi * u[1]), rr * std::sin(2 * kPi * u[1]), z);
-        hits += acc.intersect(ray, st).has_value();
-      }
-      const double trace_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-      rows.push_back(Json{{"sah", sah},
-                          {"near_first", near},
-                          {"triangles", tris.size()},
-                          {"nodes", acc.node_count()},
-                          {"build_s", build_s},
-                          {"rays_per_s", rays / trace_s},
-                          {"box_tests_per_ray", static_cast<double>(st.box_tests) / rays},
-                          {"triangle_tests_per_ray", static_cast<double>(st.primitive_tests) / rays},
-                          {"hit_fraction", static_cast<double>(hits) / rays}});
-    }
-  return Json{{"rows", rows}};
-}
-
-// The renderer: time per sample of the default scene (96 x 72, 8 spp) per colour model,
-// and 1 vs 2 threads for the spectral model with 8 wavelengths.
-Json render_bench(bool quick) {
-  scene::Scene sc = scene::default_scene();
-  sc.camera.width = quick ? 64 : 160;
-  sc.camera.height = quick ? 48 : 120;
-  Json rows = Json::array();
-  auto run = [&](render::ColorModel m, int wl, int threads) {
-    render::RenderOptions o;
-    o.model = m;
-    o.spp = quick ? 4 : 16;
-    o.wavelengths = wl;
-    o.bounces = sc.defaults.bounces;
-    o.threads = threads;
-    const render::Image im = render::render(sc, o);
-    const double per_sample = im.seconds / static_cast<double>(im.counters.samples);
-    rows.push_back(Json{{"model", render::to_string(m)},
-                        {"wavelengths", m == render::ColorModel::Rgb ? 3 : wl},
-                        {"threads", im.threads_used},
-                        {"samples", im.counters.samples},
-                        {"time_s", im.seconds},
-                        {"time_per_sample_s", per_sample}});
-    return per_sample;
-  };
-  const double rgb = run(render::ColorModel::Rgb, 3, 0);
-  const double s4 = run(render::ColorModel::Spectral, 4, 0);
-  const double s8 = run(render::ColorModel::Spectral, 8, 0);
-  const double s8_1 = run(render::ColorModel::Spectral, 8, 1);
-
-  // Equal colour noise: each model against its own converged render (a different seed and
-  // 16x the largest budget), mean CIEDE2000 over the pixels at the scene white; time to a
-  // mean Delta E of 1 from the 1/sqrt(time) law at the largest budget.
-  scene::Scene small = scene::default_scene();
-  small.camera.width = 32;
-  small.camera.height = 24;
-  const std::vector<int> budgets = quick ? std::vector<int>{4, 16} : std::vector<int>{4, 16, 64};
-  const int ref_spp = 16 * budgets.back();
-  Json noise = Json::array();
-  Json to_one = Json::object();
-  struct M {
-    render::ColorModel m;
-    int wl;
-    const char* name;
-  };
-  XYZ white{};
-  for (const M& m : {M{render::ColorModel::Spectral, 16, "spectral16"}, M{render::ColorModel::Spectral, 8, "spectral8"},
-                     M{render::ColorModel::Spectral, 4, "spectral4"}, M{render::ColorModel::Rgb, 3, "rgb"}}) {
-    render::RenderOptions o;
-    o.model = m.m;
-    o.wavelengths = m.wl;
-    o.bounces = small.defaults.bounces;
-    o.spp = ref_spp;
-    o.seed = 1000003;
-    const render::Image ref = render::render(small, o);
-    if (white.Y == 0.0) white = render::scene_white(small, ref);
-    double last_t = 0.0, last_de = 0.0;
-    for (int spp : budgets) {
-      o.spp = spp;
-      o.seed = 7;
-      const render::Image im = render::render(small, o);
-      double sum = 0.0;
-      for (std::size_t i = 0; i < im.xyz.size(); ++i)
-        sum += delta_e_2000(to_Lab(im.xyz[i], white), to_Lab(ref.xyz[i], white));
-      const double de = sum / static_cast<double>(im.xyz.size());
-      noise.push_back(Json{{"model", m.name}, {"spp", spp}, {"time_s", im.seconds}, {"delta_e_vs_reference", de}});
-      last_t = im.seconds;
-      last_de = de;
-    }
-    to_one[m.name] = last_t * last_de * last_de;  // t(dE = 1) = t (dE / 1)^2
-  }
-  return Json{{"rows", rows},
-              {"spectral4_over_rgb", s4 / rgb},
-              {"spectral8_over_rgb", s8 / rgb},
-              {"speedup_1_to_2_threads", s8_1 / s8},
-              {"equal_noise", noise},
-              {"time_to_mean_delta_e_1_s", to_one},
-              {"equal_noise_spectral8_over_rgb", to_one["spectral8"].get<double>() / to_one["rgb"].get<double>()}};
-}
-
 void run(const Options& o) {
   const Machine mc = machine();
   std::filesystem::create_directories(o.out);
@@ -308,7 +173,10 @@ void run(const Options& o) {
     std::cerr << "\rintegrals " << d << "/" << t << (d == t ? "\n" : "") << std::flush;
   };
   const auto t0 = Clock::now();
-  const perf::SuiteResult res = perf::run_integral_suite(so);
+  auto want = [&](const char* section) {
+    return o.only.empty() || std::find(o.only.begin(), o.only.end(), section) != o.only.end();
+  };
+  const perf::SuiteResult res = want("integrals") ? perf::run_integral_suite(so) : perf::SuiteResult{};
 
   Json j;
   Json rows = Json::array();
@@ -331,7 +199,7 @@ void run(const Options& o) {
                          {"reference_error", c.reference_error},
                          {"source", c.reference_source}});
   j["cases"] = cases;
-  j["kernels"] = kernels(mc);
+  if (want("kernels")) j["kernels"] = kernels(mc);
   j["machine"] =
       Json{{"clock_hz", mc.hz},
            {"isa", mc.isa},
@@ -339,8 +207,9 @@ void run(const Options& o) {
            {"loads_per_cycle", mc.loads_per_cycle()},
            {"model", "AMD Zen 4: 2 mul/FMA + 2 add pipes, 256-bit datapath, 3 loads per cycle (2 x 512-bit)"}};
   if (!o.no_render && o.cases.empty()) {
-    j["render"] = render_bench(o.quick);
-    j["bvh"] = bvh_bench(o.quick);
+    if (want("render")) j["render"] = render_bench(o.quick);
+    if (want("bvh")) j["bvh"] = bvh_bench(o.quick);
+    if (want("sampler")) j["sampler"] = sampler_bench(o.quick);
   }
 
   // Targets of issue 6 that the rows answer.
@@ -402,8 +271,8 @@ void run(const Options& o) {
     std::cout << cn << " " << m << "  " << fmt(r.budget, 4) << "\t" << fmt(r.time_s, 3) << "\t" << fmt(r.error, 3)
               << "\t" << fmt(r.error_estimate, 3) << "\t" << r.evaluations << "\n";
   }
-  std::cout << "kernels:\n";
-  for (const auto& k : j["kernels"]) {
+  if (j.contains("kernels")) std::cout << "kernels:\n";
+  for (const auto& k : j.value("kernels", Json::array())) {
     std::cout << "  " << k["name"].get<std::string>() << ": " << fmt(k["per_s"].get<double>(), 4) << " /s";
     if (k.contains("bound_per_s"))
       std::cout << " (bound " << fmt(k["bound_per_s"].get<double>(), 4) << " /s, "
@@ -423,6 +292,12 @@ void run(const Options& o) {
                 << fmt(r["box_tests_per_ray"].get<double>(), 4) << " boxes and "
                 << fmt(r["triangle_tests_per_ray"].get<double>(), 4) << " triangles per ray, build "
                 << fmt(r["build_s"].get<double>(), 3) << " s\n";
+  if (j.contains("sampler"))
+    for (const auto& f : j["sampler"]["fits"])
+      std::cout << "sampler " << f["sampler"].get<std::string>() << ", lamp " << f["lamp"].get<std::string>() << ", "
+                << f["model"].get<std::string>() << ": variance ~ N^" << fmt(f["slope_log_variance_Y"].get<double>(), 3)
+                << ", /" << fmt(f["variance_ratio_last_two_budgets"].get<double>(), 3) << " over the last 4x, "
+                << fmt(f["relative_variance_Y_last"].get<double>(), 3) << " at " << f["spp_last"] << " spp\n";
   for (auto it = targets.begin(); it != targets.end(); ++it)
     std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
   std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";
@@ -438,6 +313,8 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--method", o->methods, "Only this method, e.g. lobe (repeatable)");
   cmd->add_option("-o,--output", o->out, "Folder for bench.csv, bench.json and the SVG plots")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Skip the render benchmark");
+  cmd->add_option("--only", o->only, "Only these sections (repeatable): integrals kernels render bvh sampler")
+      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler"}));
   cmd->add_flag("--force", o->force, "Replace existing outputs");
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });

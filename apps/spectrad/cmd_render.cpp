@@ -31,7 +31,7 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 struct Options {
   CommonOptions common;
-  std::string scene, out, mode = "both", model = "spectral", density = "scene", size, observer, space, upsampling;
+  std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = 0.0, delta_e_scale = 0.0;
@@ -131,6 +131,7 @@ void run(const Options& o) {
   ro.lambda_max = o.lambda_max;
   ro.cancel = &g_interrupted;
   ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
+  ro.sampler = render::parse_sampler(o.sampler, "--sampler");
 
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;
@@ -336,6 +337,7 @@ void run(const Options& o) {
   j["spp"] = adapt ? Json(nullptr) : Json(ro.spp);
   j["wavelengths"] = ro.wavelengths;
   j["wavelength_density"] = render::to_string(ro.density);
+  j["sampler"] = render::to_string(ro.sampler);
   j["bounces"] = ro.bounces;
   j["seed"] = ro.seed;
   j["threads"] = spectral ? spectral->threads_used : rgb->threads_used;
@@ -519,6 +521,9 @@ void register_render(CLI::App& app) {
       "--target-delta-e", o->target_delta_e,
       "Choose the hero-wavelength count so the wavelength sampling's colour error is at most this (CIEDE2000)");
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
+      ->capture_default_str();
+  cmd->add_option("--sampler", o->sampler,
+                  "Camera-sample numbers: sobol (Owen-scrambled, per pixel) | independent (i.i.d. SplitMix64)")
       ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
   cmd->add_option("--space", o->space,

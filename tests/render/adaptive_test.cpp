@@ -135,33 +135,43 @@ TEST_CASE("adaptive: unbiased against rho/pi I cos/r^2 on a plane under an F11 p
 TEST_CASE("significance: no false alarms beyond the rate where the models agree, the patch where they do not",
           "[render][adaptive][statistics]") {
   // Flat spectra under D65: the RGB model is exact in expectation, only the noise differs
-  // (64 pairs: 8 replicates of 8).
+  // (64 pairs: 8 replicates of 8), over 8 seeds. Measured over 100 seeds: 1.6 px per run
+  // at alpha = 1e-3 (about 1.2 pixels have noise), and some pixel past the 5 % FDR in 11 %
+  // of runs with either sampler (BH under the complete null promises at most 5 %): the
+  // Hotelling test of 8 replicate means is slightly anti-conservative in the far tail
+  // (docs/performance.md).
   {
     const scene::Scene s = box("0.3", "D65");
-    auto [so, ro] = pair_options(64);
-    so.bounces = ro.bounces = 2;
-    const PairResult p = render_pair(s, so, ro);
-    const Comparison c = compare(s, p.spectral, p.rgb, object_ids(s), &p.cross);
-    REQUIRE(c.significance);
-    const auto n = static_cast<double>(c.delta_e2000.size());
-    // The z-scores of the pixels with noise (those that see the lamp directly are exact in
-    // both models: z = -8 there, no evidence either way).
-    double zs = 0, zz = 0, m = 0;
-    for (std::size_t i = 0; i < c.significance_map.size(); ++i) {
-      if (!(static_cast<double>(c.noise_map[i]) > 1e-3)) continue;
-      const double z = c.significance_map[i];
-      zs += z;
-      zz += z * z;
-      ++m;
+    double at_alpha = 0, zs = 0, zz = 0, m = 0;
+    int runs_flagged = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      auto [so, ro] = pair_options(64, seed);
+      so.bounces = ro.bounces = 2;
+      const PairResult p = render_pair(s, so, ro);
+      const Comparison c = compare(s, p.spectral, p.rgb, object_ids(s), &p.cross);
+      REQUIRE(c.significance);
+      at_alpha += c.significance->frac_at_alpha * static_cast<double>(c.delta_e2000.size());
+      runs_flagged += c.significance->significant > 0 ? 1 : 0;
+      // The z-scores of the pixels with noise (those that see the lamp directly are exact
+      // in both models: z = -8 there, no evidence either way).
+      for (std::size_t i = 0; i < c.significance_map.size(); ++i) {
+        if (!(static_cast<double>(c.noise_map[i]) > 1e-3)) continue;
+        const double z = c.significance_map[i];
+        zs += z;
+        zz += z * z;
+        ++m;
+      }
+      INFO("seed " << seed << ": patch dE " << row(c, "patch").delta_e2000_of_mean << " z " << row(c, "patch").z);
+      CHECK(std::abs(row(c, "patch").z) < 3.9);  // two-sided 1e-4 per run
     }
     const double zm = zs / m, zsd = std::sqrt(zz / m - zm * zm);
-    INFO("flat/D65: at alpha " << c.significance->frac_at_alpha * n << " px, FDR " << c.significance->significant
-                               << " px; z mean " << zm << " sd " << zsd << "; patch dE "
-                               << row(c, "patch").delta_e2000_of_mean << " z " << row(c, "patch").z);
-    // At alpha = 1e-3 over 1200 pixels about 1.2 false positives; 7 or more has p < 1e-3.
-    CHECK(c.significance->frac_at_alpha * n < 7);
-    CHECK(c.significance->significant == 0);
-    CHECK(std::abs(row(c, "patch").z) < 3.3);
+    INFO("flat/D65 over 8 seeds: " << at_alpha << " px at alpha, " << runs_flagged << " runs with a pixel past the FDR; z mean "
+                                   << zm << " sd " << zsd);
+    // At alpha = 1e-3 over 8 x 1200 pixels at most 9.6 false positives expected; 20 or more
+    // has p < 1e-3 (Poisson).
+    CHECK(at_alpha < 20);
+    // At most 5 % of runs with any pixel past the FDR: 3 or more of 8 has p < 0.006.
+    CHECK(runs_flagged < 3);
     // Not vacuous: under "no difference" the z-scores spread like a standard normal's.
     CHECK(std::abs(zm) < 0.5);
     CHECK(zsd > 0.5);

@@ -162,10 +162,12 @@ TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^
     int bounces;
     double expected;
   };
+  for (const auto sampler : {numeric::SamplerKind::Sobol, numeric::SamplerKind::Independent})
   for (const Case c :
        {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
         Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
     RenderOptions o;
+    o.sampler = sampler;
     o.model = c.model;
     o.bounces = c.bounces;
     o.spp = 16;
@@ -175,7 +177,7 @@ TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^
     std::vector<double> r;
     for (const XYZ& x : im.xyz) r.push_back(x.Y / (c.expected * K[1]));
     const MeanSe m = mean_se(r);
-    INFO(to_string(c.model) << " bounces " << c.bounces << ": " << m.mean << " +- " << m.se);
+    INFO(to_string(sampler) << " " << to_string(c.model) << " bounces " << c.bounces << ": " << m.mean << " +- " << m.se);
     CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se + 2e-6);
     CHECK(m.se < 0.01);
     CHECK(im.counters.nan + im.counters.inf + im.counters.zero_pdf == 0);

@@ -39,8 +39,8 @@ struct Pair {
     for (int rep = 0; rep < reps; ++rep) {
       // The cross term needs only the replicates' means, so each model takes its samples
       // of the replicate in one run (one integrator's data in cache at a time).
-      ModelRenderer::Stream a = ms.stream(x, y, pass, rep), b = mr.stream(x, y, pass, rep);
       const int m = replicate_size(count, reps, rep);
+      ModelRenderer::Stream a = ms.stream(x, y, pass, rep, m), b = mr.stream(x, y, pass, rep, m);
       const auto t1 = Clock::now();
       for (int k = 0; k < m; ++k) ms.add_sample(fs, x, y, a, p.s, sc, cs);
       const auto t2 = Clock::now();

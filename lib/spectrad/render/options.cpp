@@ -41,4 +41,12 @@ WavelengthDensity parse_wavelength_density(std::string_view name, const std::str
 
 const char* to_string(WavelengthDensity d) { return d == WavelengthDensity::Visible ? "visible" : "scene"; }
 
+numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field) {
+  if (name == "independent") return numeric::SamplerKind::Independent;
+  if (name == "sobol") return numeric::SamplerKind::Sobol;
+  throw InputError({"render options", 0, field}, "'" + std::string(name) + "' is not a sampler (sobol, independent)");
+}
+
+const char* to_string(numeric::SamplerKind k) { return k == numeric::SamplerKind::Sobol ? "sobol" : "independent"; }
+
 }  // namespace spectrad::render

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "spectrad/error.h"
+#include "spectrad/numeric/sampler.h"
 
 namespace spectrad::render {
 
@@ -28,6 +29,9 @@ enum class ColorModel { Rgb, Bands, Spectral };
 enum class WavelengthDensity { Visible, Scene };
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field = "density");
 const char* to_string(WavelengthDensity d);
+/// "independent" | "sobol" (numeric/sampler.h); InputError naming `field` otherwise.
+numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field = "sampler");
+const char* to_string(numeric::SamplerKind k);
 ColorModel parse_color_model(std::string_view name, const std::string& field = "model");
 const char* to_string(ColorModel m);
 
@@ -45,6 +49,8 @@ struct RenderOptions {
   double lambda_min = 360.0, lambda_max = 830.0;
   WavelengthDensity density = WavelengthDensity::Scene;
   std::uint64_t seed = 1;
+  /// The camera-sample streams' numbers (numeric/sampler.h).
+  numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
   int threads = 0;     ///< 0: all hardware threads
   int tile = 16;       ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)

@@ -29,7 +29,7 @@ const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside
   return (rgb_ ? m.rgb : m.spectral).get();
 }
 
-SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric::Rng& rng, Counters& c) const {
+SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const {
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n), beta = SampledSpectrum::Ones(n);
   bool prev_delta = true, prev_closed_form = false;
@@ -79,7 +79,7 @@ SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric
     const unsigned flags = b->flags();
 
     const bool closed_form = plan_.lambert_environment_closed_form && mat.type == "lambert";
-    if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, rng, c, closed_form);
+    if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, smp, depth, c, closed_form);
 
     // At the last vertex the continuation ray can only find emission (area lights, the
     // environment by MIS); with neither left to find, the plan does not trace it. Delta
@@ -95,27 +95,27 @@ SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric
       // set's hero slot, and keeping it with weight x n is unbiased for any mix of sampled
       // and exact slots.
       l.set_hero(static_cast<std::size_t>(
-          std::min<double>(static_cast<double>(n - 1), std::floor(rng.uniform() * static_cast<double>(n)))));
+          std::min<double>(static_cast<double>(n - 1), std::floor(smp.get1d(path_dim(depth, 2)) * static_cast<double>(n)))));
     }
-    const brdf::Sample smp = b->sample(wo_l, rng.uv(), l);
-    if (!smp.valid) break;
-    if (!smp.delta && !(smp.pdf > 0.0)) {
+    const brdf::Sample bs = b->sample(wo_l, smp.get2d(path_dim(depth, 0)), l);
+    if (!bs.valid) break;
+    if (!bs.delta && !(bs.pdf > 0.0)) {
       ++c.zero_pdf;
       break;
     }
-    beta *= smp.weight;
-    const Vec3 wi = f.to_world(smp.wi).normalized();
+    beta *= bs.weight;
+    const Vec3 wi = f.to_world(bs.wi).normalized();
     const bool transmitted = wi.dot(ng) < 0.0;
     if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
     if (transmitted && mat.dispersive && !rgb_ && n > 1) beta *= l.terminate_secondary();
-    prev_delta = smp.delta;
+    prev_delta = bs.delta;
     prev_closed_form = closed_form;
-    prev_pdf = smp.pdf;
+    prev_pdf = bs.pdf;
     prev_p = p;
     ray = Ray{geometry::offset_origin(p, ng, transmitted ? -1.0 : 1.0), wi};
     if (depth >= 2) {
       const double q = std::min(0.95, beta.maxCoeff());
-      if (!(q > 0.0) || rng.uniform() >= q) break;
+      if (!(q > 0.0) || smp.get1d(path_dim(depth, 1)) >= q) break;
       beta /= q;
     }
   }
@@ -136,12 +136,14 @@ bool PathIntegrator::visible(const Vec3& p, const Vec3& ng, const Vec3& wi, doub
 }
 
 SampledSpectrum PathIntegrator::direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng,
-                                       const Vec3& wo_l, const SampledWavelengths& l, numeric::Rng& rng, Counters& c,
-                                       bool closed_form_infinite) const {
+                                       const Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp,
+                                       int depth, Counters& c, bool closed_form_infinite) const {
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n);
   const bool delta_brdf = (b.flags() & brdf::kDelta) != 0;
+  int slot = 3;
   for (const auto& e : s_.emitters()) {
+    const int dim = slot++;
     if (closed_form_infinite && e->is_infinite()) {
       // Lambert under unoccluded infinite lights (the plan's rule): the hemisphere integral
       // of (rho / pi) cos L is (rho / pi) E with E the light's closed-form irradiance.
@@ -151,7 +153,7 @@ SampledSpectrum PathIntegrator::direct(const brdf::Brdf& b, const Frame& f, cons
       }
     }
     // Delta lights need no random numbers; the others take two.
-    const Eigen::Vector2d u = e->is_delta() ? Eigen::Vector2d(0.5, 0.5) : rng.uv();
+    const Eigen::Vector2d u = e->is_delta() ? Eigen::Vector2d(0.5, 0.5) : smp.get2d(path_dim(depth, dim));
     const light::LightSample s = e->sample(p, u, l);
     if (!s.valid || s.scale == 0.0) continue;  // no direction, the back of an emitter, outside a spot
     const Vec3 wl = f.to_local(s.wi);

@@ -13,7 +13,7 @@
 // only (plus emitters seen directly); bounces = n follows n reflections. Through a dispersive
 // interface the path keeps one slot (SampledWavelengths::terminate_secondary; with emission
 // lines the kept slot is chosen uniformly among all slots).
-#include "spectrad/numeric/random.h"
+#include "spectrad/numeric/sampler.h"
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/plan.h"
@@ -21,20 +21,30 @@
 
 namespace spectrad::render {
 
+/// The sampler dimensions of a camera sample (numeric/sampler.h): kPixelDim the position in
+/// the pixel (2D, the renderer's); at path vertex `depth` (0 the first hit), path_dim(depth,
+/// slot) with slot 0 the BRDF sample (2D), 1 Russian roulette, 2 the dispersive slot choice,
+/// and 3 + i emitter i's light sample (2D, in Scene::emitters() order). Both colour models
+/// use the same dimension for the same decision.
+inline constexpr std::uint32_t kPixelDim = 0;
+inline std::uint32_t path_dim(int depth, int slot) {
+  return 1u + (static_cast<std::uint32_t>(depth) << 16) + static_cast<std::uint32_t>(slot);
+}
+
 class PathIntegrator {
  public:
   /// `rgb`: render with the materials' RGB-model instances (the set must then be
   /// SampledWavelengths::rgb()).
   PathIntegrator(const scene::Scene& s, const RenderOptions& o, bool rgb, const Plan& plan);
   /// Radiance along `ray` at the slots of `l`; `l` may be changed by a dispersive interface.
-  SampledSpectrum radiance(geometry::Ray ray, SampledWavelengths& l, numeric::Rng& rng, Counters& c) const;
+  SampledSpectrum radiance(geometry::Ray ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
 
  private:
   struct Frame;
   bool visible(const scene::Vec3& p, const scene::Vec3& ng, const scene::Vec3& wi, double dist, Counters& c) const;
   SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const scene::Vec3& p, const scene::Vec3& ng,
-                         const scene::Vec3& wo_l, const SampledWavelengths& l, numeric::Rng& rng, Counters& c,
-                         bool closed_form_infinite) const;
+                         const scene::Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp, int depth,
+                         Counters& c, bool closed_form_infinite) const;
   const brdf::Brdf* material(const scene::Material& m, bool inside) const;
   const scene::Scene& s_;
   const RenderOptions& o_;

@@ -40,11 +40,11 @@ Film ModelRenderer::make_film() const {
 
 const std::vector<std::string>& ModelRenderer::plan_notes() const { return plan_->notes; }
 
-ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, int replicate) const {
+ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, int replicate, int count) const {
   const auto ux = static_cast<std::uint64_t>(x), uy = static_cast<std::uint64_t>(y);
   // Stream ids: two per (pass, replicate), replicates below 2^20 within a pass.
   const std::uint64_t id = 2 * ((pass << 20) + static_cast<std::uint64_t>(replicate));
-  Stream st{numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id)),
+  Stream st{numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, ux, uy, id), count),
             numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id + 1)),
             {},
             0};
@@ -55,7 +55,8 @@ ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, in
 Eigen::Vector3d ModelRenderer::add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& sc,
                                           Counters& c) const {
   ++c.samples;
-  const Eigen::Vector2d j = o_.jitter ? st.path.uv() : Eigen::Vector2d(0.5, 0.5);
+  st.path.start(static_cast<std::uint32_t>(st.k));
+  const Eigen::Vector2d j = o_.jitter ? st.path.get2d(kPixelDim) : Eigen::Vector2d(0.5, 0.5);
   const geometry::Ray ray = s_.camera.ray(x + j[0], y + j[1]);
   if (ws_)
     ws_->draw(st.off, st.k, st.lam, sc.l, sc.cmf_km);
@@ -70,8 +71,9 @@ void ModelRenderer::add_samples(const Film& film, int x, int y, int count, std::
                                 Scratch& sc, Counters& c) const {
   const int reps = replicates_for(count);
   for (int r = 0; r < reps; ++r) {
-    Stream st = stream(x, y, pass, r);
-    for (int k = 0, m = replicate_size(count, reps, r); k < m; ++k) add_sample(film, x, y, st, px, sc, c);
+    const int m = replicate_size(count, reps, r);
+    Stream st = stream(x, y, pass, r, m);
+    for (int k = 0; k < m; ++k) add_sample(film, x, y, st, px, sc, c);
     film.end_replicate(px);
   }
 }

@@ -21,6 +21,7 @@
 #include <memory>
 
 #include "spectrad/numeric/random.h"
+#include "spectrad/numeric/sampler.h"
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/tools.h"
@@ -64,11 +65,13 @@ class ModelRenderer {
   /// distinct passes and replicates are independent sample sets; both models' streams of a
   /// pixel, pass and replicate start alike).
   struct Stream {
-    numeric::Rng path, lam;
+    numeric::PathSampler path;  ///< the pixel position and the path's decisions
+    numeric::Rng lam;           ///< the wavelength sequence's rotations
     WavelengthSampler::Offsets off;
     int k = 0;  ///< samples drawn
   };
-  Stream stream(int x, int y, std::uint64_t pass, int replicate) const;
+  /// `count`: the samples the replicate will take (the Sobol' sampler permutes that many).
+  Stream stream(int x, int y, std::uint64_t pass, int replicate, int count) const;
   /// The stream's next camera sample of pixel (x, y), added to `px` (of `film`, one from
   /// make_film()); returns the value added (zero when dropped, Film::add).
   Eigen::Vector3d add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& scratch,

@@ -104,11 +104,14 @@ std::vector<double> probe_spectrum(const scene::Scene& s, int x, int y, const st
   std::vector<double> out(nm.size(), 0.0);
   for (std::size_t q = 0; q < nm.size(); ++q) {
     SampledWavelengths l = SampledWavelengths::single(nm[q]);
-    numeric::Rng path(numeric::make_seed(o.seed, static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y), 0));
+    numeric::PathSampler path(o.sampler,
+                              numeric::make_seed(o.seed, static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y), 0),
+                              o.spp);
     double acc = 0.0;
     int used = 0;
     for (int k = 0; k < o.spp; ++k) {
-      const Eigen::Vector2d j = o.jitter ? path.uv() : Eigen::Vector2d(0.5, 0.5);
+      path.start(static_cast<std::uint32_t>(k));
+      const Eigen::Vector2d j = o.jitter ? path.get2d(kPixelDim) : Eigen::Vector2d(0.5, 0.5);
       const SampledSpectrum L = integ.radiance(s.camera.ray(x + j[0], y + j[1]), l, path, c);
       if (!L.allFinite()) continue;
       acc += L[0];

@@ -79,6 +79,7 @@ bool Scene::has_environment() const {
 }
 
 std::string_view default_scene_json() { return embedded::table("spectrad/scene_default").text; }
+std::string_view cornell_box_scene_json() { return embedded::table("spectrad/scene_cornell_box").text; }
 
 Scene default_scene(const SceneOverrides& o) { return parse_scene(default_scene_json(), "<builtin:default>", ".", o); }
 

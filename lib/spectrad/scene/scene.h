@@ -191,5 +191,7 @@ Scene load_scene(const std::string& path, const SceneOverrides& overrides = {});
 Scene default_scene(const SceneOverrides& overrides = {});
 /// Its JSON text.
 std::string_view default_scene_json();
+/// The text of scenes/examples/cornell-box.json, built in (spectrad bench's second scene).
+std::string_view cornell_box_scene_json();
 
 }  // namespace spectrad::scene
