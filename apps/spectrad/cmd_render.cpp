@@ -31,7 +31,7 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 struct Options {
   CommonOptions common;
-  std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", size, observer, space, upsampling;
+  std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = 0.0, delta_e_scale = 0.0;
@@ -132,6 +132,7 @@ void run(const Options& o) {
   ro.cancel = &g_interrupted;
   ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
   ro.sampler = render::parse_sampler(o.sampler, "--sampler");
+  ro.dispersion = render::parse_dispersion(o.dispersion, "--dispersion");
 
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;
@@ -338,6 +339,7 @@ void run(const Options& o) {
   j["wavelengths"] = ro.wavelengths;
   j["wavelength_density"] = render::to_string(ro.density);
   j["sampler"] = render::to_string(ro.sampler);
+  j["dispersion"] = render::to_string(ro.dispersion);
   j["bounces"] = ro.bounces;
   j["seed"] = ro.seed;
   j["threads"] = spectral ? spectral->threads_used : rgb->threads_used;
@@ -524,6 +526,9 @@ void register_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--sampler", o->sampler,
                   "Camera-sample numbers: sobol (Owen-scrambled, per pixel) | independent (i.i.d. SplitMix64)")
+      ->capture_default_str();
+  cmd->add_option("--dispersion", o->dispersion,
+                  "At dispersive glass: split (a path per wavelength) | terminate (keep the hero wavelength)")
       ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
   cmd->add_option("--space", o->space,

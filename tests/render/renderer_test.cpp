@@ -705,8 +705,10 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
   const scene::Scene a = with(R"({"lines": [[550.0, 1.0]]})");
   const scene::Scene b = with(R"({"spectrum": "gauss.csv", "scale": 1})");
   std::remove("gauss.csv");
+  for (const auto rule : {Dispersion::Split, Dispersion::Terminate}) {
   RenderOptions o;
   o.model = ColorModel::Spectral;
+  o.dispersion = rule;
   o.spp = 16;
   o.bounces = 3;
   o.wavelengths = 4;
@@ -720,10 +722,60 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
     mean_a += ia.xyz[i].Y / static_cast<double>(ia.xyz.size());
   }
   const MeanSe m = mean_se(d);
-  INFO("line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
+  INFO(to_string(rule) << ": line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
   CHECK(mean_a > 0.0);
   // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
   CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-4 * mean_a);
+  }
+}
+
+TEST_CASE("render: at dispersive glass, a path per wavelength agrees with the hero alone and is less noisy",
+          "[render][statistics]") {
+  // An N-BK7 sphere on a Lambertian plane under a D65 point light and a grey area lamp (so
+  // caustic paths plane -> glass -> lamp exist): Dispersion::Split and ::Terminate estimate the
+  // same image (paired over pixels, per XYZ channel, 4 standard errors; at 512 spp and three
+  // other seed pairs the differences stayed within 1.6), and splitting lowers the replicate
+  // variance of X and Z (colour noise) through the sphere.
+  const scene::Scene s = scene::parse_scene(R"({
+    "camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0.4], "fov_deg": 30, "width": 24, "height": 18},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}, {"name": "g", "type": "dielectric", "eta": "N-BK7"}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"},
+               {"type": "sphere", "center": [0, 0, 0.5], "radius": 0.45, "material": "g"},
+               {"type": "quad", "corner": [-0.3, -0.3, 2.5], "edge_u": [0, 0.6, 0], "edge_v": [0.6, 0, 0],
+                "emission": {"constant": 1, "flux_lm": 3000}}],
+    "lights": [{"type": "point", "position": [1.0, -1.5, 2.5], "intensity": {"spectrum": "D65", "intensity_cd": 20}}]})",
+                                            "glass.json");
+  RenderOptions o;
+  o.model = ColorModel::Spectral;
+  o.spp = 64;
+  o.bounces = 4;
+  o.wavelengths = 8;
+  o.dispersion = Dispersion::Split;
+  const Image a = render::render(s, o);
+  o.dispersion = Dispersion::Terminate;
+  o.seed = 2;
+  const Image b = render::render(s, o);
+  double va[3] = {0, 0, 0}, vb[3] = {0, 0, 0};
+  for (int c = 0; c < 3; ++c) {
+    std::vector<double> d;
+    for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+      const double xa = c == 0 ? a.xyz[i].X : c == 1 ? a.xyz[i].Y : a.xyz[i].Z;
+      const double xb = c == 0 ? b.xyz[i].X : c == 1 ? b.xyz[i].Y : b.xyz[i].Z;
+      d.push_back(xa - xb);
+      const int k = c == 0 ? 0 : c == 1 ? 3 : 5;
+      va[c] += static_cast<double>(a.xyz_cov[i][static_cast<std::size_t>(k)]);
+      vb[c] += static_cast<double>(b.xyz_cov[i][static_cast<std::size_t>(k)]);
+    }
+    const MeanSe m = mean_se(d);
+    INFO("XYZ"[c] << ": split - terminate " << m.mean << " +- " << m.se << "; variance split " << va[c]
+                  << ", terminate " << vb[c]);
+    CHECK(std::abs(m.mean) < 4.0 * m.se);
+    CHECK(m.se > 0.0);
+  }
+  INFO("variance X " << va[0] << " vs " << vb[0] << ", Z " << va[2] << " vs " << vb[2]);
+  CHECK(va[0] < 0.5 * vb[0]);
+  CHECK(va[2] < 0.5 * vb[2]);
+  CHECK(a.counters.nan + a.counters.inf + a.counters.zero_pdf == 0);
 }
 
 TEST_CASE("render: sampled wavelengths plus emission lines beyond a path's capacity are an input error", "[render]") {

@@ -46,17 +46,19 @@ class PathSampler {
   void start(std::uint32_t index) { index_ = index; }
   /// Uniform on [0, 1) for decision `dim` of the current sample.
   double get1d(std::uint32_t dim) {
-    if (kind_ == SamplerKind::Independent) return rng_.uniform();
+    if (kind_ == SamplerKind::Independent) return ++draws_, rng_.uniform();
     const std::uint32_t h = dim_seed(dim);
     return sobol_scrambled_1d(permuted(h), h);
   }
   /// Two uniforms on [0, 1)^2 for decision `dim`.
   Eigen::Vector2d get2d(std::uint32_t dim) {
-    if (kind_ == SamplerKind::Independent) return rng_.uv();
+    if (kind_ == SamplerKind::Independent) return draws_ += 2, rng_.uv();
     const std::uint32_t h = dim_seed(dim);
     return sobol_scrambled(permuted(h), h);
   }
   SamplerKind kind() const { return kind_; }
+  /// Uniforms drawn so far (the independent kind's position in its stream; 0 for Sobol').
+  std::uint64_t draws() const { return draws_; }
 
  private:
   // Samples past the count keep their own index (the sequence goes on unpermuted).
@@ -67,6 +69,7 @@ class PathSampler {
   Rng rng_;
   std::uint32_t seed_;
   std::uint32_t count_, index_ = 0;
+  std::uint64_t draws_ = 0;
   SamplerKind kind_;
 };
 

@@ -41,6 +41,15 @@ WavelengthDensity parse_wavelength_density(std::string_view name, const std::str
 
 const char* to_string(WavelengthDensity d) { return d == WavelengthDensity::Visible ? "visible" : "scene"; }
 
+Dispersion parse_dispersion(std::string_view name, const std::string& field) {
+  if (name == "split") return Dispersion::Split;
+  if (name == "terminate") return Dispersion::Terminate;
+  throw InputError({"render options", 0, field},
+                   "'" + std::string(name) + "' is not a dispersion rule (split, terminate)");
+}
+
+const char* to_string(Dispersion d) { return d == Dispersion::Split ? "split" : "terminate"; }
+
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field) {
   if (name == "independent") return numeric::SamplerKind::Independent;
   if (name == "sobol") return numeric::SamplerKind::Sobol;

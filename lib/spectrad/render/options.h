@@ -29,6 +29,12 @@ enum class ColorModel { Rgb, Bands, Spectral };
 enum class WavelengthDensity { Visible, Scene };
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field = "density");
 const char* to_string(WavelengthDensity d);
+/// A path at a dispersive surface (render/path.h), spectral models only: Split follows one
+/// single-wavelength path per slot from there on (sharing the random numbers), Terminate
+/// keeps the hero slot alone, weighted by the slot count (Wilkie et al. 2014, as pbrt-v4).
+enum class Dispersion { Split, Terminate };
+Dispersion parse_dispersion(std::string_view name, const std::string& field = "dispersion");
+const char* to_string(Dispersion d);
 /// "independent" | "sobol" (numeric/sampler.h); InputError naming `field` otherwise.
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field = "sampler");
 const char* to_string(numeric::SamplerKind k);
@@ -51,6 +57,7 @@ struct RenderOptions {
   std::uint64_t seed = 1;
   /// The camera-sample streams' numbers (numeric/sampler.h).
   numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
+  Dispersion dispersion = Dispersion::Split;
   int threads = 0;     ///< 0: all hardware threads
   int tile = 16;       ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)

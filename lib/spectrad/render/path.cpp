@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/warp.h"
@@ -30,32 +32,72 @@ const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside
 }
 
 SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const {
+  Vertex v;
+  v.ray = ray;
+  v.beta = SampledSpectrum::Ones(static_cast<Eigen::Index>(l.size()));
+  v.prev_p = ray.o;
+  return trace(v, l, smp, c);
+}
+
+SampledSpectrum PathIntegrator::split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp,
+                                      Counters& c) const {
+  // Each slot follows its own path from the dispersive surface on, with the same random
+  // numbers (copies of the sampler): wavelengths close together then refract alike and take
+  // the same decisions, so the colour of what is seen through the glass is as coherent as
+  // for a non-dispersive path. Each child is that slot's own estimator (no factor N).
   const auto n = static_cast<Eigen::Index>(l.size());
-  SampledSpectrum L = SampledSpectrum::Zero(n), beta = SampledSpectrum::Ones(n);
-  bool prev_delta = true, prev_closed_form = false;
-  double prev_pdf = 0.0;
-  Vec3 prev_p = ray.o;
-  for (int depth = 0;; ++depth) {
-    ++c.rays;
-    const auto hit = s_.accel().intersect(ray);
+  SampledSpectrum L = SampledSpectrum::Zero(n);
+  numeric::PathSampler furthest = smp;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (at.beta[j] == 0.0) continue;
+    const auto js = static_cast<std::size_t>(j);
+    SampledWavelengths lj;
+    lj.add(l.nm(js), l.weight(js), l.is_line(js));
+    lj.terminate_secondary();  // a single slot: nothing to terminate, nothing to split again
+    Vertex v = at;
+    v.beta = SampledSpectrum::Constant(1, at.beta[j]);
+    numeric::PathSampler sj = smp;
+    L[j] = trace(v, lj, sj, c)[0];
+    if (sj.draws() > furthest.draws()) furthest = sj;
+  }
+  smp = furthest;  // the independent stream goes on after the longest child's numbers
+  return L;
+}
+
+SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const {
+  const auto n = static_cast<Eigen::Index>(l.size());
+  SampledSpectrum L = SampledSpectrum::Zero(n);
+  Ray& ray = v.ray;
+  SampledSpectrum& beta = v.beta;
+  for (int& depth = v.depth;; ++depth) {
+    if (!v.hit) {
+      ++c.rays;
+      v.hit = s_.accel().intersect(ray);
+    }
+    const auto hit = *std::exchange(v.hit, std::nullopt);
     if (!hit) {
       for (const auto& e : s_.emitters()) {
         if (!e->is_infinite()) continue;
         // After a vertex whose infinite lights were added in closed form, the escaping BRDF
         // sample carries none of them (they were counted exactly).
-        const double w = prev_closed_form ? 0.0
-                         : prev_delta     ? 1.0
-                                          : numeric::power_heuristic(prev_pdf, e->pdf(prev_p, ray.d));
-        if (w > 0.0) L += beta * e->radiance(prev_p, ray.d, l) * w;
+        const double w = v.prev_closed_form ? 0.0
+                         : v.prev_delta     ? 1.0
+                                            : numeric::power_heuristic(v.prev_pdf, e->pdf(v.prev_p, ray.d));
+        if (w > 0.0) L += beta * e->radiance(v.prev_p, ray.d, l) * w;
       }
       break;
     }
     const geometry::Shape& shape = s_.shapes[static_cast<std::size_t>(hit->shape)];
+    if (shape.material >= 0 && depth < o_.bounces + 1 && o_.dispersion == Dispersion::Split && !rgb_ && n > 1 &&
+        !l.secondary_terminated() && s_.materials[static_cast<std::size_t>(shape.material)].dispersive) {
+      v.hit = hit;  // the children start at this surface
+      return L + split(v, l, smp, c);
+    }
     if (shape.emitter >= 0) {
       const light::Light& e = s_.area_emitter(shape.emitter);
       const light::SurfacePoint sp{hit->p, hit->ng, hit->shape};
-      const double w = prev_delta ? 1.0 : numeric::power_heuristic(prev_pdf, e.pdf(prev_p, ray.d, &sp));
-      L += beta * e.radiance(prev_p, ray.d, l, &sp) * w;
+      const double w = v.prev_delta ? 1.0 : numeric::power_heuristic(v.prev_pdf, e.pdf(v.prev_p, ray.d, &sp));
+      L += beta * e.radiance(v.prev_p, ray.d, l, &sp) * w;
     }
     if (shape.material < 0 || depth >= o_.bounces + 1) break;
     const scene::Material& mat = s_.materials[static_cast<std::size_t>(shape.material)];
@@ -87,7 +129,7 @@ SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric
     if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
         (!plan_.environment || closed_form))
       break;
-    if (mat.dispersive && !rgb_ && n > 1 && !l.secondary_terminated() && l.has_lines()) {
+    if (mat.dispersive && !rgb_ && n > 1 && !l.secondary_terminated() && l.has_lines()) {  // Dispersion::Terminate
       // A dispersive interface refracts each wavelength its own way: if it transmits, the
       // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
       // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
@@ -108,10 +150,10 @@ SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric
     const bool transmitted = wi.dot(ng) < 0.0;
     if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
     if (transmitted && mat.dispersive && !rgb_ && n > 1) beta *= l.terminate_secondary();
-    prev_delta = bs.delta;
-    prev_closed_form = closed_form;
-    prev_pdf = bs.pdf;
-    prev_p = p;
+    v.prev_delta = bs.delta;
+    v.prev_closed_form = closed_form;
+    v.prev_pdf = bs.pdf;
+    v.prev_p = p;
     ray = Ray{geometry::offset_origin(p, ng, transmitted ? -1.0 : 1.0), wi};
     if (depth >= 2) {
       const double q = std::min(0.95, beta.maxCoeff());

@@ -10,9 +10,12 @@
 // eq. 9.13); a BRDF-sampled ray that reaches an emitter or escapes to an infinite light adds
 // its emission with the complementary weight. Russian roulette from the third vertex with
 // survival probability min(0.95, max over slots of beta). bounces = 0 is direct lighting
-// only (plus emitters seen directly); bounces = n follows n reflections. Through a dispersive
-// interface the path keeps one slot (SampledWavelengths::terminate_secondary; with emission
-// lines the kept slot is chosen uniformly among all slots).
+// only (plus emitters seen directly); bounces = n follows n reflections. At a dispersive
+// surface (RenderOptions::dispersion): Split (the default) continues one single-wavelength
+// path per slot from there, all with the same random numbers; Terminate keeps one slot
+// (SampledWavelengths::terminate_secondary; with emission lines the kept slot is chosen
+// uniformly among all slots). On the default scene Split cut the noise of the Delta E map
+// (p95) from 6.3 to 1.25 at 64 spp for 21 % more spectral render time (docs/performance.md).
 #include "spectrad/numeric/sampler.h"
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
@@ -41,6 +44,19 @@ class PathIntegrator {
 
  private:
   struct Frame;
+  /// A path's state on arrival along `ray` (with its hit when already found).
+  struct Vertex {
+    geometry::Ray ray;
+    std::optional<std::optional<geometry::Hit>> hit;
+    SampledSpectrum beta;
+    bool prev_delta = true, prev_closed_form = false;
+    double prev_pdf = 0.0;
+    scene::Vec3 prev_p;
+    int depth = 0;
+  };
+  SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
+  /// Dispersion::Split at a dispersive surface: one single-slot path per slot of `l`.
+  SampledSpectrum split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
   bool visible(const scene::Vec3& p, const scene::Vec3& ng, const scene::Vec3& wi, double dist, Counters& c) const;
   SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const scene::Vec3& p, const scene::Vec3& ng,
                          const scene::Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp, int depth,
