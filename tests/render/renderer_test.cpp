@@ -734,8 +734,8 @@ TEST_CASE("render: at dispersive glass, a path per wavelength agrees with the he
   // An N-BK7 sphere on a Lambertian plane under a D65 point light and a grey area lamp (so
   // caustic paths plane -> glass -> lamp exist): Dispersion::Split and ::Terminate estimate the
   // same image (paired over pixels, per XYZ channel, 4 standard errors; at 512 spp and three
-  // other seed pairs the differences stayed within 1.6), and splitting lowers the replicate
-  // variance of X and Z (colour noise) through the sphere.
+  // other seed pairs the differences stayed within 1.6), and splitting lowers the colour
+  // noise through the sphere.
   const scene::Scene s = scene::parse_scene(R"({
     "camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0.4], "fov_deg": 30, "width": 24, "height": 18},
     "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}, {"name": "g", "type": "dielectric", "eta": "N-BK7"}],
@@ -755,26 +755,41 @@ TEST_CASE("render: at dispersive glass, a path per wavelength agrees with the he
   o.dispersion = Dispersion::Terminate;
   o.seed = 2;
   const Image b = render::render(s, o);
-  double va[3] = {0, 0, 0}, vb[3] = {0, 0, 0};
   for (int c = 0; c < 3; ++c) {
     std::vector<double> d;
     for (std::size_t i = 0; i < a.xyz.size(); ++i) {
       const double xa = c == 0 ? a.xyz[i].X : c == 1 ? a.xyz[i].Y : a.xyz[i].Z;
       const double xb = c == 0 ? b.xyz[i].X : c == 1 ? b.xyz[i].Y : b.xyz[i].Z;
       d.push_back(xa - xb);
-      const int k = c == 0 ? 0 : c == 1 ? 3 : 5;
-      va[c] += static_cast<double>(a.xyz_cov[i][static_cast<std::size_t>(k)]);
-      vb[c] += static_cast<double>(b.xyz_cov[i][static_cast<std::size_t>(k)]);
     }
     const MeanSe m = mean_se(d);
-    INFO("XYZ"[c] << ": split - terminate " << m.mean << " +- " << m.se << "; variance split " << va[c]
-                  << ", terminate " << vb[c]);
+    INFO("XYZ"[c] << ": split - terminate " << m.mean << " +- " << m.se);
     CHECK(std::abs(m.mean) < 4.0 * m.se);
     CHECK(m.se > 0.0);
   }
-  INFO("variance X " << va[0] << " vs " << vb[0] << ", Z " << va[2] << " vs " << vb[2]);
-  CHECK(va[0] < 0.5 * vb[0]);
-  CHECK(va[2] < 0.5 * vb[2]);
+  // Colour noise through the sphere: per pixel the variance of X - (X/Y) Y and of
+  // Z - (Z/Y) Y (the part orthogonal to luminance, which the two rules share) over X^2 and
+  // Z^2, from the replicate covariance; the median over the sphere's pixels (robust to the
+  // caustics' rare large values).
+  const std::vector<int> ids = object_ids(s);
+  auto colour_noise = [&](const Image& im, int c) {
+    std::vector<double> v;
+    for (std::size_t i = 0; i < im.xyz.size(); ++i) {
+      if (ids[i] != 1 || !(im.xyz[i].Y > 0.0)) continue;
+      const auto& k = im.xyz_cov[i];
+      const double val = c == 0 ? im.xyz[i].X : im.xyz[i].Z, r = val / im.xyz[i].Y;
+      const double cvv = static_cast<double>(c == 0 ? k[0] : k[5]), cvy = static_cast<double>(c == 0 ? k[1] : k[4]);
+      v.push_back((cvv - 2 * r * cvy + r * r * static_cast<double>(k[3])) / (val * val));
+    }
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  REQUIRE(std::count(ids.begin(), ids.end(), 1) > 50);
+  for (int c : {0, 2}) {
+    const double na = colour_noise(a, c), nb = colour_noise(b, c);
+    INFO((c == 0 ? "X" : "Z") << ": median colour variance through the sphere, split " << na << ", terminate " << nb);
+    CHECK(na < 0.5 * nb);
+  }
   CHECK(a.counters.nan + a.counters.inf + a.counters.zero_pdf == 0);
 }
 

@@ -170,12 +170,23 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
     cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + mass;
   }
   cdf_.back() = 1.0;
+  // A guide table (Chen & Asau 1974's "index table"): guide_[k] is the bin holding u = k / G,
+  // so a lookup scans from there over a bin or two instead of a binary search.
+  const std::size_t G = 4 * pdf_.size();
+  guide_.resize(G + 1);
+  std::size_t b = 0;
+  for (std::size_t k = 0; k <= G; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(G);
+    while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
+    guide_[k] = static_cast<std::uint32_t>(b);
+  }
 }
 
 double WavelengthSampler::sample_table(double u) const {
-  const auto it = std::upper_bound(cdf_.begin(), cdf_.end(), u);
-  std::size_t b = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cdf_.begin())) - 1;
-  b = std::min(b, pdf_.size() - 1);
+  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide.
+  const std::size_t G = guide_.size() - 1;
+  std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
+  while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
   while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
   const double width = cdf_[b + 1] - cdf_[b];
   const double f = width > 0.0 ? std::clamp((u - cdf_[b]) / width, 0.0, 1.0) : 0.5;

@@ -18,6 +18,7 @@
 //   lines     emission lines of the scene's lights inside the range are appended as exact
 //             slots (weight 1, the value an integral over the line).
 // The RGB model needs no sampler: its set is SampledWavelengths::rgb().
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -76,6 +77,7 @@ class WavelengthSampler {
   const Observer& obs_;
   VisibleDensity vis_;
   std::vector<double> cdf_, pdf_;  ///< the scene density's 1 nm table (empty: visible density)
+  std::vector<std::uint32_t> guide_;  ///< cdf_'s guide table (build_scene_density)
   double step_ = 1.0;
   std::vector<double> band_nm_;
   std::vector<Eigen::Vector3d> band_w_;
