@@ -34,8 +34,8 @@ struct Options {
   std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split", size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
-  double target_delta_e = 0.0, target_noise = 0.0, time_limit = 0.0, delta_e_scale = 0.0;
-  int max_spp = 4096, pilot_spp = 16;
+  double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
+  int max_spp = 0, pilot_spp = 0;  // 0: the scene's max_spp (4096), a 16-sample pilot
   double lambda_min = 360.0, lambda_max = 830.0;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
@@ -145,17 +145,27 @@ void run(const Options& o) {
   if (!(o.delta_e_scale >= 0.0) || !std::isfinite(o.delta_e_scale))
     throw InputError({"--delta-e-scale", 0, fmt(o.delta_e_scale)}, "must be a positive number");
   render::AdaptiveOptions ad;
-  const bool adaptive = o.target_noise != 0.0;
+  // Adaptive with --target-noise, or by the scene's render.target_noise when both models run
+  // and no --spp was given.
+  const bool by_scene = o.target_noise == 0.0 && o.spp == 0 && both && sc.defaults.target_noise > 0.0;
+  const bool adaptive = o.target_noise != 0.0 || by_scene;
   if (adaptive) {
     if (!both)
       throw InputError({"--target-noise", 0, o.mode}, "needs --mode both (the noise of the models' difference)");
     if (o.spp > 0) throw InputError({"--target-noise", 0, "--spp"}, "give either --spp or --target-noise");
-    ad.target_noise = o.target_noise;
-    ad.max_spp = o.max_spp;
-    ad.pilot_spp = o.pilot_spp;
+    ad.target_noise = by_scene ? sc.defaults.target_noise : o.target_noise;
+    ad.max_spp = o.max_spp > 0 ? o.max_spp : sc.defaults.max_spp;
+    ad.pilot_spp = o.pilot_spp > 0 ? o.pilot_spp : 16;
     ad.min_spp = 16;
-    ad.time_limit_s = o.time_limit;
+    ad.time_limit_s = o.time_limit >= 0.0 ? o.time_limit : sc.defaults.time_limit_s;
     render::check_adaptive_options(ad);  // its fields are the flags' names
+  } else {
+    for (const auto& [set, flag] : {std::pair{o.max_spp > 0, "--max-spp"}, std::pair{o.pilot_spp > 0, "--pilot-spp"},
+                                    std::pair{o.time_limit >= 0.0, "--time-limit"}})
+      if (set)
+        throw InputError({flag, 0, "--target-noise"},
+                         "applies to adaptive sampling only: give --target-noise (or a scene's render.target_noise "
+                         "with --mode both and no --spp)");
   }
   if (o.plan) {
     // The plan alone (a dry run): what the render would skip, and why.
@@ -554,20 +564,17 @@ void register_render(CLI::App& app) {
                   "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
   cmd->add_option("--probe", o->probes,
                   "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
-  auto* tn =
-      cmd->add_option("--target-noise", o->target_noise,
+  cmd->add_option("--target-noise", o->target_noise,
                       "Adaptive sampling: sample each pixel until the noise of its RGB-vs-spectral Delta E2000 is at "
                       "most this (RMS; render/adaptive.h)");
-  cmd->add_option("--max-spp", o->max_spp, "Adaptive: the most samples per pixel and model (>= 16)")
-      ->capture_default_str()
-      ->check(CLI::Range(16, 1 << 20))
-      ->needs(tn);
-  cmd->add_option("--pilot-spp", o->pilot_spp, "Adaptive: the pilot's samples per pixel and model")
-      ->capture_default_str()
-      ->check(CLI::Range(4, 1 << 16))
-      ->needs(tn);
-  cmd->add_option("--time-limit", o->time_limit, "Adaptive: stop adding samples after this many seconds (0 = none)")
-      ->needs(tn);
+  cmd->add_option("--max-spp", o->max_spp,
+                  "Adaptive: the most samples per pixel and model (>= 16; default the scene's max_spp, 4096)")
+      ->check(CLI::Range(16, 1 << 20));
+  cmd->add_option("--pilot-spp", o->pilot_spp, "Adaptive: the pilot's samples per pixel and model (default 16)")
+      ->check(CLI::Range(4, 1 << 16));
+  cmd->add_option("--time-limit", o->time_limit,
+                  "Adaptive: stop adding samples after this many seconds (0 = none; default the scene's time_limit_s)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--delta-e-scale", o->delta_e_scale,
                   "The Delta E map's full scale (default 10, fixed so maps compare between runs)");
   cmd->add_flag("--no-png", o->no_png, "Do not write the PNG previews");

@@ -188,7 +188,9 @@ expect_error "compare: bad --regions" 2 "--regions" -- compare "$TMP/cmp1.exr" "
 # Adaptive sampling: the summary's report, its limits, and its option errors.
 expect_json "render --target-noise reports spp, the noise against the target and significance" 'd["spp"] is None and d["adaptive"]["spp"]["spectral"]["max"]<=256 and d["adaptive"]["spp"]["spectral"]["mean"]>=4 and "frac_above_target" in d["noise_delta_e2000"] and d["noise_delta_e2000"]["target"]==3 and d["significance"]["fdr_q"]==0.05 and all(len(r["delta_e2000_of_mean_ci95"])==2 for r in d["per_material"]) and d["adaptive"]["pixels_at_time_limit"]==0' -- render --size 32x24 --target-noise 3 --max-spp 256 --quiet -o "$TMP/ad.exr" --json
 expect_error "render --target-noise must be positive" 2 "--target-noise" -- render --size 8x6 --target-noise -1 --quiet -o "$TMP/ad1.exr"
-expect_error "render --max-spp needs --target-noise" 2 "--target-noise" -- render --size 8x6 --max-spp 64 --quiet -o "$TMP/ad2.exr"
+expect_error "render --max-spp needs adaptive sampling (not --spp)" 2 "--target-noise" -- render --size 8x6 --spp 4 --max-spp 64 --quiet -o "$TMP/ad2.exr"
+expect_json "the default scene samples adaptively to its render.target_noise (1), bounded by --max-spp" 'd["spp"] is None and d["adaptive"]["target_noise"]==1 and d["adaptive"]["max_spp"]==32 and d["adaptive"]["spp"]["spectral"]["max"]<=32 and d["sampler"]=="sobol" and d["dispersion"]=="split"' -- render --size 16x12 --max-spp 32 --quiet -o "$TMP/ad6.exr" --json
+expect_json "one model renders the scene's fixed spp" 'd["spp"]==64 and "adaptive" not in d' -- render --size 8x6 --mode spectral --quiet -o "$TMP/ad7.exr" --json
 expect_error "render --target-noise excludes --spp" 2 "--spp" -- render --size 8x6 --target-noise 1 --spp 4 --quiet -o "$TMP/ad3.exr"
 expect_error "render --target-noise needs both models" 2 "--mode both" -- render --size 8x6 --target-noise 1 --mode spectral --quiet -o "$TMP/ad4.exr"
 expect_error "render --delta-e-scale must be positive" 2 "--delta-e-scale" -- render --size 8x6 --spp 2 --delta-e-scale -2 --quiet -o "$TMP/ad5.exr"

@@ -124,6 +124,11 @@ struct RenderDefaults {
   int bounces = 4;
   int wavelengths = 4;
   std::uint64_t seed = 1;
+  /// > 0: with both models, sample adaptively to this Delta E2000 noise (render/adaptive.h)
+  /// unless the command line gives --spp; max_spp and time_limit_s (0: none) bound it.
+  double target_noise = 0.0;
+  int max_spp = 4096;
+  double time_limit_s = 0.0;
 };
 
 /// A scene object as the user wrote it (one JSON shapes[] entry), for per-object reports.

@@ -708,6 +708,9 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     s.defaults.bounces = r.integer("bounces", s.defaults.bounces, 0, 1000);
     s.defaults.wavelengths = r.integer("wavelengths", s.defaults.wavelengths, 1, 1000);
     s.defaults.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, 2147483647));
+    if (r.has("target_noise")) s.defaults.target_noise = r.positive("target_noise");
+    s.defaults.max_spp = r.integer("max_spp", s.defaults.max_spp, 16, 1 << 20);
+    if (r.has("time_limit_s")) s.defaults.time_limit_s = r.non_negative("time_limit_s");
     r.done();
   }
   std::vector<std::string> names;
