@@ -280,11 +280,16 @@ void run(const Options& o) {
     std::cout << "\n";
   }
   if (j.contains("render"))
-    std::cout << "render: spectral(4)/rgb " << fmt(j["render"]["spectral4_over_rgb"].get<double>(), 3)
-              << ", spectral(8)/rgb " << fmt(j["render"]["spectral8_over_rgb"].get<double>(), 3) << ", 1->2 threads "
-              << fmt(j["render"]["speedup_1_to_2_threads"].get<double>(), 3)
-              << "x; at equal colour noise (mean dE 1) spectral(8)/rgb "
-              << fmt(j["render"]["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "\n";
+    for (const Json* r : {&j["render"], &j["render"]["cornell_box"]}) {
+      const Json& lv = (*r)["equal_noise_levers"];
+      std::cout << "render " << (*r)["scene"].get<std::string>() << ": per sample spectral(4)/rgb "
+                << fmt((*r)["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
+                << fmt((*r)["spectral8_over_rgb"].get<double>(), 3) << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
+                << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "; Sobol'/independent time "
+                << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
+                << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "
+                << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "\n";
+    }
   if (j.contains("bvh"))
     for (const auto& r : j["bvh"]["rows"])
       std::cout << "bvh (" << r["triangles"] << " triangles, sah " << r["sah"] << ", near first " << r["near_first"]

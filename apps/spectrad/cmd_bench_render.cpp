@@ -12,6 +12,7 @@
 #include "spectrad/numeric/random.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/renderer.h"
+#include "spectrad/render/wavelengths.h"
 #include "spectrad/scene/scene.h"
 
 namespace spectrad::cli {
@@ -74,83 +75,198 @@ Json bvh_bench(bool quick) {
   return Json{{"rows", rows}};
 }
 
-// The renderer: time per sample of the default scene (96 x 72, 8 spp) per colour model,
-// and 1 vs 2 threads for the spectral model with 8 wavelengths.
-Json render_bench(bool quick) {
-  scene::Scene sc = scene::default_scene();
-  sc.camera.width = quick ? 64 : 160;
-  sc.camera.height = quick ? 48 : 120;
-  Json rows = Json::array();
-  auto run = [&](render::ColorModel m, int wl, int threads) {
-    render::RenderOptions o;
-    o.model = m;
-    o.spp = quick ? 4 : 16;
-    o.wavelengths = wl;
-    o.bounces = sc.defaults.bounces;
-    o.threads = threads;
-    const render::Image im = render::render(sc, o);
-    const double per_sample = im.seconds / static_cast<double>(im.counters.samples);
-    rows.push_back(Json{{"model", render::to_string(m)},
-                        {"wavelengths", m == render::ColorModel::Rgb ? 3 : wl},
+namespace {
+
+using Clock = std::chrono::steady_clock;
+volatile double g_stage_sink = 0.0;  // keeps timed loops from being optimised away
+
+// The Cornell box of scenes/examples with its lamp's spectrum replaced (a CIE illuminant
+// name; "" keeps the 3000 K blackbody) at width x height.
+scene::Scene cornell_box(const std::string& lamp, int width, int height) {
+  Json sj = Json::parse(scene::cornell_box_scene_json());
+  if (!lamp.empty())
+    for (auto& sh : sj["shapes"])
+      if (sh.value("name", "") == "lamp") sh["emission"] = Json{{"spectrum", lamp}, {"flux_lm", 2000}};
+  sj["camera"]["width"] = width;
+  sj["camera"]["height"] = height;
+  return scene::parse_scene(sj.dump(), "<builtin:cornell-box" + (lamp.empty() ? "" : ", lamp " + lamp) + ">");
+}
+
+// A colour model with its levers: the configurations the rows compare.
+struct Config {
+  const char* name;
+  render::ColorModel model;
+  int wavelengths;
+  numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
+  render::Dispersion dispersion = render::Dispersion::Split;
+};
+
+render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int spp, std::uint64_t seed) {
+  render::RenderOptions o;
+  o.model = c.model;
+  o.wavelengths = c.wavelengths;
+  o.sampler = c.sampler;
+  o.dispersion = c.dispersion;
+  o.bounces = sc.defaults.bounces;
+  o.spp = spp;
+  o.seed = seed;
+  return o;
+}
+
+// The fastest of three renders (this machine's timings swing by 20 % between runs).
+render::Image best_of_three(const scene::Scene& sc, const render::RenderOptions& o) {
+  render::Image best = render::render(sc, o);
+  for (int k = 0; k < 2; ++k) {
+    render::Image im = render::render(sc, o);
+    if (im.seconds < best.seconds) best = std::move(im);
+  }
+  return best;
+}
+
+double mean_delta_e(const render::Image& a, const render::Image& b, const XYZ& white) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.xyz.size(); ++i) sum += delta_e_2000(to_Lab(a.xyz[i], white), to_Lab(b.xyz[i], white));
+  return sum / static_cast<double>(a.xyz.size());
+}
+
+// Time for a configuration to reach a mean Delta E of `target` against its reference: from
+// the two budgets that bracket it, interpolated in log-log (noise ~ t^-s, s fitted there),
+// or extrapolated from the last two budgets.
+double time_to(const std::vector<double>& t, const std::vector<double>& de, double target) {
+  std::size_t i = 1;
+  while (i + 1 < t.size() && de[i] > target) ++i;
+  const double s = std::log(de[i - 1] / de[i]) / std::log(t[i] / t[i - 1]);
+  if (!(s > 0.0) || !std::isfinite(s)) return t[i] * (de[i] / target) * (de[i] / target);  // the 1/sqrt(t) law
+  return t[i] * std::pow(de[i] / target, 1.0 / s);
+}
+
+// One scene's rows: time per sample per configuration (best of three), and equal noise:
+// each configuration against its own converged render (16x the largest budget, another
+// seed), mean CIEDE2000 over the pixels at the scene white, and its time to a mean Delta E
+// of 1 (its samples times its time per sample).
+Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_scene, bool quick,
+                 bool threads_row) {
+  const std::vector<Config> configs = {
+      {"rgb", render::ColorModel::Rgb, 3},
+      {"spectral4", render::ColorModel::Spectral, 4},
+      {"spectral8", render::ColorModel::Spectral, 8},
+      {"spectral8_independent", render::ColorModel::Spectral, 8, numeric::SamplerKind::Independent},
+      {"spectral8_terminate", render::ColorModel::Spectral, 8, numeric::SamplerKind::Sobol,
+       render::Dispersion::Terminate},
+      {"rgb_independent", render::ColorModel::Rgb, 3, numeric::SamplerKind::Independent}};
+  Json rows = Json::array(), per_sample = Json::object();
+  (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
+  for (const Config& c : configs) {
+    render::RenderOptions o = options_for(timing_scene, c, quick ? 4 : 16, 1);
+    const render::Image im = best_of_three(timing_scene, o);
+    const double ps = im.seconds / static_cast<double>(im.counters.samples);
+    per_sample[c.name] = ps;
+    rows.push_back(Json{{"config", c.name},
+                        {"wavelengths", c.wavelengths},
+                        {"sampler", render::to_string(c.sampler)},
+                        {"dispersion", render::to_string(c.dispersion)},
                         {"threads", im.threads_used},
                         {"samples", im.counters.samples},
+                        {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
                         {"time_s", im.seconds},
-                        {"time_per_sample_s", per_sample}});
-    return per_sample;
-  };
-  const double rgb = run(render::ColorModel::Rgb, 3, 0);
-  const double s4 = run(render::ColorModel::Spectral, 4, 0);
-  const double s8 = run(render::ColorModel::Spectral, 8, 0);
-  const double s8_1 = run(render::ColorModel::Spectral, 8, 1);
-
-  // Equal colour noise: each model against its own converged render (a different seed and
-  // 16x the largest budget), mean CIEDE2000 over the pixels at the scene white; time to a
-  // mean Delta E of 1 from the 1/sqrt(time) law at the largest budget.
-  scene::Scene small = scene::default_scene();
-  small.camera.width = 32;
-  small.camera.height = 24;
-  const std::vector<int> budgets = quick ? std::vector<int>{4, 16} : std::vector<int>{4, 16, 64};
-  const int ref_spp = 16 * budgets.back();
-  Json noise = Json::array();
-  Json to_one = Json::object();
-  struct M {
-    render::ColorModel m;
-    int wl;
-    const char* name;
-  };
-  XYZ white{};
-  for (const M& m : {M{render::ColorModel::Spectral, 16, "spectral16"}, M{render::ColorModel::Spectral, 8, "spectral8"},
-                     M{render::ColorModel::Spectral, 4, "spectral4"}, M{render::ColorModel::Rgb, 3, "rgb"}}) {
-    render::RenderOptions o;
-    o.model = m.m;
-    o.wavelengths = m.wl;
-    o.bounces = small.defaults.bounces;
-    o.spp = ref_spp;
-    o.seed = 1000003;
-    const render::Image ref = render::render(small, o);
-    if (white.Y == 0.0) white = render::scene_white(small, ref);
-    double last_t = 0.0, last_de = 0.0;
-    for (int spp : budgets) {
-      o.spp = spp;
-      o.seed = 7;
-      const render::Image im = render::render(small, o);
-      double sum = 0.0;
-      for (std::size_t i = 0; i < im.xyz.size(); ++i)
-        sum += delta_e_2000(to_Lab(im.xyz[i], white), to_Lab(ref.xyz[i], white));
-      const double de = sum / static_cast<double>(im.xyz.size());
-      noise.push_back(Json{{"model", m.name}, {"spp", spp}, {"time_s", im.seconds}, {"delta_e_vs_reference", de}});
-      last_t = im.seconds;
-      last_de = de;
-    }
-    to_one[m.name] = last_t * last_de * last_de;  // t(dE = 1) = t (dE / 1)^2
+                        {"time_per_sample_s", ps}});
   }
-  return Json{{"rows", rows},
-              {"spectral4_over_rgb", s4 / rgb},
-              {"spectral8_over_rgb", s8 / rgb},
-              {"speedup_1_to_2_threads", s8_1 / s8},
-              {"equal_noise", noise},
-              {"time_to_mean_delta_e_1_s", to_one},
-              {"equal_noise_spectral8_over_rgb", to_one["spectral8"].get<double>() / to_one["rgb"].get<double>()}};
+  Json out{{"scene", timing_scene.source},
+           {"rows", rows},
+           {"spectral4_over_rgb", per_sample["spectral4"].get<double>() / per_sample["rgb"].get<double>()},
+           {"spectral8_over_rgb", per_sample["spectral8"].get<double>() / per_sample["rgb"].get<double>()}};
+  if (threads_row) {
+    render::RenderOptions o = options_for(timing_scene, configs[2], quick ? 4 : 16, 1);
+    o.threads = 1;
+    const render::Image im = best_of_three(timing_scene, o);
+    out["speedup_1_to_2_threads"] = (im.seconds / static_cast<double>(im.counters.samples)) /
+                                    per_sample["spectral8"].get<double>();
+  }
+  const std::vector<int> budgets = quick ? std::vector<int>{16, 64} : std::vector<int>{16, 64, 128};
+  Json noise = Json::array(), to_one = Json::object();
+  XYZ white{};
+  for (const Config& c : configs) {
+    const render::Image ref = render::render(noise_scene, options_for(noise_scene, c, 16 * budgets.back(), 1000003));
+    if (white.Y == 0.0) white = render::scene_white(noise_scene, ref);
+    // Times from the configuration's time per sample (the timing rows: best of three at a
+    // larger size; a 32 x 24 render's own clock is mostly thread start-up).
+    std::vector<double> t, de;
+    const double ps = per_sample[c.name].get<double>();
+    for (int spp : budgets) {
+      const render::Image im = render::render(noise_scene, options_for(noise_scene, c, spp, 7));
+      t.push_back(ps * static_cast<double>(im.counters.samples));
+      de.push_back(mean_delta_e(im, ref, white));
+      noise.push_back(Json{{"config", c.name}, {"spp", spp}, {"time_s", t.back()}, {"delta_e_vs_reference", de.back()}});
+    }
+    to_one[c.name] = time_to(t, de, 1.0);
+  }
+  out["equal_noise"] = noise;
+  out["time_to_mean_delta_e_1_s"] = to_one;
+  const double rgb_t = to_one["rgb"].get<double>();
+  out["equal_noise_spectral8_over_rgb"] = to_one["spectral8"].get<double>() / rgb_t;
+  out["equal_noise_spectral4_over_rgb"] = to_one["spectral4"].get<double>() / rgb_t;
+  out["equal_noise_levers"] = Json{
+      {"sobol_over_independent_spectral8",
+       to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
+      {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
+      {"split_over_terminate_spectral8", to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()}};
+  return out;
+}
+
+// The stages of a spectral sample on the default scene, each timed alone: primary rays
+// (camera ray and its nearest hit), a sample's wavelength set (hero sampling with CMF
+// weights), and whole samples (rays per sample from the counters).
+Json stage_profile(bool quick) {
+  const scene::Scene sc = scene::default_scene();
+  const int w = sc.camera.width, h = sc.camera.height, reps = quick ? 1 : 4;
+  Json out;
+  {
+    const auto t0 = Clock::now();
+    long long hits = 0;
+    for (int r = 0; r < reps; ++r)
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) hits += sc.accel().intersect(sc.camera.ray(x + 0.5, y + 0.5)).has_value();
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    out["primary_rays_per_s"] = static_cast<double>(reps) * w * h / s;
+    out["primary_hit_fraction"] = static_cast<double>(hits) / (static_cast<double>(reps) * w * h);
+  }
+  {
+    render::RenderOptions o;
+    o.wavelengths = 8;
+    const render::WavelengthSampler ws(sc, o, true, {o.lambda_min, o.lambda_max});
+    numeric::Rng rng(3);
+    const render::WavelengthSampler::Offsets off = render::WavelengthSampler::offsets(rng);
+    SampledWavelengths l;
+    std::vector<Eigen::Vector3d> cmf;
+    const int n = quick ? 200000 : 2000000;
+    const auto t0 = Clock::now();
+    double sink = 0.0;
+    for (int k = 0; k < n; ++k) {
+      ws.draw(off, k, rng, l, cmf);
+      sink += l.nm(0);
+    }
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    out["wavelength_sets_per_s"] = n / s;
+    g_stage_sink = g_stage_sink + sink;
+  }
+  return out;
+}
+
+}  // namespace
+
+// The renderer on both bench scenes (the default scene and the Cornell box of
+// scenes/examples), with the stage profile.
+Json render_bench(bool quick) {
+  scene::Scene def_t = scene::default_scene(), def_n = scene::default_scene();
+  def_t.camera.width = quick ? 64 : 160;
+  def_t.camera.height = quick ? 48 : 120;
+  def_n.camera.width = 32;
+  def_n.camera.height = 24;
+  Json j = scene_bench(def_t, def_n, quick, true);
+  j["cornell_box"] = scene_bench(cornell_box("", quick ? 48 : 96, quick ? 48 : 96),
+                                 cornell_box("", 32, 32), quick, false);
+  j["stages"] = stage_profile(quick);
+  return j;
 }
 
 // The samplers (numeric/sampler.h; issue 14 item 7): variance of a pixel's mean against
@@ -166,12 +282,7 @@ Json sampler_bench(bool quick) {
   const std::vector<int> budgets = quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 64, 256, 1024};
   Json rows = Json::array(), fits = Json::array();
   for (const char* lamp : {"A", "F11"}) {
-    Json sj = Json::parse(scene::cornell_box_scene_json());
-    for (auto& sh : sj["shapes"])
-      if (sh.value("name", "") == "lamp") sh["emission"] = Json{{"spectrum", lamp}, {"flux_lm", 2000}};
-    sj["camera"]["width"] = 32;
-    sj["camera"]["height"] = 32;
-    const scene::Scene sc = scene::parse_scene(sj.dump(), std::string("<builtin:cornell-box, lamp ") + lamp + ">");
+    const scene::Scene sc = cornell_box(lamp, 32, 32);
     for (const auto sampler : {numeric::SamplerKind::Independent, numeric::SamplerKind::Sobol})
       for (const auto model : {render::ColorModel::Spectral, render::ColorModel::Rgb}) {
         std::vector<double> log_n, log_v;

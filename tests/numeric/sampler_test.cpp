@@ -67,7 +67,7 @@ TEST_CASE("sobol: the index permutations are bijections of 0 .. n - 1", "[numeri
     for (std::uint32_t seed : {0u, 5u, 0xffffffffu}) {
       std::vector<int> hit(n, 0);
       for (std::uint32_t i = 0; i < n; ++i) {
-        const std::uint32_t p = permutation_element(i, n, seed);
+        const std::uint32_t p = permutation_element(i, n, mix32(seed));
         REQUIRE(p < n);
         ++hit[p];
       }
@@ -76,8 +76,8 @@ TEST_CASE("sobol: the index permutations are bijections of 0 .. n - 1", "[numeri
   // Not the identity, and different per seed.
   int fixed = 0, same = 0;
   for (std::uint32_t i = 0; i < 1000; ++i) {
-    fixed += permutation_element(i, 1000, 1) == i ? 1 : 0;
-    same += permutation_element(i, 1000, 1) == permutation_element(i, 1000, 2) ? 1 : 0;
+    fixed += permutation_element(i, 1000, mix32(1)) == i ? 1 : 0;
+    same += permutation_element(i, 1000, mix32(1)) == permutation_element(i, 1000, mix32(2)) ? 1 : 0;
   }
   CHECK(fixed < 10);
   CHECK(same < 10);

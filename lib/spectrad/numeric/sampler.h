@@ -39,7 +39,7 @@ class PathSampler {
   /// A stream of `count` samples (>= 1; the Sobol' index permutation's length) from `seed`.
   PathSampler(SamplerKind kind, std::uint64_t seed, int count)
       : rng_(seed),
-        seed_(static_cast<std::uint32_t>(seed ^ (seed >> 32))),
+        seed_(mix32(static_cast<std::uint32_t>(seed ^ (seed >> 32)))),
         count_(static_cast<std::uint32_t>(count < 1 ? 1 : count)),
         kind_(kind) {}
   /// Begins sample `index` (< count) of the stream (the independent stream just goes on).
@@ -65,7 +65,8 @@ class PathSampler {
   std::uint32_t permuted(std::uint32_t h) const {
     return index_ < count_ ? permutation_element(index_, count_, h) : index_;
   }
-  std::uint32_t dim_seed(std::uint32_t dim) const { return mix32(seed_ ^ mix32(dim * 0x9e3779b9u + 0x632be5abu)); }
+  // seed_ is already a hash (of the stream seed): one mix per dimension suffices.
+  std::uint32_t dim_seed(std::uint32_t dim) const { return mix32(seed_ + dim * 0x9e3779b9u); }
   Rng rng_;
   std::uint32_t seed_;
   std::uint32_t count_, index_ = 0;

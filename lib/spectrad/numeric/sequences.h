@@ -23,7 +23,7 @@ double sobol_scrambled_1d(std::uint32_t index, std::uint32_t seed);  // inline b
 /// b-bit integers (2^b >= n; rounds of xor with the seed, multiplication by an odd number
 /// and xor-shift, each invertible mod 2^b) applied until the value falls below n ("cycle
 /// walking", Black & Rogaway 2002), as Kensler 2013 ("Correlated multi-jittered sampling",
-/// Pixar TM 13-01) permutes strata. i < n.
+/// Pixar TM 13-01) permutes strata. i < n; `seed` should be a hash (mix32) already.
 std::uint32_t permutation_element(std::uint32_t i, std::uint32_t n, std::uint32_t seed);  // inline below
 /// A 32-bit integer mix (C. Wellons' "lowbias32", a bijection), for per-dimension seeds.
 std::uint32_t mix32(std::uint32_t x);  // inline below
@@ -86,8 +86,8 @@ inline std::uint32_t permutation_element(std::uint32_t i, std::uint32_t n, std::
   w |= w >> 8;
   w |= w >> 16;
   const int half = (std::bit_width(w) + 1) / 2;
-  // Three round keys from the seed (odd multipliers come from k | 1).
-  const std::uint32_t k0 = mix32(seed), k1 = k0 * 0x2c1b3c6du + 0x297a2d39u, k2 = k1 * 0x2c1b3c6du + 0x297a2d39u;
+  // Three round keys from the seed, which callers pass hashed (odd multipliers from k | 1).
+  const std::uint32_t k0 = seed, k1 = k0 * 0x2c1b3c6du + 0x297a2d39u, k2 = k1 * 0x2c1b3c6du + 0x297a2d39u;
   do {
     i = (i ^ k0) & w;
     i = (i * (k1 | 1u)) & w;
