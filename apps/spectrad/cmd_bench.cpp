@@ -288,7 +288,8 @@ void run(const Options& o) {
                 << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "; Sobol'/independent time "
                 << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
                 << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "
-                << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "\n";
+                << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
+                << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
     }
   if (j.contains("bvh"))
     for (const auto& r : j["bvh"]["rows"])

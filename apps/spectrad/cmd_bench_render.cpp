@@ -99,6 +99,7 @@ struct Config {
   int wavelengths;
   numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
   render::Dispersion dispersion = render::Dispersion::Split;
+  bool memo = true;  ///< the per-sample memo of spectra (spectrum/sampled.h)
 };
 
 render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int spp, std::uint64_t seed) {
@@ -153,18 +154,23 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"spectral8_independent", render::ColorModel::Spectral, 8, numeric::SamplerKind::Independent},
       {"spectral8_terminate", render::ColorModel::Spectral, 8, numeric::SamplerKind::Sobol,
        render::Dispersion::Terminate},
-      {"rgb_independent", render::ColorModel::Rgb, 3, numeric::SamplerKind::Independent}};
+      {"rgb_independent", render::ColorModel::Rgb, 3, numeric::SamplerKind::Independent},
+      {"spectral8_no_memo", render::ColorModel::Spectral, 8, numeric::SamplerKind::Sobol, render::Dispersion::Split,
+       false}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
   for (const Config& c : configs) {
     render::RenderOptions o = options_for(timing_scene, c, quick ? 4 : 16, 1);
+    set_spectral_memo(c.memo);
     const render::Image im = best_of_three(timing_scene, o);
+    set_spectral_memo(true);
     const double ps = im.seconds / static_cast<double>(im.counters.samples);
     per_sample[c.name] = ps;
     rows.push_back(Json{{"config", c.name},
                         {"wavelengths", c.wavelengths},
                         {"sampler", render::to_string(c.sampler)},
                         {"dispersion", render::to_string(c.dispersion)},
+                        {"memo", c.memo},
                         {"threads", im.threads_used},
                         {"samples", im.counters.samples},
                         {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
@@ -186,6 +192,7 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   Json noise = Json::array(), to_one = Json::object();
   XYZ white{};
   for (const Config& c : configs) {
+    if (!c.memo) continue;  // the memo changes time, not values: its equal-noise time is its per-sample ratio
     const render::Image ref = render::render(noise_scene, options_for(noise_scene, c, 16 * budgets.back(), 1000003));
     if (white.Y == 0.0) white = render::scene_white(noise_scene, ref);
     // Times from the configuration's time per sample (the timing rows: best of three at a
@@ -209,7 +216,8 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"sobol_over_independent_spectral8",
        to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
       {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
-      {"split_over_terminate_spectral8", to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()}};
+      {"split_over_terminate_spectral8", to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
+      {"memo_over_no_memo_spectral8", per_sample["spectral8"].get<double>() / per_sample["spectral8_no_memo"].get<double>()}};
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <optional>
 #include <stdexcept>
 
 #include "spectrad/spectrum/analytic.h"
@@ -91,4 +92,46 @@ TEST_CASE("params: reductions are taken in the parameter's own model", "[spectru
   const Param t(resolve_spectrum("TCS09"));
   CHECK(t.mean() > t.min());
   CHECK(t.mean() < t.max());
+}
+
+TEST_CASE("spectral memo: values are the direct evaluation's, never another content's or set's",
+          "[spectrum][param]") {
+  // Against the spectrum evaluated directly (the memo only saves work): the first call, the
+  // repeated call, a set changed by add() or clear(), a copy of the set, another parameter at
+  // the same set, and a parameter rebuilt in the same storage.
+  auto direct = [](const Spectrum& s, const SampledWavelengths& l) {
+    SampledSpectrum v(static_cast<Eigen::Index>(l.size()));
+    for (std::size_t i = 0; i < l.size(); ++i) v[static_cast<Eigen::Index>(i)] = s(l.nm(i));
+    return v;
+  };
+  const Spectrum ga = gaussian_spectrum(500.0, 30.0, 0.9), gb = gaussian_spectrum(620.0, 20.0, 0.7);
+  SampledWavelengths l = SampledWavelengths::at({450.0, 510.0, 600.0});
+  const Param a(ga), b(gb);
+  CHECK((a.at(l) == direct(ga, l)).all());
+  CHECK((a.at(l) == direct(ga, l)).all());  // a hit
+  CHECK((b.at(l) == direct(gb, l)).all());  // same set, other content
+  const std::uint64_t id = l.id();
+  l.add(700.0, 1.0);
+  CHECK(l.id() != id);
+  CHECK(a.at(l).size() == 4);
+  CHECK((a.at(l) == direct(ga, l)).all());
+  const SampledWavelengths copy = l;
+  CHECK(copy.id() == l.id());
+  CHECK((a.at(copy) == direct(ga, l)).all());
+  l.clear();
+  l.add(455.0, 1.0);
+  CHECK((a.at(l) == direct(ga, l)).all());
+  // A parameter destroyed and another built in its storage: a new content key, not the old
+  // values.
+  std::optional<Param> slot(std::in_place, ga);
+  const SampledSpectrum first = slot->at(l);
+  slot.reset();
+  slot.emplace(gb);
+  CHECK((slot->at(l) == direct(gb, l)).all());
+  CHECK((slot->at(l) != first).any());
+  // With the memo off, the same values.
+  set_spectral_memo(false);
+  CHECK((a.at(l) == direct(ga, l)).all());
+  set_spectral_memo(true);
+  CHECK(SampledWavelengths::rgb().id() == 0);
 }

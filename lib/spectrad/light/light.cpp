@@ -23,6 +23,7 @@ const Eigen::Vector3d& Emission::rgb() const {
 SampledSpectrum Emission::at(const SampledWavelengths& l) const {
   if (l.is_rgb()) return SampledSpectrum(rgb().array());
   if (!has_spectrum_) throw std::logic_error("light::Emission: an RGB-only emission evaluated at wavelengths");
+  if (const SampledSpectrum* m = memo_find(uid_, l)) return *m;
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum v(n);
   for (Eigen::Index q = 0; q < n; ++q) {
@@ -38,6 +39,7 @@ SampledSpectrum Emission::at(const SampledWavelengths& l) const {
       if (line_nm == nm) sum += value;
     v[q] = sum;
   }
+  memo_store(uid_, l, v);
   return v;
 }
 

@@ -72,6 +72,7 @@ class Emission {
   std::vector<std::pair<double, double>> lines_;
   std::optional<Eigen::Vector3d> rgb_;
   bool has_spectrum_ = false;
+  std::uint64_t uid_ = fresh_identity();  ///< the content's memo key (spectrum/sampled.h)
 };
 
 /// Where a ray from the receiver met a light's surface (for lights that have one).

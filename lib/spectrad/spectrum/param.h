@@ -66,6 +66,7 @@ class Param {
   double constant_ = 0.0;
   Spectrum spectrum_;
   Eigen::Vector3d rgb_ = Eigen::Vector3d::Zero();
+  std::uint64_t uid_ = fresh_identity();  ///< the content's memo key (sampled.h)
 };
 
 }  // namespace spectrad

@@ -1,5 +1,8 @@
 #include "spectrad/spectrum/sampled.h"
 
+#include <array>
+#include <atomic>
+
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +21,7 @@ SampledWavelengths SampledWavelengths::at(std::span<const double> nm) {
   s.nm_.assign(nm.begin(), nm.end());
   s.weight_.assign(nm.size(), 1.0);
   s.line_.assign(nm.size(), 0);
+  s.id_ = fresh_identity();
   return s;
 }
 
@@ -57,6 +61,7 @@ void SampledWavelengths::clear() {
   line_.clear();
   lines_ = hero_ = 0;
   terminated_ = false;
+  id_ = fresh_identity();
 }
 
 void SampledWavelengths::add(double nm, double weight_nm, bool line) {
@@ -65,6 +70,7 @@ void SampledWavelengths::add(double nm, double weight_nm, bool line) {
   weight_.push_back(weight_nm);
   line_.push_back(line ? 1 : 0);
   if (line) ++lines_;
+  id_ = fresh_identity();
 }
 
 void SampledWavelengths::check_size(const char* what) const {
@@ -72,5 +78,55 @@ void SampledWavelengths::check_size(const char* what) const {
     throw InputError({what, 0, "wavelengths"}, std::to_string(size()) + " wavelengths; 1 to " +
                                                    std::to_string(kMaxWavelengths) + " are supported");
 }
+
+namespace {
+
+std::atomic<std::uint64_t> g_identity_blocks{0};
+std::atomic<bool> g_memo_on{true};
+
+struct MemoEntry {
+  std::uint64_t key = 0, id = 0;
+  SampledSpectrum v;
+};
+struct Memo {
+  std::array<MemoEntry, 8> entries;
+  unsigned next = 0;
+};
+Memo& memo() {
+  thread_local Memo m;
+  return m;
+}
+
+}  // namespace
+
+std::uint64_t fresh_identity() {
+  constexpr std::uint64_t kBlock = std::uint64_t{1} << 20;
+  thread_local std::uint64_t next = 0, end = 0;
+  if (next == end) {
+    next = (g_identity_blocks.fetch_add(1) + 1) * kBlock;
+    end = next + kBlock;
+  }
+  return next++;
+}
+
+const SampledSpectrum* memo_find(std::uint64_t key, const SampledWavelengths& l) {
+  const std::uint64_t id = l.id();
+  if (id == 0 || !g_memo_on.load(std::memory_order_relaxed)) return nullptr;
+  for (const MemoEntry& e : memo().entries)
+    if (e.id == id && e.key == key) return &e.v;
+  return nullptr;
+}
+
+void memo_store(std::uint64_t key, const SampledWavelengths& l, const SampledSpectrum& v) {
+  const std::uint64_t id = l.id();
+  if (id == 0) return;
+  Memo& m = memo();
+  MemoEntry& e = m.entries[m.next++ % m.entries.size()];
+  e.key = key;
+  e.id = id;
+  e.v = v;
+}
+
+void set_spectral_memo(bool on) { g_memo_on.store(on); }
 
 }  // namespace spectrad

@@ -28,6 +28,7 @@
 // so also discards what they collected before the dispersive vertex, the weights stay: light
 // gathered earlier on the path still counts at every wavelength (lower variance, same mean).
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <span>
 #include <vector>
@@ -88,12 +89,32 @@ class SampledWavelengths {
   /// std::invalid_argument naming `what` unless 1 <= size() <= kMaxWavelengths.
   void check_size(const char* what) const;
 
+  /// An identity of the wavelengths and line flags: new after every add() and clear(), kept by
+  /// copies (equal ids, equal wavelengths); 0 for an RGB set (memo_find).
+  std::uint64_t id() const noexcept { return rgb_ ? 0 : id_; }
+
  private:
   bool rgb_ = false;
   std::vector<double> nm_, weight_;
   std::vector<unsigned char> line_;
   std::size_t lines_ = 0, hero_ = 0;
   bool terminated_ = false;
+  std::uint64_t id_ = 0;
 };
+
+/// A number never handed out before in this process (from 1 on; thread-safe, one atomic per
+/// thread and 2^20 numbers).
+std::uint64_t fresh_identity();
+
+/// A per-thread memo of values at a wavelength set: a material parameter or an emission
+/// spectrum is then evaluated once per camera sample's wavelengths rather than at every use
+/// (each light's next-event estimate, each BRDF evaluation and sample at every vertex
+/// evaluate the same spectra at the same wavelengths). `key` names the immutable content
+/// (a fresh_identity() the object takes when constructed, which copies keep). memo_find
+/// returns the stored values of (key, l.id()), or nullptr; memo_store keeps the last 8 per
+/// thread. Disabled (find always misses) by set_spectral_memo(false), for benchmarks.
+const SampledSpectrum* memo_find(std::uint64_t key, const SampledWavelengths& l);
+void memo_store(std::uint64_t key, const SampledWavelengths& l, const SampledSpectrum& v);
+void set_spectral_memo(bool on);
 
 }  // namespace spectrad
