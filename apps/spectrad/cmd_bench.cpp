@@ -284,7 +284,8 @@ void run(const Options& o) {
       const Json& lv = (*r)["equal_noise_levers"];
       std::cout << "render " << (*r)["scene"].get<std::string>() << ": per sample spectral(4)/rgb "
                 << fmt((*r)["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
-                << fmt((*r)["spectral8_over_rgb"].get<double>(), 3) << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
+                << fmt((*r)["spectral8_over_rgb"].get<double>(), 3)
+                << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
                 << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "; Sobol'/independent time "
                 << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
                 << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "

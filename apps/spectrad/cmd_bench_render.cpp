@@ -145,8 +145,7 @@ double time_to(const std::vector<double>& t, const std::vector<double>& de, doub
 // each configuration against its own converged render (16x the largest budget, another
 // seed), mean CIEDE2000 over the pixels at the scene white, and its time to a mean Delta E
 // of 1 (its samples times its time per sample).
-Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_scene, bool quick,
-                 bool threads_row) {
+Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_scene, bool quick, bool threads_row) {
   const std::vector<Config> configs = {
       {"rgb", render::ColorModel::Rgb, 3},
       {"spectral4", render::ColorModel::Spectral, 4},
@@ -166,16 +165,17 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
     set_spectral_memo(true);
     const double ps = im.seconds / static_cast<double>(im.counters.samples);
     per_sample[c.name] = ps;
-    rows.push_back(Json{{"config", c.name},
-                        {"wavelengths", c.wavelengths},
-                        {"sampler", render::to_string(c.sampler)},
-                        {"dispersion", render::to_string(c.dispersion)},
-                        {"memo", c.memo},
-                        {"threads", im.threads_used},
-                        {"samples", im.counters.samples},
-                        {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
-                        {"time_s", im.seconds},
-                        {"time_per_sample_s", ps}});
+    rows.push_back(
+        Json{{"config", c.name},
+             {"wavelengths", c.wavelengths},
+             {"sampler", render::to_string(c.sampler)},
+             {"dispersion", render::to_string(c.dispersion)},
+             {"memo", c.memo},
+             {"threads", im.threads_used},
+             {"samples", im.counters.samples},
+             {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
+             {"time_s", im.seconds},
+             {"time_per_sample_s", ps}});
   }
   Json out{{"scene", timing_scene.source},
            {"rows", rows},
@@ -185,8 +185,8 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
     render::RenderOptions o = options_for(timing_scene, configs[2], quick ? 4 : 16, 1);
     o.threads = 1;
     const render::Image im = best_of_three(timing_scene, o);
-    out["speedup_1_to_2_threads"] = (im.seconds / static_cast<double>(im.counters.samples)) /
-                                    per_sample["spectral8"].get<double>();
+    out["speedup_1_to_2_threads"] =
+        (im.seconds / static_cast<double>(im.counters.samples)) / per_sample["spectral8"].get<double>();
   }
   const std::vector<int> budgets = quick ? std::vector<int>{16, 64} : std::vector<int>{16, 64, 128};
   Json noise = Json::array(), to_one = Json::object();
@@ -203,7 +203,8 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       const render::Image im = render::render(noise_scene, options_for(noise_scene, c, spp, 7));
       t.push_back(ps * static_cast<double>(im.counters.samples));
       de.push_back(mean_delta_e(im, ref, white));
-      noise.push_back(Json{{"config", c.name}, {"spp", spp}, {"time_s", t.back()}, {"delta_e_vs_reference", de.back()}});
+      noise.push_back(
+          Json{{"config", c.name}, {"spp", spp}, {"time_s", t.back()}, {"delta_e_vs_reference", de.back()}});
     }
     to_one[c.name] = time_to(t, de, 1.0);
   }
@@ -212,12 +213,13 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   const double rgb_t = to_one["rgb"].get<double>();
   out["equal_noise_spectral8_over_rgb"] = to_one["spectral8"].get<double>() / rgb_t;
   out["equal_noise_spectral4_over_rgb"] = to_one["spectral4"].get<double>() / rgb_t;
-  out["equal_noise_levers"] = Json{
-      {"sobol_over_independent_spectral8",
-       to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
-      {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
-      {"split_over_terminate_spectral8", to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
-      {"memo_over_no_memo_spectral8", per_sample["spectral8"].get<double>() / per_sample["spectral8_no_memo"].get<double>()}};
+  out["equal_noise_levers"] = Json{{"sobol_over_independent_spectral8",
+                                    to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
+                                   {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
+                                   {"split_over_terminate_spectral8",
+                                    to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
+                                   {"memo_over_no_memo_spectral8", per_sample["spectral8"].get<double>() /
+                                                                       per_sample["spectral8_no_memo"].get<double>()}};
   return out;
 }
 
@@ -271,8 +273,8 @@ Json render_bench(bool quick) {
   def_n.camera.width = 32;
   def_n.camera.height = 24;
   Json j = scene_bench(def_t, def_n, quick, true);
-  j["cornell_box"] = scene_bench(cornell_box("", quick ? 48 : 96, quick ? 48 : 96),
-                                 cornell_box("", 32, 32), quick, false);
+  j["cornell_box"] =
+      scene_bench(cornell_box("", quick ? 48 : 96, quick ? 48 : 96), cornell_box("", 32, 32), quick, false);
   j["stages"] = stage_profile(quick);
   return j;
 }
@@ -349,7 +351,8 @@ Json sampler_bench(bool quick) {
   Json gain = Json::object();
   for (const auto& a : fits)
     for (const auto& b : fits)
-      if (a["lamp"] == b["lamp"] && a["model"] == b["model"] && a["sampler"] == "independent" && b["sampler"] == "sobol")
+      if (a["lamp"] == b["lamp"] && a["model"] == b["model"] && a["sampler"] == "independent" &&
+          b["sampler"] == "sobol")
         gain[a["lamp"].get<std::string>() + "_" + a["model"].get<std::string>()] =
             a["relative_variance_Y_last"].get<double>() / b["relative_variance_Y_last"].get<double>();
   return Json{{"rows", rows}, {"fits", fits}, {"variance_independent_over_sobol", gain}};

@@ -31,7 +31,8 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 
 struct Options {
   CommonOptions common;
-  std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split", size, observer, space, upsampling;
+  std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split",
+                          size, observer, space, upsampling;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
@@ -565,8 +566,8 @@ void register_render(CLI::App& app) {
   cmd->add_option("--probe", o->probes,
                   "X,Y: print the pixel's spectral radiance, XYZ and both RGB results (repeatable)");
   cmd->add_option("--target-noise", o->target_noise,
-                      "Adaptive sampling: sample each pixel until the noise of its RGB-vs-spectral Delta E2000 is at "
-                      "most this (RMS; render/adaptive.h)");
+                  "Adaptive sampling: sample each pixel until the noise of its RGB-vs-spectral Delta E2000 is at "
+                  "most this (RMS; render/adaptive.h)");
   cmd->add_option("--max-spp", o->max_spp,
                   "Adaptive: the most samples per pixel and model (>= 16; default the scene's max_spp, 4096)")
       ->check(CLI::Range(16, 1 << 20));

@@ -165,8 +165,8 @@ TEST_CASE("significance: no false alarms beyond the rate where the models agree,
       CHECK(std::abs(row(c, "patch").z) < 3.9);  // two-sided 1e-4 per run
     }
     const double zm = zs / m, zsd = std::sqrt(zz / m - zm * zm);
-    INFO("flat/D65 over 8 seeds: " << at_alpha << " px at alpha, " << runs_flagged << " runs with a pixel past the FDR; z mean "
-                                   << zm << " sd " << zsd);
+    INFO("flat/D65 over 8 seeds: " << at_alpha << " px at alpha, " << runs_flagged
+                                   << " runs with a pixel past the FDR; z mean " << zm << " sd " << zsd);
     // At alpha = 1e-3 over 8 x 1200 pixels at most 9.6 false positives expected; 20 or more
     // has p < 1e-3 (Poisson).
     CHECK(at_alpha < 20);

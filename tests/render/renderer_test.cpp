@@ -163,25 +163,26 @@ TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^
     double expected;
   };
   for (const auto sampler : {numeric::SamplerKind::Sobol, numeric::SamplerKind::Independent})
-  for (const Case c :
-       {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
-        Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
-    RenderOptions o;
-    o.sampler = sampler;
-    o.model = c.model;
-    o.bounces = c.bounces;
-    o.spp = 16;
-    o.wavelengths = 8;
-    o.seed = 5;
-    const Image im = render::render(s, o);
-    std::vector<double> r;
-    for (const XYZ& x : im.xyz) r.push_back(x.Y / (c.expected * K[1]));
-    const MeanSe m = mean_se(r);
-    INFO(to_string(sampler) << " " << to_string(c.model) << " bounces " << c.bounces << ": " << m.mean << " +- " << m.se);
-    CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se + 2e-6);
-    CHECK(m.se < 0.01);
-    CHECK(im.counters.nan + im.counters.inf + im.counters.zero_pdf == 0);
-  }
+    for (const Case c :
+         {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
+          Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {
+      RenderOptions o;
+      o.sampler = sampler;
+      o.model = c.model;
+      o.bounces = c.bounces;
+      o.spp = 16;
+      o.wavelengths = 8;
+      o.seed = 5;
+      const Image im = render::render(s, o);
+      std::vector<double> r;
+      for (const XYZ& x : im.xyz) r.push_back(x.Y / (c.expected * K[1]));
+      const MeanSe m = mean_se(r);
+      INFO(to_string(sampler) << " " << to_string(c.model) << " bounces " << c.bounces << ": " << m.mean << " +- "
+                              << m.se);
+      CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se + 2e-6);
+      CHECK(m.se < 0.01);
+      CHECK(im.counters.nan + im.counters.inf + im.counters.zero_pdf == 0);
+    }
 }
 
 TEST_CASE("render: a flat reflectance under D65 gives Delta E ~ 0 between the models", "[render]") {
@@ -706,26 +707,26 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
   const scene::Scene b = with(R"({"spectrum": "gauss.csv", "scale": 1})");
   std::remove("gauss.csv");
   for (const auto rule : {Dispersion::Split, Dispersion::Terminate}) {
-  RenderOptions o;
-  o.model = ColorModel::Spectral;
-  o.dispersion = rule;
-  o.spp = 16;
-  o.bounces = 3;
-  o.wavelengths = 4;
-  const Image ia = render::render(a, o);
-  o.seed = 2;
-  const Image ib = render::render(b, o);
-  std::vector<double> d;
-  double mean_a = 0.0;
-  for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
-    d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
-    mean_a += ia.xyz[i].Y / static_cast<double>(ia.xyz.size());
-  }
-  const MeanSe m = mean_se(d);
-  INFO(to_string(rule) << ": line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
-  CHECK(mean_a > 0.0);
-  // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
-  CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-4 * mean_a);
+    RenderOptions o;
+    o.model = ColorModel::Spectral;
+    o.dispersion = rule;
+    o.spp = 16;
+    o.bounces = 3;
+    o.wavelengths = 4;
+    const Image ia = render::render(a, o);
+    o.seed = 2;
+    const Image ib = render::render(b, o);
+    std::vector<double> d;
+    double mean_a = 0.0;
+    for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
+      d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
+      mean_a += ia.xyz[i].Y / static_cast<double>(ia.xyz.size());
+    }
+    const MeanSe m = mean_se(d);
+    INFO(to_string(rule) << ": line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
+    CHECK(mean_a > 0.0);
+    // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
+    CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-4 * mean_a);
   }
 }
 

@@ -94,8 +94,7 @@ TEST_CASE("params: reductions are taken in the parameter's own model", "[spectru
   CHECK(t.mean() < t.max());
 }
 
-TEST_CASE("spectral memo: values are the direct evaluation's, never another content's or set's",
-          "[spectrum][param]") {
+TEST_CASE("spectral memo: values are the direct evaluation's, never another content's or set's", "[spectrum][param]") {
   // Against the spectrum evaluated directly (the memo only saves work): the first call, the
   // repeated call, a set changed by add() or clear(), a copy of the set, another parameter at
   // the same set, and a parameter rebuilt in the same storage.

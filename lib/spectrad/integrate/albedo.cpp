@@ -7,9 +7,9 @@
 
 #include "spectrad/error.h"
 #include "spectrad/integrate/error.h"
-#include "spectrad/numeric/sequences.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/random.h"
+#include "spectrad/numeric/sequences.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::integrators {
@@ -456,8 +456,9 @@ Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const Sam
         const Vec2 shift(rng.uniform(), rng.uniform());
         SampledSpectrum sum = SampledSpectrum::Zero(k);
         for (int i = 0; i < o.samples; ++i) {
-          const Vec2 u = o.method == Method::QmcSobol ? Vec2(numeric::sobol_owen(static_cast<std::uint32_t>(i), seed))
-                                                      : Vec2(numeric::halton_rotated(static_cast<std::uint32_t>(i), shift));
+          const Vec2 u = o.method == Method::QmcSobol
+                             ? Vec2(numeric::sobol_owen(static_cast<std::uint32_t>(i), seed))
+                             : Vec2(numeric::halton_rotated(static_cast<std::uint32_t>(i), shift));
           bool ok;
           const SampledSpectrum c = contribution(f, wo, l, Method::McBrdf, u, ok);
           if (!ok || !c.allFinite()) {

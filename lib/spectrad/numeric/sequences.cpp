@@ -36,14 +36,10 @@ std::uint32_t sobol_dim1(std::uint32_t i) {
 
 }  // namespace
 
-
-
 Eigen::Vector2d sobol_scrambled(std::uint32_t index, std::uint32_t seed) {
   return {sobol_scrambled_1d(index, seed),
           to_unit(nested_uniform_scramble(sobol_dim1(index), mix32(seed ^ 0x85ebca6bu)))};
 }
-
-
 
 double radical_inverse(std::uint32_t i, std::uint32_t base) {
   double inv = 1.0 / base, f = inv, r = 0.0;

@@ -31,7 +31,8 @@ const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside
   return (rgb_ ? m.rgb : m.spectral).get();
 }
 
-SampledSpectrum PathIntegrator::radiance(Ray ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const {
+SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp,
+                                         Counters& c) const {
   Vertex v;
   v.ray = ray;
   v.beta = SampledSpectrum::Ones(static_cast<Eigen::Index>(l.size()));
@@ -136,8 +137,8 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       // the slot uniformly among all (hero, continuum or line): the BRDF refracts at the
       // set's hero slot, and keeping it with weight x n is unbiased for any mix of sampled
       // and exact slots.
-      l.set_hero(static_cast<std::size_t>(
-          std::min<double>(static_cast<double>(n - 1), std::floor(smp.get1d(path_dim(depth, 2)) * static_cast<double>(n)))));
+      l.set_hero(static_cast<std::size_t>(std::min<double>(
+          static_cast<double>(n - 1), std::floor(smp.get1d(path_dim(depth, 2)) * static_cast<double>(n)))));
     }
     const brdf::Sample bs = b->sample(wo_l, smp.get2d(path_dim(depth, 0)), l);
     if (!bs.valid) break;

@@ -40,7 +40,8 @@ class PathIntegrator {
   /// SampledWavelengths::rgb()).
   PathIntegrator(const scene::Scene& s, const RenderOptions& o, bool rgb, const Plan& plan);
   /// Radiance along `ray` at the slots of `l`; `l` may be changed by a dispersive interface.
-  SampledSpectrum radiance(geometry::Ray ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
+  SampledSpectrum radiance(const geometry::Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp,
+                           Counters& c) const;
 
  private:
   struct Frame;

@@ -104,9 +104,8 @@ std::vector<double> probe_spectrum(const scene::Scene& s, int x, int y, const st
   std::vector<double> out(nm.size(), 0.0);
   for (std::size_t q = 0; q < nm.size(); ++q) {
     SampledWavelengths l = SampledWavelengths::single(nm[q]);
-    numeric::PathSampler path(o.sampler,
-                              numeric::make_seed(o.seed, static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y), 0),
-                              o.spp);
+    numeric::PathSampler path(
+        o.sampler, numeric::make_seed(o.seed, static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y), 0), o.spp);
     double acc = 0.0;
     int used = 0;
     for (int k = 0; k < o.spp; ++k) {

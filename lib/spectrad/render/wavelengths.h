@@ -76,7 +76,7 @@ class WavelengthSampler {
   RenderOptions o_;
   const Observer& obs_;
   VisibleDensity vis_;
-  std::vector<double> cdf_, pdf_;  ///< the scene density's 1 nm table (empty: visible density)
+  std::vector<double> cdf_, pdf_;     ///< the scene density's 1 nm table (empty: visible density)
   std::vector<std::uint32_t> guide_;  ///< cdf_'s guide table (build_scene_density)
   double step_ = 1.0;
   std::vector<double> band_nm_;
