@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include <optional>
+#include <new>
 #include <stdexcept>
 
 #include "spectrad/spectrum/analytic.h"
@@ -122,12 +122,14 @@ TEST_CASE("spectral memo: values are the direct evaluation's, never another cont
   CHECK((a.at(l) == direct(ga, l)).all());
   // A parameter destroyed and another built in its storage: a new content key, not the old
   // values.
-  std::optional<Param> slot(std::in_place, ga);
+  alignas(Param) unsigned char storage[sizeof(Param)];
+  Param* slot = new (storage) Param(ga);
   const SampledSpectrum first = slot->at(l);
-  slot.reset();
-  slot.emplace(gb);
+  slot->~Param();
+  slot = new (storage) Param(gb);
   CHECK((slot->at(l) == direct(gb, l)).all());
   CHECK((slot->at(l) != first).any());
+  slot->~Param();
   // With the memo off, the same values.
   set_spectral_memo(false);
   CHECK((a.at(l) == direct(ga, l)).all());
