@@ -80,6 +80,24 @@ MeanSe mean_se(const std::vector<double>& v) {
   return {m, std::sqrt(std::max(0.0, s2 / n - m * m) / (n - 1))};
 }
 
+// Two renders of one scene compared pixel by pixel in Y: the mean difference with its
+// standard error, and each render's mean Y.
+struct PairedY {
+  MeanSe diff;
+  double mean_a = 0.0, mean_b = 0.0;
+};
+PairedY paired_y(const Image& a, const Image& b) {
+  std::vector<double> d;
+  PairedY p;
+  for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+    d.push_back(a.xyz[i].Y - b.xyz[i].Y);
+    p.mean_a += a.xyz[i].Y / static_cast<double>(a.xyz.size());
+    p.mean_b += b.xyz[i].Y / static_cast<double>(a.xyz.size());
+  }
+  p.diff = mean_se(d);
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("render: Lambertian plane under a point light gives rho/pi I cos/r^2", "[render]") {
@@ -512,16 +530,10 @@ TEST_CASE("render: a mesh area light matches the same quad as a primitive", "[re
   o.spp = 32;
   o.bounces = 0;
   const Image ia = render::render(a, o), ib = render::render(b, o);
-  std::vector<double> d;
-  double mean_b = 0.0;
-  for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
-    d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
-    mean_b += ib.xyz[i].Y / static_cast<double>(ia.xyz.size());
-  }
-  const MeanSe m = mean_se(d);
-  INFO("mesh - quad: " << m.mean << " +- " << m.se << " (mean " << mean_b << ")");
-  CHECK(mean_b > 0.0);
-  CHECK(std::abs(m.mean) < 4.0 * m.se + 1e-9 * mean_b);
+  const PairedY p = paired_y(ia, ib);
+  INFO("mesh - quad: " << p.diff.mean << " +- " << p.diff.se << " (mean " << p.mean_b << ")");
+  CHECK(p.mean_b > 0.0);
+  CHECK(std::abs(p.diff.mean) < 4.0 * p.diff.se + 1e-9 * p.mean_b);
 }
 
 TEST_CASE("plan: each skip gives the full computation's answer and saves work", "[render][plan]") {
@@ -716,13 +728,9 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
     const Image ia = render::render(a, o);
     o.seed = 2;
     const Image ib = render::render(b, o);
-    std::vector<double> d;
-    double mean_a = 0.0;
-    for (std::size_t i = 0; i < ia.xyz.size(); ++i) {
-      d.push_back(ia.xyz[i].Y - ib.xyz[i].Y);
-      mean_a += ia.xyz[i].Y / static_cast<double>(ia.xyz.size());
-    }
-    const MeanSe m = mean_se(d);
+    const PairedY p = paired_y(ia, ib);
+    const MeanSe& m = p.diff;
+    const double mean_a = p.mean_a;
     INFO(to_string(rule) << ": line - gaussian: " << m.mean << " +- " << m.se << " (mean " << mean_a << ")");
     CHECK(mean_a > 0.0);
     // + the Gaussian's width: sigma^2 cmf'' / (2 cmf) ~ 0.09 / (2 x 50^2) ~ 2e-5 relative.
