@@ -107,6 +107,7 @@ add_library(spectrad
   spectrad/geometry/bvh.cpp
   spectrad/scene/scene.cpp
   spectrad/scene/scene_json.cpp
+  spectrad/scene/json_values.cpp
   spectrad/render/options.cpp
   spectrad/render/wavelengths.cpp
   spectrad/render/path.cpp
