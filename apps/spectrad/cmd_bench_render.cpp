@@ -81,12 +81,15 @@ using Clock = std::chrono::steady_clock;
 volatile double g_stage_sink = 0.0;  // keeps timed loops from being optimised away
 
 // The Cornell box of scenes/examples with its lamp's spectrum replaced (a CIE illuminant
-// name; "" keeps the 3000 K blackbody) at width x height.
+// name, at the file's luminous flux; "" keeps the 3000 K blackbody) at width x height.
 scene::Scene cornell_box(const std::string& lamp, int width, int height) {
   Json sj = Json::parse(scene::cornell_box_scene_json());
   if (!lamp.empty())
     for (auto& sh : sj["shapes"])
-      if (sh.value("name", "") == "lamp") sh["emission"] = Json{{"spectrum", lamp}, {"flux_lm", 2000}};
+      if (sh.value("name", "") == "lamp") {
+        sh["emission"].erase("blackbody_K");
+        sh["emission"]["spectrum"] = lamp;
+      }
   sj["camera"]["width"] = width;
   sj["camera"]["height"] = height;
   return scene::parse_scene(sj.dump(), "<builtin:cornell-box" + (lamp.empty() ? "" : ", lamp " + lamp) + ">");

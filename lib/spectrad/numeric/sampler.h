@@ -56,7 +56,6 @@ class PathSampler {
     const std::uint32_t h = dim_seed(dim);
     return sobol_scrambled(permuted(h), h);
   }
-  SamplerKind kind() const { return kind_; }
   /// Uniforms drawn so far (the independent kind's position in its stream; 0 for Sobol').
   std::uint64_t draws() const { return draws_; }
 
