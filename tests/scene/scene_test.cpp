@@ -79,6 +79,16 @@ TEST_CASE("scene JSON: errors name the JSON path of the bad field", "[scene][err
     CHECK(e.where().source == "bad.json");
     CHECK(e.where().line == 3);
   }
+  // A number beyond a double's range (nlohmann's out_of_range 406, found by the fuzzer) is an
+  // input error on the number's line, not an internal error.
+  try {
+    (void)parse_scene("{\n\"spectrad_scene\": 1,\n\"camera\": {\"width\": 666e6666}}", "big.json");
+    FAIL("expected an error");
+  } catch (const InputError& e) {
+    CHECK(e.where().source == "big.json");
+    CHECK(e.where().line == 3);
+    CHECK(e.reason().find("number overflow") != std::string::npos);
+  }
   // No light at all.
   CHECK(error_of(R"({"camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0]},
                     "materials": [{"name": "w", "type": "lambert", "albedo": 0.5}],

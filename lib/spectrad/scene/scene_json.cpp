@@ -279,6 +279,20 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     std::string msg = e.what();
     const auto colon = msg.find("syntax error");
     throw InputError({source, line, "json"}, colon == std::string::npos ? msg : msg.substr(colon));
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double (406, "number overflow parsing '1e999'") carries no
+    // offset: the line is that of the number's first occurrence in the text.
+    const std::string msg = e.what();
+    const auto q0 = msg.find('\'');
+    const auto q1 = q0 == std::string::npos ? q0 : msg.find('\'', q0 + 1);
+    int line = 1;
+    if (q1 != std::string::npos) {
+      const auto at = text.find(std::string_view(msg).substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string_view::npos)
+        line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    }
+    const auto what = msg.find("number overflow");
+    throw InputError({source, line, "json"}, what == std::string::npos ? msg : msg.substr(what));
   }
   Scene s;
   s.source = source;
