@@ -69,6 +69,7 @@ std::vector<Budget> budgets() {
   for (double n : {8.0, 16.0, 32.0, 64.0}) {
     b.push_back({I::Method::Gauss, n});
     b.push_back({I::Method::Lobe, n});
+    b.push_back({I::Method::Peak, n});
   }
   for (double t : {1e-3, 1e-5, 1e-7}) b.push_back({I::Method::Adaptive, t});
   for (double n : {256.0, 4096.0, 65536.0})
@@ -108,7 +109,7 @@ TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a t
       I::Options o;
       o.method = b.method;
       o.seed = seed++;
-      if (b.method == I::Method::Gauss || b.method == I::Method::Lobe)
+      if (b.method == I::Method::Gauss || b.method == I::Method::Lobe || b.method == I::Method::Peak)
         o.gauss_n = static_cast<int>(b.budget);
       else if (b.method == I::Method::Adaptive)
         o.tolerance = b.budget;
@@ -147,5 +148,49 @@ TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a t
     CHECK(coverage >= 0.95);
     std::printf("%-11s %4d/%4d covered (%.1f %%), worst error / estimate %.3g: %s\n", name.c_str(), t.covered, t.cases,
                 100.0 * coverage, t.worst_ratio, t.worst.c_str());
+  }
+}
+
+// Issue 14's target for the deterministic rules: GGX alpha 0.1 at theta_o 60 deg to a relative
+// error of 1e-6 within 10^4 evaluations (the rule alone, as spectrad bench times it), against
+// the graded reference quadrature in (theta, phi) (validate/bench_suite.h), which shares no
+// code with the peak rule. The narrow lobe at normal incidence (alpha 0.01), where the
+// adaptive cubature needed 2.5e6 evaluations for 1e-4, converges too.
+TEST_CASE("the peak rule reaches 1e-6 on narrow GGX lobes within its budget", "[integrate][peak]") {
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
+  struct Target {
+    double alpha, theta_deg, rel;
+    int n;
+    long budget;
+  };
+  for (const Target& t : {Target{0.1, 60.0, 1e-6, 32, 10'000}, Target{0.01, 0.0, 1e-6, 32, 20'000}}) {
+    brdf::MicrofacetParams p;
+    p.alpha_x = p.alpha_y = t.alpha;
+    const brdf::BrdfPtr f = brdf::make_microfacet(p);
+    const double to = t.theta_deg * warp::kPi / 180.0;
+    const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
+    double ref_error = 0.0;
+    const double truth = perf::reference_albedo(
+        [&](double th, double ph) {
+          const brdf::Vec3 wi(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+          return f->eval(wi, wo, l)[0] * wi.z();
+        },
+        to, &ref_error);
+    // The reference's own error (its |I(24) - I(12)|, 1.5e-7 at alpha 0.01) counts against
+    // the tolerance: what is asserted is what can be resolved.
+    REQUIRE(ref_error < t.rel * truth);
+    I::Options o;
+    o.method = I::Method::Peak;
+    o.gauss_n = t.n;
+    o.sampling_check = false;
+    const I::Estimate e = I::directional_albedo(*f, wo, l, o);
+    INFO("alpha " << t.alpha << " theta_o " << t.theta_deg << ": value " << e.value[0] << ", truth " << truth
+                  << ", evaluations " << e.evaluations);
+    CHECK(std::abs(e.value[0] - truth) <= t.rel * truth + ref_error);
+    CHECK(e.evaluations <= t.budget);
+    // Its own estimate covers the error (the contract above); resting on the n/2 rule's
+    // difference it is that rule's error, which is still below 1e-3.
+    CHECK(std::abs(e.value[0] - truth) <= e.error[0] + ref_error);
+    CHECK(e.error[0] <= 1e-3 * truth);
   }
 }

@@ -14,6 +14,12 @@
 //   lobe       lobe-aligned quadrature: the BRDF's own sampling map u -> wi is a change of
 //              variables centred on its lobe; the integrand f cos / pdf is integrated over the
 //              unit square by product Gauss-Legendre (split at the lobe-selection breaks)
+//   peak       peak-centred quadrature: the integrand's peak and half-maximum widths found
+//              from 256 directions of the BRDF's sampling map; in cos(theta), Gauss-Legendre
+//              after a tangent map on a core of 4 widths about the peak and on geometrically
+//              graded panels beyond it (and up from the horizon); per row in phi, the periodic
+//              trapezoid after a Moebius map of the circle that gathers nodes about the peak.
+//              The domain stays the hemisphere, so a lobe cut by the horizon leaves no kink
 //   mc-uniform, mc-cosine, mc-brdf
 //              Monte Carlo with uniform, cosine-weighted or the BRDF's own sampling; variance
 //              and effective sample size reported
@@ -29,14 +35,14 @@
 // from normal to grazing and budgets (tests/integrate/error_estimates_test.cpp): the estimate
 // covers the true error in at least 95 % of cases and is never below a third of it. The
 // pieces (integrate/error.h):
-//   rules (gauss, lobe)  the differences of the n, n/2 and n/4 rules, the larger one unless
+//   rules (gauss, lobe, peak) the differences of the n, n/2 and n/4 rules, the larger one unless
 //                        they fall 16-fold; lobe adds what its nodes cannot see near the map's
 //                        edges (a lobe's tail leaving the hemisphere, 1e-4 of GGX alpha 0.01);
 //   adaptive             the sum over cells of |G8 - G4| plus, for cells on the horizon, the
 //                        layer between mu = 0 and their lowest node;
 //   MC and QMC           3 standard errors (QMC: 3.5 over its 8 replicas, Student t, 99 %), and
 //                        at least 4.6 |mean| / N: what N samples cannot have seen;
-//   gauss, adaptive      widened when a 4096-sample BRDF-sampled check disagrees significantly;
+//   gauss, adaptive, peak widened when a 4096-sample BRDF-sampled check disagrees significantly;
 //   mc-uniform, cosine   their sample variance is no bound on a concentrated integrand: the
 //                        error is |value - check| + the check's error at least, the check with
 //                        as many BRDF samples;
@@ -51,7 +57,7 @@
 
 namespace spectrad::integrators {
 
-enum class Method { Gauss, Adaptive, Lobe, McUniform, McCosine, McBrdf, Mis, QmcSobol, QmcHalton };
+enum class Method { Gauss, Adaptive, Lobe, Peak, McUniform, McCosine, McBrdf, Mis, QmcSobol, QmcHalton };
 Method parse_method(std::string_view name);
 const char* to_string(Method m);
 
@@ -62,7 +68,7 @@ struct Options {
   std::uint64_t seed = 1;            ///< MC/QMC seed (reported)
   double tolerance = 1e-6;           ///< adaptive: target absolute error
   long max_evaluations = 4'000'000;  ///< adaptive: budget
-  /// The BRDF-sampled cross-check of gauss, adaptive, mc-uniform and mc-cosine (above). Off
+  /// The BRDF-sampled cross-check of gauss, adaptive, peak, mc-uniform and mc-cosine (above). Off
   /// only to time a method alone (spectrad bench): their own error estimate can then miss a
   /// narrow lobe (error_basis says so).
   bool sampling_check = true;

@@ -6,7 +6,8 @@ namespace spectrad::render {
 
 Eigen::Matrix3d matrix_of(const std::array<float, 9>& f) {
   Eigen::Matrix3d m;
-  for (std::size_t k = 0; k < 9; ++k) m(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = f[k];
+  for (std::size_t k = 0; k < 9; ++k)
+    m(static_cast<Eigen::Index>(k / 3), static_cast<Eigen::Index>(k % 3)) = static_cast<double>(f[k]);
   return m;
 }
 

@@ -171,6 +171,8 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
   const std::vector<Method> methods = {
       {integrators::Method::Gauss, "nodes", q ? std::vector<double>{8, 32, 64} : std::vector<double>{4, 8, 16, 32, 64}},
       {integrators::Method::Lobe, "nodes", q ? std::vector<double>{8, 32, 64} : std::vector<double>{4, 8, 16, 32, 64}},
+      {integrators::Method::Peak, "nodes",
+       q ? std::vector<double>{8, 32, 64} : std::vector<double>{8, 16, 24, 32, 48, 64}},
       {integrators::Method::Adaptive, "tolerance",
        q ? std::vector<double>{1e-3, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8}},
       {integrators::Method::McUniform, "samples",

@@ -269,8 +269,8 @@ void integrator_family(Family& f, const Options& o) {
   const SampledWavelengths l = SampledWavelengths::single(550.0);
   for (const Case& c : cases)
     for (I::Method m :
-         {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::McUniform, I::Method::McCosine,
-          I::Method::McBrdf, I::Method::Mis, I::Method::QmcSobol, I::Method::QmcHalton}) {
+         {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::Peak, I::Method::McUniform,
+          I::Method::McCosine, I::Method::McBrdf, I::Method::Mis, I::Method::QmcSobol, I::Method::QmcHalton}) {
       I::Options io;
       io.method = m;
       io.samples = o.quick ? 4096 : 65536;
