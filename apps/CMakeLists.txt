@@ -11,6 +11,7 @@ add_executable(spectrad_cli
   spectrad/cmd_compare.cpp
   spectrad/cmd_bench.cpp
   spectrad/cmd_bench_render.cpp
+  spectrad/cmd_bench_scipy.cpp
   spectrad/cmd_stress.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)
 target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohmann_json::nlohmann_json spectrad::warnings)
@@ -24,3 +25,26 @@ add_custom_command(OUTPUT ${_ocio_cfg}
   DEPENDS spectrad_cli COMMENT "Writing the built-in OCIO config" VERBATIM)
 add_custom_target(spectrad_ocio_config ALL DEPENDS ${_ocio_cfg})
 install(FILES ${_ocio_cfg} DESTINATION ${CMAKE_INSTALL_DATADIR}/spectrad/ocio)
+
+# The C interface to the bench's albedo cases for bench/scipy_side_by_side.py (`spectrad bench
+# --only scipy`), and the Python that has scipy: Debian's (the pyenv python3 first on PATH
+# lacks Debian's python3-* packages). Without one the bench reports the section as skipped.
+add_library(spectrad_scipy_integrand MODULE ${PROJECT_SOURCE_DIR}/bench/scipy_integrand.cpp)
+target_link_libraries(spectrad_scipy_integrand PRIVATE spectrad::spectrad spectrad::warnings)
+set(SPECTRAD_SCIPY_PYTHON "" CACHE FILEPATH "A Python 3 with scipy for the bench's side-by-side (empty: search)")
+if(NOT SPECTRAD_SCIPY_PYTHON)
+  foreach(_py /usr/bin/python3 ${Python3_EXECUTABLE})
+    if(EXISTS ${_py})
+      execute_process(COMMAND ${_py} -c "import scipy.integrate" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(SPECTRAD_SCIPY_PYTHON ${_py} CACHE FILEPATH "A Python 3 with scipy for the bench's side-by-side" FORCE)
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
+target_compile_definitions(spectrad_cli PRIVATE
+  SPECTRAD_SCIPY_PYTHON="${SPECTRAD_SCIPY_PYTHON}"
+  SPECTRAD_SCIPY_SCRIPT="${PROJECT_SOURCE_DIR}/bench/scipy_side_by_side.py"
+  SPECTRAD_SCIPY_LIB="$<TARGET_FILE:spectrad_scipy_integrand>")
+add_dependencies(spectrad_cli spectrad_scipy_integrand)

@@ -206,6 +206,10 @@ void run(const Options& o) {
     if (want("bvh")) j["bvh"] = bvh_bench(o.quick);
     if (want("sampler")) j["sampler"] = sampler_bench(o.quick);
   }
+  // Minutes on the needle lobes (scipy's nested adaptive rule at tight tolerances): in the full
+  // run and when asked for, not in --quick.
+  if ((!o.quick && o.only.empty()) || std::find(o.only.begin(), o.only.end(), "scipy") != o.only.end())
+    j["scipy"] = scipy_bench(o.cases);
 
   // Targets of issue 6 that the rows answer.
   Json targets = Json::object();
@@ -300,6 +304,24 @@ void run(const Options& o) {
                 << f["model"].get<std::string>() << ": variance ~ N^" << fmt(f["slope_log_variance_Y"].get<double>(), 3)
                 << ", /" << fmt(f["variance_ratio_last_two_budgets"].get<double>(), 3) << " over the last 4x, "
                 << fmt(f["relative_variance_Y_last"].get<double>(), 3) << " at " << f["spp_last"] << " spp\n";
+  if (j.contains("scipy")) {
+    if (j["scipy"].contains("skipped"))
+      std::cout << "scipy: skipped, " << j["scipy"]["skipped"].get<std::string>() << "\n";
+    for (const auto& sc : j["scipy"].value("cases", Json::array()))
+      for (const char* tol : {"0.001", "1e-06"}) {
+        const Json& b = sc["fastest"][tol];
+        auto side = [](const Json& r) {
+          return r.is_null() ? std::string("not reached")
+                             : r["method"].get<std::string>() + " " + fmt(r["budget"].get<double>(), 3) + ": " +
+                                   fmt(r["time_s"].get<double>(), 3) + " s, " +
+                                   std::to_string(r["evaluations"].get<long>()) + " evals";
+        };
+        std::cout << "scipy " << sc["case"].get<std::string>() << " to " << tol << ": spectrad " << side(b["spectrad"])
+                  << "; scipy " << side(b["scipy"]);
+        if (!b["ratio"].is_null()) std::cout << "; scipy/spectrad time " << fmt(b["ratio"].get<double>(), 3);
+        std::cout << "\n";
+      }
+  }
   for (auto it = targets.begin(); it != targets.end(); ++it)
     std::cout << "target " << it.key() << ": " << fmt(it.value().get<double>(), 4) << "\n";
   std::cout << "wrote " << csv << ", " << json_path << " and " << plots.size() << " plots\n";
@@ -315,8 +337,8 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--method", o->methods, "Only this method, e.g. lobe (repeatable)");
   cmd->add_option("-o,--output", o->out, "Folder for bench.csv, bench.json and the SVG plots")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Skip the render benchmark");
-  cmd->add_option("--only", o->only, "Only these sections (repeatable): integrals kernels render bvh sampler")
-      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler"}));
+  cmd->add_option("--only", o->only, "Only these sections (repeatable): integrals kernels render bvh sampler scipy")
+      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler", "scipy"}));
   cmd->add_flag("--force", o->force, "Replace existing outputs");
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });

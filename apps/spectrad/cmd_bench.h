@@ -8,5 +8,8 @@ namespace spectrad::cli {
 Json bvh_bench(bool quick);
 Json render_bench(bool quick);
 Json sampler_bench(bool quick);
+/// spectrad's rules against scipy's nquad on the albedo cases (all, or `cases`); {"skipped": why}
+/// without a Python that has scipy.
+Json scipy_bench(const std::vector<std::string>& cases);
 
 }  // namespace spectrad::cli

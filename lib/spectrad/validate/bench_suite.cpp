@@ -67,13 +67,6 @@ double graded_rule(const std::function<double(double, double)>& g, double theta_
   return sum.value();
 }
 
-struct AlbedoCase {
-  std::string name;
-  brdf::BrdfPtr f;
-  double theta_o_deg;
-  std::optional<double> closed_form;
-};
-
 struct Timed {
   double seconds;
   integrators::Estimate e;
@@ -119,18 +112,8 @@ std::string num(double v) {
 
 }  // namespace
 
-double reference_albedo(const std::function<double(double, double)>& g, double theta_o, double* error) {
-  const double a = graded_rule(g, theta_o, 24), b = graded_rule(g, theta_o, 12);
-  if (error) *error = std::abs(a - b);
-  return a;
-}
-
-SuiteResult run_integral_suite(const SuiteOptions& o) {
-  SuiteResult res;
-  // ---- cases ---------------------------------------------------------------------------
+std::vector<AlbedoCase> albedo_cases(bool subset) {
   std::vector<AlbedoCase> albedo;
-  // --quick shrinks the default set; cases named explicitly come from the full set.
-  const bool subset = o.quick && o.cases.empty();
   const std::vector<double> thetas = subset ? std::vector<double>{60.0} : std::vector<double>{0.0, 60.0, 85.0};
   albedo.reserve(10 * thetas.size() + 1);  // per angle: Lambert, 3 Phong, 2 x 3 microfacet; MERL
   for (double t : thetas) albedo.push_back({"lambert_t" + num(t), brdf::make_lambert(constant_spectrum(0.8)), t, 0.8});
@@ -152,6 +135,44 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
         albedo.push_back({std::string(dn) + "_a" + num(a) + "_t" + num(t), brdf::make_microfacet(p), t, std::nullopt});
       }
   }
+  return albedo;
+}
+
+double reference_albedo(const std::function<double(double, double)>& g, double theta_o, double* error) {
+  const double a = graded_rule(g, theta_o, 24), b = graded_rule(g, theta_o, 12);
+  if (error) *error = std::abs(a - b);
+  return a;
+}
+
+BenchCaseInfo case_reference(const AlbedoCase& c) {
+  const double to = c.theta_o_deg * kPi / 180.0;
+  const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
+  BenchCaseInfo info{c.name, 0.0, 0.0, ""};
+  if (c.closed_form) {
+    info.reference = *c.closed_form;
+    info.reference_source = "closed form";
+    return info;
+  }
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
+  info.reference = reference_albedo(
+      [&](double t, double p) {
+        const brdf::Vec3 wi(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
+        return c.f->eval(wi, wo, l)[0] * wi.z();
+      },
+      to, &info.reference_error);
+  info.reference_source = "graded quadrature";
+  const bool measured = c.name.rfind("merl", 0) == 0;  // piecewise constant: slower convergence
+  if (!measured && info.reference_error > 1e-6 * std::abs(info.reference))
+    throw Error("bench: the reference for " + c.name + " did not converge (" + num(info.reference_error) + ")");
+  return info;
+}
+
+SuiteResult run_integral_suite(const SuiteOptions& o) {
+  SuiteResult res;
+  // ---- cases ---------------------------------------------------------------------------
+  // --quick shrinks the default set; cases named explicitly come from the full set.
+  const bool subset = o.quick && o.cases.empty();
+  std::vector<AlbedoCase> albedo = albedo_cases(subset);
   std::string merl_path;
   if (!subset && wanted(o.cases, "merl_ggx_a0.2_t60")) {
     brdf::MicrofacetParams p;
@@ -218,23 +239,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
     if (!wanted(o.cases, c.name)) continue;
     const double to = c.theta_o_deg * kPi / 180.0;
     const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
-    BenchCaseInfo info{c.name, 0.0, 0.0, ""};
-    if (c.closed_form) {
-      info.reference = *c.closed_form;
-      info.reference_source = "closed form";
-    } else {
-      const SampledWavelengths l = SampledWavelengths::single(550.0);
-      info.reference = reference_albedo(
-          [&](double t, double p) {
-            const brdf::Vec3 wi(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
-            return c.f->eval(wi, wo, l)[0] * wi.z();
-          },
-          to, &info.reference_error);
-      info.reference_source = "graded quadrature";
-      const bool measured = c.name.rfind("merl", 0) == 0;  // piecewise constant: slower convergence
-      if (!measured && info.reference_error > 1e-6 * std::abs(info.reference))
-        throw Error("bench: the reference for " + c.name + " did not converge (" + num(info.reference_error) + ")");
-    }
+    const BenchCaseInfo info = case_reference(c);
     res.cases.push_back(info);
     for (const auto& m : methods) {
       if (!wanted(o.methods, integrators::to_string(m.m))) continue;

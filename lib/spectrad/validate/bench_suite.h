@@ -23,8 +23,11 @@
 // (relative), and the evaluations it used.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "spectrad/brdf/brdf.h"
 
 namespace spectrad::perf {
 
@@ -36,6 +39,18 @@ struct BenchRow {
   long evaluations = 0;
   double value = 0, reference = 0;
 };
+
+/// One directional-albedo case of the suite (the MERL case, which writes a file, is added by
+/// run_integral_suite itself).
+struct AlbedoCase {
+  std::string name;
+  brdf::BrdfPtr f;
+  double theta_o_deg;
+  std::optional<double> closed_form;
+};
+
+/// The suite's analytic albedo cases (header comment); `subset`: the --quick set.
+std::vector<AlbedoCase> albedo_cases(bool subset);
 
 struct BenchCaseInfo {
   std::string name;
@@ -58,6 +73,10 @@ struct SuiteResult {
 };
 
 SuiteResult run_integral_suite(const SuiteOptions& o);
+
+/// A case's reference: its closed form, or reference_albedo at 550 nm (throws Error when that
+/// has not converged to 1e-6 relative, except for a measured table).
+BenchCaseInfo case_reference(const AlbedoCase& c);
 
 /// The graded reference quadrature of a directional albedo (header comment); `error`
 /// receives |I(24) - I(12)|.
