@@ -1,5 +1,8 @@
 #include "spectrad/color/observer.h"
 
+#include <algorithm>
+#include <utility>
+
 #include "spectrad/spectrum/catalog.h"
 
 namespace spectrad {
@@ -16,20 +19,34 @@ Observer load(ObserverId id, const char* table, const char* name) {
   if (!s[0].is_tabulated() || s[0].grid().nm().size() != s[1].grid().nm().size() ||
       s[0].grid().nm().size() != s[2].grid().nm().size() || !s[1].grid().is_regular())
     throw Error(std::string(table) + ": x, y, z must share one regular grid");
-  return Observer{id, name, s[0], s[1], s[2]};
+  return Observer(id, name, s[0], s[1], s[2]);
 }
 }  // namespace
 
-XYZ Observer::at(double nm) const {
+Observer::Observer(ObserverId id_, std::string name_, Spectrum x_, Spectrum y_, Spectrum z_)
+    : id(id_), name(std::move(name_)), x(std::move(x_)), y(std::move(y_)), z(std::move(z_)) {
   const WavelengthGrid& g = y.grid();
-  if (!(nm >= g.front() && nm <= g.back())) return {};
-  const std::size_t i = g.size() > 1 ? g.segment(nm) : 0;
-  const double t = g.size() > 1 ? (nm - g[i]) / (g[i + 1] - g[i]) : 0.0;
-  auto lerp = [&](const Spectrum& s) {
-    const auto v = s.values();
-    return g.size() > 1 ? v[i] + t * (v[i + 1] - v[i]) : v[0];
-  };
-  return {lerp(x), lerp(y), lerp(z)};
+  knots_ = g.size();
+  lo_ = g.front();
+  step_ = g.size() > 1 ? g.step() : 0.0;
+  const auto xv = x.values(), yv = y.values(), zv = z.values();
+  xyz_.resize(3 * knots_);
+  for (std::size_t i = 0; i < knots_; ++i) {
+    xyz_[3 * i] = xv[i];
+    xyz_[3 * i + 1] = yv[i];
+    xyz_[3 * i + 2] = zv[i];
+  }
+}
+
+XYZ Observer::at(double nm) const {
+  const double hi = lo_ + step_ * static_cast<double>(knots_ - 1);
+  if (!(nm >= lo_ && nm <= hi)) return {};
+  if (knots_ < 2) return {xyz_[0], xyz_[1], xyz_[2]};
+  // The grid's own segment rule (WavelengthGrid::segment) on the regular grid.
+  const std::size_t i = std::min(static_cast<std::size_t>((nm - lo_) / step_), knots_ - 2);
+  const double t = (nm - (lo_ + static_cast<double>(i) * step_)) / step_;
+  const double* a = &xyz_[3 * i];
+  return {a[0] + t * (a[3] - a[0]), a[1] + t * (a[4] - a[1]), a[2] + t * (a[5] - a[2])};
 }
 
 const Observer& observer(ObserverId id) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
@@ -124,8 +125,7 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
         nm = vis_.sample(uj);
         pdf = vis_.pdf(nm);
       } else {
-        nm = sample_table(uj);
-        pdf = table_pdf(nm);
+        std::tie(nm, pdf) = sample_table(uj);
       }
       l.add(nm, 1.0 / (pdf * n));
       cmf_km.push_back(km_cmf(obs_, nm));
@@ -182,21 +182,16 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
   }
 }
 
-double WavelengthSampler::sample_table(double u) const {
-  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide.
+std::pair<double, double> WavelengthSampler::sample_table(double u) const {
+  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide;
+  // the density is the bin's (piecewise constant), so it comes with the wavelength.
   const std::size_t G = guide_.size() - 1;
   std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
   while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
   while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
   const double width = cdf_[b + 1] - cdf_[b];
   const double f = width > 0.0 ? std::clamp((u - cdf_[b]) / width, 0.0, 1.0) : 0.5;
-  return std::min(o_.lambda_min + (static_cast<double>(b) + f) * step_, o_.lambda_max);
-}
-
-double WavelengthSampler::table_pdf(double nm) const {
-  if (nm < o_.lambda_min || nm > o_.lambda_max) return 0.0;
-  const auto b = std::min(pdf_.size() - 1, static_cast<std::size_t>((nm - o_.lambda_min) / step_));
-  return pdf_[b];
+  return {std::min(o_.lambda_min + (static_cast<double>(b) + f) * step_, o_.lambda_max), pdf_[b]};
 }
 
 }  // namespace spectrad::render

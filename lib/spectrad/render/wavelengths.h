@@ -71,8 +71,8 @@ class WavelengthSampler {
 
  private:
   void build_scene_density(const scene::Scene& s);
-  double sample_table(double u) const;
-  double table_pdf(double nm) const;
+  /// The scene density's inverse CDF at u: the wavelength [nm] and its density [1/nm].
+  std::pair<double, double> sample_table(double u) const;
   RenderOptions o_;
   const Observer& obs_;
   VisibleDensity vis_;

@@ -46,7 +46,7 @@ WavelengthGrid WavelengthGrid::irregular(std::vector<double> nm) {
   return g;
 }
 
-std::size_t WavelengthGrid::segment(double nm) const {
+std::size_t WavelengthGrid::segment_general(double nm) const {
   if (nm_.size() < 2 || nm <= nm_.front()) return 0;
   if (nm >= nm_.back()) return nm_.size() - 2;
   if (step_ > 0.0) {

@@ -1,5 +1,6 @@
 #pragma once
 // WavelengthGrid: a strictly increasing set of wavelengths in nanometres.
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,8 +31,13 @@ class WavelengthGrid {
   /// The spacing of a regular grid [nm]; 0 for an irregular one.
   double step() const noexcept { return step_; }
 
-  /// Index i of the segment [nm[i], nm[i+1]] holding `nm` (clamped to the ends).
-  std::size_t segment(double nm) const;
+  /// Index i of the segment [nm[i], nm[i+1]] holding `nm` (clamped to the ends). Inline for
+  /// the interior of a regular grid (the per-wavelength lookups of the renderer).
+  std::size_t segment(double nm) const {
+    if (step_ > 0.0 && nm > nm_.front() && nm < nm_.back())
+      return std::min(static_cast<std::size_t>((nm - nm_.front()) / step_), nm_.size() - 2);
+    return segment_general(nm);
+  }
 
   bool contains(double nm) const noexcept { return !empty() && nm >= front() && nm <= back(); }
 
@@ -46,6 +52,7 @@ class WavelengthGrid {
  private:
   std::vector<double> nm_;
   double step_ = 0.0;
+  std::size_t segment_general(double nm) const;
 };
 
 }  // namespace spectrad
