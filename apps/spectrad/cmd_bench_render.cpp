@@ -282,6 +282,56 @@ Json render_bench(bool quick) {
   return j;
 }
 
+// How the error is distributed across pixels (zsobol's purpose, numeric/sampler.h): the
+// Cornell box under CIE A at 64 x 64, RGB model, each sampler at 16 and 64 spp against a
+// 2048-spp Sobol' render (another seed). e = Y - Y_ref per pixel; `rms_pixel` its RMS over the
+// image; `rms_4x4` the RMS of e averaged over 4 x 4 blocks; `low_frequency_ratio` =
+// rms_4x4 / (rms_pixel / 4), about 1 for errors independent between pixels (white noise) and
+// below 1 when neighbours' errors cancel (blue noise). The reference's own error adds about
+// 1/32 (16 spp) to 1/8 (64 spp) of the variance.
+Json blue_noise_bench(bool quick) {
+  constexpr int kSize = 64;
+  const scene::Scene sc = cornell_box("A", kSize, kSize);
+  auto render_y = [&](numeric::SamplerKind kind, int spp, std::uint64_t seed) {
+    render::RenderOptions o;
+    o.model = render::ColorModel::Rgb;
+    o.bounces = sc.defaults.bounces;
+    o.spp = spp;
+    o.seed = seed;
+    o.sampler = kind;
+    const render::Image im = render::render(sc, o);
+    std::vector<double> y(im.xyz.size());
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] = im.xyz[i].Y;
+    return y;
+  };
+  const std::vector<double> ref = render_y(numeric::SamplerKind::Sobol, quick ? 512 : 2048, 97);
+  Json rows = Json::array();
+  for (const auto kind : {numeric::SamplerKind::Independent, numeric::SamplerKind::Sobol, numeric::SamplerKind::ZSobol})
+    for (int spp : {16, 64}) {
+      const std::vector<double> y = render_y(kind, spp, 5);
+      double e2 = 0.0, b2 = 0.0;
+      for (std::size_t i = 0; i < y.size(); ++i) e2 += (y[i] - ref[i]) * (y[i] - ref[i]);
+      for (int by = 0; by < kSize; by += 4)
+        for (int bx = 0; bx < kSize; bx += 4) {
+          double m = 0.0;
+          for (int dy = 0; dy < 4; ++dy)
+            for (int dx = 0; dx < 4; ++dx) {
+              const auto i = static_cast<std::size_t>((by + dy) * kSize + bx + dx);
+              m += (y[i] - ref[i]) / 16.0;
+            }
+          b2 += m * m;
+        }
+      const double rms = std::sqrt(e2 / static_cast<double>(y.size()));
+      const double rms4 = std::sqrt(b2 / (static_cast<double>(y.size()) / 16.0));
+      rows.push_back(Json{{"sampler", render::to_string(kind)},
+                          {"spp", spp},
+                          {"rms_pixel", rms},
+                          {"rms_4x4", rms4},
+                          {"low_frequency_ratio", rms4 / (rms / 4.0)}});
+    }
+  return Json{{"scene", "cornell-box (CIE A), 64 x 64, rgb"}, {"rows", rows}};
+}
+
 // The samplers (numeric/sampler.h; issue 14 item 7): variance of a pixel's mean against
 // samples per pixel on the Cornell box (scenes/examples/cornell-box.json, 32 x 32 pixels)
 // with its lamp's spectrum set to CIE A and to F11 (same luminous flux), per sampler and
@@ -296,7 +346,8 @@ Json sampler_bench(bool quick) {
   Json rows = Json::array(), fits = Json::array();
   for (const char* lamp : {"A", "F11"}) {
     const scene::Scene sc = cornell_box(lamp, 32, 32);
-    for (const auto sampler : {numeric::SamplerKind::Independent, numeric::SamplerKind::Sobol})
+    for (const auto sampler :
+         {numeric::SamplerKind::Independent, numeric::SamplerKind::Sobol, numeric::SamplerKind::ZSobol})
       for (const auto model : {render::ColorModel::Spectral, render::ColorModel::Rgb}) {
         std::vector<double> log_n, log_v;
         std::vector<double> var_y;
@@ -358,7 +409,10 @@ Json sampler_bench(bool quick) {
           b["sampler"] == "sobol")
         gain[a["lamp"].get<std::string>() + "_" + a["model"].get<std::string>()] =
             a["relative_variance_Y_last"].get<double>() / b["relative_variance_Y_last"].get<double>();
-  return Json{{"rows", rows}, {"fits", fits}, {"variance_independent_over_sobol", gain}};
+  return Json{{"rows", rows},
+              {"fits", fits},
+              {"variance_independent_over_sobol", gain},
+              {"blue_noise", blue_noise_bench(quick)}};
 }
 
 }  // namespace spectrad::cli

@@ -536,7 +536,8 @@ void register_render(CLI::App& app) {
   cmd->add_option("--wavelength-density", o->density, "Hero-wavelength density: scene (emission x CMF) | visible")
       ->capture_default_str();
   cmd->add_option("--sampler", o->sampler,
-                  "Camera-sample numbers: sobol (Owen-scrambled, per pixel) | independent (i.i.d. SplitMix64)")
+                  "Camera-sample numbers: sobol (Owen-scrambled, per pixel) | zsobol (one sequence over the image "
+                  "in Morton order: blue-noise error) | independent (i.i.d. SplitMix64)")
       ->capture_default_str();
   cmd->add_option("--dispersion", o->dispersion,
                   "At dispersive glass: split (a path per wavelength) | terminate (keep the hero wavelength)")

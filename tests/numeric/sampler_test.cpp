@@ -184,3 +184,107 @@ TEST_CASE("sampler: the independent kind is the generator's stream; Sobol' dimen
     CHECK(chi2_p_value(chi2_self, 63) < 1e-6);
   }
 }
+
+TEST_CASE("zsobol: Morton codes, one sequence over the image, nets per pixel", "[numeric][sampler]") {
+  // Morton codes interleave the bits, x in the even positions.
+  CHECK(morton2d(0, 0) == 0);
+  CHECK(morton2d(1, 0) == 1);
+  CHECK(morton2d(0, 1) == 2);
+  CHECK(morton2d(2, 1) == 6);
+  CHECK(morton2d(3, 3) == 15);
+  CHECK(morton2d(0xffff, 0) == 0x55555555u);
+  // An 8 x 8 image at 16 samples per pixel, per dimension: each pixel's 16 points are a
+  // (0, 4, 2)-net (an aligned block of the scrambled sequence), and the 1024 points of all
+  // pixels and samples hold exactly one of each interval [i / 1024, (i + 1) / 1024): the
+  // digit-permuted indices are a bijection onto one aligned block of 1024 indices, whose
+  // 1D Sobol' points (scrambled) are a (0, 10, 1)-net.
+  for (std::uint32_t dim : {0u, 3u, 17u}) {
+    std::vector<int> seen(1024, 0);
+    for (std::uint32_t y = 0; y < 8; ++y)
+      for (std::uint32_t x = 0; x < 8; ++x) {
+        PathSampler ps(SamplerKind::ZSobol, 77, 16, morton2d(x, y));
+        std::vector<Eigen::Vector2d> pts;
+        for (std::uint32_t k = 0; k < 16; ++k) {
+          ps.start(k);
+          pts.push_back(ps.get2d(dim));
+          seen[static_cast<std::size_t>(ps.get1d(dim) * 1024)] += 1;
+        }
+        INFO("pixel " << x << "," << y << " dimension " << dim);
+        CHECK(is_net(pts, 4));
+      }
+    int ones = 0;
+    for (int c : seen) ones += c == 1;
+    INFO("dimension " << dim << ": " << ones << " of 1024 intervals hold one point");
+    CHECK(ones == 1024);
+  }
+  // The per-pixel kind gives each pixel its own scramble: its image-wide points are not a net.
+  std::vector<int> seen(1024, 0);
+  for (std::uint32_t p = 0; p < 64; ++p) {
+    PathSampler ps(SamplerKind::Sobol, 1000 + p, 16);
+    for (std::uint32_t k = 0; k < 16; ++k) {
+      ps.start(k);
+      seen[static_cast<std::size_t>(ps.get1d(0) * 1024)] += 1;
+    }
+  }
+  int ones = 0;
+  for (int c : seen) ones += c == 1;
+  CHECK(ones < 1024);
+}
+
+TEST_CASE("zsobol: errors cancel between neighbouring pixels (blue noise), each pixel unbiased",
+          "[numeric][sampler][statistics]") {
+  // A 32 x 32 "image" whose pixel estimates the integral of exp(u v) over the unit square
+  // (1.3179021514544038) from 4 samples of one dimension pair; e = estimate - exact. Over 40
+  // image seeds: the mean error over all pixels is within 4 standard errors of 0 for both
+  // kinds (unbiased), and the RMS of e averaged over 4 x 4 blocks, relative to the per-pixel
+  // RMS / 4 (1 for errors independent between pixels), is near 1 for the per-pixel kind and
+  // far below it for zsobol.
+  const double exact = 1.3179021514544038;
+  constexpr int kSize = 32, kSpp = 4, kSeeds = 40;
+  for (const SamplerKind kind : {SamplerKind::Sobol, SamplerKind::ZSobol}) {
+    double ratio_sum = 0.0;
+    std::vector<double> means;
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      std::vector<double> e(kSize * kSize);
+      for (std::uint32_t y = 0; y < kSize; ++y)
+        for (std::uint32_t x = 0; x < kSize; ++x) {
+          const std::uint64_t image_seed = 500 + static_cast<std::uint64_t>(seed);
+          PathSampler ps = kind == SamplerKind::ZSobol ? PathSampler(kind, image_seed, kSpp, morton2d(x, y))
+                                                       : PathSampler(kind, image_seed * 100003 + y * kSize + x, kSpp);
+          double sum = 0.0;
+          for (std::uint32_t k = 0; k < kSpp; ++k) {
+            ps.start(k);
+            const Eigen::Vector2d u = ps.get2d(2);
+            sum += std::exp(u[0] * u[1]);
+          }
+          e[y * kSize + x] = sum / kSpp - exact;
+        }
+      double e2 = 0.0, b2 = 0.0, m = 0.0;
+      for (double v : e) {
+        e2 += v * v;
+        m += v;
+      }
+      for (int by = 0; by < kSize; by += 4)
+        for (int bx = 0; bx < kSize; bx += 4) {
+          double b = 0.0;
+          for (int dy = 0; dy < 4; ++dy)
+            for (int dx = 0; dx < 4; ++dx) b += e[static_cast<std::size_t>((by + dy) * kSize + bx + dx)] / 16.0;
+          b2 += b * b;
+        }
+      const double rms = std::sqrt(e2 / (kSize * kSize)), rms4 = std::sqrt(b2 / (kSize * kSize / 16.0));
+      ratio_sum += rms4 / (rms / 4.0);
+      means.push_back(m / (kSize * kSize));
+    }
+    double mm = 0.0, q = 0.0;
+    for (double v : means) mm += v / kSeeds;
+    for (double v : means) q += (v - mm) * (v - mm) / (kSeeds - 1);
+    const double ratio = ratio_sum / kSeeds;
+    INFO((kind == SamplerKind::ZSobol ? "zsobol" : "sobol")
+         << ": low-frequency ratio " << ratio << ", mean error " << mm << " +- " << std::sqrt(q / kSeeds));
+    CHECK(std::abs(mm) < 4.0 * std::sqrt(q / kSeeds) + 1e-12);
+    if (kind == SamplerKind::ZSobol)
+      CHECK(ratio < 0.5);
+    else
+      CHECK((ratio > 0.8 && ratio < 1.25));
+  }
+}

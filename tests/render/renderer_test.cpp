@@ -180,7 +180,8 @@ TEST_CASE("render: closed emitting Lambertian sphere (furnace) gives Le sum rho^
     int bounces;
     double expected;
   };
-  for (const auto sampler : {numeric::SamplerKind::Sobol, numeric::SamplerKind::Independent})
+  for (const auto sampler :
+       {numeric::SamplerKind::Sobol, numeric::SamplerKind::ZSobol, numeric::SamplerKind::Independent})
     for (const Case c :
          {Case{ColorModel::Rgb, 2, 0.1 * (1 + 0.5 + 0.25 + 0.125)}, Case{ColorModel::Bands, 2, 0.1 * 1.875},
           Case{ColorModel::Rgb, 200, 0.1 / 0.5}, Case{ColorModel::Bands, 200, 0.1 / 0.5}}) {

@@ -53,9 +53,18 @@ const char* to_string(Dispersion d) { return d == Dispersion::Split ? "split" : 
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field) {
   if (name == "independent") return numeric::SamplerKind::Independent;
   if (name == "sobol") return numeric::SamplerKind::Sobol;
-  throw InputError({"render options", 0, field}, "'" + std::string(name) + "' is not a sampler (sobol, independent)");
+  if (name == "zsobol") return numeric::SamplerKind::ZSobol;
+  throw InputError({"render options", 0, field},
+                   "'" + std::string(name) + "' is not a sampler (sobol, zsobol, independent)");
 }
 
-const char* to_string(numeric::SamplerKind k) { return k == numeric::SamplerKind::Sobol ? "sobol" : "independent"; }
+const char* to_string(numeric::SamplerKind k) {
+  switch (k) {
+    case numeric::SamplerKind::Sobol: return "sobol";
+    case numeric::SamplerKind::ZSobol: return "zsobol";
+    case numeric::SamplerKind::Independent: return "independent";
+  }
+  return "?";
+}
 
 }  // namespace spectrad::render

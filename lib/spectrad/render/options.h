@@ -35,7 +35,7 @@ const char* to_string(WavelengthDensity d);
 enum class Dispersion { Split, Terminate };
 Dispersion parse_dispersion(std::string_view name, const std::string& field = "dispersion");
 const char* to_string(Dispersion d);
-/// "independent" | "sobol" (numeric/sampler.h); InputError naming `field` otherwise.
+/// "independent" | "sobol" | "zsobol" (numeric/sampler.h); InputError naming `field` otherwise.
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field = "sampler");
 const char* to_string(numeric::SamplerKind k);
 ColorModel parse_color_model(std::string_view name, const std::string& field = "model");

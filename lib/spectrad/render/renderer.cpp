@@ -44,7 +44,12 @@ ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, in
   const auto ux = static_cast<std::uint64_t>(x), uy = static_cast<std::uint64_t>(y);
   // Stream ids: two per (pass, replicate), replicates below 2^20 within a pass.
   const std::uint64_t id = 2 * ((pass << 20) + static_cast<std::uint64_t>(replicate));
-  Stream st{numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, ux, uy, id), count),
+  // zsobol: one sequence per pass and replicate for the whole image, the pixel's block at its
+  // Morton code (numeric/sampler.h); the other kinds: a stream per pixel.
+  Stream st{o_.sampler == numeric::SamplerKind::ZSobol
+                ? numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, 0, 0, id), count,
+                                       numeric::morton2d(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)))
+                : numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, ux, uy, id), count),
             numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id + 1)),
             {},
             0};
