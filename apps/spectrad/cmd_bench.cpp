@@ -291,6 +291,15 @@ void run(const Options& o) {
                 << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
                 << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
     }
+  if (j.contains("render") && j["render"].contains("stages")) {
+    const Json& st = j["render"]["stages"];
+    std::cout << "render stages (default scene): primary " << fmt(st["primary_rays_per_s"].get<double>(), 3)
+              << " rays/s, shadow " << fmt(st["shadow_rays_per_s"].get<double>(), 3) << " rays/s, wavelength sets "
+              << fmt(st["wavelength_sets_per_s"].get<double>(), 3) << " /s; shading spectral(8)/rgb time:";
+    for (auto it = st["shading"].begin(); it != st["shading"].end(); ++it)
+      std::cout << " " << it.key() << " " << fmt(it.value()["spectral8_over_rgb_time"].get<double>(), 3);
+    std::cout << "\n";
+  }
   if (j.contains("bvh"))
     for (const auto& r : j["bvh"]["rows"])
       std::cout << "bvh (" << r["triangles"] << " triangles, sah " << r["sah"] << ", near first " << r["near_first"]

@@ -262,6 +262,60 @@ Json stage_profile(bool quick) {
     out["wavelength_sets_per_s"] = n / s;
     g_stage_sink = g_stage_sink + sink;
   }
+  {
+    // Shadow rays: from the camera's primary hits towards the lamp's centre (occlusion only).
+    std::vector<geometry::Ray> shadow;
+    const geometry::Vec3 lamp(0.0, 0.0, 2.3);
+    for (int y = 0; y < h; y += 2)
+      for (int x = 0; x < w; x += 2)
+        if (const auto hit = sc.accel().intersect(sc.camera.ray(x + 0.5, y + 0.5))) {
+          geometry::Ray r;
+          r.o = geometry::offset_origin(hit->p, hit->ng, hit->front ? 1.0 : -1.0);
+          const geometry::Vec3 d = lamp - r.o;
+          r.t_max = d.norm() * (1.0 - 1e-9);
+          r.d = d / d.norm();
+          shadow.push_back(r);
+        }
+    long long blocked = 0;
+    const auto t0 = Clock::now();
+    for (int r = 0; r < reps; ++r)
+      for (const auto& ray : shadow) blocked += sc.accel().occluded(ray);
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    out["shadow_rays_per_s"] = static_cast<double>(reps) * static_cast<double>(shadow.size()) / s;
+    out["shadow_blocked_fraction"] =
+        static_cast<double>(blocked) / (static_cast<double>(reps) * static_cast<double>(shadow.size()));
+  }
+  {
+    // Shading: one BRDF sample and one evaluation per call, per material, at 8 hero
+    // wavelengths and in the RGB model (wo at 45 degrees, the random numbers fixed per call).
+    Json mats = Json::object();
+    const int n = quick ? 20000 : 200000;
+    SampledWavelengths l8;
+    for (int q = 0; q < 8; ++q) l8.add(400.0 + 37.5 * q, 1.0);
+    const SampledWavelengths lr = SampledWavelengths::rgb();
+    const brdf::Vec3 wo(std::sqrt(0.5), 0.0, std::sqrt(0.5));
+    for (const auto& m : sc.materials) {
+      if (!m.spectral || !m.rgb || mats.contains(m.type)) continue;  // one per model type
+      auto rate = [&](const brdf::Brdf& f, const SampledWavelengths& l) {
+        numeric::Rng rng(5);
+        double sink = 0.0;
+        const auto t0 = Clock::now();
+        for (int k = 0; k < n; ++k) {
+          const brdf::Sample smp = f.sample(wo, rng.uv(), l);
+          if (smp.valid && !smp.delta) sink += f.eval(smp.wi, wo, l)[0];
+          sink += smp.weight[0];
+        }
+        g_stage_sink = g_stage_sink + sink;
+        return n / std::chrono::duration<double>(Clock::now() - t0).count();
+      };
+      const double s8 = rate(*m.spectral, l8), sr = rate(*m.rgb, lr);
+      mats[m.type] = Json{{"material", m.name},
+                          {"spectral8_sample_eval_per_s", s8},
+                          {"rgb_sample_eval_per_s", sr},
+                          {"spectral8_over_rgb_time", sr / s8}};
+    }
+    out["shading"] = mats;
+  }
   return out;
 }
 
