@@ -69,12 +69,13 @@ if(SPECTRAD_BUILD_APPS)
   add_test(NAME layers-self-test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
            --self-test)
   set_tests_properties(layers layers-self-test PROPERTIES LABELS unit)
-  # The bench's scipy side-by-side integrates what it says (closed forms on both sides).
-  if(SPECTRAD_SCIPY_PYTHON)
+  # The bench's scipy side-by-side integrates what it says (closed forms on both sides). Not
+  # under the sanitizers: Python would load the instrumented module without their runtime.
+  if(SPECTRAD_SCIPY_PYTHON AND NOT SPECTRAD_SANITIZE)
     add_test(NAME bench-scipy COMMAND ${SPECTRAD_SCIPY_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/scipy_side_by_side_test.py
              ${PROJECT_SOURCE_DIR}/bench/scipy_side_by_side.py $<TARGET_FILE:spectrad_scipy_integrand>)
     set_tests_properties(bench-scipy PROPERTIES LABELS unit)
-  else()
+  elseif(NOT SPECTRAD_SCIPY_PYTHON)
     message(WARNING "no Python 3 with scipy (Debian python3-scipy): the bench-scipy test is not built")
   endif()
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:spectrad_cli>
