@@ -370,7 +370,7 @@ Json blue_noise_bench(bool quick) {
           double m = 0.0;
           for (int dy = 0; dy < 4; ++dy)
             for (int dx = 0; dx < 4; ++dx) {
-              const auto i = static_cast<std::size_t>((by + dy) * kSize + bx + dx);
+              const std::size_t i = static_cast<std::size_t>(by + dy) * kSize + static_cast<std::size_t>(bx + dx);
               m += (y[i] - ref[i]) / 16.0;
             }
           b2 += m * m;
