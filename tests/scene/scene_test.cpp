@@ -31,6 +31,21 @@ std::string error_of(const std::string& json) {
   return "";
 }
 
+// The InputError `json` raises as (source, line, reason); fails the test if there is none.
+struct Located {
+  std::string source, reason;
+  int line = 0;
+};
+Located located_error(const std::string& json, const std::string& source) {
+  try {
+    (void)parse_scene(json, source);
+  } catch (const InputError& e) {
+    return {e.where().source, e.reason(), e.where().line};
+  }
+  FAIL("expected an input error");
+  return {};
+}
+
 std::string with(const std::string& from, const std::string& to) {
   std::string s = kMinimal;
   const auto p = s.find(from);
@@ -72,23 +87,15 @@ TEST_CASE("scene JSON: errors name the JSON path of the bad field", "[scene][err
   CHECK(error_of(with(R"("albedo": 0.5)", R"("albedo": {"rgb": [0.2, 1.5, 0.1]})")).find("materials[0].albedo") !=
         std::string::npos);
   // Syntax errors give the line.
-  try {
-    (void)parse_scene("{\n\"camera\": {\n  \"eye\": [0, 0,, 1]\n}\n}", "bad.json");
-    FAIL("expected an error");
-  } catch (const InputError& e) {
-    CHECK(e.where().source == "bad.json");
-    CHECK(e.where().line == 3);
-  }
+  const Located syntax = located_error("{\n\"camera\": {\n  \"eye\": [0, 0,, 1]\n}\n}", "bad.json");
+  CHECK(syntax.source == "bad.json");
+  CHECK(syntax.line == 3);
   // A number beyond a double's range (nlohmann's out_of_range 406, found by the fuzzer) is an
   // input error on the number's line, not an internal error.
-  try {
-    (void)parse_scene("{\n\"spectrad_scene\": 1,\n\"camera\": {\"width\": 666e6666}}", "big.json");
-    FAIL("expected an error");
-  } catch (const InputError& e) {
-    CHECK(e.where().source == "big.json");
-    CHECK(e.where().line == 3);
-    CHECK(e.reason().find("number overflow") != std::string::npos);
-  }
+  const Located big = located_error("{\n\"spectrad_scene\": 1,\n\"camera\": {\"width\": 666e6666}}", "big.json");
+  CHECK(big.source == "big.json");
+  CHECK(big.line == 3);
+  CHECK(big.reason.find("number overflow") != std::string::npos);
   // No light at all.
   CHECK(error_of(R"({"camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0]},
                     "materials": [{"name": "w", "type": "lambert", "albedo": 0.5}],

@@ -28,6 +28,7 @@ Observer::Observer(ObserverId id_, std::string name_, Spectrum x_, Spectrum y_, 
   const WavelengthGrid& g = y.grid();
   knots_ = g.size();
   lo_ = g.front();
+  hi_ = g.back();
   step_ = g.size() > 1 ? g.step() : 0.0;
   const auto xv = x.values(), yv = y.values(), zv = z.values();
   xyz_.resize(3 * knots_);
@@ -39,8 +40,7 @@ Observer::Observer(ObserverId id_, std::string name_, Spectrum x_, Spectrum y_, 
 }
 
 XYZ Observer::at(double nm) const {
-  const double hi = lo_ + step_ * static_cast<double>(knots_ - 1);
-  if (!(nm >= lo_ && nm <= hi)) return {};
+  if (!(nm >= lo_ && nm <= hi_)) return {};
   if (knots_ < 2) return {xyz_[0], xyz_[1], xyz_[2]};
   // The grid's own segment rule (WavelengthGrid::segment) on the regular grid.
   const std::size_t i = std::min(static_cast<std::size_t>((nm - lo_) / step_), knots_ - 2);

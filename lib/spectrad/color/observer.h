@@ -31,7 +31,7 @@ struct Observer {
 
  private:
   std::vector<double> xyz_;
-  double lo_ = 0.0, step_ = 0.0;
+  double lo_ = 0.0, hi_ = 0.0, step_ = 0.0;  ///< the grid's ends and step [nm]
   std::size_t knots_ = 0;
 };
 
