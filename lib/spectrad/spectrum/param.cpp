@@ -39,8 +39,8 @@ SampledSpectrum Param::at(const SampledWavelengths& l) const {
       return SampledSpectrum(rgb_.array());
     case Kind::Spectral: {
       if (l.is_rgb()) mismatch("a spectral parameter evaluated at the RGB model's channels");
-      if (const SampledSpectrum* m = memo_find(uid_, l)) return *m;
       SampledSpectrum v(n);
+      if (memo_find(uid_, l, v)) return v;
       const std::span<const double> nm = l.nm();
       for (Eigen::Index i = 0; i < n; ++i) v[i] = spectrum_(nm[static_cast<std::size_t>(i)]);
       memo_store(uid_, l, v);

@@ -1,5 +1,6 @@
 #include "spectrad/spectrum/sampled.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <stdexcept>
@@ -83,18 +84,26 @@ namespace {
 std::atomic<std::uint64_t> g_identity_blocks{0};
 std::atomic<bool> g_memo_on{true};
 
+// Direct-mapped by the content key's low bits: content keys are handed out consecutively
+// while a scene loads, so up to kMemoEntries parameters and emissions each keep their own
+// entry (a path meets many materials and every light at each vertex; a round-robin memo of 8
+// evicted the lights between their uses). An entry holds at most kMemoSlots values: larger
+// sets are not memoised.
+constexpr std::size_t kMemoEntries = 64;
+constexpr Eigen::Index kMemoSlots = 16;
 struct MemoEntry {
   std::uint64_t key = 0, id = 0;
-  SampledSpectrum v;
+  Eigen::Index n = 0;
+  std::array<double, kMemoSlots> v{};
 };
 struct Memo {
-  std::array<MemoEntry, 8> entries;
-  unsigned next = 0;
+  std::array<MemoEntry, kMemoEntries> entries;
 };
 Memo& memo() {
   thread_local Memo m;
   return m;
 }
+MemoEntry& entry(std::uint64_t key) { return memo().entries[key % kMemoEntries]; }
 
 }  // namespace
 
@@ -108,22 +117,24 @@ std::uint64_t fresh_identity() {
   return next++;
 }
 
-const SampledSpectrum* memo_find(std::uint64_t key, const SampledWavelengths& l) {
+bool memo_find(std::uint64_t key, const SampledWavelengths& l, SampledSpectrum& out) {
   const std::uint64_t id = l.id();
-  if (id == 0 || !g_memo_on.load(std::memory_order_relaxed)) return nullptr;
-  for (const MemoEntry& e : memo().entries)
-    if (e.id == id && e.key == key) return &e.v;
-  return nullptr;
+  if (id == 0 || !g_memo_on.load(std::memory_order_relaxed)) return false;
+  const MemoEntry& e = entry(key);
+  if (e.id != id || e.key != key) return false;
+  out.resize(e.n);
+  std::copy_n(e.v.begin(), e.n, out.data());
+  return true;
 }
 
 void memo_store(std::uint64_t key, const SampledWavelengths& l, const SampledSpectrum& v) {
   const std::uint64_t id = l.id();
-  if (id == 0) return;
-  Memo& m = memo();
-  MemoEntry& e = m.entries[m.next++ % m.entries.size()];
+  if (id == 0 || v.size() > kMemoSlots) return;
+  MemoEntry& e = entry(key);
   e.key = key;
   e.id = id;
-  e.v = v;
+  e.n = v.size();
+  std::copy_n(v.data(), v.size(), e.v.begin());
 }
 
 void set_spectral_memo(bool on) { g_memo_on.store(on); }

@@ -110,10 +110,11 @@ std::uint64_t fresh_identity();
 /// spectrum is then evaluated once per camera sample's wavelengths rather than at every use
 /// (each light's next-event estimate, each BRDF evaluation and sample at every vertex
 /// evaluate the same spectra at the same wavelengths). `key` names the immutable content
-/// (a fresh_identity() the object takes when constructed, which copies keep). memo_find
-/// returns the stored values of (key, l.id()), or nullptr; memo_store keeps the last 8 per
-/// thread. Disabled (find always misses) by set_spectral_memo(false), for benchmarks.
-const SampledSpectrum* memo_find(std::uint64_t key, const SampledWavelengths& l);
+/// (a fresh_identity() the object takes when constructed, which copies keep). memo_find sets
+/// `out` to the stored values of (key, l.id()) and returns true, or returns false; memo_store
+/// keeps one set's values per key (direct-mapped, 64 entries per thread; sets of up to 16
+/// slots). Disabled (find always misses) by set_spectral_memo(false), for benchmarks.
+bool memo_find(std::uint64_t key, const SampledWavelengths& l, SampledSpectrum& out);
 void memo_store(std::uint64_t key, const SampledWavelengths& l, const SampledSpectrum& v);
 void set_spectral_memo(bool on);
 
