@@ -84,6 +84,30 @@ TEST_CASE("Fresnel conductor: k = 0 reduces to the dielectric; normal incidence 
   CHECK_THROWS_AS(fresnel_conductor(1.0, 1.0, {0.2, -1.0}), InputError);
 }
 
+TEST_CASE("Fresnel conductor in real arithmetic equals the complex amplitudes", "[optics][fresnel]") {
+  // The renderer's real form (a^2 + b^2 of eta cos_t) against |r_s|^2, |r_p|^2 from the complex
+  // amplitudes (an independent derivation), over metals (Au, Cu, Al-like), a dielectric
+  // (k = 0, also seen from the dense side past its critical angle), a large k and an index
+  // near 1, from normal to grazing incidence.
+  const std::complex<double> indices[] = {{0.2, 3.0}, {0.27, 2.78}, {1.2, 7.0},         {1.5, 0.0}, {0.6667, 0.0},
+                                          {2.5, 0.3}, {0.05, 12.0}, {1.0 + 1e-6, 1e-7}, {3.9, 0.02}};
+  double worst = 0.0;
+  for (const auto& eta : indices)
+    for (int i = 0; i <= 200; ++i) {
+      const double c = i / 200.0;
+      const double ref = fresnel_conductor(c, 1.0, eta).R;
+      const double fast = fresnel_conductor_reflectance(c, eta.real(), eta.imag());
+      worst = std::max(worst, std::abs(fast - ref));
+      CHECK(fast >= 0.0);
+      CHECK(fast <= 1.0);
+    }
+  CHECK(worst < 1e-13);
+  // Normal incidence: ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2) (Born & Wolf eq. 14.2.16); grazing: 1.
+  CHECK(fresnel_conductor_reflectance(1.0, 0.2, 3.0) == Approx((0.8 * 0.8 + 9.0) / (1.2 * 1.2 + 9.0)).epsilon(1e-14));
+  CHECK(fresnel_conductor_reflectance(0.0, 0.2, 3.0) == Approx(1.0).epsilon(1e-14));
+  CHECK(fresnel_conductor_reflectance(0.0, 1.0, 0.0) == 1.0);
+}
+
 TEST_CASE("Schlick's approximation: exact at 0 and 90 degrees, close in between", "[optics][fresnel]") {
   CHECK(fresnel_schlick(1.0, 1.0, 1.5) == Approx(0.04));
   CHECK(fresnel_schlick(0.0, 1.0, 1.5) == Approx(1.0));

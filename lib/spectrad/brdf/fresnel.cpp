@@ -19,7 +19,10 @@ SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
     case Kind::Conductor: {
       SampledSpectrum v = eta.at(l);
       const SampledSpectrum kk = k.at(l);
-      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor(c, outside, {v[j], kk[j]}).R;
+      if (!(outside > 0.0) || (v <= 0.0).any() || (kk < 0.0).any() || !v.isFinite().all() || !kk.isFinite().all())
+        for (Eigen::Index j = 0; j < n; ++j) fresnel_conductor(c, outside, {v[j], kk[j]});  // throws the error
+      const double inv = 1.0 / outside;
+      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor_reflectance(c, v[j] * inv, kk[j] * inv);
       return v;
     }
     case Kind::Schlick: {

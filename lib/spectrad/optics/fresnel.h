@@ -10,6 +10,8 @@
 // absorbed by the metal. Schlick (1994): R ~ R0 + (1 - R0)(1 - cos)^5,
 // R0 = ((eta_i - eta_t) / (eta_i + eta_t))^2, with the cosine of the angle in the less
 // dense medium (cos_t when eta_i > eta_t, and R = 1 beyond the critical angle).
+#include <algorithm>
+#include <cmath>
 #include <complex>
 
 #include "spectrad/spectrum/spectrum.h"
@@ -25,6 +27,28 @@ struct FresnelResult {
 FresnelResult fresnel_dielectric(double cos_i, double eta_i, double eta_t);
 FresnelResult fresnel_conductor(double cos_i, double eta_i, std::complex<double> eta_t);
 double fresnel_schlick(double cos_i, double eta_i, double eta_t);
+
+/// The unpolarised reflectance of fresnel_conductor in real arithmetic, for a renderer's
+/// inner loop: cos_i in [0, 1] and the relative index eta + i kappa (eta > 0, kappa >= 0)
+/// unchecked. With s^2 = 1 - cos_i^2, t = eta^2 - kappa^2 - s^2, A = a^2 + b^2 =
+/// sqrt(t^2 + 4 eta^2 kappa^2) and a = sqrt((A + t) / 2) (a + i b = eta_rel cos_t):
+///   R_s = (A - 2 a cos_i + cos_i^2) / (A + 2 a cos_i + cos_i^2),
+///   R_p = R_s (A cos_i^2 - 2 a cos_i s^2 + s^4) / (A cos_i^2 + 2 a cos_i s^2 + s^4)
+/// (Born & Wolf, 7th ed., Sec. 14.4.1, eqs. 14.4.(8)-(9) rewritten for |r|^2; the same form as
+/// pbrt-v3's FrConductor). No complex division: about a third of the complex form's cost.
+inline double fresnel_conductor_reflectance(double cos_i, double eta, double kappa) {
+  const double c2 = cos_i * cos_i, s2 = 1.0 - c2;
+  const double t = eta * eta - kappa * kappa - s2;
+  const double A = std::sqrt(t * t + 4.0 * eta * eta * kappa * kappa);
+  const double a = std::sqrt(std::max(0.0, 0.5 * (A + t)));
+  const double ac2 = 2.0 * a * cos_i;
+  const double ds = A + ac2 + c2;
+  if (!(ds > 0.0)) return 1.0;  // grazing incidence on an index-1 medium: the limit of R is 1
+  const double rs = (A - ac2 + c2) / ds;
+  const double ps = A * c2 + s2 * s2, pa = ac2 * s2;
+  const double rp = ps + pa > 0.0 ? rs * (ps - pa) / (ps + pa) : rs;
+  return std::min(1.0, 0.5 * (rs + rp));
+}
 
 /// Unpolarised reflectance per wavelength on `grid`, for a far side of index n(lambda) +
 /// i k(lambda) (k may be the zero spectrum for a dielectric).
