@@ -12,6 +12,7 @@
 #include "spectrad/numeric/random.h"
 #include "spectrad/radiometry/analytic_sources.h"
 #include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/catalog.h"
 
 using namespace spectrad;
 using namespace spectrad::light;
@@ -159,4 +160,19 @@ TEST_CASE("emission: both colour models, lines at their slots, and nothing evalu
   const Emission no_rgb(constant_spectrum(1.0));
   CHECK_THROWS_AS(no_rgb.at(SampledWavelengths::rgb()), std::logic_error);
   CHECK_THROWS_AS(Emission::rgb_only(Eigen::Vector3d::Ones()).at(k550), std::logic_error);
+}
+
+TEST_CASE("an emission's lookup table: the blackbody within 1e-6, exact outside the table", "[light]") {
+  const Spectrum bb = blackbody_spectrum(3000.0);
+  const Emission exact(bb);
+  const Emission fast = exact.with_lookup_table(380.0, 780.0);
+  SampledWavelengths l = SampledWavelengths::at({380.0, 455.3, 587.77, 779.9, 300.0, 900.0});
+  const SampledSpectrum a = exact.at(l), b = fast.at(l);
+  for (Eigen::Index i = 0; i < 4; ++i) CHECK(std::abs(b[i] / a[i] - 1.0) < 1e-6);
+  CHECK(b[4] == a[4]);  // outside the table: the function itself
+  CHECK(b[5] == a[5]);
+  CHECK(b[0] == a[0]);  // a node: the function's value
+  // A tabulated emission has no table to build: the same values.
+  const Emission d65(resolve_spectrum("D65"));
+  CHECK((d65.with_lookup_table(380.0, 780.0).at(l) == d65.at(l)).all());
 }

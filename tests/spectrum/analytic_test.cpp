@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/observer.h"
@@ -104,4 +107,43 @@ TEST_CASE("daylight generator: chromaticity follows the daylight locus; validity
   CHECK_THROWS_AS(daylight_chromaticity(3999.0), InputError);
   CHECK_THROWS_AS(daylight_chromaticity(25001.0), InputError);
   CHECK_THROWS_AS(daylight_chromaticity(std::nan("")), InputError);
+}
+
+TEST_CASE("lookup table of an analytic spectrum: within its tolerance everywhere, or none", "[spectrum][analytic]") {
+  // Planck at 1000 K (steep in the blue), 2000 K, 3000 K and 6500 K, a broad Gaussian and a
+  // narrow one (more nodes than the cap, so none): where there is a table, its linear
+  // interpolation against the function itself at 20 000 points of a fixed-seed sequence (not
+  // the points the table was checked at).
+  const std::pair<Spectrum, bool> cases[] = {
+      {blackbody_spectrum(1000.0), true},          {blackbody_spectrum(2000.0), true},
+      {blackbody_spectrum(3000.0), true},          {blackbody_spectrum(6500.0), true},
+      {gaussian_spectrum(550.0, 60.0, 2.0), true}, {gaussian_spectrum(550.0, 2.0, 2.0), false}};
+  for (const auto& [s, expected] : cases) {
+    const auto t = lookup_table(s, 300.0, 1100.0, 1e-6);
+    CHECK(t.has_value() == expected);
+    if (!t) continue;
+    CHECK(t->is_tabulated());
+    CHECK(t->domain_min() == 300.0);
+    CHECK(t->domain_max() == Approx(1100.0).epsilon(1e-12));
+    double peak = 0.0;
+    for (const double v : t->values()) peak = std::max(peak, std::abs(v));
+    double worst = 0.0;
+    std::uint64_t x = 12345;
+    for (int i = 0; i < 20000; ++i) {
+      x = x * 6364136223846793005ULL + 1442695040888963407ULL;
+      const double nm = 300.0 + 799.999 * static_cast<double>(x >> 11) * 0x1.0p-53;
+      const double exact = s(nm);
+      worst = std::max(worst, std::abs((*t)(nm)-exact) / std::max(std::abs(exact), 1e-6 * peak));
+    }
+    CHECK(worst < 1.2e-6);  // the checked points bound the error near the midpoints; 20 % margin
+  }
+  // Tabulated input, a kink off the nodes, an empty range: no table.
+  CHECK_FALSE(lookup_table(resolve_spectrum("D65"), 300.0, 800.0).has_value());
+  CHECK_FALSE(lookup_table(Spectrum::analytic([](double nm) { return std::abs(nm - 500.3); }, 300.0, 800.0,
+                                              Extrapolation::Zero, {}, {500.3}),
+                           300.0, 800.0)
+                  .has_value());
+  CHECK_FALSE(lookup_table(blackbody_spectrum(3000.0), 800.0, 300.0).has_value());
+  // A cap on the nodes it may take: a 1000 K blackbody at 1e-12 needs more than 1000.
+  CHECK_FALSE(lookup_table(blackbody_spectrum(1000.0), 300.0, 1100.0, 1e-12, 1000).has_value());
 }

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "spectrad/spectrum/analytic.h"
+
 namespace spectrad::light {
 
 Emission::Emission(Spectrum continuum) : continuum_(std::move(continuum)), has_spectrum_(true) {}
@@ -15,6 +17,13 @@ Emission Emission::rgb_only(const Eigen::Vector3d& rgb) {
   return e;
 }
 
+Emission Emission::with_lookup_table(double lo_nm, double hi_nm) const {
+  Emission e = *this;
+  if (has_spectrum_) e.lookup_ = lookup_table(continuum_, lo_nm, hi_nm);
+  e.uid_ = fresh_identity();  // other values (within the table's tolerance): another memo key
+  return e;
+}
+
 const Eigen::Vector3d& Emission::rgb() const {
   if (!rgb_) throw std::logic_error("light::Emission: this emission has no RGB-model value");
   return *rgb_;
@@ -23,14 +32,14 @@ const Eigen::Vector3d& Emission::rgb() const {
 SampledSpectrum Emission::at(const SampledWavelengths& l) const {
   if (l.is_rgb()) return SampledSpectrum(rgb().array());
   if (!has_spectrum_) throw std::logic_error("light::Emission: an RGB-only emission evaluated at wavelengths");
-  if (const SampledSpectrum* m = memo_find(uid_, l)) return *m;
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum v(n);
+  if (memo_find(uid_, l, v)) return v;
   for (Eigen::Index q = 0; q < n; ++q) {
     const auto slot = static_cast<std::size_t>(q);
     const double nm = l.nm(slot);
     if (!l.is_line(slot)) {
-      v[q] = continuum_(nm);
+      v[q] = lookup_ && nm >= lookup_->domain_min() && nm <= lookup_->domain_max() ? (*lookup_)(nm) : continuum_(nm);
       continue;
     }
     // A line slot carries the integral over the lines at its wavelength (no density).

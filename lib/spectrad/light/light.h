@@ -57,6 +57,11 @@ class Emission {
   Emission(Spectrum continuum, std::vector<std::pair<double, double>> lines, std::optional<Eigen::Vector3d> rgb);
   /// RGB only (the lecture's Phong lights).
   static Emission rgb_only(const Eigen::Vector3d& rgb);
+  /// This emission with an analytic continuum (a blackbody: an exp per wavelength) looked up
+  /// in a table on [lo_nm, hi_nm] within 1e-6 relative (spectrum/analytic.h lookup_table),
+  /// the analytic function outside it; unchanged when no table applies. For the renderer,
+  /// which evaluates each camera sample's wavelengths anew.
+  Emission with_lookup_table(double lo_nm, double hi_nm) const;
 
   /// At every slot of `l` (header comment).
   SampledSpectrum at(const SampledWavelengths& l) const;
@@ -69,6 +74,7 @@ class Emission {
 
  private:
   Spectrum continuum_;
+  std::optional<Spectrum> lookup_;  ///< a table of the continuum (with_lookup_table)
   std::vector<std::pair<double, double>> lines_;
   std::optional<Eigen::Vector3d> rgb_;
   bool has_spectrum_ = false;

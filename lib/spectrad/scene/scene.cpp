@@ -25,7 +25,11 @@ Param ParamPair::in(bool rgb_model) const {
   return rgb_model ? Param::rgb(rgb) : Param(spectral);
 }
 
-light::Emission ParamPair::emission() const { return light::Emission(spectral, lines, rgb); }
+light::Emission ParamPair::emission() const {
+  // A scene's analytic emissions (blackbodies) are looked up in a table within 1e-6 relative
+  // on 300-1100 nm, beyond any default render range (360-830 nm); outside it, exactly.
+  return light::Emission(spectral, lines, rgb).with_lookup_table(300.0, 1100.0);
+}
 
 Ray Camera::ray(double x, double y) const {
   // Pinhole: the image plane at unit distance spans tan(fov/2) vertically.

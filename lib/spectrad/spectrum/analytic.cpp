@@ -1,5 +1,6 @@
 #include "spectrad/spectrum/analytic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -113,6 +114,44 @@ Spectrum daylight_spectrum(double T, bool round_m) {
   return Spectrum(g, std::move(v), Extrapolation::Clamp,
                   {n.str(), "relative spectral power", "1 (S0 = 100 at 560 nm)",
                    "CIE 15:2004 eqs. 3.2-3.6, basis " + basis[0].info().source});
+}
+
+std::optional<Spectrum> lookup_table(const Spectrum& s, double lo_nm, double hi_nm, double rel_tol,
+                                     std::size_t max_points) {
+  if (s.is_tabulated() || !(hi_nm > lo_nm) || !(rel_tol > 0.0)) return std::nullopt;
+  lo_nm = std::max(lo_nm, s.domain_min());
+  hi_nm = std::min(hi_nm, s.domain_max());
+  if (!(hi_nm > lo_nm)) return std::nullopt;
+  // Linear interpolation's error scales as h^2: after a failed check the step shrinks by the
+  // square root of the worst error over the tolerance (with a margin), then is checked again.
+  double step = 1.0;
+  for (int attempt = 0;; ++attempt) {
+    const auto segments = static_cast<std::size_t>(std::ceil((hi_nm - lo_nm) / step - 1e-9));
+    if (segments + 1 > max_points || attempt > 8) return std::nullopt;
+    const double h = (hi_nm - lo_nm) / static_cast<double>(segments);
+    std::vector<double> v(segments + 1);
+    double peak = 0.0;
+    for (std::size_t i = 0; i <= segments; ++i) {
+      v[i] = s(lo_nm + h * static_cast<double>(i));
+      if (!std::isfinite(v[i])) return std::nullopt;
+      peak = std::max(peak, std::abs(v[i]));
+    }
+    double worst = 0.0;  // the largest error over its tolerance
+    for (std::size_t i = 0; i < segments; ++i)
+      for (const double t : {0.25, 0.5, 0.75}) {
+        const double exact = s(lo_nm + h * (static_cast<double>(i) + t));
+        const double interp = v[i] + t * (v[i + 1] - v[i]);
+        const double tol = rel_tol * std::max(std::abs(exact), 1e-6 * peak);
+        worst = std::max(worst, tol > 0.0 ? std::abs(interp - exact) / tol : (interp == exact ? 0.0 : 1e300));
+      }
+    if (!(worst <= 1.0)) {
+      step = h * std::min(0.5, 0.95 / std::sqrt(std::min(worst, 1e12)));
+      continue;
+    }
+    WavelengthGrid grid = WavelengthGrid::regular(lo_nm, hi_nm, h);
+    if (grid.size() != v.size()) return std::nullopt;  // the grid's own rounding of the end
+    return Spectrum(std::move(grid), std::move(v), s.extrapolation(), s.info());
+  }
 }
 
 }  // namespace spectrad

@@ -1,5 +1,7 @@
 #pragma once
 // Analytic spectra: Planck's law, Gaussian, constant, and the CIE daylight series.
+#include <cstddef>
+#include <optional>
 #include <utility>
 
 #include "spectrad/spectrum/spectrum.h"
@@ -46,6 +48,15 @@ std::pair<double, double> daylight_chromaticity(double cct_K);
 /// CIE 1986 daylight table from colord-data (ref/CIE-1986-daylight-SPD).
 Spectrum daylight_spectrum(double cct_K, bool round_m = true);
 
+/// A lookup table for a renderer's inner loop: `s` (analytic) on a regular grid
+/// over [lo_nm, hi_nm] whose linear interpolation is within `rel_tol` of `s` at the midpoint
+/// and both quarter points of every segment (relative to the larger of the local value and
+/// 1e-6 of the largest tabulated |value|), the step refined from 1 nm until it is. For a
+/// smooth function the interpolation error h^2 |s''| / 8 is largest near the midpoints.
+/// std::nullopt when `s` is tabulated already, is not finite on the range, or needs more than
+/// `max_points` nodes (a kink off the grid's nodes never meets the tolerance).
+std::optional<Spectrum> lookup_table(const Spectrum& s, double lo_nm, double hi_nm, double rel_tol = 1e-6,
+                                     std::size_t max_points = std::size_t{1} << 16);
 /// M1, M2 of CIE 15:2004 eq. 3.6 for chromaticity (x_D, y_D) (unrounded).
 std::pair<double, double> daylight_m_factors(double x_d, double y_d);
 
