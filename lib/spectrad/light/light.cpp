@@ -1,5 +1,6 @@
 #include "spectrad/light/light.h"
 
+#include <mutex>
 #include <stdexcept>
 
 #include "spectrad/spectrum/analytic.h"
@@ -17,9 +18,18 @@ Emission Emission::rgb_only(const Eigen::Vector3d& rgb) {
   return e;
 }
 
+struct Emission::Lookup {
+  double lo = 0.0, hi = 0.0;
+  std::once_flag once;
+  std::optional<Spectrum> table;
+};
+
 Emission Emission::with_lookup_table(double lo_nm, double hi_nm) const {
   Emission e = *this;
-  if (has_spectrum_) e.lookup_ = lookup_table(continuum_, lo_nm, hi_nm);
+  if (!has_spectrum_ || continuum_.is_tabulated()) return e;
+  e.lookup_ = std::make_shared<Lookup>();
+  e.lookup_->lo = lo_nm;
+  e.lookup_->hi = hi_nm;
   e.uid_ = fresh_identity();  // other values (within the table's tolerance): another memo key
   return e;
 }
@@ -35,11 +45,16 @@ SampledSpectrum Emission::at(const SampledWavelengths& l) const {
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum v(n);
   if (memo_find(uid_, l, v)) return v;
+  const Spectrum* table = nullptr;
+  if (lookup_) {
+    std::call_once(lookup_->once, [this] { lookup_->table = lookup_table(continuum_, lookup_->lo, lookup_->hi); });
+    if (lookup_->table) table = &*lookup_->table;
+  }
   for (Eigen::Index q = 0; q < n; ++q) {
     const auto slot = static_cast<std::size_t>(q);
     const double nm = l.nm(slot);
     if (!l.is_line(slot)) {
-      v[q] = lookup_ && nm >= lookup_->domain_min() && nm <= lookup_->domain_max() ? (*lookup_)(nm) : continuum_(nm);
+      v[q] = table != nullptr && nm >= table->domain_min() && nm <= table->domain_max() ? (*table)(nm) : continuum_(nm);
       continue;
     }
     // A line slot carries the integral over the lines at its wavelength (no density).

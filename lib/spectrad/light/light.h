@@ -60,7 +60,8 @@ class Emission {
   /// This emission with an analytic continuum (a blackbody: an exp per wavelength) looked up
   /// in a table on [lo_nm, hi_nm] within 1e-6 relative (spectrum/analytic.h lookup_table),
   /// the analytic function outside it; unchanged when no table applies. For the renderer,
-  /// which evaluates each camera sample's wavelengths anew.
+  /// which evaluates each camera sample's wavelengths anew. The table is built at the first
+  /// evaluation at wavelengths (once, thread-safe; a few ms), so loading a scene costs nothing.
   Emission with_lookup_table(double lo_nm, double hi_nm) const;
 
   /// At every slot of `l` (header comment).
@@ -74,7 +75,8 @@ class Emission {
 
  private:
   Spectrum continuum_;
-  std::optional<Spectrum> lookup_;  ///< a table of the continuum (with_lookup_table)
+  struct Lookup;                    ///< a table of the continuum, built once (with_lookup_table)
+  std::shared_ptr<Lookup> lookup_;  ///< shared by copies: the same content
   std::vector<std::pair<double, double>> lines_;
   std::optional<Eigen::Vector3d> rgb_;
   bool has_spectrum_ = false;
