@@ -102,7 +102,8 @@ struct Config {
   int wavelengths;
   numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
   render::Dispersion dispersion = render::Dispersion::Split;
-  bool memo = true;  ///< the per-sample memo of spectra (spectrum/sampled.h)
+  bool memo = true;        ///< the per-sample memo of spectra (spectrum/sampled.h)
+  int split_children = 8;  ///< render/options.h
 };
 
 render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int spp, std::uint64_t seed) {
@@ -111,6 +112,7 @@ render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int s
   o.wavelengths = c.wavelengths;
   o.sampler = c.sampler;
   o.dispersion = c.dispersion;
+  o.split_children = c.split_children;
   o.bounces = sc.defaults.bounces;
   o.spp = spp;
   o.seed = seed;
@@ -158,7 +160,10 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
        render::Dispersion::Terminate},
       {"rgb_independent", render::ColorModel::Rgb, 3, numeric::SamplerKind::Independent},
       {"spectral8_no_memo", render::ColorModel::Spectral, 8, numeric::SamplerKind::Sobol, render::Dispersion::Split,
-       false}};
+       false},
+      {"spectral16", render::ColorModel::Spectral, 16, numeric::SamplerKind::Sobol, render::Dispersion::Split, true,
+       16},
+      {"spectral16_split8", render::ColorModel::Spectral, 16}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
   for (const Config& c : configs) {
@@ -174,16 +179,19 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
              {"sampler", render::to_string(c.sampler)},
              {"dispersion", render::to_string(c.dispersion)},
              {"memo", c.memo},
+             {"split_children", c.split_children},
              {"threads", im.threads_used},
              {"samples", im.counters.samples},
              {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
              {"time_s", im.seconds},
              {"time_per_sample_s", ps}});
   }
-  Json out{{"scene", timing_scene.source},
-           {"rows", rows},
-           {"spectral4_over_rgb", per_sample["spectral4"].get<double>() / per_sample["rgb"].get<double>()},
-           {"spectral8_over_rgb", per_sample["spectral8"].get<double>() / per_sample["rgb"].get<double>()}};
+  Json out{
+      {"scene", timing_scene.source},
+      {"rows", rows},
+      {"spectral4_over_rgb", per_sample["spectral4"].get<double>() / per_sample["rgb"].get<double>()},
+      {"spectral8_over_rgb", per_sample["spectral8"].get<double>() / per_sample["rgb"].get<double>()},
+      {"spectral16_split8_over_rgb", per_sample["spectral16_split8"].get<double>() / per_sample["rgb"].get<double>()}};
   if (threads_row) {
     render::RenderOptions o = options_for(timing_scene, configs[2], quick ? 4 : 16, 1);
     o.threads = 1;
@@ -216,13 +224,18 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   const double rgb_t = to_one["rgb"].get<double>();
   out["equal_noise_spectral8_over_rgb"] = to_one["spectral8"].get<double>() / rgb_t;
   out["equal_noise_spectral4_over_rgb"] = to_one["spectral4"].get<double>() / rgb_t;
+  out["equal_noise_spectral16_split8_over_rgb"] = to_one["spectral16_split8"].get<double>() / rgb_t;
   out["equal_noise_levers"] = Json{{"sobol_over_independent_spectral8",
                                     to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
                                    {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
                                    {"split_over_terminate_spectral8",
                                     to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
                                    {"memo_over_no_memo_spectral8", per_sample["spectral8"].get<double>() /
-                                                                       per_sample["spectral8_no_memo"].get<double>()}};
+                                                                       per_sample["spectral8_no_memo"].get<double>()},
+                                   {"split8_over_split16_spectral16",
+                                    to_one["spectral16_split8"].get<double>() / to_one["spectral16"].get<double>()},
+                                   {"spectral16_split8_over_spectral8",
+                                    to_one["spectral16_split8"].get<double>() / to_one["spectral8"].get<double>()}};
   return out;
 }
 

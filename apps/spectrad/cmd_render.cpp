@@ -37,6 +37,7 @@ struct Options {
   long seed = -1;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
   int max_spp = 0, pilot_spp = 0;  // 0: the scene's max_spp (4096), a 16-sample pilot
+  int split_children = 8;
   double lambda_min = 360.0, lambda_max = 830.0;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
@@ -134,6 +135,7 @@ void run(const Options& o) {
   ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
   ro.sampler = render::parse_sampler(o.sampler, "--sampler");
   ro.dispersion = render::parse_dispersion(o.dispersion, "--dispersion");
+  ro.split_children = o.split_children;
 
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;
@@ -351,6 +353,7 @@ void run(const Options& o) {
   j["wavelength_density"] = render::to_string(ro.density);
   j["sampler"] = render::to_string(ro.sampler);
   j["dispersion"] = render::to_string(ro.dispersion);
+  j["split_children"] = ro.split_children;
   j["bounces"] = ro.bounces;
   j["seed"] = ro.seed;
   j["threads"] = spectral ? spectral->threads_used : rgb->threads_used;
@@ -541,6 +544,11 @@ void register_render(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--dispersion", o->dispersion,
                   "At dispersive glass: split (a path per wavelength) | terminate (keep the hero wavelength)")
+      ->capture_default_str();
+  cmd->add_option("--split-children", o->split_children,
+                  "Split: at most this many paths at a dispersive surface; with more wavelengths, one per group of "
+                  "adjacent wavelengths, drawn in the group")
+      ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
   cmd->add_option("--space", o->space,

@@ -742,10 +742,10 @@ TEST_CASE("render: a line seen through dispersive glass matches a narrow continu
 TEST_CASE("render: at dispersive glass, a path per wavelength agrees with the hero alone and is less noisy",
           "[render][statistics]") {
   // An N-BK7 sphere on a Lambertian plane under a D65 point light and a grey area lamp (so
-  // caustic paths plane -> glass -> lamp exist): Dispersion::Split and ::Terminate estimate the
-  // same image (paired over pixels, per XYZ channel, 4 standard errors; at 512 spp and three
-  // other seed pairs the differences stayed within 1.6), and splitting lowers the colour
-  // noise through the sphere.
+  // caustic paths plane -> glass -> lamp exist): Dispersion::Split, ::Terminate and the split
+  // capped at fewer children than slots estimate the same image (paired over pixels, per XYZ
+  // channel, 4 standard errors; at 512 spp and three other seed pairs the split-terminate
+  // differences stayed within 1.6), and splitting lowers the colour noise through the sphere.
   const scene::Scene s = scene::parse_scene(R"({
     "camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0.4], "fov_deg": 30, "width": 24, "height": 18},
     "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}, {"name": "g", "type": "dielectric", "eta": "N-BK7"}],
@@ -765,23 +765,37 @@ TEST_CASE("render: at dispersive glass, a path per wavelength agrees with the he
   o.dispersion = Dispersion::Terminate;
   o.seed = 2;
   const Image b = render::render(s, o);
-  for (int c = 0; c < 3; ++c) {
-    std::vector<double> d;
-    for (std::size_t i = 0; i < a.xyz.size(); ++i) {
-      const double xa = c == 0 ? a.xyz[i].X : c == 1 ? a.xyz[i].Y : a.xyz[i].Z;
-      const double xb = c == 0 ? b.xyz[i].X : c == 1 ? b.xyz[i].Y : b.xyz[i].Z;
-      d.push_back(xa - xb);
-    }
-    const MeanSe m = mean_se(d);
-    INFO("XYZ"[c] << ": split - terminate " << m.mean << " +- " << m.se);
-    CHECK(std::abs(m.mean) < 4.0 * m.se);
-    CHECK(m.se > 0.0);
-  }
+  // The split capped at 3 children for the 8 slots (groups of 2, 3 and 3 adjacent slots, one
+  // drawn in each with weight the group's size).
+  o.dispersion = Dispersion::Split;
+  o.split_children = 3;
+  o.seed = 3;
+  const Image g = render::render(s, o);
+  const std::vector<int> ids = object_ids(s);
+  // Over the whole image, and over the sphere's pixels alone (where the split acts: without
+  // the groups' weight the sphere is 2.7x too dark, and the whole image's caustic noise
+  // would hide that at this sample count).
+  for (const Image* other : {&b, &g})
+    for (const bool sphere : {false, true})
+      for (int c = 0; c < 3; ++c) {
+        std::vector<double> d;
+        for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+          if (sphere && ids[i] != 1) continue;
+          const double xa = c == 0 ? a.xyz[i].X : c == 1 ? a.xyz[i].Y : a.xyz[i].Z;
+          const double xb = c == 0 ? other->xyz[i].X : c == 1 ? other->xyz[i].Y : other->xyz[i].Z;
+          d.push_back(xa - xb);
+        }
+        const MeanSe m = mean_se(d);
+        INFO("XYZ"[c] << (sphere ? " (sphere)" : "") << ": split - "
+                      << (other == &b ? "terminate " : "split in 3 groups ") << m.mean << " +- " << m.se);
+        CHECK(std::abs(m.mean) < 4.0 * m.se);
+        CHECK(m.se > 0.0);
+      }
+  CHECK(g.counters.rays < a.counters.rays);
   // Colour noise through the sphere: per pixel the variance of X - (X/Y) Y and of
   // Z - (Z/Y) Y (the part orthogonal to luminance, which the two rules share) over X^2 and
   // Z^2, from the replicate covariance; the median over the sphere's pixels (robust to the
   // caustics' rare large values).
-  const std::vector<int> ids = object_ids(s);
   auto colour_noise = [&](const Image& im, int c) {
     std::vector<double> v;
     for (std::size_t i = 0; i < im.xyz.size(); ++i) {

@@ -13,6 +13,7 @@ void check_options(const RenderOptions& o) {
     bad("lambda", "range must lie in [300, 900] nm with min < max");
   if (o.threads < 0) bad("threads", "must be >= 0");
   if (o.tile < 1) bad("tile", "must be >= 1");
+  if (o.split_children < 1) bad("split_children", "must be >= 1");
 }
 
 ColorModel parse_color_model(std::string_view name, const std::string& field) {

@@ -58,6 +58,9 @@ struct RenderOptions {
   /// The camera-sample streams' numbers (numeric/sampler.h).
   numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
   Dispersion dispersion = Dispersion::Split;
+  /// Split with more slots than this: one child per group of adjacent slots, the slot it
+  /// follows drawn uniformly in its group and weighted by the group's size (render/path.h).
+  int split_children = 8;
   int threads = 0;     ///< 0: all hardware threads
   int tile = 16;       ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)

@@ -42,21 +42,31 @@ SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, 
 
 SampledSpectrum PathIntegrator::split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp,
                                       Counters& c) const {
-  // Each slot follows its own path from the dispersive surface on, with the same random
-  // numbers (copies of the sampler): wavelengths close together then refract alike and take
-  // the same decisions, so the colour of what is seen through the glass is as coherent as
-  // for a non-dispersive path. Each child is that slot's own estimator (no factor N).
+  // Each child follows one slot from the dispersive surface on, with the same random numbers
+  // (copies of the sampler): wavelengths close together then refract alike and take the same
+  // decisions, so the colour of what is seen through the glass is as coherent as for a
+  // non-dispersive path. With at most split_children slots, each slot has its child (its own
+  // estimator, no factor). With more, the slots form split_children groups of adjacent slots
+  // (the strata are in wavelength order) and each group's child follows one slot drawn
+  // uniformly in the group with weight (group size), the others getting 0: unbiased for
+  // every slot, and the rays behind the glass stay those of split_children slots while the
+  // rest of the image has all the slots' wavelength noise.
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n);
+  const Eigen::Index groups = std::clamp<Eigen::Index>(o_.split_children, 1, n);
+  const double u = groups < n ? smp.get1d(path_dim(at.depth, 2)) : 0.0;
   numeric::PathSampler furthest = smp;
-  for (Eigen::Index j = 0; j < n; ++j) {
+  for (Eigen::Index g = 0; g < groups; ++g) {
+    const Eigen::Index lo = g * n / groups, size = (g + 1) * n / groups - lo;
+    const Eigen::Index j =
+        lo + std::min<Eigen::Index>(size - 1, static_cast<Eigen::Index>(u * static_cast<double>(size)));
     if (at.beta[j] == 0.0) continue;
     const auto js = static_cast<std::size_t>(j);
     SampledWavelengths lj;
     lj.add(l.nm(js), l.weight(js), l.is_line(js));
     lj.terminate_secondary();  // a single slot: nothing to terminate, nothing to split again
     Vertex v = at;
-    v.beta = SampledSpectrum::Constant(1, at.beta[j]);
+    v.beta = SampledSpectrum::Constant(1, at.beta[j] * static_cast<double>(size));
     numeric::PathSampler sj = smp;
     L[j] = trace(v, lj, sj, c)[0];
     if (sj.draws() > furthest.draws()) furthest = sj;
