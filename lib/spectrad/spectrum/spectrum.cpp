@@ -97,7 +97,14 @@ const SpectrumInfo& Spectrum::info() const noexcept { return impl_->info; }
 
 double Spectrum::operator()(double nm) const {
   const Impl& s = *impl_;
-  if (nm >= s.lo && nm <= s.hi) return s.inside(nm);
+  if (nm >= s.lo && nm <= s.hi) [[likely]]
+    return s.inside(nm);
+  return outside(s, nm);
+}
+
+// Out of line (and the error message's stream with it), so the lookup above keeps a short
+// prologue: it is the renderer's per-wavelength table lookup.
+[[gnu::noinline]] double Spectrum::outside(const Impl& s, double nm) {
   if (std::isnan(nm)) return std::numeric_limits<double>::quiet_NaN();
   switch (s.extrapolation) {
     case Extrapolation::Zero: return 0.0;

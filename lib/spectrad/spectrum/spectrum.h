@@ -95,6 +95,7 @@ class Spectrum {
  private:
   struct Impl;
   explicit Spectrum(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  static double outside(const Impl& s, double nm);  ///< operator() beyond the domain
   std::shared_ptr<const Impl> impl_;
 };
 
