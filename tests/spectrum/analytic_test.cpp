@@ -144,6 +144,11 @@ TEST_CASE("lookup table of an analytic spectrum: within its tolerance everywhere
                            300.0, 800.0)
                   .has_value());
   CHECK_FALSE(lookup_table(blackbody_spectrum(3000.0), 800.0, 300.0).has_value());
+  // Not finite between the nodes (a NaN at 500.25 nm, a quarter point of the 1 nm grid).
+  CHECK_FALSE(lookup_table(Spectrum::analytic([](double nm) { return nm == 500.25 ? std::nan("") : 1.0; }, 300.0, 800.0,
+                                              Extrapolation::Zero),
+                           300.0, 800.0)
+                  .has_value());
   // A cap on the nodes it may take: a 1000 K blackbody at 1e-12 needs more than 1000.
   CHECK_FALSE(lookup_table(blackbody_spectrum(1000.0), 300.0, 1100.0, 1e-12, 1000).has_value());
 }

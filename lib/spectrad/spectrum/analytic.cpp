@@ -140,6 +140,7 @@ std::optional<Spectrum> lookup_table(const Spectrum& s, double lo_nm, double hi_
     for (std::size_t i = 0; i < segments; ++i)
       for (const double t : {0.25, 0.5, 0.75}) {
         const double exact = s(lo_nm + h * (static_cast<double>(i) + t));
+        if (!std::isfinite(exact)) return std::nullopt;
         const double interp = v[i] + t * (v[i + 1] - v[i]);
         const double tol = rel_tol * std::max(std::abs(exact), 1e-6 * peak);
         worst = std::max(worst, tol > 0.0 ? std::abs(interp - exact) / tol : (interp == exact ? 0.0 : 1e300));
