@@ -201,6 +201,22 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   REQUIRE(b.triangles.size() == 1);
   CHECK(b.positions[1].x() == 2.0);
   {
+    // An element without properties occupies no bytes: 1e9 of them before the vertices are
+    // skipped, not iterated (a fuzzer's input that took minutes before).
+    std::ofstream f("spectrad_mesh_test_bin.ply", std::ios::binary);
+    f << "ply\nformat binary_little_endian 1.0\nelement note 1000000000\nelement vertex 3\nproperty double x\n"
+         "property double y\nproperty double z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n";
+    const double v[9] = {0, 0, 0, 3, 0, 0, 0, 3, 0};
+    f.write(reinterpret_cast<const char*>(v), sizeof v);
+    const unsigned char n = 3;
+    const std::uint32_t idx[3] = {0, 1, 2};
+    f.write(reinterpret_cast<const char*>(&n), 1);
+    f.write(reinterpret_cast<const char*>(idx), sizeof idx);
+  }
+  const io::Mesh e = io::read_mesh("spectrad_mesh_test_bin.ply");
+  REQUIRE(e.triangles.size() == 1);
+  CHECK(e.positions[1].x() == 3.0);
+  {
     std::ofstream f("spectrad_mesh_bad.obj");
     f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 7\n";
   }

@@ -257,6 +257,9 @@ Mesh read_ply(const std::string& path, bool require_faces) {
     }
     if (is_face && fi < 0) throw InputError({path, 0, "vertex_indices"}, "face element has no vertex_indices list");
     const bool normals = is_vertex && ix[3] >= 0 && ix[4] >= 0 && ix[5] >= 0;
+    // A binary element without properties occupies no bytes, whatever its count (a header
+    // claiming 10^8 of them must not cost 10^8 iterations).
+    if (binary && e.props.empty()) continue;
     for (long i = 0; i < e.count; ++i) {
       const std::string where = e.name + " " + std::to_string(i);
       std::istringstream row;
