@@ -185,34 +185,27 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   const io::Mesh p = io::read_mesh("spectrad_mesh_test.ply");
   REQUIRE(p.triangles.size() == 2);
   CHECK(p.normals.empty());
-  {
+  // A binary triangle (0, 0, 0), (s, 0, 0), (0, s, 0) in doubles, after `before` in the header.
+  auto write_binary_triangle = [](const std::string& before, double sc) {
     std::ofstream f("spectrad_mesh_test_bin.ply", std::ios::binary);
-    f << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty "
-         "double z\n"
+    f << "ply\nformat binary_little_endian 1.0\n"
+      << before
+      << "element vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
          "element face 1\nproperty list uchar uint vertex_indices\nend_header\n";
-    const double v[9] = {0, 0, 0, 2, 0, 0, 0, 2, 0};
+    const double v[9] = {0, 0, 0, sc, 0, 0, 0, sc, 0};
     f.write(reinterpret_cast<const char*>(v), sizeof v);
     const unsigned char n = 3;
     const std::uint32_t idx[3] = {0, 1, 2};
     f.write(reinterpret_cast<const char*>(&n), 1);
     f.write(reinterpret_cast<const char*>(idx), sizeof idx);
-  }
+  };
+  write_binary_triangle("", 2.0);
   const io::Mesh b = io::read_mesh("spectrad_mesh_test_bin.ply");
   REQUIRE(b.triangles.size() == 1);
   CHECK(b.positions[1].x() == 2.0);
-  {
-    // An element without properties occupies no bytes: 1e9 of them before the vertices are
-    // skipped, not iterated (a fuzzer's input that took minutes before).
-    std::ofstream f("spectrad_mesh_test_bin.ply", std::ios::binary);
-    f << "ply\nformat binary_little_endian 1.0\nelement note 1000000000\nelement vertex 3\nproperty double x\n"
-         "property double y\nproperty double z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n";
-    const double v[9] = {0, 0, 0, 3, 0, 0, 0, 3, 0};
-    f.write(reinterpret_cast<const char*>(v), sizeof v);
-    const unsigned char n = 3;
-    const std::uint32_t idx[3] = {0, 1, 2};
-    f.write(reinterpret_cast<const char*>(&n), 1);
-    f.write(reinterpret_cast<const char*>(idx), sizeof idx);
-  }
+  // An element without properties occupies no bytes: 1e9 of them before the vertices are
+  // skipped, not iterated (a fuzzer's input that took minutes before).
+  write_binary_triangle("element note 1000000000\n", 3.0);
   const io::Mesh e = io::read_mesh("spectrad_mesh_test_bin.ply");
   REQUIRE(e.triangles.size() == 1);
   CHECK(e.positions[1].x() == 3.0);
