@@ -12,7 +12,9 @@
 // survival probability min(0.95, max over slots of beta). bounces = 0 is direct lighting
 // only (plus emitters seen directly); bounces = n follows n reflections. At a dispersive
 // surface (RenderOptions::dispersion): Split (the default) continues one single-wavelength
-// path per slot from there, all with the same random numbers; Terminate keeps one slot
+// path per slot from there, all with the same random numbers (with more slots than
+// RenderOptions::split_children, one per group of adjacent slots, drawn in the group and
+// weighted by its size); Terminate keeps one slot
 // (SampledWavelengths::terminate_secondary; with emission lines the kept slot is chosen
 // uniformly among all slots). On the default scene Split cut the noise of the Delta E map
 // (p95) from 6.3 to 1.25 at 64 spp for 21 % more spectral render time (docs/performance.md).
@@ -56,7 +58,8 @@ class PathIntegrator {
     int depth = 0;
   };
   SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
-  /// Dispersion::Split at a dispersive surface: one single-slot path per slot of `l`.
+  /// Dispersion::Split at a dispersive surface: one single-slot path per slot of `l`, or per
+  /// group of slots beyond RenderOptions::split_children.
   SampledSpectrum split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
   bool visible(const scene::Vec3& p, const scene::Vec3& ng, const scene::Vec3& wi, double dist, Counters& c) const;
   SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const scene::Vec3& p, const scene::Vec3& ng,

@@ -86,9 +86,9 @@ std::atomic<bool> g_memo_on{true};
 
 // Direct-mapped by the content key's low bits: content keys are handed out consecutively
 // while a scene loads, so up to kMemoEntries parameters and emissions each keep their own
-// entry (a path meets many materials and every light at each vertex; a round-robin memo of 8
-// evicted the lights between their uses). An entry holds at most kMemoSlots values: larger
-// sets are not memoised.
+// entry, however many of them a path meets (a round robin of 8 would evict a scene's lights
+// once its paths met more than 8 spectra; the default scene's do not). An entry holds at most
+// kMemoSlots values: larger sets are not memoised.
 constexpr std::size_t kMemoEntries = 64;
 constexpr Eigen::Index kMemoSlots = 16;
 struct MemoEntry {
