@@ -83,7 +83,7 @@ int sd_spectrad(int i, const char* method, double budget, double min_time_s, dou
     integrators::Options o;
     o.method = integrators::parse_method(method);
     o.sampling_check = false;
-    if (o.method == integrators::Method::Adaptive)
+    if (o.method == integrators::Method::Adaptive || o.method == integrators::Method::Nested)
       o.tolerance = budget;
     else if (o.method == integrators::Method::Gauss || o.method == integrators::Method::Lobe ||
              o.method == integrators::Method::Peak)

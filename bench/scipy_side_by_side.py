@@ -108,7 +108,8 @@ def main():
         rows = [scipy_row(lib, handle, llc, t, reference, args.min_time) for t in tolerances]
         for method in ("gauss", "lobe", "peak"):
             rows += [spectrad_row(lib, i, method, n, args.min_time) for n in (4, 8, 16, 24, 32, 48, 64)]
-        rows += [spectrad_row(lib, i, "adaptive", t, args.min_time) for t in (1e-2, 1e-4, 1e-6, 1e-8)]
+        for method in ("adaptive", "nested"):
+            rows += [spectrad_row(lib, i, method, t, args.min_time) for t in (1e-2, 1e-4, 1e-6, 1e-8)]
         for r in rows:
             r["error"] = abs(r["value"] - reference) / abs(reference)
         best = {}

@@ -43,6 +43,7 @@ add_executable(spectrad_tests
   validate/stress_test.cpp
   numeric/statistics_test.cpp
   numeric/sampler_test.cpp
+  numeric/quadrature_test.cpp
   render/adaptive_test.cpp
   render/compare_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)

@@ -219,7 +219,8 @@ void run(const Options& o) {
   double t_best = 1e300, t_uniform = 1e300, uniform_budget = 0.0;
   for (const auto& r : res.rows) {
     if (r.case_name != ggx) continue;
-    const bool det = r.method == "gauss" || r.method == "lobe" || r.method == "peak" || r.method == "adaptive";
+    const bool det = r.method == "gauss" || r.method == "lobe" || r.method == "peak" || r.method == "adaptive" ||
+                     r.method == "nested";
     if (det && r.evaluations <= 10000 && r.error < best_det_err) {
       best_det_err = r.error;
       best_det_evals = r.evaluations;

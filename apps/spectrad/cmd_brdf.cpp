@@ -503,8 +503,9 @@ void register_brdf(CLI::App& app) {
   add_model_options(*al, ao->model);
   al->add_option("--theta-o-deg", ao->theta_o, "Viewing angle [deg]")->capture_default_str();
   al->add_option("--wavelength-nm", ao->wavelength, "One wavelength (default: 400-700 nm every 20 nm)");
-  al->add_option("--method", ao->method,
-                 "gauss | adaptive | lobe | peak | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
+  al->add_option(
+        "--method", ao->method,
+        "gauss | adaptive | nested | lobe | peak | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
       ->capture_default_str();
   al->add_option("--tol", ao->tol, "adaptive: target absolute error")->capture_default_str();
   al->add_flag("--hemispherical", ao->hemispherical, "Hemispherical-hemispherical albedo instead of directional");

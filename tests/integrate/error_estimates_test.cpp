@@ -71,7 +71,10 @@ std::vector<Budget> budgets() {
     b.push_back({I::Method::Lobe, n});
     b.push_back({I::Method::Peak, n});
   }
-  for (double t : {1e-3, 1e-5, 1e-7}) b.push_back({I::Method::Adaptive, t});
+  for (double t : {1e-3, 1e-5, 1e-7}) {
+    b.push_back({I::Method::Adaptive, t});
+    b.push_back({I::Method::Nested, t});
+  }
   for (double n : {256.0, 4096.0, 65536.0})
     for (const auto m : {I::Method::McUniform, I::Method::McCosine, I::Method::McBrdf, I::Method::Mis})
       b.push_back({m, n});
@@ -111,7 +114,7 @@ TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a t
       o.seed = seed++;
       if (b.method == I::Method::Gauss || b.method == I::Method::Lobe || b.method == I::Method::Peak)
         o.gauss_n = static_cast<int>(b.budget);
-      else if (b.method == I::Method::Adaptive)
+      else if (b.method == I::Method::Adaptive || b.method == I::Method::Nested)
         o.tolerance = b.budget;
       else
         o.samples = static_cast<int>(b.budget);
@@ -192,5 +195,47 @@ TEST_CASE("the peak rule reaches 1e-6 on narrow GGX lobes within its budget", "[
     // difference it is that rule's error, which is still below 1e-3.
     CHECK(std::abs(e.value[0] - truth) <= e.error[0] + ref_error);
     CHECK(e.error[0] <= 1e-3 * truth);
+  }
+}
+
+// The nested Gauss-Kronrod rule where the product rules converge slowest: microfacet lobes at
+// grazing incidence, cut by the horizon and stretched along it (GGX alpha 0.1 and 0.01 and
+// Beckmann alpha 0.01 at 85 deg, where the peak rule needs n = 64 for 1.2e-6). The rule alone
+// (no sampling check) at tolerance 1e-6 against the graded reference quadrature, which shares
+// no code with it; its estimate must cover the error and the budget stays below the 2 x 10^5
+// evaluations scipy's nquad spends on them at 1e-7 (bench/scipy_side_by_side.py).
+TEST_CASE("the nested Gauss-Kronrod rule reaches 1e-6 on grazing microfacet lobes", "[integrate][nested]") {
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
+  struct Target {
+    brdf::Distribution d;
+    double alpha;
+  };
+  for (const Target& t : {Target{brdf::Distribution::GGX, 0.1}, Target{brdf::Distribution::GGX, 0.01},
+                          Target{brdf::Distribution::Beckmann, 0.01}}) {
+    brdf::MicrofacetParams p;
+    p.distribution = t.d;
+    p.alpha_x = p.alpha_y = t.alpha;
+    const brdf::BrdfPtr f = brdf::make_microfacet(p);
+    const double to = 85.0 * warp::kPi / 180.0;
+    const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
+    double ref_error = 0.0;
+    const double truth = perf::reference_albedo(
+        [&](double th, double ph) {
+          const brdf::Vec3 wi(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+          return f->eval(wi, wo, l)[0] * wi.z();
+        },
+        to, &ref_error);
+    REQUIRE(ref_error < 1e-7 * truth);
+    I::Options o;
+    o.method = I::Method::Nested;
+    o.tolerance = 1e-6;
+    o.sampling_check = false;
+    const I::Estimate e = I::directional_albedo(*f, wo, l, o);
+    INFO(f->name() << " alpha " << t.alpha << ": value " << e.value[0] << ", truth " << truth << ", estimate "
+                   << e.error[0] << ", evaluations " << e.evaluations);
+    CHECK(std::abs(e.value[0] - truth) <= 1e-6 * truth + ref_error);
+    CHECK(std::abs(e.value[0] - truth) <= e.error[0] + ref_error);
+    CHECK(e.error[0] <= 1e-6);
+    CHECK(e.evaluations <= 200'000);
   }
 }

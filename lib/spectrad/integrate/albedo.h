@@ -11,6 +11,10 @@
 //              is below `tolerance`; the cells holding directions drawn through the BRDF's
 //              sampling map (its 8 x 8 cell centres and its tails) are split first, so no
 //              narrow lobe falls between the nodes of the first rules
+//   nested     nested adaptive Gauss-Kronrod (7, 15) (QUADPACK's QAG, Piessens et al. 1983, as
+//              scipy's nquad nests it): in phi round the circle from the integrand's peak, of
+//              each row's integral in cos(theta) (a break at the peak's cos(theta)), each level
+//              bisecting its interval of largest error until its share of `tolerance` is met
 //   lobe       lobe-aligned quadrature: the BRDF's own sampling map u -> wi is a change of
 //              variables centred on its lobe; the integrand f cos / pdf is integrated over the
 //              unit square by product Gauss-Legendre (split at the lobe-selection breaks)
@@ -40,9 +44,12 @@
 //                        edges (a lobe's tail leaving the hemisphere, 1e-4 of GGX alpha 0.01);
 //   adaptive             the sum over cells of |G8 - G4| plus, for cells on the horizon, the
 //                        layer between mu = 0 and their lowest node;
+//   nested               QUADPACK's estimate per interval, r min(1, (200 |K15 - G7| / r)^1.5)
+//                        with r the rule's integral of |h - mean|, summed over the outer
+//                        intervals, plus the rows' estimates integrated by the outer rule;
 //   MC and QMC           3 standard errors (QMC: 3.5 over its 8 replicas, Student t, 99 %), and
 //                        at least 4.6 |mean| / N: what N samples cannot have seen;
-//   gauss, adaptive, peak widened when a 4096-sample BRDF-sampled check disagrees significantly;
+//   gauss, adaptive, nested, peak widened when a 4096-sample BRDF-sampled check disagrees significantly;
 //   mc-uniform, cosine   their sample variance is no bound on a concentrated integrand: the
 //                        error is |value - check| + the check's error at least, the check with
 //                        as many BRDF samples;
@@ -57,7 +64,7 @@
 
 namespace spectrad::integrators {
 
-enum class Method { Gauss, Adaptive, Lobe, Peak, McUniform, McCosine, McBrdf, Mis, QmcSobol, QmcHalton };
+enum class Method { Gauss, Adaptive, Nested, Lobe, Peak, McUniform, McCosine, McBrdf, Mis, QmcSobol, QmcHalton };
 Method parse_method(std::string_view name);
 const char* to_string(Method m);
 
@@ -66,8 +73,8 @@ struct Options {
   int samples = 4096;                ///< MC/QMC samples (per replica for QMC)
   int gauss_n = 64;                  ///< Gauss-Legendre nodes in cos(theta)
   std::uint64_t seed = 1;            ///< MC/QMC seed (reported)
-  double tolerance = 1e-6;           ///< adaptive: target absolute error
-  long max_evaluations = 4'000'000;  ///< adaptive: budget
+  double tolerance = 1e-6;           ///< adaptive, nested: target absolute error
+  long max_evaluations = 4'000'000;  ///< adaptive, nested: budget
   /// The BRDF-sampled cross-check of gauss, adaptive, peak, mc-uniform and mc-cosine (above). Off
   /// only to time a method alone (spectrad bench): their own error estimate can then miss a
   /// narrow lobe (error_basis says so).

@@ -196,6 +196,8 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
        q ? std::vector<double>{8, 32, 64} : std::vector<double>{8, 16, 24, 32, 48, 64}},
       {integrators::Method::Adaptive, "tolerance",
        q ? std::vector<double>{1e-3, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8}},
+      {integrators::Method::Nested, "tolerance",
+       q ? std::vector<double>{1e-3, 1e-6} : std::vector<double>{1e-2, 1e-4, 1e-6, 1e-8}},
       {integrators::Method::McUniform, "samples",
        q ? std::vector<double>{256, 4096} : std::vector<double>{64, 256, 1024, 4096, 16384, 65536}},
       {integrators::Method::McCosine, "samples",

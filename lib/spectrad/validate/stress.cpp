@@ -268,9 +268,9 @@ void integrator_family(Family& f, const Options& o) {
   cases.push_back({"mirror", brdf::make_mirror(constant_spectrum(0.9)), 30.0, 0.9});
   const SampledWavelengths l = SampledWavelengths::single(550.0);
   for (const Case& c : cases)
-    for (I::Method m :
-         {I::Method::Gauss, I::Method::Adaptive, I::Method::Lobe, I::Method::Peak, I::Method::McUniform,
-          I::Method::McCosine, I::Method::McBrdf, I::Method::Mis, I::Method::QmcSobol, I::Method::QmcHalton}) {
+    for (I::Method m : {I::Method::Gauss, I::Method::Adaptive, I::Method::Nested, I::Method::Lobe, I::Method::Peak,
+                        I::Method::McUniform, I::Method::McCosine, I::Method::McBrdf, I::Method::Mis,
+                        I::Method::QmcSobol, I::Method::QmcHalton}) {
       I::Options io;
       io.method = m;
       io.samples = o.quick ? 4096 : 65536;
