@@ -43,8 +43,9 @@ XYZ Observer::at(double nm) const {
   if (!(nm >= lo_ && nm <= hi_)) return {};
   if (knots_ < 2) return {xyz_[0], xyz_[1], xyz_[2]};
   // The grid's own segment rule (WavelengthGrid::segment) on the regular grid.
-  const std::size_t i = std::min(static_cast<std::size_t>((nm - lo_) / step_), knots_ - 2);
-  const double t = (nm - (lo_ + static_cast<double>(i) * step_)) / step_;
+  const double pos = (nm - lo_) / step_;  // one division for the segment and the position in it
+  const std::size_t i = std::min(static_cast<std::size_t>(pos), knots_ - 2);
+  const double t = pos - static_cast<double>(i);
   const double* a = &xyz_[3 * i];
   return {a[0] + t * (a[3] - a[0]), a[1] + t * (a[4] - a[1]), a[2] + t * (a[5] - a[2])};
 }

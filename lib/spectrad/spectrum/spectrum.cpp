@@ -26,12 +26,21 @@ struct Spectrum::Impl {
   Function f;
   std::vector<double> knots;
   double lo = 0.0, hi = 0.0;
+  double step = 0.0;  ///< a regular grid's step [nm] (0: irregular, or a single value)
   Extrapolation extrapolation = Extrapolation::Zero;
   SpectrumInfo info;
 
   double inside(double nm) const {
     if (!tabulated) return f(nm);
     const std::size_t n = grid.size();
+    if (step > 0.0) {
+      // A regular grid: the segment and the position in it from one division (the
+      // renderer's per-wavelength lookup; at a knot x is its index and t exactly 0 or 1).
+      const double x = (nm - lo) / step;
+      const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
+      const double t = x - static_cast<double>(i);
+      return values[i] + t * (values[i + 1] - values[i]);
+    }
     if (n == 1) return values[0];
     const std::size_t i = grid.segment(nm);
     const double x0 = grid[i], x1 = grid[i + 1];
@@ -61,6 +70,7 @@ Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolatio
   impl->tabulated = true;
   impl->lo = grid.front();
   impl->hi = grid.back();
+  if (grid.size() >= 2 && grid.step() > 0.0) impl->step = grid.step();
   impl->grid = std::move(grid);
   impl->values = std::move(values);
   impl->extrapolation = extrapolation;
