@@ -39,6 +39,7 @@ add_executable(spectrad_tests
   geometry/shape_test.cpp
   scene/scene_test.cpp
   render/renderer_test.cpp
+  render/wavelengths_test.cpp
   validate/bench_suite_test.cpp
   validate/stress_test.cpp
   numeric/statistics_test.cpp

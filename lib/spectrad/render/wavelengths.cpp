@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
-#include <tuple>
 
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
@@ -120,15 +119,20 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
       // u by j / n instead would place the points at frac(n u) within the strata, which
       // clusters the golden-ratio points for n > 1.)
       const double uj = (static_cast<double>(j) + u) / n;
-      double nm, pdf;
       if (cdf_.empty()) {
-        nm = vis_.sample(uj);
-        pdf = vis_.pdf(nm);
-      } else {
-        std::tie(nm, pdf) = sample_table(uj);
+        const double nm = vis_.sample(uj);
+        l.add(nm, 1.0 / (vis_.pdf(nm) * n));
+        cmf_km.push_back(km_cmf(obs_, nm));
+        continue;
       }
-      l.add(nm, 1.0 / (pdf * n));
-      cmf_km.push_back(km_cmf(obs_, nm));
+      const TableSample t = sample_table(uj);
+      l.add(t.nm, 1.0 / (t.pdf * n));
+      if (node_cmf_km_.empty()) {
+        cmf_km.push_back(km_cmf(obs_, t.nm));
+      } else {
+        const Eigen::Vector3d& a = node_cmf_km_[t.bin];
+        cmf_km.push_back(a + t.frac * (node_cmf_km_[t.bin + 1] - a));
+      }
     }
   }
   for (std::size_t q = 0; q < line_nm_.size(); ++q) {
@@ -180,18 +184,38 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
     while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
     guide_[k] = static_cast<std::uint32_t>(b);
   }
+  inv_mass_.resize(pdf_.size());
+  for (std::size_t q = 0; q < pdf_.size(); ++q) {
+    const double width = cdf_[q + 1] - cdf_[q];
+    inv_mass_[q] = width > 0.0 ? 1.0 / width : 0.0;
+  }
+  // The CMFs at the nodes, when interpolating them reproduces the observer's own linear
+  // interpolation everywhere in the range: the observer's grid covers the range and each of
+  // its knots inside it is a node (its step a multiple of the table's, its start on a node).
+  const WavelengthGrid& og = obs_.y.grid();
+  auto on_node = [this](double x) {
+    const double q = x / step_;
+    return std::abs(q - std::round(q)) < 1e-9;
+  };
+  if (og.size() >= 2 && og.step() > 0.0 && og.front() <= o_.lambda_min && og.back() >= o_.lambda_max &&
+      on_node(og.step()) && on_node(og.front() - o_.lambda_min)) {
+    node_cmf_km_.resize(pdf_.size() + 1);
+    for (std::size_t q = 0; q <= pdf_.size(); ++q)
+      node_cmf_km_[q] = km_cmf(obs_, q == pdf_.size() ? o_.lambda_max : o_.lambda_min + static_cast<double>(q) * step_);
+  }
 }
 
-std::pair<double, double> WavelengthSampler::sample_table(double u) const {
+WavelengthSampler::TableSample WavelengthSampler::sample_table(double u) const {
   // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide;
   // the density is the bin's (piecewise constant), so it comes with the wavelength.
   const std::size_t G = guide_.size() - 1;
   std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
   while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
   while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
-  const double width = cdf_[b + 1] - cdf_[b];
-  const double f = width > 0.0 ? std::clamp((u - cdf_[b]) / width, 0.0, 1.0) : 0.5;
-  return {std::min(o_.lambda_min + (static_cast<double>(b) + f) * step_, o_.lambda_max), pdf_[b]};
+  const double f = inv_mass_[b] > 0.0 ? std::clamp((u - cdf_[b]) * inv_mass_[b], 0.0, 1.0) : 0.5;
+  const double nm = o_.lambda_min + (static_cast<double>(b) + f) * step_;
+  if (nm >= o_.lambda_max) return {o_.lambda_max, pdf_[b], b, 1.0};
+  return {nm, pdf_[b], b, f};
 }
 
 }  // namespace spectrad::render

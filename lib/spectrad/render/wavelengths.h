@@ -71,13 +71,25 @@ class WavelengthSampler {
 
  private:
   void build_scene_density(const scene::Scene& s);
-  /// The scene density's inverse CDF at u: the wavelength [nm] and its density [1/nm].
-  std::pair<double, double> sample_table(double u) const;
+  /// The scene density's inverse CDF at u: the wavelength [nm], its density [1/nm], and the
+  /// bin and the position in it (in [0, 1]) the wavelength lies at.
+  struct TableSample {
+    double nm, pdf;
+    std::size_t bin;
+    double frac;
+  };
+  TableSample sample_table(double u) const;
   RenderOptions o_;
   const Observer& obs_;
   VisibleDensity vis_;
   std::vector<double> cdf_, pdf_;     ///< the scene density's 1 nm table (empty: visible density)
   std::vector<std::uint32_t> guide_;  ///< cdf_'s guide table (build_scene_density)
+  std::vector<double> inv_mass_;      ///< 1 / (cdf_[b + 1] - cdf_[b]), 0 for an empty bin
+  /// K_m times the CMFs at the table's nodes lambda_min + b step, when the observer's linear
+  /// interpolation is linear between them (its knots are nodes: build_scene_density), so a
+  /// drawn wavelength's CMFs interpolate these with the bin and position it was drawn at;
+  /// empty otherwise (each wavelength's CMFs looked up).
+  std::vector<Eigen::Vector3d> node_cmf_km_;
   double step_ = 1.0;
   std::vector<double> band_nm_;
   std::vector<Eigen::Vector3d> band_w_;
