@@ -96,12 +96,25 @@ double WavelengthSampler::Offsets::lead(int k) const {
   return u - std::floor(u);
 }
 
+inline WavelengthSampler::TableSample WavelengthSampler::sample_table(double u) const {
+  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide;
+  // the density is the bin's (piecewise constant), so it comes with the wavelength.
+  const std::size_t G = guide_.size() - 1;
+  std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
+  while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
+  while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
+  const double f = inv_mass_[b] > 0.0 ? std::clamp((u - cdf_[b]) * inv_mass_[b], 0.0, 1.0) : 0.5;
+  const double nm = o_.lambda_min + (static_cast<double>(b) + f) * step_;
+  if (nm >= o_.lambda_max) return {o_.lambda_max, pdf_[b], b, 1.0};
+  return {nm, pdf_[b], b, f};
+}
+
 void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, SampledWavelengths& l,
                              std::vector<Eigen::Vector3d>& cmf_km) const {
   const int n = o_.wavelengths;
-  l.clear();
   cmf_km.clear();
   if (o_.model == ColorModel::Bands) {
+    l.clear();
     const int r = static_cast<int>(rng.uniform() * n) % n;  // the leading band, rotated
     const double width = (o_.lambda_max - o_.lambda_min) / n;
     for (int j = 0; j < n; ++j) {
@@ -110,30 +123,37 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
       cmf_km.push_back(band_w_[b] / width);
     }
   } else {
-    const double u = off.u0(k);
+    const double u = off.u0(k), inv_n = 1.0 / n;
     const int lead = std::min(n - 1, static_cast<int>(off.lead(k) * n));
-    for (int jj = 0; jj < n; ++jj) {
-      const int j = (jj + lead) % n;
+    // Per-thread buffers (an array of kMaxWavelengths zeroed per draw cost more than the draw).
+    thread_local std::vector<double> nm, weight;
+    nm.resize(static_cast<std::size_t>(n));
+    weight.resize(static_cast<std::size_t>(n));
+    cmf_km.resize(static_cast<std::size_t>(n));
+    int j = lead;
+    for (std::size_t jj = 0; jj < static_cast<std::size_t>(n); ++jj, j = j + 1 == n ? 0 : j + 1) {
       // Stratum j of n, at the sample's offset u within it: over a pixel's samples u runs
       // through a rotated golden-ratio sequence, so each stratum is filled evenly. (Shifting
       // u by j / n instead would place the points at frac(n u) within the strata, which
       // clusters the golden-ratio points for n > 1.)
-      const double uj = (static_cast<double>(j) + u) / n;
+      const double uj = (static_cast<double>(j) + u) * inv_n;
       if (cdf_.empty()) {
-        const double nm = vis_.sample(uj);
-        l.add(nm, 1.0 / (vis_.pdf(nm) * n));
-        cmf_km.push_back(km_cmf(obs_, nm));
+        nm[jj] = vis_.sample(uj);
+        weight[jj] = inv_n / vis_.pdf(nm[jj]);
+        cmf_km[jj] = km_cmf(obs_, nm[jj]);
         continue;
       }
       const TableSample t = sample_table(uj);
-      l.add(t.nm, 1.0 / (t.pdf * n));
+      nm[jj] = t.nm;
+      weight[jj] = inv_n / t.pdf;
       if (node_cmf_km_.empty()) {
-        cmf_km.push_back(km_cmf(obs_, t.nm));
+        cmf_km[jj] = km_cmf(obs_, t.nm);
       } else {
         const Eigen::Vector3d& a = node_cmf_km_[t.bin];
-        cmf_km.push_back(a + t.frac * (node_cmf_km_[t.bin + 1] - a));
+        cmf_km[jj] = a + t.frac * (node_cmf_km_[t.bin + 1] - a);
       }
     }
+    l.assign(nm, weight);
   }
   for (std::size_t q = 0; q < line_nm_.size(); ++q) {
     l.add(line_nm_[q], 1.0, true);
@@ -203,19 +223,6 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
     for (std::size_t q = 0; q <= pdf_.size(); ++q)
       node_cmf_km_[q] = km_cmf(obs_, q == pdf_.size() ? o_.lambda_max : o_.lambda_min + static_cast<double>(q) * step_);
   }
-}
-
-WavelengthSampler::TableSample WavelengthSampler::sample_table(double u) const {
-  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide;
-  // the density is the bin's (piecewise constant), so it comes with the wavelength.
-  const std::size_t G = guide_.size() - 1;
-  std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
-  while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
-  while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
-  const double f = inv_mass_[b] > 0.0 ? std::clamp((u - cdf_[b]) * inv_mass_[b], 0.0, 1.0) : 0.5;
-  const double nm = o_.lambda_min + (static_cast<double>(b) + f) * step_;
-  if (nm >= o_.lambda_max) return {o_.lambda_max, pdf_[b], b, 1.0};
-  return {nm, pdf_[b], b, f};
 }
 
 }  // namespace spectrad::render

@@ -64,6 +64,17 @@ void SampledWavelengths::clear() {
   id_ = fresh_identity();
 }
 
+void SampledWavelengths::assign(std::span<const double> nm, std::span<const double> weight_nm) {
+  if (nm.size() != weight_nm.size()) throw std::logic_error("SampledWavelengths::assign: sizes differ");
+  rgb_ = false;
+  nm_.assign(nm.begin(), nm.end());
+  weight_.assign(weight_nm.begin(), weight_nm.end());
+  line_.assign(nm.size(), 0);
+  lines_ = hero_ = 0;
+  terminated_ = false;
+  id_ = fresh_identity();
+}
+
 void SampledWavelengths::add(double nm, double weight_nm, bool line) {
   if (rgb_) throw std::logic_error("SampledWavelengths::add: an RGB-model set holds its three channels only");
   nm_.push_back(nm);

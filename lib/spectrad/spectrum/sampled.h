@@ -85,6 +85,9 @@ class SampledWavelengths {
   void clear();
   /// Appends a wavelength slot with its estimator weight [nm]; `line` marks an emission line.
   void add(double nm, double weight_nm, bool line = false);
+  /// clear() and then the sampled (non-line) slots nm[i] with weights weight_nm[i] at once, one
+  /// new identity for them (the renderer's per-sample draw).
+  void assign(std::span<const double> nm, std::span<const double> weight_nm);
 
   /// std::invalid_argument naming `what` unless 1 <= size() <= kMaxWavelengths.
   void check_size(const char* what) const;
