@@ -146,7 +146,8 @@ double time_to(const std::vector<double>& t, const std::vector<double>& de, doub
   return t[i] * std::pow(de[i] / target, 1.0 / s);
 }
 
-// One scene's rows: time per sample per configuration (best of three), and equal noise:
+// One scene's rows: time per sample per configuration (the fastest of three interleaved
+// rounds), and equal noise:
 // each configuration against its own converged render (16x the largest budget, another
 // seed), mean CIEDE2000 over the pixels at the scene white, and its time to a mean Delta E
 // of 1 (its samples times its time per sample).
@@ -166,11 +167,21 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"spectral16_split8", render::ColorModel::Spectral, 16}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
-  for (const Config& c : configs) {
-    render::RenderOptions o = options_for(timing_scene, c, quick ? 4 : 16, 1);
-    set_spectral_memo(c.memo);
-    const render::Image im = best_of_three(timing_scene, o);
-    set_spectral_memo(true);
+  // Three rounds over all the configurations, each keeping its fastest: interleaved, a slow
+  // spell of this machine (runs swing by 20-30 %) slows every configuration of a round rather
+  // than all three repeats of one, which skewed the ratios (spectral (8) / RGB per sample read
+  // 1.15 and 1.74 on the same code in consecutive runs when each was timed three times in a row).
+  std::vector<render::Image> fastest(configs.size());
+  for (int round = 0; round < 3; ++round)
+    for (std::size_t i = 0; i < configs.size(); ++i) {
+      set_spectral_memo(configs[i].memo);
+      render::Image im = render::render(timing_scene, options_for(timing_scene, configs[i], quick ? 4 : 16, 1));
+      set_spectral_memo(true);
+      if (round == 0 || im.seconds < fastest[i].seconds) fastest[i] = std::move(im);
+    }
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    const Config& c = configs[i];
+    const render::Image& im = fastest[i];
     const double ps = im.seconds / static_cast<double>(im.counters.samples);
     per_sample[c.name] = ps;
     rows.push_back(

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "spectrad/spectrum/integrate.h"
 #include "spectrad/spectrum/spectrum.h"
@@ -66,4 +67,41 @@ TEST_CASE("scaled, with_extrapolation and with_info make new values", "[spectrum
   CHECK(s.with_extrapolation(Extrapolation::Clamp)(300) == 1.0);
   CHECK(s.with_info({"other", "", "", ""}).name() == "other");
   CHECK(s.name() == "ramp");
+}
+
+TEST_CASE("evaluate over a set of wavelengths equals the lookup at each, on and off a regular grid") {
+  // Linear interpolation's values at hand-computed points (the knots, midpoints, the ends),
+  // then evaluate() against operator() over a sweep that leaves the domain on both sides.
+  const Spectrum reg(
+      WavelengthGrid::regular(400.0, 700.0, 10.0),
+      [] {
+        std::vector<double> v;
+        for (int i = 0; i <= 30; ++i) v.push_back(0.1 + 0.02 * i + 0.3 * (i % 3));
+        return v;
+      }(),
+      Extrapolation::Zero);
+  const Spectrum irr(WavelengthGrid::irregular({400.0, 410.0, 455.0, 700.0}), {1.0, 3.0, 2.0, 5.0},
+                     Extrapolation::Clamp);
+  const Spectrum ana =
+      Spectrum::analytic([](double nm) { return std::sin(nm / 50.0); }, 380.0, 720.0, Extrapolation::Zero);
+  const std::vector<double> at{400.0, 405.0, 410.0, 432.5, 455.0, 700.0};
+  std::vector<double> out(at.size());
+  irr.evaluate(at, out.data());
+  const std::vector<double> want{1.0, 2.0, 3.0, 2.5, 2.0, 5.0};
+  for (std::size_t i = 0; i < at.size(); ++i) CHECK(out[i] == Approx(want[i]).epsilon(1e-15));
+  std::vector<double> sweep;
+  for (double nm = 350.0; nm <= 750.0; nm += 0.37) sweep.push_back(nm);
+  for (const Spectrum* s : {&reg, &irr, &ana}) {
+    std::vector<double> got(sweep.size());
+    s->evaluate(sweep, got.data());
+    for (std::size_t i = 0; i < sweep.size(); ++i) {
+      CAPTURE(sweep[i]);
+      CHECK(got[i] == Approx((*s)(sweep[i])).epsilon(1e-14).margin(1e-15));
+    }
+  }
+  // Between knots 400 and 410 of the regular table: v0 = 0.1, v1 = 0.42.
+  double mid = 0.0;
+  const std::vector<double> one{405.0};
+  reg.evaluate(one, &mid);
+  CHECK(mid == Approx(0.26).epsilon(1e-15));
 }

@@ -1,5 +1,6 @@
 #include "spectrad/light/light.h"
 
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 
@@ -49,6 +50,14 @@ SampledSpectrum Emission::at(const SampledWavelengths& l) const {
   if (lookup_) {
     std::call_once(lookup_->once, [this] { lookup_->table = lookup_table(continuum_, lookup_->lo, lookup_->hi); });
     if (lookup_->table) table = &*lookup_->table;
+  }
+  const std::span<const double> all = l.nm();
+  if (!l.has_lines() && table != nullptr && std::all_of(all.begin(), all.end(), [table](double nm) {
+        return nm >= table->domain_min() && nm <= table->domain_max();
+      })) {
+    table->evaluate(all, v.data());  // no line slots, all inside the table: one pass
+    memo_store(uid_, l, v);
+    return v;
   }
   for (Eigen::Index q = 0; q < n; ++q) {
     const auto slot = static_cast<std::size_t>(q);

@@ -41,8 +41,7 @@ SampledSpectrum Param::at(const SampledWavelengths& l) const {
       if (l.is_rgb()) mismatch("a spectral parameter evaluated at the RGB model's channels");
       SampledSpectrum v(n);
       if (memo_find(uid_, l, v)) return v;
-      const std::span<const double> nm = l.nm();
-      for (Eigen::Index i = 0; i < n; ++i) v[i] = spectrum_(nm[static_cast<std::size_t>(i)]);
+      spectrum_.evaluate(l.nm(), v.data());
       memo_store(uid_, l, v);
       return v;
     }

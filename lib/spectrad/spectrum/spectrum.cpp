@@ -112,6 +112,29 @@ double Spectrum::operator()(double nm) const {
   return outside(s, nm);
 }
 
+void Spectrum::evaluate(std::span<const double> nm, double* out) const {
+  const Impl& s = *impl_;
+  if (!s.tabulated || !(s.step > 0.0)) {
+    for (std::size_t q = 0; q < nm.size(); ++q) out[q] = (*this)(nm[q]);
+    return;
+  }
+  // The regular grid's lookup of Impl::inside, with the table's constants loaded once.
+  const double lo = s.lo, hi = s.hi, step = s.step;
+  const double* v = s.values.data();
+  const std::size_t last = s.values.size() - 2;
+  for (std::size_t q = 0; q < nm.size(); ++q) {
+    const double x = nm[q];
+    if (!(x >= lo && x <= hi)) [[unlikely]] {
+      out[q] = outside(s, x);
+      continue;
+    }
+    const double p = (x - lo) / step;
+    const std::size_t i = std::min(static_cast<std::size_t>(p), last);
+    const double t = p - static_cast<double>(i);
+    out[q] = v[i] + t * (v[i + 1] - v[i]);
+  }
+}
+
 // Out of line (and the error message's stream with it), so the lookup above keeps a short
 // prologue: it is the renderer's per-wavelength table lookup.
 [[gnu::noinline]] double Spectrum::outside(const Impl& s, double nm) {

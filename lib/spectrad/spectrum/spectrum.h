@@ -74,6 +74,9 @@ class Spectrum {
   double operator()(double nm) const;
   /// Value at `nm` assuming nm is inside [domain_min, domain_max] or policy allows.
   double eval(double nm) const { return (*this)(nm); }
+  /// out[i] = (*this)(nm[i]) for every i (out holds nm.size() values): one dispatch for a
+  /// set of wavelengths (the renderer's per-sample evaluation of a parameter or emission).
+  void evaluate(std::span<const double> nm, double* out) const;
 
   /// True when the spectrum is defined (not by Error extrapolation) on all of [lo, hi].
   bool defined_on(double lo_nm, double hi_nm) const noexcept;
