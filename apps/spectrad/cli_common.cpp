@@ -63,6 +63,15 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
   return v;
 }
 
+Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {
+  const auto v = parse_numbers(text, 3, option);
+  const Eigen::Vector3d d(v[0], v[1], v[2]);
+  const double len = d.norm();
+  if (!(len > 0.0) || !std::isfinite(len))
+    throw InputError({"--" + option, 0, text}, "a direction needs a non-zero, finite length");
+  return d / len;
+}
+
 namespace {
 // The subcommand that ran: the deepest one the parse selected.
 const CLI::App* selected(const CLI::App& app) {

@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the spectrad subcommands: output, JSON, the OCIO pipeline choice.
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -49,6 +50,9 @@ Json stats_json(const render::DeltaEStats& s);
 
 /// Parses "a,b,c,..." into exactly `count` finite numbers (InputError naming `option`).
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option);
+
+/// Parses "x,y,z" into a unit vector (InputError naming `option` for a zero vector).
+Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option);
 
 void register_color(CLI::App& app);
 void register_diverge(CLI::App& app);

@@ -87,6 +87,39 @@ expect_json "fresnel gold is a conductor" 'd["ior"][1]>1 and 0.8<d["R"]<0.95 and
 expect_error "metal outside its model range" 2 "outside the model" -- optics fresnel --material Au --wavelength-nm 100 --angle-deg 10 --json
 expect_json "refract" 'd["tir"]==False and abs(d["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(30))/1.5)))<1e-10' -- optics refract --ior-in 1 --ior-out 1.5 --angle-deg 30 --json
 expect_json "refract TIR" 'd["tir"]==True and "angle_out_deg" not in d' -- optics refract --ior-in 1.5 --ior-out 1 --angle-deg 45 --json
+# Vector optics against closed forms written here: the mirror r = d - 2 (d.n) n, the lecture's
+# R = 2 (N.V) N - V, Snell's law (tangential components scale by n1 / n2, the refracted vector
+# is a unit vector below the surface) and the Fresnel amplitudes r_s, r_p (Born & Wolf 1.5.2).
+expect_json "reflect a travelling ray" 'max(abs(a-b) for a,b in zip(d["reflected"],[2**-0.5,0,2**-0.5]))<1e-15 and abs(d["angle_of_incidence_deg"]-45)<1e-12 and d["normal_flipped"]==False' -- optics reflect --direction 1,0,-1 --normal 0,0,1 --json
+expect_json "reflect the lecture's view vector" 'max(abs(a-b) for a,b in zip(d["reflected"],[0,-2**-0.5,2**-0.5]))<1e-15' -- optics reflect --view 0,1,1 --json
+expect_json "reflect: the normal turned to face the light" 'd["normal_flipped"]==True and d["normal"]==[0,0,1] and max(abs(a-b) for a,b in zip(d["reflected"],[0.6,0,0.8]))<1e-15' -- optics reflect --direction 3,0,-4 --normal 0,0,-2 --json
+expect_json "reflect with Fresnel" 'abs(d["R"]-0.5*(((math.cos(math.radians(45))-1.5*math.sqrt(1-(math.sin(math.radians(45))/1.5)**2))/(math.cos(math.radians(45))+1.5*math.sqrt(1-(math.sin(math.radians(45))/1.5)**2)))**2+((1.5*math.cos(math.radians(45))-math.sqrt(1-(math.sin(math.radians(45))/1.5)**2))/(1.5*math.cos(math.radians(45))+math.sqrt(1-(math.sin(math.radians(45))/1.5)**2)))**2))<1e-12' -- optics reflect --direction 1,0,-1 --ior-in 1 --ior-out 1.5 --json
+python3 - "$BIN" <<'PY' && ok || bad "refract: Snell's vector form on tilted geometry"
+import json, math, subprocess, sys
+# A tilted interface: n = (1, 2, 2) / 3, d at 50 deg from -n, glass 1.33 -> 1.7.
+n = [1/3, 2/3, 2/3]; t1 = [2/3, -2/3, 1/3]  # t1 . n = 0, unit
+th = math.radians(50); n1, n2 = 1.33, 1.7
+d = [math.sin(th)*a - math.cos(th)*b for a, b in zip(t1, n)]
+out = json.loads(subprocess.run([sys.argv[1], "optics", "refract", "--ior-in", str(n1), "--ior-out", str(n2),
+    "--direction", ",".join(repr(x) for x in d), "--normal", ",".join(repr(x) for x in n), "--json"],
+    check=True, capture_output=True, text=True).stdout)
+t = out["refracted"]; dot = lambda a, b: sum(x*y for x, y in zip(a, b))
+st = n1 / n2 * math.sin(th)
+want = [st*a - math.sqrt(1 - st*st)*b for a, b in zip(t1, n)]
+assert max(abs(a - b) for a, b in zip(t, want)) < 1e-14, (t, want)
+assert abs(dot(t, t) - 1) < 1e-14 and dot(t, n) < 0
+assert abs(out["angle_out_deg"] - math.degrees(math.asin(st))) < 1e-10
+ci, ct = math.cos(th), math.sqrt(1 - st*st)
+rs = (n1*ci - n2*ct) / (n1*ci + n2*ct); rp = (n2*ci - n1*ct) / (n2*ci + n1*ct)
+assert abs(out["R_s"] - rs*rs) < 1e-14 and abs(out["R_p"] - rp*rp) < 1e-14 and abs(out["R"] + out["T"] - 1) < 1e-15
+r = out["reflected"]; want_r = [a - 2*dot(d, n)*b for a, b in zip(d, n)]
+assert max(abs(a - b) for a, b in zip(r, want_r)) < 1e-14
+PY
+expect_json "refract vector TIR" 'd["tir"]==True and d["refracted"] is None and d["R"]==1 and d["T"]==0 and max(abs(a-b) for a,b in zip(d["reflected"],[math.sin(math.radians(60)),0,0.5]))<1e-15' -- optics refract --ior-in 1.5 --ior-out 1 --angle-deg 60 --json
+expect_error "reflect: a zero direction" 2 "non-zero" -- optics reflect --direction 0,0,0 --json
+expect_error "reflect: both forms" 2 "exactly one" -- optics reflect --direction 1,0,-1 --view 0,0,1 --json
+expect_error "refract: a direction and an angle" 2 "exactly one" -- optics refract --ior-in 1 --ior-out 1.5 --angle-deg 30 --direction 1,0,-1 --json
+expect_error "refract: a negative index" 2 "index" -- optics refract --ior-in -1 --ior-out 1.5 --angle-deg 30 --json
 expect_error "negative radius" 2 "radius" -- radiometry solid-angle --disk 0,0,1,0,0,-1,-1 --json
 expect_error "angle beyond 90 (|cos| > 1)" 2 "--angle-deg" -- optics fresnel --ior 1.5 --angle-deg 120 --json
 expect_error "point source behind" 2 "behind" -- radiometry irradiance --source point --position 0,0,-2 --intensity 10 --json
