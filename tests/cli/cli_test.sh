@@ -130,6 +130,15 @@ expect_error "bad vector" 2 "--point" -- radiometry solid-angle --cone-half-angl
 expect_error "two shapes" 2 "exactly one" -- radiometry solid-angle --cone-half-angle-deg 10 --disk 0,0,1,0,0,1,1 --json
 expect_error "missing radiance" 2 "--radiance" -- radiometry irradiance --source sphere --position 0,0,3 --radius 1 --json
 expect_error "blackbody T <= 0" 2 "temperature" -- radiometry blackbody --temperature-K -5 --json
+# Photons against E = h c / lambda with the exact SI constants written here (h, c, e, N_A).
+H=6.62607015e-34; C=299792458; E=1.602176634e-19; NA=6.02214076e23
+expect_json "photon energy at 500 nm" "abs(d['photon_energy_J']-$H*$C/500e-9)<1e-30 and abs(d['photon_energy_eV']-$H*$C/500e-9/$E)<1e-14 and abs(d['frequency_THz']-$C/500e-9*1e-12)<1e-9" -- radiometry photons --wavelength-nm 500 --json
+expect_json "photon rate of a 5 mW green laser" "abs(d['photons_per_s']/(0.005*532e-9/($H*$C))-1)<1e-14 and abs(d['micromol_photons_per_s']/(0.005*532e-9/($H*$C)/$NA*1e6)-1)<1e-14" -- radiometry photons --wavelength-nm 532 --power-W 0.005 --json
+# A flat SPD scaled to 1 W over 400-700 nm: integral (1/300 W/nm) lambda / (h c) d lambda = (700^2 - 400^2) / 2 / 300 nm * 1e-9 / (h c).
+expect_json "photon rate of a flat spectrum" "abs(d['power_W']-1)<1e-12 and abs(d['photons_per_s']/((700**2-400**2)/2/300*1e-9/($H*$C))-1)<1e-12 and abs(d['mean_photon_energy_eV']-1/d['photons_per_s']/$E)<1e-12 and all(abs(r['photons_per_s_per_nm']-r['W_per_nm']*r['wavelength_nm']*1e-9/($H*$C))<=1e-12*r['photons_per_s_per_nm'] for r in d['per_nm']) and len(d['per_nm'])==301" -- radiometry photons --spectrum "$DATA/white_1nm.csv" --power-W 1 --range-nm 400,700 --json
+expect_error "photons: an analytic spectrum needs a band" 2 "--range-nm" -- radiometry photons --spectrum blackbody:3000 --json
+expect_error "photons: a wavelength and a spectrum" 2 "exactly one" -- radiometry photons --wavelength-nm 500 --spectrum D65 --json
+expect_error "photons: a negative wavelength" 2 "wavelength" -- radiometry photons --wavelength-nm -5 --json
 
 # --- brdf ----------------------------------------------------------------------------
 expect_json "brdf albedo lambert" 'abs(d["albedo"]-0.5)<=d["error_estimate"]+1e-12 and d["evaluations"]>0' -- brdf albedo --model lambert --albedo 0.5 --wavelength-nm 550 --json

@@ -14,6 +14,10 @@ inline constexpr double kPlanck = 6.62607015e-34;
 inline constexpr double kSpeedOfLight = 299792458.0;
 /// Boltzmann constant k_B [J/K] (exact).
 inline constexpr double kBoltzmann = 1.380649e-23;
+/// Elementary charge e [C] (exact): 1 eV = e J.
+inline constexpr double kElementaryCharge = 1.602176634e-19;
+/// Avogadro constant N_A [1/mol] (exact): a mole of photons (an einstein) is N_A photons.
+inline constexpr double kAvogadro = 6.02214076e23;
 
 /// First radiation constant for spectral radiance, c1L = 2 h c^2 [W m^2 sr^-1].
 inline constexpr double kC1L = 2.0 * kPlanck * kSpeedOfLight * kSpeedOfLight;

@@ -10,12 +10,10 @@
 
 namespace spectrad {
 
-namespace {
-constexpr double kElementaryCharge = 1.602176634e-19;  // C, exact (SI 2019)
-}
+namespace {}
 
 double photon_energy_eV(double nm) {
-  return constants::kPlanck * constants::kSpeedOfLight / (nm * 1e-9) / kElementaryCharge;
+  return constants::kPlanck * constants::kSpeedOfLight / (nm * 1e-9) / constants::kElementaryCharge;
 }
 
 std::complex<double> LorentzDrudeMetal::permittivity(double nm) const {
