@@ -1,5 +1,6 @@
 // spectrad bench: run time against error for the integrals, kernel throughput against the
 // machine's arithmetic bound, and the renderer's cost per colour model and thread count.
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -162,10 +163,13 @@ void run(const Options& o) {
   so.cases = o.cases;
   so.methods = o.methods;
   auto last = Clock::now();
+  // Redrawn in place on a terminal; elsewhere (a log) only the final count.
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
   so.progress = [&](int d, int t) {
-    if (o.common.json || (d < t && std::chrono::duration<double>(Clock::now() - last).count() < 0.5)) return;
+    if (o.common.json || (!tty && d < t) || (d < t && std::chrono::duration<double>(Clock::now() - last).count() < 0.5))
+      return;
     last = Clock::now();
-    std::cerr << "\rintegrals " << d << "/" << t << (d == t ? "\n" : "") << std::flush;
+    std::cerr << (tty ? "\r" : "") << "integrals " << d << "/" << t << (d == t ? "\n" : "") << std::flush;
   };
   const auto t0 = Clock::now();
   auto want = [&](const char* section) {

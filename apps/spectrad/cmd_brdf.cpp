@@ -160,7 +160,7 @@ struct AlbedoOptions {
   int samples = 4096, gauss_n = 64;
   std::uint64_t seed = 1;
   double tol = 1e-6;
-  bool hemispherical = false, incident = false;
+  bool hemispherical = false, incident = false, no_check = false;
 };
 
 void run_albedo(const AlbedoOptions& o) {
@@ -176,6 +176,7 @@ void run_albedo(const AlbedoOptions& o) {
   io.gauss_n = o.gauss_n;
   io.seed = o.seed;
   io.tolerance = o.tol;
+  io.sampling_check = !o.no_check;
   const auto e = o.hemispherical
                      ? integrators::hemispherical_albedo(*f, l, io)
                      : integrators::directional_albedo(*f, warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l, io);
@@ -507,7 +508,11 @@ void register_brdf(CLI::App& app) {
         "--method", ao->method,
         "gauss | adaptive | nested | lobe | peak | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
       ->capture_default_str();
-  al->add_option("--tol", ao->tol, "adaptive: target absolute error")->capture_default_str();
+  al->add_option("--tol", ao->tol, "adaptive, nested: target absolute error")->capture_default_str();
+  al->add_flag("--no-check", ao->no_check,
+               "Skip the 4096-sample BRDF-sampled cross-check of gauss, adaptive, nested, peak, mc-uniform and "
+               "mc-cosine (convergence studies then count only the method's own evaluations; the error estimate "
+               "is then not a bound: error_is_bound)");
   al->add_flag("--hemispherical", ao->hemispherical, "Hemispherical-hemispherical albedo instead of directional");
   al->add_flag("--incident", ao->incident,
                "The reflected fraction of light arriving from --theta-o-deg (integral over the outgoing directions); "

@@ -1,4 +1,5 @@
 // spectrad render: RGB vs spectral renders of a scene, the Delta E map, EXR + PNG + summary.
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -49,26 +50,38 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 Json xyz_json(const XYZ& c) { return Json::array({c.X, c.Y, c.Z}); }
 Json vec_json(const Eigen::Vector3d& v) { return Json::array({v[0], v[1], v[2]}); }
 
-// A progress bar on stderr, shown once a render has taken more than a second.
+// Progress on stderr, shown once a render has taken more than a second: a bar redrawn in place
+// (at most every 0.2 s) on a terminal; elsewhere (a log, a pipe) a line at every tenth, so a
+// log of `make demo` holds a dozen lines rather than a thousand carriage-return frames.
 class Progress {
  public:
-  Progress(std::string label, bool quiet) : label_(std::move(label)), quiet_(quiet), t0_(Clock::now()) {}
+  Progress(std::string label, bool quiet)
+      : label_(std::move(label)), quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1), t0_(Clock::now()) {}
   void operator()(int done, int total) {
     if (quiet_ || since(t0_) < 1.0) return;
     const double now = since(t0_);
+    const int percent = 100 * done / std::max(total, 1);
+    if (!tty_) {
+      const int tenth = percent / 10;
+      if (tenth <= last_tenth_) return;
+      last_tenth_ = tenth;
+      std::cerr << label_ << " " << percent << "% " << fmt(now, 3) << " s\n" << std::flush;
+      return;
+    }
     if (done < total && now - last_ < 0.2) return;
     last_ = now;
     const int width = 30, fill = total > 0 ? width * done / total : width;
     std::cerr << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
-              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << (100 * done / std::max(total, 1))
-              << "% " << fmt(now, 3) << " s" << (done == total ? "\n" : "") << std::flush;
+              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << percent << "% " << fmt(now, 3)
+              << " s" << (done == total ? "\n" : "") << std::flush;
   }
 
  private:
   std::string label_;
-  bool quiet_;
+  bool quiet_, tty_;
   Clock::time_point t0_;
   double last_ = -1.0;
+  int last_tenth_ = -1;
 };
 
 void run(const Options& o) {

@@ -141,6 +141,8 @@ expect_error "photons: a wavelength and a spectrum" 2 "exactly one" -- radiometr
 expect_error "photons: a negative wavelength" 2 "wavelength" -- radiometry photons --wavelength-nm -5 --json
 
 # --- brdf ----------------------------------------------------------------------------
+# --no-check: only the rule's own evaluations, n x 2n + n/2 x n + n/4 x n/2 = 672 for n = 16.
+expect_json "brdf albedo --no-check counts the rule alone" 'd["evaluations"]==16*32+8*16+4*8 and d["error_is_bound"]==False and abs(d["albedo"]-0.5)<1e-12' -- brdf albedo --model lambert --albedo 0.5 --wavelength-nm 550 --gauss-n 16 --no-check --json
 expect_json "brdf albedo lambert" 'abs(d["albedo"]-0.5)<=d["error_estimate"]+1e-12 and d["evaluations"]>0' -- brdf albedo --model lambert --albedo 0.5 --wavelength-nm 550 --json
 expect_json "brdf albedo mc per wavelength" 'len(d["albedo"])==len(d["wavelengths_nm"])==16 and all(abs(a-0.5)<=e for a,e in zip(d["albedo"],d["error_estimate"]))' -- brdf albedo --model lambert --albedo 0.5 --method mc-cosine --samples 2000 --json
 expect_json "brdf albedo phong normalized" 'abs(d["albedo"]-0.9)<=d["error_estimate"]' -- brdf albedo --model phong-normalized --kd 0.2 --ks 0.7 --exponent 100 --method qmc-sobol --wavelength-nm 550 --json
@@ -355,6 +357,9 @@ expect_error "stress unknown family" 2 "no stress family" -- stress --family nop
 "$BIN" stress --list | grep -q "^integrator$" && ok || bad "stress --list"
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 
+expect_error "an unknown subcommand is named" 2 "'frobnicate' is not a subcommand of spectrad; use one of: color" -- frobnicate
+expect_error "an unknown nested subcommand is named" 2 "'reflekt' is not a subcommand of spectrad optics; use one of: fresnel, refract, reflect" -- optics reflekt --json
+expect_error "a missing subcommand lists them" 2 "spectrad radiometry needs a subcommand: solid-angle, irradiance, blackbody, photons" -- radiometry
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -420,7 +420,10 @@ SampledSpectrum lobe(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengt
 void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l,
                              const Options& o, bool weak) {
   if (!o.sampling_check) {
-    if (!weak) e.error_basis += "; without the sampling check (a lobe between the nodes goes unseen)";
+    if (!weak) {
+      e.error_basis += "; without the sampling check (a lobe between the nodes goes unseen)";
+      e.error_is_bound = false;
+    }
     return;
   }
   Options mc = o;

@@ -55,7 +55,7 @@
 //                        as many BRDF samples;
 //   all                  at least the rounding of the sum, N u |value| (Higham 2002).
 // Options::sampling_check = false (spectrad bench, to time a method alone) drops the check,
-// and error_basis says that the estimate is then not a bound.
+// and error_basis says that the estimate is then not a bound (error_is_bound false).
 #include <cstdint>
 #include <string>
 #include <string_view>
