@@ -526,8 +526,8 @@ void register_brdf(CLI::App& app) {
   auto eo = std::make_shared<EvalOptions>();
   auto* ev = b->add_subcommand("eval", "f_r(wi, wo) [1/sr]");
   add_model_options(*ev, eo->model);
-  ev->add_option("--wi", eo->wi, "theta,phi [deg]")->required();
-  ev->add_option("--wo", eo->wo, "theta,phi [deg]")->required();
+  ev->add_option("--wi", eo->wi, "theta,phi [deg]: towards the light, away from the surface (normal +z)")->required();
+  ev->add_option("--wo", eo->wo, "theta,phi [deg]: towards the viewer, away from the surface")->required();
   ev->add_option("--wavelength-nm", eo->wavelength, "One wavelength");
   add_json_flag(*ev, eo->common);
   ev->callback([eo] { run_eval(*eo); });

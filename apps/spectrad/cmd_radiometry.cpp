@@ -319,7 +319,9 @@ void register_radiometry(CLI::App& app) {
   ir->add_option("--source-normal", io->source_normal, "Disk normal (emitting side) x,y,z");
   ir->add_option("--radius", io->radius, "Disk or sphere radius [m]");
   ir->add_option("--vertices", io->vertices, "Polygon vertices x1,y1,z1,x2,y2,z2,...");
-  ir->add_option("--direction", io->direction, "Directional source: direction towards the light x,y,z");
+  ir->add_option("--direction", io->direction,
+                 "Directional source: x,y,z from the receiving point towards the light (away from the surface; a "
+                 "scene's directional.direction is the opposite, the way the light travels)");
   ir->add_option("--radiance", io->radiance, "Radiance of a Lambertian source [W m^-2 sr^-1]");
   ir->add_option("--intensity", io->intensity, "Intensity of a point source [W/sr]");
   ir->add_option("--irradiance", io->irradiance, "Directional source: irradiance on a surface facing it [W/m^2]");

@@ -224,8 +224,14 @@ void register_shade(CLI::App& app) {
   auto* cmd = app.add_subcommand("shade", "The lecture's per-vertex Phong job: [x,y,z,nx,ny,nz] -> [x,y,z,r,g,b]");
   cmd->add_option("vertices", o->vertices, "Vertices: .csv (x,y,z,nx,ny,nz), .ply (ascii or binary) or .obj")
       ->required();
-  cmd->add_option("--view", o->view, "dir:x,y,z (camera at infinity) or pos:x,y,z")->capture_default_str();
-  cmd->add_option("--light", o->lights, "dir:x,y,z:r,g,b or pos:x,y,z:r,g,b[:a,b,c] (repeatable)");
+  cmd->add_option("--view", o->view,
+                  "dir:x,y,z: the direction from the surface towards the camera (V, pointing away from the "
+                  "surface; camera at infinity), or pos:x,y,z: the camera's position")
+      ->capture_default_str();
+  cmd->add_option("--light", o->lights,
+                  "dir:x,y,z:r,g,b: the direction from the surface towards the light (L, pointing away from the "
+                  "surface; light at infinity), or pos:x,y,z:r,g,b[:a,b,c]: its position and the attenuation "
+                  "1/(a + b r + c r^2) (repeatable)");
   cmd->add_option("--ambient", o->ambient, "Material ambient r,g,b")->capture_default_str();
   cmd->add_option("--diffuse", o->diffuse, "Material diffuse r,g,b")->capture_default_str();
   cmd->add_option("--specular", o->specular, "Material specular r,g,b")->capture_default_str();
