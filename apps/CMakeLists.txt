@@ -12,6 +12,7 @@ add_executable(spectrad_cli
   spectrad/cmd_bench.cpp
   spectrad/cmd_bench_render.cpp
   spectrad/cmd_bench_scipy.cpp
+  spectrad/cmd_spectrum.cpp
   spectrad/cmd_stress.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)
 target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohmann_json::nlohmann_json spectrad::warnings)

@@ -58,6 +58,7 @@ void register_color(CLI::App& app);
 void register_diverge(CLI::App& app);
 void register_radiometry(CLI::App& app);
 void register_optics(CLI::App& app);
+void register_spectrum(CLI::App& app);
 void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
 void register_render(CLI::App& app);

@@ -30,7 +30,7 @@ Lab parse_lab(const std::string& text, const std::string& option) {
 struct XyzOptions {
   CommonOptions common;
   std::string spectrum, illuminant, observer = "cie1931-2", method = "auto", adapt = "none";
-  bool absolute = false, relative = false, double_precision = false;
+  bool absolute = false, relative = false, double_precision = false, as_light = false;
 };
 
 void run_xyz(const XyzOptions& o) {
@@ -50,6 +50,15 @@ void run_xyz(const XyzOptions& o) {
   j["spectrum"] = s.name();
   j["observer"] = obs.name;
   const auto range = o.illuminant.empty() ? tristimulus_range({&s}, obs) : std::pair<double, double>{};
+  // A reflectance or transmittance has a colour only under a light: without --illuminant its
+  // values would be read as an emission's (TCS12 came out as a pale light, Y = 100).
+  const std::string& q = s.info().quantity;
+  if (o.illuminant.empty() && !o.as_light && (q == "reflectance" || q == "transmittance"))
+    throw InputError({"--illuminant", 0, o.spectrum},
+                     "'" + s.name() + "' is a " + q +
+                         ": its colour needs a light; add --illuminant D65 (or A, F11, ...), or --as-light to read "
+                         "its values as an emission; `spectrad spectrum show " +
+                         o.spectrum + "` prints the values");
   if (o.illuminant.empty()) {
     if (o.absolute && o.relative)
       throw InputError({"--absolute", 0, ""}, "--absolute and --relative exclude each other");
@@ -295,6 +304,8 @@ void register_color(CLI::App& app) {
   xyz->add_option("--adapt", xo->adapt, "Adapt to D65 before RGB: none | von-kries | bradford | cat02")
       ->capture_default_str();
   xyz->add_flag("--absolute", xo->absolute, "Emissive: absolute XYZ (K_m = 683 lm/W) whatever the spectrum's unit");
+  xyz->add_flag("--as-light", xo->as_light,
+                "Read a reflectance's or transmittance's values as an emission (without --illuminant)");
   xyz->add_flag("--relative", xo->relative, "Emissive: normalise to Y = 100");
   xyz->add_flag("--double", xo->double_precision, "RGB through the double-precision path instead of OCIO (float32)");
   add_json_flag(*xyz, xo->common);

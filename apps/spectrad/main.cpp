@@ -49,6 +49,7 @@ int run(int argc, char** argv) {
     spectrad::cli::register_diverge(app);
     spectrad::cli::register_radiometry(app);
     spectrad::cli::register_optics(app);
+    spectrad::cli::register_spectrum(app);
     spectrad::cli::register_brdf(app);
     spectrad::cli::register_shade(app);
     spectrad::cli::register_render(app);

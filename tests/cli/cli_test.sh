@@ -41,6 +41,8 @@ expect_json "xyz perfect white under D65 is L=100" 'abs(d["L"]-100)<1e-9 and abs
 expect_json "xyz 1 nm perfect white under F11 is the white (one method for sample and white)" 'abs(d["Y"]-100)<1e-9 and abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9 and abs(d["b"])<1e-9 and d["method"]=="exact"' -- color xyz --spectrum "$DATA/white_1nm.csv" --illuminant F11 --json
 expect_json "diverge: a 1 nm flat reflectance does not diverge" 'all(r["delta_e2000"]<1e-9 for r in d["rows"])' -- diverge --samples "$DATA/white_1nm.csv" --json
 expect_json "xyz white -> srgb (1,1,1) through OCIO" 'all(abs(v-1)<1e-3 for v in d["srgb"])' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
+expect_error "xyz: a reflectance without a light says what to add" 2 "add --illuminant" -- color xyz --spectrum TCS12 --json
+expect_json "xyz: --as-light reads a reflectance as an emission" 'abs(d["Y"]-100)<1e-9 and d["mode"]=="emissive"' -- color xyz --spectrum TCS12 --as-light --json
 expect_json "xyz 10 degree observer" 'abs(d["x"]-0.31381)<2e-5' -- color xyz --spectrum D65 --observer cie1964-10 --json
 expect_json "xyz blackbody absolute luminance is finite and positive" 'd["Y"]>0 and "absolute" in d["normalisation"]' -- color xyz --spectrum blackbody:2856 --json
 expect_json "xyz daylight generator" 'abs(d["x"]-0.3457)<2e-4' -- color xyz --spectrum D5003 --json
@@ -139,6 +141,23 @@ expect_json "photon rate of a flat spectrum" "abs(d['power_W']-1)<1e-12 and abs(
 expect_error "photons: an analytic spectrum needs a band" 2 "--range-nm" -- radiometry photons --spectrum blackbody:3000 --json
 expect_error "photons: a wavelength and a spectrum" 2 "exactly one" -- radiometry photons --wavelength-nm 500 --spectrum D65 --json
 expect_error "photons: a negative wavelength" 2 "wavelength" -- radiometry photons --wavelength-nm -5 --json
+
+# --- spectrum show -------------------------------------------------------------------
+# CIE 15:2004 Table T.1: D65 = 100 at 560 nm, 102.023 at 555, 98.1671 at 565 (here relative to 1).
+expect_json "spectrum show: D65 against CIE 15 with its provenance" 'd["spectra"][0]["name"]=="D65" and (lambda v: v[560.0]==1 and abs(v[555.0]-1.02023)<1e-9 and abs(v[565.0]-0.981671)<1e-9)(dict(map(tuple,d["spectra"][0]["values"]))) and d["spectra"][0]["source"]!="" and d["spectra"][0]["tabulated"]' -- spectrum show D65 --json
+expect_json "spectrum show: a reflectance says so" 'd["spectra"][0]["quantity"]=="reflectance" and len(d["spectra"][0]["values"])==95' -- spectrum show TCS12 --json
+# Wien's displacement law: lambda_max = b / T, b = 2.897771955e-3 m K (CODATA 2018).
+expect_json "spectrum show: a blackbody peaks where Wien says" 'abs(d["spectra"][0]["max"]["wavelength_nm"]-2.897771955e6/3000)<=0.1 and abs(d["spectra"][0]["max"]["value"]-1)<1e-15' -- spectrum show blackbody:3000 --range-nm 800,1100 --step-nm 0.1 --normalise --json
+"$BIN" spectrum show D65 F11 "$DATA/white_1nm.csv" --plot "$TMP/sp.svg" --json >/dev/null &&
+  python3 -c "
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+lines = r.findall('{http://www.w3.org/2000/svg}polyline')
+assert len(lines) == 3, len(lines)
+assert len(lines[2].get('points').split()) == 471  # the 1 nm table's 360-830 nm
+" "$TMP/sp.svg" && ok || bad "spectrum show --plot: an SVG with one line per spectrum"
+expect_error "spectrum show: the plot is SVG" 2 ".svg" -- spectrum show D65 --plot "$TMP/x.png" --json
+expect_error "spectrum show: an unknown spectrum" 2 "spectrum" -- spectrum show nosuchspectrum --json
 
 # --- brdf ----------------------------------------------------------------------------
 # --no-check: only the rule's own evaluations, n x 2n + n/2 x n + n/4 x n/2 = 672 for n = 16.
