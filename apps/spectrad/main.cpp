@@ -1,7 +1,12 @@
 // spectrad: the command-line tool. Thin: each subcommand parses options, calls the
 // library and prints. Exit codes: 0 success, 2 bad usage or bad input (message on
 // stderr naming what is wrong), 1 internal failure, 130 interrupted (SIGINT/SIGTERM).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -56,6 +61,10 @@ int run(int argc, char** argv) {
     spectrad::cli::register_compare(app);
     spectrad::cli::register_bench(app);
     spectrad::cli::register_stress(app);
+    app.add_subcommand("sweep",
+                       "Run a subcommand over a grid of its numeric options in one process: spectrad sweep "
+                       "NAME=START:STOP:N ... [--json] -- SUBCOMMAND ARGS (a CSV or JSON table of its scalar fields)")
+        ->allow_extras();
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -89,10 +98,155 @@ int run(int argc, char** argv) {
   return 0;
 }
 
+// `spectrad sweep NAME=START:STOP:N [NAME=...] [--json] -- SUBCOMMAND ARGS...`: the subcommand
+// run in this process at every point of the grid (the first NAME varies slowest), each with
+// --NAME VALUE and --json appended, its standard output captured and its top-level scalar
+// JSON fields tabulated: CSV (the swept values, then the fields in the order first seen) or
+// JSON rows. A point whose run fails ends the sweep with that run's exit code and message.
+struct SweepAxis {
+  std::string name;
+  std::vector<double> values;
+};
+
+std::string sweep_value(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+constexpr const char* kSweepUsage =
+    "usage: spectrad sweep NAME=START:STOP:N [NAME=START:STOP:N ...] [--json] -- SUBCOMMAND ARGS...\n"
+    "  runs SUBCOMMAND with --NAME VALUE for N values from START to STOP (evenly spaced; N = 1: START)\n"
+    "  at every point of the grid (the first NAME slowest), in this process, and prints its scalar JSON\n"
+    "  fields as CSV (or JSON rows with --json)\n";
+
+int sweep_usage(const std::string& why) {
+  std::cerr << "spectrad: error: sweep: " << why << "\n" << kSweepUsage;
+  return 2;
+}
+
+int run_sweep(int argc, char** argv) {
+  std::vector<SweepAxis> axes;
+  bool json = false;
+  int i = 2;
+  for (; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "--json") {
+      json = true;
+      continue;
+    }
+    if (a == "-h" || a == "--help") {
+      std::cout << "Run a subcommand over a grid of its numeric options, in one process\n" << kSweepUsage;
+      return 0;
+    }
+    const auto eq = a.find('='), c1 = a.find(':', eq == std::string::npos ? 0 : eq);
+    const auto c2 = c1 == std::string::npos ? std::string::npos : a.find(':', c1 + 1);
+    if (eq == std::string::npos || eq == 0 || c2 == std::string::npos)
+      return sweep_usage("'" + a + "' is not NAME=START:STOP:N");
+    char* end = nullptr;
+    const std::string s0 = a.substr(eq + 1, c1 - eq - 1), s1 = a.substr(c1 + 1, c2 - c1 - 1), sn = a.substr(c2 + 1);
+    const double start = std::strtod(s0.c_str(), &end);
+    const bool ok0 = !s0.empty() && *end == 0;
+    const double stop = std::strtod(s1.c_str(), &end);
+    const bool ok1 = !s1.empty() && *end == 0;
+    const long n = std::strtol(sn.c_str(), &end, 10);
+    if (!ok0 || !ok1 || sn.empty() || *end != 0 || !std::isfinite(start) || !std::isfinite(stop) || n < 1 || n > 100000)
+      return sweep_usage("'" + a + "': START and STOP must be numbers and N an integer in [1, 100000]");
+    SweepAxis ax{a.substr(0, eq), {}};
+    for (long k = 0; k < n; ++k)
+      ax.values.push_back(n == 1 ? start
+                                 : start + (stop - start) * static_cast<double>(k) / static_cast<double>(n - 1));
+    axes.push_back(std::move(ax));
+  }
+  if (axes.empty()) return sweep_usage("no NAME=START:STOP:N to sweep");
+  if (i >= argc - 1) return sweep_usage("no subcommand after --");
+  std::vector<std::string> command(argv + i + 1, argv + argc);
+  std::size_t points = 1;
+  for (const auto& ax : axes) points *= ax.values.size();
+  if (points > 100000) return sweep_usage("more than 100000 points");
+  std::vector<std::string> keys;
+  std::vector<nlohmann::ordered_json> rows;
+  for (std::size_t p = 0; p < points; ++p) {
+    std::vector<std::string> args{"spectrad"};
+    args.insert(args.end(), command.begin(), command.end());
+    nlohmann::ordered_json row;
+    std::size_t rest = p;
+    std::vector<std::size_t> idx(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      idx[a] = rest % axes[a].values.size();
+      rest /= axes[a].values.size();
+    }
+    std::string where;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const double v = axes[a].values[idx[a]];
+      args.push_back("--" + axes[a].name);
+      args.push_back(sweep_value(v));
+      row[axes[a].name] = v;
+      where += (where.empty() ? "" : ", ") + axes[a].name + "=" + sweep_value(v);
+    }
+    if (std::find(args.begin(), args.end(), "--json") == args.end()) args.push_back("--json");
+    std::vector<char*> cargv;
+    for (auto& s : args) cargv.push_back(s.data());
+    std::ostringstream captured;
+    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
+    const int rc = run(static_cast<int>(cargv.size()), cargv.data());
+    std::cout.rdbuf(old);
+    if (rc != 0) {
+      std::cerr << "spectrad: sweep: the run at " << where << " failed (exit " << rc << ")\n";
+      return rc;
+    }
+    const auto out = spectrad::cli::Json::parse(captured.str(), nullptr, false);
+    if (!out.is_object()) {
+      std::cerr << "spectrad: sweep: the run at " << where << " printed no JSON object\n";
+      return 2;
+    }
+    for (auto it = out.begin(); it != out.end(); ++it) {
+      if (!it.value().is_primitive() || it.value().is_null()) continue;  // scalars only
+      if (row.contains(it.key())) continue;
+      row[it.key()] = it.value();
+      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
+    }
+    rows.push_back(std::move(row));
+  }
+  if (json) {
+    nlohmann::ordered_json j;
+    j["command"] = command;
+    j["rows"] = rows;
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  auto cell = [](const nlohmann::ordered_json& v) {
+    if (v.is_string()) {
+      std::string s = v.get<std::string>(), q = "\"";
+      for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+      return q + "\"";
+    }
+    if (v.is_number_float()) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.17g", v.get<double>());
+      return std::string(buf);
+    }
+    return v.dump();
+  };
+  std::string header;
+  for (const auto& ax : axes) header += (header.empty() ? "" : ",") + ax.name;
+  for (const auto& k : keys) header += "," + k;
+  std::cout << header << "\n";
+  for (const auto& row : rows) {
+    std::string line;
+    for (const auto& ax : axes) line += (line.empty() ? "" : ",") + cell(row[ax.name]);
+    for (const auto& k : keys) line += "," + (row.contains(k) ? cell(row[k]) : std::string());
+    std::cout << line << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
+    if (argc >= 2 && std::string(argv[1]) == "sweep") return run_sweep(argc, argv);
     return run(argc, argv);
   } catch (...) {
     return 1;  // only if reporting an error itself failed (e.g. writing to a closed stderr)

@@ -376,6 +376,20 @@ expect_error "stress unknown family" 2 "no stress family" -- stress --family nop
 "$BIN" stress --list | grep -q "^integrator$" && ok || bad "stress --list"
 "$BIN" render --print-default-scene | python3 -c "import json,sys; d=json.load(sys.stdin); assert len(d['shapes'])>=17" && ok || bad "print default scene"
 
+# sweep: the Fresnel reflectance of glass (n = 1.5) at 0, 20, ..., 80 deg from the amplitudes
+# written here, in one process; a two-axis grid in order; a failing point ends it with nothing on stdout.
+"$BIN" sweep angle-deg=0:80:5 -- optics fresnel --ior 1.5 >"$TMP/sweep.csv" && python3 - "$TMP/sweep.csv" <<'PY' && ok || bad "sweep: fresnel over angles as CSV"
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [float(r["angle-deg"]) for r in rows] == [0, 20, 40, 60, 80], rows
+for r in rows:
+    t = math.radians(float(r["angle-deg"])); ci = math.cos(t); ct = math.sqrt(1 - (math.sin(t) / 1.5) ** 2)
+    rs = ((ci - 1.5 * ct) / (ci + 1.5 * ct)) ** 2; rp = ((1.5 * ci - ct) / (1.5 * ci + ct)) ** 2
+    assert abs(float(r["R"]) - (rs + rp) / 2) < 1e-14, r
+PY
+expect_json "sweep: a two-axis grid, first axis slowest" '[(r["angle-deg"],r["ior-out"]) for r in d["rows"]]==[(0,1.33),(0,1.5),(30,1.33),(30,1.5),(60,1.33),(60,1.5)] and all(abs(r["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(r["angle-deg"]))/r["ior-out"])))<1e-10 for r in d["rows"])' -- sweep angle-deg=0:60:3 ior-out=1.33:1.5:2 --json -- optics refract --ior-in 1
+expect_error "sweep: a failing point ends it" 2 "angle-deg=120" -- sweep angle-deg=0:120:3 -- optics fresnel --ior 1.5
+expect_error "sweep: a bad axis" 2 "NAME=START:STOP:N" -- sweep angle-deg=0:80 -- optics fresnel --ior 1.5
 expect_error "an unknown subcommand is named" 2 "'frobnicate' is not a subcommand of spectrad; use one of: color" -- frobnicate
 expect_error "an unknown nested subcommand is named" 2 "'reflekt' is not a subcommand of spectrad optics; use one of: fresnel, refract, reflect" -- optics reflekt --json
 expect_error "a missing subcommand lists them" 2 "spectrad radiometry needs a subcommand: solid-angle, irradiance, blackbody, photons" -- radiometry
