@@ -83,6 +83,18 @@ std::vector<Budget> budgets() {
   return b;
 }
 
+// The graded reference quadrature of f's albedo at theta_o (validate/bench_suite.h), sharing
+// no code with the rules under test; its own error into ref_error.
+double reference_of(const brdf::Brdf& f, double theta_o_rad, const SampledWavelengths& l, double& ref_error) {
+  const brdf::Vec3 wo(std::sin(theta_o_rad), 0.0, std::cos(theta_o_rad));
+  return perf::reference_albedo(
+      [&](double th, double ph) {
+        const brdf::Vec3 wi(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+        return f.eval(wi, wo, l)[0] * wi.z();
+      },
+      theta_o_rad, &ref_error);
+}
+
 }  // namespace
 
 TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a third)", "[integrate][error]") {
@@ -101,12 +113,7 @@ TEST_CASE("albedo error estimates cover the true error (>= 95 %, never below a t
     if (c.closed_form) {
       truth = *c.closed_form;
     } else {
-      truth = perf::reference_albedo(
-          [&](double t, double p) {
-            const brdf::Vec3 wi(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t));
-            return c.f->eval(wi, wo, l)[0] * wi.z();
-          },
-          to, &ref_error);
+      truth = reference_of(*c.f, to, l, ref_error);
     }
     for (const Budget& b : budgets()) {
       I::Options o;
@@ -173,12 +180,7 @@ TEST_CASE("the peak rule reaches 1e-6 on narrow GGX lobes within its budget", "[
     const double to = t.theta_deg * warp::kPi / 180.0;
     const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
     double ref_error = 0.0;
-    const double truth = perf::reference_albedo(
-        [&](double th, double ph) {
-          const brdf::Vec3 wi(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-          return f->eval(wi, wo, l)[0] * wi.z();
-        },
-        to, &ref_error);
+    const double truth = reference_of(*f, to, l, ref_error);
     // The reference's own error (its |I(24) - I(12)|, 1.5e-7 at alpha 0.01) counts against
     // the tolerance: what is asserted is what can be resolved.
     REQUIRE(ref_error < t.rel * truth);
@@ -219,12 +221,7 @@ TEST_CASE("the nested Gauss-Kronrod rule reaches 1e-6 on grazing microfacet lobe
     const double to = 85.0 * warp::kPi / 180.0;
     const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
     double ref_error = 0.0;
-    const double truth = perf::reference_albedo(
-        [&](double th, double ph) {
-          const brdf::Vec3 wi(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-          return f->eval(wi, wo, l)[0] * wi.z();
-        },
-        to, &ref_error);
+    const double truth = reference_of(*f, to, l, ref_error);
     REQUIRE(ref_error < 1e-7 * truth);
     I::Options o;
     o.method = I::Method::Nested;

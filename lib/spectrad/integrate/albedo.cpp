@@ -529,19 +529,17 @@ Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const Sam
       widen_by_sampling_check(e, f, wo, l, o);
       return e;
     }
-    case Method::Adaptive: {
-      if (!(o.tolerance > 0.0))
-        throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
-      e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
-      e.error_basis = "sum over cells of |G8 - G4| and the horizon layers";
-      widen_by_sampling_check(e, f, wo, l, o);
-      return e;
-    }
+    case Method::Adaptive:
     case Method::Nested: {
       if (!(o.tolerance > 0.0))
         throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
-      e.value = nested(f, wo, l, o, e.error, e.evaluations);
-      e.error_basis = "QUADPACK's Gauss-Kronrod (7, 15) estimates of the outer rule and of every row";
+      if (o.method == Method::Adaptive) {
+        e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
+        e.error_basis = "sum over cells of |G8 - G4| and the horizon layers";
+      } else {
+        e.value = nested(f, wo, l, o, e.error, e.evaluations);
+        e.error_basis = "QUADPACK's Gauss-Kronrod (7, 15) estimates of the outer rule and of every row";
+      }
       widen_by_sampling_check(e, f, wo, l, o);
       return e;
     }
