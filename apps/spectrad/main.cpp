@@ -34,7 +34,15 @@ std::string unknown_subcommand(CLI::App& app, int argc, char** argv) {
       if (s->get_name() == word) next = s;
       names += (names.empty() ? "" : ", ") + s->get_name();
     }
-    if (!next) return "'" + word + "' is not a subcommand of " + path + "; use one of: " + names;
+    if (!next) {
+      std::string m = "'";
+      m += word;
+      m += "' is not a subcommand of ";
+      m += path;
+      m += "; use one of: ";
+      m += names;
+      return m;
+    }
     at = next;
     path += " " + word;
   }
@@ -187,6 +195,7 @@ int run_sweep(int argc, char** argv) {
     }
     if (std::find(args.begin(), args.end(), "--json") == args.end()) args.push_back("--json");
     std::vector<char*> cargv;
+    cargv.reserve(args.size());
     for (auto& s : args) cargv.push_back(s.data());
     std::ostringstream captured;
     std::streambuf* old = std::cout.rdbuf(captured.rdbuf());

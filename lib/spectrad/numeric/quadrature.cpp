@@ -88,8 +88,9 @@ GaussKronrodRule compute_kronrod(int n) {
   const VectorL c = a.fullPivLu().solve(b);
   auto stieltjes = [&](Ld x) {
     const std::vector<Ld> p = legendre_values(x, n + 1);
-    Ld e = p[static_cast<std::size_t>(n + 1)];
-    for (int j = 1; j <= m; ++j) e += c(j - 1) * p[static_cast<std::size_t>(n + 1 - 2 * j)];
+    const auto top = static_cast<std::size_t>(n) + 1;
+    Ld e = p[top];
+    for (int j = 1; j <= m; ++j) e += c(j - 1) * p[top - 2 * static_cast<std::size_t>(j)];
     return e;
   };
   // One zero of E in each gap of [-1, g_1, ..., g_n, 1].
@@ -125,7 +126,7 @@ GaussKronrodRule compute_kronrod(int n) {
     r.kronrod_weights.push_back(static_cast<double>(0.5L * (w(i) + w(size - 1 - i))));
   }
   for (int i = 0; i < n; ++i)
-    r.gauss_weights[static_cast<std::size_t>(2 * i + 1)] = g.weights[static_cast<std::size_t>(i)];
+    r.gauss_weights[2 * static_cast<std::size_t>(i) + 1] = g.weights[static_cast<std::size_t>(i)];
   return r;
 }
 }  // namespace
