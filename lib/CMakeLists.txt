@@ -94,6 +94,7 @@ add_library(spectrad
   spectrad/brdf/rgb_projected.cpp
   spectrad/numeric/sequences.cpp
   spectrad/integrate/albedo.cpp
+  spectrad/integrate/nested_rule.cpp
   spectrad/integrate/peak_rule.cpp
   spectrad/light/light.cpp
   spectrad/light/delta.cpp
