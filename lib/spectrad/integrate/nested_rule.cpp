@@ -25,14 +25,15 @@ namespace {
 // |h - mean|, r, it is r min(1, (200 e / r)^1.5) (K converges much faster than G, so e itself
 // overstates K's error on smooth stretches), and at least 50 u times the integral of |h|.
 // Per component; the largest of the first `drive` components' errors drives the refinement,
-// the rest are integrated alongside (the nested rule's row errors).
+// the rest are integrated alongside (the nested rule's row errors). `count_nodes` false: h's
+// evaluations count themselves (the outer rule, whose nodes are rows); the budget is `evals`.
 struct GkResult {
   Eigen::ArrayXd value, error;
 };
 
 template <class H>
 GkResult gauss_kronrod_adaptive(const H& h, const std::vector<double>& breaks, double tol, long max_evals,
-                                Eigen::Index size, Eigen::Index drive, long& evals) {
+                                Eigen::Index size, Eigen::Index drive, long& evals, bool count_nodes = true) {
   const auto& r = numeric::gauss_kronrod(7);
   struct Interval {
     double a, b;
@@ -47,7 +48,7 @@ GkResult gauss_kronrod_adaptive(const H& h, const std::vector<double>& breaks, d
     Eigen::ArrayXd kr = Eigen::ArrayXd::Zero(size), g = Eigen::ArrayXd::Zero(size), absk = Eigen::ArrayXd::Zero(size);
     for (std::size_t i = 0; i < nodes; ++i) {
       fv[i] = h(c + hl * r.nodes[i]);
-      ++evals;
+      if (count_nodes) ++evals;  // the outer rule's nodes are rows: their evaluations count inside
       kr += r.kronrod_weights[i] * fv[i];
       if (r.gauss_weights[i] != 0.0) g += r.gauss_weights[i] * fv[i];
       absk += r.kronrod_weights[i] * fv[i].abs();
@@ -145,7 +146,8 @@ SampledSpectrum nested_rule(const brdf::Brdf& f, const Vec3& wo, const SampledWa
     both << g.value, g.error;
     return both;
   };
-  const GkResult outer = gauss_kronrod_adaptive(row, phi_breaks, 0.5 * tolerance, max_evaluations, 2 * k, k, evals);
+  const GkResult outer =
+      gauss_kronrod_adaptive(row, phi_breaks, 0.5 * tolerance, max_evaluations, 2 * k, k, evals, false);
   err = outer.error.head(k) + outer.value.tail(k).abs();
   return outer.value.head(k);
 }
