@@ -19,6 +19,17 @@ const char* to_string(Extrapolation e) {
   return "?";
 }
 
+namespace {
+// Linear interpolation on a regular grid lo + i step of values v[0 .. last + 1]: the segment and
+// the position in it from one division (at a knot the quotient is its index and t exactly 0 or 1).
+inline double lerp_regular(const double* v, std::size_t last, double lo, double step, double nm) {
+  const double x = (nm - lo) / step;
+  const std::size_t i = std::min(static_cast<std::size_t>(x), last);
+  const double t = x - static_cast<double>(i);
+  return v[i] + t * (v[i + 1] - v[i]);
+}
+}  // namespace
+
 struct Spectrum::Impl {
   bool tabulated = false;
   WavelengthGrid grid;
@@ -33,14 +44,7 @@ struct Spectrum::Impl {
   double inside(double nm) const {
     if (!tabulated) return f(nm);
     const std::size_t n = grid.size();
-    if (step > 0.0) {
-      // A regular grid: the segment and the position in it from one division (the
-      // renderer's per-wavelength lookup; at a knot x is its index and t exactly 0 or 1).
-      const double x = (nm - lo) / step;
-      const std::size_t i = std::min(static_cast<std::size_t>(x), n - 2);
-      const double t = x - static_cast<double>(i);
-      return values[i] + t * (values[i + 1] - values[i]);
-    }
+    if (step > 0.0) return lerp_regular(values.data(), n - 2, lo, step, nm);  // the renderer's lookup
     if (n == 1) return values[0];
     const std::size_t i = grid.segment(nm);
     const double x0 = grid[i], x1 = grid[i + 1];
@@ -128,10 +132,7 @@ void Spectrum::evaluate(std::span<const double> nm, double* out) const {
       out[q] = outside(s, x);
       continue;
     }
-    const double p = (x - lo) / step;
-    const std::size_t i = std::min(static_cast<std::size_t>(p), last);
-    const double t = p - static_cast<double>(i);
-    out[q] = v[i] + t * (v[i + 1] - v[i]);
+    out[q] = lerp_regular(v, last, lo, step, x);
   }
 }
 
