@@ -41,6 +41,7 @@ add_custom_command(OUTPUT ${_embedded_cpp}
 add_library(spectrad
   spectrad/error.cpp
   spectrad/numeric/quadrature.cpp
+  spectrad/numeric/cubature.cpp
   spectrad/spectrum/wavelength_grid.cpp
   spectrad/spectrum/sampled.cpp
   spectrad/spectrum/param.cpp
@@ -71,6 +72,8 @@ add_library(spectrad
   spectrad/radiometry/blackbody.cpp
   spectrad/radiometry/solid_angle.cpp
   spectrad/radiometry/analytic_sources.cpp
+  spectrad/radiometry/config_factors.cpp
+  spectrad/radiometry/flux.cpp
   spectrad/optics/optics.cpp
   spectrad/optics/fresnel.cpp
   spectrad/optics/dispersion.cpp
@@ -95,6 +98,7 @@ add_library(spectrad
   spectrad/numeric/sequences.cpp
   spectrad/integrate/albedo.cpp
   spectrad/integrate/nested_rule.cpp
+  spectrad/integrate/incident_albedo.cpp
   spectrad/integrate/peak_rule.cpp
   spectrad/light/light.cpp
   spectrad/light/delta.cpp

@@ -27,10 +27,12 @@ add_executable(spectrad_tests
   radiometry/blackbody_test.cpp
   radiometry/solid_angle_test.cpp
   radiometry/sources_test.cpp
+  radiometry/flux_test.cpp
   optics/optics_test.cpp
   optics/metals_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
+  integrate/incident_albedo_test.cpp
   integrate/error_estimates_test.cpp
   light/light_test.cpp
   brdf/merl_test.cpp
@@ -45,6 +47,7 @@ add_executable(spectrad_tests
   numeric/statistics_test.cpp
   numeric/sampler_test.cpp
   numeric/quadrature_test.cpp
+  numeric/cubature_test.cpp
   render/adaptive_test.cpp
   render/compare_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)
