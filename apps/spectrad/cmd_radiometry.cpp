@@ -1,4 +1,5 @@
 // spectrad radiometry solid-angle | irradiance | blackbody
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -298,7 +299,7 @@ void run_photons(const PhotonOptions& o) {
 
 struct FluxOptions {
   CommonOptions common;
-  std::string source, position, source_normal, vertices, direction, spectrum;
+  std::string source, position, source_normal, vertices, direction, spectrum, range;
   double radius = std::nan(""), radiance = std::nan(""), intensity = std::nan(""), irradiance = std::nan("");
   std::string detector, d_position = "0,0,0", d_normal = "0,0,1", d_size, d_edge = "1,0,0", d_vertices;
   double d_radius = std::nan("");
@@ -384,15 +385,38 @@ void run_flux(const FluxOptions& o) {
   double emission = scalar;
   if (!o.spectrum.empty()) {
     Spectrum sp = resolve_spectrum(o.spectrum, "spectrum");
-    if (!sp.is_tabulated() && !std::isfinite(sp.domain_max() - sp.domain_min()))
-      throw InputError({"--spectrum", 0, o.spectrum}, "an analytic spectrum needs a finite domain");
-    const double raw = radiometric_total(sp, sp.domain_min(), sp.domain_max());
+    double lo = sp.is_tabulated() ? sp.domain_min() : 0.0, hi = sp.is_tabulated() ? sp.domain_max() : 0.0;
+    if (!o.range.empty()) {
+      const auto r = parse_numbers(o.range, 2, "range-nm");
+      lo = r[0];
+      hi = r[1];
+    } else if (!sp.is_tabulated()) {
+      throw InputError({"--range-nm", 0, o.spectrum}, "an analytic spectrum needs the band: give --range-nm lo,hi");
+    }
+    if (!(hi > lo && lo > 0.0) || hi - lo > 1e5) throw InputError({"--range-nm", 0, o.range}, "need 0 < lo < hi, hi - lo <= 1e5 [nm]");
+    // The band's spectrum: a tabulated copy on [lo, hi] (1 nm, and the table's own knots), so
+    // every later integral runs over the band alone.
+    std::vector<double> knots;
+    for (double x = lo; x < hi; x += 1.0) knots.push_back(x);
+    if (sp.is_tabulated())
+      for (double x : sp.grid().nm())
+        if (x > lo && x < hi) knots.push_back(x);
+    knots.push_back(hi);
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    std::vector<double> vals;
+    for (double x : knots) vals.push_back(sp(x));
+    const std::string name = sp.name();
+    sp = Spectrum(WavelengthGrid::irregular(knots), vals, Extrapolation::Zero,
+                  {name, "spectral " + std::string(quantity), std::string(flux::emission_unit(s.kind)) + " per nm",
+                   o.spectrum});
+    const double raw = radiometric_total(sp, lo, hi);
     if (!std::isnan(scalar)) {
       if (!(raw > 0.0)) throw InputError({"--spectrum", 0, o.spectrum}, "integrates to 0: nothing to scale");
       sp = sp.scaled(scalar / raw);
       js["spectrum_scaled_to"] = scalar;
     }
-    emission = radiometric_total(sp, sp.domain_min(), sp.domain_max());
+    emission = radiometric_total(sp, lo, hi);
     js["spectrum"] = sp.name();
     js["spectrum_range_nm"] = {sp.domain_min(), sp.domain_max()};
     spectral = sp;
@@ -545,14 +569,14 @@ void run_flux(const FluxOptions& o) {
     io.method = integrators::parse_method(o.albedo_method);
     const integrators::IncidentAlbedoTable table(*f, l, io);
     // Per wavelength: the emission weight (trapezoid in wavelength of the spectrum; or 1).
-    weight.assign(nm.size(), 0.0);
     if (spectral) {
+      weight.assign(nm.size(), 0.0);
       for (std::size_t i = 0; i < nm.size(); ++i) {
         const double left = i > 0 ? nm[i] - nm[i - 1] : 0.0, right = i + 1 < nm.size() ? nm[i + 1] - nm[i] : 0.0;
         weight[i] = (*spectral)(nm[i]) * 0.5 * (left + right);
       }
     } else {
-      weight.front() = emission;
+      weight = {emission};
     }
     constexpr int K = integrators::IncidentAlbedoTable::kNodes;
     std::vector<double> ew(K, 0.0);
@@ -682,6 +706,8 @@ void register_radiometry(CLI::App& app) {
   fl->add_option("--spectrum", fo->spectrum,
                  "A spectral source (name or file): its values per nm of the emission's unit, or a relative SPD "
                  "scaled to --radiance / --intensity / --irradiance; adds flux_lm");
+  fl->add_option("--range-nm", fo->range,
+                 "lo,hi: the band of --spectrum (default: a table's domain; required for an analytic spectrum)");
   fl->add_option("--detector", fo->detector, "disk | rectangle | polygon")->required();
   fl->add_option("--detector-position", fo->d_position, "Disk or rectangle centre x,y,z [m]")->capture_default_str();
   fl->add_option("--detector-normal", fo->d_normal,
