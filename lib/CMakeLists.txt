@@ -65,6 +65,8 @@ add_library(spectrad
   spectrad/color/difference.cpp
   spectrad/color/upsample.cpp
   spectrad/render/phong_shade.cpp
+  spectrad/render/shade_mesh.cpp
+  spectrad/render/raster.cpp
   spectrad/io/text.cpp
   spectrad/io/atomic_file.cpp
   spectrad/io/exr.cpp

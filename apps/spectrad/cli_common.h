@@ -9,6 +9,7 @@
 #include "spectrad/color/ocio_pipeline.h"
 #include "spectrad/error.h"
 #include "spectrad/render/compare.h"
+#include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::cli {
 
@@ -50,6 +51,12 @@ Json stats_json(const render::DeltaEStats& s);
 
 /// Parses "a,b,c,..." into exactly `count` finite numbers (InputError naming `option`).
 std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& option);
+
+/// A spectrum by name or file (spectrum/catalog.h resolve_spectrum), or a metal of the
+/// Lorentz-Drude catalogue (Au, Ag, Cu, Al, ...: optics/metals.h) as its reflectance at normal
+/// incidence, ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2), at 1 nm over 360-830 nm: a named metal works
+/// wherever a spectrum does.
+Spectrum spectrum_by_name(const std::string& name, const std::string& option);
 
 /// Parses "x,y,z" into a unit vector (InputError naming `option` for a zero vector).
 Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option);

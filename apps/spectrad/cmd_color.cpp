@@ -45,7 +45,7 @@ void run_xyz(const XyzOptions& o) {
   else
     throw InputError({"--method", 0, o.method}, "use auto, exact or cie15-sum");
   const AdaptationMethod adapt = parse_adaptation(o.adapt);
-  const Spectrum s = resolve_spectrum(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
   Json j;
   j["spectrum"] = s.name();
   j["observer"] = obs.name;
@@ -185,7 +185,7 @@ struct SpectrumOptions {
 
 void run_cct(const SpectrumOptions& o) {
   const CctMethod m = parse_cct_method(o.method);
-  const Spectrum s = resolve_spectrum(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
   const CctResult r = cct_of_spectrum(s, m);
   Json j;
   j["spectrum"] = s.name();
@@ -199,7 +199,7 @@ void run_cct(const SpectrumOptions& o) {
 }
 
 void run_cri(const SpectrumOptions& o) {
-  const Spectrum s = resolve_spectrum(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
   const CriResult r = colour_rendering_index(s);
   Json j;
   j["spectrum"] = s.name();

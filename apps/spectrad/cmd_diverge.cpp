@@ -27,7 +27,7 @@ std::vector<Spectrum> load(const std::vector<std::string>& names, const std::str
     if (std::filesystem::is_regular_file(n, ec)) {
       for (auto& s : read_spectra_file(n, Extrapolation::Error)) out.push_back(std::move(s));
     } else {
-      out.push_back(resolve_spectrum(n, option));
+      out.push_back(spectrum_by_name(n, option));
     }
   }
   return out;

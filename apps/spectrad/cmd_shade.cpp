@@ -2,19 +2,25 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <set>
 
 #include "cli_common.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
+#include "spectrad/io/png.h"
 #include "spectrad/io/text.h"
 #include "spectrad/light/delta.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/render/phong_shade.h"
+#include "spectrad/render/raster.h"
+#include "spectrad/render/shade_mesh.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 
@@ -48,11 +54,119 @@ struct Options {
   CommonOptions common;
   std::string vertices, view = "dir:0,0,1", ambient = "0,0,0", diffuse = "0,0,0", specular = "0,0,0",
                         global_ambient = "1,1,1", out;
-  std::vector<std::string> lights;
+  std::vector<std::string> lights, materials, assign;
   double shininess = 1.0;
   bool hdr = false, force = false, spectral = false;
-  std::string space = "lin_rec709", upsample;
+  std::string space = "lin_rec709", upsample, highlight = "light", colour, encoding = "srgb8",
+              interpolation = "gouraud", size = "512,512", background = "0.05,0.05,0.05";
+  int samples = 2;
 };
+
+// The material definitions: the default one from --ambient ... --colour, and each --material
+// NAME:key=value;key=value (keys ambient, diffuse, specular, shininess, highlight, colour;
+// those not given take the default material's values). Text values: both variants parse them.
+struct MaterialText {
+  std::string name, ambient, diffuse, specular, highlight, colour;
+  double shininess = 1.0;
+};
+
+std::vector<MaterialText> material_texts(const Options& o) {
+  std::vector<MaterialText> out{{"default", o.ambient, o.diffuse, o.specular, o.highlight, o.colour, o.shininess}};
+  for (const std::string& spec : o.materials) {
+    const auto colon = spec.find(':');
+    if (colon == std::string::npos || colon == 0)
+      throw InputError({"--material", 0, spec},
+                       "use NAME:key=value;key=value (ambient, diffuse, specular, "
+                       "shininess, highlight, colour)");
+    MaterialText m = out.front();
+    m.name = spec.substr(0, colon);
+    std::size_t start = colon + 1;
+    while (start <= spec.size()) {
+      const auto end = std::min(spec.find(';', start), spec.size());
+      const std::string kv = spec.substr(start, end - start);
+      start = end + 1;
+      if (kv.empty()) continue;
+      const auto eq = kv.find('=');
+      const std::string key = eq == std::string::npos ? kv : kv.substr(0, eq),
+                        value = eq == std::string::npos ? "" : kv.substr(eq + 1);
+      if (value.empty()) throw InputError({"--material", 0, spec}, "'" + key + "' needs a value (key=value)");
+      if (key == "ambient")
+        m.ambient = value;
+      else if (key == "diffuse")
+        m.diffuse = value;
+      else if (key == "specular")
+        m.specular = value;
+      else if (key == "highlight")
+        m.highlight = value;
+      else if (key == "colour" || key == "color")
+        m.colour = value;
+      else if (key == "shininess") {
+        const auto v = parse_finite_double(value);
+        if (!v) throw InputError({"--material", 0, spec}, "shininess must be a number");
+        m.shininess = *v;
+      } else
+        throw InputError({"--material", 0, spec},
+                         "unknown key '" + key + "' (ambient, diffuse, specular, shininess, highlight, colour)");
+    }
+    auto same = std::find_if(out.begin(), out.end(), [&](const MaterialText& x) { return x.name == m.name; });
+    if (same != out.begin() && same != out.end())
+      throw InputError({"--material", 0, spec}, "material '" + m.name + "' is defined twice");
+    if (same == out.begin())
+      *same = m;
+    else
+      out.push_back(m);
+  }
+  return out;
+}
+
+shade::Highlight highlight_of(const std::string& text, const std::string& material) {
+  if (text == "light" || text == "plastic") return shade::Highlight::Light;
+  if (text == "surface" || text == "metal") return shade::Highlight::Surface;
+  throw InputError({"--material", 0, material}, "highlight must be light (plastic) or surface (metal)");
+}
+
+// Per vertex, the index of its material: --assign NAME:FIRST-LAST (0-based, inclusive) over the
+// OBJ's usemtl names over the default.
+std::vector<int> assign_materials(const Options& o, const shade::ShadeMesh& mesh, const std::vector<MaterialText>& mats,
+                                  std::vector<std::string>& ignored_usemtl) {
+  auto index_of = [&](const std::string& name) {
+    for (std::size_t i = 0; i < mats.size(); ++i)
+      if (mats[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  std::vector<int> of(mesh.vertices.size(), 0);
+  std::set<std::string> missing;
+  for (std::size_t i = 0; i < of.size(); ++i) {
+    const std::string& u = mesh.vertex_material[i];
+    if (u.empty()) continue;
+    const int k = index_of(u);
+    if (k >= 0)
+      of[i] = k;
+    else
+      missing.insert(u);
+  }
+  if (!missing.empty() && mats.size() > 1)
+    throw InputError({o.vertices, 0, "usemtl"}, "material '" + *missing.begin() +
+                                                    "' is used by the file but not defined: add --material " +
+                                                    *missing.begin() + ":...");
+  ignored_usemtl.assign(missing.begin(), missing.end());
+  for (const std::string& a : o.assign) {
+    const auto colon = a.rfind(':');
+    const auto dash = colon == std::string::npos ? std::string::npos : a.find('-', colon);
+    const auto first =
+        colon == std::string::npos ? std::nullopt : parse_finite_double(a.substr(colon + 1, dash - colon - 1));
+    const auto last = dash == std::string::npos ? first : parse_finite_double(a.substr(dash + 1));
+    if (!first || !last || *first < 0 || *last < *first || *first != std::floor(*first) || *last != std::floor(*last))
+      throw InputError({"--assign", 0, a}, "use NAME:FIRST-LAST (vertex indices from 0, inclusive)");
+    const int k = index_of(a.substr(0, colon));
+    if (k < 0)
+      throw InputError({"--assign", 0, a}, "no material '" + a.substr(0, colon) + "' (define it with --material)");
+    if (*last >= static_cast<double>(of.size()))
+      throw InputError({"--assign", 0, a}, "the mesh has " + std::to_string(of.size()) + " vertices");
+    for (auto i = static_cast<std::size_t>(*first); i <= static_cast<std::size_t>(*last); ++i) of[i] = k;
+  }
+  return of;
+}
 
 // A number, a spectrum, or (for reflectances, with --upsample) a linear Rec. 709 RGB triple.
 Spectrum param_spectrum(const std::string& text, const std::string& option, const std::string& upsample = "",
@@ -72,7 +186,7 @@ Spectrum param_spectrum(const std::string& text, const std::string& option, cons
     }
     return constant_spectrum(v[0], {text, "", "1", "--" + option});
   }
-  return resolve_spectrum(text, option);
+  return spectrum_by_name(text, option);
 }
 
 // SPEC or SPEC*scale
@@ -115,7 +229,146 @@ std::vector<std::string> split_colon(const std::string& spec) {
   return parts;
 }
 
-void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, const shade::Viewer& eye) {
+// An RGB-mode colour: r,g,b, a number (grey), or a spectrum or metal name taken as a
+// reflectance through the RGB model (color/rgb_model.h) in linear Rec. 709.
+shade::RGB3 colour_of(const std::string& text, const std::string& option, Json* note = nullptr) {
+  if (auto v = parse_finite_double(text)) return {*v, *v, *v};
+  if (text.find(',') != std::string::npos) return rgb(text, option);
+  const Spectrum sp = spectrum_by_name(text, option);
+  const Eigen::Vector3d c = rgb_model_reflectance(sp, RgbSpace::LinRec709);
+  if (note) (*note)[option] = {{"spectrum", sp.name()}, {"source", sp.info().source}, {"rgb", {c[0], c[1], c[2]}}};
+  return {c[0], c[1], c[2]};
+}
+
+Json rgb_json(const shade::RGB3& c) { return Json::array({c[0], c[1], c[2]}); }
+
+// The picture: vertex colours interpolated across the faces (Gouraud), or the equation per
+// pixel from the interpolated position and normal (Phong interpolation; RGB mode), each sample
+// taking the material of its triangle's nearest corner.
+raster::Image picture(const Options& o, const shade::ShadeMesh& mesh, const shade::Viewer& eye,
+                      const std::vector<shade::RGB3>& colours, const std::vector<light::LightPtr>& lights,
+                      const std::vector<shade::Material>* materials, const std::vector<int>& material_of,
+                      const shade::RGB3& ga) {
+  if (mesh.triangles.empty())
+    throw InputError({o.vertices, 0, "faces"}, "a picture needs faces: give an OBJ or PLY mesh with faces");
+  raster::Camera cam;
+  cam.orthographic = eye.at_infinity;
+  cam.vector = eye.vector;
+  const auto wh = parse_numbers(o.size, 2, "size");
+  cam.width = static_cast<int>(wh[0]);
+  cam.height = static_cast<int>(wh[1]);
+  if (cam.width != wh[0] || cam.height != wh[1]) throw InputError({"--size", 0, o.size}, "width,height in pixels");
+  cam.samples = o.samples;
+  cam.background = rgb(o.background, "background");
+  std::vector<Eigen::Vector3d> pos;
+  for (const auto& v : mesh.vertices) pos.push_back(v.p);
+  if (o.interpolation == "gouraud")
+    return raster::rasterise(pos, mesh.triangles, cam, [&](std::size_t t, const std::array<double, 3>& b) {
+      shade::RGB3 c{};
+      for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) c[j] += b[k] * colours[mesh.triangles[t][k]][j];
+      return c;
+    });
+  if (o.interpolation != "phong") throw InputError({"--interpolation", 0, o.interpolation}, "use gouraud or phong");
+  if (!materials)
+    throw InputError({"--interpolation", 0, o.interpolation},
+                     "per-pixel Phong interpolation is for the RGB variant; the spectral variant's picture is Gouraud");
+  return raster::rasterise(pos, mesh.triangles, cam, [&](std::size_t t, const std::array<double, 3>& b) {
+    const auto& T = mesh.triangles[t];
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      p += b[k] * mesh.vertices[T[k]].p;
+      n += b[k] * mesh.vertices[T[k]].n.normalized();
+    }
+    const int corner = static_cast<int>(std::max_element(b.begin(), b.end()) - b.begin());
+    const int mi = material_of.empty() ? 0 : material_of[T[corner]];
+    if (!(n.norm() > 0.0)) return shade::RGB3{0, 0, 0};
+    shade::RGB3 c = shade::phong(p, n.normalized(), shade::eye_direction(eye, p), lights,
+                                 (*materials)[static_cast<std::size_t>(mi)], ga, o.vertices, T[corner]);
+    if (!o.hdr)
+      for (double& x : c) x = std::clamp(x, 0.0, 1.0);
+    return c;
+  });
+}
+
+// Writes -o: .png (the picture, sRGB 8-bit), .ply (with faces) or .csv.
+Json write_output(const Options& o, const shade::ShadeMesh& mesh, const shade::Viewer& eye,
+                  const std::vector<shade::RGB3>& colours, const std::vector<light::LightPtr>& lights,
+                  const std::vector<shade::Material>* materials, const std::vector<int>& material_of,
+                  const shade::RGB3& ga, shade::Encoding enc) {
+  Json j;
+  if (o.out.empty()) return j;
+  std::string ext = o.out.size() >= 4 ? o.out.substr(o.out.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  j["path"] = o.out;
+  if (ext == ".png") {
+    const raster::Image img = picture(o, mesh, eye, colours, lights, materials, material_of, ga);
+    io::write_png(o.out, img.width, img.height, raster::encode_srgb8(img), true);
+    j["kind"] = "picture";
+    j["size"] = {img.width, img.height};
+    j["samples_per_pixel"] = o.samples * o.samples;
+    j["interpolation"] = o.interpolation == "gouraud" ? "gouraud: vertex colours interpolated across faces"
+                                                      : "phong: the equation per sample at the interpolated normal";
+    j["projection"] = eye.at_infinity ? "orthographic along -view" : "perspective from the view position";
+    j["encoding"] = "sRGB-encoded 8-bit PNG (IEC 61966-2-1), from linear Rec. 709 values clamped to [0, 1]";
+    j["background"] = rgb_json(rgb(o.background, "background"));
+    j["covered_fraction"] = static_cast<double>(img.covered_samples) /
+                            (static_cast<double>(img.width) * img.height * o.samples * o.samples);
+    return j;
+  }
+  shade::write_shaded_mesh(o.out, mesh, colours, enc);
+  j["kind"] = ext == ".ply" ? "mesh" : "table";
+  j["faces"] = ext == ".ply" ? mesh.triangles.size() : 0;
+  j["encoding"] = shade::to_string(enc);
+  j["encoding_description"] = shade::describe(enc);
+  return j;
+}
+
+Json lights_json(const Options& o) {
+  Json a = Json::array();
+  for (const auto& spec : o.lights) {
+    const auto parts = split_colon(spec);
+    Json l{{"spec", spec}, {"kind", parts[0] == "dir" ? "directional (towards the light)" : "point (position)"}};
+    if (parts.size() > 1) l["vector"] = parse_numbers(parts[1], 3, "light");
+    if (parts.size() > 2) l["emission"] = parts[2];
+    if (parts[0] == "pos") {
+      const auto at = attenuation(parts);
+      l["attenuation_abc"] = {at.a, at.b, at.c};
+    }
+    a.push_back(l);
+  }
+  return a;
+}
+
+Json per_material_json(const std::vector<std::string>& names, const std::vector<int>& of,
+                       const std::vector<shade::RGB3>& c) {
+  Json out = Json::array();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    long count = 0;
+    shade::RGB3 mean{}, brightest{};
+    double best = -1.0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if ((of.empty() ? 0 : of[i]) != static_cast<int>(k)) continue;
+      ++count;
+      for (int j = 0; j < 3; ++j) mean[j] += c[i][j];
+      const double y = 0.2126 * c[i][0] + 0.7152 * c[i][1] + 0.0722 * c[i][2];  // Rec. 709 luminance
+      if (y > best) {
+        best = y;
+        brightest = c[i];
+      }
+    }
+    if (count > 0)
+      for (double& x : mean) x /= static_cast<double>(count);
+    out.push_back({{"name", names[k]},
+                   {"vertices", count},
+                   {"mean_rgb", rgb_json(mean)},
+                   {"brightest_rgb", rgb_json(brightest)}});
+  }
+  return out;
+}
+
+void run_spectral(const Options& o, const shade::ShadeMesh& mesh, const shade::Viewer& eye, Json j) {
+  const auto& verts = mesh.vertices;
   std::vector<light::LightPtr> lights;
   for (const auto& spec : o.lights) {
     const auto parts = split_colon(spec);
@@ -129,33 +382,59 @@ void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, con
     if (!(Y > 0.0)) throw InputError({"--light", 0, spec}, "the emission spectrum has no luminance");
     lights.push_back(make_light(parts, light::Emission(e.scaled(scale / Y))));
   }
-  shade::SpectralMaterial m{param_spectrum(o.ambient, "ambient", o.upsample, o.space),
-                            param_spectrum(o.diffuse, "diffuse", o.upsample, o.space),
-                            param_spectrum(o.specular, "specular", o.upsample, o.space), o.shininess};
-  const std::string ga = o.global_ambient == "1,1,1" ? "D65" : o.global_ambient;
-  const auto r = shade::shade_spectral(verts, eye, lights, m, param_spectrum(ga, "global-ambient"),
-                                       parse_rgb_space(o.space), o.vertices);
-  if (!o.out.empty()) {
-    std::vector<shade::RGB3> c = r.rgb_spectral;
-    if (!o.hdr)
-      for (auto& x : c)
-        for (double& v : x) v = std::clamp(v, 0.0, 1.0);
-    shade::write_shaded(o.out, verts, c, o.hdr);
+  const auto texts = material_texts(o);
+  std::vector<shade::SpectralMaterial> mats;
+  std::vector<std::string> names;
+  Json jm = Json::array();
+  for (const auto& t : texts) {
+    shade::SpectralMaterial m{param_spectrum(t.ambient, "ambient", o.upsample, o.space),
+                              param_spectrum(t.diffuse, "diffuse", o.upsample, o.space),
+                              param_spectrum(t.specular, "specular", o.upsample, o.space), t.shininess,
+                              highlight_of(t.highlight, t.name)};
+    if (!t.colour.empty()) m.colour = param_spectrum(t.colour, "colour", o.upsample, o.space);
+    m.name = t.name;
+    mats.push_back(m);
+    names.push_back(t.name);
+    jm.push_back({{"name", t.name},
+                  {"ambient", m.ambient.name()},
+                  {"diffuse", m.diffuse.name()},
+                  {"specular", m.specular.name()},
+                  {"shininess", t.shininess},
+                  {"highlight", shade::to_string(m.highlight)},
+                  {"colour", t.colour.empty() ? "" : m.colour->name()}});
   }
+  std::vector<std::string> ignored;
+  const auto of = assign_materials(o, mesh, texts, ignored);
+  const std::string ga = o.global_ambient == "1,1,1" ? "D65" : o.global_ambient;
+  const auto r = shade::shade_spectral(verts, eye, lights, mats, of, param_spectrum(ga, "global-ambient"),
+                                       parse_rgb_space(o.space), o.vertices);
+  std::vector<shade::RGB3> c = r.rgb_spectral;
+  if (!o.hdr)
+    for (auto& x : c)
+      for (double& v : x) v = std::clamp(v, 0.0, 1.0);
+  if (!o.out.empty() && o.out.size() >= 4 && o.out.substr(o.out.size() - 4) == ".png" && o.space != "lin_rec709")
+    throw InputError({"--space", 0, o.space}, "a PNG is sRGB: the picture needs --space lin_rec709");
+  const shade::Encoding enc = o.hdr ? shade::Encoding::LinearFloat : shade::parse_encoding(o.encoding);
+  const Json out = write_output(o, mesh, eye, c, lights, nullptr, of, {1, 1, 1}, enc);
   double mean = 0.0, mx = 0.0;
   for (double d : r.delta_e2000) {
     mean += d / static_cast<double>(std::max<std::size_t>(1, r.delta_e2000.size()));
     mx = std::max(mx, d);
   }
-  Json j;
   j["mode"] = "spectral";
   j["space"] = o.space;
   j["rgb_model"] = rgb_model_definition(parse_rgb_space(o.space));
   j["lab_white"] = "D65, Y = 1";
-  j["vertices"] = verts.size();
+  j["parameters"]["global_ambient"] = ga;
+  j["parameters"]["materials"] = jm;
   j["renormalised_normals"] = r.renormalised;
   j["delta_e2000"] = {{"mean", mean}, {"max", mx}};
-  if (!o.out.empty()) j["output"] = o.out;
+  j["per_material"] = per_material_json(names, of, c);
+  if (!ignored.empty()) j["ignored_usemtl"] = ignored;
+  if (!o.out.empty()) {
+    j["output"] = o.out;
+    j["written"] = out;
+  }
   if (o.common.json) {
     Json rows = Json::array();
     for (std::size_t i = 0; i < verts.size() && i < 100000; ++i)
@@ -169,14 +448,32 @@ void run_spectral(const Options& o, const std::vector<shade::Vertex>& verts, con
 }
 
 void run(const Options& o) {
-  const auto verts = shade::read_vertices(o.vertices);
+  const shade::ShadeMesh mesh = shade::read_shade_mesh(o.vertices);
+  const auto& verts = mesh.vertices;
   shade::Viewer eye;
   std::tie(eye.at_infinity, eye.vector) = place(o.view, "view");
   if (!o.out.empty() && !o.force) {
     std::error_code ec;
     if (std::filesystem::exists(o.out, ec)) throw InputError({o.out, 0, "-o"}, "exists; pass --force to replace it");
   }
-  if (o.spectral) return run_spectral(o, verts, eye);
+  if (o.samples < 1 || o.samples > 8) throw InputError({"--samples", 0, std::to_string(o.samples)}, "must be in 1..8");
+  // Every parameter, defaults included, in the report.
+  Json j;
+  j["parameters"] = {
+      {"view", o.view},
+      {"view_meaning", eye.at_infinity ? "direction from the surface towards the camera" : "the camera's position"},
+      {"lights", lights_json(o)},
+      {"global_ambient", o.global_ambient},
+      {"encoding", o.hdr ? "linear-float" : o.encoding},
+      {"interpolation", o.interpolation},
+      {"size", o.size},
+      {"samples", o.samples},
+      {"background", o.background}};
+  j["vertices"] = verts.size();
+  j["faces"] = mesh.triangles.size();
+  j["computed_normals"] = mesh.computed_normals;
+  j["lights"] = o.lights.size();
+  if (o.spectral) return run_spectral(o, mesh, eye, j);
   std::vector<light::LightPtr> lights;
   for (const auto& spec : o.lights) {
     // dir:x,y,z:r,g,b  or  pos:x,y,z:r,g,b[:a,b,c]
@@ -187,20 +484,50 @@ void run(const Options& o) {
     const shade::RGB3 c = rgb(parts[2], "light");
     lights.push_back(make_light(parts, light::Emission::rgb_only(Eigen::Vector3d(c[0], c[1], c[2]))));
   }
-  shade::Material m;
-  m.ambient = rgb(o.ambient, "ambient");
-  m.diffuse = rgb(o.diffuse, "diffuse");
-  m.specular = rgb(o.specular, "specular");
-  m.shininess = o.shininess;
-  const auto r = shade::shade(verts, eye, lights, m, rgb(o.global_ambient, "global-ambient"), !o.hdr, o.vertices);
-  if (!o.out.empty()) shade::write_shaded(o.out, verts, r.colour, o.hdr);
-  Json j;
-  j["vertices"] = verts.size();
-  j["lights"] = lights.size();
+  const auto texts = material_texts(o);
+  std::vector<shade::Material> mats;
+  std::vector<std::string> names;
+  Json jm = Json::array();
+  for (const auto& t : texts) {
+    Json from = Json::object();
+    shade::Material m;
+    m.name = t.name;
+    m.ambient = colour_of(t.ambient, "ambient", &from);
+    m.diffuse = colour_of(t.diffuse, "diffuse", &from);
+    m.specular = colour_of(t.specular, "specular", &from);
+    m.shininess = t.shininess;
+    m.highlight = highlight_of(t.highlight, t.name);
+    if (!t.colour.empty()) m.colour = colour_of(t.colour, "colour", &from);
+    Json e{{"name", t.name},
+           {"ambient", rgb_json(m.ambient)},
+           {"diffuse", rgb_json(m.diffuse)},
+           {"specular", rgb_json(m.specular)},
+           {"shininess", m.shininess},
+           {"highlight", shade::to_string(m.highlight)},
+           {"specular_term", rgb_json(m.specular_term())}};
+    if (m.colour) e["colour"] = rgb_json(*m.colour);
+    if (!from.empty()) e["from_spectra"] = from;
+    jm.push_back(e);
+    mats.push_back(m);
+    names.push_back(t.name);
+  }
+  std::vector<std::string> ignored;
+  const auto of = assign_materials(o, mesh, texts, ignored);
+  const shade::RGB3 ga = rgb(o.global_ambient, "global-ambient");
+  const auto r = shade::shade(verts, eye, lights, mats, of, ga, !o.hdr, o.vertices);
+  const shade::Encoding enc = o.hdr ? shade::Encoding::LinearFloat : shade::parse_encoding(o.encoding);
+  const Json out = write_output(o, mesh, eye, r.colour, lights, &mats, of, ga, enc);
+  j["parameters"]["materials"] = jm;
   j["renormalised_normals"] = r.renormalised;
   j["clamped_channels"] = r.clamped;
   j["hdr"] = o.hdr;
-  if (!o.out.empty()) j["output"] = o.out;
+  j["colour_meaning"] = "linear RGB (the lecture's numbers; shown as linear Rec. 709 in pictures)";
+  j["per_material"] = per_material_json(names, of, r.colour);
+  if (!ignored.empty()) j["ignored_usemtl"] = ignored;
+  if (!o.out.empty()) {
+    j["output"] = o.out;
+    j["written"] = out;
+  }
   if (o.common.json) {
     Json rows = Json::array();
     for (std::size_t i = 0; i < verts.size() && i < 100000; ++i)
@@ -208,9 +535,15 @@ void run(const Options& o) {
     j["colours"] = rows;
     return print_json(j);
   }
-  std::cout << "shaded " << verts.size() << " vertices with " << lights.size() << " lights (" << r.renormalised
-            << " normals renormalised, " << r.clamped << " channels clamped)"
+  std::cout << "shaded " << verts.size() << " vertices";
+  if (!mesh.triangles.empty()) std::cout << " (" << mesh.triangles.size() << " faces)";
+  std::cout << " with " << lights.size() << " lights and " << mats.size() << " material" << (mats.size() > 1 ? "s" : "")
+            << " (" << r.renormalised << " normals renormalised, " << r.clamped << " channels clamped)"
             << (o.out.empty() ? "" : ": wrote " + o.out) << "\n";
+  for (const auto& m : jm)
+    std::cout << "  material " << m["name"].get<std::string>() << ": ka " << m["ambient"].dump() << ", kd "
+              << m["diffuse"].dump() << ", ks " << m["specular"].dump() << ", n " << m["shininess"].get<double>()
+              << ", highlight " << m["highlight"].get<std::string>() << "\n";
   if (o.out.empty())
     for (std::size_t i = 0; i < verts.size() && i < 20; ++i)
       std::cout << "  " << fmt(verts[i].p.x()) << "," << fmt(verts[i].p.y()) << "," << fmt(verts[i].p.z()) << " -> "
@@ -237,8 +570,29 @@ void register_shade(CLI::App& app) {
   cmd->add_option("--specular", o->specular, "Material specular r,g,b")->capture_default_str();
   cmd->add_option("--shininess", o->shininess, "Phong exponent n")->capture_default_str();
   cmd->add_option("--global-ambient", o->global_ambient, "Ambient light A r,g,b")->capture_default_str();
-  cmd->add_option("-o,--output", o->out, "Write .csv or .ply (with vertex colours)");
-  cmd->add_flag("--hdr", o->hdr, "Keep values outside [0, 1] (PLY colours as float)");
+  cmd->add_option("--highlight", o->highlight,
+                  "The default material's highlight: light (plastic: the light's colour) or surface (metal: k_s "
+                  "times the surface colour)")
+      ->capture_default_str();
+  cmd->add_option("--colour,--color", o->colour,
+                  "A metal's surface colour r,g,b (default: its diffuse colour scaled to a largest channel of 1)");
+  cmd->add_option("--material", o->materials,
+                  "NAME:key=value;... another material (keys ambient, diffuse, specular, shininess, highlight, "
+                  "colour; unset keys take the default material's); an OBJ's usemtl NAME selects it (repeatable)");
+  cmd->add_option("--assign", o->assign,
+                  "NAME:FIRST-LAST: vertices FIRST..LAST (from 0) take material NAME (repeatable)");
+  cmd->add_option("-o,--output", o->out,
+                  "Write .png (the shaded mesh seen from the view), .ply (vertex colours and faces) or .csv");
+  cmd->add_option("--encoding", o->encoding,
+                  "PLY/CSV colours: srgb8 (sRGB-encoded 8-bit), linear8 or linear-float (PNG is always sRGB 8-bit)")
+      ->capture_default_str();
+  cmd->add_option("--interpolation", o->interpolation,
+                  "Picture: gouraud (vertex colours across faces) or phong (the equation per pixel)")
+      ->capture_default_str();
+  cmd->add_option("--size", o->size, "Picture: width,height [pixels]")->capture_default_str();
+  cmd->add_option("--samples", o->samples, "Picture: samples per pixel side (anti-aliasing)")->capture_default_str();
+  cmd->add_option("--background", o->background, "Picture: background, linear r,g,b")->capture_default_str();
+  cmd->add_flag("--hdr", o->hdr, "Keep values outside [0, 1] (PLY colours as float: --encoding linear-float)");
   cmd->add_flag("--force", o->force, "Replace an existing output");
   cmd->add_flag(
       "--spectral", o->spectral,

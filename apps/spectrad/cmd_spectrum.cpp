@@ -93,7 +93,7 @@ void run_show(const ShowOptions& o) {
     fixed = true;
   }
   for (const std::string& name : o.spectra) {
-    Shown sh{resolve_spectrum(name, "spectrum"), {}, {}};
+    Shown sh{spectrum_by_name(name, "spectrum"), {}, {}};
     const Spectrum& s = sh.s;
     double a = fixed ? lo : s.domain_min(), b = fixed ? hi : s.domain_max();
     if (!s.is_tabulated() && !fixed) {

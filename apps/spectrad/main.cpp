@@ -123,9 +123,10 @@ std::string sweep_value(double v) {
 }
 
 constexpr const char* kSweepUsage =
-    "usage: spectrad sweep NAME=START:STOP:N [NAME=START:STOP:N ...] [--json] -- SUBCOMMAND ARGS...\n"
-    "  runs SUBCOMMAND with --NAME VALUE for N values from START to STOP (evenly spaced; N = 1: START)\n"
-    "  at every point of the grid (the first NAME slowest), in this process, and prints its scalar JSON\n"
+    "usage: spectrad sweep NAME=START:STOP:N|NAME=v1,v2,... [...] [--json] -- SUBCOMMAND ARGS...\n"
+    "  runs SUBCOMMAND for N values from START to STOP (evenly spaced; N = 1: START) or the listed\n"
+    "  values, at every point of the grid (the first NAME slowest), in this process: {NAME} in ARGS takes\n"
+    "  the value (e.g. --position 0,0,{d}), else --NAME VALUE is appended; prints the run's scalar JSON\n"
     "  fields as CSV (or JSON rows with --json)\n";
 
 int sweep_usage(const std::string& why) {
@@ -150,8 +151,25 @@ int run_sweep(int argc, char** argv) {
     }
     const auto eq = a.find('='), c1 = a.find(':', eq == std::string::npos ? 0 : eq);
     const auto c2 = c1 == std::string::npos ? std::string::npos : a.find(':', c1 + 1);
+    if (eq != std::string::npos && eq > 0 && c1 == std::string::npos) {  // NAME=v1,v2,...
+      SweepAxis ax{a.substr(0, eq), {}};
+      std::size_t start = eq + 1;
+      while (start <= a.size()) {
+        const auto comma = std::min(a.find(',', start), a.size());
+        const std::string t = a.substr(start, comma - start);
+        char* end = nullptr;
+        const double v = std::strtod(t.c_str(), &end);
+        if (t.empty() || *end != 0 || !std::isfinite(v))
+          return sweep_usage("'" + a + "': '" + t + "' is not a number (NAME=v1,v2,... or NAME=START:STOP:N)");
+        ax.values.push_back(v);
+        start = comma + 1;
+      }
+      if (ax.values.size() > 100000) return sweep_usage("'" + a + "': more than 100000 values");
+      axes.push_back(std::move(ax));
+      continue;
+    }
     if (eq == std::string::npos || eq == 0 || c2 == std::string::npos)
-      return sweep_usage("'" + a + "' is not NAME=START:STOP:N");
+      return sweep_usage("'" + a + "' is not NAME=START:STOP:N or NAME=v1,v2,...");
     char* end = nullptr;
     const std::string s0 = a.substr(eq + 1, c1 - eq - 1), s1 = a.substr(c1 + 1, c2 - c1 - 1), sn = a.substr(c2 + 1);
     const double start = std::strtod(s0.c_str(), &end);
@@ -188,8 +206,19 @@ int run_sweep(int argc, char** argv) {
     std::string where;
     for (std::size_t a = 0; a < axes.size(); ++a) {
       const double v = axes[a].values[idx[a]];
-      args.push_back("--" + axes[a].name);
-      args.push_back(sweep_value(v));
+      // {NAME} in the command's arguments takes the value (e.g. --position 0,0,{d}); without
+      // one, --NAME VALUE is appended.
+      const std::string mark = "{" + axes[a].name + "}";
+      bool placed = false;
+      for (std::size_t k = 1; k < args.size(); ++k)
+        for (auto at = args[k].find(mark); at != std::string::npos; at = args[k].find(mark, at)) {
+          args[k].replace(at, mark.size(), sweep_value(v));
+          placed = true;
+        }
+      if (!placed) {
+        args.push_back("--" + axes[a].name);
+        args.push_back(sweep_value(v));
+      }
       row[axes[a].name] = v;
       where += (where.empty() ? "" : ", ") + axes[a].name + "=" + sweep_value(v);
     }

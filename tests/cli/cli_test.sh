@@ -408,6 +408,8 @@ for r in rows:
     assert abs(float(r["R"]) - (rs + rp) / 2) < 1e-14, r
 PY
 expect_json "sweep: a two-axis grid, first axis slowest" '[(r["angle-deg"],r["ior-out"]) for r in d["rows"]]==[(0,1.33),(0,1.5),(30,1.33),(30,1.5),(60,1.33),(60,1.5)] and all(abs(r["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(r["angle-deg"]))/r["ior-out"])))<1e-10 for r in d["rows"])' -- sweep angle-deg=0:60:3 ior-out=1.33:1.5:2 --json -- optics refract --ior-in 1
+expect_json "sweep: a list of values put where {d} stands: the inverse-square law" '[r["d"] for r in d["rows"]]==[0.1,0.5,2,10] and all(abs(r["irradiance_W_m2"]-3/r["d"]**2)<=1e-13*r["irradiance_W_m2"] for r in d["rows"]) and list(d["rows"][0])==["d","source","irradiance_W_m2"]' -- sweep d=0.1,0.5,2,10 --json -- radiometry irradiance --source point --position 0,0,{d} --intensity 3
+expect_error "sweep: a list with a non-number" 2 "is not a number" -- sweep d=0.1,x -- radiometry irradiance --source point --position 0,0,{d} --intensity 3
 expect_error "sweep: a failing point ends it" 2 "angle-deg=120" -- sweep angle-deg=0:120:3 -- optics fresnel --ior 1.5
 expect_error "sweep: a bad axis" 2 "NAME=START:STOP:N" -- sweep angle-deg=0:80 -- optics fresnel --ior 1.5
 expect_error "an unknown subcommand is named" 2 "'frobnicate' is not a subcommand of spectrad; use one of: color" -- frobnicate

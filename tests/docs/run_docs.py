@@ -5,8 +5,8 @@ Blocks are taken mechanically from the Markdown, never copied:
 
   ```sh        a shell block: run with bash -euo pipefail, in a scratch folder per document
                (blocks of one document share it, in order), with `spectrad` on PATH, the
-               repository's scenes/ and spectra/ linked in (commands read as if run from the
-               repository's root) and $DOCS set to the docs folder (for its scripts).
+               repository's scenes/, spectra/ and docs/ linked in (commands read as if run from
+               the repository's root, and need no environment variable).
   ```check     one Python expression per line, each must be true; evaluated after the sh
                blocks before it. Helpers: json_file(path), csv_rows(path) (a list of dicts
                of floats where they parse), close(a, b, rel=..., abs=...), math.
@@ -87,7 +87,8 @@ def main():
         raise SystemExit("run_docs: no documents")
     bindir = tempfile.mkdtemp(prefix="spectrad-docs-bin-")
     os.symlink(binary, os.path.join(bindir, "spectrad"))
-    env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get("PATH", ""), DOCS=docs)
+    env = dict(os.environ, PATH=bindir + os.pathsep + os.environ.get("PATH", ""))
+    env.pop("DOCS", None)  # the blocks must not depend on it (issue 15)
     failures, ran, checked = [], 0, 0
     for path in paths:
         rel = os.path.relpath(path, os.path.dirname(docs))
@@ -97,8 +98,8 @@ def main():
         work = os.path.join(a.keep, rel.replace(os.sep, "_")) if a.keep else tempfile.mkdtemp(prefix="spectrad-docs-")
         os.makedirs(work, exist_ok=True)
         # Commands are written as run from the repository's root: its data folders are linked in.
-        for d in ("scenes", "spectra"):
-            src = os.path.join(os.path.dirname(docs), d)
+        for d in ("scenes", "spectra", "docs"):
+            src = docs if d == "docs" else os.path.join(os.path.dirname(docs), d)
             if os.path.isdir(src) and not os.path.exists(os.path.join(work, d)):
                 os.symlink(src, os.path.join(work, d))
         t0 = time.time()

@@ -155,10 +155,10 @@ TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloure
   const double s = std::sqrt(0.5);
   const std::vector<Vertex> v = {{{0, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {0, s, s}}, {{2, 0, 0}, {0, 0, -1}}};
   const Viewer eye{true, {0, 0, 1}};
-  SpectralMaterial m{constant_spectrum(0.1), constant_spectrum(0.5), constant_spectrum(0.2), 10.0};
+  SpectralMaterial m{constant_spectrum(0.1), constant_spectrum(0.5), constant_spectrum(0.2), 10.0, Highlight::Light};
   const auto r = shade_spectral(v, eye, {dir_spectral({0, 0, 1}, resolve_spectrum("D65"))}, m, resolve_spectrum("D65"),
                                 spectrad::RgbSpace::LinRec709);
-  const Material rgb{{0.1, 0.1, 0.1}, {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0};
+  const Material rgb{{0.1, 0.1, 0.1}, {0.5, 0.5, 0.5}, {0.2, 0.2, 0.2}, 10.0, Highlight::Light};
   const auto q = shade(v, eye, {dir({0, 0, 1}, {1, 1, 1})}, rgb, {1, 1, 1}, false);
   for (std::size_t i = 0; i < v.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
@@ -169,7 +169,7 @@ TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloure
     }
     CHECK(r.delta_e2000[i] < 1e-9);
   }
-  SpectralMaterial red{constant_spectrum(0.1), resolve_spectrum("TCS09"), constant_spectrum(0.2), 10.0};
+  SpectralMaterial red{constant_spectrum(0.1), resolve_spectrum("TCS09"), constant_spectrum(0.2), 10.0, Highlight::Light};
   const auto d = shade_spectral(v, eye, {dir_spectral({0, 0, 1}, resolve_spectrum("F11"))}, red,
                                 resolve_spectrum("D65"), spectrad::RgbSpace::LinRec709);
   CHECK(d.delta_e2000[0] > 1.0);

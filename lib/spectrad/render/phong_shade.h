@@ -15,7 +15,15 @@
 // surface (n . l <= 0) contributes nothing, specular included (the lecture's convention
 // that the light must reach the surface). Normals that are not unit length are normalised
 // and counted; a zero normal is an error naming the vertex.
+//
+// The highlight's colour is a material property (Foley, van Dam et al., Computer Graphics:
+// Principles and Practice, 2nd ed., Sec. 16.2.5; Cook and Torrance 1982): a plastic's highlight
+// is the light's colour (its k_s as given, grey), a metal's takes the surface colour, k_s (.) C
+// with C the material's `colour`, by default its diffuse colour scaled to a largest channel of 1.
+// Several materials shade one mesh, one per vertex (material_of).
 #include <array>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,9 +38,18 @@ namespace spectrad::shade {
 using Vec3 = Eigen::Vector3d;
 using RGB3 = std::array<double, 3>;
 
+enum class Highlight { Light, Surface };  ///< plastic: the light's colour; metal: the surface's
+const char* to_string(Highlight h);
+
 struct Material {
   RGB3 ambient{0, 0, 0}, diffuse{0, 0, 0}, specular{0, 0, 0};
   double shininess = 1.0;
+  Highlight highlight = Highlight::Light;
+  std::optional<RGB3> colour = std::nullopt;  ///< a metal's surface colour (default: diffuse, largest channel 1)
+  std::string name = "default";
+  /// The specular coefficient the equation uses: k_s, or k_s (.) C for a metal. InputError
+  /// (naming the material) for a metal without a colour.
+  RGB3 specular_term() const;
 };
 
 struct Viewer {
@@ -50,10 +67,23 @@ struct ShadeResult {
   long clamped = 0;       ///< channels clamped to [0, 1] (when clamping)
 };
 
+/// The unit direction towards the viewer at p (InputError, naming vertex i of `source`, for a
+/// camera at p).
+Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source = "vertices", std::size_t i = 0);
+
+/// The equation at one point p with unit normal n and unit eye direction e, unclamped (the
+/// per-pixel Phong interpolation of the rasteriser calls it per pixel).
+RGB3 phong(const Vec3& p, const Vec3& n, const Vec3& e, const std::vector<light::LightPtr>& lights, const Material& m,
+           const RGB3& global_ambient, const std::string& source = "vertices", std::size_t i = 0);
+
 /// The lights' emission is their RGB value (light::Emission::rgb_only).
 ShadeResult shade(const std::vector<Vertex>& v, const Viewer& eye, const std::vector<light::LightPtr>& lights,
                   const Material& m, const RGB3& global_ambient = {1, 1, 1}, bool clamp = true,
                   const std::string& source = "vertices");
+/// Several materials: vertex i takes materials[material_of[i]] (material_of empty: all the first).
+ShadeResult shade(const std::vector<Vertex>& v, const Viewer& eye, const std::vector<light::LightPtr>& lights,
+                  std::span<const Material> materials, std::span<const int> material_of, const RGB3& global_ambient,
+                  bool clamp, const std::string& source);
 
 /// The spectral variant: the same equation per wavelength, with spectra for the lights'
 /// emission (each light's continuum c; its strength Y = integral c y-bar d lambda, so a light
@@ -65,6 +95,9 @@ ShadeResult shade(const std::vector<Vertex>& v, const Viewer& eye, const std::ve
 struct SpectralMaterial {
   Spectrum ambient, diffuse, specular;
   double shininess = 1.0;
+  Highlight highlight = Highlight::Light;
+  std::optional<Spectrum> colour = std::nullopt;  ///< a metal's surface colour (default: diffuse, largest value 1)
+  std::string name = "default";
 };
 struct SpectralShadeResult {
   std::vector<RGB3> rgb_spectral, rgb_model;
@@ -75,15 +108,17 @@ SpectralShadeResult shade_spectral(const std::vector<Vertex>& v, const Viewer& e
                                    const std::vector<light::LightPtr>& lights, const SpectralMaterial& m,
                                    const Spectrum& global_ambient, RgbSpace space,
                                    const std::string& source = "vertices");
+/// Several materials, as for shade().
+SpectralShadeResult shade_spectral(const std::vector<Vertex>& v, const Viewer& eye,
+                                   const std::vector<light::LightPtr>& lights,
+                                   std::span<const SpectralMaterial> materials, std::span<const int> material_of,
+                                   const Spectrum& global_ambient, RgbSpace space, const std::string& source);
 
-/// Reads vertices from CSV (header x,y,z,nx,ny,nz), PLY (ascii 1.0, or
-/// binary_little_endian 1.0, with float/double x y z nx ny nz vertex properties) or OBJ
-/// (v and vn lines; a vertex takes the normal its faces give it, else the normal of the
-/// same index when there are as many normals as vertices).
+/// The vertices of a CSV, PLY or OBJ file (render/shade_mesh.h read_shade_mesh, without the faces).
 std::vector<Vertex> read_vertices(const std::string& path);
 
-/// Writes x,y,z,r,g,b as CSV, or as PLY (ascii) with uchar red/green/blue (clamped results)
-/// or float red/green/blue (HDR), atomically.
+/// Writes x,y,z,r,g,b as CSV, or as PLY (ascii) with linear uchar red/green/blue (clamped)
+/// or float red/green/blue (HDR), atomically (shade_mesh.h write_shaded_mesh, no faces).
 void write_shaded(const std::string& path, const std::vector<Vertex>& v, const std::vector<RGB3>& c, bool hdr);
 
 }  // namespace spectrad::shade
