@@ -23,6 +23,7 @@ add_executable(spectrad_tests
   io/numeric_csv_test.cpp
   io/exr_test.cpp
   render/phong_shade_test.cpp
+  render/raster_test.cpp
   color/upsample_test.cpp
   radiometry/blackbody_test.cpp
   radiometry/solid_angle_test.cpp

@@ -226,6 +226,72 @@ expect_error "shade refuses to overwrite" 2 "--force" -- shade "$TMP/v.csv" -o "
 printf 'x,y,z,nx,ny,nz\n0,0,0,0,0,0\n' > "$TMP/zero.csv"
 expect_error "shade zero normal names the vertex" 2 "vertex 0" -- shade "$TMP/zero.csv" --json
 expect_error "shade bad light" 2 "--light" -- shade "$TMP/v.csv" --light spot:0,0,1:1,1,1 --json
+# The homework's mesh: a UV sphere of 24 x 13 vertices (576 faces), twice, with usemtl names.
+python3 - "$TMP/sph.obj" <<'PY'
+import math, sys
+out, base = [], 0
+for name, cx in (("plastic", -1.1), ("gold", 1.1)):
+    for j in range(13):
+        for i in range(24):
+            th, ph = math.pi * j / 12, 2 * math.pi * i / 24
+            n = (math.sin(th) * math.cos(ph), math.cos(th), math.sin(th) * math.sin(ph))
+            out += ["v %.9f %.9f %.9f" % (cx + n[0], n[1], n[2]), "vn %.9f %.9f %.9f" % n]
+    out.append("usemtl " + name)
+    for j in range(12):
+        for i in range(24):
+            a, b = base + j * 24 + i + 1, base + j * 24 + (i + 1) % 24 + 1
+            out += ["f %d//%d %d//%d %d//%d" % (a, a, a + 24, a + 24, b, b), "f %d//%d %d//%d %d//%d" % (b, b, a + 24, a + 24, b + 24, b + 24)]
+    base += 312
+open(sys.argv[1], "w").write("\n".join(out) + "\n")
+PY
+MATS=(--material "plastic:ambient=0.05,0.01,0.01;diffuse=0.6,0.1,0.1;specular=0.6;shininess=40" --material "gold:ambient=0.05,0.04,0.01;diffuse=0.35,0.25,0.05;specular=0.9;shininess=40;highlight=surface")
+expect_json "shade: an OBJ's faces reach the PLY, sRGB-encoded as stated" 'd["faces"]==1152 and d["written"]["faces"]==1152 and d["written"]["encoding"]=="srgb8" and [m["vertices"] for m in d["per_material"]]==[0,312,312]' -- shade "$TMP/sph.obj" --light dir:1,1,1:1,1,1 "${MATS[@]}" -o "$TMP/sph.ply" --json
+python3 - "$TMP/sph.ply" "$BIN" "$TMP/sph.obj" <<'PY' && ok || bad "shade: PLY faces and sRGB values"
+import json, subprocess, sys
+lines = open(sys.argv[1]).read().split("\n")
+assert "element face 1152" in lines and "comment colour encoding: sRGB-encoded 8-bit (IEC 61966-2-1 transfer function), linear values clamped to [0, 1]" in lines
+body = lines[lines.index("end_header") + 1:]
+faces = [l for l in body if l.startswith("3 ")]
+assert len(faces) == 1152 and all(0 <= int(i) < 624 for f in faces for i in f.split()[1:])
+d = json.loads(subprocess.run([sys.argv[2], "shade", sys.argv[3], "--light", "dir:1,1,1:1,1,1", "--material", "plastic:ambient=0.05,0.01,0.01;diffuse=0.6,0.1,0.1;specular=0.6;shininess=40", "--material", "gold:ambient=0.05,0.04,0.01;diffuse=0.35,0.25,0.05;specular=0.9;shininess=40;highlight=surface", "--json"], capture_output=True, text=True, check=True).stdout)
+enc = lambda x: round(255 * (12.92 * x if x <= 0.0031308 else 1.055 * x ** (1 / 2.4) - 0.055))
+for k in (0, 100, 400):
+    got = [int(v) for v in body[k].split()[3:6]]
+    assert got == [enc(min(max(c, 0), 1)) for c in d["colours"][k][3:6]], (k, got)
+PY
+expect_json "shade: metal highlights take the surface colour, plastic ones the light's" 'd["per_material"][1]["brightest_rgb"][1]==d["per_material"][1]["brightest_rgb"][2] and d["per_material"][1]["brightest_rgb"][1]>0.3 and d["per_material"][2]["brightest_rgb"][0]>d["per_material"][2]["brightest_rgb"][1]>d["per_material"][2]["brightest_rgb"][2] and abs(d["parameters"]["materials"][2]["specular_term"][2]-0.9*0.05/0.35)<1e-12' -- shade "$TMP/sph.obj" --light dir:1,1,1:1,1,1 "${MATS[@]}" --json
+"$BIN" shade "$TMP/sph.obj" --light dir:1,1,1:1,1,1 "${MATS[@]}" -o "$TMP/sph.png" --size 320,160 --interpolation phong >/dev/null && python3 - "$TMP/sph.png" <<'PY' && ok || bad "shade: a PNG picture of the mesh"
+import struct, sys, zlib
+b = open(sys.argv[1], "rb").read()
+assert b[:8] == b"\x89PNG\r\n\x1a\n"
+w, h, depth, kind = struct.unpack(">IIBB", b[16:26])
+assert (w, h, depth, kind) == (320, 160, 8, 2) and b"sRGB" in b
+# Decode the rows (filter bytes) and check the picture: background at the corner, the two
+# spheres' centres lit, the left one red and the right one gold.
+data, pos = b"", 8
+while pos < len(b):
+    n, t = struct.unpack(">I4s", b[pos:pos + 8]); data += b[pos + 8:pos + 8 + n] if t == b"IDAT" else b""; pos += 12 + n
+raw, rows, prev = zlib.decompress(data), [], bytearray(w * 3)
+for y in range(h):
+    f, line = raw[y * (w * 3 + 1)], bytearray(raw[y * (w * 3 + 1) + 1:(y + 1) * (w * 3 + 1)])
+    for i in range(len(line)):
+        a = line[i - 3] if i >= 3 else 0; up = prev[i]; c = prev[i - 3] if i >= 3 else 0
+        p = a + up - c; pr = a if abs(p - a) <= abs(p - up) and abs(p - a) <= abs(p - c) else (up if abs(p - up) <= abs(p - c) else c)
+        line[i] = (line[i] + [0, a, up, (a + up) // 2, pr][f]) & 255
+    rows.append(line); prev = line
+px = lambda x, y: tuple(rows[y][3 * x:3 * x + 3])
+assert px(0, 0) == (63, 63, 63)  # the default background, linear 0.05, sRGB-encoded
+l, r = px(w // 4, h // 2), px(3 * w // 4, h // 2)
+assert l[0] > 2 * l[1] and l[1] == l[2] and r[0] > r[1] > 2 * r[2], (l, r)
+PY
+expect_json "shade: a named metal as the spectral specular" 'd["parameters"]["materials"][0]["specular"]=="Au" and d["delta_e2000"]["max"]>=0' -- shade "$TMP/v.csv" --spectral --light dir:0,0,1:D65 --diffuse 0.1 --specular Au --shininess 20 --json
+expect_json "shade: a named metal in the RGB variant, through the RGB model" 'd["parameters"]["materials"][0]["from_spectra"]["specular"]["spectrum"]=="Au" and d["parameters"]["materials"][0]["specular"][0]>d["parameters"]["materials"][0]["specular"][2]' -- shade "$TMP/v.csv" --light dir:0,0,1:1,1,1 --specular Au --json
+expect_json "shade: every parameter is echoed, defaults included" 'd["parameters"]["materials"][0]=={"name":"default","ambient":[0,0,0],"diffuse":[0,0,0],"specular":[0,0,0],"shininess":1.0,"highlight":"light","specular_term":[0,0,0]} and d["parameters"]["view"]=="dir:0,0,1" and d["parameters"]["global_ambient"]=="1,1,1"' -- shade "$TMP/v.csv" --json
+expect_error "shade: a picture needs faces" 2 "needs faces" -- shade "$TMP/v.csv" -o "$TMP/v.png" --json
+expect_error "shade: an undefined usemtl" 2 "add --material gold" -- shade "$TMP/sph.obj" --material "plastic:diffuse=0.5" --json
+expect_error "shade: an unknown material key" 2 "unknown key 'shine'" -- shade "$TMP/sph.obj" --material "plastic:shine=3" --json
+expect_error "shade: an assignment beyond the mesh" 2 "the mesh has 2 vertices" -- shade "$TMP/v.csv" --material "m:diffuse=0.5" --assign m:0-5 --json
+expect_error "shade: a metal without a colour" 2 "surface colour" -- shade "$TMP/v.csv" --highlight surface --specular 0.5 --json
 
 # --- ocio-config --------------------------------------------------------------------
 "$BIN" color ocio-config -o "$TMP/config.ocio" && grep -q "CIE-XYZ-D65" "$TMP/config.ocio" && ok || bad "ocio-config write"

@@ -1,0 +1,185 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "spectrad/color/color_space.h"
+#include "spectrad/error.h"
+#include "spectrad/io/mesh.h"
+#include "spectrad/light/delta.h"
+#include "spectrad/render/phong_shade.h"
+#include "spectrad/render/raster.h"
+#include "spectrad/render/shade_mesh.h"
+
+using namespace spectrad;
+using raster::Camera;
+using raster::Vec3;
+
+namespace {
+// A unit square in the plane z = h: two triangles.
+void square(std::vector<Vec3>& p, std::vector<std::array<std::uint32_t, 3>>& t, double h, double x0 = 0.0) {
+  const auto b = static_cast<std::uint32_t>(p.size());
+  p.insert(p.end(), {{x0, 0, h}, {x0 + 1, 0, h}, {x0 + 1, 1, h}, {x0, 1, h}});
+  t.push_back({b, b + 1, b + 2});
+  t.push_back({b, b + 2, b + 3});
+}
+}  // namespace
+
+TEST_CASE("rasteriser: coverage, depth order, perspective-correct interpolation", "[render][raster]") {
+  SECTION("a square seen face-on fills the framed area: (1 - 2 margin)^2 of the samples") {
+    std::vector<Vec3> p;
+    std::vector<std::array<std::uint32_t, 3>> t;
+    square(p, t, 0.0);
+    Camera cam;
+    cam.width = cam.height = 200;
+    cam.samples = 1;
+    const auto img = raster::rasterise(p, t, cam, [](std::size_t, const std::array<double, 3>&) {
+      return raster::RGB3{1, 1, 1};
+    });
+    CHECK(img.covered_samples == 180 * 180);
+    CHECK(img.pixels[0][0] == 0.0);                  // the margin is background
+    CHECK(img.pixels[100 * 200 + 100][0] == 1.0);    // the centre is the square
+  }
+  SECTION("the nearer of two overlapping squares is seen (z-buffer), whatever the order drawn") {
+    for (bool near_first : {true, false}) {
+      std::vector<Vec3> p;
+      std::vector<std::array<std::uint32_t, 3>> t;
+      square(p, t, near_first ? 1.0 : 0.0);
+      square(p, t, near_first ? 0.0 : 1.0);
+      Camera cam;  // looking down -z from +z: larger z is nearer
+      cam.width = cam.height = 64;
+      const auto img = raster::rasterise(p, t, cam, [&](std::size_t tri, const std::array<double, 3>&) {
+        const double z = p[t[tri][0]].z();
+        return raster::RGB3{z, 1 - z, 0};
+      });
+      CHECK(img.pixels[32 * 64 + 32][0] == 1.0);
+    }
+  }
+  SECTION("perspective: the interpolated position is where the pixel's ray meets the plane") {
+    // A tilted plane through three vertices; the shader returns the interpolated x; at each
+    // covered pixel it must equal the ray-plane intersection (computed here independently).
+    std::vector<Vec3> p = {{-1, -1, 0}, {1, -1, -2}, {1, 1, -2}, {-1, 1, 0}};
+    std::vector<std::array<std::uint32_t, 3>> t = {{0, 1, 2}, {0, 2, 3}};
+    Camera cam;
+    cam.orthographic = false;
+    cam.vector = {0, 0, 3};  // looking at the bounding-box centre (0, 0, -1)
+    cam.width = cam.height = 41;
+    cam.samples = 1;
+    cam.margin = 0.0;
+    std::vector<double> got(41 * 41, std::nan(""));
+    std::size_t k = 0;
+    const auto img = raster::rasterise(p, t, cam, [&](std::size_t tri, const std::array<double, 3>& b) {
+      Vec3 x = Vec3::Zero();
+      for (int i = 0; i < 3; ++i) x += b[i] * p[t[tri][i]];
+      ++k;
+      return raster::RGB3{x.x(), x.y(), x.z()};
+    });
+    REQUIRE(k > 500);
+    // The interpolated point must lie on the plane z = -1 - x, and, seen from (0, 0, 3) along
+    // -z, project to its pixel's centre: along a row the projected x = X / (3 - Z) is affine in
+    // the pixel index and the projected y constant (an affine, uncorrected interpolation of the
+    // attributes would bend both: the plane is tilted in depth).
+    int checked = 0;
+    for (int y = 0; y < 41; ++y) {
+      std::vector<std::pair<int, Vec3>> row;
+      for (int x = 0; x < 41; ++x) {
+        const auto& c = img.pixels[y * 41 + x];
+        if (c[0] == 0.0 && c[1] == 0.0 && c[2] == 0.0) continue;
+        CHECK(c[2] == Approx(-1.0 - c[0]).margin(1e-12));  // on the plane
+        row.emplace_back(x, Vec3(c[0] / (3.0 - c[2]), c[1] / (3.0 - c[2]), 0.0));
+      }
+      if (row.size() < 3) continue;
+      const double slope = (row[1].second.x() - row[0].second.x()) / (row[1].first - row[0].first);
+      for (const auto& [x, q] : row) {
+        CHECK(q.x() == Approx(row[0].second.x() + slope * (x - row[0].first)).margin(1e-12));
+        CHECK(q.y() == Approx(row[0].second.y()).margin(1e-12));
+        ++checked;
+      }
+    }
+    CHECK(checked > 500);
+  }
+  SECTION("bad input") {
+    Camera cam;
+    CHECK_THROWS_WITH(raster::rasterise({}, {}, cam, nullptr), Catch::Contains("faces"));
+    std::vector<Vec3> p;
+    std::vector<std::array<std::uint32_t, 3>> t;
+    square(p, t, 0.0);
+    cam.orthographic = false;
+    cam.vector = {0.5, 0.5, 0.0};  // in the square's plane: a vertex at the camera's side
+    CHECK_THROWS_WITH(raster::rasterise(p, t, cam, [](std::size_t, const std::array<double, 3>&) {
+      return raster::RGB3{};
+    }), Catch::Contains("behind the camera"));
+  }
+}
+
+TEST_CASE("shade meshes: faces, usemtl materials, computed normals, PLY with faces and its encoding",
+          "[render][shade]") {
+  {
+    std::ofstream f("mesh_test.obj");
+    f << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\n"
+         "usemtl red\nf 1 2 3 4\nusemtl gold\nf 2 5 6 3\n";
+  }
+  const shade::ShadeMesh m = shade::read_shade_mesh("mesh_test.obj");
+  // Two quads (4 triangles); corners 2 and 3 belong to both materials: duplicated at the end.
+  CHECK(m.triangles.size() == 4);
+  CHECK(m.vertices.size() == 8);
+  CHECK(m.computed_normals == 8);
+  for (const auto& v : m.vertices) CHECK((v.n.normalized() - Vec3::UnitZ()).norm() < 1e-15);
+  CHECK(m.vertex_material[0] == "red");
+  CHECK(m.vertex_material[4] == "gold");
+  CHECK(m.vertex_material[6] == "gold");  // the second copy of v 2
+  CHECK((m.vertices[6].p - m.vertices[1].p).norm() == 0.0);
+  // PLY out with faces, read back by the independent mesh reader; sRGB 8-bit of 0.5 is
+  // round(255 (1.055 0.5^(1/2.4) - 0.055)) = 188 (IEC 61966-2-1).
+  std::vector<shade::RGB3> c(m.vertices.size(), {0.5, 0.0, 1.0});
+  shade::write_shaded_mesh("mesh_out.ply", m, c, shade::Encoding::Srgb8);
+  const io::Mesh back = io::read_ply("mesh_out.ply", true);
+  CHECK(back.triangles.size() == 4);
+  CHECK(back.positions.size() == 8);
+  auto slurp = [](const char* path) {
+    std::ifstream in(path);
+    std::stringstream buf;
+    buf << in.rdbuf();
+    return buf.str();
+  };
+  const std::string all = slurp("mesh_out.ply");
+  CHECK(all.find("comment colour encoding: sRGB-encoded 8-bit") != std::string::npos);
+  CHECK(all.find(" 188 0 255\n") != std::string::npos);
+  CHECK(std::lround(255.0 * (1.055 * std::pow(0.5, 1.0 / 2.4) - 0.055)) == 188);
+  shade::write_shaded_mesh("mesh_out.ply", m, c, shade::Encoding::Linear8);
+  const std::string all2 = slurp("mesh_out.ply");
+  CHECK(all2.find(" 128 0 255\n") != std::string::npos);
+  std::remove("mesh_test.obj");
+  std::remove("mesh_out.ply");
+}
+
+TEST_CASE("metal and plastic highlights: the specular term takes the surface colour or the light's",
+          "[render][shade]") {
+  // One vertex at the mirror configuration: n = z, light and eye both along z: e . r = 1.
+  const std::vector<shade::Vertex> v = {{{0, 0, 0}, {0, 0, 1}}};
+  shade::Viewer eye;
+  std::vector<light::LightPtr> lights = {std::make_shared<light::DirectionalLight>(
+      Vec3(0, 0, 1), light::Emission::rgb_only(Eigen::Vector3d(1.0, 0.9, 0.8)))};
+  shade::Material plastic{{0, 0, 0}, {0.4, 0.1, 0.1}, {0.5, 0.5, 0.5}, 10.0, shade::Highlight::Light};
+  shade::Material metal = plastic;
+  metal.highlight = shade::Highlight::Surface;
+  const std::vector<shade::Material> mats = {plastic, metal};
+  const std::vector<int> of0 = {0}, of1 = {1};
+  const auto p = shade::shade(v, eye, lights, mats, of0, {1, 1, 1}, false, "test");
+  const auto m = shade::shade(v, eye, lights, mats, of1, {1, 1, 1}, false, "test");
+  const double E[3] = {1.0, 0.9, 0.8};
+  for (int k = 0; k < 3; ++k) {
+    CHECK(p.colour[0][k] == Approx(E[k] * (plastic.diffuse[k] + 0.5)).epsilon(1e-15));
+    // The metal's colour is its diffuse colour scaled to a largest channel of 1: (1, 0.25, 0.25).
+    const double C = plastic.diffuse[k] / 0.4;
+    CHECK(m.colour[0][k] == Approx(E[k] * (plastic.diffuse[k] + 0.5 * C)).epsilon(1e-15));
+  }
+  shade::Material black = metal;
+  black.diffuse = {0, 0, 0};
+  CHECK_THROWS_WITH(black.specular_term(), Catch::Contains("colour"));
+  black.colour = shade::RGB3{1.0, 0.8, 0.3};
+  CHECK(black.specular_term()[2] == Approx(0.15));
+}
