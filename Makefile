@@ -70,7 +70,7 @@ fuzz-smoke:
 docs-plots: build
 	rm -rf $(BUILD)/docs-run
 	python3 tests/docs/run_docs.py --bin $(BUILD)/apps/spectrad --docs docs --only experiments --keep $(BUILD)/docs-run
-	cp $(BUILD)/docs-run/*/[0-9][0-9]-*.svg docs/experiments/img/
+	cp $(BUILD)/docs-run/*/[0-9][0-9]-*.svg $(BUILD)/docs-run/*/[0-9][0-9]-*.png docs/experiments/img/
 
 # Rewrites the docs' BRDF tables and the scene schema's material definitions from the
 # registry (a test fails when they differ).
