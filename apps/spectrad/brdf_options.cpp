@@ -105,4 +105,15 @@ BrdfPtr make_model(const ModelOptions& m) {
   return registry::build_from_text(*spec, values, false).outside;
 }
 
+ParametersUsed parameters_used(const ModelOptions& m) {
+  const auto [spec, v] = model_values(m);
+  ParametersUsed u{v, {}};
+  for (const auto& p : spec->params)
+    if (!u.values.count(p.name) && p.default_value) {
+      u.values[p.name] = *p.default_value;
+      u.defaulted.push_back(p.name);
+    }
+  return u;
+}
+
 }  // namespace spectrad::cli

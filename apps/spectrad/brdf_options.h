@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/registry.h"
@@ -33,5 +34,13 @@ void add_model_options(CLI::App& cmd, ModelOptions& m, const std::string& model_
 std::pair<const brdf::ModelSpec*, std::map<std::string, std::string>> model_values(const ModelOptions& m);
 
 brdf::BrdfPtr make_model(const ModelOptions& m);
+
+/// Every parameter value the model is built with, as text: those given (shorthands expanded)
+/// and the registry's defaults for the rest, with the names that took a default.
+struct ParametersUsed {
+  std::map<std::string, std::string> values;
+  std::vector<std::string> defaulted;
+};
+ParametersUsed parameters_used(const ModelOptions& m);
 
 }  // namespace spectrad::cli

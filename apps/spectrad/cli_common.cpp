@@ -11,7 +11,6 @@
 #include <sstream>
 
 #include "spectrad/error.h"
-#include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/io/atomic_file.h"
@@ -67,18 +66,7 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 }
 
 Spectrum spectrum_by_name(const std::string& name, const std::string& option) {
-  if (is_metal(name)) {
-    const LorentzDrudeMetal& m = metal(name);
-    const WavelengthGrid g = WavelengthGrid::regular(std::max(360.0, std::ceil(m.min_nm)),
-                                                     std::min(830.0, std::floor(m.max_nm)), 1.0);
-    const auto [n, k] = m.index_spectra(g);
-    const Spectrum r = fresnel_reflectance_spectrum(1.0, 1.0, n, k, g);
-    std::vector<double> v;
-    for (double nm : g.nm()) v.push_back(r(nm));
-    return Spectrum(g, v, Extrapolation::Error,
-                    {m.name, "reflectance", "1",
-                     "reflectance at normal incidence from the Lorentz-Drude model of Rakic et al. 1998 (optics/metals.h)"});
-  }
+  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
   return resolve_spectrum(name, option);
 }
 

@@ -85,6 +85,11 @@ void run_albedo(const AlbedoOptions& o) {
   const bool single = l.size() == 1;
   Json j;
   j["model"] = f->name();
+  {
+    const ParametersUsed used = parameters_used(o.model);
+    j["model_parameters"] = used.values;
+    j["defaulted_parameters"] = used.defaulted;
+  }
   j["method"] = e.method;
   j["theta_o_deg"] = o.theta_o;
   if (!single)
@@ -127,6 +132,11 @@ void run_eval(const EvalOptions& o) {
   const SampledSpectrum v = f->eval(direction(o.wi, "wi"), direction(o.wo, "wo"), l);
   Json j;
   j["model"] = f->name();
+  {
+    const ParametersUsed used = parameters_used(o.model);
+    j["model_parameters"] = used.values;
+    j["defaulted_parameters"] = used.defaulted;
+  }
   j["f"] = values(v, l.size() == 1);
   j["unit"] = "1/sr";
   if (l.size() > 1) j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
@@ -150,6 +160,11 @@ int run_check(const CheckCliOptions& o) {
   const auto r = check_brdf(*f, co);
   Json j;
   j["model"] = f->name();
+  {
+    const ParametersUsed used = parameters_used(o.model);
+    j["model_parameters"] = used.values;
+    j["defaulted_parameters"] = used.defaulted;
+  }
   j["flags"] = describe_flags(f->flags());
   Json checks = Json::array();
   bool unexpected = false;

@@ -607,6 +607,9 @@ void run_flux(const FluxOptions& o) {
     }
     Json jr;
     jr["brdf"] = f->name();
+    const ParametersUsed used = parameters_used(o.brdf);
+    jr["brdf_parameters"] = used.values;
+    jr["defaulted_parameters"] = used.defaulted;
     jr["flux_W"] = flux_r;
     jr["error_estimate_W"] = err_r;
     if (spectral) {

@@ -209,6 +209,9 @@ expect_error "brdf: a required parameter" 2 "--exponent: is required" -- brdf ev
 expect_error "brdf: both alpha and alpha_x" 2 "one of them" -- brdf eval --model ggx --alpha 0.3 --alpha-x 0.2 --wi 10,0 --wo 10,0 --json
 expect_json "brdf: the scene's parameter names are the flags (ward rho_d, rho_s)" 'd["f"]>0' -- brdf eval --model ward --rho-d 0.3 --rho_s 0.2 --alpha 0.2 --wi 10,0 --wo 10,180 --wavelength-nm 550 --json
 expect_error "brdf negative alpha" 2 "alpha" -- brdf albedo --model ggx --alpha -1 --json
+R_AU=$("$BIN" optics fresnel --material Au --wavelength-nm 600 --angle-deg 0 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["R"])')
+expect_json "a named metal works where a spectrum does: Lambert of albedo Au is gold's normal-incidence Fresnel R" "abs(d['albedo']-$R_AU)<1e-9" -- brdf albedo --model lambert --albedo Au --wavelength-nm 600 --json
+expect_json "brdf: the parameters used are echoed, defaults named" 'd["model_parameters"]=={"exponent":"20","kd":"0","ks":"0.5"} and d["defaulted_parameters"]==["kd"]' -- brdf albedo --model phong-classic --ks 0.5 --exponent 20 --wavelength-nm 550 --json
 
 # --- shade -----------------------------------------------------------------------------
 printf 'x,y,z,nx,ny,nz\n0,0,0,0,0,1\n2,0,0,0,0,-1\n' > "$TMP/v.csv"

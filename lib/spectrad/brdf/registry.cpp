@@ -226,6 +226,7 @@ DualParam text_param(const ModelArgs& a, const std::string& text, const std::str
                                             Extrapolation::Clamp, {gl.name, "refractive index", "1", gl.source}));
       }
   }
+  if (!index && is_metal(text)) return a.dual_of(metal_reflectance_spectrum(metal(text)));
   return a.dual_of(resolve_spectrum(text, field));
 }
 

@@ -1,5 +1,6 @@
 #include "spectrad/optics/metals.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "spectrad/error.h"
@@ -103,6 +104,21 @@ const LorentzDrudeMetal& metal(std::string_view name) {
     known += (known.empty() ? "" : ", ") + m.name;
   }
   throw InputError({"metals", 0, "material"}, "'" + std::string(name) + "' is not a known metal; known: " + known);
+}
+
+Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m) {
+  const WavelengthGrid g =
+      WavelengthGrid::regular(std::max(360.0, std::ceil(m.min_nm)), std::min(830.0, std::floor(m.max_nm)), 1.0);
+  std::vector<double> v;
+  v.reserve(g.size());
+  for (double nm : g.nm()) {
+    const std::complex<double> n = m.index(nm);
+    const double a = n.real(), k = n.imag();
+    v.push_back(((a - 1) * (a - 1) + k * k) / ((a + 1) * (a + 1) + k * k));
+  }
+  return Spectrum(g, v, Extrapolation::Error,
+                  {m.name, "reflectance", "1",
+                   "reflectance at normal incidence from the Lorentz-Drude model of Rakic et al. 1998 (optics/metals.h)"});
 }
 
 }  // namespace spectrad

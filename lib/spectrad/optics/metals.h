@@ -41,6 +41,12 @@ const std::vector<LorentzDrudeMetal>& metal_catalogue();
 const LorentzDrudeMetal& metal(std::string_view name);
 bool is_metal(std::string_view name);
 
+/// A metal's reflectance at normal incidence from air, ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2)
+/// (Born & Wolf, Principles of Optics, Sec. 14.2), tabulated at 1 nm over the part of
+/// 360-830 nm the model covers: what "Au" means where a spectrum is expected (a named metal
+/// works wherever a spectrum does: the CLI, scenes' colour parameters, shade).
+Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m);
+
 std::vector<LorentzDrudeMetal> parse_metal_catalogue(std::string_view text, const std::string& source);
 
 }  // namespace spectrad
