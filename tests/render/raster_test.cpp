@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -182,4 +183,60 @@ TEST_CASE("metal and plastic highlights: the specular term takes the surface col
   CHECK_THROWS_WITH(black.specular_term(), Catch::Contains("colour"));
   black.colour = shade::RGB3{1.0, 0.8, 0.3};
   CHECK(black.specular_term()[2] == Approx(0.15));
+}
+
+TEST_CASE("a hand-computed shaded triangle: its pixels under Gouraud and Phong interpolation", "[render][raster]") {
+  // The triangle (0,0,0), (1,0,0), (0,1,0) seen along -z, its normals tilted at the two far
+  // corners; one white light along +z, k_d = 0.5 grey: the vertex colours are 0.5 n_z, i.e.
+  // 0.5, 0.5 / sqrt 2, 0.5 / sqrt 2 (the lecture's equation by hand).
+  const double s = 1.0 / std::sqrt(2.0);
+  const std::vector<shade::Vertex> v = {{{0, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {s, 0, s}}, {{0, 1, 0}, {0, s, s}}};
+  const std::vector<std::array<std::uint32_t, 3>> t = {{0, 1, 2}};
+  shade::Viewer eye;
+  const std::vector<light::LightPtr> lights = {std::make_shared<light::DirectionalLight>(
+      Vec3(0, 0, 1), light::Emission::rgb_only(Eigen::Vector3d(1, 1, 1)))};
+  shade::Material m;
+  m.diffuse = {0.5, 0.5, 0.5};
+  const auto r = shade::shade(v, eye, lights, m, {1, 1, 1}, true, "triangle");
+  CHECK(r.colour[0][0] == Approx(0.5).epsilon(1e-15));
+  CHECK(r.colour[1][0] == Approx(0.5 * s).epsilon(1e-15));
+  Camera cam;
+  cam.width = cam.height = 100;
+  cam.samples = 1;
+  std::vector<Vec3> p;
+  for (const auto& x : v) p.push_back(x.p);
+  const auto gouraud = raster::rasterise(p, t, cam, [&](std::size_t, const std::array<double, 3>& b) {
+    raster::RGB3 c{};
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) c[j] += b[k] * r.colour[k][j];
+    return c;
+  });
+  const auto phong = raster::rasterise(p, t, cam, [&](std::size_t, const std::array<double, 3>& b) {
+    Vec3 n = Vec3::Zero(), q = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      n += b[k] * v[k].n;
+      q += b[k] * v[k].p;
+    }
+    return shade::phong(q, n.normalized(), Vec3::UnitZ(), lights, m, {1, 1, 1});
+  });
+  // The framing: the bounding box [0, 1]^2 fills 90 of 100 pixels, centred: pixel (i, j) has
+  // its centre at x = 0.5 + (i + 0.5 - 50) / 90, y = 0.5 - (j + 0.5 - 50) / 90.
+  int checked = 0;
+  for (int j = 0; j < 100; j += 7)
+    for (int i = 0; i < 100; i += 7) {
+      const double x = 0.5 + (i + 0.5 - 50.0) / 90.0, y = 0.5 - (j + 0.5 - 50.0) / 90.0;
+      const double b0 = 1.0 - x - y;
+      const auto& g = gouraud.pixels[j * 100 + i];
+      const auto& ph = phong.pixels[j * 100 + i];
+      if (std::min({x, y, b0}) > -1e-9 && std::min({x, y, b0}) < 1e-9) continue;  // on an edge
+      if (x < 0.0 || y < 0.0 || b0 < 0.0) {
+        CHECK(g[0] == 0.0);  // outside: the background
+        continue;
+      }
+      CHECK(g[0] == Approx(0.5 * (b0 + (x + y) * s)).epsilon(1e-12));
+      const Vec3 n(x * s, y * s, b0 + (x + y) * s);  // the interpolated normal, unnormalised
+      CHECK(ph[0] == Approx(0.5 * n.z() / n.norm()).epsilon(1e-12));
+      ++checked;
+    }
+  CHECK(checked > 50);
 }
