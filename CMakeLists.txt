@@ -66,6 +66,8 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng>=1.6)
 add_subdirectory(lib)
 if(SPECTRAD_BUILD_APPS)
   find_package(CLI11 2.1 REQUIRED)
+  # The CLI's PNG plots: the SVG rendered by librsvg onto a cairo surface.
+  pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo>=1.16)
   add_subdirectory(apps)
 endif()
 if(SPECTRAD_BUILD_TESTS)

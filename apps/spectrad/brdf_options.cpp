@@ -20,7 +20,6 @@ std::string flag_names(const std::string& name) {
   return h == name ? "--" + name : "--" + h + ",--" + name;
 }
 
-
 void add_model_options(CLI::App& cmd, ModelOptions& m, const std::string& model_flag) {
   std::string names;
   for (const auto& spec : registry::models()) names += (names.empty() ? "" : " | ") + spec.name;

@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "spectrad/error.h"
-#include "spectrad/optics/metals.h"
-#include "spectrad/spectrum/catalog.h"
 #include "spectrad/io/atomic_file.h"
 #include "spectrad/io/text.h"
+#include "spectrad/optics/metals.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::cli {

@@ -10,8 +10,8 @@
 #include "spectrad/integrate/incident_albedo.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/radiometry/analytic_sources.h"
-#include "spectrad/radiometry/flux.h"
 #include "spectrad/radiometry/blackbody.h"
+#include "spectrad/radiometry/flux.h"
 #include "spectrad/radiometry/photometry.h"
 #include "spectrad/radiometry/solid_angle.h"
 #include "spectrad/spectrum/catalog.h"
@@ -296,7 +296,6 @@ void run_photons(const PhotonOptions& o) {
               << fmt(r["photons_per_s_per_nm"].get<double>(), 8) << "\n";
 }
 
-
 struct FluxOptions {
   CommonOptions common;
   std::string source, position, source_normal, vertices, direction, spectrum, range;
@@ -371,14 +370,14 @@ void run_flux(const FluxOptions& o) {
                         : s.kind == Source::Kind::Directional ? o.irradiance
                                                               : o.radiance;
   const std::string flag = std::string("--") + quantity;
-  for (const auto& [other, value] : {std::pair{"intensity", o.intensity}, std::pair{"radiance", o.radiance},
-                                     std::pair{"irradiance", o.irradiance}})
+  for (const auto& [other, value] :
+       {std::pair{"intensity", o.intensity}, std::pair{"radiance", o.radiance}, std::pair{"irradiance", o.irradiance}})
     if (!std::isnan(value) && std::string(other) != quantity)
       throw InputError({std::string("--") + other, 0, ""},
                        std::string("does not apply to a ") + o.source + " source: give " + flag);
   if (std::isnan(scalar) && o.spectrum.empty())
-    throw InputError({flag, 0, ""}, std::string("give the source's ") + quantity + " [" +
-                                        flux::emission_unit(s.kind) + "], or --spectrum");
+    throw InputError({flag, 0, ""}, std::string("give the source's ") + quantity + " [" + flux::emission_unit(s.kind) +
+                                        "], or --spectrum");
   if (!std::isnan(scalar) && !(scalar >= 0.0 && std::isfinite(scalar)))
     throw InputError({flag, 0, std::to_string(scalar)}, "must be finite and >= 0");
   std::optional<Spectrum> spectral;
@@ -393,7 +392,8 @@ void run_flux(const FluxOptions& o) {
     } else if (!sp.is_tabulated()) {
       throw InputError({"--range-nm", 0, o.spectrum}, "an analytic spectrum needs the band: give --range-nm lo,hi");
     }
-    if (!(hi > lo && lo > 0.0) || hi - lo > 1e5) throw InputError({"--range-nm", 0, o.range}, "need 0 < lo < hi, hi - lo <= 1e5 [nm]");
+    if (!(hi > lo && lo > 0.0) || hi - lo > 1e5)
+      throw InputError({"--range-nm", 0, o.range}, "need 0 < lo < hi, hi - lo <= 1e5 [nm]");
     // The band's spectrum: a tabulated copy on [lo, hi] (1 nm, and the table's own knots), so
     // every later integral runs over the band alone.
     std::vector<double> knots;
@@ -407,9 +407,9 @@ void run_flux(const FluxOptions& o) {
     std::vector<double> vals;
     for (double x : knots) vals.push_back(sp(x));
     const std::string name = sp.name();
-    sp = Spectrum(WavelengthGrid::irregular(knots), vals, Extrapolation::Zero,
-                  {name, "spectral " + std::string(quantity), std::string(flux::emission_unit(s.kind)) + " per nm",
-                   o.spectrum});
+    sp = Spectrum(
+        WavelengthGrid::irregular(knots), vals, Extrapolation::Zero,
+        {name, "spectral " + std::string(quantity), std::string(flux::emission_unit(s.kind)) + " per nm", o.spectrum});
     const double raw = radiometric_total(sp, lo, hi);
     if (!std::isnan(scalar)) {
       if (!(raw > 0.0)) throw InputError({"--spectrum", 0, o.spectrum}, "integrates to 0: nothing to scale");
@@ -491,8 +491,9 @@ void run_flux(const FluxOptions& o) {
       r.evaluations = w.evaluations;
       r.converged = w.converged;
       r.method = w.method;
-      r.formula = "G = integral over the detector of the integral over the source of cos cos / r^2: nested adaptive "
-                  "(5, 11) Gauss-Kronrod cubatures (area x solid angle)";
+      r.formula =
+          "G = integral over the detector of the integral over the source of cos cos / r^2: nested adaptive "
+          "(5, 11) Gauss-Kronrod cubatures (area x solid angle)";
       return r;
     }
     throw InputError({"--method", 0, m}, "use auto, closed-form, irradiance-quadrature or double-quadrature");
@@ -639,8 +640,8 @@ void run_flux(const FluxOptions& o) {
   if (spectral) std::cout << " (" << fmt(j["flux_lm"].get<double>(), 8) << " lm)";
   std::cout << "\n";
   if (j.contains("fraction_of_source"))
-    std::cout << "  of the " << fmt(total * emission, 8) << " W the source emits: "
-              << fmt(j["fraction_of_source"].get<double>(), 8) << "\n";
+    std::cout << "  of the " << fmt(total * emission, 8)
+              << " W the source emits: " << fmt(j["fraction_of_source"].get<double>(), 8) << "\n";
   if (o.check)
     for (const auto& c : j["checks"])
       std::cout << "  check " << c["method"].get<std::string>() << ": " << fmt(c["flux_W"].get<double>(), 12)
@@ -655,7 +656,8 @@ void run_flux(const FluxOptions& o) {
 }  // namespace
 
 void register_radiometry(CLI::App& app) {
-  auto* r = app.add_subcommand("radiometry", "Solid angles, closed-form irradiance, flux onto detectors, blackbody radiation, photons");
+  auto* r = app.add_subcommand(
+      "radiometry", "Solid angles, closed-form irradiance, flux onto detectors, blackbody radiation, photons");
   r->require_subcommand(1);
 
   auto so = std::make_shared<SolidAngleOptions>();
@@ -733,7 +735,8 @@ void register_radiometry(CLI::App& app) {
       ->capture_default_str();
   fl->add_option("--step-nm", fo->step, "Wavelength step of the reflected flux of a spectral source [nm]")
       ->capture_default_str();
-  fl->add_option("--albedo-method", fo->albedo_method, "The albedo integrator for the detector BRDF (brdf albedo --method)")
+  fl->add_option("--albedo-method", fo->albedo_method,
+                 "The albedo integrator for the detector BRDF (brdf albedo --method)")
       ->capture_default_str();
   add_json_flag(*fl, fo->common);
   fl->callback([fo] { run_flux(*fo); });

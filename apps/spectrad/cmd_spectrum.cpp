@@ -12,6 +12,7 @@
 #include "cli_common.h"
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
+#include "svg_png.h"
 
 namespace spectrad::cli {
 namespace {
@@ -80,8 +81,9 @@ void run_show(const ShowOptions& o) {
   if (o.spectra.empty()) throw InputError({"spectrum", 0, ""}, "give one or more spectra (names or files)");
   if (!(o.step > 0.0) || !std::isfinite(o.step))
     throw InputError({"--step-nm", 0, std::to_string(o.step)}, "must be > 0");
-  if (!o.plot.empty() && std::filesystem::path(o.plot).extension() != ".svg")
-    throw InputError({"--plot", 0, o.plot}, "the plot is written as SVG: give a path ending in .svg");
+  const std::string plot_ext = o.plot.empty() ? "" : std::filesystem::path(o.plot).extension().string();
+  if (!o.plot.empty() && plot_ext != ".svg" && plot_ext != ".png")
+    throw InputError({"--plot", 0, o.plot}, "the plot is written as SVG or PNG: give a path ending in .svg or .png");
   std::vector<Shown> shown;
   double lo = 1e300, hi = -1e300;
   bool fixed = false;
@@ -131,7 +133,13 @@ void run_show(const ShowOptions& o) {
     y_label = same ? (i0.quantity.empty() ? "value" : i0.quantity) + (i0.unit.empty() ? "" : " [" + i0.unit + "]")
                    : "value (the spectra's own units)";
   }
-  if (!o.plot.empty()) write_file_atomically(o.plot, svg_plot(shown, lo, hi == lo ? lo + 1.0 : hi, y_label), o.force);
+  if (!o.plot.empty()) {
+    const std::string svg = svg_plot(shown, lo, hi == lo ? lo + 1.0 : hi, y_label);
+    if (plot_ext == ".png")
+      write_svg_as_png(o.plot, svg, o.force);
+    else
+      write_file_atomically(o.plot, svg, o.force);
+  }
   Json j, arr = Json::array();
   for (const Shown& sh : shown) {
     const Spectrum& s = sh.s;
@@ -178,7 +186,7 @@ void register_spectrum(CLI::App& app) {
   auto* sh = sp->add_subcommand("show", "A spectrum's values and provenance (names of the catalogue or files); --plot");
   sh->add_option("spectra", so->spectra, "Spectra: catalogue names (D65, F11, TCS09, blackbody:3000, ...) or files")
       ->required();
-  sh->add_option("--plot", so->plot, "Write an SVG plot of all of them");
+  sh->add_option("--plot", so->plot, "Write a plot of all of them: .svg, or .png (the same plot rendered by librsvg)");
   sh->add_option("--range-nm", so->range,
                  "lo,hi: the wavelengths to show (default: each table's own; 360-830 nm for "
                  "analytic spectra)");

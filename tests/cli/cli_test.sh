@@ -176,7 +176,17 @@ lines = r.findall('{http://www.w3.org/2000/svg}polyline')
 assert len(lines) == 3, len(lines)
 assert len(lines[2].get('points').split()) == 471  # the 1 nm table's 360-830 nm
 " "$TMP/sp.svg" && ok || bad "spectrum show --plot: an SVG with one line per spectrum"
-expect_error "spectrum show: the plot is SVG" 2 ".svg" -- spectrum show D65 --plot "$TMP/x.png" --json
+"$BIN" spectrum show D65 F11 --plot "$TMP/sp.png" --json >/dev/null && python3 - "$TMP/sp.png" "$TMP/sp.svg" <<'PY' && ok || bad "spectrum show --plot: a PNG of the same plot, twice the SVG's size"
+import re, struct, sys
+b = open(sys.argv[1], "rb").read()
+assert b[:8] == b"\x89PNG\r\n\x1a\n" and b[12:16] == b"IHDR"
+w, h = struct.unpack(">II", b[16:24])
+svg = open(sys.argv[2]).read()
+W, H = (int(x) for x in re.search(r"width='(\d+)' height='(\d+)'", svg).groups())
+assert (w, h) == (2 * W, 2 * H), (w, h, W, H)
+PY
+expect_error "spectrum show: the plot is SVG or PNG" 2 ".svg or .png" -- spectrum show D65 --plot "$TMP/x.pdf" --json
+expect_json "spectrum show: a named metal is its normal-incidence reflectance" 'd["spectra"][0]["quantity"]=="reflectance" and "Rakic" in d["spectra"][0]["source"]' -- spectrum show Au --json
 expect_error "spectrum show: an unknown spectrum" 2 "spectrum" -- spectrum show nosuchspectrum --json
 
 # --- brdf ----------------------------------------------------------------------------

@@ -79,7 +79,8 @@ TEST_CASE("configuration factors: published values and reciprocity", "[radiometr
                                            {0.0100001, 0.0015914831193433250},
                                            {0.02, 0.0015913240151818958},
                                            {0.05, 0.0015902118794498790}};
-  for (const auto& [x, f] : far) CHECK(config_factors::opposed_rectangles(x, 0.005, 1.0) / x == Approx(f).epsilon(1e-10));
+  for (const auto& [x, f] : far)
+    CHECK(config_factors::opposed_rectangles(x, 0.005, 1.0) / x == Approx(f).epsilon(1e-10));
   CHECK_THROWS_AS(config_factors::coaxial_disks(0.0, 1.0, 1.0), InputError);
 }
 
@@ -165,12 +166,11 @@ TEST_CASE("flux: conservation, geometry without a closed form, weights, bad inpu
     s.normal = Vec3::UnitZ();
     s.radius = 0.3;
     double total = 0.0, err = 0.0;
-    std::vector<std::vector<Vec3>> faces = {
-        {{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}},   // lid, facing down
-        {{1, -1, 0}, {1, -1, 1}, {1, 1, 1}, {1, 1, 0}},     // x = 1, facing -x
-        {{-1, -1, 0}, {-1, 1, 0}, {-1, 1, 1}, {-1, -1, 1}},  // x = -1
-        {{-1, 1, 0}, {1, 1, 0}, {1, 1, 1}, {-1, 1, 1}},     // y = 1
-        {{-1, -1, 0}, {-1, -1, 1}, {1, -1, 1}, {1, -1, 0}}};  // y = -1
+    std::vector<std::vector<Vec3>> faces = {{{-1, -1, 1}, {-1, 1, 1}, {1, 1, 1}, {1, -1, 1}},     // lid, facing down
+                                            {{1, -1, 0}, {1, -1, 1}, {1, 1, 1}, {1, 1, 0}},       // x = 1, facing -x
+                                            {{-1, -1, 0}, {-1, 1, 0}, {-1, 1, 1}, {-1, -1, 1}},   // x = -1
+                                            {{-1, 1, 0}, {1, 1, 0}, {1, 1, 1}, {-1, 1, 1}},       // y = 1
+                                            {{-1, -1, 0}, {-1, -1, 1}, {1, -1, 1}, {1, -1, 0}}};  // y = -1
     for (const auto& f : faces) {
       const Detector d = polygon_detector(f);
       REQUIRE(d.normal.dot(Vec3(0, 0, 0.5) - f[0]) > 0.0);

@@ -169,7 +169,8 @@ TEST_CASE("spectral shade: flat spectra under D65 reproduce the RGB job; coloure
     }
     CHECK(r.delta_e2000[i] < 1e-9);
   }
-  SpectralMaterial red{constant_spectrum(0.1), resolve_spectrum("TCS09"), constant_spectrum(0.2), 10.0, Highlight::Light};
+  SpectralMaterial red{constant_spectrum(0.1), resolve_spectrum("TCS09"), constant_spectrum(0.2), 10.0,
+                       Highlight::Light};
   const auto d = shade_spectral(v, eye, {dir_spectral({0, 0, 1}, resolve_spectrum("F11"))}, red,
                                 resolve_spectrum("D65"), spectrad::RgbSpace::LinRec709);
   CHECK(d.delta_e2000[0] > 1.0);

@@ -41,8 +41,8 @@ TEST_CASE("rasteriser: coverage, depth order, perspective-correct interpolation"
       return raster::RGB3{1, 1, 1};
     });
     CHECK(img.covered_samples == 180 * 180);
-    CHECK(img.pixels[0][0] == 0.0);                  // the margin is background
-    CHECK(img.pixels[100 * 200 + 100][0] == 1.0);    // the centre is the square
+    CHECK(img.pixels[0][0] == 0.0);                // the margin is background
+    CHECK(img.pixels[100 * 200 + 100][0] == 1.0);  // the centre is the square
   }
   SECTION("the nearer of two overlapping squares is seen (z-buffer), whatever the order drawn") {
     for (bool near_first : {true, false}) {
@@ -110,9 +110,9 @@ TEST_CASE("rasteriser: coverage, depth order, perspective-correct interpolation"
     square(p, t, 0.0);
     cam.orthographic = false;
     cam.vector = {0.5, 0.5, 0.0};  // in the square's plane: a vertex at the camera's side
-    CHECK_THROWS_WITH(raster::rasterise(p, t, cam, [](std::size_t, const std::array<double, 3>&) {
-      return raster::RGB3{};
-    }), Catch::Contains("behind the camera"));
+    CHECK_THROWS_WITH(
+        raster::rasterise(p, t, cam, [](std::size_t, const std::array<double, 3>&) { return raster::RGB3{}; }),
+        Catch::Contains("behind the camera"));
   }
 }
 
@@ -193,8 +193,8 @@ TEST_CASE("a hand-computed shaded triangle: its pixels under Gouraud and Phong i
   const std::vector<shade::Vertex> v = {{{0, 0, 0}, {0, 0, 1}}, {{1, 0, 0}, {s, 0, s}}, {{0, 1, 0}, {0, s, s}}};
   const std::vector<std::array<std::uint32_t, 3>> t = {{0, 1, 2}};
   shade::Viewer eye;
-  const std::vector<light::LightPtr> lights = {std::make_shared<light::DirectionalLight>(
-      Vec3(0, 0, 1), light::Emission::rgb_only(Eigen::Vector3d(1, 1, 1)))};
+  const std::vector<light::LightPtr> lights = {
+      std::make_shared<light::DirectionalLight>(Vec3(0, 0, 1), light::Emission::rgb_only(Eigen::Vector3d(1, 1, 1)))};
   shade::Material m;
   m.diffuse = {0.5, 0.5, 0.5};
   const auto r = shade::shade(v, eye, lights, m, {1, 1, 1}, true, "triangle");

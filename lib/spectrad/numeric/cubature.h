@@ -20,7 +20,7 @@ namespace spectrad::numeric {
 using SquareIntegrand = std::function<void(double u, double v, std::span<double> out)>;
 
 struct CubatureOptions {
-  double tolerance = 1e-9;        ///< target for sum_c w_c error_c (absolute)
+  double tolerance = 1e-9;         ///< target for sum_c w_c error_c (absolute)
   long max_evaluations = 2000000;  ///< budget of integrand evaluations
   int initial_split = 2;           ///< the square starts as initial_split^2 cells
 };

@@ -116,9 +116,10 @@ Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m) {
     const double a = n.real(), k = n.imag();
     v.push_back(((a - 1) * (a - 1) + k * k) / ((a + 1) * (a + 1) + k * k));
   }
-  return Spectrum(g, v, Extrapolation::Error,
-                  {m.name, "reflectance", "1",
-                   "reflectance at normal incidence from the Lorentz-Drude model of Rakic et al. 1998 (optics/metals.h)"});
+  return Spectrum(
+      g, v, Extrapolation::Error,
+      {m.name, "reflectance", "1",
+       "reflectance at normal incidence from the Lorentz-Drude model of Rakic et al. 1998 (optics/metals.h)"});
 }
 
 }  // namespace spectrad

@@ -54,15 +54,14 @@ void validate_polygon(std::span<const Vec3> v, const char* what) {
   if (!(a.norm() > 1e-12 * s * s)) throw InputError({what, 0, "vertices"}, "the polygon has no area (collinear)");
   const Vec3 n = a.normalized();
   for (const Vec3& p : v)
-    if (std::abs(n.dot(p - v[0])) > 1e-9 * s)
-      throw InputError({what, 0, "vertices"}, "the polygon is not planar");
+    if (std::abs(n.dot(p - v[0])) > 1e-9 * s) throw InputError({what, 0, "vertices"}, "the polygon is not planar");
 }
 
 // A piece of a surface parametrised over the unit square: x(u, v) and |dx/du x dx/dv| (signed
 // for the fan triangles of a polygon, so a non-convex polygon's excess cancels).
 struct Patch {
   enum class Type { Disk, Parallelogram, Triangle } type;
-  Vec3 o, e1, e2;   // disk: centre, tangents scaled by the radius; else origin and edges
+  Vec3 o, e1, e2;  // disk: centre, tangents scaled by the radius; else origin and edges
   double sign = 1.0;
   double jac0 = 0.0;  // constant part of the Jacobian
 
@@ -199,8 +198,8 @@ numeric::CubatureResult over_patches(const std::vector<Patch>& patches, int m, s
     o.tolerance = tolerance * p.area() / total_area;
     o.max_evaluations = std::max<long>(budget / static_cast<long>(patches.size()), 0);
     o.initial_split = split;
-    const auto r = numeric::adaptive_cubature([&](double u, double v, std::span<double> out) { f(p, u, v, out); },
-                                              m, weights, o);
+    const auto r =
+        numeric::adaptive_cubature([&](double u, double v, std::span<double> out) { f(p, u, v, out); }, m, weights, o);
     for (int k = 0; k < m; ++k) {
       sum.value[k] += r.value[k];
       sum.error[k] += r.error[k];
@@ -218,9 +217,7 @@ void validate(const Source& s) {
   finite(s.position, what, "position");
   switch (s.kind) {
     case Source::Kind::Directional: (void)unit(s.to_source, what, "direction"); break;
-    case Source::Kind::Disk:
-      (void)unit(s.normal, what, "normal");
-      [[fallthrough]];
+    case Source::Kind::Disk: (void)unit(s.normal, what, "normal"); [[fallthrough]];
     case Source::Kind::Sphere:
       if (!(s.radius > 0.0) || !std::isfinite(s.radius)) throw InputError({what, 0, "radius"}, "must be > 0");
       break;
@@ -534,8 +531,7 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
                                         return;
                                       }
                                       inner(x, tmp);
-                                      for (int k = 0; k < 2 * m; ++k)
-                                        out[k] = tmp[k] * (k < m ? jac : std::abs(jac));
+                                      for (int k = 0; k < 2 * m; ++k) out[k] = tmp[k] * (k < m ? jac : std::abs(jac));
                                     });
     // The inner rule's error: its own (QUADPACK) estimate integrated over the detector, or,
     // from the second split on, the change from the previous split (it bounds the coarser
@@ -550,8 +546,8 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
     res.value.assign(outer.value.begin(), outer.value.begin() + m);
     res.error.resize(m);
     for (int k = 0; k < m; ++k)
-      res.error[k] = outer.error[k] + (by_estimate || previous.empty() ? outer.value[m + k]
-                                                                       : std::abs(outer.value[k] - previous[k]));
+      res.error[k] = outer.error[k] +
+                     (by_estimate || previous.empty() ? outer.value[m + k] : std::abs(outer.value[k] - previous[k]));
     res.converged = outer.converged && (by_estimate || by_change);
     if (by_estimate || by_change || split >= max_split || used >= max_evaluations / 2) break;
     previous = res.value;

@@ -48,13 +48,13 @@ struct Source {
 struct Detector {
   enum class Kind { Disk, Rectangle, Polygon };
   Kind kind = Kind::Disk;
-  Vec3 centre = Vec3::Zero();  ///< disk, rectangle [m]
+  Vec3 centre = Vec3::Zero();   ///< disk, rectangle [m]
   Vec3 normal = Vec3::UnitZ();  ///< the receiving side (polygon: must be normal to its plane)
-  double radius = 0.0;         ///< disk [m]
-  double width = 0.0;          ///< rectangle: along `edge` [m]
-  double height = 0.0;         ///< rectangle: along normal x edge [m]
-  Vec3 edge = Vec3::UnitX();   ///< rectangle: the width's direction (its part in the plane)
-  std::vector<Vec3> vertices;  ///< polygon (planar, simple)
+  double radius = 0.0;          ///< disk [m]
+  double width = 0.0;           ///< rectangle: along `edge` [m]
+  double height = 0.0;          ///< rectangle: along normal x edge [m]
+  Vec3 edge = Vec3::UnitX();    ///< rectangle: the width's direction (its part in the plane)
+  std::vector<Vec3> vertices;   ///< polygon (planar, simple)
 };
 
 /// InputError (field named) for a degenerate or non-finite source or detector.

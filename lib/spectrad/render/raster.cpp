@@ -11,8 +11,8 @@
 
 namespace spectrad::raster {
 
-Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::uint32_t, 3>>& tris,
-                const Camera& cam, const Shader& shade) {
+Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::uint32_t, 3>>& tris, const Camera& cam,
+                const Shader& shade) {
   if (pos.empty() || tris.empty()) throw InputError({"picture", 0, "faces"}, "a picture needs a mesh with faces");
   if (cam.width < 1 || cam.height < 1 || cam.width > 16384 || cam.height > 16384)
     throw InputError({"picture", 0, "size"}, "width and height must be in 1..16384");
@@ -56,7 +56,8 @@ Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::
   const double scale = std::min(W * (1.0 - 2.0 * cam.margin) / span_x, H * (1.0 - 2.0 * cam.margin) / span_y);
   const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
   std::vector<Eigen::Vector2d> px(pos.size());
-  for (std::size_t i = 0; i < pos.size(); ++i) px[i] = {0.5 * W + scale * (s[i].x() - cx), 0.5 * H - scale * (s[i].y() - cy)};
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    px[i] = {0.5 * W + scale * (s[i].x() - cx), 0.5 * H - scale * (s[i].y() - cy)};
 
   // Depth pass: per sample the nearest triangle and its barycentrics.
   const auto n = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);

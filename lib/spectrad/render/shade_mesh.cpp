@@ -181,15 +181,15 @@ const char* to_string(Encoding e) {
 
 std::string describe(Encoding e) {
   switch (e) {
-    case Encoding::Srgb8: return "sRGB-encoded 8-bit (IEC 61966-2-1 transfer function), linear values clamped to [0, 1]";
+    case Encoding::Srgb8:
+      return "sRGB-encoded 8-bit (IEC 61966-2-1 transfer function), linear values clamped to [0, 1]";
     case Encoding::Linear8: return "linear 8-bit: round(255 x), x clamped to [0, 1], no transfer function";
     case Encoding::LinearFloat:
     default: return "linear float, unclamped";
   }
 }
 
-void write_shaded_mesh(const std::string& path, const ShadeMesh& mesh, const std::vector<RGB3>& c,
-                       Encoding encoding) {
+void write_shaded_mesh(const std::string& path, const ShadeMesh& mesh, const std::vector<RGB3>& c, Encoding encoding) {
   const std::string ext = extension(path);
   if (ext != ".csv" && ext != ".ply") throw InputError({path, 0, "-o"}, "output must be .csv, .ply or .png");
   if (c.size() != mesh.vertices.size()) throw InputError({path, 0, "colours"}, "one colour per vertex");
@@ -212,8 +212,8 @@ void write_shaded_mesh(const std::string& path, const ShadeMesh& mesh, const std
     if (ext == ".csv") {
       out << "x,y,z,r,g,b\n";
       for (std::size_t i = 0; i < v.size(); ++i)
-        out << v[i].p.x() << "," << v[i].p.y() << "," << v[i].p.z() << "," << value(c[i][0]) << ","
-            << value(c[i][1]) << "," << value(c[i][2]) << "\n";
+        out << v[i].p.x() << "," << v[i].p.y() << "," << v[i].p.z() << "," << value(c[i][0]) << "," << value(c[i][1])
+            << "," << value(c[i][2]) << "\n";
       return;
     }
     out << "ply\nformat ascii 1.0\ncomment spectrad shade: per-vertex Phong colours\ncomment colour encoding: "
