@@ -405,6 +405,7 @@ void run_flux(const FluxOptions& o) {
     std::sort(knots.begin(), knots.end());
     knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
     std::vector<double> vals;
+    vals.reserve(knots.size());
     for (double x : knots) vals.push_back(sp(x));
     const std::string name = sp.name();
     sp = Spectrum(

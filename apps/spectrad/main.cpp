@@ -160,7 +160,8 @@ int run_sweep(int argc, char** argv) {
         char* end = nullptr;
         const double v = std::strtod(t.c_str(), &end);
         if (t.empty() || *end != 0 || !std::isfinite(v))
-          return sweep_usage("'" + a + "': '" + t + "' is not a number (NAME=v1,v2,... or NAME=START:STOP:N)");
+          return sweep_usage(std::string("'").append(a).append("': '").append(t).append(
+              "' is not a number (NAME=v1,v2,... or NAME=START:STOP:N)"));
         ax.values.push_back(v);
         start = comma + 1;
       }

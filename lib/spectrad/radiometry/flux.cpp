@@ -384,7 +384,9 @@ Result irradiance_quadrature(const Source& s, const Detector& d, double rel_tole
   const auto r = over_patches(patches, 1, {&one, 1}, tol, max_evaluations - first.evaluations, f);
   Result out;
   out.value = r.value[0];
-  out.error = r.error[0];
+  // Plus what the closed-form irradiance itself is good to: a disk's contour integral to
+  // 1e-14 and its horizon-clipped 8192-gon to 1e-12 (analytic_sources.h), the others to rounding.
+  out.error = r.error[0] + (s.kind == Source::Kind::Disk ? 1e-12 : kRounding) * std::abs(r.value[0]);
   out.evaluations = r.evaluations + first.evaluations;
   out.converged = r.converged;
   out.method = "irradiance-quadrature";

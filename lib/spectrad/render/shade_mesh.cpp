@@ -96,6 +96,7 @@ ShadeMesh read_obj(const std::string& path) {
   });
   // Area-weighted normals for corners without one.
   std::vector<std::array<long, 3>> by_position;
+  by_position.reserve(faces.size());
   for (const auto& f : faces) by_position.push_back({f[0].v, f[1].v, f[2].v});
   const std::vector<Vec3> computed = face_normals(pos, by_position);
   ShadeMesh m;
