@@ -49,7 +49,7 @@ lint: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 300
 FUZZ_FLAGS ?=
-FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table
+FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj
 fuzz: deps
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON \
 	  -DSPECTRAD_BUILD_APPS=OFF -DSPECTRAD_BUILD_TESTS=OFF

@@ -101,9 +101,11 @@ void run_solid_angle(const SolidAngleOptions& o) {
   }
   Json j;
   j["shape"] = shape;
+  j["point"] = {p.x(), p.y(), p.z()};
   j["solid_angle_sr"] = omega;
   NumericEstimate e;
   if (o.check) {
+    j["grid"] = o.grid;
     e = solid_angle_numeric(hit, o.grid);
     j["numeric_sr"] = e.value;
     j["numeric_error"] = e.error;
@@ -171,6 +173,15 @@ void run_irradiance(const IrradianceOptions& o) {
   Json j;
   j["source"] = o.source;
   j["irradiance_W_m2"] = E;
+  // Every parameter used, defaults included.
+  Json used{{"point", {p.x(), p.y(), p.z()}}, {"normal", {n.x(), n.y(), n.z()}}};
+  for (const auto& [key, text] : {std::pair{"position", o.position}, std::pair{"source_normal", o.source_normal},
+                                  std::pair{"vertices", o.vertices}, std::pair{"direction_to_light", o.direction}})
+    if (!text.empty()) used[key] = text;
+  for (const auto& [key, v] : {std::pair{"radius_m", o.radius}, std::pair{"radiance_W_m2_sr", o.radiance},
+                               std::pair{"intensity_W_sr", o.intensity}, std::pair{"irradiance_W_m2", o.irradiance}})
+    if (!std::isnan(v)) used[key] = v;
+  j["parameters"] = used;
   if (o.common.json) return print_json(j);
   std::cout << o.source << ": E = " << fmt(E, 10) << " W/m^2\n";
 }

@@ -82,6 +82,11 @@ ShadeMesh read_obj(const std::string& path) {
           if (!ni) throw InputError({path, ln, "f"}, "bad face reference '" + ref + "'");
         }
         if (!vi) throw InputError({path, ln, "f"}, "bad face reference '" + ref + "'");
+        // An index must be a whole number no larger than the file can hold (5e7 vertices),
+        // checked before the conversion to an integer (a larger double does not fit a long).
+        for (const double x : {*vi, ni.value_or(1.0)})
+          if (x != std::floor(x) || std::abs(x) > 1e9)
+            throw InputError({path, ln, "f"}, "face reference '" + ref + "' is out of range");
         long v = static_cast<long>(*vi), n = ni ? static_cast<long>(*ni) : 0;
         v = v < 0 ? static_cast<long>(pos.size()) + v : v - 1;
         n = !ni ? -1 : n < 0 ? static_cast<long>(nrm.size()) + n : n - 1;
