@@ -176,7 +176,7 @@ lines = r.findall('{http://www.w3.org/2000/svg}polyline')
 assert len(lines) == 3, len(lines)
 assert len(lines[2].get('points').split()) == 471  # the 1 nm table's 360-830 nm
 " "$TMP/sp.svg" && ok || bad "spectrum show --plot: an SVG with one line per spectrum"
-"$BIN" spectrum show D65 F11 --plot "$TMP/sp.png" --json >/dev/null && python3 - "$TMP/sp.png" "$TMP/sp.svg" <<'PY' && ok || bad "spectrum show --plot: a PNG of the same plot, twice the SVG's size"
+"$BIN" spectrum show D65 F11 --plot "$TMP/spectra.png" --json >/dev/null && python3 - "$TMP/spectra.png" "$TMP/sp.svg" <<'PY' && ok || bad "spectrum show --plot: a PNG of the same plot, twice the SVG's size"
 import re, struct, sys
 b = open(sys.argv[1], "rb").read()
 assert b[:8] == b"\x89PNG\r\n\x1a\n" and b[12:16] == b"IHDR"
