@@ -119,6 +119,18 @@ void run_solid_angle(const SolidAngleOptions& o) {
   std::cout << "\n";
 }
 
+// x1,y1,z1,x2,y2,z2,... into at least three points.
+std::vector<Vec3> parse_vertices(const std::string& text, const std::string& option) {
+  std::size_t count = 1;
+  for (char ch : text) count += ch == ',';
+  if (count % 3 != 0 || count < 9)
+    throw InputError({"--" + option, 0, text}, "need x,y,z for each of at least 3 vertices");
+  const auto v = parse_numbers(text, count, option);
+  std::vector<Vec3> poly;
+  for (std::size_t i = 0; i < v.size(); i += 3) poly.emplace_back(v[i], v[i + 1], v[i + 2]);
+  return poly;
+}
+
 struct IrradianceOptions {
   CommonOptions common;
   std::string source, position, source_normal, vertices, direction, point = "0,0,0", normal = "0,0,1";
@@ -157,14 +169,7 @@ void run_irradiance(const IrradianceOptions& o) {
                           need(o.radius, "radius"), p, n);
     if (E == 0.0) throw InputError({"--position", 0, o.position}, "the sphere is entirely behind the surface");
   } else if (o.source == "polygon") {
-    const std::string& text = need_s(o.vertices, "vertices");
-    std::size_t count = 1;
-    for (char ch : text) count += ch == ',';
-    if (count % 3 != 0 || count < 9)
-      throw InputError({"--vertices", 0, text}, "need x,y,z for each of at least 3 vertices");
-    const auto v = parse_numbers(text, count, "vertices");
-    std::vector<Vec3> poly;
-    for (std::size_t i = 0; i < v.size(); i += 3) poly.emplace_back(v[i], v[i + 1], v[i + 2]);
+    const std::vector<Vec3> poly = parse_vertices(need_s(o.vertices, "vertices"), "vertices");
     E = irradiance_polygon(need(o.radiance, "radiance"), poly, p, n);
     if (E == 0.0) throw InputError({"--vertices", 0, ""}, "the polygon is entirely behind the surface");
   } else {
@@ -319,17 +324,6 @@ struct FluxOptions {
   bool check = false;
   ModelOptions brdf;
 };
-
-std::vector<Vec3> parse_vertices(const std::string& text, const std::string& option) {
-  std::size_t count = 1;
-  for (char ch : text) count += ch == ',';
-  if (count % 3 != 0 || count < 9)
-    throw InputError({"--" + option, 0, text}, "need x,y,z for each of at least 3 vertices");
-  const auto v = parse_numbers(text, count, option);
-  std::vector<Vec3> poly;
-  for (std::size_t i = 0; i < v.size(); i += 3) poly.emplace_back(v[i], v[i + 1], v[i + 2]);
-  return poly;
-}
 
 Json vec_json(const Vec3& v) { return Json::array({v.x(), v.y(), v.z()}); }
 
