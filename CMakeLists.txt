@@ -92,3 +92,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spectradConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/spectradConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/spectrad)
 install(DIRECTORY spectra/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spectrad/spectra)
+# The pkg-config file beside the CMake package (tests/consumer builds against both).
+file(RELATIVE_PATH SPECTRAD_PC_RELATIVE_PREFIX "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
+string(REGEX REPLACE "/$" "" SPECTRAD_PC_RELATIVE_PREFIX "${SPECTRAD_PC_RELATIVE_PREFIX}")
+configure_file(cmake/spectrad.pc.in ${CMAKE_CURRENT_BINARY_DIR}/spectrad.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/spectrad.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,4 +1,5 @@
-# Installs the build tree to WORK_DIR/prefix and builds + runs the consumer against it.
+# Installs the build tree to WORK_DIR/prefix and builds + runs the consumer against it, once
+# through the CMake package and once through the pkg-config file (CXX: the compiler).
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -17,4 +18,27 @@ endif()
 execute_process(COMMAND "${WORK_DIR}/build/consumer" RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "consumer run failed: ${rc}")
+endif()
+
+# The same program through pkg-config alone: its flags from the installed spectrad.pc.
+file(GLOB_RECURSE pc "${WORK_DIR}/prefix/*/spectrad.pc")
+if(NOT pc)
+  message(FATAL_ERROR "no spectrad.pc installed")
+endif()
+list(GET pc 0 pc)
+get_filename_component(pcdir "${pc}" DIRECTORY)
+set(ENV{PKG_CONFIG_PATH} "${pcdir}")
+execute_process(COMMAND pkg-config --cflags --libs spectrad OUTPUT_VARIABLE flags RESULT_VARIABLE rc
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(rc)
+  message(FATAL_ERROR "pkg-config --cflags --libs spectrad failed: ${rc}")
+endif()
+separate_arguments(flags UNIX_COMMAND "${flags}")
+execute_process(COMMAND ${CXX} "${SOURCE_DIR}/main.cpp" ${flags} -o "${WORK_DIR}/consumer-pc" RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the pkg-config consumer did not build: ${CXX} main.cpp ${flags}")
+endif()
+execute_process(COMMAND "${WORK_DIR}/consumer-pc" RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the pkg-config consumer run failed: ${rc}")
 endif()
