@@ -51,6 +51,11 @@ if(SPECTRAD_SANITIZE OR SPECTRAD_FUZZ)
 endif()
 if(SPECTRAD_NATIVE)
   add_compile_options($<$<CXX_COMPILER_ID:GNU,Clang>:-march=native>)
+  # The public ABI must not follow the instruction set: Eigen's static alignment stays at
+  # SSE2's 16 bytes (lib/CMakeLists.txt exports it; spectrad.pc carries it).
+  set(SPECTRAD_PUBLIC_CFLAGS "-DEIGEN_MAX_STATIC_ALIGN_BYTES=16")
+else()
+  set(SPECTRAD_PUBLIC_CFLAGS "")
 endif()
 
 # ---- dependencies (Debian packages; `make deps` installs them) ---------------------

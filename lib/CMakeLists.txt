@@ -138,6 +138,9 @@ target_include_directories(spectrad PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(spectrad PUBLIC cxx_std_20)
+if(SPECTRAD_NATIVE)
+  target_compile_definitions(spectrad PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+endif()
 target_link_libraries(spectrad PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:spectrad::warnings>)
 
 install(TARGETS spectrad EXPORT spectradTargets

@@ -150,4 +150,6 @@ void memo_store(std::uint64_t key, const SampledWavelengths& l, const SampledSpe
 
 void set_spectral_memo(bool on) { g_memo_on.store(on); }
 
+AbiLayout abi_layout() { return abi_layout_here(); }
+
 }  // namespace spectrad

@@ -45,6 +45,18 @@ inline constexpr int kMaxWavelengths = 1024;
 /// SampledSpectrum at the slots of a SampledWavelengths set (per wavelength or per RGB channel).
 using SampledSpectrum = Eigen::Array<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxWavelengths, 1>;
 
+/// The layout of the public Eigen-backed types as the library was compiled: a consumer built
+/// with other instruction-set flags must see the same (Eigen's static alignment follows the
+/// widest SIMD enabled: 16 bytes for SSE2, 32 for AVX, 64 for AVX-512). A SPECTRAD_NATIVE
+/// build therefore fixes EIGEN_MAX_STATIC_ALIGN_BYTES=16 in its public interface (CMake
+/// package and spectrad.pc), keeping the wide instructions inside the library; tests/consumer
+/// compares this with its own layout.
+struct AbiLayout {
+  std::size_t sampled_spectrum_size = 0, sampled_spectrum_align = 0;
+};
+AbiLayout abi_layout();
+inline AbiLayout abi_layout_here() { return {sizeof(SampledSpectrum), alignof(SampledSpectrum)}; }
+
 class SampledWavelengths {
  public:
   /// An empty set of wavelengths (add() fills it).
