@@ -405,7 +405,7 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
   const Vec3 nd = d.normal.normalized();
   const double A = detector_area(d);
   WeightedResult res;
-  std::vector<double> wk(static_cast<std::size_t>(m));
+  std::vector<double> wk(static_cast<std::size_t>(m));  // the weight's m values, one point at a time
   if (s.kind == Source::Kind::Directional) {
     const double c = nd.dot(s.to_source.normalized());
     res.value.assign(m, 0.0);
@@ -440,7 +440,6 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
   std::vector<double> zero(2 * static_cast<std::size_t>(m), 0.0);
   std::copy(error_weights.begin(), error_weights.end(), zero.begin());
   const std::span<const double> outer_weights(zero);
-  std::vector<double> wl(static_cast<std::size_t>(m));
 
   // The inner integral at x: m values and m error estimates into out.
   auto inner = [&](const Vec3& x, std::span<double> out) {
@@ -479,8 +478,8 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
               std::fill(o2.begin(), o2.end(), 0.0);
               return;
             }
-            w(c, wl);
-            for (int k = 0; k < m; ++k) o2[k] = c * wl[k] * sa * alpha_max * 2.0 * kPi;
+            w(c, wk);
+            for (int k = 0; k < m; ++k) o2[k] = c * wk[k] * sa * alpha_max * 2.0 * kPi;
           },
           m, error_weights, o);
     } else {
@@ -498,9 +497,9 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
               std::fill(o2.begin(), o2.end(), 0.0);
               return;
             }
-            w(cd, wl);
+            w(cd, wk);
             const double g = cd * cs / r2 * jac;
-            for (int k = 0; k < m; ++k) o2[k] = g * wl[k];
+            for (int k = 0; k < m; ++k) o2[k] = g * wk[k];
           },
           split);
     }
