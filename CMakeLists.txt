@@ -8,6 +8,12 @@ option(SPECTRAD_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SPECTRAD_NATIVE "Compile for this machine's instruction set (-march=native): wider SIMD, not portable" OFF)
 option(SPECTRAD_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (make test-sanitize)" OFF)
 option(SPECTRAD_FUZZ "Build the libFuzzer targets (clang; make fuzz): everything instrumented for coverage, ASan and UBSan" OFF)
+if(SPECTRAD_SANITIZE OR SPECTRAD_FUZZ)
+  set(_python_default OFF)  # an instrumented extension needs the sanitizer runtime preloaded into python
+else()
+  set(_python_default ON)
+endif()
+option(SPECTRAD_BUILD_PYTHON "Build the Python module (pybind11 + numpy) when Python is found" ${_python_default})
 set(SPECTRAD_COLORD_DIR "/usr/share/colord" CACHE PATH
     "Folder of Debian's colord-data CGATS tables (cmf/, illuminant/, ref/), embedded at build time")
 
@@ -74,6 +80,22 @@ if(SPECTRAD_BUILD_APPS)
   # The CLI's PNG plots: the SVG rendered by librsvg onto a cairo surface.
   pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0>=2.52 cairo>=1.16)
   add_subdirectory(apps)
+endif()
+if(SPECTRAD_BUILD_PYTHON)
+  # Debian's interpreter, whose python3-* packages `make deps` installs (a pyenv or venv python
+  # first on PATH lacks them); -DPython3_EXECUTABLE=... picks another.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG)
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+    set(SPECTRAD_HAVE_PYTHON ON)
+  else()
+    message(WARNING "spectrad: the Python module is not built (Python3 development files or pybind11 "
+                    "missing: make deps installs python3-dev and pybind11-dev)")
+  endif()
 endif()
 if(SPECTRAD_BUILD_TESTS)
   enable_testing()

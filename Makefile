@@ -5,7 +5,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test test-sanitize lint fuzz fuzz-smoke docs-plots docs-registry clean
+.PHONY: all deps configure build python demo test test-sanitize lint fuzz fuzz-smoke docs-plots docs-registry clean
 
 all: build
 
@@ -17,6 +17,10 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The Python module alone (build/spectrad: `cd build && python3 -c "import spectrad"`).
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target spectrad_python
 
 # The main job: render the built-in default scene both ways and print the RGB-vs-spectral
 # report (writes spectrad-default.exr, the PNG previews and the JSON summary here).

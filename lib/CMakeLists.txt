@@ -129,6 +129,8 @@ add_library(spectrad
   spectrad/render/output.cpp
   spectrad/io/png.cpp
   spectrad/color/xyz_kernel.cpp
+  spectrad/color/batch.cpp
+  spectrad/numeric/parallel.cpp
   spectrad/validate/bench_suite.cpp
   spectrad/validate/stress.cpp
   ${_embedded_cpp})

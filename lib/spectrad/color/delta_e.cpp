@@ -26,13 +26,21 @@ double delta_e_94(const Lab& r, const Lab& s, DeltaE94Params p) {
 }
 
 double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
-  // Sharma et al. 2005, eqs. (2)-(22).
-  const double C1ab = std::hypot(c1.a, c1.b), C2ab = std::hypot(c2.a, c2.b);
+  // Sharma et al. 2005, eqs. (2)-(22). Written for speed without changing the formula (the
+  // batch path, color/batch.h): x^7 by multiplication, 25^7 exactly, sqrt(a^2 + b^2) for
+  // hypot (CIELAB values are far from overflow), and T's four cosines of multiples of the mean
+  // hue from one sine and cosine by the multiple-angle identities.
+  constexpr double k25_7 = 6103515625.0;  // 25^7
+  const auto pow7 = [](double x) {
+    const double x2 = x * x, x4 = x2 * x2;
+    return x4 * x2 * x;
+  };
+  const double C1ab = std::sqrt(c1.a * c1.a + c1.b * c1.b), C2ab = std::sqrt(c2.a * c2.a + c2.b * c2.b);
   const double Cbar = 0.5 * (C1ab + C2ab);
-  const double Cbar7 = std::pow(Cbar, 7.0);
-  const double G = 0.5 * (1.0 - std::sqrt(Cbar7 / (Cbar7 + std::pow(25.0, 7.0))));
+  const double Cbar7 = pow7(Cbar);
+  const double G = 0.5 * (1.0 - std::sqrt(Cbar7 / (Cbar7 + k25_7)));
   const double a1 = (1.0 + G) * c1.a, a2 = (1.0 + G) * c2.a;
-  const double C1 = std::hypot(a1, c1.b), C2 = std::hypot(a2, c2.b);
+  const double C1 = std::sqrt(a1 * a1 + c1.b * c1.b), C2 = std::sqrt(a2 * a2 + c2.b * c2.b);
   auto hue = [](double b, double a) {
     if (a == 0.0 && b == 0.0) return 0.0;
     double h = std::atan2(b, a) / kDeg;
@@ -61,11 +69,19 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
     else
       hbar = 0.5 * (h1 + h2 - 360.0);
   }
-  const double T = 1.0 - 0.17 * std::cos((hbar - 30.0) * kDeg) + 0.24 * std::cos(2.0 * hbar * kDeg) +
-                   0.32 * std::cos((3.0 * hbar + 6.0) * kDeg) - 0.20 * std::cos((4.0 * hbar - 63.0) * kDeg);
+  // T = 1 - 0.17 cos(h - 30) + 0.24 cos(2h) + 0.32 cos(3h + 6) - 0.20 cos(4h - 63), h in degrees.
+  const double c = std::cos(hbar * kDeg), s = std::sin(hbar * kDeg);
+  const double c2h = 2.0 * c * c - 1.0, s2h = 2.0 * s * c;
+  const double c3h = c * (4.0 * c * c - 3.0), s3h = s * (3.0 - 4.0 * s * s);
+  const double c4h = 2.0 * c2h * c2h - 1.0, s4h = 2.0 * s2h * c2h;
+  static const double cos30 = std::cos(30.0 * kDeg), sin30 = std::sin(30.0 * kDeg);
+  static const double cos6 = std::cos(6.0 * kDeg), sin6 = std::sin(6.0 * kDeg);
+  static const double cos63 = std::cos(63.0 * kDeg), sin63 = std::sin(63.0 * kDeg);
+  const double T = 1.0 - 0.17 * (c * cos30 + s * sin30) + 0.24 * c2h + 0.32 * (c3h * cos6 - s3h * sin6) -
+                   0.20 * (c4h * cos63 + s4h * sin63);
   const double dtheta = 30.0 * std::exp(-((hbar - 275.0) / 25.0) * ((hbar - 275.0) / 25.0));
-  const double Cb7 = std::pow(Cb, 7.0);
-  const double RC = 2.0 * std::sqrt(Cb7 / (Cb7 + std::pow(25.0, 7.0)));
+  const double Cb7 = pow7(Cb);
+  const double RC = 2.0 * std::sqrt(Cb7 / (Cb7 + k25_7));
   const double L50 = (Lbar - 50.0) * (Lbar - 50.0);
   const double SL = 1.0 + 0.015 * L50 / std::sqrt(20.0 + L50);
   const double SC = 1.0 + 0.045 * Cb, SH = 1.0 + 0.015 * Cb * T;

@@ -1,0 +1,168 @@
+#include "spectrad/color/batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "spectrad/error.h"
+#include "spectrad/numeric/parallel.h"
+
+namespace spectrad {
+namespace {
+
+/// Rows per chunk of a threaded batch (a chunk of 471-value spectra is about 2 MB).
+constexpr std::size_t kGrainRows = 512;
+
+Spectrum representative(const WavelengthGrid& grid, Extrapolation e) {
+  if (grid.size() < 2)
+    throw InputError({"nm", 0, "nm"}, "needs at least 2 wavelengths (a spectrum is piecewise linear between them)");
+  return {grid, std::vector<double>(grid.size(), 1.0), e, {"values", "", "1", "array"}};
+}
+
+std::string row_text(std::size_t r) { return "row " + std::to_string(r); }
+
+/// The three dot products of one spectrum with the rows of W in one pass over its values:
+/// eight lanes per row (four SIMD packets under SSE2, two under AVX), so the three sums advance
+/// together and each value is loaded once (Eigen's GEMV walks the values three times, at
+/// 2.0e6 spectra/s on one core for 471 values against 3.2e6 here: docs/performance.md).
+Eigen::Vector3d fused_dot3(const double* wx, const double* wy, const double* wz, const double* v, Eigen::Index n) {
+  using A4 = Eigen::Array<double, 8, 1>;
+  A4 ax = A4::Zero(), ay = A4::Zero(), az = A4::Zero();
+  Eigen::Index k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const Eigen::Map<const A4> x(v + k);
+    ax += x * Eigen::Map<const A4>(wx + k);
+    ay += x * Eigen::Map<const A4>(wy + k);
+    az += x * Eigen::Map<const A4>(wz + k);
+  }
+  Eigen::Vector3d s(ax.sum(), ay.sum(), az.sum());
+  for (; k < n; ++k) s += v[k] * Eigen::Vector3d(wx[k], wy[k], wz[k]);
+  return s;
+}
+
+}  // namespace
+
+GridTristimulus::GridTristimulus(const WavelengthGrid& grid, const TristimulusWeights& w, Extrapolation e,
+                                 std::pair<double, double> range)
+    : grid_(grid), W_(3, static_cast<Eigen::Index>(grid.size())), method_(w.method()), range_(range) {
+  W_.setZero();
+  const auto nodes = w.nodes();
+  const auto& M = w.matrix();
+  const std::size_t last = grid.size() - 1;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const double nm = nodes[k];
+    std::size_t i = 0;
+    double t = 0.0;
+    if (nm <= grid.front() || nm >= grid.back()) {
+      const bool inside = nm == grid.front() || nm == grid.back();
+      if (!inside && e == Extrapolation::Zero) continue;
+      // Clamp (Error never has nodes outside: its range is within the grid).
+      i = nm <= grid.front() ? 0 : last - 1;
+      t = nm <= grid.front() ? 0.0 : 1.0;
+    } else {
+      i = grid.segment(nm);
+      t = (nm - grid[i]) / (grid[i + 1] - grid[i]);
+    }
+    const auto ii = static_cast<Eigen::Index>(i);
+    const auto kk = static_cast<Eigen::Index>(k);
+    W_.col(ii) += (1.0 - t) * M.col(kk);
+    W_.col(ii + 1) += t * M.col(kk);
+  }
+  white_ = w.white();
+}
+
+GridTristimulus GridTristimulus::emissive(const WavelengthGrid& grid, const Observer& obs, TristimulusMethod method,
+                                          Extrapolation extrapolation) {
+  const Spectrum rep = representative(grid, extrapolation);
+  const auto range = tristimulus_range({&rep}, obs);
+  return {grid, TristimulusWeights::emission({&rep}, obs, method), extrapolation, range};
+}
+
+GridTristimulus GridTristimulus::reflective(const WavelengthGrid& grid, const Spectrum& illuminant, const Observer& obs,
+                                            TristimulusMethod method, Extrapolation extrapolation) {
+  const Spectrum rep = representative(grid, extrapolation);
+  const auto range = tristimulus_range({&rep, &illuminant}, obs);
+  return {grid, TristimulusWeights::reflectance(illuminant, {&rep}, obs, method), extrapolation, range};
+}
+
+void GridTristimulus::apply(const double* values, std::size_t rows, std::size_t row_stride, double* out, bool relative,
+                            int threads) const {
+  const auto L = static_cast<Eigen::Index>(size());
+  if (rows > 0 && row_stride < size())
+    throw std::invalid_argument("GridTristimulus::apply: row stride below the grid's size");
+  const double* wx = W_.data();
+  const double* wy = wx + L;
+  const double* wz = wy + L;
+  const std::size_t grain = std::max<std::size_t>(kGrainRows * 471 / std::max<std::size_t>(size(), 1), 16);
+  numeric::parallel_for(
+      rows, grain,
+      [&](std::size_t b, std::size_t e) {
+        for (std::size_t r = b; r < e; ++r) {
+          const double* row = values + r * row_stride;
+          Eigen::Map<Eigen::Vector3d> o(out + 3 * r);
+          o = fused_dot3(wx, wy, wz, row, L);
+          // A NaN or Inf anywhere in the row reaches the sum (x 0 gives NaN too): one test
+          // of the result finds it; the slow path names the first offending column.
+          if (!std::isfinite(o[0] + o[1] + o[2])) {
+            for (Eigen::Index c = 0; c < L; ++c)
+              if (!std::isfinite(row[c]))
+                throw InputError({"values", 0, row_text(r) + ", column " + std::to_string(c)},
+                                 "is not finite (" + std::to_string(row[c]) + ")");
+            throw InputError({"values", 0, row_text(r)}, "its tristimulus values overflow");
+          }
+          if (relative) {
+            if (!(o[1] > 0.0)) throw InputError({"values", 0, row_text(r)}, "emission has no luminance (Y <= 0)");
+            o *= 100.0 / o[1];
+            o[1] = 100.0;
+          }
+        }
+      },
+      threads);
+}
+
+XYZ GridTristimulus::apply(std::span<const double> values) const {
+  if (values.size() != size()) throw std::invalid_argument("GridTristimulus::apply: values do not match the grid");
+  double o[3];
+  apply(values.data(), 1, values.size(), o, false, 1);
+  return {o[0], o[1], o[2]};
+}
+
+DeltaEFormula parse_delta_e_formula(std::string_view name, const std::string& field) {
+  if (name == "76" || name == "cie76") return DeltaEFormula::Cie76;
+  if (name == "94" || name == "cie94") return DeltaEFormula::Cie94;
+  if (name == "2000" || name == "ciede2000") return DeltaEFormula::Ciede2000;
+  throw InputError({field, 0, std::string(name)}, "use 76, 94 or 2000");
+}
+
+const char* to_string(DeltaEFormula f) {
+  switch (f) {
+    case DeltaEFormula::Cie76: return "76";
+    case DeltaEFormula::Cie94: return "94";
+    case DeltaEFormula::Ciede2000: return "2000";
+  }
+  return "?";
+}
+
+void delta_e_batch(const double* lab1, std::size_t stride1, const double* lab2, std::size_t stride2, std::size_t n,
+                   double* out, const DeltaEBatchOptions& o) {
+  numeric::parallel_for(
+      n, 4096,
+      [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) {
+          const double* p = lab1 + i * stride1;
+          const double* q = lab2 + i * stride2;
+          const Lab a{p[0], p[1], p[2]}, c{q[0], q[1], q[2]};
+          if (!std::isfinite(a.L + a.a + a.b + c.L + c.a + c.b))
+            throw InputError({"lab", 0, row_text(i)}, "holds a value that is not finite");
+          switch (o.formula) {
+            case DeltaEFormula::Cie76: out[i] = delta_e_76(a, c); break;
+            case DeltaEFormula::Cie94: out[i] = delta_e_94(a, c, o.cie94); break;
+            case DeltaEFormula::Ciede2000: out[i] = delta_e_2000(a, c, o.ciede2000); break;
+          }
+        }
+      },
+      o.threads);
+}
+
+}  // namespace spectrad

@@ -1,0 +1,417 @@
+// BRDFs: the registry's models, evaluation on arrays of direction pairs, albedo by every
+// integrator with its error estimate, the consistency harness, and a user's own BRDF written
+// in Python and run through the same harness and integrators.
+#include <cmath>
+#include <sstream>
+
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "spectrad/brdf/brdf.h"
+#include "spectrad/brdf/registry.h"
+#include "spectrad/integrate/albedo.h"
+#include "spectrad/spectrum/sampled.h"
+#include "spectrad/validate/brdf_check.h"
+
+namespace spectrad::python {
+namespace {
+
+using brdf::Brdf;
+using brdf::BrdfPtr;
+using brdf::Vec2;
+using brdf::Vec3;
+
+SampledWavelengths wavelengths_of(const Array& nm) {
+  if (nm.ndim() > 1) value_error("nm", "must be a number or a 1-D array of wavelengths [nm]");
+  if (nm.size() < 1 || nm.size() > kMaxWavelengths)
+    value_error("nm", "needs 1 to " + std::to_string(kMaxWavelengths) + " wavelengths");
+  for (py::ssize_t i = 0; i < nm.size(); ++i)
+    if (!(nm.data()[i] > 0.0) || !std::isfinite(nm.data()[i])) value_error("nm", "wavelengths must be positive [nm]");
+  return SampledWavelengths::at(std::span<const double>(nm.data(), static_cast<std::size_t>(nm.size())));
+}
+
+/// A BRDF as a Python object: the model, what it was built from, and its wavelengths.
+struct PyBrdf {
+  BrdfPtr f;
+  std::string description;
+};
+
+/// f(wi, wo, nm) -> values [1/sr] written in Python, vectorised over rows of directions;
+/// optionally its own sampler sample(wo, u) -> wi and density pdf(wi, wo) [1/sr, w.r.t. solid
+/// angle]. Every call holds the GIL (the integrators call it one direction pair at a time).
+class PythonBrdf final : public Brdf {
+ public:
+  PythonBrdf(py::function f, py::object sample, py::object pdf, std::string name, unsigned flags)
+      : f_(std::move(f)), sample_(std::move(sample)), pdf_(std::move(pdf)), name_(std::move(name)), flags_(flags) {}
+  ~PythonBrdf() override {
+    py::gil_scoped_acquire acquire;
+    f_ = py::function();
+    sample_ = py::object();
+    pdf_ = py::object();
+  }
+  std::string name() const override { return name_; }
+  unsigned flags() const override { return flags_; }
+
+  SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
+    SampledSpectrum out = SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
+    if (brdf::below_horizon(wi) || brdf::below_horizon(wo)) return out;
+    py::gil_scoped_acquire acquire;
+    const auto nm = l.nm();
+    Array a = call(f_, "f", row(wi), row(wo), to_array(nm.data(), nm.size()));
+    if (a.size() == 1) {
+      out.setConstant(a.data()[0]);
+    } else if (static_cast<std::size_t>(a.size()) == l.size()) {
+      for (std::size_t j = 0; j < l.size(); ++j) out[static_cast<Eigen::Index>(j)] = a.data()[j];
+    } else {
+      value_error(name_, "f(wi, wo, nm) returned " + std::to_string(a.size()) + " values for one direction pair and " +
+                             std::to_string(l.size()) + " wavelengths (expected shape (1, L), (L,) or a scalar)");
+    }
+    for (Eigen::Index j = 0; j < out.size(); ++j)
+      if (!std::isfinite(out[j])) value_error(name_, "f(wi, wo, nm) returned a value that is not finite");
+    return out;
+  }
+
+  double pdf(const Vec3& wi, const Vec3& wo) const override {
+    if (pdf_.is_none()) return Brdf::pdf(wi, wo);
+    if (brdf::below_horizon(wi) || brdf::below_horizon(wo)) return 0.0;
+    py::gil_scoped_acquire acquire;
+    const Array a = call(pdf_, "pdf", row(wi), row(wo));
+    if (a.size() != 1) value_error(name_, "pdf(wi, wo) must return one density per direction pair");
+    const double p = a.data()[0];
+    if (!(p >= 0.0) || !std::isfinite(p)) value_error(name_, "pdf(wi, wo) returned a negative or non-finite density");
+    return p;
+  }
+
+  brdf::Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override {
+    if (sample_.is_none()) return Brdf::sample(wo, u, l);
+    brdf::Sample s;
+    {
+      py::gil_scoped_acquire acquire;
+      Array uu(std::vector<py::ssize_t>{1, 2});
+      uu.mutable_data()[0] = u[0];
+      uu.mutable_data()[1] = u[1];
+      const Array a = call(sample_, "sample", row(wo), uu);
+      if (a.size() != 3) value_error(name_, "sample(wo, u) must return one direction (1, 3) per row");
+      s.wi = Vec3(a.data()[0], a.data()[1], a.data()[2]);
+    }
+    if (!s.wi.allFinite() || brdf::below_horizon(s.wi)) return s;  // invalid: no direction
+    s.wi.normalize();
+    s.pdf = pdf(s.wi, wo);
+    if (!(s.pdf > 0.0)) return s;
+    s.weight = eval(s.wi, wo, l) * (s.wi.z() / s.pdf);
+    s.valid = true;
+    return s;
+  }
+
+ private:
+  static Array row(const Vec3& v) {
+    Array a(std::vector<py::ssize_t>{1, 3});
+    a.mutable_data()[0] = v.x();
+    a.mutable_data()[1] = v.y();
+    a.mutable_data()[2] = v.z();
+    return a;
+  }
+  template <class... A>
+  Array call(const py::object& fn, const char* what, A&&... args) const {
+    py::object r = fn(std::forward<A>(args)...);
+    try {
+      return r.cast<Array>();
+    } catch (const py::cast_error&) {
+      value_error(name_, std::string(what) + " must return numbers (a numpy array)");
+    }
+  }
+  py::function f_;
+  py::object sample_, pdf_;
+  std::string name_;
+  unsigned flags_;
+};
+
+std::string text_of(const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
+  if (py::isinstance<py::float_>(v)) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v.cast<double>();
+    return s.str();
+  }
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  // A sequence of numbers: RGB or a vector, written as the CLI takes it.
+  std::string out;
+  for (const auto& x : v) out += (out.empty() ? "" : ",") + text_of(x);
+  return out;
+}
+
+Vec3 direction_of(const py::object& wo) {
+  if (py::isinstance<py::float_>(wo) || py::isinstance<py::int_>(wo)) {
+    const double t = wo.cast<double>() * M_PI / 180.0;
+    return {std::sin(t), 0.0, std::cos(t)};
+  }
+  const Vec3 v = vec3(wo.cast<Array>(), "wo");
+  if (!(v.norm() > 0.0)) value_error("wo", "a direction needs a non-zero length");
+  return v.normalized();
+}
+
+py::dict estimate_dict(const integrators::Estimate& e) {
+  py::dict d;
+  d["value"] = to_array(e.value.data(), static_cast<std::size_t>(e.value.size()));
+  d["error"] = to_array(e.error.data(), static_cast<std::size_t>(e.error.size()));
+  if (e.variance.size() > 0)
+    d["variance"] = to_array(e.variance.data(), static_cast<std::size_t>(e.variance.size()));
+  else
+    d["variance"] = py::none();
+  d["evaluations"] = e.evaluations;
+  d["invalid_samples"] = e.invalid_samples;
+  d["effective_samples"] = e.effective_samples;
+  d["method"] = e.method;
+  d["error_basis"] = e.error_basis;
+  d["error_is_bound"] = e.error_is_bound;
+  return d;
+}
+
+integrators::Options options_of(const std::string& method, int samples, int n, double tolerance, std::uint64_t seed,
+                                long max_evaluations) {
+  integrators::Options o;
+  o.method = integrators::parse_method(method);
+  o.samples = samples;
+  o.gauss_n = n;
+  o.tolerance = tolerance;
+  o.seed = seed;
+  o.max_evaluations = max_evaluations;
+  if (samples < 1) value_error("samples", "must be >= 1");
+  if (n < 4 || n > 4096) value_error("n", "must be in [4, 4096]");
+  if (!(tolerance > 0.0)) value_error("tolerance", "must be > 0");
+  return o;
+}
+
+py::list model_list() {
+  py::list out;
+  for (const auto& spec : brdf::models()) {
+    py::dict d;
+    d["name"] = spec.name;
+    d["summary"] = spec.summary;
+    py::list params;
+    for (const auto& p : spec.params) {
+      py::dict q;
+      q["name"] = p.name;
+      q["kind"] = brdf::to_string(p.kind);
+      q["unit"] = p.unit;
+      q["meaning"] = p.meaning;
+      q["default"] = p.default_value ? py::cast(*p.default_value) : py::none();
+      q["min"] = p.min;
+      q["max"] = p.max;
+      if (!p.choices.empty()) q["choices"] = p.choices;
+      params.append(q);
+    }
+    d["params"] = params;
+    d["measured"] = spec.measured;
+    out.append(d);
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_brdf(py::module_& m) {
+  py::class_<PyBrdf>(m, "Brdf",
+                     "A BRDF f_r(wi, wo, lambda) [1/sr] in the local frame (normal +z); wi towards the light, wo "
+                     "towards the viewer, both pointing away from the surface.")
+      .def_property_readonly("name", [](const PyBrdf& b) { return b.f->name(); })
+      .def_property_readonly("flags", [](const PyBrdf& b) { return brdf::describe_flags(b.f->flags()); })
+      .def_property_readonly("delta", [](const PyBrdf& b) { return (b.f->flags() & brdf::kDelta) != 0; })
+      .def_property_readonly("description", [](const PyBrdf& b) { return b.description; })
+      .def(
+          "eval",
+          [](const PyBrdf& b, const Array& wi, const Array& wo, const Array& nm) {
+            const Rows ri = rows_of(wi, 3, "wi"), ro = rows_of(wo, 3, "wo");
+            const bool one = ro.n == 1 && ro.lead.size() <= 1;
+            if (!one && ro.lead != ri.lead) value_error("wo", "must be one direction (3,) or one per wi");
+            const SampledWavelengths l = wavelengths_of(nm);
+            Array out = make_array(ri.lead, {static_cast<py::ssize_t>(l.size())});
+            const double* pi = wi.data();
+            const double* po = wo.data();
+            double* o = out.mutable_data();
+            const auto eval_all = [&] {
+              for (std::size_t i = 0; i < ri.n; ++i) {
+                const SampledSpectrum v =
+                    b.f->eval(Eigen::Map<const Vec3>(pi + 3 * i), Eigen::Map<const Vec3>(po + (one ? 0 : 3 * i)), l);
+                std::copy(v.data(), v.data() + v.size(), o + l.size() * i);
+              }
+            };
+            if (dynamic_cast<const PythonBrdf*>(b.f.get())) {
+              eval_all();
+            } else {
+              py::gil_scoped_release release;
+              eval_all();
+            }
+            return out;
+          },
+          py::arg("wi"), py::arg("wo"), py::arg("nm") = 550.0,
+          "f_r [1/sr] for (..., 3) unit directions wi and wo (wo may be one direction) at wavelengths nm: "
+          "(..., L). 0 below the horizon; delta components are not included.")
+      .def(
+          "pdf",
+          [](const PyBrdf& b, const Array& wi, const Array& wo) {
+            const Rows ri = rows_of(wi, 3, "wi"), ro = rows_of(wo, 3, "wo");
+            const bool one = ro.n == 1 && ro.lead.size() <= 1;
+            if (!one && ro.lead != ri.lead) value_error("wo", "must be one direction (3,) or one per wi");
+            Array out(ri.lead);
+            for (std::size_t i = 0; i < ri.n; ++i)
+              out.mutable_data()[i] = b.f->pdf(Eigen::Map<const Vec3>(wi.data() + 3 * i),
+                                               Eigen::Map<const Vec3>(wo.data() + (one ? 0 : 3 * i)));
+            return out;
+          },
+          py::arg("wi"), py::arg("wo"), "The sampler's density of wi given wo [1/sr, w.r.t. solid angle].")
+      .def(
+          "sample",
+          [](const PyBrdf& b, const Array& wo, const Array& u, const Array& nm) {
+            const Rows ru = rows_of(u, 2, "u"), ro = rows_of(wo, 3, "wo");
+            const bool one = ro.n == 1 && ro.lead.size() <= 1;
+            if (!one && ro.lead != ru.lead) value_error("wo", "must be one direction (3,) or one per row of u");
+            const SampledWavelengths l = wavelengths_of(nm);
+            Array wi = make_array(ru.lead, {3}), weight = make_array(ru.lead, {static_cast<py::ssize_t>(l.size())});
+            Array pdf(ru.lead);
+            py::array_t<bool> valid(ru.lead), delta(ru.lead);
+            for (std::size_t i = 0; i < ru.n; ++i) {
+              const brdf::Sample s = b.f->sample(Eigen::Map<const Vec3>(wo.data() + (one ? 0 : 3 * i)),
+                                                 Vec2(u.data()[2 * i], u.data()[2 * i + 1]), l);
+              Eigen::Map<Vec3>(wi.mutable_data() + 3 * i) = s.wi;
+              pdf.mutable_data()[i] = s.pdf;
+              valid.mutable_data()[i] = s.valid;
+              delta.mutable_data()[i] = s.delta;
+              for (std::size_t j = 0; j < l.size(); ++j)
+                weight.mutable_data()[l.size() * i + j] =
+                    s.valid && s.weight.size() > 0 ? s.weight[static_cast<Eigen::Index>(j)] : 0.0;
+            }
+            py::dict d;
+            d["wi"] = wi;
+            d["pdf"] = pdf;
+            d["weight"] = weight;
+            d["valid"] = valid;
+            d["delta"] = delta;
+            return d;
+          },
+          py::arg("wo"), py::arg("u"), py::arg("nm") = 550.0,
+          "Draws wi for each row of u in [0, 1)^2: dict wi, pdf [1/sr], weight f cos / pdf (..., L), valid, delta.")
+      .def(
+          "albedo",
+          [](const PyBrdf& b, const py::object& wo, const Array& nm, const std::string& method, int samples, int n,
+             double tolerance, std::uint64_t seed, long max_evaluations) {
+            const Vec3 w = direction_of(wo);
+            const SampledWavelengths l = wavelengths_of(nm);
+            const auto o = options_of(method, samples, n, tolerance, seed, max_evaluations);
+            integrators::Estimate e;
+            if (dynamic_cast<const PythonBrdf*>(b.f.get())) {
+              e = integrators::directional_albedo(*b.f, w, l, o);
+            } else {
+              py::gil_scoped_release release;
+              e = integrators::directional_albedo(*b.f, w, l, o);
+            }
+            return estimate_dict(e);
+          },
+          py::arg("wo") = 0.0, py::arg("nm") = 550.0, py::arg("method") = "gauss", py::arg("samples") = 4096,
+          py::arg("n") = 64, py::arg("tolerance") = 1e-6, py::arg("seed") = 1, py::arg("max_evaluations") = 4000000,
+          R"(Directional albedo rho(wo) = integral f_r cos(theta_i) d wi over the hemisphere, per wavelength.
+
+wo: the viewing angle theta_o [deg] (in the x-z plane) or a direction. method: gauss, adaptive, nested,
+lobe, peak, mc-uniform, mc-cosine, mc-brdf, mis, qmc-sobol, qmc-halton (integrate/albedo.h). Returns
+dict value, error (the method's own estimate; error_basis says what it rests on), variance (MC),
+evaluations, effective_samples.)")
+      .def(
+          "hemispherical_albedo",
+          [](const PyBrdf& b, const Array& nm, const std::string& method, int samples, int n, double tolerance,
+             std::uint64_t seed) {
+            const SampledWavelengths l = wavelengths_of(nm);
+            const auto o = options_of(method, samples, n, tolerance, seed, 4000000);
+            integrators::Estimate e;
+            if (dynamic_cast<const PythonBrdf*>(b.f.get())) {
+              e = integrators::hemispherical_albedo(*b.f, l, o);
+            } else {
+              py::gil_scoped_release release;
+              e = integrators::hemispherical_albedo(*b.f, l, o);
+            }
+            return estimate_dict(e);
+          },
+          py::arg("nm") = 550.0, py::arg("method") = "gauss", py::arg("samples") = 4096, py::arg("n") = 64,
+          py::arg("tolerance") = 1e-6, py::arg("seed") = 1,
+          "rho_hh = (1/pi) integral rho(wo) cos(theta_o) d wo, with its error estimate.")
+      .def(
+          "check",
+          [](const PyBrdf& b, std::uint64_t seed, int chi2_samples, std::vector<double> theta_o_deg,
+             double wavelength_nm) {
+            brdf::CheckOptions o;
+            o.seed = seed;
+            o.chi2_samples = chi2_samples;
+            o.theta_o_deg = std::move(theta_o_deg);
+            o.wavelength_nm = wavelength_nm;
+            std::vector<brdf::CheckResult> r;
+            if (dynamic_cast<const PythonBrdf*>(b.f.get())) {
+              r = brdf::check_brdf(*b.f, o);
+            } else {
+              py::gil_scoped_release release;
+              r = brdf::check_brdf(*b.f, o);
+            }
+            py::list out;
+            for (const auto& c : r) {
+              py::dict d;
+              d["name"] = c.name;
+              d["passed"] = c.passed;
+              d["expected"] = c.expected;
+              d["figure"] = c.figure;
+              d["detail"] = c.detail;
+              out.append(d);
+            }
+            return out;
+          },
+          py::arg("seed") = 12345, py::arg("chi2_samples") = 200000,
+          py::arg("theta_o_deg") = std::vector<double>{0.0, 30.0, 60.0, 80.0}, py::arg("wavelength_nm") = 550.0,
+          R"(The consistency harness (validate/brdf_check.h): chi2 of sample() against pdf() (fixed seed), the
+weight identity, reciprocity, energy (max albedo <= 1) and, for microfacet models, the white furnace.
+`expected` is False where the model does not claim the property (a failure there is reported, not hidden).)")
+      .def("__repr__", [](const PyBrdf& b) { return "<spectrad.Brdf " + b.description + ">"; });
+
+  m.def("brdf_models", &model_list, "The registry's models and their parameters (name, kind, unit, default, range).");
+  m.def(
+      "brdf",
+      [](const std::string& model, bool rgb, const py::kwargs& params) {
+        const brdf::ModelSpec& spec = brdf::model(model);
+        std::map<std::string, std::string> values;
+        std::string desc = spec.name;
+        for (const auto& [k, v] : params) {
+          values[k.cast<std::string>()] = text_of(v);
+          desc += " " + k.cast<std::string>() + "=" + text_of(v);
+        }
+        brdf::BuiltModel built = brdf::build_from_text(spec, values, rgb);
+        return PyBrdf{built.outside, desc};
+      },
+      py::arg("model"), py::arg("rgb") = false,
+      "A model of the registry (spectrad.brdf_models()) with its parameters as keywords, e.g. "
+      "brdf('ggx', alpha=0.2, metal='Au'); colours as numbers, spectrum names or files; rgb=True builds the "
+      "3-sample RGB model's instance (then nm is ignored: the slots are R, G, B).");
+  m.def(
+      "user_brdf",
+      [](py::function f, py::object sample, py::object pdf, const std::string& name, bool reciprocal,
+         bool energy_conserving) {
+        if (sample.is_none() != pdf.is_none())
+          value_error("sample", "give sample and pdf together (the integrators weight samples by f cos / pdf)");
+        unsigned flags = 0;
+        if (reciprocal) flags |= brdf::kReciprocal;
+        if (energy_conserving) flags |= brdf::kEnergyConserving;
+        return PyBrdf{std::make_shared<PythonBrdf>(std::move(f), std::move(sample), std::move(pdf), name, flags),
+                      name + " (python)"};
+      },
+      py::arg("f"), py::arg("sample") = py::none(), py::arg("pdf") = py::none(), py::arg("name") = "python",
+      py::arg("reciprocal") = false, py::arg("energy_conserving") = false,
+      R"(Your own BRDF, written in Python, as a spectrad.Brdf: the harness (check()) and every albedo
+integrator run on it with their error estimates.
+
+f(wi, wo, nm) -> values [1/sr]: wi, wo are (N, 3) unit directions in the local frame (normal +z,
+both pointing away from the surface), nm the (L,) wavelengths [nm]; return (N, L), (L,) or a
+scalar. Optionally sample(wo, u) -> wi (N, 3) for u in [0, 1)^2 (N, 2), with pdf(wi, wo) -> (N,)
+its density w.r.t. solid angle [1/sr]; without them cosine-weighted sampling is used. reciprocal
+and energy_conserving state what the model claims (the harness then expects those checks to
+pass). The integrators call f one direction pair at a time, holding the GIL.)");
+}
+
+}  // namespace spectrad::python

@@ -1,0 +1,386 @@
+// Colour: XYZ of arrays of spectra, coordinates, colour differences, CCT, CRI, RGB.
+#include <cmath>
+#include <optional>
+#include <variant>
+
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "spectrad/color/batch.h"
+#include "spectrad/color/cct.h"
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/cri.h"
+#include "spectrad/color/ocio_pipeline.h"
+#include "spectrad/color/tristimulus.h"
+#include "spectrad/color/upsample.h"
+#include "spectrad/optics/metals.h"
+#include "spectrad/spectrum/catalog.h"
+
+namespace spectrad::python {
+namespace {
+
+using SpectrumArg = std::variant<Spectrum, std::string>;
+
+Spectrum spectrum_arg(const SpectrumArg& a, const std::string& what) {
+  if (const auto* s = std::get_if<Spectrum>(&a)) return *s;
+  const std::string& name = std::get<std::string>(a);
+  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
+  return resolve_spectrum(name, what);
+}
+
+TristimulusMethod parse_method(const std::string& m) {
+  if (m == "auto") return TristimulusMethod::Auto;
+  if (m == "exact") return TristimulusMethod::Exact;
+  if (m == "cie15-sum") return TristimulusMethod::Cie15Sum;
+  value_error("method", "'" + m + "': use auto, exact or cie15-sum");
+}
+
+Extrapolation parse_extrapolation(const std::string& s) {
+  if (s == "error") return Extrapolation::Error;
+  if (s == "clamp" || s == "nearest") return Extrapolation::Clamp;
+  if (s == "zero") return Extrapolation::Zero;
+  value_error("extrapolation", "'" + s + "': use error, clamp (nearest: CIE 15:2004 Sec. 7.2.2.1) or zero");
+}
+
+/// A function of one colour per row, (..., in) -> (..., out).
+template <std::size_t In, std::size_t Out, class F>
+Array map_rows(const Array& a, const char* what, F f) {
+  const Rows r = rows_of(a, In, what);
+  Array out = make_array(r.lead, {static_cast<py::ssize_t>(Out)});
+  const double* p = a.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < r.n; ++i) f(p + In * i, o + Out * i);
+  }
+  return out;
+}
+
+XYZ xyz_of(const Array& a, const char* what) {
+  const auto v = vec3(a, what);
+  return {v[0], v[1], v[2]};
+}
+
+Array xyz_arrays(const Array& values, const Array& nm, const std::optional<SpectrumArg>& illuminant,
+                 const std::string& obs_name, const std::string& method, const std::string& scale,
+                 const std::string& extrapolation, int threads) {
+  const Observer& obs = observer(parse_observer(obs_name));
+  if (nm.ndim() != 1) value_error("nm", "must be a 1-D array of wavelengths [nm]");
+  WavelengthGrid grid;
+  try {
+    grid = WavelengthGrid::irregular(std::vector<double>(nm.data(), nm.data() + nm.size()));
+  } catch (const std::invalid_argument& e) {
+    value_error("nm", e.what());
+  }
+  const Rows r = rows_of(values, grid.size(), "values");
+  if (scale != "relative" && scale != "absolute") value_error("scale", "'" + scale + "': use relative or absolute");
+  if (illuminant && scale == "absolute")
+    value_error("scale", "a reflectance under an illuminant is relative (Y = 100 for the perfect diffuser)");
+  const TristimulusMethod m = parse_method(method);
+  const Extrapolation e = parse_extrapolation(extrapolation);
+  const GridTristimulus w = illuminant
+                                ? GridTristimulus::reflective(grid, spectrum_arg(*illuminant, "illuminant"), obs, m, e)
+                                : GridTristimulus::emissive(grid, obs, m, e);
+  Array out = make_array(r.lead, {3});
+  const double* p = values.data();
+  double* o = out.mutable_data();
+  const bool relative = !illuminant && scale == "relative";
+  {
+    py::gil_scoped_release release;
+    w.apply(p, r.n, grid.size(), o, relative, threads);
+  }
+  return out;
+}
+
+Array xyz_spectrum(const Spectrum& s, const std::optional<SpectrumArg>& illuminant, const std::string& obs_name,
+                   const std::string& method, const std::string& scale) {
+  const Observer& obs = observer(parse_observer(obs_name));
+  const TristimulusMethod m = parse_method(method);
+  XYZ c;
+  if (illuminant) {
+    const Spectrum il = spectrum_arg(*illuminant, "illuminant");
+    c = TristimulusWeights::reflectance(il, {&s}, obs, m).apply(s);
+  } else if (scale == "absolute") {
+    c = emissive_xyz(s, obs, {m});
+  } else if (scale == "relative") {
+    c = emission_xyz_relative(s, obs, 100.0, {m});
+  } else {
+    value_error("scale", "'" + scale + "': use relative or absolute");
+  }
+  Array out(3);
+  out.mutable_data()[0] = c.X;
+  out.mutable_data()[1] = c.Y;
+  out.mutable_data()[2] = c.Z;
+  return out;
+}
+
+py::dict cct_dict(const CctResult& r, CctMethod m) {
+  py::dict d;
+  d["cct_K"] = r.cct_K;
+  d["duv"] = r.duv;
+  d["meaningful"] = r.meaningful;
+  d["method"] = to_string(m);
+  return d;
+}
+
+}  // namespace
+
+void bind_colour(py::module_& m) {
+  m.def(
+      "xyz",
+      [](const py::object& values, const std::optional<Array>& nm, const std::optional<SpectrumArg>& illuminant,
+         const std::string& obs, const std::string& method, const std::string& scale, const std::string& extrapolation,
+         int threads) -> Array {
+        if (py::isinstance<Spectrum>(values)) {
+          if (nm) value_error("nm", "a Spectrum carries its own wavelengths: leave nm out");
+          return xyz_spectrum(values.cast<Spectrum>(), illuminant, obs, method, scale);
+        }
+        if (!nm) value_error("nm", "is needed with an array of values (the wavelengths of its last axis)");
+        return xyz_arrays(values.cast<Array>(), *nm, illuminant, obs, method, scale, extrapolation, threads);
+      },
+      py::arg("values"), py::arg("nm") = py::none(), py::arg("illuminant") = py::none(),
+      py::arg("observer") = "cie1931-2", py::arg("method") = "auto", py::arg("scale") = "relative",
+      py::arg("extrapolation") = "error", py::arg("threads") = 0,
+      R"(CIE XYZ of spectra: an (..., L) array of values at the wavelengths nm (L of them, nm), or a Spectrum.
+
+Without an illuminant the values are an emission: scale='relative' gives Y = 100 per spectrum,
+'absolute' K_m = 683 lm/W times the integral (W m^-2 sr^-1 nm^-1 in gives cd m^-2; CIE 15:2004
+eq. 7.3). With an illuminant (a name or Spectrum) they are reflectances: Y = 100 for the perfect
+diffuser (CIE 15:2004 eqs. 7.1-7.2). Each spectrum is piecewise linear between its samples.
+method: 'auto' (CIE 5 nm summation when the grid lies on the CMF table's lattice, else exact),
+'exact' (the piecewise-linear product integrated exactly) or 'cie15-sum'. extrapolation: 'error'
+(the grid must cover 380-780 nm), 'clamp' (end values, CIE 15:2004 Sec. 7.2.2.1) or 'zero'.
+Threaded (threads=0: all cores) with the GIL released. Returns (..., 3).)");
+  m.def(
+      "white_point",
+      [](const SpectrumArg& il, const std::string& obs, const std::string& method) {
+        const XYZ w =
+            white_point(spectrum_arg(il, "illuminant"), observer(parse_observer(obs)), {parse_method(method)});
+        Array out(3);
+        out.mutable_data()[0] = w.X;
+        out.mutable_data()[1] = w.Y;
+        out.mutable_data()[2] = w.Z;
+        return out;
+      },
+      py::arg("illuminant"), py::arg("observer") = "cie1931-2", py::arg("method") = "auto",
+      "The illuminant's white: XYZ of the perfect diffuser under it, Y = 100.");
+  m.def(
+      "cmf",
+      [](const std::string& obs_name) {
+        const Observer& o = observer(parse_observer(obs_name));
+        const auto nm = o.y.grid().nm();
+        py::dict d;
+        d["nm"] = to_array(nm.data(), nm.size());
+        d["x"] = to_array(o.x.values().data(), nm.size());
+        d["y"] = to_array(o.y.values().data(), nm.size());
+        d["z"] = to_array(o.z.values().data(), nm.size());
+        d["name"] = o.name;
+        return d;
+      },
+      py::arg("observer") = "cie1931-2", "The observer's colour-matching functions as tabulated (dimensionless).");
+
+  m.def(
+      "xyY",
+      [](const Array& a) {
+        return map_rows<3, 3>(a, "XYZ", [](const double* p, double* o) {
+          const xyY c = to_xyY({p[0], p[1], p[2]});
+          o[0] = c.x, o[1] = c.y, o[2] = c.Y;
+        });
+      },
+      py::arg("XYZ"), "(..., 3) XYZ -> (x, y, Y) (CIE 15:2004 eq. 7.4); black gives x = y = NaN.");
+  m.def(
+      "xyY_to_XYZ",
+      [](const Array& a) {
+        return map_rows<3, 3>(a, "xyY", [](const double* p, double* o) {
+          const XYZ c = to_XYZ(xyY{p[0], p[1], p[2]});
+          o[0] = c.X, o[1] = c.Y, o[2] = c.Z;
+        });
+      },
+      py::arg("xyY"));
+  m.def(
+      "uv1960",
+      [](const Array& a) {
+        return map_rows<3, 2>(a, "XYZ", [](const double* p, double* o) {
+          const UV1960 c = to_uv1960(XYZ{p[0], p[1], p[2]});
+          o[0] = c.u, o[1] = c.v;
+        });
+      },
+      py::arg("XYZ"), "(..., 3) XYZ -> CIE 1960 UCS (u, v) (CIE 15:2004 Sec. 7.3).");
+  m.def(
+      "uv1976",
+      [](const Array& a) {
+        return map_rows<3, 2>(a, "XYZ", [](const double* p, double* o) {
+          const UV1976 c = to_uv1976(XYZ{p[0], p[1], p[2]});
+          o[0] = c.u, o[1] = c.v;
+        });
+      },
+      py::arg("XYZ"), "(..., 3) XYZ -> CIE 1976 UCS (u', v') (CIE 15:2004 eq. 8.8).");
+  m.def(
+      "Lab",
+      [](const Array& a, const Array& white) {
+        const XYZ w = xyz_of(white, "white");
+        return map_rows<3, 3>(a, "XYZ", [w](const double* p, double* o) {
+          const Lab c = to_Lab({p[0], p[1], p[2]}, w);
+          o[0] = c.L, o[1] = c.a, o[2] = c.b;
+        });
+      },
+      py::arg("XYZ"), py::arg("white"), "(..., 3) XYZ -> CIELAB relative to `white` (CIE 15:2004 eqs. 8.1-8.6).");
+  m.def(
+      "Lab_to_XYZ",
+      [](const Array& a, const Array& white) {
+        const XYZ w = xyz_of(white, "white");
+        return map_rows<3, 3>(a, "Lab", [w](const double* p, double* o) {
+          const XYZ c = Lab_to_XYZ({p[0], p[1], p[2]}, w);
+          o[0] = c.X, o[1] = c.Y, o[2] = c.Z;
+        });
+      },
+      py::arg("Lab"), py::arg("white"));
+  m.def(
+      "Luv",
+      [](const Array& a, const Array& white) {
+        const XYZ w = xyz_of(white, "white");
+        return map_rows<3, 3>(a, "XYZ", [w](const double* p, double* o) {
+          const Luv c = to_Luv({p[0], p[1], p[2]}, w);
+          o[0] = c.L, o[1] = c.u, o[2] = c.v;
+        });
+      },
+      py::arg("XYZ"), py::arg("white"), "(..., 3) XYZ -> CIELUV relative to `white` (CIE 15:2004 eqs. 8.9-8.11).");
+  m.def(
+      "LCh",
+      [](const Array& a) {
+        return map_rows<3, 3>(a, "Lab", [](const double* p, double* o) {
+          const LCh c = to_LCh(Lab{p[0], p[1], p[2]});
+          o[0] = c.L, o[1] = c.C, o[2] = c.h;
+        });
+      },
+      py::arg("Lab"), "(..., 3) Lab (or Luv) -> (L, C, h), h in degrees [0, 360).");
+
+  m.def(
+      "delta_e",
+      [](const Array& lab1, const Array& lab2, const std::string& formula, double kL, double kC, double kH, double K1,
+         double K2, int threads) {
+        const Rows a = rows_of(lab1, 3, "lab1");
+        const Rows b = rows_of(lab2, 3, "lab2");
+        const bool one = b.n == 1 && b.lead.size() <= 1;
+        if (!one && a.lead != b.lead)
+          value_error("lab2", "must have lab1's shape or be one colour (3,) to compare every row with");
+        DeltaEBatchOptions o;
+        o.formula = parse_delta_e_formula(formula);
+        o.cie94 = {kL, kC, kH, K1, K2};
+        o.ciede2000 = {kL, kC, kH};
+        o.threads = threads;
+        Array out(a.lead);
+        const double* p = lab1.data();
+        const double* q = lab2.data();
+        double* r = out.mutable_data();
+        {
+          py::gil_scoped_release release;
+          delta_e_batch(p, 3, q, one ? 0 : 3, a.n, r, o);
+        }
+        return out;
+      },
+      py::arg("lab1"), py::arg("lab2"), py::arg("formula") = "2000", py::arg("kL") = 1.0, py::arg("kC") = 1.0,
+      py::arg("kH") = 1.0, py::arg("K1") = 0.045, py::arg("K2") = 0.015, py::arg("threads") = 0,
+      R"(Colour differences of (..., 3) CIELAB arrays, row by row (lab2 may be one colour).
+
+formula: '76' (CIE 15:2004 eq. 8.12), '94' (CIE 116-1995; lab1 is the reference; K1, K2 its
+weights, graphic arts by default) or '2000' (CIE 142-2001, as Sharma, Wu & Dalal 2005 give it).
+Threaded (threads=0: all cores) with the GIL released. Returns (...).)");
+
+  m.def(
+      "cct",
+      [](const SpectrumArg& s, const std::string& method) {
+        const CctMethod cm = parse_cct_method(method);
+        return cct_dict(cct_of_spectrum(spectrum_arg(s, "spectrum"), cm), cm);
+      },
+      py::arg("spectrum"), py::arg("method") = "ohno2013",
+      "Correlated colour temperature [K] and Duv of a light (CIE 1931 2 deg, CIE 15:2004 Sec. 9.5): "
+      "Ohno 2013 or Robertson 1968. meaningful is |Duv| <= 0.05.");
+  m.def(
+      "cct_from_uv",
+      [](const Array& uv, const std::string& method) {
+        const CctMethod cm = parse_cct_method(method);
+        return map_rows<2, 2>(uv, "uv", [cm](const double* p, double* o) {
+          const CctResult r = cct_from_uv({p[0], p[1]}, cm);
+          o[0] = r.cct_K, o[1] = r.duv;
+        });
+      },
+      py::arg("uv"), py::arg("method") = "ohno2013", "(..., 2) CIE 1960 (u, v) -> (..., 2) (CCT [K], Duv).");
+  m.def(
+      "planckian_uv",
+      [](const Array& T) {
+        Array out = make_array(std::vector<py::ssize_t>(T.shape(), T.shape() + T.ndim()), {2});
+        for (py::ssize_t i = 0; i < T.size(); ++i) {
+          const UV1960 c = planckian_uv(T.data()[i]);
+          out.mutable_data()[2 * i] = c.u;
+          out.mutable_data()[2 * i + 1] = c.v;
+        }
+        return out;
+      },
+      py::arg("T"), "CIE 1960 (u, v) of the Planckian radiator at T [K] (Planck's law against the 1931 CMFs).");
+  m.def(
+      "cri",
+      [](const SpectrumArg& s) {
+        const CriResult r = colour_rendering_index(spectrum_arg(s, "spectrum"));
+        py::dict d;
+        d["Ra"] = r.Ra;
+        d["R"] = to_array(r.R.data(), r.R.size());
+        d["cct_K"] = r.cct_K;
+        d["duv"] = r.duv;
+        d["dc"] = r.dc;
+        d["dc_ok"] = r.dc_ok;
+        d["reference"] = r.daylight_reference ? "CIE daylight" : "Planckian";
+        return d;
+      },
+      py::arg("spectrum"),
+      "CIE 13.3-1995 colour rendering: Ra, R1..R14 (R[0] is R1), the CCT, DC (< 5.4e-3 for a valid index).");
+
+  m.def(
+      "rgb",
+      [](const Array& xyz, const std::string& space, const std::string& transform, const std::string& config) {
+        const Rows r = rows_of(xyz, 3, "XYZ");
+        Array out = make_array(r.lead, {3});
+        if (transform == "double") {
+          const Eigen::Matrix3d M = xyz_to_rgb_matrix(parse_rgb_space(space));
+          const double* p = xyz.data();
+          double* o = out.mutable_data();
+          for (std::size_t i = 0; i < r.n; ++i)
+            Eigen::Map<Eigen::Vector3d>(o + 3 * i) = M * Eigen::Map<const Eigen::Vector3d>(p + 3 * i);
+          return out;
+        }
+        if (transform != "ocio") value_error("transform", "'" + transform + "': use ocio or double");
+        const OcioPipeline pipe = config.empty() ? OcioPipeline::builtin() : OcioPipeline::from_file(config);
+        if (!pipe.has_color_space(space))
+          value_error("space", "'" + space + "' is not a colour space of " + pipe.origin());
+        std::vector<float> px(3 * r.n);
+        for (std::size_t i = 0; i < 3 * r.n; ++i) px[i] = static_cast<float>(xyz.data()[i]);
+        pipe.convert(px, pipe.xyz_space(), space);
+        for (std::size_t i = 0; i < 3 * r.n; ++i) out.mutable_data()[i] = px[i];
+        return out;
+      },
+      py::arg("XYZ"), py::arg("space") = "lin_rec709", py::arg("transform") = "ocio", py::arg("config") = "",
+      R"((..., 3) XYZ in the D65 interchange space (Y = 1 for the white) -> RGB of `space`.
+
+transform 'ocio': through OpenColorIO (float32, about 1e-4 relative; the project's built-in config
+or `config`, a .ocio file), spaces lin_rec709, acescg, lin_rec2020, lin_p3d65, srgb, display_p3;
+'double': the same matrices in double precision (scene-linear spaces; SMPTE RP 177-1993).)");
+  m.def(
+      "srgb_encode",
+      [](const Array& a) {
+        Array out(std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()));
+        for (py::ssize_t i = 0; i < a.size(); ++i) out.mutable_data()[i] = srgb_encode(a.data()[i]);
+        return out;
+      },
+      py::arg("linear"), "The sRGB transfer function (IEC 61966-2-1:1999 Sec. 5.2), linear below 0.0031308.");
+  m.def(
+      "upsample",
+      [](const Array& rgb, const std::string& method) {
+        return upsample_rgb(vec3(rgb, "rgb"), parse_upsample_method(method));
+      },
+      py::arg("rgb"), py::arg("method") = "smits1999",
+      "A reflectance spectrum for a linear Rec. 709 RGB reflectance: smits1999 (Smits 1999) or "
+      "jakob-hanika2019 (Jakob & Hanika 2019's sigmoid polynomial).");
+}
+
+}  // namespace spectrad::python

@@ -1,0 +1,48 @@
+#pragma once
+// Shared helpers of the Python bindings: numpy arrays in and out, vectorised over leading
+// dimensions (an (..., 3) array of directions is N = prod(...) directions; the result keeps
+// the leading shape).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <Eigen/Core>
+
+namespace spectrad::python {
+
+namespace py = pybind11;
+
+/// A C-contiguous float64 view of whatever the user passed (lists, ints, float32 arrays are
+/// converted; a float64 C array is used in place).
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The leading shape of `a` when its last axis has `last` entries (last = 0: any last axis,
+/// for values on a wavelength grid); ValueError naming `what` otherwise.
+struct Rows {
+  std::vector<py::ssize_t> lead;  ///< the leading dimensions
+  std::size_t n = 0;              ///< their product
+  std::size_t width = 0;          ///< the last axis
+};
+Rows rows_of(const Array& a, std::size_t last, const char* what);
+
+/// A new float64 array of shape lead + tail.
+Array make_array(const std::vector<py::ssize_t>& lead, std::initializer_list<py::ssize_t> tail);
+
+/// A 1-D float64 array copied from a span.
+Array to_array(const double* data, std::size_t n);
+
+/// A 3-vector from a sequence of 3 numbers (ValueError naming `what`).
+Eigen::Vector3d vec3(const Array& a, const char* what);
+
+/// ValueError with spectrad's message format (what: the argument).
+[[noreturn]] void value_error(const std::string& what, const std::string& message);
+
+void bind_spectrum(py::module_& m);
+void bind_colour(py::module_& m);
+void bind_radiometry(py::module_& m);
+void bind_brdf(py::module_& m);
+void bind_render(py::module_& m);
+
+}  // namespace spectrad::python
