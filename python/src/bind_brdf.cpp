@@ -2,7 +2,6 @@
 // integrator with its error estimate, the consistency harness, and a user's own BRDF written
 // in Python and run through the same harness and integrators.
 #include <cmath>
-#include <sstream>
 
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
@@ -11,6 +10,7 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/warp.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/validate/brdf_check.h"
 
@@ -39,7 +39,8 @@ struct PyBrdf {
 
 /// f(wi, wo, nm) -> values [1/sr] written in Python, vectorised over rows of directions;
 /// optionally its own sampler sample(wo, u) -> wi and density pdf(wi, wo) [1/sr, w.r.t. solid
-/// angle]. Every call holds the GIL (the integrators call it one direction pair at a time).
+/// angle]. Every call holds the GIL; the integrators' fixed rules, sampled checks and the harness pass
+/// whole sets of directions (Brdf::eval_many, pdf_many, sample_many), one call each.
 class PythonBrdf final : public Brdf {
  public:
   PythonBrdf(py::function f, py::object sample, py::object pdf, std::string name, unsigned flags)
@@ -54,62 +55,135 @@ class PythonBrdf final : public Brdf {
   unsigned flags() const override { return flags_; }
 
   SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
-    SampledSpectrum out = SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
-    if (brdf::below_horizon(wi) || brdf::below_horizon(wo)) return out;
-    py::gil_scoped_acquire acquire;
-    const auto nm = l.nm();
-    Array a = call(f_, "f", row(wi), row(wo), to_array(nm.data(), nm.size()));
-    if (a.size() == 1) {
-      out.setConstant(a.data()[0]);
-    } else if (static_cast<std::size_t>(a.size()) == l.size()) {
-      for (std::size_t j = 0; j < l.size(); ++j) out[static_cast<Eigen::Index>(j)] = a.data()[j];
-    } else {
-      value_error(name_, "f(wi, wo, nm) returned " + std::to_string(a.size()) + " values for one direction pair and " +
-                             std::to_string(l.size()) + " wavelengths (expected shape (1, L), (L,) or a scalar)");
-    }
-    for (Eigen::Index j = 0; j < out.size(); ++j)
-      if (!std::isfinite(out[j])) value_error(name_, "f(wi, wo, nm) returned a value that is not finite");
+    SampledSpectrum out(static_cast<Eigen::Index>(l.size()));
+    eval_many(std::span<const Vec3>(&wi, 1), wo, l, std::span<double>(out.data(), l.size()));
     return out;
   }
 
   double pdf(const Vec3& wi, const Vec3& wo) const override {
-    if (pdf_.is_none()) return Brdf::pdf(wi, wo);
-    if (brdf::below_horizon(wi) || brdf::below_horizon(wo)) return 0.0;
-    py::gil_scoped_acquire acquire;
-    const Array a = call(pdf_, "pdf", row(wi), row(wo));
-    if (a.size() != 1) value_error(name_, "pdf(wi, wo) must return one density per direction pair");
-    const double p = a.data()[0];
-    if (!(p >= 0.0) || !std::isfinite(p)) value_error(name_, "pdf(wi, wo) returned a negative or non-finite density");
+    if (pdf_.is_none()) return Brdf::pdf(wi, wo);  // cosine-weighted
+    double p = 0.0;
+    pdf_many(std::span<const Vec3>(&wi, 1), wo, std::span<double>(&p, 1));
     return p;
   }
 
   brdf::Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const override {
-    if (sample_.is_none()) return Brdf::sample(wo, u, l);
+    brdf::SampleBatch b;
+    sample_many(wo, std::span<const Vec2>(&u, 1), l, b);
     brdf::Sample s;
-    {
-      py::gil_scoped_acquire acquire;
-      Array uu(std::vector<py::ssize_t>{1, 2});
-      uu.mutable_data()[0] = u[0];
-      uu.mutable_data()[1] = u[1];
-      const Array a = call(sample_, "sample", row(wo), uu);
-      if (a.size() != 3) value_error(name_, "sample(wo, u) must return one direction (1, 3) per row");
-      s.wi = Vec3(a.data()[0], a.data()[1], a.data()[2]);
-    }
-    if (!s.wi.allFinite() || brdf::below_horizon(s.wi)) return s;  // invalid: no direction
-    s.wi.normalize();
-    s.pdf = pdf(s.wi, wo);
-    if (!(s.pdf > 0.0)) return s;
-    s.weight = eval(s.wi, wo, l) * (s.wi.z() / s.pdf);
-    s.valid = true;
+    s.wi = b.wi[0];
+    s.pdf = b.pdf[0];
+    s.valid = b.valid[0] != 0;
+    s.weight = Eigen::Map<const SampledSpectrum>(b.weight.data(), static_cast<Eigen::Index>(l.size()));
     return s;
   }
 
+  void eval_many(std::span<const Vec3> wi, const Vec3& wo, const SampledWavelengths& l,
+                 std::span<double> out) const override {
+    const std::vector<Vec3> wos(wi.size(), wo);
+    eval_pairs(wi, wos, l, out);
+  }
+
+  // One call of the user's function for the whole set: the pairs with both directions above
+  // the horizon go in as (N, 3) arrays; the others are 0 (as for every model).
+  void eval_pairs(std::span<const Vec3> wi, std::span<const Vec3> wo, const SampledWavelengths& l,
+                  std::span<double> out) const override {
+    const std::size_t k = l.size();
+    std::fill(out.begin(), out.end(), 0.0);
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < wi.size(); ++i)
+      if (!brdf::below_horizon(wi[i]) && !brdf::below_horizon(wo[i])) idx.push_back(i);
+    if (idx.empty()) return;
+    py::gil_scoped_acquire acquire;
+    const auto nm = l.nm();
+    const Array a = call(f_, "f", rows(wi, idx), rows(wo, idx), to_array(nm.data(), nm.size()));
+    const std::size_t n = idx.size(), got = static_cast<std::size_t>(a.size());
+    const double* v = a.data();
+    const bool scalar = got == 1, per_nm = got == k && a.ndim() <= 1, full = got == n * k;
+    if (!scalar && !per_nm && !full)
+      value_error(name_, "f(wi, wo, nm) returned " + std::to_string(got) + " values for " + std::to_string(n) +
+                             " direction pairs and " + std::to_string(k) +
+                             " wavelengths (expected (N, L), (L,) or a scalar)");
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t j = 0; j < k; ++j) {
+        const double x = scalar ? v[0] : per_nm ? v[j] : v[r * k + j];
+        if (!std::isfinite(x)) value_error(name_, "f(wi, wo, nm) returned a value that is not finite");
+        out[idx[r] * k + j] = x;
+      }
+  }
+
+  void pdf_many(std::span<const Vec3> wi, const Vec3& wo, std::span<double> out) const override {
+    if (pdf_.is_none()) return Brdf::pdf_many(wi, wo, out);
+    std::fill(out.begin(), out.end(), 0.0);
+    if (brdf::below_horizon(wo)) return;
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < wi.size(); ++i)
+      if (!brdf::below_horizon(wi[i])) idx.push_back(i);
+    if (idx.empty()) return;
+    py::gil_scoped_acquire acquire;
+    const Array a = call(pdf_, "pdf", rows(wi, idx), rows(wo, idx.size()));
+    if (static_cast<std::size_t>(a.size()) != idx.size())
+      value_error(name_, "pdf(wi, wo) must return one density per direction pair");
+    for (std::size_t r = 0; r < idx.size(); ++r) {
+      const double p = a.data()[r];
+      if (!(p >= 0.0) || !std::isfinite(p)) value_error(name_, "pdf(wi, wo) returned a negative or non-finite density");
+      out[idx[r]] = p;
+    }
+  }
+
+  void sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l,
+                   brdf::SampleBatch& b) const override {
+    const std::size_t n = u.size(), k = l.size();
+    b.wi.assign(n, Vec3::UnitZ());
+    b.pdf.assign(n, 0.0);
+    b.valid.assign(n, 0);
+    b.delta.assign(n, 0);
+    b.weight.assign(n * k, 0.0);
+    if (brdf::below_horizon(wo) || n == 0) return;
+    if (sample_.is_none()) {
+      for (std::size_t i = 0; i < n; ++i) b.wi[i] = warp::cosine_hemisphere(u[i]);  // Brdf's default sampler
+    } else {
+      py::gil_scoped_acquire acquire;
+      Array uu(std::vector<py::ssize_t>{static_cast<py::ssize_t>(n), 2});
+      for (std::size_t i = 0; i < n; ++i) uu.mutable_data()[2 * i] = u[i][0], uu.mutable_data()[2 * i + 1] = u[i][1];
+      const Array a = call(sample_, "sample", rows(wo, n), uu);
+      if (static_cast<std::size_t>(a.size()) != 3 * n)
+        value_error(name_, "sample(wo, u) must return an (N, 3) array of directions, one per row of u");
+      for (std::size_t i = 0; i < n; ++i) b.wi[i] = Vec3(a.data()[3 * i], a.data()[3 * i + 1], a.data()[3 * i + 2]);
+    }
+    // Directions below the horizon (or not finite) are no sample; the rest are normalised and
+    // weighted by f cos / pdf from one pdf and one f call for the set.
+    std::vector<Vec3> kept;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < n; ++i)
+      if (b.wi[i].allFinite() && !brdf::below_horizon(b.wi[i])) {
+        b.wi[i].normalize();
+        kept.push_back(b.wi[i]);
+        at.push_back(i);
+      }
+    std::vector<double> p(kept.size()), fv(kept.size() * k);
+    pdf_many(kept, wo, p);
+    eval_many(kept, wo, l, fv);
+    for (std::size_t r = 0; r < kept.size(); ++r) {
+      const std::size_t i = at[r];
+      b.pdf[i] = p[r];
+      if (!(p[r] > 0.0)) continue;
+      b.valid[i] = 1;
+      for (std::size_t j = 0; j < k; ++j) b.weight[i * k + j] = fv[r * k + j] * (kept[r].z() / p[r]);
+    }
+  }
+
  private:
-  static Array row(const Vec3& v) {
-    Array a(std::vector<py::ssize_t>{1, 3});
-    a.mutable_data()[0] = v.x();
-    a.mutable_data()[1] = v.y();
-    a.mutable_data()[2] = v.z();
+  /// The directions wi[idx] as an (N, 3) array.
+  static Array rows(std::span<const Vec3> wi, const std::vector<std::size_t>& idx) {
+    Array a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(idx.size()), 3});
+    for (std::size_t r = 0; r < idx.size(); ++r) Eigen::Map<Vec3>(a.mutable_data() + 3 * r) = wi[idx[r]];
+    return a;
+  }
+  /// wo repeated n times, (n, 3).
+  static Array rows(const Vec3& wo, std::size_t n) {
+    Array a(std::vector<py::ssize_t>{static_cast<py::ssize_t>(n), 3});
+    for (std::size_t r = 0; r < n; ++r) Eigen::Map<Vec3>(a.mutable_data() + 3 * r) = wo;
     return a;
   }
   template <class... A>
@@ -130,12 +204,8 @@ class PythonBrdf final : public Brdf {
 std::string text_of(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
-  if (py::isinstance<py::float_>(v)) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v.cast<double>();
-    return s.str();
-  }
+  if (PyNumber_Check(v.ptr()) != 0 && PySequence_Check(v.ptr()) == 0)  // float, numpy scalars: shortest round trip
+    return py::str(py::float_(v.cast<double>())).cast<std::string>();
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   // A sequence of numbers: RGB or a vector, written as the CLI takes it.
   std::string out;
@@ -381,6 +451,15 @@ weight identity, reciprocity, energy (max albedo <= 1) and, for microfacet model
         for (const auto& [k, v] : params) {
           values[k.cast<std::string>()] = text_of(v);
           desc += " " + k.cast<std::string>() + "=" + text_of(v);
+        }
+        // A Fresnel factor's type from its fields, as the command line infers it
+        // (apps/spectrad/brdf_options.cpp): metal or k a conductor, f0 Schlick, eta a dielectric.
+        if (spec.param("fresnel") != nullptr && !values.count("fresnel")) {
+          const char* type = values.count("metal") || values.count("k") ? "conductor"
+                             : values.count("f0")                       ? "schlick"
+                             : values.count("eta")                      ? "dielectric"
+                                                                        : nullptr;
+          if (type) values["fresnel"] = type;
         }
         brdf::BuiltModel built = brdf::build_from_text(spec, values, rgb);
         return PyBrdf{built.outside, desc};

@@ -46,6 +46,38 @@ class Transposed final : public Brdf {
   SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
     return f_->eval(wo, wi, l);
   }
+  // The sets as pairs of the original (a model evaluated elsewhere answers them in one call).
+  void eval_many(std::span<const Vec3> wi, const Vec3& wo, const SampledWavelengths& l,
+                 std::span<double> out) const override {
+    const std::vector<Vec3> wos(wi.size(), wo);
+    f_->eval_pairs(wos, wi, l, out);
+  }
+  void eval_pairs(std::span<const Vec3> wi, std::span<const Vec3> wo, const SampledWavelengths& l,
+                  std::span<double> out) const override {
+    f_->eval_pairs(wo, wi, l, out);
+  }
+  // Brdf::sample's cosine-weighted sampling, its weights f cos / pdf from one eval_many.
+  void sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l,
+                   SampleBatch& out) const override {
+    const std::size_t n = u.size(), k = l.size();
+    out.wi.assign(n, Vec3::UnitZ());
+    out.pdf.assign(n, 0.0);
+    out.valid.assign(n, 0);
+    out.delta.assign(n, 0);
+    out.weight.assign(n * k, 0.0);
+    if (below_horizon(wo)) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      out.wi[i] = warp::cosine_hemisphere(u[i]);
+      out.pdf[i] = warp::cosine_hemisphere_pdf(out.wi[i]);
+    }
+    std::vector<double> fv(n * k);
+    eval_many(out.wi, wo, l, fv);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(out.pdf[i] > 0.0)) continue;
+      out.valid[i] = 1;
+      for (std::size_t j = 0; j < k; ++j) out.weight[i * k + j] = fv[i * k + j] * out.wi[i].z() / out.pdf[i];
+    }
+  }
 
  private:
   BrdfPtr f_;
@@ -74,6 +106,50 @@ Sample Brdf::sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) 
   s.weight = eval(s.wi, wo, l) * s.wi.z() / s.pdf;
   s.valid = true;
   return s;
+}
+
+void Brdf::eval_many(std::span<const Vec3> wi, const Vec3& wo, const SampledWavelengths& l,
+                     std::span<double> out) const {
+  const std::size_t k = l.size();
+  if (out.size() != wi.size() * k) throw std::invalid_argument("Brdf::eval_many: out has the wrong size");
+  for (std::size_t i = 0; i < wi.size(); ++i) {
+    const SampledSpectrum v = eval(wi[i], wo, l);
+    std::copy(v.data(), v.data() + k, out.data() + i * k);
+  }
+}
+
+void Brdf::eval_pairs(std::span<const Vec3> wi, std::span<const Vec3> wo, const SampledWavelengths& l,
+                      std::span<double> out) const {
+  const std::size_t k = l.size();
+  if (wo.size() != wi.size() || out.size() != wi.size() * k)
+    throw std::invalid_argument("Brdf::eval_pairs: sizes do not match");
+  for (std::size_t i = 0; i < wi.size(); ++i) {
+    const SampledSpectrum v = eval(wi[i], wo[i], l);
+    std::copy(v.data(), v.data() + k, out.data() + i * k);
+  }
+}
+
+void Brdf::pdf_many(std::span<const Vec3> wi, const Vec3& wo, std::span<double> out) const {
+  if (out.size() != wi.size()) throw std::invalid_argument("Brdf::pdf_many: out has the wrong size");
+  for (std::size_t i = 0; i < wi.size(); ++i) out[i] = pdf(wi[i], wo);
+}
+
+void Brdf::sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l, SampleBatch& out) const {
+  const std::size_t n = u.size(), k = l.size();
+  out.wi.assign(n, Vec3::UnitZ());
+  out.pdf.assign(n, 0.0);
+  out.valid.assign(n, 0);
+  out.delta.assign(n, 0);
+  out.weight.assign(n * k, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Sample s = sample(wo, u[i], l);
+    out.wi[i] = s.wi;
+    out.pdf[i] = s.pdf;
+    out.valid[i] = s.valid ? 1 : 0;
+    out.delta[i] = s.delta ? 1 : 0;
+    if (s.valid && static_cast<std::size_t>(s.weight.size()) == k)
+      std::copy(s.weight.data(), s.weight.data() + k, out.weight.data() + i * k);
+  }
 }
 
 std::optional<SampledSpectrum> Brdf::albedo(const Vec3&, const SampledWavelengths&) const { return std::nullopt; }

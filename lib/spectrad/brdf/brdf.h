@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,15 @@ enum Flag : unsigned {
   kTransmits = 1u << 3,         ///< sample() may return directions below the surface
 };
 
+/// Samples of one wo for a set of points u (Brdf::sample_many): row j of `weight` holds the
+/// weights of sample j at the set's slots (0 when the sample is not valid).
+struct SampleBatch {
+  std::vector<Eigen::Vector3d> wi;
+  std::vector<double> pdf;
+  std::vector<unsigned char> valid, delta;
+  std::vector<double> weight;
+};
+
 struct Sample {
   bool valid = false;  ///< false: no direction (e.g. pdf 0 at the warp's edge); weight is 0
   bool delta = false;
@@ -74,6 +84,23 @@ class Brdf {
   /// Values of u[0] where sample() switches between lobes (the sampling map is
   /// discontinuous there); quadrature over the sampling map splits at them.
   virtual std::vector<double> sample_breaks() const { return {}; }
+
+  /// The same for many directions at once, one wo: out[k * l.size() + j] = eval(wi[k], wo, l)[j]
+  /// (out holds wi.size() * l.size() values). The integrators' fixed rules, their sampled
+  /// checks and the harness call these, so a model evaluated elsewhere (the Python module's
+  /// user BRDFs: one call of the user's vectorised function instead of thousands) answers a set
+  /// in one go. The defaults call eval / pdf / sample per element, in order, so the results
+  /// equal the single calls' exactly.
+  virtual void eval_many(std::span<const Vec3> wi, const Vec3& wo, const SampledWavelengths& l,
+                         std::span<double> out) const;
+  /// f_r(wi[k], wo[k]) for pairs of directions (wi.size() == wo.size()), laid out as eval_many's.
+  virtual void eval_pairs(std::span<const Vec3> wi, std::span<const Vec3> wo, const SampledWavelengths& l,
+                          std::span<double> out) const;
+  /// out[k] = pdf(wi[k], wo).
+  virtual void pdf_many(std::span<const Vec3> wi, const Vec3& wo, std::span<double> out) const;
+  /// sample(wo, u[k], l) for every k, into `out` (resized).
+  virtual void sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l,
+                           SampleBatch& out) const;
 };
 
 using BrdfPtr = std::shared_ptr<const Brdf>;

@@ -117,6 +117,15 @@ void ModelArgs::set(const std::string& name, FresnelArgs value) {
     throw InputError({where, 0, "metal"}, "a conductor's Fresnel factor needs metal, or eta and k");
   if (t != "none" && t != "schlick" && t != "dielectric" && t != "conductor")
     throw InputError({where, 0, name}, "type '" + t + "' is not none, schlick, dielectric or conductor");
+  // A field of a factor that is none would be ignored: `ggx alpha=0.3 metal=Au` gave an
+  // untinted lobe.
+  if (t == "none") {
+    const char* field = !value.metal.empty() ? "metal" : value.eta ? "eta" : value.k ? "k" : value.f0 ? "f0" : nullptr;
+    if (field)
+      throw InputError({where, 0, field}, "belongs to the Fresnel factor '" + name +
+                                              "', which is none: give its type (conductor for metal, eta and k; "
+                                              "dielectric for eta; schlick for f0)");
+  }
   if (!value.metal.empty() && !is_metal(value.metal))
     throw InputError({where, 0, "metal"}, "'" + value.metal + "' is not a known metal");
   fresnels_[name] = std::move(value);

@@ -24,12 +24,22 @@ constexpr double kPi = warp::kPi;
 SampledSpectrum gauss(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals) {
   const auto& r = numeric::gauss_legendre(n);
   const int m = 2 * n;
-  SampledSpectrum sum = SampledSpectrum::Zero(l.size());
+  const auto k = static_cast<Eigen::Index>(l.size());
+  // Every node at once (Brdf::eval_many), then summed in the order of the nodes.
+  std::vector<Vec3> wi;
+  wi.reserve(static_cast<std::size_t>(n) * m);
+  for (int i = 0; i < n; ++i) {
+    const double mu = 0.5 * (r.nodes[i] + 1.0);
+    for (int j = 0; j < m; ++j) wi.push_back(warp::spherical(mu, 2.0 * kPi * (j + 0.5) / m));
+  }
+  std::vector<double> fv(wi.size() * l.size());
+  f.eval_many(wi, wo, l, fv);
+  SampledSpectrum sum = SampledSpectrum::Zero(k);
   for (int i = 0; i < n; ++i) {
     const double mu = 0.5 * (r.nodes[i] + 1.0), w_mu = 0.5 * r.weights[i];
     for (int j = 0; j < m; ++j) {
-      const Vec3 wi = warp::spherical(mu, 2.0 * kPi * (j + 0.5) / m);
-      sum += f.eval(wi, wo, l) * (mu * w_mu);
+      const std::size_t q = static_cast<std::size_t>(i) * m + j;
+      sum += Eigen::Map<const SampledSpectrum>(fv.data() + q * l.size(), k) * (mu * w_mu);
       ++evals;
     }
   }
@@ -440,7 +450,32 @@ Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const Sam
     case Method::Mis: {
       numeric::Rng rng(o.seed);
       Accum a(k);
-      for (int i = 0; i < o.samples; ++i) {
+      if (o.method == Method::McBrdf) {
+        // The BRDF's samples in chunks (Brdf::sample_many), drawn and summed in order.
+        constexpr int kChunk = 4096;
+        std::vector<Vec2> us;
+        brdf::SampleBatch b;
+        for (int i0 = 0; i0 < o.samples; i0 += kChunk) {
+          const int nc = std::min(kChunk, o.samples - i0);
+          us.resize(static_cast<std::size_t>(nc));
+          for (auto& u : us) u = rng.uv();
+          f.sample_many(wo, us, l, b);
+          for (std::size_t j = 0; j < us.size(); ++j) {
+            const Eigen::Map<const SampledSpectrum> w(b.weight.data() + j * l.size(), k);
+            if (!b.valid[j] || b.delta[j] || b.wi[j].z() <= 0.0) {
+              if (!(b.valid[j] || b.wi[j].z() > 0.0)) ++a.invalid;
+              a.add(SampledSpectrum::Zero(k));
+            } else if (!w.allFinite()) {
+              ++a.invalid;
+              count_non_finite(e, w);
+              a.add(SampledSpectrum::Zero(k));
+            } else {
+              a.add(w);
+            }
+          }
+        }
+      }
+      for (int i = 0; o.method != Method::McBrdf && i < o.samples; ++i) {
         bool ok;
         const Vec2 u = rng.uv();
         const Vec2 u2 = o.method == Method::Mis ? rng.uv() : Vec2(0.5, 0.5);
@@ -482,18 +517,32 @@ Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const Sam
         const auto seed = static_cast<std::uint32_t>(rng.next());
         const Vec2 shift(rng.uniform(), rng.uniform());
         SampledSpectrum sum = SampledSpectrum::Zero(k);
-        for (int i = 0; i < o.samples; ++i) {
-          const Vec2 u = o.method == Method::QmcSobol
-                             ? Vec2(numeric::sobol_owen(static_cast<std::uint32_t>(i), seed))
-                             : Vec2(numeric::halton_rotated(static_cast<std::uint32_t>(i), shift));
-          bool ok;
-          const SampledSpectrum c = contribution(f, wo, l, Method::McBrdf, u, ok);
-          if (!ok || !c.allFinite()) {
-            ++e.invalid_samples;
-            count_non_finite(e, c);
-          } else
-            sum += c;
-          ++e.evaluations;
+        // The replica's points in chunks through Brdf::sample_many, summed in order.
+        constexpr int kChunk = 4096;
+        std::vector<Vec2> us;
+        brdf::SampleBatch b;
+        for (int i0 = 0; i0 < o.samples; i0 += kChunk) {
+          const int nc = std::min(kChunk, o.samples - i0);
+          us.resize(static_cast<std::size_t>(nc));
+          for (int j = 0; j < nc; ++j) {
+            const auto i = static_cast<std::uint32_t>(i0 + j);
+            us[static_cast<std::size_t>(j)] = o.method == Method::QmcSobol ? Vec2(numeric::sobol_owen(i, seed))
+                                                                           : Vec2(numeric::halton_rotated(i, shift));
+          }
+          f.sample_many(wo, us, l, b);
+          for (std::size_t j = 0; j < us.size(); ++j) {
+            const Eigen::Map<const SampledSpectrum> w(b.weight.data() + j * l.size(), k);
+            const bool counted = b.valid[j] && !b.delta[j] && b.wi[j].z() > 0.0;
+            if (!counted) {
+              if (!(b.valid[j] || b.wi[j].z() > 0.0)) ++e.invalid_samples;
+            } else if (!w.allFinite()) {
+              ++e.invalid_samples;
+              count_non_finite(e, w);
+            } else {
+              sum += w;
+            }
+            ++e.evaluations;
+          }
         }
         means.push_back(sum / o.samples);
       }

@@ -24,34 +24,55 @@ double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint6
   const SampledWavelengths l = SampledWavelengths::single(o.wavelength_nm);
   std::vector<double> obs(nb + 1, 0.0), exp(nb + 1, 0.0);
   numeric::Rng rng(seed);
-  for (int i = 0; i < o.chi2_samples; ++i) {
-    const Sample s = f.sample(wo, rng.uv(), l);
-    if (!s.valid || s.delta || s.wi.z() <= 0.0) {
-      obs[nb] += 1.0;
-      continue;
+  // In chunks through Brdf::sample_many (one call per chunk for a model evaluated elsewhere).
+  constexpr int kChunk = 8192;
+  std::vector<Vec2> us;
+  SampleBatch b;
+  for (int i0 = 0; i0 < o.chi2_samples; i0 += kChunk) {
+    us.resize(static_cast<std::size_t>(std::min(kChunk, o.chi2_samples - i0)));
+    for (auto& u : us) u = rng.uv();
+    f.sample_many(wo, us, l, b);
+    for (std::size_t j = 0; j < us.size(); ++j) {
+      const Vec3& wi = b.wi[j];
+      if (!b.valid[j] || b.delta[j] || wi.z() <= 0.0) {
+        obs[nb] += 1.0;
+        continue;
+      }
+      const int it = std::min(nt - 1, static_cast<int>(wi.z() * nt));
+      double phi = std::atan2(wi.y(), wi.x());
+      if (phi < 0) phi += 2.0 * kPi;
+      const int ip = std::min(np - 1, static_cast<int>(phi / (2.0 * kPi) * np));
+      obs[it * np + ip] += 1.0;
     }
-    const int it = std::min(nt - 1, static_cast<int>(s.wi.z() * nt));
-    double phi = std::atan2(s.wi.y(), s.wi.x());
-    if (phi < 0) phi += 2.0 * kPi;
-    const int ip = std::min(np - 1, static_cast<int>(phi / (2.0 * kPi) * np));
-    obs[it * np + ip] += 1.0;
   }
   // Expected counts: pdf integrated over each bin in (mu, phi), d omega = d mu d phi, with
   // a 16 x 16 Gauss-Legendre rule per bin (grazing lobes are steep near mu = 0).
   constexpr int kQ = 16;
   const auto& r = numeric::gauss_legendre(kQ);
   double total = 0.0;
+  // Every node's direction first, their densities in one Brdf::pdf_many call, then the sums in
+  // the nodes' order.
+  std::vector<Vec3> nodes;
+  nodes.reserve(static_cast<std::size_t>(nb) * kQ * kQ);
+  for (int it = 0; it < nt; ++it)
+    for (int ip = 0; ip < np; ++ip) {
+      const double m0 = static_cast<double>(it) / nt, m1 = static_cast<double>(it + 1) / nt;
+      const double p0 = 2.0 * kPi * ip / np, p1 = 2.0 * kPi * (ip + 1) / np;
+      for (int a = 0; a < kQ; ++a)
+        for (int c = 0; c < kQ; ++c)
+          nodes.push_back(warp::spherical(0.5 * (m0 + m1) + 0.5 * (m1 - m0) * r.nodes[a],
+                                          0.5 * (p0 + p1) + 0.5 * (p1 - p0) * r.nodes[c]));
+    }
+  std::vector<double> pdfs(nodes.size());
+  f.pdf_many(nodes, wo, pdfs);
+  std::size_t q = 0;
   for (int it = 0; it < nt; ++it)
     for (int ip = 0; ip < np; ++ip) {
       const double m0 = static_cast<double>(it) / nt, m1 = static_cast<double>(it + 1) / nt;
       const double p0 = 2.0 * kPi * ip / np, p1 = 2.0 * kPi * (ip + 1) / np;
       double s = 0.0;
       for (int a = 0; a < kQ; ++a)
-        for (int b = 0; b < kQ; ++b) {
-          const double mu = 0.5 * (m0 + m1) + 0.5 * (m1 - m0) * r.nodes[a];
-          const double ph = 0.5 * (p0 + p1) + 0.5 * (p1 - p0) * r.nodes[b];
-          s += r.weights[a] * r.weights[b] * f.pdf(warp::spherical(mu, ph), wo);
-        }
+        for (int c = 0; c < kQ; ++c) s += r.weights[a] * r.weights[c] * pdfs[q++];
       s *= 0.25 * (m1 - m0) * (p1 - p0);
       exp[it * np + ip] = s * o.chi2_samples;
       total += s;
@@ -121,18 +142,25 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
 
     CheckResult w{"weight_identity", true, true, 0.0, ""};
     numeric::Rng rng(o.seed);
-    for (double t : o.theta_o_deg)
-      for (int i = 0; i < 2000; ++i) {
-        const Vec3 wo = dir_deg(t, 20.0);
-        const Sample s = f.sample(wo, rng.uv(), l);
-        if (!s.valid || s.delta) continue;
-        const double ref = f.eval(s.wi, wo, l)[0] * s.wi.z() / f.pdf(s.wi, wo);
-        const double err = std::abs(s.weight[0] - ref) / std::max(std::abs(ref), 1e-300);
+    std::vector<Vec2> us(2000);
+    SampleBatch b;
+    for (double t : o.theta_o_deg) {
+      const Vec3 wo = dir_deg(t, 20.0);
+      for (auto& u : us) u = rng.uv();
+      f.sample_many(wo, us, l, b);
+      std::vector<double> fv(us.size()), pv(us.size());
+      f.eval_many(b.wi, wo, l, fv);
+      f.pdf_many(b.wi, wo, pv);
+      for (std::size_t i = 0; i < us.size(); ++i) {
+        if (!b.valid[i] || b.delta[i]) continue;
+        const double ref = fv[i] * b.wi[i].z() / pv[i];
+        const double err = std::abs(b.weight[i] - ref) / std::max(std::abs(ref), 1e-300);
         if (std::isfinite(ref))
           w.figure = std::max(w.figure, err);
         else
           w.figure = std::numeric_limits<double>::infinity();
       }
+    }
     w.passed = w.figure < 1e-6;
     w.detail = "max relative |weight - f cos / pdf|";
     out.push_back(w);
@@ -142,9 +170,17 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
     CheckResult r{"reciprocity", true, (f.flags() & kReciprocal) != 0, 0.0, "max |f(wi,wo) - f(wo,wi)| / max(f)"};
     if (!delta) {
       numeric::Rng rng(o.seed + 99);
-      for (int i = 0; i < 5000; ++i) {
-        const Vec3 a = warp::cosine_hemisphere(rng.uv()), b = warp::cosine_hemisphere(rng.uv());
-        const double fab = f.eval(a, b, l)[0], fba = f.eval(b, a, l)[0];
+      constexpr int kPairs = 5000;
+      std::vector<Vec3> as(kPairs), bs(kPairs);
+      for (int i = 0; i < kPairs; ++i) {
+        as[static_cast<std::size_t>(i)] = warp::cosine_hemisphere(rng.uv());
+        bs[static_cast<std::size_t>(i)] = warp::cosine_hemisphere(rng.uv());
+      }
+      std::vector<double> fabs(kPairs), fbas(kPairs);
+      f.eval_pairs(as, bs, l, fabs);
+      f.eval_pairs(bs, as, l, fbas);
+      for (std::size_t i = 0; i < kPairs; ++i) {
+        const double fab = fabs[i], fba = fbas[i];
         const double m = std::max(std::abs(fab), std::abs(fba));
         if (m > 0.0) r.figure = std::max(r.figure, std::abs(fab - fba) / m);
       }
