@@ -89,13 +89,31 @@ if(SPECTRAD_BUILD_APPS)
   set_tests_properties(cli PROPERTIES LABELS cli)
 endif()
 
+# The Python module's pytest suite (tests/python, one ctest test per file so they run in
+# parallel) against the build tree's package, and the notebooks of docs/notebooks executed
+# with nbclient, their checks asserted in cells.
+if(SPECTRAD_HAVE_PYTHON)
+  file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(t IN LISTS _py_tests)
+    get_filename_component(name ${t} NAME_WE)
+    add_test(NAME python-${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python-${name} PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}")
+  endforeach()
+  add_test(NAME notebooks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py
+           --notebooks ${PROJECT_SOURCE_DIR}/docs/notebooks --work ${CMAKE_CURRENT_BINARY_DIR}/notebooks-run)
+  set_tests_properties(notebooks PROPERTIES LABELS python TIMEOUT 900
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
+endif()
+
 # Consumer test: install the tree into a scratch prefix, then build a tiny program
 # against it with find_package(spectrad). (Not in sanitizer builds: the installed static
 # library would need the sanitizer runtimes in the consumer's link.)
 if(NOT SPECTRAD_SANITIZE)
 add_test(NAME consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-          -DCXX=${CMAKE_CXX_COMPILER}
+          -DCXX=${CMAKE_CXX_COMPILER} "-DPYTHON=$<$<BOOL:${SPECTRAD_HAVE_PYTHON}>:${Python3_EXECUTABLE}>"
+          "-DPYTHON_DIR=${SPECTRAD_PYTHON_INSTALL_DIR}"
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer PROPERTIES LABELS install)
 endif()

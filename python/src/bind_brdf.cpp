@@ -1,6 +1,7 @@
 // BRDFs: the registry's models, evaluation on arrays of direction pairs, albedo by every
 // integrator with its error estimate, the consistency harness, and a user's own BRDF written
 // in Python and run through the same harness and integrators.
+#include <algorithm>
 #include <cmath>
 
 #include <pybind11/functional.h>
@@ -43,8 +44,14 @@ struct PyBrdf {
 /// whole sets of directions (Brdf::eval_many, pdf_many, sample_many), one call each.
 class PythonBrdf final : public Brdf {
  public:
-  PythonBrdf(py::function f, py::object sample, py::object pdf, std::string name, unsigned flags)
-      : f_(std::move(f)), sample_(std::move(sample)), pdf_(std::move(pdf)), name_(std::move(name)), flags_(flags) {}
+  PythonBrdf(py::function f, py::object sample, py::object pdf, std::string name, unsigned flags,
+             std::vector<double> breaks)
+      : f_(std::move(f)),
+        sample_(std::move(sample)),
+        pdf_(std::move(pdf)),
+        name_(std::move(name)),
+        flags_(flags),
+        breaks_(std::move(breaks)) {}
   ~PythonBrdf() override {
     py::gil_scoped_acquire acquire;
     f_ = py::function();
@@ -53,6 +60,7 @@ class PythonBrdf final : public Brdf {
   }
   std::string name() const override { return name_; }
   unsigned flags() const override { return flags_; }
+  std::vector<double> sample_breaks() const override { return breaks_; }
 
   SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
     SampledSpectrum out(static_cast<Eigen::Index>(l.size()));
@@ -199,6 +207,7 @@ class PythonBrdf final : public Brdf {
   py::object sample_, pdf_;
   std::string name_;
   unsigned flags_;
+  std::vector<double> breaks_;
 };
 
 std::string text_of(const py::handle& v) {
@@ -250,7 +259,6 @@ integrators::Options options_of(const std::string& method, int samples, int n, d
   o.seed = seed;
   o.max_evaluations = max_evaluations;
   if (samples < 1) value_error("samples", "must be >= 1");
-  if (n < 4 || n > 4096) value_error("n", "must be in [4, 4096]");
   if (!(tolerance > 0.0)) value_error("tolerance", "must be > 0");
   return o;
 }
@@ -471,24 +479,31 @@ weight identity, reciprocity, energy (max albedo <= 1) and, for microfacet model
   m.def(
       "user_brdf",
       [](py::function f, py::object sample, py::object pdf, const std::string& name, bool reciprocal,
-         bool energy_conserving) {
+         bool energy_conserving, std::vector<double> breaks) {
         if (sample.is_none() != pdf.is_none())
           value_error("sample", "give sample and pdf together (the integrators weight samples by f cos / pdf)");
+        for (double b : breaks)
+          if (!(b > 0.0 && b < 1.0)) value_error("breaks", "values of u[0] strictly inside (0, 1)");
+        if (!breaks.empty() && sample.is_none()) value_error("breaks", "belong to a sampler: give sample and pdf");
+        std::sort(breaks.begin(), breaks.end());
         unsigned flags = 0;
         if (reciprocal) flags |= brdf::kReciprocal;
         if (energy_conserving) flags |= brdf::kEnergyConserving;
-        return PyBrdf{std::make_shared<PythonBrdf>(std::move(f), std::move(sample), std::move(pdf), name, flags),
+        return PyBrdf{std::make_shared<PythonBrdf>(std::move(f), std::move(sample), std::move(pdf), name, flags,
+                                                   std::move(breaks)),
                       name + " (python)"};
       },
       py::arg("f"), py::arg("sample") = py::none(), py::arg("pdf") = py::none(), py::arg("name") = "python",
-      py::arg("reciprocal") = false, py::arg("energy_conserving") = false,
+      py::arg("reciprocal") = false, py::arg("energy_conserving") = false, py::arg("breaks") = std::vector<double>{},
       R"(Your own BRDF, written in Python, as a spectrad.Brdf: the harness (check()) and every albedo
 integrator run on it with their error estimates.
 
 f(wi, wo, nm) -> values [1/sr]: wi, wo are (N, 3) unit directions in the local frame (normal +z,
 both pointing away from the surface), nm the (L,) wavelengths [nm]; return (N, L), (L,) or a
 scalar. Optionally sample(wo, u) -> wi (N, 3) for u in [0, 1)^2 (N, 2), with pdf(wi, wo) -> (N,)
-its density w.r.t. solid angle [1/sr]; without them cosine-weighted sampling is used. reciprocal
+its density w.r.t. solid angle [1/sr]; without them cosine-weighted sampling is used. breaks: the
+values of u[0] where the sampler switches between lobes (a mixture's selection probabilities), at
+which the lobe quadrature splits its rule (the map is discontinuous there). reciprocal
 and energy_conserving state what the model claims (the harness then expects those checks to
 pass). The integrators call f one direction pair at a time, holding the GIL.)");
 }

@@ -42,3 +42,15 @@ execute_process(COMMAND "${WORK_DIR}/consumer-pc" RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "the pkg-config consumer run failed: ${rc}")
 endif()
+
+# The installed Python package imports from the prefix alone (not the build tree) and works.
+if(PYTHON)
+  set(ENV{PYTHONPATH} "${WORK_DIR}/prefix/${PYTHON_DIR}")
+  execute_process(COMMAND ${PYTHON} -c
+                          "import spectrad, sys; assert spectrad.__file__.startswith(sys.argv[1]), spectrad.__file__; \
+w = spectrad.white_point('D65'); assert abs(w[1] - 100) < 1e-12; print('python', spectrad.__file__)"
+                          "${WORK_DIR}/prefix" WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the installed Python package did not import from ${WORK_DIR}/prefix/${PYTHON_DIR}")
+  endif()
+endif()

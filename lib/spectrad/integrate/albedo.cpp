@@ -141,14 +141,25 @@ SampledSpectrum adaptive(const brdf::Brdf& f, const Vec3& wo, const SampledWavel
   };
   const auto& r8 = numeric::gauss_legendre(8);
   const auto& r4 = numeric::gauss_legendre(4);
+  // A cell's product rule: its nodes' values in one Brdf::eval_many, summed in the nodes' order.
+  std::vector<Vec3> dirs;
+  std::vector<double> vals;
   auto rule = [&](const numeric::GaussLegendreRule& r, double m0, double m1, double p0, double p1) {
     SampledSpectrum s = SampledSpectrum::Zero(l.size());
     const int n = static_cast<int>(r.nodes.size());
+    dirs.clear();
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        dirs.push_back(warp::spherical(0.5 * (m0 + m1) + 0.5 * (m1 - m0) * r.nodes[a],
+                                       0.5 * (p0 + p1) + 0.5 * (p1 - p0) * r.nodes[b]));
+    vals.resize(dirs.size() * l.size());
+    f.eval_many(dirs, wo, l, vals);
+    const auto k = static_cast<Eigen::Index>(l.size());
     for (int a = 0; a < n; ++a)
       for (int b = 0; b < n; ++b) {
         const double mu = 0.5 * (m0 + m1) + 0.5 * (m1 - m0) * r.nodes[a];
-        const double ph = 0.5 * (p0 + p1) + 0.5 * (p1 - p0) * r.nodes[b];
-        s += f.eval(warp::spherical(mu, ph), wo, l) * (mu * r.weights[a] * r.weights[b]);
+        const std::size_t q = static_cast<std::size_t>(a) * n + b;
+        s += Eigen::Map<const SampledSpectrum>(vals.data() + q * l.size(), k) * (mu * r.weights[a] * r.weights[b]);
         ++evals;
       }
     return SampledSpectrum(s * (0.25 * (m1 - m0) * (p1 - p0)));

@@ -1,0 +1,105 @@
+"""The renderer and the per-vertex Phong job through the bindings."""
+import math
+
+import numpy as np
+import pytest
+
+
+@pytest.fixture(scope="module")
+def default_render(sd):
+    return sd.render(None, size="40x30", spp=16, threads=2)
+
+
+def test_render_returns_images_and_a_summary(default_render):
+    r = default_render
+    h, w = r["height"], r["width"]
+    assert (w, h) == (40, 30)
+    for key in ("spectral_xyz", "spectral_rgb", "rgb", "rgb_xyz"):
+        assert r[key].shape == (h, w, 3) and r[key].dtype == np.float64, key
+        assert np.isfinite(r[key]).all(), key
+    for key in ("delta_e2000", "noise", "significance", "spp_spectral", "spp_rgb", "objects"):
+        assert r[key].shape == (h, w), key
+    assert r["significant"].dtype == bool
+    assert (r["spp_spectral"] == 16).all() and (r["spp_rgb"] == 16).all()
+    s = r["summary"]
+    assert s["delta_e2000"]["pixels"] == w * h
+    assert len(s["per_material"]) >= 1 and len(s["white"]) == 3
+
+
+def test_delta_e_map_is_ciede2000_of_the_two_images(sd, default_render):
+    # The map is CIEDE2000 between the renders' XYZ in CIELAB relative to the summary's white.
+    r = default_render
+    white = np.array(r["summary"]["white"])
+    lab_s = sd.Lab(r["spectral_xyz"].reshape(-1, 3), white)
+    lab_r = sd.Lab(r["rgb_xyz"].reshape(-1, 3), white)
+    de = sd.delta_e(lab_s, lab_r).reshape(r["height"], r["width"])
+    assert r["delta_e2000"] == pytest.approx(de, abs=1e-4)  # the map is stored in float32
+    assert r["summary"]["delta_e2000"]["mean"] == pytest.approx(de.mean(), rel=1e-5)
+
+
+def test_rgb_model_image_is_its_xyz_in_the_working_space(sd, default_render):
+    # rgb_xyz = N rgb with N the working space's RGB -> XYZ matrix (SMPTE RP 177 from the
+    # Rec. 709 primaries and D65), computed here from the published chromaticities.
+    xy = np.array([[0.64, 0.33], [0.30, 0.60], [0.15, 0.06]])
+    P = np.stack([xy[:, 0] / xy[:, 1], np.ones(3), (1 - xy.sum(1)) / xy[:, 1]])
+    W = np.array([0.3127 / 0.3290, 1.0, (1 - 0.3127 - 0.3290) / 0.3290])
+    N = P * np.linalg.solve(P, W)
+    r = default_render
+    assert r["space"] == "lin_rec709"
+    got = r["rgb"].reshape(-1, 3) @ N.T
+    assert got == pytest.approx(r["rgb_xyz"].reshape(-1, 3), rel=1e-9, abs=1e-9)
+
+
+def test_render_modes_and_errors(sd):
+    only = sd.render(None, size="8x6", spp=4, mode="rgb")
+    assert "rgb" in only and "spectral_xyz" not in only and "delta_e2000" not in only
+    with pytest.raises(ValueError, match="mode"):
+        sd.render(None, size="8x6", mode="fast")
+    with pytest.raises(ValueError, match="size"):
+        sd.render(None, size="0x6")
+    with pytest.raises(ValueError, match="camera|materials|field"):
+        sd.render({"camera": "nope"})
+    calls = []
+    sd.render(None, size="16x16", spp=2, mode="rgb", progress=lambda d, t: calls.append((d, t)))
+    assert calls and calls[-1][0] == calls[-1][1]
+
+
+def phong_numpy(v, view, lights, ka, kd, ks, s, A=1.0):
+    """The lecture's equation written out: A ka + sum_l E_l (kd max(0, n.l) + ks max(0, e.r)^s)."""
+    p, n = v[:, :3], v[:, 3:] / np.linalg.norm(v[:, 3:], axis=1, keepdims=True)
+    e = np.asarray(view, float) / np.linalg.norm(view)
+    out = np.tile(A * np.asarray(ka, float), (len(v), 1))
+    for light in lights:
+        if "direction" in light:
+            l = np.tile(np.asarray(light["direction"], float) / np.linalg.norm(light["direction"]), (len(v), 1))
+            E = np.ones(len(v))
+        else:
+            d = np.asarray(light["position"], float) - p
+            r = np.linalg.norm(d, axis=1)
+            l = d / r[:, None]
+            a, b, c = light.get("attenuation", (1, 0, 0))
+            E = 1.0 / (a + b * r + c * r * r)
+        ndl = np.sum(n * l, axis=1)
+        refl = 2 * ndl[:, None] * n - l
+        spec = np.where(ndl > 0, np.maximum(0, refl @ e) ** s, 0.0)
+        col = np.asarray(light.get("colour", 1.0), float)
+        out += (E * np.maximum(0, ndl))[:, None] * col * np.asarray(kd, float) \
+            + (E * spec)[:, None] * col * np.asarray(ks, float)
+    return np.clip(out, 0, 1)
+
+
+def test_phong_vertices_follow_the_lecture_equation(sd):
+    rng = np.random.default_rng(8)
+    v = np.hstack([rng.normal(size=(300, 3)), rng.normal(size=(300, 3))])
+    lights = [{"direction": [0.3, 0.5, 1.0], "colour": [1.0, 0.9, 0.8]},
+              {"position": [2.0, -1.0, 3.0], "colour": 0.7, "attenuation": [1.0, 0.1, 0.05]}]
+    args = dict(ka=[0.05, 0.05, 0.1], kd=[0.6, 0.3, 0.2], ks=[0.4, 0.4, 0.4], s=25.0)
+    got = sd.phong_vertices(v, view=[0.0, 0.2, 1.0], lights=lights, ambient=args["ka"], diffuse=args["kd"],
+                            specular=args["ks"], shininess=args["s"])
+    assert got.shape == (300, 6)
+    assert np.array_equal(got[:, :3], v[:, :3])
+    assert got[:, 3:] == pytest.approx(phong_numpy(v, [0.0, 0.2, 1.0], lights, **args), abs=1e-12)
+    with pytest.raises(ValueError, match="6 entries"):
+        sd.phong_vertices(v[:, :5])
+    with pytest.raises(ValueError, match="direction"):
+        sd.phong_vertices(v, lights=[{"colour": 1.0}])
