@@ -1,10 +1,14 @@
 // spectrad color xyz | delta-e | cct | cri | upsample | ocio-config
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "cli_common.h"
 #include "spectrad/color/adaptation.h"
+#include "spectrad/color/batch.h"
 #include "spectrad/color/cct.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
@@ -30,8 +34,91 @@ Lab parse_lab(const std::string& text, const std::string& option) {
 struct XyzOptions {
   CommonOptions common;
   std::string spectrum, illuminant, observer = "cie1931-2", method = "auto", adapt = "none";
-  bool absolute = false, relative = false, double_precision = false, as_light = false;
+  bool absolute = false, relative = false, double_precision = false, as_light = false, csv = false;
 };
+
+// A file of several spectra (a CSV's columns, a CGATS table's rows): every one on the file's
+// grid at once (color/batch.h), one row each. Emission or reflectance as for one spectrum.
+void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, const Observer& obs,
+                   TristimulusMethod method) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const WavelengthGrid& grid = spectra.front().grid();
+  for (const auto& s : spectra)
+    if (!(s.grid() == grid))
+      throw InputError({o.spectrum, 0, s.name()}, "is on another wavelength grid than '" + spectra.front().name() +
+                                                      "': a batch needs one grid (split the file)");
+  const std::string& q = spectra.front().info().quantity;
+  const bool reflective = !o.illuminant.empty();
+  if (!reflective && !o.as_light && (q == "reflectance" || q == "transmittance"))
+    throw InputError({"--illuminant", 0, o.spectrum},
+                     "the file's spectra are " + q + "s: their colours need a light; add --illuminant D65 (or A, F11, "
+                     "...), or --as-light to read them as emissions");
+  if (o.absolute && o.relative) throw InputError({"--absolute", 0, ""}, "--absolute and --relative exclude each other");
+  if (o.adapt != "none") throw InputError({"--adapt", 0, o.adapt}, "applies to one spectrum's RGB; a batch gives XYZ and CIELAB");
+  const bool absolute = !reflective && (o.absolute || (!o.relative && q == "spectral radiance"));
+  std::optional<Spectrum> illum;
+  if (reflective) illum = resolve_spectrum(o.illuminant, "illuminant");
+  const GridTristimulus w = reflective ? GridTristimulus::reflective(grid, *illum, obs, method)
+                                       : GridTristimulus::emissive(grid, obs, method);
+  std::vector<double> values(spectra.size() * grid.size()), xyz(3 * spectra.size());
+  for (std::size_t r = 0; r < spectra.size(); ++r)
+    std::copy(spectra[r].values().begin(), spectra[r].values().end(), values.begin() + r * grid.size());
+  w.apply(values.data(), spectra.size(), grid.size(), xyz.data(), !reflective && !absolute);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const XYZ white = w.white();
+  Json rows = Json::array();
+  std::ostringstream text;
+  if (o.csv) text << (reflective ? "name,X,Y,Z,x,y,L,a,b\n" : "name,X,Y,Z,x,y\n");
+  for (std::size_t r = 0; r < spectra.size(); ++r) {
+    const XYZ c{xyz[3 * r], xyz[3 * r + 1], xyz[3 * r + 2]};
+    const xyY p = to_xyY(c);
+    Json j{{"name", spectra[r].name()}, {"X", c.X}, {"Y", c.Y}, {"Z", c.Z}, {"x", p.x}, {"y", p.y}};
+    std::optional<Lab> lab;
+    if (reflective) {
+      lab = to_Lab(c, white);
+      j["L"] = lab->L;
+      j["a"] = lab->a;
+      j["b"] = lab->b;
+    }
+    rows.push_back(j);
+    if (o.csv) {
+      text << spectra[r].name() << "," << fmt(c.X, 17) << "," << fmt(c.Y, 17) << "," << fmt(c.Z, 17) << ","
+           << fmt(p.x, 17) << "," << fmt(p.y, 17);
+      if (lab) text << "," << fmt(lab->L, 17) << "," << fmt(lab->a, 17) << "," << fmt(lab->b, 17);
+      text << "\n";
+    } else {
+      text << "  " << spectra[r].name() << ": X Y Z = " << fmt(c.X) << " " << fmt(c.Y) << " " << fmt(c.Z)
+           << ", x y = " << fmt(p.x) << " " << fmt(p.y);
+      if (lab) text << ", L* a* b* = " << fmt(lab->L) << " " << fmt(lab->a) << " " << fmt(lab->b);
+      text << "\n";
+    }
+  }
+  if (o.common.json) {
+    Json j{{"file", o.spectrum},
+           {"count", spectra.size()},
+           {"observer", obs.name},
+           {"mode", reflective ? "reflectance" : "emissive"},
+           {"method", to_string(w.method())},
+           {"grid", grid.describe()},
+           {"range_nm", {w.range().first, w.range().second}},
+           {"normalisation", reflective ? "relative: Y = 100 for the perfect diffuser; CIELAB relative to the "
+                                          "illuminant's white"
+                             : absolute ? "absolute: K_m = 683 lm/W times the integral"
+                                        : "relative: Y = 100 per spectrum"},
+           {"seconds", seconds},
+           {"spectra", rows}};
+    if (reflective) {
+      j["illuminant"] = illum->name();
+      j["white"] = {white.X, white.Y, white.Z};
+    }
+    return print_json(j);
+  }
+  if (!o.csv)
+    std::cout << spectra.size() << " spectra of " << o.spectrum << " (" << obs.name << ", "
+              << (reflective ? "under " + illum->name() : std::string(absolute ? "emissive, absolute" : "emissive, relative Y = 100"))
+              << ", " << to_string(w.method()) << ")\n";
+  std::cout << text.str();
+}
 
 void run_xyz(const XyzOptions& o) {
   const Observer& obs = observer(parse_observer(o.observer));
@@ -45,6 +132,12 @@ void run_xyz(const XyzOptions& o) {
   else
     throw InputError({"--method", 0, o.method}, "use auto, exact or cie15-sum");
   const AdaptationMethod adapt = parse_adaptation(o.adapt);
+  // A file of several spectra: the batch path (each spectrum of it: file#NAME).
+  if (std::error_code ec; std::filesystem::is_regular_file(o.spectrum, ec)) {
+    const auto spectra = read_spectra_file(o.spectrum, Extrapolation::Error);
+    if (spectra.size() > 1) return run_xyz_batch(o, spectra, obs, topt.method);
+  }
+  if (o.csv) throw InputError({"--csv", 0, o.spectrum}, "is for a file of several spectra (one CSV row each)");
   const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
   Json j;
   j["spectrum"] = s.name();
@@ -295,7 +388,9 @@ void register_color(CLI::App& app) {
 
   auto xo = std::make_shared<XyzOptions>();
   auto* xyz = color->add_subcommand("xyz", "Spectrum -> CIE XYZ (emissive, or a reflectance under an illuminant)");
-  xyz->add_option("--spectrum", xo->spectrum, "Name (D65, A, F1..F12, TCS01.., D<cct>, blackbody:<K>) or file")
+  xyz->add_option("--spectrum", xo->spectrum,
+                  "Name (D65, A, F1..F12, TCS01.., D<cct>, blackbody:<K>) or file; a file of several spectra gives "
+                  "every one (file#NAME picks one)")
       ->required();
   xyz->add_option("--illuminant", xo->illuminant, "Reflectance mode: the illuminant (name or file)");
   xyz->add_option("--observer", xo->observer, "cie1931-2 | cie1964-10")->capture_default_str();
@@ -308,6 +403,8 @@ void register_color(CLI::App& app) {
                 "Read a reflectance's or transmittance's values as an emission (without --illuminant)");
   xyz->add_flag("--relative", xo->relative, "Emissive: normalise to Y = 100");
   xyz->add_flag("--double", xo->double_precision, "RGB through the double-precision path instead of OCIO (float32)");
+  xyz->add_flag("--csv", xo->csv,
+                "A file of several spectra: print one CSV row per spectrum (name,X,Y,Z,x,y[,L,a,b]) instead of text");
   add_json_flag(*xyz, xo->common);
   xyz->callback([xo] { run_xyz(*xo); });
 

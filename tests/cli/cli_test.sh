@@ -39,6 +39,17 @@ expect_json "xyz D65 emissive" 'set(["X","Y","Z","x","y"]) <= d.keys() and abs(d
 expect_json "xyz reflectance keys" 'set(["X","Y","Z","x","y","L","a","b","rgb_linear","srgb"]) <= d.keys() and len(d["srgb"])==3' -- color xyz --spectrum TCS01 --illuminant D65 --json
 expect_json "xyz perfect white under D65 is L=100" 'abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
 expect_json "xyz 1 nm perfect white under F11 is the white (one method for sample and white)" 'abs(d["Y"]-100)<1e-9 and abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9 and abs(d["b"])<1e-9 and d["method"]=="exact"' -- color xyz --spectrum "$DATA/white_1nm.csv" --illuminant F11 --json
+# A file of several spectra: every one at once (color/batch.h). Greys of reflectance 1, 0.5 and
+# 0.25 under D65: Y = 100, 50, 25 and L* = 116 (Y/100)^(1/3) - 16, a* = b* = 0 (CIE 15:2004 eq. 8.1).
+python3 -c "
+print('# spectrad-spectra 1'); print('# quantity: reflectance'); print('# unit: 1'); print('# source: cli test greys')
+print('wavelength_nm,white,half,quarter')
+for nm in range(360, 831, 5): print(f'{nm},1,0.5,0.25')" >"$TMP/xyz_greys.csv"
+expect_json "xyz of a file of several spectra: each grey's Y and L*" "d['count']==3 and all(abs(r['Y']-100*k)<1e-9 and abs(r['L']-(116*k**(1/3)-16))<1e-9 and abs(r['a'])<1e-9 for r,k in zip(d['spectra'],(1,0.5,0.25)))" -- color xyz --spectrum "$TMP/xyz_greys.csv" --illuminant D65 --json
+expect_json "xyz batch row equals the single spectrum (file#NAME)" "abs(d['X']-$("$BIN" color xyz --spectrum "$DATA/two.csv" --illuminant A --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["spectra"][1]["X"])'))<1e-10" -- color xyz --spectrum "$DATA/two.csv#b" --illuminant A --json
+if [ "$("$BIN" color xyz --spectrum "$TMP/xyz_greys.csv" --illuminant D65 --csv | wc -l)" -eq 4 ]; then ok; else bad "xyz --csv: a header and one row per spectrum"; fi
+expect_error "xyz batch of reflectances needs a light" 2 "need a light" -- color xyz --spectrum "$TMP/xyz_greys.csv"
+expect_error "xyz --csv is for several spectra" 2 "several spectra" -- color xyz --spectrum D65 --csv
 expect_json "diverge: a 1 nm flat reflectance does not diverge" 'all(r["delta_e2000"]<1e-9 for r in d["rows"])' -- diverge --samples "$DATA/white_1nm.csv" --json
 expect_json "xyz white -> srgb (1,1,1) through OCIO" 'all(abs(v-1)<1e-3 for v in d["srgb"])' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
 expect_error "xyz: a reflectance without a light says what to add" 2 "add --illuminant" -- color xyz --spectrum TCS12 --json
