@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/optics/optics.h"
@@ -352,6 +353,29 @@ angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an err
       "(theta_t [rad], total internal reflection) by eta_i sin(theta_i) = eta_t sin(theta_t).");
   m.def("critical_angle", &critical_angle, py::arg("eta_i"), py::arg("eta_t"),
         "asin(eta_t / eta_i) [rad], None when eta_t >= eta_i.");
+  m.def(
+      "glass_index",
+      [](const std::string& name, const Array& nm) {
+        const SellmeierGlass& g = glass(name);
+        Array out(std::vector<py::ssize_t>(nm.shape(), nm.shape() + nm.ndim()));
+        for (py::ssize_t i = 0; i < nm.size(); ++i) out.mutable_data()[i] = g.index(nm.data()[i]);
+        return out;
+      },
+      py::arg("name"), py::arg("nm"),
+      "Refractive index of a catalogue glass (e.g. 'N-BK7') at wavelengths nm [nm] (in its source's convention: "
+      "Schott's catalogue is relative to air), by its Sellmeier "
+      "equation n^2 = 1 + sum B_i l^2 / (l^2 - C_i) (coefficients and source in spectra/glasses_sellmeier.csv).");
+  m.def(
+      "abbe_number", [](const std::string& name) { return abbe_number(glass(name)); }, py::arg("name"),
+      "V_d = (n_d - 1) / (n_F - n_C) of a catalogue glass (d 587.6 nm, F 486.1 nm, C 656.3 nm).");
+  m.def(
+      "glass_names",
+      [] {
+        std::vector<std::string> names;
+        for (const auto& g : glass_catalogue()) names.push_back(g.name);
+        return names;
+      },
+      "The glasses of the catalogue.");
   m.def("brewster_angle", &brewster_angle, py::arg("eta_i"), py::arg("eta_t"), "atan(eta_t / eta_i) [rad].");
 }
 
