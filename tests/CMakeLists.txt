@@ -14,6 +14,7 @@ add_executable(spectrad_tests
   spectrum/catalog_test.cpp
   color/coordinates_test.cpp
   color/tristimulus_test.cpp
+  color/batch_test.cpp
   color/delta_e_test.cpp
   color/adaptation_test.cpp
   color/cct_test.cpp

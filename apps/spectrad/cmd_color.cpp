@@ -51,10 +51,12 @@ void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, co
   const bool reflective = !o.illuminant.empty();
   if (!reflective && !o.as_light && (q == "reflectance" || q == "transmittance"))
     throw InputError({"--illuminant", 0, o.spectrum},
-                     "the file's spectra are " + q + "s: their colours need a light; add --illuminant D65 (or A, F11, "
-                     "...), or --as-light to read them as emissions");
+                     "the file's spectra are " + q +
+                         "s: their colours need a light; add --illuminant D65 (or A, F11, "
+                         "...), or --as-light to read them as emissions");
   if (o.absolute && o.relative) throw InputError({"--absolute", 0, ""}, "--absolute and --relative exclude each other");
-  if (o.adapt != "none") throw InputError({"--adapt", 0, o.adapt}, "applies to one spectrum's RGB; a batch gives XYZ and CIELAB");
+  if (o.adapt != "none")
+    throw InputError({"--adapt", 0, o.adapt}, "applies to one spectrum's RGB; a batch gives XYZ and CIELAB");
   const bool absolute = !reflective && (o.absolute || (!o.relative && q == "spectral radiance"));
   std::optional<Spectrum> illum;
   if (reflective) illum = resolve_spectrum(o.illuminant, "illuminant");
@@ -115,7 +117,8 @@ void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, co
   }
   if (!o.csv)
     std::cout << spectra.size() << " spectra of " << o.spectrum << " (" << obs.name << ", "
-              << (reflective ? "under " + illum->name() : std::string(absolute ? "emissive, absolute" : "emissive, relative Y = 100"))
+              << (reflective ? "under " + illum->name()
+                             : std::string(absolute ? "emissive, absolute" : "emissive, relative Y = 100"))
               << ", " << to_string(w.method()) << ")\n";
   std::cout << text.str();
 }

@@ -6,6 +6,7 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/microfacet.h"
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/numeric/statistics.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/fresnel.h"
@@ -482,4 +483,46 @@ TEST_CASE("MIS keeps the cosine sample when the BRDF sample finds no direction (
   INFO(e.value[0] << " +- " << e.error[0] << " vs " << truth);
   CHECK(std::abs(e.value[0] - truth) <= e.error[0]);
   CHECK(e.invalid_samples == 0);
+}
+
+TEST_CASE("set evaluations equal the single calls, transposed models included", "[brdf][batch]") {
+  // Brdf::eval_many, eval_pairs, pdf_many and sample_many (the integrators' and the harness's
+  // calls) must give exactly what eval, pdf and sample give one at a time.
+  const SampledWavelengths l = SampledWavelengths::at({450.0, 550.0, 650.0});
+  numeric::Rng rng(5);
+  std::vector<Vec3> wi, wo;
+  std::vector<Vec2> us;
+  for (int i = 0; i < 200; ++i) {
+    Vec3 v = warp::uniform_hemisphere(rng.uv());
+    if (i % 5 == 0) v.z() = -v.z();  // some below the horizon
+    wi.push_back(v);
+    wo.push_back(warp::cosine_hemisphere(rng.uv()));
+    us.push_back(rng.uv());
+  }
+  const Vec3 w0 = dir(40.0);
+  for (const BrdfPtr& f : {make_phong_normalized(c(0.2), c(0.5), 20.0), make_ward(c(0.1), c(0.3), 0.2, 0.4),
+                           make_transposed(make_phong_classic(c(0.2), c(0.7), 8.0)),
+                           make_transposed(make_ward(c(0.1), c(0.3), 0.2, 0.4))}) {
+    INFO(f->name());
+    const std::size_t k = l.size();
+    std::vector<double> many(wi.size() * k), pairs(wi.size() * k), pdfs(wi.size());
+    f->eval_many(wi, w0, l, many);
+    f->eval_pairs(wi, wo, l, pairs);
+    f->pdf_many(wi, w0, pdfs);
+    SampleBatch b;
+    f->sample_many(w0, us, l, b);
+    for (std::size_t i = 0; i < wi.size(); ++i) {
+      const SampledSpectrum a = f->eval(wi[i], w0, l), p = f->eval(wi[i], wo[i], l);
+      const Sample s = f->sample(w0, us[i], l);
+      for (std::size_t j = 0; j < k; ++j) {
+        REQUIRE(many[i * k + j] == a[static_cast<Eigen::Index>(j)]);
+        REQUIRE(pairs[i * k + j] == p[static_cast<Eigen::Index>(j)]);
+        if (s.valid) REQUIRE(b.weight[i * k + j] == s.weight[static_cast<Eigen::Index>(j)]);
+      }
+      REQUIRE(pdfs[i] == f->pdf(wi[i], w0));
+      REQUIRE(static_cast<bool>(b.valid[i]) == s.valid);
+      REQUIRE(b.wi[i] == s.wi);
+      REQUIRE(b.pdf[i] == s.pdf);
+    }
+  }
 }
