@@ -142,11 +142,7 @@ class PythonBrdf final : public Brdf {
   void sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l,
                    brdf::SampleBatch& b) const override {
     const std::size_t n = u.size(), k = l.size();
-    b.wi.assign(n, Vec3::UnitZ());
-    b.pdf.assign(n, 0.0);
-    b.valid.assign(n, 0);
-    b.delta.assign(n, 0);
-    b.weight.assign(n * k, 0.0);
+    b.reset(n, k);
     if (brdf::below_horizon(wo) || n == 0) return;
     if (sample_.is_none()) {
       for (std::size_t i = 0; i < n; ++i) b.wi[i] = warp::cosine_hemisphere(u[i]);  // Brdf's default sampler

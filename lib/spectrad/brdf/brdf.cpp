@@ -60,11 +60,7 @@ class Transposed final : public Brdf {
   void sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l,
                    SampleBatch& out) const override {
     const std::size_t n = u.size(), k = l.size();
-    out.wi.assign(n, Vec3::UnitZ());
-    out.pdf.assign(n, 0.0);
-    out.valid.assign(n, 0);
-    out.delta.assign(n, 0);
-    out.weight.assign(n * k, 0.0);
+    out.reset(n, k);
     if (below_horizon(wo)) return;
     for (std::size_t i = 0; i < n; ++i) {
       out.wi[i] = warp::cosine_hemisphere(u[i]);
@@ -136,11 +132,7 @@ void Brdf::pdf_many(std::span<const Vec3> wi, const Vec3& wo, std::span<double> 
 
 void Brdf::sample_many(const Vec3& wo, std::span<const Vec2> u, const SampledWavelengths& l, SampleBatch& out) const {
   const std::size_t n = u.size(), k = l.size();
-  out.wi.assign(n, Vec3::UnitZ());
-  out.pdf.assign(n, 0.0);
-  out.valid.assign(n, 0);
-  out.delta.assign(n, 0);
-  out.weight.assign(n * k, 0.0);
+  out.reset(n, k);
   for (std::size_t i = 0; i < n; ++i) {
     const Sample s = sample(wo, u[i], l);
     out.wi[i] = s.wi;

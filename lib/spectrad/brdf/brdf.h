@@ -58,6 +58,14 @@ struct SampleBatch {
   std::vector<double> pdf;
   std::vector<unsigned char> valid, delta;
   std::vector<double> weight;
+  /// n invalid samples (wi = +z, pdf 0, weights 0) of k slots each: what sample_many fills in.
+  void reset(std::size_t n, std::size_t k) {
+    wi.assign(n, Eigen::Vector3d::UnitZ());
+    pdf.assign(n, 0.0);
+    valid.assign(n, 0);
+    delta.assign(n, 0);
+    weight.assign(n * k, 0.0);
+  }
 };
 
 struct Sample {
