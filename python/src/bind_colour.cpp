@@ -14,8 +14,6 @@
 #include "spectrad/color/ocio_pipeline.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/upsample.h"
-#include "spectrad/optics/metals.h"
-#include "spectrad/spectrum/catalog.h"
 
 namespace spectrad::python {
 namespace {
@@ -24,9 +22,7 @@ using SpectrumArg = std::variant<Spectrum, std::string>;
 
 Spectrum spectrum_arg(const SpectrumArg& a, const std::string& what) {
   if (const auto* s = std::get_if<Spectrum>(&a)) return *s;
-  const std::string& name = std::get<std::string>(a);
-  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
-  return resolve_spectrum(name, what);
+  return named_spectrum(std::get<std::string>(a), what);
 }
 
 TristimulusMethod parse_method(const std::string& m) {
@@ -34,13 +30,6 @@ TristimulusMethod parse_method(const std::string& m) {
   if (m == "exact") return TristimulusMethod::Exact;
   if (m == "cie15-sum") return TristimulusMethod::Cie15Sum;
   value_error("method", "'" + m + "': use auto, exact or cie15-sum");
-}
-
-Extrapolation parse_extrapolation(const std::string& s) {
-  if (s == "error") return Extrapolation::Error;
-  if (s == "clamp" || s == "nearest") return Extrapolation::Clamp;
-  if (s == "zero") return Extrapolation::Zero;
-  value_error("extrapolation", "'" + s + "': use error, clamp (nearest: CIE 15:2004 Sec. 7.2.2.1) or zero");
 }
 
 /// A function of one colour per row, (..., in) -> (..., out).
@@ -66,13 +55,7 @@ Array xyz_arrays(const Array& values, const Array& nm, const std::optional<Spect
                  const std::string& obs_name, const std::string& method, const std::string& scale,
                  const std::string& extrapolation, int threads) {
   const Observer& obs = observer(parse_observer(obs_name));
-  if (nm.ndim() != 1) value_error("nm", "must be a 1-D array of wavelengths [nm]");
-  WavelengthGrid grid;
-  try {
-    grid = WavelengthGrid::irregular(std::vector<double>(nm.data(), nm.data() + nm.size()));
-  } catch (const std::invalid_argument& e) {
-    value_error("nm", e.what());
-  }
+  const WavelengthGrid grid = grid_of(nm);
   const Rows r = rows_of(values, grid.size(), "values");
   if (scale != "relative" && scale != "absolute") value_error("scale", "'" + scale + "': use relative or absolute");
   if (illuminant && scale == "absolute")

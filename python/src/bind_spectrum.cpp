@@ -2,7 +2,6 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
-#include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/integrate.h"
@@ -10,22 +9,6 @@
 
 namespace spectrad::python {
 namespace {
-
-Extrapolation parse_extrapolation(const std::string& s) {
-  if (s == "error") return Extrapolation::Error;
-  if (s == "clamp" || s == "nearest") return Extrapolation::Clamp;
-  if (s == "zero") return Extrapolation::Zero;
-  value_error("extrapolation", "'" + s + "': use error, clamp (nearest: CIE 15:2004 Sec. 7.2.2.1) or zero");
-}
-
-WavelengthGrid grid_of(const Array& nm) {
-  if (nm.ndim() != 1) value_error("nm", "must be a 1-D array of wavelengths [nm]");
-  try {
-    return WavelengthGrid::irregular(std::vector<double>(nm.data(), nm.data() + nm.size()));
-  } catch (const std::invalid_argument& e) {
-    value_error("nm", e.what());
-  }
-}
 
 Spectrum make_spectrum(const Array& nm, const Array& values, const std::string& extrapolation, const std::string& name,
                        const std::string& quantity, const std::string& unit, const std::string& source) {
@@ -122,12 +105,7 @@ void bind_spectrum(py::module_& m) {
       });
 
   m.def(
-      "spectrum",
-      [](const std::string& name) {
-        if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
-        return resolve_spectrum(name, "name");
-      },
-      py::arg("name"),
+      "spectrum", [](const std::string& name) { return named_spectrum(name, "name"); }, py::arg("name"),
       "A named spectrum: A, C, D50, D55, D65, D75, E, F1..F12, D<cct> (4000-25000 K), blackbody:<K>, TCS01..TCS15, "
       "a metal's normal-incidence reflectance (Au, Ag, Cu, Al, ...), or a CGATS / CSV file path "
       "(path#NAME for one of several). Provenance in .source.");

@@ -8,7 +8,10 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+
 #include <Eigen/Core>
+#include "spectrad/spectrum/spectrum.h"
+#include "spectrad/spectrum/wavelength_grid.h"
 
 namespace spectrad::python {
 
@@ -35,6 +38,16 @@ Array to_array(const double* data, std::size_t n);
 
 /// A 3-vector from a sequence of 3 numbers (ValueError naming `what`).
 Eigen::Vector3d vec3(const Array& a, const char* what);
+
+/// "error" | "clamp" (also "nearest": CIE 15:2004 Sec. 7.2.2.1) | "zero"; ValueError otherwise.
+Extrapolation parse_extrapolation(const std::string& s);
+
+/// A strictly increasing 1-D array of wavelengths [nm] as a grid (ValueError naming `nm`).
+WavelengthGrid grid_of(const Array& nm);
+
+/// A named spectrum: a metal's normal-incidence reflectance (optics/metals.h) or the catalogue's
+/// name or file (spectrum/catalog.h); `what` names the argument in errors.
+Spectrum named_spectrum(const std::string& name, const std::string& what);
 
 /// ValueError with spectrad's message format (what: the argument).
 [[noreturn]] void value_error(const std::string& what, const std::string& message);

@@ -4,6 +4,8 @@
 
 #include "common.h"
 #include "spectrad/error.h"
+#include "spectrad/optics/metals.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/spectrum.h"
 
 namespace spectrad::python {
@@ -38,6 +40,27 @@ Eigen::Vector3d vec3(const Array& a, const char* what) {
   if (a.size() != 3) value_error(what, "must hold 3 numbers, not " + std::to_string(a.size()));
   const double* p = a.data();
   return {p[0], p[1], p[2]};
+}
+
+Extrapolation parse_extrapolation(const std::string& s) {
+  if (s == "error") return Extrapolation::Error;
+  if (s == "clamp" || s == "nearest") return Extrapolation::Clamp;
+  if (s == "zero") return Extrapolation::Zero;
+  value_error("extrapolation", "'" + s + "': use error, clamp (nearest: CIE 15:2004 Sec. 7.2.2.1) or zero");
+}
+
+WavelengthGrid grid_of(const Array& nm) {
+  if (nm.ndim() != 1) value_error("nm", "must be a 1-D array of wavelengths [nm]");
+  try {
+    return WavelengthGrid::irregular(std::vector<double>(nm.data(), nm.data() + nm.size()));
+  } catch (const std::invalid_argument& e) {
+    value_error("nm", e.what());
+  }
+}
+
+Spectrum named_spectrum(const std::string& name, const std::string& what) {
+  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
+  return resolve_spectrum(name, what);
 }
 
 void value_error(const std::string& what, const std::string& message) { throw InputError({what, 0, ""}, message); }
