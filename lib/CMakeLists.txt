@@ -20,7 +20,9 @@ foreach(t IN LISTS _colord_tables)
   list(APPEND _embed_deps "${path}")
 endforeach()
 # The project's own tables from spectra/.
-foreach(t glasses_sellmeier.csv metals_rakic1998.csv smits1999_basis.csv)
+foreach(t glasses_sellmeier.csv metals_rakic1998.csv smits1999_basis.csv
+         cie13.3_tcs.csv cie15_fl.csv cie15_2018_illuminants.csv cie1931_2deg_1nm.csv
+         cie1964_10deg_1nm.csv cie2015_2deg_1nm.csv cie2015_10deg_1nm.csv)
   string(REGEX REPLACE "\\.[a-z]+$" "" name "${t}")
   list(APPEND _embed_sources "spectrad/${name}=${PROJECT_SOURCE_DIR}/spectra/${t}")
   list(APPEND _embed_deps "${PROJECT_SOURCE_DIR}/spectra/${t}")

@@ -12,6 +12,8 @@ add_executable(spectrad_tests
   spectrum/cgats_test.cpp
   spectrum/csv_test.cpp
   spectrum/catalog_test.cpp
+  spectrum/cie_tables_test.cpp
+  spectrum/instrument_files_test.cpp
   color/coordinates_test.cpp
   color/tristimulus_test.cpp
   color/batch_test.cpp

@@ -23,6 +23,17 @@ void add_json_flag(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--json", o.json, "Machine-readable JSON on stdout (numbers at full precision)");
 }
 
+Extrapolation CommonOptions::file_extrapolation() const {
+  return parse_file_extrapolation(extrapolate, "--extrapolate");
+}
+
+void add_extrapolate_option(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--extrapolate", o.extrapolate,
+                 "Spectra from files that do not cover 360-830 nm: error (refuse) | nearest (carry the end "
+                 "values outwards, CIE 15:2004 Sec. 7.2.2.1)")
+      ->capture_default_str();
+}
+
 void require_finite(const Json& j, const std::string& path) {
   if (j.is_number_float()) {
     const double v = j.get<double>();
@@ -65,9 +76,9 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
   return v;
 }
 
-Spectrum spectrum_by_name(const std::string& name, const std::string& option) {
+Spectrum spectrum_by_name(const std::string& name, const std::string& option, Extrapolation files) {
   if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
-  return resolve_spectrum(name, option);
+  return resolve_spectrum(name, option, files);
 }
 
 Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {

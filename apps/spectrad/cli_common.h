@@ -18,10 +18,16 @@ using Json = nlohmann::ordered_json;
 /// Options every subcommand shares.
 struct CommonOptions {
   bool json = false;
+  std::string extrapolate = "error";  ///< spectra read from files: error | nearest
+  /// The --extrapolate choice (InputError for another word).
+  Extrapolation file_extrapolation() const;
 };
 
 /// Adds --json to a subcommand.
 void add_json_flag(CLI::App& cmd, CommonOptions& o);
+
+/// Adds --extrapolate error|nearest to a subcommand that reads spectra from files.
+void add_extrapolate_option(CLI::App& cmd, CommonOptions& o);
 
 /// Prints `j` on stdout (full precision). Throws spectrad::Error if it holds a NaN or an
 /// infinity: no NaN is ever written silently.
@@ -56,7 +62,8 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 /// Lorentz-Drude catalogue (Au, Ag, Cu, Al, ...: optics/metals.h) as its reflectance at normal
 /// incidence, ((n - 1)^2 + k^2) / ((n + 1)^2 + k^2), at 1 nm over 360-830 nm: a named metal works
 /// wherever a spectrum does.
-Spectrum spectrum_by_name(const std::string& name, const std::string& option);
+Spectrum spectrum_by_name(const std::string& name, const std::string& option,
+                          Extrapolation files = Extrapolation::Error);
 
 /// Parses "x,y,z" into a unit vector (InputError naming `option` for a zero vector).
 Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option);

@@ -59,9 +59,10 @@ void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, co
     throw InputError({"--adapt", 0, o.adapt}, "applies to one spectrum's RGB; a batch gives XYZ and CIELAB");
   const bool absolute = !reflective && (o.absolute || (!o.relative && q == "spectral radiance"));
   std::optional<Spectrum> illum;
-  if (reflective) illum = resolve_spectrum(o.illuminant, "illuminant");
-  const GridTristimulus w = reflective ? GridTristimulus::reflective(grid, *illum, obs, method)
-                                       : GridTristimulus::emissive(grid, obs, method);
+  if (reflective) illum = resolve_spectrum(o.illuminant, "illuminant", o.common.file_extrapolation());
+  const Extrapolation ext = spectra.front().extrapolation();  // the file's: --extrapolate
+  const GridTristimulus w = reflective ? GridTristimulus::reflective(grid, *illum, obs, method, ext)
+                                       : GridTristimulus::emissive(grid, obs, method, ext);
   std::vector<double> values(spectra.size() * grid.size()), xyz(3 * spectra.size());
   for (std::size_t r = 0; r < spectra.size(); ++r)
     std::copy(spectra[r].values().begin(), spectra[r].values().end(), values.begin() + r * grid.size());
@@ -137,11 +138,11 @@ void run_xyz(const XyzOptions& o) {
   const AdaptationMethod adapt = parse_adaptation(o.adapt);
   // A file of several spectra: the batch path (each spectrum of it: file#NAME).
   if (std::error_code ec; std::filesystem::is_regular_file(o.spectrum, ec)) {
-    const auto spectra = read_spectra_file(o.spectrum, Extrapolation::Error);
+    const auto spectra = read_spectra_file(o.spectrum, o.common.file_extrapolation());
     if (spectra.size() > 1) return run_xyz_batch(o, spectra, obs, topt.method);
   }
   if (o.csv) throw InputError({"--csv", 0, o.spectrum}, "is for a file of several spectra (one CSV row each)");
-  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum", o.common.file_extrapolation());
   Json j;
   j["spectrum"] = s.name();
   j["observer"] = obs.name;
@@ -177,7 +178,7 @@ void run_xyz(const XyzOptions& o) {
               << "  x y   = " << fmt(p.x) << " " << fmt(p.y) << "\n";
     return;
   }
-  const Spectrum illum = resolve_spectrum(o.illuminant, "illuminant");
+  const Spectrum illum = resolve_spectrum(o.illuminant, "illuminant", o.common.file_extrapolation());
   // Sample and white by the same weights: one method for both (a flat reflectance is white).
   const TristimulusWeights weights = TristimulusWeights::reflectance(illum, {&s}, obs, topt.method);
   const XYZ c = weights.apply(s);
@@ -281,7 +282,7 @@ struct SpectrumOptions {
 
 void run_cct(const SpectrumOptions& o) {
   const CctMethod m = parse_cct_method(o.method);
-  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum", o.common.file_extrapolation());
   const CctResult r = cct_of_spectrum(s, m);
   Json j;
   j["spectrum"] = s.name();
@@ -295,7 +296,7 @@ void run_cct(const SpectrumOptions& o) {
 }
 
 void run_cri(const SpectrumOptions& o) {
-  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum");
+  const Spectrum s = spectrum_by_name(o.spectrum, "spectrum", o.common.file_extrapolation());
   const CriResult r = colour_rendering_index(s);
   Json j;
   j["spectrum"] = s.name();
@@ -396,7 +397,7 @@ void register_color(CLI::App& app) {
                   "every one (file#NAME picks one)")
       ->required();
   xyz->add_option("--illuminant", xo->illuminant, "Reflectance mode: the illuminant (name or file)");
-  xyz->add_option("--observer", xo->observer, "cie1931-2 | cie1964-10")->capture_default_str();
+  xyz->add_option("--observer", xo->observer, "cie1931-2 | cie1964-10 | cie2015-2 | cie2015-10")->capture_default_str();
   xyz->add_option("--method", xo->method, "auto | exact (piecewise-linear product) | cie15-sum (CIE 5 nm summation)")
       ->capture_default_str();
   xyz->add_option("--adapt", xo->adapt, "Adapt to D65 before RGB: none | von-kries | bradford | cat02")
@@ -408,6 +409,7 @@ void register_color(CLI::App& app) {
   xyz->add_flag("--double", xo->double_precision, "RGB through the double-precision path instead of OCIO (float32)");
   xyz->add_flag("--csv", xo->csv,
                 "A file of several spectra: print one CSV row per spectrum (name,X,Y,Z,x,y[,L,a,b]) instead of text");
+  add_extrapolate_option(*xyz, xo->common);
   add_json_flag(*xyz, xo->common);
   xyz->callback([xo] { run_xyz(*xo); });
 
@@ -427,12 +429,14 @@ void register_color(CLI::App& app) {
   auto* cct = color->add_subcommand("cct", "Correlated colour temperature and Duv of a light");
   cct->add_option("--spectrum", co->spectrum, "Name or file")->required();
   cct->add_option("--method", co->method, "ohno2013 | robertson1968")->capture_default_str();
+  add_extrapolate_option(*cct, co->common);
   add_json_flag(*cct, co->common);
   cct->callback([co] { run_cct(*co); });
 
   auto ro = std::make_shared<SpectrumOptions>();
   auto* cri = color->add_subcommand("cri", "CIE 13.3 colour rendering index (Ra, R1..R14)");
   cri->add_option("--spectrum", ro->spectrum, "Name or file")->required();
+  add_extrapolate_option(*cri, ro->common);
   add_json_flag(*cri, ro->common);
   cri->callback([ro] { run_cri(*ro); });
 
@@ -442,7 +446,8 @@ void register_color(CLI::App& app) {
       "RGB reflectance -> reflectance spectrum (Smits 1999 or Jakob-Hanika 2019), with its round-trip error");
   up->add_option("--rgb", uo->rgb, "Linear Rec. 709 RGB reflectance r,g,b (each >= 0)")->required();
   up->add_option("--method", uo->method, "smits1999 | jakob-hanika2019")->capture_default_str();
-  up->add_option("--observer", uo->observer, "cie1931-2 | cie1964-10 (round trip)")->capture_default_str();
+  up->add_option("--observer", uo->observer, "cie1931-2 | cie1964-10 | cie2015-2 | cie2015-10 (round trip)")
+      ->capture_default_str();
   add_json_flag(*up, uo->common);
   up->callback([uo] { run_upsample(*uo); });
 

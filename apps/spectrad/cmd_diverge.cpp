@@ -20,14 +20,14 @@ struct Options {
   bool double_precision = false;
 };
 
-std::vector<Spectrum> load(const std::vector<std::string>& names, const std::string& option) {
+std::vector<Spectrum> load(const std::vector<std::string>& names, const std::string& option, Extrapolation files) {
   std::vector<Spectrum> out;
   for (const auto& n : names) {
     std::error_code ec;
     if (std::filesystem::is_regular_file(n, ec)) {
-      for (auto& s : read_spectra_file(n, Extrapolation::Error)) out.push_back(std::move(s));
+      for (auto& s : read_spectra_file(n, files)) out.push_back(std::move(s));
     } else {
-      out.push_back(spectrum_by_name(n, option));
+      out.push_back(spectrum_by_name(n, option, files));
     }
   }
   return out;
@@ -49,8 +49,9 @@ void run(const Options& o) {
   d.space = parse_rgb_space(o.space);
   d.observer = parse_observer(o.observer);
   d.display_adaptation = parse_adaptation(o.adapt);
-  d.illuminants = o.illuminants.empty() ? default_diverge_illuminants() : load(o.illuminants, "illuminant");
-  d.samples = o.samples.empty() ? default_diverge_samples() : load(o.samples, "samples");
+  d.illuminants = o.illuminants.empty() ? default_diverge_illuminants()
+                                        : load(o.illuminants, "illuminant", o.common.file_extrapolation());
+  d.samples = o.samples.empty() ? default_diverge_samples() : load(o.samples, "samples", o.common.file_extrapolation());
   std::unique_ptr<OcioPipeline> pipe;
   if (!o.double_precision) {
     pipe = std::make_unique<OcioPipeline>(pipeline_from_environment());
@@ -125,10 +126,11 @@ void register_diverge(CLI::App& app) {
                   "Reflectances (names or files, all spectra of a file); default TCS01..TCS14");
   cmd->add_option("--space", o->space, "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65")
       ->capture_default_str();
-  cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10")->capture_default_str();
+  cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 | cie2015-2 | cie2015-10")->capture_default_str();
   cmd->add_option("--adapt", o->adapt, "Display adaptation to D65: none | von-kries | bradford | cat02")
       ->capture_default_str();
   cmd->add_flag("--double", o->double_precision, "Display colours through the double path instead of OCIO");
+  add_extrapolate_option(*cmd, o->common);
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });
 }

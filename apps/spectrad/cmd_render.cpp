@@ -23,6 +23,7 @@
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/catalog.h"
 
 namespace spectrad::cli {
 namespace {
@@ -33,7 +34,7 @@ extern "C" void on_signal(int) { g_interrupted = true; }
 struct Options {
   CommonOptions common;
   std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split",
-                          size, observer, space, upsampling;
+                          size, observer, space, upsampling, extrapolate;
   int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
   long seed = -1;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
@@ -120,6 +121,7 @@ void run(const Options& o) {
   if (!o.observer.empty()) ov.observer = parse_observer(o.observer, "--observer");
   if (!o.space.empty()) ov.space = parse_rgb_space(o.space, "--space");
   if (!o.upsampling.empty()) ov.upsampling = parse_upsample_method(o.upsampling, "--upsampling");
+  if (!o.extrapolate.empty()) ov.extrapolate = parse_file_extrapolation(o.extrapolate, "--extrapolate");
   scene::Scene sc = o.scene.empty() ? scene::default_scene(ov) : scene::load_scene(o.scene, ov);
   const double load_s = since(t_load);
   if (!o.size.empty()) {
@@ -563,11 +565,14 @@ void register_render(CLI::App& app) {
                   "adjacent wavelengths, drawn in the group")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 (overrides the scene's)");
+  cmd->add_option("--observer", o->observer, "cie1931-2 | cie1964-10 | cie2015-2 | cie2015-10 (overrides the scene's)");
   cmd->add_option("--space", o->space,
                   "RGB working space: lin_rec709 | acescg | lin_rec2020 | lin_p3d65 (overrides the scene's)");
   cmd->add_option("--upsampling", o->upsampling,
                   "RGB inputs -> spectra: smits1999 | jakob-hanika2019 (overrides the scene's)");
+  cmd->add_option("--extrapolate", o->extrapolate,
+                  "Spectra from files that do not cover 360-830 nm: error | nearest (carry the end values outwards, "
+                  "CIE 15:2004 Sec. 7.2.2.1; overrides the scene's color.extrapolate)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   // Explicit values are checked here: 0 and negatives mean "unset" inside, never silently.
   cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));

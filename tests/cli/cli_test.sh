@@ -38,7 +38,7 @@ expect_error() {
 expect_json "xyz D65 emissive" 'set(["X","Y","Z","x","y"]) <= d.keys() and abs(d["x"]-0.31272)<2e-5 and abs(d["Y"]-100)<1e-9' -- color xyz --spectrum D65 --json
 expect_json "xyz reflectance keys" 'set(["X","Y","Z","x","y","L","a","b","rgb_linear","srgb"]) <= d.keys() and len(d["srgb"])==3' -- color xyz --spectrum TCS01 --illuminant D65 --json
 expect_json "xyz perfect white under D65 is L=100" 'abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
-expect_json "xyz 1 nm perfect white under F11 is the white (one method for sample and white)" 'abs(d["Y"]-100)<1e-9 and abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9 and abs(d["b"])<1e-9 and d["method"]=="exact"' -- color xyz --spectrum "$DATA/white_1nm.csv" --illuminant F11 --json
+expect_json "xyz 1 nm perfect white under F11 is the white (one method for sample and white)" 'abs(d["Y"]-100)<1e-9 and abs(d["L"]-100)<1e-9 and abs(d["a"])<1e-9 and abs(d["b"])<1e-9 and d["method"]=="cie15-sum"' -- color xyz --spectrum "$DATA/white_1nm.csv" --illuminant F11 --json
 # A file of several spectra: every one at once (color/batch.h). Greys of reflectance 1, 0.5 and
 # 0.25 under D65: Y = 100, 50, 25 and L* = 116 (Y/100)^(1/3) - 16, a* = b* = 0 (CIE 15:2004 eq. 8.1).
 python3 -c "
@@ -63,9 +63,25 @@ expect_json "delta-e 2000 (Sharma pair 1)" 'abs(d["delta_e"]-2.0425)<5e-5' -- co
 expect_json "delta-e 76" 'abs(d["delta_e"]-13)<1e-12' -- color delta-e --lab1 50,1,2 --lab2 53,5,14 --formula 76 --json
 expect_json "delta-e pairs" 'len(d["delta_e"])==2 and abs(d["delta_e"][1]-2.8615)<5e-5' -- color delta-e --pairs "$DATA/pairs.csv" --json
 
+# --- instrument and peer files, --extrapolate (issue 17) ----------------------------
+expect_error "a 380-730 nm measurement is refused, naming the option" 2 "(--extrapolate)" -- color xyz --spectrum "$DATA/instrument_380_730.txt#2" --illuminant D65 --json
+expect_error "the refusal says what nearest does" 2 "7.2.2.1" -- color xyz --spectrum "$DATA/instrument_380_730.txt#2" --illuminant D65 --json
+expect_json "nearest: a grey of 0.5 is Y = 50 at the white's chromaticity" "abs(d['Y']-50)<1e-9 and abs(d['x']-$("$BIN" color xyz --spectrum D65 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["x"])'))<1e-12" -- color xyz --spectrum "$DATA/instrument_380_730.txt#1" --illuminant D65 --extrapolate nearest --json
+expect_json "nearest equals the end values written out" "abs(d['Y']-$("$BIN" color xyz --spectrum "$DATA/ramp_extended.csv" --illuminant D65 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["Y"])'))<1e-9" -- color xyz --spectrum "$DATA/instrument_380_730.txt#2" --illuminant D65 --extrapolate nearest --json
+expect_json "nearest: the whole instrument file as a batch" 'len(d["spectra"])==2 and abs(d["spectra"][0]["Y"]-50)<1e-9' -- color xyz --spectrum "$DATA/instrument_380_730.txt" --illuminant D65 --extrapolate nearest --json
+expect_error "--extrapolate takes error or nearest" 2 "nearest" -- color xyz --spectrum D65 --extrapolate clamp --json
+expect_json "colour-science CSV layout" 'len(d["spectra"])==2 and abs(d["spectra"][0]["Y"]-25)<1e-9' -- color xyz --spectrum "$DATA/colour_science.csv" --illuminant D65 --json
+expect_json "two-column .spd: an equal-energy light" 'd["spectrum"]=="flat" and abs(d["x"]-1/3)<2e-4 and abs(d["y"]-1/3)<2e-4' -- color xyz --spectrum "$DATA/flat.spd" --json
+expect_error "a bad .spd names file, line and field" 2 "bad.spd:3: field 'value'" -- color xyz --spectrum "$DATA/bad.spd" --json
+expect_json "cie2015-2 observer" 'd["observer"]=="cie2015-2" and abs(d["Y"]-100)<1e-9' -- color xyz --spectrum D65 --observer cie2015-2 --json
+expect_json "CIE 15:2018 illuminant by name (published 0.3127, 0.3288)" 'abs(d["x"]-0.3127)<8e-5 and abs(d["y"]-0.3288)<8e-5' -- color xyz --spectrum FL3.15 --json
+expect_json "FL10 is F10 from the CIE table (published 0.3458, 0.3588)" 'abs(d["x"]-0.3458)<5e-5 and abs(d["y"]-0.3588)<5e-5' -- color xyz --spectrum FL10 --json
+expect_error "render: --extrapolate takes error or nearest" 2 "nearest" -- render --extrapolate sideways --size 4x3 --spp 1 -o "$TMP/xe.exr" --json
 # --- color cct / cri ----------------------------------------------------------------
 expect_json "cct F11" 'abs(d["cct_K"]-4000)<10 and "duv" in d' -- color cct --spectrum F11 --json
 expect_json "cct robertson A" 'abs(d["cct_K"]-2856)<2' -- color cct --spectrum A --method robertson1968 --json
+expect_json "cct accepts its documented lower end, 1000 K (CODATA c2; the locus uses CIE c2 = 1.4388e-2)" 'abs(d["cct_K"]-1000*1.4388e-2/1.438776877e-2)<1e-3' -- color cct --spectrum blackbody:1000 --json
+expect_error "cct below 1000 K is refused" 2 "1000 K" -- color cct --spectrum blackbody:980 --json
 expect_json "cri F2" 'abs(d["Ra"]-64)<0.5 and len(d["R"])==14 and "cct_K" in d' -- color cri --spectrum F2 --json
 # upsample: Smits 1999 Table 1 values (red basis 0.1012 in the first bin, 1.0149 above
 # 618 nm); a grey round-trips to within the white basis' 8e-4.

@@ -26,6 +26,18 @@ TEST_CASE("the fast Planckian locus equals the general exact integrator", "[colo
   }
 }
 
+TEST_CASE("Ohno CCT covers its whole documented range, 1000 K to 1e6 K, and refuses beyond", "[color][cct]") {
+  // Issue 17: 1000-1005 K were refused (the nearest point of the 1% table was its first).
+  for (double T : {1000.0, 1001.0, 1003.0, 1005.0, 1010.0, 5e5, 9.95e5, 1e6}) {
+    const CctResult o = cct_from_uv(planckian_uv(T), CctMethod::Ohno2013);
+    INFO(T << " K: " << o.cct_K);
+    CHECK(o.cct_K == Approx(T).epsilon(1e-6));
+    CHECK(o.duv == Approx(0.0).epsilon(0).margin(1e-7));
+  }
+  for (double T : {990.0, 950.0, 1.02e6, 1.08e6})
+    CHECK_THROWS_WITH(cct_from_uv(planckian_uv(T), CctMethod::Ohno2013), Catch::Contains("outside 1000 K - 1e6 K"));
+}
+
 TEST_CASE("CCT of a Planckian radiator is its temperature, Duv 0 (both methods)", "[color][cct]") {
   for (double T : {1700.0, 2000.0, 2856.0, 4000.0, 6500.0, 10000.0, 20000.0}) {
     const UV1960 p = planckian_uv(T);
@@ -82,9 +94,8 @@ TEST_CASE("CIE 15 CCTs of illuminants A, D65 and F1-F12", "[color][cct][validati
   CHECK(cct_of_spectrum(resolve_spectrum("D65")).cct_K == Approx(6504.0).epsilon(0).margin(1.0));
   const auto t = test::load_reference("cie15_fluorescent.csv");
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    // F10's published chromaticity is not that of its published table (see
-    // tristimulus_test.cpp); its CCT is off by the same cause (4988 K vs 5000 K).
-    if (t.str(i, "illuminant") == "F10") continue;
+    // F10 included: colord's table (4988 K) carries transcription errors; the CIE's gives
+    // 5000 K (tests/spectrum/cie_tables_test.cpp).
     const CctResult r = cct_of_spectrum(resolve_spectrum(t.str(i, "illuminant")));
     INFO(t.str(i, "illuminant") << ": " << r.cct_K << " K, Duv " << r.duv);
     // Published rounded to 10 K (5 K), from chromaticities we reproduce to 8e-5

@@ -35,10 +35,8 @@ TEST_CASE("CIE 15 chromaticities of F1-F12 (5 nm summation, as the CIE defines t
   const auto t = test::load_reference("cie15_fluorescent.csv");
   const Observer& obs = observer(ObserverId::Cie1931_2);
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    // F10: the CIE's published chromaticity (0.3458, 0.3588) is not that of its own
-    // published F10 table, from which we (and colour-science: x = 0.34609) compute
-    // x = 0.34609; see docs/validation.md. Its CCT and Ra are checked elsewhere.
-    if (t.str(i, "illuminant") == "F10") continue;
+    // F10 included: from the CIE's own table (spectra/cie15_fl.csv) it is x = 0.34579;
+    // colord's table, with two transcription errors, gave 0.34608 (cie_tables_test.cpp).
     const Spectrum s = resolve_spectrum(t.str(i, "illuminant"));
     CHECK(resolve_method(TristimulusMethod::Auto, {&s}, obs) == TristimulusMethod::Cie15Sum);
     const xyY p = to_xyY(white_point(s, obs));
@@ -103,30 +101,35 @@ TEST_CASE("user spectra must cover 380-780 nm; mismatched ranges are input error
 TEST_CASE("a 1 nm perfect diffuser is the white under every catalogue illuminant (auto: one method for both)",
           "[color][tristimulus]") {
   // Issue 13: Auto used to resolve the method separately for the sample (1 nm: exact) and the
-  // white (5 nm: CIE summation), giving Y = 99.944 and Delta E 0.37 under F11.
-  std::vector<double> nm, ones;
-  for (int x = 360; x <= 830; ++x) {
-    nm.push_back(x);
-    ones.push_back(1.0);
-  }
-  const Spectrum white1(WavelengthGrid::irregular(nm), ones, Extrapolation::Clamp,
-                        {"white 1 nm", "reflectance", "1", "test"});
+  // white (5 nm: CIE summation), giving Y = 99.944 and Delta E 0.37 under F11. Issue 17: a
+  // 1 nm sample makes it the 1 nm summation for both; an off-lattice one, exact for both.
+  const auto flat = [](double offset, const char* name) {
+    std::vector<double> nm, ones;
+    for (int x = 360; x < 830; ++x) {
+      nm.push_back(x + offset);
+      ones.push_back(1.0);
+    }
+    return Spectrum(WavelengthGrid::irregular(nm), ones, Extrapolation::Clamp, {name, "reflectance", "1", "test"});
+  };
   std::vector<std::string> names = {"A", "C", "D50", "D55", "D65", "D75", "E"};
   for (int i = 1; i <= 12; ++i) names.push_back("F" + std::to_string(i));
-  for (const ObserverId id : {ObserverId::Cie1931_2, ObserverId::Cie1964_10})
-    for (const auto& name : names) {
-      const Observer& obs = observer(id);
-      const Spectrum S = resolve_spectrum(name);
-      const TristimulusWeights w = TristimulusWeights::reflectance(S, {&white1}, obs);
-      const XYZ c = w.apply(white1), wp = w.white();
-      INFO(name << " " << obs.name << ": Y = " << c.Y << " (" << to_string(w.method()) << ")");
-      CHECK(w.method() == TristimulusMethod::Exact);  // the 1 nm sample decides for both
-      CHECK(c.Y == Approx(100.0).epsilon(1e-13));
-      CHECK(std::abs(c.X - wp.X) < 1e-12 * wp.X);
-      CHECK(std::abs(c.Z - wp.Z) < 1e-12 * std::max(wp.Z, 1.0));
-      // The convenience function resolves for both too.
-      CHECK(reflectance_xyz(white1, S, obs).Y == Approx(100.0).epsilon(1e-13));
-    }
+  for (const auto& [white1, expected] : {std::pair{flat(0.0, "white 1 nm"), TristimulusMethod::Cie15Sum},
+                                         std::pair{flat(0.5, "white off-lattice"), TristimulusMethod::Exact}})
+    for (const ObserverId id : all_observers())
+      for (const auto& name : names) {
+        const Observer& obs = observer(id);
+        const Spectrum S = resolve_spectrum(name);
+        const TristimulusWeights w = TristimulusWeights::reflectance(S, {&white1}, obs);
+        const XYZ c = w.apply(white1), wp = w.white();
+        INFO(name << " " << obs.name << " " << white1.name() << ": Y = " << c.Y << " (" << to_string(w.method())
+                  << ")");
+        CHECK(w.method() == expected);  // the 1 nm sample decides for both
+        CHECK(c.Y == Approx(100.0).epsilon(1e-13));
+        CHECK(std::abs(c.X - wp.X) < 1e-12 * wp.X);
+        CHECK(std::abs(c.Z - wp.Z) < 1e-12 * std::max(wp.Z, 1.0));
+        // The convenience function resolves for both too.
+        CHECK(reflectance_xyz(white1, S, obs).Y == Approx(100.0).epsilon(1e-13));
+      }
 }
 
 TEST_CASE("tristimulus weights: exact rules integrate products of the spectra they were built for exactly",

@@ -197,8 +197,6 @@ def test_cct_and_cri_of_the_cie_fluorescents(sd):
         r = sd.cri(row["illuminant"])
         assert r["Ra"] == pytest.approx(float(row["Ra"]), abs=0.5), row  # published as integers
         assert r["R"].shape == (14,)
-        if row["illuminant"] == "F10":
-            continue  # colord's F10 table differs from the CIE's (4988 K: tests/color/cct_test.cpp)
         c = sd.cct(row["illuminant"])
         # Published to 10 K: the C++ test's allowance (tests/color/cct_test.cpp).
         assert c["cct_K"] == pytest.approx(float(row["cct_K"]), abs=7.5), row

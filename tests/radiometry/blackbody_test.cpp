@@ -92,7 +92,7 @@ TEST_CASE("photometric constants: 540 THz, 555.016 nm in air, K_m at V's peak",
   CHECK(km_reference_wavelength_air_nm() == Approx(555.016).epsilon(0).margin(2e-3));
   const double km = km_for_v_peak();
   CHECK(km > 683.0);
-  CHECK(km == Approx(683.002).epsilon(0).margin(0.02));  // 683.002 with the CIE's 1 nm V; 5 nm table here
+  CHECK(km == Approx(683.002).epsilon(0).margin(5e-4));  // 683.002 with the CIE's 1 nm V (3 decimals)
 }
 
 TEST_CASE("photons: E = h c / lambda and photon counts", "[radiometry][photons]") {
@@ -107,8 +107,10 @@ TEST_CASE("photons: E = h c / lambda and photon counts", "[radiometry][photons]"
                                             const Observer& o = observer(ObserverId::Cie1931_2);
                                             double s = 0.0;
                                             const auto v = o.y.values();
-                                            for (std::size_t i = 0; i + 1 < v.size(); ++i)
-                                              s += 2.5 * (v[i] + v[i + 1]);  // trapezoid = exact for linear
+                                            const auto x = o.y.grid().nm();
+                                            for (std::size_t i = 0; i + 1 < v.size();
+                                                 ++i)  // trapezoid = exact for linear
+                                              s += 0.5 * (x[i + 1] - x[i]) * (v[i] + v[i + 1]);
                                             return s;
                                           }())
                                        .epsilon(1e-12));

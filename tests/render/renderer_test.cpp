@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/LU>
@@ -408,6 +410,24 @@ TEST_CASE("render: EXR layers and attributes read back", "[render][io][exr]") {
   CHECK(e.attributes.at("emissiveUnits") == "W.m^-2.sr^-1");
   CHECK(e.attributes.at("spectrad.observer") == "cie1931-2");
   CHECK(spectral_channel_name(555.5) == "S0.555,500000nm");
+  // Every working space's EXR says which it is (the standard chromaticities attribute, so
+  // viewers do not assume Rec. 709): primaries and white as published, ITU-R BT.709-6,
+  // BT.2020-2, SMPTE EG 432-1 (P3-D65), Academy S-2014-004 (ACEScg AP1, ACES white).
+  const std::pair<RgbSpace, std::array<float, 8>> published[] = {
+      {RgbSpace::LinRec709, {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+      {RgbSpace::LinRec2020, {0.708f, 0.292f, 0.170f, 0.797f, 0.131f, 0.046f, 0.3127f, 0.3290f}},
+      {RgbSpace::LinP3D65, {0.680f, 0.320f, 0.265f, 0.690f, 0.150f, 0.060f, 0.3127f, 0.3290f}},
+      {RgbSpace::AcesCg, {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}}};
+  for (const auto& [space, xy] : published) {
+    scene::SceneOverrides ov;
+    ov.space = space;
+    const scene::Scene sp = scene::parse_scene(kPlane, "plane.json", ".", ov);
+    write_exr("spectrad_render_test_space.exr", make_exr(sp, &a, &b, &c, ocio, {}));
+    const io::ExrImage es = io::read_exr("spectrad_render_test_space.exr");
+    std::remove("spectrad_render_test_space.exr");
+    REQUIRE(es.chromaticities);
+    for (int k = 0; k < 8; ++k) CHECK((*es.chromaticities)[k] == Approx(xy[k]).epsilon(0).margin(1e-5));
+  }
   const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(RgbSpace::LinRec709).inverse();
   int checked = 0;
   for (int y = 0; y < 12; ++y)

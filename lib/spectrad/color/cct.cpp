@@ -14,7 +14,10 @@
 namespace spectrad {
 namespace {
 
-constexpr double kOhnoMin = 1000.0, kOhnoMax = 1e6;
+constexpr double kOhnoMin = 1000.0, kOhnoMax = 1e6;  // the documented range
+// The table reaches beyond the range, so a CCT at its ends (1000-1005 K) is bracketed by
+// three table points; results outside the range are refused after the search.
+constexpr double kTableMin = 900.0, kTableMax = 1.1e6;
 
 double dist(const UV1960& a, const UV1960& b) { return std::hypot(a.u - b.u, a.v - b.v); }
 
@@ -108,7 +111,7 @@ CctResult robertson(const UV1960& uv) {
 }
 
 CctResult ohno(const UV1960& uv, TristimulusMethod locus) {
-  // Ohno 2014 Sec. 3: a Planckian table in 1% steps over [kOhnoMin, kOhnoMax]; the
+  // Ohno 2014 Sec. 3: a Planckian table in 1% steps over [kTableMin, kTableMax]; the
   // nearest entry m brackets the solution in [T(m-1), T(m+1)]; cascade: re-tabulate
   // that bracket in 10 steps, repeatedly, until its relative width is < 1e-9. Because
   // the locus here is computed exactly (not interpolated from a table), the cascade can
@@ -121,10 +124,10 @@ CctResult ohno(const UV1960& uv, TristimulusMethod locus) {
   };
   auto make_table = [](TristimulusMethod lm) {
     Table t;
-    const int n = static_cast<int>(std::ceil(std::log(kOhnoMax / kOhnoMin) / std::log(1.01)));
-    const double ratio = std::pow(kOhnoMax / kOhnoMin, 1.0 / n);
+    const int n = static_cast<int>(std::ceil(std::log(kTableMax / kTableMin) / std::log(1.01)));
+    const double ratio = std::pow(kTableMax / kTableMin, 1.0 / n);
     for (int j = 0; j <= n; ++j) {
-      t.T.push_back(j == n ? kOhnoMax : kOhnoMin * std::pow(ratio, j));
+      t.T.push_back(j == n ? kTableMax : kTableMin * std::pow(ratio, j));
       t.P.push_back(planckian_uv(t.T.back(), lm));
     }
     return t;
@@ -133,7 +136,7 @@ CctResult ohno(const UV1960& uv, TristimulusMethod locus) {
   static const Table sum_table = make_table(TristimulusMethod::Cie15Sum);
   const bool summed = locus == TristimulusMethod::Cie15Sum;
   const Table& first = summed ? sum_table : exact_table;
-  double lo = kOhnoMin, hi = kOhnoMax;
+  double lo = kTableMin, hi = kTableMax;
   int n = static_cast<int>(first.T.size()) - 1;
   std::vector<double> T, d;
   std::vector<UV1960> P;
@@ -156,7 +159,7 @@ CctResult ohno(const UV1960& uv, TristimulusMethod locus) {
     m = 0;
     for (std::size_t j = 1; j < d.size(); ++j)
       if (d[j] < d[m]) m = j;
-    if ((m == 0 && lo == kOhnoMin) || (m + 1 == d.size() && hi == kOhnoMax))
+    if ((m == 0 && lo == kTableMin) || (m + 1 == d.size() && hi == kTableMax))
       throw InputError({"cct", 0, "uv"}, "chromaticity's nearest Planckian point is outside 1000 K - 1e6 K");
     m = std::min(std::max<std::size_t>(m, 1), d.size() - 2);
     if (T[m + 1] / T[m - 1] - 1.0 < 1e-9) break;
@@ -174,6 +177,9 @@ CctResult ohno(const UV1960& uv, TristimulusMethod locus) {
   const double tx = A > 0.0 ? std::clamp(-B / (2.0 * A), t0, t2) : 0.0;
   CctResult r;
   r.cct_K = T1 + tx * h;
+  // The range's ends with the search's relative resolution (1e-9) to spare.
+  if (r.cct_K < kOhnoMin * (1.0 - 1e-8) || r.cct_K > kOhnoMax * (1.0 + 1e-8))
+    throw InputError({"cct", 0, "uv"}, "chromaticity's nearest Planckian point is outside 1000 K - 1e6 K");
   const UV1960 p = planckian_uv(r.cct_K, locus);
   r.duv = std::copysign(dist(uv, p), uv.v - p.v);
   r.meaningful = std::abs(r.duv) <= 0.05;

@@ -46,9 +46,10 @@ Spectrum cri_reference_illuminant(double cct) {
 CriResult colour_rendering_index(const Spectrum& test) {
   const Observer& obs = observer(ObserverId::Cie1931_2);
   CriResult r;
-  // CIE 13.3 works with 5 nm data: every tristimulus value here is the CIE 5 nm summation
-  // (mixing methods between test and reference would itself cost up to 0.3 in Ra).
-  const TristimulusOptions sum{TristimulusMethod::Cie15Sum};
+  // CIE 13.3 works with 5 nm data: every tristimulus value here is the CIE 5 nm summation,
+  // 1 nm test sources included (mixing methods or intervals between test and reference would
+  // itself cost up to 0.3 in Ra).
+  const TristimulusOptions sum{TristimulusMethod::Cie15Sum, 5.0};
   const CctResult cct =
       cct_from_uv(to_uv1960(white_point(test, obs, sum)), CctMethod::Ohno2013, TristimulusMethod::Cie15Sum);
   r.cct_K = cct.cct_K;

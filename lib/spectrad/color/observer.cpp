@@ -3,13 +3,19 @@
 #include <algorithm>
 #include <utility>
 
-#include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/csv.h"
+#include "spectrad/spectrum/embedded_tables.h"
 
 namespace spectrad {
 namespace {
+// The CIE's 1 nm tables (spectra/cie*_1nm.csv). Their values at 5 nm are the CIE 15:2004
+// 5 nm tables T.4 and T.5 exactly (tests/spectrum/cie_tables_test.cpp compares them with
+// colord's 5 nm tables), so the 5 nm summation of CIE 15 eq. 7.1 is unchanged by the 1 nm
+// tables, and 1 nm data is summed at 1 nm as CIE 15:2004 Sec. 7.1 recommends.
 Observer load(ObserverId id, const char* table, const char* name) {
-  auto s = cgats_spectra(embedded_table(table), Extrapolation::Zero, {"", "colour-matching function", "1", ""});
-  if (s.size() != 3) throw Error(std::string(table) + ": expected 3 sets (x, y, z)");
+  const embedded::Table& t = embedded::table(table);
+  auto s = parse_spectra_csv(t.text, std::string("<embedded:") + t.name + ">", Extrapolation::Zero).spectra;
+  if (s.size() != 3) throw Error(std::string(table) + ": expected 3 columns (x, y, z)");
   const char* comp[] = {"xbar", "ybar", "zbar"};
   for (int i = 0; i < 3; ++i) {
     SpectrumInfo info = s[i].info();
@@ -51,16 +57,41 @@ XYZ Observer::at(double nm) const {
 }
 
 const Observer& observer(ObserverId id) {
-  static const Observer o2 = load(ObserverId::Cie1931_2, "cmf/CIE1931-2deg-XYZ", "cie1931-2");
-  static const Observer o10 = load(ObserverId::Cie1964_10, "cmf/CIE1964-10deg-XYZ", "cie1964-10");
-  return id == ObserverId::Cie1931_2 ? o2 : o10;
+  switch (id) {
+    case ObserverId::Cie1931_2: {
+      static const Observer o = load(id, "spectrad/cie1931_2deg_1nm", "cie1931-2");
+      return o;
+    }
+    case ObserverId::Cie1964_10: {
+      static const Observer o = load(id, "spectrad/cie1964_10deg_1nm", "cie1964-10");
+      return o;
+    }
+    case ObserverId::Cie2015_2: {
+      static const Observer o = load(id, "spectrad/cie2015_2deg_1nm", "cie2015-2");
+      return o;
+    }
+    case ObserverId::Cie2015_10: {
+      static const Observer o = load(id, "spectrad/cie2015_10deg_1nm", "cie2015-10");
+      return o;
+    }
+  }
+  throw Error("observer: unknown id");
 }
 
 ObserverId parse_observer(std::string_view name, const std::string& option) {
   if (name == "cie1931-2" || name == "2" || name == "cie1931") return ObserverId::Cie1931_2;
   if (name == "cie1964-10" || name == "10" || name == "cie1964") return ObserverId::Cie1964_10;
-  throw InputError({"observer", 0, option},
-                   "'" + std::string(name) + "' is not an observer; use cie1931-2 or cie1964-10");
+  if (name == "cie2015-2") return ObserverId::Cie2015_2;
+  if (name == "cie2015-10") return ObserverId::Cie2015_10;
+  throw InputError({"observer", 0, option}, "'" + std::string(name) +
+                                                "' is not an observer; use cie1931-2, cie1964-10, cie2015-2 or "
+                                                "cie2015-10");
+}
+
+std::span<const ObserverId> all_observers() {
+  static constexpr ObserverId kAll[] = {ObserverId::Cie1931_2, ObserverId::Cie1964_10, ObserverId::Cie2015_2,
+                                        ObserverId::Cie2015_10};
+  return kAll;
 }
 
 }  // namespace spectrad

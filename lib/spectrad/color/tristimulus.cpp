@@ -3,7 +3,7 @@
 namespace spectrad {
 
 XYZ emissive_xyz(const Spectrum& L, const Observer& obs, TristimulusOptions opt) {
-  return TristimulusWeights::emission({&L}, obs, opt.method).apply(L);
+  return TristimulusWeights::emission({&L}, obs, opt.method, opt.interval_nm).apply(L);
 }
 
 XYZ emission_xyz_relative(const Spectrum& spd, const Observer& obs, double white_Y, TristimulusOptions opt) {
@@ -15,11 +15,11 @@ XYZ emission_xyz_relative(const Spectrum& spd, const Observer& obs, double white
 
 XYZ reflectance_xyz(const Spectrum& R, const Spectrum& S, const Observer& obs, TristimulusOptions opt) {
   // Sample and normalisation by the same weights, so the perfect diffuser gives Y = 100.
-  return TristimulusWeights::reflectance(S, {&R}, obs, opt.method).apply(R);
+  return TristimulusWeights::reflectance(S, {&R}, obs, opt.method, opt.interval_nm).apply(R);
 }
 
 XYZ white_point(const Spectrum& S, const Observer& obs, TristimulusOptions opt) {
-  return TristimulusWeights::reflectance(S, {}, obs, opt.method).white();
+  return TristimulusWeights::reflectance(S, {}, obs, opt.method, opt.interval_nm).white();
 }
 
 }  // namespace spectrad

@@ -28,6 +28,9 @@ namespace spectrad {
 
 struct TristimulusOptions {
   TristimulusMethod method = TristimulusMethod::Auto;
+  /// The CIE summation's interval [nm]: 0 = the data's (5 nm for 5 nm data, 1 nm for 1 nm
+  /// data); CIE 13.3 fixes 5 nm.
+  double interval_nm = 0.0;
 };
 
 /// Absolute XYZ of a spectral radiance (or irradiance, intensity...): K_m times the

@@ -18,9 +18,12 @@ constexpr double kMinLo = 380.0, kMinHi = 780.0;  // CIE 15:2004 Sec. 7.1
 // The rule of `method` (resolved) for the factors over [lo, hi]; the CMFs are one more
 // tabulated factor of the product.
 WavelengthRule rule_for(TristimulusMethod method, std::span<const Spectrum* const> factors, const Observer& obs,
-                        std::pair<double, double> range) {
-  if (method == TristimulusMethod::Cie15Sum)
-    return summation_rule(WavelengthGrid::regular(range.first, range.second, obs.y.grid().step()));
+                        std::pair<double, double> range, double interval_nm) {
+  if (method == TristimulusMethod::Cie15Sum) {
+    // Data off both lattices (a forced summation) is summed at 5 nm, interpolated.
+    const double step = interval_nm > 0.0 ? interval_nm : summation_step(factors, obs);
+    return summation_rule(WavelengthGrid::regular(range.first, range.second, step > 0.0 ? step : 5.0));
+  }
   std::vector<const Spectrum*> f(factors.begin(), factors.end());
   f.push_back(&obs.y);
   return product_rule(f, range.first, range.second);
@@ -50,9 +53,15 @@ const char* to_string(TristimulusMethod m) {
   return "?";
 }
 
-TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs) {
-  if (m != TristimulusMethod::Auto) return m;
-  const double step = obs.y.grid().step(), origin = obs.y.grid().front();
+double summation_step(std::span<const Spectrum* const> spectra, const Observer& obs) {
+  const double origin = obs.y.grid().front();
+  const auto on_lattice = [&](const Spectrum& s, double step) {
+    return std::all_of(s.grid().nm().begin(), s.grid().nm().end(), [&](double x) {
+      const double k = (x - origin) / step;
+      return std::abs(k - std::round(k)) <= 1e-9;
+    });
+  };
+  double step = 5.0;
   for (const Spectrum* s : spectra) {
     if (!s->is_tabulated()) {
       // Constants (the perfect diffuser) are exact under either rule; other analytic
@@ -60,14 +69,17 @@ TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* 
       if (s->domain_min() == -std::numeric_limits<double>::infinity() &&
           s->domain_max() == std::numeric_limits<double>::infinity())
         continue;
-      return TristimulusMethod::Exact;
+      return 0.0;
     }
-    for (double x : s->grid().nm()) {
-      const double k = (x - origin) / step;
-      if (std::abs(k - std::round(k)) > 1e-9) return TristimulusMethod::Exact;
-    }
+    if (step == 5.0 && !on_lattice(*s, 5.0)) step = 1.0;
+    if (step == 1.0 && !on_lattice(*s, 1.0)) return 0.0;
   }
-  return TristimulusMethod::Cie15Sum;
+  return step;
+}
+
+TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs) {
+  if (m != TristimulusMethod::Auto) return m;
+  return summation_step(spectra, obs) > 0.0 ? TristimulusMethod::Cie15Sum : TristimulusMethod::Exact;
 }
 
 TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<const Spectrum*> spectra,
@@ -77,19 +89,23 @@ TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<cons
 
 std::pair<double, double> tristimulus_range(std::span<const Spectrum* const> spectra, const Observer& obs) {
   double lo = obs.min_nm(), hi = obs.max_nm();
+  // The CIE 2015 functions start at 390 nm: the minimum range is 380-780 nm within the table.
+  const double need_lo = std::max(kMinLo, lo), need_hi = std::min(kMinHi, hi);
   for (const Spectrum* s : spectra)
     if (s->extrapolation() == Extrapolation::Error) {
       lo = std::max(lo, s->domain_min());
       hi = std::min(hi, s->domain_max());
     }
-  if (lo > kMinLo + 1e-9 || hi < kMinHi - 1e-9) {
+  if (lo > need_lo + 1e-9 || hi < need_hi - 1e-9) {
     for (const Spectrum* s : spectra)
       if (s->extrapolation() == Extrapolation::Error &&
-          (s->domain_min() > kMinLo + 1e-9 || s->domain_max() < kMinHi - 1e-9)) {
+          (s->domain_min() > need_lo + 1e-9 || s->domain_max() < need_hi - 1e-9)) {
         std::ostringstream m;
         m << "spectrum '" << s->name() << "' covers " << s->domain_min() << "-" << s->domain_max()
-          << " nm; colorimetry needs at least 380-780 nm (CIE 15:2004 Sec. 7.1)";
-        throw InputError({s->info().source, 0, s->name()}, m.str());
+          << " nm; colorimetry needs at least " << need_lo << "-" << need_hi
+          << " nm (CIE 15:2004 Sec. 7.1); to extend a measurement by its end values, as CIE 15:2004 "
+             "Sec. 7.2.2.1 allows, set extrapolate to nearest (in Python, extrapolation='clamp')";
+        throw InputError({s->info().source, 0, "extrapolate"}, m.str());
       }
   }
   return {lo, hi};
@@ -100,12 +116,12 @@ std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum
 }
 
 TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
-                                                TristimulusMethod method) {
+                                                TristimulusMethod method, double interval_nm) {
   const std::span<const Spectrum* const> sp(spectra.begin(), spectra.size());
   TristimulusWeights t;
   t.scale_ = constants::kKm;
   t.method_ = resolve_method(method, sp, obs);
-  const WavelengthRule r = rule_for(t.method_, sp, obs, tristimulus_range(sp, obs));
+  const WavelengthRule r = rule_for(t.method_, sp, obs, tristimulus_range(sp, obs), interval_nm);
   t.nodes_ = r.nodes;
   t.W_.resize(3, static_cast<Eigen::Index>(r.nodes.size()));
   for (std::size_t k = 0; k < r.nodes.size(); ++k) {
@@ -117,12 +133,12 @@ TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spec
 }
 
 TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initializer_list<const Spectrum*> samples,
-                                                   const Observer& obs, TristimulusMethod method) {
+                                                   const Observer& obs, TristimulusMethod method, double interval_nm) {
   std::vector<const Spectrum*> all{&S};
   all.insert(all.end(), samples.begin(), samples.end());
   TristimulusWeights t;
   t.method_ = resolve_method(method, all, obs);
-  const WavelengthRule r = rule_for(t.method_, all, obs, tristimulus_range(all, obs));
+  const WavelengthRule r = rule_for(t.method_, all, obs, tristimulus_range(all, obs), interval_nm);
   t.nodes_ = r.nodes;
   t.W_.resize(3, static_cast<Eigen::Index>(r.nodes.size()));
   double norm = 0.0;

@@ -8,14 +8,17 @@
 // (w_k the rule's weight [nm], S an illuminant for reflectances, norm K_m for absolute
 // emission or 100 / sum_k w_k S y-bar for reflectances, so the perfect diffuser has Y = 100,
 // CIE 15:2004 eqs. 7.1-7.3). The rule is
-//   Cie15Sum  the CMF table's 5 nm points, each weighted by the step (CIE 15:2004 eq. 7.1:
-//             how the CIE defines and publishes tristimulus values of 5 nm tables);
+//   Cie15Sum  the CMF table's points at the data's interval, each weighted by the step
+//             (CIE 15:2004 eq. 7.1: how the CIE defines and publishes tristimulus values):
+//             5 nm when every tabulated spectrum lies on the 5 nm lattice (the CIE 5 nm
+//             tables are the 1 nm tables' every fifth value), 1 nm when they lie on the
+//             1 nm lattice (the CIE's 1 nm summation), 5 nm with interpolated data otherwise;
 //   Exact     Gauss-Legendre nodes between the breakpoints of every spectrum involved
 //             (spectrum/integrate.h product_rule), so the piecewise-linear product is
 //             integrated exactly (analytic spectra: 12 points per nm);
 //   Auto      resolved once for all the spectra of one computation (sample, illuminant and
-//             white together): Cie15Sum when every tabulated one lies on the CMFs' lattice,
-//             Exact otherwise. A white is therefore integrated like the samples measured
+//             white together): Cie15Sum when every tabulated one lies on the CMFs' 1 nm
+//             lattice (5 nm data included), Exact otherwise. A white is therefore integrated like the samples measured
 //             against it: a flat reflectance has exactly the white's chromaticity and
 //             Y = 100 (docs/conventions.md).
 // W is stored row-major so each row is one contiguous dot product with the values, which
@@ -37,6 +40,11 @@ namespace spectrad {
 enum class TristimulusMethod { Auto, Exact, Cie15Sum };
 const char* to_string(TristimulusMethod m);
 
+/// The interval [nm] of the CIE summation for these spectra together: 5 when every tabulated
+/// one lies on the CMFs' 5 nm lattice, 1 when on the 1 nm lattice, 0 when neither (or an
+/// analytic spectrum other than a constant is involved).
+double summation_step(std::span<const Spectrum* const> spectra, const Observer& obs);
+
 /// The method Auto resolves to for these spectra together (header comment).
 TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs);
 TristimulusMethod resolve_method(TristimulusMethod m, std::initializer_list<const Spectrum*> spectra,
@@ -54,12 +62,15 @@ class TristimulusWeights {
 
   /// Absolute emission (X = K_m integral s x-bar): values in W m^-2 sr^-1 nm^-1 give cd m^-2.
   /// The method is resolved for `spectra` together, the nodes integrate each of them exactly.
+  /// `interval_nm` > 0 fixes the CIE summation's interval (e.g. CIE 13.3's 5 nm); 0 takes it
+  /// from the data (summation_step).
   static TristimulusWeights emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
-                                     TristimulusMethod method = TristimulusMethod::Auto);
+                                     TristimulusMethod method = TristimulusMethod::Auto, double interval_nm = 0.0);
   /// Reflectances under `illuminant`, normalised so the perfect diffuser has Y = 100; the
   /// method is resolved for the illuminant and `samples` together.
   static TristimulusWeights reflectance(const Spectrum& illuminant, std::initializer_list<const Spectrum*> samples,
-                                        const Observer& obs, TristimulusMethod method = TristimulusMethod::Auto);
+                                        const Observer& obs, TristimulusMethod method = TristimulusMethod::Auto,
+                                        double interval_nm = 0.0);
   /// Absolute emission weights on a fixed grid (hot loops over many spectra sampled on it).
   static TristimulusWeights emissive(const WavelengthGrid& grid, const Observer& obs, Rule rule = Rule::Trapezoid);
   /// Reflective weights on a fixed grid under `illuminant` (Y = 100 for the perfect diffuser).

@@ -29,7 +29,7 @@ Spectrum named_spectrum(const Context& c, const std::string& name, const std::st
   }
   try {
     if (is_metal(n)) return metal_reflectance_spectrum(metal(n));
-    return resolve_spectrum(n, path);
+    return resolve_spectrum(n, path, c.files);
   } catch (const InputError& e) {
     throw InputError({c.source, 0, path}, e.what());
   }
@@ -164,7 +164,9 @@ ParamPair reflectance_param(const Context& c, const json& v, const std::string& 
   std::optional<Eigen::Vector3d> given;
   p.spectral = parameter_spectrum(c, v, path, Role::Reflectance, given, p.description, p.upsample_delta_e2000);
   p.constant = constant_value(v);
-  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant) : given ? *given : project_reflectance(c, p.spectral);
+  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant)
+          : given    ? *given
+                     : at_path(c, path, [&] { return project_reflectance(c, p.spectral); });
   return p;
 }
 
@@ -173,7 +175,8 @@ ParamPair index_param(const Context& c, const json& v, const std::string& path) 
   std::optional<Eigen::Vector3d> given;
   p.spectral = parameter_spectrum(c, v, path, Role::Index, given, p.description, p.upsample_delta_e2000);
   p.constant = constant_value(v);
-  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant) : project_reflectance(c, p.spectral);
+  p.rgb = p.constant ? Eigen::Vector3d::Constant(*p.constant)
+                     : at_path(c, path, [&] { return project_reflectance(c, p.spectral); });
   return p;
 }
 

@@ -120,6 +120,8 @@ struct Context {
   RgbSpace space = RgbSpace::LinRec709;
   ObserverId observer = ObserverId::Cie1931_2;
   UpsampleMethod upsampling = UpsampleMethod::JakobHanika2019;
+  /// Spectra read from files: Error, or Clamp ("extrapolate": "nearest", CIE 15 Sec. 7.2.2.1).
+  Extrapolation files = Extrapolation::Error;
 };
 
 // Runs `f`, turning an input error of the library (which names a field, not where in the

@@ -184,6 +184,7 @@ struct SceneOverrides {
   std::optional<ObserverId> observer;
   std::optional<RgbSpace> space;
   std::optional<UpsampleMethod> upsampling;
+  std::optional<Extrapolation> extrapolate;  ///< --extrapolate: spectra read from files
 };
 
 /// Parses a scene from JSON text. `source` names it in messages; relative file names

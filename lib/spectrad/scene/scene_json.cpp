@@ -304,8 +304,13 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     if (top.integer("spectrad_scene", 1, 1, 1) != 1) top.fail("unsupported version", "spectrad_scene");
   }
   std::string white_name;
+  if (overrides.extrapolate) c.files = *overrides.extrapolate;
   if (top.has("color")) {
     Obj col(top.raw("color"), "color", source);
+    if (col.has("extrapolate")) {
+      const Extrapolation e = parse_file_extrapolation(col.str("extrapolate"), col.at("extrapolate"));
+      if (!overrides.extrapolate) c.files = e;
+    }
     if (col.has("space")) c.space = parse_rgb_space(col.str("space"), col.at("space"));
     if (col.has("observer")) c.observer = parse_observer(col.str("observer"), col.at("observer"));
     if (col.has("upsampling")) c.upsampling = parse_upsample_method(col.str("upsampling"), col.at("upsampling"));

@@ -15,12 +15,16 @@ namespace {
 
 constexpr Extrapolation kBuiltinExtrapolation = Extrapolation::Clamp;
 
-// Tables taken verbatim from colord-data. D50, D55 and D75 are generated instead (see
-// resolve_spectrum): colord's D50/D55 tables stop at 380-780 nm, while the CIE defines
-// them over 300-830 nm from the daylight basis, which is what the generator computes.
-const char* const kIlluminants[] = {"A",  "C",  "D65", "E",  "F1", "F2",  "F3",  "F4",
-                                    "F5", "F6", "F7",  "F8", "F9", "F10", "F11", "F12"};
+// Tables taken verbatim from colord-data, where colord agrees with the CIE (tests/spectrum/
+// cie_tables_test.cpp). D50, D55 and D75 are generated instead (see resolve_spectrum):
+// colord's D50/D55 tables stop at 380-780 nm, while the CIE defines them over 300-830 nm from
+// the daylight basis, which is what the generator computes.
+const char* const kColordIlluminants[] = {"A", "C", "D65", "E"};
 const char* const kGeneratedDaylight[] = {"D50", "D55", "D75"};
+
+// The project's CIE tables (spectra/*.csv): F1..F12 (colord's F5, F6, F9, F10 and F12 carry
+// transcription errors at six samples) and the CIE 15:2018 additions.
+const char* const kCieIlluminantTables[] = {"spectrad/cie15_fl", "spectrad/cie15_2018_illuminants"};
 
 Spectrum embedded_illuminant(std::string_view name) {
   const std::string table = "illuminant/CIE-" + std::string(name);
@@ -37,7 +41,37 @@ bool has_extension(const std::string& path, std::initializer_list<const char*> e
   return std::any_of(exts.begin(), exts.end(), [&](const char* e) { return ext == e; });
 }
 
+// The spectra of an embedded project CSV table, with the catalogue's extrapolation.
+std::vector<Spectrum> embedded_csv(std::string_view table) {
+  const embedded::Table& t = embedded::table(table);
+  return parse_spectra_csv(t.text, std::string("<embedded:") + t.name + ">", kBuiltinExtrapolation).spectra;
+}
+
+// FL1..FL12 are CIE 15:2018's names of F1..F12: both are accepted, the F name is the
+// spectrum's name (the one CIE 13.3 and CIE 15:2004 use).
+std::string fl_alias(const std::string& name) {
+  if (name.size() > 2 && name.rfind("FL", 0) == 0 && name.find('.') == std::string::npos &&
+      std::all_of(name.begin() + 2, name.end(), [](unsigned char c) { return std::isdigit(c); }))
+    return "F" + name.substr(2);
+  return name;
+}
+
 }  // namespace
+
+const std::vector<Spectrum>& cie_illuminant_tables() {
+  static const std::vector<Spectrum> all = [] {
+    std::vector<Spectrum> out;
+    for (const char* table : kCieIlluminantTables)
+      for (Spectrum& s : embedded_csv(table)) {
+        SpectrumInfo info = s.info();
+        info.name = fl_alias(info.name);
+        info.quantity = "relative spectral power";
+        out.push_back(s.with_info(info));
+      }
+    return out;
+  }();
+  return all;
+}
 
 const embedded::Table& embedded::table(std::string_view name) {
   for (const auto& t : tables())
@@ -70,14 +104,28 @@ const std::array<Spectrum, 3>& daylight_basis() {
 }
 
 const std::vector<Spectrum>& cie_test_colour_samples() {
-  static const std::vector<Spectrum> tcs =
-      cgats_spectra(embedded_table("ref/CIE-TCS"), kBuiltinExtrapolation, {"", "reflectance", "1", ""});
+  // TCS01..TCS14 at the CIE 13.3 table's 3 decimals (colord rounds all but TCS09 to 2);
+  // TCS15, which CIE 13.3 does not define, as colord ships it.
+  static const std::vector<Spectrum> tcs = [] {
+    std::vector<Spectrum> out = embedded_csv("spectrad/cie13.3_tcs");
+    for (Spectrum& s : out) {
+      SpectrumInfo info = s.info();
+      info.quantity = "reflectance";
+      s = s.with_info(info);
+    }
+    for (const Spectrum& s :
+         cgats_spectra(embedded_table("ref/CIE-TCS"), kBuiltinExtrapolation, {"", "reflectance", "1", ""}))
+      if (s.name() == "TCS15") out.push_back(s);
+    if (out.size() != 15) throw Error("test colour samples: expected TCS01..TCS15");
+    return out;
+  }();
   return tcs;
 }
 
 std::vector<std::string> builtin_spectrum_names() {
-  std::vector<std::string> n(std::begin(kIlluminants), std::end(kIlluminants));
+  std::vector<std::string> n(std::begin(kColordIlluminants), std::end(kColordIlluminants));
   n.insert(n.begin() + 2, std::begin(kGeneratedDaylight), std::end(kGeneratedDaylight));
+  for (const auto& s : cie_illuminant_tables()) n.push_back(s.name());
   for (const auto& s : cie_test_colour_samples()) n.push_back(s.name());
   n.emplace_back("D<cct>");
   n.emplace_back("blackbody:<K>");
@@ -86,15 +134,31 @@ std::vector<std::string> builtin_spectrum_names() {
 
 std::vector<Spectrum> read_spectra_file(const std::string& path, Extrapolation extrapolation) {
   if (has_extension(path, {".csv"})) return read_spectra_csv(path, extrapolation).spectra;
+  if (has_extension(path, {".spd"}))
+    return {
+        parse_two_column_spd(read_text_file(path), path, std::filesystem::path(path).stem().string(), extrapolation)};
   return cgats_spectra(read_cgats_file(path), extrapolation, {"", "", "", path});
 }
 
-Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
+Extrapolation parse_file_extrapolation(std::string_view text, const std::string& option) {
+  if (text == "error") return Extrapolation::Error;
+  if (text == "nearest") return Extrapolation::Clamp;
+  throw InputError({"extrapolate", 0, option},
+                   "'" + std::string(text) +
+                       "': use error (refuse a measurement that does not cover the range) or "
+                       "nearest (carry its end values outwards, CIE 15:2004 Sec. 7.2.2.1)");
+}
+
+Spectrum resolve_spectrum(std::string_view name_in, const std::string& option, Extrapolation files) {
+  if (files != Extrapolation::Error && files != Extrapolation::Clamp)
+    throw Error("resolve_spectrum: files are read with Error or Clamp extrapolation");
   const std::string name(name_in);
   const InputLocation where{"catalogue", 0, option};
   if (name.empty()) throw InputError(where, "empty spectrum name");
-  for (const char* n : kIlluminants)
+  for (const char* n : kColordIlluminants)
     if (name == n) return embedded_illuminant(name);
+  for (const auto& s : cie_illuminant_tables())
+    if (s.name() == fl_alias(name)) return s;
   for (const char* n : kGeneratedDaylight)
     if (name == n) {
       // Nominal CCT (50 -> 5000 K ...) on the 1967 c2 scale (CIE 15:2004 Sec. 3.1).
@@ -133,7 +197,7 @@ Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
     }
   }
   if (std::filesystem::exists(path, ec)) {
-    auto spectra = read_spectra_file(path, Extrapolation::Error);
+    auto spectra = read_spectra_file(path, files);
     if (!pick.empty()) {
       for (const auto& s : spectra)
         if (s.name() == pick) return s;
@@ -145,7 +209,7 @@ Spectrum resolve_spectrum(std::string_view name_in, const std::string& option) {
     return spectra[0];
   }
   if (name.find('/') != std::string::npos ||
-      has_extension(path, {".csv", ".sp", ".cmf", ".cgats", ".it8", ".ti3", ".txt"}))
+      has_extension(path, {".csv", ".spd", ".sp", ".cmf", ".cgats", ".it8", ".ti3", ".txt"}))
     throw InputError({path, 0, option}, "no such file");
   std::string known;
   for (const auto& n : builtin_spectrum_names()) known += (known.empty() ? "" : ", ") + n;

@@ -1,6 +1,7 @@
 #include "spectrad/spectrum/cgats.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 
@@ -162,14 +163,34 @@ CgatsTable read_cgats_file(const std::filesystem::path& path) {
   return parse_cgats(read_text_file(path), path.string());
 }
 
+namespace {
+
+// The spectral field naming conventions of CGATS files in use: SPEC_<nm> (ArgyllCMS, colord),
+// SPECTRAL_NM<nm> and SPECTRAL_NM_<nm> (X-Rite i1Profiler, ISO 28178 style), NM<nm> / NM_<nm>
+// (older ProfileMaker exports); case-insensitive. The prefix's length, or 0 if none matches.
+std::size_t spectral_prefix(const std::string& field) {
+  std::string f = field;
+  std::transform(f.begin(), f.end(), f.begin(), [](unsigned char c) { return std::toupper(c); });
+  for (const char* p : {"SPECTRAL_NM_", "SPECTRAL_NM", "SPEC_", "NM_", "NM"}) {
+    const std::string_view pv(p);
+    if (f.size() > pv.size() && f.compare(0, pv.size(), pv) == 0 &&
+        std::isdigit(static_cast<unsigned char>(f[pv.size()])))
+      return pv.size();
+  }
+  return 0;
+}
+
+}  // namespace
+
 std::vector<Spectrum> cgats_spectra(const CgatsTable& t, Extrapolation extrapolation, const SpectrumInfo& base) {
   std::vector<std::size_t> spec_idx;
   std::vector<double> nm;
   std::optional<std::size_t> name_idx;
   for (std::size_t j = 0; j < t.fields.size(); ++j) {
     const std::string& f = t.fields[j];
-    if (f.rfind("SPEC_", 0) == 0) {
-      auto w = parse_finite_double(std::string_view(f).substr(5));
+    const std::size_t prefix = f.rfind("SPEC_", 0) == 0 ? 5 : spectral_prefix(f);
+    if (prefix > 0) {
+      auto w = parse_finite_double(std::string_view(f).substr(prefix));
       const int line = j < t.field_lines.size() ? t.field_lines[j] : 0;
       if (!w || *w <= 0.0) throw InputError({t.source, line, f}, "field name does not give a wavelength in nm");
       if (!nm.empty() && !(*w > nm.back()))
@@ -181,7 +202,9 @@ std::vector<Spectrum> cgats_spectra(const CgatsTable& t, Extrapolation extrapola
       if (!name_idx) name_idx = j;
     }
   }
-  if (nm.empty()) throw InputError({t.source, 0, "BEGIN_DATA_FORMAT"}, "no SPEC_<nm> fields: not a spectral file");
+  if (nm.empty())
+    throw InputError({t.source, 0, "BEGIN_DATA_FORMAT"},
+                     "no spectral fields (SPEC_<nm>, SPECTRAL_NM<nm>, NM<nm>): not a spectral file");
   if (nm.size() < 2) throw InputError({t.source, 0, "BEGIN_DATA_FORMAT"}, "a spectrum needs at least two wavelengths");
   // colord-data's 1 nm tables (illuminant/CIE-A.sp) name their fields SPEC_300000 ...
   // SPEC_830000, i.e. in units of 1e-3 nm, while SPECTRAL_START_NM / SPECTRAL_END_NM say

@@ -17,6 +17,7 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
   std::vector<double> nm;
   std::vector<std::vector<double>> values;
   int lineno = 0, header_line = 0;
+  bool peer = false;  // a peer tool's CSV: provenance optional
   text::for_each_line(text, source, [&](int line_number, std::string_view raw) {
     lineno = line_number;
     const std::string line = trim(raw);
@@ -35,8 +36,13 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
     auto cells = split_cells(line);
     if (columns.empty()) {
       header_line = lineno;
-      if (cells[0] != "wavelength_nm")
-        throw InputError({source, lineno, cells[0]}, "the first column must be 'wavelength_nm'");
+      std::string first = cells[0];
+      std::transform(first.begin(), first.end(), first.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      // colour-science's layout (colour.write_sds_to_csv): 'wavelength', no provenance.
+      peer = first == "wavelength" || first == "wavelength (nm)" || first == "wavelength [nm]";
+      if (cells[0] != "wavelength_nm" && !peer)
+        throw InputError({source, lineno, cells[0]},
+                         "the first column must be 'wavelength_nm' (spectrad) or 'wavelength' (colour-science)");
       if (cells.size() < 2) throw InputError({source, lineno, ""}, "no spectrum columns after wavelength_nm");
       for (std::size_t j = 1; j < cells.size(); ++j) {
         if (cells[j].empty())
@@ -47,7 +53,7 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
       columns.assign(cells.begin() + 1, cells.end());
       values.resize(columns.size());
       for (const char* key : {"quantity", "unit", "source"})
-        if (!out.header.count(key))
+        if (!peer && !out.header.count(key))
           throw InputError({source, 1, key}, std::string("provenance header '# ") + key + ": ...' is required");
       return;
     }
@@ -70,11 +76,51 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
   if (columns.empty()) throw InputError({source, lineno, ""}, "no 'wavelength_nm,...' column header");
   if (nm.size() < 2) throw InputError({source, header_line, ""}, "a spectrum needs at least two rows");
   const WavelengthGrid grid = WavelengthGrid::irregular(nm);
+  if (peer && !out.header.count("source")) out.header["source"] = source;
   for (std::size_t j = 0; j < columns.size(); ++j) {
     SpectrumInfo info{columns[j], out.header["quantity"], out.header["unit"], out.header["source"]};
     out.spectra.emplace_back(grid, std::move(values[j]), extrapolation, std::move(info));
   }
   return out;
+}
+
+Spectrum parse_two_column_spd(std::string_view text, const std::string& source, const std::string& name,
+                              Extrapolation extrapolation) {
+  std::vector<double> nm, values;
+  int lineno = 0;
+  text::for_each_line(text, source, [&](int line_number, std::string_view raw) {
+    lineno = line_number;
+    std::string line = trim(raw);
+    if (const auto hash = line.find('#'); hash != std::string::npos)
+      line = trim(std::string_view(line).substr(0, hash));
+    if (line.empty()) return;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::replace(line.begin(), line.end(), '\t', ' ');
+    std::vector<std::string> cells;
+    std::size_t p = 0;
+    while (p < line.size()) {
+      const std::size_t q = line.find(' ', p);
+      const std::string cell = line.substr(p, q == std::string::npos ? std::string::npos : q - p);
+      if (!cell.empty()) cells.push_back(cell);
+      if (q == std::string::npos) break;
+      p = q + 1;
+    }
+    if (cells.size() != 2)
+      throw InputError({source, lineno, ""},
+                       "expected two numbers (wavelength [nm] and value), found " + std::to_string(cells.size()));
+    auto w = parse_finite_double(cells[0]);
+    if (!w) throw InputError({source, lineno, "wavelength"}, "'" + cells[0] + "' is not a finite number");
+    if (*w <= 0.0) throw InputError({source, lineno, "wavelength"}, "wavelength must be > 0 nm");
+    if (!nm.empty() && !(*w > nm.back()))
+      throw InputError({source, lineno, "wavelength"},
+                       "wavelengths out of order: " + cells[0] + " nm does not exceed the previous line's");
+    auto v = parse_finite_double(cells[1]);
+    if (!v) throw InputError({source, lineno, "value"}, "'" + cells[1] + "' is not a finite number");
+    nm.push_back(*w);
+    values.push_back(*v);
+  });
+  if (nm.size() < 2) throw InputError({source, lineno, ""}, "a spectrum needs at least two lines");
+  return Spectrum(WavelengthGrid::irregular(nm), std::move(values), extrapolation, {name, "", "", source});
 }
 
 SpectraCsv read_spectra_csv(const std::filesystem::path& path, Extrapolation extrapolation) {
