@@ -55,6 +55,7 @@ add_library(spectrad
   spectrad/spectrum/catalog.cpp
   spectrad/color/observer.cpp
   spectrad/color/tristimulus.cpp
+  spectrad/color/astm_e2022.cpp
   spectrad/color/coordinates.cpp
   spectrad/color/delta_e.cpp
   spectrad/color/adaptation.cpp

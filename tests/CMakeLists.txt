@@ -20,6 +20,7 @@ add_executable(spectrad_tests
   color/delta_e_test.cpp
   color/adaptation_test.cpp
   color/cct_test.cpp
+  color/astm_e2022_test.cpp
   color/cri_test.cpp
   color/color_space_test.cpp
   color/diverge_test.cpp

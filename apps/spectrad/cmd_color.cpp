@@ -34,7 +34,7 @@ Lab parse_lab(const std::string& text, const std::string& option) {
 struct XyzOptions {
   CommonOptions common;
   std::string spectrum, illuminant, observer = "cie1931-2", method = "auto", adapt = "none";
-  bool absolute = false, relative = false, double_precision = false, as_light = false, csv = false;
+  bool absolute = false, relative = false, double_precision = false, as_light = false, csv = false, bandpass = false;
 };
 
 // A file of several spectra (a CSV's columns, a CGATS table's rows): every one on the file's
@@ -61,8 +61,8 @@ void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, co
   std::optional<Spectrum> illum;
   if (reflective) illum = resolve_spectrum(o.illuminant, "illuminant", o.common.file_extrapolation());
   const Extrapolation ext = spectra.front().extrapolation();  // the file's: --extrapolate
-  const GridTristimulus w = reflective ? GridTristimulus::reflective(grid, *illum, obs, method, ext)
-                                       : GridTristimulus::emissive(grid, obs, method, ext);
+  const GridTristimulus w = reflective ? GridTristimulus::reflective(grid, *illum, obs, method, ext, o.bandpass)
+                                       : GridTristimulus::emissive(grid, obs, method, ext, o.bandpass);
   std::vector<double> values(spectra.size() * grid.size()), xyz(3 * spectra.size());
   for (std::size_t r = 0; r < spectra.size(); ++r)
     std::copy(spectra[r].values().begin(), spectra[r].values().end(), values.begin() + r * grid.size());
@@ -127,14 +127,10 @@ void run_xyz_batch(const XyzOptions& o, const std::vector<Spectrum>& spectra, co
 void run_xyz(const XyzOptions& o) {
   const Observer& obs = observer(parse_observer(o.observer));
   TristimulusOptions topt;
-  if (o.method == "auto")
-    topt.method = TristimulusMethod::Auto;
-  else if (o.method == "exact")
-    topt.method = TristimulusMethod::Exact;
-  else if (o.method == "cie15-sum")
-    topt.method = TristimulusMethod::Cie15Sum;
-  else
-    throw InputError({"--method", 0, o.method}, "use auto, exact or cie15-sum");
+  topt.method = parse_tristimulus_method(o.method, "method");
+  topt.bandpass = o.bandpass;
+  if (o.bandpass && topt.method != TristimulusMethod::AstmE308)
+    throw InputError({"--bandpass", 0, o.method}, "is a correction of the ASTM E308 weights: add --method astm-e308");
   const AdaptationMethod adapt = parse_adaptation(o.adapt);
   // A file of several spectra: the batch path (each spectrum of it: file#NAME).
   if (std::error_code ec; std::filesystem::is_regular_file(o.spectrum, ec)) {
@@ -146,7 +142,10 @@ void run_xyz(const XyzOptions& o) {
   Json j;
   j["spectrum"] = s.name();
   j["observer"] = obs.name;
-  const auto range = o.illuminant.empty() ? tristimulus_range({&s}, obs) : std::pair<double, double>{};
+  // ASTM E308 has its own range rule (the outside added to the end weights).
+  const auto range = !o.illuminant.empty()                        ? std::pair<double, double>{}
+                     : topt.method == TristimulusMethod::AstmE308 ? std::pair{obs.min_nm(), obs.max_nm()}
+                                                                  : tristimulus_range({&s}, obs);
   // A reflectance or transmittance has a colour only under a light: without --illuminant its
   // values would be read as an emission's (TCS12 came out as a pale light, Y = 100).
   const std::string& q = s.info().quantity;
@@ -180,7 +179,10 @@ void run_xyz(const XyzOptions& o) {
   }
   const Spectrum illum = resolve_spectrum(o.illuminant, "illuminant", o.common.file_extrapolation());
   // Sample and white by the same weights: one method for both (a flat reflectance is white).
-  const TristimulusWeights weights = TristimulusWeights::reflectance(illum, {&s}, obs, topt.method);
+  const Spectrum* data[] = {&s};
+  const TristimulusWeights weights = topt.method == TristimulusMethod::AstmE308
+                                         ? TristimulusWeights::astm_e308(&illum, astm_data_grid(data), obs, o.bandpass)
+                                         : TristimulusWeights::reflectance(illum, {&s}, obs, topt.method);
   const XYZ c = weights.apply(s);
   const XYZ w = weights.white();
   const xyY p = to_xyY(c);
@@ -398,8 +400,13 @@ void register_color(CLI::App& app) {
       ->required();
   xyz->add_option("--illuminant", xo->illuminant, "Reflectance mode: the illuminant (name or file)");
   xyz->add_option("--observer", xo->observer, "cie1931-2 | cie1964-10 | cie2015-2 | cie2015-10")->capture_default_str();
-  xyz->add_option("--method", xo->method, "auto | exact (piecewise-linear product) | cie15-sum (CIE 5 nm summation)")
+  xyz->add_option("--method", xo->method,
+                  "auto | exact (piecewise-linear product) | cie15-sum (CIE summation at the data's 5 or 1 nm) | "
+                  "astm-e308 (ASTM E308 weights for the data's interval, by ASTM E2022)")
       ->capture_default_str();
+  xyz->add_flag("--bandpass", xo->bandpass,
+                "astm-e308: fold in the triangular-bandpass correction (data not corrected for the instrument's "
+                "bandpass, ASTM E308 Sec. 7.4)");
   xyz->add_option("--adapt", xo->adapt, "Adapt to D65 before RGB: none | von-kries | bradford | cat02")
       ->capture_default_str();
   xyz->add_flag("--absolute", xo->absolute, "Emissive: absolute XYZ (K_m = 683 lm/W) whatever the spectrum's unit");

@@ -25,12 +25,7 @@ Spectrum spectrum_arg(const SpectrumArg& a, const std::string& what) {
   return named_spectrum(std::get<std::string>(a), what);
 }
 
-TristimulusMethod parse_method(const std::string& m) {
-  if (m == "auto") return TristimulusMethod::Auto;
-  if (m == "exact") return TristimulusMethod::Exact;
-  if (m == "cie15-sum") return TristimulusMethod::Cie15Sum;
-  value_error("method", "'" + m + "': use auto, exact or cie15-sum");
-}
+TristimulusMethod parse_method(const std::string& m) { return parse_tristimulus_method(m, "method"); }
 
 /// A function of one colour per row, (..., in) -> (..., out).
 template <std::size_t In, std::size_t Out, class F>
@@ -53,7 +48,7 @@ XYZ xyz_of(const Array& a, const char* what) {
 
 Array xyz_arrays(const Array& values, const Array& nm, const std::optional<SpectrumArg>& illuminant,
                  const std::string& obs_name, const std::string& method, const std::string& scale,
-                 const std::string& extrapolation, int threads) {
+                 const std::string& extrapolation, int threads, bool bandpass) {
   const Observer& obs = observer(parse_observer(obs_name));
   const WavelengthGrid grid = grid_of(nm);
   const Rows r = rows_of(values, grid.size(), "values");
@@ -62,9 +57,9 @@ Array xyz_arrays(const Array& values, const Array& nm, const std::optional<Spect
     value_error("scale", "a reflectance under an illuminant is relative (Y = 100 for the perfect diffuser)");
   const TristimulusMethod m = parse_method(method);
   const Extrapolation e = parse_extrapolation(extrapolation);
-  const GridTristimulus w = illuminant
-                                ? GridTristimulus::reflective(grid, spectrum_arg(*illuminant, "illuminant"), obs, m, e)
-                                : GridTristimulus::emissive(grid, obs, m, e);
+  const GridTristimulus w =
+      illuminant ? GridTristimulus::reflective(grid, spectrum_arg(*illuminant, "illuminant"), obs, m, e, bandpass)
+                 : GridTristimulus::emissive(grid, obs, m, e, bandpass);
   Array out = make_array(r.lead, {3});
   const double* p = values.data();
   double* o = out.mutable_data();
@@ -77,17 +72,18 @@ Array xyz_arrays(const Array& values, const Array& nm, const std::optional<Spect
 }
 
 Array xyz_spectrum(const Spectrum& s, const std::optional<SpectrumArg>& illuminant, const std::string& obs_name,
-                   const std::string& method, const std::string& scale) {
+                   const std::string& method, const std::string& scale, bool bandpass) {
   const Observer& obs = observer(parse_observer(obs_name));
-  const TristimulusMethod m = parse_method(method);
+  TristimulusOptions opt{parse_method(method)};
+  opt.bandpass = bandpass;
   XYZ c;
   if (illuminant) {
     const Spectrum il = spectrum_arg(*illuminant, "illuminant");
-    c = TristimulusWeights::reflectance(il, {&s}, obs, m).apply(s);
+    c = reflectance_xyz(s, il, obs, opt);
   } else if (scale == "absolute") {
-    c = emissive_xyz(s, obs, {m});
+    c = emissive_xyz(s, obs, opt);
   } else if (scale == "relative") {
-    c = emission_xyz_relative(s, obs, 100.0, {m});
+    c = emission_xyz_relative(s, obs, 100.0, opt);
   } else {
     value_error("scale", "'" + scale + "': use relative or absolute");
   }
@@ -114,26 +110,31 @@ void bind_colour(py::module_& m) {
       "xyz",
       [](const py::object& values, const std::optional<Array>& nm, const std::optional<SpectrumArg>& illuminant,
          const std::string& obs, const std::string& method, const std::string& scale, const std::string& extrapolation,
-         int threads) -> Array {
+         int threads, bool bandpass) -> Array {
+        if (bandpass && method != "astm-e308")
+          value_error("bandpass", "is a correction of the ASTM E308 weights: use method='astm-e308'");
         if (py::isinstance<Spectrum>(values)) {
           if (nm) value_error("nm", "a Spectrum carries its own wavelengths: leave nm out");
-          return xyz_spectrum(values.cast<Spectrum>(), illuminant, obs, method, scale);
+          return xyz_spectrum(values.cast<Spectrum>(), illuminant, obs, method, scale, bandpass);
         }
         if (!nm) value_error("nm", "is needed with an array of values (the wavelengths of its last axis)");
-        return xyz_arrays(values.cast<Array>(), *nm, illuminant, obs, method, scale, extrapolation, threads);
+        return xyz_arrays(values.cast<Array>(), *nm, illuminant, obs, method, scale, extrapolation, threads, bandpass);
       },
       py::arg("values"), py::arg("nm") = py::none(), py::arg("illuminant") = py::none(),
       py::arg("observer") = "cie1931-2", py::arg("method") = "auto", py::arg("scale") = "relative",
-      py::arg("extrapolation") = "error", py::arg("threads") = 0,
+      py::arg("extrapolation") = "error", py::arg("threads") = 0, py::arg("bandpass") = false,
       R"(CIE XYZ of spectra: an (..., L) array of values at the wavelengths nm (L of them, nm), or a Spectrum.
 
 Without an illuminant the values are an emission: scale='relative' gives Y = 100 per spectrum,
 'absolute' K_m = 683 lm/W times the integral (W m^-2 sr^-1 nm^-1 in gives cd m^-2; CIE 15:2004
 eq. 7.3). With an illuminant (a name or Spectrum) they are reflectances: Y = 100 for the perfect
 diffuser (CIE 15:2004 eqs. 7.1-7.2). Each spectrum is piecewise linear between its samples.
-method: 'auto' (CIE 5 nm summation when the grid lies on the CMF table's lattice, else exact),
-'exact' (the piecewise-linear product integrated exactly) or 'cie15-sum'. extrapolation: 'error'
-(the grid must cover 380-780 nm), 'clamp' (end values, CIE 15:2004 Sec. 7.2.2.1) or 'zero'.
+method: 'auto' (the CIE summation at 5 or 1 nm when the grid lies on the CMF tables' 5 or 1 nm
+lattice, else exact), 'exact' (the piecewise-linear product integrated exactly), 'cie15-sum', or
+'astm-e308' (the ASTM E308 weights of the grid's own interval, by ASTM E2022; bandpass=True folds
+in the triangular-bandpass correction of E308 Sec. 7.4; the range outside the data is added to
+its end weights, E308 Sec. 7.3). extrapolation: 'error' (the grid must cover 380-780 nm),
+'clamp' (end values, CIE 15:2004 Sec. 7.2.2.1) or 'zero'.
 Threaded (threads=0: all cores) with the GIL released. Returns (..., 3).)");
   m.def(
       "white_point",

@@ -105,10 +105,19 @@ void bind_spectrum(py::module_& m) {
       });
 
   m.def(
-      "spectrum", [](const std::string& name) { return named_spectrum(name, "name"); }, py::arg("name"),
-      "A named spectrum: A, C, D50, D55, D65, D75, E, F1..F12, D<cct> (4000-25000 K), blackbody:<K>, TCS01..TCS15, "
-      "a metal's normal-incidence reflectance (Au, Ag, Cu, Al, ...), or a CGATS / CSV file path "
-      "(path#NAME for one of several). Provenance in .source.");
+      "spectrum",
+      [](const std::string& name, const std::string& extrapolate) {
+        const Extrapolation e = parse_file_extrapolation(extrapolate, "extrapolate");
+        if (e == Extrapolation::Error) return named_spectrum(name, "name");
+        return resolve_spectrum(name, "name", e);
+      },
+      py::arg("name"), py::arg("extrapolate") = "error",
+      "A named spectrum: A, C, D50, D55, D65, D75, E, F1..F12 (FL1..FL12), the CIE 15:2018 FL3.1..FL3.15, "
+      "HP1..HP5, LED-B1..B5, LED-BH1, LED-RGB1, LED-V1, LED-V2, D<cct> (4000-25000 K), blackbody:<K>, "
+      "TCS01..TCS15, a metal's normal-incidence reflectance (Au, Ag, Cu, Al, ...), or a file: spectrad or "
+      "colour-science CSV, CGATS (SPEC_, SPECTRAL_NM or NM fields), two-column .spd (path#NAME for one of "
+      "several). extrapolate='nearest' carries a file's end values outwards (CIE 15:2004 Sec. 7.2.2.1) where "
+      "'error' refuses a measurement that does not cover the range. Provenance in .source.");
   m.def("spectrum_names", &builtin_spectrum_names, "The built-in spectrum names.");
   m.def(
       "planck",

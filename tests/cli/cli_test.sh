@@ -76,6 +76,10 @@ expect_error "a bad .spd names file, line and field" 2 "bad.spd:3: field 'value'
 expect_json "cie2015-2 observer" 'd["observer"]=="cie2015-2" and abs(d["Y"]-100)<1e-9' -- color xyz --spectrum D65 --observer cie2015-2 --json
 expect_json "CIE 15:2018 illuminant by name (published 0.3127, 0.3288)" 'abs(d["x"]-0.3127)<8e-5 and abs(d["y"]-0.3288)<8e-5' -- color xyz --spectrum FL3.15 --json
 expect_json "FL10 is F10 from the CIE table (published 0.3458, 0.3588)" 'abs(d["x"]-0.3458)<5e-5 and abs(d["y"]-0.3588)<5e-5' -- color xyz --spectrum FL10 --json
+expect_json "astm-e308: a 380-730 nm grey needs no extrapolation (E308 7.3) and stays grey" 'abs(d["Y"]-50)<1e-9 and d["method"]=="astm-e308"' -- color xyz --spectrum "$DATA/instrument_380_730.txt#1" --illuminant D65 --method astm-e308 --json
+expect_json "astm-e308 --bandpass on the instrument batch" 'len(d["spectra"])==2 and abs(d["spectra"][0]["Y"]-50)<1e-9 and d["method"]=="astm-e308"' -- color xyz --spectrum "$DATA/instrument_380_730.txt" --illuminant D65 --method astm-e308 --bandpass --json
+expect_error "--bandpass needs astm-e308" 2 "astm-e308" -- color xyz --spectrum "$DATA/instrument_380_730.txt#1" --illuminant D65 --bandpass --json
+expect_error "an unknown method lists the four" 2 "astm-e308" -- color xyz --spectrum D65 --method simpson --json
 expect_error "render: --extrapolate takes error or nearest" 2 "nearest" -- render --extrapolate sideways --size 4x3 --spp 1 -o "$TMP/xe.exr" --json
 # --- color cct / cri ----------------------------------------------------------------
 expect_json "cct F11" 'abs(d["cct_K"]-4000)<10 and "duv" in d' -- color cct --spectrum F11 --json

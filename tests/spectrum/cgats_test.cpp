@@ -70,7 +70,7 @@ TEST_CASE("CGATS: malformed files name file, line and field", "[cgats][bad-input
   CHECK_THROWS_WITH(load(""), Contains("empty file"));
   CHECK_THROWS_WITH(load(std::string("SPECT\nBEGIN_DATA\n1\nEND_DATA\n")), Contains("BEGIN_DATA_FORMAT"));
   CHECK_THROWS_WITH(load(replace(replace(replace(kGood, "SPEC_400", "X"), "SPEC_410", "Y"), "SPEC_420", "Z")),
-                    Contains("no SPEC_"));
+                    Contains("no spectral fields"));
   std::string nul = kGood;
   nul[20] = '\0';
   CHECK_THROWS_WITH(load(nul), Contains("NUL"));

@@ -73,14 +73,24 @@ GridTristimulus::GridTristimulus(const WavelengthGrid& grid, const TristimulusWe
 }
 
 GridTristimulus GridTristimulus::emissive(const WavelengthGrid& grid, const Observer& obs, TristimulusMethod method,
-                                          Extrapolation extrapolation) {
+                                          Extrapolation extrapolation, bool bandpass) {
+  if (method == TristimulusMethod::AstmE308)
+    return {grid,
+            TristimulusWeights::astm_e308(nullptr, grid, obs, bandpass),
+            Extrapolation::Clamp,
+            {obs.min_nm(), obs.max_nm()}};
   const Spectrum rep = representative(grid, extrapolation);
   const auto range = tristimulus_range({&rep}, obs);
   return {grid, TristimulusWeights::emission({&rep}, obs, method), extrapolation, range};
 }
 
 GridTristimulus GridTristimulus::reflective(const WavelengthGrid& grid, const Spectrum& illuminant, const Observer& obs,
-                                            TristimulusMethod method, Extrapolation extrapolation) {
+                                            TristimulusMethod method, Extrapolation extrapolation, bool bandpass) {
+  if (method == TristimulusMethod::AstmE308)
+    return {grid,
+            TristimulusWeights::astm_e308(&illuminant, grid, obs, bandpass),
+            Extrapolation::Clamp,
+            {obs.min_nm(), obs.max_nm()}};
   const Spectrum rep = representative(grid, extrapolation);
   const auto range = tristimulus_range({&rep, &illuminant}, obs);
   return {grid, TristimulusWeights::reflectance(illuminant, {&rep}, obs, method), extrapolation, range};

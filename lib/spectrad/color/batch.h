@@ -38,13 +38,15 @@ class GridTristimulus {
   /// Emission: absolute weights (K_m = 683 lm/W times the integral; values per nm in
   /// W m^-2 sr^-1 nm^-1 give cd m^-2). InputError when the grid has fewer than 2 samples or
   /// does not cover the range its extrapolation needs.
+  /// AstmE308: the E308 weights of the grid itself (optionally with `bandpass` correction),
+  /// whose range rule (the outside added to the ends) replaces `extrapolation`.
   static GridTristimulus emissive(const WavelengthGrid& grid, const Observer& obs,
                                   TristimulusMethod method = TristimulusMethod::Auto,
-                                  Extrapolation extrapolation = Extrapolation::Error);
+                                  Extrapolation extrapolation = Extrapolation::Error, bool bandpass = false);
   /// Reflectances (or transmittances) under `illuminant`: Y = 100 for the perfect diffuser.
   static GridTristimulus reflective(const WavelengthGrid& grid, const Spectrum& illuminant, const Observer& obs,
                                     TristimulusMethod method = TristimulusMethod::Auto,
-                                    Extrapolation extrapolation = Extrapolation::Error);
+                                    Extrapolation extrapolation = Extrapolation::Error, bool bandpass = false);
 
   /// out[3 r + c] = XYZ component c of spectrum r, for `rows` spectra of size() values each,
   /// spectrum r starting at values[r * row_stride]. `relative`: each row scaled to Y = 100

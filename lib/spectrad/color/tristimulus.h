@@ -31,6 +31,9 @@ struct TristimulusOptions {
   /// The CIE summation's interval [nm]: 0 = the data's (5 nm for 5 nm data, 1 nm for 1 nm
   /// data); CIE 13.3 fixes 5 nm.
   double interval_nm = 0.0;
+  /// AstmE308: fold in the triangular-bandpass correction (data not corrected for the
+  /// instrument's bandpass; color/astm_e2022.h).
+  bool bandpass = false;
 };
 
 /// Absolute XYZ of a spectral radiance (or irradiance, intensity...): K_m times the

@@ -44,11 +44,34 @@ std::vector<double> grid_weights(const WavelengthGrid& g, TristimulusWeights::Ru
 
 }  // namespace
 
+TristimulusMethod parse_tristimulus_method(std::string_view text, const std::string& option) {
+  for (const TristimulusMethod m :
+       {TristimulusMethod::Auto, TristimulusMethod::Exact, TristimulusMethod::Cie15Sum, TristimulusMethod::AstmE308})
+    if (text == to_string(m)) return m;
+  throw InputError({"tristimulus", 0, option}, "'" + std::string(text) + "': use auto, exact, cie15-sum or astm-e308");
+}
+
+const WavelengthGrid& astm_data_grid(std::span<const Spectrum* const> samples) {
+  const WavelengthGrid* g = nullptr;
+  for (const Spectrum* s : samples) {
+    if (!s->is_tabulated()) continue;
+    if (g && !(s->grid() == *g))
+      throw InputError({s->info().source, 0, "method"},
+                       "astm-e308 weights are for one grid: '" + s->name() + "' is on another");
+    g = &s->grid();
+  }
+  if (!g)
+    throw InputError({"tristimulus weights", 0, "method"},
+                     "astm-e308 weights are for measured (tabulated) data: none was given");
+  return *g;
+}
+
 const char* to_string(TristimulusMethod m) {
   switch (m) {
     case TristimulusMethod::Auto: return "auto";
     case TristimulusMethod::Exact: return "exact";
     case TristimulusMethod::Cie15Sum: return "cie15-sum";
+    case TristimulusMethod::AstmE308: return "astm-e308";
   }
   return "?";
 }
@@ -118,6 +141,7 @@ std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum
 TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
                                                 TristimulusMethod method, double interval_nm) {
   const std::span<const Spectrum* const> sp(spectra.begin(), spectra.size());
+  if (method == TristimulusMethod::AstmE308) return astm_e308(nullptr, astm_data_grid(sp), obs);
   TristimulusWeights t;
   t.scale_ = constants::kKm;
   t.method_ = resolve_method(method, sp, obs);
@@ -134,6 +158,8 @@ TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spec
 
 TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initializer_list<const Spectrum*> samples,
                                                    const Observer& obs, TristimulusMethod method, double interval_nm) {
+  if (method == TristimulusMethod::AstmE308)
+    return astm_e308(&S, astm_data_grid(std::span<const Spectrum* const>(samples.begin(), samples.size())), obs);
   std::vector<const Spectrum*> all{&S};
   all.insert(all.end(), samples.begin(), samples.end());
   TristimulusWeights t;

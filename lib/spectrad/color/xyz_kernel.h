@@ -37,13 +37,21 @@
 
 namespace spectrad {
 
-enum class TristimulusMethod { Auto, Exact, Cie15Sum };
+/// AstmE308: the tristimulus weighting factors of ASTM E308 computed by ASTM E2022 for the
+/// data's own interval (color/astm_e2022.h); chosen explicitly, never by Auto.
+enum class TristimulusMethod { Auto, Exact, Cie15Sum, AstmE308 };
 const char* to_string(TristimulusMethod m);
+/// "auto" | "exact" | "cie15-sum" | "astm-e308"; InputError naming `option` otherwise.
+TristimulusMethod parse_tristimulus_method(std::string_view text, const std::string& option = "method");
 
 /// The interval [nm] of the CIE summation for these spectra together: 5 when every tabulated
 /// one lies on the CMFs' 5 nm lattice, 1 when on the 1 nm lattice, 0 when neither (or an
 /// analytic spectrum other than a constant is involved).
 double summation_step(std::span<const Spectrum* const> spectra, const Observer& obs);
+
+/// The grid the ASTM E308 weights are for: the one grid of the tabulated spectra among
+/// `samples` (InputError if they differ or there is none).
+const WavelengthGrid& astm_data_grid(std::span<const Spectrum* const> samples);
 
 /// The method Auto resolves to for these spectra together (header comment).
 TristimulusMethod resolve_method(TristimulusMethod m, std::span<const Spectrum* const> spectra, const Observer& obs);
@@ -76,6 +84,13 @@ class TristimulusWeights {
   /// Reflective weights on a fixed grid under `illuminant` (Y = 100 for the perfect diffuser).
   static TristimulusWeights reflective(const WavelengthGrid& grid, const Spectrum& illuminant, const Observer& obs,
                                        Rule rule = Rule::Cie15Sum);
+  /// ASTM E308 weighting factors for data tabulated on `data` (a regular grid with an integer
+  /// step >= 2 nm on the 1 nm lattice), by the method of ASTM E2022 (color/astm_e2022.h):
+  /// reflective under `illuminant` (Y = 100 for the perfect diffuser), or absolute emission
+  /// (K_m) when `illuminant` is null; `bandpass`: with the triangular-bandpass correction of
+  /// ASTM E308 Sec. 7.4 folded in (data not corrected for the instrument's bandpass).
+  static TristimulusWeights astm_e308(const Spectrum* illuminant, const WavelengthGrid& data, const Observer& obs,
+                                      bool bandpass = false);
   /// Absolute emission weights for any quadrature `rule` (e.g. one with breakpoints at bin
   /// edges, so its nodes can be grouped by bin).
   static TristimulusWeights emissive(std::vector<double> nodes, const std::vector<double>& weights,
