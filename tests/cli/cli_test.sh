@@ -80,6 +80,7 @@ expect_json "astm-e308: a 380-730 nm grey needs no extrapolation (E308 7.3) and 
 expect_json "astm-e308 --bandpass on the instrument batch" 'len(d["spectra"])==2 and abs(d["spectra"][0]["Y"]-50)<1e-9 and d["method"]=="astm-e308"' -- color xyz --spectrum "$DATA/instrument_380_730.txt" --illuminant D65 --method astm-e308 --bandpass --json
 expect_error "--bandpass needs astm-e308" 2 "astm-e308" -- color xyz --spectrum "$DATA/instrument_380_730.txt#1" --illuminant D65 --bandpass --json
 expect_error "an unknown method lists the four" 2 "astm-e308" -- color xyz --spectrum D65 --method simpson --json
+expect_json "render with the CIE 2015 10 degree observer" 'd["observer"]=="cie2015-10" and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0}' -- render --observer cie2015-10 --size 16x12 --spp 2 --quiet -o "$TMP/o2015.exr" --json
 expect_error "render: --extrapolate takes error or nearest" 2 "nearest" -- render --extrapolate sideways --size 4x3 --spp 1 -o "$TMP/xe.exr" --json
 # --- color cct / cri ----------------------------------------------------------------
 expect_json "cct F11" 'abs(d["cct_K"]-4000)<10 and "duv" in d' -- color cct --spectrum F11 --json

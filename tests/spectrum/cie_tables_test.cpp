@@ -12,6 +12,7 @@
 
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/cri.h"
+#include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/spectrum/catalog.h"
@@ -120,6 +121,28 @@ TEST_CASE("colord's TCS01-TCS14 are the CIE 13.3 values rounded to 2 decimals (T
   // TCS15 (not CIE 13.3) is colord's.
   CHECK(tcs[14].name() == "TCS15");
   CHECK(tcs[14].values()[40] == c[14].values()[40]);
+}
+
+TEST_CASE("what colord's rounding of the test colours costs: the figures colour-science gives",
+          "[cie-tables][validation]") {
+  // Issue 17 measured, with colour-science 0.4.6 on the same two tables, the largest CIEDE2000
+  // between colord's and the CIE's TCS01-14: 0.71 under D65, 0.94 under A, 1.16 under F11.
+  const auto c = colord("ref/CIE-TCS", "reflectance");
+  const auto& tcs = cie_test_colour_samples();
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  const std::pair<const char*, double> expected[] = {{"D65", 0.71}, {"A", 0.94}, {"F11", 1.16}};
+  for (const auto& [name, de] : expected) {
+    const Spectrum S = resolve_spectrum(name);
+    double worst = 0.0;
+    for (int k = 0; k < 14; ++k) {
+      const XYZ w = white_point(S, obs);
+      const double d =
+          delta_e_2000(to_Lab(reflectance_xyz(c[k], S, obs), w), to_Lab(reflectance_xyz(tcs[k], S, obs), w));
+      worst = std::max(worst, d);
+    }
+    INFO(name << ": worst Delta E2000 " << worst);
+    CHECK(worst == Approx(de).epsilon(0).margin(0.005));  // the issue's 2 decimals
+  }
 }
 
 TEST_CASE("the 1 nm observers reproduce the CIE's 1 nm summation exactly", "[cie-tables][observer][validation]") {
