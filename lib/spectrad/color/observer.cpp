@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <utility>
+#include <vector>
 
 #include "spectrad/spectrum/csv.h"
 #include "spectrad/spectrum/embedded_tables.h"
@@ -57,25 +58,18 @@ XYZ Observer::at(double nm) const {
 }
 
 const Observer& observer(ObserverId id) {
-  switch (id) {
-    case ObserverId::Cie1931_2: {
-      static const Observer o = load(id, "spectrad/cie1931_2deg_1nm", "cie1931-2");
-      return o;
-    }
-    case ObserverId::Cie1964_10: {
-      static const Observer o = load(id, "spectrad/cie1964_10deg_1nm", "cie1964-10");
-      return o;
-    }
-    case ObserverId::Cie2015_2: {
-      static const Observer o = load(id, "spectrad/cie2015_2deg_1nm", "cie2015-2");
-      return o;
-    }
-    case ObserverId::Cie2015_10: {
-      static const Observer o = load(id, "spectrad/cie2015_10deg_1nm", "cie2015-10");
-      return o;
-    }
-  }
-  throw Error("observer: unknown id");
+  // The four tables parsed together at first use (about 1900 rows; immutable, thread-safe).
+  static const std::vector<Observer> all = [] {
+    std::vector<Observer> o;
+    o.push_back(load(ObserverId::Cie1931_2, "spectrad/cie1931_2deg_1nm", "cie1931-2"));
+    o.push_back(load(ObserverId::Cie1964_10, "spectrad/cie1964_10deg_1nm", "cie1964-10"));
+    o.push_back(load(ObserverId::Cie2015_2, "spectrad/cie2015_2deg_1nm", "cie2015-2"));
+    o.push_back(load(ObserverId::Cie2015_10, "spectrad/cie2015_10deg_1nm", "cie2015-10"));
+    return o;
+  }();
+  const auto i = static_cast<std::size_t>(id);
+  if (i >= all.size() || all[i].id != id) throw Error("observer: unknown id");
+  return all[i];
 }
 
 ObserverId parse_observer(std::string_view name, const std::string& option) {

@@ -11,6 +11,20 @@ namespace spectrad {
 using text::split_cells;
 using text::trim;
 
+namespace {
+
+// The wavelength of the next row: finite, > 0 nm, above the previous one (InputError at `where`).
+double next_wavelength(const std::string& cell, const std::vector<double>& previous, const InputLocation& where) {
+  auto w = parse_finite_double(cell);
+  if (!w) throw InputError(where, "'" + cell + "' is not a finite number");
+  if (*w <= 0.0) throw InputError(where, "wavelength must be > 0 nm");
+  if (!previous.empty() && !(*w > previous.back()))
+    throw InputError(where, "wavelengths out of order: " + cell + " nm does not exceed the previous row's");
+  return *w;
+}
+
+}  // namespace
+
 SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, Extrapolation extrapolation) {
   SpectraCsv out;
   std::vector<std::string> columns;
@@ -60,13 +74,7 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
     if (cells.size() != columns.size() + 1)
       throw InputError({source, lineno, ""}, "expected " + std::to_string(columns.size() + 1) + " cells, found " +
                                                  std::to_string(cells.size()));
-    auto w = parse_finite_double(cells[0]);
-    if (!w) throw InputError({source, lineno, "wavelength_nm"}, "'" + cells[0] + "' is not a finite number");
-    if (*w <= 0.0) throw InputError({source, lineno, "wavelength_nm"}, "wavelength must be > 0 nm");
-    if (!nm.empty() && !(*w > nm.back()))
-      throw InputError({source, lineno, "wavelength_nm"},
-                       "wavelengths out of order: " + cells[0] + " nm does not exceed the previous row");
-    nm.push_back(*w);
+    nm.push_back(next_wavelength(cells[0], nm, {source, lineno, "wavelength_nm"}));
     for (std::size_t j = 0; j < columns.size(); ++j) {
       auto v = parse_finite_double(cells[j + 1]);
       if (!v) throw InputError({source, lineno, columns[j]}, "'" + cells[j + 1] + "' is not a finite number");
@@ -108,15 +116,10 @@ Spectrum parse_two_column_spd(std::string_view text, const std::string& source, 
     if (cells.size() != 2)
       throw InputError({source, lineno, ""},
                        "expected two numbers (wavelength [nm] and value), found " + std::to_string(cells.size()));
-    auto w = parse_finite_double(cells[0]);
-    if (!w) throw InputError({source, lineno, "wavelength"}, "'" + cells[0] + "' is not a finite number");
-    if (*w <= 0.0) throw InputError({source, lineno, "wavelength"}, "wavelength must be > 0 nm");
-    if (!nm.empty() && !(*w > nm.back()))
-      throw InputError({source, lineno, "wavelength"},
-                       "wavelengths out of order: " + cells[0] + " nm does not exceed the previous line's");
+    const double w = next_wavelength(cells[0], nm, {source, lineno, "wavelength"});
     auto v = parse_finite_double(cells[1]);
     if (!v) throw InputError({source, lineno, "value"}, "'" + cells[1] + "' is not a finite number");
-    nm.push_back(*w);
+    nm.push_back(w);
     values.push_back(*v);
   });
   if (nm.size() < 2) throw InputError({source, lineno, ""}, "a spectrum needs at least two lines");
