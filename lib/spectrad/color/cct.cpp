@@ -27,15 +27,16 @@ UV1960 locus_at_mired(double m) { return planckian_uv(m <= 0.0 ? std::numeric_li
 }  // namespace
 
 UV1960 planckian_uv(double T, TristimulusMethod locus) {
-  // On each 5 nm segment of the CMF table the CMFs are linear and Planck's law is smooth
-  // (analytic, no zero crossings), so a 6-point Gauss-Legendre rule (exact to degree 11)
-  // reaches rounding level; the weights are built once (the CMFs times the rule) and Planck
-  // is evaluated once per node. tests/color/cct_test.cpp checks this against
-  // integrate_product() to 1e-12. Cie15Sum: the CMF table's points (CIE 15 eq. 7.1).
+  // On each 1 nm segment of the CMF table the CMFs are linear and Planck's law is smooth
+  // (analytic, no zero crossings), so a 3-point Gauss-Legendre rule (exact to degree 5; the
+  // next term is ~(1 nm / lambda)^6 relative) reaches rounding level; the weights are built
+  // once (the CMFs times the rule) and Planck is evaluated once per node.
+  // tests/color/cct_test.cpp checks this against integrate_product() to 1e-12. Cie15Sum: the
+  // CMF table's points (CIE 15 eq. 7.1).
   static const TristimulusWeights exact = [] {
     const Observer& o = observer(ObserverId::Cie1931_2);
     const auto& g = o.y.grid();
-    const auto& rule = numeric::gauss_legendre(6);
+    const auto& rule = numeric::gauss_legendre(3);
     std::vector<double> nodes, weights;
     for (std::size_t i = 0; i + 1 < g.size(); ++i) {
       const double half = 0.5 * (g[i + 1] - g[i]), mid = 0.5 * (g[i] + g[i + 1]);
