@@ -179,10 +179,7 @@ void run_xyz(const XyzOptions& o) {
   }
   const Spectrum illum = resolve_spectrum(o.illuminant, "illuminant", o.common.file_extrapolation());
   // Sample and white by the same weights: one method for both (a flat reflectance is white).
-  const Spectrum* data[] = {&s};
-  const TristimulusWeights weights = topt.method == TristimulusMethod::AstmE308
-                                         ? TristimulusWeights::astm_e308(&illum, astm_data_grid(data), obs, o.bandpass)
-                                         : TristimulusWeights::reflectance(illum, {&s}, obs, topt.method);
+  const TristimulusWeights weights = TristimulusWeights::reflectance(illum, {&s}, obs, topt.method, 0.0, o.bandpass);
   const XYZ c = weights.apply(s);
   const XYZ w = weights.white();
   const xyY p = to_xyY(c);

@@ -3,11 +3,7 @@
 namespace spectrad {
 
 XYZ emissive_xyz(const Spectrum& L, const Observer& obs, TristimulusOptions opt) {
-  if (opt.method == TristimulusMethod::AstmE308) {
-    const Spectrum* data[] = {&L};
-    return TristimulusWeights::astm_e308(nullptr, astm_data_grid(data), obs, opt.bandpass).apply(L);
-  }
-  return TristimulusWeights::emission({&L}, obs, opt.method, opt.interval_nm).apply(L);
+  return TristimulusWeights::emission({&L}, obs, opt.method, opt.interval_nm, opt.bandpass).apply(L);
 }
 
 XYZ emission_xyz_relative(const Spectrum& spd, const Observer& obs, double white_Y, TristimulusOptions opt) {
@@ -19,11 +15,7 @@ XYZ emission_xyz_relative(const Spectrum& spd, const Observer& obs, double white
 
 XYZ reflectance_xyz(const Spectrum& R, const Spectrum& S, const Observer& obs, TristimulusOptions opt) {
   // Sample and normalisation by the same weights, so the perfect diffuser gives Y = 100.
-  if (opt.method == TristimulusMethod::AstmE308) {
-    const Spectrum* data[] = {&R};
-    return TristimulusWeights::astm_e308(&S, astm_data_grid(data), obs, opt.bandpass).apply(R);
-  }
-  return TristimulusWeights::reflectance(S, {&R}, obs, opt.method, opt.interval_nm).apply(R);
+  return TristimulusWeights::reflectance(S, {&R}, obs, opt.method, opt.interval_nm, opt.bandpass).apply(R);
 }
 
 XYZ white_point(const Spectrum& S, const Observer& obs, TristimulusOptions opt) {

@@ -139,9 +139,9 @@ std::pair<double, double> tristimulus_range(std::initializer_list<const Spectrum
 }
 
 TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
-                                                TristimulusMethod method, double interval_nm) {
+                                                TristimulusMethod method, double interval_nm, bool bandpass) {
   const std::span<const Spectrum* const> sp(spectra.begin(), spectra.size());
-  if (method == TristimulusMethod::AstmE308) return astm_e308(nullptr, astm_data_grid(sp), obs);
+  if (method == TristimulusMethod::AstmE308) return astm_e308(nullptr, astm_data_grid(sp), obs, bandpass);
   TristimulusWeights t;
   t.scale_ = constants::kKm;
   t.method_ = resolve_method(method, sp, obs);
@@ -157,9 +157,11 @@ TristimulusWeights TristimulusWeights::emission(std::initializer_list<const Spec
 }
 
 TristimulusWeights TristimulusWeights::reflectance(const Spectrum& S, std::initializer_list<const Spectrum*> samples,
-                                                   const Observer& obs, TristimulusMethod method, double interval_nm) {
+                                                   const Observer& obs, TristimulusMethod method, double interval_nm,
+                                                   bool bandpass) {
   if (method == TristimulusMethod::AstmE308)
-    return astm_e308(&S, astm_data_grid(std::span<const Spectrum* const>(samples.begin(), samples.size())), obs);
+    return astm_e308(&S, astm_data_grid(std::span<const Spectrum* const>(samples.begin(), samples.size())), obs,
+                     bandpass);
   std::vector<const Spectrum*> all{&S};
   all.insert(all.end(), samples.begin(), samples.end());
   TristimulusWeights t;

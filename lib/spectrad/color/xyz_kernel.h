@@ -71,14 +71,16 @@ class TristimulusWeights {
   /// Absolute emission (X = K_m integral s x-bar): values in W m^-2 sr^-1 nm^-1 give cd m^-2.
   /// The method is resolved for `spectra` together, the nodes integrate each of them exactly.
   /// `interval_nm` > 0 fixes the CIE summation's interval (e.g. CIE 13.3's 5 nm); 0 takes it
-  /// from the data (summation_step).
+  /// from the data (summation_step). AstmE308 gives astm_e308's weights for the one grid of
+  /// the tabulated spectra (`bandpass`: its correction; ignored by the other methods).
   static TristimulusWeights emission(std::initializer_list<const Spectrum*> spectra, const Observer& obs,
-                                     TristimulusMethod method = TristimulusMethod::Auto, double interval_nm = 0.0);
+                                     TristimulusMethod method = TristimulusMethod::Auto, double interval_nm = 0.0,
+                                     bool bandpass = false);
   /// Reflectances under `illuminant`, normalised so the perfect diffuser has Y = 100; the
   /// method is resolved for the illuminant and `samples` together.
   static TristimulusWeights reflectance(const Spectrum& illuminant, std::initializer_list<const Spectrum*> samples,
                                         const Observer& obs, TristimulusMethod method = TristimulusMethod::Auto,
-                                        double interval_nm = 0.0);
+                                        double interval_nm = 0.0, bool bandpass = false);
   /// Absolute emission weights on a fixed grid (hot loops over many spectra sampled on it).
   static TristimulusWeights emissive(const WavelengthGrid& grid, const Observer& obs, Rule rule = Rule::Trapezoid);
   /// Reflective weights on a fixed grid under `illuminant` (Y = 100 for the perfect diffuser).
