@@ -5,6 +5,7 @@ add_executable(spectrad_cli
   spectrad/cmd_diverge.cpp
   spectrad/cmd_radiometry.cpp
   spectrad/cmd_optics.cpp
+  spectrad/job_command.cpp
   spectrad/brdf_options.cpp
   spectrad/cmd_brdf.cpp
   spectrad/cmd_shade.cpp

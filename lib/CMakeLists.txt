@@ -136,6 +136,10 @@ add_library(spectrad
   spectrad/numeric/parallel.cpp
   spectrad/validate/bench_suite.cpp
   spectrad/validate/stress.cpp
+  spectrad/api/params.cpp
+  spectrad/api/job.cpp
+  spectrad/api/optics_jobs.cpp
+  spectrad/api/photons_job.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)
@@ -146,8 +150,13 @@ target_compile_features(spectrad PUBLIC cxx_std_20)
 if(SPECTRAD_NATIVE)
   target_compile_definitions(spectrad PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 endif()
-target_link_libraries(spectrad PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:spectrad::warnings>)
+# nlohmann_json is public: the jobs' reports (api/job.h) are its ordered_json.
+target_link_libraries(spectrad PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:spectrad::warnings>)
+# The version (CHANGELOG.md's newest release; `spectrad --version`, spectrad.__version__).
+set_source_files_properties(spectrad/api/job.cpp PROPERTIES COMPILE_DEFINITIONS "SPECTRAD_VERSION=\"${PROJECT_VERSION}\"")
 
 install(TARGETS spectrad EXPORT spectradTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY spectrad DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+# Public headers only: detail/ folders are internal.
+install(DIRECTORY spectrad DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "detail" EXCLUDE)

@@ -5,7 +5,7 @@
 set(_pkg ${CMAKE_BINARY_DIR}/spectrad)
 pybind11_add_module(spectrad_python MODULE NO_EXTRAS
   src/module.cpp src/bind_spectrum.cpp src/bind_colour.cpp src/bind_radiometry.cpp src/bind_brdf.cpp
-  src/bind_render.cpp)
+  src/bind_render.cpp src/bind_jobs.cpp)
 target_link_libraries(spectrad_python PRIVATE spectrad::spectrad spectrad::warnings)
 # GCC 12 reports pybind11's numpy.h (array_t::mutable_data's PyArray_Check) as a potential null
 # dereference at -O2: pybind11 checks the pointer itself; the warning is about its header.

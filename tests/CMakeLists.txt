@@ -35,6 +35,7 @@ add_executable(spectrad_tests
   radiometry/flux_test.cpp
   optics/optics_test.cpp
   optics/metals_test.cpp
+  api/jobs_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp
@@ -102,7 +103,14 @@ if(SPECTRAD_HAVE_PYTHON)
     get_filename_component(name ${t} NAME_WE)
     add_test(NAME python-${name} COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${t}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python-${name} PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}")
+    # SPECTRAD_BIN: the command line, for the parity test's side of each request (empty when the
+    # apps are not built: that test then skips).
+    set(_bin "")
+    if(TARGET spectrad_cli)
+      set(_bin "$<TARGET_FILE:spectrad_cli>")
+    endif()
+    set_tests_properties(python-${name} PROPERTIES LABELS python
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};SPECTRAD_BIN=${_bin}")
   endforeach()
   add_test(NAME notebooks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py
            --notebooks ${PROJECT_SOURCE_DIR}/docs/notebooks --work ${CMAKE_CURRENT_BINARY_DIR}/notebooks-run)

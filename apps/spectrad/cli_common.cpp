@@ -77,8 +77,7 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 }
 
 Spectrum spectrum_by_name(const std::string& name, const std::string& option, Extrapolation files) {
-  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
-  return resolve_spectrum(name, option, files);
+  return spectrum_or_metal(name, option, files);
 }
 
 Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {

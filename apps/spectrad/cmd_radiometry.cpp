@@ -6,6 +6,7 @@
 
 #include "brdf_options.h"
 #include "cli_common.h"
+#include "job_command.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/incident_albedo.h"
 #include "spectrad/numeric/constants.h"
@@ -219,97 +220,28 @@ void run_blackbody(const BlackbodyOptions& o) {
             << "  chromaticity x, y     = " << fmt(c.x, 6) << ", " << fmt(c.y, 6) << "\n";
 }
 
-struct PhotonOptions {
-  CommonOptions common;
-  double nm = std::nan(""), power = std::nan(""), step = 5.0;
-  std::string spectrum, range;
-};
-
-// E = h c / lambda per photon (h, c exact, SI 2019), in J and eV; a power P at one wavelength
-// carries P / E photons/s; a spectral power Phi_lambda [W/nm] carries
-// integral Phi_lambda lambda / (h c) d lambda photons/s (radiometry/photometry.h photon_total).
-void run_photons(const PhotonOptions& o) {
-  using constants::kAvogadro;
-  using constants::kElementaryCharge;
-  if (o.spectrum.empty() == std::isnan(o.nm))
-    throw InputError({"--wavelength-nm", 0, ""}, "give exactly one of --wavelength-nm and --spectrum");
-  if (!std::isnan(o.power) && !(o.power >= 0.0 && std::isfinite(o.power)))
-    throw InputError({"--power-W", 0, std::to_string(o.power)}, "a power must be finite and >= 0");
-  Json j;
-  if (!std::isnan(o.nm)) {
-    if (!(o.nm > 0.0) || !std::isfinite(o.nm))
-      throw InputError({"--wavelength-nm", 0, std::to_string(o.nm)}, "a wavelength must be > 0");
-    const double e = photon_energy_J(o.nm);
-    j["wavelength_nm"] = o.nm;
-    j["frequency_THz"] = constants::kSpeedOfLight / (o.nm * 1e-9) * 1e-12;
-    j["photon_energy_J"] = e;
-    j["photon_energy_eV"] = e / kElementaryCharge;
-    if (!std::isnan(o.power)) {
-      j["power_W"] = o.power;
-      j["photons_per_s"] = o.power / e;
-      j["micromol_photons_per_s"] = o.power / e / kAvogadro * 1e6;
-    }
-    if (o.common.json) return print_json(j);
-    std::cout << "a photon of " << fmt(o.nm, 8) << " nm carries " << fmt(e, 8)
-              << " J = " << fmt(e / kElementaryCharge, 8) << " eV\n";
-    if (!std::isnan(o.power))
-      std::cout << fmt(o.power) << " W at " << fmt(o.nm, 8) << " nm is " << fmt(o.power / e, 8) << " photons/s ("
-                << fmt(o.power / e / kAvogadro * 1e6, 6) << " umol/s)\n";
+// The photons job's text output (spectrad/api/photons_job.h).
+void print_photons(const Json& j) {
+  const auto num = [&](const Json& o, const char* k) { return o.at(k).get<double>(); };
+  if (j.contains("wavelength_nm")) {
+    const double nm = num(j, "wavelength_nm");
+    std::cout << "a photon of " << fmt(nm, 8) << " nm carries " << fmt(num(j, "photon_energy_J"), 8)
+              << " J = " << fmt(num(j, "photon_energy_eV"), 8) << " eV\n";
+    if (j.contains("power_W"))
+      std::cout << fmt(num(j, "power_W")) << " W at " << fmt(nm, 8) << " nm is " << fmt(num(j, "photons_per_s"), 8)
+                << " photons/s (" << fmt(num(j, "micromol_photons_per_s"), 6) << " umol/s)\n";
     return;
   }
-  Spectrum s = resolve_spectrum(o.spectrum, "spectrum");
-  double lo = s.domain_min(), hi = s.domain_max();
-  if (!o.range.empty()) {
-    const auto r = parse_numbers(o.range, 2, "range-nm");
-    lo = r[0];
-    hi = r[1];
-  }
-  if (o.range.empty() && !s.is_tabulated())
-    throw InputError({"--range-nm", 0, o.spectrum}, "an analytic spectrum needs the band: give --range-nm lo,hi");
-  if (!(hi > lo && lo > 0.0)) throw InputError({"--range-nm", 0, o.range}, "need 0 < lo < hi [nm]");
-  if (!(o.step > 0.0) || !std::isfinite(o.step))
-    throw InputError({"--step-nm", 0, std::to_string(o.step)}, "must be > 0");
-  if (!s.is_tabulated() && (hi - lo) / o.step > 1e5)
-    throw InputError({"--step-nm", 0, std::to_string(o.step)}, "more than 1e5 rows: a larger step or a narrower band");
-  // The spectrum as spectral power [W/nm]; with --power-W, a relative SPD scaled to that total.
-  double scale = 1.0;
-  const double raw = radiometric_total(s, lo, hi);
-  if (!std::isnan(o.power)) {
-    if (!(raw > 0.0))
-      throw InputError({"--spectrum", 0, o.spectrum}, "integrates to 0 over the range: nothing to scale");
-    scale = o.power / raw;
-  }
-  const double power = raw * scale, photons = photon_total(s, lo, hi) * scale;
-  j["spectrum"] = s.name();
-  j["range_nm"] = {lo, hi};
-  j["units"] = !std::isnan(o.power) ? "relative SPD scaled to --power-W over the range: W/nm"
-                                    : "the spectrum's values taken as spectral power: W/nm";
-  j["power_W"] = power;
-  j["photons_per_s"] = photons;
-  j["micromol_photons_per_s"] = photons / kAvogadro * 1e6;
-  if (photons > 0.0) j["mean_photon_energy_eV"] = power / photons / kElementaryCharge;
-  // Per nm: at the table's own wavelengths in the range, else every --step-nm.
-  std::vector<double> at;
-  if (s.is_tabulated()) {
-    for (double nm : s.grid().nm())
-      if (nm >= lo && nm <= hi) at.push_back(nm);
-  } else {
-    for (double nm = lo; nm <= hi + 1e-9 * o.step; nm += o.step) at.push_back(std::min(nm, hi));
-  }
-  Json rows = Json::array();
-  for (double nm : at) {
-    const double w = s(nm) * scale;
-    rows.push_back({{"wavelength_nm", nm}, {"W_per_nm", w}, {"photons_per_s_per_nm", w / photon_energy_J(nm)}});
-  }
-  j["per_nm"] = rows;
-  if (o.common.json) return print_json(j);
-  std::cout << s.name() << " over " << fmt(lo) << "-" << fmt(hi) << " nm: " << fmt(power, 8) << " W, "
-            << fmt(photons, 8) << " photons/s (" << fmt(photons / kAvogadro * 1e6, 6) << " umol/s)";
-  if (photons > 0.0) std::cout << ", mean photon energy " << fmt(power / photons / kElementaryCharge, 6) << " eV";
+  std::cout << j["spectrum"].get<std::string>() << " over " << fmt(j["range_nm"][0].get<double>()) << "-"
+            << fmt(j["range_nm"][1].get<double>()) << " nm: " << fmt(num(j, "power_W"), 8) << " W, "
+            << fmt(num(j, "photons_per_s"), 8) << " photons/s (" << fmt(num(j, "micromol_photons_per_s"), 6)
+            << " umol/s)";
+  if (j.contains("mean_photon_energy_eV"))
+    std::cout << ", mean photon energy " << fmt(num(j, "mean_photon_energy_eV"), 6) << " eV";
   std::cout << "\n  (" << j["units"].get<std::string>() << ")\n  nm, W/nm, photons/s/nm\n";
-  for (const auto& r : rows)
-    std::cout << "  " << fmt(r["wavelength_nm"].get<double>(), 8) << ", " << fmt(r["W_per_nm"].get<double>(), 8) << ", "
-              << fmt(r["photons_per_s_per_nm"].get<double>(), 8) << "\n";
+  for (const auto& r : j["per_nm"])
+    std::cout << "  " << fmt(num(r, "wavelength_nm"), 8) << ", " << fmt(num(r, "W_per_nm"), 8) << ", "
+              << fmt(num(r, "photons_per_s_per_nm"), 8) << "\n";
 }
 
 struct FluxOptions {
@@ -753,19 +685,7 @@ void register_radiometry(CLI::App& app) {
   add_json_flag(*bb, bo->common);
   bb->callback([bo] { run_blackbody(*bo); });
 
-  auto po = std::make_shared<PhotonOptions>();
-  auto* ph = r->add_subcommand("photons", "Photon energy E = hc/lambda, and photon rates of a power or a spectrum");
-  ph->add_option("--wavelength-nm", po->nm, "Vacuum wavelength [nm]: the photon energy (J, eV)");
-  ph->add_option("--power-W", po->power,
-                 "Radiant power [W]: at --wavelength-nm, the photon rate; with --spectrum, the total a relative SPD "
-                 "is scaled to");
-  ph->add_option("--spectrum", po->spectrum,
-                 "A spectrum (name or file) as spectral power [W/nm], or a relative SPD with --power-W");
-  ph->add_option("--range-nm", po->range, "lo,hi: the band to integrate over (default: the spectrum's domain)");
-  ph->add_option("--step-nm", po->step, "Step of the per-nm table for an analytic spectrum [nm]")
-      ->capture_default_str();
-  add_json_flag(*ph, po->common);
-  ph->callback([po] { run_photons(*po); });
+  add_job_command(*r, api::job("radiometry photons"), print_photons);
 }
 
 }  // namespace spectrad::cli

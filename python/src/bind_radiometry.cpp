@@ -7,6 +7,8 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/optics_jobs.h"
+#include "spectrad/api/photons_job.h"
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
@@ -251,13 +253,25 @@ height, edge, vertices). Lengths in m. G is in sr (point: per W sr^-1 of intensi
 method: 'auto' (closed form where one exists: Howell C-11, C-14, C-41, point and sphere solid
 angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an error estimate).)");
 
-  m.def("photon_energy", py::vectorize(&photon_energy_J), py::arg("nm"),
-        "Photon energy E = h c / lambda [J] at vacuum wavelength `nm` [nm].");
+  m.def("photon_energy", py::vectorize(&api::photon_energy_J_checked), py::arg("nm"),
+        "Photon energy E = h c / lambda [J] at vacuum wavelength `nm` [nm] (finite, > 0: the rule of the job "
+        "radiometry_photons).");
   m.def(
       "photons", [](const Spectrum& s, double lo, double hi) { return photon_total(s, lo, hi); }, py::arg("spectrum"),
       py::arg("lo") = 360.0, py::arg("hi") = 830.0,
       "Photon rate of a spectral quantity: integral of S lambda / (h c) d lambda over [lo, hi] nm "
       "(W nm^-1 ... in gives photons s^-1 ...).");
+  m.def(
+      "photons",
+      [](double nm, double power_W) {
+        api::PhotonsRequest q;
+        q.wavelength_nm = nm;
+        q.power_W = power_W;
+        return *api::photons(q).photons_per_s;
+      },
+      py::arg("nm"), py::arg("power_W"),
+      "Photon rate [photons/s] of a power `power_W` [W] at one vacuum wavelength `nm` [nm]: P lambda / (h c) "
+      "(the job radiometry_photons).");
   m.def("luminous", &photometric_total, py::arg("spectrum"),
         "K_m integral S V d lambda: lm, lx, cd or cd m^-2 for the matching spectral radiometric unit "
         "(CIE 15:2004 eq. 7.3, K_m = 683 lm/W).");
@@ -269,6 +283,8 @@ angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an err
   m.def("blackbody_luminous_efficacy", py::vectorize(&blackbody_luminous_efficacy), py::arg("T"),
         "Luminous efficacy of radiation [lm/W] of a blackbody at T [K].");
 
+  // reflect and refract over arrays: each element through the library's optics jobs
+  // (api/optics_jobs.h), so they normalise, flip and refuse exactly as `spectrad optics` does.
   m.def(
       "reflect",
       [](const Array& v, const Array& n) {
@@ -277,14 +293,18 @@ angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an err
         const bool one = nr.n == 1 && nr.lead.size() <= 1;
         if (!one && nr.lead != r.lead) value_error("n", "must be one normal (3,) or one per direction");
         Array out = make_array(r.lead, {3});
-        for (std::size_t i = 0; i < r.n; ++i)
-          Eigen::Map<Vec3>(out.mutable_data() + 3 * i) =
-              reflect(Eigen::Map<const Vec3>(v.data() + 3 * i), Eigen::Map<const Vec3>(n.data() + (one ? 0 : 3 * i)));
+        for (std::size_t i = 0; i < r.n; ++i) {
+          api::ReflectRequest q;
+          q.view = Eigen::Map<const Vec3>(v.data() + 3 * i);
+          q.normal = Eigen::Map<const Vec3>(n.data() + (one ? 0 : 3 * i));
+          Eigen::Map<Vec3>(out.mutable_data() + 3 * i) = api::reflect_vector(q).reflected;
+        }
         return out;
       },
       py::arg("v"), py::arg("n"),
       "Mirror directions R = 2 (N . V) N - V of (..., 3) directions V (pointing away from the surface) about "
-      "unit normals N.");
+      "normals N (both of any non-zero length: normalised; R is a unit vector). Element by element the "
+      "job optics_reflect(view=V, normal=N).");
   m.def(
       "refract",
       [](const Array& wi, const Array& n, double eta_i, double eta_t) {
@@ -293,26 +313,32 @@ angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an err
         const bool one = nr.n == 1 && nr.lead.size() <= 1;
         if (!one && nr.lead != r.lead) value_error("n", "must be one normal (3,) or one per direction");
         Array out = make_array(r.lead, {3});
-        py::array_t<bool> tir(r.lead);
+        py::array_t<bool> tir(r.lead), flipped(r.lead);
         std::vector<FresnelResult> fr(r.n);
         for (std::size_t i = 0; i < r.n; ++i) {
-          const Vec3 w = Eigen::Map<const Vec3>(wi.data() + 3 * i);
-          const Vec3 nn = Eigen::Map<const Vec3>(n.data() + (one ? 0 : 3 * i));
-          const Refraction t = refract(w, nn, eta_i, eta_t);
-          tir.mutable_data()[i] = t.total_internal_reflection;
-          Eigen::Map<Vec3>(out.mutable_data() + 3 * i) =
-              t.total_internal_reflection ? Vec3::Constant(std::nan("")) : t.direction;
-          fr[i] = fresnel_dielectric(w.dot(nn), eta_i, eta_t);
+          api::RefractRequest q;
+          q.direction = -Vec3(Eigen::Map<const Vec3>(wi.data() + 3 * i));  // travel = -wi
+          q.normal = Eigen::Map<const Vec3>(n.data() + (one ? 0 : 3 * i));
+          q.ior_in = eta_i;
+          q.ior_out = eta_t;
+          const api::RefractReport t = api::refract_vector(q);
+          tir.mutable_data()[i] = t.tir;
+          flipped.mutable_data()[i] = t.normal_flipped;
+          Eigen::Map<Vec3>(out.mutable_data() + 3 * i) = t.refracted ? *t.refracted : Vec3::Constant(std::nan(""));
+          fr[i] = t.fresnel;
         }
         py::dict d = fresnel_dict(fr, r.lead);
         d["direction"] = out;
         d["total_internal_reflection"] = tir;
+        d["normal_flipped"] = flipped;
         return d;
       },
       py::arg("wi"), py::arg("n"), py::arg("eta_i"), py::arg("eta_t"),
-      "Snell refraction of (..., 3) unit directions wi (on the normal's side, pointing away) into the medium "
-      "eta_t: dict with 'direction' (NaN where totally reflected), 'total_internal_reflection' and the "
-      "Fresnel R, T (Rs, Rp, Ts, Tp).");
+      "Snell refraction of (..., 3) directions wi (towards the light, pointing away from the surface; any "
+      "non-zero length: normalised) into the medium eta_t: dict with 'direction' (unit; NaN where totally "
+      "reflected), 'total_internal_reflection', 'normal_flipped' (the normal turned to face wi) and the "
+      "Fresnel R, T (Rs, Rp, Ts, Tp). Element by element the job optics_refract(direction=-wi, normal=n, "
+      "ior_in=eta_i, ior_out=eta_t).");
   m.def(
       "fresnel_dielectric",
       [](const Array& cos_i, double eta_i, double eta_t) {
@@ -329,11 +355,13 @@ angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an err
         const std::size_t n = static_cast<std::size_t>(cos_i.size());
         std::vector<FresnelResult> fr(n);
         if (py::isinstance<py::str>(eta)) {
-          if (!nm || nm->size() != cos_i.size())
-            value_error("nm", "a metal's index depends on wavelength: give nm [nm] with cos_i's shape");
+          // nm: one wavelength for all, or one per cosine.
+          if (!nm || (nm->size() != cos_i.size() && nm->size() != 1))
+            value_error("nm", "a metal's index depends on wavelength: give nm [nm], one or with cos_i's shape");
           const LorentzDrudeMetal& met = metal(eta.cast<std::string>());
+          const bool one = nm->size() == 1;
           for (std::size_t i = 0; i < n; ++i)
-            fr[i] = fresnel_conductor(cos_i.data()[i], eta_i, met.index(nm->data()[i]));
+            fr[i] = fresnel_conductor(cos_i.data()[i], eta_i, met.index(nm->data()[one ? 0 : i]));
         } else {
           const auto e = eta.cast<std::complex<double>>();
           for (std::size_t i = 0; i < n; ++i) fr[i] = fresnel_conductor(cos_i.data()[i], eta_i, e);

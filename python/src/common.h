@@ -57,5 +57,6 @@ void bind_colour(py::module_& m);
 void bind_radiometry(py::module_& m);
 void bind_brdf(py::module_& m);
 void bind_render(py::module_& m);
+void bind_jobs(py::module_& m);
 
 }  // namespace spectrad::python

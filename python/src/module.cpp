@@ -58,10 +58,7 @@ WavelengthGrid grid_of(const Array& nm) {
   }
 }
 
-Spectrum named_spectrum(const std::string& name, const std::string& what) {
-  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
-  return resolve_spectrum(name, what);
-}
+Spectrum named_spectrum(const std::string& name, const std::string& what) { return spectrum_or_metal(name, what); }
 
 void value_error(const std::string& what, const std::string& message) { throw InputError({what, 0, ""}, message); }
 
@@ -90,4 +87,5 @@ PYBIND11_MODULE(_core, m) {
   bind_radiometry(m);
   bind_brdf(m);
   bind_render(m);
+  bind_jobs(m);
 }

@@ -119,6 +119,17 @@ expect_json "fresnel BK7 keys" 'set(["R_s","R_p","R","T"]) <= d.keys()' -- optic
 expect_json "fresnel conductor" 'abs(d["R"]-(0.64+9)/(1.44+9))<1e-12' -- optics fresnel --ior 0.2,3 --angle-deg 0 --json
 expect_json "fresnel gold is a conductor" 'd["ior"][1]>1 and 0.8<d["R"]<0.95 and "R_schlick" not in d' -- optics fresnel --material Au --wavelength-nm 620 --angle-deg 0 --json
 expect_error "metal outside its model range" 2 "outside the model" -- optics fresnel --material Au --wavelength-nm 100 --angle-deg 10 --json
+# A metal's n, k in a BRDF: the Lorentz-Drude model over its whole fit (Au 248-6200 nm), never held
+# at its 830 nm value; beyond the fit, exit 2 naming the range (issue 27).
+f2000=$("$BIN" brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 0,0 --wavelength-nm 2000 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["f"])')
+f830=$("$BIN" brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 0,0 --wavelength-nm 830 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["f"])')
+if python3 -c "import sys; sys.exit(0 if $f2000 > 1.015 * $f830 else 1)"; then ok; else bad "gold at 2000 nm is not its 830 nm value ($f2000 vs $f830)"; fi
+expect_error "a metal's BRDF beyond its fit" 2 "[250, 6200] nm" -- brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 0,0 --wavelength-nm 7000
+# The deprecation rule (CHANGELOG.md): --sigma, renamed --sigma-deg, still works and warns.
+if [ "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma 20 --theta-o-deg 30 --json 2>"$TMP/warn")" = \
+     "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma-deg 20 --theta-o-deg 30 --json)" ] &&
+   grep -qF -- "--sigma is deprecated: use --sigma-deg (removed in 0.3.0)" "$TMP/warn"; then ok; else
+  bad "--sigma: the deprecated alias of --sigma-deg ($(cat "$TMP/warn"))"; fi
 expect_json "refract" 'd["tir"]==False and abs(d["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(30))/1.5)))<1e-10' -- optics refract --ior-in 1 --ior-out 1.5 --angle-deg 30 --json
 expect_json "refract TIR" 'd["tir"]==True and "angle_out_deg" not in d' -- optics refract --ior-in 1.5 --ior-out 1 --angle-deg 45 --json
 # Vector optics against closed forms written here: the mirror r = d - 2 (d.n) n, the lecture's
@@ -153,12 +164,12 @@ expect_json "refract vector TIR" 'd["tir"]==True and d["refracted"] is None and 
 expect_error "reflect: a zero direction" 2 "non-zero" -- optics reflect --direction 0,0,0 --json
 expect_error "reflect: both forms" 2 "exactly one" -- optics reflect --direction 1,0,-1 --view 0,0,1 --json
 expect_error "refract: a direction and an angle" 2 "exactly one" -- optics refract --ior-in 1 --ior-out 1.5 --angle-deg 30 --direction 1,0,-1 --json
-expect_error "refract: a negative index" 2 "index" -- optics refract --ior-in -1 --ior-out 1.5 --angle-deg 30 --json
+expect_error "refract: a negative index" 2 "--ior-in: -1 is out of range: need > 0" -- optics refract --ior-in -1 --ior-out 1.5 --angle-deg 30 --json
 expect_error "negative radius" 2 "radius" -- radiometry solid-angle --disk 0,0,1,0,0,-1,-1 --json
 expect_error "angle beyond 90 (|cos| > 1)" 2 "--angle-deg" -- optics fresnel --ior 1.5 --angle-deg 120 --json
 expect_error "point source behind" 2 "behind" -- radiometry irradiance --source point --position 0,0,-2 --intensity 10 --json
 expect_error "sphere behind" 2 "behind" -- radiometry irradiance --source sphere --position 0,0,-3 --radius 1 --radiance 1 --json
-expect_error "unknown material" 2 "not a known glass" -- optics fresnel --material unobtainium --angle-deg 10 --json
+expect_error "unknown material" 2 "choose one of Ag | Au | Cu | Al | N-BK7" -- optics fresnel --material unobtainium --angle-deg 10 --json
 expect_error "wavelength outside the table" 2 "outside the published range" -- optics fresnel --material BK7 --wavelength-nm 200 --angle-deg 10 --json
 expect_error "bad vector" 2 "--point" -- radiometry solid-angle --cone-half-angle-deg 10 --point 1,2 --json
 expect_error "two shapes" 2 "exactly one" -- radiometry solid-angle --cone-half-angle-deg 10 --disk 0,0,1,0,0,1,1 --json

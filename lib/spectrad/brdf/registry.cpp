@@ -196,9 +196,9 @@ DualParam ModelArgs::dual_of(const Spectrum& s) const {
 
 std::pair<DualParam, DualParam> ModelArgs::metal(const std::string& name) const {
   const std::string m = texts_.count(name) ? texts_.at(name) : name;
-  // n and k sampled every 5 nm over 360-830 nm (Rakic et al. 1998's model), held beyond.
-  const auto [n, k] = spectrad::metal(m).index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
-  return {dual_of(n.with_extrapolation(Extrapolation::Clamp)), dual_of(k.with_extrapolation(Extrapolation::Clamp))};
+  // n and k every 5 nm over the range of Rakic et al. 1998's fit; refused beyond it.
+  const auto [n, k] = spectrad::metal(m).index_spectra();
+  return {dual_of(n), dual_of(k)};
 }
 
 FresnelSpec ModelArgs::fresnel(const std::string& name) const {
@@ -211,9 +211,8 @@ FresnelSpec ModelArgs::fresnel(const std::string& name) const {
   if (f.type == "dielectric") return FresnelSpec::dielectric(f.eta->in(rgb_));
   if (f.type == "conductor") {
     if (!f.metal.empty()) {
-      const auto [n, k] = spectrad::metal(f.metal).index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
-      return FresnelSpec::conductor(dual_of(n.with_extrapolation(Extrapolation::Clamp)).in(rgb_),
-                                    dual_of(k.with_extrapolation(Extrapolation::Clamp)).in(rgb_));
+      const auto [n, k] = spectrad::metal(f.metal).index_spectra();
+      return FresnelSpec::conductor(dual_of(n).in(rgb_), dual_of(k).in(rgb_));
     }
     return FresnelSpec::conductor(f.eta->in(rgb_), f.k->in(rgb_));
   }

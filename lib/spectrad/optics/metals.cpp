@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
 #include "spectrad/spectrum/embedded_tables.h"
 
@@ -17,11 +19,19 @@ double photon_energy_eV(double nm) {
   return constants::kPlanck * constants::kSpeedOfLight / (nm * 1e-9) / constants::kElementaryCharge;
 }
 
+namespace {
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+}  // namespace
+
 std::complex<double> LorentzDrudeMetal::permittivity(double nm) const {
   if (!(nm >= min_nm && nm <= max_nm))
-    throw InputError({name, 0, "wavelength_nm"}, "wavelength " + std::to_string(nm) +
-                                                     " nm is outside the model's range " + std::to_string(min_nm) +
-                                                     "-" + std::to_string(max_nm) + " nm");
+    throw InputError({name, 0, "wavelength_nm"},
+                     "wavelength " + short_number(nm) + " nm is outside the model's range, " + short_number(min_nm) +
+                         "-" + short_number(max_nm) + " nm (" + name + "'s Lorentz-Drude fit, Rakic et al. 1998)");
   using C = std::complex<double>;
   const double w = photon_energy_eV(nm), wp2 = omega_p_eV * omega_p_eV;
   C eps(1.0, 0.0);
@@ -52,6 +62,12 @@ std::pair<Spectrum, Spectrum> LorentzDrudeMetal::index_spectra(const WavelengthG
   const std::string src = "Rakic et al. 1998 Lorentz-Drude model";
   return {Spectrum(grid, std::move(n), Extrapolation::Error, {name + ":n", "refractive index", "1", src}),
           Spectrum(grid, std::move(k), Extrapolation::Error, {name + ":k", "extinction coefficient", "1", src})};
+}
+
+std::pair<Spectrum, Spectrum> LorentzDrudeMetal::index_spectra() const {
+  constexpr double kStep = 5.0;  // nm: the step the renderer and the BRDFs have always used
+  return index_spectra(
+      WavelengthGrid::regular(std::ceil(min_nm / kStep) * kStep, std::floor(max_nm / kStep) * kStep, kStep));
 }
 
 std::vector<LorentzDrudeMetal> parse_metal_catalogue(std::string_view text, const std::string& source) {
@@ -104,6 +120,11 @@ const LorentzDrudeMetal& metal(std::string_view name) {
     known += (known.empty() ? "" : ", ") + m.name;
   }
   throw InputError({"metals", 0, "material"}, "'" + std::string(name) + "' is not a known metal; known: " + known);
+}
+
+Spectrum spectrum_or_metal(const std::string& name, const std::string& field, Extrapolation files) {
+  if (is_metal(name)) return metal_reflectance_spectrum(metal(name));
+  return resolve_spectrum(name, field, files);
 }
 
 Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m) {

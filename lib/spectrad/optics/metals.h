@@ -31,6 +31,10 @@ struct LorentzDrudeMetal {
   std::complex<double> index(double wavelength_nm) const;
   /// n and k tabulated on `grid` as spectra (for spectral Fresnel); Extrapolation::Error.
   std::pair<Spectrum, Spectrum> index_spectra(const WavelengthGrid& grid) const;
+  /// n and k every 5 nm over the whole fitted range (nodes on the multiples of 5 nm inside
+  /// [min_nm, max_nm]), Extrapolation::Error: what a material's "metal" means. A wavelength
+  /// outside the fit is refused, naming the range, never held at an end value.
+  std::pair<Spectrum, Spectrum> index_spectra() const;
 };
 
 /// Photon energy [eV] of a vacuum wavelength [nm]: h c / (e lambda).
@@ -46,6 +50,14 @@ bool is_metal(std::string_view name);
 /// 360-830 nm the model covers: what "Au" means where a spectrum is expected (a named metal
 /// works wherever a spectrum does: the CLI, scenes' colour parameters, shade).
 Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m);
+
+/// A spectrum by name wherever one is expected: a catalogue metal as its normal-incidence
+/// reflectance (metal_reflectance_spectrum), else the catalogue's name or a file
+/// (spectrum/catalog.h resolve_spectrum, `field` naming where it was given, `files` the
+/// extrapolation of spectra read from files). The one such lookup: the command line, Python
+/// and the scene reader call it.
+Spectrum spectrum_or_metal(const std::string& name, const std::string& field = "spectrum",
+                           Extrapolation files = Extrapolation::Error);
 
 std::vector<LorentzDrudeMetal> parse_metal_catalogue(std::string_view text, const std::string& source);
 

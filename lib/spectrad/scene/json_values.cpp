@@ -28,8 +28,7 @@ Spectrum named_spectrum(const Context& c, const std::string& name, const std::st
     if (std::filesystem::exists(std::filesystem::path(c.base_dir) / file, ec)) n = candidate.string();
   }
   try {
-    if (is_metal(n)) return metal_reflectance_spectrum(metal(n));
-    return resolve_spectrum(n, path, c.files);
+    return spectrum_or_metal(n, path, c.files);
   } catch (const InputError& e) {
     throw InputError({c.source, 0, path}, e.what());
   }

@@ -1,0 +1,136 @@
+#include "spectrad/api/job.h"
+
+#include <algorithm>
+
+#include "spectrad/error.h"
+
+#ifndef SPECTRAD_VERSION
+#error "SPECTRAD_VERSION is set by lib/CMakeLists.txt from the project's version"
+#endif
+
+namespace spectrad::api {
+
+// The jobs' registrations: one line each (each job is its own file under api/).
+Job make_optics_reflect_job();
+Job make_optics_refract_job();
+Job make_optics_fresnel_job();
+Job make_radiometry_photons_job();
+
+Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
+    : job_(job), params_(&params) {
+  for (const Arg& a : args) {
+    std::size_t index = params.size();
+    for (std::size_t i = 0; i < params.size() && index == params.size(); ++i) {
+      if (params[i].name == a.name) index = i;
+      for (const std::string& old : params[i].deprecated_names)
+        if (old == a.name) {
+          index = i;
+          warnings_.push_back("'" + old + "' is deprecated: use '" + params[i].name + "' (removed in " +
+                              kDeprecatedRemovedIn + ")");
+        }
+    }
+    if (index == params.size()) {
+      std::string names;
+      for (const ParamSpec& p : params) names += (names.empty() ? "" : ", ") + p.name;
+      throw InputError({job, 0, a.name}, "not a parameter of " + job + "; its parameters: " + names);
+    }
+    if (std::holds_alternative<std::monostate>(a.value)) continue;  // given as "none": the default
+    for (const auto& [i, v] : values_)
+      if (i == index) throw InputError({job, 0, params[index].name}, "given twice");
+    values_.emplace_back(index, a.value);
+  }
+  for (std::size_t i = 0; i < params.size(); ++i)
+    if (params[i].required && !given(params[i].name))
+      throw InputError({job, 0, params[i].name}, "required: " + params[i].help);
+}
+
+const ParamSpec& Bound::spec(std::string_view name) const {
+  for (const ParamSpec& p : *params_)
+    if (p.name == name) return p;
+  throw Error("job " + job_ + " has no parameter '" + std::string(name) + "'");
+}
+
+const Value* Bound::value(std::string_view name) const {
+  const ParamSpec& p = spec(name);
+  const auto index = static_cast<std::size_t>(&p - params_->data());
+  for (const auto& [i, v] : values_)
+    if (i == index) return &v;
+  if (!std::holds_alternative<std::monostate>(p.default_value)) return &p.default_value;
+  return nullptr;
+}
+
+bool Bound::given(std::string_view name) const {
+  const ParamSpec& p = spec(name);
+  const auto index = static_cast<std::size_t>(&p - params_->data());
+  return std::any_of(values_.begin(), values_.end(), [&](const auto& iv) { return iv.first == index; });
+}
+
+std::optional<double> Bound::number(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_number(spec(name), *v, job_);
+}
+
+std::optional<Vec3> Bound::vector3(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_vector3(spec(name), *v, job_);
+}
+
+std::optional<std::vector<double>> Bound::numbers(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_numbers(spec(name), *v, job_);
+}
+
+std::optional<std::string> Bound::text(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_text(spec(name), *v, job_);
+}
+
+bool Bound::flag(std::string_view name) const {
+  const Value* v = value(name);
+  return v != nullptr && to_flag(spec(name), *v, job_);
+}
+
+const ParamSpec& Job::param(std::string_view n) const {
+  for (const ParamSpec& p : params)
+    if (p.name == n) return p;
+  throw Error("job " + name + " has no parameter '" + std::string(n) + "'");
+}
+
+Report Job::run(const Args& args, std::vector<std::string>* warnings) const {
+  const Bound b(name, params, args);
+  if (warnings) warnings->insert(warnings->end(), b.warnings().begin(), b.warnings().end());
+  return run_bound(b);
+}
+
+std::string Job::python_name() const {
+  std::string s = name;
+  std::replace(s.begin(), s.end(), ' ', '_');
+  std::replace(s.begin(), s.end(), '-', '_');
+  return s;
+}
+
+const std::vector<Job>& jobs() {
+  static const std::vector<Job> all = {
+      make_optics_reflect_job(),
+      make_optics_refract_job(),
+      make_optics_fresnel_job(),
+      make_radiometry_photons_job(),
+  };
+  return all;
+}
+
+const Job& job(std::string_view name) {
+  for (const Job& j : jobs())
+    if (j.name == name) return j;
+  std::string names;
+  for (const Job& j : jobs()) names += (names.empty() ? "" : ", ") + j.name;
+  throw InputError({"job", 0, std::string(name)}, "no such job; choose one of " + names);
+}
+
+const char* version() { return SPECTRAD_VERSION; }
+
+}  // namespace spectrad::api

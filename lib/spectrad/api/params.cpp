@@ -1,0 +1,172 @@
+#include "spectrad/api/params.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+
+#include "spectrad/error.h"
+#include "spectrad/io/text.h"
+
+namespace spectrad::api {
+namespace {
+
+[[noreturn]] void refuse(const ParamSpec& spec, const std::string& job, const std::string& why) {
+  throw InputError({job, 0, spec.name}, why);
+}
+
+// A number as printed in messages: shortest round trip up to 17 digits.
+std::string number_text(double v) {
+  char buf[64];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+// A number from text: the whole token must parse; NaN and infinities parse here (the check
+// refuses them with the words it uses for every front end).
+double parse_number(const ParamSpec& spec, const std::string& text, const std::string& job) {
+  const std::string t = text::trim(text);
+  if (auto v = parse_finite_double(t)) return *v;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (!t.empty() && end == t.c_str() + t.size() && !std::isfinite(v)) return v;
+  refuse(spec, job, "'" + text + "' is not a number");
+}
+
+std::vector<double> parse_list(const ParamSpec& spec, const std::string& text, const std::string& job) {
+  std::vector<double> out;
+  for (const std::string& cell : text::split_cells(text)) out.push_back(parse_number(spec, cell, job));
+  return out;
+}
+
+}  // namespace
+
+const char* kind_name(Kind k) {
+  switch (k) {
+    case Kind::Number: return "number";
+    case Kind::Direction: return "3-vector";
+    case Kind::Numbers: return "numbers";
+    case Kind::Text: return "text";
+    case Kind::Choice: return "choice";
+    case Kind::Flag: return "flag";
+  }
+  return "?";
+}
+
+ParamSpec param(std::string name, Kind kind, std::string unit, std::string help) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.kind = kind;
+  p.unit = std::move(unit);
+  p.help = std::move(help);
+  return p;
+}
+
+bool Range::contains(double v) const {
+  const bool above = lo_open ? v > lo : v >= lo;
+  const bool below = hi_open ? v < hi : v <= hi;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  std::string s;
+  if (std::isfinite(lo)) s += (lo_open ? "> " : ">= ") + number_text(lo);
+  if (std::isfinite(hi)) s += (s.empty() ? "" : ", ") + std::string(hi_open ? "< " : "<= ") + number_text(hi);
+  return s;
+}
+
+std::string value_text(const Value& v) {
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* d = std::get_if<double>(&v)) return number_text(*d);
+  if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  if (const auto* n = std::get_if<std::vector<double>>(&v)) {
+    std::string s;
+    for (double x : *n) s += (s.empty() ? "" : ",") + number_text(x);
+    return s;
+  }
+  return "";
+}
+
+std::string join_choices(const std::vector<std::string>& choices) {
+  std::string s;
+  for (const std::string& c : choices) s += (s.empty() ? "" : " | ") + c;
+  return s;
+}
+
+double to_number(const ParamSpec& spec, const Value& v, const std::string& job) {
+  if (const auto* d = std::get_if<double>(&v)) return *d;
+  if (const auto* t = std::get_if<std::string>(&v)) return parse_number(spec, *t, job);
+  refuse(spec, job, "must be a number");
+}
+
+std::vector<double> to_numbers(const ParamSpec& spec, const Value& v, const std::string& job) {
+  std::vector<double> out;
+  if (const auto* n = std::get_if<std::vector<double>>(&v))
+    out = *n;
+  else if (const auto* t = std::get_if<std::string>(&v))
+    out = parse_list(spec, *t, job);
+  else if (const auto* d = std::get_if<double>(&v))
+    out = {*d};
+  else
+    refuse(spec, job, "must be numbers");
+  const std::size_t want = spec.kind == Kind::Direction ? 3 : spec.count;
+  if (want != 0 && out.size() != want)
+    refuse(spec, job, "needs " + std::to_string(want) + " numbers, not " + std::to_string(out.size()));
+  return out;
+}
+
+Vec3 to_vector3(const ParamSpec& spec, const Value& v, const std::string& job) {
+  const std::vector<double> n = to_numbers(spec, v, job);
+  if (n.size() != 3) refuse(spec, job, "needs 3 numbers, not " + std::to_string(n.size()));
+  return {n[0], n[1], n[2]};
+}
+
+std::string to_text(const ParamSpec& spec, const Value& v, const std::string& job) {
+  if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  refuse(spec, job, "must be text");
+}
+
+bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job) {
+  if (const auto* b = std::get_if<bool>(&v)) return *b;
+  if (const auto* t = std::get_if<std::string>(&v)) {
+    if (*t == "true" || *t == "1") return true;
+    if (*t == "false" || *t == "0") return false;
+  }
+  refuse(spec, job, "must be true or false");
+}
+
+double check_number(const ParamSpec& spec, double v, const std::string& job) {
+  if (!std::isfinite(v)) refuse(spec, job, number_text(v) + " is not a finite number");
+  if (!spec.range.contains(v))
+    refuse(spec, job,
+           number_text(v) + (spec.unit.empty() || spec.unit == "1" ? "" : " " + spec.unit) + " is out of range: need " +
+               spec.range.describe());
+  return v;
+}
+
+void check_numbers(const ParamSpec& spec, const std::vector<double>& v, const std::string& job) {
+  if (spec.count != 0 && v.size() != spec.count)
+    refuse(spec, job, "needs " + std::to_string(spec.count) + " numbers, not " + std::to_string(v.size()));
+  for (double x : v) check_number(spec, x, job);
+}
+
+Vec3 check_direction(const ParamSpec& spec, const Vec3& v, const std::string& job) {
+  if (!v.allFinite()) refuse(spec, job, "a direction must be finite");
+  // Scaled by its largest component first, so that neither 1e-300 nor 1e300 under- or
+  // overflows the norm.
+  const double largest = v.cwiseAbs().maxCoeff();
+  if (!(largest > 0.0)) refuse(spec, job, "must be non-zero: a zero vector has no direction");
+  const Vec3 u = v / largest;
+  return u / u.norm();
+}
+
+std::size_t check_choice(const ParamSpec& spec, const std::string& v, const std::string& job) {
+  for (std::size_t i = 0; i < spec.choices.size(); ++i)
+    if (spec.choices[i] == v) return i;
+  refuse(spec, job, "'" + v + "': choose one of " + join_choices(spec.choices));
+}
+
+}  // namespace spectrad::api

@@ -1,0 +1,155 @@
+// The library's jobs (spectrad/api/job.h) in Python: spectrad.jobs(), spectrad.run(name, **kw)
+// and one function per job (spectrad.optics_refract(...)), each returning the job's report as
+// the dict the command line prints as JSON (the same keys, the same doubles). Keywords are the
+// parameters' names; values: numbers, sequences of numbers (or numpy arrays), strings, bools,
+// None (= not given).
+#include <string>
+
+#include <pybind11/stl.h>
+
+#include "common.h"
+#include "spectrad/api/job.h"
+
+namespace spectrad::python {
+namespace {
+
+// A report (JSON) as Python objects: dicts (in the report's key order), lists, floats, ints,
+// bools, strings, None.
+py::object to_python(const api::Report& j) {
+  switch (j.type()) {
+    case api::Report::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value());
+      return d;
+    }
+    case api::Report::value_t::array: {
+      py::list l;
+      for (const auto& v : j) l.append(to_python(v));
+      return l;
+    }
+    case api::Report::value_t::boolean: return py::bool_(j.get<bool>());
+    case api::Report::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case api::Report::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case api::Report::value_t::number_float: return py::float_(j.get<double>());
+    case api::Report::value_t::string: return py::str(j.get<std::string>());
+    default: return py::none();
+  }
+}
+
+// A keyword's value as the library's Value (the library converts and checks it).
+api::Value to_value(const py::handle& o, const std::string& job, const std::string& name) {
+  if (o.is_none()) return std::monostate{};
+  if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
+  if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+  if (py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o)) return o.cast<double>();
+  if (py::isinstance<py::array>(o) || py::isinstance<py::sequence>(o)) {
+    try {
+      const Array a = o.cast<Array>();
+      if (a.ndim() == 0) return a.data()[0];
+      if (a.ndim() != 1) throw InputError({job, 0, name}, "must be a number or a 1-D sequence of numbers");
+      return std::vector<double>(a.data(), a.data() + a.size());
+    } catch (const py::cast_error&) {
+    }
+  }
+  if (PyNumber_Check(o.ptr()) != 0) return o.cast<double>();  // numpy scalars
+  throw InputError({job, 0, name}, "must be a number, numbers, text or a bool, not " +
+                                       std::string(py::str(o.get_type().attr("__name__"))));
+}
+
+py::object run_job(const api::Job& job, const py::kwargs& kw) {
+  api::Args args;
+  for (const auto& [k, v] : kw) {
+    const std::string name = k.cast<std::string>();
+    args.push_back({name, to_value(v, job.name, name)});
+  }
+  std::vector<std::string> warnings;
+  const api::Report r = job.run(args, &warnings);
+  for (const std::string& w : warnings)
+    if (PyErr_WarnEx(PyExc_DeprecationWarning, (job.name + ": " + w).c_str(), 2) != 0) throw py::error_already_set();
+  return to_python(r);
+}
+
+py::object value_python(const api::Value& v) {
+  if (const auto* b = std::get_if<bool>(&v)) return py::bool_(*b);
+  if (const auto* d = std::get_if<double>(&v)) return py::float_(*d);
+  if (const auto* t = std::get_if<std::string>(&v)) return py::str(*t);
+  if (const auto* n = std::get_if<std::vector<double>>(&v)) return py::cast(*n);
+  return py::none();
+}
+
+py::dict param_dict(const api::ParamSpec& p) {
+  py::dict d;
+  d["name"] = p.name;
+  d["kind"] = api::kind_name(p.kind);
+  d["unit"] = p.unit;
+  d["help"] = p.help;
+  d["required"] = p.required;
+  d["default"] = std::holds_alternative<std::monostate>(p.default_value)
+                     ? py::object(py::none())
+                     : py::object(py::str(api::value_text(p.default_value)));
+  d["range"] = p.range.describe();
+  d["count"] = p.count;
+  d["choices"] = p.choices;
+  d["deprecated_names"] = p.deprecated_names;
+  return d;
+}
+
+// The docstring of a job's function, from its parameters.
+std::string job_doc(const api::Job& job) {
+  std::string s = job.summary + " (the job '" + job.name + "'; the command line's `spectrad " + job.name +
+                  " --json` prints the same report).\n\nKeyword arguments:\n";
+  for (const api::ParamSpec& p : job.params) {
+    s += "  " + p.name + " (" + api::kind_name(p.kind);
+    if (!p.unit.empty() && p.unit != "1") s += ", " + p.unit;
+    s += std::string(p.required ? ", required" : "") + "): " + p.help;
+    if (const std::string r = p.range.describe(); !r.empty() && p.kind != api::Kind::Direction) s += "; " + r;
+    if (p.kind == api::Kind::Choice) s += "; one of " + api::join_choices(p.choices);
+    if (const std::string d = api::value_text(p.default_value); !d.empty()) s += " (default " + d + ")";
+    s += "\n";
+  }
+  s += "\nReturns the report as a dict. Bad input raises ValueError naming the parameter.";
+  return s;
+}
+
+}  // namespace
+
+void bind_jobs(py::module_& m) {
+  m.attr("__version__") = api::version();
+  m.def(
+      "jobs",
+      [] {
+        py::list out;
+        for (const api::Job& j : api::jobs()) {
+          py::dict d;
+          d["name"] = j.name;
+          d["function"] = j.python_name();
+          d["summary"] = j.summary;
+          py::list params;
+          for (const api::ParamSpec& p : j.params) params.append(param_dict(p));
+          d["params"] = params;
+          py::list examples;
+          for (const api::Args& args : j.examples) {
+            py::dict e;
+            for (const api::Arg& a : args) e[py::str(a.name)] = value_python(a.value);
+            examples.append(e);
+          }
+          d["examples"] = examples;
+          out.append(d);
+        }
+        return out;
+      },
+      "The library's jobs (the command line's subcommands that Python offers too): name, function, summary "
+      "parameters (name, kind, unit, help, required, default, range, count, choices, deprecated_names) and "
+      "examples (valid keyword sets).");
+  m.def(
+      "run", [](const std::string& name, const py::kwargs& kw) { return run_job(api::job(name), kw); }, py::arg("job"),
+      "Runs a job by name ('optics refract') with its parameters as keywords; returns its report as a dict "
+      "(the JSON `spectrad <job> --json` prints).");
+  for (const api::Job& j : api::jobs()) {
+    const api::Job* job = &j;
+    m.def(
+        j.python_name().c_str(), [job](const py::kwargs& kw) { return run_job(*job, kw); }, job_doc(j).c_str());
+  }
+}
+
+}  // namespace spectrad::python

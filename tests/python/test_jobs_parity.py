@@ -1,0 +1,169 @@
+"""Parity of the two front ends (issue 27): every job of the library's registry
+(spectrad.jobs()), run through the command line (`spectrad <job> --json`) and through Python
+(spectrad.run(job, **kwargs)), must give the same report, bit for bit, or the same refusal
+(exit 2 and a ValueError with the same reason, naming the same parameter in each front end's
+spelling).
+
+The cases come from the registry: each job's examples, the boundary values of each numeric
+parameter's range, directions rescaled by 1e-300 and 1e300 (the rule: normalise), and, from
+each example and each parameter given in it, the invalid values the parameter's kind and range
+imply (NaN, infinities, out of range, not a number, wrong counts, a zero vector, an unknown
+choice), each required parameter left out, and an unknown parameter. Numbers reach the command
+line as Python's repr (the shortest text that reads back to the same double).
+"""
+import json
+import math
+import os
+import re
+import subprocess
+
+import pytest
+
+import spectrad
+
+BIN = os.environ.get("SPECTRAD_BIN", "")
+pytestmark = pytest.mark.skipif(not BIN, reason="the command line is not built (SPECTRAD_BIN unset)")
+
+# "spectrad: error: --ior-in: REASON (SOURCE)" and "SOURCE: field 'ior_in': REASON": the same
+# reason, the same source (the job, or the library module that refused), the parameter named in
+# each front end's spelling.
+CLI_ERROR = re.compile(r"^spectrad: error: (--[A-Za-z0-9-]+): (.*?)(?: \(([^()]*)\))?$", re.S)
+PY_ERROR = re.compile(r"^(.*?): field '([A-Za-z0-9_]+)': (.*)$", re.S)
+
+
+def text_of(v):
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return repr(v)
+    if isinstance(v, (list, tuple)):
+        return ",".join(text_of(float(x)) if not isinstance(x, str) else x for x in v)
+    return str(v)
+
+
+def run_cli(job, kwargs):
+    argv = [BIN, *job.split()]
+    for k, v in kwargs.items():
+        flag = "--" + k.replace("_", "-")
+        if isinstance(v, bool):
+            if v:
+                argv.append(flag)
+            continue
+        argv.append(f"{flag}={text_of(v)}")  # '=' so that "-inf" is a value, not an option
+    p = subprocess.run(argv + ["--json"], capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr.strip()
+
+
+def run_python(job, kwargs):
+    try:
+        return spectrad.run(job, **kwargs), None
+    except ValueError as e:
+        return None, str(e)
+
+
+def spec_range(p):
+    """(lo, lo_open, hi, hi_open) from the registry's text ('> 0', '>= 0, <= 90', '')."""
+    lo, lo_open, hi, hi_open = -math.inf, False, math.inf, False
+    for part in filter(None, (s.strip() for s in p["range"].split(","))):
+        op, num = part.split(" ")
+        if op in (">", ">="):
+            lo, lo_open = float(num), op == ">"
+        else:
+            hi, hi_open = float(num), op == "<"
+    return lo, lo_open, hi, hi_open
+
+
+def valid_variants(job, example):
+    """The example, and the example with one parameter at an edge its spec allows."""
+    yield "example", example
+    params = {p["name"]: p for p in job["params"]}
+    for name, value in example.items():
+        p = params[name]
+        if p["kind"] == "number":
+            lo, lo_open, hi, hi_open = spec_range(p)
+            if math.isfinite(lo) and not lo_open:
+                yield f"{name} at its lower bound", {**example, name: lo}
+            if math.isfinite(hi) and not hi_open:
+                yield f"{name} at its upper bound", {**example, name: hi}
+        if p["kind"] == "3-vector":
+            for scale in (1e-300, 1e300):
+                yield f"{name} scaled by {scale:g}", {**example, name: [x * scale for x in value]}
+
+
+def invalid_variants(job, example):
+    params = {p["name"]: p for p in job["params"]}
+    for name, value in example.items():
+        p = params[name]
+        bad = []
+        if p["kind"] == "number":
+            lo, lo_open, hi, hi_open = spec_range(p)
+            bad += [math.nan, math.inf, -math.inf, "abc"]
+            if math.isfinite(lo):
+                bad.append(lo if lo_open else lo - 1.0)
+            if math.isfinite(hi):
+                bad.append(hi if hi_open else hi + 1.0)
+        elif p["kind"] == "3-vector":
+            bad += [[0.0, 0.0, 0.0], [math.nan, 0.0, 1.0], [0.0, math.inf, 1.0], [1.0, 2.0], [1.0, 2.0, 3.0, 4.0]]
+        elif p["kind"] == "numbers":
+            bad.append([math.nan] * (p["count"] or 1))
+            if p["count"]:
+                bad.append([1.0] * (p["count"] + 1))
+            lo, lo_open, hi, hi_open = spec_range(p)
+            if math.isfinite(lo):
+                bad.append([lo - 1.0] * (p["count"] or 1))
+        elif p["kind"] == "choice":
+            bad.append("unobtainium")
+        elif p["kind"] == "text":
+            bad.append("no-such-spectrum-name")
+        for b in bad:
+            yield f"{name}={b!r}", {**example, name: b}
+    for p in job["params"]:
+        if p["required"] and p["name"] in example:
+            yield f"without {p['name']}", {k: v for k, v in example.items() if k != p["name"]}
+    yield "an unknown parameter", {**example, "frobnicate": 1.0}
+
+
+def cases():
+    out = []
+    for job in spectrad.jobs():
+        for i, ex in enumerate(job["examples"]):
+            for what, kw in valid_variants(job, ex):
+                out.append(pytest.param(job["name"], kw, True, id=f"{job['name']}#{i} {what}"))
+            for what, kw in invalid_variants(job, ex):
+                out.append(pytest.param(job["name"], kw, False, id=f"{job['name']}#{i} {what}"))
+    return out
+
+
+def test_every_job_has_examples_and_the_registry_is_complete():
+    names = [j["name"] for j in spectrad.jobs()]
+    assert {"optics reflect", "optics refract", "optics fresnel", "radiometry photons"} <= set(names)
+    for j in spectrad.jobs():
+        assert j["examples"], j["name"]
+        assert callable(getattr(spectrad, j["function"])), j["function"]
+        for p in j["params"]:
+            assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "choice", "flag"), p
+
+
+@pytest.mark.parametrize("job,kwargs,valid", cases())
+def test_cli_and_python_agree(job, kwargs, valid):
+    rc, out, err = run_cli(job, kwargs)
+    report, message = run_python(job, kwargs)
+    if report is not None:
+        assert rc == 0, f"Python accepted, the command line refused ({rc}): {err}"
+        assert json.loads(out) == report  # the same keys, the same doubles
+        # and through the job's own function
+        assert getattr(spectrad, job.replace(" ", "_"))(**kwargs) == report
+        assert valid, "an invalid request was accepted by both"
+        return
+    assert rc == 2, f"Python refused ({message}); the command line exited {rc}: {out[:200]} {err}"
+    assert out == "", "a refusal wrote to stdout"
+    assert not valid, f"a valid request was refused: {message}"
+    if "frobnicate" in kwargs:  # CLI11 refuses an unknown option itself
+        assert "frobnicate" in err and "frobnicate" in message
+        return
+    m_cli, m_py = CLI_ERROR.match(err), PY_ERROR.match(message)
+    assert m_py, f"Python's message does not name its parameter: {message}"
+    assert m_cli, f"the command line's message does not name its option: {err}"
+    assert m_cli.group(1) == "--" + m_py.group(2).replace("_", "-"), (err, message)
+    assert m_cli.group(2) == m_py.group(3), (err, message)
+    assert m_cli.group(3) == m_py.group(1), (err, message)
