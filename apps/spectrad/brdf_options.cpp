@@ -1,8 +1,10 @@
 #include "brdf_options.h"
 
 #include <algorithm>
+#include <iostream>
 
 #include "cli_common.h"
+#include "spectrad/api/job.h"
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
 #include "spectrad/optics/dispersion.h"
@@ -43,6 +45,17 @@ void add_model_options(CLI::App& cmd, ModelOptions& m, const std::string& model_
     const std::string name = p->name;
     cmd.add_option_function<std::string>(
         flag_names(name), [&m, name](const std::string& v) { m.values[name] = v; }, help);
+    for (const std::string& old : p->deprecated_names)  // hidden; warns (CHANGELOG.md's rule)
+      cmd.add_option_function<std::string>(
+             "--" + old,
+             [&m, name, old](const std::string& v) {
+               const std::string flags = flag_names(name);
+               std::cerr << "spectrad: warning: --" << old << " is deprecated: use " << flags.substr(0, flags.find(','))
+                         << " (removed in " << api::kDeprecatedRemovedIn << ")\n";
+               m.values[name] = v;
+             },
+             help)
+          ->group("");
   }
   cmd.add_option("--f0", m.f0, "Schlick Fresnel: reflectance at normal incidence (with --fresnel schlick)");
   cmd.add_option("--ior", m.ior, "shorthand: n (a dielectric's eta) or n,k (a conductor's eta and k)");

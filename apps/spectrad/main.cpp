@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "spectrad/api/job.h"
 #include "spectrad/error.h"
 #include "spectrad/render/renderer.h"
 
@@ -57,7 +58,7 @@ int run(int argc, char** argv) {
   CLI::App app{"spectrad: spectral radiometry and colorimetry, and where RGB diverges from the spectrum"};
   try {
     app.require_subcommand(1);
-    app.set_version_flag("--version", "spectrad 0.1.0");
+    app.set_version_flag("--version", std::string("spectrad ") + spectrad::api::version());
     spectrad::cli::register_color(app);
     spectrad::cli::register_diverge(app);
     spectrad::cli::register_radiometry(app);
@@ -92,6 +93,9 @@ int run(int argc, char** argv) {
     return 130;
   } catch (const spectrad::InputError& e) {
     std::cerr << "spectrad: error: " << spectrad::cli::input_error_message(e, app) << "\n";
+    return 2;
+  } catch (const spectrad::RangeError& e) {  // a spectrum asked outside its domain: the input's wavelength
+    std::cerr << "spectrad: error: " << e.what() << "\n";
     return 2;
   } catch (const spectrad::Error& e) {
     std::cerr << "spectrad: internal error: " << e.what() << "\n";

@@ -15,5 +15,6 @@ except ImportError as e:  # pragma: no cover - depends on the interpreter
 
 from ._core import *  # noqa: F401,F403
 from ._core import __doc__ as _core_doc  # noqa: F401
+from ._core import __version__  # noqa: F401  (CHANGELOG.md's newest release; = spectrad --version)
 
 __all__ = [n for n in dir() if not n.startswith("_")]

@@ -56,6 +56,7 @@ ModelSpec specs::oren_nayar() {
   m.summary = "Oren & Nayar 1994, the qualitative model (eq. 30); sigma 0 is Lambert";
   m.params = {colour("albedo", "reflectance rho"),
               number("sigma_deg", "deg", "standard deviation of the facet slope angle", std::nullopt, 0.0, 90.0)};
+  m.params.back().deprecated_names = {"sigma"};  // the command line's --sigma until 0.1.0
   m.make = [](const ModelArgs& a) {
     return BuiltModel{make_oren_nayar(a.param("albedo"), a.number("sigma_deg") * kPi / 180.0), nullptr, false};
   };

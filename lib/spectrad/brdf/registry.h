@@ -48,6 +48,9 @@ struct ParamSpec {
   double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
   std::vector<std::string> choices;  ///< Choice (and Metal: the catalogue's names)
+  /// Old spellings the command line still accepts, with a warning, for one minor version
+  /// (CHANGELOG.md's deprecation rule).
+  std::vector<std::string> deprecated_names;
 };
 
 /// A colour or index parameter in both colour models.
