@@ -57,10 +57,21 @@ struct Options {
   std::vector<std::string> lights, materials, assign;
   double shininess = 1.0;
   bool hdr = false, force = false, spectral = false;
-  std::string space = "lin_rec709", upsample, highlight = "light", colour, encoding = "srgb8",
-              interpolation = "gouraud", size = "512,512", background = "0.05,0.05,0.05";
+  std::string space = "lin_rec709", upsample, highlight = "light", colour, encoding, interpolation = "gouraud",
+              size = "512,512", background = "0.05,0.05,0.05";
   int samples = 2;
 };
+
+// The colours' encoding: --encoding (default srgb8), or linear-float with --hdr, which keeps
+// values outside [0, 1] that srgb8 and linear8 would clamp (so the two together are refused).
+shade::Encoding output_encoding(const Options& o) {
+  if (!o.hdr) return shade::parse_encoding(o.encoding.empty() ? "srgb8" : o.encoding);
+  if (!o.encoding.empty() && o.encoding != "linear-float")
+    throw InputError({"--encoding", 0, ""},
+                     "--hdr keeps values outside [0, 1], which " + o.encoding +
+                         " would clamp: use --encoding linear-float with --hdr, or leave --hdr out");
+  return shade::Encoding::LinearFloat;
+}
 
 // The material definitions: the default one from --ambient ... --colour, and each --material
 // NAME:key=value;key=value (keys ambient, diffuse, specular, shininess, highlight, colour;
@@ -414,7 +425,7 @@ void run_spectral(const Options& o, const shade::ShadeMesh& mesh, const shade::V
       for (double& v : x) v = std::clamp(v, 0.0, 1.0);
   if (!o.out.empty() && o.out.size() >= 4 && o.out.substr(o.out.size() - 4) == ".png" && o.space != "lin_rec709")
     throw InputError({"--space", 0, o.space}, "a PNG is sRGB: the picture needs --space lin_rec709");
-  const shade::Encoding enc = o.hdr ? shade::Encoding::LinearFloat : shade::parse_encoding(o.encoding);
+  const shade::Encoding enc = output_encoding(o);
   const Json out = write_output(o, mesh, eye, c, lights, nullptr, of, {1, 1, 1}, enc);
   double mean = 0.0, mx = 0.0;
   for (double d : r.delta_e2000) {
@@ -464,7 +475,7 @@ void run(const Options& o) {
       {"view_meaning", eye.at_infinity ? "direction from the surface towards the camera" : "the camera's position"},
       {"lights", lights_json(o)},
       {"global_ambient", o.global_ambient},
-      {"encoding", o.hdr ? "linear-float" : o.encoding},
+      {"encoding", shade::to_string(output_encoding(o))},
       {"interpolation", o.interpolation},
       {"size", o.size},
       {"samples", o.samples},
@@ -515,7 +526,7 @@ void run(const Options& o) {
   const auto of = assign_materials(o, mesh, texts, ignored);
   const shade::RGB3 ga = rgb(o.global_ambient, "global-ambient");
   const auto r = shade::shade(verts, eye, lights, mats, of, ga, !o.hdr, o.vertices);
-  const shade::Encoding enc = o.hdr ? shade::Encoding::LinearFloat : shade::parse_encoding(o.encoding);
+  const shade::Encoding enc = output_encoding(o);
   const Json out = write_output(o, mesh, eye, r.colour, lights, &mats, of, ga, enc);
   j["parameters"]["materials"] = jm;
   j["renormalised_normals"] = r.renormalised;
@@ -584,8 +595,8 @@ void register_shade(CLI::App& app) {
   cmd->add_option("-o,--output", o->out,
                   "Write .png (the shaded mesh seen from the view), .ply (vertex colours and faces) or .csv");
   cmd->add_option("--encoding", o->encoding,
-                  "PLY/CSV colours: srgb8 (sRGB-encoded 8-bit), linear8 or linear-float (PNG is always sRGB 8-bit)")
-      ->capture_default_str();
+                  "PLY/CSV colours: srgb8 (sRGB-encoded 8-bit; the default), linear8 or linear-float (the default "
+                  "with --hdr; PNG is always sRGB 8-bit)");
   cmd->add_option("--interpolation", o->interpolation,
                   "Picture: gouraud (vertex colours across faces) or phong (the equation per pixel)")
       ->capture_default_str();

@@ -281,6 +281,11 @@ expect_json "shade spectral red under F11 diverges" 'd["delta_e2000"]["max"]>1' 
 expect_error "shade refuses to overwrite" 2 "--force" -- shade "$TMP/v.csv" -o "$TMP/out.ply"
 printf 'x,y,z,nx,ny,nz\n0,0,0,0,0,0\n' > "$TMP/zero.csv"
 expect_error "shade zero normal names the vertex" 2 "vertex 0" -- shade "$TMP/zero.csv" --json
+# ... and its line: a comment, the header and four good vertices come first (line 7).
+printf '# five vertices\nx,y,z,nx,ny,nz\n0,0,0,0,0,1\n1,0,0,0,0,1\n0,1,0,0,0,1\n1,1,0,0,0,1\n2,2,0,0,0,0\n' > "$TMP/zero5.csv"
+expect_error "shade --hdr with an 8-bit encoding is refused, not written as floats" 2 "--hdr keeps values outside [0, 1]" -- shade "$TMP/v.csv" --hdr --encoding srgb8 -o "$TMP/hdr8.ply" --json
+if [ ! -e "$TMP/hdr8.ply" ]; then ok; else bad "shade --hdr --encoding srgb8 wrote a file"; fi
+expect_error "shade zero normal names its line" 2 "zero5.csv:7: field 'nx': vertex 4 has a zero normal" -- shade "$TMP/zero5.csv" --json
 expect_error "shade bad light" 2 "--light" -- shade "$TMP/v.csv" --light spot:0,0,1:1,1,1 --json
 # The homework's mesh: a UV sphere of 24 x 13 vertices (576 faces), twice, with usemtl names.
 python3 - "$TMP/sph.obj" <<'PY'

@@ -240,3 +240,156 @@ TEST_CASE("a hand-computed shaded triangle: its pixels under Gouraud and Phong i
     }
   CHECK(checked > 50);
 }
+
+namespace {
+
+// A UV sphere of `nu` x `nv` vertices (poles repeated, as the homework's mesh): shared vertices,
+// so any crack between its triangles would show the background inside the silhouette.
+void uv_sphere(int nu, int nv, std::vector<Vec3>& p, std::vector<std::array<std::uint32_t, 3>>& t) {
+  const double pi = std::acos(-1.0);
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double th = pi * j / (nv - 1), ph = 2 * pi * i / nu;
+      p.emplace_back(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+    }
+  for (int j = 0; j + 1 < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const auto a = static_cast<std::uint32_t>(j * nu + i), b = static_cast<std::uint32_t>(j * nu + (i + 1) % nu);
+      const auto c = a + static_cast<std::uint32_t>(nu), d = b + static_cast<std::uint32_t>(nu);
+      t.push_back({a, c, b});
+      t.push_back({b, c, d});
+    }
+}
+
+}  // namespace
+
+TEST_CASE("rasteriser: watertight on shared edges (the top-left rule): no background inside a closed mesh",
+          "[render][raster]") {
+  const raster::Shader red = [](std::size_t, const std::array<double, 3>&) { return raster::RGB3{1.0, 0.0, 0.0}; };
+  SECTION("a UV sphere, many views and sizes: every row of the convex silhouette is one run of covered pixels") {
+    std::vector<Vec3> p;
+    std::vector<std::array<std::uint32_t, 3>> t;
+    uv_sphere(24, 13, p, t);
+    long cracks = 0, rows = 0;
+    for (const Vec3 view : {Vec3(0, 0, 1), Vec3(1, 0.4, 0.3), Vec3(-0.3, 1, 0.2), Vec3(0.7, -0.2, -1)})
+      for (const int size : {97, 240, 320}) {
+        Camera cam;
+        cam.vector = view;
+        cam.width = size;
+        cam.height = size * 3 / 4;
+        cam.samples = 1;
+        cam.background = {0.0, 1.0, 0.0};
+        const auto img = raster::rasterise(p, t, cam, red);
+        for (int y = 0; y < img.height; ++y) {
+          int first = -1, last = -1;
+          for (int x = 0; x < img.width; ++x)
+            if (img.pixels[static_cast<std::size_t>(y) * img.width + x][0] > 0.5) {
+              if (first < 0) first = x;
+              last = x;
+            }
+          if (first < 0) continue;
+          ++rows;
+          for (int x = first; x <= last; ++x)
+            cracks += img.pixels[static_cast<std::size_t>(y) * img.width + x][1] > 0.5;
+        }
+      }
+    CHECK(rows > 1000);
+    CHECK(cracks == 0);
+  }
+  SECTION("a plane of jittered triangles covers its rectangle exactly: every inner sample once") {
+    // An n x n grid over the unit square, interior vertices jittered (fixed), seen head on: the
+    // union of its triangles is the square, so every sample strictly inside the square's
+    // covered box is covered.
+    const int n = 12;
+    std::vector<Vec3> p;
+    std::vector<std::array<std::uint32_t, 3>> t;
+    std::uint64_t state = 12345;
+    const auto jitter = [&] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return (static_cast<double>(state >> 11) / 9007199254740992.0 - 0.5) * 0.6 / n;
+    };
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        const bool inner = i > 0 && i < n && j > 0 && j < n;
+        p.emplace_back(double(i) / n + (inner ? jitter() : 0.0), double(j) / n + (inner ? jitter() : 0.0), 0.0);
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const auto a = static_cast<std::uint32_t>(j * (n + 1) + i);
+        t.push_back({a, a + 1, a + n + 2});
+        t.push_back({a, a + n + 2, a + n + 1});
+      }
+    Camera cam;
+    cam.width = cam.height = 301;
+    cam.samples = 1;
+    cam.background = {0.0, 1.0, 0.0};
+    const auto img = raster::rasterise(p, t, cam, red);
+    int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (img.pixels[static_cast<std::size_t>(y) * img.width + x][0] > 0.5) {
+          x0 = std::min(x0, x);
+          x1 = std::max(x1, x);
+          y0 = std::min(y0, y);
+          y1 = std::max(y1, y);
+        }
+    REQUIRE(x1 - x0 > 250);
+    long holes = 0;
+    for (int y = y0 + 1; y < y1; ++y)
+      for (int x = x0 + 1; x < x1; ++x) holes += img.pixels[static_cast<std::size_t>(y) * img.width + x][1] > 0.5;
+    CHECK(holes == 0);
+  }
+}
+
+TEST_CASE("rasteriser: of two triangles sharing an edge, exactly one owns each sample on or near it",
+          "[render][raster]") {
+  // Samples on the shared edge (a + t (b - a) in floating point: within rounding of it), exactly
+  // on it where the arithmetic allows (axis-aligned and 45-degree edges through sample centres),
+  // and 1e-13 px either side: a watertight, non-overlapping rule gives every one exactly one
+  // owner. Both orientations, every vertex order.
+  std::uint64_t state = 2718281828;
+  const auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (static_cast<double>(state >> 11) / 9007199254740992.0);
+  };
+  using raster::Vec2;
+  long samples = 0, wrong = 0;
+  const auto count = [&](const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, const Vec2& p) {
+    std::array<double, 3> l{};
+    // triangle 1 = (a, b, c), triangle 2 = (b, a, d) on the other side, in varied vertex orders
+    const int owners = int(raster::covers(a, b, c, p, l)) + int(raster::covers(d, b, a, p, l));
+    ++samples;
+    wrong += owners != 1;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    Vec2 a(uniform(0, 64), uniform(0, 64)), b(uniform(0, 64), uniform(0, 64));
+    if (trial % 4 == 1) b = Vec2(a.x(), std::floor(a.y()) + 17.5);  // vertical edge, through sample centres
+    if (trial % 4 == 2) b = Vec2(std::floor(a.x()) + 13.0, a.y());  // horizontal
+    if (trial % 4 == 3) {                                           // 45 degrees through centres
+      a = Vec2(std::floor(a.x()) + 0.5, std::floor(a.y()) + 0.5);
+      b = a + Vec2(11.0, 11.0);
+    }
+    const Vec2 m = 0.5 * (a + b), n(-(b - a).y(), (b - a).x());
+    const Vec2 c = m + uniform(0.1, 2.0) * n, d = m - uniform(0.1, 2.0) * n;  // opposite sides
+    for (int k = 0; k < 20; ++k) {
+      const double t = uniform(0.02, 0.98);
+      const Vec2 p = a + t * (b - a);
+      count(a, b, c, d, p);
+      const Vec2 e = n.normalized() * 1e-13;
+      count(a, b, c, d, p + e);
+      count(a, b, c, d, p - e);
+    }
+    if (trial % 4 != 0)  // the sample centres the edge passes through exactly
+      for (double y = std::ceil(std::min(a.y(), b.y())) + 0.5; y < std::max(a.y(), b.y()) - 0.5; y += 1.0)
+        for (double x = std::ceil(std::min(a.x(), b.x())) - 0.5; x <= std::max(a.x(), b.x()) + 0.5; x += 1.0)
+          if (raster::edge_function(a, b, Vec2(x, y)) == 0.0) count(a, b, c, d, Vec2(x, y));
+  }
+  INFO(samples << " samples");
+  CHECK(samples > 100000);
+  CHECK(wrong == 0);
+  // The edge function is antisymmetric bit for bit: the reason the rule can be exact.
+  for (int k = 0; k < 1000; ++k) {
+    const Vec2 u(uniform(-5, 5), uniform(-5, 5)), v(uniform(-5, 5), uniform(-5, 5)), p(uniform(-5, 5), uniform(-5, 5));
+    REQUIRE(raster::edge_function(u, v, p) == -raster::edge_function(v, u, p));
+  }
+}

@@ -54,8 +54,8 @@ namespace {
 Vec3 unit_normal(const Vertex& v, const std::string& source, std::size_t i, long& renormalised) {
   const double len = v.n.norm();
   if (!(len > 0.0) || !std::isfinite(len))
-    throw InputError({source, static_cast<int>(i + 1), "normal"},
-                     "vertex " + std::to_string(i) + " has a zero or non-finite normal");
+    throw InputError({source, 0, "normal"},  // the vertex's index: its line is the reader's to know
+                     "vertex " + std::to_string(i) + " (from 0) has a zero or non-finite normal");
   if (std::abs(len - 1.0) > 1e-9) ++renormalised;
   return v.n / len;
 }

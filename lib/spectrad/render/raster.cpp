@@ -11,6 +11,36 @@
 
 namespace spectrad::raster {
 
+double edge_function(const Vec2& u, const Vec2& v, const Vec2& p) {
+  const bool swap = v.x() < u.x() || (v.x() == u.x() && v.y() < u.y());
+  const Vec2& s = swap ? v : u;
+  const Vec2& t = swap ? u : v;
+  const double e = (t.x() - s.x()) * (p.y() - s.y()) - (t.y() - s.y()) * (p.x() - s.x());
+  return swap ? -e : e;
+}
+
+bool covers(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p, std::array<double, 3>& l) {
+  const double area = edge_function(a, b, c);
+  if (!(std::abs(area) > 1e-12)) return false;  // edge-on
+  const double s = area > 0.0 ? 1.0 : -1.0;
+  // Edge i is the one opposite vertex i: b -> c, c -> a, a -> b.
+  const Vec2* from[3] = {&b, &c, &a};
+  const Vec2* to[3] = {&c, &a, &b};
+  double e[3];
+  for (int i = 0; i < 3; ++i) {
+    e[i] = edge_function(*from[i], *to[i], p);
+    const double w = s * e[i];
+    if (w < 0.0) return false;
+    if (w == 0.0) {  // on the edge: the top-left rule decides
+      const Vec2 d = s * (*to[i] - *from[i]);
+      if (!(d.y() > 0.0 || (d.y() == 0.0 && d.x() > 0.0))) return false;
+    }
+  }
+  const double sum = e[0] + e[1] + e[2];
+  l = {e[0] / sum, e[1] / sum, e[2] / sum};
+  return true;
+}
+
 Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::uint32_t, 3>>& tris, const Camera& cam,
                 const Shader& shade) {
   if (pos.empty() || tris.empty()) throw InputError({"picture", 0, "faces"}, "a picture needs a mesh with faces");
@@ -67,8 +97,7 @@ Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const auto& T = tris[t];
     const Eigen::Vector2d a = px[T[0]], b = px[T[1]], c = px[T[2]];
-    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    if (!(std::abs(area) > 1e-12)) continue;  // edge-on
+    if (!(std::abs(edge_function(a, b, c)) > 1e-12)) continue;  // edge-on
     const int ix0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
     const int ix1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
     const int iy0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
@@ -77,11 +106,9 @@ Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::
     for (int y = iy0; y <= iy1; ++y)
       for (int x = ix0; x <= ix1; ++x) {
         const Eigen::Vector2d p(x + 0.5, y + 0.5);
-        // Edge functions (Pineda 1988): the screen-space barycentrics.
-        const double l0 = ((b - p).x() * (c - p).y() - (b - p).y() * (c - p).x()) / area;
-        const double l1 = ((c - p).x() * (a - p).y() - (c - p).y() * (a - p).x()) / area;
-        const double l2 = 1.0 - l0 - l1;
-        if (l0 < 0.0 || l1 < 0.0 || l2 < 0.0) continue;
+        std::array<double, 3> lb;
+        if (!covers(a, b, c, p, lb)) continue;
+        const double l0 = lb[0], l1 = lb[1], l2 = lb[2];
         std::array<double, 3> w;
         double d;
         if (cam.orthographic) {

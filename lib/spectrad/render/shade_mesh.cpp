@@ -169,7 +169,14 @@ ShadeMesh read_shade_mesh(const std::string& path) {
   if (ext != ".csv") throw InputError({path, 0, ""}, "vertices must be .csv (x,y,z,nx,ny,nz), .ply or .obj");
   const NumericTable t = read_numeric_csv(path, {"x", "y", "z", "nx", "ny", "nz"});
   ShadeMesh m;
-  for (const auto& r : t.rows) m.vertices.push_back({Vec3(r[0], r[1], r[2]), Vec3(r[3], r[4], r[5])});
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const auto& r = t.rows[k];
+    const Vec3 n(r[3], r[4], r[5]);
+    // Checked here, where the row's line is known (the header and comments are lines too).
+    if (!(n.cwiseAbs().maxCoeff() > 0.0))
+      throw InputError({path, t.lines[k], "nx"}, "vertex " + std::to_string(k) + " has a zero normal");
+    m.vertices.push_back({Vec3(r[0], r[1], r[2]), n});
+  }
   m.vertex_material.assign(m.vertices.size(), "");
   return m;
 }
