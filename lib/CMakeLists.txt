@@ -140,6 +140,7 @@ add_library(spectrad
   spectrad/api/job.cpp
   spectrad/api/optics_jobs.cpp
   spectrad/api/photons_job.cpp
+  spectrad/api/solid_angle_job.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

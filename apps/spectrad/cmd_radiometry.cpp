@@ -28,95 +28,14 @@ Vec3 vec(const std::string& text, const std::string& option) {
   return {v[0], v[1], v[2]};
 }
 
-// Ray from the origin along w against the triangle/parallelogram (a, a+e1, a+e2 / a+e1+e2).
-bool hit_parallelogram(const Vec3& w, const Vec3& a, const Vec3& e1, const Vec3& e2, bool triangle) {
-  const Vec3 p = w.cross(e2);
-  const double det = e1.dot(p);
-  if (det == 0.0) return false;
-  const double u = (-a).dot(p) / det;
-  const Vec3 q = (-a).cross(e1);
-  const double v = w.dot(q) / det, t = e2.dot(q) / det;
-  if (t <= 0.0 || u < 0.0 || v < 0.0) return false;
-  return triangle ? u + v <= 1.0 : (u <= 1.0 && v <= 1.0);
-}
-
-struct SolidAngleOptions {
-  CommonOptions common;
-  double cone_deg = std::nan("");
-  std::string triangle, rectangle, disk, sphere, point = "0,0,0";
-  bool check = false;
-  int grid = 400;
-};
-
-void run_solid_angle(const SolidAngleOptions& o) {
-  const int given =
-      !std::isnan(o.cone_deg) + !o.triangle.empty() + !o.rectangle.empty() + !o.disk.empty() + !o.sphere.empty();
-  if (given != 1)
-    throw InputError({"solid-angle", 0, ""},
-                     "give exactly one of --cone-half-angle-deg, --triangle, --rectangle, --disk, --sphere");
-  const Vec3 p = vec(o.point, "point");
-  double omega = 0.0;
-  std::function<bool(const Vec3&)> hit;
-  std::string shape;
-  if (!std::isnan(o.cone_deg)) {
-    shape = "cone";
-    const double a = o.cone_deg * kDeg;
-    omega = solid_angle_cone(a);
-    hit = [a](const Vec3& w) { return w.z() >= std::cos(a); };
-  } else if (!o.triangle.empty()) {
-    shape = "triangle";
-    const auto v = parse_numbers(o.triangle, 9, "triangle");
-    const Vec3 a(v[0], v[1], v[2]), b(v[3], v[4], v[5]), c(v[6], v[7], v[8]);
-    omega = solid_angle_triangle(a - p, b - p, c - p);
-    hit = [=](const Vec3& w) { return hit_parallelogram(w, a - p, b - a, c - a, true); };
-  } else if (!o.rectangle.empty()) {
-    shape = "rectangle";
-    const auto v = parse_numbers(o.rectangle, 9, "rectangle");
-    const Vec3 c(v[0], v[1], v[2]), e1(v[3], v[4], v[5]), e2(v[6], v[7], v[8]);
-    omega = solid_angle_rectangle(c, e1, e2, p);
-    hit = [=](const Vec3& w) { return hit_parallelogram(w, c - p, e1, e2, false); };
-  } else if (!o.disk.empty()) {
-    shape = "disk";
-    const auto v = parse_numbers(o.disk, 7, "disk");
-    const Vec3 c(v[0], v[1], v[2]), n(v[3], v[4], v[5]);
-    const double r = v[6];
-    omega = solid_angle_disk(c, n, r, p);
-    const Vec3 nn = n.normalized();
-    hit = [=](const Vec3& w) {
-      const double den = w.dot(nn);
-      if (den == 0.0) return false;
-      const double t = (c - p).dot(nn) / den;
-      return t > 0.0 && ((p + t * w) - c).norm() <= r;
-    };
-  } else {
-    shape = "sphere";
-    const auto v = parse_numbers(o.sphere, 4, "sphere");
-    const Vec3 c(v[0], v[1], v[2]);
-    const double R = v[3];
-    omega = solid_angle_sphere(c, R, p);
-    hit = [=](const Vec3& w) {
-      const Vec3 oc = p - c;
-      const double b = oc.dot(w), disc = b * b - (oc.squaredNorm() - R * R);
-      return disc >= 0.0 && -b - std::sqrt(disc) > 0.0;
-    };
-  }
-  Json j;
-  j["shape"] = shape;
-  j["point"] = {p.x(), p.y(), p.z()};
-  j["solid_angle_sr"] = omega;
-  NumericEstimate e;
-  if (o.check) {
-    j["grid"] = o.grid;
-    e = solid_angle_numeric(hit, o.grid);
-    j["numeric_sr"] = e.value;
-    j["numeric_error"] = e.error;
-    j["numeric_evaluations"] = e.evaluations;
-  }
-  if (o.common.json) return print_json(j);
-  std::cout << shape << ": " << fmt(omega, 12) << " sr";
-  if (o.check)
-    std::cout << "   (numerical check: " << fmt(e.value, 8) << " +- " << fmt(e.error, 2)
-              << " sr, 95 %, n = " << e.evaluations << ")";
+// The solid-angle job's text output (spectrad/api/solid_angle_job.h).
+void print_solid_angle(const Json& j) {
+  std::cout << j["shape"].get<std::string>() << ": " << fmt(j["solid_angle_sr"].get<double>(), 12) << " sr";
+  if (j.contains("numeric_sr"))
+    std::cout << "   (numerical check: " << fmt(j["numeric_sr"].get<double>(), 8) << " +- "
+              << fmt(j["numeric_error"].get<double>(), 2) << " sr, 95 %, n = " << j["numeric_evaluations"].get<long>()
+              << ", directions within " << fmt(j["sampled_cone"]["half_angle_deg"].get<double>(), 4)
+              << " deg of the shape)";
   std::cout << "\n";
 }
 
@@ -598,19 +517,7 @@ void register_radiometry(CLI::App& app) {
       "radiometry", "Solid angles, closed-form irradiance, flux onto detectors, blackbody radiation, photons");
   r->require_subcommand(1);
 
-  auto so = std::make_shared<SolidAngleOptions>();
-  auto* sa = r->add_subcommand("solid-angle",
-                               "Solid angle [sr] of a cone, triangle, rectangle, disk or sphere seen from a point");
-  sa->add_option("--cone-half-angle-deg", so->cone_deg, "Cone half-angle [deg]");
-  sa->add_option("--triangle", so->triangle, "x1,y1,z1,x2,y2,z2,x3,y3,z3");
-  sa->add_option("--rectangle", so->rectangle, "corner x,y,z, edge1 x,y,z, edge2 x,y,z");
-  sa->add_option("--disk", so->disk, "center x,y,z, normal x,y,z, radius");
-  sa->add_option("--sphere", so->sphere, "center x,y,z, radius");
-  sa->add_option("--point", so->point, "The viewpoint x,y,z")->capture_default_str();
-  sa->add_flag("--check", so->check, "Also integrate numerically over the sphere (stratified, 8 replicas)");
-  sa->add_option("--grid", so->grid, "Numerical check: n for the n x 2n grid")->capture_default_str();
-  add_json_flag(*sa, so->common);
-  sa->callback([so] { run_solid_angle(*so); });
+  add_job_command(*r, api::job("radiometry solid-angle"), print_solid_angle);
 
   auto io = std::make_shared<IrradianceOptions>();
   auto* ir = r->add_subcommand("irradiance", "Irradiance [W/m^2] at a point from a closed-form source");

@@ -9,6 +9,7 @@
 #include "spectrad/api/job.h"
 #include "spectrad/api/optics_jobs.h"
 #include "spectrad/api/photons_job.h"
+#include "spectrad/api/solid_angle_job.h"
 #include "spectrad/error.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/spectrum.h"
@@ -209,4 +210,55 @@ TEST_CASE("metals: n, k over the whole Lorentz-Drude fit, refused beyond it (nev
   const auto why = refusal([&] { api::fresnel_at(f); });
   CHECK(why.first == "wavelength_nm");
   CHECK(why.second.find("248-6200 nm") != std::string::npos);
+}
+
+TEST_CASE("radiometry solid-angle: the check samples a cone about the shape, so it resolves a small one",
+          "[api][radiometry]") {
+  // The issue's case: a disk of 1 cm diameter at 1 m, facing the point: Omega = 2 pi (1 - d /
+  // sqrt(d^2 + r^2)) exactly (on the axis). Sampling the whole sphere gave 5.4e-5 +- 3.5e-5.
+  api::SolidAngleRequest q;
+  q.disk = std::vector<double>{0, 0, 1, 0, 0, -1, 0.005};
+  q.check = true;
+  q.grid = 100;
+  const api::SolidAngleReport r = api::solid_angle(q);
+  const double exact = 2.0 * std::acos(-1.0) * (1.0 - 1.0 / std::sqrt(1.0 + 0.005 * 0.005));
+  CHECK(r.solid_angle_sr == Approx(exact).epsilon(1e-12));
+  REQUIRE(r.numeric_sr);
+  CHECK(*r.numeric_error < 1e-3 * exact);
+  CHECK(std::abs(*r.numeric_sr - exact) <= *r.numeric_error);
+  // Its 95 % interval covers the closed form for shapes near and far, large and small.
+  int covered = 0, cases = 0;
+  for (double d : {0.3, 1.0, 3.0, 10.0, 100.0}) {
+    for (int shape = 0; shape < 4; ++shape) {
+      api::SolidAngleRequest s;
+      s.check = true;
+      s.grid = 48;
+      s.point = {0.1, -0.05, 0.0};
+      if (shape == 0) s.disk = std::vector<double>{0, 0, d, 0.2, 0, -1, 0.25};
+      if (shape == 1) s.sphere = std::vector<double>{0.3, 0, d, 0.2};
+      if (shape == 2) s.triangle = std::vector<double>{0, 0, d, 0.4, 0, d, 0, 0.3, d + 0.1};
+      if (shape == 3) s.rectangle = std::vector<double>{-0.2, -0.1, d, 0.4, 0, 0, 0, 0.2, 0.05};
+      const auto e = api::solid_angle(s);
+      ++cases;
+      covered += std::abs(*e.numeric_sr - e.solid_angle_sr) <= *e.numeric_error;
+      CHECK(*e.numeric_error < 0.02 * e.solid_angle_sr);  // resolved, far or near
+    }
+  }
+  CHECK(covered >= cases - 2);  // 95 % intervals: at most 2 of 20 may miss
+}
+
+TEST_CASE("radiometry solid-angle: one shape, positive radii, a whole-number grid", "[api][radiometry]") {
+  api::SolidAngleRequest q;
+  CHECK(refusal([&] { api::solid_angle(q); }).second.find("exactly one of") != std::string::npos);
+  q.disk = std::vector<double>{0, 0, 1, 0, 0, -1, -1};
+  CHECK(refusal([&] { api::solid_angle(q); }) ==
+        std::pair<std::string, std::string>{"disk", "the radius (the last number) must be > 0"});
+  q.disk = std::vector<double>{0, 0, 1, 0, 0, 0, 1};
+  CHECK(refusal([&] { api::solid_angle(q); }).second == "the disk's normal must be non-zero");
+  q.disk = std::vector<double>{0, 0, 1, 0, 0, -1, 1};
+  q.check = true;
+  q.grid = 10.5;
+  CHECK(refusal([&] { api::solid_angle(q); }).second == "must be a whole number");
+  q.grid = 5000;
+  CHECK(refusal([&] { api::solid_angle(q); }).first == "grid");
 }

@@ -27,6 +27,8 @@ pytestmark = pytest.mark.skipif(not BIN, reason="the command line is not built (
 # "spectrad: error: --ior-in: REASON (SOURCE)" and "SOURCE: field 'ior_in': REASON": the same
 # reason, the same source (the job, or the library module that refused), the parameter named in
 # each front end's spelling.
+FUNCTION = {j["name"]: j["function"] for j in spectrad.jobs()}
+
 CLI_ERROR = re.compile(r"^spectrad: error: (--[A-Za-z0-9-]+): (.*?)(?: \(([^()]*)\))?$", re.S)
 PY_ERROR = re.compile(r"^(.*?): field '([A-Za-z0-9_]+)': (.*)$", re.S)
 
@@ -152,7 +154,7 @@ def test_cli_and_python_agree(job, kwargs, valid):
         assert rc == 0, f"Python accepted, the command line refused ({rc}): {err}"
         assert json.loads(out) == report  # the same keys, the same doubles
         # and through the job's own function
-        assert getattr(spectrad, job.replace(" ", "_"))(**kwargs) == report
+        assert getattr(spectrad, FUNCTION[job])(**kwargs) == report
         assert valid, "an invalid request was accepted by both"
         return
     assert rc == 2, f"Python refused ({message}); the command line exited {rc}: {out[:200]} {err}"

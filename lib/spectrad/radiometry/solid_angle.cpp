@@ -98,8 +98,19 @@ double solid_angle_sphere(const Vec3& center, double R, const Vec3& p) {
   return 2.0 * kPi * s * s / (1.0 + std::sqrt(1.0 - s * s));
 }
 
-NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit, int n) {
+NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit, int n, const Vec3& axis,
+                                    double half_angle) {
   if (n < 4 || n > 20000) throw InputError({"solid-angle", 0, "n"}, "grid size must be in [4, 20000]");
+  if (!(half_angle > 0.0 && half_angle <= kPi) || !axis.allFinite() || !(axis.norm() > 0.0))
+    throw InputError({"solid-angle", 0, "cone"}, "the sampling cone needs a non-zero axis and a half-angle in (0, pi]");
+  // The cone's frame: z' along the axis.
+  const Vec3 w = axis.normalized();
+  // (The world's x, y for the +z axis: the whole-sphere default samples as it always has.)
+  const Vec3 t = w == Vec3::UnitZ() ? Vec3::UnitX()
+                                    : (std::abs(w.x()) > 0.9 ? Vec3::UnitY() : Vec3::UnitX()).cross(w).normalized();
+  const Vec3 b = w.cross(t);
+  const double z_min = half_angle == kPi ? -1.0 : std::cos(half_angle);
+  const double cone = 2.0 * kPi * (1.0 - z_min);  // its solid angle
   // 8 independent jittered (stratified) replicas: each is unbiased; their spread gives the
   // error of the mean. Fixed seed: results are reproducible.
   constexpr int kReplicas = 8;
@@ -110,12 +121,12 @@ NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit,
     long hits = 0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < 2 * n; ++j) {
-        const double z = -1.0 + (i + rng.uniform()) * 2.0 / n, ph = (j + rng.uniform()) * kPi / n;
+        const double z = z_min + (i + rng.uniform()) * (1.0 - z_min) / n, ph = (j + rng.uniform()) * kPi / n;
         const double s = std::sqrt(std::max(0.0, 1.0 - z * z));
-        hits += hit(Vec3(s * std::cos(ph), s * std::sin(ph), z)) ? 1 : 0;
+        hits += hit(s * std::cos(ph) * t + s * std::sin(ph) * b + z * w) ? 1 : 0;
         ++e.evaluations;
       }
-    v[r] = 4.0 * kPi * static_cast<double>(hits) / (2.0 * n * n);
+    v[r] = cone * static_cast<double>(hits) / (2.0 * n * n);
   }
   double mean = 0.0, var = 0.0;
   for (double x : v) mean += x / kReplicas;

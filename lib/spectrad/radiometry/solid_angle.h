@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "spectrad/numeric/constants.h"
+
 namespace spectrad {
 
 using Vec3 = Eigen::Vector3d;
@@ -38,14 +40,20 @@ double solid_angle_disk(const Vec3& center, const Vec3& normal, double radius, c
 double solid_angle_sphere(const Vec3& center, double radius, const Vec3& point);
 
 /// A numerical check: the measure of the directions for which `hit(direction)` is true,
-/// by stratified sampling of an n x 2n grid of equal-area cells in (cos theta, phi), one
-/// jittered direction per cell, in 8 independent replicas with a fixed seed. value = their
-/// mean; error = the 95 % half-width from their spread (Student t, 7 degrees of freedom).
+/// by stratified sampling of an n x 2n grid of equal-area cells in (cos theta, phi) over the
+/// cone of directions within `half_angle` of `axis` (default: the whole sphere), one jittered
+/// direction per cell, in 8 independent replicas with a fixed seed. Each replica is the cone's
+/// solid angle 2 pi (1 - cos half_angle) times its fraction of hits (directions outside the cone
+/// must not hit: give a cone that contains the shape). value = the replicas' mean; error = the
+/// 95 % half-width from their spread (Student t, 7 degrees of freedom). A cone that fits the
+/// shape spends the samples where the shape is: a 1 cm disk at 1 m is resolved to ~1e-3 of its
+/// 7.85e-5 sr, where the whole sphere's samples mostly miss it.
 struct NumericEstimate {
   double value = 0.0;
   double error = 0.0;
   long evaluations = 0;
 };
-NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit, int n = 400);
+NumericEstimate solid_angle_numeric(const std::function<bool(const Vec3&)>& hit, int n = 400,
+                                    const Vec3& axis = Vec3::UnitZ(), double half_angle = constants::kPi);
 
 }  // namespace spectrad
