@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -26,6 +27,24 @@
 
 namespace spectrad::cli {
 namespace {
+
+// One line per wavelength, except that a run of wavelengths whose lines would read the same is
+// one line ("400-700 nm (16 wavelengths): f = 0.15915494 1/sr"): a grey BRDF prints once.
+void print_per_wavelength(const SampledWavelengths& l, const std::string& indent,
+                          const std::function<std::string(std::size_t)>& line) {
+  for (std::size_t i = 0; i < l.size();) {
+    const std::string text = line(i);
+    std::size_t j = i + 1;
+    while (j < l.size() && line(j) == text) ++j;
+    std::cout << indent << fmt(l.nm(i));
+    if (j - i > 1)
+      std::cout << "-" << fmt(l.nm(j - 1)) << " nm (" << j - i << " wavelengths): ";
+    else
+      std::cout << " nm: ";
+    std::cout << text << "\n";
+    i = j;
+  }
+}
 
 using namespace spectrad::brdf;
 namespace registry = spectrad::brdf;
@@ -113,9 +132,10 @@ void run_albedo(const AlbedoOptions& o) {
   if (o.common.json) return print_json(j);
   std::cout << f->name() << " albedo at theta_o = " << fmt(o.theta_o) << " deg (" << e.method << ", " << e.evaluations
             << " evaluations)\n";
-  for (std::size_t i = 0; i < l.size(); ++i)
-    std::cout << "  " << fmt(l.nm(i)) << " nm: " << fmt(e.value[static_cast<Eigen::Index>(i)], 8) << " +- "
-              << fmt(e.error[static_cast<Eigen::Index>(i)], 2) << "\n";
+  print_per_wavelength(l, "  ", [&](std::size_t i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    return fmt(e.value[k], 8) + " +- " + fmt(e.error[k], 2);
+  });
   std::cout << "  error: " << e.error_basis << (e.error_is_bound ? "" : " (not a bound)") << "\n";
 }
 
@@ -141,8 +161,8 @@ void run_eval(const EvalOptions& o) {
   j["unit"] = "1/sr";
   if (l.size() > 1) j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
   if (o.common.json) return print_json(j);
-  for (std::size_t i = 0; i < l.size(); ++i)
-    std::cout << fmt(l.nm(i)) << " nm: f = " << fmt(v[static_cast<Eigen::Index>(i)], 8) << " 1/sr\n";
+  print_per_wavelength(l, "",
+                       [&](std::size_t i) { return "f = " + fmt(v[static_cast<Eigen::Index>(i)], 8) + " 1/sr"; });
 }
 
 struct CheckCliOptions {

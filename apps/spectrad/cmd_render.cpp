@@ -66,7 +66,8 @@ class Progress {
       const int tenth = percent / 10;
       if (tenth <= last_tenth_) return;
       last_tenth_ = tenth;
-      std::cerr << label_ << " " << percent << "% " << fmt(now, 3) << " s\n" << std::flush;
+      std::cerr << label_ << " " << percent << "% " << fmt(now, 3) << " s" << remaining(done, total, now) << "\n"
+                << std::flush;
       return;
     }
     if (done < total && now - last_ < 0.2) return;
@@ -74,10 +75,16 @@ class Progress {
     const int width = 30, fill = total > 0 ? width * done / total : width;
     std::cerr << "\r" << label_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
               << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << percent << "% " << fmt(now, 3)
-              << " s" << (done == total ? "\n" : "") << std::flush;
+              << " s" << remaining(done, total, now) << (done == total ? "\n" : "") << std::flush;
   }
 
  private:
+  // The time left at the rate so far (the share done per second since the start), once 2 % is done.
+  static std::string remaining(int done, int total, double now) {
+    const double f = static_cast<double>(done) / std::max(total, 1);
+    if (f < 0.02 || f >= 1.0) return "";
+    return ", ~" + fmt(now * (1.0 - f) / f, 2) + " s left";
+  }
   std::string label_;
   bool quiet_, tty_;
   Clock::time_point t0_;

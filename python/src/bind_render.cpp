@@ -284,7 +284,9 @@ scene: None (the built-in default scene), a path to a JSON scene, or a dict in t
 `spectrad render` (0 / -1 / '': the scene's defaults): spp, size 'WxH', bounces, wavelengths, seed,
 threads, model 'spectral'|'bands', mode 'both'|'spectral'|'rgb', observer, space, upsampling,
 target_noise (adaptive, RMS CIEDE2000 per pixel), max_spp, spectral_channels (bins over
-[lambda_min, lambda_max]), progress (a callable(done, total) per tile). Ctrl-C cancels between tiles.
+[lambda_min, lambda_max]), progress (a callable(done, total): with mode 'both' the share of the whole
+render's sample pairs, pilot and rounds included, as (done, 10000); one model alone, its tiles). Ctrl-C
+cancels between tiles.
 Returns a dict of numpy images (H, W, ...): spectral_xyz, spectral_rgb, rgb, rgb_xyz (absolute, Y in
 cd m^-2), delta_e2000, noise, significance, significant, spp_spectral, spp_rgb, spectral_bins and
 bin_nm, objects (ids into object_names), and 'summary' (white, Delta E statistics, per-material table,

@@ -125,6 +125,11 @@ f2000=$("$BIN" brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 
 f830=$("$BIN" brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 0,0 --wavelength-nm 830 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["f"])')
 if python3 -c "import sys; sys.exit(0 if $f2000 > 1.015 * $f830 else 1)"; then ok; else bad "gold at 2000 nm is not its 830 nm value ($f2000 vs $f830)"; fi
 expect_error "a metal's BRDF beyond its fit" 2 "[250, 6200] nm" -- brdf eval --model conductor --metal Au --alpha 0.2 --wi 0,0 --wo 0,0 --wavelength-nm 7000
+# A grey BRDF's text output is one line for all its wavelengths; a coloured one, a line each.
+if [ "$("$BIN" brdf eval --model lambert --albedo 0.5 --wi 30,0 --wo 20,180 | wc -l)" -eq 1 ] &&
+   "$BIN" brdf eval --model lambert --albedo 0.5 --wi 30,0 --wo 20,180 | grep -qF "400-700 nm (16 wavelengths): f = 0.15915494 1/sr" &&
+   [ "$("$BIN" brdf eval --model lambert --albedo TCS09 --wi 30,0 --wo 20,180 | wc -l)" -eq 16 ]; then ok; else
+  bad "brdf eval: a grey BRDF in one line, a coloured one per wavelength"; fi
 # The deprecation rule (CHANGELOG.md): --sigma, renamed --sigma-deg, still works and warns.
 if [ "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma 20 --theta-o-deg 30 --json 2>"$TMP/warn")" = \
      "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma-deg 20 --theta-o-deg 30 --json)" ] &&

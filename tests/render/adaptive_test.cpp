@@ -256,3 +256,37 @@ TEST_CASE("delta E map: viridis end points, fixed scale, legible at any size", "
   const auto half = ramp_colour(5.0 / kDefaultDeltaEScale);
   CHECK(ra.rgb[mid] == half[0]);
 }
+
+TEST_CASE("adaptive: progress covers the whole render, pilot and rounds, in proportion to the samples",
+          "[render][adaptive]") {
+  const scene::Scene s = scene::parse_scene(kF11Plane, "f11plane.json");
+  auto [so, ro] = pair_options(1);
+  so.bounces = ro.bounces = 0;
+  so.wavelengths = 4;
+  so.tile = ro.tile = 4;  // many tiles: many reports
+  std::vector<int> shares;
+  so.progress = [&](int done, int total) {
+    CHECK(total == 10000);
+    shares.push_back(done);
+  };
+  AdaptiveOptions a;
+  a.target_noise = 1.0;
+  a.max_spp = 1024;
+  const PairResult p = render_pair(s, so, ro, a);
+  REQUIRE(shares.size() > 10);
+  CHECK(std::is_sorted(shares.begin(), shares.end()));
+  CHECK(std::adjacent_find(shares.begin(), shares.end()) == shares.end());  // each report moves on
+  CHECK(shares.back() == 10000);
+  // The main stage's pairs: the pixels' counts (spp_map) past the pilot's.
+  double main = 0.0;
+  for (int k : p.spectral.spp_map) main += k;
+  const double n = static_cast<double>(p.spectral.spp_map.size()), pilot = n * a.pilot_spp;
+  const double pilot_share = pilot / (pilot + main);
+  REQUIRE(p.rounds >= 2);
+  // Reported during the main stage (between the pilot's share and the end), never more than done.
+  const auto during_main =
+      std::count_if(shares.begin(), shares.end(), [&](int k) { return k > 10000 * pilot_share + 1 && k < 10000; });
+  INFO("pilot share " << pilot_share << ", rounds " << p.rounds);
+  CHECK(during_main >= 5);
+  CHECK(shares.front() <= 10000 * pilot_share + 1);
+}

@@ -99,8 +99,30 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
   // One pass over the image: count(i) = (pairs, replicates) for pixel i from pass `pass`,
   // into acc (or, with acc null, into a reset pixel written at once). Returns the threads
   // used.
+  // Progress of the whole render in sample pairs (a pixel's pair is one unit). A fixed count:
+  // one pass. Adaptive: the pilot, then every round; until the pilot has set each pixel's count
+  // the total is the pilot plus the most the main stage can take (n x max_spp), so the share
+  // shown is never more than the share done; then the exact sum of the counts. Reported as
+  // (done, kProgressUnits) over the whole render, never decreasing, 100 % at the end.
+  constexpr int kProgressUnits = 10000;
+  double work_done = 0.0, work_total = 1.0;
+  int reported = -1;
+  auto report = [&](double done) {
+    if (!so.progress) return;
+    const int k = static_cast<int>(std::floor(kProgressUnits * std::clamp(done / work_total, 0.0, 1.0)));
+    if (k <= reported) return;
+    reported = k;
+    so.progress(k, kProgressUnits);
+  };
+  // The progress callback of one pass of `work` pairs (tiles done of tiles: its share).
+  auto pass_progress = [&](double work) -> std::function<void(int, int)> {
+    if (!so.progress) return {};
+    const double base = work_done;
+    return [&report, base, work](int d, int t) { report(base + work * d / std::max(t, 1)); };
+  };
   auto pass_over = [&](Film& fs, Film& fr, const std::function<std::pair<int, int>(std::size_t)>& count,
-                       std::uint64_t pass, std::vector<PairPixel>* acc, const std::function<bool()>& stop) {
+                       std::uint64_t pass, std::vector<PairPixel>* acc, const std::function<bool()>& stop,
+                       double work) {
     const Pair pair{ms, mr, fs, fr};
     return for_each_tile(
         w, h, so.tile, so.threads,
@@ -132,13 +154,19 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
           sec_s += ts;
           sec_r += tr;
         },
-        so.progress, so.cancel, stop);
+        pass_progress(work), so.cancel, stop);
   };
 
   Film fs = ms.make_film(), fr = mr.make_film();
   int threads = 0;
   if (!adaptive) {
-    threads = pass_over(fs, fr, [&](std::size_t) { return std::pair{so.spp, replicates_for(so.spp)}; }, 0, nullptr, {});
+    work_total = static_cast<double>(n) * so.spp;
+    threads = pass_over(
+        fs, fr,
+        [&](std::size_t) {
+          return std::pair{so.spp, replicates_for(so.spp)};
+        },
+        0, nullptr, {}, work_total);
     cancelled();
   } else {
     const AdaptiveOptions& a = *adaptive;
@@ -146,12 +174,16 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
     // and no stratification, so its noise is if anything above the main stage's).
     Film ps = ms.make_film(), pr = mr.make_film();
     const auto t_pilot = Clock::now();
-    threads = pass_over(ps, pr,
-                        [&](std::size_t) {
-                          return std::pair{a.pilot_spp, a.pilot_spp};
-                        },
-                        kPilotPass, nullptr, {});
+    const double pilot_work = static_cast<double>(n) * a.pilot_spp;
+    work_total = pilot_work + static_cast<double>(n) * a.max_spp;
+    threads = pass_over(
+        ps, pr,
+        [&](std::size_t) {
+          return std::pair{a.pilot_spp, a.pilot_spp};
+        },
+        kPilotPass, nullptr, {}, pilot_work);
     cancelled();
+    work_done = pilot_work;
     res.pilot_seconds = since(t_pilot);
     const std::vector<int> ids = object_ids(s);
     res.white = scene_white(s, ps.image(), &ids);
@@ -187,6 +219,8 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
         res.pixels_at_max += need[i] == a.max_spp;
       }
     // Main stage.
+    work_total = pilot_work;
+    for (const int k : need) work_total += k;
     std::vector<PairPixel> acc(n, PairPixel{fs.pixel(), fr.pixel()});
     const auto t_main = Clock::now();
     auto stop = [&] { return a.time_limit_s > 0.0 && since(t0) > a.time_limit_s; };
@@ -196,18 +230,24 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
       for (std::size_t i = 0; i < n && !more; ++i) more = acc[i].s.taken < need[i];
       if (!more || (r > 0 && stop())) break;
       ++res.rounds;
+      const auto round_count = [&](std::size_t i) {
+        return static_cast<int>(std::min<long long>(chunk, std::max(0, need[i] - acc[i].s.taken)));
+      };
+      double round_work = 0.0;
+      for (std::size_t i = 0; i < n; ++i) round_work += round_count(i);
       // Replicates of the size replicates_for gives the pixel's final count.
       pass_over(
           fs, fr,
           [&](std::size_t i) {
-            const int k = static_cast<int>(std::min<long long>(chunk, need[i] - acc[i].s.taken));
+            const int k = round_count(i);
             const int reps_total = replicates_for(need[i]);
             const int size = (need[i] + reps_total - 1) / reps_total;
             return std::pair{k, (k + size - 1) / size};
           },
           kMainPass + static_cast<std::uint64_t>(r), &acc,
-          r > 0 ? std::function<bool()>(stop) : std::function<bool()>());
+          r > 0 ? std::function<bool()>(stop) : std::function<bool()>(), round_work);
       cancelled();
+      work_done += round_work;
     }
     res.main_seconds = since(t_main);
     for (int y = 0; y < h; ++y)
@@ -219,6 +259,7 @@ PairResult render_pair(const scene::Scene& s, const RenderOptions& so, const Ren
         res.pixels_at_time_limit += acc[i].s.taken < need[i];
       }
   }
+  report(work_total);  // the whole render (also when a time limit ended it early)
   res.spectral = std::move(fs.image());
   res.rgb = std::move(fr.image());
   for (Image* im : {&res.spectral, &res.rgb}) {

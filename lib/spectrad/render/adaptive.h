@@ -62,7 +62,12 @@ struct PairResult {
 
 /// Both models: `spectral` (Spectral or Bands) and `rgb` (Rgb) options, the same seed;
 /// `spectral.spp` pairs per pixel, or adaptive when `adaptive` is given (spp ignored).
-/// InputError for bad options; Cancelled when spectral.cancel is set.
+/// InputError for bad options; Cancelled when spectral.cancel is set. spectral.progress, when
+/// set, receives (done, 10000): the share of the whole render's sample pairs done, pilot and
+/// every round of the main stage included (until the pilot ends, the total counts the most the
+/// main stage can take, so the share is never overstated; then the exact sum of the pixels'
+/// counts), never decreasing, and
+/// (10000, 10000) at the end.
 PairResult render_pair(const scene::Scene& scene, const RenderOptions& spectral, const RenderOptions& rgb,
                        const std::optional<AdaptiveOptions>& adaptive = std::nullopt);
 
