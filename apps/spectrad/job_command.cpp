@@ -55,7 +55,7 @@ std::string flag_of(const std::string& name) {
   return "--" + f;
 }
 
-CLI::App* add_job_command(CLI::App& parent, const api::Job& job, TextPrinter print_text) {
+CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text) {
   const std::string word = job.name.substr(job.name.rfind(' ') + 1);
   CLI::App* cmd = parent.add_subcommand(word, job.summary);
   auto state = std::make_shared<JobState>();

@@ -16,7 +16,7 @@ using TextPrinter = std::function<void(const api::Report&)>;
 /// Adds `job` under `parent` as the subcommand named by the job's last word: one option per
 /// parameter (--name with '_' -> '-'; a flag for a flag; deprecated spellings as hidden options
 /// that warn on stderr), --json, help texts from the parameters (unit, range, choices, default).
-CLI::App* add_job_command(CLI::App& parent, const api::Job& job, TextPrinter print_text);
+CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text);
 
 /// The command line's spelling of a parameter: "ior_in" -> "--ior-in".
 std::string flag_of(const std::string& name);

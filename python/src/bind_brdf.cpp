@@ -53,10 +53,15 @@ class PythonBrdf final : public Brdf {
         flags_(flags),
         breaks_(std::move(breaks)) {}
   ~PythonBrdf() override {
-    py::gil_scoped_acquire acquire;
-    f_ = py::function();
-    sample_ = py::object();
-    pdf_ = py::object();
+    // Releases the Python callables under the GIL; a failure at interpreter teardown must not
+    // escape a destructor (it would terminate), and there is nothing left to release then.
+    try {
+      py::gil_scoped_acquire acquire;
+      f_ = py::function();
+      sample_ = py::object();
+      pdf_ = py::object();
+    } catch (...) {  // NOLINT(bugprone-empty-catch): see above
+    }
   }
   std::string name() const override { return name_; }
   unsigned flags() const override { return flags_; }

@@ -71,8 +71,13 @@ void check_keys(const py::dict& d, const char* what, std::initializer_list<const
     for (const char* key : keys) ok = ok || k == key;
     if (!ok) {
       std::string list;
-      for (const char* key : keys) list += (list.empty() ? "" : ", ") + std::string(key);
-      value_error(what, "unknown key '" + k + "' (keys: " + list + ")");
+      for (const char* key : keys) {
+        if (!list.empty()) list += ", ";
+        list += key;
+      }
+      std::string m = "unknown key '";
+      m.append(k).append("' (keys: ").append(list).append(")");
+      value_error(what, m);
     }
   }
 }

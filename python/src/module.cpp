@@ -73,7 +73,8 @@ PYBIND11_MODULE(_core, m) {
       "away from the surface.";
   // Bad input is a ValueError with the library's message (file, line, field); a spectrum
   // evaluated outside its domain too (RangeError is an input error of the caller).
-  py::register_exception_translator([](std::exception_ptr p) {
+  // (By value: pybind11's ExceptionTranslator is void (*)(std::exception_ptr).)
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const spectrad::InputError& e) {

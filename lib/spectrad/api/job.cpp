@@ -31,9 +31,10 @@ Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const
         }
     }
     if (index == params.size()) {
-      std::string names;
-      for (const ParamSpec& p : params) names += (names.empty() ? "" : ", ") + p.name;
-      throw InputError({job, 0, a.name}, "not a parameter of " + job + "; its parameters: " + names);
+      std::vector<std::string> names;
+      names.reserve(params.size());
+      for (const ParamSpec& p : params) names.push_back(p.name);
+      throw InputError({job, 0, a.name}, "not a parameter of " + job + "; its parameters: " + join(names, ", "));
     }
     if (std::holds_alternative<std::monostate>(a.value)) continue;  // given as "none": the default
     for (const auto& [i, v] : values_)
@@ -125,9 +126,10 @@ const std::vector<Job>& jobs() {
 const Job& job(std::string_view name) {
   for (const Job& j : jobs())
     if (j.name == name) return j;
-  std::string names;
-  for (const Job& j : jobs()) names += (names.empty() ? "" : ", ") + j.name;
-  throw InputError({"job", 0, std::string(name)}, "no such job; choose one of " + names);
+  std::vector<std::string> names;
+  names.reserve(jobs().size());
+  for (const Job& j : jobs()) names.push_back(j.name);
+  throw InputError({"job", 0, std::string(name)}, "no such job; choose one of " + join(names, ", "));
 }
 
 const char* version() { return SPECTRAD_VERSION; }

@@ -83,18 +83,24 @@ std::string value_text(const Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return number_text(*d);
   if (const auto* t = std::get_if<std::string>(&v)) return *t;
   if (const auto* n = std::get_if<std::vector<double>>(&v)) {
-    std::string s;
-    for (double x : *n) s += (s.empty() ? "" : ",") + number_text(x);
-    return s;
+    std::vector<std::string> parts;
+    parts.reserve(n->size());
+    for (double x : *n) parts.push_back(number_text(x));
+    return join(parts, ",");
   }
   return "";
 }
 
-std::string join_choices(const std::vector<std::string>& choices) {
+std::string join(const std::vector<std::string>& items, const char* separator) {
   std::string s;
-  for (const std::string& c : choices) s += (s.empty() ? "" : " | ") + c;
+  for (const std::string& c : items) {
+    if (!s.empty()) s += separator;
+    s += c;
+  }
   return s;
 }
+
+std::string join_choices(const std::vector<std::string>& choices) { return join(choices, " | "); }
 
 double to_number(const ParamSpec& spec, const Value& v, const std::string& job) {
   if (const auto* d = std::get_if<double>(&v)) return *d;

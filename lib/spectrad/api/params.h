@@ -99,6 +99,8 @@ std::size_t check_choice(const ParamSpec& spec, const std::string& v, const std:
 /// A value as help and error messages show it: "1.5", "0,0,1", "Au", "true"; "" for none.
 std::string value_text(const Value& v);
 
+/// The items with `separator` between them.
+std::string join(const std::vector<std::string>& items, const char* separator);
 /// "a | b | c".
 std::string join_choices(const std::vector<std::string>& choices);
 
