@@ -17,7 +17,7 @@ class Error : public std::runtime_error {
 };
 
 /// Where a piece of input came from. `source` is a file path or a pseudo-name such
-/// as "--spectrum" or "<embedded:illuminant/CIE-A>"; `line` is 1-based (0 = unknown);
+/// as "spectrum" (a parameter) or "<embedded:illuminant/CIE-A>"; `line` is 1-based (0 = unknown);
 /// `field` names the column, keyword or option.
 struct InputLocation {
   std::string source;

@@ -183,3 +183,14 @@ TEST_CASE("Jakob-Hanika 2019 refuses reflectances outside [0, 1]", "[upsample]")
   CHECK_THROWS_AS(upsample_rgb(v(-0.2, 0.5, 0.5), UpsampleMethod::JakobHanika2019), InputError);
   CHECK(parse_upsample_method("jakob-hanika2019") == UpsampleMethod::JakobHanika2019);
 }
+
+TEST_CASE("Jakob-Hanika: the fit cache changes no result, and clears", "[color][upsample]") {
+  const Eigen::Vector3d rgb(0.8, 0.3, 0.1);
+  const SigmoidFit a = fit_jakob_hanika(rgb);
+  const SigmoidFit b = fit_jakob_hanika(rgb);  // from the cache
+  clear_jakob_hanika_cache();
+  const SigmoidFit c = fit_jakob_hanika(rgb);  // solved again
+  CHECK(a.coefficients == b.coefficients);
+  CHECK(a.coefficients == c.coefficients);
+  CHECK(a.delta_e76 == c.delta_e76);
+}

@@ -181,13 +181,25 @@ Spectrum sigmoid_polynomial_spectrum(const Eigen::Vector3d& c) {
       kJhLo, kJhLo + kJhSpan, Extrapolation::Clamp, std::move(info));
 }
 
+namespace {
+// The fits of the colours seen so far: the library's one cache of results (bounded).
+constexpr std::size_t kJhCacheSize = 1 << 16;  // about 6 MB of fits
+struct JhCache {
+  std::mutex mu;
+  std::map<std::array<double, 3>, SigmoidFit> fits;
+};
+JhCache& jh_cache() {
+  static JhCache c;
+  return c;
+}
+}  // namespace
+
 SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field) {
   check_channels(rgb, field, 1.0, "jakob-hanika2019");
-  // The coefficient table is filled at first use, colour by colour, and cached for the
-  // process (a scene's RGB parameters are constants, so the colours a run needs are few;
-  // a solve costs about 1 ms). Keyed by the exact input.
-  static std::mutex mu;
-  static std::map<std::array<double, 3>, SigmoidFit> cache;
+  // The fits are cached for the process, keyed by the exact input (a scene's RGB parameters
+  // are constants, so the colours a run needs are few; a solve costs about 1 ms), at most
+  // kJhCacheSize of them (emptied when full); clear_jakob_hanika_cache() empties it.
+  auto& [mu, cache] = jh_cache();
   const std::array<double, 3> key{rgb[0], rgb[1], rgb[2]};
   {
     std::lock_guard<std::mutex> g(mu);
@@ -235,8 +247,15 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
   }
   fit.coefficients = c;
   std::lock_guard<std::mutex> g(mu);
+  if (cache.size() >= kJhCacheSize) cache.clear();
   cache.emplace(key, fit);
   return fit;
+}
+
+void clear_jakob_hanika_cache() {
+  auto& [mu, cache] = jh_cache();
+  std::lock_guard<std::mutex> g(mu);
+  cache.clear();
 }
 
 UpsampleMethod parse_upsample_method(std::string_view name, const std::string& option) {

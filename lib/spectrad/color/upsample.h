@@ -50,7 +50,11 @@ struct SigmoidFit {
   double delta_e76 = 0;
   int iterations = 0;
 };
+/// Fits are cached per exact input for the process (at most 65536, emptied when full): the
+/// same colour is solved once.
 SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field = "rgb");
+/// Empties fit_jakob_hanika's cache (its results do not change: this only frees memory).
+void clear_jakob_hanika_cache();
 /// R(lambda) for coefficients c (t = (lambda - 360) / 470).
 Spectrum sigmoid_polynomial_spectrum(const Eigen::Vector3d& c);
 

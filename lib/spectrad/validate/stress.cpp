@@ -18,6 +18,7 @@
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"
@@ -93,17 +94,6 @@ class Tally {
   Family& f_;
 };
 
-// SplitMix64 (Steele, Lea & Flood 2014) for the random direction pairs.
-struct Rng {
-  std::uint64_t s;
-  double uniform() {
-    std::uint64_t z = (s += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-};
-
 // A direction from its cosine (any double, also slightly negative or denormal) and azimuth.
 Vec3 dir(double c, double phi) {
   const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
@@ -175,7 +165,7 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
   const SampledWavelengths l = SampledWavelengths::at({360.0, 550.0, 830.0});
   const auto cs = edge_cosines(o.quick);
   const std::vector<double> phis = o.quick ? std::vector<double>{0.0, 2.0} : std::vector<double>{0.0, 0.7, 2.0, kPi};
-  Rng rng{o.seed};
+  numeric::Rng rng{o.seed};  // the random direction pairs
   auto values = [&](const SampledSpectrum& v, const std::string& what) {
     for (Eigen::Index q = 0; q < v.size(); ++q) t.finite(v[q], what, true);
   };
@@ -515,7 +505,7 @@ void color_family(Family& f, const Options& o) {
     }
   }
   // Pairs of nearby colours: Delta E 2000 symmetric and finite, also at black and denormals.
-  Rng rng{o.seed ^ 0x5eed};
+  numeric::Rng rng{o.seed ^ 0x5eed};
   const int pairs = o.quick ? 2000 : 20000;
   for (int i = 0; i < pairs; ++i) {
     const double scale = std::pow(10.0, -30.0 * rng.uniform());
