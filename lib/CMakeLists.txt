@@ -141,6 +141,7 @@ add_library(spectrad
   spectrad/api/optics_jobs.cpp
   spectrad/api/photons_job.cpp
   spectrad/api/solid_angle_job.cpp
+  spectrad/api/blackbody_job.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -111,32 +111,21 @@ void run_irradiance(const IrradianceOptions& o) {
   std::cout << o.source << ": E = " << fmt(E, 10) << " W/m^2\n";
 }
 
-struct BlackbodyOptions {
-  CommonOptions common;
-  double T = std::nan("");
-};
-
-void run_blackbody(const BlackbodyOptions& o) {
-  const BlackbodyIntegral I = blackbody_exitance_by_integration(o.T);
-  const xyY c = blackbody_chromaticity(o.T);
-  Json j;
-  j["temperature_K"] = o.T;
-  j["exitance_W_m2"] = blackbody_exitance(o.T);
-  j["exitance_integrated_W_m2"] = I.total();
-  j["integration"] = {
-      {"band_nm", {100.0, 1e5}}, {"in_band", I.in_band}, {"tail_below", I.tail_below}, {"tail_above", I.tail_above}};
-  j["peak_nm"] = blackbody_peak_nm(o.T);
-  j["luminous_efficacy_lm_W"] = blackbody_luminous_efficacy(o.T);
-  j["x"] = c.x;
-  j["y"] = c.y;
-  if (o.common.json) return print_json(j);
-  std::cout << "Blackbody at " << fmt(o.T) << " K\n"
-            << "  exitance sigma T^4    = " << fmt(blackbody_exitance(o.T), 10) << " W/m^2\n"
-            << "  by integration        = " << fmt(I.total(), 10) << " W/m^2 (100 nm-100 um: " << fmt(I.in_band, 8)
-            << ", tails " << fmt(I.tail_below, 3) << " + " << fmt(I.tail_above, 3) << ")\n"
-            << "  peak (Wien)           = " << fmt(blackbody_peak_nm(o.T), 8) << " nm\n"
-            << "  luminous efficacy     = " << fmt(blackbody_luminous_efficacy(o.T), 6) << " lm/W\n"
-            << "  chromaticity x, y     = " << fmt(c.x, 6) << ", " << fmt(c.y, 6) << "\n";
+// The blackbody job's text output (spectrad/api/blackbody_job.h).
+void print_blackbody(const Json& j) {
+  const auto num = [&](const char* k) { return j.at(k).get<double>(); };
+  const Json& I = j["integration"];
+  std::cout << "Blackbody at " << fmt(num("temperature_K")) << " K\n"
+            << "  exitance sigma T^4    = " << fmt(num("exitance_W_m2"), 10) << " W/m^2\n"
+            << "  by integration        = " << fmt(num("exitance_integrated_W_m2"), 10)
+            << " W/m^2 (100 nm-100 um: " << fmt(I["in_band"].get<double>(), 8) << ", tails "
+            << fmt(I["tail_below"].get<double>(), 3) << " + " << fmt(I["tail_above"].get<double>(), 3) << ")\n"
+            << "  peak (Wien)           = " << fmt(num("peak_nm"), 8) << " nm\n"
+            << "  luminous efficacy     = " << fmt(num("luminous_efficacy_lm_W"), 6) << " lm/W\n";
+  if (j["x"].is_null())
+    std::cout << "  chromaticity x, y     : " << j["chromaticity_note"].get<std::string>() << "\n";
+  else
+    std::cout << "  chromaticity x, y     = " << fmt(num("x"), 6) << ", " << fmt(num("y"), 6) << "\n";
 }
 
 // The photons job's text output (spectrad/api/photons_job.h).
@@ -586,11 +575,7 @@ void register_radiometry(CLI::App& app) {
   add_json_flag(*fl, fo->common);
   fl->callback([fo] { run_flux(*fo); });
 
-  auto bo = std::make_shared<BlackbodyOptions>();
-  auto* bb = r->add_subcommand("blackbody", "Exitance, peak, luminous efficacy and chromaticity of a blackbody");
-  bb->add_option("--temperature-K", bo->T, "Temperature [K]")->required();
-  add_json_flag(*bb, bo->common);
-  bb->callback([bo] { run_blackbody(*bo); });
+  add_job_command(*r, api::job("radiometry blackbody"), print_blackbody);
 
   add_job_command(*r, api::job("radiometry photons"), print_photons);
 }

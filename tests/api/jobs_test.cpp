@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "spectrad/api/blackbody_job.h"
 #include "spectrad/api/job.h"
 #include "spectrad/api/optics_jobs.h"
 #include "spectrad/api/photons_job.h"
@@ -261,4 +262,22 @@ TEST_CASE("radiometry solid-angle: one shape, positive radii, a whole-number gri
   CHECK(refusal([&] { api::solid_angle(q); }).second == "must be a whole number");
   q.grid = 5000;
   CHECK(refusal([&] { api::solid_angle(q); }).first == "grid");
+}
+
+TEST_CASE("radiometry blackbody: sigma T^4 from the SI's h, c, k_B; no NaN chromaticity at 0.5 K", "[api][radiometry]") {
+  const double h = 6.62607015e-34, c = 299792458.0, k = 1.380649e-23, pi = std::acos(-1.0);  // SI 2019, exact
+  const double sigma = 2.0 * std::pow(pi, 5) * std::pow(k, 4) / (15.0 * h * h * h * c * c);
+  const api::BlackbodyReport r = api::blackbody({5772.0});
+  CHECK(r.exitance_W_m2 == Approx(sigma * std::pow(5772.0, 4)).epsilon(1e-13));
+  CHECK(r.in_band + r.tail_below + r.tail_above == Approx(r.exitance_W_m2).epsilon(1e-9));
+  // Wien: lambda_max = h c / (x k T), x the root of (x - 5) e^x + 5 = 0 (x = 4.965114231744276).
+  CHECK(r.peak_nm == Approx(h * c / (4.965114231744276 * k * 5772.0) * 1e9).epsilon(1e-12));
+  REQUIRE(r.x);
+  const api::BlackbodyReport cold = api::blackbody({0.5});
+  CHECK(!cold.x);
+  CHECK(!cold.y);
+  CHECK(api::to_json(cold)["x"].is_null());
+  CHECK(refusal([] { api::blackbody({0.0}); }) ==
+        std::pair<std::string, std::string>{"temperature_K", "0 K is out of range: need > 0"});
+  CHECK(refusal([] { api::blackbody({kNaN}); }).first == "temperature_K");
 }

@@ -16,6 +16,7 @@ Job make_optics_refract_job();
 Job make_optics_fresnel_job();
 Job make_radiometry_photons_job();
 Job make_radiometry_solid_angle_job();
+Job make_radiometry_blackbody_job();
 
 Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
     : job_(job), params_(&params) {
@@ -117,8 +118,12 @@ std::string Job::python_name() const {
 
 const std::vector<Job>& jobs() {
   static const std::vector<Job> all = {
-      make_optics_reflect_job(),         make_optics_refract_job(),     make_optics_fresnel_job(),
-      make_radiometry_solid_angle_job(), make_radiometry_photons_job(),
+      make_optics_reflect_job(),          // optics_jobs.cpp
+      make_optics_refract_job(),          // optics_jobs.cpp
+      make_optics_fresnel_job(),          // optics_jobs.cpp
+      make_radiometry_solid_angle_job(),  // solid_angle_job.cpp
+      make_radiometry_blackbody_job(),    // blackbody_job.cpp
+      make_radiometry_photons_job(),      // photons_job.cpp
   };
   return all;
 }
