@@ -49,6 +49,15 @@ expect_json "xyz of a file of several spectra: each grey's Y and L*" "d['count']
 expect_json "xyz batch row equals the single spectrum (file#NAME)" "abs(d['X']-$("$BIN" color xyz --spectrum "$DATA/two.csv" --illuminant A --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["spectra"][1]["X"])'))<1e-10" -- color xyz --spectrum "$DATA/two.csv#b" --illuminant A --json
 if [ "$("$BIN" color xyz --spectrum "$TMP/xyz_greys.csv" --illuminant D65 --csv | wc -l)" -eq 4 ]; then ok; else bad "xyz --csv: a header and one row per spectrum"; fi
 expect_error "xyz batch of reflectances needs a light" 2 "need a light" -- color xyz --spectrum "$TMP/xyz_greys.csv"
+# A declared reflectance below -0.05 is not noise: refused at its line and column (it gave
+# L* = -31.6 without a word); a dark end's -0.003 is kept as measured.
+python3 -c "
+print('# spectrad-spectra 1'); print('# quantity: reflectance'); print('# unit: 1'); print('# source: cli test')
+print('wavelength_nm,dark')
+for nm in range(360, 831, 5): print(f'{nm},{-0.2 if nm == 550 else 0.01}')" >"$TMP/negative.csv"
+expect_error "xyz: a reflectance of -0.2 is refused where it stands" 2 "negative.csv:44: field 'dark': a reflectance of -0.2 is impossible" -- color xyz --spectrum "$TMP/negative.csv" --illuminant D65 --json
+sed 's/^550,-0.2$/550,-0.003/' "$TMP/negative.csv" >"$TMP/noise.csv"
+expect_json "xyz: a reflectance's -0.003 of noise is kept" 'd["Y"] > 0' -- color xyz --spectrum "$TMP/noise.csv" --illuminant D65 --json
 expect_error "xyz --csv is for several spectra" 2 "several spectra" -- color xyz --spectrum D65 --csv
 expect_json "diverge: a 1 nm flat reflectance does not diverge" 'all(r["delta_e2000"]<1e-9 for r in d["rows"])' -- diverge --samples "$DATA/white_1nm.csv" --json
 expect_json "xyz white -> srgb (1,1,1) through OCIO" 'all(abs(v-1)<1e-3 for v in d["srgb"])' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json

@@ -23,6 +23,9 @@ double next_wavelength(const std::string& cell, const std::vector<double>& previ
   return *w;
 }
 
+// The least reflectance or transmittance a file may hold (see the check below).
+constexpr double kLeastFactor = -0.05;
+
 }  // namespace
 
 SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, Extrapolation extrapolation) {
@@ -31,7 +34,8 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
   std::vector<double> nm;
   std::vector<std::vector<double>> values;
   int lineno = 0, header_line = 0;
-  bool peer = false;  // a peer tool's CSV: provenance optional
+  bool peer = false;     // a peer tool's CSV: provenance optional
+  std::string quantity;  // the header's, once the column header is read
   text::for_each_line(text, source, [&](int line_number, std::string_view raw) {
     lineno = line_number;
     const std::string line = trim(raw);
@@ -69,6 +73,7 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
       for (const char* key : {"quantity", "unit", "source"})
         if (!peer && !out.header.count(key))
           throw InputError({source, 1, key}, std::string("provenance header '# ") + key + ": ...' is required");
+      if (const auto q = out.header.find("quantity"); q != out.header.end()) quantity = q->second;
       return;
     }
     if (cells.size() != columns.size() + 1)
@@ -78,6 +83,12 @@ SpectraCsv parse_spectra_csv(std::string_view text, const std::string& source, E
     for (std::size_t j = 0; j < columns.size(); ++j) {
       auto v = parse_finite_double(cells[j + 1]);
       if (!v) throw InputError({source, lineno, columns[j]}, "'" + cells[j + 1] + "' is not a finite number");
+      // A reflectance or transmittance below -0.05 is not measurement noise (an instrument's
+      // dark end scatters by a few 1e-3 about 0): refused. Values down to that are kept as
+      // given, not clamped (clamping noise biases the integral upwards).
+      if (*v < kLeastFactor && (quantity == "reflectance" || quantity == "transmittance"))
+        throw InputError({source, lineno, columns[j]}, "a " + quantity + " of " + cells[j + 1] +
+                                                           " is impossible (below -0.05, more than measurement noise)");
       values[j].push_back(*v);
     }
   });
