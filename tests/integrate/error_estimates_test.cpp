@@ -236,3 +236,35 @@ TEST_CASE("the nested Gauss-Kronrod rule reaches 1e-6 on grazing microfacet lobe
     CHECK(e.evaluations <= 200'000);
   }
 }
+
+TEST_CASE("the sampling check does not widen an exact rule over one heavy-tailed excursion; a missed lobe still widens",
+          "[integrate][error]") {
+  // The student's case (issue 27): the lecture's Phong, k_d = k_s = 0.5, n = 20, theta_o = 30
+  // deg. Its BRDF-sampled weight is heavy-tailed (the 1/cos of the lecture's form), so a 4096
+  // sample check can land 3.4 sigma off; the Gauss rule is exact to ~1e-12 here.
+  const SampledWavelengths l = SampledWavelengths::single(550.0);
+  const auto f = brdf::make_phong_classic(Param(0.5), Param(0.5), 20.0);
+  const brdf::Vec3 wo = warp::spherical(std::cos(30.0 * std::acos(-1.0) / 180.0), 0.0);
+  integrators::Options ref;
+  ref.method = integrators::Method::Nested;
+  ref.tolerance = 1e-12;
+  ref.sampling_check = false;
+  const double truth = integrators::directional_albedo(*f, wo, l, ref).value[0];
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    integrators::Options o;
+    o.seed = seed;
+    const integrators::Estimate e = integrators::directional_albedo(*f, wo, l, o);
+    INFO("seed " << seed << ": " << e.value[0] << " +- " << e.error[0] << " (" << e.method << ")");
+    CHECK(std::abs(e.value[0] - truth) <= e.error[0] + 1e-13);
+    CHECK(e.error[0] < 1e-6);  // not the +- 0.036 a single excursion gave
+  }
+  // A Gauss rule far too coarse for a sharp lobe is still caught: its error is widened to
+  // cover the truth.
+  const auto sharp = brdf::make_phong_classic(Param(0.0), Param(0.9), 2000.0);
+  const double sharp_truth = integrators::directional_albedo(*sharp, wo, l, ref).value[0];
+  integrators::Options coarse;
+  coarse.gauss_n = 4;
+  const integrators::Estimate c = integrators::directional_albedo(*sharp, wo, l, coarse);
+  INFO(c.value[0] << " +- " << c.error[0] << " against " << sharp_truth << " (" << c.method << ")");
+  CHECK(std::abs(c.value[0] - sharp_truth) <= c.error[0]);
+}

@@ -320,8 +320,34 @@ void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, c
   Options mc = o;
   mc.method = Method::McBrdf;
   mc.samples = weak ? std::max(4096, o.samples) : 4096;
-  const Estimate m = directional_albedo(f, wo, l, mc);
+  Estimate m = directional_albedo(f, wo, l, mc);
   e.evaluations += m.evaluations;
+  // A deterministic rule that disagrees with the check beyond both errors may have missed a
+  // lobe, or the check (3 standard errors of a heavy-tailed weight, e.g. the lecture's Phong
+  // with its 1/cos) may have landed in its tail. A second, independent check with four times
+  // the samples tells them apart: the two are pooled (sample-weighted mean; variance of the
+  // mean (n1^2 v1 + n2^2 v2) / (n1 + n2)^2, error 3 sigma), and only a disagreement the pooled
+  // check still shows widens the error. A missed lobe persists; a tail excursion does not.
+  bool disagrees = false;
+  for (Eigen::Index i = 0; i < e.value.size() && !weak; ++i)
+    disagrees = disagrees || std::abs(e.value[i] - m.value[i]) > e.error[i] + m.error[i];
+  if (disagrees && m.variance.size() == e.value.size()) {
+    Options again = mc;
+    again.samples = 4 * mc.samples;
+    again.seed = mc.seed ^ 0x9e3779b97f4a7c15ULL;
+    const Estimate m2 = directional_albedo(f, wo, l, again);
+    e.evaluations += m2.evaluations;
+    const double n1 = mc.samples, n2 = again.samples, w = n1 + n2;
+    for (Eigen::Index i = 0; i < e.value.size(); ++i) {
+      const double v = (n1 * n1 * m.variance[i] + n2 * n2 * m2.variance[i]) / (w * w);
+      m.value[i] = (n1 * m.value[i] + n2 * m2.value[i]) / w;
+      // (No less than the larger check's own error, which also holds its floor for the mass
+      // no sample has seen.)
+      m.error[i] = std::max(3.0 * std::sqrt(v), m2.error[i] * std::sqrt(n2 / w));
+      m.variance[i] = v;
+    }
+    mc.samples += again.samples;
+  }
   for (Eigen::Index i = 0; i < e.value.size(); ++i) {
     // |value - truth| <= |value - check| + |check - truth|: with the check's own error that
     // bounds the method's error. A deterministic rule keeps its (much smaller) estimate unless
@@ -334,7 +360,7 @@ void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, c
     }
   }
   e.error_basis += weak ? "; bounded by a BRDF-sampled check with " + std::to_string(mc.samples) + " samples"
-                        : "; checked against 4096 BRDF samples";
+                        : "; checked against " + std::to_string(mc.samples) + " BRDF samples";
 }
 
 Method parse_method(std::string_view n) {

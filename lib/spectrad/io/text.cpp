@@ -3,6 +3,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -76,6 +77,12 @@ std::string read_text_file(const std::filesystem::path& path, std::size_t max_by
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 }  // namespace spectrad

@@ -28,6 +28,9 @@ namespace spectrad {
 /// Reads a whole text file, refusing files larger than `max_bytes` (InputError).
 std::string read_text_file(const std::filesystem::path& path, std::size_t max_bytes = 64u << 20);
 
+/// A number for a message: printf's %.6g ("550", "0.005", "1.2e+07").
+std::string short_number(double v);
+
 /// Parses a finite double from the whole of `token`; std::nullopt when it is not a
 /// number or is NaN/infinite.
 std::optional<double> parse_finite_double(std::string_view token);

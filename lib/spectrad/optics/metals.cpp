@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
@@ -18,14 +17,6 @@ namespace {}
 double photon_energy_eV(double nm) {
   return constants::kPlanck * constants::kSpeedOfLight / (nm * 1e-9) / constants::kElementaryCharge;
 }
-
-namespace {
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-}  // namespace
 
 std::complex<double> LorentzDrudeMetal::permittivity(double nm) const {
   if (!(nm >= min_nm && nm <= max_nm))

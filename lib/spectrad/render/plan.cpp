@@ -2,20 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "spectrad/color/observer.h"
 #include "spectrad/color/xyz_kernel.h"
+#include "spectrad/io/text.h"
 
 namespace spectrad::render {
-
-namespace {
-std::string fmt(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-}  // namespace
 
 Plan make_plan(const scene::Scene& s, double lo, double hi) {
   Plan p;
@@ -90,10 +82,11 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
     if (nb - na < (hi - lo) - 1e-9 && nb > na) {
       p.lambda_min = na;
       p.lambda_max = nb;
-      p.notes.push_back("wavelength range pruned to [" + fmt(na) + ", " + fmt(nb) +
+      p.notes.push_back("wavelength range pruned to [" + short_number(na) + ", " + short_number(nb) +
                         "] nm: the emission x CMF is below 1e-10 of its peak outside");
     } else {
-      p.notes.push_back("wavelength range kept: [" + fmt(lo) + ", " + fmt(hi) + "] nm (emission across all of it)");
+      p.notes.push_back("wavelength range kept: [" + short_number(lo) + ", " + short_number(hi) +
+                        "] nm (emission across all of it)");
     }
   }
   return p;
