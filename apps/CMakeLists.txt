@@ -16,7 +16,8 @@ add_executable(spectrad_cli
   spectrad/cmd_bench_scipy.cpp
   spectrad/cmd_spectrum.cpp
   spectrad/cmd_stress.cpp
-  spectrad/svg_png.cpp)
+  spectrad/svg_png.cpp
+  spectrad/plot.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)
 target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::RSVG spectrad::warnings)
 install(TARGETS spectrad_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

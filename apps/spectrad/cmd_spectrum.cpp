@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "plot.h"
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
-#include "svg_png.h"
 
 namespace spectrad::cli {
 namespace {
@@ -29,53 +29,6 @@ struct Shown {
   Spectrum s;
   std::vector<double> nm, v;  ///< the values shown: the table's inside the range, or every --step-nm
 };
-
-// An SVG line plot of the spectra over [lo, hi]: axes with ticks every 50 nm and at round
-// values, one polyline and a legend entry per spectrum.
-std::string svg_plot(const std::vector<Shown>& shown, double lo, double hi, const std::string& y_label) {
-  constexpr double W = 720, H = 420, L = 70, R = 20, T = 20, B = 50;
-  double ymax = 0.0, ymin = 0.0;
-  for (const Shown& s : shown)
-    for (double v : s.v) {
-      ymax = std::max(ymax, v);
-      ymin = std::min(ymin, v);
-    }
-  if (!(ymax > ymin)) ymax = ymin + 1.0;
-  // A round tick step: 1, 2 or 5 times a power of ten, about 5 ticks.
-  const double raw = (ymax - ymin) / 5.0, mag = std::pow(10.0, std::floor(std::log10(raw)));
-  const double tick = raw / mag < 1.5 ? mag : raw / mag < 3.5 ? 2.0 * mag : raw / mag < 7.5 ? 5.0 * mag : 10.0 * mag;
-  ymax = std::ceil(ymax / tick) * tick;
-  ymin = std::floor(ymin / tick) * tick;
-  auto px = [&](double nm) { return L + (nm - lo) / (hi - lo) * (W - L - R); };
-  auto py = [&](double v) { return H - B - (v - ymin) / (ymax - ymin) * (H - T - B); };
-  std::ostringstream o;
-  o.precision(6);
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' font-family='sans-serif' "
-    << "font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<line x1='" << L << "' y1='" << H - B << "' x2='" << W - R << "' y2='" << H - B << "' stroke='black'/>\n";
-  o << "<line x1='" << L << "' y1='" << T << "' x2='" << L << "' y2='" << H - B << "' stroke='black'/>\n";
-  const double first = std::ceil(lo / 50.0) * 50.0;
-  for (double nm = first; nm <= hi + 1e-9; nm += 50.0)
-    o << "<line x1='" << px(nm) << "' y1='" << H - B << "' x2='" << px(nm) << "' y2='" << H - B + 5
-      << "' stroke='black'/><text x='" << px(nm) << "' y='" << H - B + 18 << "' text-anchor='middle'>" << nm
-      << "</text>\n";
-  for (double v = ymin; v <= ymax + 1e-9 * tick; v += tick)
-    o << "<line x1='" << L - 5 << "' y1='" << py(v) << "' x2='" << L << "' y2='" << py(v)
-      << "' stroke='black'/><text x='" << L - 8 << "' y='" << py(v) + 4 << "' text-anchor='end'>" << v << "</text>\n";
-  o << "<text x='" << (L + W - R) / 2 << "' y='" << H - 12 << "' text-anchor='middle'>wavelength [nm]</text>\n";
-  o << "<text transform='translate(16," << (T + H - B) / 2 << ") rotate(-90)' text-anchor='middle'>" << y_label
-    << "</text>\n";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2"};
-  for (std::size_t k = 0; k < shown.size(); ++k) {
-    const char* c = colours[k % 8];
-    o << "<polyline fill='none' stroke='" << c << "' stroke-width='1.5' points='";
-    for (std::size_t i = 0; i < shown[k].nm.size(); ++i) o << px(shown[k].nm[i]) << "," << py(shown[k].v[i]) << " ";
-    o << "'/>\n<text x='" << W - R - 8 << "' y='" << T + 16.0 * static_cast<double>(k + 1)
-      << "' text-anchor='end' fill='" << c << "'>" << shown[k].s.name() << "</text>\n";
-  }
-  o << "</svg>\n";
-  return o.str();
-}
 
 void run_show(const ShowOptions& o) {
   if (o.spectra.empty()) throw InputError({"spectrum", 0, ""}, "give one or more spectra (names or files)");
@@ -134,11 +87,9 @@ void run_show(const ShowOptions& o) {
                    : "value (the spectra's own units)";
   }
   if (!o.plot.empty()) {
-    const std::string svg = svg_plot(shown, lo, hi == lo ? lo + 1.0 : hi, y_label);
-    if (plot_ext == ".png")
-      write_svg_as_png(o.plot, svg, o.force);
-    else
-      write_file_atomically(o.plot, svg, o.force);
+    std::vector<PlotSeries> series;
+    for (const Shown& sh : shown) series.push_back({sh.s.name(), sh.nm, sh.v});
+    write_plot(o.plot, svg_line_plot(series, "wavelength [nm]", y_label, 50.0), o.force, "--plot");
   }
   Json j, arr = Json::array();
   for (const Shown& sh : shown) {

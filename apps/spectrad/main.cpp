@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "plot.h"
 #include "spectrad/api/job.h"
 #include "spectrad/error.h"
 #include "spectrad/render/renderer.h"
@@ -131,22 +132,90 @@ constexpr const char* kSweepUsage =
     "  runs SUBCOMMAND for N values from START to STOP (evenly spaced; N = 1: START) or the listed\n"
     "  values, at every point of the grid (the first NAME slowest), in this process: {NAME} in ARGS takes\n"
     "  the value (e.g. --position 0,0,{d}), else --NAME VALUE is appended; prints the run's scalar JSON\n"
-    "  fields as CSV (or JSON rows with --json)\n";
+    "  fields as CSV (or JSON rows with --json)\n"
+    "  --plot OUT.svg|OUT.png  also plot the numeric fields against the first NAME (--y F1,F2: which;\n"
+    "                          default: those that vary); --force replaces an existing plot\n";
 
 int sweep_usage(const std::string& why) {
   std::cerr << "spectrad: error: sweep: " << why << "\n" << kSweepUsage;
   return 2;
 }
 
+// sweep --plot: the numeric fields against the first axis, one line per field and per value of
+// the other axes. --y picks the fields; by default every numeric field that varies and is not
+// an echo of the first axis.
+void sweep_plot(const std::vector<SweepAxis>& axes, const std::vector<std::string>& keys,
+                const std::vector<nlohmann::ordered_json>& rows, const std::string& path, const std::string& y,
+                bool force) {
+  std::vector<std::string> fields;
+  if (!y.empty()) {
+    std::size_t start = 0;
+    while (start <= y.size()) {
+      const std::size_t comma = std::min(y.find(',', start), y.size());
+      fields.push_back(y.substr(start, comma - start));
+      start = comma + 1;
+    }
+    for (const auto& f : fields) {
+      const bool numeric =
+          std::find(keys.begin(), keys.end(), f) != keys.end() &&
+          std::all_of(rows.begin(), rows.end(), [&](const auto& r) { return r.contains(f) && r[f].is_number(); });
+      if (!numeric) throw spectrad::InputError({"--y", 0, f}, "not a numeric field of the runs' JSON");
+    }
+  } else {
+    for (const auto& k : keys) {
+      const bool numeric =
+          std::all_of(rows.begin(), rows.end(), [&](const auto& r) { return r.contains(k) && r[k].is_number(); });
+      if (!numeric) continue;
+      const bool varies = std::any_of(rows.begin(), rows.end(), [&](const auto& r) { return r[k] != rows[0][k]; });
+      const bool echo = std::all_of(rows.begin(), rows.end(), [&](const auto& r) {
+        return r[k].template get<double>() == r[axes[0].name].template get<double>();
+      });
+      if (varies && !echo) fields.push_back(k);
+    }
+    if (fields.empty())
+      throw spectrad::InputError({"--plot", 0, path}, "no numeric field varies over the sweep: nothing to plot");
+  }
+  // Rows in grid order: the first axis varies slowest, so each value of the others is one line.
+  const std::size_t per = rows.size() / axes[0].values.size();
+  std::vector<spectrad::cli::PlotSeries> series;
+  for (const auto& f : fields)
+    for (std::size_t other = 0; other < per; ++other) {
+      spectrad::cli::PlotSeries s;
+      s.name = f;
+      for (std::size_t a = 1; a < axes.size(); ++a)
+        s.name += (a == 1 ? " (" : ", ") + axes[a].name + "=" + sweep_value(rows[other][axes[a].name].get<double>()) +
+                  (a + 1 == axes.size() ? ")" : "");
+      for (std::size_t k = 0; k < axes[0].values.size(); ++k) {
+        const auto& r = rows[k * per + other];
+        s.x.push_back(r[axes[0].name].get<double>());
+        s.y.push_back(r[f].get<double>());
+      }
+      series.push_back(std::move(s));
+    }
+  const std::string y_label = fields.size() == 1 ? fields[0] : "value";
+  spectrad::cli::write_plot(path, spectrad::cli::svg_line_plot(series, axes[0].name, y_label, 0.0, false), force,
+                            "--plot");
+}
+
 int run_sweep(int argc, char** argv) {
   std::vector<SweepAxis> axes;
-  bool json = false;
+  bool json = false, force = false;
+  std::string plot, y_fields;
   int i = 2;
   for (; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--") break;
     if (a == "--json") {
       json = true;
+      continue;
+    }
+    if (a == "--force") {
+      force = true;
+      continue;
+    }
+    if (a == "--plot" || a == "--y") {
+      if (i + 1 >= argc) return sweep_usage(a + " needs a value");
+      (a == "--plot" ? plot : y_fields) = argv[++i];
       continue;
     }
     if (a == "-h" || a == "--help") {
@@ -252,10 +321,20 @@ int run_sweep(int argc, char** argv) {
     }
     rows.push_back(std::move(row));
   }
+  if (!plot.empty()) try {
+      sweep_plot(axes, keys, rows, plot, y_fields, force);
+    } catch (const spectrad::InputError& e) {
+      std::cerr << "spectrad: error: sweep: " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "spectrad: internal error: sweep: " << e.what() << "\n";
+      return 1;
+    }
   if (json) {
     nlohmann::ordered_json j;
     j["command"] = command;
     j["rows"] = rows;
+    if (!plot.empty()) j["plot"] = plot;
     std::cout << j.dump(2) << "\n";
     return 0;
   }

@@ -551,6 +551,21 @@ PY
 expect_json "sweep: a two-axis grid, first axis slowest" '[(r["angle-deg"],r["ior-out"]) for r in d["rows"]]==[(0,1.33),(0,1.5),(30,1.33),(30,1.5),(60,1.33),(60,1.5)] and all(abs(r["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(r["angle-deg"]))/r["ior-out"])))<1e-10 for r in d["rows"])' -- sweep angle-deg=0:60:3 ior-out=1.33:1.5:2 --json -- optics refract --ior-in 1
 expect_json "sweep: a list of values put where {d} stands: the inverse-square law" '[r["d"] for r in d["rows"]]==[0.1,0.5,2,10] and all(abs(r["irradiance_W_m2"]-3/r["d"]**2)<=1e-13*r["irradiance_W_m2"] for r in d["rows"]) and list(d["rows"][0])==["d","source","irradiance_W_m2"]' -- sweep d=0.1,0.5,2,10 --json -- radiometry irradiance --source point --position 0,0,{d} --intensity 3
 expect_error "sweep: a list with a non-number" 2 "is not a number" -- sweep d=0.1,x -- radiometry irradiance --source point --position 0,0,{d} --intensity 3
+# sweep --plot: one line per field and per value of the other axes, the table unchanged.
+if "$BIN" sweep angle-deg=0:90:31 ior=1.33,1.5,2.4 --plot "$TMP/sweep.svg" --y R,T -- optics fresnel >"$TMP/sweep-plot.csv" &&
+   "$BIN" sweep angle-deg=0:90:31 ior=1.33,1.5,2.4 -- optics fresnel | cmp -s - "$TMP/sweep-plot.csv" &&
+   python3 -c "
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+lines = r.findall('{http://www.w3.org/2000/svg}polyline')
+names = [t.text for t in r.findall('{http://www.w3.org/2000/svg}text')]
+assert len(lines) == 6, len(lines)
+assert all(len(l.get('points').split()) == 31 for l in lines)
+assert 'R (ior=1.5)' in names and 'T (ior=2.4)' in names, names
+" "$TMP/sweep.svg"; then ok; else bad "sweep --plot: 2 fields x 3 indices as 6 lines of 31 points"; fi
+expect_error "sweep --plot: an unknown field is named, nothing written" 2 "field 'nope'" -- sweep angle-deg=0:90:4 --plot "$TMP/none.svg" --y nope -- optics fresnel --ior 1.5
+if [ ! -e "$TMP/none.svg" ]; then ok; else bad "sweep --plot wrote a plot for a bad --y"; fi
+expect_error "sweep --plot refuses to replace a plot without --force" 2 "--force" -- sweep angle-deg=0:90:4 --plot "$TMP/sweep.svg" -- optics fresnel --ior 1.5
 expect_error "sweep: a failing point ends it" 2 "angle-deg=120" -- sweep angle-deg=0:120:3 -- optics fresnel --ior 1.5
 expect_error "sweep: a bad axis" 2 "NAME=START:STOP:N" -- sweep angle-deg=0:80 -- optics fresnel --ior 1.5
 expect_error "an unknown subcommand is named" 2 "'frobnicate' is not a subcommand of spectrad; use one of: color" -- frobnicate
