@@ -47,11 +47,7 @@ Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const
       throw InputError({job, 0, params[i].name}, "required: " + params[i].help);
 }
 
-const ParamSpec& Bound::spec(std::string_view name) const {
-  for (const ParamSpec& p : *params_)
-    if (p.name == name) return p;
-  throw Error("job " + job_ + " has no parameter '" + std::string(name) + "'");
-}
+const ParamSpec& Bound::spec(std::string_view name) const { return find_param(*params_, name); }
 
 const Value* Bound::value(std::string_view name) const {
   const ParamSpec& p = spec(name);
@@ -97,11 +93,7 @@ bool Bound::flag(std::string_view name) const {
   return v != nullptr && to_flag(spec(name), *v, job_);
 }
 
-const ParamSpec& Job::param(std::string_view n) const {
-  for (const ParamSpec& p : params)
-    if (p.name == n) return p;
-  throw Error("job " + name + " has no parameter '" + std::string(n) + "'");
-}
+const ParamSpec& Job::param(std::string_view n) const { return find_param(params, n); }
 
 Report Job::run(const Args& args, std::vector<std::string>* warnings) const {
   const Bound b(name, params, args);

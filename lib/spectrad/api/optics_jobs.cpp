@@ -106,18 +106,14 @@ const std::vector<ParamSpec>& fresnel_params() {
   return p;
 }
 
-const ParamSpec& spec_of(const std::vector<ParamSpec>& params, std::string_view name) {
-  return *std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return p.name == name; });
-}
-
 // "both or neither" of two optional indices.
 void check_pair(const std::vector<ParamSpec>& params, const char* job, const std::optional<double>& a,
                 const std::optional<double>& b) {
   if (a.has_value() != b.has_value())
     throw InputError({job, 0, a ? "ior_out" : "ior_in"}, "give both ior_in and ior_out, or neither");
   if (a) {
-    check_number(spec_of(params, "ior_in"), *a, job);
-    check_number(spec_of(params, "ior_out"), *b, job);
+    check_number(find_param(params, "ior_in"), *a, job);
+    check_number(find_param(params, "ior_out"), *b, job);
   }
 }
 
@@ -132,10 +128,10 @@ ReflectReport reflect_vector(const ReflectRequest& q) {
                      "give exactly one of direction (travel) and view (towards the viewer)");
   check_pair(P, kReflect, q.ior_in, q.ior_out);
   ReflectReport r;
-  r.normal = check_direction(spec_of(P, "normal"), q.normal, kReflect);
+  r.normal = check_direction(find_param(P, "normal"), q.normal, kReflect);
   double cos_i = 0.0;
   if (q.direction) {
-    const Vec3 d = check_direction(spec_of(P, "direction"), *q.direction, kReflect);
+    const Vec3 d = check_direction(find_param(P, "direction"), *q.direction, kReflect);
     if (d.dot(r.normal) > 0.0) {
       r.normal = -r.normal;
       r.normal_flipped = true;
@@ -144,7 +140,7 @@ ReflectReport reflect_vector(const ReflectRequest& q) {
     r.reflected = d - 2.0 * d.dot(r.normal) * r.normal;  // r = d - 2 (d . n) n
     r.direction = d;
   } else {
-    const Vec3 v = check_direction(spec_of(P, "view"), *q.view, kReflect);
+    const Vec3 v = check_direction(find_param(P, "view"), *q.view, kReflect);
     if (v.dot(r.normal) < 0.0) {
       r.normal = -r.normal;
       r.normal_flipped = true;
@@ -187,20 +183,20 @@ Report to_json(const ReflectReport& r) {
 
 RefractReport refract_vector(const RefractRequest& q) {
   const auto& P = refract_params();
-  check_number(spec_of(P, "ior_in"), q.ior_in, kRefract);
-  check_number(spec_of(P, "ior_out"), q.ior_out, kRefract);
+  check_number(find_param(P, "ior_in"), q.ior_in, kRefract);
+  check_number(find_param(P, "ior_out"), q.ior_out, kRefract);
   if (q.direction.has_value() == q.angle_deg.has_value())
     throw InputError({kRefract, 0, "direction"}, "give exactly one of direction (with normal) and angle_deg");
   RefractReport r;
   if (q.direction) {
-    r.normal = check_direction(spec_of(P, "normal"), q.normal, kRefract);
-    r.direction = check_direction(spec_of(P, "direction"), *q.direction, kRefract);
+    r.normal = check_direction(find_param(P, "normal"), q.normal, kRefract);
+    r.direction = check_direction(find_param(P, "direction"), *q.direction, kRefract);
     if (r.direction.dot(r.normal) > 0.0) {
       r.normal = -r.normal;
       r.normal_flipped = true;
     }
   } else {
-    const double theta = check_number(spec_of(P, "angle_deg"), *q.angle_deg, kRefract) * kDeg;
+    const double theta = check_number(find_param(P, "angle_deg"), *q.angle_deg, kRefract) * kDeg;
     r.direction = Vec3(std::sin(theta), 0.0, -std::cos(theta));
     r.normal = Vec3(0.0, 0.0, 1.0);
   }
@@ -246,13 +242,13 @@ FresnelReport fresnel_at(const FresnelRequest& q) {
   if (q.ior.has_value() == q.material.has_value())
     throw InputError({kFresnel, 0, "ior"}, "give exactly one of ior and material");
   FresnelReport r;
-  r.angle_deg = check_number(spec_of(P, "angle_deg"), q.angle_deg, kFresnel);
-  r.outside_ior = check_number(spec_of(P, "outside_ior"), q.outside_ior, kFresnel);
+  r.angle_deg = check_number(find_param(P, "angle_deg"), q.angle_deg, kFresnel);
+  r.outside_ior = check_number(find_param(P, "outside_ior"), q.outside_ior, kFresnel);
   std::complex<double> eta;
   if (q.material) {
-    const ParamSpec& m = spec_of(P, "material");
+    const ParamSpec& m = find_param(P, "material");
     check_choice(m, *q.material, kFresnel);
-    const double nm = check_number(spec_of(P, "wavelength_nm"), q.wavelength_nm, kFresnel);
+    const double nm = check_number(find_param(P, "wavelength_nm"), q.wavelength_nm, kFresnel);
     try {
       eta = is_metal(*q.material) ? metal(*q.material).index(nm) : glass(*q.material).index(nm);
     } catch (const InputError& e) {  // outside the model's range: named as this job's field
@@ -261,7 +257,7 @@ FresnelReport fresnel_at(const FresnelRequest& q) {
     r.material = *q.material;
     r.wavelength_nm = nm;
   } else {
-    const ParamSpec& s = spec_of(P, "ior");
+    const ParamSpec& s = find_param(P, "ior");
     check_numbers(s, *q.ior, kFresnel);
     if (q.ior->empty() || q.ior->size() > 2) throw InputError({kFresnel, 0, "ior"}, "give n or n,k");
     eta = {(*q.ior)[0], q.ior->size() == 2 ? (*q.ior)[1] : 0.0};

@@ -65,6 +65,12 @@ ParamSpec param(std::string name, Kind kind, std::string unit, std::string help)
   return p;
 }
 
+const ParamSpec& find_param(const std::vector<ParamSpec>& params, std::string_view name) {
+  for (const ParamSpec& p : params)
+    if (p.name == name) return p;
+  throw Error("no parameter '" + std::string(name) + "'");
+}
+
 bool Range::contains(double v) const {
   const bool above = lo_open ? v > lo : v >= lo;
   const bool below = hi_open ? v < hi : v <= hi;

@@ -17,6 +17,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -70,6 +71,9 @@ struct ParamSpec {
 
 /// A parameter with the four fields every one has; the rest are set on the result.
 ParamSpec param(std::string name, Kind kind, std::string unit, std::string help);
+
+/// The parameter called `name` (spectrad::Error if there is none: a programming error).
+const ParamSpec& find_param(const std::vector<ParamSpec>& params, std::string_view name);
 
 /// The arguments of one call, in the order given: (parameter name, value).
 struct Arg {

@@ -35,10 +35,7 @@ const std::vector<ParamSpec>& photons_params() {
   return p;
 }
 
-const ParamSpec& spec_of(std::string_view name) {
-  const auto& P = photons_params();
-  return *std::find_if(P.begin(), P.end(), [&](const ParamSpec& s) { return s.name == name; });
-}
+const ParamSpec& spec_of(std::string_view name) { return find_param(photons_params(), name); }
 
 }  // namespace
 

@@ -63,10 +63,7 @@ const std::vector<ParamSpec>& solid_angle_params() {
   return p;
 }
 
-const ParamSpec& spec_of(std::string_view name) {
-  const auto& P = solid_angle_params();
-  return *std::find_if(P.begin(), P.end(), [&](const ParamSpec& s) { return s.name == name; });
-}
+const ParamSpec& spec_of(std::string_view name) { return find_param(solid_angle_params(), name); }
 
 double positive_radius(const std::vector<double>& v, const char* field) {
   const double r = v.back();
