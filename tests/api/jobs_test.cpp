@@ -264,7 +264,8 @@ TEST_CASE("radiometry solid-angle: one shape, positive radii, a whole-number gri
   CHECK(refusal([&] { api::solid_angle(q); }).first == "grid");
 }
 
-TEST_CASE("radiometry blackbody: sigma T^4 from the SI's h, c, k_B; no NaN chromaticity at 0.5 K", "[api][radiometry]") {
+TEST_CASE("radiometry blackbody: sigma T^4 from the SI's h, c, k_B; no NaN chromaticity at 0.5 K",
+          "[api][radiometry]") {
   const double h = 6.62607015e-34, c = 299792458.0, k = 1.380649e-23, pi = std::acos(-1.0);  // SI 2019, exact
   const double sigma = 2.0 * std::pow(pi, 5) * std::pow(k, 4) / (15.0 * h * h * h * c * c);
   const api::BlackbodyReport r = api::blackbody({5772.0});
