@@ -88,6 +88,7 @@ void run_show(const ShowOptions& o) {
   }
   if (!o.plot.empty()) {
     std::vector<PlotSeries> series;
+    series.reserve(shown.size());
     for (const Shown& sh : shown) series.push_back({sh.s.name(), sh.nm, sh.v});
     write_plot(o.plot, svg_line_plot(series, "wavelength [nm]", y_label, 50.0), o.force, "--plot");
   }
