@@ -19,9 +19,12 @@ double edge_function(const Vec2& u, const Vec2& v, const Vec2& p) {
   return swap ? -e : e;
 }
 
-bool covers(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p, std::array<double, 3>& l) {
-  const double area = edge_function(a, b, c);
-  if (!(std::abs(area) > 1e-12)) return false;  // edge-on
+namespace {
+
+// covers() for a triangle whose edge_function(a, b, c) is `area`, |area| > 1e-12: the
+// rasteriser computes it once per triangle, not per sample.
+bool covers_oriented(const Vec2& a, const Vec2& b, const Vec2& c, double area, const Vec2& p,
+                     std::array<double, 3>& l) {
   const double s = area > 0.0 ? 1.0 : -1.0;
   // Edge i is the one opposite vertex i: b -> c, c -> a, a -> b.
   const Vec2* from[3] = {&b, &c, &a};
@@ -39,6 +42,13 @@ bool covers(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p, std::arr
   const double sum = e[0] + e[1] + e[2];
   l = {e[0] / sum, e[1] / sum, e[2] / sum};
   return true;
+}
+
+}  // namespace
+
+bool covers(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p, std::array<double, 3>& l) {
+  const double area = edge_function(a, b, c);
+  return std::abs(area) > 1e-12 && covers_oriented(a, b, c, area, p, l);  // edge-on: nothing
 }
 
 Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::uint32_t, 3>>& tris, const Camera& cam,
@@ -97,7 +107,8 @@ Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const auto& T = tris[t];
     const Eigen::Vector2d a = px[T[0]], b = px[T[1]], c = px[T[2]];
-    if (!(std::abs(edge_function(a, b, c)) > 1e-12)) continue;  // edge-on
+    const double area = edge_function(a, b, c);
+    if (!(std::abs(area) > 1e-12)) continue;  // edge-on
     const int ix0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
     const int ix1 = std::min(W - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
     const int iy0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
@@ -107,7 +118,7 @@ Image rasterise(const std::vector<Vec3>& pos, const std::vector<std::array<std::
       for (int x = ix0; x <= ix1; ++x) {
         const Eigen::Vector2d p(x + 0.5, y + 0.5);
         std::array<double, 3> lb;
-        if (!covers(a, b, c, p, lb)) continue;
+        if (!covers_oriented(a, b, c, area, p, lb)) continue;
         const double l0 = lb[0], l1 = lb[1], l2 = lb[2];
         std::array<double, 3> w;
         double d;
