@@ -264,9 +264,9 @@ FresnelReport fresnel_at(const FresnelRequest& q) {
     if (!(eta.real() > 0.0)) throw InputError({kFresnel, 0, "ior"}, "need n > 0 and k >= 0");
   }
   const double c = std::cos(r.angle_deg * kDeg);
-  r.conductor = eta.imag() > 0.0;
-  r.fresnel = r.conductor ? fresnel_conductor(c, r.outside_ior, eta) : fresnel_dielectric(c, r.outside_ior, eta.real());
-  if (!r.conductor) r.schlick = fresnel_schlick(c, r.outside_ior, eta.real());
+  const bool conductor = eta.imag() > 0.0;
+  r.fresnel = conductor ? fresnel_conductor(c, r.outside_ior, eta) : fresnel_dielectric(c, r.outside_ior, eta.real());
+  if (!conductor) r.schlick = fresnel_schlick(c, r.outside_ior, eta.real());
   r.n = eta.real();
   r.k = eta.imag();
   return r;
@@ -284,7 +284,7 @@ Report to_json(const FresnelReport& r) {
     j["material"] = *r.material;
     j["wavelength_nm"] = *r.wavelength_nm;
   }
-  j["T_meaning"] = r.conductor ? "absorbed by the conductor (1 - R)" : "transmitted (1 - R)";
+  j["T_meaning"] = r.k > 0.0 ? "absorbed by the conductor (1 - R)" : "transmitted (1 - R)";
   return j;
 }
 

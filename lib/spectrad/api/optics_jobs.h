@@ -72,9 +72,8 @@ struct FresnelRequest {
 struct FresnelReport {
   FresnelResult fresnel;
   std::optional<double> schlick;  ///< dielectrics only
-  double n = 0.0, k = 0.0;        ///< the far side's complex index
+  double n = 0.0, k = 0.0;        ///< the far side's complex index (k > 0: a conductor)
   double outside_ior = 1.0, angle_deg = 0.0;
-  bool conductor = false;
   std::optional<std::string> material;  ///< when given by name, with its wavelength [nm]
   std::optional<double> wavelength_nm;
 };
