@@ -78,7 +78,7 @@ def test_a_metal_outside_its_fit_is_refused_with_the_range(sd):
     assert r["R"] > 0.975  # 0.962 at 830 nm
 
 
-def test_jobs_warn_on_nothing_and_refuse_unknown_keywords(sd):
+def test_jobs_refuse_unknown_keywords_and_wrong_types(sd):
     with pytest.raises(ValueError, match="not a parameter of optics refract"):
         sd.optics_refract(ior_in=1.0, ior_out=1.5, angle_deg=10.0, eta=1.5)
     with pytest.raises(ValueError, match="must be a number"):

@@ -266,6 +266,9 @@ void uv_sphere(int nu, int nv, std::vector<Vec3>& p, std::vector<std::array<std:
 TEST_CASE("rasteriser: watertight on shared edges (the top-left rule): no background inside a closed mesh",
           "[render][raster]") {
   const raster::Shader red = [](std::size_t, const std::array<double, 3>&) { return raster::RGB3{1.0, 0.0, 0.0}; };
+  // (These two pass under the previous rule too, at these views and sizes: its misses need a
+  // sample within rounding of an edge. The next test, with samples placed on shared edges, is
+  // the one that tells the rules apart; these keep the pictures' end-to-end property.)
   SECTION("a UV sphere, many views and sizes: every row of the convex silhouette is one run of covered pixels") {
     std::vector<Vec3> p;
     std::vector<std::array<std::uint32_t, 3>> t;
