@@ -131,7 +131,9 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
     double pmin = 1.0;
     for (std::size_t i = 0; i < o.theta_o_deg.size(); ++i) {
       std::string det;
-      const double p = chi2_one(f, dir_deg(o.theta_o_deg[i], 20.0), o, o.seed + i, det);
+      // One stream per viewing angle, hashed from (seed, angle): seed + i made the streams of
+      // seed s the streams of seed s + 1 shifted by one angle (the runs were not independent).
+      const double p = chi2_one(f, dir_deg(o.theta_o_deg[i], 20.0), o, numeric::make_seed(o.seed, i, 0, 1), det);
       d << "theta_o " << o.theta_o_deg[i] << ": p = " << p << " (" << det << "); ";
       pmin = std::min(pmin, p);
       if (p < alpha) c.passed = false;
@@ -141,7 +143,7 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
     out.push_back(c);
 
     CheckResult w{"weight_identity", true, true, 0.0, ""};
-    numeric::Rng rng(o.seed);
+    numeric::Rng rng(numeric::make_seed(o.seed, 0, 0, 2));
     std::vector<Vec2> us(2000);
     SampleBatch b;
     for (double t : o.theta_o_deg) {
@@ -169,7 +171,7 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
   {
     CheckResult r{"reciprocity", true, (f.flags() & kReciprocal) != 0, 0.0, "max |f(wi,wo) - f(wo,wi)| / max(f)"};
     if (!delta) {
-      numeric::Rng rng(o.seed + 99);
+      numeric::Rng rng(numeric::make_seed(o.seed, 0, 0, 3));
       constexpr int kPairs = 5000;
       std::vector<Vec3> as(kPairs), bs(kPairs);
       for (int i = 0; i < kPairs; ++i) {
