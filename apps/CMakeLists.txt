@@ -16,6 +16,7 @@ add_executable(spectrad_cli
   spectrad/cmd_bench_scipy.cpp
   spectrad/cmd_spectrum.cpp
   spectrad/cmd_stress.cpp
+  spectrad/cmd_list.cpp
   spectrad/svg_png.cpp
   spectrad/plot.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)

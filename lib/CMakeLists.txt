@@ -42,6 +42,7 @@ add_custom_command(OUTPUT ${_embedded_cpp}
 
 add_library(spectrad
   spectrad/error.cpp
+  spectrad/vocabulary.cpp
   spectrad/numeric/quadrature.cpp
   spectrad/numeric/cubature.cpp
   spectrad/spectrum/wavelength_grid.cpp
@@ -142,6 +143,10 @@ add_library(spectrad
   spectrad/api/photons_job.cpp
   spectrad/api/solid_angle_job.cpp
   spectrad/api/blackbody_job.cpp
+  spectrad/api/vocabularies.cpp
+  spectrad/api/color_jobs.cpp
+  spectrad/api/brdf_model.cpp
+  spectrad/api/brdf_jobs.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -7,6 +7,10 @@ compares) the parts of docs/ that come from it:
   docs/scene-format.md   the materials table   (between <!-- registry:materials --> markers)
   docs/cli.md            the parameter table   (between <!-- registry:parameters --> markers)
   docs/scene.schema.json $defs.material and $defs.fresnel
+and the parts that come from the vocabularies (lib/spectrad/api/vocabularies.h, `spectrad list`):
+  docs/vocabularies.md   every vocabulary's table (between <!-- registry:vocabularies --> markers)
+  docs/scene.schema.json the enums of the light and shape types, the observer, the RGB space,
+                         the extrapolation and the upsampling method (each name, then its aliases)
 
 Usage: registry_docs.py SPECTRAD_BINARY DOCS_DIR [--check]
 Exit 1 with a diff summary when --check finds a difference (make docs-registry rewrites)."""
@@ -33,6 +37,41 @@ def run(binary, fmt):
                           text=True).stdout
 
 
+def run_list(binary, *args):
+    return subprocess.run([binary, "list", *args], check=True, capture_output=True, text=True).stdout
+
+
+# Where the scene schema enumerates a vocabulary: (JSON path, vocabulary).
+SCHEMA_ENUMS = (
+    (("properties", "color", "properties", "space"), "rgb-space"),
+    (("properties", "color", "properties", "observer"), "observer"),
+    (("properties", "color", "properties", "extrapolate"), "extrapolation"),
+    (("$defs", "upsampling"), "upsample-method"),
+    (("$defs", "light", "properties", "type"), "light"),
+)
+
+
+def vocabulary_enums(binary):
+    listing = {v["name"]: v for v in json.loads(run_list(binary, "--json"))}
+    out = {}
+    for path, name in SCHEMA_ENUMS:
+        out[path] = [s for t in listing[name]["terms"] for s in [t["name"], *t["aliases"]]]
+    return out
+
+
+def set_enums(schema, enums):
+    """Sets each path's enum; True when one changed."""
+    changed = False
+    for path, values in enums.items():
+        node = schema
+        for key in path:
+            node = node[key]
+        if node.get("enum") != values:
+            node["enum"] = values
+            changed = True
+    return changed
+
+
 def replace_between(text, marker, body, path):
     start, end = f"<!-- registry:{marker} -->", f"<!-- /registry:{marker} -->"
     if start not in text or end not in text:
@@ -46,10 +85,13 @@ def main():
     binary, docs = sys.argv[1], sys.argv[2]
     check = "--check" in sys.argv[3:]
     changed = []
-    for name, marker, fmt in (("scene-format.md", "materials", "markdown"), ("cli.md", "parameters", "markdown-params")):
+    sections = (("scene-format.md", "materials", lambda: run(binary, "markdown")),
+                ("cli.md", "parameters", lambda: run(binary, "markdown-params")),
+                ("vocabularies.md", "vocabularies", lambda: run_list(binary, "--markdown")))
+    for name, marker, generate in sections:
         path = f"{docs}/{name}"
         old = open(path, encoding="utf-8").read()
-        new = replace_between(old, marker, run(binary, fmt), path)
+        new = replace_between(old, marker, generate(), path)
         if new != old:
             changed.append(path)
             if not check:
@@ -57,13 +99,15 @@ def main():
     path = f"{docs}/scene.schema.json"
     schema = json.load(open(path, encoding="utf-8"))
     generated = json.loads(run(binary, "schema"))
-    if any(schema["$defs"].get(k) != v for k, v in generated.items()):
+    stale = any(schema["$defs"].get(k) != v for k, v in generated.items())
+    schema["$defs"].update(generated)
+    stale = set_enums(schema, vocabulary_enums(binary)) or stale
+    if stale:
         changed.append(path)
         if not check:
-            schema["$defs"].update(generated)
             open(path, "w", encoding="utf-8").write(compact(schema) + "\n")
     if changed and check:
-        print("out of date with the BRDF registry (run `make docs-registry`):", ", ".join(changed))
+        print("out of date with the BRDF registry or the vocabularies (run `make docs-registry`):", ", ".join(changed))
         return 1
     if changed:
         print("rewrote", ", ".join(changed))

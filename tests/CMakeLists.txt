@@ -36,6 +36,9 @@ add_executable(spectrad_tests
   optics/optics_test.cpp
   optics/metals_test.cpp
   api/jobs_test.cpp
+  api/color_jobs_test.cpp
+  api/vocabulary_test.cpp
+  api/brdf_jobs_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp

@@ -4,11 +4,9 @@
 #include <iostream>
 
 #include "cli_common.h"
+#include "spectrad/api/brdf_model.h"
 #include "spectrad/api/job.h"
 #include "spectrad/error.h"
-#include "spectrad/io/text.h"
-#include "spectrad/optics/dispersion.h"
-#include "spectrad/optics/metals.h"
 
 namespace spectrad::cli {
 
@@ -63,69 +61,24 @@ void add_model_options(CLI::App& cmd, ModelOptions& m, const std::string& model_
                  "shorthand: a metal (Au, Ag, Cu, Al: --metal) or a glass (N-BK7, BK7, fused-silica: --eta)");
 }
 
-// The model and its parameters as text, with the shorthands expanded and the Fresnel type
-// of a microfacet model resolved from what was given (--fresnel auto, the default).
-std::pair<const brdf::ModelSpec*, std::map<std::string, std::string>> model_values(const ModelOptions& m) {
-  std::string name = m.model;
-  std::map<std::string, std::string> v = m.values;
-  for (const char* prefix : {"merl:", "table:"})
-    if (name.rfind(prefix, 0) == 0) {
-      v["file"] = name.substr(std::string(prefix).size());
-      name = std::string(prefix).substr(0, std::string(prefix).size() - 1);
-    }
-  const registry::ModelSpec& spec = registry::model(name);
-  if (!m.material.empty() && !m.ior.empty())
-    throw InputError({"--material", 0, m.material}, "--material and --ior exclude each other");
-  if (!m.material.empty()) {
-    if (is_metal(m.material)) {
-      v["metal"] = m.material;
-    } else {
-      (void)glass(m.material);  // InputError for a name that is neither
-      v["eta"] = m.material;
-    }
-  }
-  if (!m.ior.empty()) {
-    const std::size_t commas = std::count(m.ior.begin(), m.ior.end(), ',');
-    const auto n = parse_numbers(m.ior, commas + 1, "ior");
-    if (n.size() > 2 || n[0] <= 0.0 || (n.size() == 2 && n[1] < 0.0))
-      throw InputError({"--ior", 0, m.ior}, "give n > 0 or n,k with k >= 0");
-    v["eta"] = fmt(n[0], 17);
-    if (n.size() == 2 && n[1] > 0.0) v["k"] = fmt(n[1], 17);
-  }
-  if (!m.f0.empty()) v["f0"] = m.f0;
-  if (spec.param("fresnel") != nullptr) {
-    std::string& type = v["fresnel"];
-    if (type.empty() || type == "auto") {
-      type = v.count("metal") || v.count("k") ? "conductor"
-             : v.count("f0")                  ? "schlick"
-             : v.count("eta")                 ? "dielectric"
-                                              : "none";
-    } else if (type == "schlick" && !v.count("f0") && v.count("eta")) {
-      // Schlick from an index: F0 = ((n - 1) / (n + 1))^2.
-      const auto n = parse_finite_double(v["eta"]);
-      if (!n) throw InputError({"--ior", 0, v["eta"]}, "Schlick's F0 from an index needs a number");
-      v["f0"] = fmt(((*n - 1) / (*n + 1)) * ((*n - 1) / (*n + 1)), 17);
-    }
-    if (type == "none")
-      for (const char* field : {"eta", "k", "metal", "f0"}) v.erase(field);
-  }
-  return {&spec, v};
+namespace {
+
+// The options as the library's model request (api/brdf_model.h): the same conversion and
+// checks as every job's, under the job's name `job`.
+api::ResolvedBrdf resolved(const ModelOptions& m, const std::string& job) {
+  static const std::vector<api::ParamSpec> params = api::brdf_model_params();
+  api::Args args{{"model", m.model}};
+  for (const auto& [name, text] : m.values) args.push_back({name, text});
+  if (!m.ior.empty()) args.push_back({"ior", m.ior});
+  if (!m.material.empty()) args.push_back({"material", m.material});
+  if (!m.f0.empty()) args.push_back({"f0", m.f0});
+  return api::resolve(api::brdf_model_request(api::Bound(job, params, args)), job);
 }
 
-BrdfPtr make_model(const ModelOptions& m) {
-  const auto [spec, values] = model_values(m);
-  return registry::build_from_text(*spec, values, false).outside;
-}
+}  // namespace
 
-ParametersUsed parameters_used(const ModelOptions& m) {
-  const auto [spec, v] = model_values(m);
-  ParametersUsed u{v, {}};
-  for (const auto& p : spec->params)
-    if (!u.values.count(p.name) && p.default_value) {
-      u.values[p.name] = *p.default_value;
-      u.defaulted.push_back(p.name);
-    }
-  return u;
-}
+BrdfPtr make_model(const ModelOptions& m, const std::string& job) { return api::build(resolved(m, job)).outside; }
+
+Json parameters_used(const ModelOptions& m, const std::string& job) { return api::parameters_json(resolved(m, job)); }
 
 }  // namespace spectrad::cli

@@ -1,8 +1,9 @@
 #pragma once
-// The BRDF model options shared by the brdf subcommands and the flux detector: one option
-// per registry parameter (brdf/registry.h), as text, and the shorthands --ior, --material,
-// --f0.
+// The BRDF model options of the subcommands that are not yet jobs (brdf tabulate, the flux
+// detector): one option per registry parameter (brdf/registry.h), as text, and the shorthands
+// --ior, --material, --f0, handed to the library's model request (api/brdf_model.h).
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <map>
 #include <string>
@@ -29,18 +30,11 @@ std::string flag_names(const std::string& name);
 /// Adds `model_flag` (the model's name) and one option per registry parameter to `cmd`.
 void add_model_options(CLI::App& cmd, ModelOptions& m, const std::string& model_flag = "--model");
 
-/// The model and its parameters as text, with the shorthands expanded and the Fresnel type
-/// of a microfacet model resolved from what was given (--fresnel auto, the default).
-std::pair<const brdf::ModelSpec*, std::map<std::string, std::string>> model_values(const ModelOptions& m);
+/// The model the options name, built through the library's model request (api/brdf_model.h:
+/// the shorthands expanded, the Fresnel type resolved); `job` names the request in errors.
+brdf::BrdfPtr make_model(const ModelOptions& m, const std::string& job);
 
-brdf::BrdfPtr make_model(const ModelOptions& m);
-
-/// Every parameter value the model is built with, as text: those given (shorthands expanded)
-/// and the registry's defaults for the rest, with the names that took a default.
-struct ParametersUsed {
-  std::map<std::string, std::string> values;
-  std::vector<std::string> defaulted;
-};
-ParametersUsed parameters_used(const ModelOptions& m);
+/// {"model_parameters": ..., "defaulted_parameters": [...]} of the model the options name.
+nlohmann::ordered_json parameters_used(const ModelOptions& m, const std::string& job);
 
 }  // namespace spectrad::cli

@@ -79,5 +79,6 @@ void register_render(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_stress(CLI::App& app);
+void register_list(CLI::App& app);
 
 }  // namespace spectrad::cli

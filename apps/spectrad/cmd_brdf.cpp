@@ -10,6 +10,7 @@
 
 #include "brdf_options.h"
 #include "cli_common.h"
+#include "job_command.h"
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/merl.h"
 #include "spectrad/brdf/microfacet.h"
@@ -30,15 +31,15 @@ namespace {
 
 // One line per wavelength, except that a run of wavelengths whose lines would read the same is
 // one line ("400-700 nm (16 wavelengths): f = 0.15915494 1/sr"): a grey BRDF prints once.
-void print_per_wavelength(const SampledWavelengths& l, const std::string& indent,
+void print_per_wavelength(const std::vector<double>& nm, const std::string& indent,
                           const std::function<std::string(std::size_t)>& line) {
-  for (std::size_t i = 0; i < l.size();) {
+  for (std::size_t i = 0; i < nm.size();) {
     const std::string text = line(i);
     std::size_t j = i + 1;
-    while (j < l.size() && line(j) == text) ++j;
-    std::cout << indent << fmt(l.nm(i));
+    while (j < nm.size() && line(j) == text) ++j;
+    std::cout << indent << fmt(nm[i]);
     if (j - i > 1)
-      std::cout << "-" << fmt(l.nm(j - 1)) << " nm (" << j - i << " wavelengths): ";
+      std::cout << "-" << fmt(nm[j - 1]) << " nm (" << j - i << " wavelengths): ";
     else
       std::cout << " nm: ";
     std::cout << text << "\n";
@@ -50,163 +51,37 @@ using namespace spectrad::brdf;
 namespace registry = spectrad::brdf;
 constexpr double kDeg = warp::kPi / 180.0;
 
-Vec3 direction(const std::string& text, const std::string& option) {
-  const auto v = parse_numbers(text, 2, option);
-  if (!(v[0] >= 0.0 && v[0] <= 90.0)) throw InputError({"--" + option, 0, text}, "theta must be in [0, 90] degrees");
-  return warp::spherical(std::cos(v[0] * kDeg), v[1] * kDeg);
+// The wavelengths a report names: "wavelength_nm" (one) or "wavelengths_nm".
+std::vector<double> report_nm(const Json& j) {
+  if (j.contains("wavelength_nm")) return {j["wavelength_nm"].get<double>()};
+  return j["wavelengths_nm"].get<std::vector<double>>();
 }
 
-SampledWavelengths wavelengths(double single) {
-  if (!std::isnan(single)) {
-    if (!(single > 0.0)) throw InputError({"--wavelength-nm", 0, std::to_string(single)}, "must be > 0");
-    return SampledWavelengths::single(single);
-  }
-  SampledWavelengths l;
-  for (double x = 400.0; x <= 700.0; x += 20.0) l.add(x, 1.0);
-  return l;
-}
+double at(const Json& v, std::size_t i) { return v.is_array() ? v[i].get<double>() : v.get<double>(); }
 
-Json values(const SampledSpectrum& v, bool single) {
-  if (single) return v[0];
-  Json a = Json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
-  return a;
-}
-
-struct AlbedoOptions {
-  CommonOptions common;
-  ModelOptions model;
-  double theta_o = 0.0, wavelength = std::nan("");
-  std::string method = "gauss";
-  int samples = 4096, gauss_n = 64;
-  std::uint64_t seed = 1;
-  double tol = 1e-6;
-  bool hemispherical = false, incident = false, no_check = false;
-};
-
-void run_albedo(const AlbedoOptions& o) {
-  if (!(o.theta_o >= 0.0 && o.theta_o <= 90.0))
-    throw InputError({"--theta-o-deg", 0, std::to_string(o.theta_o)}, "must be in [0, 90]");
-  if (o.incident && o.hemispherical)
-    throw InputError({"--incident", 0, ""}, "give either --incident or --hemispherical");
-  const BrdfPtr f = o.incident ? make_transposed(make_model(o.model)) : make_model(o.model);
-  const SampledWavelengths l = wavelengths(o.wavelength);
-  integrators::Options io;
-  io.method = integrators::parse_method(o.method);
-  io.samples = o.samples;
-  io.gauss_n = o.gauss_n;
-  io.seed = o.seed;
-  io.tolerance = o.tol;
-  io.sampling_check = !o.no_check;
-  const auto e = o.hemispherical
-                     ? integrators::hemispherical_albedo(*f, l, io)
-                     : integrators::directional_albedo(*f, warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l, io);
-  const bool single = l.size() == 1;
-  Json j;
-  j["model"] = f->name();
-  {
-    const ParametersUsed used = parameters_used(o.model);
-    j["model_parameters"] = used.values;
-    j["defaulted_parameters"] = used.defaulted;
-  }
-  j["method"] = e.method;
-  j["theta_o_deg"] = o.theta_o;
-  if (!single)
-    j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
-  else
-    j["wavelength_nm"] = l.nm(0);
-  j["albedo"] = values(e.value, single);
-  j["error_estimate"] = values(e.error, single);
-  j["error_basis"] = e.error_basis;
-  j["error_is_bound"] = e.error_is_bound;
-  j["evaluations"] = e.evaluations;
-  j["invalid_samples"] = e.invalid_samples;
-  j["counters"] = Json{{"invalid", e.invalid_samples}, {"nan", e.nan_samples}, {"inf", e.inf_samples}};
-  if (e.effective_samples > 0.0) j["effective_samples"] = e.effective_samples;
-  if (e.variance.size()) j["variance"] = values(e.variance, single);
-  j["seed"] = o.seed;
-  j["kind"] = o.hemispherical ? "hemispherical-hemispherical" : o.incident ? "directional-incident" : "directional";
-  if (o.model.model.rfind("merl:", 0) == 0) j["rgb_to_spectral"] = merl_promotion();
-  if (!o.hemispherical)
-    if (auto a = f->albedo(warp::spherical(std::cos(o.theta_o * kDeg), 0.0), l)) j["closed_form"] = values(*a, single);
-  if (o.common.json) return print_json(j);
-  std::cout << f->name() << " albedo at theta_o = " << fmt(o.theta_o) << " deg (" << e.method << ", " << e.evaluations
-            << " evaluations)\n";
-  print_per_wavelength(l, "  ", [&](std::size_t i) {
-    const auto k = static_cast<Eigen::Index>(i);
-    return fmt(e.value[k], 8) + " +- " + fmt(e.error[k], 2);
+void print_albedo(const Json& j) {
+  std::cout << j["model"].get<std::string>() << " albedo at theta_o = " << fmt(j["theta_o_deg"].get<double>())
+            << " deg (" << j["method"].get<std::string>() << ", " << j["evaluations"].get<long>() << " evaluations)\n";
+  print_per_wavelength(report_nm(j), "  ", [&](std::size_t i) {
+    return fmt(at(j["albedo"], i), 8) + " +- " + fmt(at(j["error_estimate"], i), 2);
   });
-  std::cout << "  error: " << e.error_basis << (e.error_is_bound ? "" : " (not a bound)") << "\n";
+  std::cout << "  error: " << j["error_basis"].get<std::string>()
+            << (j["error_is_bound"].get<bool>() ? "" : " (not a bound)") << "\n";
 }
 
-struct EvalOptions {
-  CommonOptions common;
-  ModelOptions model;
-  std::string wi, wo;
-  double wavelength = std::nan("");
-};
-
-void run_eval(const EvalOptions& o) {
-  const BrdfPtr f = make_model(o.model);
-  const SampledWavelengths l = wavelengths(o.wavelength);
-  const SampledSpectrum v = f->eval(direction(o.wi, "wi"), direction(o.wo, "wo"), l);
-  Json j;
-  j["model"] = f->name();
-  {
-    const ParametersUsed used = parameters_used(o.model);
-    j["model_parameters"] = used.values;
-    j["defaulted_parameters"] = used.defaulted;
-  }
-  j["f"] = values(v, l.size() == 1);
-  j["unit"] = "1/sr";
-  if (l.size() > 1) j["wavelengths_nm"] = std::vector<double>(l.nm().begin(), l.nm().end());
-  if (o.common.json) return print_json(j);
-  print_per_wavelength(l, "",
-                       [&](std::size_t i) { return "f = " + fmt(v[static_cast<Eigen::Index>(i)], 8) + " 1/sr"; });
+void print_eval(const Json& j) {
+  print_per_wavelength(report_nm(j), "", [&](std::size_t i) { return "f = " + fmt(at(j["f"], i), 8) + " 1/sr"; });
 }
 
-struct CheckCliOptions {
-  CommonOptions common;
-  ModelOptions model;
-  std::uint64_t seed = 12345;
-  int samples = 200000;
-};
-
-int run_check(const CheckCliOptions& o) {
-  const BrdfPtr f = make_model(o.model);
-  CheckOptions co;
-  co.seed = o.seed;
-  co.chi2_samples = o.samples;
-  const auto r = check_brdf(*f, co);
-  Json j;
-  j["model"] = f->name();
-  {
-    const ParametersUsed used = parameters_used(o.model);
-    j["model_parameters"] = used.values;
-    j["defaulted_parameters"] = used.defaulted;
+void print_check(const Json& j) {
+  std::cout << j["model"].get<std::string>() << " (" << j["flags"].get<std::string>() << ")\n";
+  for (const Json& c : j["checks"]) {
+    const bool passed = c["passed"].get<bool>(), expected = c["expected"].get<bool>();
+    std::cout << "  " << (passed ? "pass" : (expected ? "FAIL" : "fail (expected: the model does not claim it)"))
+              << "  " << c["name"].get<std::string>() << "  "
+              << (c["figure"].is_null() ? std::string("nan") : fmt(c["figure"].get<double>(), 4)) << "  "
+              << c["detail"].get<std::string>() << "\n";
   }
-  j["flags"] = describe_flags(f->flags());
-  Json checks = Json::array();
-  bool unexpected = false;
-  for (const auto& c : r) {
-    checks.push_back(
-        {{"name", c.name}, {"passed", c.passed}, {"expected", c.expected}, {"figure", c.figure}, {"detail", c.detail}});
-    if (c.expected && !c.passed) unexpected = true;
-  }
-  j["checks"] = checks;
-  j["unexpected_failures"] = unexpected;
-  if (o.common.json) {
-    Json clean = j;
-    for (auto& c : clean["checks"])
-      if (!std::isfinite(c["figure"].get<double>())) c["figure"] = nullptr;
-    std::cout << clean.dump(2) << "\n";
-  } else {
-    std::cout << f->name() << " (" << describe_flags(f->flags()) << ")\n";
-    for (const auto& c : r)
-      std::cout << "  " << (c.passed ? "pass" : (c.expected ? "FAIL" : "fail (expected: the model does not claim it)"))
-                << "  " << c.name << "  " << fmt(c.figure, 4) << "  " << c.detail << "\n";
-  }
-  return unexpected ? 1 : 0;
 }
 
 struct TabulateOptions {
@@ -220,7 +95,7 @@ void run_tabulate(const TabulateOptions& o) {
   std::error_code ec;
   if (std::filesystem::exists(o.out, ec) && !o.force)
     throw InputError({o.out, 0, "-o"}, "exists; pass --force to replace it");
-  const BrdfPtr f = make_model(o.model);
+  const BrdfPtr f = make_model(o.model, "brdf tabulate");
   if (o.format == "merl") {
     write_merl(*f, o.out);
     std::cout << "wrote " << o.out << " (MERL 90 x 90 x 180, " << f->name() << " at 650/550/440 nm)\n";
@@ -436,47 +311,10 @@ void register_brdf(CLI::App& app) {
       app.add_subcommand("brdf", "BRDF evaluation, directional albedo by several integrators, consistency checks");
   b->require_subcommand(1);
 
-  auto ao = std::make_shared<AlbedoOptions>();
-  auto* al = b->add_subcommand("albedo", "Directional albedo with the method's own error estimate");
-  add_model_options(*al, ao->model);
-  al->add_option("--theta-o-deg", ao->theta_o, "Viewing angle [deg]")->capture_default_str();
-  al->add_option("--wavelength-nm", ao->wavelength, "One wavelength (default: 400-700 nm every 20 nm)");
-  al->add_option(
-        "--method", ao->method,
-        "gauss | adaptive | nested | lobe | peak | mc-uniform | mc-cosine | mc-brdf | mis | qmc-sobol | qmc-halton")
-      ->capture_default_str();
-  al->add_option("--tol", ao->tol, "adaptive, nested: target absolute error")->capture_default_str();
-  al->add_flag("--no-check", ao->no_check,
-               "Skip the 4096-sample BRDF-sampled cross-check of gauss, adaptive, nested, peak, mc-uniform and "
-               "mc-cosine (convergence studies then count only the method's own evaluations; the error estimate "
-               "is then not a bound: error_is_bound)");
-  al->add_flag("--hemispherical", ao->hemispherical, "Hemispherical-hemispherical albedo instead of directional");
-  al->add_flag("--incident", ao->incident,
-               "The reflected fraction of light arriving from --theta-o-deg (integral over the outgoing directions); "
-               "differs from the directional albedo only for non-reciprocal models");
-  al->add_option("--samples", ao->samples, "MC / QMC samples")->capture_default_str();
-  al->add_option("--gauss-n", ao->gauss_n, "Gauss-Legendre nodes in cos(theta)")->capture_default_str();
-  al->add_option("--seed", ao->seed, "Random seed")->capture_default_str();
-  add_json_flag(*al, ao->common);
-  al->callback([ao] { run_albedo(*ao); });
-
-  auto eo = std::make_shared<EvalOptions>();
-  auto* ev = b->add_subcommand("eval", "f_r(wi, wo) [1/sr]");
-  add_model_options(*ev, eo->model);
-  ev->add_option("--wi", eo->wi, "theta,phi [deg]: towards the light, away from the surface (normal +z)")->required();
-  ev->add_option("--wo", eo->wo, "theta,phi [deg]: towards the viewer, away from the surface")->required();
-  ev->add_option("--wavelength-nm", eo->wavelength, "One wavelength");
-  add_json_flag(*ev, eo->common);
-  ev->callback([eo] { run_eval(*eo); });
-
-  auto co = std::make_shared<CheckCliOptions>();
-  auto* ch = b->add_subcommand("check", "Consistency harness: chi2, weight identity, reciprocity, energy, furnace");
-  add_model_options(*ch, co->model);
-  ch->add_option("--seed", co->seed, "Seed of the chi2 test")->capture_default_str();
-  ch->add_option("--samples", co->samples, "chi2 samples per viewing angle")->capture_default_str();
-  add_json_flag(*ch, co->common);
-  ch->callback([co] {
-    if (run_check(*co) != 0) throw Error("a check the model claims to pass failed (see the report)");
+  add_job_command(*b, api::job("brdf albedo"), print_albedo);
+  add_job_command(*b, api::job("brdf eval"), print_eval);
+  add_job_command(*b, api::job("brdf check"), print_check, {}, [](const Json& j) {
+    if (j["unexpected_failures"].get<bool>()) throw Error("a check the model claims to pass failed (see the report)");
   });
 
   auto lo = std::make_shared<ListOptions>();

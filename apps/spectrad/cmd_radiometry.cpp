@@ -397,7 +397,7 @@ void run_flux(const FluxOptions& o) {
   if (!o.brdf.model.empty() || o.brdf.any_parameter()) {
     if (o.brdf.model.empty())
       throw InputError({"--detector-brdf", 0, ""}, "model parameters were given: name the detector's BRDF model");
-    const brdf::BrdfPtr f = make_model(o.brdf);
+    const brdf::BrdfPtr f = make_model(o.brdf, "radiometry flux");
     std::vector<double> nm, weight;  // wavelengths and their emission weights [emission unit]
     if (spectral) {
       if (!(o.step > 0.0)) throw InputError({"--step-nm", 0, std::to_string(o.step)}, "must be > 0");
@@ -454,9 +454,9 @@ void run_flux(const FluxOptions& o) {
     }
     Json jr;
     jr["brdf"] = f->name();
-    const ParametersUsed used = parameters_used(o.brdf);
-    jr["brdf_parameters"] = used.values;
-    jr["defaulted_parameters"] = used.defaulted;
+    const Json used = parameters_used(o.brdf, "radiometry flux");
+    jr["brdf_parameters"] = used["model_parameters"];
+    jr["defaulted_parameters"] = used["defaulted_parameters"];
     jr["flux_W"] = flux_r;
     jr["error_estimate_W"] = err_r;
     if (spectral) {

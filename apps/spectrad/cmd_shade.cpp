@@ -131,9 +131,7 @@ std::vector<MaterialText> material_texts(const Options& o) {
 }
 
 shade::Highlight highlight_of(const std::string& text, const std::string& material) {
-  if (text == "light" || text == "plastic") return shade::Highlight::Light;
-  if (text == "surface" || text == "metal") return shade::Highlight::Surface;
-  throw InputError({"--material", 0, material}, "highlight must be light (plastic) or surface (metal)");
+  return shade::highlight_names().parse(text, "--material " + material, "highlight");
 }
 
 // Per vertex, the index of its material: --assign NAME:FIRST-LAST (0-based, inclusive) over the

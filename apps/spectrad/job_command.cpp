@@ -1,6 +1,7 @@
 #include "job_command.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -17,6 +18,7 @@ const char* type_of(api::Kind k) {
     case api::Kind::Direction: return "X,Y,Z";
     case api::Kind::Numbers: return "A,B,...";
     case api::Kind::Text: return "TEXT";
+    case api::Kind::Spectrum: return "NUMBER|NAME";
     case api::Kind::Choice: return "NAME";
     case api::Kind::Flag: return "";
   }
@@ -38,6 +40,7 @@ std::string help_of(const api::ParamSpec& p) {
 struct Given {
   CLI::Option* option;
   std::string name;  // the parameter's name
+  std::string flag;  // the spelling this option stands for
   bool deprecated;
 };
 
@@ -55,7 +58,16 @@ std::string flag_of(const std::string& name) {
   return "--" + f;
 }
 
-CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text) {
+Prepare ocio_from_environment(const std::string& name) {
+  return [name](api::Args& args) {
+    for (const api::Arg& a : args)
+      if (a.name == name) return;
+    if (const char* env = std::getenv("OCIO"); env && *env) args.push_back({name, std::string(env)});
+  };
+}
+
+CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text, const Prepare& prepare,
+                          const TextPrinter& after) {
   const std::string word = job.name.substr(job.name.rfind(' ') + 1);
   CLI::App* cmd = parent.add_subcommand(word, job.summary);
   auto state = std::make_shared<JobState>();
@@ -65,21 +77,23 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
   for (const api::ParamSpec& p : job.params) {
     auto add = [&](const std::string& name, bool deprecated) {
       CLI::Option* o = nullptr;
+      // --rho-d, and the parameter's own spelling --rho_d (a scene file's key) as well.
+      const std::string names = flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
       if (p.kind == api::Kind::Flag) {
-        o = cmd->add_flag(flag_of(name))->description(help_of(p));
+        o = cmd->add_flag(names)->description(help_of(p));
       } else {
         state->texts.emplace_back();
-        o = cmd->add_option(flag_of(name), state->texts.back(), help_of(p))->type_name(type_of(p.kind));
+        o = cmd->add_option(names, state->texts.back(), help_of(p))->type_name(type_of(p.kind));
       }
       if (deprecated) o->group("");  // hidden from --help
-      state->given.push_back({o, p.name, deprecated});
+      state->given.push_back({o, p.name, flag_of(name), deprecated});
     };
     add(p.name, false);
     for (const std::string& old : p.deprecated_names) add(old, true);
   }
   cmd->add_flag("--json", state->json, "Machine-readable JSON on stdout (numbers at full precision)");
   const api::Job* j = &job;
-  cmd->callback([state, j, print_text] {
+  cmd->callback([state, j, print_text, prepare, after] {
     api::Args args;
     std::size_t text = 0;
     for (const Given& g : state->given) {
@@ -87,13 +101,17 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
       const std::string* value = flag ? nullptr : &state->texts[text++];
       if (g.option->count() == 0) continue;
       if (g.deprecated)
-        std::cerr << "spectrad: warning: " << g.option->get_name() << " is deprecated: use " << flag_of(g.name)
-                  << " (removed in " << api::kDeprecatedRemovedIn << ")\n";
+        std::cerr << "spectrad: warning: " << g.flag << " is deprecated: use " << flag_of(g.name) << " (removed in "
+                  << api::kDeprecatedRemovedIn << ")\n";
       args.push_back({g.name, flag ? api::Value(true) : api::Value(*value)});
     }
+    if (prepare) prepare(args);
     const api::Report r = j->run(args);
-    if (state->json) return print_json(r);
-    print_text(r);
+    if (state->json)
+      print_json(r);
+    else
+      print_text(r);
+    if (after) after(r);
   });
   return cmd;
 }

@@ -71,6 +71,7 @@ int run(int argc, char** argv) {
     spectrad::cli::register_compare(app);
     spectrad::cli::register_bench(app);
     spectrad::cli::register_stress(app);
+    spectrad::cli::register_list(app);
     app.add_subcommand("sweep",
                        "Run a subcommand over a grid of its numeric options in one process: spectrad sweep "
                        "NAME=START:STOP:N ... [--json] -- SUBCOMMAND ARGS (a CSV or JSON table of its scalar fields)")

@@ -8,6 +8,8 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/brdf_jobs.h"
+#include "spectrad/api/brdf_model.h"
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/integrate/albedo.h"
@@ -211,18 +213,6 @@ class PythonBrdf final : public Brdf {
   std::vector<double> breaks_;
 };
 
-std::string text_of(const py::handle& v) {
-  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(v)) return std::to_string(v.cast<long long>());
-  if (PyNumber_Check(v.ptr()) != 0 && PySequence_Check(v.ptr()) == 0)  // float, numpy scalars: shortest round trip
-    return py::str(py::float_(v.cast<double>())).cast<std::string>();
-  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  // A sequence of numbers: RGB or a vector, written as the CLI takes it.
-  std::string out;
-  for (const auto& x : v) out += (out.empty() ? "" : ",") + text_of(x);
-  return out;
-}
-
 Vec3 direction_of(const py::object& wo) {
   if (py::isinstance<py::float_>(wo) || py::isinstance<py::int_>(wo)) {
     const double t = wo.cast<double>() * M_PI / 180.0;
@@ -233,20 +223,16 @@ Vec3 direction_of(const py::object& wo) {
   return v.normalized();
 }
 
-py::dict estimate_dict(const integrators::Estimate& e) {
-  py::dict d;
+// The estimate as the brdf albedo job reports it (api::estimate_json: albedo, error_estimate,
+// the counters, ...; arrays, one entry per wavelength), with `value` and `error` as numpy arrays
+// as before (deprecated: CHANGELOG.md).
+py::object estimate_dict(const integrators::Estimate& e) {
+  py::dict d = to_python(api::estimate_json(e, false));
+  d["method"] = e.method;
   d["value"] = to_array(e.value.data(), static_cast<std::size_t>(e.value.size()));
   d["error"] = to_array(e.error.data(), static_cast<std::size_t>(e.error.size()));
-  if (e.variance.size() > 0)
-    d["variance"] = to_array(e.variance.data(), static_cast<std::size_t>(e.variance.size()));
-  else
-    d["variance"] = py::none();
-  d["evaluations"] = e.evaluations;
-  d["invalid_samples"] = e.invalid_samples;
-  d["effective_samples"] = e.effective_samples;
-  d["method"] = e.method;
-  d["error_basis"] = e.error_basis;
-  d["error_is_bound"] = e.error_is_bound;
+  if (!d.contains("variance")) d["variance"] = py::none();
+  if (!d.contains("effective_samples")) d["effective_samples"] = e.effective_samples;
   return d;
 }
 
@@ -454,23 +440,20 @@ weight identity, reciprocity, energy (max albedo <= 1) and, for microfacet model
   m.def(
       "brdf",
       [](const std::string& model, bool rgb, const py::kwargs& params) {
-        const brdf::ModelSpec& spec = brdf::model(model);
-        std::map<std::string, std::string> values;
-        std::string desc = spec.name;
+        // The library's model request (api/brdf_model.h), as the command line's brdf jobs use
+        // it: the same parameters, shorthands (ior, material, f0), Fresnel inference and checks.
+        static const std::vector<api::ParamSpec> specs = api::brdf_model_params();
+        api::Args args{{"model", model}};
+        std::string desc = model;
         for (const auto& [k, v] : params) {
-          values[k.cast<std::string>()] = text_of(v);
-          desc += " " + k.cast<std::string>() + "=" + text_of(v);
+          const std::string name = k.cast<std::string>();
+          args.push_back({name, to_value(v, "brdf", name)});
+          desc += " " + name + "=" + py::str(v).cast<std::string>();
         }
-        // A Fresnel factor's type from its fields, as the command line infers it
-        // (apps/spectrad/brdf_options.cpp): metal or k a conductor, f0 Schlick, eta a dielectric.
-        if (spec.param("fresnel") != nullptr && !values.count("fresnel")) {
-          const char* type = values.count("metal") || values.count("k") ? "conductor"
-                             : values.count("f0")                       ? "schlick"
-                             : values.count("eta")                      ? "dielectric"
-                                                                        : nullptr;
-          if (type) values["fresnel"] = type;
-        }
-        brdf::BuiltModel built = brdf::build_from_text(spec, values, rgb);
+        const api::Bound bound("brdf", specs, args);
+        for (const std::string& w : bound.warnings())
+          if (PyErr_WarnEx(PyExc_DeprecationWarning, ("brdf: " + w).c_str(), 1) != 0) throw py::error_already_set();
+        const brdf::BuiltModel built = api::build(api::resolve(api::brdf_model_request(bound), "brdf"), rgb);
         return PyBrdf{built.outside, desc};
       },
       py::arg("model"), py::arg("rgb") = false,

@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/color_jobs.h"
 #include "spectrad/color/batch.h"
 #include "spectrad/color/cct.h"
 #include "spectrad/color/color_space.h"
@@ -94,12 +95,30 @@ Array xyz_spectrum(const Spectrum& s, const std::optional<SpectrumArg>& illumina
   return out;
 }
 
-py::dict cct_dict(const CctResult& r, CctMethod m) {
-  py::dict d;
-  d["cct_K"] = r.cct_K;
-  d["duv"] = r.duv;
-  d["meaningful"] = r.meaningful;
-  d["method"] = to_string(m);
+// A Spectrum object's CCT and CRI have the jobs' reports (a name goes through the job itself).
+py::object cct_report(const SpectrumArg& s, const std::string& method) {
+  if (const auto* name = std::get_if<std::string>(&s))
+    return to_python(api::job("color cct").run({{"spectrum", *name}, {"method", method}}));
+  const CctMethod cm = parse_cct_method(method);
+  const CctResult r = cct_of_spectrum(std::get<Spectrum>(s), cm);
+  return to_python(
+      api::to_json(api::CctReport{std::get<Spectrum>(s).name(), to_string(cm), r.cct_K, r.duv, r.meaningful}));
+}
+
+// R1..R14 stay a numpy array, as cri() has always returned them.
+py::object cri_report(const SpectrumArg& s) {
+  api::Report j;
+  if (const auto* name = std::get_if<std::string>(&s)) {
+    j = api::job("color cri").run({{"spectrum", *name}});
+  } else {
+    const Spectrum& sp = std::get<Spectrum>(s);
+    const CriResult r = colour_rendering_index(sp);
+    j = api::to_json(api::CriReport{sp.name(), r.daylight_reference ? "CIE daylight" : "Planckian", r.Ra, r.cct_K,
+                                    r.duv, r.dc, r.R, r.dc_ok});
+  }
+  py::dict d = to_python(j);
+  const std::vector<double> R = j["R"].get<std::vector<double>>();
+  d["R"] = to_array(R.data(), R.size());
   return d;
 }
 
@@ -273,12 +292,8 @@ weights, graphic arts by default) or '2000' (CIE 142-2001, as Sharma, Wu & Dalal
 Threaded (threads=0: all cores) with the GIL released. Returns (...).)");
 
   m.def(
-      "cct",
-      [](const SpectrumArg& s, const std::string& method) {
-        const CctMethod cm = parse_cct_method(method);
-        return cct_dict(cct_of_spectrum(spectrum_arg(s, "spectrum"), cm), cm);
-      },
-      py::arg("spectrum"), py::arg("method") = "ohno2013",
+      "cct", [](const SpectrumArg& s, const std::string& method) { return cct_report(s, method); }, py::arg("spectrum"),
+      py::arg("method") = "ohno2013",
       "Correlated colour temperature [K] and Duv of a light (CIE 1931 2 deg, CIE 15:2004 Sec. 9.5): "
       "Ohno 2013 or Robertson 1968. meaningful is |Duv| <= 0.05.");
   m.def(
@@ -304,20 +319,7 @@ Threaded (threads=0: all cores) with the GIL released. Returns (...).)");
       },
       py::arg("T"), "CIE 1960 (u, v) of the Planckian radiator at T [K] (Planck's law against the 1931 CMFs).");
   m.def(
-      "cri",
-      [](const SpectrumArg& s) {
-        const CriResult r = colour_rendering_index(spectrum_arg(s, "spectrum"));
-        py::dict d;
-        d["Ra"] = r.Ra;
-        d["R"] = to_array(r.R.data(), r.R.size());
-        d["cct_K"] = r.cct_K;
-        d["duv"] = r.duv;
-        d["dc"] = r.dc;
-        d["dc_ok"] = r.dc_ok;
-        d["reference"] = r.daylight_reference ? "CIE daylight" : "Planckian";
-        return d;
-      },
-      py::arg("spectrum"),
+      "cri", [](const SpectrumArg& s) { return cri_report(s); }, py::arg("spectrum"),
       "CIE 13.3-1995 colour rendering: Ra, R1..R14 (R[0] is R1), the CCT, DC (< 5.4e-3 for a valid index).");
 
   m.def(

@@ -9,12 +9,10 @@
 
 #include "common.h"
 #include "spectrad/api/job.h"
+#include "spectrad/api/vocabularies.h"
 
 namespace spectrad::python {
-namespace {
 
-// A report (JSON) as Python objects: dicts (in the report's key order), lists, floats, ints,
-// bools, strings, None.
 py::object to_python(const api::Report& j) {
   switch (j.type()) {
     case api::Report::value_t::object: {
@@ -36,7 +34,6 @@ py::object to_python(const api::Report& j) {
   }
 }
 
-// A keyword's value as the library's Value (the library converts and checks it).
 api::Value to_value(const py::handle& o, const std::string& job, const std::string& name) {
   if (o.is_none()) return std::monostate{};
   if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
@@ -55,6 +52,8 @@ api::Value to_value(const py::handle& o, const std::string& job, const std::stri
   throw InputError({job, 0, name}, "must be a number, numbers, text or a bool, not " +
                                        std::string(py::str(o.get_type().attr("__name__"))));
 }
+
+namespace {
 
 py::object run_job(const api::Job& job, const py::kwargs& kw) {
   api::Args args;
@@ -91,6 +90,7 @@ py::dict param_dict(const api::ParamSpec& p) {
   d["count"] = p.count;
   d["choices"] = p.choices;
   d["deprecated_names"] = p.deprecated_names;
+  d["budget"] = p.budget;
   return d;
 }
 
@@ -141,6 +141,18 @@ void bind_jobs(py::module_& m) {
       "The library's jobs (the command line's subcommands that Python offers too): name, function, summary "
       "parameters (name, kind, unit, help, required, default, range, count, choices, deprecated_names) and "
       "examples (valid keyword sets).");
+  m.def(
+      "vocabularies",
+      [](const std::optional<std::string>& name) -> py::object {
+        if (name) return to_python(api::to_json(api::vocabulary(*name)));
+        py::list out;
+        for (const VocabularyInfo& v : api::vocabularies()) out.append(to_python(api::to_json(v)));
+        return out;
+      },
+      py::arg("name") = py::none(),
+      "The vocabularies (the command line's `spectrad list`): every name a choice accepts, with its meaning "
+      "and its other spellings. With a name, that one: {name, description, terms: [{name, description, "
+      "aliases}]}; without, a list of them all.");
   m.def(
       "run", [](const std::string& name, const py::kwargs& kw) { return run_job(api::job(name), kw); }, py::arg("job"),
       "Runs a job by name ('optics refract') with its parameters as keywords; returns its report as a dict "

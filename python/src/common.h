@@ -4,18 +4,30 @@
 // the leading shape).
 #include <cstddef>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include "spectrad/spectrum/spectrum.h"
 #include "spectrad/spectrum/wavelength_grid.h"
 
 namespace spectrad::python {
 
 namespace py = pybind11;
+
+/// A job's report (spectrad/api/job.h, JSON) as Python objects: dicts in the report's key
+/// order, lists, floats, ints, bools, strings, None.
+py::object to_python(const nlohmann::ordered_json& report);
+
+/// A keyword's value as the library's api::Value (the library converts and checks it):
+/// None, bools, numbers, text, sequences of numbers; InputError naming `job` and `name` else.
+std::variant<std::monostate, bool, double, std::string, std::vector<double>> to_value(const py::handle& o,
+                                                                                      const std::string& job,
+                                                                                      const std::string& name);
 
 /// A C-contiguous float64 view of whatever the user passed (lists, ints, float32 arrays are
 /// converted; a float64 C array is used in place).

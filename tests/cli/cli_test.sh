@@ -61,7 +61,7 @@ expect_json "xyz: a reflectance's -0.003 of noise is kept" 'd["Y"] > 0' -- color
 expect_error "xyz --csv is for several spectra" 2 "several spectra" -- color xyz --spectrum D65 --csv
 expect_json "diverge: a 1 nm flat reflectance does not diverge" 'all(r["delta_e2000"]<1e-9 for r in d["rows"])' -- diverge --samples "$DATA/white_1nm.csv" --json
 expect_json "xyz white -> srgb (1,1,1) through OCIO" 'all(abs(v-1)<1e-3 for v in d["srgb"])' -- color xyz --spectrum "$DATA/white.csv" --illuminant D65 --json
-expect_error "xyz: a reflectance without a light says what to add" 2 "add --illuminant" -- color xyz --spectrum TCS12 --json
+expect_error "xyz: a reflectance without a light says what to add" 2 "illuminant: 'TCS12' is a reflectance: its colour needs a light; add the illuminant" -- color xyz --spectrum TCS12 --json
 expect_json "xyz: --as-light reads a reflectance as an emission" 'abs(d["Y"]-100)<1e-9 and d["mode"]=="emissive"' -- color xyz --spectrum TCS12 --as-light --json
 expect_json "xyz 10 degree observer" 'abs(d["x"]-0.31381)<2e-5' -- color xyz --spectrum D65 --observer cie1964-10 --json
 expect_json "xyz blackbody absolute luminance is finite and positive" 'd["Y"]>0 and "absolute" in d["normalisation"]' -- color xyz --spectrum blackbody:2856 --json
@@ -101,7 +101,7 @@ expect_json "cri F2" 'abs(d["Ra"]-64)<0.5 and len(d["R"])==14 and "cct_K" in d' 
 # 618 nm); a grey round-trips to within the white basis' 8e-4.
 expect_json "upsample red" 'len(d["bins"])==10 and abs(d["bins"][0]["reflectance"]-0.1012)<1e-9 and abs(d["bins"][7]["reflectance"]-1.0149)<1e-9 and d["round_trip"]["max_abs_error"]>0' -- color upsample --rgb 1,0,0 --json
 expect_json "upsample grey" 'd["round_trip"]["max_abs_error"]<8e-4*0.5 and d["method"]=="smits1999"' -- color upsample --rgb 0.5,0.5,0.5 --json
-expect_error "upsample negative" 2 "field 'g'" -- color upsample --rgb 0.5,-0.1,0.5 --json
+expect_error "upsample negative" 2 "rgb: -0.1 is out of range: need >= 0" -- color upsample --rgb 0.5,-0.1,0.5 --json
 # Jakob-Hanika: a grey is flat with c2 = u/sqrt(1-u^2), u = 2g-1 (g = 0.25: -0.57735).
 expect_json "upsample jakob grey" 'abs(d["coefficients"][2]+0.5773502692)<1e-6 and abs(d["coefficients"][0])<1e-6 and d["round_trip"]["max_abs_error"]<1e-8' -- color upsample --rgb 0.25,0.25,0.25 --method jakob-hanika2019 --json
 expect_json "upsample jakob colour" 'd["round_trip"]["max_abs_error"]<1e-4 and len(d["bins"])==48' -- color upsample --rgb 0.8,0.4,0.1 --method jakob-hanika2019 --json
@@ -278,7 +278,7 @@ expect_json "brdf: the scene's parameter names are the flags (ward rho_d, rho_s)
 expect_error "brdf negative alpha" 2 "alpha" -- brdf albedo --model ggx --alpha -1 --json
 R_AU=$("$BIN" optics fresnel --material Au --wavelength-nm 600 --angle-deg 0 --json | python3 -c 'import json,sys; print(json.load(sys.stdin)["R"])')
 expect_json "a named metal works where a spectrum does: Lambert of albedo Au is gold's normal-incidence Fresnel R" "abs(d['albedo']-$R_AU)<1e-9" -- brdf albedo --model lambert --albedo Au --wavelength-nm 600 --json
-expect_json "brdf: the parameters used are echoed, defaults named" 'd["model_parameters"]=={"exponent":"20","kd":"0","ks":"0.5"} and d["defaulted_parameters"]==["kd"]' -- brdf albedo --model phong-classic --ks 0.5 --exponent 20 --wavelength-nm 550 --json
+expect_json "brdf: the parameters used are echoed, defaults named" 'd["model_parameters"]=={"exponent":20,"kd":0,"ks":0.5} and d["defaulted_parameters"]==["kd"]' -- brdf albedo --model phong-classic --ks 0.5 --exponent 20 --wavelength-nm 550 --json
 
 # --- shade -----------------------------------------------------------------------------
 printf 'x,y,z,nx,ny,nz\n0,0,0,0,0,1\n2,0,0,0,0,-1\n' > "$TMP/v.csv"

@@ -85,7 +85,7 @@ def valid_variants(job, example):
             lo, lo_open, hi, hi_open = spec_range(p)
             if math.isfinite(lo) and not lo_open:
                 yield f"{name} at its lower bound", {**example, name: lo}
-            if math.isfinite(hi) and not hi_open:
+            if math.isfinite(hi) and not hi_open and not p["budget"]:  # a budget's bound is valid but slow
                 yield f"{name} at its upper bound", {**example, name: hi}
         if p["kind"] == "3-vector":
             for scale in (1e-300, 1e300):
@@ -117,6 +117,8 @@ def invalid_variants(job, example):
             bad.append("unobtainium")
         elif p["kind"] == "text":
             bad.append("no-such-spectrum-name")
+        elif p["kind"] == "spectrum":
+            bad += [math.nan, math.inf, -math.inf, "no-such-spectrum-name"]
         for b in bad:
             yield f"{name}={b!r}", {**example, name: b}
     for p in job["params"]:
@@ -143,7 +145,7 @@ def test_every_job_has_examples_and_the_registry_is_complete():
         assert j["examples"], j["name"]
         assert callable(getattr(spectrad, j["function"])), j["function"]
         for p in j["params"]:
-            assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "choice", "flag"), p
+            assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "spectrum", "choice", "flag"), p
 
 
 @pytest.mark.parametrize("job,kwargs,valid", cases())

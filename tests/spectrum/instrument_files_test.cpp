@@ -131,7 +131,7 @@ TEST_CASE("a 380-730 nm measurement: refused by default naming the option, neare
   // The spelling of the option and the scene key.
   CHECK(parse_file_extrapolation("nearest") == Extrapolation::Clamp);
   CHECK(parse_file_extrapolation("error") == Extrapolation::Error);
-  CHECK_THROWS_WITH(parse_file_extrapolation("clamp", "extrapolate"), Contains("use error") && Contains("nearest"));
+  CHECK_THROWS_WITH(parse_file_extrapolation("clamp", "extrapolate"), Contains("choose one of error or nearest"));
 }
 
 TEST_CASE("scenes: color.extrapolate reads a 380-730 nm material; refused without it", "[scene][extrapolate]") {

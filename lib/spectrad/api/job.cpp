@@ -17,6 +17,14 @@ Job make_optics_fresnel_job();
 Job make_radiometry_photons_job();
 Job make_radiometry_solid_angle_job();
 Job make_radiometry_blackbody_job();
+Job make_color_xyz_job();
+Job make_color_delta_e_job();
+Job make_color_cct_job();
+Job make_color_cri_job();
+Job make_color_upsample_job();
+Job make_brdf_eval_job();
+Job make_brdf_albedo_job();
+Job make_brdf_check_job();
 
 Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
     : job_(job), params_(&params) {
@@ -88,6 +96,19 @@ std::optional<std::string> Bound::text(std::string_view name) const {
   return to_text(spec(name), *v, job_);
 }
 
+std::optional<std::variant<double, std::string>> Bound::spectrum(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_spectrum(spec(name), *v, job_);
+}
+
+std::optional<std::string> Bound::choice(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  const ParamSpec& p = spec(name);
+  return p.choices[check_choice(p, to_text(p, *v, job_), job_)];
+}
+
 bool Bound::flag(std::string_view name) const {
   const Value* v = value(name);
   return v != nullptr && to_flag(spec(name), *v, job_);
@@ -116,6 +137,14 @@ const std::vector<Job>& jobs() {
       make_radiometry_solid_angle_job(),  // solid_angle_job.cpp
       make_radiometry_blackbody_job(),    // blackbody_job.cpp
       make_radiometry_photons_job(),      // photons_job.cpp
+      make_color_xyz_job(),               // color_jobs.cpp
+      make_color_delta_e_job(),           // color_jobs.cpp
+      make_color_cct_job(),               // color_jobs.cpp
+      make_color_cri_job(),               // color_jobs.cpp
+      make_color_upsample_job(),          // color_jobs.cpp
+      make_brdf_eval_job(),               // brdf_jobs.cpp
+      make_brdf_albedo_job(),             // brdf_jobs.cpp
+      make_brdf_check_job(),              // brdf_jobs.cpp
   };
   return all;
 }

@@ -50,6 +50,7 @@ const char* kind_name(Kind k) {
     case Kind::Direction: return "3-vector";
     case Kind::Numbers: return "numbers";
     case Kind::Text: return "text";
+    case Kind::Spectrum: return "spectrum";
     case Kind::Choice: return "choice";
     case Kind::Flag: return "flag";
   }
@@ -150,6 +151,20 @@ bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job) {
   refuse(spec, job, "must be true or false");
 }
 
+std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job) {
+  if (const auto* d = std::get_if<double>(&v)) return check_number(spec, *d, job);
+  if (const auto* t = std::get_if<std::string>(&v)) {
+    const std::string s = text::trim(*t);
+    if (auto x = parse_finite_double(s)) return check_number(spec, *x, job);
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    if (!s.empty() && end == s.c_str() + s.size()) return check_number(spec, x, job);  // nan, inf: refused
+    if (s.empty()) refuse(spec, job, "must be a number or a spectrum's name or file");
+    return s;
+  }
+  refuse(spec, job, "must be a number or a spectrum's name or file");
+}
+
 double check_number(const ParamSpec& spec, double v, const std::string& job) {
   if (!std::isfinite(v)) refuse(spec, job, number_text(v) + " is not a finite number");
   if (!spec.range.contains(v))
@@ -178,6 +193,8 @@ Vec3 check_direction(const ParamSpec& spec, const Vec3& v, const std::string& jo
 std::size_t check_choice(const ParamSpec& spec, const std::string& v, const std::string& job) {
   for (std::size_t i = 0; i < spec.choices.size(); ++i)
     if (spec.choices[i] == v) return i;
+  for (const auto& [alias, choice] : spec.choice_aliases)
+    if (alias == v) return check_choice(spec, choice, job);
   refuse(spec, job, "'" + v + "': choose one of " + join_choices(spec.choices));
 }
 

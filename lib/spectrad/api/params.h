@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -36,6 +37,7 @@ enum class Kind {
   Direction,  ///< three finite numbers, not all zero; normalised
   Numbers,    ///< `count` finite numbers, each in the range ("a,b" on the command line)
   Text,       ///< a name or a file path
+  Spectrum,   ///< a finite number (a constant), or a spectrum's name or file
   Choice,     ///< one of `choices`
   Flag,       ///< true or false
 };
@@ -63,10 +65,14 @@ struct ParamSpec {
   std::string help;     ///< one line, without the unit or the default
   Value default_value;  ///< what the job uses when the argument is not given (monostate: none)
   bool required = false;
-  Range range;                                ///< Number and Numbers (each component)
-  std::size_t count = 0;                      ///< Numbers: how many
-  std::vector<std::string> choices;           ///< Choice
-  std::vector<std::string> deprecated_names;  ///< old spellings, still accepted with a warning
+  Range range;                                                      ///< Number and Numbers (each component)
+  std::size_t count = 0;                                            ///< Numbers: how many
+  std::vector<std::string> choices;                                 ///< Choice
+  std::vector<std::pair<std::string, std::string>> choice_aliases;  ///< Choice: (other spelling, its choice)
+  std::vector<std::string> deprecated_names;                        ///< old spellings, still accepted with a warning
+  /// A work budget (samples, evaluations): its upper bound is valid but slow to run, so the
+  /// examples and the parity test do not try it.
+  bool budget = false;
 };
 
 /// A parameter with the four fields every one has; the rest are set on the result.
@@ -90,11 +96,15 @@ Vec3 to_vector3(const ParamSpec& spec, const Value& v, const std::string& job);
 std::vector<double> to_numbers(const ParamSpec& spec, const Value& v, const std::string& job);
 std::string to_text(const ParamSpec& spec, const Value& v, const std::string& job);
 bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job);
+/// A Spectrum parameter: a number (text that reads as one is one; NaN and infinities are
+/// refused) or a name.
+std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job);
 
 /// The one validation of typed values, used by every job's typed entry point (so a C++ caller
 /// who fills a request by hand is held to the same rules): a finite number inside the range;
 /// each of several numbers so; a direction finite and non-zero, returned normalised; a choice
-/// among spec.choices (returned as its index). InputError({job, 0, spec.name}, why) otherwise.
+/// among spec.choices or their aliases (returned as the choice's index). InputError({job, 0, spec.name}, why)
+/// otherwise.
 double check_number(const ParamSpec& spec, double v, const std::string& job);
 void check_numbers(const ParamSpec& spec, const std::vector<double>& v, const std::string& job);
 Vec3 check_direction(const ParamSpec& spec, const Vec3& v, const std::string& job);

@@ -238,42 +238,66 @@ DualParam text_param(const ModelArgs& a, const std::string& text, const std::str
   return a.dual_of(resolve_spectrum(text, field));
 }
 
+// A Colour or Index parameter from a number (a constant) or text (text_param).
+DualParam value_param(const ModelArgs& a, const ModelValue& v, const std::string& spec, const std::string& field,
+                      bool index) {
+  if (const double* x = std::get_if<double>(&v)) {
+    if (!std::isfinite(*x)) throw InputError({"brdf " + spec, 0, field}, "must be a finite number, not nan or inf");
+    return {Param(*x), Param(*x)};
+  }
+  return text_param(a, std::get<std::string>(v), field, index);
+}
+
+std::string value_text(const ModelValue& v, const std::string& spec, const std::string& field) {
+  if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  throw InputError({"brdf " + spec, 0, field}, "must be a name, not a number");
+}
+
 }  // namespace
 
-BuiltModel build_from_text(const ModelSpec& spec, const std::map<std::string, std::string>& values, bool rgb_model,
-                           RgbSpace space, ObserverId observer) {
+BuiltModel build_from_values(const ModelSpec& spec, const std::map<std::string, ModelValue>& values, bool rgb_model,
+                             RgbSpace space, ObserverId observer) {
   ModelArgs a(spec, rgb_model, space, observer);
   const ParamSpec* fresnel = nullptr;
   for (const ParamSpec& p : spec.params)
     if (p.kind == ParamKind::Fresnel) fresnel = &p;
   FresnelArgs f;
   bool fresnel_given = false;
-  for (const auto& [name, text] : values) {
+  for (const auto& [name, value] : values) {
     // A Fresnel parameter's fields, for a model that has no parameter of that name itself.
     if (fresnel && !spec.param(name) && (name == "eta" || name == "k" || name == "f0" || name == "metal")) {
       fresnel_given = true;
       if (name == "metal")
-        f.metal = text;
+        f.metal = value_text(value, spec.name, name);
       else
-        (name == "eta" ? f.eta : name == "k" ? f.k : f.f0) = text_param(a, text, name, name != "f0");
+        (name == "eta" ? f.eta : name == "k" ? f.k : f.f0) = value_param(a, value, spec.name, name, name != "f0");
       continue;
     }
     const ParamSpec* p = spec.param(name);
     if (!p) throw InputError({"brdf " + spec.name, 0, name}, "is not a parameter of " + spec.name);
     switch (p->kind) {
       case ParamKind::Colour:
-      case ParamKind::Index: a.set(name, text_param(a, text, name, p->kind == ParamKind::Index)); break;
+      case ParamKind::Index: a.set(name, value_param(a, value, spec.name, name, p->kind == ParamKind::Index)); break;
       case ParamKind::Number: {
-        const auto v = parse_finite_double(text);
-        if (!v) throw InputError({"brdf " + spec.name, 0, name}, "'" + text + "' is not a finite number");
+        std::optional<double> v;
+        if (const double* x = std::get_if<double>(&value))
+          v = std::isfinite(*x) ? std::optional<double>(*x) : std::nullopt;
+        else
+          v = parse_finite_double(std::get<std::string>(value));
+        if (!v)
+          throw InputError({"brdf " + spec.name, 0, name},
+                           "'" +
+                               (std::holds_alternative<double>(value) ? std::to_string(std::get<double>(value))
+                                                                      : std::get<std::string>(value)) +
+                               "' is not a finite number");
         a.set(name, *v);
         break;
       }
       case ParamKind::Choice:
       case ParamKind::Metal:
-      case ParamKind::File: a.set(name, text); break;
+      case ParamKind::File: a.set(name, value_text(value, spec.name, name)); break;
       case ParamKind::Fresnel:
-        f.type = text;
+        f.type = value_text(value, spec.name, name);
         fresnel_given = true;
         break;
     }
@@ -281,6 +305,13 @@ BuiltModel build_from_text(const ModelSpec& spec, const std::map<std::string, st
   if (fresnel_given) a.set(fresnel->name, f);
   a.check();
   return spec.make(a);
+}
+
+BuiltModel build_from_text(const ModelSpec& spec, const std::map<std::string, std::string>& values, bool rgb_model,
+                           RgbSpace space, ObserverId observer) {
+  std::map<std::string, ModelValue> v;
+  for (const auto& [name, text] : values) v.emplace(name, text);
+  return build_from_values(spec, v, rgb_model, space, observer);
 }
 
 }  // namespace spectrad::brdf

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "spectrad/brdf/brdf.h"
@@ -149,6 +150,17 @@ class ModelArgs {
   std::map<std::string, std::string> texts_;
   std::map<std::string, FresnelArgs> fresnels_;
 };
+
+/// A parameter's value as a front end hands it over: a number, or text (a spectrum name or
+/// file, a glass, a metal, a choice, a path).
+using ModelValue = std::variant<double, std::string>;
+
+/// Builds `spec` from values (name -> number or text): numbers as they are (a Colour or Index
+/// number is a constant; non-finite numbers are refused); text as build_from_text reads it. A
+/// Fresnel parameter's fields as the separate entries "eta", "k", "f0", "metal" beside its
+/// type. InputError names the parameter as the field.
+BuiltModel build_from_values(const ModelSpec& spec, const std::map<std::string, ModelValue>& values, bool rgb_model,
+                             RgbSpace space = RgbSpace::LinRec709, ObserverId observer = ObserverId::Cie1931_2);
 
 /// Builds `spec` from text values (name -> text, as on the command line or in the stress
 /// sweep's edge cases): numbers; Colour and Index as a number or a spectrum name or file

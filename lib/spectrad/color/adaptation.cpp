@@ -34,23 +34,23 @@ XYZ adapt(const XYZ& c, AdaptationMethod m, const XYZ& ws, const XYZ& wd) {
   return as_xyz(adaptation_matrix(m, ws, wd) * as_vector(c));
 }
 
-AdaptationMethod parse_adaptation(std::string_view name, const std::string& option) {
-  if (name == "none") return AdaptationMethod::None;
-  if (name == "von-kries" || name == "vonkries") return AdaptationMethod::VonKries;
-  if (name == "bradford") return AdaptationMethod::Bradford;
-  if (name == "cat02") return AdaptationMethod::Cat02;
-  throw InputError({"adaptation", 0, option},
-                   "'" + std::string(name) + "' is not an adaptation; use none, von-kries, bradford or cat02");
+const Vocabulary<AdaptationMethod>& adaptation_names() {
+  static constexpr Entry<AdaptationMethod> kTerms[] = {
+      {AdaptationMethod::None, {"none", "no adaptation: XYZ used as they are", ""}},
+      {AdaptationMethod::VonKries,
+       {"von-kries", "von Kries scaling of the Hunt-Pointer-Estevez cone responses", "vonkries"}},
+      {AdaptationMethod::Bradford, {"bradford", "the linearised Bradford transform (Lam 1985)", ""}},
+      {AdaptationMethod::Cat02, {"cat02", "CIECAM02's CAT02, complete adaptation (CIE 159:2004)", ""}},
+  };
+  static constexpr Vocabulary<AdaptationMethod> kVocabulary("adaptation", "an adaptation",
+                                                            "chromatic adaptation transforms", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(AdaptationMethod m) {
-  switch (m) {
-    case AdaptationMethod::None: return "none";
-    case AdaptationMethod::VonKries: return "von-kries";
-    case AdaptationMethod::Bradford: return "bradford";
-    case AdaptationMethod::Cat02: return "cat02";
-  }
-  return "?";
+AdaptationMethod parse_adaptation(std::string_view name, const std::string& option) {
+  return adaptation_names().parse(name, "adaptation", option);
 }
+
+const char* to_string(AdaptationMethod m) { return adaptation_names().name_of(m); }
 
 }  // namespace spectrad

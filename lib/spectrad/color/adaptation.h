@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "spectrad/color/types.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -29,6 +30,8 @@ Eigen::Matrix3d adaptation_matrix(AdaptationMethod m, const XYZ& source_white, c
 
 XYZ adapt(const XYZ& c, AdaptationMethod m, const XYZ& source_white, const XYZ& destination_white);
 
+/// The vocabulary "adaptation".
+const Vocabulary<AdaptationMethod>& adaptation_names();
 /// "none" | "von-kries" | "bradford" | "cat02"; InputError otherwise.
 AdaptationMethod parse_adaptation(std::string_view name, const std::string& option = "adapt");
 const char* to_string(AdaptationMethod m);

@@ -138,21 +138,22 @@ XYZ GridTristimulus::apply(std::span<const double> values) const {
   return {o[0], o[1], o[2]};
 }
 
-DeltaEFormula parse_delta_e_formula(std::string_view name, const std::string& field) {
-  if (name == "76" || name == "cie76") return DeltaEFormula::Cie76;
-  if (name == "94" || name == "cie94") return DeltaEFormula::Cie94;
-  if (name == "2000" || name == "ciede2000") return DeltaEFormula::Ciede2000;
-  throw InputError({field, 0, std::string(name)}, "use 76, 94 or 2000");
+const Vocabulary<DeltaEFormula>& delta_e_formula_names() {
+  static constexpr Entry<DeltaEFormula> kTerms[] = {
+      {DeltaEFormula::Ciede2000, {"2000", "CIEDE2000 (CIE 142-2001; Sharma, Wu & Dalal 2005)", "ciede2000"}},
+      {DeltaEFormula::Cie94, {"94", "CIE 1994 (CIE 116-1995); the first colour is the reference", "cie94"}},
+      {DeltaEFormula::Cie76, {"76", "CIE 1976: the Euclidean distance in CIELAB (CIE 15:2004 eq. 8.12)", "cie76"}},
+  };
+  static constexpr Vocabulary<DeltaEFormula> kVocabulary("delta-e-formula", "a colour-difference formula",
+                                                         "colour differences of CIELAB pairs", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(DeltaEFormula f) {
-  switch (f) {
-    case DeltaEFormula::Cie76: return "76";
-    case DeltaEFormula::Cie94: return "94";
-    case DeltaEFormula::Ciede2000: return "2000";
-  }
-  return "?";
+DeltaEFormula parse_delta_e_formula(std::string_view name, const std::string& field) {
+  return delta_e_formula_names().parse(name, "colour difference", field);
 }
+
+const char* to_string(DeltaEFormula f) { return delta_e_formula_names().name_of(f); }
 
 void delta_e_batch(const double* lab1, std::size_t stride1, const double* lab2, std::size_t stride2, std::size_t n,
                    double* out, const DeltaEBatchOptions& o) {

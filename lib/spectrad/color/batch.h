@@ -30,6 +30,7 @@
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/spectrum/spectrum.h"
 #include "spectrad/spectrum/wavelength_grid.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -77,6 +78,8 @@ class GridTristimulus {
 };
 
 enum class DeltaEFormula { Cie76, Cie94, Ciede2000 };
+/// The vocabulary "delta-e-formula".
+const Vocabulary<DeltaEFormula>& delta_e_formula_names();
 /// "76" | "94" | "2000" (also "cie76", "cie94", "ciede2000"); InputError naming `field`.
 DeltaEFormula parse_delta_e_formula(std::string_view name, const std::string& field = "formula");
 const char* to_string(DeltaEFormula f);

@@ -201,13 +201,22 @@ CctResult cct_of_spectrum(const Spectrum& spd, CctMethod method) {
   return cct_from_uv(to_uv1960(c), method);
 }
 
-CctMethod parse_cct_method(std::string_view name, const std::string& option) {
-  if (name == "ohno2013" || name == "ohno") return CctMethod::Ohno2013;
-  if (name == "robertson1968" || name == "robertson") return CctMethod::Robertson1968;
-  throw InputError({"cct", 0, option},
-                   "'" + std::string(name) + "' is not a CCT method; use ohno2013 or robertson1968");
+const Vocabulary<CctMethod>& cct_method_names() {
+  static constexpr Entry<CctMethod> kTerms[] = {
+      {CctMethod::Ohno2013,
+       {"ohno2013", "Ohno's cascade search and parabolic vertex (LEUKOS 10(1), 2014), 1000 K - 1e6 K", "ohno"}},
+      {CctMethod::Robertson1968,
+       {"robertson1968", "Robertson's 31 isotemperature lines (JOSA 58(11), 1968), 1667 K - inf", "robertson"}},
+  };
+  static constexpr Vocabulary<CctMethod> kVocabulary("cct-method", "a CCT method",
+                                                     "correlated colour temperature from chromaticity", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(CctMethod m) { return m == CctMethod::Ohno2013 ? "ohno2013" : "robertson1968"; }
+CctMethod parse_cct_method(std::string_view name, const std::string& option) {
+  return cct_method_names().parse(name, "cct", option);
+}
+
+const char* to_string(CctMethod m) { return cct_method_names().name_of(m); }
 
 }  // namespace spectrad

@@ -24,6 +24,7 @@
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/color/types.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -57,6 +58,8 @@ struct IsotemperatureLine {
 /// The 31 lines (0, 10, ..., 100, 125, ..., 600 mired), computed once.
 const std::vector<IsotemperatureLine>& robertson_isotemperature_lines();
 
+/// The vocabulary "cct-method".
+const Vocabulary<CctMethod>& cct_method_names();
 CctMethod parse_cct_method(std::string_view name, const std::string& option = "method");
 const char* to_string(CctMethod m);
 

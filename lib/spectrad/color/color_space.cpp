@@ -44,11 +44,19 @@ const RgbSpaceInfo& rgb_space_info(RgbSpace s) {
   throw Error("unknown RgbSpace");
 }
 
+const Vocabulary<RgbSpace>& rgb_space_names() {
+  static const std::vector<Entry<RgbSpace>> terms = [] {
+    std::vector<Entry<RgbSpace>> t;
+    for (const auto& i : kSpaces) t.push_back({i.id, {i.name, i.reference, ""}});
+    return t;
+  }();
+  static const Vocabulary<RgbSpace> vocabulary("rgb-space", "an RGB space",
+                                               "scene-linear RGB spaces (primaries and white)", terms);
+  return vocabulary;
+}
+
 RgbSpace parse_rgb_space(std::string_view name, const std::string& option) {
-  for (const auto& i : kSpaces)
-    if (name == i.name) return i.id;
-  throw InputError({"colour space", 0, option},
-                   "'" + std::string(name) + "' is not an RGB space; use lin_rec709, acescg, lin_rec2020 or lin_p3d65");
+  return rgb_space_names().parse(name, "colour space", option);
 }
 const char* to_string(RgbSpace s) { return rgb_space_info(s).name; }
 

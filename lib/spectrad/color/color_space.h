@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "spectrad/color/types.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -35,6 +36,8 @@ struct RgbSpaceInfo {
 };
 
 const RgbSpaceInfo& rgb_space_info(RgbSpace s);
+/// The vocabulary "rgb-space" (the scene-linear spaces; each entry's description is its source).
+const Vocabulary<RgbSpace>& rgb_space_names();
 RgbSpace parse_rgb_space(std::string_view name, const std::string& option = "space");
 const char* to_string(RgbSpace s);
 

@@ -72,14 +72,19 @@ const Observer& observer(ObserverId id) {
   return all[i];
 }
 
+const Vocabulary<ObserverId>& observer_names() {
+  static constexpr Entry<ObserverId> kTerms[] = {
+      {ObserverId::Cie1931_2, {"cie1931-2", "CIE 1931 2 deg standard observer (CIE 15:2004 Table T.4)", "2 cie1931"}},
+      {ObserverId::Cie1964_10, {"cie1964-10", "CIE 1964 10 deg supplementary observer (CIE 15:2004)", "10 cie1964"}},
+      {ObserverId::Cie2015_2, {"cie2015-2", "CIE 2015 2 deg cone-fundamental-based CMFs (CIE 170-2:2015)", ""}},
+      {ObserverId::Cie2015_10, {"cie2015-10", "CIE 2015 10 deg cone-fundamental-based CMFs (CIE 170-2:2015)", ""}},
+  };
+  static constexpr Vocabulary<ObserverId> kVocabulary("observer", "an observer", "colour-matching functions", kTerms);
+  return kVocabulary;
+}
+
 ObserverId parse_observer(std::string_view name, const std::string& option) {
-  if (name == "cie1931-2" || name == "2" || name == "cie1931") return ObserverId::Cie1931_2;
-  if (name == "cie1964-10" || name == "10" || name == "cie1964") return ObserverId::Cie1964_10;
-  if (name == "cie2015-2") return ObserverId::Cie2015_2;
-  if (name == "cie2015-10") return ObserverId::Cie2015_10;
-  throw InputError({"observer", 0, option}, "'" + std::string(name) +
-                                                "' is not an observer; use cie1931-2, cie1964-10, cie2015-2 or "
-                                                "cie2015-10");
+  return observer_names().parse(name, "observer", option);
 }
 
 std::span<const ObserverId> all_observers() {

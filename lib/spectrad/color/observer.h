@@ -13,6 +13,7 @@
 
 #include "spectrad/color/types.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -45,6 +46,9 @@ const Observer& observer(ObserverId id);
 /// "cie1931-2" | "cie1964-10" (also "2" and "10") | "cie2015-2" | "cie2015-10"; InputError
 /// otherwise.
 ObserverId parse_observer(std::string_view name, const std::string& option = "observer");
+
+/// The observers' names: the vocabulary "observer".
+const Vocabulary<ObserverId>& observer_names();
 
 /// Every observer, in the order of ObserverId.
 std::span<const ObserverId> all_observers();

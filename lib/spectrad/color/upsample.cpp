@@ -258,20 +258,24 @@ void clear_jakob_hanika_cache() {
   cache.clear();
 }
 
-UpsampleMethod parse_upsample_method(std::string_view name, const std::string& option) {
-  if (name == "smits1999" || name == "smits") return UpsampleMethod::Smits1999;
-  if (name == "jakob-hanika2019" || name == "jakob2019") return UpsampleMethod::JakobHanika2019;
-  throw InputError({"upsampling", 0, option},
-                   "'" + std::string(name) + "' is not an upsampling method; known: smits1999, jakob-hanika2019");
+const Vocabulary<UpsampleMethod>& upsample_method_names() {
+  static constexpr Entry<UpsampleMethod> kTerms[] = {
+      {UpsampleMethod::Smits1999,
+       {"smits1999", "Smits 1999: sums of white, CMY and RGB spectra, constant on 10 bins (JGT 4(4))", "smits"}},
+      {UpsampleMethod::JakobHanika2019,
+       {"jakob-hanika2019", "Jakob & Hanika 2019: a smooth sigmoid of a quadratic, fitted per colour (CGF 38(2))",
+        "jakob2019"}},
+  };
+  static constexpr Vocabulary<UpsampleMethod> kVocabulary("upsample-method", "an upsampling method",
+                                                          "RGB reflectance to a reflectance spectrum", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(UpsampleMethod m) {
-  switch (m) {
-    case UpsampleMethod::Smits1999: return "smits1999";
-    case UpsampleMethod::JakobHanika2019: return "jakob-hanika2019";
-  }
-  return "?";
+UpsampleMethod parse_upsample_method(std::string_view name, const std::string& option) {
+  return upsample_method_names().parse(name, "upsampling", option);
 }
+
+const char* to_string(UpsampleMethod m) { return upsample_method_names().name_of(m); }
 
 Spectrum upsample_rgb(const Eigen::Vector3d& rgb, UpsampleMethod method, const std::string& field) {
   switch (method) {

@@ -31,10 +31,13 @@
 
 #include "spectrad/color/observer.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
 enum class UpsampleMethod { Smits1999, JakobHanika2019 };
+/// The vocabulary "upsample-method".
+const Vocabulary<UpsampleMethod>& upsample_method_names();
 UpsampleMethod parse_upsample_method(std::string_view name, const std::string& option = "method");
 const char* to_string(UpsampleMethod m);
 

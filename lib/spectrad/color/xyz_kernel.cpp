@@ -44,11 +44,22 @@ std::vector<double> grid_weights(const WavelengthGrid& g, TristimulusWeights::Ru
 
 }  // namespace
 
+const Vocabulary<TristimulusMethod>& tristimulus_method_names() {
+  static constexpr Entry<TristimulusMethod> kTerms[] = {
+      {TristimulusMethod::Auto, {"auto", "cie15-sum on the CMF tables' 5 or 1 nm lattice, else exact", ""}},
+      {TristimulusMethod::Exact, {"exact", "the piecewise-linear product integrated exactly", ""}},
+      {TristimulusMethod::Cie15Sum,
+       {"cie15-sum", "the CIE summation at the data's 5 or 1 nm (CIE 15:2004 Sec. 7.1)", ""}},
+      {TristimulusMethod::AstmE308,
+       {"astm-e308", "ASTM E308 weights for the data's interval, computed by ASTM E2022", ""}},
+  };
+  static constexpr Vocabulary<TristimulusMethod> kVocabulary("tristimulus-method", "a tristimulus method",
+                                                             "how a spectrum is integrated against the CMFs", kTerms);
+  return kVocabulary;
+}
+
 TristimulusMethod parse_tristimulus_method(std::string_view text, const std::string& option) {
-  for (const TristimulusMethod m :
-       {TristimulusMethod::Auto, TristimulusMethod::Exact, TristimulusMethod::Cie15Sum, TristimulusMethod::AstmE308})
-    if (text == to_string(m)) return m;
-  throw InputError({"tristimulus", 0, option}, "'" + std::string(text) + "': use auto, exact, cie15-sum or astm-e308");
+  return tristimulus_method_names().parse(text, "tristimulus", option);
 }
 
 const WavelengthGrid& astm_data_grid(std::span<const Spectrum* const> samples) {
@@ -66,15 +77,7 @@ const WavelengthGrid& astm_data_grid(std::span<const Spectrum* const> samples) {
   return *g;
 }
 
-const char* to_string(TristimulusMethod m) {
-  switch (m) {
-    case TristimulusMethod::Auto: return "auto";
-    case TristimulusMethod::Exact: return "exact";
-    case TristimulusMethod::Cie15Sum: return "cie15-sum";
-    case TristimulusMethod::AstmE308: return "astm-e308";
-  }
-  return "?";
-}
+const char* to_string(TristimulusMethod m) { return tristimulus_method_names().name_of(m); }
 
 double summation_step(std::span<const Spectrum* const> spectra, const Observer& obs) {
   const double origin = obs.y.grid().front();

@@ -34,6 +34,7 @@
 #include "spectrad/color/types.h"
 #include "spectrad/spectrum/spectrum.h"
 #include "spectrad/spectrum/wavelength_grid.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -41,6 +42,8 @@ namespace spectrad {
 /// data's own interval (color/astm_e2022.h); chosen explicitly, never by Auto.
 enum class TristimulusMethod { Auto, Exact, Cie15Sum, AstmE308 };
 const char* to_string(TristimulusMethod m);
+/// The vocabulary "tristimulus-method".
+const Vocabulary<TristimulusMethod>& tristimulus_method_names();
 /// "auto" | "exact" | "cie15-sum" | "astm-e308"; InputError naming `option` otherwise.
 TristimulusMethod parse_tristimulus_method(std::string_view text, const std::string& option = "method");
 

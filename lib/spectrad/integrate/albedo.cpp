@@ -363,40 +363,28 @@ void widen_by_sampling_check(Estimate& e, const brdf::Brdf& f, const Vec3& wo, c
                         : "; checked against " + std::to_string(mc.samples) + " BRDF samples";
 }
 
-Method parse_method(std::string_view n) {
-  if (n == "gauss") return Method::Gauss;
-  if (n == "adaptive") return Method::Adaptive;
-  if (n == "nested") return Method::Nested;
-  if (n == "lobe") return Method::Lobe;
-  if (n == "peak") return Method::Peak;
-  if (n == "mc-uniform") return Method::McUniform;
-  if (n == "mc-cosine") return Method::McCosine;
-  if (n == "mc-brdf") return Method::McBrdf;
-  if (n == "mis") return Method::Mis;
-  if (n == "qmc-sobol") return Method::QmcSobol;
-  if (n == "qmc-halton") return Method::QmcHalton;
-  throw InputError(
-      {"albedo", 0, "method"},
-      "'" + std::string(n) + "' is not an albedo method; " +
-          "use gauss, adaptive, nested, lobe, peak, mc-uniform, mc-cosine, mc-brdf, mis, qmc-sobol or qmc-halton");
+const Vocabulary<Method>& method_names() {
+  static constexpr Entry<Method> kTerms[] = {
+      {Method::Gauss, {"gauss", "product Gauss-Legendre in cos(theta) x periodic trapezoid in phi", ""}},
+      {Method::Adaptive, {"adaptive", "h-adaptive (8 x 8, 4 x 4) Gauss-Legendre cubature, lobe cells split first", ""}},
+      {Method::Nested, {"nested", "nested adaptive Gauss-Kronrod (7, 15), QUADPACK's QAG as scipy's nquad", ""}},
+      {Method::Lobe, {"lobe", "Gauss-Legendre over the BRDF's own sampling map (lobe-aligned)", ""}},
+      {Method::Peak, {"peak", "peak-centred quadrature: graded panels about the integrand's peak", ""}},
+      {Method::McUniform, {"mc-uniform", "Monte Carlo, uniform hemisphere sampling", ""}},
+      {Method::McCosine, {"mc-cosine", "Monte Carlo, cosine-weighted sampling", ""}},
+      {Method::McBrdf, {"mc-brdf", "Monte Carlo, the BRDF's own sampling", ""}},
+      {Method::Mis, {"mis", "one BRDF and one cosine sample per iteration, power heuristic (Veach 1997)", ""}},
+      {Method::QmcSobol, {"qmc-sobol", "randomised QMC: Owen-scrambled Sobol', 8 replicas", ""}},
+      {Method::QmcHalton, {"qmc-halton", "randomised QMC: Cranley-Patterson-rotated Halton, 8 replicas", ""}},
+  };
+  static constexpr Vocabulary<Method> kVocabulary("albedo-method", "an albedo method",
+                                                  "integrators of the hemispherical reflection integral", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(Method m) {
-  switch (m) {
-    case Method::Gauss: return "gauss";
-    case Method::Adaptive: return "adaptive";
-    case Method::Nested: return "nested";
-    case Method::Lobe: return "lobe";
-    case Method::Peak: return "peak";
-    case Method::McUniform: return "mc-uniform";
-    case Method::McCosine: return "mc-cosine";
-    case Method::McBrdf: return "mc-brdf";
-    case Method::Mis: return "mis";
-    case Method::QmcSobol: return "qmc-sobol";
-    case Method::QmcHalton: return "qmc-halton";
-  }
-  return "?";
-}
+Method parse_method(std::string_view n) { return method_names().parse(n, "albedo", "method"); }
+
+const char* to_string(Method m) { return method_names().name_of(m); }
 
 namespace {
 Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o);

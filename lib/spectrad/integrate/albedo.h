@@ -61,10 +61,13 @@
 #include <string_view>
 
 #include "spectrad/brdf/brdf.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::integrators {
 
 enum class Method { Gauss, Adaptive, Nested, Lobe, Peak, McUniform, McCosine, McBrdf, Mis, QmcSobol, QmcHalton };
+/// The vocabulary "albedo-method" (the methods above, in this order).
+const Vocabulary<Method>& method_names();
 Method parse_method(std::string_view name);
 const char* to_string(Method m);
 

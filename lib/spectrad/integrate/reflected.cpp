@@ -22,15 +22,21 @@ double heuristic(ReflectMethod m, double a, double b) {
 }
 }  // namespace
 
+const Vocabulary<ReflectMethod>& reflect_method_names() {
+  static constexpr Entry<ReflectMethod> kTerms[] = {
+      {ReflectMethod::Gauss, {"gauss", "product Gauss-Legendre x trapezoid on the hemisphere", ""}},
+      {ReflectMethod::McBrdf, {"mc-brdf", "Monte Carlo, BRDF sampling", ""}},
+      {ReflectMethod::McLight, {"mc-light", "Monte Carlo, light sampling", ""}},
+      {ReflectMethod::MisPower, {"mis", "one BRDF and one light sample, power heuristic (Veach 1997)", "mis-power"}},
+      {ReflectMethod::MisBalance, {"mis-balance", "one BRDF and one light sample, balance heuristic", ""}},
+  };
+  static constexpr Vocabulary<ReflectMethod> kVocabulary(
+      "reflect-method", "a reflected-radiance method", "integrators of the reflection equation for one light", kTerms);
+  return kVocabulary;
+}
+
 ReflectMethod parse_reflect_method(std::string_view n) {
-  if (n == "gauss") return ReflectMethod::Gauss;
-  if (n == "mc-brdf") return ReflectMethod::McBrdf;
-  if (n == "mc-light") return ReflectMethod::McLight;
-  if (n == "mis" || n == "mis-power") return ReflectMethod::MisPower;
-  if (n == "mis-balance") return ReflectMethod::MisBalance;
-  throw InputError(
-      {"reflected radiance", 0, "method"},
-      "'" + std::string(n) + "' is not a method; use gauss, mc-brdf, mc-light, mis (power) or mis-balance");
+  return reflect_method_names().parse(n, "reflected radiance", "method");
 }
 
 Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, const Vec3& wo_in,

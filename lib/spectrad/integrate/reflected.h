@@ -15,10 +15,13 @@
 
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/light/light.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::integrators {
 
 enum class ReflectMethod { Gauss, McBrdf, McLight, MisBalance, MisPower };
+/// The vocabulary "reflect-method".
+const Vocabulary<ReflectMethod>& reflect_method_names();
 ReflectMethod parse_reflect_method(std::string_view name);
 
 struct ReflectOptions {

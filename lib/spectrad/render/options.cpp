@@ -16,56 +16,73 @@ void check_options(const RenderOptions& o) {
   if (o.split_children < 1) bad("split_children", "must be >= 1");
 }
 
-ColorModel parse_color_model(std::string_view name, const std::string& field) {
-  if (name == "rgb") return ColorModel::Rgb;
-  if (name == "bands") return ColorModel::Bands;
-  if (name == "spectral") return ColorModel::Spectral;
-  throw InputError({"render options", 0, field},
-                   "'" + std::string(name) + "' is not a colour model (rgb, bands, spectral)");
+const Vocabulary<ColorModel>& color_model_names() {
+  static constexpr Entry<ColorModel> kTerms[] = {
+      {ColorModel::Rgb, {"rgb", "three samples: the working space's R, G, B (the graphics model)", ""}},
+      {ColorModel::Bands, {"bands", "N fixed bands of equal width, deterministic in wavelength", ""}},
+      {ColorModel::Spectral, {"spectral", "hero-wavelength sampling (Wilkie et al. 2014)", ""}},
+  };
+  static constexpr Vocabulary<ColorModel> kVocabulary("color-model", "a colour model",
+                                                      "how the renderer carries colour", kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(ColorModel m) {
-  switch (m) {
-    case ColorModel::Rgb: return "rgb";
-    case ColorModel::Bands: return "bands";
-    case ColorModel::Spectral: return "spectral";
-  }
-  return "?";
+ColorModel parse_color_model(std::string_view name, const std::string& field) {
+  return color_model_names().parse(name, "render options", field);
+}
+
+const char* to_string(ColorModel m) { return color_model_names().name_of(m); }
+
+const Vocabulary<WavelengthDensity>& wavelength_density_names() {
+  static constexpr Entry<WavelengthDensity> kTerms[] = {
+      {WavelengthDensity::Visible, {"visible", "Radziszewski et al. 2009's sech^2 density over the visible", ""}},
+      {WavelengthDensity::Scene,
+       {"scene", "0.8 of the scene's emission times the CMFs' sum, 0.2 of visible (samples where the power is)", ""}},
+  };
+  static constexpr Vocabulary<WavelengthDensity> kVocabulary(
+      "wavelength-density", "a wavelength density", "the density hero wavelengths are drawn from [1/nm]", kTerms);
+  return kVocabulary;
 }
 
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field) {
-  if (name == "visible") return WavelengthDensity::Visible;
-  if (name == "scene") return WavelengthDensity::Scene;
-  throw InputError({"render options", 0, field},
-                   "'" + std::string(name) + "' is not a wavelength density (visible, scene)");
+  return wavelength_density_names().parse(name, "render options", field);
 }
 
-const char* to_string(WavelengthDensity d) { return d == WavelengthDensity::Visible ? "visible" : "scene"; }
+const char* to_string(WavelengthDensity d) { return wavelength_density_names().name_of(d); }
+
+const Vocabulary<Dispersion>& dispersion_names() {
+  static constexpr Entry<Dispersion> kTerms[] = {
+      {Dispersion::Split, {"split", "one single-wavelength path per slot from the dispersive surface on", ""}},
+      {Dispersion::Terminate,
+       {"terminate", "the hero slot alone, weighted by the slot count (Wilkie et al. 2014, as pbrt-v4)", ""}},
+  };
+  static constexpr Vocabulary<Dispersion> kVocabulary("dispersion", "a dispersion rule",
+                                                      "a spectral path at a dispersive surface", kTerms);
+  return kVocabulary;
+}
 
 Dispersion parse_dispersion(std::string_view name, const std::string& field) {
-  if (name == "split") return Dispersion::Split;
-  if (name == "terminate") return Dispersion::Terminate;
-  throw InputError({"render options", 0, field},
-                   "'" + std::string(name) + "' is not a dispersion rule (split, terminate)");
+  return dispersion_names().parse(name, "render options", field);
 }
 
-const char* to_string(Dispersion d) { return d == Dispersion::Split ? "split" : "terminate"; }
+const char* to_string(Dispersion d) { return dispersion_names().name_of(d); }
+
+const Vocabulary<numeric::SamplerKind>& sampler_names() {
+  using numeric::SamplerKind;
+  static constexpr Entry<SamplerKind> kTerms[] = {
+      {SamplerKind::Sobol, {"sobol", "padded Owen-scrambled Sobol' points per pixel (Burley 2020, as pbrt-v4)", ""}},
+      {SamplerKind::ZSobol, {"zsobol", "one Sobol' sequence over the image in Morton order (Ahmed & Wonka 2020)", ""}},
+      {SamplerKind::Independent, {"independent", "independent uniform numbers (SplitMix64)", ""}},
+  };
+  static constexpr Vocabulary<SamplerKind> kVocabulary("sampler", "a sampler", "the renderer's sample sequences",
+                                                       kTerms);
+  return kVocabulary;
+}
 
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field) {
-  if (name == "independent") return numeric::SamplerKind::Independent;
-  if (name == "sobol") return numeric::SamplerKind::Sobol;
-  if (name == "zsobol") return numeric::SamplerKind::ZSobol;
-  throw InputError({"render options", 0, field},
-                   "'" + std::string(name) + "' is not a sampler (sobol, zsobol, independent)");
+  return sampler_names().parse(name, "render options", field);
 }
 
-const char* to_string(numeric::SamplerKind k) {
-  switch (k) {
-    case numeric::SamplerKind::Sobol: return "sobol";
-    case numeric::SamplerKind::ZSobol: return "zsobol";
-    case numeric::SamplerKind::Independent: return "independent";
-  }
-  return "?";
-}
+const char* to_string(numeric::SamplerKind k) { return sampler_names().name_of(k); }
 
 }  // namespace spectrad::render

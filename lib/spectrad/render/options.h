@@ -16,6 +16,7 @@
 
 #include "spectrad/error.h"
 #include "spectrad/numeric/sampler.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::render {
 
@@ -27,17 +28,21 @@ enum class ColorModel { Rgb, Bands, Spectral };
 /// positive density). Line spectra such as the CIE F series then get their samples where
 /// their power is.
 enum class WavelengthDensity { Visible, Scene };
+const Vocabulary<WavelengthDensity>& wavelength_density_names();
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field = "density");
 const char* to_string(WavelengthDensity d);
 /// A path at a dispersive surface (render/path.h), spectral models only: Split follows one
 /// single-wavelength path per slot from there on (sharing the random numbers), Terminate
 /// keeps the hero slot alone, weighted by the slot count (Wilkie et al. 2014, as pbrt-v4).
 enum class Dispersion { Split, Terminate };
+const Vocabulary<Dispersion>& dispersion_names();
 Dispersion parse_dispersion(std::string_view name, const std::string& field = "dispersion");
 const char* to_string(Dispersion d);
 /// "independent" | "sobol" | "zsobol" (numeric/sampler.h); InputError naming `field` otherwise.
+const Vocabulary<numeric::SamplerKind>& sampler_names();
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field = "sampler");
 const char* to_string(numeric::SamplerKind k);
+const Vocabulary<ColorModel>& color_model_names();
 ColorModel parse_color_model(std::string_view name, const std::string& field = "model");
 const char* to_string(ColorModel m);
 

@@ -34,7 +34,17 @@ Vec3 eye_direction(const Viewer& eye, const Vec3& p, const std::string& source, 
   return e.normalized();
 }
 
-const char* to_string(Highlight h) { return h == Highlight::Light ? "light" : "surface"; }
+const Vocabulary<Highlight>& highlight_names() {
+  static constexpr Entry<Highlight> kTerms[] = {
+      {Highlight::Light, {"light", "the highlight has the light's colour (a dielectric: plastic)", "plastic"}},
+      {Highlight::Surface, {"surface", "the highlight has the surface's colour (a metal)", "metal"}},
+  };
+  static constexpr Vocabulary<Highlight> kVocabulary("highlight", "a highlight", "the colour of a Phong highlight",
+                                                     kTerms);
+  return kVocabulary;
+}
+
+const char* to_string(Highlight h) { return highlight_names().name_of(h); }
 
 RGB3 Material::specular_term() const {
   if (highlight == Highlight::Light) return specular;

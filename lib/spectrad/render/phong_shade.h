@@ -32,6 +32,7 @@
 #include "spectrad/color/types.h"
 #include "spectrad/light/light.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::shade {
 
@@ -40,6 +41,8 @@ using RGB3 = std::array<double, 3>;
 
 enum class Highlight { Light, Surface };  ///< plastic: the light's colour; metal: the surface's
 const char* to_string(Highlight h);
+/// The vocabulary "highlight": light (also plastic) | surface (also metal).
+const Vocabulary<Highlight>& highlight_names();
 
 struct Material {
   RGB3 ambient{0, 0, 0}, diffuse{0, 0, 0}, specular{0, 0, 0};

@@ -181,16 +181,20 @@ ShadeMesh read_shade_mesh(const std::string& path) {
   return m;
 }
 
-Encoding parse_encoding(const std::string& name) {
-  if (name == "srgb8") return Encoding::Srgb8;
-  if (name == "linear8") return Encoding::Linear8;
-  if (name == "linear-float") return Encoding::LinearFloat;
-  throw InputError({"encoding", 0, name}, "use srgb8, linear8 or linear-float");
+const Vocabulary<Encoding>& encoding_names() {
+  static constexpr Entry<Encoding> kTerms[] = {
+      {Encoding::Srgb8, {"srgb8", "sRGB-encoded 8-bit (IEC 61966-2-1), linear values clamped to [0, 1]", ""}},
+      {Encoding::Linear8, {"linear8", "linear 8-bit: round(255 x), x clamped to [0, 1]", ""}},
+      {Encoding::LinearFloat, {"linear-float", "linear float, unclamped", ""}},
+  };
+  static constexpr Vocabulary<Encoding> kVocabulary("encoding", "an encoding", "how shaded colours are written",
+                                                    kTerms);
+  return kVocabulary;
 }
 
-const char* to_string(Encoding e) {
-  return e == Encoding::Srgb8 ? "srgb8" : e == Encoding::Linear8 ? "linear8" : "linear-float";
-}
+Encoding parse_encoding(const std::string& name) { return encoding_names().parse(name, "encoding", "encoding"); }
+
+const char* to_string(Encoding e) { return encoding_names().name_of(e); }
 
 std::string describe(Encoding e) {
   switch (e) {

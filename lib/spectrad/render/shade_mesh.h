@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "spectrad/render/phong_shade.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::shade {
 
@@ -34,6 +35,8 @@ ShadeMesh read_shade_mesh(const std::string& path);
 /// How colours are written: sRGB-encoded 8-bit (IEC 61966-2-1, clamped to [0, 1]: what a mesh
 /// viewer shows as is), linear 8-bit (clamped, value x 255), or linear float (unclamped).
 enum class Encoding { Srgb8, Linear8, LinearFloat };
+/// The vocabulary "encoding".
+const Vocabulary<Encoding>& encoding_names();
 Encoding parse_encoding(const std::string& name);
 const char* to_string(Encoding e);
 /// One sentence for file comments and reports.

@@ -10,15 +10,19 @@
 
 namespace spectrad::scene {
 
-const char* to_string(LightKind k) {
-  switch (k) {
-    case LightKind::Point: return "point";
-    case LightKind::Spot: return "spot";
-    case LightKind::Directional: return "directional";
-    case LightKind::Environment: return "environment";
-  }
-  return "?";
+const Vocabulary<LightKind>& light_kind_names() {
+  static constexpr Entry<LightKind> kTerms[] = {
+      {LightKind::Point, {"point", "an isotropic point: intensity [W/sr per nm] at position, 1/r^2", ""}},
+      {LightKind::Spot, {"spot", "a point in a cone (cone_deg, falloff_deg): intensity inside it", ""}},
+      {LightKind::Directional, {"directional", "parallel light from direction: irradiance [W/m^2 per nm]", ""}},
+      {LightKind::Environment, {"environment", "uniform radiance from every direction [W/(m^2 sr) per nm]", ""}},
+  };
+  static constexpr Vocabulary<LightKind> kVocabulary(
+      "light", "a light type", "the scene's lights (an area light is a shape with an emission)", kTerms);
+  return kVocabulary;
 }
+
+const char* to_string(LightKind k) { return light_kind_names().name_of(k); }
 
 Param ParamPair::in(bool rgb_model) const {
   if (constant) return Param(*constant);

@@ -33,6 +33,7 @@
 #include "spectrad/spectrum/param.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::scene {
 
@@ -87,6 +88,8 @@ struct Material {
 
 enum class LightKind { Point, Spot, Directional, Environment };
 const char* to_string(LightKind k);
+/// The vocabulary "light": the scene file's light types (area lights are shapes with an emission).
+const Vocabulary<LightKind>& light_kind_names();
 
 /// A light that is not a shape, as the scene file describes it (Scene::emitters() holds the
 /// light::Light the transport uses). Spot: full intensity inside cos_inner, smooth falloff

@@ -222,12 +222,13 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
   l.name = o.str("name", type + std::to_string(index));
   EmissionGeometry g{EmitterGeometry::Point, 0.0, 0.0};
   std::string key;
-  if (type == "point") {
-    l.kind = LightKind::Point;
+  const Entry<LightKind>* kind = light_kind_names().find(type);
+  if (!kind) o.fail(light_kind_names().refusal(type) + " (area lights are shapes with \"emission\")", "type");
+  l.kind = kind->value;
+  if (l.kind == LightKind::Point) {
     l.position = o.vec3("position");
     key = "intensity";
-  } else if (type == "spot") {
-    l.kind = LightKind::Spot;
+  } else if (l.kind == LightKind::Spot) {
     l.position = o.vec3("position");
     if (o.has("look_at")) {
       const Vec3 d = o.vec3("look_at") - l.position;
@@ -246,19 +247,13 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
     // (the smoothstep integrates to 1/2 over its interval).
     g = {EmitterGeometry::Spot, 2.0 * kPi * ((1.0 - l.cos_inner) + 0.5 * (l.cos_inner - l.cos_outer)), 0.0};
     key = "intensity";
-  } else if (type == "directional") {
-    l.kind = LightKind::Directional;
+  } else if (l.kind == LightKind::Directional) {
     l.direction = o.unit("direction");
     g.kind = EmitterGeometry::Directional;
     key = "irradiance";
-  } else if (type == "environment") {
-    l.kind = LightKind::Environment;
+  } else {  // environment
     g.kind = EmitterGeometry::Environment;
     key = "radiance";
-  } else {
-    o.fail("unknown light type '" + type +
-               "' (point, spot, directional, environment; area lights are shapes with \"emission\")",
-           "type");
   }
   l.emission = emission_param(c, o.raw(key), o.at(key), g);
   o.done();

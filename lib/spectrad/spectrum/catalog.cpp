@@ -140,13 +140,18 @@ std::vector<Spectrum> read_spectra_file(const std::string& path, Extrapolation e
   return cgats_spectra(read_cgats_file(path), extrapolation, {"", "", "", path});
 }
 
+const Vocabulary<Extrapolation>& file_extrapolation_names() {
+  static constexpr Entry<Extrapolation> kTerms[] = {
+      {Extrapolation::Error, {"error", "refuse a measurement that does not cover the range", ""}},
+      {Extrapolation::Clamp, {"nearest", "carry its end values outwards (CIE 15:2004 Sec. 7.2.2.1)", ""}},
+  };
+  static constexpr Vocabulary<Extrapolation> kVocabulary("extrapolation", "an extrapolation",
+                                                         "a measured spectrum outside its wavelengths", kTerms);
+  return kVocabulary;
+}
+
 Extrapolation parse_file_extrapolation(std::string_view text, const std::string& option) {
-  if (text == "error") return Extrapolation::Error;
-  if (text == "nearest") return Extrapolation::Clamp;
-  throw InputError({"extrapolate", 0, option},
-                   "'" + std::string(text) +
-                       "': use error (refuse a measurement that does not cover the range) or "
-                       "nearest (carry its end values outwards, CIE 15:2004 Sec. 7.2.2.1)");
+  return file_extrapolation_names().parse(text, "extrapolate", option);
 }
 
 Spectrum resolve_spectrum(std::string_view name_in, const std::string& option, Extrapolation files) {

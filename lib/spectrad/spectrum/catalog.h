@@ -30,6 +30,7 @@
 
 #include "spectrad/spectrum/cgats.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad {
 
@@ -44,6 +45,8 @@ enum class SpectrumRole { Illuminant, Reflectance, Any };
 Spectrum resolve_spectrum(std::string_view name, const std::string& option = "spectrum",
                           Extrapolation files = Extrapolation::Error);
 
+/// The vocabulary "extrapolation" of measured files: error | nearest.
+const Vocabulary<Extrapolation>& file_extrapolation_names();
 /// "error" -> Extrapolation::Error, "nearest" -> Extrapolation::Clamp (the spelling of the
 /// command line and the scene key); InputError naming `option` otherwise.
 Extrapolation parse_file_extrapolation(std::string_view text, const std::string& option = "extrapolate");

@@ -1,0 +1,121 @@
+#include "spectrad/api/vocabularies.h"
+
+#include "spectrad/brdf/registry.h"
+#include "spectrad/color/adaptation.h"
+#include "spectrad/color/batch.h"
+#include "spectrad/color/cct.h"
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/upsample.h"
+#include "spectrad/color/xyz_kernel.h"
+#include "spectrad/error.h"
+#include "spectrad/integrate/albedo.h"
+#include "spectrad/integrate/reflected.h"
+#include "spectrad/render/options.h"
+#include "spectrad/render/phong_shade.h"
+#include "spectrad/render/shade_mesh.h"
+#include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/catalog.h"
+
+namespace spectrad::api {
+namespace {
+
+// The BRDF registry's models as a vocabulary (their parameters: `spectrad brdf list`).
+VocabularyInfo brdf_models() {
+  VocabularyInfo v{"brdf", "a BRDF model", "reflection models (parameters: brdf list)", {}};
+  for (const brdf::ModelSpec& m : brdf::models()) v.terms.push_back({m.name, m.summary, ""});
+  return v;
+}
+
+// The built-in spectra by name, each with its quantity and source.
+VocabularyInfo named_spectra() {
+  static const std::vector<std::string> names = builtin_spectrum_names();
+  static const std::vector<std::string> about = [] {
+    std::vector<std::string> a;
+    a.reserve(names.size());  // the terms view these strings: no reallocation may move them
+    for (const std::string& n : names) {
+      if (n.find('<') != std::string::npos) {
+        a.emplace_back(n[0] == 'D' ? "CIE daylight at <cct> K, 4000-25000 (CIE 15:2004 Sec. 3.1)"
+                                   : "Planck's law at <K> kelvin [W m^-2 sr^-1 nm^-1]");
+        continue;
+      }
+      const Spectrum s = resolve_spectrum(n, "spectrum");
+      const SpectrumInfo& i = s.info();
+      a.push_back(i.quantity + " (" + i.source + ")");
+    }
+    return a;
+  }();
+  VocabularyInfo v{"spectrum", "a named spectrum", "built-in illuminants and test colour samples (or give a file)", {}};
+  for (std::size_t i = 0; i < names.size(); ++i) v.terms.push_back({names[i], about[i], ""});
+  return v;
+}
+
+}  // namespace
+
+const std::vector<VocabularyInfo>& vocabularies() {
+  static const std::vector<VocabularyInfo> all = {
+      brdf_models(),
+      scene::light_kind_names().info(),
+      integrators::method_names().info(),
+      integrators::reflect_method_names().info(),
+      render::color_model_names().info(),
+      render::sampler_names().info(),
+      render::wavelength_density_names().info(),
+      render::dispersion_names().info(),
+      observer_names().info(),
+      named_spectra(),
+      tristimulus_method_names().info(),
+      rgb_space_names().info(),
+      adaptation_names().info(),
+      cct_method_names().info(),
+      delta_e_formula_names().info(),
+      upsample_method_names().info(),
+      file_extrapolation_names().info(),
+      shade::encoding_names().info(),
+      shade::highlight_names().info(),
+  };
+  return all;
+}
+
+const VocabularyInfo& vocabulary(std::string_view name) {
+  std::vector<std::string> names;
+  for (const VocabularyInfo& v : vocabularies()) {
+    if (v.name == name) return v;
+    names.emplace_back(v.name);
+  }
+  throw InputError({"list", 0, std::string(name)}, "no such vocabulary; choose one of " + either_of(names));
+}
+
+nlohmann::ordered_json to_json(const VocabularyInfo& v) {
+  nlohmann::ordered_json terms = nlohmann::ordered_json::array();
+  for (const Term& t : v.terms) {
+    nlohmann::ordered_json aliases = nlohmann::ordered_json::array();
+    std::string_view a = t.aliases;
+    while (!a.empty()) {
+      const std::size_t space = a.find(' ');
+      aliases.push_back(std::string(a.substr(0, space)));
+      if (space == std::string_view::npos) break;
+      a.remove_prefix(space + 1);
+    }
+    terms.push_back({{"name", t.name}, {"description", t.description}, {"aliases", aliases}});
+  }
+  return {{"name", v.name}, {"description", v.description}, {"terms", terms}};
+}
+
+ParamSpec choice_param(std::string name, const VocabularyInfo& v, std::string help, std::string default_name) {
+  ParamSpec p = param(std::move(name), Kind::Choice, "", std::move(help));
+  for (const Term& t : v.terms) {
+    p.choices.emplace_back(t.name);
+    std::string_view a = t.aliases;
+    while (!a.empty()) {
+      const std::size_t space = a.find(' ');
+      p.choice_aliases.emplace_back(std::string(a.substr(0, space)), std::string(t.name));
+      if (space == std::string_view::npos) break;
+      a.remove_prefix(space + 1);
+    }
+  }
+  if (!default_name.empty()) p.default_value = std::move(default_name);
+  return p;
+}
+
+}  // namespace spectrad::api
