@@ -39,6 +39,7 @@ add_executable(spectrad_tests
   api/color_jobs_test.cpp
   api/vocabulary_test.cpp
   api/brdf_jobs_test.cpp
+  api/flux_jobs_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/flux_jobs.h"
 #include "spectrad/api/optics_jobs.h"
 #include "spectrad/api/photons_job.h"
 #include "spectrad/optics/dispersion.h"
@@ -60,10 +61,6 @@ T get_or(const py::dict& d, const char* key, T fallback) {
   return d.contains(key) ? d[key].cast<T>() : fallback;
 }
 
-Vec3 vec_or(const py::dict& d, const char* key, const Vec3& fallback) {
-  return d.contains(key) ? vec3(d[key].cast<Array>(), key) : fallback;
-}
-
 void check_keys(const py::dict& d, const char* what, std::initializer_list<const char*> keys) {
   for (const auto& item : d) {
     const auto k = item.first.cast<std::string>();
@@ -82,54 +79,48 @@ void check_keys(const py::dict& d, const char* what, std::initializer_list<const
   }
 }
 
+std::optional<Vec3> vec_opt(const py::dict& d, const char* key) {
+  if (!d.contains(key)) return std::nullopt;
+  return vec3(d[key].cast<Array>(), key);
+}
+
+std::optional<double> num_opt(const py::dict& d, const char* key) {
+  if (!d.contains(key)) return std::nullopt;
+  return d[key].cast<double>();
+}
+
+std::optional<std::vector<double>> flat_opt(const py::dict& d, const char* key) {
+  if (!d.contains(key)) return std::nullopt;
+  const Array a = d[key].cast<Array>();
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+// The dicts as the flux job's request (api/flux_jobs.h): one conversion and one validation
+// for the command line and Python. A missing position is the origin, as it always was here.
 flux::Source source_of(const py::dict& d) {
   check_keys(d, "source", {"kind", "position", "normal", "to_source", "radius", "vertices"});
-  flux::Source s;
-  const auto kind = get_or<std::string>(d, "kind", "point");
-  using K = flux::Source::Kind;
-  if (kind == "point")
-    s.kind = K::Point;
-  else if (kind == "directional")
-    s.kind = K::Directional;
-  else if (kind == "disk")
-    s.kind = K::Disk;
-  else if (kind == "sphere")
-    s.kind = K::Sphere;
-  else if (kind == "polygon")
-    s.kind = K::Polygon;
-  else
-    value_error("source", "kind '" + kind + "': use point, directional, disk, sphere or polygon");
-  s.position = vec_or(d, "position", s.position);
-  s.normal = vec_or(d, "normal", s.normal);
-  s.to_source = vec_or(d, "to_source", s.to_source);
-  s.radius = get_or<double>(d, "radius", 0.0);
-  if (d.contains("vertices")) s.vertices = vertices_of(d["vertices"].cast<Array>(), "source vertices");
-  flux::validate(s);
-  return s;
+  api::SourceRequest r;
+  r.kind = flux::source_kind_names().parse(get_or<std::string>(d, "kind", "point"), "flux source", "kind");
+  r.position = vec_opt(d, "position").value_or(Vec3::Zero());
+  r.source_normal = vec_opt(d, "normal");
+  r.direction = vec_opt(d, "to_source");
+  r.radius = num_opt(d, "radius");
+  r.vertices = flat_opt(d, "vertices");
+  return api::source_of(r, "flux");
 }
 
 flux::Detector detector_of(const py::dict& d) {
   check_keys(d, "detector", {"kind", "centre", "normal", "radius", "width", "height", "edge", "vertices"});
-  flux::Detector t;
-  const auto kind = get_or<std::string>(d, "kind", "disk");
-  using K = flux::Detector::Kind;
-  if (kind == "disk")
-    t.kind = K::Disk;
-  else if (kind == "rectangle")
-    t.kind = K::Rectangle;
-  else if (kind == "polygon")
-    t.kind = K::Polygon;
-  else
-    value_error("detector", "kind '" + kind + "': use disk, rectangle or polygon");
-  t.centre = vec_or(d, "centre", t.centre);
-  t.normal = vec_or(d, "normal", t.normal);
-  t.edge = vec_or(d, "edge", t.edge);
-  t.radius = get_or<double>(d, "radius", 0.0);
-  t.width = get_or<double>(d, "width", 0.0);
-  t.height = get_or<double>(d, "height", 0.0);
-  if (d.contains("vertices")) t.vertices = vertices_of(d["vertices"].cast<Array>(), "detector vertices");
-  flux::validate(t);
-  return t;
+  api::FluxRequest r;
+  r.detector = flux::detector_kind_names().parse(get_or<std::string>(d, "kind", "disk"), "flux detector", "kind");
+  r.detector_position = vec_opt(d, "centre").value_or(Vec3::Zero());
+  r.detector_normal = vec_opt(d, "normal");
+  r.detector_radius = num_opt(d, "radius");
+  if (d.contains("width") || d.contains("height"))
+    r.detector_size = std::vector<double>{get_or<double>(d, "width", 0.0), get_or<double>(d, "height", 0.0)};
+  r.detector_edge = vec_opt(d, "edge").value_or(Vec3::UnitX());
+  r.detector_vertices = flat_opt(d, "vertices");
+  return api::detector_of(r, "flux");
 }
 
 py::dict fresnel_dict(const std::vector<FresnelResult>& r, const std::vector<py::ssize_t>& shape) {
@@ -223,18 +214,14 @@ void bind_radiometry(py::module_& m) {
       [](const py::dict& source, const py::dict& detector, const std::string& method, double rel_tolerance) {
         const flux::Source s = source_of(source);
         const flux::Detector d = detector_of(detector);
+        const flux::Method how = flux::method_names().parse(method, "flux", "method");
+        if (!(rel_tolerance > 0.0 && rel_tolerance < 1.0)) value_error("rel_tolerance", "must be in (0, 1)");
         std::optional<flux::Result> r;
         {
           py::gil_scoped_release release;
-          if (method == "closed-form" || method == "auto") r = flux::closed_form(s, d);
-          if (!r && method == "closed-form") {
-            py::gil_scoped_acquire acquire;
-            value_error("method", "closed-form: this geometry has no closed form here; use irradiance-quadrature");
-          }
-          if (!r && (method == "auto" || method == "irradiance-quadrature"))
-            r = flux::irradiance_quadrature(s, d, rel_tolerance);
+          r = flux::geometric_factor(how, s, d, rel_tolerance, 20000000);
         }
-        if (!r) value_error("method", "'" + method + "': use auto, closed-form or irradiance-quadrature");
+        if (!r) value_error("method", "closed-form: this geometry has no closed form here; use a quadrature");
         py::dict out;
         out["G"] = r->value;
         out["error"] = r->error;
@@ -256,7 +243,9 @@ radius, vertices); detector: dict(kind='disk'|'rectangle'|'polygon', centre, nor
 height, edge, vertices). Lengths in m. G is in sr (point: per W sr^-1 of intensity), m^2
 (directional: per W m^-2) or m^2 sr (area sources: per W m^-2 sr^-1 of radiance; G = pi A_s F).
 method: 'auto' (closed form where one exists: Howell C-11, C-14, C-41, point and sphere solid
-angles), 'closed-form' or 'irradiance-quadrature' (adaptive cubature with an error estimate).)");
+angles), 'closed-form', 'irradiance-quadrature' (adaptive cubature with an error estimate) or
+'double-quadrature' (nested cubatures, area x solid angle). The job radiometry_flux(...) has the
+command line's parameters (emission, spectra, the detector's BRDF) and report.)");
 
   m.def("photon_energy", py::vectorize(&api::photon_energy_J_checked), py::arg("nm"),
         "Photon energy E = h c / lambda [J] at vacuum wavelength `nm` [nm] (finite, > 0: the rule of the job "

@@ -10,6 +10,7 @@
 #include "spectrad/api/brdf_jobs.h"
 #include "spectrad/api/job.h"
 #include "spectrad/error.h"
+#include "support/jobs.h"
 
 using namespace spectrad;
 
@@ -18,17 +19,8 @@ namespace {
 const double kPi = std::acos(-1.0);
 using N = std::vector<double>;
 
-api::Report run(const char* job, const api::Args& args) { return api::job(job).run(args); }
-
-std::string field_of_refusal(const char* job, const api::Args& args) {
-  try {
-    run(job, args);
-  } catch (const InputError& e) {
-    return e.where().field;
-  }
-  FAIL("no InputError");
-  return {};
-}
+using test::refused_field;
+api::Report run(const char* job, const api::Args& args) { return test::run_job(job, args); }
 
 }  // namespace
 
@@ -87,21 +79,19 @@ TEST_CASE("the model request refuses what it cannot build, naming the parameter"
     a.insert(a.end(), dirs.begin(), dirs.end());
     return a;
   };
-  CHECK(field_of_refusal("brdf eval", args({{"model", std::string("lambert")}, {"alpha", 0.2}})) == "alpha");
-  CHECK(field_of_refusal("brdf eval", args({{"model", std::string("nope")}})) == "model");
-  CHECK(field_of_refusal("brdf eval", args({{"model", std::string("lambert")}, {"albedo", std::nan("")}})) == "albedo");
-  CHECK(field_of_refusal(
+  CHECK(refused_field("brdf eval", args({{"model", std::string("lambert")}, {"alpha", 0.2}})) == "alpha");
+  CHECK(refused_field("brdf eval", args({{"model", std::string("nope")}})) == "model");
+  CHECK(refused_field("brdf eval", args({{"model", std::string("lambert")}, {"albedo", std::nan("")}})) == "albedo");
+  CHECK(refused_field(
             "brdf eval",
             args({{"model", std::string("ggx")}, {"alpha", 0.2}, {"material", std::string("Au")}, {"ior", N{1.5}}})) ==
         "material");
-  CHECK(field_of_refusal("brdf eval", args({{"model", std::string("ggx")}, {"alpha", 0.2}, {"ior", N{-1}}})) == "ior");
-  CHECK(field_of_refusal("brdf eval",
-                         {{"model", std::string("lambert")}, {"albedo", 0.5}, {"wi", N{95, 0}}, {"wo", N{0, 0}}}) ==
-        "wi");
-  CHECK(field_of_refusal("brdf albedo", {{"model", std::string("lambert")}, {"samples", 100.5}}) == "samples");
-  CHECK(field_of_refusal("brdf albedo",
-                         {{"model", std::string("lambert")}, {"incident", true}, {"hemispherical", true}}) ==
-        "incident");
+  CHECK(refused_field("brdf eval", args({{"model", std::string("ggx")}, {"alpha", 0.2}, {"ior", N{-1}}})) == "ior");
+  CHECK(refused_field("brdf eval",
+                      {{"model", std::string("lambert")}, {"albedo", 0.5}, {"wi", N{95, 0}}, {"wo", N{0, 0}}}) == "wi");
+  CHECK(refused_field("brdf albedo", {{"model", std::string("lambert")}, {"samples", 100.5}}) == "samples");
+  CHECK(refused_field("brdf albedo",
+                      {{"model", std::string("lambert")}, {"incident", true}, {"hemispherical", true}}) == "incident");
 }
 
 TEST_CASE("brdf check: Lambert passes what it claims; the report has no NaN", "[api][brdf]") {

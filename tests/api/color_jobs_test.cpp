@@ -11,26 +11,17 @@
 #include "spectrad/api/color_jobs.h"
 #include "spectrad/api/job.h"
 #include "spectrad/error.h"
+#include "support/jobs.h"
 #include "support/reference_data.h"
 
 using namespace spectrad;
 
 namespace {
 
-api::Report run(const char* job, const api::Args& args) { return api::job(job).run(args); }
+using test::refusal;
+api::Report run(const char* job, const api::Args& args) { return test::run_job(job, args); }
 
 std::string text(const char* s) { return s; }
-
-template <class F>
-std::pair<std::string, std::string> refusal(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return {e.where().field, e.reason()};
-  }
-  FAIL("no InputError");
-  return {};
-}
 
 }  // namespace
 

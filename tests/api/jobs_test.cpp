@@ -14,6 +14,7 @@
 #include "spectrad/error.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "support/jobs.h"
 
 using namespace spectrad;
 using api::Vec3;
@@ -24,17 +25,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kDeg = std::acos(-1.0) / 180.0;
 
-// The InputError's field and reason of a call that must refuse.
-template <class F>
-std::pair<std::string, std::string> refusal(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return {e.where().field, e.reason()};
-  }
-  FAIL("no InputError");
-  return {};
-}
+using test::refusal;
 
 // Born & Wolf Sec. 1.5.2: the unpolarised reflectance of a dielectric interface.
 double fresnel_R(double n1, double n2, double cos_i, double cos_t) {

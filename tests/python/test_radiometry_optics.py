@@ -47,7 +47,7 @@ def test_flux_between_coaxial_disks_is_howell_c41(sd):
     F = 0.5 * (X - math.sqrt(X**2 - 4 * (R2 / R1) ** 2))  # Howell C-41
     src = {"kind": "disk", "position": [0, 0, h], "normal": [0, 0, -1], "radius": r1}
     det = {"kind": "disk", "radius": r2}
-    for method in ("auto", "irradiance-quadrature"):
+    for method in ("auto", "irradiance-quadrature", "double-quadrature"):  # the last was CLI-only
         r = sd.flux(src, det, method=method)
         assert r["G"] == pytest.approx(math.pi * math.pi * r1**2 * F, rel=1e-9), method
         assert abs(r["G"] - math.pi * math.pi * r1**2 * F) <= max(r["error"], 1e-12)

@@ -17,6 +17,8 @@ Job make_optics_fresnel_job();
 Job make_radiometry_photons_job();
 Job make_radiometry_solid_angle_job();
 Job make_radiometry_blackbody_job();
+Job make_radiometry_irradiance_job();
+Job make_radiometry_flux_job();
 Job make_color_xyz_job();
 Job make_color_delta_e_job();
 Job make_color_cct_job();
@@ -135,6 +137,8 @@ const std::vector<Job>& jobs() {
       make_optics_refract_job(),          // optics_jobs.cpp
       make_optics_fresnel_job(),          // optics_jobs.cpp
       make_radiometry_solid_angle_job(),  // solid_angle_job.cpp
+      make_radiometry_irradiance_job(),   // flux_jobs.cpp
+      make_radiometry_flux_job(),         // flux_jobs.cpp
       make_radiometry_blackbody_job(),    // blackbody_job.cpp
       make_radiometry_photons_job(),      // photons_job.cpp
       make_color_xyz_job(),               // color_jobs.cpp

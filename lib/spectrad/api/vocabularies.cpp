@@ -11,6 +11,7 @@
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/integrate/reflected.h"
+#include "spectrad/radiometry/flux.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/phong_shade.h"
 #include "spectrad/render/shade_mesh.h"
@@ -58,6 +59,9 @@ const std::vector<VocabularyInfo>& vocabularies() {
       scene::light_kind_names().info(),
       integrators::method_names().info(),
       integrators::reflect_method_names().info(),
+      flux::source_kind_names().info(),
+      flux::detector_kind_names().info(),
+      flux::method_names().info(),
       render::color_model_names().info(),
       render::sampler_names().info(),
       render::wavelength_density_names().info(),

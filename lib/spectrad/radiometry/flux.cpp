@@ -557,4 +557,73 @@ WeightedResult double_quadrature(const Source& s, const Detector& d, const Cosin
   return res;
 }
 
+const Vocabulary<Source::Kind>& source_kind_names() {
+  using K = Source::Kind;
+  static constexpr Entry<K> kTerms[] = {
+      {K::Point, {"point", "an isotropic point of intensity I [W/sr] at position", ""}},
+      {K::Directional, {"directional", "a collimated beam of irradiance E [W/m^2] from direction", ""}},
+      {K::Disk, {"disk", "a Lambertian disk of radiance L [W/(m^2 sr)]: position, source_normal, radius", ""}},
+      {K::Sphere, {"sphere", "a Lambertian sphere of radiance L: position, radius", ""}},
+      {K::Polygon, {"polygon", "a Lambertian planar polygon of radiance L: vertices (right-hand-rule side)", ""}},
+  };
+  static constexpr Vocabulary<K> kVocabulary("flux-source", "a source", "closed-form sources of irradiance and flux",
+                                             kTerms);
+  return kVocabulary;
+}
+
+const Vocabulary<Detector::Kind>& detector_kind_names() {
+  using K = Detector::Kind;
+  static constexpr Entry<K> kTerms[] = {
+      {K::Disk, {"disk", "a planar disk: centre, normal, radius", ""}},
+      {K::Rectangle, {"rectangle", "a planar rectangle: centre, normal, width x height along edge", ""}},
+      {K::Polygon, {"polygon", "a planar polygon: vertices (receives on its right-hand-rule side)", ""}},
+  };
+  static constexpr Vocabulary<K> kVocabulary("flux-detector", "a detector", "finite detectors of a flux", kTerms);
+  return kVocabulary;
+}
+
+const Vocabulary<Method>& method_names() {
+  static constexpr Entry<Method> kTerms[] = {
+      {Method::Auto, {"auto", "the closed form where the geometry has one, else irradiance-quadrature", ""}},
+      {Method::ClosedForm, {"closed-form", "Howell's configuration factors and solid angles (no error)", ""}},
+      {Method::IrradianceQuadrature,
+       {"irradiance-quadrature", "adaptive cubature over the detector of the exact irradiance", ""}},
+      {Method::DoubleQuadrature,
+       {"double-quadrature", "nested adaptive cubatures, area x solid angle (Gauss-Kronrod (5, 11))", ""}},
+  };
+  static constexpr Vocabulary<Method> kVocabulary("flux-method", "a flux method",
+                                                  "how the geometric factor G of a flux is computed", kTerms);
+  return kVocabulary;
+}
+
+std::optional<Result> geometric_factor(Method method, const Source& s, const Detector& d, double rel_tolerance,
+                                       long max_evaluations) {
+  switch (method) {
+    case Method::Auto:
+      if (auto g = closed_form(s, d)) return g;
+      return irradiance_quadrature(s, d, rel_tolerance, max_evaluations);
+    case Method::ClosedForm: return closed_form(s, d);
+    case Method::IrradianceQuadrature: return irradiance_quadrature(s, d, rel_tolerance, max_evaluations);
+    case Method::DoubleQuadrature: {
+      // The absolute tolerance from a coarse value of G (1e-4 relative is enough to scale it).
+      const Result scale = irradiance_quadrature(s, d, 1e-4, max_evaluations);
+      const double one[] = {1.0};
+      const WeightedResult w = double_quadrature(
+          s, d, [](double, std::span<double> out) { out[0] = 1.0; }, 1, one,
+          std::max(rel_tolerance * std::abs(scale.value), 1e-300), max_evaluations);
+      Result r;
+      r.value = w.value[0];
+      r.error = w.error[0];
+      r.evaluations = w.evaluations;
+      r.converged = w.converged;
+      r.method = w.method;
+      r.formula =
+          "G = integral over the detector of the integral over the source of cos cos / r^2: nested adaptive "
+          "(5, 11) Gauss-Kronrod cubatures (area x solid angle)";
+      return r;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace spectrad::flux

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "spectrad/radiometry/solid_angle.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::flux {
 
@@ -56,6 +57,10 @@ struct Detector {
   Vec3 edge = Vec3::UnitX();    ///< rectangle: the width's direction (its part in the plane)
   std::vector<Vec3> vertices;   ///< polygon (planar, simple)
 };
+
+/// The vocabularies "flux-source" and "flux-detector".
+const Vocabulary<Source::Kind>& source_kind_names();
+const Vocabulary<Detector::Kind>& detector_kind_names();
 
 /// InputError (field named) for a degenerate or non-finite source or detector.
 void validate(const Source& s);
@@ -118,5 +123,16 @@ struct WeightedResult {
 WeightedResult double_quadrature(const Source& s, const Detector& d, const CosineWeight& w, int m,
                                  std::span<const double> error_weights, double tolerance,
                                  long max_evaluations = 20000000);
+
+/// How G is computed (the vocabulary "flux-method"): Auto is the closed form where the geometry
+/// has one, else the irradiance quadrature.
+enum class Method { Auto, ClosedForm, IrradianceQuadrature, DoubleQuadrature };
+const Vocabulary<Method>& method_names();
+
+/// G by `method`, to `rel_tolerance` (relative) within `max_evaluations`: nullopt for
+/// ClosedForm where the geometry has none. DoubleQuadrature is double_quadrature with w = 1,
+/// its absolute tolerance rel_tolerance times a coarse irradiance-quadrature value of G.
+std::optional<Result> geometric_factor(Method method, const Source& s, const Detector& d, double rel_tolerance,
+                                       long max_evaluations);
 
 }  // namespace spectrad::flux
