@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/validate/bench_suite.h"
 
 namespace {
@@ -30,7 +31,7 @@ std::vector<Handle>& handles() {
   static std::vector<Handle> h = [] {
     std::vector<Handle> out;
     for (auto& c : perf::albedo_cases(false)) {
-      const double to = c.theta_o_deg * 3.14159265358979323846 / 180.0;
+      const double to = c.theta_o_deg * spectrad::constants::kDegree;
       out.push_back({std::move(c), brdf::Vec3(std::sin(to), 0.0, std::cos(to))});
     }
     return out;

@@ -6,6 +6,7 @@ add_executable(spectrad_tests
   support/reference_data.cpp
   spectrum/wavelength_grid_test.cpp
   spectrum/sampled_test.cpp
+  spectrum/visible_test.cpp
   spectrum/spectrum_test.cpp
   spectrum/integrate_test.cpp
   spectrum/analytic_test.cpp

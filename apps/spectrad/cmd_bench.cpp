@@ -20,6 +20,7 @@
 #include "spectrad/optics/metals.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 #include "spectrad/validate/bench_suite.h"
 
 namespace spectrad::cli {
@@ -95,7 +96,7 @@ Json kernels(const Machine& mc) {
   Json out = Json::array();
   const Observer& obs = observer(ObserverId::Cie1931_2);
   for (double step : {5.0, 1.0}) {
-    const WavelengthGrid g = WavelengthGrid::regular(360.0, 830.0, step);
+    const WavelengthGrid g = WavelengthGrid::regular(kVisibleMinNm, kVisibleMaxNm, step);
     const TristimulusWeights W = TristimulusWeights::emissive(g, obs);
     std::vector<double> v(g.size());
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1.0 + 0.001 * static_cast<double>(i);
@@ -116,7 +117,7 @@ Json kernels(const Machine& mc) {
   }
   const Lab a{50, 2.6772, -79.7751}, b{50, 0, -82.7485};
   out.push_back(Json{{"name", "delta_e2000"}, {"per_s", per_second([&] { g_sink = g_sink + delta_e_2000(a, b); })}});
-  const auto [n_au, k_au] = metal("Au").index_spectra(WavelengthGrid::regular(360.0, 830.0, 5.0));
+  const auto [n_au, k_au] = metal("Au").index_spectra(WavelengthGrid::regular(kVisibleMinNm, kVisibleMaxNm, 5.0));
   brdf::MicrofacetParams p;
   p.alpha_x = p.alpha_y = 0.2;
   p.fresnel = brdf::FresnelSpec::conductor(n_au.with_extrapolation(Extrapolation::Clamp),

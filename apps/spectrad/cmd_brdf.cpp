@@ -19,6 +19,7 @@
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/io/text.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
@@ -49,7 +50,6 @@ void print_per_wavelength(const std::vector<double>& nm, const std::string& inde
 
 using namespace spectrad::brdf;
 namespace registry = spectrad::brdf;
-constexpr double kDeg = warp::kPi / 180.0;
 
 // The wavelengths a report names: "wavelength_nm" (one) or "wavelengths_nm".
 std::vector<double> report_nm(const Json& j) {

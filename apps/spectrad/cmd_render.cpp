@@ -24,6 +24,7 @@
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::cli {
 namespace {
@@ -40,7 +41,7 @@ struct Options {
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
   int max_spp = 0, pilot_spp = 0;  // 0: the scene's max_spp (4096), a 16-sample pilot
   int split_children = 8;
-  double lambda_min = 360.0, lambda_max = 830.0;
+  double lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
 };

@@ -13,6 +13,7 @@
 #include "plot.h"
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::cli {
 namespace {
@@ -52,8 +53,8 @@ void run_show(const ShowOptions& o) {
     const Spectrum& s = sh.s;
     double a = fixed ? lo : s.domain_min(), b = fixed ? hi : s.domain_max();
     if (!s.is_tabulated() && !fixed) {
-      a = std::max(a, 360.0);  // an analytic spectrum's domain is unbounded: the visible range
-      b = std::min(b, 830.0);
+      a = std::max(a, kVisibleMinNm);  // an analytic spectrum's domain is unbounded: the visible range
+      b = std::min(b, kVisibleMaxNm);
     }
     if (s.is_tabulated()) {
       for (double nm : s.grid().nm())

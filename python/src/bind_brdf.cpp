@@ -13,6 +13,7 @@
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/integrate/albedo.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/validate/brdf_check.h"
@@ -215,7 +216,7 @@ class PythonBrdf final : public Brdf {
 
 Vec3 direction_of(const py::object& wo) {
   if (py::isinstance<py::float_>(wo) || py::isinstance<py::int_>(wo)) {
-    const double t = wo.cast<double>() * M_PI / 180.0;
+    const double t = wo.cast<double>() * constants::kDegree;
     return {std::sin(t), 0.0, std::cos(t)};
   }
   const Vec3 v = vec3(wo.cast<Array>(), "wo");

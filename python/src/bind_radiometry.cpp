@@ -19,6 +19,7 @@
 #include "spectrad/radiometry/flux.h"
 #include "spectrad/radiometry/photometry.h"
 #include "spectrad/radiometry/solid_angle.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::python {
 namespace {
@@ -252,7 +253,7 @@ command line's parameters (emission, spectra, the detector's BRDF) and report.)"
         "radiometry_photons).");
   m.def(
       "photons", [](const Spectrum& s, double lo, double hi) { return photon_total(s, lo, hi); }, py::arg("spectrum"),
-      py::arg("lo") = 360.0, py::arg("hi") = 830.0,
+      py::arg("lo") = kVisibleMinNm, py::arg("hi") = kVisibleMaxNm,
       "Photon rate of a spectral quantity: integral of S lambda / (h c) d lambda over [lo, hi] nm "
       "(W nm^-1 ... in gives photons s^-1 ...).");
   m.def(

@@ -14,6 +14,7 @@
 #include "spectrad/render/renderer.h"
 #include "spectrad/render/tools.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::python {
 namespace {
@@ -46,7 +47,7 @@ py::dict stats_dict(const render::DeltaEStats& s) {
 struct RenderArgs {
   int spp = 0, bounces = -1, wavelengths = 0, threads = 0, spectral_channels = 0, max_spp = 0;
   long long seed = -1;
-  double target_noise = 0.0, lambda_min = 360.0, lambda_max = 830.0;
+  double target_noise = 0.0, lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
   std::string model = "spectral", mode = "both", observer, space, upsampling, size;
   py::object progress;
 };
@@ -276,7 +277,7 @@ void bind_render(py::module_& m) {
       py::arg("wavelengths") = 0, py::arg("seed") = -1, py::arg("threads") = 0, py::arg("model") = "spectral",
       py::arg("mode") = "both", py::arg("observer") = "", py::arg("space") = "", py::arg("upsampling") = "",
       py::arg("target_noise") = 0.0, py::arg("max_spp") = 0, py::arg("spectral_channels") = 0,
-      py::arg("lambda_min") = 360.0, py::arg("lambda_max") = 830.0, py::arg("progress") = py::none(),
+      py::arg("lambda_min") = kVisibleMinNm, py::arg("lambda_max") = kVisibleMaxNm, py::arg("progress") = py::none(),
       R"(Renders a scene in both colour models and compares them (the `spectrad render` job, in memory).
 
 scene: None (the built-in default scene), a path to a JSON scene, or a dict in the same format

@@ -15,7 +15,6 @@ namespace {
 constexpr const char* kEval = "brdf eval";
 constexpr const char* kAlbedo = "brdf albedo";
 constexpr const char* kCheck = "brdf check";
-constexpr double kDeg = constants::kPi / 180.0;
 // Integers travel as doubles: every integer up to 2^53 is exact.
 constexpr double kMaxExactInteger = 9007199254740992.0;
 
@@ -104,7 +103,7 @@ brdf::Vec3 direction(const std::array<double, 2>& deg, const std::string& job, c
   if (!std::isfinite(deg[0]) || !std::isfinite(deg[1]))
     throw InputError({job, 0, name}, "theta and phi must be finite numbers [deg]");
   if (!(deg[0] >= 0.0 && deg[0] <= 90.0)) throw InputError({job, 0, name}, "theta must be in [0, 90] deg");
-  return warp::spherical(std::cos(deg[0] * kDeg), deg[1] * kDeg);
+  return warp::spherical(std::cos(deg[0] * constants::kDegree), deg[1] * constants::kDegree);
 }
 
 // The model's name and its parameters at the head of every report.
@@ -169,7 +168,7 @@ Report brdf_albedo(const BrdfAlbedoRequest& q) {
   const brdf::BrdfPtr built = build(m).outside;
   const brdf::BrdfPtr f = q.incident ? brdf::make_transposed(built) : built;
   const SampledWavelengths l = brdf_wavelengths(q.wavelength_nm, kAlbedo);
-  const brdf::Vec3 wo = warp::spherical(std::cos(q.theta_o_deg * kDeg), 0.0);
+  const brdf::Vec3 wo = warp::spherical(std::cos(q.theta_o_deg * constants::kDegree), 0.0);
   const integrators::Estimate e = q.hemispherical ? integrators::hemispherical_albedo(*f, l, q.options)
                                                   : integrators::directional_albedo(*f, wo, l, q.options);
   const bool single = l.size() == 1;

@@ -12,6 +12,7 @@
 #include "spectrad/io/numeric_csv.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::api {
 namespace {
@@ -402,7 +403,7 @@ UpsampleReport color_upsample(const UpsampleRequest& q) {
     }
   } else {
     for (int i = 0; i <= 47; ++i) {
-      const double nm = 360.0 + 10.0 * i;
+      const double nm = kVisibleMinNm + 10.0 * i;
       r.bins.push_back({nm, nm, s(nm)});
     }
   }

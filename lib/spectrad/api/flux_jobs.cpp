@@ -11,6 +11,7 @@
 #include "spectrad/radiometry/photometry.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/sampled.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::api {
 namespace {
@@ -448,7 +449,8 @@ Report flux(const FluxRequest& q) {
     std::vector<double> nm, weight;  // wavelengths and their emission weights [emission unit]
     if (spectral) {
       check_number(find_param(params, "step_nm"), q.step_nm, kFlux);
-      const double lo = std::max(spectral->domain_min(), 360.0), hi = std::min(spectral->domain_max(), 830.0);
+      const double lo = std::max(spectral->domain_min(), kVisibleMinNm),
+                   hi = std::min(spectral->domain_max(), kVisibleMaxNm);
       if (!(hi > lo)) throw InputError({kFlux, 0, "spectrum"}, "has no values in 360-830 nm");
       const auto n = static_cast<int>(std::ceil((hi - lo) / q.step_nm - 1e-9));
       if (n + 1 > kMaxWavelengths) throw InputError({kFlux, 0, "step_nm"}, "too many wavelengths: a larger step");

@@ -14,7 +14,6 @@
 namespace spectrad::api {
 namespace {
 
-constexpr double kDeg = constants::kPi / 180.0;
 constexpr const char* kReflect = "optics reflect";
 constexpr const char* kRefract = "optics refract";
 constexpr const char* kFresnel = "optics fresnel";
@@ -117,7 +116,7 @@ void check_pair(const std::vector<ParamSpec>& params, const char* job, const std
   }
 }
 
-double angle_between_deg(double cos_angle) { return std::acos(std::clamp(cos_angle, 0.0, 1.0)) / kDeg; }
+double angle_between_deg(double cos_angle) { return std::acos(std::clamp(cos_angle, 0.0, 1.0)) / constants::kDegree; }
 
 }  // namespace
 
@@ -196,7 +195,7 @@ RefractReport refract_vector(const RefractRequest& q) {
       r.normal_flipped = true;
     }
   } else {
-    const double theta = check_number(find_param(P, "angle_deg"), *q.angle_deg, kRefract) * kDeg;
+    const double theta = check_number(find_param(P, "angle_deg"), *q.angle_deg, kRefract) * constants::kDegree;
     r.direction = Vec3(std::sin(theta), 0.0, -std::cos(theta));
     r.normal = Vec3(0.0, 0.0, 1.0);
   }
@@ -210,8 +209,8 @@ RefractReport refract_vector(const RefractRequest& q) {
     r.angle_out_deg = angle_between_deg(t.cos_t);
   }
   r.angle_in_deg = angle_between_deg(cos_i);
-  if (auto c = critical_angle(q.ior_in, q.ior_out)) r.critical_angle_deg = *c / kDeg;
-  r.brewster_angle_deg = brewster_angle(q.ior_in, q.ior_out) / kDeg;
+  if (auto c = critical_angle(q.ior_in, q.ior_out)) r.critical_angle_deg = *c / constants::kDegree;
+  r.brewster_angle_deg = brewster_angle(q.ior_in, q.ior_out) / constants::kDegree;
   r.ior_in = q.ior_in;
   r.ior_out = q.ior_out;
   r.fresnel = fresnel_dielectric(cos_i, q.ior_in, q.ior_out);
@@ -263,7 +262,7 @@ FresnelReport fresnel_at(const FresnelRequest& q) {
     eta = {(*q.ior)[0], q.ior->size() == 2 ? (*q.ior)[1] : 0.0};
     if (!(eta.real() > 0.0)) throw InputError({kFresnel, 0, "ior"}, "need n > 0 and k >= 0");
   }
-  const double c = std::cos(r.angle_deg * kDeg);
+  const double c = std::cos(r.angle_deg * constants::kDegree);
   const bool conductor = eta.imag() > 0.0;
   r.fresnel = conductor ? fresnel_conductor(c, r.outside_ior, eta) : fresnel_dielectric(c, r.outside_ior, eta.real());
   if (!conductor) r.schlick = fresnel_schlick(c, r.outside_ior, eta.real());

@@ -13,7 +13,6 @@ namespace spectrad::api {
 namespace {
 
 using constants::kPi;
-constexpr double kDeg = kPi / 180.0;
 constexpr const char* kJob = "radiometry solid-angle";
 
 // Ray from the origin along w against the triangle (a, a+e1, a+e2) or the parallelogram
@@ -89,7 +88,7 @@ SolidAngleReport solid_angle(const SolidAngleRequest& q) {
   double bound = 0.0;
   if (q.cone_half_angle_deg) {
     r.shape = "cone";
-    const double a = check_number(spec_of("cone_half_angle_deg"), *q.cone_half_angle_deg, kJob) * kDeg;
+    const double a = check_number(spec_of("cone_half_angle_deg"), *q.cone_half_angle_deg, kJob) * constants::kDegree;
     r.solid_angle_sr = solid_angle_cone(a);
     hit = [a](const Vec3& w) { return w.z() >= std::cos(a); };
   } else if (q.triangle || q.rectangle) {
@@ -152,7 +151,7 @@ SolidAngleReport solid_angle(const SolidAngleRequest& q) {
     const double d = axis.norm();
     if (r.shape == "cone") {
       axis = Vec3::UnitZ();
-      half = std::min(kPi, 1.25 * *q.cone_half_angle_deg * kDeg);
+      half = std::min(kPi, 1.25 * *q.cone_half_angle_deg * constants::kDegree);
     } else if (d > 1.0001 * bound) {
       half = std::min(kPi, 1.25 * std::asin(bound / d));
     } else {
@@ -162,7 +161,7 @@ SolidAngleReport solid_angle(const SolidAngleRequest& q) {
     r.numeric_sr = e.value;
     r.numeric_error = e.error;
     r.numeric_evaluations = e.evaluations;
-    r.sampled_half_angle_deg = half / kDeg;
+    r.sampled_half_angle_deg = half / constants::kDegree;
     r.sampled_axis = axis.normalized();
   }
   return r;

@@ -49,6 +49,9 @@ enum Flag : unsigned {
   kReciprocal = 1u << 1,        ///< f(wi, wo) = f(wo, wi) by construction
   kEnergyConserving = 1u << 2,  ///< directional albedo <= 1 by construction (for valid parameters)
   kTransmits = 1u << 3,         ///< sample() may return directions below the surface
+  /// f_r is one value for every pair of directions (Lambert's law): under a uniform
+  /// environment of radiance L the reflected radiance is rho L exactly, rho = pi f_r.
+  kLambertian = 1u << 4,
 };
 
 /// Samples of one wo for a set of points u (Brdf::sample_many): row j of `weight` holds the

@@ -4,17 +4,18 @@
 #include "spectrad/brdf/lobed.h"
 #include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 class Lambert final : public Brdf {
  public:
   explicit Lambert(Param rho) : rho_(std::move(rho)) {}
   std::string name() const override { return "lambert"; }
-  unsigned flags() const override { return kReciprocal | kEnergyConserving; }
+  unsigned flags() const override { return kReciprocal | kEnergyConserving | kLambertian; }
   SampledSpectrum eval(const Vec3& wi, const Vec3& wo, const SampledWavelengths& l) const override {
     if (below_horizon(wi) || below_horizon(wo)) return SampledSpectrum::Zero(l.size());
     return rho_.at(l) * kInvPi;

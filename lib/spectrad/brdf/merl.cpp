@@ -12,11 +12,12 @@
 
 #include "spectrad/error.h"
 #include "spectrad/io/atomic_file.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 constexpr std::size_t kCount = static_cast<std::size_t>(kMerlThetaH) * kMerlThetaD * kMerlPhiD;
 
 Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "spectrad/brdf/model_specs.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/optics/metals.h"
 
 #include <algorithm>
@@ -15,7 +16,7 @@
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 constexpr double kMinAlpha = 1e-7;
 
 double tan2(const Vec3& w) {

@@ -4,11 +4,12 @@
 
 #include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 // Oren & Nayar 1994, the qualitative model (their eq. 30):
 //   f = rho / pi (A + B max(0, cos(phi_i - phi_o)) sin(alpha) tan(beta)),
@@ -58,7 +59,7 @@ ModelSpec specs::oren_nayar() {
               number("sigma_deg", "deg", "standard deviation of the facet slope angle", std::nullopt, 0.0, 90.0)};
   m.params.back().deprecated_names = {"sigma"};  // the command line's --sigma until 0.1.0
   m.make = [](const ModelArgs& a) {
-    return BuiltModel{make_oren_nayar(a.param("albedo"), a.number("sigma_deg") * kPi / 180.0), nullptr, false};
+    return BuiltModel{make_oren_nayar(a.param("albedo"), a.number("sigma_deg") * constants::kDegree), nullptr, false};
   };
   m.edges = {{"_s20", {{"albedo", "0.8"}, {"sigma_deg", "20"}}, true},
              {"_s0", {{"albedo", "0.8"}, {"sigma_deg", "0"}}, true}};

@@ -4,11 +4,12 @@
 #include "spectrad/brdf/lobed.h"
 #include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 class PhongNormalized final : public MirrorLobedBase {
  public:

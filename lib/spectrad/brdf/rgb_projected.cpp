@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "spectrad/color/rgb_model.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::brdf {
 namespace {
@@ -13,7 +14,7 @@ class RgbProjected final : public Brdf {
  public:
   RgbProjected(BrdfPtr s, RgbSpace space, ObserverId obs) : s_(std::move(s)) {
     std::vector<double> centres;
-    for (double nm = 365.0; nm < 830.0; nm += 10.0) centres.push_back(nm);
+    for (double nm = kVisibleMinNm + 5.0; nm < kVisibleMaxNm; nm += 10.0) centres.push_back(nm);
     bands_ = SampledWavelengths::at(centres);
     P_.resize(3, static_cast<Eigen::Index>(centres.size()));
     for (std::size_t j = 0; j < centres.size(); ++j) {

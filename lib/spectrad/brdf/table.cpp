@@ -14,12 +14,13 @@
 #include "spectrad/error.h"
 #include "spectrad/io/atomic_file.h"
 #include "spectrad/io/text.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/spectrum/cgats.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 constexpr int kRows = 16, kMu = 32, kPhi = 64;
 constexpr double kCosineMix = 0.1;
 

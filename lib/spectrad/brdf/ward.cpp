@@ -4,11 +4,12 @@
 
 #include "spectrad/brdf/model_specs.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 // Ward 1992 with the normalisation and sampling of B. Walter, "Notes on the Ward BRDF",
 // Cornell PCG-05-06 (2005):

@@ -70,7 +70,7 @@ LCh to_LCh(const Lab& c) {
   return {c.L, std::hypot(c.a, c.b), h};
 }
 Lab to_Lab(const LCh& c) {
-  const double r = c.h * constants::kPi / 180.0;
+  const double r = c.h * constants::kDegree;
   return {c.L, c.C * std::cos(r), c.C * std::sin(r)};
 }
 

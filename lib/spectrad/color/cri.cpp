@@ -9,6 +9,7 @@
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad {
 namespace {
@@ -29,7 +30,7 @@ Spectrum cri_reference_illuminant(double cct) {
   if (cct < 5000.0) {
     // Tabulated on the test samples' 5 nm lattice, as CIE 13.3 computes it (the CCT is
     // found on the same 5 nm-summed locus, so a Planckian source is its own reference).
-    const WavelengthGrid g = WavelengthGrid::regular(360.0, 830.0, 5.0);
+    const WavelengthGrid g = WavelengthGrid::regular(kVisibleMinNm, kVisibleMaxNm, 5.0);
     std::vector<double> v(g.size());
     for (std::size_t i = 0; i < g.size(); ++i) v[i] = planck_radiance_per_nm(g[i], cct, constants::kC2Cie);
     return Spectrum(g, std::move(v), Extrapolation::Zero,

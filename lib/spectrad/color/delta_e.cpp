@@ -6,9 +6,7 @@
 #include "spectrad/numeric/constants.h"
 
 namespace spectrad {
-namespace {
-constexpr double kDeg = constants::kPi / 180.0;
-}
+namespace {}
 
 double delta_e_76(const Lab& a, const Lab& b) {
   const double dL = a.L - b.L, da = a.a - b.a, db = a.b - b.b;
@@ -43,7 +41,7 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
   const double C1 = std::sqrt(a1 * a1 + c1.b * c1.b), C2 = std::sqrt(a2 * a2 + c2.b * c2.b);
   auto hue = [](double b, double a) {
     if (a == 0.0 && b == 0.0) return 0.0;
-    double h = std::atan2(b, a) / kDeg;
+    double h = std::atan2(b, a) / constants::kDegree;
     return h < 0.0 ? h + 360.0 : h;
   };
   const double h1 = hue(c1.b, a1), h2 = hue(c2.b, a2);
@@ -57,7 +55,7 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
     else if (dh < -180.0)
       dh += 360.0;
   }
-  const double dH = 2.0 * std::sqrt(C1 * C2) * std::sin(0.5 * dh * kDeg);
+  const double dH = 2.0 * std::sqrt(C1 * C2) * std::sin(0.5 * dh * constants::kDegree);
 
   const double Lbar = 0.5 * (c1.L + c2.L), Cb = 0.5 * (C1 + C2);
   double hbar = h1 + h2;
@@ -70,13 +68,13 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
       hbar = 0.5 * (h1 + h2 - 360.0);
   }
   // T = 1 - 0.17 cos(h - 30) + 0.24 cos(2h) + 0.32 cos(3h + 6) - 0.20 cos(4h - 63), h in degrees.
-  const double c = std::cos(hbar * kDeg), s = std::sin(hbar * kDeg);
+  const double c = std::cos(hbar * constants::kDegree), s = std::sin(hbar * constants::kDegree);
   const double c2h = 2.0 * c * c - 1.0, s2h = 2.0 * s * c;
   const double c3h = c * (4.0 * c * c - 3.0), s3h = s * (3.0 - 4.0 * s * s);
   const double c4h = 2.0 * c2h * c2h - 1.0, s4h = 2.0 * s2h * c2h;
-  static const double cos30 = std::cos(30.0 * kDeg), sin30 = std::sin(30.0 * kDeg);
-  static const double cos6 = std::cos(6.0 * kDeg), sin6 = std::sin(6.0 * kDeg);
-  static const double cos63 = std::cos(63.0 * kDeg), sin63 = std::sin(63.0 * kDeg);
+  static const double cos30 = std::cos(30.0 * constants::kDegree), sin30 = std::sin(30.0 * constants::kDegree);
+  static const double cos6 = std::cos(6.0 * constants::kDegree), sin6 = std::sin(6.0 * constants::kDegree);
+  static const double cos63 = std::cos(63.0 * constants::kDegree), sin63 = std::sin(63.0 * constants::kDegree);
   const double T = 1.0 - 0.17 * (c * cos30 + s * sin30) + 0.24 * c2h + 0.32 * (c3h * cos6 - s3h * sin6) -
                    0.20 * (c4h * cos63 + s4h * sin63);
   const double dtheta = 30.0 * std::exp(-((hbar - 275.0) / 25.0) * ((hbar - 275.0) / 25.0));
@@ -85,7 +83,7 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
   const double L50 = (Lbar - 50.0) * (Lbar - 50.0);
   const double SL = 1.0 + 0.015 * L50 / std::sqrt(20.0 + L50);
   const double SC = 1.0 + 0.045 * Cb, SH = 1.0 + 0.015 * Cb * T;
-  const double RT = -std::sin(2.0 * dtheta * kDeg) * RC;
+  const double RT = -std::sin(2.0 * dtheta * constants::kDegree) * RC;
   const double tL = dL / (p.kL * SL), tC = dC / (p.kC * SC), tH = dH / (p.kH * SH);
   return std::sqrt(tL * tL + tC * tC + tH * tH + RT * tC * tH);
 }

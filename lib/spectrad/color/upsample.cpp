@@ -19,6 +19,7 @@
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/csv.h"
 #include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad {
 namespace {
@@ -105,8 +106,8 @@ Spectrum smits(const Eigen::Vector3d& c) {
 }
 
 // ---- Jakob & Hanika 2019 ---------------------------------------------------------------
-constexpr double kJhLo = 360.0, kJhSpan = 470.0;  // t in [0, 1] over 360-830 nm
-constexpr int kJhSamples = 471;                   // 1 nm
+constexpr double kJhLo = kVisibleMinNm, kJhSpan = kVisibleMaxNm - kVisibleMinNm;  // t in [0, 1] over 360-830 nm
+constexpr int kJhSamples = 471;                                                   // 1 nm
 
 double sigmoid(double x) { return 0.5 + x / (2.0 * std::sqrt(1.0 + x * x)); }
 

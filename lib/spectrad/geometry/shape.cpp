@@ -4,12 +4,13 @@
 #include <cmath>
 #include <numeric>
 
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::geometry {
 
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 Hit make_hit(const Ray& ray, double t, const Vec3& ng) {

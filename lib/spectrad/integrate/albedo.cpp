@@ -9,6 +9,7 @@
 #include "spectrad/integrate/error.h"
 #include "spectrad/integrate/nested_rule.h"
 #include "spectrad/integrate/peak_rule.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/random.h"
 #include "spectrad/numeric/sequences.h"
@@ -19,7 +20,7 @@ namespace {
 
 using brdf::Vec2;
 using brdf::Vec3;
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 SampledSpectrum gauss(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, long& evals) {
   const auto& r = numeric::gauss_legendre(n);

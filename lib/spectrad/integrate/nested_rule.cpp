@@ -7,13 +7,14 @@
 #include <vector>
 
 #include "spectrad/integrate/peak_rule.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/warp.h"
 
 namespace spectrad::integrators::detail {
 
 using brdf::Vec3;
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 namespace {
 

@@ -4,13 +4,14 @@
 #include <cmath>
 #include <vector>
 
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 
 namespace spectrad::integrators::detail {
 
 using brdf::Vec2;
 using brdf::Vec3;
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 Peak find_peak(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, long& evals) {
   struct Probe {

@@ -5,6 +5,7 @@
 #include "spectrad/error.h"
 #include "spectrad/integrate/error.h"
 #include "spectrad/light/infinite.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/random.h"
@@ -14,7 +15,7 @@ namespace spectrad::integrators {
 namespace {
 using brdf::Vec2;
 using brdf::Vec3;
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 const Vec3 kOrigin = Vec3::Zero();
 
 double heuristic(ReflectMethod m, double a, double b) {

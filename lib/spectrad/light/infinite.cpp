@@ -3,12 +3,13 @@
 #include <cmath>
 
 #include "spectrad/error.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/radiometry/analytic_sources.h"
 
 namespace spectrad::light {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 }  // namespace
 
 EnvironmentLight::EnvironmentLight(Emission radiance, std::string name)

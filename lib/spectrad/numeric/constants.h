@@ -7,6 +7,8 @@
 namespace spectrad::constants {
 
 inline constexpr double kPi = 3.14159265358979323846264338327950288;
+/// One degree in radians, pi / 180.
+inline constexpr double kDegree = kPi / 180.0;
 
 /// Planck constant h [J s] (exact, SI 2019).
 inline constexpr double kPlanck = 6.62607015e-34;

@@ -6,12 +6,14 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "spectrad/numeric/constants.h"
+
 namespace spectrad::warp {
 
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 
-inline constexpr double kPi = 3.14159265358979323846;
+using constants::kPi;  // the one pi (numeric/constants.h)
 
 /// Uniform on the upper hemisphere: pdf = 1 / (2 pi).
 Vec3 uniform_hemisphere(const Vec2& u);

@@ -9,6 +9,7 @@
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
 #include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad {
 
@@ -119,8 +120,8 @@ Spectrum spectrum_or_metal(const std::string& name, const std::string& field, Ex
 }
 
 Spectrum metal_reflectance_spectrum(const LorentzDrudeMetal& m) {
-  const WavelengthGrid g =
-      WavelengthGrid::regular(std::max(360.0, std::ceil(m.min_nm)), std::min(830.0, std::floor(m.max_nm)), 1.0);
+  const WavelengthGrid g = WavelengthGrid::regular(std::max(kVisibleMinNm, std::ceil(m.min_nm)),
+                                                   std::min(kVisibleMaxNm, std::floor(m.max_nm)), 1.0);
   std::vector<double> v;
   v.reserve(g.size());
   for (double nm : g.nm()) {

@@ -16,6 +16,7 @@
 
 #include "spectrad/error.h"
 #include "spectrad/numeric/sampler.h"
+#include "spectrad/spectrum/visible.h"
 #include "spectrad/vocabulary.h"
 
 namespace spectrad::render {
@@ -57,7 +58,7 @@ struct RenderOptions {
   int spp = 16;
   int bounces = 4;
   int wavelengths = 4;  ///< per sample (spectral) or in total (bands)
-  double lambda_min = 360.0, lambda_max = 830.0;
+  double lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
   WavelengthDensity density = WavelengthDensity::Scene;
   std::uint64_t seed = 1;
   /// The camera-sample streams' numbers (numeric/sampler.h).

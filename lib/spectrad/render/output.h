@@ -22,6 +22,7 @@
 #include "spectrad/io/exr.h"
 #include "spectrad/render/compare.h"
 #include "spectrad/render/renderer.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::render {
 
@@ -51,6 +52,6 @@ LinearImage linear_image(const io::ExrImage& exr, const std::string& layer, cons
 /// leaves deltaE2000 out. `attributes` are added as string attributes.
 io::ExrImage make_exr(const scene::Scene& scene, const Image* spectral, const Image* rgb, const Comparison* cmp,
                       const OcioPipeline& ocio, const std::map<std::string, std::string>& attributes,
-                      double lambda_min = 360.0, double lambda_max = 830.0);
+                      double lambda_min = kVisibleMinNm, double lambda_max = kVisibleMaxNm);
 
 }  // namespace spectrad::render

@@ -131,7 +131,9 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     const Vec3 p = hit->p;
     const unsigned flags = b->flags();
 
-    const bool closed_form = plan_.lambert_environment_closed_form && mat.type == "lambert";
+    // A Lambertian BRDF (its flag, whatever the material's name) reflects the uniform environment
+    // in closed form.
+    const bool closed_form = plan_.lambert_environment_closed_form && (flags & brdf::kLambertian) != 0;
     if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, smp, depth, c, closed_form);
 
     // At the last vertex the continuation ray can only find emission (area lights, the

@@ -22,6 +22,7 @@
 #include "spectrad/io/numeric_csv.h"
 #include "spectrad/io/text.h"
 #include "spectrad/spectrum/cgats.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::shade {
 
@@ -147,7 +148,7 @@ namespace {
 // scaled to a largest value of 1, tabulated at 1 nm over 360-830 nm.
 Spectrum specular_term(const SpectralMaterial& m) {
   if (m.highlight == Highlight::Light) return m.specular;
-  const WavelengthGrid g = WavelengthGrid::regular(360.0, 830.0, 1.0);
+  const WavelengthGrid g = WavelengthGrid::regular(kVisibleMinNm, kVisibleMaxNm, 1.0);
   std::vector<double> c(g.size()), v(g.size());
   double mx = 0.0;
   for (std::size_t i = 0; i < g.size(); ++i) {

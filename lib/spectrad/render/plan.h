@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::render {
 
@@ -40,7 +41,7 @@ struct Plan {
   bool environment = false;
   bool shadow_rays = true;
   bool lambert_environment_closed_form = false;
-  double lambda_min = 360.0, lambda_max = 830.0;
+  double lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
   /// One line per rule: what is skipped or kept, and why.
   std::vector<std::string> notes;
 };

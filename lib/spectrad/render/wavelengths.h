@@ -29,12 +29,13 @@
 #include "spectrad/render/options.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/sampled.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::render {
 
 /// The visible-wavelength density [1/nm] on [lo, hi] and its sampling (header comment).
-double visible_wavelength_pdf(double nm, double lo = 360.0, double hi = 830.0);
-double sample_visible_wavelength(double u, double lo = 360.0, double hi = 830.0);
+double visible_wavelength_pdf(double nm, double lo = kVisibleMinNm, double hi = kVisibleMaxNm);
+double sample_visible_wavelength(double u, double lo = kVisibleMinNm, double hi = kVisibleMaxNm);
 
 /// The visible density on [lo, hi] with its range's constants computed once.
 struct VisibleDensity {

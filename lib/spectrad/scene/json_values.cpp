@@ -14,6 +14,7 @@
 #include "spectrad/radiometry/photometry.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad::scene::json_values {
 
@@ -120,7 +121,7 @@ Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& 
       const Eigen::Vector3d unit =
           rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(d65_xyz.X, d65_xyz.Y, d65_xyz.Z);
       const double k = mx / unit[1];  // RGB model of D65 is (Y, Y, Y) in a D65-white space
-      s = Spectrum::analytic([refl, d65, k](double nm) { return k * refl(nm) * d65(nm); }, 300.0, 830.0,
+      s = Spectrum::analytic([refl, d65, k](double nm) { return k * refl(nm) * d65(nm); }, 300.0, kVisibleMaxNm,
                              Extrapolation::Zero, {"rgb emission", "spectral radiance", "", "upsampled"});
       upsample_de = round_trip(rgb / mx, refl, c.observer).delta_e2000;
       rgb_given = rgb;

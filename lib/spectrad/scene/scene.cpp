@@ -6,6 +6,7 @@
 #include "spectrad/light/delta.h"
 #include "spectrad/light/infinite.h"
 #include "spectrad/light/shape_light.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/embedded_tables.h"
 
 namespace spectrad::scene {
@@ -40,7 +41,7 @@ Ray Camera::ray(double x, double y) const {
   const Vec3 w = (look_at - eye).normalized();
   const Vec3 u = w.cross(up).normalized();  // image right
   const Vec3 v = u.cross(w);                // image up
-  const double th = std::tan(0.5 * fov_deg * 3.14159265358979323846 / 180.0);
+  const double th = std::tan(0.5 * fov_deg * constants::kDegree);
   const double aspect = static_cast<double>(width) / height;
   const double sx = (2.0 * x / width - 1.0) * th * aspect;
   const double sy = (1.0 - 2.0 * y / height) * th;

@@ -241,8 +241,8 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
     const double falloff = o.num("falloff_deg", 0.0);
     if (!(cone > 0.0 && cone <= 90.0)) o.fail("must be in (0, 90]", "cone_deg");
     if (!(falloff >= 0.0 && falloff <= cone)) o.fail("must be in [0, cone_deg]", "falloff_deg");
-    l.cos_outer = std::cos(cone * kPi / 180.0);
-    l.cos_inner = std::cos((cone - falloff) * kPi / 180.0);
+    l.cos_outer = std::cos(cone * constants::kPi / 180.0);
+    l.cos_inner = std::cos((cone - falloff) * constants::kPi / 180.0);
     // Solid-angle integral of the falloff: 2 pi [(1 - cos_inner) + (cos_inner - cos_outer) / 2]
     // (the smoothstep integrates to 1/2 over its interval).
     g = {EmitterGeometry::Spot, 2.0 * kPi * ((1.0 - l.cos_inner) + 0.5 * (l.cos_inner - l.cos_outer)), 0.0};

@@ -6,6 +6,7 @@
 
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/integrate.h"
+#include "spectrad/spectrum/visible.h"
 
 namespace spectrad {
 namespace {
@@ -93,7 +94,7 @@ bool Param::is_zero() const {
 std::pair<double, double> Param::extrema() const {
   if (kind_ == Kind::Constant) return {constant_, constant_};
   if (kind_ == Kind::Rgb) return {rgb_.minCoeff(), rgb_.maxCoeff()};
-  const auto [lo, hi] = usable(spectrum_, 360.0, 830.0);
+  const auto [lo, hi] = usable(spectrum_, kVisibleMinNm, kVisibleMaxNm);
   double a = spectrum_(hi), b = a;
   for (double nm = lo; nm <= hi; nm += 1.0) {
     const double v = spectrum_(nm);

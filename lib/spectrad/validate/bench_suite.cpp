@@ -1,4 +1,6 @@
 #include "spectrad/validate/bench_suite.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/spectrum/visible.h"
 
 #include <algorithm>
 #include <chrono>
@@ -26,7 +28,7 @@ namespace spectrad::perf {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using constants::kPi;
 using Clock = std::chrono::steady_clock;
 
 // Breakpoints on [lo, hi] graded geometrically towards `centre` (down to 1e-7 of the span).
@@ -145,7 +147,7 @@ double reference_albedo(const std::function<double(double, double)>& g, double t
 }
 
 BenchCaseInfo case_reference(const AlbedoCase& c) {
-  const double to = c.theta_o_deg * kPi / 180.0;
+  const double to = c.theta_o_deg * constants::kDegree;
   const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
   BenchCaseInfo info{c.name, 0.0, 0.0, ""};
   if (c.closed_form) {
@@ -239,7 +241,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
 
   for (const auto& c : albedo) {
     if (!wanted(o.cases, c.name)) continue;
-    const double to = c.theta_o_deg * kPi / 180.0;
+    const double to = c.theta_o_deg * constants::kDegree;
     const brdf::Vec3 wo(std::sin(to), 0.0, std::cos(to));
     const BenchCaseInfo info = case_reference(c);
     res.cases.push_back(info);
@@ -287,7 +289,7 @@ SuiteResult run_integral_suite(const SuiteOptions& o) {
     const Spectrum S = resolve_spectrum(illum);
     // The CMF table's range; tables shorter than it are held at their ends (Extrapolation::Clamp,
     // CIE 15:2004 Sec. 7.2.2.1), as the library's colorimetry does.
-    const double lo = 360.0, hi = 830.0;
+    const double lo = kVisibleMinNm, hi = kVisibleMaxNm;
     const Spectrum* num_f[] = {&S, &R, &obs.y};
     const Spectrum* den_f[] = {&S, &obs.y};
     const double den = integrate_product(den_f, lo, hi);

@@ -1,4 +1,5 @@
 #include "spectrad/validate/brdf_check.h"
+#include "spectrad/numeric/constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,10 +14,10 @@
 
 namespace spectrad::brdf {
 namespace {
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 
 Vec3 dir_deg(double theta_deg, double phi_deg = 0.0) {
-  return warp::spherical(std::cos(theta_deg * kPi / 180.0), phi_deg * kPi / 180.0);
+  return warp::spherical(std::cos(theta_deg * constants::kDegree), phi_deg * constants::kDegree);
 }
 
 double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint64_t seed, std::string& detail) {
@@ -207,14 +208,14 @@ std::vector<CheckResult> check_brdf(const Brdf& f, const CheckOptions& o) {
       double albedo = 0.0, cos_theta = 1.0, error = 0.0;
     };
     std::vector<double> cosines;
-    for (double t = 0.0; t <= 89.0; t += 1.0) cosines.push_back(std::cos(t * kPi / 180.0));
+    for (double t = 0.0; t <= 89.0; t += 1.0) cosines.push_back(std::cos(t * constants::kDegree));
     auto sweep = [&](const Brdf& g, bool to_grazing) {
       std::vector<double> cs = cosines;
       if (to_grazing)
         for (double c = 1e-2; c >= 1e-12; c *= 0.1) cs.push_back(c);
       Worst w;
       for (double c : cs) {
-        const auto est = integrators::directional_albedo(g, warp::spherical(c, 20.0 * kPi / 180.0), l, io);
+        const auto est = integrators::directional_albedo(g, warp::spherical(c, 20.0 * constants::kDegree), l, io);
         if (est.value[0] > w.albedo) w = {est.value[0], c, est.error[0]};
       }
       return w;

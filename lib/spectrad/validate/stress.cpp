@@ -1,4 +1,6 @@
 #include "spectrad/validate/stress.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/spectrum/visible.h"
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +36,7 @@ using brdf::Vec2;
 using brdf::Vec3;
 namespace I = integrators;
 
-constexpr double kPi = warp::kPi;
+using constants::kPi;
 constexpr double kDenormal = 4.9406564584124654e-324;  // the smallest positive double
 const double kOneMinus = 1.0 - 0x1.0p-53;              // the largest double below 1
 
@@ -162,7 +164,7 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
       "values finite and >= 0; unit sampled directions (1e-9); reciprocity 1e-9 relative; albedo <= 1 + its error";
   const brdf::Brdf& b = *m.f;
   const unsigned flags = b.flags();
-  const SampledWavelengths l = SampledWavelengths::at({360.0, 550.0, 830.0});
+  const SampledWavelengths l = SampledWavelengths::at({kVisibleMinNm, 550.0, kVisibleMaxNm});
   const auto cs = edge_cosines(o.quick);
   const std::vector<double> phis = o.quick ? std::vector<double>{0.0, 2.0} : std::vector<double>{0.0, 0.7, 2.0, kPi};
   numeric::Rng rng{o.seed};  // the random direction pairs
@@ -216,7 +218,7 @@ void brdf_family(Family& f, const Model& m, const Options& o) {
     io.method = I::Method::McBrdf;
     io.samples = o.quick ? 2048 : 16384;
     io.sampling_check = false;
-    const Vec3 wo = dir(std::cos(deg * kPi / 180.0), 0.3);
+    const Vec3 wo = dir(std::cos(deg * constants::kDegree), 0.3);
     const I::Estimate e = I::directional_albedo(b, wo, l, io);
     for (Eigen::Index q = 0; q < e.value.size(); ++q) {
       if (!t.finite(e.value[q], m.name + " albedo", true)) continue;
@@ -265,7 +267,7 @@ void integrator_family(Family& f, const Options& o) {
       io.method = m;
       io.samples = o.quick ? 4096 : 65536;
       io.max_evaluations = o.quick ? 400'000 : 4'000'000;
-      const I::Estimate e = I::directional_albedo(*c.f, dir(std::cos(c.theta_deg * kPi / 180.0), 0.0), l, io);
+      const I::Estimate e = I::directional_albedo(*c.f, dir(std::cos(c.theta_deg * constants::kDegree), 0.0), l, io);
       const std::string what = c.name + " at " + Tally::num(c.theta_deg) + " deg by " + I::to_string(m);
       if (!t.finite(e.value[0], what) || !t.finite(e.error[0], what + " error", true)) continue;
       const double d = std::abs(e.value[0] - c.reference);
@@ -413,8 +415,19 @@ void fresnel_family(Family& f, const Options& o) {
 void spectrum_family(Family& f, const Options& o) {
   Tally t(f);
   f.tolerance = "finite and >= 0, or a clear error; Planck increasing in T";
-  std::vector<double> nms = {360.0, 360.0 - 1e-9, 360.0 + 1e-9, 555.0, 830.0, 830.0 - 1e-9, 830.0 + 1e-9,
-                             300.0, 1000.0,       0.0,          -1.0,  1e9,   kDenormal};
+  std::vector<double> nms = {kVisibleMinNm,
+                             kVisibleMinNm - 1e-9,
+                             kVisibleMinNm + 1e-9,
+                             555.0,
+                             kVisibleMaxNm,
+                             kVisibleMaxNm - 1e-9,
+                             kVisibleMaxNm + 1e-9,
+                             300.0,
+                             1000.0,
+                             0.0,
+                             -1.0,
+                             1e9,
+                             kDenormal};
   if (!o.quick)
     for (double x : {380.0, 780.0, 100.0, 2500.0, 1e-300}) nms.push_back(x);
   for (const ObserverId id : {ObserverId::Cie1931_2, ObserverId::Cie1964_10}) {
@@ -446,7 +459,7 @@ void spectrum_family(Family& f, const Options& o) {
     }
   }
   const std::vector<double> ts = {1e-3, 1.0, 300.0, 1000.0, 6504.0, 1e5, 1e9};
-  std::vector<double> ls = {1e-3, 1.0, 360.0, 555.0, 830.0, 1e4, 1e9};
+  std::vector<double> ls = {1e-3, 1.0, kVisibleMinNm, 555.0, kVisibleMaxNm, 1e4, 1e9};
   for (double nm : ls) {
     double prev = 0.0;
     for (double T : ts) {
