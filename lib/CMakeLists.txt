@@ -119,6 +119,11 @@ add_library(spectrad
   spectrad/geometry/bvh.cpp
   spectrad/scene/scene.cpp
   spectrad/scene/scene_json.cpp
+  spectrad/scene/light_types.cpp
+  spectrad/scene/lights/point.cpp
+  spectrad/scene/lights/spot.cpp
+  spectrad/scene/lights/directional.cpp
+  spectrad/scene/lights/environment.cpp
   spectrad/scene/json_values.cpp
   spectrad/render/options.cpp
   spectrad/render/wavelengths.cpp

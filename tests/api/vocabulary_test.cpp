@@ -55,7 +55,7 @@ TEST_CASE("vocabularies: names and aliases round-trip, unknown names list every 
   check_round_trip(render::sampler_names());
   check_round_trip(render::wavelength_density_names());
   check_round_trip(render::color_model_names());
-  check_round_trip(scene::light_kind_names());
+  check_round_trip(scene::light_type_names());
   // The listing holds every vocabulary once, each non-empty.
   std::set<std::string> names;
   for (const VocabularyInfo& v : api::vocabularies()) {

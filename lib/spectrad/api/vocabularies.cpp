@@ -56,7 +56,7 @@ VocabularyInfo named_spectra() {
 const std::vector<VocabularyInfo>& vocabularies() {
   static const std::vector<VocabularyInfo> all = {
       brdf_models(),
-      scene::light_kind_names().info(),
+      scene::light_type_names().info(),
       integrators::method_names().info(),
       integrators::reflect_method_names().info(),
       flux::source_kind_names().info(),

@@ -3,27 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spectrad/light/delta.h"
-#include "spectrad/light/infinite.h"
 #include "spectrad/light/shape_light.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/embedded_tables.h"
 
 namespace spectrad::scene {
-
-const Vocabulary<LightKind>& light_kind_names() {
-  static constexpr Entry<LightKind> kTerms[] = {
-      {LightKind::Point, {"point", "an isotropic point: intensity [W/sr per nm] at position, 1/r^2", ""}},
-      {LightKind::Spot, {"spot", "a point in a cone (cone_deg, falloff_deg): intensity inside it", ""}},
-      {LightKind::Directional, {"directional", "parallel light from direction: irradiance [W/m^2 per nm]", ""}},
-      {LightKind::Environment, {"environment", "uniform radiance from every direction [W/(m^2 sr) per nm]", ""}},
-  };
-  static constexpr Vocabulary<LightKind> kVocabulary(
-      "light", "a light type", "the scene's lights (an area light is a shape with an emission)", kTerms);
-  return kVocabulary;
-}
-
-const char* to_string(LightKind k) { return light_kind_names().name_of(k); }
 
 Param ParamPair::in(bool rgb_model) const {
   if (constant) return Param(*constant);
@@ -55,24 +39,8 @@ void Scene::finalize() {
   accel_ = Accelerator(&shapes);
   emitters_.clear();
   for (const Light& l : lights) {
-    switch (l.kind) {
-      case LightKind::Point:
-        emitters_.push_back(std::make_shared<light::PointLight>(l.position, l.emission.emission(), std::nullopt,
-                                                                light::Attenuation{}, l.name));
-        break;
-      case LightKind::Spot:
-        emitters_.push_back(std::make_shared<light::PointLight>(l.position, l.emission.emission(),
-                                                                light::SpotCone{l.direction, l.cos_inner, l.cos_outer},
-                                                                light::Attenuation{}, l.name));
-        break;
-      case LightKind::Directional:
-        // The scene gives the direction light travels; the light takes the one towards it.
-        emitters_.push_back(std::make_shared<light::DirectionalLight>(-l.direction, l.emission.emission(), l.name));
-        break;
-      case LightKind::Environment:
-        emitters_.push_back(std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name));
-        break;
-    }
+    if (l.type == nullptr) throw Error("scene light '" + l.name + "' has no type (scene/light_types.h)");
+    emitters_.push_back(l.type->make(l));
   }
   for (const AreaLight& a : area_lights) {
     // An area light's shapes are consecutive in `shapes` (one JSON shape or mesh).
@@ -84,7 +52,8 @@ void Scene::finalize() {
 }
 
 bool Scene::has_environment() const {
-  return std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.kind == LightKind::Environment; });
+  return std::any_of(lights.begin(), lights.end(),
+                     [](const Light& l) { return l.type != nullptr && l.type->environment; });
 }
 
 std::string_view default_scene_json() { return embedded::table("spectrad/scene_default").text; }

@@ -30,6 +30,7 @@
 #include "spectrad/geometry/bvh.h"
 #include "spectrad/geometry/shape.h"
 #include "spectrad/light/light.h"
+#include "spectrad/scene/light_types.h"
 #include "spectrad/spectrum/param.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
@@ -86,16 +87,11 @@ struct Material {
   std::vector<std::pair<std::string, ParamPair>> params;  ///< for reports
 };
 
-enum class LightKind { Point, Spot, Directional, Environment };
-const char* to_string(LightKind k);
-/// The vocabulary "light": the scene file's light types (area lights are shapes with an emission).
-const Vocabulary<LightKind>& light_kind_names();
-
 /// A light that is not a shape, as the scene file describes it (Scene::emitters() holds the
 /// light::Light the transport uses). Spot: full intensity inside cos_inner, smooth falloff
 /// (pbrt-v4's smoothstep, light::SpotCone) to zero at cos_outer.
 struct Light {
-  LightKind kind = LightKind::Point;
+  const LightType* type = nullptr;  ///< its type (scene/light_types.h): reading, emission key, transport
   std::string name;
   Vec3 position = Vec3::Zero();
   Vec3 direction = -Vec3::UnitZ();  ///< the direction the light travels (spot axis; directional)

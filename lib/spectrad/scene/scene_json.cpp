@@ -14,7 +14,6 @@
 #include "spectrad/error.h"
 #include "spectrad/io/mesh.h"
 #include "spectrad/io/text.h"
-#include "spectrad/numeric/constants.h"
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/radiometry/photometry.h"
@@ -28,7 +27,6 @@ namespace spectrad::scene {
 namespace {
 
 using namespace json_values;  // NOLINT(google-build-using-namespace): the reader's own helpers
-using constants::kPi;
 
 // ---- materials -----------------------------------------------------------------------------
 
@@ -220,41 +218,11 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
   const std::string type = o.str("type");
   Light l;
   l.name = o.str("name", type + std::to_string(index));
-  EmissionGeometry g{EmitterGeometry::Point, 0.0, 0.0};
-  std::string key;
-  const Entry<LightKind>* kind = light_kind_names().find(type);
-  if (!kind) o.fail(light_kind_names().refusal(type) + " (area lights are shapes with \"emission\")", "type");
-  l.kind = kind->value;
-  if (l.kind == LightKind::Point) {
-    l.position = o.vec3("position");
-    key = "intensity";
-  } else if (l.kind == LightKind::Spot) {
-    l.position = o.vec3("position");
-    if (o.has("look_at")) {
-      const Vec3 d = o.vec3("look_at") - l.position;
-      if (!(d.norm() > 0.0)) o.fail("must differ from position", "look_at");
-      l.direction = d.normalized();
-    } else {
-      l.direction = o.unit("direction");
-    }
-    const double cone = o.num("cone_deg");
-    const double falloff = o.num("falloff_deg", 0.0);
-    if (!(cone > 0.0 && cone <= 90.0)) o.fail("must be in (0, 90]", "cone_deg");
-    if (!(falloff >= 0.0 && falloff <= cone)) o.fail("must be in [0, cone_deg]", "falloff_deg");
-    l.cos_outer = std::cos(cone * constants::kPi / 180.0);
-    l.cos_inner = std::cos((cone - falloff) * constants::kPi / 180.0);
-    // Solid-angle integral of the falloff: 2 pi [(1 - cos_inner) + (cos_inner - cos_outer) / 2]
-    // (the smoothstep integrates to 1/2 over its interval).
-    g = {EmitterGeometry::Spot, 2.0 * kPi * ((1.0 - l.cos_inner) + 0.5 * (l.cos_inner - l.cos_outer)), 0.0};
-    key = "intensity";
-  } else if (l.kind == LightKind::Directional) {
-    l.direction = o.unit("direction");
-    g.kind = EmitterGeometry::Directional;
-    key = "irradiance";
-  } else {  // environment
-    g.kind = EmitterGeometry::Environment;
-    key = "radiance";
-  }
+  const Entry<const LightType*>* kind = light_type_names().find(type);
+  if (!kind) o.fail(light_type_names().refusal(type) + " (area lights are shapes with \"emission\")", "type");
+  l.type = kind->value;
+  const EmissionGeometry g = l.type->read(o, l);
+  const std::string key = l.type->emission_key;
   l.emission = emission_param(c, o.raw(key), o.at(key), g);
   o.done();
   return l;

@@ -1,0 +1,21 @@
+// "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction (light/infinite.h).
+#include "spectrad/light/infinite.h"
+#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/light_types.h"
+
+namespace spectrad::scene {
+
+LightType environment_light_type() {
+  return {"environment",
+          "uniform radiance from every direction [W/(m^2 sr) per nm]",
+          "radiance",
+          true,
+          [](json_values::Obj&, Light&) {
+            return json_values::EmissionGeometry{json_values::EmitterGeometry::Environment, 0.0, 0.0};
+          },
+          [](const Light& l) -> light::LightPtr {
+            return std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name);
+          }};
+}
+
+}  // namespace spectrad::scene
