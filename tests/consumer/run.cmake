@@ -6,6 +6,17 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WO
 if(rc)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
+# Only public headers are installed, and none of them reaches for a detail/ one (not installed).
+file(GLOB_RECURSE installed "${WORK_DIR}/prefix/include/spectrad/*")
+foreach(h IN LISTS installed)
+  if(h MATCHES "/detail/")
+    message(FATAL_ERROR "an internal header was installed: ${h}")
+  endif()
+  file(STRINGS "${h}" bad REGEX "#include \"spectrad/.*detail/")
+  if(bad)
+    message(FATAL_ERROR "${h} includes an internal header: ${bad}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}" -B "${WORK_DIR}/build" -G Ninja
                         "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" RESULT_VARIABLE rc)
 if(rc)

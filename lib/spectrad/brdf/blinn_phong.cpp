@@ -1,8 +1,8 @@
 // Normalised Blinn-Phong (Blinn 1977; Akenine-Moller et al., Real-Time Rendering, 3rd ed.; brdf.h).
 #include <cmath>
 
-#include "spectrad/brdf/lobed.h"
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/lobed.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "spectrad/brdf/microfacet.h"
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 
 namespace spectrad::brdf {

@@ -1,8 +1,8 @@
 // Lambert: f = rho / pi, reciprocal, directional albedo rho (J. H. Lambert, Photometria, 1760).
 #include <cmath>
 
-#include "spectrad/brdf/lobed.h"
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/lobed.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"

@@ -1,9 +1,9 @@
-#include "spectrad/brdf/lobed.h"
+#include "spectrad/brdf/detail/lobed.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 
 namespace spectrad::brdf {

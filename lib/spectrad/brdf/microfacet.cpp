@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/optics/metals.h"
 

@@ -1,5 +1,5 @@
 // A smooth mirror: a delta reflection into the mirror direction with a reflectance (brdf.h).
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 
 namespace spectrad::brdf {
 

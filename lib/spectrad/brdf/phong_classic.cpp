@@ -1,8 +1,8 @@
 // The lecture's Phong model exactly as taught (Phong 1975; brdf.h).
 #include <cmath>
 
-#include "spectrad/brdf/lobed.h"
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/lobed.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"

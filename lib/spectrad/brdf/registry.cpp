@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/color/rgb_model.h"
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"

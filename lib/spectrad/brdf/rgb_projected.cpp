@@ -1,6 +1,6 @@
 #include "spectrad/brdf/rgb_projected.h"
 
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 
 #include <stdexcept>
 

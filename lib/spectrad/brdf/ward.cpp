@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spectrad/brdf/model_specs.h"
+#include "spectrad/brdf/detail/model_specs.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"

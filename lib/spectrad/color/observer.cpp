@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "spectrad/spectrum/csv.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 
 namespace spectrad {
 namespace {

@@ -18,7 +18,7 @@
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/csv.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 #include "spectrad/spectrum/visible.h"
 
 namespace spectrad {

@@ -6,9 +6,9 @@
 #include <limits>
 
 #include "spectrad/error.h"
-#include "spectrad/integrate/error.h"
-#include "spectrad/integrate/nested_rule.h"
-#include "spectrad/integrate/peak_rule.h"
+#include "spectrad/integrate/detail/error.h"
+#include "spectrad/integrate/detail/nested_rule.h"
+#include "spectrad/integrate/detail/peak_rule.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/random.h"

@@ -38,7 +38,7 @@
 // on. The contract, tested over a matrix of models, roughnesses and exponents, viewing angles
 // from normal to grazing and budgets (tests/integrate/error_estimates_test.cpp): the estimate
 // covers the true error in at least 95 % of cases and is never below a third of it. The
-// pieces (integrate/error.h):
+// pieces (integrate/detail/error.h):
 //   rules (gauss, lobe, peak) the differences of the n, n/2 and n/4 rules, the larger one unless
 //                        they fall 16-fold; lobe adds what its nodes cannot see near the map's
 //                        edges (a lobe's tail leaving the hemisphere, 1e-4 of GGX alpha 0.01);

@@ -1,4 +1,4 @@
-#include "spectrad/integrate/nested_rule.h"
+#include "spectrad/integrate/detail/nested_rule.h"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "spectrad/integrate/peak_rule.h"
+#include "spectrad/integrate/detail/peak_rule.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/quadrature.h"
 #include "spectrad/numeric/warp.h"

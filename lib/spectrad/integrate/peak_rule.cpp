@@ -1,4 +1,4 @@
-#include "spectrad/integrate/peak_rule.h"
+#include "spectrad/integrate/detail/peak_rule.h"
 
 #include <algorithm>
 #include <cmath>

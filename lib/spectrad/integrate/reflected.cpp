@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "spectrad/error.h"
-#include "spectrad/integrate/error.h"
+#include "spectrad/integrate/detail/error.h"
 #include "spectrad/light/infinite.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/mis.h"

@@ -32,7 +32,7 @@
 //                stay independent; pixels within a replicate are correlated, which is the
 //                point. The index is 32 bits: Morton codes and sample counts beyond that wrap.
 // Dimensions name decisions, not call order (the path integrator's layout is in
-// render/path.h): a request's value depends only on (seed, sample index, dimension), so the
+// render/detail/path.h): a request's value depends only on (seed, sample index, dimension), so the
 // two colour models, which may make different numbers of requests on one path (a dispersive
 // slot choice), keep the same numbers for the same decision.
 #include <cstdint>

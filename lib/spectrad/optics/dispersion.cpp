@@ -5,7 +5,7 @@
 #include "spectrad/error.h"
 #include "spectrad/io/text.h"
 #include "spectrad/spectrum/cgats.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 
 namespace spectrad {
 

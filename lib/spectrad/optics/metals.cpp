@@ -8,7 +8,7 @@
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/cgats.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 #include "spectrad/spectrum/visible.h"
 
 namespace spectrad {

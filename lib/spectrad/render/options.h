@@ -32,7 +32,7 @@ enum class WavelengthDensity { Visible, Scene };
 const Vocabulary<WavelengthDensity>& wavelength_density_names();
 WavelengthDensity parse_wavelength_density(std::string_view name, const std::string& field = "density");
 const char* to_string(WavelengthDensity d);
-/// A path at a dispersive surface (render/path.h), spectral models only: Split follows one
+/// A path at a dispersive surface (render/detail/path.h), spectral models only: Split follows one
 /// single-wavelength path per slot from there on (sharing the random numbers), Terminate
 /// keeps the hero slot alone, weighted by the slot count (Wilkie et al. 2014, as pbrt-v4).
 enum class Dispersion { Split, Terminate };
@@ -65,7 +65,7 @@ struct RenderOptions {
   numeric::SamplerKind sampler = numeric::SamplerKind::Sobol;
   Dispersion dispersion = Dispersion::Split;
   /// Split with more slots than this: one child per group of adjacent slots, the slot it
-  /// follows drawn uniformly in its group and weighted by the group's size (render/path.h).
+  /// follows drawn uniformly in its group and weighted by the group's size (render/detail/path.h).
   int split_children = 8;
   int threads = 0;     ///< 0: all hardware threads
   int tile = 16;       ///< tile edge [pixels]

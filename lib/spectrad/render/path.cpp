@@ -1,4 +1,4 @@
-#include "spectrad/render/path.h"
+#include "spectrad/render/detail/path.h"
 
 #include <algorithm>
 #include <cmath>

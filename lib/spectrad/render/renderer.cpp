@@ -8,7 +8,7 @@
 
 #include "spectrad/color/color_space.h"
 #include "spectrad/numeric/random.h"
-#include "spectrad/render/path.h"
+#include "spectrad/render/detail/path.h"
 #include "spectrad/render/plan.h"
 
 namespace spectrad::render {

@@ -9,7 +9,7 @@
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/random.h"
-#include "spectrad/render/path.h"
+#include "spectrad/render/detail/path.h"
 #include "spectrad/render/plan.h"
 #include "spectrad/render/wavelengths.h"
 

@@ -1,6 +1,6 @@
 // The scene reader's values: spectral parameters and emissions from their JSON forms
 // (json_values.h).
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 
 #include <cmath>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "spectrad/scene/light_types.h"
 
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 
 namespace spectrad::scene {
 

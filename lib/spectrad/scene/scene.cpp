@@ -5,7 +5,7 @@
 
 #include "spectrad/light/shape_light.h"
 #include "spectrad/numeric/constants.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 
 namespace spectrad::scene {
 

@@ -17,7 +17,7 @@
 #include "spectrad/optics/dispersion.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/radiometry/photometry.h"
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"

@@ -8,7 +8,7 @@
 #include "spectrad/numeric/constants.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/csv.h"
-#include "spectrad/spectrum/embedded_tables.h"
+#include "spectrad/spectrum/detail/embedded_tables.h"
 
 namespace spectrad {
 namespace {

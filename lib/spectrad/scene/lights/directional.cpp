@@ -1,7 +1,7 @@
 // "directional": parallel light travelling along `direction`, of irradiance E [W/m^2 per nm] on
 // a surface facing it (light/delta.h; the light itself takes the direction towards it).
 #include "spectrad/light/delta.h"
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
 
 namespace spectrad::scene {

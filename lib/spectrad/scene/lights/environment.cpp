@@ -1,6 +1,6 @@
 // "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction (light/infinite.h).
 #include "spectrad/light/infinite.h"
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
 
 namespace spectrad::scene {

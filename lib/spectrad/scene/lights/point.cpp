@@ -1,7 +1,7 @@
 // "point": an isotropic point light of intensity I [W/sr per nm] at `position`; irradiance
 // falls as 1/r^2 (light/delta.h).
 #include "spectrad/light/delta.h"
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
 
 namespace spectrad::scene {

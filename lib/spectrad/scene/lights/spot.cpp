@@ -5,7 +5,7 @@
 
 #include "spectrad/light/delta.h"
 #include "spectrad/numeric/constants.h"
-#include "spectrad/scene/json_values.h"
+#include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
 
 namespace spectrad::scene {

@@ -65,7 +65,7 @@ inline ParamSpec choice(std::string name, std::string meaning, std::vector<std::
   p.default_value = std::move(def);
   return p;
 }
-/// The registry entry of a diffuse + glossy lobe model (brdf/lobed.h): parameters kd, ks,
+/// The registry entry of a diffuse + glossy lobe model (brdf/detail/lobed.h): parameters kd, ks,
 /// exponent, and the stress edges over the exponent's eleven decades; `make` builds it.
 ModelSpec lobed_model(std::string name, std::string summary, BrdfPtr (*make)(Param kd, Param ks, double n));
 
