@@ -400,6 +400,171 @@ Estimate directional_albedo(const brdf::Brdf& f, const Vec3& wo, const SampledWa
 }
 
 namespace {
+// ---- The estimator families: fixed rules (gauss, lobe, peak), adaptive cubatures (adaptive,
+// nested), Monte Carlo (mc-uniform, mc-cosine, mc-brdf, mis) and randomised QMC. Each fills the
+// estimate `e` (method named, evaluations counted) with its value and its own error.
+
+// The fixed rules: the value at gauss_n nodes, the error from the n, n/2 and n/4 rules.
+Estimate by_rule(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o, Estimate e) {
+  const int n = o.gauss_n;
+  switch (o.method) {
+    case Method::Gauss:
+      e.value = halving_estimate([&](int m) { return gauss(f, wo, l, m, e.evaluations); }, n, e.error);
+      e.error_basis = "differences of the n, n/2 and n/4 rules";
+      widen_by_sampling_check(e, f, wo, l, o);
+      return e;
+    case Method::Lobe: {
+      // The edge strips of the sampling map, measured by the finest rule.
+      SampledSpectrum strips;
+      e.value = halving_estimate([&](int m) { return lobe(f, wo, l, m, e.evaluations, m == n ? &strips : nullptr); }, n,
+                                 e.error);
+      e.error = e.error.max(strips);
+      e.error_basis = "differences of the n, n/2 and n/4 rules over the sampling map, and its edge strips";
+      return e;
+    }
+    default: {  // Peak
+      const detail::Peak p = detail::find_peak(f, wo, l, e.evaluations);
+      e.value = halving_estimate([&](int m) { return detail::peak_rule(f, wo, l, p, m, e.evaluations); }, n, e.error);
+      e.error_basis = "differences of the n, n/2 and n/4 peak-centred rules";
+      widen_by_sampling_check(e, f, wo, l, o);
+      return e;
+    }
+  }
+}
+
+// The adaptive cubatures, to Options::tolerance (absolute).
+Estimate by_cubature(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o, Estimate e) {
+  if (!(o.tolerance > 0.0))
+    throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
+  if (o.method == Method::Adaptive) {
+    e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
+    e.error_basis = "sum over cells of |G8 - G4| and the horizon layers";
+  } else {
+    e.value = detail::nested_rule(f, wo, l, o.tolerance, o.max_evaluations, e.error, e.evaluations);
+    e.error_basis = "QUADPACK's Gauss-Kronrod (7, 15) estimates of the outer rule and of every row";
+  }
+  widen_by_sampling_check(e, f, wo, l, o);
+  return e;
+}
+
+// What a sample of the BRDF's own sampler contributes to a sum.
+enum class SampleUse { Counted, Zero, Invalid };
+
+// The BRDF's samples at points(i), i < n, in chunks through Brdf::sample_many, drawn and
+// visited in order: visit(weight, use). A sample is counted when it is valid, not a delta and
+// above the horizon; it is zero when it leaves the hemisphere or is a delta; invalid (counted
+// in e's counters) when the sampler failed or its weight is not finite.
+template <class Points, class Visit>
+void brdf_samples(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, int n, Points&& points, Estimate& e,
+                  Visit&& visit) {
+  constexpr int kChunk = 4096;
+  const auto k = static_cast<Eigen::Index>(l.size());
+  std::vector<Vec2> us;
+  brdf::SampleBatch b;
+  for (int i0 = 0; i0 < n; i0 += kChunk) {
+    const int nc = std::min(kChunk, n - i0);
+    us.resize(static_cast<std::size_t>(nc));
+    for (int j = 0; j < nc; ++j) us[static_cast<std::size_t>(j)] = points(i0 + j);
+    f.sample_many(wo, us, l, b);
+    for (std::size_t j = 0; j < us.size(); ++j) {
+      const Eigen::Map<const SampledSpectrum> w(b.weight.data() + j * l.size(), k);
+      if (!b.valid[j] || b.delta[j] || b.wi[j].z() <= 0.0) {
+        visit(w, b.valid[j] || b.wi[j].z() > 0.0 ? SampleUse::Zero : SampleUse::Invalid);
+      } else if (!w.allFinite()) {
+        count_non_finite(e, w);
+        visit(w, SampleUse::Invalid);
+      } else {
+        visit(w, SampleUse::Counted);
+      }
+    }
+  }
+}
+
+// Monte Carlo: Options::samples samples of the chosen strategy; 3 standard errors.
+Estimate by_monte_carlo(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o,
+                        Estimate e) {
+  const std::size_t k = l.size();
+  numeric::Rng rng(o.seed);
+  Accum a(k);
+  if (o.method == Method::McBrdf) {
+    brdf_samples(
+        f, wo, l, o.samples, [&](int) { return rng.uv(); }, e,
+        [&](const Eigen::Map<const SampledSpectrum>& w, SampleUse use) {
+          if (use == SampleUse::Invalid) ++a.invalid;
+          if (use == SampleUse::Counted)
+            a.add(w);
+          else
+            a.add(SampledSpectrum::Zero(static_cast<Eigen::Index>(k)));
+        });
+  } else {
+    for (int i = 0; i < o.samples; ++i) {
+      bool ok;
+      const Vec2 u = rng.uv();
+      const Vec2 u2 = o.method == Method::Mis ? rng.uv() : Vec2(0.5, 0.5);
+      const SampledSpectrum c = contribution(f, wo, l, o.method, u, ok, &u2);
+      if (!ok || !c.allFinite()) {
+        ++a.invalid;
+        count_non_finite(e, c);
+        a.add(SampledSpectrum::Zero(static_cast<Eigen::Index>(k)));
+      } else {
+        a.add(c);
+      }
+    }
+  }
+  const double n = static_cast<double>(a.n);
+  e.value = a.sum / n;
+  e.variance = ((a.sum2 / n - e.value * e.value).max(0.0)) / (n - 1.0);
+  e.error = (3.0 * e.variance.sqrt()).max(unobserved(e.value, n));
+  e.evaluations = a.n;
+  e.invalid_samples = a.invalid;
+  // Effective sample size (sum w)^2 / sum w^2 of the first wavelength.
+  if (a.sum2[0] > 0.0) e.effective_samples = a.sum[0] * a.sum[0] / a.sum2[0];
+  // Uniform and cosine sampling of a concentrated integrand rarely hit it, and their
+  // sample variance then underestimates the error (heavy tails): cross-check.
+  e.error_basis = "3 standard errors, at least 4.6 |mean| / N (what N samples cannot have seen)";
+  if (o.method == Method::McUniform || o.method == Method::McCosine) {
+    widen_by_sampling_check(e, f, wo, l, o, true);
+    if (!o.sampling_check) {
+      e.error_basis += "; without the sampling check no bound for a concentrated integrand";
+      e.error_is_bound = false;
+    }
+  }
+  return e;
+}
+
+// Randomised QMC: 8 independently randomised replicas of Options::samples points through the
+// BRDF's sampler; 3.5 standard errors of their means (Student t, 7 degrees of freedom, 99 %).
+Estimate by_qmc(const brdf::Brdf& f, const Vec3& wo, const SampledWavelengths& l, const Options& o, Estimate e) {
+  constexpr int kReplicas = 8;
+  const auto k = static_cast<Eigen::Index>(l.size());
+  numeric::Rng rng(o.seed);
+  std::vector<SampledSpectrum> means;
+  for (int r = 0; r < kReplicas; ++r) {
+    const auto seed = static_cast<std::uint32_t>(rng.next());
+    const Vec2 shift(rng.uniform(), rng.uniform());
+    SampledSpectrum sum = SampledSpectrum::Zero(k);
+    const auto point = [&](int i) {
+      const auto u = static_cast<std::uint32_t>(i);
+      return o.method == Method::QmcSobol ? Vec2(numeric::sobol_owen(u, seed))
+                                          : Vec2(numeric::halton_rotated(u, shift));
+    };
+    brdf_samples(f, wo, l, o.samples, point, e, [&](const Eigen::Map<const SampledSpectrum>& w, SampleUse use) {
+      if (use == SampleUse::Invalid) ++e.invalid_samples;
+      if (use == SampleUse::Counted) sum += w;
+      ++e.evaluations;
+    });
+    means.push_back(sum / o.samples);
+  }
+  e.value = SampledSpectrum::Zero(k);
+  for (const auto& m : means) e.value += m / kReplicas;
+  SampledSpectrum var = SampledSpectrum::Zero(k);
+  for (const auto& m : means) var += (m - e.value) * (m - e.value) / (kReplicas - 1);
+  e.variance = var / kReplicas;
+  e.error = (3.5 * e.variance.sqrt()).max(unobserved(e.value, static_cast<double>(kReplicas) * o.samples));
+  e.error_basis = "3.5 standard errors of 8 randomised replicas (Student t, 99 %), at least 4.6 |mean| / N";
+  return e;
+}
+
 Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const SampledWavelengths& l, const Options& o) {
   l.check_size("directional_albedo");
   if (o.samples < 2 || o.samples > 100'000'000)
@@ -425,162 +590,17 @@ Estimate directional_albedo_of(const brdf::Brdf& f, const Vec3& wo_in, const Sam
     return e;
   }
   switch (o.method) {
-    case Method::Gauss: {
-      const int n = o.gauss_n;
-      e.value = gauss(f, wo, l, n, e.evaluations);
-      const SampledSpectrum half = gauss(f, wo, l, std::max(1, n / 2), e.evaluations);
-      const SampledSpectrum quarter = gauss(f, wo, l, std::max(1, n / 4), e.evaluations);
-      e.error = converged_difference(e.value, half, quarter, std::max(1, n / 4));
-      e.error_basis = "differences of the n, n/2 and n/4 rules";
-      widen_by_sampling_check(e, f, wo, l, o);
-      return e;
-    }
+    case Method::Gauss:
+    case Method::Lobe:
+    case Method::Peak: return by_rule(f, wo, l, o, std::move(e));
     case Method::Adaptive:
-    case Method::Nested: {
-      if (!(o.tolerance > 0.0))
-        throw InputError({"albedo options", 0, "tolerance"}, std::to_string(o.tolerance) + ": must be > 0");
-      if (o.method == Method::Adaptive) {
-        e.value = adaptive(f, wo, l, o, e.error, e.evaluations);
-        e.error_basis = "sum over cells of |G8 - G4| and the horizon layers";
-      } else {
-        e.value = detail::nested_rule(f, wo, l, o.tolerance, o.max_evaluations, e.error, e.evaluations);
-        e.error_basis = "QUADPACK's Gauss-Kronrod (7, 15) estimates of the outer rule and of every row";
-      }
-      widen_by_sampling_check(e, f, wo, l, o);
-      return e;
-    }
-    case Method::Lobe: {
-      const int n = o.gauss_n;
-      SampledSpectrum strips;
-      e.value = lobe(f, wo, l, n, e.evaluations, &strips);
-      const SampledSpectrum half = lobe(f, wo, l, std::max(1, n / 2), e.evaluations);
-      const SampledSpectrum quarter = lobe(f, wo, l, std::max(1, n / 4), e.evaluations);
-      e.error = converged_difference(e.value, half, quarter, std::max(1, n / 4)).max(strips);
-      e.error_basis = "differences of the n, n/2 and n/4 rules over the sampling map, and its edge strips";
-      return e;
-    }
-    case Method::Peak: {
-      const int n = o.gauss_n;
-      const detail::Peak p = detail::find_peak(f, wo, l, e.evaluations);
-      e.value = detail::peak_rule(f, wo, l, p, n, e.evaluations);
-      const SampledSpectrum half = detail::peak_rule(f, wo, l, p, std::max(1, n / 2), e.evaluations);
-      const SampledSpectrum quarter = detail::peak_rule(f, wo, l, p, std::max(1, n / 4), e.evaluations);
-      e.error = converged_difference(e.value, half, quarter, std::max(1, n / 4));
-      e.error_basis = "differences of the n, n/2 and n/4 peak-centred rules";
-      widen_by_sampling_check(e, f, wo, l, o);
-      return e;
-    }
+    case Method::Nested: return by_cubature(f, wo, l, o, std::move(e));
     case Method::McUniform:
     case Method::McCosine:
     case Method::McBrdf:
-    case Method::Mis: {
-      numeric::Rng rng(o.seed);
-      Accum a(k);
-      if (o.method == Method::McBrdf) {
-        // The BRDF's samples in chunks (Brdf::sample_many), drawn and summed in order.
-        constexpr int kChunk = 4096;
-        std::vector<Vec2> us;
-        brdf::SampleBatch b;
-        for (int i0 = 0; i0 < o.samples; i0 += kChunk) {
-          const int nc = std::min(kChunk, o.samples - i0);
-          us.resize(static_cast<std::size_t>(nc));
-          for (auto& u : us) u = rng.uv();
-          f.sample_many(wo, us, l, b);
-          for (std::size_t j = 0; j < us.size(); ++j) {
-            const Eigen::Map<const SampledSpectrum> w(b.weight.data() + j * l.size(), k);
-            if (!b.valid[j] || b.delta[j] || b.wi[j].z() <= 0.0) {
-              if (!(b.valid[j] || b.wi[j].z() > 0.0)) ++a.invalid;
-              a.add(SampledSpectrum::Zero(k));
-            } else if (!w.allFinite()) {
-              ++a.invalid;
-              count_non_finite(e, w);
-              a.add(SampledSpectrum::Zero(k));
-            } else {
-              a.add(w);
-            }
-          }
-        }
-      }
-      for (int i = 0; o.method != Method::McBrdf && i < o.samples; ++i) {
-        bool ok;
-        const Vec2 u = rng.uv();
-        const Vec2 u2 = o.method == Method::Mis ? rng.uv() : Vec2(0.5, 0.5);
-        const SampledSpectrum c = contribution(f, wo, l, o.method, u, ok, &u2);
-        if (!ok || !c.allFinite()) {
-          ++a.invalid;
-          count_non_finite(e, c);
-          a.add(SampledSpectrum::Zero(k));
-        } else {
-          a.add(c);
-        }
-      }
-      const double n = static_cast<double>(a.n);
-      e.value = a.sum / n;
-      e.variance = ((a.sum2 / n - e.value * e.value).max(0.0)) / (n - 1.0);
-      e.error = (3.0 * e.variance.sqrt()).max(unobserved(e.value, n));
-      e.evaluations = a.n;
-      e.invalid_samples = a.invalid;
-      // Effective sample size (sum w)^2 / sum w^2 of the first wavelength.
-      if (a.sum2[0] > 0.0) e.effective_samples = a.sum[0] * a.sum[0] / a.sum2[0];
-      // Uniform and cosine sampling of a concentrated integrand rarely hit it, and their
-      // sample variance then underestimates the error (heavy tails): cross-check.
-      e.error_basis = "3 standard errors, at least 4.6 |mean| / N (what N samples cannot have seen)";
-      if (o.method == Method::McUniform || o.method == Method::McCosine) {
-        widen_by_sampling_check(e, f, wo, l, o, true);
-        if (!o.sampling_check) {
-          e.error_basis += "; without the sampling check no bound for a concentrated integrand";
-          e.error_is_bound = false;
-        }
-      }
-      return e;
-    }
+    case Method::Mis: return by_monte_carlo(f, wo, l, o, std::move(e));
     case Method::QmcSobol:
-    case Method::QmcHalton: {
-      constexpr int kReplicas = 8;
-      numeric::Rng rng(o.seed);
-      std::vector<SampledSpectrum> means;
-      for (int r = 0; r < kReplicas; ++r) {
-        const auto seed = static_cast<std::uint32_t>(rng.next());
-        const Vec2 shift(rng.uniform(), rng.uniform());
-        SampledSpectrum sum = SampledSpectrum::Zero(k);
-        // The replica's points in chunks through Brdf::sample_many, summed in order.
-        constexpr int kChunk = 4096;
-        std::vector<Vec2> us;
-        brdf::SampleBatch b;
-        for (int i0 = 0; i0 < o.samples; i0 += kChunk) {
-          const int nc = std::min(kChunk, o.samples - i0);
-          us.resize(static_cast<std::size_t>(nc));
-          for (int j = 0; j < nc; ++j) {
-            const auto i = static_cast<std::uint32_t>(i0 + j);
-            us[static_cast<std::size_t>(j)] = o.method == Method::QmcSobol ? Vec2(numeric::sobol_owen(i, seed))
-                                                                           : Vec2(numeric::halton_rotated(i, shift));
-          }
-          f.sample_many(wo, us, l, b);
-          for (std::size_t j = 0; j < us.size(); ++j) {
-            const Eigen::Map<const SampledSpectrum> w(b.weight.data() + j * l.size(), k);
-            const bool counted = b.valid[j] && !b.delta[j] && b.wi[j].z() > 0.0;
-            if (!counted) {
-              if (!(b.valid[j] || b.wi[j].z() > 0.0)) ++e.invalid_samples;
-            } else if (!w.allFinite()) {
-              ++e.invalid_samples;
-              count_non_finite(e, w);
-            } else {
-              sum += w;
-            }
-            ++e.evaluations;
-          }
-        }
-        means.push_back(sum / o.samples);
-      }
-      e.value = SampledSpectrum::Zero(k);
-      for (const auto& m : means) e.value += m / kReplicas;
-      SampledSpectrum var = SampledSpectrum::Zero(k);
-      for (const auto& m : means) var += (m - e.value) * (m - e.value) / (kReplicas - 1);
-      e.variance = var / kReplicas;
-      e.error = (3.5 * e.variance.sqrt()).max(unobserved(e.value, static_cast<double>(kReplicas) * o.samples));
-      e.error_basis = "3.5 standard errors of 8 randomised replicas (Student t, 99 %), at least 4.6 |mean| / N";
-      return e;
-    }
+    case Method::QmcHalton: return by_qmc(f, wo, l, o, std::move(e));
   }
   return e;
 }

@@ -89,10 +89,8 @@ Estimate reflected_radiance(const brdf::Brdf& f, const light::Light& light, cons
       }
       return SampledSpectrum(s * (2.0 * kPi / m));
     };
-    e.value = run(o.gauss_n);
-    const SampledSpectrum half = run(std::max(1, o.gauss_n / 2)), quarter = run(std::max(1, o.gauss_n / 4));
-    e.error = converged_difference(e.value, half, quarter, std::max(1, o.gauss_n / 4))
-                  .max(rounding_floor(e.value, e.evaluations));
+    e.value = halving_estimate(run, o.gauss_n, e.error);
+    e.error = e.error.max(rounding_floor(e.value, e.evaluations));
     return e;
   }
   numeric::Rng rng(o.seed);

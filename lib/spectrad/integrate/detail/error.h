@@ -2,6 +2,7 @@
 // The pieces of the integrators' error estimates that are not one method's own (albedo.h,
 // reflected.h); tests/integrate/error_estimates_test.cpp checks the result over a matrix of
 // models, angles and budgets against independent references.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,19 @@ inline SampledSpectrum converged_difference(const SampledSpectrum& n, const Samp
   const SampledSpectrum d1 = (n - half).abs(), d2 = (half - quarter).abs();
   if (quarter_nodes < 4) return d1.max(d2);
   return (d1 * 16.0 <= d2).select(d1, d1.max(d2));
+}
+
+/// A rule's value at n nodes and its error from the n, n/2 and n/4 rules (converged_difference,
+/// above): the one place that rule is written. rule(m) is called for m = n, max(1, n/2) and
+/// max(1, n/4), in that order.
+template <class Rule>
+SampledSpectrum halving_estimate(Rule&& rule, int n, SampledSpectrum& error) {
+  const int h = std::max(1, n / 2), q = std::max(1, n / 4);
+  const SampledSpectrum value = rule(n);
+  const SampledSpectrum half = rule(h);
+  const SampledSpectrum quarter = rule(q);
+  error = converged_difference(value, half, quarter, q);
+  return value;
 }
 
 /// What N samples cannot have seen: a part of the sampling measure with probability p < ln(100)
