@@ -153,6 +153,8 @@ add_library(spectrad
   spectrad/api/brdf_model.cpp
   spectrad/api/brdf_jobs.cpp
   spectrad/api/flux_jobs.cpp
+  spectrad/api/spectrum_jobs.cpp
+  spectrad/api/render_request.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -41,6 +41,8 @@ add_executable(spectrad_tests
   api/vocabulary_test.cpp
   api/brdf_jobs_test.cpp
   api/flux_jobs_test.cpp
+  api/spectrum_jobs_test.cpp
+  api/render_request_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp

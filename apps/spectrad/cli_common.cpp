@@ -106,7 +106,7 @@ std::string input_error_message(const InputError& e, const CLI::App& app) {
   std::string flag = w.field;
   std::replace(flag.begin(), flag.end(), '_', '-');
   const CLI::App* cmd = selected(app);
-  for (const std::string& name : {"--" + flag, "--" + w.field})
+  for (const std::string& name : {"--" + flag, "--" + w.field, w.field})  // the last: a positional
     if (cmd->get_option_no_throw(name) != nullptr) {
       // A file the option named comes first; a library context (no path) follows the flag.
       const bool file = w.source.find_first_of("/.") != std::string::npos;

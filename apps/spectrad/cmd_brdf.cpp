@@ -220,7 +220,7 @@ Json material_schema() {
                {"additionalProperties", false},
                {"required", {"type"}},
                {"properties",
-                {{"type", {{"enum", {"none", "schlick", "dielectric", "conductor"}}}},
+                {{"type", {{"enum", fresnel_kind_names().names()}}},
                  {"f0", {{"$ref", "#/$defs/spectrum"}}},
                  {"eta", {{"$ref", "#/$defs/spectrum"}}},
                  {"k", {{"$ref", "#/$defs/spectrum"}}},
@@ -313,9 +313,11 @@ void register_brdf(CLI::App& app) {
 
   add_job_command(*b, api::job("brdf albedo"), print_albedo);
   add_job_command(*b, api::job("brdf eval"), print_eval);
-  add_job_command(*b, api::job("brdf check"), print_check, {}, [](const Json& j) {
+  JobHooks check_hooks;
+  check_hooks.after = [](const Json& j) {
     if (j["unexpected_failures"].get<bool>()) throw Error("a check the model claims to pass failed (see the report)");
-  });
+  };
+  add_job_command(*b, api::job("brdf check"), print_check, check_hooks);
 
   auto lo = std::make_shared<ListOptions>();
   auto* ls = b->add_subcommand("list", "The BRDF registry: every model, its parameters, defaults and ranges");

@@ -128,9 +128,8 @@ void register_color(CLI::App& app) {
   color->require_subcommand(1);
 
   auto csv = std::make_shared<bool>(false);
-  CLI::App* xyz = add_job_command(
-      *color, api::job("color xyz"), [csv](const Json& j) { print_xyz(j, *csv); },
-      ocio_from_environment("ocio_config"));
+  CLI::App* xyz = add_job_command(*color, api::job("color xyz"), [csv](const Json& j) { print_xyz(j, *csv); },
+                                  {ocio_from_environment("ocio_config"), {}, {}});
   xyz->add_flag("--csv", *csv,
                 "A file of several spectra: print one CSV row per spectrum (name,X,Y,Z,x,y[,L,a,b]) instead of text");
   add_job_command(*color, api::job("color delta-e"), print_delta_e);

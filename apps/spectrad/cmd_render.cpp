@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli_common.h"
+#include "spectrad/api/render_request.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/diverge.h"
 #include "spectrad/color/observer.h"
@@ -99,11 +100,8 @@ void run(const Options& o) {
     std::cout << scene::default_scene_json();
     return;
   }
-  if (o.mode != "both" && o.mode != "spectral" && o.mode != "rgb")
-    throw InputError({"--mode", 0, o.mode}, "must be both, spectral or rgb");
-  const render::ColorModel spectral_model = render::parse_color_model(o.model, "--model");
-  if (spectral_model == render::ColorModel::Rgb)
-    throw InputError({"--model", 0, o.model}, "the spectral side is spectral or bands");
+  (void)api::render_mode_names().parse(o.mode, "render", "mode");
+  const render::ColorModel spectral_model = api::spectral_model(o.model, "render");
 
   // Outputs, checked before any work so an existing file is not found out after the render.
   std::string exr = o.out;
@@ -125,40 +123,27 @@ void run(const Options& o) {
     if (!o.force && std::filesystem::exists(p)) throw InputError({"-o", 0, p}, "exists; pass --force to replace it");
 
   const auto t_load = Clock::now();
-  scene::SceneOverrides ov;
-  if (!o.observer.empty()) ov.observer = parse_observer(o.observer, "--observer");
-  if (!o.space.empty()) ov.space = parse_rgb_space(o.space, "--space");
-  if (!o.upsampling.empty()) ov.upsampling = parse_upsample_method(o.upsampling, "--upsampling");
-  if (!o.extrapolate.empty()) ov.extrapolate = parse_file_extrapolation(o.extrapolate, "--extrapolate");
+  const auto given = [](const std::string& s) { return s.empty() ? std::nullopt : std::optional<std::string>(s); };
+  const scene::SceneOverrides ov =
+      api::scene_overrides(given(o.observer), given(o.space), given(o.upsampling), given(o.extrapolate), "render");
   scene::Scene sc = o.scene.empty() ? scene::default_scene(ov) : scene::load_scene(o.scene, ov);
   const double load_s = since(t_load);
-  if (!o.size.empty()) {
-    const auto x = o.size.find('x');
-    const auto w = parse_finite_double(o.size.substr(0, x)),
-               h = x == std::string::npos ? std::nullopt : parse_finite_double(o.size.substr(x + 1));
-    if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
-      throw InputError({"--size", 0, o.size}, "must be WIDTHxHEIGHT with integers in [1, 16384]");
-    if (*w * *h > static_cast<double>(scene::kMaxPixels))
-      throw InputError(
-          {"--size", 0, o.size},
-          "more than 16 Mpixel (4096 x 4096): each pixel holds both renders, their XYZ and the Delta E map");
-    sc.camera.width = static_cast<int>(*w);
-    sc.camera.height = static_cast<int>(*h);
-  }
+  if (!o.size.empty()) api::apply_size(sc, o.size, "render");
 
-  render::RenderOptions ro;
-  ro.spp = o.spp > 0 ? o.spp : sc.defaults.spp;
-  ro.bounces = o.bounces >= 0 ? o.bounces : sc.defaults.bounces;
-  ro.wavelengths = o.wavelengths > 0 ? o.wavelengths : sc.defaults.wavelengths;
-  ro.seed = o.seed >= 0 ? static_cast<std::uint64_t>(o.seed) : sc.defaults.seed;
-  ro.threads = o.threads;
-  ro.lambda_min = o.lambda_min;
-  ro.lambda_max = o.lambda_max;
+  api::RenderSettings rs;
+  rs.spp = o.spp;
+  rs.bounces = o.bounces;
+  rs.wavelengths = o.wavelengths;
+  rs.seed = o.seed;
+  rs.threads = o.threads;
+  rs.lambda_min = o.lambda_min;
+  rs.lambda_max = o.lambda_max;
+  rs.density = render::parse_wavelength_density(o.density, "wavelength_density");
+  rs.sampler = render::parse_sampler(o.sampler, "sampler");
+  rs.dispersion = render::parse_dispersion(o.dispersion, "dispersion");
+  rs.split_children = o.split_children;
+  render::RenderOptions ro = api::render_options(sc, rs);
   ro.cancel = &g_interrupted;
-  ro.density = render::parse_wavelength_density(o.density, "--wavelength-density");
-  ro.sampler = render::parse_sampler(o.sampler, "--sampler");
-  ro.dispersion = render::parse_dispersion(o.dispersion, "--dispersion");
-  ro.split_children = o.split_children;
 
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;

@@ -19,6 +19,7 @@ const char* type_of(api::Kind k) {
     case api::Kind::Numbers: return "A,B,...";
     case api::Kind::Text: return "TEXT";
     case api::Kind::Spectrum: return "NUMBER|NAME";
+    case api::Kind::Names: return "NAME...";
     case api::Kind::Choice: return "NAME";
     case api::Kind::Flag: return "";
   }
@@ -46,7 +47,8 @@ struct Given {
 
 struct JobState {
   bool json = false;
-  std::vector<std::string> texts;  // one per option, in `given`'s order
+  std::vector<std::string> texts;               // one per text option, in `given`'s order
+  std::vector<std::vector<std::string>> lists;  // one per Names option, in `given`'s order
   std::vector<Given> given;
 };
 
@@ -58,7 +60,7 @@ std::string flag_of(const std::string& name) {
   return "--" + f;
 }
 
-Prepare ocio_from_environment(const std::string& name) {
+std::function<void(api::Args&)> ocio_from_environment(const std::string& name) {
   return [name](api::Args& args) {
     for (const api::Arg& a : args)
       if (a.name == name) return;
@@ -66,21 +68,26 @@ Prepare ocio_from_environment(const std::string& name) {
   };
 }
 
-CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text, const Prepare& prepare,
-                          const TextPrinter& after) {
+CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text, const JobHooks& hooks) {
   const std::string word = job.name.substr(job.name.rfind(' ') + 1);
   CLI::App* cmd = parent.add_subcommand(word, job.summary);
   auto state = std::make_shared<JobState>();
   std::size_t options = 0;
   for (const api::ParamSpec& p : job.params) options += 1 + p.deprecated_names.size();
-  state->texts.reserve(options);  // the options hold pointers into it
+  state->texts.reserve(options);  // the options hold pointers into them
+  state->lists.reserve(options);
   for (const api::ParamSpec& p : job.params) {
     auto add = [&](const std::string& name, bool deprecated) {
       CLI::Option* o = nullptr;
       // --rho-d, and the parameter's own spelling --rho_d (a scene file's key) as well.
-      const std::string names = flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
+      const std::string names = p.positional && !deprecated
+                                    ? name
+                                    : flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
       if (p.kind == api::Kind::Flag) {
         o = cmd->add_flag(names)->description(help_of(p));
+      } else if (p.kind == api::Kind::Names) {
+        state->lists.emplace_back();
+        o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind))->delimiter(',');
       } else {
         state->texts.emplace_back();
         o = cmd->add_option(names, state->texts.back(), help_of(p))->type_name(type_of(p.kind));
@@ -93,25 +100,28 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
   }
   cmd->add_flag("--json", state->json, "Machine-readable JSON on stdout (numbers at full precision)");
   const api::Job* j = &job;
-  cmd->callback([state, j, print_text, prepare, after] {
+  cmd->callback([state, j, print_text, hooks] {
     api::Args args;
-    std::size_t text = 0;
+    std::size_t text = 0, list = 0;
     for (const Given& g : state->given) {
-      const bool flag = j->param(g.name).kind == api::Kind::Flag;
-      const std::string* value = flag ? nullptr : &state->texts[text++];
+      const api::Kind kind = j->param(g.name).kind;
+      const bool flag = kind == api::Kind::Flag;
+      const std::vector<std::string>* names = kind == api::Kind::Names ? &state->lists[list++] : nullptr;
+      const std::string* value = flag || names ? nullptr : &state->texts[text++];
       if (g.option->count() == 0) continue;
       if (g.deprecated)
         std::cerr << "spectrad: warning: " << g.flag << " is deprecated: use " << flag_of(g.name) << " (removed in "
                   << api::kDeprecatedRemovedIn << ")\n";
-      args.push_back({g.name, flag ? api::Value(true) : api::Value(*value)});
+      args.push_back({g.name, flag ? api::Value(true) : names ? api::Value(*names) : api::Value(*value)});
     }
-    if (prepare) prepare(args);
-    const api::Report r = j->run(args);
+    if (hooks.prepare) hooks.prepare(args);
+    api::Report r = j->run(args);
+    if (hooks.amend) hooks.amend(r);
     if (state->json)
       print_json(r);
     else
       print_text(r);
-    if (after) after(r);
+    if (hooks.after) hooks.after(r);
   });
   return cmd;
 }

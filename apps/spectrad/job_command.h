@@ -13,19 +13,27 @@ namespace spectrad::cli {
 /// Prints a report for people (the default output; --json prints the report itself).
 using TextPrinter = std::function<void(const api::Report&)>;
 
-/// Adds to the arguments what the application knows and the library must not read itself (the
-/// environment: $OCIO), before the job runs.
-using Prepare = std::function<void(api::Args&)>;
+/// What a subcommand adds around its job, each optional:
+///   prepare  adds to the arguments what the application knows and the library must not read
+///            itself (the environment: $OCIO), before the job runs;
+///   amend    acts on the report before it is printed (writes a plot the command line offers and
+///            records it in the report);
+///   after    runs on the report once it is printed (either form): e.g. an exit status from it.
+struct JobHooks {
+  std::function<void(api::Args&)> prepare;
+  std::function<void(api::Report&)> amend;
+  TextPrinter after;
+};
 
 /// Adds `job` under `parent` as the subcommand named by the job's last word: one option per
-/// parameter (--name with '_' -> '-'; a flag for a flag; deprecated spellings as hidden options
-/// that warn on stderr), --json, help texts from the parameters (unit, range, choices, default).
-/// `after` runs on the report once it is printed (either form): e.g. an exit status from it.
+/// parameter (--name with '_' -> '-'; a flag for a flag; a positional parameter without a
+/// name; deprecated spellings as hidden options that warn on stderr), --json, help texts from
+/// the parameters (unit, range, choices, default).
 CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text,
-                          const Prepare& prepare = {}, const TextPrinter& after = {});
+                          const JobHooks& hooks = {});
 
-/// Prepare: the config in $OCIO as the parameter `name` when it is set and not given.
-Prepare ocio_from_environment(const std::string& name);
+/// A prepare hook: the config in $OCIO as the parameter `name` when it is set and not given.
+std::function<void(api::Args&)> ocio_from_environment(const std::string& name);
 
 /// The command line's spelling of a parameter: "ior_in" -> "--ior-in".
 std::string flag_of(const std::string& name);

@@ -38,6 +38,16 @@ api::Value to_value(const py::handle& o, const std::string& job, const std::stri
   if (o.is_none()) return std::monostate{};
   if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
   if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+  // A list of names (strings): a Names parameter's.
+  if ((py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) && py::len(o) > 0 &&
+      py::isinstance<py::str>(o.cast<py::sequence>()[0])) {
+    std::vector<std::string> names;
+    for (const auto& x : o.cast<py::sequence>()) {
+      if (!py::isinstance<py::str>(x)) throw InputError({job, 0, name}, "a list of names must hold strings only");
+      names.push_back(x.cast<std::string>());
+    }
+    return names;
+  }
   if (py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o)) return o.cast<double>();
   if (py::isinstance<py::array>(o) || py::isinstance<py::sequence>(o)) {
     try {
@@ -73,6 +83,7 @@ py::object value_python(const api::Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return py::float_(*d);
   if (const auto* t = std::get_if<std::string>(&v)) return py::str(*t);
   if (const auto* n = std::get_if<std::vector<double>>(&v)) return py::cast(*n);
+  if (const auto* s = std::get_if<std::vector<std::string>>(&v)) return py::cast(*s);
   return py::none();
 }
 
@@ -91,6 +102,7 @@ py::dict param_dict(const api::ParamSpec& p) {
   d["choices"] = p.choices;
   d["deprecated_names"] = p.deprecated_names;
   d["budget"] = p.budget;
+  d["positional"] = p.positional;
   return d;
 }
 

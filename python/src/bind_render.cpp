@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/render_request.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/light/delta.h"
@@ -53,14 +54,11 @@ struct RenderArgs {
 };
 
 py::dict run_render(const py::object& scene_arg, const RenderArgs& a) {
-  scene::SceneOverrides ov;
-  if (!a.observer.empty()) ov.observer = parse_observer(a.observer, "observer");
-  if (!a.space.empty()) ov.space = parse_rgb_space(a.space, "space");
-  if (!a.upsampling.empty()) ov.upsampling = parse_upsample_method(a.upsampling, "upsampling");
-  if (a.mode != "both" && a.mode != "spectral" && a.mode != "rgb")
-    value_error("mode", "'" + a.mode + "': use both, spectral or rgb");
-  const render::ColorModel spectral_model = render::parse_color_model(a.model, "model");
-  if (spectral_model == render::ColorModel::Rgb) value_error("model", "the spectral side is spectral or bands");
+  const auto given = [](const std::string& s) { return s.empty() ? std::nullopt : std::optional<std::string>(s); };
+  const scene::SceneOverrides ov =
+      api::scene_overrides(given(a.observer), given(a.space), given(a.upsampling), std::nullopt, "render");
+  (void)api::render_mode_names().parse(a.mode, "render", "mode");
+  const render::ColorModel spectral_model = api::spectral_model(a.model, "render");
 
   scene::Scene sc;
   if (scene_arg.is_none()) {
@@ -71,28 +69,16 @@ py::dict run_render(const py::object& scene_arg, const RenderArgs& a) {
   } else {
     sc = scene::load_scene(py::str(scene_arg).cast<std::string>(), ov);
   }
-  if (!a.size.empty()) {
-    const auto x = a.size.find('x');
-    int w = 0, h = 0;
-    try {
-      w = std::stoi(a.size.substr(0, x));
-      h = x == std::string::npos ? 0 : std::stoi(a.size.substr(x + 1));
-    } catch (const std::exception&) {
-      w = h = 0;
-    }
-    if (w < 1 || h < 1 || static_cast<long>(w) * h > scene::kMaxPixels)
-      value_error("size", "'" + a.size + "': must be WIDTHxHEIGHT, at most 16 Mpixel");
-    sc.camera.width = w;
-    sc.camera.height = h;
-  }
-  render::RenderOptions ro;
-  ro.spp = a.spp > 0 ? a.spp : sc.defaults.spp;
-  ro.bounces = a.bounces >= 0 ? a.bounces : sc.defaults.bounces;
-  ro.wavelengths = a.wavelengths > 0 ? a.wavelengths : sc.defaults.wavelengths;
-  ro.seed = a.seed >= 0 ? static_cast<std::uint64_t>(a.seed) : sc.defaults.seed;
-  ro.threads = a.threads;
-  ro.lambda_min = a.lambda_min;
-  ro.lambda_max = a.lambda_max;
+  if (!a.size.empty()) api::apply_size(sc, a.size, "render");
+  api::RenderSettings rs;
+  rs.spp = a.spp;
+  rs.bounces = a.bounces;
+  rs.wavelengths = a.wavelengths;
+  rs.seed = a.seed;
+  rs.threads = a.threads;
+  rs.lambda_min = a.lambda_min;
+  rs.lambda_max = a.lambda_max;
+  render::RenderOptions ro = api::render_options(sc, rs);
   // Ctrl-C in a notebook or a terminal: the progress callback sees the signal between tiles.
   std::atomic<bool> cancel{false};
   ro.cancel = &cancel;

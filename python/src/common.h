@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include "spectrad/api/params.h"
 #include "spectrad/spectrum/spectrum.h"
 #include "spectrad/spectrum/wavelength_grid.h"
 
@@ -25,9 +26,7 @@ py::object to_python(const nlohmann::ordered_json& report);
 
 /// A keyword's value as the library's api::Value (the library converts and checks it):
 /// None, bools, numbers, text, sequences of numbers; InputError naming `job` and `name` else.
-std::variant<std::monostate, bool, double, std::string, std::vector<double>> to_value(const py::handle& o,
-                                                                                      const std::string& job,
-                                                                                      const std::string& name);
+api::Value to_value(const py::handle& o, const std::string& job, const std::string& name);
 
 /// A C-contiguous float64 view of whatever the user passed (lists, ints, float32 arrays are
 /// converted; a float64 C array is used in place).

@@ -29,7 +29,7 @@ pytestmark = pytest.mark.skipif(not BIN, reason="the command line is not built (
 # each front end's spelling.
 FUNCTION = {j["name"]: j["function"] for j in spectrad.jobs()}
 
-CLI_ERROR = re.compile(r"^spectrad: error: (--[A-Za-z0-9-]+): (.*?)(?: \(([^()]*)\))?$", re.S)
+CLI_ERROR = re.compile(r"^spectrad: error: (--[A-Za-z0-9-]+|[a-z_]+): (.*?)(?: \(([^()]*)\))?$", re.S)
 PY_ERROR = re.compile(r"^(.*?): field '([A-Za-z0-9_]+)': (.*)$", re.S)
 
 
@@ -43,16 +43,22 @@ def text_of(v):
     return str(v)
 
 
+POSITIONAL = {(j["name"], p["name"]) for j in spectrad.jobs() for p in j["params"] if p["positional"]}
+
+
 def run_cli(job, kwargs):
-    argv = [BIN, *job.split()]
+    argv, positional = [BIN, *job.split()], []
     for k, v in kwargs.items():
+        if (job, k) in POSITIONAL:  # names without a flag, last, after "--" so that none reads as an option
+            positional = ["--", *(v if isinstance(v, list) else [v])]
+            continue
         flag = "--" + k.replace("_", "-")
         if isinstance(v, bool):
             if v:
                 argv.append(flag)
             continue
         argv.append(f"{flag}={text_of(v)}")  # '=' so that "-inf" is a value, not an option
-    p = subprocess.run(argv + ["--json"], capture_output=True, text=True, timeout=60)
+    p = subprocess.run(argv + ["--json"] + positional, capture_output=True, text=True, timeout=60)
     return p.returncode, p.stdout, p.stderr.strip()
 
 
@@ -117,6 +123,8 @@ def invalid_variants(job, example):
             bad.append("unobtainium")
         elif p["kind"] == "text":
             bad.append("no-such-spectrum-name")
+        elif p["kind"] == "names":
+            bad += [["no-such-spectrum-name"], ["D65", "no-such-spectrum-name"]]
         elif p["kind"] == "spectrum":
             bad += [math.nan, math.inf, -math.inf, "no-such-spectrum-name"]
         for b in bad:
@@ -145,7 +153,8 @@ def test_every_job_has_examples_and_the_registry_is_complete():
         assert j["examples"], j["name"]
         assert callable(getattr(spectrad, j["function"])), j["function"]
         for p in j["params"]:
-            assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "spectrum", "choice", "flag"), p
+            assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "spectrum", "names", "choice",
+                                           "flag"), p
 
 
 @pytest.mark.parametrize("job,kwargs,valid", cases())
@@ -168,6 +177,7 @@ def test_cli_and_python_agree(job, kwargs, valid):
     m_cli, m_py = CLI_ERROR.match(err), PY_ERROR.match(message)
     assert m_py, f"Python's message does not name its parameter: {message}"
     assert m_cli, f"the command line's message does not name its option: {err}"
-    assert m_cli.group(1) == "--" + m_py.group(2).replace("_", "-"), (err, message)
+    named = m_py.group(2) if (job, m_py.group(2)) in POSITIONAL else "--" + m_py.group(2).replace("_", "-")
+    assert m_cli.group(1) == named, (err, message)
     assert m_cli.group(2) == m_py.group(3), (err, message)
     assert m_cli.group(3) == m_py.group(1), (err, message)

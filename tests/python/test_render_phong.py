@@ -55,6 +55,9 @@ def test_render_modes_and_errors(sd):
     assert "rgb" in only and "spectral_xyz" not in only and "delta_e2000" not in only
     with pytest.raises(ValueError, match="mode"):
         sd.render(None, size="8x6", mode="fast")
+    # One size rule with the command line (api/render_request.h): "8.5x6" is refused, not read as 8 x 6.
+    with pytest.raises(ValueError, match="size"):
+        sd.render(None, size="8.5x6", spp=1, mode="rgb")
     with pytest.raises(ValueError, match="size"):
         sd.render(None, size="0x6")
     with pytest.raises(ValueError, match="camera|materials|field"):

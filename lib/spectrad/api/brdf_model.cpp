@@ -54,7 +54,8 @@ ParamSpec api_param(const Shared& s) {
     case brdf::ParamKind::File: a = param(p.name, Kind::Text, "", help); break;
     case brdf::ParamKind::Fresnel:
       a = param(p.name, Kind::Choice, "", help + "; auto: from metal, eta and k, f0 or ior");
-      a.choices = {"auto", "none", "schlick", "dielectric", "conductor"};
+      a.choices = brdf::fresnel_kind_names().names();
+      a.choices.insert(a.choices.begin(), "auto");
       break;
   }
   for (const std::string& old : p.deprecated_names) a.deprecated_names.push_back(old);

@@ -24,6 +24,8 @@ Job make_color_delta_e_job();
 Job make_color_cct_job();
 Job make_color_cri_job();
 Job make_color_upsample_job();
+Job make_spectrum_show_job();
+Job make_diverge_job();
 Job make_brdf_eval_job();
 Job make_brdf_albedo_job();
 Job make_brdf_check_job();
@@ -98,6 +100,12 @@ std::optional<std::string> Bound::text(std::string_view name) const {
   return to_text(spec(name), *v, job_);
 }
 
+std::optional<std::vector<std::string>> Bound::names(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_names(spec(name), *v, job_);
+}
+
 std::optional<std::variant<double, std::string>> Bound::spectrum(std::string_view name) const {
   const Value* v = value(name);
   if (!v) return std::nullopt;
@@ -149,6 +157,8 @@ const std::vector<Job>& jobs() {
       make_brdf_eval_job(),               // brdf_jobs.cpp
       make_brdf_albedo_job(),             // brdf_jobs.cpp
       make_brdf_check_job(),              // brdf_jobs.cpp
+      make_spectrum_show_job(),           // spectrum_jobs.cpp
+      make_diverge_job(),                 // spectrum_jobs.cpp
   };
   return all;
 }

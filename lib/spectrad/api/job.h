@@ -41,6 +41,8 @@ class Bound {
   std::optional<Vec3> vector3(std::string_view name) const;
   std::optional<std::vector<double>> numbers(std::string_view name) const;
   std::optional<std::string> text(std::string_view name) const;
+  /// A Names parameter's names.
+  std::optional<std::vector<std::string>> names(std::string_view name) const;
   /// A Spectrum parameter's value: a number or a name.
   std::optional<std::variant<double, std::string>> spectrum(std::string_view name) const;
   /// A Choice parameter's value as its choice's name (an alias given is mapped to it).

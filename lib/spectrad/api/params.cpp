@@ -1,5 +1,6 @@
 #include "spectrad/api/params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -51,6 +52,7 @@ const char* kind_name(Kind k) {
     case Kind::Numbers: return "numbers";
     case Kind::Text: return "text";
     case Kind::Spectrum: return "spectrum";
+    case Kind::Names: return "names";
     case Kind::Choice: return "choice";
     case Kind::Flag: return "flag";
   }
@@ -89,6 +91,7 @@ std::string value_text(const Value& v) {
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* d = std::get_if<double>(&v)) return number_text(*d);
   if (const auto* t = std::get_if<std::string>(&v)) return *t;
+  if (const auto* s = std::get_if<std::vector<std::string>>(&v)) return join(*s, ",");
   if (const auto* n = std::get_if<std::vector<double>>(&v)) {
     std::vector<std::string> parts;
     parts.reserve(n->size());
@@ -149,6 +152,22 @@ bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job) {
     if (*t == "false" || *t == "0") return false;
   }
   refuse(spec, job, "must be true or false");
+}
+
+std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const std::string& job) {
+  std::vector<std::string> out;
+  const auto split = [&](const std::string& t) {
+    for (const std::string& cell : text::split_cells(t)) out.push_back(cell);
+  };
+  if (const auto* t = std::get_if<std::string>(&v))
+    split(*t);
+  else if (const auto* l = std::get_if<std::vector<std::string>>(&v))
+    for (const std::string& t : *l) split(t);
+  else if (!std::holds_alternative<std::vector<double>>(v) || !std::get<std::vector<double>>(v).empty())
+    refuse(spec, job, "must be one or more names, none empty");  // (an empty Python list reads as no numbers)
+  if (out.empty() || std::any_of(out.begin(), out.end(), [](const std::string& n) { return n.empty(); }))
+    refuse(spec, job, "must be one or more names, none empty");
+  return out;
 }
 
 std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job) {

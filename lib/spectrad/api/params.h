@@ -29,8 +29,9 @@ namespace spectrad::api {
 using Vec3 = Eigen::Vector3d;
 
 /// A value as a front end hands it over: nothing, a flag, a number, text (the command line
-/// gives every value as text), or numbers (a Python sequence).
-using Value = std::variant<std::monostate, bool, double, std::string, std::vector<double>>;
+/// gives every value as text), numbers (a Python sequence) or names (several texts: a
+/// command-line option given several values, a Python list of strings).
+using Value = std::variant<std::monostate, bool, double, std::string, std::vector<double>, std::vector<std::string>>;
 
 enum class Kind {
   Number,     ///< one finite number in the parameter's range
@@ -38,6 +39,7 @@ enum class Kind {
   Numbers,    ///< `count` finite numbers, each in the range ("a,b" on the command line)
   Text,       ///< a name or a file path
   Spectrum,   ///< a finite number (a constant), or a spectrum's name or file
+  Names,      ///< one or more names or files ("a,b" or several values on the command line)
   Choice,     ///< one of `choices`
   Flag,       ///< true or false
 };
@@ -65,9 +67,10 @@ struct ParamSpec {
   std::string help;     ///< one line, without the unit or the default
   Value default_value;  ///< what the job uses when the argument is not given (monostate: none)
   bool required = false;
-  Range range;                                                      ///< Number and Numbers (each component)
-  std::size_t count = 0;                                            ///< Numbers: how many
-  std::vector<std::string> choices;                                 ///< Choice
+  Range range;                       ///< Number and Numbers (each component)
+  std::size_t count = 0;             ///< Numbers: how many
+  bool positional = false;           ///< the command line takes it without --name (at most one per job)
+  std::vector<std::string> choices;  ///< Choice
   std::vector<std::pair<std::string, std::string>> choice_aliases;  ///< Choice: (other spelling, its choice)
   std::vector<std::string> deprecated_names;                        ///< old spellings, still accepted with a warning
   /// A work budget (samples, evaluations): its upper bound is valid but slow to run, so the
@@ -96,6 +99,8 @@ Vec3 to_vector3(const ParamSpec& spec, const Value& v, const std::string& job);
 std::vector<double> to_numbers(const ParamSpec& spec, const Value& v, const std::string& job);
 std::string to_text(const ParamSpec& spec, const Value& v, const std::string& job);
 bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job);
+/// A Names parameter: every name, in order (text is split at commas; empty names refused).
+std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const std::string& job);
 /// A Spectrum parameter: a number (text that reads as one is one; NaN and infinities are
 /// refused) or a name.
 std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job);

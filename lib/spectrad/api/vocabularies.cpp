@@ -1,5 +1,6 @@
 #include "spectrad/api/vocabularies.h"
 
+#include "spectrad/api/render_request.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/color/adaptation.h"
 #include "spectrad/color/batch.h"
@@ -62,6 +63,8 @@ const std::vector<VocabularyInfo>& vocabularies() {
       flux::source_kind_names().info(),
       flux::detector_kind_names().info(),
       flux::method_names().info(),
+      brdf::fresnel_kind_names().info(),
+      render_mode_names().info(),
       render::color_model_names().info(),
       render::sampler_names().info(),
       render::wavelength_density_names().info(),

@@ -35,6 +35,19 @@ SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
 }
 
 FresnelSpec FresnelSpec::none() { return {}; }
+
+const Vocabulary<FresnelSpec::Kind>& fresnel_kind_names() {
+  using K = FresnelSpec::Kind;
+  static constexpr Entry<K> kTerms[] = {
+      {K::None, {"none", "no Fresnel factor: F = 1", ""}},
+      {K::Schlick, {"schlick", "Schlick 1994's approximation from f0, the reflectance at normal incidence", ""}},
+      {K::Dielectric, {"dielectric", "the exact dielectric factor of index eta (Born & Wolf Sec. 1.5)", ""}},
+      {K::Conductor, {"conductor", "the exact conductor factor of complex index eta + i k, or a metal", ""}},
+  };
+  static constexpr Vocabulary<K> kVocabulary("fresnel", "a Fresnel type", "the Fresnel factor of a microfacet model",
+                                             kTerms);
+  return kVocabulary;
+}
 FresnelSpec FresnelSpec::dielectric(Param eta, double outside) {
   FresnelSpec f;
   f.kind = Kind::Dielectric;

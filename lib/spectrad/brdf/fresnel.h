@@ -6,6 +6,7 @@
 // F = F0 + (1 - F0) (1 - cos theta)^5).
 #include "spectrad/spectrum/param.h"
 #include "spectrad/spectrum/sampled.h"
+#include "spectrad/vocabulary.h"
 
 namespace spectrad::brdf {
 
@@ -22,5 +23,9 @@ struct FresnelSpec {
   static FresnelSpec conductor(Param n, Param k, double outside = 1.0);
   static FresnelSpec schlick(Param f0);
 };
+
+/// The vocabulary "fresnel": none | schlick | dielectric | conductor (a scene's and the brdf
+/// jobs' fresnel type).
+const Vocabulary<FresnelSpec::Kind>& fresnel_kind_names();
 
 }  // namespace spectrad::brdf

@@ -110,16 +110,15 @@ void ModelArgs::set(const std::string& name, FresnelArgs value) {
   const ParamSpec& p = spec_of(name);
   if (p.kind != ParamKind::Fresnel) wrong_kind(spec_, p, "Fresnel factor");
   const std::string where = "brdf " + spec_.name;
-  const std::string& t = value.type;
-  if (t == "schlick" && !value.f0) throw InputError({where, 0, "f0"}, "a Schlick Fresnel factor needs f0");
-  if (t == "dielectric" && !value.eta) throw InputError({where, 0, "eta"}, "a dielectric Fresnel factor needs eta");
-  if (t == "conductor" && value.metal.empty() && !(value.eta && value.k))
+  using K = FresnelSpec::Kind;
+  const K t = value.type;
+  if (t == K::Schlick && !value.f0) throw InputError({where, 0, "f0"}, "a Schlick Fresnel factor needs f0");
+  if (t == K::Dielectric && !value.eta) throw InputError({where, 0, "eta"}, "a dielectric Fresnel factor needs eta");
+  if (t == K::Conductor && value.metal.empty() && !(value.eta && value.k))
     throw InputError({where, 0, "metal"}, "a conductor's Fresnel factor needs metal, or eta and k");
-  if (t != "none" && t != "schlick" && t != "dielectric" && t != "conductor")
-    throw InputError({where, 0, name}, "type '" + t + "' is not none, schlick, dielectric or conductor");
   // A field of a factor that is none would be ignored: `ggx alpha=0.3 metal=Au` gave an
   // untinted lobe.
-  if (t == "none") {
+  if (t == K::None) {
     const char* field = !value.metal.empty() ? "metal" : value.eta ? "eta" : value.k ? "k" : value.f0 ? "f0" : nullptr;
     if (field)
       throw InputError({where, 0, field}, "belongs to the Fresnel factor '" + name +
@@ -207,9 +206,9 @@ FresnelSpec ModelArgs::fresnel(const std::string& name) const {
   const auto it = fresnels_.find(name);
   if (it == fresnels_.end()) return FresnelSpec::none();
   const FresnelArgs& f = it->second;
-  if (f.type == "schlick") return FresnelSpec::schlick(f.f0->in(rgb_));
-  if (f.type == "dielectric") return FresnelSpec::dielectric(f.eta->in(rgb_));
-  if (f.type == "conductor") {
+  if (f.type == FresnelSpec::Kind::Schlick) return FresnelSpec::schlick(f.f0->in(rgb_));
+  if (f.type == FresnelSpec::Kind::Dielectric) return FresnelSpec::dielectric(f.eta->in(rgb_));
+  if (f.type == FresnelSpec::Kind::Conductor) {
     if (!f.metal.empty()) {
       const auto [n, k] = spectrad::metal(f.metal).index_spectra();
       return FresnelSpec::conductor(dual_of(n).in(rgb_), dual_of(k).in(rgb_));
@@ -297,7 +296,7 @@ BuiltModel build_from_values(const ModelSpec& spec, const std::map<std::string, 
       case ParamKind::Metal:
       case ParamKind::File: a.set(name, value_text(value, spec.name, name)); break;
       case ParamKind::Fresnel:
-        f.type = value_text(value, spec.name, name);
+        f.type = fresnel_kind_names().parse(value_text(value, spec.name, name), "brdf " + spec.name, name);
         fresnel_given = true;
         break;
     }

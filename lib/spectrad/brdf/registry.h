@@ -63,7 +63,7 @@ struct DualParam {
 /// A Fresnel factor as given: type none | schlick (f0) | dielectric (eta) | conductor (metal,
 /// or eta and k).
 struct FresnelArgs {
-  std::string type = "none";
+  FresnelSpec::Kind type = FresnelSpec::Kind::None;
   std::optional<DualParam> eta, k, f0;
   std::string metal;
 };

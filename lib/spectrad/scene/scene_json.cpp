@@ -36,7 +36,10 @@ brdf::DualParam dual(const ParamPair& p) { return {p.in(false), p.in(true)}; }
 brdf::FresnelArgs fresnel_args(const Context& c, const json& v, const std::string& path, Material& m) {
   Obj fo(v, path, c.source);
   brdf::FresnelArgs f;
-  f.type = fo.str("type");
+  const std::string type = fo.str("type");
+  const Entry<brdf::FresnelSpec::Kind>* kind = brdf::fresnel_kind_names().find(type);
+  if (!kind) fo.fail(brdf::fresnel_kind_names().refusal(type), "type");
+  f.type = kind->value;
   auto pair = [&](const char* key, bool index) {
     const ParamPair p = index ? index_param(c, fo.raw(key), fo.at(key)) : reflectance_param(c, fo.raw(key), fo.at(key));
     m.params.emplace_back(std::string("fresnel.") + key, p);
