@@ -119,18 +119,18 @@ Report spectrum_show(const SpectrumShowRequest& q) {
     const auto [mn, mx] = std::minmax_element(v.begin(), v.end());
     Report values = Report::array();
     for (std::size_t i = 0; i < nm.size(); ++i) values.push_back({nm[i], v[i]});
-    arr.push_back({{"name", s.name()},
-                   {"quantity", s.info().quantity},
-                   {"unit", q.normalise ? std::string("1 (normalised to peak 1)") : s.info().unit},
-                   {"source", s.info().source},
-                   {"domain_nm", {s.domain_min(), s.domain_max()}},
-                   {"tabulated", s.is_tabulated()},
-                   {"sampling", s.is_tabulated() ? s.grid().describe()
-                                                 : "analytic; shown every " + short_number(step) + " nm"},
-                   {"extrapolation", to_string(s.extrapolation())},
-                   {"min", {{"wavelength_nm", nm[static_cast<std::size_t>(mn - v.begin())]}, {"value", *mn}}},
-                   {"max", {{"wavelength_nm", nm[static_cast<std::size_t>(mx - v.begin())]}, {"value", *mx}}},
-                   {"values", values}});
+    arr.push_back(
+        {{"name", s.name()},
+         {"quantity", s.info().quantity},
+         {"unit", q.normalise ? std::string("1 (normalised to peak 1)") : s.info().unit},
+         {"source", s.info().source},
+         {"domain_nm", {s.domain_min(), s.domain_max()}},
+         {"tabulated", s.is_tabulated()},
+         {"sampling", s.is_tabulated() ? s.grid().describe() : "analytic; shown every " + short_number(step) + " nm"},
+         {"extrapolation", to_string(s.extrapolation())},
+         {"min", {{"wavelength_nm", nm[static_cast<std::size_t>(mn - v.begin())]}, {"value", *mn}}},
+         {"max", {{"wavelength_nm", nm[static_cast<std::size_t>(mx - v.begin())]}, {"value", *mx}}},
+         {"values", values}});
   }
   // The y axis names the quantity when all share it.
   std::string y_label = "normalised to peak 1";

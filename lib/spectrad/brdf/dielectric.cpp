@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spectrad/brdf/microfacet.h"
 #include "spectrad/brdf/detail/model_specs.h"
+#include "spectrad/brdf/microfacet.h"
 #include "spectrad/error.h"
 
 namespace spectrad::brdf {
