@@ -81,6 +81,16 @@ void register_list(CLI::App& app) {
   ls->add_flag("--json", o->json, "Machine-readable JSON on stdout");
   ls->add_flag("--markdown", o->markdown, "Markdown tables (docs/vocabularies.md)");
   ls->callback([o] { run_list(*o); });
+
+  // `spectrad light list`, as `spectrad brdf list` lists the models: the light types.
+  auto lo = std::make_shared<ListOptions>();
+  lo->name = "light";
+  auto* light = app.add_subcommand("light", "The scene's light types");
+  light->require_subcommand(1);
+  auto* ll = light->add_subcommand("list", "The scene's light types, with their meaning (spectrad list light)");
+  ll->add_flag("--json", lo->json, "Machine-readable JSON on stdout");
+  ll->add_flag("--markdown", lo->markdown, "A Markdown table");
+  ll->callback([lo] { run_list(*lo); });
 }
 
 }  // namespace spectrad::cli

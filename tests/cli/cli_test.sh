@@ -144,6 +144,9 @@ if [ "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma 20 --theta-o-
      "$("$BIN" brdf albedo --model oren-nayar --albedo 0.8 --sigma-deg 20 --theta-o-deg 30 --json)" ] &&
    grep -qF -- "--sigma is deprecated: use --sigma-deg (removed in 0.3.0)" "$TMP/warn"; then ok; else
   bad "--sigma: the deprecated alias of --sigma-deg ($(cat "$TMP/warn"))"; fi
+expect_json "light list: the registry's light types" '[t["name"] for t in d["terms"]]==["point","spot","directional","environment"]' -- light list --json
+expect_json "list: every vocabulary, each with terms" 'len(d)>=20 and all(v["terms"] for v in d)' -- list --json
+expect_error "list: an unknown vocabulary lists the choices" 2 "choose one of brdf, light" -- list nope
 expect_json "refract" 'd["tir"]==False and abs(d["angle_out_deg"]-math.degrees(math.asin(math.sin(math.radians(30))/1.5)))<1e-10' -- optics refract --ior-in 1 --ior-out 1.5 --angle-deg 30 --json
 expect_json "refract TIR" 'd["tir"]==True and "angle_out_deg" not in d' -- optics refract --ior-in 1.5 --ior-out 1 --angle-deg 45 --json
 # Vector optics against closed forms written here: the mirror r = d - 2 (d.n) n, the lecture's
