@@ -28,7 +28,7 @@ inline SampledSpectrum converged_difference(const SampledSpectrum& n, const Samp
 template <class Rule>
 SampledSpectrum halving_estimate(Rule&& rule, int n, SampledSpectrum& error) {
   const int h = std::max(1, n / 2), q = std::max(1, n / 4);
-  const SampledSpectrum value = rule(n);
+  SampledSpectrum value = rule(n);
   const SampledSpectrum half = rule(h);
   const SampledSpectrum quarter = rule(q);
   error = converged_difference(value, half, quarter, q);
