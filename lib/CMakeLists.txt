@@ -103,6 +103,7 @@ add_library(spectrad
   spectrad/brdf/rgb_projected.cpp
   spectrad/numeric/sequences.cpp
   spectrad/integrate/albedo.cpp
+  spectrad/integrate/sampled_estimators.cpp
   spectrad/integrate/nested_rule.cpp
   spectrad/integrate/incident_albedo.cpp
   spectrad/integrate/peak_rule.cpp

@@ -37,12 +37,10 @@ struct Options {
   CommonOptions common;
   std::string scene, out, mode = "both", model = "spectral", density = "scene", sampler = "sobol", dispersion = "split",
                           size, observer, space, upsampling, extrapolate;
-  int spp = 0, wavelengths = 0, bounces = -1, threads = 0, spectral_channels = 0;
-  long seed = -1;
+  api::RenderSettings rs;  ///< spp, bounces, wavelengths, seed, threads, lambda range, split_children
+  int spectral_channels = 0;
   double target_delta_e = 0.0, target_noise = 0.0, time_limit = -1.0, delta_e_scale = 0.0;
   int max_spp = 0, pilot_spp = 0;  // 0: the scene's max_spp (4096), a 16-sample pilot
-  int split_children = 8;
-  double lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
   std::vector<std::string> probes;
   bool force = false, no_png = false, quiet = false, dump = false, plan = false, no_plan = false;
 };
@@ -130,25 +128,17 @@ void run(const Options& o) {
   const double load_s = since(t_load);
   if (!o.size.empty()) api::apply_size(sc, o.size, "render");
 
-  api::RenderSettings rs;
-  rs.spp = o.spp;
-  rs.bounces = o.bounces;
-  rs.wavelengths = o.wavelengths;
-  rs.seed = o.seed;
-  rs.threads = o.threads;
-  rs.lambda_min = o.lambda_min;
-  rs.lambda_max = o.lambda_max;
+  api::RenderSettings rs = o.rs;
   rs.density = render::parse_wavelength_density(o.density, "wavelength_density");
   rs.sampler = render::parse_sampler(o.sampler, "sampler");
   rs.dispersion = render::parse_dispersion(o.dispersion, "dispersion");
-  rs.split_children = o.split_children;
   render::RenderOptions ro = api::render_options(sc, rs);
   ro.cancel = &g_interrupted;
 
   ro.use_plan = !o.no_plan;
   std::optional<render::WavelengthChoice> choice;
   if (o.target_delta_e != 0.0) {
-    if (o.wavelengths > 0)
+    if (o.rs.wavelengths > 0)
       throw InputError({"--target-delta-e", 0, "--wavelengths"}, "give either --wavelengths or --target-delta-e");
     choice = render::choose_wavelength_count(sc, ro, o.target_delta_e);
     ro.wavelengths = choice->wavelengths;
@@ -158,12 +148,12 @@ void run(const Options& o) {
   render::AdaptiveOptions ad;
   // Adaptive with --target-noise, or by the scene's render.target_noise when both models run
   // and no --spp was given.
-  const bool by_scene = o.target_noise == 0.0 && o.spp == 0 && both && sc.defaults.target_noise > 0.0;
+  const bool by_scene = o.target_noise == 0.0 && o.rs.spp == 0 && both && sc.defaults.target_noise > 0.0;
   const bool adaptive = o.target_noise != 0.0 || by_scene;
   if (adaptive) {
     if (!both)
       throw InputError({"--target-noise", 0, o.mode}, "needs --mode both (the noise of the models' difference)");
-    if (o.spp > 0) throw InputError({"--target-noise", 0, "--spp"}, "give either --spp or --target-noise");
+    if (o.rs.spp > 0) throw InputError({"--target-noise", 0, "--spp"}, "give either --spp or --target-noise");
     ad.target_noise = by_scene ? sc.defaults.target_noise : o.target_noise;
     ad.max_spp = o.max_spp > 0 ? o.max_spp : sc.defaults.max_spp;
     ad.pilot_spp = o.pilot_spp > 0 ? o.pilot_spp : 16;
@@ -553,7 +543,7 @@ void register_render(CLI::App& app) {
   cmd->add_option("--dispersion", o->dispersion,
                   "At dispersive glass: split (a path per wavelength) | terminate (keep the hero wavelength)")
       ->capture_default_str();
-  cmd->add_option("--split-children", o->split_children,
+  cmd->add_option("--split-children", o->rs.split_children,
                   "Split: at most this many paths at a dispersive surface; with more wavelengths, one per group of "
                   "adjacent wavelengths, drawn in the group")
       ->check(CLI::Range(1, 1000))
@@ -568,19 +558,19 @@ void register_render(CLI::App& app) {
                   "CIE 15:2004 Sec. 7.2.2.1; overrides the scene's color.extrapolate)");
   cmd->add_option("--size", o->size, "WIDTHxHEIGHT: override the camera's resolution (same field of view)");
   // Explicit values are checked here: 0 and negatives mean "unset" inside, never silently.
-  cmd->add_option("--spp", o->spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
-  cmd->add_option("--wavelengths", o->wavelengths,
+  cmd->add_option("--spp", o->rs.spp, "Samples per pixel (default: the scene's)")->check(CLI::Range(1, 1 << 20));
+  cmd->add_option("--wavelengths", o->rs.wavelengths,
                   "Hero wavelengths per sample, or the band count (default: the scene's)")
       ->check(CLI::Range(1, 1000));
-  cmd->add_option("--bounces", o->bounces,
+  cmd->add_option("--bounces", o->rs.bounces,
                   "Indirect bounces (0 = direct light only, one reflection; default: the scene's)")
       ->check(CLI::Range(0, 1000));
-  cmd->add_option("--seed", o->seed, "Random seed (default: the scene's)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")
+  cmd->add_option("--seed", o->rs.seed, "Random seed (default: the scene's)");
+  cmd->add_option("--threads", o->rs.threads, "Worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));
-  cmd->add_option("--lambda-min", o->lambda_min, "Shortest wavelength [nm]")->capture_default_str();
-  cmd->add_option("--lambda-max", o->lambda_max, "Longest wavelength [nm]")->capture_default_str();
+  cmd->add_option("--lambda-min", o->rs.lambda_min, "Shortest wavelength [nm]")->capture_default_str();
+  cmd->add_option("--lambda-max", o->rs.lambda_max, "Longest wavelength [nm]")->capture_default_str();
   cmd->add_option("--spectral-channels", o->spectral_channels,
                   "Also write this many S0.<lambda>nm channels (Fichet et al. 2021 spectral EXR layout)");
   cmd->add_option("--probe", o->probes,

@@ -46,9 +46,9 @@ py::dict stats_dict(const render::DeltaEStats& s) {
 }
 
 struct RenderArgs {
-  int spp = 0, bounces = -1, wavelengths = 0, threads = 0, spectral_channels = 0, max_spp = 0;
-  long long seed = -1;
-  double target_noise = 0.0, lambda_min = kVisibleMinNm, lambda_max = kVisibleMaxNm;
+  api::RenderSettings rs;  ///< spp, bounces, wavelengths, seed, threads, lambda range
+  int spectral_channels = 0, max_spp = 0;
+  double target_noise = 0.0;
   std::string model = "spectral", mode = "both", observer, space, upsampling, size;
   py::object progress;
 };
@@ -70,15 +70,7 @@ py::dict run_render(const py::object& scene_arg, const RenderArgs& a) {
     sc = scene::load_scene(py::str(scene_arg).cast<std::string>(), ov);
   }
   if (!a.size.empty()) api::apply_size(sc, a.size, "render");
-  api::RenderSettings rs;
-  rs.spp = a.spp;
-  rs.bounces = a.bounces;
-  rs.wavelengths = a.wavelengths;
-  rs.seed = a.seed;
-  rs.threads = a.threads;
-  rs.lambda_min = a.lambda_min;
-  rs.lambda_max = a.lambda_max;
-  render::RenderOptions ro = api::render_options(sc, rs);
+  render::RenderOptions ro = api::render_options(sc, a.rs);
   // Ctrl-C in a notebook or a terminal: the progress callback sees the signal between tiles.
   std::atomic<bool> cancel{false};
   ro.cancel = &cancel;
@@ -240,12 +232,12 @@ void bind_render(py::module_& m) {
          const std::string& space, const std::string& upsampling, double target_noise, int max_spp,
          int spectral_channels, double lambda_min, double lambda_max, const py::object& progress) {
         RenderArgs a;
-        a.spp = spp;
+        a.rs.spp = spp;
         a.size = size;
-        a.bounces = bounces;
-        a.wavelengths = wavelengths;
-        a.seed = seed;
-        a.threads = threads;
+        a.rs.bounces = bounces;
+        a.rs.wavelengths = wavelengths;
+        a.rs.seed = seed;
+        a.rs.threads = threads;
         a.model = model;
         a.mode = mode;
         a.observer = observer;
@@ -254,8 +246,8 @@ void bind_render(py::module_& m) {
         a.target_noise = target_noise;
         a.max_spp = max_spp;
         a.spectral_channels = spectral_channels;
-        a.lambda_min = lambda_min;
-        a.lambda_max = lambda_max;
+        a.rs.lambda_min = lambda_min;
+        a.rs.lambda_max = lambda_max;
         a.progress = progress;
         return run_render(scene, a);
       },
