@@ -181,3 +181,14 @@ def test_cli_and_python_agree(job, kwargs, valid):
     assert m_cli.group(1) == named, (err, message)
     assert m_cli.group(2) == m_py.group(3), (err, message)
     assert m_cli.group(3) == m_py.group(1), (err, message)
+
+
+def test_the_vocabularies_are_listed_alike():
+    """`spectrad list --json` and spectrad.vocabularies() are one listing (api/vocabularies.h)."""
+    p = subprocess.run([BIN, "list", "--json"], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert json.loads(p.stdout) == spectrad.vocabularies()
+    light = spectrad.vocabularies("light")
+    assert [t["name"] for t in light["terms"]] == ["point", "spot", "directional", "environment"]
+    with pytest.raises(ValueError, match="no such vocabulary"):
+        spectrad.vocabularies("nope")
