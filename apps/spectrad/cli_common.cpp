@@ -23,16 +23,6 @@ void add_json_flag(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--json", o.json, "Machine-readable JSON on stdout (numbers at full precision)");
 }
 
-Extrapolation CommonOptions::file_extrapolation() const {
-  return parse_file_extrapolation(extrapolate, "--extrapolate");
-}
-
-void add_extrapolate_option(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--extrapolate", o.extrapolate,
-                 "Spectra from files that do not cover 360-830 nm: error (refuse) | nearest (carry the end "
-                 "values outwards, CIE 15:2004 Sec. 7.2.2.1)")
-      ->capture_default_str();
-}
 
 void require_finite(const Json& j, const std::string& path) {
   if (j.is_number_float()) {
@@ -78,15 +68,6 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 
 Spectrum spectrum_by_name(const std::string& name, const std::string& option, Extrapolation files) {
   return spectrum_or_metal(name, option, files);
-}
-
-Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option) {
-  const auto v = parse_numbers(text, 3, option);
-  const Eigen::Vector3d d(v[0], v[1], v[2]);
-  const double len = d.norm();
-  if (!(len > 0.0) || !std::isfinite(len))
-    throw InputError({"--" + option, 0, text}, "a direction needs a non-zero, finite length");
-  return d / len;
 }
 
 namespace {

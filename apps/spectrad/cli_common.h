@@ -18,16 +18,11 @@ using Json = nlohmann::ordered_json;
 /// Options every subcommand shares.
 struct CommonOptions {
   bool json = false;
-  std::string extrapolate = "error";  ///< spectra read from files: error | nearest
-  /// The --extrapolate choice (InputError for another word).
-  Extrapolation file_extrapolation() const;
 };
 
 /// Adds --json to a subcommand.
 void add_json_flag(CLI::App& cmd, CommonOptions& o);
 
-/// Adds --extrapolate error|nearest to a subcommand that reads spectra from files.
-void add_extrapolate_option(CLI::App& cmd, CommonOptions& o);
 
 /// Prints `j` on stdout (full precision). Throws spectrad::Error if it holds a NaN or an
 /// infinity: no NaN is ever written silently.
@@ -64,9 +59,6 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 /// wherever a spectrum does.
 Spectrum spectrum_by_name(const std::string& name, const std::string& option,
                           Extrapolation files = Extrapolation::Error);
-
-/// Parses "x,y,z" into a unit vector (InputError naming `option` for a zero vector).
-Eigen::Vector3d parse_unit_vector(const std::string& text, const std::string& option);
 
 void register_color(CLI::App& app);
 void register_diverge(CLI::App& app);
