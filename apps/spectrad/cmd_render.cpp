@@ -279,12 +279,7 @@ void run(const Options& o) {
       {"spectrad.workingSpace", to_string(sc.space)},
       {"spectrad.upsampling", to_string(sc.upsampling)},
       {"spectrad.spectralModel", render::to_string(spectral_model)},
-      {"spectrad.wavelengthSampling", spectral_model == render::ColorModel::Spectral
-                                          ? std::to_string(ro.wavelengths) +
-                                                " hero wavelengths per sample, visible-wavelength density on [" +
-                                                fmt(ro.lambda_min) + ", " + fmt(ro.lambda_max) + "] nm"
-                                          : std::to_string(ro.wavelengths) + " equal bands on [" + fmt(ro.lambda_min) +
-                                                ", " + fmt(ro.lambda_max) + "] nm"},
+      {"spectrad.wavelengthSampling", render::describe_wavelength_sampling(spectral_model, ro)},
       {"spectrad.spp", adapt ? "adaptive to an RMS Delta E2000 noise of " + fmt(ad.target_noise) +
                                    " per pixel (channels spp.spectral, spp.rgb)"
                              : std::to_string(ro.spp)},

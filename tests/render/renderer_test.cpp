@@ -854,3 +854,21 @@ TEST_CASE("render: sampled wavelengths plus emission lines beyond a path's capac
   o.wavelengths = 984;  // 984 + 40 = 1024: exactly the capacity
   CHECK_NOTHROW(render::render(s, o));
 }
+
+TEST_CASE("render: the outputs record the wavelength density actually used", "[render][output]") {
+  // The EXR attribute once said "visible-wavelength density" whatever the density (the default
+  // is scene): it is now made from the options themselves.
+  render::RenderOptions o;
+  o.wavelengths = 4;
+  for (const render::WavelengthDensity d : {render::WavelengthDensity::Scene, render::WavelengthDensity::Visible}) {
+    o.density = d;
+    const std::string s = render::describe_wavelength_sampling(render::ColorModel::Spectral, o);
+    CHECK(s.find(std::string("density ") + render::to_string(d)) != std::string::npos);
+    CHECK(s.find("4 hero wavelengths") != std::string::npos);
+    CHECK(s.find("[360, 830] nm") != std::string::npos);
+  }
+  CHECK(o.density == render::WavelengthDensity::Visible);
+  CHECK(render::RenderOptions{}.density == render::WavelengthDensity::Scene);  // the default
+  o.wavelengths = 16;
+  CHECK(render::describe_wavelength_sampling(render::ColorModel::Bands, o) == "16 equal bands on [360, 830] nm");
+}

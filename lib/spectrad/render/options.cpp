@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "spectrad/io/text.h"
+
 namespace spectrad::render {
 
 void check_options(const RenderOptions& o) {
@@ -84,5 +86,15 @@ numeric::SamplerKind parse_sampler(std::string_view name, const std::string& fie
 }
 
 const char* to_string(numeric::SamplerKind k) { return sampler_names().name_of(k); }
+
+std::string describe_wavelength_sampling(ColorModel spectral_model, const RenderOptions& o) {
+  const std::string range = "[" + short_number(o.lambda_min) + ", " + short_number(o.lambda_max) + "] nm";
+  if (spectral_model != ColorModel::Spectral) return std::to_string(o.wavelengths) + " equal bands on " + range;
+  std::string about;
+  for (const auto& e : wavelength_density_names().entries())
+    if (e.value == o.density) about = std::string(e.term.description);
+  return std::to_string(o.wavelengths) + " hero wavelengths per sample, density " + to_string(o.density) + " (" +
+         about + ") on " + range;
+}
 
 }  // namespace spectrad::render

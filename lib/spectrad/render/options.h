@@ -47,6 +47,12 @@ const Vocabulary<ColorModel>& color_model_names();
 ColorModel parse_color_model(std::string_view name, const std::string& field = "model");
 const char* to_string(ColorModel m);
 
+struct RenderOptions;
+/// How a render samples wavelengths, as its outputs record it (the EXR attribute
+/// spectrad.wavelengthSampling): "4 hero wavelengths per sample, density scene (...) on
+/// [360, 830] nm", or for bands "16 equal bands on [360, 830] nm".
+std::string describe_wavelength_sampling(ColorModel spectral_model, const RenderOptions& o);
+
 /// Thrown when RenderOptions::cancel is set during a render.
 class Cancelled : public Error {
  public:
