@@ -14,23 +14,11 @@ struct ListOptions {
   bool json = false, markdown = false;
 };
 
-std::vector<std::string> aliases_of(const Term& t) {
-  std::vector<std::string> out;
-  std::string_view a = t.aliases;
-  while (!a.empty()) {
-    const std::size_t space = a.find(' ');
-    out.emplace_back(a.substr(0, space));
-    if (space == std::string_view::npos) break;
-    a.remove_prefix(space + 1);
-  }
-  return out;
-}
-
 void print_markdown(const VocabularyInfo& v) {
   std::cout << "### " << v.name << "\n\n" << v.description << ".\n\n| name | also | meaning |\n|---|---|---|\n";
   for (const Term& t : v.terms) {
     std::string also;
-    for (const std::string& a : aliases_of(t)) also += (also.empty() ? "`" : ", `") + a + "`";
+    for (std::string_view a : t.alias_list()) also += (also.empty() ? "`" : ", `") + std::string(a) + "`";
     std::cout << "| `" << t.name << "` | " << also << " | " << t.description << " |\n";
   }
   std::cout << "\n";
@@ -42,7 +30,7 @@ void print_text(const VocabularyInfo& v) {
   for (const Term& t : v.terms) width = std::max(width, t.name.size());
   for (const Term& t : v.terms) {
     std::string also;
-    for (const std::string& a : aliases_of(t)) also += (also.empty() ? " (also " : ", ") + a;
+    for (std::string_view a : t.alias_list()) also += (also.empty() ? " (also " : ", ") + std::string(a);
     std::cout << "  " << t.name << std::string(width + 2 - t.name.size(), ' ') << t.description
               << (also.empty() ? "" : also + ")") << "\n";
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "cli_common.h"
@@ -41,7 +42,8 @@ std::string xml(const std::string& s) {
 std::string svg_line_plot(const std::vector<PlotSeries>& series, const std::string& x_label, const std::string& y_label,
                           double x_tick, bool y_from_zero) {
   constexpr double W = 720, H = 420, L = 70, R = 20, T = 20, B = 50;
-  double xmin = INFINITY, xmax = -INFINITY, ymin = y_from_zero ? 0.0 : INFINITY, ymax = y_from_zero ? 0.0 : -INFINITY;
+  const double inf = std::numeric_limits<double>::infinity();
+  double xmin = inf, xmax = -inf, ymin = y_from_zero ? 0.0 : inf, ymax = y_from_zero ? 0.0 : -inf;
   for (const PlotSeries& s : series)
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;

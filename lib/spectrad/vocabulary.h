@@ -21,6 +21,10 @@ struct Term {
   std::string_view name;
   std::string_view description;
   std::string_view aliases;  ///< other accepted spellings, separated by spaces ("" for none)
+  /// The other spellings, one each.
+  std::vector<std::string_view> alias_list() const;
+  /// True for the name or one of the other spellings.
+  bool accepts(std::string_view text) const;
 };
 
 /// A vocabulary without its enum: what a listing needs.
@@ -56,7 +60,7 @@ class Vocabulary {
   /// The entry called `text` (its name or an alias); nullptr if none.
   const Entry<E>* find(std::string_view text) const {
     for (const Entry<E>& e : entries_)
-      if (text == e.term.name || has_alias(e.term.aliases, text)) return &e;
+      if (e.term.accepts(text)) return &e;
     return nullptr;
   }
   /// Why `text` is refused: "'text' is not <noun>; choose one of a, b or c".
@@ -83,15 +87,6 @@ class Vocabulary {
   }
 
  private:
-  static bool has_alias(std::string_view aliases, std::string_view text) {
-    while (!aliases.empty()) {
-      const std::size_t space = aliases.find(' ');
-      if (aliases.substr(0, space) == text) return true;
-      if (space == std::string_view::npos) break;
-      aliases.remove_prefix(space + 1);
-    }
-    return false;
-  }
   std::string_view name_, noun_, description_;
   std::span<const Entry<E>> entries_;
 };

@@ -19,7 +19,7 @@ using namespace spectrad;
 namespace {
 
 using test::refusal;
-api::Report run(const char* job, const api::Args& args) { return test::run_job(job, args); }
+using test::run;
 
 std::string text(const char* s) { return s; }
 

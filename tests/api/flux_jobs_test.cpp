@@ -20,7 +20,7 @@ const double kPi = std::acos(-1.0);
 using N = std::vector<double>;
 
 using test::refused_field;
-api::Report run(const char* job, const api::Args& args) { return test::run_job(job, args); }
+using test::run;
 
 std::string s(const char* t) { return t; }
 

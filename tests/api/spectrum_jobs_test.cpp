@@ -18,7 +18,7 @@ namespace {
 
 using N = std::vector<double>;
 using S = std::vector<std::string>;
-api::Report run(const char* job, const api::Args& args) { return test::run_job(job, args); }
+using test::run;
 
 }  // namespace
 

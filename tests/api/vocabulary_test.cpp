@@ -28,14 +28,10 @@ void check_round_trip(const Vocabulary<E>& v) {
     CHECK(!e.term.description.empty());
   }
   for (const Entry<E>& e : v.entries()) {
-    std::string_view a = e.term.aliases;
-    while (!a.empty()) {
-      const std::size_t sp = a.find(' ');
-      const std::string alias(a.substr(0, sp));
+    for (std::string_view a : e.term.alias_list()) {
+      const std::string alias(a);
       CHECK(v.parse(alias, "test", "field") == e.value);
       CHECK(seen.insert(alias).second);  // no alias shadows another name
-      if (sp == std::string_view::npos) break;
-      a.remove_prefix(sp + 1);
     }
   }
   try {

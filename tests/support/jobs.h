@@ -12,6 +12,7 @@
 namespace spectrad::test {
 
 inline api::Report run_job(const char* job, const api::Args& args) { return api::job(job).run(args); }
+inline api::Report run(const char* job, const api::Args& args) { return run_job(job, args); }
 
 /// (field, reason) of the InputError `f` raises; a test failure if it raises none.
 template <class F>

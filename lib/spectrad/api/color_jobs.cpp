@@ -125,8 +125,6 @@ std::string quantity_refusal(const std::string& what, bool several) {
          "; add the illuminant (D65, A, F11, ...), or as_light to read the values as an emission";
 }
 
-XYZ xyz_of(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 XyzColour colour_of(const std::string& name, const XYZ& c, const std::optional<XYZ>& white) {
   const xyY p = to_xyY(c);
   XyzColour out{name, c.X, c.Y, c.Z, p.x, p.y, std::nullopt};

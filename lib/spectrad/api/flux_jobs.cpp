@@ -144,13 +144,9 @@ const T& need(const std::optional<T>& v, const std::string& job, const char* fie
 }
 
 void check_source(const SourceRequest& r, const std::vector<ParamSpec>& params, const std::string& job) {
-  for (const char* n : {"radius", "radiance", "intensity", "irradiance"}) {
-    const std::optional<double>& v = std::string(n) == "radius"      ? r.radius
-                                     : std::string(n) == "radiance"  ? r.radiance
-                                     : std::string(n) == "intensity" ? r.intensity
-                                                                     : r.irradiance;
+  for (const auto& [n, v] : {std::pair{"radius", r.radius}, std::pair{"radiance", r.radiance},
+                             std::pair{"intensity", r.intensity}, std::pair{"irradiance", r.irradiance}})
     if (v) check_number(find_param(params, n), *v, job);
-  }
   if (r.position) check_numbers(find_param(params, "position"), {r.position->begin(), r.position->end()}, job);
   if (r.vertices) check_numbers(find_param(params, "vertices"), *r.vertices, job);
 }

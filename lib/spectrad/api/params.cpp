@@ -162,7 +162,7 @@ std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const s
   if (const auto* t = std::get_if<std::string>(&v))
     split(*t);
   else if (const auto* l = std::get_if<std::vector<std::string>>(&v))
-    for (const std::string& t : *l) split(t);
+    for (const std::string& item : *l) split(item);
   else if (!std::holds_alternative<std::vector<double>>(v) || !std::get<std::vector<double>>(v).empty())
     refuse(spec, job, "must be one or more names, none empty");  // (an empty Python list reads as no numbers)
   if (out.empty() || std::any_of(out.begin(), out.end(), [](const std::string& n) { return n.empty(); }))

@@ -97,13 +97,7 @@ nlohmann::ordered_json to_json(const VocabularyInfo& v) {
   nlohmann::ordered_json terms = nlohmann::ordered_json::array();
   for (const Term& t : v.terms) {
     nlohmann::ordered_json aliases = nlohmann::ordered_json::array();
-    std::string_view a = t.aliases;
-    while (!a.empty()) {
-      const std::size_t space = a.find(' ');
-      aliases.push_back(std::string(a.substr(0, space)));
-      if (space == std::string_view::npos) break;
-      a.remove_prefix(space + 1);
-    }
+    for (std::string_view a : t.alias_list()) aliases.push_back(std::string(a));
     terms.push_back({{"name", t.name}, {"description", t.description}, {"aliases", aliases}});
   }
   return {{"name", v.name}, {"description", v.description}, {"terms", terms}};
@@ -113,13 +107,7 @@ ParamSpec choice_param(std::string name, const VocabularyInfo& v, std::string he
   ParamSpec p = param(std::move(name), Kind::Choice, "", std::move(help));
   for (const Term& t : v.terms) {
     p.choices.emplace_back(t.name);
-    std::string_view a = t.aliases;
-    while (!a.empty()) {
-      const std::size_t space = a.find(' ');
-      p.choice_aliases.emplace_back(std::string(a.substr(0, space)), std::string(t.name));
-      if (space == std::string_view::npos) break;
-      a.remove_prefix(space + 1);
-    }
+    for (std::string_view a : t.alias_list()) p.choice_aliases.emplace_back(std::string(a), std::string(t.name));
   }
   if (!default_name.empty()) p.default_value = std::move(default_name);
   return p;

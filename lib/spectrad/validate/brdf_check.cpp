@@ -97,7 +97,7 @@ double chi2_one(const Brdf& f, const Vec3& wo, const CheckOptions& o, std::uint6
     if (bins.empty()) {
       bins.emplace_back(pool_o, pool_e);
     } else {
-      auto smallest = std::min_element(bins.begin(), bins.end(), [](auto& a, auto& b) { return a.second < b.second; });
+      auto smallest = std::min_element(bins.begin(), bins.end(), [](auto& x, auto& y) { return x.second < y.second; });
       smallest->first += pool_o;
       smallest->second += pool_e;
     }
