@@ -23,7 +23,6 @@ void add_json_flag(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--json", o.json, "Machine-readable JSON on stdout (numbers at full precision)");
 }
 
-
 void require_finite(const Json& j, const std::string& path) {
   if (j.is_number_float()) {
     const double v = j.get<double>();

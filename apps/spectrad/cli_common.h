@@ -23,7 +23,6 @@ struct CommonOptions {
 /// Adds --json to a subcommand.
 void add_json_flag(CLI::App& cmd, CommonOptions& o);
 
-
 /// Prints `j` on stdout (full precision). Throws spectrad::Error if it holds a NaN or an
 /// infinity: no NaN is ever written silently.
 void print_json(const Json& j);
