@@ -78,22 +78,46 @@ const CLI::App* selected(const CLI::App& app) {
 }
 }  // namespace
 
+namespace {
+
+// The subcommand's spelling of a parameter (--ior-in, or a positional's name); empty if it has none.
+std::string option_of(const CLI::App& cmd, const std::string& field) {
+  std::string flag = field;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  for (const std::string& name : {"--" + flag, "--" + field, field})  // the last: a positional
+    if (cmd.get_option_no_throw(name) != nullptr) return name;
+  return {};
+}
+
+// A reason's `parameter` references in the subcommand's spelling: `spp` -> --spp.
+std::string with_flags(const std::string& reason, const CLI::App& cmd) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < reason.size()) {
+    const std::size_t open = reason.find('`', i), close = open == std::string::npos ? open : reason.find('`', open + 1);
+    if (close == std::string::npos) break;
+    const std::string name = reason.substr(open + 1, close - open - 1);
+    const std::string option = option_of(cmd, name);
+    out += reason.substr(i, open - i) + (option.empty() ? name : option);
+    i = close + 1;
+  }
+  return out + reason.substr(i);
+}
+
+}  // namespace
+
 std::string input_error_message(const InputError& e, const CLI::App& app) {
   // The library names fields ("samples", "gauss_n"), never flags; where the subcommand that
   // ran has an option for the field, the message names that option.
   const InputLocation& w = e.where();
-  if (w.line > 0 || w.field.empty()) return e.what();
-  std::string flag = w.field;
-  std::replace(flag.begin(), flag.end(), '_', '-');
   const CLI::App* cmd = selected(app);
-  for (const std::string& name : {"--" + flag, "--" + w.field, w.field})  // the last: a positional
-    if (cmd->get_option_no_throw(name) != nullptr) {
-      // A file the option named comes first; a library context (no path) follows the flag.
-      const bool file = w.source.find_first_of("/.") != std::string::npos;
-      if (file) return w.source + ": " + e.reason() + " (" + name + ")";
-      return name + ": " + e.reason() + (w.source.empty() ? std::string() : " (" + w.source + ")");
-    }
-  return e.what();
+  const std::string reason = with_flags(e.reason(), *cmd);
+  const std::string name = w.line > 0 || w.field.empty() ? std::string() : option_of(*cmd, w.field);
+  if (name.empty()) return with_flags(e.what(), *cmd);
+  // A file the option named comes first; a library context (no path) follows the flag.
+  const bool file = w.source.find_first_of("/.") != std::string::npos;
+  if (file) return w.source + ": " + reason + " (" + name + ")";
+  return name + ": " + reason + (w.source.empty() ? std::string() : " (" + w.source + ")");
 }
 
 Json stats_json(const render::DeltaEStats& s) {

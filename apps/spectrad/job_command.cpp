@@ -1,6 +1,11 @@
 #include "job_command.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -22,6 +27,7 @@ const char* type_of(api::Kind k) {
     case api::Kind::Names: return "NAME...";
     case api::Kind::Choice: return "NAME";
     case api::Kind::Flag: return "";
+    case api::Kind::Points: return "X,Y";
   }
   return "";
 }
@@ -38,6 +44,76 @@ std::string help_of(const api::ParamSpec& p) {
   return h;
 }
 
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Progress on stderr, shown once a stage has taken more than a second: a bar redrawn in place
+// (at most every 0.2 s) on a terminal; elsewhere (a log, a pipe) a line at every tenth, so a
+// log of `make demo` holds a dozen lines rather than a thousand carriage-return frames.
+class Progress {
+ public:
+  explicit Progress(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
+  void operator()(const std::string& stage, int done, int total) {
+    if (stage != stage_) {  // a new stage: its own clock and bar
+      stage_ = stage;
+      t0_ = Clock::now();
+      last_ = -1.0;
+      last_tenth_ = -1;
+    }
+    const double now = since(t0_);
+    if (quiet_ || now < 1.0) return;
+    const int percent = 100 * done / std::max(total, 1);
+    if (!tty_) {
+      const int tenth = percent / 10;
+      if (tenth <= last_tenth_) return;
+      last_tenth_ = tenth;
+      std::cerr << stage_ << " " << percent << "% " << fmt(now, 3) << " s" << remaining(done, total, now) << "\n"
+                << std::flush;
+      return;
+    }
+    if (done < total && now - last_ < 0.2) return;
+    last_ = now;
+    const int width = 30, fill = total > 0 ? width * done / total : width;
+    std::cerr << "\r" << stage_ << " [" << std::string(static_cast<std::size_t>(fill), '#')
+              << std::string(static_cast<std::size_t>(width - fill), '.') << "] " << percent << "% " << fmt(now, 3)
+              << " s" << remaining(done, total, now) << (done == total ? "\n" : "") << std::flush;
+  }
+
+ private:
+  // The time left at the rate so far (the share done per second since the start), once 2 % is done.
+  static std::string remaining(int done, int total, double now) {
+    const double f = static_cast<double>(done) / std::max(total, 1);
+    if (f < 0.02 || f >= 1.0) return "";
+    return ", ~" + fmt(now * (1.0 - f) / f, 2) + " s left";
+  }
+  bool quiet_, tty_;
+  std::string stage_;
+  Clock::time_point t0_ = Clock::now();
+  double last_ = -1.0;
+  int last_tenth_ = -1;
+};
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted = true; }
+
+// SIGINT and SIGTERM set g_interrupted while a long job runs; the previous handlers come back after.
+class CancelOnSignals {
+ public:
+  CancelOnSignals() : int_(std::signal(SIGINT, on_signal)), term_(std::signal(SIGTERM, on_signal)) {
+    g_interrupted = false;
+  }
+  ~CancelOnSignals() {
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+  }
+  CancelOnSignals(const CancelOnSignals&) = delete;
+  CancelOnSignals& operator=(const CancelOnSignals&) = delete;
+
+ private:
+  void (*int_)(int);
+  void (*term_)(int);
+};
+
 struct Given {
   CLI::Option* option;
   std::string name;  // the parameter's name
@@ -46,7 +122,7 @@ struct Given {
 };
 
 struct JobState {
-  bool json = false;
+  bool json = false, quiet = false;
   std::vector<std::string> texts;               // one per text option, in `given`'s order
   std::vector<std::vector<std::string>> lists;  // one per Names option, in `given`'s order
   std::vector<Given> given;
@@ -80,14 +156,18 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
     auto add = [&](const std::string& name, bool deprecated) {
       CLI::Option* o = nullptr;
       // --rho-d, and the parameter's own spelling --rho_d (a scene file's key) as well.
-      const std::string names = p.positional && !deprecated
-                                    ? name
-                                    : flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
+      std::string names = p.positional && !deprecated
+                              ? name
+                              : flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
+      if (p.short_name != '\0' && !deprecated) names.insert(0, std::string{'-', p.short_name, ','});
       if (p.kind == api::Kind::Flag) {
         o = cmd->add_flag(names)->description(help_of(p));
       } else if (p.kind == api::Kind::Names) {
         state->lists.emplace_back();
         o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind))->delimiter(',');
+      } else if (p.kind == api::Kind::Points) {  // each value one group: --probe 3,4 --probe 5,6
+        state->lists.emplace_back();
+        o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind));
       } else {
         state->texts.emplace_back();
         o = cmd->add_option(names, state->texts.back(), help_of(p))->type_name(type_of(p.kind));
@@ -99,6 +179,7 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
     for (const std::string& old : p.deprecated_names) add(old, true);
   }
   cmd->add_flag("--json", state->json, "Machine-readable JSON on stdout (numbers at full precision)");
+  if (job.long_running()) cmd->add_flag("--quiet", state->quiet, "No progress on stderr");
   const api::Job* j = &job;
   cmd->callback([state, j, print_text, hooks] {
     api::Args args;
@@ -106,7 +187,8 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
     for (const Given& g : state->given) {
       const api::Kind kind = j->param(g.name).kind;
       const bool flag = kind == api::Kind::Flag;
-      const std::vector<std::string>* names = kind == api::Kind::Names ? &state->lists[list++] : nullptr;
+      const std::vector<std::string>* names =
+          kind == api::Kind::Names || kind == api::Kind::Points ? &state->lists[list++] : nullptr;
       const std::string* value = flag || names ? nullptr : &state->texts[text++];
       if (g.option->count() == 0) continue;
       if (g.deprecated)
@@ -114,8 +196,22 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
                   << api::kDeprecatedRemovedIn << ")\n";
       args.push_back({g.name, flag ? api::Value(true) : names ? api::Value(*names) : api::Value(*value)});
     }
+    if (hooks.instead && hooks.instead()) return;
     if (hooks.prepare) hooks.prepare(args);
-    api::Report r = j->run(args);
+    api::Report r;
+    if (j->long_running()) {
+      const CancelOnSignals signals;
+      Progress bar(state->quiet);
+      api::RunContext context;
+      context.progress = [&bar](const std::string& stage, int done, int total) { bar(stage, done, total); };
+      context.cancel = &g_interrupted;
+      context.note = [quiet = state->quiet](const std::string& line) {
+        if (!quiet) std::cerr << line << "\n";
+      };
+      r = j->run(args, nullptr, context);
+    } else {
+      r = j->run(args);
+    }
     if (hooks.amend) hooks.amend(r);
     if (state->json)
       print_json(r);

@@ -19,16 +19,21 @@ using TextPrinter = std::function<void(const api::Report&)>;
 ///   amend    acts on the report before it is printed (writes a plot the command line offers and
 ///            records it in the report);
 ///   after    runs on the report once it is printed (either form): e.g. an exit status from it.
+///   instead  runs first; when it returns true the job does not run (an action of the command
+///            line's own, such as printing the built-in scene).
 struct JobHooks {
   std::function<void(api::Args&)> prepare;
   std::function<void(api::Report&)> amend;
   TextPrinter after;
+  std::function<bool()> instead = {};
 };
 
 /// Adds `job` under `parent` as the subcommand named by the job's last word: one option per
 /// parameter (--name with '_' -> '-'; a flag for a flag; a positional parameter without a
-/// name; deprecated spellings as hidden options that warn on stderr), --json, help texts from
-/// the parameters (unit, range, choices, default).
+/// name; a Points parameter as a repeatable option; deprecated spellings as hidden options that
+/// warn on stderr), --json, help texts from the parameters (unit, range, choices, default). A
+/// long-running job (a render) also gets --quiet: its progress is drawn on stderr, and SIGINT or
+/// SIGTERM cancel it between tiles (exit 130; the outputs are each complete or absent).
 CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text,
                           const JobHooks& hooks = {});
 

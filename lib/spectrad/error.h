@@ -18,7 +18,9 @@ class Error : public std::runtime_error {
 
 /// Where a piece of input came from. `source` is a file path or a pseudo-name such
 /// as "spectrum" (a parameter) or "<embedded:illuminant/CIE-A>"; `line` is 1-based (0 = unknown);
-/// `field` names the column, keyword or option.
+/// `field` names the column, keyword or option. A message that names another parameter of the
+/// same job writes it between backquotes, `spp`: each front end shows it in its own spelling
+/// (the command line as --spp, Python as written).
 struct InputLocation {
   std::string source;
   int line = 0;

@@ -18,11 +18,14 @@
 //   integrators::Estimate e = integrators::directional_albedo(*m.outside, {0, 0, 1}, l, {});  // value, error
 //   double omega = solid_angle_disk({0, 0, 1}, {0, 0, -1}, 0.5, {0, 0, 0});  // sr, a disk seen on axis
 //   double E = irradiance_point(10.0, {0, 0, 2}, {0, 0, 0}, {0, 0, 1});  // 2.5 W/m^2
-// Every command-line job is a C++ call too (api/job.h): api::job("brdf albedo").run(args).
+// Every command-line job is a C++ call too (api/job.h): api::job("brdf albedo").run(args); a
+// render with its images: api::render_scene(request) (api/render_job.h).
 //
 // Wavelengths are nm; spectral densities are per nm; see docs/conventions.md. Headers under a
 // detail/ folder are the library's own and are not installed.
+#include "spectrad/api/compare_job.h"
 #include "spectrad/api/job.h"
+#include "spectrad/api/render_job.h"
 #include "spectrad/api/vocabularies.h"
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/fresnel.h"

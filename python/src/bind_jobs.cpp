@@ -49,6 +49,19 @@ api::Value to_value(const py::handle& o, const std::string& job, const std::stri
     return names;
   }
   if (py::isinstance<py::float_>(o) || py::isinstance<py::int_>(o)) return o.cast<double>();
+  // Groups of numbers (a list of pairs, or an (n, k) array): a Points parameter's.
+  if (py::isinstance<py::array>(o) || py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    try {
+      const Array a = o.cast<Array>();
+      if (a.ndim() == 2) {
+        std::vector<std::vector<double>> groups(static_cast<std::size_t>(a.shape(0)));
+        for (py::ssize_t i = 0; i < a.shape(0); ++i)
+          groups[static_cast<std::size_t>(i)].assign(a.data() + i * a.shape(1), a.data() + (i + 1) * a.shape(1));
+        return groups;
+      }
+    } catch (const py::cast_error&) {
+    }
+  }
   if (py::isinstance<py::array>(o) || py::isinstance<py::sequence>(o)) {
     try {
       const Array a = o.cast<Array>();
@@ -63,6 +76,30 @@ api::Value to_value(const py::handle& o, const std::string& job, const std::stri
                                        std::string(py::str(o.get_type().attr("__name__"))));
 }
 
+void warn_deprecated(const std::string& job, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) {
+    std::string message = job;
+    message += ": ";
+    message += w;
+    if (PyErr_WarnEx(PyExc_DeprecationWarning, message.c_str(), 2) != 0) throw py::error_already_set();
+  }
+}
+
+api::RunContext interruptible(std::atomic<bool>& cancel, const py::object& progress) {
+  api::RunContext context;
+  context.cancel = &cancel;
+  context.progress = [&cancel, progress](const std::string& /*stage*/, int done, int total) {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) {  // Ctrl-C: the job stops at the next tile (render::Cancelled)
+      PyErr_Clear();
+      cancel = true;
+      return;
+    }
+    if (!progress.is_none()) progress(done, total);
+  };
+  return context;
+}
+
 namespace {
 
 py::object run_job(const api::Job& job, const py::kwargs& kw) {
@@ -72,9 +109,17 @@ py::object run_job(const api::Job& job, const py::kwargs& kw) {
     args.push_back({name, to_value(v, job.name, name)});
   }
   std::vector<std::string> warnings;
-  const api::Report r = job.run(args, &warnings);
-  for (const std::string& w : warnings)
-    if (PyErr_WarnEx(PyExc_DeprecationWarning, (job.name + ": " + w).c_str(), 2) != 0) throw py::error_already_set();
+  api::Report r;
+  if (job.long_running()) {
+    // Without the GIL (other Python threads run meanwhile); Ctrl-C cancels between tiles.
+    std::atomic<bool> cancel{false};
+    api::RunContext context = interruptible(cancel);
+    py::gil_scoped_release release;
+    r = job.run(args, &warnings, context);
+  } else {
+    r = job.run(args, &warnings);
+  }
+  warn_deprecated(job.name, warnings);
   return to_python(r);
 }
 
@@ -84,6 +129,7 @@ py::object value_python(const api::Value& v) {
   if (const auto* t = std::get_if<std::string>(&v)) return py::str(*t);
   if (const auto* n = std::get_if<std::vector<double>>(&v)) return py::cast(*n);
   if (const auto* s = std::get_if<std::vector<std::string>>(&v)) return py::cast(*s);
+  if (const auto* g = std::get_if<std::vector<std::vector<double>>>(&v)) return py::cast(*g);
   return py::none();
 }
 
@@ -103,13 +149,21 @@ py::dict param_dict(const api::ParamSpec& p) {
   d["deprecated_names"] = p.deprecated_names;
   d["budget"] = p.budget;
   d["positional"] = p.positional;
+  d["integer"] = p.integer;
   return d;
 }
 
 // The docstring of a job's function, from its parameters.
 std::string job_doc(const api::Job& job) {
-  std::string s = job.summary + " (the job '" + job.name + "'; the command line's `spectrad " + job.name +
-                  " --json` prints the same report).\n\nKeyword arguments:\n";
+  return job.summary + " (the job '" + job.name + "'; the command line's `spectrad " + job.name +
+         " --json` prints the same report).\n\nKeyword arguments:\n" + job_params_doc(job) +
+         "\nReturns the report as a dict. Bad input raises ValueError naming the parameter.";
+}
+
+}  // namespace
+
+std::string job_params_doc(const api::Job& job) {
+  std::string s;
   for (const api::ParamSpec& p : job.params) {
     s += "  " + p.name + " (" + api::kind_name(p.kind);
     if (!p.unit.empty() && p.unit != "1") s += ", " + p.unit;
@@ -119,11 +173,8 @@ std::string job_doc(const api::Job& job) {
     if (const std::string d = api::value_text(p.default_value); !d.empty()) s += " (default " + d + ")";
     s += "\n";
   }
-  s += "\nReturns the report as a dict. Bad input raises ValueError naming the parameter.";
   return s;
 }
-
-}  // namespace
 
 void bind_jobs(py::module_& m) {
   m.attr("__version__") = api::version();
@@ -170,6 +221,8 @@ void bind_jobs(py::module_& m) {
       "Runs a job by name ('optics refract') with its parameters as keywords; returns its report as a dict "
       "(the JSON `spectrad <job> --json` prints).");
   for (const api::Job& j : api::jobs()) {
+    // A job with a richer function of its own (spectrad.render: the images too) keeps it.
+    if (py::hasattr(m, j.python_name().c_str())) continue;
     const api::Job* job = &j;
     m.def(
         j.python_name().c_str(), [job](const py::kwargs& kw) { return run_job(*job, kw); }, job_doc(j).c_str());

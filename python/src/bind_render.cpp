@@ -5,7 +5,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
-#include "spectrad/api/render_request.h"
+#include "spectrad/api/render_job.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/light/delta.h"
@@ -34,182 +34,150 @@ py::array_t<T> plane(const std::vector<T>& v, int w, int h) {
   return out;
 }
 
-py::dict stats_dict(const render::DeltaEStats& s) {
-  py::dict d;
-  d["mean"] = s.mean;
-  d["p95"] = s.p95;
-  d["max"] = s.max;
-  d["frac_gt_1"] = s.frac_gt_1;
-  d["frac_gt_2_3"] = s.frac_gt_2_3;
-  d["pixels"] = s.pixels;
-  return d;
+// The summary the module returned before the report (kept for scripts; deprecated, removed in
+// 0.3.0): made from the report, so that no figure is computed twice.
+py::dict legacy_summary(const api::Report& r) {
+  py::dict s;
+  s["scene"] = r["scene"].get<std::string>();
+  s["seconds"] = r["timing_s"]["render"].get<double>() + r["timing_s"]["compare"].get<double>();
+  s["white"] = r["white"]["XYZ"].get<std::vector<double>>();
+  s["spp"] = r["spp"].is_null() ? py::cast("adaptive") : py::cast(r["spp"].get<int>());
+  s["wavelengths"] = r["wavelengths"].get<int>();
+  s["model"] = r["spectral_model"].get<std::string>();
+  if (!r.contains("per_material")) return s;
+  const auto stats = [](const api::Report& j, long long pixels) {
+    py::dict d = to_python(j);
+    for (const char* k : {"material", "delta_e2000_of_mean", "delta_e2000_of_mean_se", "delta_e2000_of_mean_ci95",
+                          "delta_e2000_of_mean_z", "noise_share", "pixels"})
+      if (d.contains(k)) PyDict_DelItemString(d.ptr(), k);
+    d["pixels"] = pixels;
+    return d;
+  };
+  s["white_source"] = r["white"]["source"].get<std::string>();
+  s["delta_e2000"] = stats(r["delta_e2000"], r["width"].get<long long>() * r["height"].get<long long>());
+  py::list rows;
+  for (const auto& m : r["per_material"]) {
+    py::dict d;
+    d["material"] = m["material"].get<std::string>();
+    d["stats"] = stats(m, m["pixels"].get<long long>());
+    d["delta_e2000_of_mean"] = m["delta_e2000_of_mean"].get<double>();
+    if (m.contains("delta_e2000_of_mean_se")) {
+      d["se"] = m["delta_e2000_of_mean_se"].get<double>();
+      d["ci95"] = m["delta_e2000_of_mean_ci95"].get<std::vector<double>>();
+      d["z"] = m["delta_e2000_of_mean_z"].get<double>();
+      d["noise_share"] = m["noise_share"].get<double>();
+    }
+    rows.append(d);
+  }
+  s["per_material"] = rows;
+  if (r.contains("noise_delta_e2000")) s["noise"] = to_python(r["noise_delta_e2000"]);
+  if (r.contains("significance")) {
+    const api::Report& g = r["significance"];
+    py::dict d;
+    d["alpha"] = g["alpha"].get<double>();
+    d["frac_at_alpha"] = g["frac_pixels_at_alpha"].get<double>();
+    d["fdr_q"] = g["fdr_q"].get<double>();
+    d["p_threshold"] = g["p_threshold"].get<double>();
+    d["significant"] = g["significant_pixels"].get<long long>();
+    s["significance"] = d;
+  }
+  return s;
 }
 
-struct RenderArgs {
-  api::RenderSettings rs;  ///< spp, bounces, wavelengths, seed, threads, lambda range
-  int spectral_channels = 0, max_spp = 0;
-  double target_noise = 0.0;
-  std::string model = "spectral", mode = "both", observer, space, upsampling, size;
-  py::object progress;
-};
+// Keywords the module took before the job's parameters, with a value that meant "the scene's":
+// the same as not giving them (None).
+bool legacy_unset(const std::string& name, const py::handle& v) {
+  static const std::vector<std::pair<const char*, double>> numbers = {
+      {"spp", 0}, {"wavelengths", 0}, {"max_spp", 0}, {"bounces", -1}, {"seed", -1}, {"target_noise", 0}};
+  for (const auto& [n, unset] : numbers)
+    if (name == n && (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) && !py::isinstance<py::bool_>(v) &&
+        v.cast<double>() == unset)
+      return true;
+  return (name == "size" || name == "observer" || name == "space" || name == "upsampling") &&
+         py::isinstance<py::str>(v) && v.cast<std::string>().empty();
+}
 
-py::dict run_render(const py::object& scene_arg, const RenderArgs& a) {
-  const auto given = [](const std::string& s) { return s.empty() ? std::nullopt : std::optional<std::string>(s); };
-  const scene::SceneOverrides ov =
-      api::scene_overrides(given(a.observer), given(a.space), given(a.upsampling), std::nullopt, "render");
-  (void)api::render_mode_names().parse(a.mode, "render", "mode");
-  const render::ColorModel spectral_model = api::spectral_model(a.model, "render");
-
-  scene::Scene sc;
-  if (scene_arg.is_none()) {
-    sc = scene::default_scene(ov);
-  } else if (py::isinstance<py::dict>(scene_arg)) {
-    const std::string text = py::module_::import("json").attr("dumps")(scene_arg).cast<std::string>();
-    sc = scene::parse_scene(text, "<dict>", std::filesystem::current_path().string(), ov);
-  } else {
-    sc = scene::load_scene(py::str(scene_arg).cast<std::string>(), ov);
+py::object run_render(const py::object& scene_arg, const py::object& progress, const py::kwargs& kw) {
+  const api::Job& job = api::job("render");
+  api::Args args;
+  if (py::isinstance<py::dict>(scene_arg))
+    args.push_back({"scene_json", py::module_::import("json").attr("dumps")(scene_arg).cast<std::string>()});
+  else if (!scene_arg.is_none())
+    args.push_back({"scene", py::str(py::module_::import("os").attr("fspath")(scene_arg)).cast<std::string>()});
+  for (const auto& [k, v] : kw) {
+    const std::string name = k.cast<std::string>();
+    if (name == "scene" || name == "scene_json")
+      throw InputError({job.name, 0, name}, "give the scene as the first argument (a path, a dict or None)");
+    if (!legacy_unset(name, v)) args.push_back({name, to_value(v, job.name, name)});
   }
-  if (!a.size.empty()) api::apply_size(sc, a.size, "render");
-  render::RenderOptions ro = api::render_options(sc, a.rs);
-  // Ctrl-C in a notebook or a terminal: the progress callback sees the signal between tiles.
+  const api::Bound b(job.name, job.params, args);
+  warn_deprecated(job.name, b.warnings());
+  const api::RenderRequest q = api::render_request(b);
+  if (b.flag("plan")) return to_python(api::render_plan(q));
+  const bool write = b.given("output");
+  const api::RenderOutputRequest o = api::render_output_request(b);
+  const std::vector<std::string> paths = write ? api::render_output_paths(q, o) : std::vector<std::string>{};
   std::atomic<bool> cancel{false};
-  ro.cancel = &cancel;
-  const bool want_progress =
-      !a.progress.is_none() && !(py::isinstance<py::bool_>(a.progress) && !a.progress.cast<bool>());
-  ro.progress = [&](int done, int total) {
-    py::gil_scoped_acquire acquire;
-    if (PyErr_CheckSignals() != 0) {
-      PyErr_Clear();
-      cancel = true;
-      return;
-    }
-    if (want_progress && !py::isinstance<py::bool_>(a.progress)) a.progress(done, total);
-  };
-  const bool both = a.mode == "both";
-  std::optional<render::AdaptiveOptions> adapt;
-  if (a.target_noise > 0.0) {
-    if (!both) value_error("target_noise", "needs mode='both' (the noise of the models' difference)");
-    render::AdaptiveOptions ad;
-    ad.target_noise = a.target_noise;
-    ad.max_spp = a.max_spp > 0 ? a.max_spp : sc.defaults.max_spp;
-    render::check_adaptive_options(ad);
-    adapt = ad;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  std::optional<render::Image> spectral, rgb;
-  std::optional<render::PairResult> pair;
-  std::optional<render::Comparison> cmp;
-  std::vector<int> ids;
-  {
+  const api::RunContext context = interruptible(cancel, progress);
+  api::RenderResult r;
+  try {
     py::gil_scoped_release release;
-    try {
-      if (both) {
-        render::RenderOptions so = ro, rgbo = ro;
-        so.model = spectral_model;
-        so.spectral_bins = a.spectral_channels;
-        rgbo.model = render::ColorModel::Rgb;
-        pair = render::render_pair(sc, so, rgbo, adapt);
-        spectral = std::move(pair->spectral);
-        rgb = std::move(pair->rgb);
-      } else {
-        render::RenderOptions mo = ro;
-        mo.model = a.mode == "rgb" ? render::ColorModel::Rgb : spectral_model;
-        mo.spectral_bins = a.mode == "rgb" ? 0 : a.spectral_channels;
-        (a.mode == "rgb" ? rgb : spectral) = render::render(sc, mo);
-      }
-      ids = render::object_ids(sc);
-      if (spectral && rgb) cmp = render::compare(sc, *spectral, *rgb, ids, pair ? &pair->cross : nullptr);
-    } catch (const render::Cancelled&) {
-      py::gil_scoped_acquire acquire;
-      PyErr_SetString(PyExc_KeyboardInterrupt, "render cancelled");
-      throw py::error_already_set();
-    }
+    r = api::render_scene(q, context, [&] { api::refuse_existing(paths, o.force); });
+    if (write) api::write_render_outputs(r, o, paths, context);
+  } catch (const render::Cancelled& e) {
+    PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+    throw py::error_already_set();
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const scene::Scene& sc = r.scene;
   const int w = sc.camera.width, h = sc.camera.height;
-  const XYZ white = cmp ? cmp->white : render::scene_white(sc, spectral ? *spectral : *rgb, &ids);
   const Eigen::Matrix3d Ninv = rgb_to_native_xyz_matrix(sc.space).inverse();
   py::dict out;
   out["width"] = w;
   out["height"] = h;
   out["units"] = "absolute: Y in cd m^-2 (K_m = 683 lm/W); RGB in the working space, K_m-scaled";
   out["space"] = to_string(sc.space);
-  out["objects"] = plane(ids, w, h);
+  out["objects"] = plane(r.object_ids, w, h);
   std::vector<std::string> names;
-  for (const auto& o : sc.objects) names.push_back(o.name);
+  for (const auto& obj : sc.objects) names.push_back(obj.name);
   out["object_names"] = names;
-  if (spectral) {
-    out["spectral_xyz"] = xyz_image(spectral->xyz, w, h);
-    Array r(std::vector<py::ssize_t>{h, w, 3});
-    for (std::size_t i = 0; i < spectral->xyz.size(); ++i)
-      Eigen::Map<Eigen::Vector3d>(r.mutable_data() + 3 * i) =
-          Ninv * Eigen::Vector3d(spectral->xyz[i].X, spectral->xyz[i].Y, spectral->xyz[i].Z);
-    out["spectral_rgb"] = r;
-    out["spp_spectral"] = plane(spectral->spp_map, w, h);
-    if (spectral->bin_count > 0) {
-      py::array_t<float> b(std::vector<py::ssize_t>{h, w, spectral->bin_count});
-      std::copy(spectral->bins.begin(), spectral->bins.end(), b.mutable_data());
-      out["spectral_bins"] = b;
-      Array nm(spectral->bin_count);
-      const double width = (ro.lambda_max - ro.lambda_min) / spectral->bin_count;
-      for (int k = 0; k < spectral->bin_count; ++k) nm.mutable_data()[k] = ro.lambda_min + (k + 0.5) * width;
+  if (r.spectral) {
+    const render::Image& s = *r.spectral;
+    out["spectral_xyz"] = xyz_image(s.xyz, w, h);
+    Array rgb(std::vector<py::ssize_t>{h, w, 3});
+    for (std::size_t i = 0; i < s.xyz.size(); ++i)
+      Eigen::Map<Eigen::Vector3d>(rgb.mutable_data() + 3 * i) =
+          Ninv * Eigen::Vector3d(s.xyz[i].X, s.xyz[i].Y, s.xyz[i].Z);
+    out["spectral_rgb"] = rgb;
+    out["spp_spectral"] = plane(s.spp_map, w, h);
+    if (s.bin_count > 0) {
+      py::array_t<float> bins(std::vector<py::ssize_t>{h, w, s.bin_count});
+      std::copy(s.bins.begin(), s.bins.end(), bins.mutable_data());
+      out["spectral_bins"] = bins;
+      Array nm(s.bin_count);
+      const double width = (r.options.lambda_max - r.options.lambda_min) / s.bin_count;
+      for (int k = 0; k < s.bin_count; ++k) nm.mutable_data()[k] = r.options.lambda_min + (k + 0.5) * width;
       out["bin_nm"] = nm;
     }
   }
-  if (rgb) {
-    out["rgb_xyz"] = xyz_image(rgb->xyz, w, h);
-    Array r(std::vector<py::ssize_t>{h, w, 3});
-    for (std::size_t i = 0; i < rgb->rgb.size(); ++i)
-      Eigen::Map<Eigen::Vector3d>(r.mutable_data() + 3 * i) = rgb->rgb[i];
-    out["rgb"] = r;
-    out["spp_rgb"] = plane(rgb->spp_map, w, h);
+  if (r.rgb) {
+    out["rgb_xyz"] = xyz_image(r.rgb->xyz, w, h);
+    Array rgb(std::vector<py::ssize_t>{h, w, 3});
+    for (std::size_t i = 0; i < r.rgb->rgb.size(); ++i)
+      Eigen::Map<Eigen::Vector3d>(rgb.mutable_data() + 3 * i) = r.rgb->rgb[i];
+    out["rgb"] = rgb;
+    out["spp_rgb"] = plane(r.rgb->spp_map, w, h);
   }
-  py::dict summary;
-  summary["scene"] = sc.source;
-  summary["seconds"] = seconds;
-  summary["white"] = std::vector<double>{white.X, white.Y, white.Z};
-  summary["spp"] = adapt ? py::cast("adaptive") : py::cast(ro.spp);
-  summary["wavelengths"] = ro.wavelengths;
-  summary["model"] = render::to_string(spectral_model);
-  if (cmp) {
-    out["delta_e2000"] = plane(cmp->delta_e2000, w, h);
-    summary["white_source"] = cmp->white_source;
-    summary["delta_e2000"] = stats_dict(cmp->stats);
-    py::list rows;
-    for (const auto& r : cmp->per_material) {
-      py::dict d;
-      d["material"] = r.material;
-      d["stats"] = stats_dict(r.stats);
-      d["delta_e2000_of_mean"] = r.delta_e2000_of_mean;
-      d["se"] = r.se;
-      d["ci95"] = std::vector<double>{r.ci_low, r.ci_high};
-      d["z"] = r.z;
-      d["noise_share"] = r.noise_share;
-      rows.append(d);
-    }
-    summary["per_material"] = rows;
-    if (cmp->noise) {
-      out["noise"] = plane(cmp->noise_map, w, h);
-      py::dict n;
-      n["spectral"] = stats_dict(cmp->noise->spectral);
-      n["rgb"] = stats_dict(cmp->noise->rgb);
-      n["combined"] = stats_dict(cmp->noise->combined);
-      n["share"] = cmp->noise->share;
-      summary["noise"] = n;
-    }
-    if (cmp->significance) {
-      out["significance"] = plane(cmp->significance_map, w, h);
-      out["significant"] = plane(cmp->significance->map, w, h).attr("astype")("bool");
-      py::dict s;
-      s["alpha"] = cmp->significance->alpha;
-      s["frac_at_alpha"] = cmp->significance->frac_at_alpha;
-      s["fdr_q"] = cmp->significance->fdr_q;
-      s["p_threshold"] = cmp->significance->p_threshold;
-      s["significant"] = cmp->significance->significant;
-      summary["significance"] = s;
+  if (r.comparison) {
+    const render::Comparison& cmp = *r.comparison;
+    out["delta_e2000"] = plane(cmp.delta_e2000, w, h);
+    if (cmp.noise) out["noise"] = plane(cmp.noise_map, w, h);
+    if (cmp.significance) {
+      out["significance"] = plane(cmp.significance_map, w, h);
+      out["significant"] = plane(cmp.significance->map, w, h).attr("astype")("bool");
     }
   }
-  out["summary"] = summary;
+  out["report"] = to_python(r.report);
+  out["summary"] = legacy_summary(r.report);
   return out;
 }
 
@@ -226,50 +194,25 @@ std::array<double, 3> rgb3(const py::handle& h, const char* what) {
 
 void bind_render(py::module_& m) {
   m.def(
-      "render",
-      [](const py::object& scene, int spp, const std::string& size, int bounces, int wavelengths, long long seed,
-         int threads, const std::string& model, const std::string& mode, const std::string& observer,
-         const std::string& space, const std::string& upsampling, double target_noise, int max_spp,
-         int spectral_channels, double lambda_min, double lambda_max, const py::object& progress) {
-        RenderArgs a;
-        a.rs.spp = spp;
-        a.size = size;
-        a.rs.bounces = bounces;
-        a.rs.wavelengths = wavelengths;
-        a.rs.seed = seed;
-        a.rs.threads = threads;
-        a.model = model;
-        a.mode = mode;
-        a.observer = observer;
-        a.space = space;
-        a.upsampling = upsampling;
-        a.target_noise = target_noise;
-        a.max_spp = max_spp;
-        a.spectral_channels = spectral_channels;
-        a.rs.lambda_min = lambda_min;
-        a.rs.lambda_max = lambda_max;
-        a.progress = progress;
-        return run_render(scene, a);
-      },
-      py::arg("scene") = py::none(), py::arg("spp") = 0, py::arg("size") = "", py::arg("bounces") = -1,
-      py::arg("wavelengths") = 0, py::arg("seed") = -1, py::arg("threads") = 0, py::arg("model") = "spectral",
-      py::arg("mode") = "both", py::arg("observer") = "", py::arg("space") = "", py::arg("upsampling") = "",
-      py::arg("target_noise") = 0.0, py::arg("max_spp") = 0, py::arg("spectral_channels") = 0,
-      py::arg("lambda_min") = kVisibleMinNm, py::arg("lambda_max") = kVisibleMaxNm, py::arg("progress") = py::none(),
-      R"(Renders a scene in both colour models and compares them (the `spectrad render` job, in memory).
+      "render", &run_render, py::arg("scene") = py::none(), py::arg("progress") = py::none(),
+      (std::string(
+           R"(Renders a scene in both colour models and compares them: the job `spectrad render`, with the images in memory.
 
 scene: None (the built-in default scene), a path to a JSON scene, or a dict in the same format
-(docs/scene-format.md; relative file names resolve against the working directory). Options as in
-`spectrad render` (0 / -1 / '': the scene's defaults): spp, size 'WxH', bounces, wavelengths, seed,
-threads, model 'spectral'|'bands', mode 'both'|'spectral'|'rgb', observer, space, upsampling,
-target_noise (adaptive, RMS CIEDE2000 per pixel), max_spp, spectral_channels (bins over
-[lambda_min, lambda_max]), progress (a callable(done, total): with mode 'both' the share of the whole
-render's sample pairs, pilot and rounds included, as (done, 10000); one model alone, its tiles). Ctrl-C
-cancels between tiles.
+(docs/scene-format.md; relative file names resolve against the working directory). progress: a
+callable(done, total) (with mode 'both' the share of the whole render's sample pairs, pilot and
+rounds included, as (done, 10000); one model alone, its tiles). Ctrl-C cancels between tiles
+(KeyboardInterrupt). The other keywords are the job's parameters, as `spectrad render` takes them
+(None: the scene's default); given `output`, the files are written as the command line writes them;
+plan=True returns the plan alone.
 Returns a dict of numpy images (H, W, ...): spectral_xyz, spectral_rgb, rgb, rgb_xyz (absolute, Y in
 cd m^-2), delta_e2000, noise, significance, significant, spp_spectral, spp_rgb, spectral_bins and
-bin_nm, objects (ids into object_names), and 'summary' (white, Delta E statistics, per-material table,
-noise, significance, seconds).)");
+bin_nm, objects (ids into object_names); 'report', the command line's report (the same keys); and
+'summary' (deprecated: the report's figures in the module's former layout, removed in 0.3.0).
+
+Parameters:
+)") + job_params_doc(api::job("render")))
+          .c_str());
 
   m.def(
       "phong_vertices",

@@ -2,6 +2,7 @@
 // Shared helpers of the Python bindings: numpy arrays in and out, vectorised over leading
 // dimensions (an (..., 3) array of directions is N = prod(...) directions; the result keeps
 // the leading shape).
+#include <atomic>
 #include <cstddef>
 #include <string>
 #include <variant>
@@ -12,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include "spectrad/api/job.h"
 #include "spectrad/api/params.h"
 #include "spectrad/spectrum/spectrum.h"
 #include "spectrad/spectrum/wavelength_grid.h"
@@ -27,6 +29,16 @@ py::object to_python(const nlohmann::ordered_json& report);
 /// A keyword's value as the library's api::Value (the library converts and checks it):
 /// None, bools, numbers, text, sequences of numbers; InputError naming `job` and `name` else.
 api::Value to_value(const py::handle& o, const std::string& job, const std::string& name);
+
+/// A long job's context in Python: Ctrl-C (checked between tiles, with the GIL taken) sets
+/// `cancel`; `progress`, when not None, is called as progress(done, total) (each stage from 0 again).
+api::RunContext interruptible(std::atomic<bool>& cancel, const py::object& progress = py::none());
+
+/// A job's parameters for a docstring: one line each (name, kind, unit, help, range, choices, default).
+std::string job_params_doc(const api::Job& job);
+
+/// DeprecationWarnings for the deprecated spellings a call used (api::Bound::warnings).
+void warn_deprecated(const std::string& job, const std::vector<std::string>& warnings);
 
 /// A C-contiguous float64 view of whatever the user passed (lists, ints, float32 arrays are
 /// converted; a float64 C array is used in place).

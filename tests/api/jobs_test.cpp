@@ -100,7 +100,11 @@ TEST_CASE("api jobs: every registered job's examples run, and their parameters a
     CHECK(&api::job(j.name) == &j);
     CHECK(!j.examples.empty());
     for (const api::ParamSpec& p : j.params) CHECK(!p.help.empty());
-    for (const api::Args& ex : j.examples) CHECK(j.run(ex).is_object());
+    for (const api::Args& ex : j.examples) {
+      const test::InFreshFolder folder("spectrad-job-example");  // a job may write files (render)
+      test::make_example_inputs(j.name);
+      CHECK(j.run(ex).is_object());
+    }
   }
   CHECK(refusal([] { api::job("optics refrakt"); }).second.find("optics refract") != std::string::npos);
 }

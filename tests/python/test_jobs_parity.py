@@ -8,14 +8,18 @@ The cases come from the registry: each job's examples, the boundary values of ea
 parameter's range, directions rescaled by 1e-300 and 1e300 (the rule: normalise), and, from
 each example and each parameter given in it, the invalid values the parameter's kind and range
 imply (NaN, infinities, out of range, not a number, wrong counts, a zero vector, an unknown
-choice), each required parameter left out, and an unknown parameter. Numbers reach the command
-line as Python's repr (the shortest text that reads back to the same double).
+choice, a fraction for an integer), each required parameter left out, and an unknown parameter.
+Numbers reach the command line as Python's repr (the shortest text that reads back to the same
+double). A job that writes files (render) runs in a fresh folder for each front end, so that the
+two write the same relative paths; the wall-clock times of its report (timing_s, and the adaptive
+stage's pilot_s and main_s) are the one part that differs between two runs and are left out.
 """
 import json
 import math
 import os
 import re
 import subprocess
+import tempfile
 
 import pytest
 
@@ -46,19 +50,27 @@ def text_of(v):
 POSITIONAL = {(j["name"], p["name"]) for j in spectrad.jobs() for p in j["params"] if p["positional"]}
 
 
-def run_cli(job, kwargs):
-    argv, positional = [BIN, *job.split()], []
+ORDER = {j["name"]: [p["name"] for p in j["params"]] for j in spectrad.jobs()}
+
+
+def run_cli(job, kwargs, cwd=None):
+    argv, positional = [BIN, *job.split()], {}
     for k, v in kwargs.items():
         if (job, k) in POSITIONAL:  # names without a flag, last, after "--" so that none reads as an option
-            positional = ["--", *(v if isinstance(v, list) else [v])]
+            positional[k] = v if isinstance(v, list) else [v]
             continue
         flag = "--" + k.replace("_", "-")
         if isinstance(v, bool):
             if v:
                 argv.append(flag)
             continue
+        if isinstance(v, list) and v and isinstance(v[0], list):  # points: the option once per group
+            argv += [f"{flag}={text_of(g)}" for g in v]
+            continue
         argv.append(f"{flag}={text_of(v)}")  # '=' so that "-inf" is a value, not an option
-    p = subprocess.run(argv + ["--json"] + positional, capture_output=True, text=True, timeout=60)
+    rest = [x for name in ORDER[job] if name in positional for x in positional[name]]  # in the parameters' order
+    p = subprocess.run(argv + ["--json"] + (["--", *rest] if rest else []), capture_output=True, text=True, timeout=60,
+                       cwd=cwd)
     return p.returncode, p.stdout, p.stderr.strip()
 
 
@@ -67,6 +79,46 @@ def run_python(job, kwargs):
         return spectrad.run(job, **kwargs), None
     except ValueError as e:
         return None, str(e)
+
+
+WALL_CLOCK = ("timing_s", "pilot_s", "main_s")
+
+
+def without_wall_clock(report):
+    if isinstance(report, dict):
+        return {k: without_wall_clock(v) for k, v in report.items() if k not in WALL_CLOCK}
+    if isinstance(report, list):
+        return [without_wall_clock(v) for v in report]
+    return report
+
+
+def compare_inputs():
+    """compare's examples read a.exr and a2.exr: two renders of the default scene (other seeds)."""
+    spectrad.run("render", size="16x12", spp=16, seed=1, output="a.exr", no_png=True)
+    spectrad.run("render", size="16x12", spp=16, seed=2, output="a2.exr", no_png=True)
+
+
+# The files a job's examples read, made in each fresh folder before the job runs there.
+INPUTS = {"compare": compare_inputs}
+
+
+def in_fresh_folder(fn, job=None):
+    """fn() run with a new working folder holding only the job's inputs (the files a job writes
+    stay apart)."""
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as d:
+        os.chdir(d)
+        try:
+            if job in INPUTS:
+                INPUTS[job]()
+            return fn()
+        finally:
+            os.chdir(here)
+
+
+def cli_reason(text):
+    """The command line writes a parameter named inside a reason as its flag (--spp), Python as `spp`."""
+    return re.sub(r"--([a-z0-9-]+)", lambda m: "`" + m.group(1).replace("-", "_") + "`", text)
 
 
 def spec_range(p):
@@ -110,6 +162,11 @@ def invalid_variants(job, example):
                 bad.append(lo if lo_open else lo - 1.0)
             if math.isfinite(hi):
                 bad.append(hi if hi_open else hi + 1.0)
+            if p["integer"]:
+                bad.append(2.5)
+        elif p["kind"] == "points":
+            n = p["count"]
+            bad += [[[math.nan] * n], [[1.0] * (n + 1)], [[-1.0] * n]] + ([[[0.5] * n]] if p["integer"] else [])
         elif p["kind"] == "3-vector":
             bad += [[0.0, 0.0, 0.0], [math.nan, 0.0, 1.0], [0.0, math.inf, 1.0], [1.0, 2.0], [1.0, 2.0, 3.0, 4.0]]
         elif p["kind"] == "numbers":
@@ -129,7 +186,11 @@ def invalid_variants(job, example):
             bad += [math.nan, math.inf, -math.inf, "no-such-spectrum-name"]
         for b in bad:
             yield f"{name}={b!r}", {**example, name: b}
+    positionals = [p["name"] for p in job["params"] if p["positional"]]
     for p in job["params"]:
+        # Without the first of two positional values the command line reads the second as the first.
+        if p["positional"] and p["name"] != positionals[-1]:
+            continue
         if p["required"] and p["name"] in example:
             yield f"without {p['name']}", {k: v for k, v in example.items() if k != p["name"]}
     yield "an unknown parameter", {**example, "frobnicate": 1.0}
@@ -154,18 +215,23 @@ def test_every_job_has_examples_and_the_registry_is_complete():
         assert callable(getattr(spectrad, j["function"])), j["function"]
         for p in j["params"]:
             assert p["help"] and p["kind"] in ("number", "3-vector", "numbers", "text", "spectrum", "names", "choice",
-                                           "flag"), p
+                                           "flag", "points"), p
 
 
 @pytest.mark.parametrize("job,kwargs,valid", cases())
 def test_cli_and_python_agree(job, kwargs, valid):
-    rc, out, err = run_cli(job, kwargs)
-    report, message = run_python(job, kwargs)
+    rc, out, err = in_fresh_folder(lambda: run_cli(job, kwargs, cwd=os.getcwd()), job)
+    report, message = in_fresh_folder(lambda: run_python(job, kwargs), job)
     if report is not None:
         assert rc == 0, f"Python accepted, the command line refused ({rc}): {err}"
-        assert json.loads(out) == report  # the same keys, the same doubles
-        # and through the job's own function
-        assert getattr(spectrad, FUNCTION[job])(**kwargs) == report
+        # the same keys, the same doubles
+        assert without_wall_clock(json.loads(out)) == without_wall_clock(report)
+        # and through the job's own function; spectrad.render returns the images too, and the
+        # report, and writes files only when given `output`
+        again = in_fresh_folder(lambda: getattr(spectrad, FUNCTION[job])(**kwargs), job)
+        if "report" in again:
+            again, report = again["report"], {k: v for k, v in report.items() if k != "outputs"}
+        assert without_wall_clock(again) == without_wall_clock(report)
         assert valid, "an invalid request was accepted by both"
         return
     assert rc == 2, f"Python refused ({message}); the command line exited {rc}: {out[:200]} {err}"
@@ -179,7 +245,7 @@ def test_cli_and_python_agree(job, kwargs, valid):
     assert m_cli, f"the command line's message does not name its option: {err}"
     named = m_py.group(2) if (job, m_py.group(2)) in POSITIONAL else "--" + m_py.group(2).replace("_", "-")
     assert m_cli.group(1) == named, (err, message)
-    assert m_cli.group(2) == m_py.group(3), (err, message)
+    assert cli_reason(m_cli.group(2)) == m_py.group(3), (err, message)
     assert m_cli.group(3) == m_py.group(1), (err, message)
 
 

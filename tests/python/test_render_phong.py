@@ -106,3 +106,54 @@ def test_phong_vertices_follow_the_lecture_equation(sd):
         sd.phong_vertices(v[:, :5])
     with pytest.raises(ValueError, match="direction"):
         sd.phong_vertices(v, lights=[{"colour": 1.0}])
+
+
+PLANE = {"camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 20, "height": 15},
+         "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
+         "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
+         "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"constant": 0.01}}]}
+
+
+def without_timing(report):
+    return {k: v for k, v in report.items() if k not in ("timing_s", "scene")}
+
+
+def test_render_is_the_render_job(sd, tmp_path):
+    """spectrad.render goes through the library's render job (api/render_job.h): its report is the
+    command line's, a dict scene is the same scene as its file, and the keywords the module took
+    before the job's parameters (0, -1, '': the scene's default) still mean what they meant."""
+    import json
+    path = tmp_path / "plane.json"
+    path.write_text(json.dumps(PLANE))
+    a = sd.render(PLANE, spp=4, bounces=0, probe=[[10, 7]])
+    b = sd.render(str(path), spp=4, bounces=0, probe=[(10, 7)])
+    assert without_timing(a["report"]) == without_timing(b["report"])
+    # the probe: L = rho/pi * I cos / r^2 at the point the camera looks at (r = 2 m, cos = 1)
+    want = 0.6 / math.pi * 0.01 / 4
+    assert a["report"]["probes"][0]["radiance"]["values"] == pytest.approx([want] * 95, rel=0.02)
+    legacy = sd.render(PLANE, spp=4, bounces=0, seed=-1, wavelengths=0, size="", observer="")
+    assert without_timing(legacy["report"]) == without_timing(sd.render(PLANE, spp=4, bounces=0)["report"])
+    with pytest.raises(ValueError, match="field 'spp': 2.5 is not an integer"):
+        sd.render(PLANE, spp=2.5)
+    with pytest.raises(ValueError, match="field 'probe'"):
+        sd.render(PLANE, spp=1, probe=[[99, 0]])
+    with pytest.raises(ValueError, match="give either `spp` or `target_noise`"):
+        sd.render(None, size="8x6", spp=2, target_noise=1.0)
+    plan = sd.render(PLANE, plan=True)
+    assert plan["shadow_rays"] is False and "plan" in plan
+
+
+def test_render_writes_its_outputs_when_asked(sd, tmp_path):
+    out = tmp_path / "p.exr"
+    r = sd.render(PLANE, spp=2, mode="rgb", output=str(out))
+    assert r["report"]["outputs"] == [str(out), str(tmp_path / "p.png"), str(tmp_path / "p-summary.json")]
+    import json
+    summary = json.loads((tmp_path / "p-summary.json").read_text())
+    assert summary == r["report"]
+    with pytest.raises(ValueError, match="exists"):
+        sd.render(PLANE, spp=2, mode="rgb", output=str(out))
+    sd.render(PLANE, spp=2, mode="rgb", output=str(out), force=True)
+    # without output nothing is written
+    before = sorted(tmp_path.iterdir())
+    sd.render(PLANE, spp=2, mode="rgb")
+    assert sorted(tmp_path.iterdir()) == before

@@ -3,6 +3,9 @@
 // of an InputError a call must raise.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 #include <utility>
 
@@ -13,6 +16,42 @@ namespace spectrad::test {
 
 inline api::Report run_job(const char* job, const api::Args& args) { return api::job(job).run(args); }
 inline api::Report run(const char* job, const api::Args& args) { return run_job(job, args); }
+
+/// A fresh, empty working folder for the scope (the files a job writes stay out of the build
+/// tree); the previous working folder comes back after, and the folder is removed.
+class InFreshFolder {
+ public:
+  explicit InFreshFolder(const std::string& name)
+      : before_(std::filesystem::current_path()),
+        path_(std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+    std::filesystem::current_path(path_);
+  }
+  ~InFreshFolder() {
+    std::error_code ec;
+    std::filesystem::current_path(before_, ec);
+    std::filesystem::remove_all(path_, ec);
+  }
+  InFreshFolder(const InFreshFolder&) = delete;
+  InFreshFolder& operator=(const InFreshFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path before_, path_;
+};
+
+/// The files a job's examples read, made in the working folder: compare's a.exr and a2.exr (two
+/// renders of the default scene with other seeds).
+inline void make_example_inputs(const std::string& job) {
+  if (job != "compare") return;
+  for (const auto& [file, seed] : {std::pair{"a.exr", 1.0}, std::pair{"a2.exr", 2.0}})
+    api::job("render").run({{"size", std::string("16x12")},
+                            {"spp", 16.0},
+                            {"seed", seed},
+                            {"output", std::string(file)},
+                            {"no_png", true}});
+}
 
 /// (field, reason) of the InputError `f` raises; a test failure if it raises none.
 template <class F>

@@ -43,10 +43,12 @@ ParamSpec wavelength() {
 
 // An integer parameter's value (the job refuses a fraction).
 std::int64_t integer(const std::vector<ParamSpec>& params, const char* name, double v, const std::string& job) {
-  const ParamSpec& p = find_param(params, name);
-  check_number(p, v, job);
-  if (v != std::floor(v)) throw InputError({job, 0, name}, std::to_string(v) + " is not an integer");
-  return static_cast<std::int64_t>(v);
+  return check_integer(find_param(params, name), v, job);
+}
+
+ParamSpec whole(ParamSpec p) {
+  p.integer = true;
+  return p;
 }
 
 std::vector<ParamSpec> with_model(std::vector<ParamSpec> own) {
@@ -76,18 +78,18 @@ const std::vector<ParamSpec>& albedo_params() {
       param("hemispherical", Kind::Flag, "", "the hemispherical-hemispherical albedo instead of the directional"),
       param("incident", Kind::Flag, "",
             "the reflected fraction of light arriving from theta_o_deg (the integral over outgoing directions)"),
-      budget(number("samples", "1", "MC / QMC samples", Range::closed(2.0, 1e8), 4096.0)),
-      number("gauss_n", "1", "Gauss-Legendre nodes in cos(theta)", Range::closed(2.0, 64.0), 64.0),
-      number("seed", "1", "random seed (an integer up to 2^53)", Range::closed(0.0, kMaxExactInteger), 1.0),
+      whole(budget(number("samples", "1", "MC / QMC samples", Range::closed(2.0, 1e8), 4096.0))),
+      whole(number("gauss_n", "1", "Gauss-Legendre nodes in cos(theta)", Range::closed(2.0, 64.0), 64.0)),
+      whole(number("seed", "1", "random seed (an integer up to 2^53)", Range::closed(0.0, kMaxExactInteger), 1.0)),
   });
   return p;
 }
 
 const std::vector<ParamSpec>& check_params() {
   static const std::vector<ParamSpec> p = with_model({
-      number("seed", "1", "seed of the chi2 test (an integer up to 2^53)", Range::closed(0.0, kMaxExactInteger),
-             12345.0),
-      budget(number("samples", "1", "chi2 samples per viewing angle", Range::closed(1000.0, 1e8), 200000.0)),
+      whole(number("seed", "1", "seed of the chi2 test (an integer up to 2^53)", Range::closed(0.0, kMaxExactInteger),
+                   12345.0)),
+      whole(budget(number("samples", "1", "chi2 samples per viewing angle", Range::closed(1000.0, 1e8), 200000.0))),
   });
   return p;
 }

@@ -29,6 +29,8 @@ Job make_diverge_job();
 Job make_brdf_eval_job();
 Job make_brdf_albedo_job();
 Job make_brdf_check_job();
+Job make_render_job();
+Job make_compare_job();
 
 Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
     : job_(job), params_(&params) {
@@ -100,6 +102,18 @@ std::optional<std::string> Bound::text(std::string_view name) const {
   return to_text(spec(name), *v, job_);
 }
 
+std::optional<std::vector<std::vector<double>>> Bound::points(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_points(spec(name), *v, job_);
+}
+
+std::optional<std::int64_t> Bound::integer(std::string_view name) const {
+  const std::optional<double> v = number(name);
+  if (!v) return std::nullopt;
+  return check_integer(spec(name), *v, job_);
+}
+
 std::optional<std::vector<std::string>> Bound::names(std::string_view name) const {
   const Value* v = value(name);
   if (!v) return std::nullopt;
@@ -126,10 +140,10 @@ bool Bound::flag(std::string_view name) const {
 
 const ParamSpec& Job::param(std::string_view n) const { return find_param(params, n); }
 
-Report Job::run(const Args& args, std::vector<std::string>* warnings) const {
+Report Job::run(const Args& args, std::vector<std::string>* warnings, const RunContext& context) const {
   const Bound b(name, params, args);
   if (warnings) warnings->insert(warnings->end(), b.warnings().begin(), b.warnings().end());
-  return run_bound(b);
+  return run_in_context ? run_in_context(b, context) : run_bound(b);
 }
 
 std::string Job::python_name() const {
@@ -159,6 +173,8 @@ const std::vector<Job>& jobs() {
       make_brdf_check_job(),              // brdf_jobs.cpp
       make_spectrum_show_job(),           // spectrum_jobs.cpp
       make_diverge_job(),                 // spectrum_jobs.cpp
+      make_render_job(),                  // render_job.cpp
+      make_compare_job(),                 // compare_job.cpp
   };
   return all;
 }

@@ -15,6 +15,7 @@
 // Reports are JSON values (nlohmann::ordered_json; keys in a fixed order, numbers as doubles
 // or integers, vectors as arrays, absent values as null): the command line prints them with
 // 17 significant digits, which read back to the same doubles.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -41,6 +42,10 @@ class Bound {
   std::optional<Vec3> vector3(std::string_view name) const;
   std::optional<std::vector<double>> numbers(std::string_view name) const;
   std::optional<std::string> text(std::string_view name) const;
+  /// A Points parameter's groups of numbers.
+  std::optional<std::vector<std::vector<double>>> points(std::string_view name) const;
+  /// A Number parameter's value as a whole number (integer parameters).
+  std::optional<std::int64_t> integer(std::string_view name) const;
   /// A Names parameter's names.
   std::optional<std::vector<std::string>> names(std::string_view name) const;
   /// A Spectrum parameter's value: a number or a name.
@@ -60,6 +65,17 @@ class Bound {
   std::vector<std::string> warnings_;
 };
 
+/// What a long job (a render) tells while it runs and is told, from the front end that runs it;
+/// every member optional. The library never reads the terminal or the signals itself.
+struct RunContext {
+  /// Progress of a stage ("spectral+rgb", "rgb"): work done of total, never decreasing.
+  std::function<void(const std::string& stage, int done, int total)> progress;
+  /// Set (by a signal handler, Ctrl-C) to stop the job between tiles: render::Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  /// A line for people that is not part of the report ("adaptive: a pilot of 16 spp, ...").
+  std::function<void(const std::string&)> note;
+};
+
 struct Job {
   std::string name;     ///< "group verb": the command line's subcommand path
   std::string summary;  ///< one line
@@ -68,11 +84,15 @@ struct Job {
   /// Valid requests, each a teaching case (the docs show them; the parity test starts from them
   /// and derives its invalid cases from the parameters).
   std::vector<Args> examples;
+  /// A long job's entry point instead of run_bound: it reports progress and can be cancelled
+  /// (the command line then adds --quiet and stops on Ctrl-C).
+  std::function<Report(const Bound&, const RunContext&)> run_in_context = {};
 
   /// The parameter called `name` (Error if the job has none: a programming error).
   const ParamSpec& param(std::string_view name) const;
   /// Binds `args` and runs the job; deprecation warnings go to `warnings` when given.
-  Report run(const Args& args, std::vector<std::string>* warnings = nullptr) const;
+  Report run(const Args& args, std::vector<std::string>* warnings = nullptr, const RunContext& context = {}) const;
+  bool long_running() const { return static_cast<bool>(run_in_context); }
   /// Python's name for it: "optics refract" -> "optics_refract".
   std::string python_name() const;
 };

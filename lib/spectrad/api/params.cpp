@@ -55,6 +55,7 @@ const char* kind_name(Kind k) {
     case Kind::Names: return "names";
     case Kind::Choice: return "choice";
     case Kind::Flag: return "flag";
+    case Kind::Points: return "points";
   }
   return "?";
 }
@@ -92,11 +93,18 @@ std::string value_text(const Value& v) {
   if (const auto* d = std::get_if<double>(&v)) return number_text(*d);
   if (const auto* t = std::get_if<std::string>(&v)) return *t;
   if (const auto* s = std::get_if<std::vector<std::string>>(&v)) return join(*s, ",");
-  if (const auto* n = std::get_if<std::vector<double>>(&v)) {
+  const auto numbers = [](const std::vector<double>& n) {
     std::vector<std::string> parts;
-    parts.reserve(n->size());
-    for (double x : *n) parts.push_back(number_text(x));
+    parts.reserve(n.size());
+    for (double x : n) parts.push_back(number_text(x));
     return join(parts, ",");
+  };
+  if (const auto* n = std::get_if<std::vector<double>>(&v)) return numbers(*n);
+  if (const auto* g = std::get_if<std::vector<std::vector<double>>>(&v)) {
+    std::vector<std::string> groups;
+    groups.reserve(g->size());
+    for (const auto& n : *g) groups.push_back(numbers(n));
+    return join(groups, " ");
   }
   return "";
 }
@@ -170,6 +178,23 @@ std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const s
   return out;
 }
 
+std::vector<std::vector<double>> to_points(const ParamSpec& spec, const Value& v, const std::string& job) {
+  std::vector<std::vector<double>> out;
+  if (const auto* g = std::get_if<std::vector<std::vector<double>>>(&v))
+    out = *g;
+  else if (const auto* l = std::get_if<std::vector<std::string>>(&v))
+    for (const std::string& t : *l) out.push_back(parse_list(spec, t, job));
+  else if (const auto* t = std::get_if<std::string>(&v))
+    out.push_back(parse_list(spec, *t, job));
+  else if (const auto* n = std::get_if<std::vector<double>>(&v))
+    out.push_back(*n);
+  else
+    refuse(spec, job, "must be one or more groups of " + std::to_string(spec.count) + " numbers");
+  if (out.empty()) refuse(spec, job, "must be one or more groups of " + std::to_string(spec.count) + " numbers");
+  for (const auto& p : out) check_numbers(spec, p, job);
+  return out;
+}
+
 std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job) {
   if (const auto* d = std::get_if<double>(&v)) return check_number(spec, *d, job);
   if (const auto* t = std::get_if<std::string>(&v)) {
@@ -190,7 +215,14 @@ double check_number(const ParamSpec& spec, double v, const std::string& job) {
     refuse(spec, job,
            number_text(v) + (spec.unit.empty() || spec.unit == "1" ? "" : " " + spec.unit) + " is out of range: need " +
                spec.range.describe());
+  if (spec.integer && v != std::floor(v)) refuse(spec, job, number_text(v) + " is not an integer");
   return v;
+}
+
+std::int64_t check_integer(const ParamSpec& spec, double v, const std::string& job) {
+  check_number(spec, v, job);
+  if (v != std::floor(v)) refuse(spec, job, number_text(v) + " is not an integer");
+  return static_cast<std::int64_t>(v);
 }
 
 void check_numbers(const ParamSpec& spec, const std::vector<double>& v, const std::string& job) {

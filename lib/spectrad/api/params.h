@@ -31,7 +31,9 @@ using Vec3 = Eigen::Vector3d;
 /// A value as a front end hands it over: nothing, a flag, a number, text (the command line
 /// gives every value as text), numbers (a Python sequence) or names (several texts: a
 /// command-line option given several values, a Python list of strings).
-using Value = std::variant<std::monostate, bool, double, std::string, std::vector<double>, std::vector<std::string>>;
+/// Groups of numbers (a Python list of pairs) are a Points parameter's.
+using Value = std::variant<std::monostate, bool, double, std::string, std::vector<double>, std::vector<std::string>,
+                           std::vector<std::vector<double>>>;
 
 enum class Kind {
   Number,     ///< one finite number in the parameter's range
@@ -42,6 +44,7 @@ enum class Kind {
   Names,      ///< one or more names or files ("a,b" or several values on the command line)
   Choice,     ///< one of `choices`
   Flag,       ///< true or false
+  Points,     ///< one or more groups of `count` finite numbers, each in the range (a repeatable "x,y" option)
 };
 
 /// The name of a kind as the docs and Python's docstrings show it ("number", "3-vector", ...).
@@ -69,7 +72,9 @@ struct ParamSpec {
   bool required = false;
   Range range;                       ///< Number and Numbers (each component)
   std::size_t count = 0;             ///< Numbers: how many
-  bool positional = false;           ///< the command line takes it without --name (at most one per job)
+  bool positional = false;           ///< the command line takes it without --name (in the parameters' order)
+  bool integer = false;              ///< Number: a whole number (integers up to 2^53 travel exactly as doubles)
+  char short_name = '\0';            ///< the command line's one-letter spelling as well ('o': -o), if any
   std::vector<std::string> choices;  ///< Choice
   std::vector<std::pair<std::string, std::string>> choice_aliases;  ///< Choice: (other spelling, its choice)
   std::vector<std::string> deprecated_names;                        ///< old spellings, still accepted with a warning
@@ -101,6 +106,9 @@ std::string to_text(const ParamSpec& spec, const Value& v, const std::string& jo
 bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job);
 /// A Names parameter: every name, in order (text is split at commas; empty names refused).
 std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const std::string& job);
+/// A Points parameter: each group of spec.count numbers (text "x,y" per group; one group may be
+/// given as a flat sequence).
+std::vector<std::vector<double>> to_points(const ParamSpec& spec, const Value& v, const std::string& job);
 /// A Spectrum parameter: a number (text that reads as one is one; NaN and infinities are
 /// refused) or a name.
 std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value& v, const std::string& job);
@@ -111,6 +119,8 @@ std::variant<double, std::string> to_spectrum(const ParamSpec& spec, const Value
 /// among spec.choices or their aliases (returned as the choice's index). InputError({job, 0, spec.name}, why)
 /// otherwise.
 double check_number(const ParamSpec& spec, double v, const std::string& job);
+/// check_number, then a whole number ("2.5 is not an integer" otherwise).
+std::int64_t check_integer(const ParamSpec& spec, double v, const std::string& job);
 void check_numbers(const ParamSpec& spec, const std::vector<double>& v, const std::string& job);
 Vec3 check_direction(const ParamSpec& spec, const Vec3& v, const std::string& job);
 std::size_t check_choice(const ParamSpec& spec, const std::string& v, const std::string& job);

@@ -91,6 +91,40 @@ io::ExrImage make_exr(const scene::Scene& s, const Image* sp, const Image* rg, c
   return e;
 }
 
+Image paired_image(const LinearImage& x1, const LinearImage& x2, int pool) {
+  if (x1.width != x2.width || x1.height != x2.height) throw Error("paired_image: the two images differ in size");
+  const int w = x1.width, h = x1.height;
+  const std::size_t n = x1.xyz.size();
+  Image im;
+  im.width = w;
+  im.height = h;
+  im.xyz.resize(n);
+  std::vector<Eigen::Matrix3d> d(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d a(x1.xyz[i].X, x1.xyz[i].Y, x1.xyz[i].Z), b(x2.xyz[i].X, x2.xyz[i].Y, x2.xyz[i].Z);
+    const Eigen::Vector3d m = 0.5 * (a + b), e = a - b;
+    im.xyz[i] = XYZ{m[0], m[1], m[2]};
+    d[i] = e * e.transpose() / 4.0;
+  }
+  im.xyz_cov.resize(n);
+  im.replicate_map.resize(n);
+  im.spp_map.assign(n, 2);
+  const auto index = [w](int x, int y) { return static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x; };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+      int k = 0;
+      for (int v = std::max(0, y - pool); v <= std::min(h - 1, y + pool); ++v)
+        for (int u = std::max(0, x - pool); u <= std::min(w - 1, x + pool); ++u, ++k) C += d[index(u, v)];
+      C /= k;
+      const std::size_t i = index(x, y);
+      im.xyz_cov[i] = {static_cast<float>(C(0, 0)), static_cast<float>(C(0, 1)), static_cast<float>(C(0, 2)),
+                       static_cast<float>(C(1, 1)), static_cast<float>(C(1, 2)), static_cast<float>(C(2, 2))};
+      im.replicate_map[i] = k + 1;  // k degrees of freedom
+    }
+  return im;
+}
+
 LinearImage linear_image(const io::ExrImage& e, const std::string& layer, const std::string& path) {
   auto has3 = [&](const std::string& prefix, const char* names) {
     for (int k = 0; k < 3; ++k)

@@ -48,6 +48,13 @@ struct LinearImage {
 /// layer; InputError naming the layers found when that is ambiguous or none exists.
 LinearImage linear_image(const io::ExrImage& exr, const std::string& layer, const std::string& path);
 
+/// Two independent renders of one image (the same size): their mean, and per pixel the
+/// covariance of that mean pooled over a (2 pool + 1)^2 window. Each pixel's (x1 - x2)(x1 - x2)^T / 4
+/// is an unbiased one-degree-of-freedom estimate of the mean's covariance (Var((x1 + x2) / 2) =
+/// Var(x) / 2 and E[(x1 - x2)(x1 - x2)^T] = 2 Var(x)); the window's mean has as many degrees of
+/// freedom as pixels (the noise taken as varying slowly across it). replicate_map holds them + 1.
+Image paired_image(const LinearImage& x1, const LinearImage& x2, int pool);
+
 /// Builds the EXR image. `spectral` or `rgb` may be null (one model only); `cmp` null
 /// leaves deltaE2000 out. `attributes` are added as string attributes.
 io::ExrImage make_exr(const scene::Scene& scene, const Image* spectral, const Image* rgb, const Comparison* cmp,
