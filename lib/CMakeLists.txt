@@ -159,6 +159,7 @@ add_library(spectrad
   spectrad/api/render_job.cpp
   spectrad/api/comparison_report.cpp
   spectrad/api/compare_job.cpp
+  spectrad/api/shade_job.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)

@@ -45,6 +45,7 @@ add_executable(spectrad_tests
   api/render_request_test.cpp
   api/render_job_test.cpp
   api/compare_job_test.cpp
+  api/shade_job_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp

@@ -160,12 +160,15 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
                               ? name
                               : flag_of(name) + (name.find('_') != std::string::npos ? ",--" + name : "");
       if (p.short_name != '\0' && !deprecated) names.insert(0, std::string{'-', p.short_name, ','});
+      if (!deprecated)
+        for (const std::string& other : p.aliases) names += "," + flag_of(other);
       if (p.kind == api::Kind::Flag) {
         o = cmd->add_flag(names)->description(help_of(p));
       } else if (p.kind == api::Kind::Names) {
         state->lists.emplace_back();
         o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind))->delimiter(',');
-      } else if (p.kind == api::Kind::Points) {  // each value one group: --probe 3,4 --probe 5,6
+      } else if (p.kind == api::Kind::Points || (p.kind == api::Kind::Text && p.repeatable)) {
+        // each value whole: --probe 3,4 --probe 5,6; --light dir:0,0,1:1,1,1 --light ...
         state->lists.emplace_back();
         o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind));
       } else {
@@ -187,8 +190,11 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
     for (const Given& g : state->given) {
       const api::Kind kind = j->param(g.name).kind;
       const bool flag = kind == api::Kind::Flag;
+      const api::ParamSpec& spec = j->param(g.name);
       const std::vector<std::string>* names =
-          kind == api::Kind::Names || kind == api::Kind::Points ? &state->lists[list++] : nullptr;
+          kind == api::Kind::Names || kind == api::Kind::Points || (kind == api::Kind::Text && spec.repeatable)
+              ? &state->lists[list++]
+              : nullptr;
       const std::string* value = flag || names ? nullptr : &state->texts[text++];
       if (g.option->count() == 0) continue;
       if (g.deprecated)

@@ -26,6 +26,7 @@
 #include "spectrad/api/compare_job.h"
 #include "spectrad/api/job.h"
 #include "spectrad/api/render_job.h"
+#include "spectrad/api/shade_job.h"
 #include "spectrad/api/vocabularies.h"
 #include "spectrad/brdf/brdf.h"
 #include "spectrad/brdf/fresnel.h"

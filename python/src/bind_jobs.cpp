@@ -150,6 +150,8 @@ py::dict param_dict(const api::ParamSpec& p) {
   d["budget"] = p.budget;
   d["positional"] = p.positional;
   d["integer"] = p.integer;
+  d["repeatable"] = p.repeatable;
+  d["aliases"] = p.aliases;
   return d;
 }
 

@@ -257,12 +257,8 @@ Parameters:
         mat.diffuse = rgb3(diffuse, "diffuse");
         mat.specular = rgb3(specular, "specular");
         mat.shininess = shininess;
-        if (highlight == "light")
-          mat.highlight = shade::Highlight::Light;
-        else if (highlight == "surface")
-          mat.highlight = shade::Highlight::Surface;
-        else
-          value_error("highlight", "'" + highlight + "': use light (plastic) or surface (metal)");
+        // The vocabulary the shade job uses: light (also plastic) or surface (also metal).
+        mat.highlight = shade::highlight_names().parse(highlight, "phong_vertices", "highlight");
         const shade::ShadeResult res = shade::shade(v, eye, ls, mat, rgb3(global_ambient, "global_ambient"), clamp);
         Array out = make_array(r.lead, {6});
         for (std::size_t i = 0; i < r.n; ++i) {

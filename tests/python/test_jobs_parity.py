@@ -51,6 +51,7 @@ POSITIONAL = {(j["name"], p["name"]) for j in spectrad.jobs() for p in j["params
 
 
 ORDER = {j["name"]: [p["name"] for p in j["params"]] for j in spectrad.jobs()}
+REPEATABLE = {(j["name"], p["name"]) for j in spectrad.jobs() for p in j["params"] if p["repeatable"]}
 
 
 def run_cli(job, kwargs, cwd=None):
@@ -66,6 +67,9 @@ def run_cli(job, kwargs, cwd=None):
             continue
         if isinstance(v, list) and v and isinstance(v[0], list):  # points: the option once per group
             argv += [f"{flag}={text_of(g)}" for g in v]
+            continue
+        if (job, k) in REPEATABLE and isinstance(v, list):  # the option once per value
+            argv += [f"{flag}={x}" for x in v]
             continue
         argv.append(f"{flag}={text_of(v)}")  # '=' so that "-inf" is a value, not an option
     rest = [x for name in ORDER[job] if name in positional for x in positional[name]]  # in the parameters' order
@@ -98,8 +102,15 @@ def compare_inputs():
     spectrad.run("render", size="16x12", spp=16, seed=2, output="a2.exr", no_png=True)
 
 
+def shade_inputs():
+    """shade's examples read v.csv: four vertices of a unit sphere, [x,y,z,nx,ny,nz]."""
+    rows = [(0, 0, 1), (0.6, 0, 0.8), (0, -0.6, 0.8), (0.48, 0.36, 0.8)]
+    with open("v.csv", "w") as f:
+        f.write("x,y,z,nx,ny,nz\n" + "".join(f"{x},{y},{z},{x},{y},{z}\n" for x, y, z in rows))
+
+
 # The files a job's examples read, made in each fresh folder before the job runs there.
-INPUTS = {"compare": compare_inputs}
+INPUTS = {"compare": compare_inputs, "shade": shade_inputs}
 
 
 def in_fresh_folder(fn, job=None):

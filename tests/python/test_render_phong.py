@@ -157,3 +157,18 @@ def test_render_writes_its_outputs_when_asked(sd, tmp_path):
     before = sorted(tmp_path.iterdir())
     sd.render(PLANE, spp=2, mode="rgb")
     assert sorted(tmp_path.iterdir()) == before
+
+
+def test_phong_vertices_takes_the_highlight_names_of_shade(sd):
+    """highlight='plastic' and 'metal' (shade's spellings) are 'light' and 'surface'; the rest is refused
+    with every choice named (issue 27: Python had refused them)."""
+    v = np.array([[0, 0, 0, 0, 0, 1.0]])
+    lights = [{"direction": [0, 0, 1], "colour": 1.0}]
+    kw = dict(view=[0, 0, 1], lights=lights, diffuse=[0.8, 0.4, 0.2], specular=0.5, shininess=5, clamp=False)
+    assert (sd.phong_vertices(v, highlight="plastic", **kw) == sd.phong_vertices(v, highlight="light", **kw)).all()
+    metal = sd.phong_vertices(v, highlight="metal", **kw)
+    assert (metal == sd.phong_vertices(v, highlight="surface", **kw)).all()
+    # metal: k_s times the surface colour (the diffuse colour scaled to a largest channel of 1)
+    assert metal[0, 3:] == pytest.approx([0.8 + 0.5 * 1.0, 0.4 + 0.5 * 0.5, 0.2 + 0.5 * 0.25], rel=1e-12)
+    with pytest.raises(ValueError, match="choose one of"):
+        sd.phong_vertices(v, highlight="chrome", **kw)

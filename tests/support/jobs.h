@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <utility>
 
@@ -42,8 +43,12 @@ class InFreshFolder {
 };
 
 /// The files a job's examples read, made in the working folder: compare's a.exr and a2.exr (two
-/// renders of the default scene with other seeds).
+/// renders of the default scene with other seeds), shade's v.csv (four vertices of a sphere).
 inline void make_example_inputs(const std::string& job) {
+  if (job == "shade") {
+    std::ofstream("v.csv") << "x,y,z,nx,ny,nz\n0,0,1,0,0,1\n0.6,0,0.8,0.6,0,0.8\n0,-0.6,0.8,0,-0.6,0.8\n";
+    return;
+  }
   if (job != "compare") return;
   for (const auto& [file, seed] : {std::pair{"a.exr", 1.0}, std::pair{"a2.exr", 2.0}})
     api::job("render").run({{"size", std::string("16x12")},

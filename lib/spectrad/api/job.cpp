@@ -31,6 +31,7 @@ Job make_brdf_albedo_job();
 Job make_brdf_check_job();
 Job make_render_job();
 Job make_compare_job();
+Job make_shade_job();
 
 Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
     : job_(job), params_(&params) {
@@ -38,6 +39,8 @@ Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const
     std::size_t index = params.size();
     for (std::size_t i = 0; i < params.size() && index == params.size(); ++i) {
       if (params[i].name == a.name) index = i;
+      for (const std::string& other : params[i].aliases)
+        if (other == a.name) index = i;
       for (const std::string& old : params[i].deprecated_names)
         if (old == a.name) {
           index = i;
@@ -100,6 +103,12 @@ std::optional<std::string> Bound::text(std::string_view name) const {
   const Value* v = value(name);
   if (!v) return std::nullopt;
   return to_text(spec(name), *v, job_);
+}
+
+std::optional<std::vector<std::string>> Bound::texts(std::string_view name) const {
+  const Value* v = value(name);
+  if (!v) return std::nullopt;
+  return to_texts(spec(name), *v, job_);
 }
 
 std::optional<std::vector<std::vector<double>>> Bound::points(std::string_view name) const {
@@ -175,6 +184,7 @@ const std::vector<Job>& jobs() {
       make_diverge_job(),                 // spectrum_jobs.cpp
       make_render_job(),                  // render_job.cpp
       make_compare_job(),                 // compare_job.cpp
+      make_shade_job(),                   // shade_job.cpp
   };
   return all;
 }

@@ -42,6 +42,8 @@ class Bound {
   std::optional<Vec3> vector3(std::string_view name) const;
   std::optional<std::vector<double>> numbers(std::string_view name) const;
   std::optional<std::string> text(std::string_view name) const;
+  /// A repeatable Text parameter's values.
+  std::optional<std::vector<std::string>> texts(std::string_view name) const;
   /// A Points parameter's groups of numbers.
   std::optional<std::vector<std::vector<double>>> points(std::string_view name) const;
   /// A Number parameter's value as a whole number (integer parameters).

@@ -178,6 +178,19 @@ std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const s
   return out;
 }
 
+std::vector<std::string> to_texts(const ParamSpec& spec, const Value& v, const std::string& job) {
+  std::vector<std::string> out;
+  if (const auto* t = std::get_if<std::string>(&v))
+    out.push_back(*t);
+  else if (const auto* l = std::get_if<std::vector<std::string>>(&v))
+    out = *l;
+  else
+    refuse(spec, job, "must be text, or a list of texts");
+  if (out.empty() || std::any_of(out.begin(), out.end(), [](const std::string& s) { return s.empty(); }))
+    refuse(spec, job, "must be one or more texts, none empty");
+  return out;
+}
+
 std::vector<std::vector<double>> to_points(const ParamSpec& spec, const Value& v, const std::string& job) {
   std::vector<std::vector<double>> out;
   if (const auto* g = std::get_if<std::vector<std::vector<double>>>(&v))

@@ -78,6 +78,9 @@ struct ParamSpec {
   std::vector<std::string> choices;  ///< Choice
   std::vector<std::pair<std::string, std::string>> choice_aliases;  ///< Choice: (other spelling, its choice)
   std::vector<std::string> deprecated_names;                        ///< old spellings, still accepted with a warning
+  std::vector<std::string> aliases;  ///< other spellings, accepted without a warning ("color" for "colour")
+  /// Text: given several times, each value whole (commas included: a light "dir:0,0,1:1,1,1").
+  bool repeatable = false;
   /// A work budget (samples, evaluations): its upper bound is valid but slow to run, so the
   /// examples and the parity test do not try it.
   bool budget = false;
@@ -106,6 +109,8 @@ std::string to_text(const ParamSpec& spec, const Value& v, const std::string& jo
 bool to_flag(const ParamSpec& spec, const Value& v, const std::string& job);
 /// A Names parameter: every name, in order (text is split at commas; empty names refused).
 std::vector<std::string> to_names(const ParamSpec& spec, const Value& v, const std::string& job);
+/// A repeatable Text parameter: every value, in order (none empty).
+std::vector<std::string> to_texts(const ParamSpec& spec, const Value& v, const std::string& job);
 /// A Points parameter: each group of spec.count numbers (text "x,y" per group; one group may be
 /// given as a flat sequence).
 std::vector<std::vector<double>> to_points(const ParamSpec& spec, const Value& v, const std::string& job);
