@@ -7,6 +7,9 @@ compares) the parts of docs/ that come from it:
   docs/scene-format.md   the materials table   (between <!-- registry:materials --> markers)
   docs/cli.md            the parameter table   (between <!-- registry:parameters --> markers)
   docs/scene.schema.json $defs.material and $defs.fresnel
+the scene schema's light definition from the light types' registry (scene/light_types.h,
+`spectrad light list --schema`):
+  docs/scene.schema.json $defs.light (its keys, their ranges, the keys each type needs)
 and the parts that come from the vocabularies (lib/spectrad/api/vocabularies.h, `spectrad list`):
   docs/vocabularies.md   every vocabulary's table (between <!-- registry:vocabularies --> markers)
   docs/scene.schema.json the enums of the light and shape types, the observer, the RGB space,
@@ -99,6 +102,9 @@ def main():
     path = f"{docs}/scene.schema.json"
     schema = json.load(open(path, encoding="utf-8"))
     generated = json.loads(run(binary, "schema"))
+    # The light definition from the light types' registry (keys, ranges, what each type needs).
+    generated["light"] = json.loads(subprocess.run([binary, "light", "list", "--schema"], check=True,
+                                                   capture_output=True, text=True).stdout)
     stale = any(schema["$defs"].get(k) != v for k, v in generated.items())
     schema["$defs"].update(generated)
     stale = set_enums(schema, vocabulary_enums(binary)) or stale

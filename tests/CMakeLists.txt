@@ -46,6 +46,7 @@ add_executable(spectrad_tests
   api/render_job_test.cpp
   api/compare_job_test.cpp
   api/shade_job_test.cpp
+  api/sweep_test.cpp
   brdf/brdf_test.cpp
   integrate/reflected_test.cpp
   integrate/incident_albedo_test.cpp
@@ -56,6 +57,7 @@ add_executable(spectrad_tests
   brdf/rgb_model_test.cpp
   geometry/shape_test.cpp
   scene/scene_test.cpp
+  scene/light_types_test.cpp
   render/renderer_test.cpp
   render/wavelengths_test.cpp
   validate/bench_suite_test.cpp

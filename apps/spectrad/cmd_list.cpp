@@ -11,7 +11,7 @@ namespace {
 
 struct ListOptions {
   std::string name;
-  bool json = false, markdown = false;
+  bool json = false, markdown = false, schema = false;
 };
 
 void print_markdown(const VocabularyInfo& v) {
@@ -38,6 +38,7 @@ void print_text(const VocabularyInfo& v) {
 
 void run_list(const ListOptions& o) {
   if (o.json && o.markdown) throw InputError({"--json", 0, ""}, "--json and --markdown exclude each other");
+  if (o.schema) return print_json(api::light_schema());
   std::vector<const VocabularyInfo*> shown;
   if (o.name.empty())
     for (const VocabularyInfo& v : api::vocabularies()) shown.push_back(&v);
@@ -78,6 +79,8 @@ void register_list(CLI::App& app) {
   auto* ll = light->add_subcommand("list", "The scene's light types, with their meaning (spectrad list light)");
   ll->add_flag("--json", lo->json, "Machine-readable JSON on stdout");
   ll->add_flag("--markdown", lo->markdown, "A Markdown table");
+  ll->add_flag("--schema", lo->schema,
+               "The scene schema's definition of a light (docs/scene.schema.json $defs.light), from the registry");
   ll->callback([lo] { run_list(*lo); });
 }
 

@@ -94,6 +94,7 @@ class Progress {
 };
 
 std::atomic<bool> g_interrupted{false};
+CapturedJob* g_capture = nullptr;
 extern "C" void on_signal(int) { g_interrupted = true; }
 
 // SIGINT and SIGTERM set g_interrupted while a long job runs; the previous handlers come back after.
@@ -129,6 +130,8 @@ struct JobState {
 };
 
 }  // namespace
+
+void capture_jobs(CapturedJob* into) { g_capture = into; }
 
 std::string flag_of(const std::string& name) {
   std::string f = name;
@@ -204,6 +207,10 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
     }
     if (hooks.instead && hooks.instead()) return;
     if (hooks.prepare) hooks.prepare(args);
+    if (g_capture) {
+      *g_capture = CapturedJob{j, std::move(args)};
+      return;
+    }
     api::Report r;
     if (j->long_running()) {
       const CancelOnSignals signals;

@@ -37,6 +37,16 @@ struct JobHooks {
 CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrinter& print_text,
                           const JobHooks& hooks = {});
 
+/// A job's subcommand as parsed, not run: the job and its arguments (the hooks' `prepare` applied).
+struct CapturedJob {
+  const api::Job* job = nullptr;
+  api::Args args;
+};
+
+/// While `into` is set (not null), a job's subcommand stores its job and arguments there instead
+/// of running (spectrad sweep reads the command it sweeps so); nullptr ends it.
+void capture_jobs(CapturedJob* into);
+
 /// A prepare hook: the config in $OCIO as the parameter `name` when it is set and not given.
 std::function<void(api::Args&)> ocio_from_environment(const std::string& name);
 

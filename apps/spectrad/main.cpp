@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "cli_common.h"
+#include "job_command.h"
 #include "plot.h"
 #include "spectrad/api/job.h"
+#include "spectrad/api/sweep.h"
 #include "spectrad/error.h"
 #include "spectrad/render/renderer.h"
 
@@ -117,10 +119,7 @@ int run(int argc, char** argv) {
 // --NAME VALUE and --json appended, its standard output captured and its top-level scalar
 // JSON fields tabulated: CSV (the swept values, then the fields in the order first seen) or
 // JSON rows. A point whose run fails ends the sweep with that run's exit code and message.
-struct SweepAxis {
-  std::string name;
-  std::vector<double> values;
-};
+using spectrad::api::SweepAxis;
 
 std::string sweep_value(double v) {
   char buf[64];
@@ -130,10 +129,11 @@ std::string sweep_value(double v) {
 
 constexpr const char* kSweepUsage =
     "usage: spectrad sweep NAME=START:STOP:N|NAME=v1,v2,... [...] [--json] -- SUBCOMMAND ARGS...\n"
-    "  runs SUBCOMMAND for N values from START to STOP (evenly spaced; N = 1: START) or the listed\n"
-    "  values, at every point of the grid (the first NAME slowest), in this process: {NAME} in ARGS takes\n"
-    "  the value (e.g. --position 0,0,{d}), else --NAME VALUE is appended; prints the run's scalar JSON\n"
-    "  fields as CSV (or JSON rows with --json)\n"
+    "  runs the job SUBCOMMAND (any subcommand but list, bench, stress and the brdf listings) for N values\n"
+    "  from START to STOP (evenly spaced; N = 1: START) or the listed values, at every point of the grid\n"
+    "  (the first NAME slowest), in this process: {NAME} in ARGS takes the value (e.g. --position\n"
+    "  0,0,{d}), else NAME is the parameter it sets (--NAME); prints the runs' scalar report fields as\n"
+    "  CSV (or JSON rows with --json)\n"
     "  --plot OUT.svg|OUT.png  also plot the numeric fields against the first NAME (--y F1,F2: which;\n"
     "                          default: those that vary); --force replaces an existing plot\n";
 
@@ -220,108 +220,55 @@ int run_sweep(int argc, char** argv) {
       continue;
     }
     if (a == "-h" || a == "--help") {
-      std::cout << "Run a subcommand over a grid of its numeric options, in one process\n" << kSweepUsage;
+      std::cout << "Run a job over a grid of its numeric parameters, in one process\n" << kSweepUsage;
       return 0;
     }
-    const auto eq = a.find('='), c1 = a.find(':', eq == std::string::npos ? 0 : eq);
-    const auto c2 = c1 == std::string::npos ? std::string::npos : a.find(':', c1 + 1);
-    if (eq != std::string::npos && eq > 0 && c1 == std::string::npos) {  // NAME=v1,v2,...
-      SweepAxis ax{a.substr(0, eq), {}};
-      std::size_t start = eq + 1;
-      while (start <= a.size()) {
-        const auto comma = std::min(a.find(',', start), a.size());
-        const std::string t = a.substr(start, comma - start);
-        char* end = nullptr;
-        const double v = std::strtod(t.c_str(), &end);
-        if (t.empty() || *end != 0 || !std::isfinite(v))
-          return sweep_usage(std::string("'").append(a).append("': '").append(t).append(
-              "' is not a number (NAME=v1,v2,... or NAME=START:STOP:N)"));
-        ax.values.push_back(v);
-        start = comma + 1;
-      }
-      if (ax.values.size() > 100000) return sweep_usage("'" + a + "': more than 100000 values");
-      axes.push_back(std::move(ax));
-      continue;
+    try {
+      axes.push_back(spectrad::api::parse_sweep_axis(a));
+    } catch (const spectrad::InputError& e) {
+      return sweep_usage(e.reason());
     }
-    if (eq == std::string::npos || eq == 0 || c2 == std::string::npos)
-      return sweep_usage("'" + a + "' is not NAME=START:STOP:N or NAME=v1,v2,...");
-    char* end = nullptr;
-    const std::string s0 = a.substr(eq + 1, c1 - eq - 1), s1 = a.substr(c1 + 1, c2 - c1 - 1), sn = a.substr(c2 + 1);
-    const double start = std::strtod(s0.c_str(), &end);
-    const bool ok0 = !s0.empty() && *end == 0;
-    const double stop = std::strtod(s1.c_str(), &end);
-    const bool ok1 = !s1.empty() && *end == 0;
-    const long n = std::strtol(sn.c_str(), &end, 10);
-    if (!ok0 || !ok1 || sn.empty() || *end != 0 || !std::isfinite(start) || !std::isfinite(stop) || n < 1 || n > 100000)
-      return sweep_usage("'" + a + "': START and STOP must be numbers and N an integer in [1, 100000]");
-    SweepAxis ax{a.substr(0, eq), {}};
-    for (long k = 0; k < n; ++k)
-      ax.values.push_back(n == 1 ? start
-                                 : start + (stop - start) * static_cast<double>(k) / static_cast<double>(n - 1));
-    axes.push_back(std::move(ax));
   }
   if (axes.empty()) return sweep_usage("no NAME=START:STOP:N to sweep");
   if (i >= argc - 1) return sweep_usage("no subcommand after --");
   std::vector<std::string> command(argv + i + 1, argv + argc);
-  std::size_t points = 1;
-  for (const auto& ax : axes) points *= ax.values.size();
-  if (points > 100000) return sweep_usage("more than 100000 points");
-  std::vector<std::string> keys;
-  std::vector<nlohmann::ordered_json> rows;
-  for (std::size_t p = 0; p < points; ++p) {
-    std::vector<std::string> args{"spectrad"};
-    args.insert(args.end(), command.begin(), command.end());
-    nlohmann::ordered_json row;
-    std::size_t rest = p;
-    std::vector<std::size_t> idx(axes.size());
-    for (std::size_t a = axes.size(); a-- > 0;) {
-      idx[a] = rest % axes[a].values.size();
-      rest /= axes[a].values.size();
+  // Only a job is swept (its report has the fields): a subcommand that is none is refused before
+  // it would run.
+  const auto is_job = [&](const spectrad::api::Job& j) {
+    std::string words;
+    for (const std::string& w : command) {
+      words += (words.empty() ? "" : " ") + w;
+      if (words == j.name) return true;
     }
-    std::string where;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const double v = axes[a].values[idx[a]];
-      // {NAME} in the command's arguments takes the value (e.g. --position 0,0,{d}); without
-      // one, --NAME VALUE is appended.
-      const std::string mark = "{" + axes[a].name + "}";
-      bool placed = false;
-      for (std::size_t k = 1; k < args.size(); ++k)
-        for (auto at = args[k].find(mark); at != std::string::npos; at = args[k].find(mark, at)) {
-          args[k].replace(at, mark.size(), sweep_value(v));
-          placed = true;
-        }
-      if (!placed) {
-        args.push_back("--" + axes[a].name);
-        args.push_back(sweep_value(v));
-      }
-      row[axes[a].name] = v;
-      where += (where.empty() ? "" : ", ") + axes[a].name + "=" + sweep_value(v);
-    }
-    if (std::find(args.begin(), args.end(), "--json") == args.end()) args.push_back("--json");
-    std::vector<char*> cargv;
-    cargv.reserve(args.size());
-    for (auto& s : args) cargv.push_back(s.data());
-    std::ostringstream captured;
-    std::streambuf* old = std::cout.rdbuf(captured.rdbuf());
-    const int rc = run(static_cast<int>(cargv.size()), cargv.data());
-    std::cout.rdbuf(old);
-    if (rc != 0) {
-      std::cerr << "spectrad: sweep: the run at " << where << " failed (exit " << rc << ")\n";
-      return rc;
-    }
-    const auto out = spectrad::cli::Json::parse(captured.str(), nullptr, false);
-    if (!out.is_object()) {
-      std::cerr << "spectrad: sweep: the run at " << where << " printed no JSON object\n";
-      return 2;
-    }
-    for (auto it = out.begin(); it != out.end(); ++it) {
-      if (!it.value().is_primitive() || it.value().is_null()) continue;  // scalars only
-      if (row.contains(it.key())) continue;
-      row[it.key()] = it.value();
-      if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
-    }
-    rows.push_back(std::move(row));
+    return false;
+  };
+  if (std::none_of(spectrad::api::jobs().begin(), spectrad::api::jobs().end(), is_job)) {
+    std::string jobs;
+    for (const auto& j : spectrad::api::jobs()) jobs += (jobs.empty() ? "" : ", ") + j.name;
+    return sweep_usage("'" + command.front() + "' is not a job; sweep runs one of: " + jobs);
   }
+  // The command as its subcommand reads it (options, defaults, $OCIO), not run: the library's
+  // sweep then runs the job at every point with the axes' values as numbers (api/sweep.h).
+  std::vector<std::string> args{"spectrad"};
+  args.insert(args.end(), command.begin(), command.end());
+  std::vector<char*> cargv;
+  cargv.reserve(args.size());
+  for (auto& s : args) cargv.push_back(s.data());
+  spectrad::cli::CapturedJob captured;
+  spectrad::cli::capture_jobs(&captured);
+  const int rc = run(static_cast<int>(cargv.size()), cargv.data());
+  spectrad::cli::capture_jobs(nullptr);
+  if (rc != 0) return rc;
+  if (!captured.job) return 0;  // --help, or the default scene printed: nothing to sweep
+  nlohmann::ordered_json report;
+  try {
+    report = spectrad::api::sweep({captured.job->name, axes, captured.args});
+  } catch (const spectrad::InputError& e) {
+    std::cerr << "spectrad: error: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<std::string> keys = report["fields"].get<std::vector<std::string>>();
+  std::vector<nlohmann::ordered_json> rows(report["rows"].begin(), report["rows"].end());
   if (!plot.empty()) try {
       sweep_plot(axes, keys, rows, plot, y_fields, force);
     } catch (const spectrad::InputError& e) {
@@ -334,6 +281,9 @@ int run_sweep(int argc, char** argv) {
   if (json) {
     nlohmann::ordered_json j;
     j["command"] = command;
+    j["job"] = report["job"];
+    j["axes"] = report["axes"];
+    j["fields"] = report["fields"];
     j["rows"] = rows;
     if (!plot.empty()) j["plot"] = plot;
     std::cout << j.dump(2) << "\n";

@@ -9,6 +9,7 @@
 
 #include "common.h"
 #include "spectrad/api/job.h"
+#include "spectrad/api/sweep.h"
 #include "spectrad/api/vocabularies.h"
 
 namespace spectrad::python {
@@ -222,6 +223,41 @@ void bind_jobs(py::module_& m) {
       "run", [](const std::string& name, const py::kwargs& kw) { return run_job(api::job(name), kw); }, py::arg("job"),
       "Runs a job by name ('optics refract') with its parameters as keywords; returns its report as a dict "
       "(the JSON `spectrad <job> --json` prints).");
+  m.def(
+      "sweep",
+      [](const std::string& job, const py::dict& axes, const py::kwargs& kw) {
+        api::SweepRequest q;
+        q.job = api::job(job).name;
+        for (const auto& [k, v] : axes) {
+          const std::string name = py::str(k);
+          if (py::isinstance<py::str>(v)) {  // "START:STOP:N" or "v1,v2,...", as on the command line
+            q.axes.push_back(api::parse_sweep_axis(name + "=" + v.cast<std::string>()));
+            continue;
+          }
+          const api::Value values = to_value(v, "sweep", "axes");
+          if (const auto* list = std::get_if<std::vector<double>>(&values))
+            q.axes.push_back({name, *list});
+          else if (const auto* one = std::get_if<double>(&values))
+            q.axes.push_back({name, {*one}});
+          else
+            throw InputError({"sweep", 0, "axes"}, "'" + name + "': give a sequence of numbers or 'START:STOP:N'");
+        }
+        for (const auto& [k, v] : kw) {
+          const std::string name = k.cast<std::string>();
+          q.args.push_back({name, to_value(v, q.job, name)});
+        }
+        api::Report r;
+        {
+          py::gil_scoped_release release;
+          r = api::sweep(q);
+        }
+        return to_python(r);
+      },
+      py::arg("job"), py::arg("axes"),
+      "Runs a job over a grid of its numeric parameters (the command line's `spectrad sweep`): axes maps a "
+      "parameter's name (or a {NAME} written in a text argument, e.g. position='0,0,{d}') to its values, a "
+      "sequence of numbers or 'START:STOP:N'; the first axis varies slowest. The other keywords are the job's. "
+      "Returns {job, axes, fields, rows}: one row per point, the axes' values and the report's scalar fields.");
   for (const api::Job& j : api::jobs()) {
     // A job with a richer function of its own (spectrad.render: the images too) keeps it.
     if (py::hasattr(m, j.python_name().c_str())) continue;

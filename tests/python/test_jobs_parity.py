@@ -269,3 +269,23 @@ def test_the_vocabularies_are_listed_alike():
     assert [t["name"] for t in light["terms"]] == ["point", "spot", "directional", "environment"]
     with pytest.raises(ValueError, match="no such vocabulary"):
         spectrad.vocabularies("nope")
+
+
+def test_sweep_is_one_in_both_front_ends():
+    """`spectrad sweep ... --json -- JOB ARGS` and spectrad.sweep(JOB, axes, **kwargs) are the
+    library's one sweep (api/sweep.h): the same rows, bit for bit, and the same refusal."""
+    p = subprocess.run([BIN, "sweep", "angle-deg=0:80:5", "ior=1.33,2.4", "--json", "--", "optics", "fresnel"],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    cli = json.loads(p.stdout)
+    py = spectrad.sweep("optics fresnel", {"angle-deg": "0:80:5", "ior": [1.33, 2.4]})
+    assert cli["rows"] == py["rows"] and cli["fields"] == py["fields"] and len(py["rows"]) == 10
+    p = subprocess.run([BIN, "sweep", "d=0.5,2", "--json", "--", "radiometry", "irradiance", "--source", "point",
+                        "--position", "0,0,{d}", "--intensity", "3"], capture_output=True, text=True, timeout=60)
+    py = spectrad.sweep("radiometry irradiance", {"d": [0.5, 2]}, source="point", position="0,0,{d}", intensity=3)
+    assert json.loads(p.stdout)["rows"] == py["rows"]
+    p = subprocess.run([BIN, "sweep", "angle-deg=0:120:3", "--", "optics", "fresnel"], capture_output=True,
+                       text=True, timeout=60)
+    with pytest.raises(ValueError) as e:
+        spectrad.sweep("optics fresnel", {"angle-deg": "0:120:3"})
+    assert p.returncode == 2 and p.stderr.strip() == "spectrad: error: " + str(e.value)

@@ -1,5 +1,10 @@
 #include "spectrad/api/vocabularies.h"
 
+#include <algorithm>
+#include <cctype>
+
+#include "spectrad/scene/light_types.h"
+
 #include "spectrad/api/render_request.h"
 #include "spectrad/brdf/registry.h"
 #include "spectrad/color/adaptation.h"
@@ -111,6 +116,89 @@ ParamSpec choice_param(std::string name, const VocabularyInfo& v, std::string he
   }
   if (!default_name.empty()) p.default_value = std::move(default_name);
   return p;
+}
+
+namespace {
+
+// What a light's emission key holds (the emission itself: docs/scene-format.md).
+const char* emission_meaning(const std::string& key) {
+  if (key == "intensity") return "spectral intensity [W sr^-1 nm^-1]";
+  if (key == "irradiance") return "spectral irradiance on a surface facing it [W m^-2 nm^-1]";
+  if (key == "radiance") return "spectral radiance [W m^-2 sr^-1 nm^-1]";
+  return "the emission";
+}
+
+std::string capitalised(std::string s) {
+  if (!s.empty()) s[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(s[0])));
+  return s;
+}
+
+}  // namespace
+
+nlohmann::ordered_json light_schema() {
+  using J = nlohmann::ordered_json;
+  // Each key once, in the order the types first use it; its meaning per type ("Point and spot: ...").
+  struct KeyUse {
+    std::string name;
+    J value;
+    std::vector<std::pair<std::string, std::string>> uses;  // (meaning, type)
+  };
+  std::vector<KeyUse> keys;
+  const auto use = [&](const std::string& name, const J& value, const std::string& meaning, const char* type) {
+    auto it = std::find_if(keys.begin(), keys.end(), [&](const KeyUse& k) { return k.name == name; });
+    if (it == keys.end()) it = keys.insert(keys.end(), KeyUse{name, value, {}});
+    it->uses.emplace_back(meaning, type);
+  };
+  J types = J::array(), rules = J::array();
+  for (const scene::LightType* t : scene::light_types()) {
+    types.push_back(t->name);
+    J required = J::array(), any_of = J::array();
+    for (const scene::LightKey& k : t->keys) {
+      J value = std::string(k.value) == "vec3" ? J{{"$ref", "#/$defs/vec3"}} : J{{"type", "number"}};
+      if (k.minimum > -1e308) value[k.exclusive_minimum ? "exclusiveMinimum" : "minimum"] = k.minimum;
+      if (k.maximum < 1e308) value["maximum"] = k.maximum;
+      use(k.name, value, k.description, t->name);
+      if (!k.required) continue;
+      if (k.instead)
+        any_of = J::array({J{{"required", J::array({k.name})}}, J{{"required", J::array({k.instead})}}});
+      else
+        required.push_back(k.name);
+    }
+    use(t->emission_key, J{{"$ref", "#/$defs/emission"}}, emission_meaning(t->emission_key), t->name);
+    required.push_back(t->emission_key);
+    J then{{"required", required}};
+    if (!any_of.empty()) then["anyOf"] = any_of;
+    rules.push_back({{"if", {{"properties", {{"type", {{"const", t->name}}}}}}}, {"then", then}});
+  }
+  J properties{{"type", {{"enum", types}}}, {"name", {{"type", "string"}}}};
+  for (KeyUse& k : keys) {
+    // "Point and spot: where the light is [m]"; different meanings joined by "; ".
+    std::vector<std::pair<std::string, std::vector<std::string>>> by_meaning;
+    for (const auto& use_of : k.uses) {
+      const std::string& meaning = use_of.first;
+      auto it = std::find_if(by_meaning.begin(), by_meaning.end(), [&](const auto& m) { return m.first == meaning; });
+      if (it == by_meaning.end()) it = by_meaning.insert(by_meaning.end(), {meaning, {}});
+      it->second.push_back(use_of.second);
+    }
+    std::string text;
+    for (const auto& [meaning, ts] : by_meaning) {
+      std::string who = ts.front();
+      for (std::size_t i = 1; i < ts.size(); ++i) {
+        who += i + 1 == ts.size() ? " and " : ", ";
+        who += ts[i];
+      }
+      text += text.empty() ? capitalised(who) : "; " + who;
+      text += ": ";
+      text += meaning;
+    }
+    k.value["description"] = text + ".";
+    properties[k.name] = k.value;
+  }
+  return {{"type", "object"},
+          {"additionalProperties", false},
+          {"required", J::array({"type"})},
+          {"properties", properties},
+          {"allOf", rules}};
 }
 
 }  // namespace spectrad::api

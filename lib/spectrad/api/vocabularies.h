@@ -26,6 +26,12 @@ nlohmann::ordered_json to_json(const VocabularyInfo& v);
 
 /// A Choice parameter whose choices (and aliases) are `v`'s terms.
 ParamSpec choice_param(std::string name, const VocabularyInfo& v, std::string help, std::string default_name);
+
+/// The scene schema's "light" definition (docs/scene.schema.json $defs.light), from the light
+/// types' registry (scene/light_types.h): every key with its kind of value, range and meaning,
+/// and per type the keys it needs (`spectrad light list --schema`; scripts/registry_docs.py
+/// writes it into the schema and the registry-docs test compares).
+nlohmann::ordered_json light_schema();
 template <class E>
 ParamSpec choice_param(std::string name, const Vocabulary<E>& v, std::string help, E default_value) {
   return choice_param(std::move(name), v.info(), std::move(help), v.name_of(default_value));

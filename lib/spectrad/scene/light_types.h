@@ -23,6 +23,19 @@ class Obj;
 struct EmissionGeometry;
 }  // namespace json_values
 
+/// One key a light type reads beside type, name and its emission: what the schema says of it
+/// (the reader is held to the same list by a test: every declared key is read, every required
+/// one refused when missing, no other accepted).
+struct LightKey {
+  const char* name;
+  const char* value;        ///< the schema's kind of value: "vec3" (three numbers) or "number"
+  const char* description;  ///< one line, with its unit
+  bool required = true;
+  const char* instead = nullptr;  ///< a key that may be given in its place (spot: look_at for direction)
+  double minimum = -1e308, maximum = 1e308;
+  bool exclusive_minimum = false;
+};
+
 struct LightType {
   const char* name;
   const char* description;
@@ -33,6 +46,7 @@ struct LightType {
   json_values::EmissionGeometry (*read)(json_values::Obj& o, Light& l);
   /// The transport light of `l`.
   std::shared_ptr<const light::Light> (*make)(const Light& l);
+  std::vector<LightKey> keys = {};  ///< its own keys (not type, name or the emission)
 };
 
 /// Every light type, in the order the docs list them.

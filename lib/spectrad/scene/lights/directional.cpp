@@ -18,7 +18,8 @@ LightType directional_light_type() {
           [](const Light& l) -> light::LightPtr {
             // The scene gives the direction light travels; the light takes the one towards it.
             return std::make_shared<light::DirectionalLight>(-l.direction, l.emission.emission(), l.name);
-          }};
+          },
+          {{"direction", "vec3", "the direction the light travels"}}};
 }
 
 }  // namespace spectrad::scene

@@ -18,7 +18,8 @@ LightType point_light_type() {
           [](const Light& l) -> light::LightPtr {
             return std::make_shared<light::PointLight>(l.position, l.emission.emission(), std::nullopt,
                                                        light::Attenuation{}, l.name);
-          }};
+          },
+          {{"position", "vec3", "where the light is [m]"}}};
 }
 
 }  // namespace spectrad::scene

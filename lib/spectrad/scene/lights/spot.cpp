@@ -40,7 +40,13 @@ LightType spot_light_type() {
             return std::make_shared<light::PointLight>(l.position, l.emission.emission(),
                                                        light::SpotCone{l.direction, l.cos_inner, l.cos_outer},
                                                        light::Attenuation{}, l.name);
-          }};
+          },
+          {{"position", "vec3", "where the light is [m]"},
+           {"direction", "vec3", "the cone's axis: the direction the light travels", true, "look_at"},
+           {"look_at", "vec3", "a point on the cone's axis (instead of direction) [m]", false},
+           {"cone_deg", "number", "the cone's half-angle [deg]", true, nullptr, 0.0, 90.0, true},
+           {"falloff_deg", "number", "the smoothstep's width inside the cone's edge [deg] (default 0)", false, nullptr,
+            0.0}}};
 }
 
 }  // namespace spectrad::scene
