@@ -401,6 +401,18 @@ Json per_material_json(const std::vector<std::string>& names, const std::vector<
   return out;
 }
 
+// Both variants' report after their own figures: per material, the usemtl names the file used
+// but no material defines, and the output written.
+void report_tail(Json& j, const ShadeRequest& o, const std::vector<std::string>& names, const std::vector<int>& of,
+                 const std::vector<shade::RGB3>& colours, const std::vector<std::string>& ignored, const Json& out) {
+  j["per_material"] = per_material_json(names, of, colours);
+  if (!ignored.empty()) j["ignored_usemtl"] = ignored;
+  if (!o.out.empty()) {
+    j["output"] = o.out;
+    j["written"] = out;
+  }
+}
+
 Json run_spectral(const ShadeRequest& o, const shade::ShadeMesh& mesh, const shade::Viewer& eye, Json j) {
   const auto& verts = mesh.vertices;
   std::vector<light::LightPtr> lights;
@@ -463,12 +475,7 @@ Json run_spectral(const ShadeRequest& o, const shade::ShadeMesh& mesh, const sha
   j["parameters"]["materials"] = jm;
   j["renormalised_normals"] = r.renormalised;
   j["delta_e2000"] = {{"mean", mean}, {"max", mx}};
-  j["per_material"] = per_material_json(names, of, c);
-  if (!ignored.empty()) j["ignored_usemtl"] = ignored;
-  if (!o.out.empty()) {
-    j["output"] = o.out;
-    j["written"] = out;
-  }
+  report_tail(j, o, names, of, c, ignored, out);
   Json rows = Json::array();
   for (std::size_t i = 0; i < verts.size() && i < kMaxRows; ++i)
     rows.push_back(
@@ -552,12 +559,7 @@ Json run(const ShadeRequest& o) {
   j["clamped_channels"] = r.clamped;
   j["hdr"] = o.hdr;
   j["colour_meaning"] = "linear RGB (the lecture's numbers; shown as linear Rec. 709 in pictures)";
-  j["per_material"] = per_material_json(names, of, r.colour);
-  if (!ignored.empty()) j["ignored_usemtl"] = ignored;
-  if (!o.out.empty()) {
-    j["output"] = o.out;
-    j["written"] = out;
-  }
+  report_tail(j, o, names, of, r.colour, ignored, out);
   Json rows = Json::array();
   for (std::size_t i = 0; i < verts.size() && i < kMaxRows; ++i)
     rows.push_back({verts[i].p.x(), verts[i].p.y(), verts[i].p.z(), r.colour[i][0], r.colour[i][1], r.colour[i][2]});
