@@ -176,7 +176,8 @@ CLI::App* add_job_command(CLI::App& parent, const api::Job& job, const TextPrint
         o = cmd->add_option(names, state->lists.back(), help_of(p))->type_name(type_of(p.kind));
       } else {
         state->texts.emplace_back();
-        o = cmd->add_option(names, state->texts.back(), help_of(p))->type_name(type_of(p.kind));
+        o = cmd->add_option(names, state->texts.back(), help_of(p))
+                ->type_name(p.kind == api::Kind::Number && p.integer ? "INTEGER" : type_of(p.kind));
       }
       if (deprecated) o->group("");  // hidden from --help
       state->given.push_back({o, p.name, flag_of(name), deprecated});

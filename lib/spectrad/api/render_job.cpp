@@ -1,5 +1,6 @@
 #include "spectrad/api/render_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -159,13 +160,16 @@ const std::vector<ParamSpec>& render_params() {
     probe.integer = true;
     probe.range = Range::non_negative();
     auto flag = [](const char* name, const char* help) { return param(name, Kind::Flag, "", help); };
+    // The spectral side's model: the colour models but rgb (the other side).
+    ParamSpec model =
+        choice_param("model", render::color_model_names(), "the spectral side", render::ColorModel::Spectral);
+    model.choices.erase(std::remove(model.choices.begin(), model.choices.end(), "rgb"), model.choices.end());
     return std::vector<ParamSpec>{
         scene,
         param("scene_json", Kind::Text, "", "the scene itself as JSON text, instead of a file"),
         output,
         choice_param("mode", render_mode_names(), "what is rendered", RenderMode::Both),
-        choice_param("model", render::color_model_names(), "the spectral side: spectral or bands",
-                     render::ColorModel::Spectral),
+        model,
         param("size", Kind::Text, "", "WIDTHxHEIGHT: the camera's resolution (the same field of view)"),
         whole("spp", "samples per pixel (default: the scene's)", Range::closed(1, kMaxSpp), {}, true),
         whole("wavelengths", "hero wavelengths per sample, or the band count (default: the scene's)",
