@@ -165,7 +165,7 @@ Report brdf_albedo(const BrdfAlbedoRequest& q) {
   integer(albedo_params(), "samples", q.options.samples, kAlbedo);
   integer(albedo_params(), "gauss_n", q.options.gauss_n, kAlbedo);
   if (q.incident && q.hemispherical)
-    throw InputError({kAlbedo, 0, "incident"}, "give either incident or hemispherical");
+    throw InputError({kAlbedo, 0, "incident"}, "give either `incident` or `hemispherical`");
   const ResolvedBrdf m = resolve(q.model, kAlbedo);
   const brdf::BrdfPtr built = build(m).outside;
   const brdf::BrdfPtr f = q.incident ? brdf::make_transposed(built) : built;

@@ -330,7 +330,7 @@ DeltaEReport color_delta_e(const DeltaERequest& q) {
   r.formula = to_string(q.formula);
   std::vector<double> lab1, lab2;
   if (q.pairs) {
-    if (q.lab1 || q.lab2) throw InputError({kDeltaE, 0, "pairs"}, "excludes lab1 and lab2");
+    if (q.lab1 || q.lab2) throw InputError({kDeltaE, 0, "pairs"}, "excludes `lab1` and `lab2`");
     const NumericTable t = read_numeric_csv(*q.pairs, {"L1", "a1", "b1", "L2", "a2", "b2"});
     for (const auto& v : t.rows) {
       lab1.insert(lab1.end(), v.begin(), v.begin() + 3);

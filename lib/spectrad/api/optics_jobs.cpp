@@ -124,7 +124,7 @@ ReflectReport reflect_vector(const ReflectRequest& q) {
   const auto& P = reflect_params();
   if (q.direction.has_value() == q.view.has_value())
     throw InputError({kReflect, 0, "direction"},
-                     "give exactly one of direction (travel) and view (towards the viewer)");
+                     "give exactly one of `direction` (travel) and `view` (towards the viewer)");
   check_pair(P, kReflect, q.ior_in, q.ior_out);
   ReflectReport r;
   r.normal = check_direction(find_param(P, "normal"), q.normal, kReflect);
@@ -185,7 +185,7 @@ RefractReport refract_vector(const RefractRequest& q) {
   check_number(find_param(P, "ior_in"), q.ior_in, kRefract);
   check_number(find_param(P, "ior_out"), q.ior_out, kRefract);
   if (q.direction.has_value() == q.angle_deg.has_value())
-    throw InputError({kRefract, 0, "direction"}, "give exactly one of direction (with normal) and angle_deg");
+    throw InputError({kRefract, 0, "direction"}, "give exactly one of `direction` (with `normal`) and `angle_deg`");
   RefractReport r;
   if (q.direction) {
     r.normal = check_direction(find_param(P, "normal"), q.normal, kRefract);
@@ -239,7 +239,7 @@ Report to_json(const RefractReport& r) {
 FresnelReport fresnel_at(const FresnelRequest& q) {
   const auto& P = fresnel_params();
   if (q.ior.has_value() == q.material.has_value())
-    throw InputError({kFresnel, 0, "ior"}, "give exactly one of ior and material");
+    throw InputError({kFresnel, 0, "ior"}, "give exactly one of `ior` and `material`");
   FresnelReport r;
   r.angle_deg = check_number(find_param(P, "angle_deg"), q.angle_deg, kFresnel);
   r.outside_ior = check_number(find_param(P, "outside_ior"), q.outside_ior, kFresnel);

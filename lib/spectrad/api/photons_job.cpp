@@ -47,7 +47,7 @@ PhotonsReport photons(const PhotonsRequest& q) {
   using constants::kAvogadro;
   using constants::kElementaryCharge;
   if (q.spectrum.has_value() == q.wavelength_nm.has_value())
-    throw InputError({kJob, 0, "wavelength_nm"}, "give exactly one of wavelength_nm and spectrum");
+    throw InputError({kJob, 0, "wavelength_nm"}, "give exactly one of `wavelength_nm` and `spectrum`");
   if (q.power_W) check_number(spec_of("power_W"), *q.power_W, kJob);
   PhotonsReport r;
   if (q.wavelength_nm) {

@@ -77,7 +77,7 @@ SolidAngleReport solid_angle(const SolidAngleRequest& q) {
                     q.disk.has_value() + q.sphere.has_value();
   if (given != 1)
     throw InputError({kJob, 0, "cone_half_angle_deg"},
-                     "give exactly one of cone_half_angle_deg, triangle, rectangle, disk, sphere");
+                     "give exactly one of `cone_half_angle_deg`, `triangle`, `rectangle`, `disk`, `sphere`");
   check_numbers(spec_of("point"), q.point, kJob);
   const Vec3 p = at(q.point, 0);
   SolidAngleReport r;
