@@ -160,6 +160,7 @@ add_library(spectrad
   spectrad/api/comparison_report.cpp
   spectrad/api/compare_job.cpp
   spectrad/api/shade_job.cpp
+  spectrad/api/shade_language.cpp
   spectrad/api/sweep.cpp
   ${_embedded_cpp})
 add_library(spectrad::spectrad ALIAS spectrad)
