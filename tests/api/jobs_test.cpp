@@ -147,7 +147,8 @@ TEST_CASE("optics refract: total internal reflection beyond asin(n2/n1)", "[api]
   q.angle_deg = 95.0;
   CHECK(refusal([&] { api::refract_vector(q); }).first == "angle_deg");
   q.angle_deg.reset();
-  CHECK(refusal([&] { api::refract_vector(q); }).second == "give exactly one of `direction` (with `normal`) and `angle_deg`");
+  CHECK(refusal([&] { api::refract_vector(q); }).second ==
+        "give exactly one of `direction` (with `normal`) and `angle_deg`");
 }
 
 TEST_CASE("optics reflect: R = 2 (N.V) N - V equals the travel form, whichever way the normal is given",
