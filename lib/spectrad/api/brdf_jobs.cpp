@@ -15,8 +15,6 @@ namespace {
 constexpr const char* kEval = "brdf eval";
 constexpr const char* kAlbedo = "brdf albedo";
 constexpr const char* kCheck = "brdf check";
-// Integers travel as doubles: every integer up to 2^53 is exact.
-constexpr double kMaxExactInteger = 9007199254740992.0;
 
 ParamSpec number(const char* name, const char* unit, const char* help, Range r, std::optional<double> d = {}) {
   ParamSpec p = param(name, Kind::Number, unit, help);

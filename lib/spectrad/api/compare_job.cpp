@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 #include "spectrad/api/detail/comparison_report.h"
 #include "spectrad/color/color_space.h"
@@ -123,13 +124,9 @@ CompareRequest compare_request(const Bound& b) {
   }
   if (const auto y = b.number("white_y")) q.white_y = check_number(spec("white_y"), *y, kJob);
   const std::string regions = *b.text("regions");
-  const auto cut = regions.find('x');
-  const auto gc = parse_finite_double(regions.substr(0, cut));
-  const auto gr = cut == std::string::npos ? std::nullopt : parse_finite_double(regions.substr(cut + 1));
-  if (!gc || !gr || *gc < 1 || *gr < 1 || *gc > 64 || *gr > 64 || *gc != std::floor(*gc) || *gr != std::floor(*gr))
-    refuse("regions", "'" + regions + "': must be COLSxROWS with integers in [1, 64]");
-  q.region_cols = static_cast<int>(*gc);
-  q.region_rows = static_cast<int>(*gr);
+  const auto grid = parse_int_pair(regions, 1, 64);
+  if (!grid) refuse("regions", "'" + regions + "': must be COLSxROWS with integers in [1, 64]");
+  std::tie(q.region_cols, q.region_rows) = *grid;
   q.pool = static_cast<int>(*b.integer("pool"));
   q.output = b.text("output");
   q.force = b.flag("force");

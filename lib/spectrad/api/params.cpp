@@ -88,6 +88,17 @@ std::string Range::describe() const {
   return s;
 }
 
+std::optional<std::pair<int, int>> parse_int_pair(const std::string& text, double lo, double hi, bool comma) {
+  const auto cut = text.find_first_of(comma ? "x," : "x");
+  if (cut == std::string::npos) return std::nullopt;
+  const std::optional<double> a = parse_finite_double(text.substr(0, cut)),
+                              b = parse_finite_double(text.substr(cut + 1));
+  if (!a || !b) return std::nullopt;
+  for (double v : {*a, *b})
+    if (!(v >= lo && v <= hi && v == std::floor(v))) return std::nullopt;
+  return std::pair{static_cast<int>(*a), static_cast<int>(*b)};
+}
+
 std::string value_text(const Value& v) {
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* d = std::get_if<double>(&v)) return number_text(*d);

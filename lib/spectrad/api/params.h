@@ -130,6 +130,13 @@ void check_numbers(const ParamSpec& spec, const std::vector<double>& v, const st
 Vec3 check_direction(const ParamSpec& spec, const Vec3& v, const std::string& job);
 std::size_t check_choice(const ParamSpec& spec, const std::string& v, const std::string& job);
 
+/// Integers travel as doubles: every integer up to 2^53 is exact (the largest seed a job takes).
+inline constexpr double kMaxExactInteger = 9007199254740992.0;
+
+/// Two whole numbers in [lo, hi] written "AxB" (a size, a grid), or "A,B" too when `comma`;
+/// std::nullopt for anything else (each caller words its refusal).
+std::optional<std::pair<int, int>> parse_int_pair(const std::string& text, double lo, double hi, bool comma = false);
+
 /// A value as help and error messages show it: "1.5", "0,0,1", "Au", "true"; "" for none.
 std::string value_text(const Value& v);
 

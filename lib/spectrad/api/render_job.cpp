@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -29,8 +28,6 @@ namespace spectrad::api {
 namespace {
 
 constexpr const char* kJob = "render";
-// Integers travel as doubles: every integer up to 2^53 is exact.
-constexpr double kMaxExactInteger = 9007199254740992.0;
 constexpr double kMaxSpp = 1 << 20;
 
 using Clock = std::chrono::steady_clock;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "spectrad/api/params.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/upsample.h"
@@ -35,16 +36,14 @@ scene::SceneOverrides scene_overrides(const std::optional<std::string>& observer
 }
 
 void apply_size(scene::Scene& sc, const std::string& size, const std::string& job) {
-  const auto x = size.find('x');
-  const auto w = parse_finite_double(size.substr(0, x));
-  const auto h = x == std::string::npos ? std::nullopt : parse_finite_double(size.substr(x + 1));
-  if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
-    throw InputError({job, 0, "size"}, "'" + size + "': must be WIDTHxHEIGHT with integers in [1, 16384]");
-  if (*w * *h > static_cast<double>(scene::kMaxPixels))
+  const auto wh = parse_int_pair(size, 1, 16384);
+  if (!wh) throw InputError({job, 0, "size"}, "'" + size + "': must be WIDTHxHEIGHT with integers in [1, 16384]");
+  const auto [w, h] = *wh;
+  if (static_cast<double>(w) * h > static_cast<double>(scene::kMaxPixels))
     throw InputError({job, 0, "size"},
                      "more than 16 Mpixel (4096 x 4096): each pixel holds both renders, their XYZ and the Delta E map");
-  sc.camera.width = static_cast<int>(*w);
-  sc.camera.height = static_cast<int>(*h);
+  sc.camera.width = w;
+  sc.camera.height = h;
 }
 
 render::ColorModel spectral_model(const std::string& name, const std::string& job) {

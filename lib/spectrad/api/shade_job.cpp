@@ -50,12 +50,9 @@ constexpr std::size_t kMaxRows = 100000;  // the report's per-vertex rows (a lar
 
 // The picture's size: WIDTHxHEIGHT (as render's) or WIDTH,HEIGHT, integers in [1, 16384].
 std::pair<int, int> picture_size(const std::string& text) {
-  const auto cut = text.find_first_of("x,");
-  const auto w = parse_finite_double(text.substr(0, cut));
-  const auto h = cut == std::string::npos ? std::nullopt : parse_finite_double(text.substr(cut + 1));
-  if (!w || !h || *w < 1 || *h < 1 || *w > 16384 || *h > 16384 || *w != std::floor(*w) || *h != std::floor(*h))
-    refuse("size", "'" + text + "': must be WIDTHxHEIGHT (or WIDTH,HEIGHT) with integers in [1, 16384]");
-  return {static_cast<int>(*w), static_cast<int>(*h)};
+  const auto wh = parse_int_pair(text, 1, 16384, true);
+  if (!wh) refuse("size", "'" + text + "': must be WIDTHxHEIGHT (or WIDTH,HEIGHT) with integers in [1, 16384]");
+  return *wh;
 }
 
 const ParamSpec& spec(std::string_view name) { return find_param(shade_params(), name); }

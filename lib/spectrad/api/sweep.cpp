@@ -1,7 +1,6 @@
 #include "spectrad/api/sweep.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 
@@ -15,12 +14,8 @@ constexpr std::size_t kMaxPoints = 100000;
 
 [[noreturn]] void refuse(const std::string& why) { throw InputError({kSweep, 0, "axis"}, why); }
 
-// The shortest text that reads back to the same double ("120", "0.1", "1e-300").
-std::string exact_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+// The shortest text that reads back to the same double ("120", "0.1", "1e-300"): params.h's.
+std::string exact_text(double v) { return value_text(Value(v)); }
 
 // A whole token as a finite double.
 std::optional<double> finite(const std::string& t) {
