@@ -40,7 +40,9 @@ add_custom_command(OUTPUT ${_embedded_cpp}
   DEPENDS ${_embed_deps} ${PROJECT_SOURCE_DIR}/cmake/embed_tables.cmake
   COMMENT "Embedding CIE tables from ${SPECTRAD_COLORD_DIR}" VERBATIM)
 
-add_library(spectrad
+# The library's code as objects: the static library below adds the embedded sigmoid tables;
+# the table generator (tools/rgb2spec) links the same objects without them.
+add_library(spectrad_objects OBJECT
   spectrad/error.cpp
   spectrad/vocabulary.cpp
   spectrad/numeric/quadrature.cpp
@@ -68,6 +70,7 @@ add_library(spectrad
   spectrad/color/diverge.cpp
   spectrad/color/difference.cpp
   spectrad/color/upsample.cpp
+  spectrad/color/sigmoid.cpp
   spectrad/render/phong_shade.cpp
   spectrad/render/shade_mesh.cpp
   spectrad/render/raster.cpp
@@ -163,18 +166,60 @@ add_library(spectrad
   spectrad/api/shade_language.cpp
   spectrad/api/sweep.cpp
   ${_embedded_cpp})
+
+# ---- the Jakob-Hanika sigmoid tables (color/sigmoid.h), fitted at build time ----------------
+add_executable(spectrad-rgb2spec ${PROJECT_SOURCE_DIR}/tools/rgb2spec/main.cpp
+  ${PROJECT_SOURCE_DIR}/tools/rgb2spec/no_tables.cpp $<TARGET_OBJECTS:spectrad_objects>)
+set(SPECTRAD_SIGMOID_TABLES_DIR "" CACHE PATH
+    "Folder of sigmoid tables made by another build of this version (empty: fit them here); the sanitizer builds reuse the release build's")
+set(_sigmoid_spaces lin_rec709 acescg lin_rec2020 lin_p3d65)
+# A table depends on the code of the fit and the data it integrates, not on every object of the
+# generator (which would refit all four after any edit of the library); the generator is built
+# first by the target dependency below.
+set(_sigmoid_inputs ${PROJECT_SOURCE_DIR}/tools/rgb2spec/main.cpp)
+foreach(src color/sigmoid.cpp color/sigmoid.h color/rgb_model.cpp color/color_space.cpp color/observer.cpp
+            color/coordinates.cpp spectrum/analytic.cpp spectrum/catalog.cpp spectrum/spectrum.cpp)
+  list(APPEND _sigmoid_inputs ${CMAKE_CURRENT_SOURCE_DIR}/spectrad/${src})
+endforeach()
+list(APPEND _sigmoid_inputs ${_embed_deps})
+set(_sigmoid_files "")
+set(_sigmoid_defs "")
+foreach(sp IN LISTS _sigmoid_spaces)
+  string(TOUPPER "${sp}" SP)
+  if(SPECTRAD_SIGMOID_TABLES_DIR)
+    set(f "${SPECTRAD_SIGMOID_TABLES_DIR}/${sp}.sigmoid")
+  else()
+    set(f "${CMAKE_CURRENT_BINARY_DIR}/sigmoid/${sp}.sigmoid")
+    add_custom_command(OUTPUT ${f}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/sigmoid
+      COMMAND spectrad-rgb2spec ${sp} ${f}
+      DEPENDS ${_sigmoid_inputs} COMMENT "Fitting the sigmoid table of ${sp}" VERBATIM)
+  endif()
+  list(APPEND _sigmoid_files ${f})
+  list(APPEND _sigmoid_defs "SPECTRAD_SIGMOID_${SP}=\"${f}\"")
+endforeach()
+add_custom_target(spectrad_sigmoid_tables DEPENDS ${_sigmoid_files})
+add_dependencies(spectrad_sigmoid_tables spectrad-rgb2spec)
+set_source_files_properties(spectrad/color/sigmoid_tables_builtin.cpp PROPERTIES
+  OBJECT_DEPENDS "${_sigmoid_files}" COMPILE_DEFINITIONS "${_sigmoid_defs}")
+
+add_library(spectrad STATIC $<TARGET_OBJECTS:spectrad_objects> spectrad/color/sigmoid_tables_builtin.cpp)
+add_dependencies(spectrad spectrad_sigmoid_tables)
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)
-target_include_directories(spectrad PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(spectrad PUBLIC cxx_std_20)
-if(SPECTRAD_NATIVE)
-  target_compile_definitions(spectrad PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16)
-endif()
-# nlohmann_json is public: the jobs' reports (api/job.h) are its ordered_json.
-target_link_libraries(spectrad PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:spectrad::warnings>)
+set_target_properties(spectrad_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+foreach(t spectrad_objects spectrad spectrad-rgb2spec)
+  target_include_directories(${t} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${t} PUBLIC cxx_std_20)
+  if(SPECTRAD_NATIVE)
+    target_compile_definitions(${t} PUBLIC EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+  endif()
+  # nlohmann_json is public: the jobs' reports (api/job.h) are its ordered_json.
+  target_link_libraries(${t} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+    PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:spectrad::warnings>)
+endforeach()
 # The version (CHANGELOG.md's newest release; `spectrad --version`, spectrad.__version__).
 set_source_files_properties(spectrad/api/job.cpp PROPERTIES COMPILE_DEFINITIONS "SPECTRAD_VERSION=\"${PROJECT_VERSION}\"")
 

@@ -16,6 +16,7 @@ add_executable(spectrad_tests
   spectrum/cie_tables_test.cpp
   spectrum/instrument_files_test.cpp
   color/coordinates_test.cpp
+  color/sigmoid_test.cpp
   color/tristimulus_test.cpp
   color/batch_test.cpp
   color/delta_e_test.cpp

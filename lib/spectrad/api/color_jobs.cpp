@@ -386,7 +386,7 @@ UpsampleReport color_upsample(const UpsampleRequest& q) {
   const Eigen::Vector3d rgb(q.rgb[0], q.rgb[1], q.rgb[2]);
   std::optional<SigmoidFit> fit;
   if (q.method == UpsampleMethod::JakobHanika2019) fit = fit_jakob_hanika(rgb, "rgb");
-  const Spectrum s = fit ? sigmoid_polynomial_spectrum(fit->coefficients) : upsample_rgb(rgb, q.method, "rgb");
+  const Spectrum s = fit ? fit->spectrum.spectrum() : upsample_rgb(rgb, q.method, "rgb");
   const UpsampleRoundTrip rt = round_trip(rgb, s, q.observer);
   UpsampleReport r;
   r.method = to_string(q.method);

@@ -14,6 +14,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/rgb_model.h"
+#include "spectrad/color/sigmoid.h"
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
 #include "spectrad/spectrum/catalog.h"
@@ -105,59 +106,11 @@ Spectrum smits(const Eigen::Vector3d& c) {
       kLo, kHi, Extrapolation::Clamp, std::move(info), std::move(knots));
 }
 
-// ---- Jakob & Hanika 2019 ---------------------------------------------------------------
-constexpr double kJhLo = kVisibleMinNm, kJhSpan = kVisibleMaxNm - kVisibleMinNm;  // t in [0, 1] over 360-830 nm
-constexpr int kJhSamples = 471;                                                   // 1 nm
-
-double sigmoid(double x) { return 0.5 + x / (2.0 * std::sqrt(1.0 + x * x)); }
-
-// rho(R) = sum_i W_i R(lambda_i): the RGB model (color/rgb_model.h) on a 1 nm grid, the
-// trapezoid rule, normalised so R = 1 gives (1, 1, 1) exactly.
-struct JhModel {
-  std::array<Eigen::Vector3d, kJhSamples> w;
-  Eigen::Matrix3d N;  // linear Rec. 709 -> XYZ (white Y = 1)
-  XYZ white;
-};
-
-const JhModel& jh_model() {
-  static const JhModel m = [] {
-    JhModel out;
-    const Observer& obs = observer(ObserverId::Cie1931_2);
-    const Spectrum d65 = resolve_spectrum("D65");
-    out.N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
-    const Eigen::Matrix3d Ninv = out.N.inverse();
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const TristimulusWeights W = TristimulusWeights::reflective(
-        WavelengthGrid::regular(kJhLo, kJhLo + kJhSamples - 1, 1.0), d65, obs, TristimulusWeights::Rule::Trapezoid);
-    for (int i = 0; i < kJhSamples; ++i) {
-      out.w[i] = Ninv * W.matrix().col(i);
-      sum += out.w[i];
-    }
-    for (auto& wi : out.w) wi = wi.cwiseQuotient(sum);
-    const Eigen::Vector3d wx = out.N * Eigen::Vector3d::Ones();
-    out.white = {wx.x(), wx.y(), wx.z()};
-    return out;
-  }();
-  return m;
-}
-
-// CIELAB (white = the perfect diffuser under D65) of linear Rec. 709 RGB reflectance.
-Eigen::Vector3d rgb_lab(const Eigen::Vector3d& rgb) {
-  const JhModel& m = jh_model();
-  const Eigen::Vector3d x = m.N * rgb;
-  const Lab l = to_Lab({x.x(), x.y(), x.z()}, m.white);
-  return {l.L, l.a, l.b};
-}
-
-// CIELAB of the sigmoid-polynomial spectrum with coefficients c, in the 1 nm model.
-Eigen::Vector3d jh_lab(const Eigen::Vector3d& c) {
-  const JhModel& m = jh_model();
-  Eigen::Vector3d rho = Eigen::Vector3d::Zero();
-  for (int i = 0; i < kJhSamples; ++i) {
-    const double t = static_cast<double>(i) / (kJhSamples - 1);
-    rho += m.w[i] * sigmoid((c.x() * t + c.y()) * t + c.z());
-  }
-  return rgb_lab(rho);
+// c2 with S(c2) = v: the flat spectrum's coefficient (+-inf at 0 and 1).
+double flat_coefficient(double v) {
+  if (v <= 0.0) return -std::numeric_limits<double>::infinity();
+  if (v >= 1.0) return std::numeric_limits<double>::infinity();
+  return (v - 0.5) / std::sqrt(v * (1.0 - v));
 }
 
 void check_channels(const Eigen::Vector3d& rgb, const std::string& field, double max, const char* method) {
@@ -172,22 +125,17 @@ void check_channels(const Eigen::Vector3d& rgb, const std::string& field, double
 }  // namespace
 
 Spectrum sigmoid_polynomial_spectrum(const Eigen::Vector3d& c) {
-  SpectrumInfo info{"jakob-hanika2019", "reflectance", "1",
-                    "Jakob & Hanika 2019 sigmoid-polynomial upsampling of linear Rec. 709 RGB"};
-  return Spectrum::analytic(
-      [c](double nm) {
-        const double t = (nm - kJhLo) / kJhSpan;
-        return sigmoid((c.x() * t + c.y()) * t + c.z());
-      },
-      kJhLo, kJhLo + kJhSpan, Extrapolation::Clamp, std::move(info));
+  SigmoidPolynomial s;
+  s.c = c;
+  return s.spectrum();
 }
 
 namespace {
 // The fits of the colours seen so far: the library's one cache of results (bounded).
-constexpr std::size_t kJhCacheSize = 1 << 16;  // about 6 MB of fits
+constexpr std::size_t kJhCacheSize = 1 << 16;  // about 8 MB of fits
 struct JhCache {
   std::mutex mu;
-  std::map<std::array<double, 3>, SigmoidFit> fits;
+  std::map<std::pair<RgbSpace, std::array<double, 3>>, SigmoidFit> fits;
 };
 JhCache& jh_cache() {
   static JhCache c;
@@ -195,58 +143,24 @@ JhCache& jh_cache() {
 }
 }  // namespace
 
-SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field) {
+SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field, RgbSpace space) {
   check_channels(rgb, field, 1.0, "jakob-hanika2019");
   // The fits are cached for the process, keyed by the exact input (a scene's RGB parameters
-  // are constants, so the colours a run needs are few; a solve costs about 1 ms), at most
-  // kJhCacheSize of them (emptied when full); clear_jakob_hanika_cache() empties it.
+  // are constants, so the colours a run needs are few), at most kJhCacheSize of them
+  // (emptied when full); clear_jakob_hanika_cache() empties it.
   auto& [mu, cache] = jh_cache();
-  const std::array<double, 3> key{rgb[0], rgb[1], rgb[2]};
+  const std::pair<RgbSpace, std::array<double, 3>> key{space, {rgb[0], rgb[1], rgb[2]}};
   {
     std::lock_guard<std::mutex> g(mu);
     if (auto it = cache.find(key); it != cache.end()) return it->second;
   }
+  const SigmoidModel::Fit f = SigmoidModel::of(space).fit(rgb);
   SigmoidFit fit;
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();  // R = 1/2: grey
-  const Eigen::Vector3d grey = Eigen::Vector3d::Constant(0.5);
-  // Continuation: targets move from grey to rgb in steps, each solved from the last
-  // (Jakob & Hanika 2019, Sec. 4, fill their table the same way from its centre).
-  constexpr int kSteps = 8;
-  for (int step = 1; step <= kSteps; ++step) {
-    const double a = static_cast<double>(step) / kSteps;
-    const Eigen::Vector3d target = rgb_lab(grey + a * (rgb - grey));
-    double lambda = 1e-3;
-    Eigen::Vector3d r = jh_lab(c) - target;
-    for (int it = 0; it < 60 && r.norm() > 1e-9; ++it, ++fit.iterations) {
-      Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) {
-        Eigen::Vector3d d = Eigen::Vector3d::Zero();
-        const double h = 1e-6 * std::max(1.0, std::abs(c[k]));
-        d[k] = h;
-        J.col(k) = (jh_lab(c + d) - jh_lab(c - d)) / (2.0 * h);
-      }
-      const Eigen::Matrix3d JtJ = J.transpose() * J;
-      const Eigen::Vector3d g = J.transpose() * r;
-      bool improved = false;
-      for (int tries = 0; tries < 20 && !improved; ++tries) {
-        Eigen::Matrix3d A = JtJ;
-        A.diagonal() += lambda * JtJ.diagonal().cwiseMax(1e-12);
-        const Eigen::Vector3d cn = c - A.ldlt().solve(g);
-        const Eigen::Vector3d rn = jh_lab(cn) - target;
-        if (cn.allFinite() && rn.norm() < r.norm()) {
-          c = cn;
-          r = rn;
-          lambda = std::max(lambda * 0.3, 1e-9);
-          improved = true;
-        } else {
-          lambda *= 10.0;
-        }
-      }
-      if (!improved) break;  // at the sigmoid's limit (a channel at 0 or 1): best effort
-    }
-    fit.delta_e76 = r.norm();
-  }
-  fit.coefficients = c;
+  fit.spectrum = f.spectrum;
+  fit.coefficients = f.spectrum.flat ? Eigen::Vector3d(0.0, 0.0, flat_coefficient(f.spectrum.flat_value))
+                                     : f.spectrum.c;
+  fit.delta_e76 = f.delta_e76;
+  fit.iterations = f.iterations;
   std::lock_guard<std::mutex> g(mu);
   if (cache.size() >= kJhCacheSize) cache.clear();
   cache.emplace(key, fit);
@@ -278,26 +192,31 @@ UpsampleMethod parse_upsample_method(std::string_view name, const std::string& o
 
 const char* to_string(UpsampleMethod m) { return upsample_method_names().name_of(m); }
 
-Spectrum upsample_rgb(const Eigen::Vector3d& rgb, UpsampleMethod method, const std::string& field) {
+Spectrum upsample_rgb(const Eigen::Vector3d& rgb, UpsampleMethod method, const std::string& field, RgbSpace space) {
   switch (method) {
     case UpsampleMethod::Smits1999:
+      if (space != RgbSpace::LinRec709)
+        throw InputError({field, 0, "upsampling"}, std::string("smits1999 is defined for linear Rec. 709 RGB only (its "
+                                                               "basis was fitted to those primaries); ") +
+                                                       to_string(space) + " takes jakob-hanika2019");
       check_channels(rgb, field, std::numeric_limits<double>::infinity(), "smits1999");
       return smits(rgb);
-    case UpsampleMethod::JakobHanika2019: return sigmoid_polynomial_spectrum(fit_jakob_hanika(rgb, field).coefficients);
+    case UpsampleMethod::JakobHanika2019: return fit_jakob_hanika(rgb, field, space).spectrum.spectrum();
   }
   throw Error("upsample_rgb: unknown method");
 }
 
-UpsampleRoundTrip upsample_round_trip(const Eigen::Vector3d& rgb, UpsampleMethod method, ObserverId obs) {
-  return round_trip(rgb, upsample_rgb(rgb, method), obs);
+UpsampleRoundTrip upsample_round_trip(const Eigen::Vector3d& rgb, UpsampleMethod method, ObserverId obs,
+                                      RgbSpace space) {
+  return round_trip(rgb, upsample_rgb(rgb, method, "rgb", space), obs, space);
 }
 
-UpsampleRoundTrip round_trip(const Eigen::Vector3d& rgb, const Spectrum& spectrum, ObserverId obs) {
+UpsampleRoundTrip round_trip(const Eigen::Vector3d& rgb, const Spectrum& spectrum, ObserverId obs, RgbSpace space) {
   UpsampleRoundTrip rt;
   rt.input = rgb;
-  rt.output = rgb_model_reflectance(spectrum, RgbSpace::LinRec709, obs);
+  rt.output = rgb_model_reflectance(spectrum, space, obs);
   rt.max_abs_error = (rt.output - rt.input).cwiseAbs().maxCoeff();
-  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(space);
   auto xyz = [&](const Eigen::Vector3d& v) {
     const Eigen::Vector3d x = N * v;
     return XYZ{x.x(), x.y(), x.z()};

@@ -106,24 +106,25 @@ Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& 
     if (role == Role::Reflectance) {
       if (m == UpsampleMethod::JakobHanika2019 && rgb.maxCoeff() > 1.0)
         o.fail("RGB reflectance must be in [0, 1] for jakob-hanika2019", "rgb");
-      s = upsample_rgb(rgb, m, o.at("rgb"));
-      upsample_de = round_trip(rgb, s, c.observer).delta_e2000;
+      s = upsample_rgb(rgb, m, o.at("rgb"), c.space);
+      upsample_de = round_trip(rgb, s, c.observer, c.space).delta_e2000;
       rgb_given = rgb;
     } else {
       // An RGB emission: the upsampled reflectance of rgb / max times the working space's
-      // white illuminant (D65), normalised so the spectral light's RGB model is rgb
-      // (Mitsuba 3's treatment of RGB emitters).
+      // white illuminant (D65, or D60 for ACEScg), normalised so the spectral light's RGB
+      // model is rgb (Mitsuba 3's treatment of RGB emitters; an emission of 1.0 is the
+      // space's white, not D65 in every space: Mitsuba 3 #1579).
       const double mx = rgb.maxCoeff();
       if (!(mx > 0.0)) o.fail("must not be black", "rgb");
-      const Spectrum refl = upsample_rgb(rgb / mx, m, o.at("rgb"));
-      const Spectrum d65 = resolve_spectrum("D65");
-      const XYZ d65_xyz = emissive_xyz(d65, observer(c.observer));
+      const Spectrum refl = upsample_rgb(rgb / mx, m, o.at("rgb"), c.space);
+      const Spectrum white = rgb_model_reference_white(c.space);
+      const XYZ w_xyz = emissive_xyz(white, observer(c.observer));
       const Eigen::Vector3d unit =
-          rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(d65_xyz.X, d65_xyz.Y, d65_xyz.Z);
-      const double k = mx / unit[1];  // RGB model of D65 is (Y, Y, Y) in a D65-white space
-      s = Spectrum::analytic([refl, d65, k](double nm) { return k * refl(nm) * d65(nm); }, 300.0, kVisibleMaxNm,
+          rgb_to_native_xyz_matrix(c.space).inverse() * Eigen::Vector3d(w_xyz.X, w_xyz.Y, w_xyz.Z);
+      const double k = mx / unit[1];  // the RGB model of the space's white is (Y, Y, Y)
+      s = Spectrum::analytic([refl, white, k](double nm) { return k * refl(nm) * white(nm); }, 300.0, kVisibleMaxNm,
                              Extrapolation::Zero, {"rgb emission", "spectral radiance", "", "upsampled"});
-      upsample_de = round_trip(rgb / mx, refl, c.observer).delta_e2000;
+      upsample_de = round_trip(rgb / mx, refl, c.observer, c.space).delta_e2000;
       rgb_given = rgb;
     }
     desc = rgb_text(rgb) + " via " + to_string(m);
