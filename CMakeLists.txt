@@ -73,6 +73,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO>=2.1)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR>=3.1)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng>=1.6)
+# Textures are read through OpenImageIO (PNG, JPEG, TIFF, EXR, HDR): no decoder of our own.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 
 add_subdirectory(lib)
 if(SPECTRAD_BUILD_APPS)

@@ -34,8 +34,11 @@ test: build
 # fails its test). The docs label (the docs' commands, covered by the cli test under the
 # sanitizers too) is left to `make test`.
 SAN_BUILD ?= build-sanitize
+# The instrumented builds reuse the release build's sigmoid tables when it has them (fitting
+# them under the sanitizers takes minutes; the tables test refits chains in every build).
+SIGMOID_TABLES = $(if $(wildcard $(BUILD)/lib/sigmoid/lin_p3d65.sigmoid),-DSPECTRAD_SIGMOID_TABLES_DIR=$(abspath $(BUILD))/lib/sigmoid)
 test-sanitize: deps
-	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(SIGMOID_TABLES) $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -53,9 +56,9 @@ lint: deps
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 300
 FUZZ_FLAGS ?=
-FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj
+FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj texture_names
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON \
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON $(SIGMOID_TABLES) \
 	  -DSPECTRAD_BUILD_APPS=OFF -DSPECTRAD_BUILD_TESTS=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	@set -e; for t in $(FUZZ_TARGETS); do \

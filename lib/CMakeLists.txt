@@ -71,6 +71,8 @@ add_library(spectrad_objects OBJECT
   spectrad/color/difference.cpp
   spectrad/color/upsample.cpp
   spectrad/color/sigmoid.cpp
+  spectrad/texture/image.cpp
+  spectrad/texture/texture.cpp
   spectrad/render/phong_shade.cpp
   spectrad/render/shade_mesh.cpp
   spectrad/render/raster.cpp
@@ -129,6 +131,7 @@ add_library(spectrad_objects OBJECT
   spectrad/scene/lights/directional.cpp
   spectrad/scene/lights/environment.cpp
   spectrad/scene/json_values.cpp
+  spectrad/scene/textures.cpp
   spectrad/render/options.cpp
   spectrad/render/wavelengths.cpp
   spectrad/render/path.cpp
@@ -218,7 +221,7 @@ foreach(t spectrad_objects spectrad spectrad-rgb2spec)
   endif()
   # nlohmann_json is public: the jobs' reports (api/job.h) are its ordered_json.
   target_link_libraries(${t} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-    PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG $<BUILD_INTERFACE:spectrad::warnings>)
+    PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG PkgConfig::OIIO $<BUILD_INTERFACE:spectrad::warnings>)
 endforeach()
 # The version (CHANGELOG.md's newest release; `spectrad --version`, spectrad.__version__).
 set_source_files_properties(spectrad/api/job.cpp PROPERTIES COMPILE_DEFINITIONS "SPECTRAD_VERSION=\"${PROJECT_VERSION}\"")

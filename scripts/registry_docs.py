@@ -51,6 +51,11 @@ SCHEMA_ENUMS = (
     (("properties", "color", "properties", "extrapolate"), "extrapolation"),
     (("$defs", "upsampling"), "upsample-method"),
     (("$defs", "light", "properties", "type"), "light"),
+    (("$defs", "texture", "properties", "wrap"), "texture-wrap"),
+    (("$defs", "texture", "properties", "filter"), "texture-filter"),
+    (("$defs", "texture", "properties", "out_of_range"), "texture-out-of-range"),
+    (("$defs", "texture", "properties", "rgb"), "spectral-texture-rgb"),
+    (("$defs", "number_texture", "properties", "filter"), "texture-filter"),
 )
 
 

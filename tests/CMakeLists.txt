@@ -17,6 +17,7 @@ add_executable(spectrad_tests
   spectrum/instrument_files_test.cpp
   color/coordinates_test.cpp
   color/sigmoid_test.cpp
+  texture/texture_test.cpp
   color/tristimulus_test.cpp
   color/batch_test.cpp
   color/delta_e_test.cpp
@@ -69,7 +70,7 @@ add_executable(spectrad_tests
   numeric/cubature_test.cpp
   render/adaptive_test.cpp
   render/compare_test.cpp)
-target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 spectrad::warnings)
+target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 PkgConfig::OIIO spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spectrad_tests PRIVATE
   SPECTRAD_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/validation/data"

@@ -168,7 +168,8 @@ std::string range_text(const registry::ParamSpec& p) {
 
 Json param_schema(const registry::ParamSpec& p) {
   switch (p.kind) {
-    case registry::ParamKind::Colour:
+    case registry::ParamKind::Colour:  // a spectrum, or a texture of them (docs/textures.md)
+      return Json{{"oneOf", Json::array({Json{{"$ref", "#/$defs/spectrum"}}, Json{{"$ref", "#/$defs/texture"}}})}};
     case registry::ParamKind::Index: return Json{{"$ref", "#/$defs/spectrum"}};
     case registry::ParamKind::Metal:
     case registry::ParamKind::Choice: return Json{{"enum", p.choices}};
@@ -178,7 +179,7 @@ Json param_schema(const registry::ParamSpec& p) {
       Json j{{"type", "number"}};
       if (!std::isinf(p.min)) j[p.min_exclusive ? "exclusiveMinimum" : "minimum"] = p.min;
       if (!std::isinf(p.max)) j["maximum"] = p.max;
-      return j;
+      return Json{{"oneOf", Json::array({j, Json{{"$ref", "#/$defs/number_texture"}}})}};
     }
   }
   return Json::object();

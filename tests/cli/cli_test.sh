@@ -376,6 +376,26 @@ expect_error "shade: a metal without a colour" 2 "surface colour" -- shade "$TMP
 expect_error "ocio-config refuses to overwrite" 2 "--force" -- color ocio-config -o "$TMP/config.ocio"
 OCIO="$TMP/config.ocio" "$BIN" color xyz --spectrum TCS01 --illuminant D65 --json | grep -q "ocio:$TMP/config.ocio" && ok || bad "\$OCIO honoured"
 
+# --- textures (docs/textures.md): a textured scene renders; a bad texture exits 2 naming the
+# scene, the field and the image file, and writes nothing ------------------------------------
+python3 - "$TMP" <<'PY'
+import json, sys
+t = sys.argv[1]
+def scene(albedo):
+    return {"camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "width": 8, "height": 8},
+            "materials": [{"name": "m", "type": "lambert", "albedo": albedo}],
+            "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "m"}],
+            "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1}]}
+json.dump(scene({"uv_grid": 4}), open(f"{t}/tex_grid.json", "w"))
+json.dump(scene({"texture": "missing.png"}), open(f"{t}/tex_missing.json", "w"))
+open(f"{t}/notes.png", "w").write("not pixels\n")
+json.dump(scene({"texture": "notes.png"}), open(f"{t}/tex_notimage.json", "w"))
+PY
+expect_json "render: a textured (UV grid) quad renders in both models" 'd["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and d["per_material"][0]["material"]=="m"' -- render "$TMP/tex_grid.json" --spp 1 --quiet -o "$TMP/tex_grid.exr" --json
+expect_error "render: a missing texture names the scene, the field and the file" 2 "tex_missing.json: field 'materials[0].albedo.texture': '$TMP/missing.png' no such file" -- render "$TMP/tex_missing.json" --spp 1 --quiet -o "$TMP/tex_missing.exr"
+if [ ! -e "$TMP/tex_missing.exr" ]; then ok; else bad "render: a refused texture left an output"; fi
+expect_error "render: a file that is not an image" 2 "cannot be read as an image" -- render "$TMP/tex_notimage.json" --spp 1 --quiet -o "$TMP/tex_notimage.exr"
+
 # --- bad input: exit 2, message names file/line/field, nothing on stdout -----------------
 expect_error "unknown spectrum" 2 "unknown spectrum 'F13'" -- color xyz --spectrum F13 --json
 expect_error "unknown illuminant option named" 2 "--illuminant" -- color xyz --spectrum TCS01 --illuminant nope --json

@@ -7,10 +7,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <utility>
-#include <vector>
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
@@ -85,8 +85,8 @@ TEST_CASE("sigmoid tables: the round trip over a dense grid of reachable colours
           // The table against the per-colour fit, in the renderer's currency: the RGB model's value.
           worst_fit_agreement = std::max(worst_fit_agreement, (back - fit_back).cwiseAbs().maxCoeff());
         }
-    INFO(to_string(sp) << ": " << reachable << " of " << total << " grid colours reachable; worst Delta E2000 "
-                       << worst << " at (" << where.transpose() << "); table vs fit " << worst_fit_agreement
+    INFO(to_string(sp) << ": " << reachable << " of " << total << " grid colours reachable; worst Delta E2000 " << worst
+                       << " at (" << where.transpose() << "); table vs fit " << worst_fit_agreement
                        << "; unpolished lookup " << worst_raw);
     CHECK(reachable > total * 2 / 3);  // ACEScg: 72 %; the D65 spaces more
     CHECK(worst < 1e-3);

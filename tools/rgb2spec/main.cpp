@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const spectrad::SigmoidTable t = spectrad::SigmoidTable::generate(space, res);
     const std::string bytes = t.serialize();
-    spectrad::io::write_file_atomically(argv[2], [&](std::ostream& o) { o.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+    spectrad::io::write_file_atomically(
+        argv[2], [&](std::ostream& o) { o.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("spectrad-rgb2spec: %s, %d^3 x 3 entries in %.1f s -> %s\n", argv[1], res, s, argv[2]);
     return 0;

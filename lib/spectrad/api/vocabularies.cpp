@@ -23,6 +23,7 @@
 #include "spectrad/render/shade_mesh.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
+#include "spectrad/texture/texture.h"
 
 namespace spectrad::api {
 namespace {
@@ -85,6 +86,10 @@ const std::vector<VocabularyInfo>& vocabularies() {
       file_extrapolation_names().info(),
       shade::encoding_names().info(),
       shade::highlight_names().info(),
+      texture::wrap_names().info(),
+      texture::filter_names().info(),
+      texture::out_of_range_names().info(),
+      texture::spectral_rgb_names().info(),
   };
   return all;
 }

@@ -218,8 +218,7 @@ SigmoidModel::Fit SigmoidModel::fit(const Eigen::Vector3d& rgb) const {
 }
 
 SigmoidModel::Fit SigmoidModel::refine(const Eigen::Vector3d& rgb, const SigmoidPolynomial& start) const {
-  if (start.flat || (rgb.x() == rgb.y() && rgb.y() == rgb.z()))
-    return {SigmoidPolynomial::constant(rgb.x()), 0.0, 0};
+  if (start.flat || (rgb.x() == rgb.y() && rgb.y() == rgb.z())) return {SigmoidPolynomial::constant(rgb.x()), 0.0, 0};
   Fit f = solve(rgb, start.c, 12);
   if (f.delta_e76 > 1e-5) {
     Fit g = fit(rgb);
@@ -280,7 +279,8 @@ SigmoidTable SigmoidTable::generate(RgbSpace space, int res, int threads) {
   t.space_ = space;
   t.res_ = res;
   t.z_.resize(static_cast<std::size_t>(res));
-  for (int k = 0; k < res; ++k) t.z_[static_cast<std::size_t>(k)] = static_cast<float>(sigmoid_table_z(k / (res - 1.0)));
+  for (int k = 0; k < res; ++k)
+    t.z_[static_cast<std::size_t>(k)] = static_cast<float>(sigmoid_table_z(k / (res - 1.0)));
   t.data_.assign(static_cast<std::size_t>(3) * res * res * res * 3, 0.0f);
   SigmoidModel::of(space);  // built once, before the threads
   const auto chains = static_cast<std::size_t>(3 * res * res);
@@ -364,8 +364,8 @@ SigmoidTable SigmoidTable::parse(std::string_view bytes, const std::string& orig
   std::memcpy(&version, bytes.data() + 16, 4);
   std::memcpy(&res, bytes.data() + 20, 4);
   if (version != kVersion)
-    throw InputError({origin, 0, "version"}, "version " + std::to_string(version) + ", expected " +
-                                                 std::to_string(kVersion));
+    throw InputError({origin, 0, "version"},
+                     "version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
   if (res < 2 || res > 256) throw InputError({origin, 0, "resolution"}, "must be in [2, 256]");
   const std::string name(bytes.data() + 24, strnlen(bytes.data() + 24, 40));
   SigmoidTable t;

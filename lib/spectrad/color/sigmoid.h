@@ -91,7 +91,7 @@ class SigmoidModel {
 
  private:
   explicit SigmoidModel(RgbSpace space);
-  static constexpr int kSamples = 940;     // two nodes in each 1 nm interval of 360-830 nm
+  static constexpr int kSamples = 940;    // two nodes in each 1 nm interval of 360-830 nm
   static constexpr int kTailStart = 800;  // the first node above 760 nm
   RgbSpace space_;
   std::array<Eigen::Vector3d, kSamples> w_;  // rho = sum_k w_k R(lambda_k)

@@ -4,7 +4,7 @@
 
 #include <cstddef>
 
-#define SPECTRAD_INCBIN(sym, file)                                                                   \
+#define SPECTRAD_INCBIN(sym, file)                                                                           \
   __asm__(".pushsection .rodata\n.balign 64\n.globl " #sym "\n" #sym ":\n.incbin \"" file "\"\n.globl " #sym \
           "_end\n" #sym "_end:\n.popsection\n")
 

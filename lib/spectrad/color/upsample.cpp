@@ -157,8 +157,8 @@ SigmoidFit fit_jakob_hanika(const Eigen::Vector3d& rgb, const std::string& field
   const SigmoidModel::Fit f = SigmoidModel::of(space).fit(rgb);
   SigmoidFit fit;
   fit.spectrum = f.spectrum;
-  fit.coefficients = f.spectrum.flat ? Eigen::Vector3d(0.0, 0.0, flat_coefficient(f.spectrum.flat_value))
-                                     : f.spectrum.c;
+  fit.coefficients =
+      f.spectrum.flat ? Eigen::Vector3d(0.0, 0.0, flat_coefficient(f.spectrum.flat_value)) : f.spectrum.c;
   fit.delta_e76 = f.delta_e76;
   fit.iterations = f.iterations;
   std::lock_guard<std::mutex> g(mu);

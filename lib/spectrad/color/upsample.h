@@ -50,7 +50,7 @@ Spectrum upsample_rgb(const Eigen::Vector3d& rgb, UpsampleMethod method = Upsamp
 /// Jakob & Hanika 2019 coefficients (c0, c1, c2) for `rgb` (each in [0, 1]; InputError
 /// naming `field` otherwise), and the CIE 1976 Delta E of the fit in the solver's model.
 struct SigmoidFit {
-  SigmoidPolynomial spectrum;   ///< the fitted reflectance (flat for greys; the tail rule)
+  SigmoidPolynomial spectrum;    ///< the fitted reflectance (flat for greys; the tail rule)
   Eigen::Vector3d coefficients;  ///< its coefficients (a grey's: 0, 0, S^-1(v))
   double delta_e76 = 0;
   int iterations = 0;

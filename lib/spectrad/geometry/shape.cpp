@@ -147,13 +147,15 @@ std::optional<Hit> intersect(const Shape& s, const Ray& ray) {
       auto h = watertight(ray, s.p, b, c);
       if (!h) h = watertight(ray, s.p, c, d);
       if (!h) return std::nullopt;
-      return make_hit(ray, h->t, s.u.cross(s.v).normalized());
+      return make_hit(ray, h->t, s.u.cross(s.v).normalized());  // surface_uv finds (a, b) from p
     }
     case ShapeKind::Triangle: {
       const Vec3 b = s.has_vertices ? s.pb : Vec3(s.p + s.u), c = s.has_vertices ? s.pc : Vec3(s.p + s.v);
       const auto w = watertight(ray, s.p, b, c);
       if (!w) return std::nullopt;
       Hit h = make_hit(ray, w->t, s.u.cross(s.v).normalized());
+      h.b1 = w->b1;
+      h.b2 = w->b2;
       if (s.has_vertex_normals) {
         const Vec3 ns = w->b0 * s.n0 + w->b1 * s.n1 + w->b2 * s.n2;
         const double len = ns.norm();
@@ -163,6 +165,43 @@ std::optional<Hit> intersect(const Shape& s, const Ray& ray) {
     }
   }
   return std::nullopt;
+}
+
+Vec2 surface_uv(const Shape& s, const Hit& h) {
+  auto turn = [](double x, double y) {  // atan2 as a fraction of a turn in [0, 1)
+    double a = std::atan2(y, x) / (2.0 * kPi);
+    if (a < 0.0) a += 1.0;
+    return a >= 1.0 ? 0.0 : a;
+  };
+  switch (s.kind) {
+    case ShapeKind::Sphere: {
+      const Vec3 n = (h.p - s.p) / s.r;
+      return {turn(n.x(), n.y()), 1.0 - std::acos(std::clamp(n.z(), -1.0, 1.0)) / kPi};
+    }
+    case ShapeKind::Quad: {
+      // p - s.p = a u + b v: a and b from the dual basis of (u, v) in their plane.
+      const Vec3 q = h.p - s.p;
+      const double uu = s.u.dot(s.u), uv = s.u.dot(s.v), vv = s.v.dot(s.v), qu = q.dot(s.u), qv = q.dot(s.v);
+      const double det = uu * vv - uv * uv;
+      return {(qu * vv - qv * uv) / det, (qv * uu - qu * uv) / det};
+    }
+    case ShapeKind::Disk: {
+      Vec3 t, b;
+      warp::orthonormal_basis(s.n, t, b);
+      const Vec3 q = h.p - s.p;
+      return {turn(q.dot(t), q.dot(b)), std::clamp(1.0 - q.norm() / s.r, 0.0, 1.0)};
+    }
+    case ShapeKind::Plane: {
+      Vec3 t, b;
+      warp::orthonormal_basis(s.n, t, b);
+      const Vec3 q = h.p - s.p;
+      return {q.dot(t), q.dot(b)};
+    }
+    case ShapeKind::Triangle:
+      if (s.has_uv) return (1.0 - h.b1 - h.b2) * s.uv0 + h.b1 * s.uv1 + h.b2 * s.uv2;
+      return {h.b1, h.b2};
+  }
+  return Vec2::Zero();
 }
 
 AreaSample sample_area(const Shape& s, const Vec2& u) {

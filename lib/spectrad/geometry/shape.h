@@ -46,9 +46,12 @@ struct Shape {
   Vec3 n0 = Vec3::Zero(), n1 = Vec3::Zero(), n2 = Vec3::Zero();
   bool has_vertices = false;
   Vec3 pb = Vec3::Zero(), pc = Vec3::Zero();  ///< a triangle's second and third vertices (has_vertices)
-  int material = -1;                          ///< index into Scene::materials
-  int emitter = -1;  ///< the scene's area light it belongs to (Scene::area_lights), -1 if it does not emit
-  int object = -1;   ///< index of the scene object (JSON shapes[i]) it came from
+  /// A triangle's texture coordinates at its three vertices (a mesh's OBJ `vt` or PLY u, v).
+  bool has_uv = false;
+  Vec2 uv0 = Vec2::Zero(), uv1 = Vec2::Zero(), uv2 = Vec2::Zero();
+  int material = -1;  ///< index into Scene::materials
+  int emitter = -1;   ///< the scene's area light it belongs to (Scene::area_lights), -1 if it does not emit
+  int object = -1;    ///< index of the scene object (JSON shapes[i]) it came from
 
   double area() const;  ///< [m^2]; infinite for planes
   bool bounded() const { return kind != ShapeKind::Plane; }
@@ -60,7 +63,21 @@ struct Hit {
   Vec3 ng = Vec3::UnitZ(), ns = Vec3::UnitZ();
   bool front = true;  ///< dot(ray.d, ng) < 0
   int shape = -1;
+  double b1 = 0.0, b2 = 0.0;  ///< a triangle's barycentric coordinates of its second and third vertex
 };
+
+/// The texture coordinates (u, v) of a hit on `s` (docs/textures.md, with a picture); texture
+/// space has v = 0 at the image's bottom row, as OBJ and pbrt-v4 have it.
+///   sphere    u = phi / 2 pi, phi = atan2(y, x) in [0, 2 pi) about the world z axis through
+///             the centre; v = 1 - theta / pi, theta from +z (v = 1 at the top, 0 at the bottom)
+///             (pbrt-v4's full sphere)
+///   quad      the corner p is (0, 0), p + u is (1, 0), p + v is (0, 1)
+///   disk      u = phi / 2 pi about n from the frame's first tangent (warp::orthonormal_basis;
+///             +x for n = +z), v = 1 - rho / r (1 at the centre, 0 on the rim) (pbrt-v4's disk)
+///   plane     metres along the frame's two tangents from p (a texture repeats every metre)
+///   triangle  its vertices' coordinates interpolated, or without them the barycentric
+///             coordinates (b1, b2) of its second and third vertex
+Vec2 surface_uv(const Shape& s, const Hit& h);
 
 /// A triangle with vertices a, b, c exactly (normal (b - a) x (c - a)).
 Shape make_triangle(const Vec3& a, const Vec3& b, const Vec3& c);

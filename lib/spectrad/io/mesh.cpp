@@ -57,18 +57,21 @@ class Tokens {
 
 // The (position, normal) pair of a face corner, hashed for the corner map.
 struct CornerHash {
-  std::size_t operator()(const std::pair<long, long>& k) const noexcept {
-    return std::hash<std::uint64_t>()(static_cast<std::uint64_t>(k.first) * 0x9e3779b97f4a7c15ULL ^
-                                      static_cast<std::uint64_t>(k.second));
+  std::size_t operator()(const std::array<long, 3>& k) const noexcept {
+    return std::hash<std::uint64_t>()(
+        (static_cast<std::uint64_t>(k[0]) * 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint64_t>(k[1])) *
+            0xbf58476d1ce4e5b9ULL ^
+        static_cast<std::uint64_t>(k[2]));
   }
 };
 
 Mesh read_obj(const std::string& path) {
   const std::string text = read_text_file(path, std::size_t{2} << 30);
   std::vector<Eigen::Vector3d> pos, nrm;
-  std::unordered_map<std::pair<long, long>, std::uint32_t, CornerHash> corner;  // (v, vn) -> output vertex
+  std::vector<Eigen::Vector2d> tex;
+  std::unordered_map<std::array<long, 3>, std::uint32_t, CornerHash> corner;  // (v, vt, vn) -> output vertex
   Mesh m;
-  bool any_normal = false, any_without = false;
+  bool any_normal = false, any_without = false, any_uv = false, any_without_uv = false;
   std::vector<std::uint32_t> poly;
   text::for_each_line(text, path, [&](int ln, std::string_view raw) {
     Tokens ts(raw);
@@ -91,6 +94,17 @@ Mesh read_obj(const std::string& path) {
     } else if (w == "vn") {
       if (nrm.size() >= kMaxVertices) throw InputError({path, ln, "vn"}, "more than 5e7 normals");
       nrm.push_back(vec("vn"));
+    } else if (w == "vt") {
+      if (tex.size() >= kMaxVertices) throw InputError({path, ln, "vt"}, "more than 5e7 texture coordinates");
+      Eigen::Vector2d t = Eigen::Vector2d::Zero();  // "vt u [v [w]]": v defaults to 0, w is unused
+      std::string_view tok;
+      for (int k = 0; k < 3 && ts.next(tok); ++k) {
+        const auto d = parse_finite_double(tok);
+        if (!d) throw InputError({path, ln, "vt"}, "'" + std::string(tok) + "' is not a finite number");
+        if (k < 2) t[k] = *d;
+      }
+      if (tok.empty()) throw InputError({path, ln, "vt"}, "needs at least u");
+      tex.push_back(t);
     } else if (w == "f") {
       poly.clear();
       std::string_view ref;
@@ -111,14 +125,20 @@ Mesh read_obj(const std::string& path) {
           return i;
         };
         const long v = index(ref.substr(0, a), pos.size(), "vertex");
-        long n = -1;
+        long n = -1, t = -1;
         if (a != std::string_view::npos && b != a && b + 1 < ref.size())
           n = index(ref.substr(b + 1), nrm.size(), "normal");
+        if (a != std::string_view::npos) {
+          const std::string_view vt = b == a ? ref.substr(a + 1) : ref.substr(a + 1, b - a - 1);
+          if (!vt.empty()) t = index(vt, tex.size(), "texture coordinate");
+        }
         (n >= 0 ? any_normal : any_without) = true;
-        auto [it, inserted] = corner.try_emplace({v, n}, static_cast<std::uint32_t>(m.positions.size()));
+        (t >= 0 ? any_uv : any_without_uv) = true;
+        auto [it, inserted] = corner.try_emplace({v, t, n}, static_cast<std::uint32_t>(m.positions.size()));
         if (inserted) {
           m.positions.push_back(pos[static_cast<std::size_t>(v)]);
           m.normals.push_back(n >= 0 ? nrm[static_cast<std::size_t>(n)] : Eigen::Vector3d::Zero());
+          m.uvs.push_back(t >= 0 ? tex[static_cast<std::size_t>(t)] : Eigen::Vector2d::Zero());
         }
         poly.push_back(it->second);
       }
@@ -128,6 +148,9 @@ Mesh read_obj(const std::string& path) {
   if (m.triangles.empty()) throw InputError({path, 0, "f"}, "no faces");
   if (any_normal && any_without) throw InputError({path, 0, "f"}, "some face corners have normals and some do not");
   if (!any_normal) m.normals.clear();
+  if (any_uv && any_without_uv)
+    throw InputError({path, 0, "f"}, "some face corners have texture coordinates and some do not");
+  if (!any_uv) m.uvs.clear();
   return m;
 }
 
@@ -240,12 +263,18 @@ Mesh read_ply(const std::string& path, bool require_faces) {
   bool have_vertex = false, have_face = false;
   for (const Element& e : elements) {
     if (have_vertex && (have_face || !require_faces)) break;  // later elements are ignored
-    int ix[6] = {-1, -1, -1, -1, -1, -1};
+    int ix[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     int fi = -1;
     static const char* names[6] = {"x", "y", "z", "nx", "ny", "nz"};
+    // Texture coordinates under their common names (the first pair found).
+    static const char* uv_names[4][2] = {
+        {"u", "v"}, {"s", "t"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
     for (std::size_t j = 0; j < e.props.size(); ++j) {
       for (int k = 0; k < 6; ++k)
         if (e.props[j].name == names[k] && !e.props[j].list) ix[k] = static_cast<int>(j);
+      for (const auto& uvn : uv_names)
+        for (int k = 0; k < 2; ++k)
+          if (e.props[j].name == uvn[k] && !e.props[j].list && ix[6 + k] < 0) ix[6 + k] = static_cast<int>(j);
       if (e.props[j].list && (e.props[j].name == "vertex_indices" || e.props[j].name == "vertex_index"))
         fi = static_cast<int>(j);
     }
@@ -257,6 +286,7 @@ Mesh read_ply(const std::string& path, bool require_faces) {
     }
     if (is_face && fi < 0) throw InputError({path, 0, "vertex_indices"}, "face element has no vertex_indices list");
     const bool normals = is_vertex && ix[3] >= 0 && ix[4] >= 0 && ix[5] >= 0;
+    const bool uvs = is_vertex && ix[6] >= 0 && ix[7] >= 0;
     // A binary element without properties occupies no bytes, whatever its count (a header
     // claiming 10^8 of them must not cost 10^8 iterations).
     if (binary && e.props.empty()) continue;
@@ -316,6 +346,11 @@ Mesh read_ply(const std::string& path, bool require_faces) {
           const Eigen::Vector3d nn(vals[ix[3]], vals[ix[4]], vals[ix[5]]);
           if (!nn.allFinite()) throw InputError({path, binary ? 0 : lineno, "nx"}, "not finite (" + where + ")");
           m.normals.push_back(nn);
+        }
+        if (uvs) {
+          const Eigen::Vector2d t(vals[ix[6]], vals[ix[7]]);
+          if (!t.allFinite()) throw InputError({path, binary ? 0 : lineno, "u"}, "not finite (" + where + ")");
+          m.uvs.push_back(t);
         }
       }
       if (is_face) add_fan(m, poly, path, binary ? 0 : lineno);

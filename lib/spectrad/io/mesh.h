@@ -1,11 +1,13 @@
 #pragma once
 // Triangle meshes from Wavefront OBJ and Stanford PLY files, for scenes.
 //
-// OBJ: "v x y z", "vn x y z", "f a b c ..." with references v, v/vt, v//vn or v/vt/vn
-// (1-based, negative = relative to the end); polygons are split into fans. A face corner
-// with a normal index gets that normal (a vertex is emitted per distinct (v, vn) pair).
+// OBJ: "v x y z", "vn x y z", "vt u [v [w]]", "f a b c ..." with references v, v/vt, v//vn
+// or v/vt/vn (1-based, negative = relative to the end); polygons are split into fans. A face
+// corner with a normal or texture index gets that normal or those coordinates (a vertex is
+// emitted per distinct (v, vt, vn) triple); either every corner has one or none.
 // PLY: format ascii 1.0 or binary_little_endian 1.0; element vertex with x, y, z and
-// optionally nx, ny, nz (float or double; other scalar properties skipped); element face
+// optionally nx, ny, nz and texture coordinates u, v (or s, t, texture_u, texture_v,
+// texture_s, texture_t) (float or double; other scalar properties skipped); element face
 // with a list property vertex_indices (or vertex_index) of any integer types; polygons
 // split into fans; other elements after the faces are ignored.
 // Limits, checked before allocating: 5e7 vertices, 1e8 triangles.
@@ -20,6 +22,7 @@ namespace spectrad::io {
 struct Mesh {
   std::vector<Eigen::Vector3d> positions;
   std::vector<Eigen::Vector3d> normals;  ///< empty, or one per position
+  std::vector<Eigen::Vector2d> uvs;      ///< texture coordinates: empty, or one per position
   std::vector<std::array<std::uint32_t, 3>> triangles;
 };
 

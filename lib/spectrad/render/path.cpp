@@ -124,6 +124,12 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     }
     if (ns.dot(wo) <= 0.0) ns = ng;  // shading normal facing away: use the geometric one
     const brdf::Brdf* b = material(mat, inside);
+    brdf::BrdfPtr textured;  // a textured material's model at this point, alive for the vertex
+    if (mat.textured()) {
+      const brdf::BuiltModel here = mat.at(geometry::surface_uv(shape, *hit), rgb_);
+      textured = inside && here.inside ? here.inside : here.outside;
+      b = textured.get();
+    }
     Frame f;
     f.n = ns;
     warp::orthonormal_basis(ns, f.t, f.b);

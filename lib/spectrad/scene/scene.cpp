@@ -20,6 +20,15 @@ light::Emission ParamPair::emission() const {
   return light::Emission(spectral, lines, rgb).with_lookup_table(300.0, 1100.0);
 }
 
+brdf::BuiltModel Material::at(const Vec2& uv, bool rgb_model) const {
+  brdf::ModelArgs a = rgb_model ? *args_rgb : *args_spectral;
+  for (const ColourTexture& t : colour_textures)
+    a.set(t.name, rgb_model ? brdf::DualParam{Param(0.0), Param::rgb(t.texture->rgb(uv))}
+                            : brdf::DualParam{t.texture->spectral(uv), Param(0.0)});
+  for (const NumberTexture& t : number_textures) a.set(t.name, t.texture->value(uv));
+  return spec->make(a);
+}
+
 Ray Camera::ray(double x, double y) const {
   // Pinhole: the image plane at unit distance spans tan(fov/2) vertically.
   const Vec3 w = (look_at - eye).normalized();

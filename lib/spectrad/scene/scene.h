@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 
 #include "spectrad/brdf/brdf.h"
+#include "spectrad/brdf/registry.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/types.h"
 #include "spectrad/color/upsample.h"
@@ -34,6 +35,7 @@
 #include "spectrad/spectrum/param.h"
 #include "spectrad/spectrum/sampled.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/texture/texture.h"
 #include "spectrad/vocabulary.h"
 
 namespace spectrad::scene {
@@ -85,6 +87,25 @@ struct Material {
   /// paths through it keep only their hero wavelength (pbrt-v4 TerminateSecondary).
   bool dispersive = false;
   std::vector<std::pair<std::string, ParamPair>> params;  ///< for reports
+
+  /// Textured parameters (texture/texture.h): the model is built at each surface point with
+  /// their values there (at()); `spectral` and `rgb` above are built with their values at
+  /// (1/2, 1/2), for what does not vary (flags, transmission).
+  struct ColourTexture {
+    std::string name;
+    texture::TexturePtr texture;
+  };
+  struct NumberTexture {
+    std::string name;
+    texture::ScalarTexturePtr texture;
+  };
+  std::vector<ColourTexture> colour_textures;
+  std::vector<NumberTexture> number_textures;
+  const brdf::ModelSpec* spec = nullptr;                           ///< the registry's model
+  std::shared_ptr<const brdf::ModelArgs> args_spectral, args_rgb;  ///< its arguments, textures aside
+  bool textured() const { return !colour_textures.empty() || !number_textures.empty(); }
+  /// The model in one colour model with every texture's value at `uv`.
+  brdf::BuiltModel at(const Vec2& uv, bool rgb_model) const;
 };
 
 /// A light that is not a shape, as the scene file describes it (Scene::emitters() holds the

@@ -84,6 +84,31 @@ Material parse_material(const Context& c, const json& j, const std::string& path
       }
       continue;
     }
+    if (is_texture(o.raw(key)) && (p.kind == brdf::ParamKind::Colour || p.kind == brdf::ParamKind::Number)) {
+      // A textured parameter: the template models take its value at the centre of texture space.
+      const Vec2 centre(0.5, 0.5);
+      if (p.kind == brdf::ParamKind::Colour) {
+        texture::TexturePtr t = colour_texture(c, o.raw(key), o.at(key));
+        if (t->max_value() > 1.0 + 1e-6)
+          o.fail("a reflectance texture must stay <= 1 (it reaches " + std::to_string(t->max_value()) + ")", key);
+        ParamPair q;
+        q.spectral = t->spectral(centre).spectrum();
+        q.rgb = t->rgb(centre);
+        q.description = "texture " + t->description();
+        m.params.emplace_back(key, q);
+        spectral.set(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
+        rgb.set(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
+        m.colour_textures.push_back({key, std::move(t)});
+      } else {
+        texture::ScalarTexturePtr t = number_texture(c, o.raw(key), o.at(key), p.min, p.max, p.min_exclusive);
+        ParamPair q;
+        q.description = "texture " + t->description();
+        m.params.emplace_back(key, q);
+        both(key, t->value(centre));
+        m.number_textures.push_back({key, std::move(t)});
+      }
+      continue;
+    }
     switch (p.kind) {
       case brdf::ParamKind::Colour:
       case brdf::ParamKind::Index: {
@@ -121,6 +146,11 @@ Material parse_material(const Context& c, const json& j, const std::string& path
   m.dispersive = bs.dispersive;
   m.rgb = br.outside;
   m.rgb_inside = br.inside;
+  if (m.textured()) {
+    m.spec = &spec;
+    m.args_spectral = std::make_shared<const brdf::ModelArgs>(spectral);
+    m.args_rgb = std::make_shared<const brdf::ModelArgs>(rgb);
+  }
   return m;
 }
 
@@ -187,6 +217,12 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
         tr.n1 = mesh.normals[tri[1]].normalized();
         tr.n2 = mesh.normals[tri[2]].normalized();
         if (!tr.n0.allFinite() || !tr.n1.allFinite() || !tr.n2.allFinite()) tr.has_vertex_normals = false;
+      }
+      if (!mesh.uvs.empty()) {
+        tr.has_uv = true;
+        tr.uv0 = mesh.uvs[tri[0]];
+        tr.uv1 = mesh.uvs[tri[1]];
+        tr.uv2 = mesh.uvs[tri[2]];
       }
       s.shapes.push_back(tr);
     }

@@ -29,6 +29,14 @@ Param Param::rgb(const Eigen::Vector3d& channels) {
   return p;
 }
 
+Param Param::texels(const TexelMix& mix) {
+  if (mix.source == nullptr || mix.n < 1 || mix.n > 4) throw std::logic_error("Param::texels: an empty mix");
+  Param p;
+  p.kind_ = Kind::Texels;
+  p.texels_ = mix;
+  return p;
+}
+
 SampledSpectrum Param::at(const SampledWavelengths& l) const {
   if (l.size() > static_cast<std::size_t>(kMaxWavelengths))  // entry points check input sets
     throw std::logic_error("Param::at: more slots than a SampledSpectrum holds");
@@ -46,6 +54,14 @@ SampledSpectrum Param::at(const SampledWavelengths& l) const {
       memo_store(uid_, l, v);
       return v;
     }
+    case Kind::Texels: {
+      if (l.is_rgb()) mismatch("a texture's spectral texels evaluated at the RGB model's channels");
+      SampledSpectrum v = SampledSpectrum::Zero(n);
+      for (int k = 0; k < texels_.n; ++k)
+        texels_.source->accumulate(texels_.texel[static_cast<std::size_t>(k)],
+                                   texels_.weight[static_cast<std::size_t>(k)], l, v.data());
+      return v;
+    }
   }
   return SampledSpectrum::Zero(n);
 }
@@ -59,9 +75,27 @@ double Param::at(const SampledWavelengths& l, std::size_t slot) const {
     case Kind::Spectral:
       if (l.is_rgb()) mismatch("a spectral parameter evaluated at the RGB model's channels");
       return spectrum_(l.nm(slot));
+    case Kind::Texels: {
+      if (l.is_rgb()) mismatch("a texture's spectral texels evaluated at the RGB model's channels");
+      double v = 0.0;
+      for (int k = 0; k < texels_.n; ++k)
+        v += texels_.weight[static_cast<std::size_t>(k)] *
+             texels_.source->value(texels_.texel[static_cast<std::size_t>(k)], l.nm(slot));
+      return v;
+    }
   }
   return 0.0;
 }
+
+namespace {
+// sum_k w_k f(texel_k) over a mix.
+template <class F>
+double mix_sum(const TexelMix& m, F f) {
+  double s = 0.0;
+  for (int k = 0; k < m.n; ++k) s += m.weight[static_cast<std::size_t>(k)] * f(m.texel[static_cast<std::size_t>(k)]);
+  return s;
+}
+}  // namespace
 
 double Param::mean() const {
   switch (kind_) {
@@ -71,6 +105,7 @@ double Param::mean() const {
       const auto [lo, hi] = usable(spectrum_, 380.0, 780.0);
       return hi > lo ? integrate(spectrum_, lo, hi) / (hi - lo) : 0.0;
     }
+    case Kind::Texels: return mix_sum(texels_, [&](std::uint32_t t) { return texels_.source->mean(t); });
   }
   return 0.0;
 }
@@ -86,6 +121,12 @@ bool Param::is_zero() const {
         if (spectrum_(nm) != 0.0) return false;
       return true;
     }
+    case Kind::Texels:
+      for (int k = 0; k < texels_.n; ++k)
+        if (texels_.weight[static_cast<std::size_t>(k)] != 0.0 &&
+            texels_.source->max(texels_.texel[static_cast<std::size_t>(k)]) != 0.0)
+          return false;
+      return true;
   }
   return false;
 }
@@ -94,6 +135,9 @@ bool Param::is_zero() const {
 std::pair<double, double> Param::extrema() const {
   if (kind_ == Kind::Constant) return {constant_, constant_};
   if (kind_ == Kind::Rgb) return {rgb_.minCoeff(), rgb_.maxCoeff()};
+  if (kind_ == Kind::Texels)
+    return {mix_sum(texels_, [&](std::uint32_t t) { return texels_.source->min(t); }),
+            mix_sum(texels_, [&](std::uint32_t t) { return texels_.source->max(t); })};
   const auto [lo, hi] = usable(spectrum_, kVisibleMinNm, kVisibleMaxNm);
   double a = spectrum_(hi), b = a;
   for (double nm = lo; nm <= hi; nm += 1.0) {
@@ -106,11 +150,18 @@ std::pair<double, double> Param::extrema() const {
 
 Spectrum Param::spectrum() const {
   if (kind_ == Kind::Rgb) throw std::logic_error("Param::spectrum: an RGB-model parameter has no spectrum");
+  if (kind_ == Kind::Texels) {
+    const TexelMix m = texels_;
+    return Spectrum::analytic(
+        [m](double nm) { return mix_sum(m, [&](std::uint32_t t) { return m.source->value(t, nm); }); }, kVisibleMinNm,
+        kVisibleMaxNm, Extrapolation::Clamp, {"texels", "reflectance", "1", "a texture's texels at a point"});
+  }
   return kind_ == Kind::Constant ? constant_spectrum(constant_) : spectrum_;
 }
 
 Eigen::Vector3d Param::channels() const {
-  if (kind_ == Kind::Spectral) throw std::logic_error("Param::channels: a spectral parameter has no RGB channels");
+  if (kind_ == Kind::Spectral || kind_ == Kind::Texels)
+    throw std::logic_error("Param::channels: a spectral parameter has no RGB channels");
   return kind_ == Kind::Constant ? Eigen::Vector3d::Constant(constant_) : rgb_;
 }
 

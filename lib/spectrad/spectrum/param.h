@@ -5,13 +5,18 @@
 //   constant   the same number in every colour model (a grey reflectance, alpha-free IOR);
 //   spectral   a Spectrum, evaluated at the wavelengths of a set (spectral and bands models);
 //   rgb        the RGB model's three channel values in the working space
-//              (docs/conventions.md, "The RGB model").
+//              (docs/conventions.md, "The RGB model");
+//   texels     a texture's spectral texels at one surface point: up to four texels of a
+//              TexelSource (texture/texture.h) and their filter weights, evaluated at the
+//              wavelengths of a set as the weighted sum of the texels' spectra.
 //
 // at() evaluates the parameter at the slots of a SampledWavelengths set of the matching
 // kind; an RGB parameter at wavelengths, or a spectrum at RGB channels, is a programming
 // error (std::logic_error), never a silent reinterpretation. Every reduction a model
 // computes once from its parameters (the lobe-selection probability, "is this lobe zero")
 // is taken in the parameter's own model by mean() and is_zero().
+#include <array>
+#include <cstdint>
 #include <string>
 #include <utility>
 
@@ -22,9 +27,31 @@
 
 namespace spectrad {
 
+/// The spectral texels of a texture (texture/texture.h implements it), as a Param reads them.
+class TexelSource {
+ public:
+  virtual ~TexelSource() = default;
+  /// out[j] += w * R_texel(l.nm(j)) for every slot j of `l`.
+  virtual void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const = 0;
+  /// R_texel(nm).
+  virtual double value(std::uint32_t texel, double nm) const = 0;
+  /// The texel's mean over 380-780 nm, and its smallest and largest value over 360-830 nm.
+  virtual double mean(std::uint32_t texel) const = 0;
+  virtual double min(std::uint32_t texel) const = 0;
+  virtual double max(std::uint32_t texel) const = 0;
+};
+
+/// Up to four texels of one source with their weights (a filter's footprint).
+struct TexelMix {
+  const TexelSource* source = nullptr;
+  std::array<std::uint32_t, 4> texel{};
+  std::array<double, 4> weight{};
+  int n = 0;
+};
+
 class Param {
  public:
-  enum class Kind { Constant, Spectral, Rgb };
+  enum class Kind { Constant, Spectral, Rgb, Texels };
 
   /// A constant (dimension as the parameter's).
   Param(double constant = 0.0);  // NOLINT(google-explicit-constructor): a number is a parameter
@@ -32,6 +59,8 @@ class Param {
   Param(Spectrum spectrum);  // NOLINT(google-explicit-constructor): a spectrum is a parameter
   /// The RGB model's channel values.
   static Param rgb(const Eigen::Vector3d& channels);
+  /// A texture's texels at a point (the source must outlive the parameter: the scene owns it).
+  static Param texels(const TexelMix& mix);
 
   Kind kind() const noexcept { return kind_; }
   bool is_constant() const noexcept { return kind_ == Kind::Constant; }
@@ -50,12 +79,14 @@ class Param {
   /// false for a spectrum not defined on all of it, so nothing is skipped wrongly).
   bool is_zero() const;
   /// The smallest and largest value in the parameter's own model (a spectrum sampled every
-  /// 1 nm over 360-830 nm, within its domain).
+  /// 1 nm over 360-830 nm, within its domain; for texels the weighted sums of the texels'
+  /// extremes, bounds that hold).
   double min() const { return extrema().first; }
   double max() const { return extrema().second; }
 
-  /// The spectrum (Kind::Spectral) or the constant as a spectrum (Kind::Constant);
-  /// std::logic_error for an RGB parameter.
+  /// The spectrum (Kind::Spectral), the constant as a spectrum (Kind::Constant), or the
+  /// texels' weighted spectrum (valid while the texture lives); std::logic_error for an RGB
+  /// parameter.
   Spectrum spectrum() const;
   /// The channels (Kind::Rgb) or the constant three times; std::logic_error for a spectrum.
   Eigen::Vector3d channels() const;
@@ -66,6 +97,7 @@ class Param {
   double constant_ = 0.0;
   Spectrum spectrum_;
   Eigen::Vector3d rgb_ = Eigen::Vector3d::Zero();
+  TexelMix texels_;
   std::uint64_t uid_ = fresh_identity();  ///< the content's memo key (sampled.h)
 };
 

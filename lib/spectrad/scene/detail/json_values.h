@@ -14,6 +14,7 @@
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/texture/texture.h"
 
 namespace spectrad::scene::json_values {
 
@@ -127,7 +128,7 @@ struct Context {
 // Runs `f`, turning an input error of the library (which names a field, not where in the
 // scene it was) into one that names the scene and the JSON path.
 template <class F>
-auto at_path(const Context& c, const std::string& path, F&& f) {
+decltype(auto) at_path(const Context& c, const std::string& path, F&& f) {  // a reference stays one
   try {
     return f();
   } catch (const InputError& e) {
@@ -140,6 +141,14 @@ auto at_path(const Context& c, const std::string& path, F&& f) {
 Spectrum named_spectrum(const Context& c, const std::string& name, const std::string& path);
 /// A reflectance parameter (0..1, RGB given as RGB) and an index of refraction, in both models.
 ParamPair reflectance_param(const Context& c, const json& v, const std::string& path);
+
+// Textures (scene/textures.cpp): the forms {"texture": FILE, ...}, {"checkerboard": [A, B]},
+// {"uv_grid": CELLS} of a colour parameter, and {"texture": FILE, "channel", "range", ...} of a
+// number parameter with the range [min, max] it must stay in.
+bool is_texture(const json& v);
+texture::TexturePtr colour_texture(const Context& c, const json& v, const std::string& path);
+texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const std::string& path, double min,
+                                         double max, bool min_exclusive);
 ParamPair index_param(const Context& c, const json& v, const std::string& path);
 
 enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };

@@ -1,0 +1,135 @@
+// Textured material parameters in scene files (docs/textures.md, docs/scene-format.md): the
+// JSON forms of a texture, read into texture/texture.h's objects. Every error names the scene
+// and the JSON path; errors about an image name the image file too.
+#include <filesystem>
+
+#include "spectrad/scene/detail/json_values.h"
+#include "spectrad/texture/image.h"
+#include "spectrad/texture/texture.h"
+
+namespace spectrad::scene::json_values {
+
+namespace {
+
+std::string resolve(const Context& c, const std::string& file) {
+  if (std::filesystem::path(file).is_absolute()) return file;
+  return (std::filesystem::path(c.base_dir) / file).string();
+}
+
+// [a, b], both finite (and > 0 when `positive`).
+texture::Vec2 pair_of(Obj& o, const std::string& key, texture::Vec2 def, bool positive) {
+  if (!o.has(key)) return def;
+  const json& v = o.raw(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    o.fail("must be an array of 2 numbers", key);
+  const texture::Vec2 p(v[0].get<double>(), v[1].get<double>());
+  if (!p.allFinite()) o.fail("must be finite", key);
+  if (positive && !(p.minCoeff() > 0.0)) o.fail("must be > 0", key);
+  return p;
+}
+
+template <class E>
+E choice(Obj& o, const std::string& key, const Vocabulary<E>& vocabulary, E def) {
+  if (!o.has(key)) return def;
+  const std::string text = o.str(key);
+  const Entry<E>* e = vocabulary.find(text);
+  if (!e) o.fail(vocabulary.refusal(text), key);
+  return e->value;
+}
+
+texture::Sampling sampling(Obj& o) {
+  texture::Sampling s;
+  s.wrap = choice(o, "wrap", texture::wrap_names(), texture::Wrap::Repeat);
+  s.filter = choice(o, "filter", texture::filter_names(), texture::Filter::Bilinear);
+  s.scale = pair_of(o, "uv_scale", texture::Vec2::Ones(), false);
+  s.offset = pair_of(o, "uv_offset", texture::Vec2::Zero(), false);
+  return s;
+}
+
+}  // namespace
+
+bool is_texture(const json& v) {
+  return v.is_object() && (v.contains("texture") || v.contains("checkerboard") || v.contains("uv_grid"));
+}
+
+texture::TexturePtr colour_texture(const Context& c, const json& v, const std::string& path) {
+  Obj o(v, path, c.source);
+  int forms = 0;
+  for (const char* k : {"texture", "checkerboard", "uv_grid"}) forms += o.has(k) ? 1 : 0;
+  if (forms != 1) o.fail("needs exactly one of texture, checkerboard, uv_grid");
+  texture::TexturePtr t;
+  if (o.has("checkerboard")) {
+    const json& pair = o.raw("checkerboard");
+    if (!pair.is_array() || pair.size() != 2) o.fail("must be an array of two reflectances", "checkerboard");
+    const ParamPair a = reflectance_param(c, pair[0], o.at("checkerboard") + "[0]");
+    const ParamPair b = reflectance_param(c, pair[1], o.at("checkerboard") + "[1]");
+    const texture::Vec2 checks = pair_of(o, "checks", texture::Vec2(8, 8), true);
+    t = texture::make_checkerboard(a.in(false), a.rgb, b.in(false), b.rgb, checks,
+                                   "checkerboard of " + a.description + " and " + b.description);
+  } else {
+    const texture::Sampling s = sampling(o);
+    const InputLocation where{c.source, 0, path};
+    if (o.has("uv_grid")) {
+      const int cells = o.integer("uv_grid", 8, 1, 64);
+      t = texture::make_rgb_image(texture::uv_grid_image(32 * cells, cells), {"lin_rec709", s}, c.space, where);
+    } else {
+      const std::string file = resolve(c, o.str("texture"));
+      const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+      if (texture::spectral_channels(im).size() >= 2) {
+        const texture::SpectralRgb rgb = choice(o, "rgb", texture::spectral_rgb_names(), texture::SpectralRgb::Spectra);
+        t = texture::make_spectral_image(im, s, c.space, rgb, where);
+      } else {
+        texture::RgbImageOptions opt;
+        opt.sampling = s;
+        opt.space = o.str("space", "");
+        opt.out_of_range = choice(o, "out_of_range", texture::out_of_range_names(), texture::OutOfRange::Clamp);
+        t = texture::make_rgb_image(im, opt, c.space, where);
+      }
+    }
+  }
+  o.done();
+  return t;
+}
+
+texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const std::string& path, double min,
+                                         double max, bool min_exclusive) {
+  Obj o(v, path, c.source);
+  const std::string file = resolve(c, o.str("texture"));
+  const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+  int channel = 0;
+  if (o.has("channel")) {
+    const json& ch = o.raw("channel");
+    if (ch.is_string()) {
+      channel = im.channel(ch.get<std::string>());
+      if (channel < 0) o.fail("'" + file + "' has no channel '" + ch.get<std::string>() + "'", "channel");
+    } else {
+      channel = o.integer("channel", 0, 0, im.channels - 1);
+    }
+  }
+  const texture::Vec2 range = pair_of(o, "range", texture::Vec2(0, 1), false);
+  // Numbers are data, used as stored unless the file says it was sRGB-encoded.
+  const std::string encoding = o.str("encoding", "linear");
+  if (encoding != "linear" && encoding != "srgb") o.fail("must be \"linear\" or \"srgb\"", "encoding");
+  const bool srgb = encoding == "srgb";
+  texture::Sampling s = sampling(o);
+  if (s.wrap == texture::Wrap::Black)
+    o.fail("a number texture cannot wrap to black (0 may be outside its range)", "wrap");
+  o.done();
+  std::vector<float> values(static_cast<std::size_t>(im.width) * im.height);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    double t = im.pixels[i * static_cast<std::size_t>(im.channels) + static_cast<std::size_t>(channel)];
+    if (srgb) t = srgb_decode(t);
+    values[i] = static_cast<float>(range.x() + (range.y() - range.x()) * t);
+  }
+  auto tex = std::make_shared<texture::ScalarTexture>(std::move(values), im.width, im.height, s,
+                                                      file + " channel " + std::to_string(channel));
+  const double lo = tex->min_value(), hi = tex->max_value();
+  if (lo < min || (min_exclusive && lo <= min) || hi > max)
+    throw InputError({c.source, 0, path}, "'" + file + "' gives values in [" + std::to_string(lo) + ", " +
+                                              std::to_string(hi) + "], outside the parameter's range " +
+                                              (min_exclusive ? "(" : "[") + std::to_string(min) + ", " +
+                                              std::to_string(max) + "] (map the texels with \"range\")");
+  return tex;
+}
+
+}  // namespace spectrad::scene::json_values

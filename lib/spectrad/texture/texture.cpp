@@ -1,0 +1,517 @@
+#include "spectrad/texture/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <span>
+#include <sstream>
+
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/ocio_pipeline.h"
+#include "spectrad/color/rgb_model.h"
+#include "spectrad/color/sigmoid.h"
+#include "spectrad/error.h"
+#include "spectrad/numeric/parallel.h"
+#include "spectrad/spectrum/visible.h"
+
+namespace spectrad::texture {
+
+const Vocabulary<Wrap>& wrap_names() {
+  static constexpr Entry<Wrap> kTerms[] = {
+      {Wrap::Repeat, {"repeat", "the texture tiles the plane (u and v modulo 1)", ""}},
+      {Wrap::Clamp, {"clamp", "coordinates outside [0, 1] take the edge texel", ""}},
+      {Wrap::Mirror, {"mirror", "the texture tiles with every other copy mirrored", ""}},
+      {Wrap::Black, {"black", "outside [0, 1] the parameter is 0 in both colour models", ""}},
+  };
+  static constexpr Vocabulary<Wrap> kVocabulary("texture-wrap", "a wrap mode", "texture coordinates outside [0, 1]",
+                                                kTerms);
+  return kVocabulary;
+}
+
+const Vocabulary<Filter>& filter_names() {
+  static constexpr Entry<Filter> kTerms[] = {
+      {Filter::Nearest, {"nearest", "the texel whose area holds (u, v)", ""}},
+      {Filter::Bilinear, {"bilinear", "the four nearest texel centres, weighted bilinearly", ""}},
+  };
+  static constexpr Vocabulary<Filter> kVocabulary("texture-filter", "a texture filter", "how texels are blended",
+                                                  kTerms);
+  return kVocabulary;
+}
+
+const Vocabulary<OutOfRange>& out_of_range_names() {
+  static constexpr Entry<OutOfRange> kTerms[] = {
+      {OutOfRange::Clamp, {"clamp", "channels below 0 or above 1 are clamped, and counted in the report", ""}},
+      {OutOfRange::Error, {"error", "a channel below 0 or above 1 is an error naming the texel", ""}},
+  };
+  static constexpr Vocabulary<OutOfRange> kVocabulary("texture-out-of-range", "a policy",
+                                                      "reflectance texels outside [0, 1]", kTerms);
+  return kVocabulary;
+}
+
+const Vocabulary<SpectralRgb>& spectral_rgb_names() {
+  static constexpr Entry<SpectralRgb> kTerms[] = {
+      {SpectralRgb::Spectra, {"spectra", "the RGB model sees each texel's spectrum's RGB-model value (default)", ""}},
+      {SpectralRgb::Stored, {"stored", "the RGB model sees the file's own R, G, B channels (linear Rec. 709)", ""}},
+  };
+  static constexpr Vocabulary<SpectralRgb> kVocabulary("spectral-texture-rgb", "a choice",
+                                                       "what the RGB model sees of a spectral texture", kTerms);
+  return kVocabulary;
+}
+
+// ---- lookups --------------------------------------------------------------------------------
+
+namespace {
+// A texel index along one axis of n texels, or -1 for Wrap::Black outside.
+long wrap_index(long i, long n, Wrap w) {
+  switch (w) {
+    case Wrap::Repeat: return ((i % n) + n) % n;
+    case Wrap::Clamp: return std::clamp(i, 0L, n - 1);
+    case Wrap::Mirror: {
+      const long m = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return m < n ? m : 2 * n - 1 - m;
+    }
+    case Wrap::Black: return i < 0 || i >= n ? -1 : i;
+  }
+  return -1;
+}
+}  // namespace
+
+Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s) {
+  const Vec2 uv = s.scale.cwiseProduct(uv_in) + s.offset;
+  // Continuous texel coordinates with the centres at integers; image rows run down, v up.
+  const double x = uv.x() * width - 0.5, y = (1.0 - uv.y()) * height - 0.5;
+  Footprint f;
+  auto add = [&](long xi, long yi, double w) {
+    const long a = wrap_index(xi, width, s.wrap), b = wrap_index(yi, height, s.wrap);
+    if (a < 0 || b < 0 || w == 0.0) return;
+    f.texel[static_cast<std::size_t>(f.n)] = static_cast<std::uint32_t>(b * width + a);
+    f.weight[static_cast<std::size_t>(f.n)] = w;
+    ++f.n;
+  };
+  if (!std::isfinite(x) || !std::isfinite(y)) return f;
+  if (s.filter == Filter::Nearest) {
+    add(static_cast<long>(std::floor(x + 0.5)), static_cast<long>(std::floor(y + 0.5)), 1.0);
+    return f;
+  }
+  const double x0 = std::floor(x), y0 = std::floor(y);
+  const double fx = x - x0, fy = y - y0;
+  const auto xi = static_cast<long>(x0), yi = static_cast<long>(y0);
+  add(xi, yi, (1 - fx) * (1 - fy));
+  add(xi + 1, yi, fx * (1 - fy));
+  add(xi, yi + 1, (1 - fx) * fy);
+  add(xi + 1, yi + 1, fx * fy);
+  return f;
+}
+
+ScalarTexture::ScalarTexture(std::vector<float> values, int width, int height, Sampling s, std::string description)
+    : v_(std::move(values)), w_(width), h_(height), s_(s), description_(std::move(description)) {
+  const auto [lo, hi] = std::minmax_element(v_.begin(), v_.end());
+  min_ = *lo;
+  max_ = *hi;
+}
+
+double ScalarTexture::value(const Vec2& uv) const {
+  const Footprint f = footprint(uv, w_, h_, s_);
+  double v = 0.0;
+  for (int k = 0; k < f.n; ++k)
+    v += f.weight[static_cast<std::size_t>(k)] * static_cast<double>(v_[f.texel[static_cast<std::size_t>(k)]]);
+  return v;
+}
+
+namespace {
+
+std::string texel_name(const Image& im, std::size_t texel) {
+  return "texel (" + std::to_string(texel % static_cast<std::size_t>(im.width)) + ", " +
+         std::to_string(texel / static_cast<std::size_t>(im.width)) + ")";
+}
+
+// Bounds of a texel's spectrum for Param::mean / min / max (every 5 nm).
+template <class F>
+std::array<float, 3> spectrum_bounds(F f) {
+  double sum = 0.0, lo = f(kVisibleMinNm), hi = lo;
+  int n = 0;
+  for (double nm = kVisibleMinNm; nm <= kVisibleMaxNm; nm += 5.0) {
+    const double v = f(nm);
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+    if (nm >= 380.0 && nm <= 780.0) {
+      sum += v;
+      ++n;
+    }
+  }
+  return {static_cast<float>(sum / n), static_cast<float>(lo), static_cast<float>(hi)};
+}
+
+// ---- RGB images --------------------------------------------------------------------------
+
+class RgbImage final : public Texture, public TexelSource {
+ public:
+  RgbImage(int w, int h, Sampling s) : w_(w), h_(h), s_(s) {}
+
+  Param spectral(const Vec2& uv) const override {
+    const Footprint f = footprint(uv, w_, h_, s_);
+    if (f.n == 0) return Param(0.0);
+    TexelMix m;
+    m.source = this;
+    m.n = f.n;
+    m.texel = f.texel;
+    m.weight = f.weight;
+    return Param::texels(m);
+  }
+  Eigen::Vector3d rgb(const Vec2& uv) const override {
+    const Footprint f = footprint(uv, w_, h_, s_);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int k = 0; k < f.n; ++k) {
+      const float* p = &rgb_[static_cast<std::size_t>(f.texel[static_cast<std::size_t>(k)]) * 3];
+      c += f.weight[static_cast<std::size_t>(k)] * Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    return c;
+  }
+  std::string description() const override { return description_; }
+  double max_value() const override { return max_; }
+
+  void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const override {
+    const SigmoidPolynomial& s = colours_[index_[texel]];
+    for (std::size_t j = 0; j < l.size(); ++j) out[j] += w * s(l.nm(j));
+  }
+  double value(std::uint32_t texel, double nm) const override { return colours_[index_[texel]](nm); }
+  double mean(std::uint32_t texel) const override { return bounds_[index_[texel]][0]; }
+  double min(std::uint32_t texel) const override { return bounds_[index_[texel]][1]; }
+  double max(std::uint32_t texel) const override { return bounds_[index_[texel]][2]; }
+
+  int w_, h_;
+  Sampling s_;
+  std::vector<float> rgb_;                    // linear working-space RGB per texel
+  std::vector<std::uint32_t> index_;          // texel -> distinct colour
+  std::vector<SigmoidPolynomial> colours_;    // distinct colours' reflectances
+  std::vector<std::array<float, 3>> bounds_;  // their mean, min, max
+  std::string description_;
+  double max_ = 0;
+};
+
+// The colour space's primaries and whether its transfer is sRGB's.
+std::pair<std::string, bool> decode_space(const std::string& space, const InputLocation& where) {
+  if (space == "srgb") return {"lin_rec709", true};
+  if (space == "display_p3") return {"lin_p3d65", true};
+  if (rgb_space_names().find(space) != nullptr) return {space, false};
+  throw InputError({where.source, where.line, where.field + ".space"},
+                   "'" + space +
+                       "' is not a texture colour space: srgb, display_p3 (sRGB transfer), "
+                       "lin_rec709, acescg, lin_rec2020, lin_p3d65 (linear)");
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                              const InputLocation& where, UpsampleStats* stats) {
+  auto fail = [&](const std::string& what, const std::string& sub = "") {
+    return InputError({where.source, where.line, sub.empty() ? where.field : where.field + "." + sub},
+                      "'" + im.path + "' " + what);
+  };
+  // The channels: named R, G, B; else 1 (grey), 3 (RGB) or 4 (RGBA, alpha unused).
+  std::array<int, 3> ch{};
+  bool named = true;
+  for (int c = 0; c < 3; ++c) {
+    ch[static_cast<std::size_t>(c)] = im.channel(o.channels[static_cast<std::size_t>(c)]);
+    named = named && ch[static_cast<std::size_t>(c)] >= 0;
+  }
+  if (!named) {
+    if (im.channels == 1)
+      ch = {0, 0, 0};
+    else if (im.channels == 3 || im.channels == 4)
+      ch = {0, 1, 2};
+    else
+      throw fail("has " + std::to_string(im.channels) +
+                 " channels; an RGB texture takes 1 (grey), 3 (RGB) or 4 (RGBA), or channels named R, G and B");
+  }
+  const std::string space = o.space.empty() ? (im.float_data ? "lin_rec709" : "srgb") : o.space;
+  const auto [primaries, srgb_transfer] = decode_space(space, where);
+  const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
+  auto t = std::make_shared<RgbImage>(im.width, im.height, o.sampling);
+  t->rgb_.resize(n * 3);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      const double v = im.pixels[i * im.channels + static_cast<std::size_t>(ch[static_cast<std::size_t>(c)])];
+      t->rgb_[i * 3 + static_cast<std::size_t>(c)] = static_cast<float>(srgb_transfer ? srgb_decode(v) : v);
+    }
+  const std::string target = to_string(working);
+  if (primaries != target) OcioPipeline::builtin().convert(t->rgb_, primaries, target);
+  // Reflectances outside [0, 1]: clamped and counted, or refused.
+  UpsampleStats st;
+  st.texels = static_cast<long>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bool out = false;
+    for (int c = 0; c < 3; ++c) {
+      float& v = t->rgb_[i * 3 + static_cast<std::size_t>(c)];
+      if (v < 0.0f || v > 1.0f) {
+        if (o.out_of_range == OutOfRange::Error)
+          throw fail(texel_name(im, i) + " has " + std::string(1, "RGB"[c]) + " = " + std::to_string(v) + " in " +
+                     target + ", outside the reflectances' [0, 1] (out_of_range \"clamp\" clamps them)");
+        v = std::clamp(v, 0.0f, 1.0f);
+        out = true;
+      }
+    }
+    st.clamped += out ? 1 : 0;
+  }
+  // One fit per distinct colour (textures repeat colours: an 8-bit image has at most 2^24).
+  std::map<std::array<float, 3>, std::uint32_t> distinct;
+  t->index_.resize(n);
+  std::vector<std::array<float, 3>> keys;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::array<float, 3> k{t->rgb_[i * 3], t->rgb_[i * 3 + 1], t->rgb_[i * 3 + 2]};
+    const auto [it, fresh] = distinct.emplace(k, static_cast<std::uint32_t>(keys.size()));
+    if (fresh) keys.push_back(k);
+    t->index_[i] = it->second;
+  }
+  const SigmoidTable& table = SigmoidTable::builtin(working);
+  t->colours_.resize(keys.size());
+  t->bounds_.resize(keys.size());
+  std::vector<double> residual(keys.size());
+  numeric::parallel_for(keys.size(), 256, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      const SigmoidModel::Fit f = table.upsample(Eigen::Vector3d(keys[k][0], keys[k][1], keys[k][2]));
+      t->colours_[k] = f.spectrum;
+      residual[k] = f.delta_e76;
+      t->bounds_[k] = spectrum_bounds([&](double nm) { return f.spectrum(nm); });
+    }
+  });
+  st.distinct = static_cast<long>(keys.size());
+  for (const double r : residual) {
+    st.unreachable += r > 1e-3 ? 1 : 0;
+    st.worst_delta_e76 = std::max(st.worst_delta_e76, r);
+  }
+  for (const auto& b : t->bounds_) t->max_ = std::max(t->max_, static_cast<double>(b[2]));
+  std::ostringstream d;
+  d << im.path << " (" << im.width << " x " << im.height << ", " << space << " -> " << target << ", " << st.distinct
+    << " colours, jakob-hanika2019 per texel";
+  if (st.clamped > 0) d << "; " << st.clamped << " texels clamped to [0, 1]";
+  if (st.unreachable > 0)
+    d << "; " << st.unreachable << " colours beyond the sigmoids' reach (worst Delta E76 " << st.worst_delta_e76 << ")";
+  d << ")";
+  t->description_ = d.str();
+  if (stats) *stats = st;
+  return t;
+}
+
+// ---- spectral images ------------------------------------------------------------------------
+
+std::optional<double> spectral_channel_nm(const std::string& name, const std::string& prefix) {
+  if (name.size() <= prefix.size() + 3 || name.compare(0, prefix.size() + 1, prefix + ".") != 0 ||
+      name.compare(name.size() - 2, 2, "nm") != 0)
+    return std::nullopt;
+  std::string num = name.substr(prefix.size() + 1, name.size() - prefix.size() - 3);
+  std::replace(num.begin(), num.end(), ',', '.');  // Fichet et al. write the decimal mark as ','
+  if (num.empty() || num.find_first_not_of("0123456789.") != std::string::npos) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(num, &used);
+    if (used != num.size() || !(v > 0.0)) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::pair<double, int>> spectral_channels(const Image& im, const std::string& prefix) {
+  std::vector<std::pair<double, int>> out;
+  for (int c = 0; c < im.channels; ++c)
+    if (const auto nm = spectral_channel_nm(im.channel_names[static_cast<std::size_t>(c)], prefix))
+      out.emplace_back(*nm, c);
+  return out;
+}
+
+namespace {
+
+class SpectralImage final : public Texture, public TexelSource {
+ public:
+  SpectralImage(int w, int h, Sampling s) : w_(w), h_(h), s_(s) {}
+
+  Param spectral(const Vec2& uv) const override {
+    const Footprint f = footprint(uv, w_, h_, s_);
+    if (f.n == 0) return Param(0.0);
+    TexelMix m;
+    m.source = this;
+    m.n = f.n;
+    m.texel = f.texel;
+    m.weight = f.weight;
+    return Param::texels(m);
+  }
+  Eigen::Vector3d rgb(const Vec2& uv) const override {
+    const Footprint f = footprint(uv, w_, h_, s_);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int k = 0; k < f.n; ++k) {
+      const float* p = &rgb_[static_cast<std::size_t>(f.texel[static_cast<std::size_t>(k)]) * 3];
+      c += f.weight[static_cast<std::size_t>(k)] * Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    return c;
+  }
+  std::string description() const override { return description_; }
+  double max_value() const override { return max_; }
+
+  double value(std::uint32_t texel, double nm) const override {
+    const float* v = &values_[static_cast<std::size_t>(texel) * nm_.size()];
+    if (nm <= nm_.front()) return v[0];
+    if (nm >= nm_.back()) return v[nm_.size() - 1];
+    const std::size_t i =
+        regular_ ? std::min(static_cast<std::size_t>((nm - nm_.front()) / step_), nm_.size() - 2)
+                 : static_cast<std::size_t>(std::upper_bound(nm_.begin(), nm_.end(), nm) - nm_.begin()) - 1;
+    const double a = (nm - nm_[i]) / (nm_[i + 1] - nm_[i]);
+    return (1.0 - a) * static_cast<double>(v[i]) + a * static_cast<double>(v[i + 1]);
+  }
+  void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const override {
+    for (std::size_t j = 0; j < l.size(); ++j) out[j] += w * value(texel, l.nm(j));
+  }
+  double mean(std::uint32_t texel) const override { return bounds_[texel][0]; }
+  double min(std::uint32_t texel) const override { return bounds_[texel][1]; }
+  double max(std::uint32_t texel) const override { return bounds_[texel][2]; }
+
+  int w_, h_;
+  Sampling s_;
+  std::vector<double> nm_;
+  bool regular_ = false;
+  double step_ = 0;
+  std::vector<float> values_, rgb_;
+  std::vector<std::array<float, 3>> bounds_;
+  std::string description_;
+  double max_ = 0;
+};
+
+}  // namespace
+
+std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampling& s, RgbSpace working,
+                                                   SpectralRgb rgb_mode, const InputLocation& where) {
+  auto fail = [&](const std::string& what, const std::string& sub = "") {
+    return InputError({where.source, where.line, sub.empty() ? where.field : where.field + "." + sub},
+                      "'" + im.path + "' " + what);
+  };
+  auto ch = spectral_channels(im, "T");
+  if (ch.size() < 2)
+    throw fail(
+        "has no spectral reflectance channels T.<wavelength>nm (at least two; Fichet et al. 2021's layout); "
+        "it has " +
+        std::to_string(im.channels) + " channels");
+  std::sort(ch.begin(), ch.end());
+  for (std::size_t k = 1; k < ch.size(); ++k)
+    if (ch[k].first == ch[k - 1].first)
+      throw fail("has a second channel at " + std::to_string(ch[k].first) + " nm",
+                 im.channel_names[static_cast<std::size_t>(ch[k].second)]);
+  auto t = std::make_shared<SpectralImage>(im.width, im.height, s);
+  for (const auto& c : ch) t->nm_.push_back(c.first);
+  t->step_ = t->nm_[1] - t->nm_[0];
+  t->regular_ = true;
+  for (std::size_t k = 1; k < t->nm_.size(); ++k)
+    t->regular_ = t->regular_ && std::abs(t->nm_[k] - t->nm_[k - 1] - t->step_) < 1e-9 * t->step_;
+  const std::size_t n = static_cast<std::size_t>(im.width) * im.height, m = ch.size();
+  t->values_.resize(n * m);
+  long negative = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < m; ++k) {
+      float v = im.pixels[i * im.channels + static_cast<std::size_t>(ch[k].second)];
+      if (v < 0.0f) {  // measurement noise below 0: held at 0, counted
+        v = 0.0f;
+        ++negative;
+      }
+      t->values_[i * m + k] = v;
+    }
+  t->bounds_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t->bounds_[i] = spectrum_bounds([&](double nm) { return t->value(static_cast<std::uint32_t>(i), nm); });
+    t->max_ = std::max(t->max_, static_cast<double>(t->bounds_[i][2]));
+  }
+  // The RGB model: the spectra's values through the linear map of the texels' samples
+  // (the RGB model is linear in the reflectance: one column per wavelength, from the hat
+  // function of that sample, held beyond the ends like the texels), or the stored channels.
+  t->rgb_.resize(n * 3);
+  std::string rgb_note;
+  if (rgb_mode == SpectralRgb::Spectra) {
+    Eigen::Matrix<double, 3, Eigen::Dynamic> M(3, static_cast<Eigen::Index>(m));
+    for (std::size_t k = 0; k < m; ++k) {
+      std::vector<double> hat(m, 0.0);
+      hat[k] = 1.0;
+      const Spectrum h(WavelengthGrid::irregular(t->nm_), hat, Extrapolation::Clamp, {"hat", "reflectance", "1", ""});
+      M.col(static_cast<Eigen::Index>(k)) = rgb_model_reflectance(h, working);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Map<const Eigen::VectorXf> v(&t->values_[i * m], static_cast<Eigen::Index>(m));
+      const Eigen::Vector3d c = M * v.cast<double>();
+      for (int c3 = 0; c3 < 3; ++c3) t->rgb_[i * 3 + static_cast<std::size_t>(c3)] = static_cast<float>(c[c3]);
+    }
+    rgb_note = "RGB model from the spectra";
+  } else {
+    const int r = im.channel("R"), g = im.channel("G"), b = im.channel("B");
+    if (r < 0 || g < 0 || b < 0) throw fail("has no R, G and B channels for rgb \"stored\"", "rgb");
+    for (std::size_t i = 0; i < n; ++i) {
+      t->rgb_[i * 3] = im.pixels[i * im.channels + static_cast<std::size_t>(r)];
+      t->rgb_[i * 3 + 1] = im.pixels[i * im.channels + static_cast<std::size_t>(g)];
+      t->rgb_[i * 3 + 2] = im.pixels[i * im.channels + static_cast<std::size_t>(b)];
+    }
+    if (working != RgbSpace::LinRec709) OcioPipeline::builtin().convert(t->rgb_, "lin_rec709", to_string(working));
+    rgb_note = "RGB model from the file's R, G, B as linear Rec. 709";
+  }
+  std::ostringstream d;
+  d << im.path << " (" << im.width << " x " << im.height << ", spectral, " << m << " wavelengths " << t->nm_.front()
+    << "-" << t->nm_.back() << " nm, held beyond; " << rgb_note;
+  if (negative > 0) d << "; " << negative << " samples below 0 held at 0";
+  d << ")";
+  t->description_ = d.str();
+  return t;
+}
+
+// ---- checkerboard and the UV grid -----------------------------------------------------------
+
+namespace {
+class Checkerboard final : public Texture {
+ public:
+  Checkerboard(Param as, Eigen::Vector3d ar, Param bs, Eigen::Vector3d br, Vec2 checks, std::string d)
+      : as_(std::move(as)), bs_(std::move(bs)), ar_(ar), br_(br), checks_(checks), d_(std::move(d)) {
+    max_ = std::max({as_.max(), bs_.max(), ar_.maxCoeff(), br_.maxCoeff()});
+  }
+  bool first(const Vec2& uv) const {
+    const auto i = static_cast<long>(std::floor(uv.x() * checks_.x()));
+    const auto j = static_cast<long>(std::floor(uv.y() * checks_.y()));
+    return ((i + j) % 2 + 2) % 2 == 0;
+  }
+  Param spectral(const Vec2& uv) const override { return first(uv) ? as_ : bs_; }
+  Eigen::Vector3d rgb(const Vec2& uv) const override { return first(uv) ? ar_ : br_; }
+  std::string description() const override { return d_; }
+  double max_value() const override { return max_; }
+
+ private:
+  Param as_, bs_;
+  Eigen::Vector3d ar_, br_;
+  Vec2 checks_;
+  std::string d_;
+  double max_ = 0;
+};
+}  // namespace
+
+std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, Eigen::Vector3d a_rgb, Param b_spectral,
+                                                 Eigen::Vector3d b_rgb, Vec2 checks, std::string description) {
+  return std::make_shared<Checkerboard>(std::move(a_spectral), a_rgb, std::move(b_spectral), b_rgb, checks,
+                                        std::move(description));
+}
+
+Image uv_grid_image(int size, int cells) {
+  Image im;
+  im.path = "<uv grid>";
+  im.width = im.height = size;
+  im.channels = 3;
+  im.channel_names = {"R", "G", "B"};
+  im.format = "builtin";
+  im.float_data = true;
+  im.pixels.resize(static_cast<std::size_t>(size) * size * 3);
+  const int cell = size / cells;
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      float* p = &im.pixels[(static_cast<std::size_t>(y) * size + x) * 3];
+      const int i = x / cell, j = (size - 1 - y) / cell;  // j counts cells from v = 0 (the bottom)
+      const bool line = x % cell == 0 || (size - 1 - y) % cell == 0;
+      p[0] = line ? 0.9f : static_cast<float>((i + 0.5) / cells);
+      p[1] = line ? 0.9f : static_cast<float>((j + 0.5) / cells);
+      p[2] = line ? 0.9f : 0.1f;
+    }
+  return im;
+}
+
+}  // namespace spectrad::texture

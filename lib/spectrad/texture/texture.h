@@ -1,0 +1,155 @@
+#pragma once
+// Textures: material parameters that vary over a surface (docs/textures.md).
+//
+// A texture answers, at texture coordinates (u, v) (geometry::surface_uv), a parameter in
+// both colour models: the spectral model's Param (a texture's spectral texels, Param::texels)
+// and the RGB model's linear working-space RGB. Kinds:
+//   RGB image       a file read through OpenImageIO (texture/image.h), its transfer decoded
+//                   (sRGB or linear) and its primaries converted to the scene's working
+//                   space by OpenColorIO (float32); the spectral model's texels are
+//                   Jakob-Hanika reflectances fitted per texel at load (the table's lookup
+//                   polished, color/sigmoid.h), blended by the filter's weights
+//                   (Mitsuba 3's way; docs/textures.md has the measurement against pbrt-v4's
+//                   per-lookup upsampling).
+//   spectral image  a spectral OpenEXR (Fichet, Pacanowski & Wilkie 2021, "An OpenEXR Layout
+//                   for Spectral Images", JCGT 10(3)): channels T.<lambda>nm (reflective),
+//                   linear between its wavelengths and held beyond them; the RGB model sees
+//                   the spectra's RGB-model values (default) or the file's own R, G, B.
+//   checkerboard    two parameters alternating in checks of (1 / nu) x (1 / nv).
+//   scalar image    one channel of an image, for a number parameter (roughness, an exponent).
+//
+// Texel (x, y) of a W x H image (row 0 at the top) covers u in [x / W, (x + 1) / W] and
+// v in [1 - (y + 1) / H, 1 - y / H]; its centre is sampled exactly at the centre's (u, v).
+// Filters: nearest, or bilinear between the four nearest texel centres. Wrap modes for
+// coordinates outside [0, 1]: repeat, clamp (to the edge texel), mirror, black (0 in both
+// models). Coordinates are first mapped by u' = scale_u u + offset_u (v likewise).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "spectrad/color/types.h"
+#include "spectrad/spectrum/param.h"
+#include "spectrad/texture/image.h"
+#include "spectrad/vocabulary.h"
+
+namespace spectrad::texture {
+
+using Vec2 = Eigen::Vector2d;
+
+enum class Wrap { Repeat, Clamp, Mirror, Black };
+enum class Filter { Nearest, Bilinear };
+const Vocabulary<Wrap>& wrap_names();      ///< "texture-wrap"
+const Vocabulary<Filter>& filter_names();  ///< "texture-filter"
+
+struct Sampling {
+  Wrap wrap = Wrap::Repeat;
+  Filter filter = Filter::Bilinear;
+  Vec2 scale = Vec2::Ones(), offset = Vec2::Zero();
+};
+
+/// The texels a lookup reads and their weights (n = 0: outside under Wrap::Black).
+struct Footprint {
+  std::array<std::uint32_t, 4> texel{};
+  std::array<double, 4> weight{};
+  int n = 0;
+};
+Footprint footprint(const Vec2& uv, int width, int height, const Sampling& s);
+
+/// A colour parameter (reflectance [1]) that varies over a surface.
+class Texture {
+ public:
+  virtual ~Texture() = default;
+  /// The spectral model's value at uv.
+  virtual Param spectral(const Vec2& uv) const = 0;
+  /// The RGB model's value at uv (linear, the scene's working space).
+  virtual Eigen::Vector3d rgb(const Vec2& uv) const = 0;
+  /// One line for reports: the source, its size, its encoding and space, what was clamped.
+  virtual std::string description() const = 0;
+  /// The largest value either model can return (a reflectance texture is checked <= 1).
+  virtual double max_value() const = 0;
+};
+using TexturePtr = std::shared_ptr<const Texture>;
+
+/// A number parameter that varies over a surface.
+class ScalarTexture {
+ public:
+  ScalarTexture(std::vector<float> values, int width, int height, Sampling s, std::string description);
+  double value(const Vec2& uv) const;
+  double min_value() const { return min_; }
+  double max_value() const { return max_; }
+  const std::string& description() const { return description_; }
+
+ private:
+  std::vector<float> v_;
+  int w_, h_;
+  Sampling s_;
+  std::string description_;
+  double min_ = 0, max_ = 0;
+};
+using ScalarTexturePtr = std::shared_ptr<const ScalarTexture>;
+
+/// How an RGB image's reflectances outside [0, 1] (after conversion to the working space)
+/// are treated: clamped with a count in the description, or refused.
+enum class OutOfRange { Clamp, Error };
+const Vocabulary<OutOfRange>& out_of_range_names();  ///< "texture-out-of-range"
+
+struct RgbImageOptions {
+  /// The file's colour space as OCIO names it: "srgb" or "display_p3" (sRGB transfer),
+  /// "lin_rec709", "acescg", "lin_rec2020", "lin_p3d65" (linear); empty: "srgb" for integer
+  /// files, "lin_rec709" for floating-point ones (EXR, HDR, float TIFF).
+  std::string space;
+  Sampling sampling;
+  OutOfRange out_of_range = OutOfRange::Clamp;
+  /// The channels read as R, G, B (default "R", "G", "B", else the first three; a one-channel
+  /// image is grey).
+  std::array<std::string, 3> channels{"R", "G", "B"};
+};
+
+/// Statistics of an RGB image's upsampling, for reports and tests.
+struct UpsampleStats {
+  long texels = 0, distinct = 0;  ///< texels, distinct colours fitted
+  long clamped = 0;               ///< texels with a channel outside [0, 1], clamped
+  long unreachable = 0;           ///< fitted colours the sigmoid family misses by Delta E76 > 1e-3
+  double worst_delta_e76 = 0;     ///< the largest fit residual
+};
+
+/// An RGB reflectance image in the scene's working space `working` (its sigmoid table's
+/// space). Errors are InputErrors at `where` (the scene and the texture's JSON path), their
+/// messages naming the image file.
+std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                              const InputLocation& where, UpsampleStats* stats = nullptr);
+
+enum class SpectralRgb { Spectra, Stored };
+const Vocabulary<SpectralRgb>& spectral_rgb_names();  ///< "spectral-texture-rgb"
+
+/// A spectral OpenEXR image (T.<lambda>nm channels; InputError naming the file when it has
+/// none, or two at one wavelength). The RGB model: the RGB-model reflectance of each texel's
+/// spectrum in `working` (SpectralRgb::Spectra), or the file's R, G, B channels as linear
+/// Rec. 709 converted to `working` (Stored).
+std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampling& s, RgbSpace working,
+                                                   SpectralRgb rgb, const InputLocation& where);
+
+/// Two parameters (spectral and RGB-model values) in checks; `checks` per unit of u and v.
+std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, Eigen::Vector3d a_rgb, Param b_spectral,
+                                                 Eigen::Vector3d b_rgb, Vec2 checks, std::string description);
+
+/// The UV test grid as a linear Rec. 709 float image, `size` x `size` texels: `cells` x `cells`
+/// cells, the cell (i, j) counted from u = 0 and v = 0 coloured (i + 1/2) / cells in red and
+/// (j + 1/2) / cells in green (blue 0.1), with one-texel lines of 0.9 grey on each cell's
+/// u = i / cells and v = j / cells edges.
+Image uv_grid_image(int size = 256, int cells = 8);
+
+/// The wavelengths [nm] of an image's spectral channels T.<lambda>nm (Fichet et al. 2021,
+/// Sec. 3: "<prefix>.<value><unit>" with ',' as the decimal mark; units nm, um, pm, Hz...
+/// only nm is read here), in the order found; empty when it has none.
+std::vector<std::pair<double, int>> spectral_channels(const Image& im, const std::string& prefix = "T");
+/// One channel name's wavelength, if it is "<prefix>.<number>nm".
+std::optional<double> spectral_channel_nm(const std::string& name, const std::string& prefix);
+
+}  // namespace spectrad::texture

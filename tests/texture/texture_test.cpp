@@ -1,0 +1,404 @@
+// Textures (texture/texture.h, geometry::surface_uv, the scene's texture forms). Truths used:
+// the filter's definition (weights of a known point, exact texel centres), the documented UV
+// conventions evaluated on hand-placed points, images written by OpenImageIO in each format and
+// read back (orientation: row 0 at the top, v = 0 at the bottom), a textured quad under a
+// directional light against L = rho E / pi with rho the texel's own value, and every refusal
+// naming the file and the field.
+#include <catch2/catch.hpp>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/LU>
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/observer.h"
+#include "spectrad/color/rgb_model.h"
+#include "spectrad/color/sigmoid.h"
+#include "spectrad/color/tristimulus.h"
+#include "spectrad/error.h"
+#include "spectrad/geometry/shape.h"
+#include "spectrad/io/mesh.h"
+#include "spectrad/numeric/constants.h"
+#include "spectrad/render/renderer.h"
+#include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/integrate.h"
+#include "spectrad/texture/image.h"
+#include "spectrad/texture/texture.h"
+#include "support/jobs.h"
+
+using namespace spectrad;
+using spectrad::test::InFreshFolder;
+using texture::Vec2;
+using Vec3 = Eigen::Vector3d;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Writes `px` (w x h x c floats, row 0 at the top) with OpenImageIO in the file's format.
+void write_image(const std::string& path, int w, int h, int c, const std::vector<float>& px,
+                 OIIO::TypeDesc type = OIIO::TypeDesc::FLOAT, std::vector<std::string> names = {}) {
+  auto out = OIIO::ImageOutput::create(path);
+  REQUIRE(out);
+  OIIO::ImageSpec spec(w, h, c, type);
+  if (!names.empty()) spec.channelnames = names;
+  REQUIRE(out->open(path, spec));
+  REQUIRE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+  out->close();
+}
+
+const InputLocation kWhere{"scene.json", 0, "materials[0].albedo"};
+
+}  // namespace
+
+TEST_CASE("textures: the filter's footprint and the wrap modes", "[texture]") {
+  texture::Sampling s;
+  s.filter = texture::Filter::Bilinear;
+  // A texel centre is read alone: texel (1, 0) of a 4 x 2 image is at u = 1.5 / 4, v = 1 - 0.5 / 2.
+  texture::Footprint f = texture::footprint({1.5 / 4, 0.75}, 4, 2, s);
+  double wsum = 0;
+  for (int k = 0; k < f.n; ++k) {
+    wsum += f.weight[k];
+    if (f.weight[k] > 0.999) CHECK(f.texel[k] == 1u);
+  }
+  CHECK(wsum == Approx(1.0).margin(1e-15));
+  // A quarter of the way between the centres of texels (0, 1) and (1, 1) (row 1 is v in [0, 1/2]).
+  f = texture::footprint({(0.5 + 0.25) / 4, 0.25}, 4, 2, s);
+  std::vector<double> w(8, 0.0);
+  for (int k = 0; k < f.n; ++k) w[f.texel[k]] += f.weight[k];
+  CHECK(w[4] == Approx(0.75));
+  CHECK(w[5] == Approx(0.25));
+  // Nearest: the texel whose area holds the point.
+  s.filter = texture::Filter::Nearest;
+  f = texture::footprint({0.99 / 4, 0.51}, 4, 2, s);
+  REQUIRE(f.n == 1);
+  CHECK(f.texel[0] == 0u);
+  // Wrap modes at u = 1.1 (beyond the right edge by 0.4 texel of a 4-texel row).
+  auto first = [&](texture::Wrap m, double u) {
+    s.wrap = m;
+    const texture::Footprint g = texture::footprint({u, 0.75}, 4, 2, s);
+    return g.n == 0 ? -1 : static_cast<int>(g.texel[0]);
+  };
+  CHECK(first(texture::Wrap::Repeat, 1.1) == 0);
+  CHECK(first(texture::Wrap::Clamp, 1.1) == 3);
+  CHECK(first(texture::Wrap::Mirror, 1.1) == 3);
+  CHECK(first(texture::Wrap::Mirror, 1.3) == 2);
+  CHECK(first(texture::Wrap::Black, 1.1) == -1);
+  CHECK(first(texture::Wrap::Repeat, -0.1) == 3);
+  // uv_scale and uv_offset map the coordinates first.
+  s.wrap = texture::Wrap::Repeat;
+  s.scale = {2, 1};
+  s.offset = {0.25, 0};
+  f = texture::footprint({0.0, 0.75}, 4, 2, s);  // u' = 0.25: texel 1
+  CHECK(f.texel[0] == 1u);
+}
+
+TEST_CASE("textures: UV conventions of every shape", "[texture][geometry]") {
+  auto hit_at = [](const geometry::Shape& s, const Vec3& from, const Vec3& to) {
+    const geometry::Ray r{from, (to - from).normalized()};
+    const auto h = geometry::intersect(s, r);
+    REQUIRE(h);
+    return geometry::surface_uv(s, *h);
+  };
+  // Quad: corner p = (0, 0), p + u = (1, 0), p + v = (0, 1).
+  geometry::Shape q;
+  q.kind = geometry::ShapeKind::Quad;
+  q.p = Vec3(-1, -1, 0);
+  q.u = Vec3(2, 0, 0);
+  q.v = Vec3(0, 3, 0);
+  CHECK(hit_at(q, {-0.999, -0.999, 1}, {-0.999, -0.999, 0}).isApprox(Vec2(0.0005, 0.001 / 3), 1e-9));
+  CHECK(hit_at(q, {0.5, 0.5, 1}, {0.5, 0.5, 0}).isApprox(Vec2(0.75, 0.5), 1e-12));
+  CHECK(hit_at(q, {0.999, 1.999, 1}, {0.999, 1.999, 0}).isApprox(Vec2(0.9995, 2.999 / 3), 1e-9));
+  // Sphere: v = 1 at the top (+z), 0.5 on the equator, u = phi / 2 pi from +x towards +y.
+  geometry::Shape sp;
+  sp.kind = geometry::ShapeKind::Sphere;
+  sp.p = Vec3(1, 2, 3);
+  sp.r = 0.5;
+  Vec2 uv = hit_at(sp, {1, 2, 10}, {1, 2, 3});
+  CHECK(uv.y() == Approx(1.0).margin(1e-12));
+  uv = hit_at(sp, {1, 10, 3}, {1, 2, 3});  // phi = 90 degrees
+  CHECK(uv.x() == Approx(0.25).margin(1e-12));
+  CHECK(uv.y() == Approx(0.5).margin(1e-12));
+  uv = hit_at(sp, {1, -10, 3}, {1, 2, 3});  // phi = 270 degrees
+  CHECK(uv.x() == Approx(0.75).margin(1e-12));
+  uv = hit_at(sp, {1, 2, -10}, {1, 2, 3});
+  CHECK(uv.y() == Approx(0.0).margin(1e-12));
+  // Disk with normal +z: the frame's first tangent is +x; v = 1 at the centre, 0 at the rim.
+  geometry::Shape d;
+  d.kind = geometry::ShapeKind::Disk;
+  d.p = Vec3::Zero();
+  d.n = Vec3::UnitZ();
+  d.r = 2.0;
+  uv = hit_at(d, {0, 1, 1}, {0, 1, 0});
+  CHECK(uv.x() == Approx(0.25).margin(1e-12));
+  CHECK(uv.y() == Approx(0.5).margin(1e-12));
+  uv = hit_at(d, {1e-9, 0, 1}, {1e-9, 0, 0});
+  CHECK(uv.y() == Approx(1.0).margin(1e-8));
+  // Triangle: its vertices' coordinates, interpolated; without them the barycentrics.
+  geometry::Shape t = geometry::make_triangle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0));
+  uv = hit_at(t, {0.25, 0.5, 1}, {0.25, 0.5, 0});
+  CHECK(uv.isApprox(Vec2(0.25, 0.5), 1e-12));
+  t.has_uv = true;
+  t.uv0 = Vec2(0.5, 0.5);
+  t.uv1 = Vec2(1.0, 0.5);
+  t.uv2 = Vec2(0.5, 1.0);
+  uv = hit_at(t, {0.25, 0.5, 1}, {0.25, 0.5, 0});
+  CHECK(uv.isApprox(Vec2(0.625, 0.75), 1e-12));
+}
+
+TEST_CASE("textures: the UV grid's corners land where the docs say, in every file format", "[texture][io]") {
+  InFreshFolder here("spectrad-texture-formats");
+  const texture::Image grid = texture::uv_grid_image(64, 4);
+  // Cell (i, j) from u = 0 and v = 0 has red (i + 1/2) / 4 and green (j + 1/2) / 4: the corner
+  // cells at the four corners of texture space.
+  struct Corner {
+    Vec2 uv;
+    double r, g;
+  };
+  const Corner corners[] = {{{0.05, 0.05}, 0.125, 0.125},
+                            {{0.95, 0.05}, 0.875, 0.125},
+                            {{0.05, 0.95}, 0.125, 0.875},
+                            {{0.95, 0.95}, 0.875, 0.875}};
+  texture::RgbImageOptions o;
+  o.space = "lin_rec709";
+  o.sampling.filter = texture::Filter::Nearest;
+  for (const char* file : {"grid.exr", "grid.tif", "grid.hdr", "grid.png", "grid.jpg"}) {
+    const std::string f = file;
+    const bool eight_bit = f.ends_with(".png") || f.ends_with(".jpg");
+    write_image(f, grid.width, grid.height, 3, grid.pixels, eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    const texture::Image im = texture::read_image(f, kWhere);
+    CHECK(im.width == 64);
+    CHECK(im.float_data == !eight_bit);
+    const auto tex = texture::make_rgb_image(im, o, RgbSpace::LinRec709, kWhere);
+    // Quantisation: 8 bits (1/255), JPEG's lossy blocks, HDR's shared exponent.
+    const double tol = f.ends_with(".jpg") ? 0.03 : eight_bit ? 0.003 : f.ends_with(".hdr") ? 0.01 : 1e-6;
+    for (const Corner& c : corners) {
+      INFO(f << " at (" << c.uv.transpose() << ")");
+      const Eigen::Vector3d rgb = tex->rgb(c.uv);
+      CHECK(rgb.x() == Approx(c.r).margin(tol));
+      CHECK(rgb.y() == Approx(c.g).margin(tol));
+    }
+  }
+}
+
+TEST_CASE("textures: RGB texels are upsampled exactly, greys flat, and clamped with a count", "[texture]") {
+  InFreshFolder here("spectrad-texture-rgb");
+  // 3 x 1: a saturated red, a grey, a colour above 1 in G.
+  write_image("t.exr", 3, 1, 3, {0.7f, 0.1f, 0.05f, 0.4f, 0.4f, 0.4f, 0.2f, 1.5f, 0.3f});
+  texture::RgbImageOptions o;
+  o.sampling.filter = texture::Filter::Nearest;
+  texture::UpsampleStats st;
+  const auto tex = texture::make_rgb_image(texture::read_image("t.exr", kWhere), o, RgbSpace::LinRec709, kWhere, &st);
+  CHECK(st.texels == 3);
+  CHECK(st.distinct == 3);
+  CHECK(st.clamped == 1);
+  CHECK(tex->description().find("1 texels clamped") != std::string::npos);
+  const Vec2 at[3] = {{1.0 / 6, 0.5}, {0.5, 0.5}, {5.0 / 6, 0.5}};
+  const Eigen::Vector3d want[3] = {{0.7, 0.1, 0.05}, {0.4, 0.4, 0.4}, {0.2, 1.0, 0.3}};
+  for (int k = 0; k < 3; ++k) {
+    CHECK(tex->rgb(at[k]).isApprox(want[k], 1e-6));
+    // The spectral texel's RGB model is the texel (through the library's exact integration).
+    const Spectrum s = tex->spectral(at[k]).spectrum();
+    const Eigen::Vector3d back = rgb_model_reflectance(s, RgbSpace::LinRec709);
+    INFO("texel " << k << " back " << back.transpose());
+    CHECK((back - want[k]).cwiseAbs().maxCoeff() < (k == 2 ? 2e-3 : 1e-6));
+  }
+  for (double nm = 360; nm <= 830; nm += 10) CHECK(tex->spectral(at[1]).spectrum()(nm) == Approx(0.4).epsilon(1e-7));
+  // The policy "error" refuses instead, naming the file and the texel.
+  o.out_of_range = texture::OutOfRange::Error;
+  CHECK_THROWS_WITH(texture::make_rgb_image(texture::read_image("t.exr", kWhere), o, RgbSpace::LinRec709, kWhere),
+                    Catch::Contains("t.exr") && Catch::Contains("texel (2, 0)") && Catch::Contains("G = 1.5"));
+}
+
+TEST_CASE("textures: a spectral OpenEXR texture, both RGB readings", "[texture]") {
+  InFreshFolder here("spectrad-texture-spectral");
+  // Fichet et al. 2021's names, with ',' as the decimal mark; 2 x 1 texels.
+  const std::vector<std::string> names{
+      "R", "G", "B", "T.400,000000nm", "T.500,000000nm", "T.600,000000nm", "T.700,000000nm"};
+  write_image("s.exr", 2, 1, 7, {0.1f, 0.2f, 0.3f, 0.2f, 0.4f, 0.6f, 0.8f, 0.9f, 0.8f, 0.7f, 0.5f, 0.4f, 0.3f, 0.2f},
+              OIIO::TypeDesc::FLOAT, names);
+  const texture::Image im = texture::read_image("s.exr", kWhere);
+  REQUIRE(texture::spectral_channels(im).size() == 4);
+  texture::Sampling s;
+  s.filter = texture::Filter::Nearest;
+  const auto t = texture::make_spectral_image(im, s, RgbSpace::LinRec709, texture::SpectralRgb::Spectra, kWhere);
+  const Spectrum left = t->spectral({0.25, 0.5}).spectrum();
+  CHECK(left(450) == Approx(0.3));  // linear between the samples
+  CHECK(left(380) == Approx(0.2));  // held beyond the first
+  CHECK(left(820) == Approx(0.8));  // and the last
+  // The RGB model of the spectra: the library's reflectance of the same piecewise-linear curve.
+  const Spectrum ref(WavelengthGrid::irregular({400, 500, 600, 700}), {0.5, 0.4, 0.3, 0.2}, Extrapolation::Clamp);
+  CHECK(t->rgb({0.75, 0.5}).isApprox(rgb_model_reflectance(ref, RgbSpace::LinRec709), 1e-6));
+  const auto st = texture::make_spectral_image(im, s, RgbSpace::LinRec709, texture::SpectralRgb::Stored, kWhere);
+  CHECK(st->rgb({0.25, 0.5}).isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), 1e-7));
+  CHECK(texture::spectral_channel_nm("T.550nm", "T") == Approx(550.0));
+  CHECK(!texture::spectral_channel_nm("S0.550nm", "T"));
+  CHECK(!texture::spectral_channel_nm("T.abcnm", "T"));
+}
+
+TEST_CASE("textures: a textured quad's pixels are rho E / pi of their texels", "[texture][render]") {
+  InFreshFolder here("spectrad-texture-quad");
+  // 2 x 2 texels, linear Rec. 709: a quad of 2 x 2 m seen from straight above; a directional
+  // light straight down with irradiance E = 1 W m^-2 nm^-1 (constant).
+  const std::vector<float> px{0.8f, 0.2f, 0.1f, 0.1f, 0.6f, 0.2f, 0.3f, 0.3f, 0.3f, 0.05f, 0.1f, 0.7f};
+  write_image("tex.exr", 2, 2, 3, px);
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 20, "width": 16, "height": 16},
+    "materials": [{"name": "m", "type": "lambert",
+                   "albedo": {"texture": "tex.exr", "filter": "nearest"}}],
+    "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "m"}],
+    "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": {"constant": 1.0}}]
+  })";
+  const scene::Scene s = scene::parse_scene(json, "quad.json", ".");
+  REQUIRE(s.materials[0].textured());
+  render::RenderOptions o;
+  o.spp = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  o.model = render::ColorModel::Rgb;
+  const render::Image rgb = render::render(s, o);
+  o.model = render::ColorModel::Bands;
+  o.wavelengths = 470;
+  const render::Image bands = render::render(s, o);
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  const SigmoidTable& table = SigmoidTable::builtin(RgbSpace::LinRec709);
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
+  // The RGB model's emission: the linear RGB of the light's absolute XYZ, K_m times the CMFs'
+  // integrals (exact for the piecewise-linear table).
+  const Eigen::Vector3d E = constants::kKm * Eigen::Vector3d(integrate(obs.x, 360, 830), integrate(obs.y, 360, 830),
+                                                             integrate(obs.z, 360, 830));
+  const Eigen::Vector3d e = N.inverse() * E;
+  int checked = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+      const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
+      if (std::abs(p.x()) > 0.99 || std::abs(p.y()) > 0.99 || std::abs(p.x()) < 0.01 || std::abs(p.y()) < 0.01)
+        continue;  // off the quad or on a texel boundary
+      // Texel column from x, row from y (row 0 at the top of the image = +y on this quad).
+      const int col = p.x() < 0 ? 0 : 1, row = p.y() > 0 ? 0 : 1;
+      const float* t = &px[static_cast<std::size_t>((row * 2 + col) * 3)];
+      const Eigen::Vector3d rho(t[0], t[1], t[2]);
+      const std::size_t i = static_cast<std::size_t>(y) * 16 + x;
+      // The RGB model: rho (x) e / pi exactly, as XYZ through the native matrix.
+      const Eigen::Vector3d want_rgb = N * rho.cwiseProduct(e) / kPi;
+      CHECK(rgb.xyz[i].Y == Approx(want_rgb.y()).epsilon(1e-9));
+      // The spectral (bands) model: K_m E / pi integral R(lambda) y-bar, R the texel's fit.
+      const SigmoidPolynomial R = table.upsample(rho).spectrum;
+      const double Y =
+          constants::kKm / kPi *
+          integrate(Spectrum::analytic([&](double nm) { return R(nm) * obs.y(nm); }, 360, 830, Extrapolation::Zero),
+                    360, 830);
+      CHECK(bands.xyz[i].Y == Approx(Y).epsilon(1e-4));
+      ++checked;
+    }
+  CHECK(checked > 100);
+}
+
+TEST_CASE("textures: bad files and values are refused, naming the file and the field", "[texture][errors]") {
+  InFreshFolder here("spectrad-texture-errors");
+  auto scene_with = [](const std::string& albedo) {
+    return R"({"camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "width": 8, "height": 8},
+      "materials": [{"name": "m", "type": "lambert", "albedo": )" +
+           albedo + R"(}],
+      "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "m"}],
+      "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1}]})";
+  };
+  auto refusal = [&](const std::string& albedo) -> std::string {
+    try {
+      (void)scene::parse_scene(scene_with(albedo), "s.json", ".");
+    } catch (const InputError& e) {
+      CHECK(e.where().source == "s.json");
+      return e.where().field + ": " + e.reason();
+    }
+    return "accepted";
+  };
+  // A missing file.
+  CHECK_THAT(refusal(R"({"texture": "none.png"})"), Catch::Contains("materials[0].albedo.texture") &&
+                                                        Catch::Contains("none.png") && Catch::Contains("no such file"));
+  // Not an image.
+  std::ofstream("notes.png") << "these are not pixels\n";
+  CHECK_THAT(refusal(R"({"texture": "notes.png"})"),
+             Catch::Contains("notes.png") && Catch::Contains("cannot be read as an image"));
+  // Two channels (grey and alpha): not an RGB texture.
+  write_image("ya.exr", 2, 2, 2, std::vector<float>(8, 0.5f));
+  CHECK_THAT(refusal(R"({"texture": "ya.exr"})"),
+             Catch::Contains("materials[0].albedo") && Catch::Contains("ya.exr") && Catch::Contains("2 channels"));
+  // A NaN texel: named by position and channel.
+  std::vector<float> px(12, 0.5f);
+  px[3 * 3 + 1] = std::nanf("");
+  write_image("nan.exr", 2, 2, 3, px);
+  CHECK_THAT(refusal(R"({"texture": "nan.exr"})"), Catch::Contains("nan.exr") && Catch::Contains("texel (1, 1)") &&
+                                                       Catch::Contains("not finite") && Catch::Contains(".G"));
+  // Unknown keys, wrap modes, colour spaces; a reflectance above 1 refused on request.
+  write_image("ok.exr", 2, 2, 3, std::vector<float>(12, 0.5f));
+  CHECK_THAT(refusal(R"({"texture": "ok.exr", "wrapp": "clamp"})"), Catch::Contains("wrapp"));
+  CHECK_THAT(refusal(R"({"texture": "ok.exr", "wrap": "tile"})"), Catch::Contains("wrap") && Catch::Contains("repeat"));
+  CHECK_THAT(refusal(R"({"texture": "ok.exr", "space": "rec709"})"),
+             Catch::Contains("albedo.space") && Catch::Contains("lin_rec709"));
+  write_image("hot.exr", 1, 1, 3, {0.5f, 1.2f, 0.5f});
+  CHECK_THAT(refusal(R"({"texture": "hot.exr", "out_of_range": "error"})"),
+             Catch::Contains("hot.exr") && Catch::Contains("texel (0, 0)"));
+  CHECK(refusal(R"({"texture": "hot.exr"})") == "accepted");  // clamped and counted by default
+  CHECK_THAT(refusal(R"({"checkerboard": [0.2]})"), Catch::Contains("checkerboard"));
+  CHECK(refusal(R"({"checkerboard": [0.2, {"rgb": [0.8, 0.1, 0.1]}], "checks": [4, 2]})") == "accepted");
+  CHECK(refusal(R"({"uv_grid": 8})") == "accepted");
+  CHECK_THAT(refusal(R"({"uv_grid": 0})"), Catch::Contains("uv_grid"));
+}
+
+TEST_CASE("textures: a number texture maps its texels into the parameter's range", "[texture]") {
+  InFreshFolder here("spectrad-texture-number");
+  write_image("rough.exr", 2, 1, 1, {0.0f, 1.0f});
+  auto scene_with = [](const std::string& alpha) {
+    return R"({"camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "width": 8, "height": 8},
+      "materials": [{"name": "m", "type": "ward", "rho_d": 0.2, "rho_s": 0.1, "alpha": )" +
+           alpha + R"(}],
+      "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "m"}],
+      "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1}]})";
+  };
+  // alpha must be > 0: texels of 0 are refused unless mapped by "range".
+  CHECK_THROWS_WITH(scene::parse_scene(scene_with(R"({"texture": "rough.exr"})"), "s.json", "."),
+                    Catch::Contains("materials[0].alpha") && Catch::Contains("rough.exr") && Catch::Contains("range"));
+  const scene::Scene s = scene::parse_scene(
+      scene_with(R"({"texture": "rough.exr", "range": [0.1, 0.5], "filter": "nearest"})"), "s.json", ".");
+  REQUIRE(s.materials[0].number_textures.size() == 1);
+  const auto& t = *s.materials[0].number_textures[0].texture;
+  CHECK(t.value({0.25, 0.5}) == Approx(0.1));
+  CHECK(t.value({0.75, 0.5}) == Approx(0.5));
+}
+
+TEST_CASE("textures: mesh texture coordinates from OBJ vt and PLY u, v", "[texture][io]") {
+  InFreshFolder here("spectrad-texture-mesh");
+  std::ofstream("t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.1 0.2\nvt 0.9 0.2\nvt 0.1 0.8\nf 1/1 2/2 3/3\n";
+  const io::Mesh m = io::read_mesh("t.obj");
+  REQUIRE(m.uvs.size() == 3);
+  CHECK(m.uvs[1].isApprox(Vec2(0.9, 0.2)));
+  std::ofstream("bad.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.1 0.2\nf 1/1 2/2 3/1\n";
+  CHECK_THROWS_WITH(io::read_mesh("bad.obj"),
+                    Catch::Contains("bad.obj") && Catch::Contains("2/2") && Catch::Contains("out of range"));
+  try {
+    (void)io::read_mesh("bad.obj");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 5);
+    CHECK(e.where().field == "f");
+  }
+  std::ofstream("mixed.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0.1 0.2\nf 1/1 2 3\n";
+  CHECK_THROWS_WITH(io::read_mesh("mixed.obj"), Catch::Contains("texture coordinates"));
+  std::ofstream("t.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nproperty float s\nproperty float t\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n0 0 0 0.1 0.2\n1 0 0 0.9 0.2\n"
+                            "0 1 0 0.1 0.8\n3 0 1 2\n";
+  const io::Mesh p = io::read_mesh("t.ply");
+  REQUIRE(p.uvs.size() == 3);
+  CHECK(p.uvs[2].isApprox(Vec2(0.1, 0.8)));
+  std::ofstream("nan.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                              "property float z\nproperty float u\nproperty float v\nelement face 1\n"
+                              "property list uchar int vertex_indices\nend_header\n0 0 0 0.1 0.2\n1 0 0 nan 0.2\n"
+                              "0 1 0 0.1 0.8\n3 0 1 2\n";
+  CHECK_THROWS_WITH(io::read_mesh("nan.ply"), Catch::Contains("nan.ply") && Catch::Contains("vertex 1"));
+}
