@@ -78,7 +78,8 @@ SigmoidModel::SigmoidModel(RgbSpace space) : space_(space) {
   const double d = 0.5 / std::sqrt(3.0);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < kSamples; ++k) {
-    const double nm = kLo + static_cast<double>(k / 2) + 0.5 + (k % 2 == 0 ? -d : d);
+    const int interval = k / 2;  // two nodes per 1 nm interval
+    const double nm = kLo + static_cast<double>(interval) + 0.5 + (k % 2 == 0 ? -d : d);
     const XYZ c = obs.at(nm);
     const double s = 0.5 * white(nm);
     w_[static_cast<std::size_t>(k)] = Ninv * Eigen::Vector3d(c.X * s, c.Y * s, c.Z * s);
@@ -283,7 +284,7 @@ SigmoidTable SigmoidTable::generate(RgbSpace space, int res, int threads) {
     t.z_[static_cast<std::size_t>(k)] = static_cast<float>(sigmoid_table_z(k / (res - 1.0)));
   t.data_.assign(static_cast<std::size_t>(3) * res * res * res * 3, 0.0f);
   SigmoidModel::of(space);  // built once, before the threads
-  const auto chains = static_cast<std::size_t>(3 * res * res);
+  const std::size_t chains = std::size_t{3} * static_cast<std::size_t>(res) * static_cast<std::size_t>(res);
   numeric::parallel_for(
       chains, 1,
       [&](std::size_t b, std::size_t e) {

@@ -22,7 +22,7 @@ texture::Vec2 pair_of(Obj& o, const std::string& key, texture::Vec2 def, bool po
   const json& v = o.raw(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
     o.fail("must be an array of 2 numbers", key);
-  const texture::Vec2 p(v[0].get<double>(), v[1].get<double>());
+  texture::Vec2 p(v[0].get<double>(), v[1].get<double>());
   if (!p.allFinite()) o.fail("must be finite", key);
   if (positive && !(p.minCoeff() > 0.0)) o.fail("must be > 0", key);
   return p;

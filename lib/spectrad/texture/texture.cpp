@@ -105,7 +105,7 @@ Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s)
 }
 
 ScalarTexture::ScalarTexture(std::vector<float> values, int width, int height, Sampling s, std::string description)
-    : v_(std::move(values)), w_(width), h_(height), s_(s), description_(std::move(description)) {
+    : v_(std::move(values)), w_(width), h_(height), s_(std::move(s)), description_(std::move(description)) {
   const auto [lo, hi] = std::minmax_element(v_.begin(), v_.end());
   min_ = *lo;
   max_ = *hi;
@@ -147,7 +147,7 @@ std::array<float, 3> spectrum_bounds(F f) {
 
 class RgbImage final : public Texture, public TexelSource {
  public:
-  RgbImage(int w, int h, Sampling s) : w_(w), h_(h), s_(s) {}
+  RgbImage(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
 
   Param spectral(const Vec2& uv) const override {
     const Footprint f = footprint(uv, w_, h_, s_);
@@ -325,7 +325,7 @@ namespace {
 
 class SpectralImage final : public Texture, public TexelSource {
  public:
-  SpectralImage(int w, int h, Sampling s) : w_(w), h_(h), s_(s) {}
+  SpectralImage(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
 
   Param spectral(const Vec2& uv) const override {
     const Footprint f = footprint(uv, w_, h_, s_);
@@ -463,7 +463,8 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
 namespace {
 class Checkerboard final : public Texture {
  public:
-  Checkerboard(Param as, Eigen::Vector3d ar, Param bs, Eigen::Vector3d br, Vec2 checks, std::string d)
+  Checkerboard(Param as, const Eigen::Vector3d& ar, Param bs, const Eigen::Vector3d& br, const Vec2& checks,
+               std::string d)
       : as_(std::move(as)), bs_(std::move(bs)), ar_(ar), br_(br), checks_(checks), d_(std::move(d)) {
     max_ = std::max({as_.max(), bs_.max(), ar_.maxCoeff(), br_.maxCoeff()});
   }
@@ -486,8 +487,9 @@ class Checkerboard final : public Texture {
 };
 }  // namespace
 
-std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, Eigen::Vector3d a_rgb, Param b_spectral,
-                                                 Eigen::Vector3d b_rgb, Vec2 checks, std::string description) {
+std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, const Eigen::Vector3d& a_rgb, Param b_spectral,
+                                                 const Eigen::Vector3d& b_rgb, const Vec2& checks,
+                                                 std::string description) {
   return std::make_shared<Checkerboard>(std::move(a_spectral), a_rgb, std::move(b_spectral), b_rgb, checks,
                                         std::move(description));
 }

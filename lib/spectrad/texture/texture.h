@@ -136,8 +136,9 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
                                                    SpectralRgb rgb, const InputLocation& where);
 
 /// Two parameters (spectral and RGB-model values) in checks; `checks` per unit of u and v.
-std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, Eigen::Vector3d a_rgb, Param b_spectral,
-                                                 Eigen::Vector3d b_rgb, Vec2 checks, std::string description);
+std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, const Eigen::Vector3d& a_rgb, Param b_spectral,
+                                                 const Eigen::Vector3d& b_rgb, const Vec2& checks,
+                                                 std::string description);
 
 /// The UV test grid as a linear Rec. 709 float image, `size` x `size` texels: `cells` x `cells`
 /// cells, the cell (i, j) counted from u = 0 and v = 0 coloured (i + 1/2) / cells in red and
