@@ -143,12 +143,11 @@ std::array<float, 3> spectrum_bounds(F f) {
   return {static_cast<float>(sum / n), static_cast<float>(lo), static_cast<float>(hi)};
 }
 
-// ---- RGB images --------------------------------------------------------------------------
-
-class RgbImage final : public Texture, public TexelSource {
+// An image texture: its texels' spectra are a TexelSource (RgbImage, SpectralImage), their
+// RGB-model values linear working-space RGB; both read through the same footprint.
+class ImageTexture : public Texture, public TexelSource {
  public:
-  RgbImage(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
-
+  ImageTexture(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
   Param spectral(const Vec2& uv) const override {
     const Footprint f = footprint(uv, w_, h_, s_);
     if (f.n == 0) return Param(0.0);
@@ -171,6 +170,19 @@ class RgbImage final : public Texture, public TexelSource {
   std::string description() const override { return description_; }
   double max_value() const override { return max_; }
 
+  int w_, h_;
+  Sampling s_;
+  std::vector<float> rgb_;  // linear working-space RGB per texel
+  std::string description_;
+  double max_ = 0;
+};
+
+// ---- RGB images --------------------------------------------------------------------------
+
+class RgbImage final : public ImageTexture {
+ public:
+  using ImageTexture::ImageTexture;
+
   void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const override {
     const SigmoidPolynomial& s = colours_[index_[texel]];
     for (std::size_t j = 0; j < l.size(); ++j) out[j] += w * s(l.nm(j));
@@ -180,14 +192,9 @@ class RgbImage final : public Texture, public TexelSource {
   double min(std::uint32_t texel) const override { return bounds_[index_[texel]][1]; }
   double max(std::uint32_t texel) const override { return bounds_[index_[texel]][2]; }
 
-  int w_, h_;
-  Sampling s_;
-  std::vector<float> rgb_;                    // linear working-space RGB per texel
   std::vector<std::uint32_t> index_;          // texel -> distinct colour
   std::vector<SigmoidPolynomial> colours_;    // distinct colours' reflectances
   std::vector<std::array<float, 3>> bounds_;  // their mean, min, max
-  std::string description_;
-  double max_ = 0;
 };
 
 // The colour space's primaries and whether its transfer is sRGB's.
@@ -323,31 +330,9 @@ std::vector<std::pair<double, int>> spectral_channels(const Image& im, const std
 
 namespace {
 
-class SpectralImage final : public Texture, public TexelSource {
+class SpectralImage final : public ImageTexture {
  public:
-  SpectralImage(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
-
-  Param spectral(const Vec2& uv) const override {
-    const Footprint f = footprint(uv, w_, h_, s_);
-    if (f.n == 0) return Param(0.0);
-    TexelMix m;
-    m.source = this;
-    m.n = f.n;
-    m.texel = f.texel;
-    m.weight = f.weight;
-    return Param::texels(m);
-  }
-  Eigen::Vector3d rgb(const Vec2& uv) const override {
-    const Footprint f = footprint(uv, w_, h_, s_);
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = 0; k < f.n; ++k) {
-      const float* p = &rgb_[static_cast<std::size_t>(f.texel[static_cast<std::size_t>(k)]) * 3];
-      c += f.weight[static_cast<std::size_t>(k)] * Eigen::Vector3d(p[0], p[1], p[2]);
-    }
-    return c;
-  }
-  std::string description() const override { return description_; }
-  double max_value() const override { return max_; }
+  using ImageTexture::ImageTexture;
 
   double value(std::uint32_t texel, double nm) const override {
     const float* v = &values_[static_cast<std::size_t>(texel) * nm_.size()];
@@ -366,15 +351,11 @@ class SpectralImage final : public Texture, public TexelSource {
   double min(std::uint32_t texel) const override { return bounds_[texel][1]; }
   double max(std::uint32_t texel) const override { return bounds_[texel][2]; }
 
-  int w_, h_;
-  Sampling s_;
   std::vector<double> nm_;
   bool regular_ = false;
   double step_ = 0;
-  std::vector<float> values_, rgb_;
+  std::vector<float> values_;  // nm_.size() per texel
   std::vector<std::array<float, 3>> bounds_;
-  std::string description_;
-  double max_ = 0;
 };
 
 }  // namespace
