@@ -21,7 +21,7 @@ foreach(t IN LISTS _colord_tables)
 endforeach()
 # The project's own tables from spectra/.
 foreach(t glasses_sellmeier.csv metals_rakic1998.csv smits1999_basis.csv
-         cie13.3_tcs.csv cie15_fl.csv cie15_2018_illuminants.csv cie1931_2deg_1nm.csv
+         cie13.3_tcs.csv colorchecker_n_ohta1997.csv cie15_fl.csv cie15_2018_illuminants.csv cie1931_2deg_1nm.csv
          cie1964_10deg_1nm.csv cie2015_2deg_1nm.csv cie2015_10deg_1nm.csv)
   string(REGEX REPLACE "\\.[a-z]+$" "" name "${t}")
   list(APPEND _embed_sources "spectrad/${name}=${PROJECT_SOURCE_DIR}/spectra/${t}")

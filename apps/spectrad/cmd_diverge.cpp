@@ -1,8 +1,10 @@
 // spectrad diverge: RGB (3-sample) model vs spectral truth for samples x illuminants: the library's
 // job (spectrad/api/spectrum_jobs.h) with its text output.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -30,14 +32,18 @@ void print_diverge(const Json& j) {
             << j["rgb_model"].get<std::string>() << "\n"
             << "Display colours: " << j["display_transform"].get<std::string>() << ", adaptation "
             << j["display_adaptation"].get<std::string>() << "\n\n";
+  // The sample column as wide as the longest name (the ColorChecker's run to 20 characters).
+  int width = 7;
+  for (const Json& row : j["rows"]) width = std::max(width, static_cast<int>(row["sample"].get<std::string>().size()));
   std::string current;
   for (const Json& row : j["rows"]) {
     if (row["illuminant"] != current) {
       current = row["illuminant"];
-      std::cout << "Illuminant " << current << "\n  sample   dE2000   spectral  rgb-model\n";
+      std::cout << "Illuminant " << current << "\n  " << std::left << std::setw(width) << "sample"
+                << "  dE2000   spectral  rgb-model\n";
     }
-    char line[128];
-    std::snprintf(line, sizeof line, "  %-7s %7.3f   %s   %s\n", row["sample"].get<std::string>().c_str(),
+    char line[192];
+    std::snprintf(line, sizeof line, "  %-*s %7.3f   %s   %s\n", width, row["sample"].get<std::string>().c_str(),
                   row["delta_e2000"].get<double>(), srgb(row["srgb_spectral"]).c_str(), srgb(row["srgb_rgb"]).c_str());
     std::cout << line;
   }

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "spectrad/api/job.h"
+#include "spectrad/spectrum/catalog.h"
 #include "support/jobs.h"
 
 using namespace spectrad;
@@ -65,5 +66,40 @@ TEST_CASE("diverge: the RGB model is exact for flat reflectances under any light
   // A coloured sample under a line spectrum is where the model fails (TCS12 under F11).
   const api::Report bad = run("diverge", {{"illuminant", S{"F11"}}, {"samples", S{"TCS12"}}, {"double", true}});
   CHECK(bad["rows"][0]["delta_e2000"].get<double>() > 5.0);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("diverge: the ColorChecker chart, by name and from a file of its spectra", "[api][diverge][chart]") {
+  // --chart colorchecker is the shipped table itself: the same rows as the same spectra given
+  // as a file of samples, one row per patch and light; the neutrals are near exact, the
+  // saturated patches are not (CIEDE2000 between the models, not a fixed expected table).
+  const std::string path = (std::filesystem::temp_directory_path() / "spectrad_cc.csv").string();
+  {
+    std::ofstream f(path);
+    f << "# quantity: reflectance\n# unit: 1\n# source: the ColorChecker, written back by the test\nwavelength_nm";
+    for (const Spectrum& s : colorchecker_spectra()) f << "," << s.name();
+    f << "\n";
+    for (int nm = 380; nm <= 780; nm += 5) {
+      f << nm;
+      for (const Spectrum& s : colorchecker_spectra()) f << "," << s(nm);
+      f << "\n";
+    }
+  }
+  const S lights{"A", "F11", "LED-B3"};
+  const api::Report c =
+      run("diverge", {{"illuminant", lights}, {"chart", std::string("colorchecker")}, {"double", true}});
+  // The built-in table is held beyond 380-780 nm like every built-in spectrum: the file is read so.
+  const api::Report f =
+      run("diverge",
+          {{"illuminant", lights}, {"samples", S{path}}, {"double", true}, {"extrapolate", std::string("nearest")}});
+  REQUIRE(c["rows"].size() == 72);
+  REQUIRE(f["rows"].size() == 72);
+  for (std::size_t i = 0; i < 72; ++i) {
+    CHECK(c["rows"][i]["sample"] == f["rows"][i]["sample"]);
+    CHECK(c["rows"][i]["delta_e2000"].get<double>() == Approx(f["rows"][i]["delta_e2000"].get<double>()).epsilon(1e-9));
+  }
+  CHECK(c["rows"][18]["sample"] == "white 9.5 (.05 D)");
+  CHECK(test::refused_field("diverge", {{"chart", std::string("colorchecker")}, {"samples", S{"TCS01"}}}) == "chart");
+  CHECK(test::refused_field("diverge", {{"chart", std::string("/nonexistent/chart.exr")}}) == "chart");
   std::filesystem::remove(path);
 }

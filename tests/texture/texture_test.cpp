@@ -26,6 +26,7 @@
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/analytic.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/integrate.h"
 #include "spectrad/texture/image.h"
 #include "spectrad/texture/texture.h"
@@ -401,4 +402,45 @@ TEST_CASE("textures: mesh texture coordinates from OBJ vt and PLY u, v", "[textu
                               "property list uchar int vertex_indices\nend_header\n0 0 0 0.1 0.2\n1 0 0 nan 0.2\n"
                               "0 1 0 0.1 0.8\n3 0 1 2\n";
   CHECK_THROWS_WITH(io::read_mesh("nan.ply"), Catch::Contains("nan.ply") && Catch::Contains("vertex 1"));
+}
+
+TEST_CASE("textures: the ColorChecker, shipped and as a spectral chart image", "[texture][chart]") {
+  // The shipped patches against Ohta 1997's table (values at 380, 550 and 780 nm).
+  const std::vector<Spectrum>& cc = colorchecker_spectra();
+  REQUIRE(cc.size() == 24);
+  CHECK(cc[0].name() == "dark skin");
+  CHECK(cc[23].name() == "black 2 (1.5 D)");
+  CHECK(cc[0](380) == Approx(0.048));
+  CHECK(cc[18](380) == Approx(0.153));  // white 9.5
+  CHECK(cc[15](550) == Approx(0.63));   // yellow
+  CHECK(cc[18](550) == Approx(0.886));
+  CHECK(cc[0](780) == Approx(0.421));
+  // A 600 x 400 spectral EXR of the chart, as Fichet et al.'s Macbeth.exr is laid out: 6 x 4
+  // cells of 100 x 100 texels, each patch 80 x 80 on black; 10 nm from 380 to 780 nm.
+  InFreshFolder here("spectrad-texture-chart");
+  std::vector<std::string> names;
+  for (int nm = 380; nm <= 780; nm += 10) names.push_back("T." + std::to_string(nm) + ",000000nm");
+  const int nc = static_cast<int>(names.size());
+  std::vector<float> px(static_cast<std::size_t>(600) * 400 * nc, 0.0f);
+  for (int y = 0; y < 400; ++y)
+    for (int x = 0; x < 600; ++x) {
+      const int cx = x / 100, cy = y / 100;
+      if (x % 100 < 10 || x % 100 >= 90 || y % 100 < 10 || y % 100 >= 90) continue;  // the black border
+      for (int k = 0; k < nc; ++k)
+        px[(static_cast<std::size_t>(y) * 600 + x) * nc + k] = static_cast<float>(cc[cy * 6 + cx](380.0 + 10 * k));
+    }
+  write_image("chart.exr", 600, 400, nc, px, OIIO::TypeDesc::FLOAT, names);
+  const auto patches = texture::chart_patch_spectra(texture::read_image("chart.exr", kWhere), kWhere);
+  REQUIRE(patches.size() == 24);
+  for (int i = 0; i < 24; ++i) {
+    CHECK(patches[i].name() == cc[i].name());
+    for (int nm = 380; nm <= 780; nm += 10) CHECK(patches[i](nm) == Approx(cc[i](nm)).epsilon(1e-6));
+  }
+  // Refusals: a chart image without spectral channels; a chart too small for its patches.
+  write_image("rgb.exr", 12, 8, 3, std::vector<float>(12 * 8 * 3, 0.5f));
+  CHECK_THROWS_WITH(texture::chart_patch_spectra(texture::read_image("rgb.exr", kWhere), kWhere),
+                    Catch::Contains("rgb.exr") && Catch::Contains("T.<wavelength>nm"));
+  write_image("tiny.exr", 6, 4, 2, std::vector<float>(6 * 4 * 2, 0.5f), OIIO::TypeDesc::FLOAT, {"T.400nm", "T.500nm"});
+  CHECK_THROWS_WITH(texture::chart_patch_spectra(texture::read_image("tiny.exr", kWhere), kWhere),
+                    Catch::Contains("too small"));
 }

@@ -14,6 +14,8 @@
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/visible.h"
+#include "spectrad/texture/image.h"
+#include "spectrad/texture/texture.h"
 
 namespace spectrad::api {
 namespace {
@@ -46,6 +48,8 @@ const std::vector<ParamSpec>& diverge_params() {
   static const std::vector<ParamSpec> p = {
       param("illuminant", Kind::Names, "", "illuminants (names or files); default D65, A, F2, F7, F11"),
       param("samples", Kind::Names, "", "reflectances (names or files: all spectra of a file); default TCS01..TCS14"),
+      param("chart", Kind::Text, "",
+            "instead of samples: colorchecker (its 24 measured patches) or a spectral OpenEXR of a 6 x 4 chart"),
       choice_param("space", rgb_space_names(), "the RGB model's working space", RgbSpace::LinRec709),
       choice_param("observer", observer_names(), "the colour-matching functions", ObserverId::Cie1931_2),
       choice_param("adapt", adaptation_names(), "the display colours' adaptation to D65", AdaptationMethod::None),
@@ -153,7 +157,17 @@ Report diverge(const DivergeRequest& q) {
   d.observer = q.observer;
   d.display_adaptation = q.adapt;
   d.illuminants = q.illuminants ? load(*q.illuminants, "illuminant", q.extrapolate) : default_diverge_illuminants();
-  d.samples = q.samples ? load(*q.samples, "samples", q.extrapolate) : default_diverge_samples();
+  if (q.chart && q.samples) throw InputError({kDiverge, 0, "chart"}, "takes the place of `samples`: give one of them");
+  if (q.chart) {
+    if (*q.chart == "colorchecker") {
+      d.samples = colorchecker_spectra();
+    } else {
+      const InputLocation where{kDiverge, 0, "chart"};
+      d.samples = texture::chart_patch_spectra(texture::read_image(*q.chart, where), where);
+    }
+  } else {
+    d.samples = q.samples ? load(*q.samples, "samples", q.extrapolate) : default_diverge_samples();
+  }
   std::unique_ptr<OcioPipeline> pipe;
   if (q.double_precision) {
     if (q.ocio_config) throw InputError({kDiverge, 0, "ocio_config"}, "is for the OpenColorIO path, not double");
@@ -214,6 +228,7 @@ Job make_diverge_job() {
             DivergeRequest q;
             q.illuminants = b.names("illuminant");
             q.samples = b.names("samples");
+            q.chart = b.text("chart");
             q.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
             q.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
             q.adapt = adaptation_names().parse(*b.choice("adapt"), kDiverge, "adapt");
@@ -223,7 +238,8 @@ Job make_diverge_job() {
             return diverge(q);
           },
           {{{"illuminant", S{"F11"}}, {"samples", S{"TCS09", "TCS12"}}, {"double", true}},
-           {{"illuminant", S{"A", "D65"}}, {"samples", S{"TCS01"}}, {"space", std::string("acescg")}}}};
+           {{"illuminant", S{"A", "D65"}}, {"samples", S{"TCS01"}}, {"space", std::string("acescg")}},
+           {{"illuminant", S{"A", "F11", "LED-B3"}}, {"chart", std::string("colorchecker")}}}};
 }
 
 }  // namespace spectrad::api

@@ -29,6 +29,9 @@ Report spectrum_show(const SpectrumShowRequest& r);
 struct DivergeRequest {
   std::optional<std::vector<std::string>> illuminants;  ///< default D65, A, F2, F7, F11
   std::optional<std::vector<std::string>> samples;      ///< default TCS01..TCS14; a file gives all of its spectra
+  /// Instead of samples: "colorchecker" (the 24 patches, spectra/colorchecker_n_ohta1997.csv) or
+  /// a spectral OpenEXR of a chart (texture::chart_patch_spectra: 6 x 4 patches).
+  std::optional<std::string> chart;
   RgbSpace space = RgbSpace::LinRec709;
   ObserverId observer = ObserverId::Cie1931_2;
   AdaptationMethod adapt = AdaptationMethod::None;  ///< the display colours' adaptation to D65

@@ -122,6 +122,20 @@ const std::vector<Spectrum>& cie_test_colour_samples() {
   return tcs;
 }
 
+const std::vector<Spectrum>& colorchecker_spectra() {
+  static const std::vector<Spectrum> patches = [] {
+    std::vector<Spectrum> out = embedded_csv("spectrad/colorchecker_n_ohta1997");
+    for (Spectrum& s : out) {
+      SpectrumInfo info = s.info();
+      info.quantity = "reflectance";
+      s = s.with_info(info);
+    }
+    if (out.size() != 24) throw Error("ColorChecker: expected 24 patches");
+    return out;
+  }();
+  return patches;
+}
+
 std::vector<std::string> builtin_spectrum_names() {
   std::vector<std::string> n(std::begin(kColordIlluminants), std::end(kColordIlluminants));
   n.insert(n.begin() + 2, std::begin(kGeneratedDaylight), std::end(kGeneratedDaylight));

@@ -66,6 +66,10 @@ const std::vector<Spectrum>& cie_illuminant_tables();
 /// The CIE 13.3 test colour samples TCS01..TCS15, parsed once.
 const std::vector<Spectrum>& cie_test_colour_samples();
 
+/// The 24 ColorChecker Classic patches (N. Ohta 1997, = ISO 17321-1; spectra/
+/// colorchecker_n_ohta1997.csv) in chart order, 4 rows of 6 from the top left, parsed once.
+const std::vector<Spectrum>& colorchecker_spectra();
+
 /// The built-in names (for --help and error messages).
 std::vector<std::string> builtin_spectrum_names();
 

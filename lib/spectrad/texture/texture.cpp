@@ -13,6 +13,7 @@
 #include "spectrad/color/sigmoid.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/parallel.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/visible.h"
 
 namespace spectrad::texture {
@@ -437,6 +438,40 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
   d << ")";
   t->description_ = d.str();
   return t;
+}
+
+std::vector<Spectrum> chart_patch_spectra(const Image& im, const InputLocation& where, int cols, int rows,
+                                          double fraction) {
+  auto ch = spectral_channels(im, "T");
+  std::sort(ch.begin(), ch.end());
+  if (ch.size() < 2) throw InputError(where, "'" + im.path + "' has no spectral reflectance channels T.<wavelength>nm");
+  const int cw = im.width / cols, chh = im.height / rows;
+  const int mx = static_cast<int>(cw * (1.0 - fraction) / 2.0), my = static_cast<int>(chh * (1.0 - fraction) / 2.0);
+  if (cw - 2 * mx < 2 || chh - 2 * my < 2)
+    throw InputError(where, "'" + im.path + "' (" + std::to_string(im.width) + " x " + std::to_string(im.height) +
+                                ") is too small for " + std::to_string(cols) + " x " + std::to_string(rows) +
+                                " patches");
+  std::vector<double> nm;
+  for (const auto& c : ch) nm.push_back(c.first);
+  const std::vector<Spectrum>& names = colorchecker_spectra();
+  std::vector<Spectrum> out;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      std::vector<double> sum(ch.size(), 0.0);
+      long n = 0;
+      for (int y = r * chh + my; y < (r + 1) * chh - my; ++y)
+        for (int x = c * cw + mx; x < (c + 1) * cw - mx; ++x, ++n)
+          for (std::size_t k = 0; k < ch.size(); ++k) sum[k] += im.at(x, y, ch[k].second);
+      for (double& v : sum) v /= static_cast<double>(n);
+      const std::size_t i = static_cast<std::size_t>(r * cols + c);
+      // The ColorChecker's patch names for a 6 x 4 chart, else the patch's number.
+      const std::string name = cols * rows == 24 ? names[i].name() : "patch " + std::to_string(i + 1);
+      out.emplace_back(WavelengthGrid::irregular(nm), sum, Extrapolation::Clamp,
+                       SpectrumInfo{name, "reflectance", "1",
+                                    im.path + ": mean of the central " + std::to_string(cw - 2 * mx) + " x " +
+                                        std::to_string(chh - 2 * my) + " texels of cell " + std::to_string(i + 1)});
+    }
+  return out;
 }
 
 // ---- checkerboard and the UV grid -----------------------------------------------------------

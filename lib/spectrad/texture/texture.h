@@ -146,6 +146,14 @@ std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, const Eigen::
 /// u = i / cells and v = j / cells edges.
 Image uv_grid_image(int size = 256, int cells = 8);
 
+/// The mean spectra of a chart's patches in a spectral image (T.<lambda>nm channels): the image
+/// cut into `cols` x `rows` equal cells (a chart filling the frame, row by row from the top
+/// left), each patch the mean over the central `fraction` of its cell's width and height (clear
+/// of the borders between patches). Linear between the image's wavelengths, held beyond.
+/// InputError at `where` for an image without spectral channels or cells under 2 texels.
+std::vector<Spectrum> chart_patch_spectra(const Image& im, const InputLocation& where, int cols = 6, int rows = 4,
+                                          double fraction = 0.5);
+
 /// The wavelengths [nm] of an image's spectral channels T.<lambda>nm (Fichet et al. 2021,
 /// Sec. 3: "<prefix>.<value><unit>" with ',' as the decimal mark; units nm, um, pm, Hz...
 /// only nm is read here), in the order found; empty when it has none.
