@@ -97,6 +97,22 @@ TEST_CASE("textures: the filter's footprint and the wrap modes", "[texture]") {
   s.offset = {0.25, 0};
   f = texture::footprint({0.0, 0.75}, 4, 2, s);  // u' = 0.25: texel 1
   CHECK(f.texel[0] == 1u);
+  // Coordinates too far out for texel arithmetic stay defined: the edge under clamp, nothing
+  // under black, one texel of the period otherwise.
+  s.scale = {1, 1};
+  s.offset = {0, 0};
+  s.wrap = texture::Wrap::Clamp;
+  f = texture::footprint({1e300, 0.75}, 4, 2, s);
+  REQUIRE(f.n == 1);
+  CHECK(f.texel[0] == 3u);
+  f = texture::footprint({-1e300, 0.25}, 4, 2, s);
+  REQUIRE(f.n == 1);
+  CHECK(f.texel[0] == 4u);
+  s.wrap = texture::Wrap::Black;
+  CHECK(texture::footprint({1e300, 0.75}, 4, 2, s).n == 0);
+  s.wrap = texture::Wrap::Repeat;
+  CHECK(texture::footprint({1e300, 0.75}, 4, 2, s).n == 1);
+  CHECK(texture::footprint({std::nan(""), 0.75}, 4, 2, s).n == 0);
 }
 
 TEST_CASE("textures: UV conventions of every shape", "[texture][geometry]") {
@@ -339,6 +355,7 @@ TEST_CASE("textures: bad files and values are refused, naming the file and the f
   // Unknown keys, wrap modes, colour spaces; a reflectance above 1 refused on request.
   write_image("ok.exr", 2, 2, 3, std::vector<float>(12, 0.5f));
   CHECK_THAT(refusal(R"({"texture": "ok.exr", "wrapp": "clamp"})"), Catch::Contains("wrapp"));
+  CHECK_THAT(refusal(R"({"texture": "ok.exr", "uv_scale": [1e7, 1]})"), Catch::Contains("uv_scale"));
   CHECK_THAT(refusal(R"({"texture": "ok.exr", "wrap": "tile"})"), Catch::Contains("wrap") && Catch::Contains("repeat"));
   CHECK_THAT(refusal(R"({"texture": "ok.exr", "space": "rec709"})"),
              Catch::Contains("albedo.space") && Catch::Contains("lin_rec709"));

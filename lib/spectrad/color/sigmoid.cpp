@@ -306,6 +306,7 @@ std::array<float, 3> SigmoidTable::at(int l, int k, int j, int i) const {
 }
 
 SigmoidPolynomial SigmoidTable::lookup(const Eigen::Vector3d& in) const {
+  if (!in.allFinite()) return SigmoidPolynomial::constant(0.0);  // callers check; never an index from NaN
   const Eigen::Vector3d rgb = in.cwiseMax(0.0).cwiseMin(1.0);
   if (rgb.x() == rgb.y() && rgb.y() == rgb.z()) return SigmoidPolynomial::constant(rgb.x());
   // The largest channel (pbrt-v4's tie rule).

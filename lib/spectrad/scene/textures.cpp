@@ -43,6 +43,8 @@ texture::Sampling sampling(Obj& o) {
   s.filter = choice(o, "filter", texture::filter_names(), texture::Filter::Bilinear);
   s.scale = pair_of(o, "uv_scale", texture::Vec2::Ones(), false);
   s.offset = pair_of(o, "uv_offset", texture::Vec2::Zero(), false);
+  if (s.scale.cwiseAbs().maxCoeff() > 1e6) o.fail("must be within [-1e6, 1e6]", "uv_scale");
+  if (s.offset.cwiseAbs().maxCoeff() > 1e6) o.fail("must be within [-1e6, 1e6]", "uv_offset");
   return s;
 }
 

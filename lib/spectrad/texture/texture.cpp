@@ -78,6 +78,29 @@ long wrap_index(long i, long n, Wrap w) {
 }
 }  // namespace
 
+namespace {
+constexpr double kFar = 1125899906842624.0;  // 2^50 texels: no fractional part is left beyond
+
+// A lookup at a coordinate too far out for texel arithmetic: the nearest texel along each axis
+// that is in reach; beyond, the edge texel (clamp), nothing (black), or texel 0 of the period
+// (repeat, mirror: the position inside it is lost anyway).
+Footprint footprint_far(double x, double y, int width, int height, const Sampling& s) {
+  auto axis = [&](double c, int n) -> long {
+    if (std::abs(c) <= kFar) return wrap_index(static_cast<long>(std::floor(c + 0.5)), n, s.wrap);
+    if (s.wrap == Wrap::Black) return -1;
+    if (s.wrap == Wrap::Clamp) return c < 0 ? 0 : n - 1;
+    return 0;
+  };
+  Footprint f;
+  const long a = axis(x, width), b = axis(y, height);
+  if (a < 0 || b < 0) return f;
+  f.texel[0] = static_cast<std::uint32_t>(b * width + a);
+  f.weight[0] = 1.0;
+  f.n = 1;
+  return f;
+}
+}  // namespace
+
 Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s) {
   const Vec2 uv = s.scale.cwiseProduct(uv_in) + s.offset;
   // Continuous texel coordinates with the centres at integers; image rows run down, v up.
@@ -91,6 +114,9 @@ Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s)
     ++f.n;
   };
   if (!std::isfinite(x) || !std::isfinite(y)) return f;
+  // Beyond 2^50 texels a coordinate has no fractional part left, and the integer conversions
+  // below would overflow (the scene limits uv_scale and uv_offset to 1e6; any caller stays defined).
+  if (std::abs(x) > kFar || std::abs(y) > kFar) return footprint_far(x, y, width, height, s);
   if (s.filter == Filter::Nearest) {
     add(static_cast<long>(std::floor(x + 0.5)), static_cast<long>(std::floor(y + 0.5)), 1.0);
     return f;
