@@ -477,8 +477,8 @@ std::vector<Spectrum> chart_patch_spectra(const Image& im, const InputLocation& 
     throw InputError(where, "'" + im.path + "' (" + std::to_string(im.width) + " x " + std::to_string(im.height) +
                                 ") is too small for " + std::to_string(cols) + " x " + std::to_string(rows) +
                                 " patches");
-  std::vector<double> nm;
-  for (const auto& c : ch) nm.push_back(c.first);
+  std::vector<double> nm(ch.size());
+  for (std::size_t k = 0; k < ch.size(); ++k) nm[k] = ch[k].first;
   const std::vector<Spectrum>& names = colorchecker_spectra();
   std::vector<Spectrum> out;
   for (int r = 0; r < rows; ++r)
@@ -487,9 +487,9 @@ std::vector<Spectrum> chart_patch_spectra(const Image& im, const InputLocation& 
       long n = 0;
       for (int y = r * chh + my; y < (r + 1) * chh - my; ++y)
         for (int x = c * cw + mx; x < (c + 1) * cw - mx; ++x, ++n)
-          for (std::size_t k = 0; k < ch.size(); ++k) sum[k] += im.at(x, y, ch[k].second);
+          for (std::size_t k = 0; k < ch.size(); ++k) sum[k] += static_cast<double>(im.at(x, y, ch[k].second));
       for (double& v : sum) v /= static_cast<double>(n);
-      const std::size_t i = static_cast<std::size_t>(r * cols + c);
+      const std::size_t i = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols) + static_cast<std::size_t>(c);
       // The ColorChecker's patch names for a 6 x 4 chart, else the patch's number.
       const std::string name = cols * rows == 24 ? names[i].name() : "patch " + std::to_string(i + 1);
       out.emplace_back(WavelengthGrid::irregular(nm), sum, Extrapolation::Clamp,
