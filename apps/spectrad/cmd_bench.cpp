@@ -15,12 +15,16 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
+#include "spectrad/color/sigmoid.h"
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
 #include "spectrad/optics/metals.h"
+#include "spectrad/render/options.h"
+#include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/visible.h"
+#include "spectrad/texture/texture.h"
 #include "spectrad/validate/bench_suite.h"
 
 namespace spectrad::cli {
@@ -152,6 +156,82 @@ Json kernels(const Machine& mc) {
   return out;
 }
 
+// Textures (docs/textures.md): lookups per second, the two upsampling strategies' cost per
+// lookup (per texel at load, blended: what spectrad does; pbrt-v4's per lookup: bilinear RGB,
+// then the table), the load cost, and a textured Cornell box against the same box untextured
+// per colour model at equal spp (issue 28's target: the spectral model <= 1.15x per sample).
+Json texture_bench(bool quick) {
+  Json out;
+  const texture::Image grid = texture::uv_grid_image(256, 8);
+  texture::RgbImageOptions opt;
+  opt.space = "lin_rec709";
+  const InputLocation where{"bench", 0, "texture"};
+  (void)SigmoidTable::builtin(RgbSpace::LinRec709);  // the table's one-time parse is not the texture's load
+  const auto t0 = Clock::now();
+  texture::UpsampleStats st;
+  const auto bilinear = texture::make_rgb_image(grid, opt, RgbSpace::LinRec709, where, &st);
+  const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  opt.sampling.filter = texture::Filter::Nearest;
+  const auto nearest = texture::make_rgb_image(grid, opt, RgbSpace::LinRec709, where);
+  SampledWavelengths l;
+  for (int j = 0; j < 4; ++j) l.add(400.0 + 75.0 * j, 1.0);
+  double u = 0.1;
+  auto next = [&] {
+    u = u + 0.618034;
+    u -= std::floor(u);
+    return texture::Vec2(u, 1.0 - 0.7 * u);
+  };
+  out["load"] = Json{{"texels", st.texels},
+                     {"distinct_colours", st.distinct},
+                     {"seconds", load_s},
+                     {"per_distinct_colour_s", load_s / static_cast<double>(std::max(1L, st.distinct))}};
+  out["lookups_per_s"] = Json{{"rgb_nearest", per_second([&] { g_sink = g_sink + nearest->rgb(next()).x(); })},
+                              {"rgb_bilinear", per_second([&] { g_sink = g_sink + bilinear->rgb(next()).x(); })},
+                              {"spectral_bilinear_4wl_per_texel_at_load",
+                               per_second([&] { g_sink = g_sink + bilinear->spectral(next()).at(l)[0]; })},
+                              {"spectral_bilinear_4wl_per_lookup_table", per_second([&] {
+                                 const SigmoidPolynomial s =
+                                     SigmoidTable::builtin(RgbSpace::LinRec709).lookup(bilinear->rgb(next()));
+                                 double acc = 0.0;
+                                 for (std::size_t j = 0; j < l.size(); ++j) acc += s(l.nm(j));
+                                 g_sink = g_sink + acc;
+                               })}};
+  // The Cornell box with its white (floor, ceiling, back wall) as the UV grid, and as a
+  // checkerboard of 0.75 and 0.75 (the texture machinery at a hit without an image).
+  const int size = quick ? 48 : 96, spp = quick ? 2 : 4;
+  auto box = [&](const char* albedo) {
+    nlohmann::json j = nlohmann::json::parse(scene::cornell_box_scene_json());
+    for (auto& m : j["materials"])
+      if (m["name"] == "white" && albedo) m["albedo"] = nlohmann::json::parse(albedo);
+    j["camera"]["width"] = size;
+    j["camera"]["height"] = size;
+    return scene::parse_scene(j.dump(), "<bench cornell box>", ".");
+  };
+  const scene::Scene plain = box(nullptr), grid_box = box(R"({"uv_grid": 8})"),
+                     checks = box(R"({"checkerboard": [0.75, 0.75]})");
+  Json renders = Json::object();
+  for (const auto model : {render::ColorModel::Spectral, render::ColorModel::Rgb}) {
+    render::RenderOptions ro;
+    ro.model = model;
+    ro.spp = spp;
+    ro.wavelengths = 8;
+    ro.bounces = plain.defaults.bounces;
+    auto best = [&](const scene::Scene& s) {
+      double t = 1e300;
+      for (int k = 0; k < 3; ++k) t = std::min(t, render::render(s, ro).seconds);
+      return t;
+    };
+    const double a = best(plain), b = best(grid_box), c = best(checks);
+    renders[render::color_model_names().name_of(model)] = Json{{"untextured_s", a},
+                                                               {"uv_grid_s", b},
+                                                               {"checkerboard_s", c},
+                                                               {"textured_over_untextured", b / a},
+                                                               {"checkerboard_over_untextured", c / a}};
+  }
+  out["cornell_box"] = Json{{"size", size}, {"spp", spp}, {"models", renders}};
+  return out;
+}
+
 void run(const Options& o) {
   const Machine mc = machine();
   std::filesystem::create_directories(o.out);
@@ -210,6 +290,7 @@ void run(const Options& o) {
     if (want("render")) j["render"] = render_bench(o.quick);
     if (want("bvh")) j["bvh"] = bvh_bench(o.quick);
     if (want("sampler")) j["sampler"] = sampler_bench(o.quick);
+    if (want("textures")) j["textures"] = texture_bench(o.quick);
   }
   // Minutes on the needle lobes (scipy's nested adaptive rule at tight tolerances): in the full
   // run and when asked for, not in --quick.
@@ -306,6 +387,19 @@ void run(const Options& o) {
       std::cout << " " << it.key() << " " << fmt(it.value()["spectral8_over_rgb_time"].get<double>(), 3);
     std::cout << "\n";
   }
+  if (j.contains("textures")) {
+    const Json& t = j["textures"];
+    const Json& lk = t["lookups_per_s"];
+    std::cout << "textures: lookups/s rgb nearest " << fmt(lk["rgb_nearest"].get<double>(), 3) << ", bilinear "
+              << fmt(lk["rgb_bilinear"].get<double>(), 3) << "; spectral 4 wl, per texel at load "
+              << fmt(lk["spectral_bilinear_4wl_per_texel_at_load"].get<double>(), 3) << ", per lookup (pbrt) "
+              << fmt(lk["spectral_bilinear_4wl_per_lookup_table"].get<double>(), 3) << "; load "
+              << fmt(t["load"]["per_distinct_colour_s"].get<double>() * 1e6, 3) << " us per distinct colour\n";
+    for (auto it = t["cornell_box"]["models"].begin(); it != t["cornell_box"]["models"].end(); ++it)
+      std::cout << "textures: cornell box " << it.key() << ", textured / untextured time "
+                << fmt(it.value()["textured_over_untextured"].get<double>(), 3) << " (checkerboard "
+                << fmt(it.value()["checkerboard_over_untextured"].get<double>(), 3) << ")\n";
+  }
   if (j.contains("bvh"))
     for (const auto& r : j["bvh"]["rows"])
       std::cout << "bvh (" << r["triangles"] << " triangles, sah " << r["sah"] << ", near first " << r["near_first"]
@@ -352,8 +446,9 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--method", o->methods, "Only this method, e.g. lobe (repeatable)");
   cmd->add_option("-o,--output", o->out, "Folder for bench.csv, bench.json and the SVG plots")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Skip the render benchmark");
-  cmd->add_option("--only", o->only, "Only these sections (repeatable): integrals kernels render bvh sampler scipy")
-      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler", "scipy"}));
+  cmd->add_option("--only", o->only,
+                  "Only these sections (repeatable): integrals kernels render bvh sampler textures scipy")
+      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler", "textures", "scipy"}));
   cmd->add_flag("--force", o->force, "Replace existing outputs");
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });

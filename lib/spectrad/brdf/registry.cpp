@@ -83,14 +83,17 @@ void ModelArgs::set(const std::string& name, DualParam value) {
 void ModelArgs::set(const std::string& name, double v) {
   const ParamSpec& p = spec_of(name);
   if (p.kind != ParamKind::Number) wrong_kind(spec_, p, "number");
-  std::ostringstream m;
-  if (!std::isfinite(v))
-    m << "must be finite";
-  else if (p.min_exclusive ? !(v > p.min) : !(v >= p.min))
-    m << "must be " << (p.min_exclusive ? "> " : ">= ") << p.min;
-  else if (!(v <= p.max))
-    m << "must be <= " << p.max;
-  if (!m.str().empty()) throw InputError({"brdf " + spec_.name, 0, name}, m.str());
+  const bool below = p.min_exclusive ? !(v > p.min) : !(v >= p.min);
+  if (!std::isfinite(v) || below || !(v <= p.max)) {  // the message only when it is needed (textures set per hit)
+    std::ostringstream m;
+    if (!std::isfinite(v))
+      m << "must be finite";
+    else if (below)
+      m << "must be " << (p.min_exclusive ? "> " : ">= ") << p.min;
+    else
+      m << "must be <= " << p.max;
+    throw InputError({"brdf " + spec_.name, 0, name}, m.str());
+  }
   numbers_[name] = v;
 }
 
@@ -160,7 +163,15 @@ void ModelArgs::check() const {
   }
 }
 
-Param ModelArgs::param(const std::string& name) const { return dual(name).in(rgb_); }
+Param ModelArgs::param(const std::string& name) const {
+  // A given value is copied once (textured materials build their model at every hit).
+  if (const auto it = params_.find(name); it != params_.end()) {
+    const ParamSpec& p = spec_of(name);
+    if (p.kind != ParamKind::Colour && p.kind != ParamKind::Index) wrong_kind(spec_, p, "spectrum");
+    return it->second.in(rgb_);
+  }
+  return dual(name).in(rgb_);
+}
 
 DualParam ModelArgs::dual(const std::string& name) const {
   const ParamSpec& p = spec_of(name);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "spectrad/light/shape_light.h"
 #include "spectrad/numeric/constants.h"
@@ -21,12 +23,35 @@ light::Emission ParamPair::emission() const {
 }
 
 brdf::BuiltModel Material::at(const Vec2& uv, bool rgb_model) const {
-  brdf::ModelArgs a = rgb_model ? *args_rgb : *args_spectral;
-  for (const ColourTexture& t : colour_textures)
-    a.set(t.name, rgb_model ? brdf::DualParam{Param(0.0), Param::rgb(t.texture->rgb(uv))}
-                            : brdf::DualParam{t.texture->spectral(uv), Param(0.0)});
-  for (const NumberTexture& t : number_textures) a.set(t.name, t.texture->value(uv));
-  return spec->make(a);
+  auto build = [&](brdf::ModelArgs& a) {
+    for (const ColourTexture& t : colour_textures)
+      a.set(t.name, rgb_model ? brdf::DualParam{Param(0.0), Param::rgb(t.texture->rgb(uv))}
+                              : brdf::DualParam{t.texture->spectral(uv), Param(0.0)});
+    for (const NumberTexture& t : number_textures) a.set(t.name, t.texture->value(uv));
+    return spec->make(a);
+  };
+  const brdf::ModelArgs& base = rgb_model ? *args_rgb : *args_spectral;
+  if (serial == 0) {  // a material made by hand, without a serial: a copy per hit
+    brdf::ModelArgs a = base;
+    return build(a);
+  }
+  // Each thread keeps its own copy of the material's arguments and overwrites the textured
+  // ones per hit (copying the arguments' maps per hit cost a tenth of a textured render).
+  // Keyed by the material's process-unique serial, never by its address; a few dozen at most.
+  struct Cached {
+    std::uint64_t serial;
+    bool rgb;
+    std::unique_ptr<brdf::ModelArgs> args;
+  };
+  thread_local std::vector<Cached> cache;
+  auto it = std::find_if(cache.begin(), cache.end(),
+                         [&](const Cached& c) { return c.serial == serial && c.rgb == rgb_model; });
+  if (it == cache.end()) {
+    if (cache.size() >= 64) cache.clear();
+    cache.push_back({serial, rgb_model, std::make_unique<brdf::ModelArgs>(base)});
+    it = cache.end() - 1;
+  }
+  return build(*it->args);
 }
 
 Ray Camera::ray(double x, double y) const {

@@ -101,7 +101,9 @@ struct Material {
   };
   std::vector<ColourTexture> colour_textures;
   std::vector<NumberTexture> number_textures;
-  const brdf::ModelSpec* spec = nullptr;                           ///< the registry's model
+  const brdf::ModelSpec* spec = nullptr;  ///< the registry's model
+  /// A process-unique number of a textured material: the key of at()'s per-thread arguments.
+  std::uint64_t serial = 0;
   std::shared_ptr<const brdf::ModelArgs> args_spectral, args_rgb;  ///< its arguments, textures aside
   bool textured() const { return !colour_textures.empty() || !number_textures.empty(); }
   /// The model in one colour model with every texture's value at `uv`.

@@ -1,6 +1,7 @@
 // The JSON scene reader (docs/scene-format.md). Every value is checked where it is read and
 // an InputError names its JSON path; unknown keys are errors (a typo must not be ignored).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -147,6 +148,8 @@ Material parse_material(const Context& c, const json& j, const std::string& path
   m.rgb = br.outside;
   m.rgb_inside = br.inside;
   if (m.textured()) {
+    static std::atomic<std::uint64_t> serials{0};
+    m.serial = ++serials;
     m.spec = &spec;
     m.args_spectral = std::make_shared<const brdf::ModelArgs>(spectral);
     m.args_rgb = std::make_shared<const brdf::ModelArgs>(rgb);
