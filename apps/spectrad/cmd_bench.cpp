@@ -198,7 +198,7 @@ Json texture_bench(bool quick) {
                                })}};
   // The Cornell box with its white (floor, ceiling, back wall) as the UV grid, and as a
   // checkerboard of 0.75 and 0.75 (the texture machinery at a hit without an image).
-  const int size = quick ? 48 : 96, spp = quick ? 2 : 4;
+  const int size = quick ? 48 : 128, spp = quick ? 2 : 8;  // full: renders of about 0.2 s, above the timer's noise
   auto box = [&](const char* albedo) {
     nlohmann::json j = nlohmann::json::parse(scene::cornell_box_scene_json());
     for (auto& m : j["materials"])

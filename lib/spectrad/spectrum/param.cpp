@@ -57,9 +57,14 @@ SampledSpectrum Param::at(const SampledWavelengths& l) const {
     case Kind::Texels: {
       if (l.is_rgb()) mismatch("a texture's spectral texels evaluated at the RGB model's channels");
       SampledSpectrum v = SampledSpectrum::Zero(n);
+      // The per-sample memo as for spectra: a vertex's model evaluates its parameter several
+      // times (each light, the sample) at one wavelength set.
+      if (memo_find(uid_, l, v)) return v;
+      v.setZero();
       for (int k = 0; k < texels_.n; ++k)
         texels_.source->accumulate(texels_.texel[static_cast<std::size_t>(k)],
                                    texels_.weight[static_cast<std::size_t>(k)], l, v.data());
+      memo_store(uid_, l, v);
       return v;
     }
   }
