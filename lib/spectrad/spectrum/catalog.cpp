@@ -103,16 +103,25 @@ const std::array<Spectrum, 3>& daylight_basis() {
   return basis;
 }
 
+namespace {
+// An embedded table of reflectances: its spectra with the quantity the renderer and the RGB
+// model key on (the files say "spectral radiance factor" or "spectral reflectance factor").
+std::vector<Spectrum> embedded_reflectances(std::string_view name) {
+  std::vector<Spectrum> out = embedded_csv(name);
+  for (Spectrum& s : out) {
+    SpectrumInfo info = s.info();
+    info.quantity = "reflectance";
+    s = s.with_info(info);
+  }
+  return out;
+}
+}  // namespace
+
 const std::vector<Spectrum>& cie_test_colour_samples() {
   // TCS01..TCS14 at the CIE 13.3 table's 3 decimals (colord rounds all but TCS09 to 2);
   // TCS15, which CIE 13.3 does not define, as colord ships it.
   static const std::vector<Spectrum> tcs = [] {
-    std::vector<Spectrum> out = embedded_csv("spectrad/cie13.3_tcs");
-    for (Spectrum& s : out) {
-      SpectrumInfo info = s.info();
-      info.quantity = "reflectance";
-      s = s.with_info(info);
-    }
+    std::vector<Spectrum> out = embedded_reflectances("spectrad/cie13.3_tcs");
     for (const Spectrum& s :
          cgats_spectra(embedded_table("ref/CIE-TCS"), kBuiltinExtrapolation, {"", "reflectance", "1", ""}))
       if (s.name() == "TCS15") out.push_back(s);
@@ -124,12 +133,7 @@ const std::vector<Spectrum>& cie_test_colour_samples() {
 
 const std::vector<Spectrum>& colorchecker_spectra() {
   static const std::vector<Spectrum> patches = [] {
-    std::vector<Spectrum> out = embedded_csv("spectrad/colorchecker_n_ohta1997");
-    for (Spectrum& s : out) {
-      SpectrumInfo info = s.info();
-      info.quantity = "reflectance";
-      s = s.with_info(info);
-    }
+    std::vector<Spectrum> out = embedded_reflectances("spectrad/colorchecker_n_ohta1997");
     if (out.size() != 24) throw Error("ColorChecker: expected 24 patches");
     return out;
   }();
