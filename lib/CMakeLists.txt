@@ -171,10 +171,14 @@ add_library(spectrad_objects OBJECT
   ${_embedded_cpp})
 
 # ---- the Jakob-Hanika sigmoid tables (color/sigmoid.h), fitted at build time ----------------
-add_executable(spectrad-rgb2spec ${PROJECT_SOURCE_DIR}/tools/rgb2spec/main.cpp
-  ${PROJECT_SOURCE_DIR}/tools/rgb2spec/no_tables.cpp $<TARGET_OBJECTS:spectrad_objects>)
 set(SPECTRAD_SIGMOID_TABLES_DIR "" CACHE PATH
     "Folder of sigmoid tables made by another build of this version (empty: fit them here); the sanitizer builds reuse the release build's")
+set(_library_targets spectrad_objects spectrad)
+if(NOT SPECTRAD_SIGMOID_TABLES_DIR)  # the generator, unless the tables come from another build
+  add_executable(spectrad-rgb2spec ${PROJECT_SOURCE_DIR}/tools/rgb2spec/main.cpp
+    ${PROJECT_SOURCE_DIR}/tools/rgb2spec/no_tables.cpp $<TARGET_OBJECTS:spectrad_objects>)
+  list(APPEND _library_targets spectrad-rgb2spec)
+endif()
 set(_sigmoid_spaces lin_rec709 acescg lin_rec2020 lin_p3d65)
 # A table depends on the code of the fit and the data it integrates, not on every object of the
 # generator (which would refit all four after any edit of the library); the generator is built
@@ -191,6 +195,9 @@ foreach(sp IN LISTS _sigmoid_spaces)
   string(TOUPPER "${sp}" SP)
   if(SPECTRAD_SIGMOID_TABLES_DIR)
     set(f "${SPECTRAD_SIGMOID_TABLES_DIR}/${sp}.sigmoid")
+    if(NOT EXISTS "${f}")
+      message(FATAL_ERROR "SPECTRAD_SIGMOID_TABLES_DIR: ${f} is missing (build the release tree first, or leave it empty)")
+    endif()
   else()
     set(f "${CMAKE_CURRENT_BINARY_DIR}/sigmoid/${sp}.sigmoid")
     add_custom_command(OUTPUT ${f}
@@ -202,7 +209,9 @@ foreach(sp IN LISTS _sigmoid_spaces)
   list(APPEND _sigmoid_defs "SPECTRAD_SIGMOID_${SP}=\"${f}\"")
 endforeach()
 add_custom_target(spectrad_sigmoid_tables DEPENDS ${_sigmoid_files})
-add_dependencies(spectrad_sigmoid_tables spectrad-rgb2spec)
+if(TARGET spectrad-rgb2spec)
+  add_dependencies(spectrad_sigmoid_tables spectrad-rgb2spec)
+endif()
 set_source_files_properties(spectrad/color/sigmoid_tables_builtin.cpp PROPERTIES
   OBJECT_DEPENDS "${_sigmoid_files}" COMPILE_DEFINITIONS "${_sigmoid_defs}")
 
@@ -211,7 +220,7 @@ add_dependencies(spectrad spectrad_sigmoid_tables)
 add_library(spectrad::spectrad ALIAS spectrad)
 set_target_properties(spectrad PROPERTIES EXPORT_NAME spectrad POSITION_INDEPENDENT_CODE ON)
 set_target_properties(spectrad_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
-foreach(t spectrad_objects spectrad spectrad-rgb2spec)
+foreach(t IN LISTS _library_targets)
   target_include_directories(${t} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
