@@ -172,3 +172,34 @@ def test_phong_vertices_takes_the_highlight_names_of_shade(sd):
     assert metal[0, 3:] == pytest.approx([0.8 + 0.5 * 1.0, 0.4 + 0.5 * 0.5, 0.2 + 0.5 * 0.25], rel=1e-12)
     with pytest.raises(ValueError, match="choose one of"):
         sd.phong_vertices(v, highlight="chrome", **kw)
+
+
+def textured_quad(albedo):
+    """A quad seen from above under a directional light, its albedo a texture form (docs/textures.md)."""
+    return {"camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 20,
+                       "width": 16, "height": 16},
+            "materials": [{"name": "m", "type": "lambert", "albedo": albedo}],
+            "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+                        "material": "m"}],
+            "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": 1}]}
+
+
+def test_textured_scene_dicts_render_and_bad_textures_are_value_errors(sd, tmp_path):
+    # The UV grid (cells of 8 x 8 over the quad, no file): the RGB model's pixels are the
+    # cells' linear colours times the light: the red channel grows along +x, green along +y.
+    r = sd.render(textured_quad({"uv_grid": 2, "filter": "nearest"}), spp=1, mode="rgb")
+    rgb = np.asarray(r["rgb"])
+    assert rgb.shape[:2] == (16, 16)
+    # Image rows run down (+y is up on this quad): the bottom-left pixel is cell (0, 0), the
+    # top-right one cell (1, 1): red (i + 1/2) / 2, green (j + 1/2) / 2 in proportion.
+    bl, tr = rgb[12, 3], rgb[3, 12]
+    assert tr[0] / bl[0] == pytest.approx(3.0, rel=1e-6)
+    assert tr[1] / bl[1] == pytest.approx(3.0, rel=1e-6)
+    # A missing image: ValueError naming the field and the file, as the command line's exit 2.
+    with pytest.raises(ValueError, match=r"albedo\.texture.*missing\.png.*no such file"):
+        sd.render(textured_quad({"texture": str(tmp_path / "missing.png")}), spp=1)
+    with pytest.raises(ValueError, match="wrap"):
+        sd.render(textured_quad({"uv_grid": 2, "wrap": "tile"}), spp=1)
+    # The ColorChecker chart through the same job as the command line's diverge --chart.
+    d = sd.diverge(illuminant=["A"], chart="colorchecker", double=True)
+    assert len(d["rows"]) == 24 and d["rows"][6]["sample"] == "orange"
