@@ -20,6 +20,11 @@ namespace spectrad::scene::json_values {
 
 using constants::kPi;
 
+std::string scene_file(const Context& c, const std::string& file) {
+  if (std::filesystem::path(file).is_absolute()) return file;
+  return (std::filesystem::path(c.base_dir) / file).string();
+}
+
 Spectrum named_spectrum(const Context& c, const std::string& name, const std::string& path) {
   std::string n = name;
   const std::string file = name.substr(0, name.rfind('#'));

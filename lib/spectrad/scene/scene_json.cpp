@@ -97,8 +97,7 @@ Material parse_material(const Context& c, const json& j, const std::string& path
         q.rgb = t->rgb(centre);
         q.description = "texture " + t->description();
         m.params.emplace_back(key, q);
-        spectral.set(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
-        rgb.set(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
+        both(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
         m.colour_textures.push_back({key, std::move(t)});
       } else {
         texture::ScalarTexturePtr t = number_texture(c, o.raw(key), o.at(key), p.min, p.max, p.min_exclusive);
@@ -123,8 +122,7 @@ Material parse_material(const Context& c, const json& j, const std::string& path
       case brdf::ParamKind::Choice:
       case brdf::ParamKind::Metal: both(key, o.str(key)); break;
       case brdf::ParamKind::File: {
-        std::string file = o.str(key);
-        if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
+        const std::string file = scene_file(c, o.str(key));
         m.params.emplace_back(key,
                               ParamPair{constant_spectrum(0.0), Eigen::Vector3d::Zero(), std::nullopt, file, -1.0, {}});
         both(key, file);
@@ -199,8 +197,7 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     sh.n = o.unit("normal");
     s.shapes.push_back(sh);
   } else if (type == "mesh") {
-    std::string file = o.str("file");
-    if (!std::filesystem::path(file).is_absolute()) file = (std::filesystem::path(c.base_dir) / file).string();
+    const std::string file = scene_file(c, o.str("file"));
     const double scale = o.positive("scale", 1.0);
     const Vec3 t = o.vec3("translate", Vec3::Zero());
     const io::Mesh mesh = io::read_mesh(file);

@@ -1,8 +1,6 @@
 // Textured material parameters in scene files (docs/textures.md, docs/scene-format.md): the
 // JSON forms of a texture, read into texture/texture.h's objects. Every error names the scene
 // and the JSON path; errors about an image name the image file too.
-#include <filesystem>
-
 #include "spectrad/scene/detail/json_values.h"
 #include "spectrad/texture/image.h"
 #include "spectrad/texture/texture.h"
@@ -10,11 +8,6 @@
 namespace spectrad::scene::json_values {
 
 namespace {
-
-std::string resolve(const Context& c, const std::string& file) {
-  if (std::filesystem::path(file).is_absolute()) return file;
-  return (std::filesystem::path(c.base_dir) / file).string();
-}
 
 // [a, b], both finite (and > 0 when `positive`).
 texture::Vec2 pair_of(Obj& o, const std::string& key, texture::Vec2 def, bool positive) {
@@ -75,7 +68,7 @@ texture::TexturePtr colour_texture(const Context& c, const json& v, const std::s
       const int cells = o.integer("uv_grid", 8, 1, 64);
       t = texture::make_rgb_image(texture::uv_grid_image(32 * cells, cells), {"lin_rec709", s}, c.space, where);
     } else {
-      const std::string file = resolve(c, o.str("texture"));
+      const std::string file = scene_file(c, o.str("texture"));
       const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
       if (texture::spectral_channels(im).size() >= 2) {
         const texture::SpectralRgb rgb = choice(o, "rgb", texture::spectral_rgb_names(), texture::SpectralRgb::Spectra);
@@ -96,7 +89,7 @@ texture::TexturePtr colour_texture(const Context& c, const json& v, const std::s
 texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const std::string& path, double min,
                                          double max, bool min_exclusive) {
   Obj o(v, path, c.source);
-  const std::string file = resolve(c, o.str("texture"));
+  const std::string file = scene_file(c, o.str("texture"));
   const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
   int channel = 0;
   if (o.has("channel")) {

@@ -139,6 +139,8 @@ decltype(auto) at_path(const Context& c, const std::string& path, F&& f) {  // a
 
 // A spectrum name or a file path; relative paths resolve against the scene's folder.
 Spectrum named_spectrum(const Context& c, const std::string& name, const std::string& path);
+// A file named in the scene: absolute as given, otherwise relative to the scene's folder.
+std::string scene_file(const Context& c, const std::string& file);
 /// A reflectance parameter (0..1, RGB given as RGB) and an index of refraction, in both models.
 ParamPair reflectance_param(const Context& c, const json& v, const std::string& path);
 
