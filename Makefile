@@ -37,8 +37,11 @@ SAN_BUILD ?= build-sanitize
 # The instrumented builds reuse the release build's sigmoid tables when it has them (fitting
 # them under the sanitizers takes minutes; the tables test refits chains in every build).
 SIGMOID_TABLES = $(if $(wildcard $(BUILD)/lib/sigmoid/lin_p3d65.sigmoid),-DSPECTRAD_SIGMOID_TABLES_DIR=$(abspath $(BUILD))/lib/sigmoid)
+# Instrumented builds at -O1 with line tables only (-g1): half the compile time of -O2 -g on
+# CI's two cores, and the sanitizers' reports keep their file:line stacks.
+SAN_OPT = -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
 test-sanitize: deps
-	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(SIGMOID_TABLES) $(CMAKE_FLAGS)
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(SAN_OPT) $(SIGMOID_TABLES) $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -58,7 +61,7 @@ FUZZ_SECONDS ?= 300
 FUZZ_FLAGS ?=
 FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj texture_names
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON $(SIGMOID_TABLES) \
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON $(SAN_OPT) $(SIGMOID_TABLES) \
 	  -DSPECTRAD_BUILD_APPS=OFF -DSPECTRAD_BUILD_TESTS=OFF
 	cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	@set -e; for t in $(FUZZ_TARGETS); do \

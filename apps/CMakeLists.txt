@@ -12,6 +12,7 @@ add_executable(spectrad_cli
   spectrad/cmd_render.cpp
   spectrad/cmd_compare.cpp
   spectrad/cmd_bench.cpp
+  spectrad/cmd_bench_mip.cpp
   spectrad/cmd_bench_render.cpp
   spectrad/cmd_bench_scipy.cpp
   spectrad/cmd_spectrum.cpp
@@ -20,7 +21,8 @@ add_executable(spectrad_cli
   spectrad/svg_png.cpp
   spectrad/plot.cpp)
 set_target_properties(spectrad_cli PROPERTIES OUTPUT_NAME spectrad)
-target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::RSVG spectrad::warnings)
+target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::RSVG PkgConfig::OIIO
+                      spectrad::warnings)
 install(TARGETS spectrad_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The project's OCIO config, written by the tool itself from the library's definitions.

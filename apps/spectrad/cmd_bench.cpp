@@ -81,21 +81,6 @@ Machine machine() {
   return m;
 }
 
-template <class F>
-double per_second(F&& f, double min_time = 0.2) {
-  long n = 0;
-  const auto t0 = Clock::now();
-  double t = 0.0;
-  do {
-    for (int i = 0; i < 1000; ++i) f();
-    n += 1000;
-    t = std::chrono::duration<double>(Clock::now() - t0).count();
-  } while (t < min_time);
-  return static_cast<double>(n) / t;
-}
-
-volatile double g_sink = 0.0;
-
 Json kernels(const Machine& mc) {
   Json out = Json::array();
   const Observer& obs = observer(ObserverId::Cie1931_2);
@@ -185,13 +170,13 @@ Json texture_bench(bool quick) {
                      {"distinct_colours", st.distinct},
                      {"seconds", load_s},
                      {"per_distinct_colour_s", load_s / static_cast<double>(std::max(1L, st.distinct))}};
-  out["lookups_per_s"] = Json{{"rgb_nearest", per_second([&] { g_sink = g_sink + nearest->rgb(next()).x(); })},
-                              {"rgb_bilinear", per_second([&] { g_sink = g_sink + bilinear->rgb(next()).x(); })},
+  out["lookups_per_s"] = Json{{"rgb_nearest", per_second([&] { g_sink = g_sink + nearest->rgb(next(), 0.0).x(); })},
+                              {"rgb_bilinear", per_second([&] { g_sink = g_sink + bilinear->rgb(next(), 0.0).x(); })},
                               {"spectral_bilinear_4wl_per_texel_at_load",
-                               per_second([&] { g_sink = g_sink + bilinear->spectral(next()).at(l)[0]; })},
+                               per_second([&] { g_sink = g_sink + bilinear->spectral(next(), 0.0).at(l)[0]; })},
                               {"spectral_bilinear_4wl_per_lookup_table", per_second([&] {
                                  const SigmoidPolynomial s =
-                                     SigmoidTable::builtin(RgbSpace::LinRec709).lookup(bilinear->rgb(next()));
+                                     SigmoidTable::builtin(RgbSpace::LinRec709).lookup(bilinear->rgb(next(), 0.0));
                                  double acc = 0.0;
                                  for (std::size_t j = 0; j < l.size(); ++j) acc += s(l.nm(j));
                                  g_sink = g_sink + acc;
@@ -229,6 +214,7 @@ Json texture_bench(bool quick) {
                                                                {"checkerboard_over_untextured", c / a}};
   }
   out["cornell_box"] = Json{{"size", size}, {"spp", spp}, {"models", renders}};
+  out["mip"] = mip_bench(quick);
   return out;
 }
 
@@ -399,6 +385,13 @@ void run(const Options& o) {
       std::cout << "textures: cornell box " << it.key() << ", textured / untextured time "
                 << fmt(it.value()["textured_over_untextured"].get<double>(), 3) << " (checkerboard "
                 << fmt(it.value()["checkerboard_over_untextured"].get<double>(), 3) << ")\n";
+    for (const auto& r : t["mip"]["filters"])
+      std::cout << "textures: MIP " << r["name"].get<std::string>() << ": " << fmt(r["lookups_per_s"].get<double>(), 3)
+                << " lookups/s, off the box filter rms " << fmt(r["rms_error"].get<double>(), 3) << " max "
+                << fmt(r["max_error"].get<double>(), 3) << "\n";
+    std::cout << "textures: MIP spectrad trilinear spectral 4 wl "
+              << fmt(t["mip"]["spectrad_trilinear_spectral_4wl_per_s"].get<double>(), 3) << " lookups/s; pyramid load "
+              << fmt(t["mip"]["spectrad_load_s"].get<double>(), 3) << " s\n";
   }
   if (j.contains("bvh"))
     for (const auto& r : j["bvh"]["rows"])

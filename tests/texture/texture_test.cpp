@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "spectrad/geometry/shape.h"
 #include "spectrad/io/mesh.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/warp.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/spectrum/analytic.h"
@@ -115,6 +117,210 @@ TEST_CASE("textures: the filter's footprint and the wrap modes", "[texture]") {
   CHECK(texture::footprint({std::nan(""), 0.75}, 4, 2, s).n == 0);
 }
 
+namespace {
+// An in-memory linear image of `c` channels from f(x, y, channel).
+template <class F>
+texture::Image make_image(int w, int h, int c, F f) {
+  texture::Image im;
+  im.path = "<test image>";
+  im.width = w;
+  im.height = h;
+  im.channels = c;
+  for (int k = 0; k < c; ++k) im.channel_names.push_back(c == 3 ? std::string(1, "RGB"[k]) : "Y");
+  im.float_data = true;
+  im.pixels.resize(static_cast<std::size_t>(w) * h * c);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int k = 0; k < c; ++k)
+        im.pixels[(static_cast<std::size_t>(y) * w + x) * c + k] = static_cast<float>(f(x, y, k));
+  return im;
+}
+
+// The mean of a w x h piecewise-constant texture (row 0 at the top) over the (u, v) rectangle
+// [u0, u1] x [v0, v1], by the definition: each texel's value times its overlap with it.
+double area_mean(const std::vector<double>& t, int w, int h, double u0, double u1, double v0, double v1) {
+  double sum = 0.0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double ou = std::max(0.0, std::min(u1, (x + 1.0) / w) - std::max(u0, static_cast<double>(x) / w));
+      const double ov =
+          std::max(0.0, std::min(v1, 1.0 - static_cast<double>(y) / h) - std::max(v0, 1.0 - (y + 1.0) / h));
+      sum += t[static_cast<std::size_t>(y) * w + x] * ou * ov;
+    }
+  return sum / ((u1 - u0) * (v1 - v0));
+}
+}  // namespace
+
+TEST_CASE("textures: MIP levels are the area means of the image, for odd sizes too", "[texture][mip]") {
+  const texture::Pyramid p(7, 5, true);
+  REQUIRE(p.levels() == 3);  // 7 x 5, 3 x 2, 1 x 1
+  CHECK(p.width(1) == 3);
+  CHECK(p.height(1) == 2);
+  CHECK(p.offset(1) == 35u);
+  CHECK(p.offset(2) == 41u);
+  CHECK(p.texels() == 42u);
+  CHECK(texture::Pyramid(7, 5, false).levels() == 1);
+  // Random texels (fixed seed); level k's texel (x, y) read by a trilinear lookup at its centre
+  // with the width of 2^k level-0 texels (the geometric mean of the axes: 2^k / sqrt(7 x 5) in uv).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  std::vector<double> t(35);
+  for (double& v : t) v = uni(rng);
+  std::vector<float> f(t.begin(), t.end());
+  texture::Sampling s;
+  s.filter = texture::Filter::Trilinear;
+  s.wrap = texture::Wrap::Clamp;
+  const texture::ScalarTexture tex(f, 7, 5, s, "random");
+  int checked = 0;
+  for (int k = 0; k < p.levels(); ++k) {
+    const double width = std::exp2(k) / std::sqrt(35.0);
+    CHECK(p.level(width, s) == Approx(k).margin(1e-12));
+    for (int y = 0; y < p.height(k); ++y)
+      for (int x = 0; x < p.width(k); ++x) {
+        const double u0 = static_cast<double>(x) / p.width(k), u1 = (x + 1.0) / p.width(k);
+        const double v1 = 1.0 - static_cast<double>(y) / p.height(k), v0 = 1.0 - (y + 1.0) / p.height(k);
+        CHECK(tex.value({(u0 + u1) / 2, (v0 + v1) / 2}, width) ==
+              Approx(area_mean(t, 7, 5, u0, u1, v0, v1)).margin(1e-6));
+        ++checked;
+      }
+  }
+  CHECK(checked == 42);
+  // Width 0 (a point), or under a texel, is level 0 read bilinearly; a footprint wider than the
+  // image reads the 1 x 1 level: the image's mean.
+  texture::Sampling b = s;
+  b.filter = texture::Filter::Bilinear;
+  const texture::ScalarTexture bil(f, 7, 5, b, "random");
+  for (const double u : {0.1, 0.37, 0.8})
+    CHECK(tex.value({u, 0.3}, 0.0) == Approx(bil.value({u, 0.3}, 0.0)).margin(1e-15));
+  CHECK(tex.value({0.3, 0.6}, 100.0) == Approx(area_mean(t, 7, 5, 0, 1, 0, 1)).margin(1e-6));
+  // Halfway between two levels: the mean of the two levels' bilinear lookups.
+  CHECK(p.level(std::exp2(0.5) / std::sqrt(35.0), s) == Approx(0.5));
+}
+
+TEST_CASE("textures: trilinear lookups converge to the box-filtered texture where bilinear ones alias",
+          "[texture][mip]") {
+  // A texel-sized checker of amplitude 0.4 over a smooth gradient: a box filter of a few texels
+  // or more removes the checker; bilinear lookups at texel centres see all of it.
+  const int n = 256;
+  auto value = [&](int x, int y) {
+    return 0.5 + 0.4 * ((x + y) % 2 == 0 ? 1 : -1) + 0.1 * std::sin(2 * kPi * (x + 0.5) / n);
+  };
+  std::vector<double> t(static_cast<std::size_t>(n) * n);
+  std::vector<double> sat((n + 1) * static_cast<std::size_t>(n + 1), 0.0);  // summed-area table
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      t[static_cast<std::size_t>(y) * n + x] = value(x, y);
+      sat[static_cast<std::size_t>(y + 1) * (n + 1) + x + 1] =
+          value(x, y) + sat[static_cast<std::size_t>(y) * (n + 1) + x + 1] +
+          sat[static_cast<std::size_t>(y + 1) * (n + 1) + x] - sat[static_cast<std::size_t>(y) * (n + 1) + x];
+    }
+  const std::vector<float> f(t.begin(), t.end());
+  texture::Sampling s;
+  s.filter = texture::Filter::Trilinear;
+  s.wrap = texture::Wrap::Clamp;
+  const texture::ScalarTexture tri(f, n, n, s, "checker");
+  s.filter = texture::Filter::Bilinear;
+  const texture::ScalarTexture bil(f, n, n, s, "checker");
+  // The box filter of w x w texels (w integer) whose corner is texel (x0, y0), from the table.
+  auto box = [&](int x0, int y0, int w) {
+    auto S = [&](int x, int y) { return sat[static_cast<std::size_t>(y) * (n + 1) + x]; };
+    return (S(x0 + w, y0 + w) - S(x0, y0 + w) - S(x0 + w, y0) + S(x0, y0)) / (static_cast<double>(w) * w);
+  };
+  std::mt19937 rng(11);
+  for (const int w : {4, 16, 64}) {
+    std::uniform_int_distribution<int> corner(0, n - w);
+    double worst_tri = 0.0, worst_bil = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const int x0 = corner(rng), y0 = corner(rng);
+      // The footprint's centre, at a texel centre when w is odd... here w is even: a texel corner,
+      // so the bilinear lookup there is offset by half a texel to a centre.
+      const Vec2 uv((x0 + w / 2.0) / n, 1.0 - (y0 + w / 2.0) / n);
+      const Vec2 centre((x0 + w / 2 + 0.5) / n, 1.0 - (y0 + w / 2 + 0.5) / n);
+      const double want = box(x0, y0, w);
+      worst_tri = std::max(worst_tri, std::abs(tri.value(uv, static_cast<double>(w) / n) - want));
+      worst_bil = std::max(worst_bil, std::abs(bil.value(centre, static_cast<double>(w) / n) - want));
+    }
+    INFO("footprint " << w << " texels: trilinear off the box filter by " << worst_tri << ", bilinear by "
+                      << worst_bil);
+    // The MIP levels from 1 up hold no checker at all; what is left is the gradient's
+    // different smoothing (a box of w against tents of w to 2w): under 0.1 (1 - cos(pi w / n)).
+    CHECK(worst_tri <= 0.1 * (1.0 - std::cos(kPi * w / n)) + 1e-5);
+    CHECK(worst_bil > 0.35);
+  }
+}
+
+TEST_CASE("textures: a far texel checker renders its mean with trilinear filtering, aliases with bilinear",
+          "[texture][mip][render]") {
+  InFreshFolder here("spectrad-texture-mip");
+  // 512 x 512 texels alternating 0.1 and 0.9 (linear grey) on a 2 x 2 m quad seen from 10 m:
+  // each pixel covers about 28 texels, so the trilinear lookup reads level 4 or coarser (the
+  // checker averaged away) and every pixel is the mean rho = 0.5; one jittered bilinear
+  // sample per pixel lands on one texel (0.1 or 0.9).
+  const int n = 512;
+  std::vector<float> px(static_cast<std::size_t>(n) * n * 3);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      for (int c = 0; c < 3; ++c) px[(static_cast<std::size_t>(y) * n + x) * 3 + c] = (x + y) % 2 == 0 ? 0.9f : 0.1f;
+  write_image("checker.exr", n, n, 3, px);
+  auto scene_with = [](const char* filter) {
+    return std::string(R"({
+      "camera": {"eye": [0, 0, 10], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 20, "width": 32, "height": 32},
+      "materials": [{"name": "m", "type": "lambert", "albedo": {"texture": "checker.exr", "filter": ")") +
+           filter + R"("}}],
+      "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0], "material": "m"}],
+      "lights": [{"type": "directional", "direction": [0, 0, -1], "irradiance": {"constant": 1.0}}]})";
+  };
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  const double Y_mean = 0.5 * constants::kKm * integrate(obs.y, 360, 830) / kPi;  // rho E_Y / pi, rho = 0.5
+  for (const auto model : {render::ColorModel::Rgb, render::ColorModel::Bands}) {
+    render::RenderOptions o;
+    o.spp = 1;
+    o.bounces = 0;
+    o.model = model;
+    o.wavelengths = model == render::ColorModel::Bands ? 470 : 4;
+    const render::Image tri = render::render(scene::parse_scene(scene_with("trilinear"), "t.json", "."), o);
+    const render::Image bil = render::render(scene::parse_scene(scene_with("bilinear"), "b.json", "."), o);
+    double worst = 0.0, var = 0.0;
+    int count = 0;
+    for (int y = 10; y < 22; ++y)  // pixels well inside the quad (it spans about 18 of 32)
+      for (int x = 10; x < 22; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y) * 32 + x;
+        worst = std::max(worst, std::abs(tri.xyz[i].Y / Y_mean - 1.0));
+        var += std::pow(bil.xyz[i].Y / Y_mean - 1.0, 2);
+        ++count;
+      }
+    INFO(render::color_model_names().name_of(model)
+         << ": trilinear worst " << worst << ", bilinear rms " << std::sqrt(var / count));
+    CHECK(worst < 1e-4);
+    // Bilinear: a sample at a uniform place between four texel centres reads
+    // Y / Y_mean - 1 = 0.8 (1 - 2 f_x)(1 - 2 f_y), of rms 0.8 / 3 = 0.27.
+    CHECK(std::sqrt(var / count) > 0.15);
+  }
+}
+
+TEST_CASE("textures: a trilinear image's coarsest level is the mean in both colour models", "[texture][mip]") {
+  // RGB image: the RGB model reads the mean linear RGB; the spectral model the fit of that mean,
+  // which round-trips to it. Spectral image: the mean spectrum, wavelength by wavelength.
+  const texture::Image im = make_image(2, 2, 3, [](int x, int y, int c) { return 0.1 + 0.2 * x + 0.3 * y + 0.1 * c; });
+  texture::RgbImageOptions o;
+  o.space = "lin_rec709";
+  o.sampling.filter = texture::Filter::Trilinear;
+  const auto t = texture::make_rgb_image(im, o, RgbSpace::LinRec709, kWhere);
+  const Eigen::Vector3d mean(0.35, 0.45, 0.55);
+  CHECK(t->rgb({0.3, 0.3}, 10.0).isApprox(mean, 1e-6));
+  const Spectrum fit = t->spectral({0.3, 0.3}, 10.0).spectrum();
+  CHECK(rgb_model_reflectance(fit, RgbSpace::LinRec709).isApprox(mean, 1e-4));
+  CHECK(t->description().find("MIP-mapped in 2 levels") != std::string::npos);
+  const std::vector<std::string> names{"T.400nm", "T.600nm"};
+  texture::Image sp = make_image(2, 2, 2, [](int x, int y, int c) { return 0.1 * (1 + x + 2 * y) + 0.05 * c; });
+  sp.channel_names = names;
+  const auto st =
+      texture::make_spectral_image(sp, o.sampling, RgbSpace::LinRec709, texture::SpectralRgb::Spectra, kWhere);
+  const Spectrum m = st->spectral({0.9, 0.1}, 10.0).spectrum();
+  CHECK(m(400) == Approx(0.25).epsilon(1e-6));  // (0.1 + 0.2 + 0.3 + 0.4) / 4
+  CHECK(m(600) == Approx(0.30).epsilon(1e-6));
+}
+
 TEST_CASE("textures: UV conventions of every shape", "[texture][geometry]") {
   auto hit_at = [](const geometry::Shape& s, const Vec3& from, const Vec3& to) {
     const geometry::Ray r{from, (to - from).normalized()};
@@ -168,6 +374,65 @@ TEST_CASE("textures: UV conventions of every shape", "[texture][geometry]") {
   CHECK(uv.isApprox(Vec2(0.625, 0.75), 1e-12));
 }
 
+TEST_CASE("textures: uv_area_density is the area a unit of texture space covers", "[texture][geometry]") {
+  // Against finite differences of surface_uv: three hits a small step apart on the surface
+  // span a triangle of area A on it and A_uv in (u, v); the density is their ratio.
+  auto density_fd = [](const geometry::Shape& s, const Vec3& p, const Vec3& n) {
+    Vec3 t, b;
+    warp::orthonormal_basis(n, t, b);
+    const double h = 1e-5;
+    auto hit = [&](const Vec3& q) {
+      const auto hh = geometry::intersect(s, geometry::Ray{q + n, -n});
+      REQUIRE(hh);
+      return std::make_pair(hh->p, geometry::surface_uv(s, *hh));
+    };
+    const auto [p0, uv0] = hit(p);
+    const auto [p1, uv1] = hit(p + h * t);
+    const auto [p2, uv2] = hit(p + h * b);
+    const Vec2 e1 = uv1 - uv0, e2 = uv2 - uv0;
+    const auto hh = geometry::intersect(s, geometry::Ray{p + n, -n});
+    return std::make_pair((p1 - p0).cross(p2 - p0).norm() / std::abs(e1.x() * e2.y() - e1.y() * e2.x()),
+                          geometry::uv_area_density(s, *hh));
+  };
+  geometry::Shape sp;
+  sp.kind = geometry::ShapeKind::Sphere;
+  sp.p = Vec3(1, 2, 3);
+  sp.r = 0.5;
+  for (const Vec3& n : {Vec3(1, 0, 0), Vec3(0.3, -0.5, 0.8).normalized(), Vec3(-0.2, 0.1, -0.9).normalized()}) {
+    const auto [fd, closed] = density_fd(sp, sp.p + sp.r * n, n);
+    CHECK(closed == Approx(fd).epsilon(1e-3));
+  }
+  geometry::Shape q;
+  q.kind = geometry::ShapeKind::Quad;
+  q.p = Vec3(-1, -1, 0);
+  q.u = Vec3(2, 0.5, 0);
+  q.v = Vec3(0.3, 3, 0);
+  const auto [fq, cq] = density_fd(q, Vec3(0.2, 0.4, 0), Vec3::UnitZ());
+  CHECK(cq == Approx(fq).epsilon(1e-4));
+  geometry::Shape d;
+  d.kind = geometry::ShapeKind::Disk;
+  d.n = Vec3(0.2, 0.3, 1).normalized();
+  d.r = 2.0;
+  const Vec3 dt = d.n.cross(Vec3::UnitX()).normalized();
+  const auto [fdk, cdk] = density_fd(d, 0.7 * dt, d.n);
+  CHECK(cdk == Approx(fdk).epsilon(1e-3));
+  geometry::Shape t = geometry::make_triangle(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 2, 0));
+  t.has_uv = true;
+  t.uv0 = Vec2(0.5, 0.5);
+  t.uv1 = Vec2(1.0, 0.6);
+  t.uv2 = Vec2(0.4, 1.0);
+  const auto [ft, ct] = density_fd(t, Vec3(0.2, 0.5, 0), Vec3::UnitZ());
+  CHECK(ct == Approx(ft).epsilon(1e-4));
+  t.has_uv = false;
+  const auto [fb, cb] = density_fd(t, Vec3(0.2, 0.5, 0), Vec3::UnitZ());
+  CHECK(cb == Approx(fb).epsilon(1e-4));
+  geometry::Shape pl;
+  pl.kind = geometry::ShapeKind::Plane;
+  pl.n = Vec3(0, 0.6, 0.8);
+  const auto [fp, cp] = density_fd(pl, Vec3(3, 0, 0), pl.n);
+  CHECK(cp == Approx(fp).epsilon(1e-4));
+}
+
 TEST_CASE("textures: the UV grid's corners land where the docs say, in every file format", "[texture][io]") {
   InFreshFolder here("spectrad-texture-formats");
   const texture::Image grid = texture::uv_grid_image(64, 4);
@@ -196,7 +461,7 @@ TEST_CASE("textures: the UV grid's corners land where the docs say, in every fil
     const double tol = f.ends_with(".jpg") ? 0.03 : eight_bit ? 0.003 : f.ends_with(".hdr") ? 0.01 : 1e-6;
     for (const Corner& c : corners) {
       INFO(f << " at (" << c.uv.transpose() << ")");
-      const Eigen::Vector3d rgb = tex->rgb(c.uv);
+      const Eigen::Vector3d rgb = tex->rgb(c.uv, 0.0);
       CHECK(rgb.x() == Approx(c.r).margin(tol));
       CHECK(rgb.y() == Approx(c.g).margin(tol));
     }
@@ -218,14 +483,15 @@ TEST_CASE("textures: RGB texels are upsampled exactly, greys flat, and clamped w
   const Vec2 at[3] = {{1.0 / 6, 0.5}, {0.5, 0.5}, {5.0 / 6, 0.5}};
   const Eigen::Vector3d want[3] = {{0.7, 0.1, 0.05}, {0.4, 0.4, 0.4}, {0.2, 1.0, 0.3}};
   for (int k = 0; k < 3; ++k) {
-    CHECK(tex->rgb(at[k]).isApprox(want[k], 1e-6));
+    CHECK(tex->rgb(at[k], 0.0).isApprox(want[k], 1e-6));
     // The spectral texel's RGB model is the texel (through the library's exact integration).
-    const Spectrum s = tex->spectral(at[k]).spectrum();
+    const Spectrum s = tex->spectral(at[k], 0.0).spectrum();
     const Eigen::Vector3d back = rgb_model_reflectance(s, RgbSpace::LinRec709);
     INFO("texel " << k << " back " << back.transpose());
     CHECK((back - want[k]).cwiseAbs().maxCoeff() < (k == 2 ? 2e-3 : 1e-6));
   }
-  for (double nm = 360; nm <= 830; nm += 10) CHECK(tex->spectral(at[1]).spectrum()(nm) == Approx(0.4).epsilon(1e-7));
+  for (double nm = 360; nm <= 830; nm += 10)
+    CHECK(tex->spectral(at[1], 0.0).spectrum()(nm) == Approx(0.4).epsilon(1e-7));
   // The policy "error" refuses instead, naming the file and the texel.
   o.out_of_range = texture::OutOfRange::Error;
   CHECK_THROWS_WITH(texture::make_rgb_image(texture::read_image("t.exr", kWhere), o, RgbSpace::LinRec709, kWhere),
@@ -244,15 +510,15 @@ TEST_CASE("textures: a spectral OpenEXR texture, both RGB readings", "[texture]"
   texture::Sampling s;
   s.filter = texture::Filter::Nearest;
   const auto t = texture::make_spectral_image(im, s, RgbSpace::LinRec709, texture::SpectralRgb::Spectra, kWhere);
-  const Spectrum left = t->spectral({0.25, 0.5}).spectrum();
+  const Spectrum left = t->spectral({0.25, 0.5}, 0.0).spectrum();
   CHECK(left(450) == Approx(0.3));  // linear between the samples
   CHECK(left(380) == Approx(0.2));  // held beyond the first
   CHECK(left(820) == Approx(0.8));  // and the last
   // The RGB model of the spectra: the library's reflectance of the same piecewise-linear curve.
   const Spectrum ref(WavelengthGrid::irregular({400, 500, 600, 700}), {0.5, 0.4, 0.3, 0.2}, Extrapolation::Clamp);
-  CHECK(t->rgb({0.75, 0.5}).isApprox(rgb_model_reflectance(ref, RgbSpace::LinRec709), 1e-6));
+  CHECK(t->rgb({0.75, 0.5}, 0.0).isApprox(rgb_model_reflectance(ref, RgbSpace::LinRec709), 1e-6));
   const auto st = texture::make_spectral_image(im, s, RgbSpace::LinRec709, texture::SpectralRgb::Stored, kWhere);
-  CHECK(st->rgb({0.25, 0.5}).isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), 1e-7));
+  CHECK(st->rgb({0.25, 0.5}, 0.0).isApprox(Eigen::Vector3d(0.1, 0.2, 0.3), 1e-7));
   CHECK(texture::spectral_channel_nm("T.550nm", "T") == Approx(550.0));
   CHECK(!texture::spectral_channel_nm("S0.550nm", "T"));
   CHECK(!texture::spectral_channel_nm("T.abcnm", "T"));
@@ -386,8 +652,8 @@ TEST_CASE("textures: a number texture maps its texels into the parameter's range
       scene_with(R"({"texture": "rough.exr", "range": [0.1, 0.5], "filter": "nearest"})"), "s.json", ".");
   REQUIRE(s.materials[0].number_textures.size() == 1);
   const auto& t = *s.materials[0].number_textures[0].texture;
-  CHECK(t.value({0.25, 0.5}) == Approx(0.1));
-  CHECK(t.value({0.75, 0.5}) == Approx(0.5));
+  CHECK(t.value({0.25, 0.5}, 0.0) == Approx(0.1));
+  CHECK(t.value({0.75, 0.5}, 0.0) == Approx(0.5));
 }
 
 TEST_CASE("textures: mesh texture coordinates from OBJ vt and PLY u, v", "[texture][io]") {

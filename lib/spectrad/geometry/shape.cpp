@@ -204,6 +204,27 @@ Vec2 surface_uv(const Shape& s, const Hit& h) {
   return Vec2::Zero();
 }
 
+double uv_area_density(const Shape& s, const Hit& h) {
+  switch (s.kind) {
+    case ShapeKind::Sphere: {  // |dp/du| = 2 pi r sin(theta), |dp/dv| = pi r, orthogonal
+      const double z = std::clamp((h.p - s.p).dot(Vec3::UnitZ()) / s.r, -1.0, 1.0);
+      return 2.0 * kPi * kPi * s.r * s.r * std::sqrt(1.0 - z * z);
+    }
+    case ShapeKind::Quad: return s.u.cross(s.v).norm();
+    case ShapeKind::Disk: return 2.0 * kPi * (h.p - s.p).norm() * s.r;  // |dp/du| = 2 pi rho, |dp/dv| = r
+    case ShapeKind::Plane: return 1.0;
+    case ShapeKind::Triangle: {
+      const Vec3 b = s.has_vertices ? s.pb : Vec3(s.p + s.u), c = s.has_vertices ? s.pc : Vec3(s.p + s.v);
+      const double area = (b - s.p).cross(c - s.p).norm();
+      if (!s.has_uv) return area;  // (b1, b2): dp/db1 = b - a, dp/db2 = c - a
+      const Vec2 e1 = s.uv1 - s.uv0, e2 = s.uv2 - s.uv0;
+      const double uv_area = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+      return uv_area > 0.0 ? area / uv_area : std::numeric_limits<double>::infinity();
+    }
+  }
+  return 1.0;
+}
+
 AreaSample sample_area(const Shape& s, const Vec2& u) {
   AreaSample a;
   switch (s.kind) {

@@ -79,6 +79,13 @@ struct Hit {
 ///             coordinates (b1, b2) of its second and third vertex
 Vec2 surface_uv(const Shape& s, const Hit& h);
 
+/// The area a unit square of texture space covers on `s` at the hit: |dp/du x dp/dv| [m^2]
+/// (for surface_uv's parametrisations: sphere 2 pi^2 r^2 sin(theta), quad |u x v|, disk
+/// 2 pi rho r, plane 1, a triangle its area over its (u, v) triangle's; +infinity where the
+/// texture coordinates do not vary). A footprint of area A on the surface covers A / this in
+/// (u, v): the ray cone's texture width (render/detail/path.h).
+double uv_area_density(const Shape& s, const Hit& h);
+
 /// A triangle with vertices a, b, c exactly (normal (b - a) x (c - a)).
 Shape make_triangle(const Vec3& a, const Vec3& b, const Vec3& c);
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/warp.h"
 
@@ -21,7 +22,10 @@ struct PathIntegrator::Frame {
 };
 
 PathIntegrator::PathIntegrator(const scene::Scene& s, const RenderOptions& o, bool rgb, const Plan& plan)
-    : s_(s), o_(o), plan_(plan), rgb_(rgb) {}
+    : s_(s), o_(o), plan_(plan), rgb_(rgb) {
+  const double pixel = 2.0 * std::tan(0.5 * s.camera.fov_deg * constants::kDegree) / s.camera.height;
+  spread_ = pixel * (o.jitter ? std::max(0.125, 1.0 / std::sqrt(static_cast<double>(std::max(1, o.spp)))) : 1.0);
+}
 
 const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside) const {
   if (inside) {
@@ -104,6 +108,7 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       v.hit = hit;  // the children start at this surface
       return L + split(v, l, smp, c);
     }
+    v.cone += spread_ * hit->t;  // the ray cone's width here (the children above add it themselves)
     if (shape.emitter >= 0) {
       const light::Light& e = s_.area_emitter(shape.emitter);
       const light::SurfacePoint sp{hit->p, hit->ng, hit->shape};
@@ -126,7 +131,8 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     const brdf::Brdf* b = material(mat, inside);
     brdf::BrdfPtr textured;  // a textured material's model at this point, alive for the vertex
     if (mat.textured()) {
-      const brdf::BuiltModel here = mat.at(geometry::surface_uv(shape, *hit), rgb_);
+      const double uv_width = v.cone / std::sqrt(geometry::uv_area_density(shape, *hit) * std::abs(ray.d.dot(hit->ng)));
+      const brdf::BuiltModel here = mat.at(geometry::surface_uv(shape, *hit), uv_width, rgb_);
       textured = inside && here.inside ? here.inside : here.outside;
       b = textured.get();
     }

@@ -22,12 +22,12 @@ light::Emission ParamPair::emission() const {
   return light::Emission(spectral, lines, rgb).with_lookup_table(300.0, 1100.0);
 }
 
-brdf::BuiltModel Material::at(const Vec2& uv, bool rgb_model) const {
+brdf::BuiltModel Material::at(const Vec2& uv, double width, bool rgb_model) const {
   auto build = [&](brdf::ModelArgs& a) {
     for (const ColourTexture& t : colour_textures)
-      a.set(t.name, rgb_model ? brdf::DualParam{Param(0.0), Param::rgb(t.texture->rgb(uv))}
-                              : brdf::DualParam{t.texture->spectral(uv), Param(0.0)});
-    for (const NumberTexture& t : number_textures) a.set(t.name, t.texture->value(uv));
+      a.set(t.name, rgb_model ? brdf::DualParam{Param(0.0), Param::rgb(t.texture->rgb(uv, width))}
+                              : brdf::DualParam{t.texture->spectral(uv, width), Param(0.0)});
+    for (const NumberTexture& t : number_textures) a.set(t.name, t.texture->value(uv, width));
     return spec->make(a);
   };
   const brdf::ModelArgs& base = rgb_model ? *args_rgb : *args_spectral;

@@ -106,8 +106,9 @@ struct Material {
   std::uint64_t serial = 0;
   std::shared_ptr<const brdf::ModelArgs> args_spectral, args_rgb;  ///< its arguments, textures aside
   bool textured() const { return !colour_textures.empty() || !number_textures.empty(); }
-  /// The model in one colour model with every texture's value at `uv`.
-  brdf::BuiltModel at(const Vec2& uv, bool rgb_model) const;
+  /// The model in one colour model with every texture's value at `uv`, filtered over a
+  /// footprint `width` wide in (u, v) (texture::Texture::spectral; 0: a point).
+  brdf::BuiltModel at(const Vec2& uv, double width, bool rgb_model) const;
 };
 
 /// A light that is not a shape, as the scene file describes it (Scene::emitters() holds the

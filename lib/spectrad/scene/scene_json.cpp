@@ -93,18 +93,18 @@ Material parse_material(const Context& c, const json& j, const std::string& path
         if (t->max_value() > 1.0 + 1e-6)
           o.fail("a reflectance texture must stay <= 1 (it reaches " + std::to_string(t->max_value()) + ")", key);
         ParamPair q;
-        q.spectral = t->spectral(centre).spectrum();
-        q.rgb = t->rgb(centre);
+        q.spectral = t->spectral(centre, 0.0).spectrum();
+        q.rgb = t->rgb(centre, 0.0);
         q.description = "texture " + t->description();
         m.params.emplace_back(key, q);
-        both(key, brdf::DualParam{t->spectral(centre), Param::rgb(q.rgb)});
+        both(key, brdf::DualParam{t->spectral(centre, 0.0), Param::rgb(q.rgb)});
         m.colour_textures.push_back({key, std::move(t)});
       } else {
         texture::ScalarTexturePtr t = number_texture(c, o.raw(key), o.at(key), p.min, p.max, p.min_exclusive);
         ParamPair q;
         q.description = "texture " + t->description();
         m.params.emplace_back(key, q);
-        both(key, t->value(centre));
+        both(key, t->value(centre, 0.0));
         m.number_textures.push_back({key, std::move(t)});
       }
       continue;

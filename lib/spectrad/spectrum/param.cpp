@@ -30,7 +30,8 @@ Param Param::rgb(const Eigen::Vector3d& channels) {
 }
 
 Param Param::texels(const TexelMix& mix) {
-  if (mix.source == nullptr || mix.n < 1 || mix.n > 4) throw std::logic_error("Param::texels: an empty mix");
+  if (mix.source == nullptr || mix.n < 1 || mix.n > TexelMix::kMax)
+    throw std::logic_error("Param::texels: an empty mix");
   Param p;
   p.kind_ = Kind::Texels;
   p.texels_ = mix;

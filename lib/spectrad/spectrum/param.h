@@ -6,7 +6,7 @@
 //   spectral   a Spectrum, evaluated at the wavelengths of a set (spectral and bands models);
 //   rgb        the RGB model's three channel values in the working space
 //              (docs/conventions.md, "The RGB model");
-//   texels     a texture's spectral texels at one surface point: up to four texels of a
+//   texels     a texture's spectral texels at one surface point: up to eight texels of a
 //              TexelSource (texture/texture.h) and their filter weights, evaluated at the
 //              wavelengths of a set as the weighted sum of the texels' spectra.
 //
@@ -41,11 +41,13 @@ class TexelSource {
   virtual double max(std::uint32_t texel) const = 0;
 };
 
-/// Up to four texels of one source with their weights (a filter's footprint).
+/// Up to eight texels of one source with their weights (a filter's footprint: four of a
+/// bilinear lookup, eight of a trilinear one).
 struct TexelMix {
+  static constexpr int kMax = 8;
   const TexelSource* source = nullptr;
-  std::array<std::uint32_t, 4> texel{};
-  std::array<double, 4> weight{};
+  std::array<std::uint32_t, kMax> texel{};
+  std::array<double, kMax> weight{};
   int n = 0;
 };
 

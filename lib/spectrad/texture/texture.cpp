@@ -33,7 +33,10 @@ const Vocabulary<Wrap>& wrap_names() {
 const Vocabulary<Filter>& filter_names() {
   static constexpr Entry<Filter> kTerms[] = {
       {Filter::Nearest, {"nearest", "the texel whose area holds (u, v)", ""}},
-      {Filter::Bilinear, {"bilinear", "the four nearest texel centres, weighted bilinearly", ""}},
+      {Filter::Bilinear, {"bilinear", "the four nearest texel centres, weighted bilinearly (default)", ""}},
+      {Filter::Trilinear,
+       {"trilinear", "a MIP pyramid of box-filtered levels: bilinear in the two levels nearest the footprint, blended",
+        ""}},
   };
   static constexpr Vocabulary<Filter> kVocabulary("texture-filter", "a texture filter", "how texels are blended",
                                                   kTerms);
@@ -131,15 +134,108 @@ Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s)
   return f;
 }
 
+// ---- the MIP pyramid -------------------------------------------------------------------------
+
+Pyramid::Pyramid(int width, int height, bool mip) {
+  level_.push_back({width, height, 0});
+  while (mip && (level_.back().w > 1 || level_.back().h > 1)) {
+    const Level b = level_.back();
+    level_.push_back({std::max(1, b.w / 2), std::max(1, b.h / 2), b.offset + static_cast<std::size_t>(b.w) * b.h});
+  }
+}
+
+std::size_t Pyramid::texels() const {
+  return level_.back().offset + static_cast<std::size_t>(level_.back().w) * level_.back().h;
+}
+
+namespace {
+// A box filter from n texels down to m along one axis: output j covers the source interval
+// [j n / m, (j + 1) n / m), each source texel weighted by its overlap with it over n / m.
+struct Tap {
+  int i;
+  double w;
+};
+std::vector<std::vector<Tap>> box_taps(int n, int m) {
+  std::vector<std::vector<Tap>> out(static_cast<std::size_t>(m));
+  const double r = static_cast<double>(n) / m;
+  for (int j = 0; j < m; ++j) {
+    const double a = j * r, b = (j + 1) * r;
+    for (auto i = static_cast<int>(std::floor(a)); i < n && i < b; ++i) {
+      const double o = std::min<double>(b, i + 1) - std::max<double>(a, i);
+      if (o > 0.0) out[static_cast<std::size_t>(j)].push_back({i, o / r});
+    }
+  }
+  return out;
+}
+}  // namespace
+
+void Pyramid::fill(std::vector<float>& data, int channels) const {
+  const auto c = static_cast<std::size_t>(channels);
+  data.resize(texels() * c);
+  for (std::size_t k = 1; k < level_.size(); ++k) {
+    const Level& s = level_[k - 1];
+    const Level& d = level_[k];
+    const auto tx = box_taps(s.w, d.w), ty = box_taps(s.h, d.h);
+    // Separable: along rows into `row` (d.w x s.h), then along columns, in double.
+    std::vector<double> row(static_cast<std::size_t>(d.w) * s.h * c, 0.0);
+    for (int y = 0; y < s.h; ++y)
+      for (int x = 0; x < d.w; ++x)
+        for (const Tap& t : tx[static_cast<std::size_t>(x)])
+          for (std::size_t ch = 0; ch < c; ++ch)
+            row[(static_cast<std::size_t>(y) * d.w + x) * c + ch] +=
+                t.w * static_cast<double>(data[(s.offset + static_cast<std::size_t>(y) * s.w + t.i) * c + ch]);
+    for (int y = 0; y < d.h; ++y)
+      for (int x = 0; x < d.w; ++x)
+        for (std::size_t ch = 0; ch < c; ++ch) {
+          double v = 0.0;
+          for (const Tap& t : ty[static_cast<std::size_t>(y)])
+            v += t.w * row[(static_cast<std::size_t>(t.i) * d.w + x) * c + ch];
+          data[(d.offset + static_cast<std::size_t>(y) * d.w + x) * c + ch] = static_cast<float>(v);
+        }
+  }
+}
+
+double Pyramid::level(double width, const Sampling& s) const {
+  const double texels = width * std::sqrt(std::abs(s.scale.x() * s.scale.y()) * level_[0].w * level_[0].h);
+  const double l = std::log2(texels);
+  if (!(l > 0.0)) return 0.0;  // a point, a footprint under a texel, or no footprint (NaN)
+  return std::min(l, static_cast<double>(levels() - 1));
+}
+
+Footprint Pyramid::footprint(const Vec2& uv, double width, const Sampling& s) const {
+  if (s.filter != Filter::Trilinear || levels() == 1) return texture::footprint(uv, level_[0].w, level_[0].h, s);
+  const double l = level(width, s);
+  const auto k = static_cast<int>(std::floor(l));
+  const double t = l - k;
+  Footprint f;
+  auto add = [&](int lv, double w) {
+    const Level& L = level_[static_cast<std::size_t>(lv)];
+    const Footprint g = texture::footprint(uv, L.w, L.h, s);
+    for (int i = 0; i < g.n; ++i) {
+      f.texel[static_cast<std::size_t>(f.n)] =
+          static_cast<std::uint32_t>(L.offset + g.texel[static_cast<std::size_t>(i)]);
+      f.weight[static_cast<std::size_t>(f.n)] = w * g.weight[static_cast<std::size_t>(i)];
+      ++f.n;
+    }
+  };
+  add(k, 1.0 - t);
+  if (t > 0.0 && k + 1 < levels()) add(k + 1, t);
+  return f;
+}
+
 ScalarTexture::ScalarTexture(std::vector<float> values, int width, int height, Sampling s, std::string description)
-    : v_(std::move(values)), w_(width), h_(height), s_(std::move(s)), description_(std::move(description)) {
+    : v_(std::move(values)),
+      pyramid_(width, height, s.filter == Filter::Trilinear),
+      s_(std::move(s)),
+      description_(std::move(description)) {
   const auto [lo, hi] = std::minmax_element(v_.begin(), v_.end());
   min_ = *lo;
   max_ = *hi;
+  pyramid_.fill(v_, 1);
 }
 
-double ScalarTexture::value(const Vec2& uv) const {
-  const Footprint f = footprint(uv, w_, h_, s_);
+double ScalarTexture::value(const Vec2& uv, double width) const {
+  const Footprint f = pyramid_.footprint(uv, width, s_);
   double v = 0.0;
   for (int k = 0; k < f.n; ++k)
     v += f.weight[static_cast<std::size_t>(k)] * static_cast<double>(v_[f.texel[static_cast<std::size_t>(k)]]);
@@ -174,9 +270,9 @@ std::array<float, 3> spectrum_bounds(F f) {
 // RGB-model values linear working-space RGB; both read through the same footprint.
 class ImageTexture : public Texture, public TexelSource {
  public:
-  ImageTexture(int w, int h, const Sampling& s) : w_(w), h_(h), s_(s) {}
-  Param spectral(const Vec2& uv) const override {
-    const Footprint f = footprint(uv, w_, h_, s_);
+  ImageTexture(int w, int h, const Sampling& s) : pyramid_(w, h, s.filter == Filter::Trilinear), s_(s) {}
+  Param spectral(const Vec2& uv, double width) const override {
+    const Footprint f = pyramid_.footprint(uv, width, s_);
     if (f.n == 0) return Param(0.0);
     TexelMix m;
     m.source = this;
@@ -185,8 +281,8 @@ class ImageTexture : public Texture, public TexelSource {
     m.weight = f.weight;
     return Param::texels(m);
   }
-  Eigen::Vector3d rgb(const Vec2& uv) const override {
-    const Footprint f = footprint(uv, w_, h_, s_);
+  Eigen::Vector3d rgb(const Vec2& uv, double width) const override {
+    const Footprint f = pyramid_.footprint(uv, width, s_);
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int k = 0; k < f.n; ++k) {
       const float* p = &rgb_[static_cast<std::size_t>(f.texel[static_cast<std::size_t>(k)]) * 3];
@@ -197,9 +293,14 @@ class ImageTexture : public Texture, public TexelSource {
   std::string description() const override { return description_; }
   double max_value() const override { return max_; }
 
-  int w_, h_;
+  // A note for the description: the pyramid's levels, if any.
+  std::string mip_note() const {
+    return pyramid_.levels() > 1 ? ", MIP-mapped in " + std::to_string(pyramid_.levels()) + " levels" : "";
+  }
+
+  Pyramid pyramid_;
   Sampling s_;
-  std::vector<float> rgb_;  // linear working-space RGB per texel
+  std::vector<float> rgb_;  // linear working-space RGB per texel of every level
   std::string description_;
   double max_ = 0;
 };
@@ -288,11 +389,15 @@ std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOpt
     }
     st.clamped += out ? 1 : 0;
   }
+  // The pyramid's levels (Trilinear) are box filters of the clamped linear RGB, so each
+  // level's texels are reflectances too, fitted like level 0's.
+  t->pyramid_.fill(t->rgb_, 3);
+  const std::size_t all = t->pyramid_.texels();
   // One fit per distinct colour (textures repeat colours: an 8-bit image has at most 2^24).
   std::map<std::array<float, 3>, std::uint32_t> distinct;
-  t->index_.resize(n);
+  t->index_.resize(all);
   std::vector<std::array<float, 3>> keys;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < all; ++i) {
     const std::array<float, 3> k{t->rgb_[i * 3], t->rgb_[i * 3 + 1], t->rgb_[i * 3 + 2]};
     const auto [it, fresh] = distinct.emplace(k, static_cast<std::uint32_t>(keys.size()));
     if (fresh) keys.push_back(k);
@@ -318,7 +423,7 @@ std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOpt
   for (const auto& b : t->bounds_) t->max_ = std::max(t->max_, static_cast<double>(b[2]));
   std::ostringstream d;
   d << im.path << " (" << im.width << " x " << im.height << ", " << space << " -> " << target << ", " << st.distinct
-    << " colours, jakob-hanika2019 per texel";
+    << " colours, jakob-hanika2019 per texel" << t->mip_note();
   if (st.clamped > 0) d << "; " << st.clamped << " texels clamped to [0, 1]";
   if (st.unreachable > 0)
     d << "; " << st.unreachable << " colours beyond the sigmoids' reach (worst Delta E76 " << st.worst_delta_e76 << ")";
@@ -422,8 +527,10 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
       }
       t->values_[i * m + k] = v;
     }
-  t->bounds_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  t->pyramid_.fill(t->values_, static_cast<int>(m));  // the spectra's box filter is exact: they are linear
+  const std::size_t all = t->pyramid_.texels();
+  t->bounds_.resize(all);
+  for (std::size_t i = 0; i < all; ++i) {
     t->bounds_[i] = spectrum_bounds([&](double nm) { return t->value(static_cast<std::uint32_t>(i), nm); });
     t->max_ = std::max(t->max_, static_cast<double>(t->bounds_[i][2]));
   }
@@ -457,9 +564,10 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
     if (working != RgbSpace::LinRec709) OcioPipeline::builtin().convert(t->rgb_, "lin_rec709", to_string(working));
     rgb_note = "RGB model from the file's R, G, B as linear Rec. 709";
   }
+  t->pyramid_.fill(t->rgb_, 3);
   std::ostringstream d;
   d << im.path << " (" << im.width << " x " << im.height << ", spectral, " << m << " wavelengths " << t->nm_.front()
-    << "-" << t->nm_.back() << " nm, held beyond; " << rgb_note;
+    << "-" << t->nm_.back() << " nm, held beyond; " << rgb_note << t->mip_note();
   if (negative > 0) d << "; " << negative << " samples below 0 held at 0";
   d << ")";
   t->description_ = d.str();
@@ -515,8 +623,9 @@ class Checkerboard final : public Texture {
     const auto j = static_cast<long>(std::floor(uv.y() * checks_.y()));
     return ((i + j) % 2 + 2) % 2 == 0;
   }
-  Param spectral(const Vec2& uv) const override { return first(uv) ? as_ : bs_; }
-  Eigen::Vector3d rgb(const Vec2& uv) const override { return first(uv) ? ar_ : br_; }
+  // Point-sampled at any width (an edge is sharp: the camera's pixel samples antialias it).
+  Param spectral(const Vec2& uv, double /*width*/) const override { return first(uv) ? as_ : bs_; }
+  Eigen::Vector3d rgb(const Vec2& uv, double /*width*/) const override { return first(uv) ? ar_ : br_; }
   std::string description() const override { return d_; }
   double max_value() const override { return max_; }
 

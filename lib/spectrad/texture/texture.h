@@ -20,9 +20,17 @@
 //
 // Texel (x, y) of a W x H image (row 0 at the top) covers u in [x / W, (x + 1) / W] and
 // v in [1 - (y + 1) / H, 1 - y / H]; its centre is sampled exactly at the centre's (u, v).
-// Filters: nearest, or bilinear between the four nearest texel centres. Wrap modes for
+// Filters: nearest, bilinear between the four nearest texel centres, or trilinear: a MIP
+// pyramid (Williams 1983, "Pyramidal Parametrics", SIGGRAPH) whose level k + 1 has half the
+// texels of level k along each axis (rounded down, at least 1) down to 1 x 1, each texel the
+// exact area mean of level k over the texel's square in (u, v) (a box filter; odd sizes take
+// fractional weights), looked up bilinearly in the two levels nearest to log2 of the
+// lookup's width in texels and blended linearly between them (pbrt-v4 MIPMap::Filter's
+// trilinear). A lookup's width is the diameter of its footprint in (u, v) before the uv
+// mapping (the path tracer's ray cone, render/detail/path.h); 0 reads level 0. Wrap modes for
 // coordinates outside [0, 1]: repeat, clamp (to the edge texel), mirror, black (0 in both
-// models). Coordinates are first mapped by u' = scale_u u + offset_u (v likewise).
+// models), in every level. Coordinates are first mapped by u' = scale_u u + offset_u (v
+// likewise).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -43,7 +51,7 @@ namespace spectrad::texture {
 using Vec2 = Eigen::Vector2d;
 
 enum class Wrap { Repeat, Clamp, Mirror, Black };
-enum class Filter { Nearest, Bilinear };
+enum class Filter { Nearest, Bilinear, Trilinear };
 const Vocabulary<Wrap>& wrap_names();      ///< "texture-wrap"
 const Vocabulary<Filter>& filter_names();  ///< "texture-filter"
 
@@ -55,20 +63,49 @@ struct Sampling {
 
 /// The texels a lookup reads and their weights (n = 0: outside under Wrap::Black).
 struct Footprint {
-  std::array<std::uint32_t, 4> texel{};
-  std::array<double, 4> weight{};
+  std::array<std::uint32_t, TexelMix::kMax> texel{};
+  std::array<double, TexelMix::kMax> weight{};
   int n = 0;
 };
+/// Level 0's texels at uv by s.filter (Trilinear reads level 0 bilinearly).
 Footprint footprint(const Vec2& uv, int width, int height, const Sampling& s);
+
+/// The texel layout of an image and, with `mip`, its pyramid (header comment): the levels'
+/// texels numbered consecutively, level 0 first.
+class Pyramid {
+ public:
+  Pyramid(int width, int height, bool mip);
+  int levels() const { return static_cast<int>(level_.size()); }
+  int width(int k) const { return level_[static_cast<std::size_t>(k)].w; }
+  int height(int k) const { return level_[static_cast<std::size_t>(k)].h; }
+  std::size_t offset(int k) const { return level_[static_cast<std::size_t>(k)].offset; }
+  std::size_t texels() const;  ///< of all levels
+  /// `data` holds level 0 (`channels` floats per texel); appends every further level.
+  void fill(std::vector<float>& data, int channels) const;
+  /// The level a lookup of `width` (in (u, v), before s's mapping) reads: log2 of the width in
+  /// level-0 texels (the geometric mean of the two axes), at least 0, at most levels() - 1.
+  double level(double width, const Sampling& s) const;
+  /// The texels at uv and their weights: s.filter on level 0, or for Trilinear bilinear on
+  /// the two levels around level(width) blended linearly.
+  Footprint footprint(const Vec2& uv, double width, const Sampling& s) const;
+
+ private:
+  struct Level {
+    int w, h;
+    std::size_t offset;
+  };
+  std::vector<Level> level_;
+};
 
 /// A colour parameter (reflectance [1]) that varies over a surface.
 class Texture {
  public:
   virtual ~Texture() = default;
-  /// The spectral model's value at uv.
-  virtual Param spectral(const Vec2& uv) const = 0;
-  /// The RGB model's value at uv (linear, the scene's working space).
-  virtual Eigen::Vector3d rgb(const Vec2& uv) const = 0;
+  /// The spectral model's value at uv, filtered over a footprint `width` wide in (u, v)
+  /// (0: a point; only a trilinear image reads it).
+  virtual Param spectral(const Vec2& uv, double width) const = 0;
+  /// The RGB model's value at uv (linear, the scene's working space), filtered alike.
+  virtual Eigen::Vector3d rgb(const Vec2& uv, double width) const = 0;
   /// One line for reports: the source, its size, its encoding and space, what was clamped.
   virtual std::string description() const = 0;
   /// The largest value either model can return (a reflectance texture is checked <= 1).
@@ -79,15 +116,17 @@ using TexturePtr = std::shared_ptr<const Texture>;
 /// A number parameter that varies over a surface.
 class ScalarTexture {
  public:
+  /// `values`: width x height texels, row 0 at the top (a pyramid is added for Trilinear).
   ScalarTexture(std::vector<float> values, int width, int height, Sampling s, std::string description);
-  double value(const Vec2& uv) const;
+  /// The value at uv, filtered over a footprint `width` wide in (u, v) (Texture::spectral).
+  double value(const Vec2& uv, double width) const;
   double min_value() const { return min_; }
   double max_value() const { return max_; }
   const std::string& description() const { return description_; }
 
  private:
   std::vector<float> v_;
-  int w_, h_;
+  Pyramid pyramid_;
   Sampling s_;
   std::string description_;
   double min_ = 0, max_ = 0;

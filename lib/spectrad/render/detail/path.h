@@ -56,11 +56,20 @@ class PathIntegrator {
     double prev_pdf = 0.0;
     scene::Vec3 prev_p;
     int depth = 0;
+    double cone = 0.0;  ///< the ray cone's width at the ray's origin [m] (spread_)
   };
   SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
   /// Dispersion::Split at a dispersive surface: one single-slot path per slot of `l`, or per
   /// group of slots beyond RenderOptions::split_children.
   SampledSpectrum split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
+  /// The ray cone's spread [rad] for texture filtering (Akenine-Moller et al. 2019, "Texture
+  /// Level of Detail Strategies for Real-Time Ray Tracing", Ray Tracing Gems ch. 20): a pixel's
+  /// angle 2 tan(fov / 2) / height, times pbrt-v4's max(1/8, 1/sqrt(spp)) (with spp samples
+  /// per pixel each covers less; 1 without jitter). The cone's width at a hit, cone + spread t,
+  /// carries on unchanged through every bounce (no curvature term), and the footprint's width
+  /// in (u, v) is that width over sqrt(|dp/du x dp/dv| |cos theta|): the area of the cone's
+  /// ellipse on the surface kept (geometry::uv_area_density).
+  double spread_ = 0.0;
   bool visible(const scene::Vec3& p, const scene::Vec3& ng, const scene::Vec3& wi, double dist, Counters& c) const;
   SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const scene::Vec3& p, const scene::Vec3& ng,
                          const scene::Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp, int depth,
