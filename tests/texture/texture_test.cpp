@@ -583,6 +583,126 @@ TEST_CASE("textures: a textured quad's pixels are rho E / pi of their texels", "
   CHECK(checked > 100);
 }
 
+TEST_CASE("textures: an emission texture shows its texels' RGB in both models, and lights as the constant one",
+          "[texture][emission][render]") {
+  InFreshFolder here("spectrad-texture-emission");
+  // 2 x 1 texels of linear Rec. 709 emission, above 1 and saturated, on a quad facing the camera.
+  const std::vector<float> px{2.0f, 0.5f, 0.1f, 0.2f, 0.3f, 1.5f};
+  write_image("glow.exr", 2, 1, 3, px);
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 20, "width": 16, "height": 16},
+    "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+                "emission": {"texture": "glow.exr", "filter": "nearest"}}]
+  })";
+  const scene::Scene s = scene::parse_scene(json, "glow.json", ".");
+  REQUIRE(s.area_lights.size() == 1);
+  REQUIRE(s.area_lights[0].texture);
+  render::RenderOptions o;
+  o.spp = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  o.model = render::ColorModel::Rgb;
+  const render::Image rgb = render::render(s, o);
+  o.model = render::ColorModel::Bands;
+  o.wavelengths = 470;
+  const render::Image bands = render::render(s, o);
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
+  int checked = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+      const Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
+      if (std::abs(p.x()) > 0.99 || std::abs(p.y()) > 0.99 || std::abs(p.x()) < 0.01) continue;
+      const float* t = &px[p.x() < 0 ? 0 : 3];
+      // The emission's defined RGB-model value is the texel: XYZ = N c in the RGB model exactly,
+      // and the spectral radiance (max c / Y_w) R W integrates to it within the fit's round trip.
+      const Eigen::Vector3d want = N * Eigen::Vector3d(t[0], t[1], t[2]);
+      const std::size_t i = static_cast<std::size_t>(y) * 16 + x;
+      CHECK(rgb.xyz[i].X == Approx(want.x()).epsilon(1e-9));
+      CHECK(rgb.xyz[i].Y == Approx(want.y()).epsilon(1e-9));
+      CHECK(rgb.xyz[i].Z == Approx(want.z()).epsilon(1e-9));
+      CHECK(bands.xyz[i].X == Approx(want.x()).epsilon(2e-3));
+      CHECK(bands.xyz[i].Y == Approx(want.y()).epsilon(2e-3));
+      CHECK(bands.xyz[i].Z == Approx(want.z()).epsilon(2e-3));
+      ++checked;
+    }
+  CHECK(checked > 100);
+
+  // A uniform emission texture lights a floor as the constant emission of its colour does.
+  write_image("flat.exr", 2, 2, 3, {0.9f, 0.6f, 0.3f, 0.9f, 0.6f, 0.3f, 0.9f, 0.6f, 0.3f, 0.9f, 0.6f, 0.3f});
+  auto lit = [](const std::string& emission) {
+    return R"({"camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "up": [0, 0, 1], "width": 24, "height": 24},
+      "materials": [{"name": "floor", "type": "lambert", "albedo": 0.5}],
+      "shapes": [{"type": "quad", "corner": [-2, -2, 0], "edge_u": [4, 0, 0], "edge_v": [0, 4, 0], "material": "floor"},
+                 {"type": "disk", "center": [0, 0, 1.5], "normal": [0, 0, -1], "radius": 0.5, "emission": )" +
+           emission + "}]}";
+  };
+  const scene::Scene tex = scene::parse_scene(lit(R"({"texture": "flat.exr"})"), "t.json", ".");
+  const scene::Scene con = scene::parse_scene(lit(R"({"rgb": [0.9, 0.6, 0.3]})"), "c.json", ".");
+  for (const auto model : {render::ColorModel::Rgb, render::ColorModel::Bands}) {
+    render::RenderOptions q;
+    q.spp = 4;
+    q.bounces = 1;
+    q.model = model;
+    q.wavelengths = model == render::ColorModel::Bands ? 40 : 4;
+    const render::Image a = render::render(tex, q), b = render::render(con, q);
+    double worst = 0.0, peak = 0.0;
+    for (std::size_t i = 0; i < a.xyz.size(); ++i) {
+      worst = std::max(worst, std::abs(a.xyz[i].Y - b.xyz[i].Y));
+      peak = std::max(peak, b.xyz[i].Y);
+    }
+    INFO(render::color_model_names().name_of(model) << ": largest |Y difference| " << worst << " of peak " << peak);
+    REQUIRE(peak > 0.0);
+    // The same samples. The RGB model: the texture's value is the texel c, the constant's the
+    // RGB of its upsampled spectrum (c within the per-colour fit's round trip, 1e-5 here);
+    // bands: within the two fits' difference (the per-colour fit and the table's polished one).
+    CHECK(worst <= 1e-4 * peak);
+  }
+}
+
+TEST_CASE("textures: a spectral emission image (S0 channels) and emission texture errors", "[texture][emission]") {
+  InFreshFolder here("spectrad-texture-emission-spectral");
+  write_image("s0.exr", 1, 1, 2, {1.0f, 2.0f}, OIIO::TypeDesc::FLOAT, {"S0.400nm", "S0.700nm"});
+  const char* json = R"({
+    "camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_deg": 20, "width": 8, "height": 8},
+    "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+                "emission": {"texture": "s0.exr", "scale": 3}}]
+  })";
+  const scene::Scene s = scene::parse_scene(json, "s0.json", ".");
+  // 3 x (linear from 1 at 400 nm to 2 at 700 nm, held beyond) W m^-2 sr^-1 nm^-1.
+  const Spectrum L(WavelengthGrid::irregular({400, 700}), {3.0, 6.0}, Extrapolation::Clamp);
+  const XYZ want = emissive_xyz(L, observer(ObserverId::Cie1931_2), {TristimulusMethod::Exact});
+  render::RenderOptions o;
+  o.spp = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  for (const auto model : {render::ColorModel::Rgb, render::ColorModel::Bands}) {
+    o.model = model;
+    o.wavelengths = model == render::ColorModel::Bands ? 470 : 4;
+    const render::Image im = render::render(s, o);
+    CHECK(im.xyz[4 * 8 + 4].Y == Approx(want.Y).epsilon(model == render::ColorModel::Rgb ? 1e-9 : 1e-3));
+  }
+  // Errors name the scene, the field and the file.
+  write_image("refl.exr", 1, 1, 2, {0.5f, 0.5f}, OIIO::TypeDesc::FLOAT, {"T.400nm", "T.700nm"});
+  write_image("neg.exr", 1, 1, 3, {0.5f, -0.5f, 0.5f});
+  auto with = [](const std::string& e) {
+    return R"({"camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "up": [0, 1, 0]},
+               "shapes": [{"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+               "emission": )" +
+           e + "}]}";
+  };
+  CHECK_THROWS_WITH(scene::parse_scene(with(R"({"texture": "refl.exr"})"), "e.json", "."),
+                    Catch::Contains("shapes[0].emission") && Catch::Contains("refl.exr") && Catch::Contains("S0"));
+  CHECK_THROWS_WITH(scene::parse_scene(with(R"({"uv_grid": 8})"), "e.json", "."),
+                    Catch::Contains("shapes[0].emission") && Catch::Contains("image file"));
+  CHECK_THROWS_WITH(scene::parse_scene(with(R"({"texture": "neg.exr", "out_of_range": "error"})"), "e.json", "."),
+                    Catch::Contains("neg.exr") && Catch::Contains("texel (0, 0)") && Catch::Contains("G ="));
+  CHECK_THROWS_WITH(scene::parse_scene(with(R"({"texture": "missing.exr"})"), "e.json", "."),
+                    Catch::Contains("shapes[0].emission.texture") && Catch::Contains("missing.exr"));
+  CHECK_THROWS_WITH(scene::parse_scene(with(R"({"texture": "neg.exr", "scale": -1})"), "e.json", "."),
+                    Catch::Contains("shapes[0].emission.scale"));
+}
+
 TEST_CASE("textures: bad files and values are refused, naming the file and the field", "[texture][errors]") {
   InFreshFolder here("spectrad-texture-errors");
   auto scene_with = [](const std::string& albedo) {

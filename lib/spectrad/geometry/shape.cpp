@@ -204,6 +204,21 @@ Vec2 surface_uv(const Shape& s, const Hit& h) {
   return Vec2::Zero();
 }
 
+Vec2 surface_uv_at(const Shape& s, const Vec3& p) {
+  Hit h;
+  h.p = p;
+  if (s.kind == ShapeKind::Triangle) {  // p - a = b1 (b - a) + b2 (c - a), by the dual basis
+    const Vec3 e1 = (s.has_vertices ? s.pb : Vec3(s.p + s.u)) - s.p,
+               e2 = (s.has_vertices ? s.pc : Vec3(s.p + s.v)) - s.p;
+    const Vec3 q = p - s.p;
+    const double a = e1.dot(e1), b = e1.dot(e2), c = e2.dot(e2), d = q.dot(e1), e = q.dot(e2);
+    const double det = a * c - b * b;
+    h.b1 = (c * d - b * e) / det;
+    h.b2 = (a * e - b * d) / det;
+  }
+  return surface_uv(s, h);
+}
+
 double uv_area_density(const Shape& s, const Hit& h) {
   switch (s.kind) {
     case ShapeKind::Sphere: {  // |dp/du| = 2 pi r sin(theta), |dp/dv| = pi r, orthogonal

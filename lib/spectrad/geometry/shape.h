@@ -79,6 +79,9 @@ struct Hit {
 ///             coordinates (b1, b2) of its second and third vertex
 Vec2 surface_uv(const Shape& s, const Hit& h);
 
+/// surface_uv at a point p on `s` (a triangle's barycentric coordinates found from p).
+Vec2 surface_uv_at(const Shape& s, const Vec3& p);
+
 /// The area a unit square of texture space covers on `s` at the hit: |dp/du x dp/dv| [m^2]
 /// (for surface_uv's parametrisations: sphere 2 pi^2 r^2 sin(theta), quad |u x v|, disk
 /// 2 pi rho r, plane 1, a triangle its area over its (u, v) triangle's; +infinity where the

@@ -22,8 +22,10 @@ Vec3 plane_normal(const Shape& s) { return s.kind == ShapeKind::Disk ? s.n.norma
 
 }  // namespace
 
-ShapeLight::ShapeLight(std::vector<Shape> shapes, Emission radiance, bool two_sided, int first_index, std::string name)
-    : shapes_(std::move(shapes)),
+ShapeLight::ShapeLight(std::vector<Shape> shapes, Emission radiance, bool two_sided, int first_index, std::string name,
+                       texture::TexturePtr texture)
+    : texture_(std::move(texture)),
+      shapes_(std::move(shapes)),
       L_(std::move(radiance)),
       two_sided_(two_sided),
       first_(first_index),
@@ -35,6 +37,16 @@ ShapeLight::ShapeLight(std::vector<Shape> shapes, Emission radiance, bool two_si
     cdf_.push_back(area_);
   }
   if (!(area_ > 0.0) || !std::isfinite(area_)) throw InputError({"area light", 0, "shapes"}, "zero or infinite area");
+}
+
+SampledSpectrum ShapeLight::emitted(std::size_t k, const Vec3& q, const SampledWavelengths& l) const {
+  if (!texture_) return L_.at(l);
+  const Vec2 uv = geometry::surface_uv_at(shapes_[k], q);
+  if (l.is_rgb()) return SampledSpectrum(texture_->rgb(uv, 0.0).array());
+  SampledSpectrum v = texture_->spectral(uv, 0.0).at(l);
+  for (std::size_t j = 0; j < l.size(); ++j)
+    if (l.is_line(j)) v[static_cast<Eigen::Index>(j)] = 0.0;  // a texture has no emission lines
+  return v;
 }
 
 LightSample ShapeLight::sample(const Vec3& p, const Vec2& u, const SampledWavelengths& l) const {
@@ -53,7 +65,7 @@ LightSample ShapeLight::sample(const Vec3& p, const Vec2& u, const SampledWavele
   s.pdf = ak / area_ * ds.pdf;
   const bool front = ds.n.dot(ds.wi) < 0.0;
   s.scale = front || two_sided_ ? 1.0 : 0.0;
-  s.L = s.scale > 0.0 ? L_.at(l) : SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
+  s.L = s.scale > 0.0 ? emitted(k, ds.p, l) : SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
   s.valid = true;
   return s;
 }
@@ -91,10 +103,11 @@ SampledSpectrum ShapeLight::radiance(const Vec3& p, const Vec3& w, const Sampled
   std::size_t k = 0;
   SurfacePoint q;
   const bool reached = find(p, w, hit, k, q) && (two_sided_ || w.dot(q.n) < 0.0);
-  return reached ? L_.at(l) : SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
+  return reached ? emitted(k, q.p, l) : SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
 }
 
 std::optional<SampledSpectrum> ShapeLight::irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& l) const {
+  if (texture_) return std::nullopt;  // the emission varies over the surface
   const Shape& s0 = shapes_.front();
   if (shapes_.size() == 1 && s0.kind == ShapeKind::Sphere) return L_.at(l) * irradiance_sphere(1.0, s0.p, s0.r, p, n);
   // Planar emitters: every shape in one plane, so none hides another.

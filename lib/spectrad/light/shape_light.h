@@ -11,11 +11,16 @@
 // back of a one-sided light a sample is valid with L = 0.
 // Closed forms: a single disk, sphere, quad or triangle, or shapes that all lie in one plane
 // (a planar polygon light), by radiometry/analytic_sources.h.
+// A textured light (texture/texture.h's emission images) emits, at each point, its texture's
+// value at the point's (u, v) (geometry::surface_uv_at; a point lookup) in both colour models,
+// and 0 at emission-line slots; its emission() is the texture's mean (what wavelength sampling
+// and the plan read), it has no closed form, and it is sampled by area as an untextured one.
 #include <string>
 #include <vector>
 
 #include "spectrad/geometry/shape.h"
 #include "spectrad/light/light.h"
+#include "spectrad/texture/texture.h"
 
 namespace spectrad::light {
 
@@ -25,7 +30,7 @@ class ShapeLight final : public Light {
   /// numbering; shapes are consecutive). InputError for no shapes, unbounded ones (planes) or
   /// a total area of zero.
   ShapeLight(std::vector<geometry::Shape> shapes, Emission radiance, bool two_sided = false, int first_index = 0,
-             std::string name = "area");
+             std::string name = "area", texture::TexturePtr texture = nullptr);
   std::string name() const override { return name_; }
   unsigned flags() const override { return 0; }
   const Emission& emission() const override { return L_; }
@@ -42,6 +47,9 @@ class ShapeLight final : public Light {
  private:
   // The shape a ray from p along w meets first (local index, point, normal); false if none.
   bool find(const Vec3& p, const Vec3& w, const SurfacePoint* hit, std::size_t& k, SurfacePoint& q) const;
+  // The emission at point q of shape k (the texture's there, or L_).
+  SampledSpectrum emitted(std::size_t k, const Vec3& q, const SampledWavelengths& l) const;
+  texture::TexturePtr texture_;
   std::vector<geometry::Shape> shapes_;
   std::vector<double> cdf_;  ///< cumulative areas, cdf_.back() == area_
   double area_ = 0.0;

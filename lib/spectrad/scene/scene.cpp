@@ -81,7 +81,7 @@ void Scene::finalize() {
     std::vector<Shape> own;
     for (int k : a.shapes) own.push_back(shapes[static_cast<std::size_t>(k)]);
     emitters_.push_back(std::make_shared<light::ShapeLight>(std::move(own), a.radiance.emission(), a.two_sided,
-                                                            a.shapes.front(), a.name));
+                                                            a.shapes.front(), a.name, a.texture));
   }
 }
 

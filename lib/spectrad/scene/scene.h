@@ -127,8 +127,9 @@ struct Light {
 /// of the normal; sphere: outward), or both sides.
 struct AreaLight {
   std::string name;
-  std::vector<int> shapes;  ///< indices into Scene::shapes (a mesh emits from all its triangles)
-  ParamPair radiance;
+  std::vector<int> shapes;      ///< indices into Scene::shapes (a mesh emits from all its triangles)
+  ParamPair radiance;           ///< with a texture: the texture's mean (reports, the plan)
+  texture::TexturePtr texture;  ///< an emission texture (texture/texture.h), or none: uniform
   bool two_sided = false;
   double area = 0.0;  ///< total [m^2]
 };

@@ -240,7 +240,10 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
       al.area += s.shapes[i].area();
     }
     EmissionGeometry g{EmitterGeometry::Area, 0.0, al.area * (al.two_sided ? 2.0 : 1.0)};
-    al.radiance = emission_param(c, o.raw("emission"), o.at("emission"), g);
+    if (is_texture(o.raw("emission")))
+      al.texture = emission_texture(c, o.raw("emission"), o.at("emission"), al.radiance);
+    else
+      al.radiance = emission_param(c, o.raw("emission"), o.at("emission"), g);
     obj.light = static_cast<int>(s.area_lights.size());
     for (std::size_t i = first; i < s.shapes.size(); ++i) s.shapes[i].emitter = obj.light;
     s.area_lights.push_back(std::move(al));

@@ -127,4 +127,35 @@ texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const 
   return tex;
 }
 
+texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean) {
+  Obj o(v, path, c.source);
+  if (!o.has("texture"))
+    o.fail("an emission texture is an image file: {\"texture\": FILE, ...} (no checkerboard or uv_grid)");
+  const texture::Sampling s = sampling(o);
+  const double scale = o.has("scale") ? o.positive("scale") : 1.0;
+  const std::string file = scene_file(c, o.str("texture"));
+  const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+  const InputLocation where{c.source, 0, path};
+  texture::TexturePtr t;
+  if (texture::spectral_channels(im, "S0").size() >= 2) {
+    t = texture::make_spectral_emission_image(im, s, c.space, c.observer, scale, where);
+  } else {
+    if (texture::spectral_channels(im, "T").size() >= 2)
+      o.fail("'" + file + "' holds reflectances (T.<wavelength>nm); an emission image has S0.<wavelength>nm channels",
+             "texture");
+    texture::RgbImageOptions opt;
+    opt.sampling = s;
+    opt.space = o.str("space", "");
+    opt.out_of_range = choice(o, "out_of_range", texture::out_of_range_names(), texture::OutOfRange::Clamp);
+    t = texture::make_rgb_emission_image(im, opt, c.space, c.observer, scale, where);
+  }
+  o.done();
+  const auto m = t->mean();
+  if (!m || !(t->max_value() > 0.0)) o.fail("'" + file + "' emits nothing (every texel is black)", "texture");
+  mean.spectral = m->first;
+  mean.rgb = m->second;
+  mean.description = "texture " + t->description();
+  return t;
+}
+
 }  // namespace spectrad::scene::json_values

@@ -2,15 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <span>
 #include <sstream>
 
+#include <Eigen/LU>
+
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/ocio_pipeline.h"
 #include "spectrad/color/rgb_model.h"
 #include "spectrad/color/sigmoid.h"
+#include "spectrad/color/tristimulus.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/parallel.h"
 #include "spectrad/spectrum/catalog.h"
@@ -292,6 +296,14 @@ class ImageTexture : public Texture, public TexelSource {
   }
   std::string description() const override { return description_; }
   double max_value() const override { return max_; }
+  std::optional<std::pair<Spectrum, Eigen::Vector3d>> mean() const override {
+    const std::size_t n = static_cast<std::size_t>(pyramid_.width(0)) * pyramid_.height(0);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i) c += Eigen::Vector3d(rgb_[i * 3], rgb_[i * 3 + 1], rgb_[i * 3 + 2]);
+    return std::make_pair(mean_spectrum(), Eigen::Vector3d(c / static_cast<double>(n)));
+  }
+  // The mean of level 0's texel spectra.
+  virtual Spectrum mean_spectrum() const = 0;
 
   // A note for the description: the pyramid's levels, if any.
   std::string mip_note() const {
@@ -312,17 +324,43 @@ class RgbImage final : public ImageTexture {
   using ImageTexture::ImageTexture;
 
   void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const override {
-    const SigmoidPolynomial& s = colours_[index_[texel]];
-    for (std::size_t j = 0; j < l.size(); ++j) out[j] += w * s(l.nm(j));
+    const std::uint32_t k = index_[texel];
+    const SigmoidPolynomial& s = colours_[k];
+    const double a = w * norm_[k];
+    if (white_)
+      for (std::size_t j = 0; j < l.size(); ++j) out[j] += a * s(l.nm(j)) * (*white_)(l.nm(j));
+    else
+      for (std::size_t j = 0; j < l.size(); ++j) out[j] += a * s(l.nm(j));
   }
-  double value(std::uint32_t texel, double nm) const override { return colours_[index_[texel]](nm); }
+  double value(std::uint32_t texel, double nm) const override {
+    const std::uint32_t k = index_[texel];
+    return norm_[k] * colours_[k](nm) * (white_ ? (*white_)(nm) : 1.0);
+  }
   double mean(std::uint32_t texel) const override { return bounds_[index_[texel]][0]; }
   double min(std::uint32_t texel) const override { return bounds_[index_[texel]][1]; }
   double max(std::uint32_t texel) const override { return bounds_[index_[texel]][2]; }
+  Spectrum mean_spectrum() const override {  // each distinct colour by its count, every nm
+    const std::size_t n = static_cast<std::size_t>(pyramid_.width(0)) * pyramid_.height(0);
+    std::vector<double> count(colours_.size(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) count[index_[i]] += 1.0;
+    const auto grid = WavelengthGrid::regular(kVisibleMinNm, kVisibleMaxNm, 1.0);
+    std::vector<double> v(grid.size(), 0.0);
+    for (std::size_t k = 0; k < colours_.size(); ++k)
+      if (count[k] > 0.0)
+        for (std::size_t j = 0; j < grid.size(); ++j) {
+          const double nm = grid[j];
+          v[j] += count[k] * norm_[k] * colours_[k](nm) * (white_ ? (*white_)(nm) : 1.0);
+        }
+    for (double& x : v) x /= static_cast<double>(n);
+    return Spectrum(grid, v, Extrapolation::Clamp,
+                    {"texture mean", white_ ? "spectral radiance" : "reflectance", "", ""});
+  }
 
   std::vector<std::uint32_t> index_;          // texel -> distinct colour
-  std::vector<SigmoidPolynomial> colours_;    // distinct colours' reflectances
-  std::vector<std::array<float, 3>> bounds_;  // their mean, min, max
+  std::vector<SigmoidPolynomial> colours_;    // distinct colours' reflectances (of c / norm)
+  std::vector<double> norm_;                  // their factors: 1, or for emission max(c) / Y_w
+  std::optional<Spectrum> white_;             // emission: the working space's white W
+  std::vector<std::array<float, 3>> bounds_;  // their values' mean, min, max
 };
 
 // The colour space's primaries and whether its transfer is sRGB's.
@@ -338,29 +376,29 @@ std::pair<std::string, bool> decode_space(const std::string& space, const InputL
 
 }  // namespace
 
-std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
-                                              const InputLocation& where, UpsampleStats* stats) {
-  auto fail = [&](const std::string& what, const std::string& sub = "") {
-    return InputError({where.source, where.line, sub.empty() ? where.field : where.field + "." + sub},
-                      "'" + im.path + "' " + what);
-  };
-  // The channels: named R, G, B; else 1 (grey), 3 (RGB) or 4 (RGBA, alpha unused).
+namespace {
+
+// An RGB image's level-0 texels as linear working-space RGB (its channels found, its transfer
+// decoded, its primaries converted): `space` is the file's, as given or by default.
+std::shared_ptr<RgbImage> decode_rgb(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                     const InputLocation& where, std::string& space) {
   std::array<int, 3> ch{};
   bool named = true;
   for (int c = 0; c < 3; ++c) {
     ch[static_cast<std::size_t>(c)] = im.channel(o.channels[static_cast<std::size_t>(c)]);
     named = named && ch[static_cast<std::size_t>(c)] >= 0;
   }
-  if (!named) {
+  if (!named) {  // named R, G, B; else 1 (grey), 3 (RGB) or 4 (RGBA, alpha unused)
     if (im.channels == 1)
       ch = {0, 0, 0};
     else if (im.channels == 3 || im.channels == 4)
       ch = {0, 1, 2};
     else
-      throw fail("has " + std::to_string(im.channels) +
-                 " channels; an RGB texture takes 1 (grey), 3 (RGB) or 4 (RGBA), or channels named R, G and B");
+      throw InputError(where, "'" + im.path + "' has " + std::to_string(im.channels) +
+                                  " channels; an RGB texture takes 1 (grey), 3 (RGB) or 4 (RGBA), or channels "
+                                  "named R, G and B");
   }
-  const std::string space = o.space.empty() ? (im.float_data ? "lin_rec709" : "srgb") : o.space;
+  space = o.space.empty() ? (im.float_data ? "lin_rec709" : "srgb") : o.space;
   const auto [primaries, srgb_transfer] = decode_space(space, where);
   const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
   auto t = std::make_shared<RgbImage>(im.width, im.height, o.sampling);
@@ -370,49 +408,63 @@ std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOpt
       const double v = im.pixels[i * im.channels + static_cast<std::size_t>(ch[static_cast<std::size_t>(c)])];
       t->rgb_[i * 3 + static_cast<std::size_t>(c)] = static_cast<float>(srgb_transfer ? srgb_decode(v) : v);
     }
-  const std::string target = to_string(working);
-  if (primaries != target) OcioPipeline::builtin().convert(t->rgb_, primaries, target);
-  // Reflectances outside [0, 1]: clamped and counted, or refused.
-  UpsampleStats st;
+  if (primaries != to_string(working)) OcioPipeline::builtin().convert(t->rgb_, primaries, to_string(working));
+  return t;
+}
+
+// Channels outside [lo, hi] (hi: +infinity for emission) of level 0: clamped and counted in
+// st.clamped, or an InputError naming the texel when `o` refuses them.
+void limit_texels(RgbImage& t, const Image& im, const RgbImageOptions& o, const InputLocation& where, float hi,
+                  const std::string& target, UpsampleStats& st) {
+  const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
   st.texels = static_cast<long>(n);
   for (std::size_t i = 0; i < n; ++i) {
     bool out = false;
     for (int c = 0; c < 3; ++c) {
-      float& v = t->rgb_[i * 3 + static_cast<std::size_t>(c)];
-      if (v < 0.0f || v > 1.0f) {
+      float& v = t.rgb_[i * 3 + static_cast<std::size_t>(c)];
+      if (v < 0.0f || v > hi) {
         if (o.out_of_range == OutOfRange::Error)
-          throw fail(texel_name(im, i) + " has " + std::string(1, "RGB"[c]) + " = " + std::to_string(v) + " in " +
-                     target + ", outside the reflectances' [0, 1] (out_of_range \"clamp\" clamps them)");
-        v = std::clamp(v, 0.0f, 1.0f);
+          throw InputError(where, "'" + im.path + "' " + texel_name(im, i) + " has " + std::string(1, "RGB"[c]) +
+                                      " = " + std::to_string(v) + " in " + target + ", outside " +
+                                      (std::isinf(hi) ? "an emission's [0, inf)" : "the reflectances' [0, 1]") +
+                                      " (out_of_range \"clamp\" clamps them)");
+        v = std::clamp(v, 0.0f, hi);
         out = true;
       }
     }
     st.clamped += out ? 1 : 0;
   }
-  // The pyramid's levels (Trilinear) are box filters of the clamped linear RGB, so each
-  // level's texels are reflectances too, fitted like level 0's.
-  t->pyramid_.fill(t->rgb_, 3);
-  const std::size_t all = t->pyramid_.texels();
-  // One fit per distinct colour (textures repeat colours: an 8-bit image has at most 2^24).
+}
+
+// Fits every distinct colour of every level (one fit per colour: textures repeat colours, an
+// 8-bit image has at most 2^24), each colour c first divided by norm(c) (0: black).
+template <class Norm>
+void fit_distinct(RgbImage& t, RgbSpace working, UpsampleStats& st, Norm norm) {
+  t.pyramid_.fill(t.rgb_, 3);  // Trilinear's levels: box filters of the limited linear RGB
+  const std::size_t all = t.pyramid_.texels();
   std::map<std::array<float, 3>, std::uint32_t> distinct;
-  t->index_.resize(all);
+  t.index_.resize(all);
   std::vector<std::array<float, 3>> keys;
   for (std::size_t i = 0; i < all; ++i) {
-    const std::array<float, 3> k{t->rgb_[i * 3], t->rgb_[i * 3 + 1], t->rgb_[i * 3 + 2]};
+    const std::array<float, 3> k{t.rgb_[i * 3], t.rgb_[i * 3 + 1], t.rgb_[i * 3 + 2]};
     const auto [it, fresh] = distinct.emplace(k, static_cast<std::uint32_t>(keys.size()));
     if (fresh) keys.push_back(k);
-    t->index_[i] = it->second;
+    t.index_[i] = it->second;
   }
   const SigmoidTable& table = SigmoidTable::builtin(working);
-  t->colours_.resize(keys.size());
-  t->bounds_.resize(keys.size());
+  t.colours_.resize(keys.size());
+  t.bounds_.resize(keys.size());
+  t.norm_.resize(keys.size());
   std::vector<double> residual(keys.size());
   numeric::parallel_for(keys.size(), 256, [&](std::size_t b, std::size_t e) {
     for (std::size_t k = b; k < e; ++k) {
-      const SigmoidModel::Fit f = table.upsample(Eigen::Vector3d(keys[k][0], keys[k][1], keys[k][2]));
-      t->colours_[k] = f.spectrum;
+      const Eigen::Vector3d c(keys[k][0], keys[k][1], keys[k][2]);
+      const double m = norm(c);
+      t.norm_[k] = m;
+      const SigmoidModel::Fit f = table.upsample(m > 0.0 ? Eigen::Vector3d(c / m) : Eigen::Vector3d::Zero());
+      t.colours_[k] = f.spectrum;
       residual[k] = f.delta_e76;
-      t->bounds_[k] = spectrum_bounds([&](double nm) { return f.spectrum(nm); });
+      t.bounds_[k] = spectrum_bounds([&](double nm) { return f.spectrum(nm); });
     }
   });
   st.distinct = static_cast<long>(keys.size());
@@ -420,15 +472,57 @@ std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOpt
     st.unreachable += r > 1e-3 ? 1 : 0;
     st.worst_delta_e76 = std::max(st.worst_delta_e76, r);
   }
-  for (const auto& b : t->bounds_) t->max_ = std::max(t->max_, static_cast<double>(b[2]));
+}
+
+std::string rgb_description(const RgbImage& t, const Image& im, const std::string& space, const std::string& target,
+                            const UpsampleStats& st, const std::string& what) {
   std::ostringstream d;
   d << im.path << " (" << im.width << " x " << im.height << ", " << space << " -> " << target << ", " << st.distinct
-    << " colours, jakob-hanika2019 per texel" << t->mip_note();
-  if (st.clamped > 0) d << "; " << st.clamped << " texels clamped to [0, 1]";
+    << " colours, " << what << t.mip_note();
+  if (st.clamped > 0) d << "; " << st.clamped << " texels clamped to " << (t.white_ ? "[0, inf)" : "[0, 1]");
   if (st.unreachable > 0)
     d << "; " << st.unreachable << " colours beyond the sigmoids' reach (worst Delta E76 " << st.worst_delta_e76 << ")";
   d << ")";
-  t->description_ = d.str();
+  return d.str();
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                              const InputLocation& where, UpsampleStats* stats) {
+  std::string space;
+  const std::shared_ptr<RgbImage> t = decode_rgb(im, o, working, where, space);
+  UpsampleStats st;
+  limit_texels(*t, im, o, where, 1.0f, to_string(working), st);
+  fit_distinct(*t, working, st, [](const Eigen::Vector3d&) { return 1.0; });
+  for (const auto& b : t->bounds_) t->max_ = std::max(t->max_, static_cast<double>(b[2]));
+  t->description_ = rgb_description(*t, im, space, to_string(working), st, "jakob-hanika2019 per texel");
+  if (stats) *stats = st;
+  return t;
+}
+
+std::shared_ptr<const Texture> make_rgb_emission_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                                       ObserverId obs, double scale, const InputLocation& where,
+                                                       UpsampleStats* stats) {
+  std::string space;
+  const std::shared_ptr<RgbImage> t = decode_rgb(im, o, working, where, space);
+  for (float& v : t->rgb_) v = static_cast<float>(v * scale);
+  UpsampleStats st;
+  limit_texels(*t, im, o, where, std::numeric_limits<float>::infinity(), to_string(working), st);
+  fit_distinct(*t, working, st, [](const Eigen::Vector3d& c) { return c.maxCoeff(); });
+  // R(lambda) W(lambda) has the RGB model's value (Y_w, Y_w, Y_w) x (c / max c): the factor
+  // max c / Y_w makes it c.
+  t->white_ = rgb_model_reference_white(working);
+  const XYZ w = emissive_xyz(*t->white_, observer(obs));
+  const double y_w = (rgb_to_native_xyz_matrix(working).inverse() * Eigen::Vector3d(w.X, w.Y, w.Z))[1];
+  for (double& m : t->norm_) m /= y_w;
+  for (std::size_t k = 0; k < t->colours_.size(); ++k) {
+    t->bounds_[k] = spectrum_bounds([&](double nm) { return t->norm_[k] * t->colours_[k](nm) * (*t->white_)(nm); });
+    t->max_ = std::max(t->max_, static_cast<double>(t->bounds_[k][2]));
+  }
+  t->description_ =
+      rgb_description(*t, im, space, to_string(working), st,
+                      "emission: jakob-hanika2019 of rgb / max(rgb) x " + std::string(to_string(working)) + "'s white");
   if (stats) *stats = st;
   return t;
 }
@@ -482,6 +576,14 @@ class SpectralImage final : public ImageTexture {
   double mean(std::uint32_t texel) const override { return bounds_[texel][0]; }
   double min(std::uint32_t texel) const override { return bounds_[texel][1]; }
   double max(std::uint32_t texel) const override { return bounds_[texel][2]; }
+  Spectrum mean_spectrum() const override {  // the samples' means: exact, the spectra are linear
+    const std::size_t n = static_cast<std::size_t>(pyramid_.width(0)) * pyramid_.height(0), m = nm_.size();
+    std::vector<double> v(m, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < m; ++k) v[k] += static_cast<double>(values_[i * m + k]);
+    for (double& x : v) x /= static_cast<double>(n);
+    return Spectrum(WavelengthGrid::irregular(nm_), v, Extrapolation::Clamp, {"texture mean", "", "", ""});
+  }
 
   std::vector<double> nm_;
   bool regular_ = false;
@@ -492,18 +594,27 @@ class SpectralImage final : public ImageTexture {
 
 }  // namespace
 
-std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampling& s, RgbSpace working,
-                                                   SpectralRgb rgb_mode, const InputLocation& where) {
+namespace {
+
+// A spectral image: reflective (T.<lambda>nm, no emission) or emissive (S0.<lambda>nm,
+// emission->scale applied, the RGB model by the spectra's absolute XYZ under `obs`).
+struct EmissiveSpectra {
+  ObserverId obs;
+  double scale;
+};
+std::shared_ptr<const Texture> spectral_image(const Image& im, const Sampling& s, RgbSpace working,
+                                              SpectralRgb rgb_mode, const InputLocation& where,
+                                              std::optional<EmissiveSpectra> emission) {
   auto fail = [&](const std::string& what, const std::string& sub = "") {
     return InputError({where.source, where.line, sub.empty() ? where.field : where.field + "." + sub},
                       "'" + im.path + "' " + what);
   };
-  auto ch = spectral_channels(im, "T");
+  const std::string prefix = emission ? "S0" : "T";
+  auto ch = spectral_channels(im, prefix);
   if (ch.size() < 2)
-    throw fail(
-        "has no spectral reflectance channels T.<wavelength>nm (at least two; Fichet et al. 2021's layout); "
-        "it has " +
-        std::to_string(im.channels) + " channels");
+    throw fail("has no spectral " + std::string(emission ? "emission channels S0" : "reflectance channels T") +
+               ".<wavelength>nm (at least two; Fichet et al. 2021's layout); it has " + std::to_string(im.channels) +
+               " channels");
   std::sort(ch.begin(), ch.end());
   for (std::size_t k = 1; k < ch.size(); ++k)
     if (ch[k].first == ch[k - 1].first)
@@ -521,6 +632,7 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < m; ++k) {
       float v = im.pixels[i * im.channels + static_cast<std::size_t>(ch[k].second)];
+      if (emission) v = static_cast<float>(v * emission->scale);
       if (v < 0.0f) {  // measurement noise below 0: held at 0, counted
         v = 0.0f;
         ++negative;
@@ -545,7 +657,13 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
       std::vector<double> hat(m, 0.0);
       hat[k] = 1.0;
       const Spectrum h(WavelengthGrid::irregular(t->nm_), hat, Extrapolation::Clamp, {"hat", "reflectance", "1", ""});
-      M.col(static_cast<Eigen::Index>(k)) = rgb_model_reflectance(h, working);
+      if (emission) {
+        const XYZ x = emissive_xyz(h, observer(emission->obs), {TristimulusMethod::Exact});
+        M.col(static_cast<Eigen::Index>(k)) =
+            rgb_to_native_xyz_matrix(working).inverse() * Eigen::Vector3d(x.X, x.Y, x.Z);
+      } else {
+        M.col(static_cast<Eigen::Index>(k)) = rgb_model_reflectance(h, working);
+      }
     }
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Map<const Eigen::VectorXf> v(&t->values_[i * m], static_cast<Eigen::Index>(m));
@@ -554,6 +672,8 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
     }
     rgb_note = "RGB model from the spectra";
   } else {
+    if (emission)
+      throw fail("is an emission: its RGB model is its spectra's (rgb \"stored\" is for reflectances)", "rgb");
     const int r = im.channel("R"), g = im.channel("G"), b = im.channel("B");
     if (r < 0 || g < 0 || b < 0) throw fail("has no R, G and B channels for rgb \"stored\"", "rgb");
     for (std::size_t i = 0; i < n; ++i) {
@@ -566,12 +686,25 @@ std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampli
   }
   t->pyramid_.fill(t->rgb_, 3);
   std::ostringstream d;
-  d << im.path << " (" << im.width << " x " << im.height << ", spectral, " << m << " wavelengths " << t->nm_.front()
-    << "-" << t->nm_.back() << " nm, held beyond; " << rgb_note << t->mip_note();
+  d << im.path << " (" << im.width << " x " << im.height << (emission ? ", spectral emission" : ", spectral") << ", "
+    << m << " wavelengths " << t->nm_.front() << "-" << t->nm_.back() << " nm, held beyond; " << rgb_note
+    << t->mip_note();
   if (negative > 0) d << "; " << negative << " samples below 0 held at 0";
   d << ")";
   t->description_ = d.str();
   return t;
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampling& s, RgbSpace working,
+                                                   SpectralRgb rgb, const InputLocation& where) {
+  return spectral_image(im, s, working, rgb, where, std::nullopt);
+}
+
+std::shared_ptr<const Texture> make_spectral_emission_image(const Image& im, const Sampling& s, RgbSpace working,
+                                                            ObserverId obs, double scale, const InputLocation& where) {
+  return spectral_image(im, s, working, SpectralRgb::Spectra, where, EmissiveSpectra{obs, scale});
 }
 
 std::vector<Spectrum> chart_patch_spectra(const Image& im, const InputLocation& where, int cols, int rows,

@@ -41,6 +41,7 @@
 
 #include <Eigen/Core>
 
+#include "spectrad/color/observer.h"
 #include "spectrad/color/types.h"
 #include "spectrad/spectrum/param.h"
 #include "spectrad/texture/image.h"
@@ -110,6 +111,10 @@ class Texture {
   virtual std::string description() const = 0;
   /// The largest value either model can return (a reflectance texture is checked <= 1).
   virtual double max_value() const = 0;
+  /// An image's mean over its texels in each model (its spectral texels' mean spectrum, its
+  /// linear RGB's mean); nothing for a procedural texture. An emission's representative for
+  /// what reads a light's spectrum as a whole (wavelength sampling, the render plan).
+  virtual std::optional<std::pair<Spectrum, Eigen::Vector3d>> mean() const { return std::nullopt; }
 };
 using TexturePtr = std::shared_ptr<const Texture>;
 
@@ -164,6 +169,17 @@ struct UpsampleStats {
 std::shared_ptr<const Texture> make_rgb_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
                                               const InputLocation& where, UpsampleStats* stats = nullptr);
 
+/// An RGB emission image [W m^-2 sr^-1 nm^-1 in the spectral model]: each texel's linear
+/// working-space RGB c (times `scale`; channels below 0 clamped with a count, or refused) is in
+/// the spectral model (max c / Y_w) R(lambda) W(lambda), R the Jakob-Hanika fit of c / max c,
+/// W the working space's white (color/rgb_model.h: D65, D60 for ACEScg) and Y_w the RGB model's
+/// Y of W, so that the RGB model's value of every texel is c: Mitsuba 3's treatment of RGB
+/// emitters, the same as a scene's constant RGB emission (pbrt-v4's RGBIlluminantSpectrum
+/// divides by 2 max c instead). Values above 1 are emissions like any other.
+std::shared_ptr<const Texture> make_rgb_emission_image(const Image& im, const RgbImageOptions& o, RgbSpace working,
+                                                       ObserverId obs, double scale, const InputLocation& where,
+                                                       UpsampleStats* stats = nullptr);
+
 enum class SpectralRgb { Spectra, Stored };
 const Vocabulary<SpectralRgb>& spectral_rgb_names();  ///< "spectral-texture-rgb"
 
@@ -173,6 +189,13 @@ const Vocabulary<SpectralRgb>& spectral_rgb_names();  ///< "spectral-texture-rgb
 /// Rec. 709 converted to `working` (Stored).
 std::shared_ptr<const Texture> make_spectral_image(const Image& im, const Sampling& s, RgbSpace working,
                                                    SpectralRgb rgb, const InputLocation& where);
+
+/// A spectral emission image: channels S0.<lambda>nm (Fichet et al. 2021's emissive layout,
+/// the Stokes component S0) of spectral radiance [W m^-2 sr^-1 nm^-1] (times `scale`), linear
+/// between its wavelengths and held beyond; the RGB model the linear working-space RGB of each
+/// texel's absolute XYZ under `obs` (K_m included), as for a scene's spectral emission.
+std::shared_ptr<const Texture> make_spectral_emission_image(const Image& im, const Sampling& s, RgbSpace working,
+                                                            ObserverId obs, double scale, const InputLocation& where);
 
 /// Two parameters (spectral and RGB-model values) in checks; `checks` per unit of u and v.
 std::shared_ptr<const Texture> make_checkerboard(Param a_spectral, const Eigen::Vector3d& a_rgb, Param b_spectral,

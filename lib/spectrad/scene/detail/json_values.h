@@ -151,6 +151,10 @@ bool is_texture(const json& v);
 texture::TexturePtr colour_texture(const Context& c, const json& v, const std::string& path);
 texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const std::string& path, double min,
                                          double max, bool min_exclusive);
+// An area light's emission texture {"texture": FILE, "space", "wrap", "filter", "uv_scale",
+// "uv_offset", "scale", "out_of_range"}: an RGB image (texture::make_rgb_emission_image) or a
+// spectral one with S0.<lambda>nm channels; `mean` gets its mean for reports and the plan.
+texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean);
 ParamPair index_param(const Context& c, const json& v, const std::string& path);
 
 enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };
