@@ -12,6 +12,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/LU>
@@ -56,6 +57,31 @@ void write_image(const std::string& path, int w, int h, int c, const std::vector
 }
 
 const InputLocation kWhere{"scene.json", 0, "materials[0].albedo"};
+
+// Render options of one colour model: `spp` jittered samples, `bounces`, `bands` wavelengths
+// for the bands model.
+render::RenderOptions model_options(render::ColorModel m, int spp, int bounces, int bands) {
+  render::RenderOptions o;
+  o.spp = spp;
+  o.bounces = bounces;
+  o.model = m;
+  o.wavelengths = m == render::ColorModel::Bands ? bands : 4;
+  return o;
+}
+
+// A scene rendered for checks by hand: one sample through each pixel's centre, direct light
+// only, in the RGB model and in 470 bands (1 nm, 360-830).
+std::pair<render::Image, render::Image> hand_check_renders(const scene::Scene& s) {
+  render::RenderOptions o;
+  o.spp = 1;
+  o.bounces = 0;
+  o.jitter = false;
+  o.model = render::ColorModel::Rgb;
+  render::Image rgb = render::render(s, o);
+  o.model = render::ColorModel::Bands;
+  o.wavelengths = 470;
+  return {std::move(rgb), render::render(s, o)};
+}
 
 }  // namespace
 
@@ -273,11 +299,7 @@ TEST_CASE("textures: a far texel checker renders its mean with trilinear filteri
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const double Y_mean = 0.5 * constants::kKm * integrate(obs.y, 360, 830) / kPi;  // rho E_Y / pi, rho = 0.5
   for (const auto model : {render::ColorModel::Rgb, render::ColorModel::Bands}) {
-    render::RenderOptions o;
-    o.spp = 1;
-    o.bounces = 0;
-    o.model = model;
-    o.wavelengths = model == render::ColorModel::Bands ? 470 : 4;
+    const render::RenderOptions o = model_options(model, 1, 0, 470);
     const render::Image tri = render::render(scene::parse_scene(scene_with("trilinear"), "t.json", "."), o);
     const render::Image bil = render::render(scene::parse_scene(scene_with("bilinear"), "b.json", "."), o);
     double worst = 0.0, var = 0.0;
@@ -539,15 +561,7 @@ TEST_CASE("textures: a textured quad's pixels are rho E / pi of their texels", "
   })";
   const scene::Scene s = scene::parse_scene(json, "quad.json", ".");
   REQUIRE(s.materials[0].textured());
-  render::RenderOptions o;
-  o.spp = 1;
-  o.bounces = 0;
-  o.jitter = false;
-  o.model = render::ColorModel::Rgb;
-  const render::Image rgb = render::render(s, o);
-  o.model = render::ColorModel::Bands;
-  o.wavelengths = 470;
-  const render::Image bands = render::render(s, o);
+  const auto [rgb, bands] = hand_check_renders(s);
   const Observer& obs = observer(ObserverId::Cie1931_2);
   const SigmoidTable& table = SigmoidTable::builtin(RgbSpace::LinRec709);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
@@ -597,15 +611,7 @@ TEST_CASE("textures: an emission texture shows its texels' RGB in both models, a
   const scene::Scene s = scene::parse_scene(json, "glow.json", ".");
   REQUIRE(s.area_lights.size() == 1);
   REQUIRE(s.area_lights[0].texture);
-  render::RenderOptions o;
-  o.spp = 1;
-  o.bounces = 0;
-  o.jitter = false;
-  o.model = render::ColorModel::Rgb;
-  const render::Image rgb = render::render(s, o);
-  o.model = render::ColorModel::Bands;
-  o.wavelengths = 470;
-  const render::Image bands = render::render(s, o);
+  const auto [rgb, bands] = hand_check_renders(s);
   const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(RgbSpace::LinRec709);
   int checked = 0;
   for (int y = 0; y < 16; ++y)
@@ -640,11 +646,7 @@ TEST_CASE("textures: an emission texture shows its texels' RGB in both models, a
   const scene::Scene tex = scene::parse_scene(lit(R"({"texture": "flat.exr"})"), "t.json", ".");
   const scene::Scene con = scene::parse_scene(lit(R"({"rgb": [0.9, 0.6, 0.3]})"), "c.json", ".");
   for (const auto model : {render::ColorModel::Rgb, render::ColorModel::Bands}) {
-    render::RenderOptions q;
-    q.spp = 4;
-    q.bounces = 1;
-    q.model = model;
-    q.wavelengths = model == render::ColorModel::Bands ? 40 : 4;
+    const render::RenderOptions q = model_options(model, 4, 1, 40);
     const render::Image a = render::render(tex, q), b = render::render(con, q);
     double worst = 0.0, peak = 0.0;
     for (std::size_t i = 0; i < a.xyz.size(); ++i) {
