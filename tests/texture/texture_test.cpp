@@ -24,6 +24,7 @@
 #include "spectrad/error.h"
 #include "spectrad/geometry/shape.h"
 #include "spectrad/io/mesh.h"
+#include "spectrad/light/light.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/warp.h"
 #include "spectrad/render/renderer.h"
@@ -141,6 +142,16 @@ TEST_CASE("textures: the filter's footprint and the wrap modes", "[texture]") {
   s.wrap = texture::Wrap::Repeat;
   CHECK(texture::footprint({1e300, 0.75}, 4, 2, s).n == 1);
   CHECK(texture::footprint({std::nan(""), 0.75}, 4, 2, s).n == 0);
+  // v's own wrap mode (an environment map's poles): u repeats, v clamps.
+  s.wrap = texture::Wrap::Repeat;
+  s.wrap_v = texture::Wrap::Clamp;
+  s.filter = texture::Filter::Nearest;
+  f = texture::footprint({1.1, 1.3}, 4, 2, s);  // u' = 0.1: column 0; v above the top: row 0
+  REQUIRE(f.n == 1);
+  CHECK(f.texel[0] == 0u);
+  f = texture::footprint({1.1, -0.3}, 4, 2, s);  // below the bottom: row 1 (it would repeat to row 0)
+  REQUIRE(f.n == 1);
+  CHECK(f.texel[0] == 4u);
 }
 
 namespace {
@@ -703,6 +714,91 @@ TEST_CASE("textures: a spectral emission image (S0 channels) and emission textur
                     Catch::Contains("shapes[0].emission.texture") && Catch::Contains("missing.exr"));
   CHECK_THROWS_WITH(scene::parse_scene(with(R"({"texture": "neg.exr", "scale": -1})"), "e.json", "."),
                     Catch::Contains("shapes[0].emission.scale"));
+}
+
+TEST_CASE("textures: an environment map is sampled by its luminance with a consistent density",
+          "[texture][emission][environment]") {
+  InFreshFolder here("spectrad-texture-envmap");
+  // 8 x 4 texels, nearest: a bright cell near the zenith, a dim gradient elsewhere, one black row.
+  const int W = 8, H = 4;
+  std::vector<float> px(static_cast<std::size_t>(W) * H * 3);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      for (int c = 0; c < 3; ++c)
+        px[(static_cast<std::size_t>(y) * W + x) * 3 + c] =
+            y == 3 ? 0.0f : (x == 2 && y == 0 ? 20.0f : 0.1f * (1 + x) * (1 + c));
+  write_image("sky.exr", W, H, 3, px);
+  const char* json = R"({
+    "camera": {"eye": [0, -1, 1], "look_at": [0, 0, 0], "up": [0, 0, 1], "width": 16, "height": 16},
+    "materials": [{"name": "m", "type": "lambert", "albedo": 0.5}],
+    "shapes": [{"type": "quad", "corner": [-50, -50, 0], "edge_u": [100, 0, 0], "edge_v": [0, 100, 0], "material": "m"}],
+    "lights": [{"type": "environment", "radiance": {"texture": "sky.exr", "filter": "nearest"}}]
+  })";
+  const scene::Scene s = scene::parse_scene(json, "sky.json", ".");
+  REQUIRE(s.lights.size() == 1);
+  REQUIRE(s.lights[0].map);
+  const auto& env = *s.emitters().front();
+  // Exact integrals of the piecewise-constant map (cell (x, y): theta in [pi y / H, pi (y+1) / H],
+  // phi in [2 pi x / W, 2 pi (x+1) / W]): the radiance over the sphere, and the irradiance of an
+  // upward surface, E = sum L (2 pi / W) (sin^2 theta_1 - sin^2 theta_0) / 2 over the upper rows.
+  Eigen::Vector3d total = Eigen::Vector3d::Zero(), E_up = Eigen::Vector3d::Zero();
+  for (int y = 0; y < H; ++y) {
+    const double t0 = kPi * y / H, t1 = kPi * (y + 1) / H;
+    for (int x = 0; x < W; ++x) {
+      const float* c = &px[(static_cast<std::size_t>(y) * W + x) * 3];
+      const Eigen::Vector3d L(c[0], c[1], c[2]);
+      total += L * (2 * kPi / W) * (std::cos(t0) - std::cos(t1));
+      if (t1 <= kPi / 2 + 1e-12)
+        E_up += L * (2 * kPi / W) * (std::pow(std::sin(t1), 2) - std::pow(std::sin(t0), 2)) / 2;
+    }
+  }
+  // The density integrates to 1 over the sphere (a midpoint rule finer than the cells).
+  double norm = 0.0;
+  const int nt = 400, np = 800;
+  for (int i = 0; i < nt; ++i)
+    for (int j = 0; j < np; ++j) {
+      const double t = kPi * (i + 0.5) / nt, ph = 2 * kPi * (j + 0.5) / np;
+      norm += env.pdf(Vec3::Zero(), Vec3(std::sin(t) * std::cos(ph), std::sin(t) * std::sin(ph), std::cos(t))) *
+              std::sin(t) * (kPi / nt) * (2 * kPi / np);
+    }
+  CHECK(norm == Approx(1.0).epsilon(1e-4));
+  // sample() and pdf() agree, and the estimator sum L / pdf is unbiased for the integral.
+  const SampledWavelengths rgb = SampledWavelengths::rgb();
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> uni(0.0, 1.0);
+  const int n = 200000;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero();
+  int mismatched = 0;
+  for (int i = 0; i < n; ++i) {
+    const light::LightSample ls = env.sample(Vec3::Zero(), {uni(rng), uni(rng)}, rgb);
+    REQUIRE(ls.valid);
+    if (std::abs(env.pdf(Vec3::Zero(), ls.wi) / ls.pdf - 1.0) > 1e-9) ++mismatched;
+    const Eigen::Vector3d f(ls.L[0] / ls.pdf, ls.L[1] / ls.pdf, ls.L[2] / ls.pdf);
+    sum += f;
+    sq += f.cwiseProduct(f);
+  }
+  CHECK(mismatched == 0);
+  for (int c = 0; c < 3; ++c) {
+    const double mean = sum[c] / n, se = std::sqrt((sq[c] / n - mean * mean) / n);
+    INFO("channel " << c << ": " << mean << " +- " << se << " against " << total[c]);
+    CHECK(std::abs(mean - total[c]) < 4 * se + 1e-12);
+    CHECK(se < 0.01 * total[c]);  // importance sampling by the luminance: a low variance
+  }
+  // Rendered: a Lambert plane facing up, seen from above; L = rho E / pi, E over the upper
+  // hemisphere (the black bottom row and the plane hide the rest). The RGB model's Y.
+  render::RenderOptions o = model_options(render::ColorModel::Rgb, 64, 0, 4);
+  const render::Image im = render::render(s, o);
+  double m = 0.0, m2 = 0.0;
+  for (const XYZ& p : im.xyz) {
+    m += p.Y;
+    m2 += p.Y * p.Y;
+  }
+  const double k = static_cast<double>(im.xyz.size());
+  m /= k;
+  const double se = std::sqrt((m2 / k - m * m) / k);
+  const double want = (rgb_to_native_xyz_matrix(RgbSpace::LinRec709).row(1) * E_up)(0) * 0.5 / kPi;
+  INFO("rendered Y " << m << " +- " << se << " against rho E / pi = " << want);
+  CHECK(std::abs(m - want) < 4 * se + 1e-3 * want);
 }
 
 TEST_CASE("textures: bad files and values are refused, naming the file and the field", "[texture][errors]") {

@@ -1,6 +1,8 @@
 #include "spectrad/light/infinite.h"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "spectrad/error.h"
 #include "spectrad/numeric/constants.h"
@@ -34,6 +36,107 @@ SampledSpectrum EnvironmentLight::radiance(const Vec3&, const Vec3&, const Sampl
 std::optional<SampledSpectrum> EnvironmentLight::irradiance(const Vec3&, const Vec3&,
                                                             const SampledWavelengths& l) const {
   return L_.at(l) * kPi;  // the cosine-weighted hemisphere: pi sr
+}
+
+namespace {
+// The map's (u, v) of a direction: the sphere's texture coordinates (geometry::surface_uv).
+Vec2 direction_uv(const Vec3& w) {
+  double u = std::atan2(w.y(), w.x()) / (2.0 * kPi);
+  if (u < 0.0) u += 1.0;
+  if (u >= 1.0) u = 0.0;
+  return {u, 1.0 - std::acos(std::clamp(w.z(), -1.0, 1.0)) / kPi};
+}
+
+// The entry k with cdf[k] <= x < cdf[k + 1] (cdf increasing from 0 to 1, n + 1 entries) and
+// x's place inside it in [0, 1).
+std::pair<int, double> invert(const double* cdf, int n, double x) {
+  const auto k =
+      static_cast<int>(std::clamp<std::ptrdiff_t>(std::upper_bound(cdf, cdf + n + 1, x) - cdf - 1, 0, n - 1));
+  const double width = cdf[k + 1] - cdf[k];
+  return {k, width > 0.0 ? std::clamp((x - cdf[k]) / width, 0.0, std::nextafter(1.0, 0.0)) : 0.5};
+}
+}  // namespace
+
+EnvMapLight::EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean, std::string name)
+    : map_(std::move(map)), mean_(std::move(mean)), name_(std::move(name)) {
+  const InputLocation where{"environment map", 0, "radiance"};
+  if (!map_) throw InputError(where, "needs an image");
+  std::tie(w_, h_) = map_->size();
+  const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
+  if (w_ < 1 || h_ < 1 || weights.size() != n) throw InputError(where, "needs one weight per texel of an image");
+  double mean_w = 0.0;
+  for (const double x : weights) {
+    if (!(x >= 0.0) || !std::isfinite(x)) throw InputError(where, "weights must be finite and >= 0");
+    mean_w += x;
+  }
+  mean_w /= static_cast<double>(n);
+  if (!(mean_w > 0.0)) throw InputError(where, "the map emits nothing");
+  // Each cell's weight: the largest of its 3 x 3 neighbourhood (u wraps, v clamps) plus a floor,
+  // times sin(theta) at the row's centre (the solid angle a cell covers).
+  std::vector<double> f(n);
+  for (int y = 0; y < h_; ++y) {
+    const double s = std::sin(kPi * (y + 0.5) / h_);
+    for (int x = 0; x < w_; ++x) {
+      double m = 0.0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int yy = std::clamp(y + dy, 0, h_ - 1), xx = ((x + dx) % w_ + w_) % w_;
+          m = std::max(
+              m, weights[static_cast<std::size_t>(yy) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(xx)]);
+        }
+      f[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] =
+          (m + 1e-3 * mean_w) * s;
+    }
+  }
+  row_cdf_.assign(static_cast<std::size_t>(h_) + 1, 0.0);
+  cell_cdf_.assign(static_cast<std::size_t>(h_) * static_cast<std::size_t>(w_ + 1), 0.0);
+  double total = 0.0;
+  for (int y = 0; y < h_; ++y) {
+    double* c = &cell_cdf_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_ + 1)];
+    for (int x = 0; x < w_; ++x)
+      c[x + 1] = c[x] + f[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)];
+    const double row = c[w_];
+    for (int x = 1; x <= w_; ++x) c[x] /= row;
+    c[w_] = 1.0;
+    total += row;
+    row_cdf_[static_cast<std::size_t>(y) + 1] = total;
+  }
+  for (double& r : row_cdf_) r /= total;
+  row_cdf_.back() = 1.0;
+  p_uv_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) p_uv_[i] = f[i] * static_cast<double>(n) / total;
+}
+
+LightSample EnvMapLight::sample(const Vec3&, const Vec2& u, const SampledWavelengths& l) const {
+  LightSample s;
+  const auto [y, dv] = invert(row_cdf_.data(), h_, u[1]);
+  const auto [x, du] = invert(&cell_cdf_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_ + 1)], w_, u[0]);
+  const double theta = kPi * (y + dv) / h_, phi = 2.0 * kPi * (x + du) / w_;
+  const double st = std::sin(theta);
+  if (!(st > 0.0)) return s;
+  s.wi = Vec3(st * std::cos(phi), st * std::sin(phi), std::cos(theta));
+  // The density of the cell pdf() finds for wi: the same one up to rounding at a cell's edge,
+  // where it keeps sample() and pdf() consistent for MIS.
+  s.pdf = pdf(Vec3::Zero(), s.wi);
+  if (!(s.pdf > 0.0)) return s;
+  s.L = texture::emission_at(*map_, direction_uv(s.wi), l);
+  s.valid = true;
+  return s;
+}
+
+double EnvMapLight::pdf(const Vec3&, const Vec3& w, const SurfacePoint*) const {
+  const double z = std::clamp(w.z(), -1.0, 1.0), st = std::sqrt(std::max(0.0, 1.0 - z * z));
+  if (!(st > 0.0)) return 0.0;
+  const Vec2 uv = direction_uv(w);
+  const int x = std::min(w_ - 1, static_cast<int>(uv.x() * w_));
+  const int y = std::min(h_ - 1, static_cast<int>(std::acos(z) / kPi * h_));
+  return p_uv_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] /
+         (2.0 * kPi * kPi * st);
+}
+
+SampledSpectrum EnvMapLight::radiance(const Vec3&, const Vec3& w, const SampledWavelengths& l,
+                                      const SurfacePoint*) const {
+  return texture::emission_at(*map_, direction_uv(w), l);
 }
 
 ConeLight::ConeLight(const Vec3& axis, double half_angle, Emission radiance, std::string name)

@@ -124,6 +124,8 @@ class Light {
                                    const SurfacePoint* hit = nullptr) const = 0;
   /// Closed-form unoccluded irradiance at p on a surface of unit normal n, where one exists.
   virtual std::optional<SampledSpectrum> irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& l) const;
+  /// irradiance() has a value at every point and normal (the render plan's closed forms rely on it).
+  virtual bool irradiance_everywhere() const { return false; }
 };
 
 using LightPtr = std::shared_ptr<const Light>;

@@ -41,12 +41,7 @@ ShapeLight::ShapeLight(std::vector<Shape> shapes, Emission radiance, bool two_si
 
 SampledSpectrum ShapeLight::emitted(std::size_t k, const Vec3& q, const SampledWavelengths& l) const {
   if (!texture_) return L_.at(l);
-  const Vec2 uv = geometry::surface_uv_at(shapes_[k], q);
-  if (l.is_rgb()) return SampledSpectrum(texture_->rgb(uv, 0.0).array());
-  SampledSpectrum v = texture_->spectral(uv, 0.0).at(l);
-  for (std::size_t j = 0; j < l.size(); ++j)
-    if (l.is_line(j)) v[static_cast<Eigen::Index>(j)] = 0.0;  // a texture has no emission lines
-  return v;
+  return texture::emission_at(*texture_, geometry::surface_uv_at(shapes_[k], q), l);
 }
 
 LightSample ShapeLight::sample(const Vec3& p, const Vec2& u, const SampledWavelengths& l) const {

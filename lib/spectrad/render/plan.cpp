@@ -13,8 +13,10 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
   Plan p;
   p.lambda_min = lo;
   p.lambda_max = hi;
+  bool closed_forms = true;  // every infinite light has a closed-form irradiance
   for (const auto& e : s.emitters()) {
     if (e->is_infinite()) p.environment = true;
+    if (e->is_infinite() && !e->irradiance_everywhere()) closed_forms = false;
     if (e->is_delta()) ++p.delta_lights;
   }
   p.area_lights = static_cast<int>(s.area_lights.size());
@@ -42,11 +44,12 @@ Plan make_plan(const scene::Scene& s, double lo, double hi) {
     p.notes.push_back("shadow rays traced: " + std::to_string(objects_with_surfaces) + " surface object(s)" +
                       (p.area_lights ? ", " + std::to_string(p.area_lights) + " area light(s)" : std::string()));
   }
-  if (p.environment && !p.shadow_rays) {
+  if (p.environment && !p.shadow_rays && closed_forms) {
     p.lambert_environment_closed_form = true;
     p.notes.push_back("uniform environment on Lambertian surfaces: rho L_env exactly (no occluder), not sampled");
   } else if (p.environment) {
-    p.notes.push_back("environment sampled (uniform sphere, MIS with the BRDF)");
+    p.notes.push_back(closed_forms ? "environment sampled (uniform sphere, MIS with the BRDF)"
+                                   : "environment sampled (a map by its luminance, MIS with the BRDF)");
   }
 
   if (p.area_lights == 0 && (!p.environment || p.lambert_environment_closed_form))

@@ -120,7 +120,11 @@ struct Light {
   Vec3 position = Vec3::Zero();
   Vec3 direction = -Vec3::UnitZ();  ///< the direction the light travels (spot axis; directional)
   double cos_inner = 1.0, cos_outer = 0.0;
-  ParamPair emission;  ///< intensity / irradiance / radiance per kind (header comment)
+  ParamPair emission;  ///< intensity / irradiance / radiance per kind (header comment); a map's mean
+  /// An environment map (light::EnvMapLight): its emission texture and each texel cell's
+  /// luminance, the RGB model's Y (the sampling weights); none for a uniform light.
+  texture::TexturePtr map;
+  std::vector<double> map_weights;
 };
 
 /// An emitting shape: uniform radiance on the front side (quad, disk, triangle: the side

@@ -265,7 +265,22 @@ Light parse_light(const Context& c, const json& j, const std::string& path, int 
   l.type = kind->value;
   const EmissionGeometry g = l.type->read(o, l);
   const std::string key = l.type->emission_key;
-  l.emission = emission_param(c, o.raw(key), o.at(key), g);
+  if (is_texture(o.raw(key))) {
+    if (!l.type->environment)
+      o.fail(
+          "only an environment's radiance may be a texture (an environment map); area lights take "
+          "emission textures on their shapes",
+          key);
+    l.map = emission_texture(c, o.raw(key), o.at(key), l.emission, true);
+    // The sampling weights: each texel cell's luminance at its centre, the RGB model's Y.
+    const auto [w, h] = l.map->size();
+    const Eigen::RowVector3d y_row = rgb_to_native_xyz_matrix(c.space).row(1);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        l.map_weights.push_back(std::max(0.0, y_row.dot(l.map->rgb(Vec2((x + 0.5) / w, 1.0 - (y + 0.5) / h), 0.0))));
+  } else {
+    l.emission = emission_param(c, o.raw(key), o.at(key), g);
+  }
   o.done();
   return l;
 }

@@ -127,11 +127,13 @@ texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const 
   return tex;
 }
 
-texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean) {
+texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean,
+                                     bool environment) {
   Obj o(v, path, c.source);
   if (!o.has("texture"))
     o.fail("an emission texture is an image file: {\"texture\": FILE, ...} (no checkerboard or uv_grid)");
-  const texture::Sampling s = sampling(o);
+  texture::Sampling s = sampling(o);
+  if (environment) s.wrap_v = texture::Wrap::Clamp;  // v runs from pole to pole: no wrapping there
   const double scale = o.has("scale") ? o.positive("scale") : 1.0;
   const std::string file = scene_file(c, o.str("texture"));
   const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});

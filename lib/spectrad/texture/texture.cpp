@@ -92,14 +92,14 @@ constexpr double kFar = 1125899906842624.0;  // 2^50 texels: no fractional part 
 // that is in reach; beyond, the edge texel (clamp), nothing (black), or texel 0 of the period
 // (repeat, mirror: the position inside it is lost anyway).
 Footprint footprint_far(double x, double y, int width, int height, const Sampling& s) {
-  auto axis = [&](double c, int n) -> long {
-    if (std::abs(c) <= kFar) return wrap_index(static_cast<long>(std::floor(c + 0.5)), n, s.wrap);
-    if (s.wrap == Wrap::Black) return -1;
-    if (s.wrap == Wrap::Clamp) return c < 0 ? 0 : n - 1;
+  auto axis = [&](double c, int n, Wrap w) -> long {
+    if (std::abs(c) <= kFar) return wrap_index(static_cast<long>(std::floor(c + 0.5)), n, w);
+    if (w == Wrap::Black) return -1;
+    if (w == Wrap::Clamp) return c < 0 ? 0 : n - 1;
     return 0;
   };
   Footprint f;
-  const long a = axis(x, width), b = axis(y, height);
+  const long a = axis(x, width, s.wrap), b = axis(y, height, s.wrap_v.value_or(s.wrap));
   if (a < 0 || b < 0) return f;
   f.texel[0] = static_cast<std::uint32_t>(b * width + a);
   f.weight[0] = 1.0;
@@ -114,7 +114,7 @@ Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s)
   const double x = uv.x() * width - 0.5, y = (1.0 - uv.y()) * height - 0.5;
   Footprint f;
   auto add = [&](long xi, long yi, double w) {
-    const long a = wrap_index(xi, width, s.wrap), b = wrap_index(yi, height, s.wrap);
+    const long a = wrap_index(xi, width, s.wrap), b = wrap_index(yi, height, s.wrap_v.value_or(s.wrap));
     if (a < 0 || b < 0 || w == 0.0) return;
     f.texel[static_cast<std::size_t>(f.n)] = static_cast<std::uint32_t>(b * width + a);
     f.weight[static_cast<std::size_t>(f.n)] = w;
@@ -136,6 +136,14 @@ Footprint footprint(const Vec2& uv_in, int width, int height, const Sampling& s)
   add(xi, yi + 1, (1 - fx) * fy);
   add(xi + 1, yi + 1, fx * fy);
   return f;
+}
+
+SampledSpectrum emission_at(const Texture& t, const Vec2& uv, const SampledWavelengths& l) {
+  if (l.is_rgb()) return SampledSpectrum(t.rgb(uv, 0.0).array());
+  SampledSpectrum v = t.spectral(uv, 0.0).at(l);
+  for (std::size_t j = 0; j < l.size(); ++j)
+    if (l.is_line(j)) v[static_cast<Eigen::Index>(j)] = 0.0;
+  return v;
 }
 
 // ---- the MIP pyramid -------------------------------------------------------------------------
@@ -304,6 +312,7 @@ class ImageTexture : public Texture, public TexelSource {
   }
   // The mean of level 0's texel spectra.
   virtual Spectrum mean_spectrum() const = 0;
+  std::pair<int, int> size() const override { return {pyramid_.width(0), pyramid_.height(0)}; }
 
   // A note for the description: the pyramid's levels, if any.
   std::string mip_note() const {

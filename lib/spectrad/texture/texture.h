@@ -58,6 +58,7 @@ const Vocabulary<Filter>& filter_names();  ///< "texture-filter"
 
 struct Sampling {
   Wrap wrap = Wrap::Repeat;
+  std::optional<Wrap> wrap_v;  ///< v's own wrap mode, if not `wrap` (an environment map clamps at the poles)
   Filter filter = Filter::Bilinear;
   Vec2 scale = Vec2::Ones(), offset = Vec2::Zero();
 };
@@ -115,7 +116,14 @@ class Texture {
   /// linear RGB's mean); nothing for a procedural texture. An emission's representative for
   /// what reads a light's spectrum as a whole (wavelength sampling, the render plan).
   virtual std::optional<std::pair<Spectrum, Eigen::Vector3d>> mean() const { return std::nullopt; }
+  /// An image's width and height in texels (level 0); {0, 0} for a procedural texture.
+  virtual std::pair<int, int> size() const { return {0, 0}; }
 };
+
+/// An emission texture's radiance at uv in the colour model of `l` (its RGB-model value for the
+/// RGB model's channels, its spectral texels at wavelengths), 0 at emission-line slots (a
+/// texture has no lines); a point lookup.
+SampledSpectrum emission_at(const Texture& t, const Vec2& uv, const SampledWavelengths& l);
 using TexturePtr = std::shared_ptr<const Texture>;
 
 /// A number parameter that varies over a surface.

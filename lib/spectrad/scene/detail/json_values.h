@@ -153,8 +153,10 @@ texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const 
                                          double max, bool min_exclusive);
 // An area light's emission texture {"texture": FILE, "space", "wrap", "filter", "uv_scale",
 // "uv_offset", "scale", "out_of_range"}: an RGB image (texture::make_rgb_emission_image) or a
-// spectral one with S0.<lambda>nm channels; `mean` gets its mean for reports and the plan.
-texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean);
+// spectral one with S0.<lambda>nm channels; `mean` gets its mean for reports and the plan. An
+// `environment` map clamps v at the poles whatever its wrap mode (which then applies to u).
+texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean,
+                                     bool environment = false);
 ParamPair index_param(const Context& c, const json& v, const std::string& path);
 
 enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };

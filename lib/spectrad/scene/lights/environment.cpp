@@ -1,4 +1,5 @@
-// "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction (light/infinite.h).
+// "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction, or an environment
+// map (a latitude-longitude emission texture, light/infinite.h EnvMapLight).
 #include "spectrad/light/infinite.h"
 #include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
@@ -14,6 +15,7 @@ LightType environment_light_type() {
             return json_values::EmissionGeometry{json_values::EmitterGeometry::Environment, 0.0, 0.0};
           },
           [](const Light& l) -> light::LightPtr {
+            if (l.map) return std::make_shared<light::EnvMapLight>(l.map, l.map_weights, l.emission.emission(), l.name);
             return std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name);
           }};
 }
