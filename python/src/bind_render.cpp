@@ -1,6 +1,8 @@
 // The renderer (both colour models, the comparison) and the lecture's per-vertex Phong job.
 #include <chrono>
 #include <filesystem>
+#include <map>
+#include <sstream>
 
 #include <pybind11/stl.h>
 
@@ -32,6 +34,97 @@ py::array_t<T> plane(const std::vector<T>& v, int w, int h) {
   py::array_t<T> out(std::vector<py::ssize_t>{h, w});
   std::copy(v.begin(), v.end(), out.mutable_data());
   return out;
+}
+
+// A scene dict's numpy arrays given as textures ({"texture": array, ...}): each becomes an
+// in-memory image named "<array k>" (scene::SceneOverrides::images), read by the scene as a
+// file would be. The dict's own keys "wavelengths_nm" (the channels' wavelengths: T.<nm>nm
+// channels, or S0.<nm>nm under an "emission" or a "radiance") and "channel_names" name the
+// channels and are taken out; arrays are (H, W) or (H, W, C), row 0 at the top, float (linear
+// by default) or uint8 / uint16 (scaled to [0, 1], sRGB by default, as image files are).
+struct SceneArrays {
+  std::map<std::string, texture::Image> images;
+};
+
+texture::Image image_of(const py::array& a, const py::handle& names, const py::handle& nm, bool emission,
+                        const std::string& path, const std::string& name) {
+  texture::Image im;
+  im.path = name;
+  if (a.ndim() != 2 && a.ndim() != 3)
+    value_error(path, "must be an (H, W) or (H, W, C) array, not one of " + std::to_string(a.ndim()) + " dimensions");
+  im.height = static_cast<int>(a.shape(0));
+  im.width = static_cast<int>(a.shape(1));
+  im.channels = a.ndim() == 3 ? static_cast<int>(a.shape(2)) : 1;
+  double scale = 1.0;
+  const char kind = a.dtype().kind();
+  if (kind == 'f') {
+    im.float_data = true;
+  } else if (kind == 'u' && (a.itemsize() == 1 || a.itemsize() == 2)) {
+    scale = a.itemsize() == 1 ? 1.0 / 255.0 : 1.0 / 65535.0;
+  } else {
+    value_error(path, "must hold floats or 8- or 16-bit unsigned integers (dtype " +
+                          py::str(a.dtype()).cast<std::string>() + ")");
+  }
+  const auto f = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  im.pixels.resize(static_cast<std::size_t>(f.size()));
+  for (py::ssize_t i = 0; i < f.size(); ++i) im.pixels[static_cast<std::size_t>(i)] = static_cast<float>(f.data()[i] * scale);
+  if (!nm.is_none()) {
+    const auto w = nm.cast<std::vector<double>>();
+    if (static_cast<int>(w.size()) != im.channels)
+      value_error(path, "has " + std::to_string(im.channels) + " channels but wavelengths_nm gives " +
+                            std::to_string(w.size()));
+    for (const double x : w) {
+      std::ostringstream s;
+      s << (emission ? "S0." : "T.") << x << "nm";
+      im.channel_names.push_back(s.str());
+    }
+  } else if (!names.is_none()) {
+    im.channel_names = names.cast<std::vector<std::string>>();
+    if (static_cast<int>(im.channel_names.size()) != im.channels)
+      value_error(path, "has " + std::to_string(im.channels) + " channels but channel_names names " +
+                            std::to_string(im.channel_names.size()));
+  } else {
+    static const std::vector<std::vector<std::string>> kNames{{"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+    if (im.channels <= 4) {
+      im.channel_names = kNames[static_cast<std::size_t>(im.channels - 1)];
+    } else {
+      for (int c = 0; c < im.channels; ++c) im.channel_names.push_back("C" + std::to_string(c));
+    }
+  }
+  im.format = "numpy";
+  return im;
+}
+
+// A copy of `o` with its texture arrays replaced by their names (the images go to `out`).
+py::object take_arrays(const py::handle& o, SceneArrays& out, bool emission, const std::string& path) {
+  if (py::isinstance<py::dict>(o)) {
+    const auto d = py::reinterpret_borrow<py::dict>(o);
+    py::dict copy;
+    const bool array = d.contains("texture") && py::isinstance<py::array>(d["texture"]);
+    for (const auto& [k, v] : d) {
+      const std::string key = py::str(k).cast<std::string>();
+      const std::string at = path.empty() ? key : path + "." + key;
+      if (array && (key == "wavelengths_nm" || key == "channel_names")) continue;
+      if (array && key == "texture") {
+        const std::string name = "<array " + std::to_string(out.images.size()) + ">";
+        out.images.emplace(name, image_of(py::reinterpret_borrow<py::array>(v),
+                                          d.contains("channel_names") ? py::handle(d["channel_names"]) : py::none(),
+                                          d.contains("wavelengths_nm") ? py::handle(d["wavelengths_nm"]) : py::none(),
+                                          emission, at, name));
+        copy[k] = name;
+        continue;
+      }
+      copy[k] = take_arrays(v, out, emission || key == "emission" || key == "radiance", at);
+    }
+    return std::move(copy);
+  }
+  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    py::list copy;
+    std::size_t i = 0;
+    for (const auto& v : o) copy.append(take_arrays(v, out, emission, path + "[" + std::to_string(i++) + "]"));
+    return std::move(copy);
+  }
+  return py::reinterpret_borrow<py::object>(o);
 }
 
 // The summary the module returned before the report (kept for scripts; deprecated, removed in
@@ -100,8 +193,11 @@ bool legacy_unset(const std::string& name, const py::handle& v) {
 py::object run_render(const py::object& scene_arg, const py::object& progress, const py::kwargs& kw) {
   const api::Job& job = api::job("render");
   api::Args args;
+  SceneArrays arrays;
   if (py::isinstance<py::dict>(scene_arg))
-    args.push_back({"scene_json", py::module_::import("json").attr("dumps")(scene_arg).cast<std::string>()});
+    args.push_back({"scene_json", py::module_::import("json")
+                                      .attr("dumps")(take_arrays(scene_arg, arrays, false, ""))
+                                      .cast<std::string>()});
   else if (!scene_arg.is_none())
     args.push_back({"scene", py::str(py::module_::import("os").attr("fspath")(scene_arg)).cast<std::string>()});
   for (const auto& [k, v] : kw) {
@@ -112,7 +208,9 @@ py::object run_render(const py::object& scene_arg, const py::object& progress, c
   }
   const api::Bound b(job.name, job.params, args);
   warn_deprecated(job.name, b.warnings());
-  const api::RenderRequest q = api::render_request(b);
+  api::RenderRequest q = api::render_request(b);
+  if (!arrays.images.empty())
+    q.overrides.images = std::make_shared<const std::map<std::string, texture::Image>>(std::move(arrays.images));
   if (b.flag("plan")) return to_python(api::render_plan(q));
   const bool write = b.given("output");
   const api::RenderOutputRequest o = api::render_output_request(b);

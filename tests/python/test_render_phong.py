@@ -203,3 +203,49 @@ def test_textured_scene_dicts_render_and_bad_textures_are_value_errors(sd, tmp_p
     # The ColorChecker chart through the same job as the command line's diverge --chart.
     d = sd.diverge(illuminant=["A"], chart="colorchecker", double=True)
     assert len(d["rows"]) == 24 and d["rows"][6]["sample"] == "orange"
+
+
+def test_numpy_arrays_are_textures_in_scene_dicts(sd):
+    # A 2 x 2 linear float array, row 0 at the top: the quad's top-left quarter shows texel [0, 0].
+    tex = np.array([[[0.8, 0.2, 0.1], [0.1, 0.6, 0.2]],
+                    [[0.3, 0.3, 0.3], [0.05, 0.1, 0.7]]])
+    r = sd.render(textured_quad({"texture": tex, "filter": "nearest"}), spp=1, mode="rgb")
+    rgb = np.asarray(r["rgb"])
+    # Every pixel is texel x (the light's RGB) / pi: the ratio of two pixels is that of their texels.
+    np.testing.assert_allclose(rgb[3, 3] / rgb[12, 12], tex[0, 0] / tex[1, 1], rtol=1e-6)
+    np.testing.assert_allclose(rgb[3, 12] / rgb[12, 3], tex[0, 1] / tex[1, 0], rtol=1e-6)
+    # 8-bit arrays are sRGB-encoded like an 8-bit file: 255 is 1, 128 is the sRGB decode of 128 / 255.
+    u8 = np.array([[255, 128]], dtype=np.uint8)
+    r = sd.render(textured_quad({"texture": u8, "filter": "nearest"}), spp=1, mode="rgb")
+    rgb = np.asarray(r["rgb"])
+    c = 128 / 255
+    want = ((c + 0.055) / 1.055) ** 2.4  # IEC 61966-2-1
+    assert rgb[8, 12][1] / rgb[8, 3][1] == pytest.approx(want, rel=1e-5)
+    # A spectral array: wavelengths_nm names its last axis; flat 0.5 beside flat 0.25 reflects
+    # twice the light in both colour models (bands: the same wavelengths in every pixel).
+    nm = [400.0, 500.0, 600.0, 700.0]
+    cube = np.stack([np.full((1, 4), 0.5), np.full((1, 4), 0.25)], axis=1)  # (1, 2, 4)
+    r = sd.render(textured_quad({"texture": cube, "wavelengths_nm": nm, "filter": "nearest"}), spp=1, wavelengths=8,
+                  model="bands")
+    for key in ("spectral_xyz", "rgb_xyz"):
+        img = np.asarray(r[key])
+        assert img[8, 3, 1] / img[8, 12, 1] == pytest.approx(2.0, rel=1e-6), key
+    # An emitting quad with an array: the RGB model shows the texels (linear, above 1 allowed).
+    glow = np.array([[[2.0, 0.5, 0.1], [0.2, 0.3, 1.5]]], dtype=np.float32)
+    scene = textured_quad(0.5)
+    scene["shapes"][0] = {"type": "quad", "corner": [-1, -1, 0], "edge_u": [2, 0, 0], "edge_v": [0, 2, 0],
+                          "emission": {"texture": glow, "filter": "nearest"}}
+    del scene["lights"]
+    r = sd.render(scene, spp=1, mode="rgb")
+    rgb = np.asarray(r["rgb"])
+    np.testing.assert_allclose(rgb[8, 3], glow[0, 0], rtol=1e-5)
+    np.testing.assert_allclose(rgb[8, 12], glow[0, 1], rtol=1e-5)
+    # Bad arrays are ValueErrors naming the field.
+    bad = tex.copy()
+    bad[1, 0, 2] = np.nan
+    with pytest.raises(ValueError, match=r"albedo\.texture.*texel \(0, 1\) is not finite"):
+        sd.render(textured_quad({"texture": bad}), spp=1)
+    with pytest.raises(ValueError, match=r"albedo\.texture.*\(H, W\) or \(H, W, C\)"):
+        sd.render(textured_quad({"texture": np.zeros((2, 2, 3, 1))}), spp=1)
+    with pytest.raises(ValueError, match=r"albedo\.texture.*wavelengths_nm gives 2"):
+        sd.render(textured_quad({"texture": cube, "wavelengths_nm": [400, 700]}), spp=1)

@@ -15,6 +15,7 @@
 // The JSON scene format is documented in docs/scene-format.md with a JSON Schema in
 // docs/scene.schema.json. Errors name the JSON path of the bad field
 // ("materials[2].alpha: must be > 0").
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -213,6 +214,9 @@ struct SceneOverrides {
   std::optional<RgbSpace> space;
   std::optional<UpsampleMethod> upsampling;
   std::optional<Extrapolation> extrapolate;  ///< --extrapolate: spectra read from files
+  /// Images given in memory (the Python module's numpy arrays): a texture whose "texture" names
+  /// one of them reads it instead of a file (texture::check_image checks it as a file's).
+  std::shared_ptr<const std::map<std::string, texture::Image>> images;
 };
 
 /// Parses a scene from JSON text. `source` names it in messages; relative file names

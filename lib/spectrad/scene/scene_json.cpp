@@ -325,6 +325,7 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
   }
   std::string white_name;
   if (overrides.extrapolate) c.files = *overrides.extrapolate;
+  c.images = overrides.images.get();
   if (top.has("color")) {
     Obj col(top.raw("color"), "color", source);
     if (col.has("extrapolate")) {

@@ -30,6 +30,21 @@ E choice(Obj& o, const std::string& key, const Vocabulary<E>& vocabulary, E def)
   return e->value;
 }
 
+// The image a texture's "texture" names: one given in memory (SceneOverrides::images), else the
+// file relative to the scene.
+texture::Image texture_image(const Context& c, Obj& o) {
+  const std::string name = o.str("texture");
+  const InputLocation where{c.source, 0, o.at("texture")};
+  if (c.images != nullptr) {
+    const auto it = c.images->find(name);
+    if (it != c.images->end()) {
+      texture::check_image(it->second, where);
+      return it->second;
+    }
+  }
+  return texture::read_image(scene_file(c, name), where);
+}
+
 texture::Sampling sampling(Obj& o) {
   texture::Sampling s;
   s.wrap = choice(o, "wrap", texture::wrap_names(), texture::Wrap::Repeat);
@@ -68,8 +83,7 @@ texture::TexturePtr colour_texture(const Context& c, const json& v, const std::s
       const int cells = o.integer("uv_grid", 8, 1, 64);
       t = texture::make_rgb_image(texture::uv_grid_image(32 * cells, cells), {"lin_rec709", s}, c.space, where);
     } else {
-      const std::string file = scene_file(c, o.str("texture"));
-      const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+      const texture::Image im = texture_image(c, o);
       if (texture::spectral_channels(im).size() >= 2) {
         const texture::SpectralRgb rgb = choice(o, "rgb", texture::spectral_rgb_names(), texture::SpectralRgb::Spectra);
         t = texture::make_spectral_image(im, s, c.space, rgb, where);
@@ -89,8 +103,8 @@ texture::TexturePtr colour_texture(const Context& c, const json& v, const std::s
 texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const std::string& path, double min,
                                          double max, bool min_exclusive) {
   Obj o(v, path, c.source);
-  const std::string file = scene_file(c, o.str("texture"));
-  const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+  const texture::Image im = texture_image(c, o);
+  const std::string& file = im.path;
   int channel = 0;
   if (o.has("channel")) {
     const json& ch = o.raw("channel");
@@ -135,8 +149,8 @@ texture::TexturePtr emission_texture(const Context& c, const json& v, const std:
   texture::Sampling s = sampling(o);
   if (environment) s.wrap_v = texture::Wrap::Clamp;  // v runs from pole to pole: no wrapping there
   const double scale = o.has("scale") ? o.positive("scale") : 1.0;
-  const std::string file = scene_file(c, o.str("texture"));
-  const texture::Image im = texture::read_image(file, {c.source, 0, o.at("texture")});
+  const texture::Image im = texture_image(c, o);
+  const std::string& file = im.path;
   const InputLocation where{c.source, 0, path};
   texture::TexturePtr t;
   if (texture::spectral_channels(im, "S0").size() >= 2) {

@@ -33,4 +33,9 @@ struct Image {
 /// field names the channel too).
 Image read_image(const std::string& path, const InputLocation& where, long max_texels = 1L << 26);
 
+/// The checks read_image makes of an image given in memory (the Python module's arrays): not
+/// empty, at most `max_texels`, as many values and channel names as its size says, every
+/// value finite. InputError at `where`, naming the image's `path` (and the channel).
+void check_image(const Image& im, const InputLocation& where, long max_texels = 1L << 26);
+
 }  // namespace spectrad::texture

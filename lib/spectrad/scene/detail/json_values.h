@@ -123,6 +123,7 @@ struct Context {
   UpsampleMethod upsampling = UpsampleMethod::JakobHanika2019;
   /// Spectra read from files: Error, or Clamp ("extrapolate": "nearest", CIE 15 Sec. 7.2.2.1).
   Extrapolation files = Extrapolation::Error;
+  const std::map<std::string, texture::Image>* images = nullptr;  ///< SceneOverrides::images
 };
 
 // Runs `f`, turning an input error of the library (which names a field, not where in the
