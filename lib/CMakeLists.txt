@@ -161,6 +161,7 @@ add_library(spectrad_objects OBJECT
   spectrad/api/brdf_jobs.cpp
   spectrad/api/flux_jobs.cpp
   spectrad/api/spectrum_jobs.cpp
+  spectrad/api/diverge_image.cpp
   spectrad/api/render_request.cpp
   spectrad/api/render_job.cpp
   spectrad/api/comparison_report.cpp

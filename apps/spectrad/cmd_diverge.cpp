@@ -25,8 +25,29 @@ std::string hex(const std::array<double, 3>& srgb) {
   return buf;
 }
 
+// diverge --image: the Delta E map's statistics per illuminant (api/diverge_image.h).
+void print_diverge_image(const Json& j) {
+  std::cout << "RGB vs spectral per pixel of " << j["image"].get<std::string>() << " (" << j["width"] << " x "
+            << j["height"] << ", " << j["wavelengths_nm"][2] << " wavelengths " << j["wavelengths_nm"][0] << "-"
+            << j["wavelengths_nm"][1] << " nm; RGB model: " << j["rgb"].get<std::string>() << ")\n"
+            << j["rgb_model"].get<std::string>() << "\n\n  illuminant    mean     p50     p95     max  worst pixel\n";
+  for (auto it = j["by_illuminant"].begin(); it != j["by_illuminant"].end(); ++it) {
+    const Json& st = it.value();
+    char line[192];
+    std::snprintf(line, sizeof line, "  %-10s %7.3f %7.3f %7.3f %7.3f  (%d, %d)\n", it.key().c_str(),
+                  st["mean"].get<double>(), st["p50"].get<double>(), st["p95"].get<double>(), st["max"].get<double>(),
+                  st["worst_pixel"][0].get<int>(), st["worst_pixel"][1].get<int>());
+    std::cout << line;
+  }
+  if (!j["output"].is_null()) std::cout << "\nwrote " << j["output"].get<std::string>() << "\n";
+}
+
 // The diverge job's text output (spectrad/api/spectrum_jobs.h).
 void print_diverge(const Json& j) {
+  if (j.contains("image")) {
+    print_diverge_image(j);
+    return;
+  }
   const auto srgb = [](const Json& a) { return hex({a[0].get<double>(), a[1].get<double>(), a[2].get<double>()}); };
   std::cout << "RGB vs spectral: CIEDE2000 between the 3-sample model and the spectral truth\n"
             << j["rgb_model"].get<std::string>() << "\n"

@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include "common.h"
+#include "spectrad/api/diverge_image.h"
 #include "spectrad/api/render_job.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/upsample.h"
@@ -67,7 +68,8 @@ texture::Image image_of(const py::array& a, const py::handle& names, const py::h
   }
   const auto f = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   im.pixels.resize(static_cast<std::size_t>(f.size()));
-  for (py::ssize_t i = 0; i < f.size(); ++i) im.pixels[static_cast<std::size_t>(i)] = static_cast<float>(f.data()[i] * scale);
+  for (py::ssize_t i = 0; i < f.size(); ++i)
+    im.pixels[static_cast<std::size_t>(i)] = static_cast<float>(f.data()[i] * scale);
   if (!nm.is_none()) {
     const auto w = nm.cast<std::vector<double>>();
     if (static_cast<int>(w.size()) != im.channels)
@@ -195,9 +197,9 @@ py::object run_render(const py::object& scene_arg, const py::object& progress, c
   api::Args args;
   SceneArrays arrays;
   if (py::isinstance<py::dict>(scene_arg))
-    args.push_back({"scene_json", py::module_::import("json")
-                                      .attr("dumps")(take_arrays(scene_arg, arrays, false, ""))
-                                      .cast<std::string>()});
+    args.push_back(
+        {"scene_json",
+         py::module_::import("json").attr("dumps")(take_arrays(scene_arg, arrays, false, "")).cast<std::string>()});
   else if (!scene_arg.is_none())
     args.push_back({"scene", py::str(py::module_::import("os").attr("fspath")(scene_arg)).cast<std::string>()});
   for (const auto& [k, v] : kw) {
@@ -290,7 +292,73 @@ std::array<double, 3> rgb3(const py::handle& h, const char* what) {
 
 }  // namespace
 
+// diverge --image with the images: the job's arguments bound by its registry, the image a
+// path or an (H, W, L) array with its wavelengths.
+py::dict run_diverge_image(const py::object& image, const py::object& nm, const py::kwargs& kw) {
+  const api::Job& job = api::job("diverge");
+  api::Args args;
+  const bool array = py::isinstance<py::array>(image);
+  if (!array) args.push_back({"image", py::str(py::module_::import("os").attr("fspath")(image)).cast<std::string>()});
+  for (const auto& [k, v] : kw) {
+    const std::string name = k.cast<std::string>();
+    if (name == "image" || name == "samples" || name == "chart")
+      throw InputError({job.name, 0, name}, "give the image as the first argument (a path or an array)");
+    args.push_back({name, to_value(v, job.name, name)});
+  }
+  const api::Bound b(job.name, job.params, args);
+  warn_deprecated(job.name, b.warnings());
+  api::DivergeImageRequest q = api::diverge_image_request(b);
+  if (array) {
+    if (nm.is_none()) value_error("wavelengths_nm", "is needed with an array (the wavelengths of its last axis)");
+    q.path.reset();
+    q.image = image_of(py::reinterpret_borrow<py::array>(image), py::none(), nm, false, "image", "<array>");
+  } else if (!nm.is_none()) {
+    value_error("wavelengths_nm", "a file names its own wavelengths (T.<nm>nm channels): leave it out");
+  }
+  api::DivergeImageResult r;
+  {
+    py::gil_scoped_release release;
+    r = api::diverge_image(q);
+  }
+  const auto k = static_cast<py::ssize_t>(r.maps.size());
+  Array sx(std::vector<py::ssize_t>{k, r.height, r.width, 3}), rx(std::vector<py::ssize_t>{k, r.height, r.width, 3});
+  Array srgb(std::vector<py::ssize_t>{k, r.height, r.width, 3}),
+      rrgb(std::vector<py::ssize_t>{k, r.height, r.width, 3});
+  Array de(std::vector<py::ssize_t>{k, r.height, r.width});
+  double *a = sx.mutable_data(), *c = rx.mutable_data(), *d = srgb.mutable_data(), *e = rrgb.mutable_data(),
+         *f = de.mutable_data();
+  for (const PixelDivergence& m : r.maps)
+    for (std::size_t i = 0; i < m.spectral.size(); ++i) {
+      const Eigen::Vector3d p(m.spectral[i].X, m.spectral[i].Y, m.spectral[i].Z),
+          q3(m.rgb[i].X, m.rgb[i].Y, m.rgb[i].Z);
+      const Eigen::Vector3d pr = r.xyz_to_rgb * p, qr = r.xyz_to_rgb * q3;
+      for (int j = 0; j < 3; ++j) *a++ = p[j], *c++ = q3[j], *d++ = pr[j], *e++ = qr[j];
+      *f++ = m.delta_e2000[i];
+    }
+  py::dict out;
+  out["report"] = to_python(r.report);
+  out["illuminants"] = r.illuminants;
+  out["wavelengths_nm"] = r.nm;
+  out["spectral_xyz"] = sx;
+  out["rgb_xyz"] = rx;
+  out["spectral_rgb"] = srgb;
+  out["rgb_rgb"] = rrgb;
+  out["delta_e2000"] = de;
+  return out;
+}
+
 void bind_render(py::module_& m) {
+  m.def("diverge_image", &run_diverge_image, py::arg("image"), py::arg("wavelengths_nm") = py::none(),
+        R"(RGB vs spectral for every pixel of a spectral reflectance image (spectrad diverge --image).
+
+image: a spectral OpenEXR's path (T.<nm>nm channels, Fichet et al. 2021) or an (H, W, L) array of
+reflectances with wavelengths_nm (L of them). Keywords as the diverge job's: illuminant (names
+or files; default D65, A, F2, F7, F11), space, observer, image_rgb ('spectra': each pixel's RGB
+model is its spectrum's; 'stored': the file's R, G, B), output (an EXR of the maps), force.
+Returns a dict: report (the command line's --json), illuminants, wavelengths_nm, and per
+illuminant (first axis) spectral_xyz and rgb_xyz (H, W, 3; Y = 1 for the illuminant's white),
+spectral_rgb and rgb_rgb (their linear working-space RGB) and delta_e2000 (H, W), CIEDE2000 in
+CIELAB relative to the illuminant's white. Bad input raises ValueError naming the field.)");
   m.def(
       "render", &run_render, py::arg("scene") = py::none(), py::arg("progress") = py::none(),
       (std::string(

@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "spectrad/api/diverge_image.h"
 #include "spectrad/api/job.h"
+#include "spectrad/color/diverge.h"
+#include "spectrad/io/exr.h"
 #include "spectrad/spectrum/catalog.h"
 #include "support/jobs.h"
 
@@ -102,4 +105,73 @@ TEST_CASE("diverge: the ColorChecker chart, by name and from a file of its spect
   CHECK(test::refused_field("diverge", {{"chart", std::string("colorchecker")}, {"samples", S{"TCS01"}}}) == "chart");
   CHECK(test::refused_field("diverge", {{"chart", std::string("/nonexistent/chart.exr")}}) == "chart");
   std::filesystem::remove(path);
+}
+
+TEST_CASE("diverge --image: every pixel as the samples' table has it, the maps written as EXR",
+          "[api][diverge][image]") {
+  // A 4 x 3 spectral image of CIE test colours sampled every 10 nm on 380-780 nm: each pixel's
+  // Delta E must be what diverge gives the same piecewise-linear spectrum as a sample (the
+  // table's own exact path, one spectrum at a time; the image's is one matrix for all pixels).
+  std::vector<double> nm;
+  for (int l = 380; l <= 780; l += 10) nm.push_back(l);
+  const auto& tcs = cie_test_colour_samples();
+  const int w = 4, h = 3;
+  texture::Image im;
+  im.path = "<test cube>";
+  im.width = w;
+  im.height = h;
+  im.channels = static_cast<int>(nm.size());
+  for (const double l : nm) im.channel_names.push_back("T." + std::to_string(static_cast<int>(l)) + "nm");
+  std::vector<Spectrum> pixels;
+  for (int i = 0; i < w * h; ++i) {
+    std::vector<double> v;
+    for (const double l : nm) v.push_back(tcs[static_cast<std::size_t>(i % 14)](l));
+    for (const double x : v) im.pixels.push_back(static_cast<float>(x));
+    std::vector<double> vf(v.begin(), v.end());
+    for (double& x : vf) x = static_cast<double>(static_cast<float>(x));  // the image holds floats
+    pixels.emplace_back(WavelengthGrid::irregular(nm), vf, Extrapolation::Clamp,
+                        SpectrumInfo{"px" + std::to_string(i), "reflectance", "1", ""});
+  }
+  api::DivergeImageRequest q;
+  q.image = im;
+  for (const char* n : {"A", "F11"}) q.illuminants.push_back(resolve_spectrum(n));
+  q.space = RgbSpace::AcesCg;
+  const std::string out = (std::filesystem::temp_directory_path() / "spectrad_diverge_image.exr").string();
+  std::filesystem::remove(out);
+  q.output = out;
+  const api::DivergeImageResult r = api::diverge_image(q);
+  DivergeOptions d;
+  d.samples = pixels;
+  d.illuminants = q.illuminants;
+  d.space = q.space;
+  const DivergeReport table = diverge(d);
+  REQUIRE(table.rows.size() == 2u * w * h);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 2; ++k)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w * h); ++i) {
+      const DivergeRow& row = table.rows[k * w * h + i];
+      CHECK(r.maps[k].delta_e2000[i] == Approx(row.delta_e2000).epsilon(1e-6).margin(1e-9));
+      CHECK(r.maps[k].spectral[i].Y == Approx(row.xyz_spectral.Y).epsilon(1e-9));
+      CHECK(r.maps[k].rgb[i].Y == Approx(row.xyz_rgb.Y).epsilon(1e-9));
+      worst = std::max(worst, row.delta_e2000);
+    }
+  CHECK(r.report["by_illuminant"]["A"]["max"].get<double>() ==
+        Approx(std::max_element(r.maps[0].delta_e2000.begin(), r.maps[0].delta_e2000.end())[0]));
+  CHECK(worst > 1.0);  // the test colours do diverge under A and F11
+  // The EXR holds the maps.
+  const io::ExrImage e = io::read_exr(out);
+  CHECK(e.width == w);
+  REQUIRE(e.channels.count("F11.deltaE2000") == 1);
+  CHECK(e.channels.at("F11.deltaE2000")[5] == Approx(r.maps[1].delta_e2000[5]).epsilon(1e-6));
+  CHECK(e.channels.at("A.spectral.XYZ.Y")[2] == Approx(r.maps[0].spectral[2].Y).epsilon(1e-6));
+  // Refusals: the output exists, an image without spectral channels, image beside samples.
+  CHECK_THROWS_WITH(api::diverge_image(q), Catch::Contains("output") && Catch::Contains("exists"));
+  api::DivergeImageRequest flat = q;
+  flat.output.reset();
+  flat.image->channel_names.assign(static_cast<std::size_t>(flat.image->channels), "Y");
+  CHECK_THROWS_WITH(api::diverge_image(flat), Catch::Contains("no spectral reflectance channels"));
+  CHECK(test::refused_field("diverge", {{"image", std::string("x.exr")}, {"samples", S{"TCS01"}}}) == "image");
+  CHECK(test::refused_field("diverge", {{"output", std::string("x.exr")}}) == "output");
+  CHECK(test::refused_field("diverge", {{"image", std::string("/nonexistent/cube.exr")}}) == "image");
+  std::filesystem::remove(out);
 }

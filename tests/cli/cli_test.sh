@@ -112,6 +112,8 @@ expect_error "upsample method" 2 "smits1999" -- color upsample --rgb 0.5,0.1,0.5
 expect_json "diverge default" 'len(d["rows"])==70 and set(["sample","illuminant","delta_e2000","srgb_spectral","srgb_rgb"]) <= d["rows"][0].keys() and set(d["by_illuminant"].keys())=={"D65","A","F2","F7","F11"} and d["by_illuminant"]["D65"]["max"]<1e-9 and d["by_illuminant"]["A"]["mean"]>0.5' -- diverge --json
 expect_json "diverge subset acescg" 'len(d["rows"])==2 and d["space"]=="acescg"' -- diverge --illuminant F11 --samples TCS09 TCS12 --space acescg --json
 expect_json "diverge file of samples" 'len(d["rows"])==2' -- diverge --illuminant A --samples "$DATA/two.csv" --json
+expect_error "diverge --image: a missing image names the field and the file" 2 "image: '$TMP/no-cube.exr' no such file" -- diverge --image "$TMP/no-cube.exr" --json
+expect_error "diverge --output without --image" 2 "output: is for image" -- diverge --output "$TMP/maps.exr" --json
 
 # --- radiometry / optics -------------------------------------------------------------
 expect_json "solid angle cone" 'abs(d["solid_angle_sr"]-2*math.pi*(1-math.cos(math.radians(30))))<1e-12' -- radiometry solid-angle --cone-half-angle-deg 30 --json

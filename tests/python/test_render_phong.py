@@ -249,3 +249,44 @@ def test_numpy_arrays_are_textures_in_scene_dicts(sd):
         sd.render(textured_quad({"texture": np.zeros((2, 2, 3, 1))}), spp=1)
     with pytest.raises(ValueError, match=r"albedo\.texture.*wavelengths_nm gives 2"):
         sd.render(textured_quad({"texture": cube, "wavelengths_nm": [400, 700]}), spp=1)
+
+
+def test_diverge_image_of_an_array_matches_the_samples_table(sd):
+    # A 2 x 3 spectral image of flat and coloured reflectances: each pixel's Delta E is what the
+    # diverge job's table gives the same spectrum given as a sample file (one path for all pixels,
+    # another one spectrum at a time); a flat reflectance does not diverge.
+    nm = np.arange(380.0, 781.0, 10.0)
+    ramp = (nm - 380.0) / 400.0
+    spectra = [np.full_like(nm, 0.5), 0.1 + 0.8 * ramp, 0.9 - 0.8 * ramp,
+               0.2 + 0.6 * np.exp(-((nm - 550) / 30) ** 2), np.full_like(nm, 0.05), 0.5 + 0.4 * np.sin(nm / 40.0)]
+    cube = np.array(spectra).reshape(2, 3, len(nm))
+    r = sd.diverge_image(cube, wavelengths_nm=list(nm), illuminant=["A", "F11"])
+    assert r["illuminants"] == ["A", "F11"]
+    assert r["delta_e2000"].shape == (2, 2, 3)
+    assert r["spectral_xyz"].shape == (2, 2, 3, 3)
+    assert r["delta_e2000"][:, 0, 0].max() < 1e-9 and r["delta_e2000"][:, 1, 1].max() < 1e-9
+    assert r["delta_e2000"][0].max() > 0.5
+    # The same spectra as samples through the diverge table (a CSV of them, held beyond its ends).
+    import tempfile, os
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "px.csv")
+        with open(path, "w") as f:
+            f.write("# quantity: reflectance\n# unit: 1\n# source: test\nwavelength_nm," +
+                    ",".join(f"p{i}" for i in range(6)) + "\n")
+            for k, l in enumerate(nm):
+                f.write(f"{l:g}," + ",".join(f"{float(np.float32(s[k])):.9g}" for s in spectra) + "\n")
+        t = sd.diverge(illuminant=["A", "F11"], samples=[path], extrapolate="nearest", double=True)
+    rows = t["rows"]
+    for k in range(2):
+        for i in range(6):
+            assert r["delta_e2000"][k].ravel()[i] == pytest.approx(rows[k * 6 + i]["delta_e2000"], rel=1e-6, abs=1e-9)
+    # RGB images are the XYZ images' linear working-space RGB.
+    assert np.isfinite(r["spectral_rgb"]).all() and np.isfinite(r["rgb_rgb"]).all()
+    assert r["report"]["by_illuminant"]["A"]["max"] == pytest.approx(r["delta_e2000"][0].max())
+    # Bad input: ValueErrors naming the field.
+    with pytest.raises(ValueError, match="wavelengths_nm"):
+        sd.diverge_image(cube)
+    with pytest.raises(ValueError, match=r"image.*not finite"):
+        bad = cube.copy()
+        bad[0, 1, 3] = np.inf
+        sd.diverge_image(bad, wavelengths_nm=list(nm))

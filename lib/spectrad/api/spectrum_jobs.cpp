@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "spectrad/api/diverge_image.h"
 #include "spectrad/api/vocabularies.h"
 #include "spectrad/color/diverge.h"
 #include "spectrad/color/ocio_pipeline.h"
@@ -50,6 +51,13 @@ const std::vector<ParamSpec>& diverge_params() {
       param("samples", Kind::Names, "", "reflectances (names or files: all spectra of a file); default TCS01..TCS14"),
       param("chart", Kind::Text, "",
             "instead of samples: colorchecker (its 24 measured patches) or a spectral OpenEXR of a 6 x 4 chart"),
+      param("image", Kind::Text, "",
+            "instead of samples: every pixel of a spectral OpenEXR (T.<nm>nm channels): Delta E maps and their "
+            "statistics"),
+      choice_param("image_rgb", texture::spectral_rgb_names(), "with image: what the RGB model sees of each pixel",
+                   texture::SpectralRgb::Spectra),
+      param("output", Kind::Text, "", "with image: an OpenEXR of the XYZ images and Delta E maps per illuminant"),
+      param("force", Kind::Flag, "", "replace an existing output"),
       choice_param("space", rgb_space_names(), "the RGB model's working space", RgbSpace::LinRec709),
       choice_param("observer", observer_names(), "the colour-matching functions", ObserverId::Cie1931_2),
       choice_param("adapt", adaptation_names(), "the display colours' adaptation to D65", AdaptationMethod::None),
@@ -157,6 +165,20 @@ Report diverge(const DivergeRequest& q) {
   d.observer = q.observer;
   d.display_adaptation = q.adapt;
   d.illuminants = q.illuminants ? load(*q.illuminants, "illuminant", q.extrapolate) : default_diverge_illuminants();
+  if (q.image) {
+    if (q.chart || q.samples)
+      throw InputError({kDiverge, 0, "image"}, "takes the place of `samples` and `chart`: give one of them");
+    DivergeImageRequest r;
+    r.path = q.image;
+    r.illuminants = d.illuminants;
+    r.space = q.space;
+    r.observer = q.observer;
+    r.rgb = q.image_rgb;
+    r.output = q.output;
+    r.force = q.force;
+    return diverge_image(r).report;
+  }
+  if (q.output) throw InputError({kDiverge, 0, "output"}, "is for image: the samples' table is the report");
   if (q.chart && q.samples) throw InputError({kDiverge, 0, "chart"}, "takes the place of `samples`: give one of them");
   if (q.chart) {
     if (*q.chart == "colorchecker") {
@@ -219,6 +241,22 @@ Job make_spectrum_show_job() {
        {{"spectra", S{"blackbody:3000"}}, {"step_nm", 50.0}}}};
 }
 
+DivergeImageRequest diverge_image_request(const Bound& b) {
+  if (b.names("samples") || b.text("chart"))
+    throw InputError({kDiverge, 0, "image"}, "takes the place of `samples` and `chart`: give one of them");
+  const Extrapolation e = file_extrapolation_names().parse(*b.choice("extrapolate"), kDiverge, "extrapolate");
+  DivergeImageRequest r;
+  r.path = b.text("image");
+  const auto il = b.names("illuminant");
+  r.illuminants = il ? load(*il, "illuminant", e) : default_diverge_illuminants();
+  r.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
+  r.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
+  r.rgb = texture::spectral_rgb_names().parse(*b.choice("image_rgb"), kDiverge, "image_rgb");
+  r.output = b.text("output");
+  r.force = b.flag("force");
+  return r;
+}
+
 Job make_diverge_job() {
   using S = std::vector<std::string>;
   return {kDiverge,
@@ -229,6 +267,10 @@ Job make_diverge_job() {
             q.illuminants = b.names("illuminant");
             q.samples = b.names("samples");
             q.chart = b.text("chart");
+            q.image = b.text("image");
+            q.image_rgb = texture::spectral_rgb_names().parse(*b.choice("image_rgb"), kDiverge, "image_rgb");
+            q.output = b.text("output");
+            q.force = b.flag("force");
             q.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
             q.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
             q.adapt = adaptation_names().parse(*b.choice("adapt"), kDiverge, "adapt");

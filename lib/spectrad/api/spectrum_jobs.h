@@ -12,6 +12,7 @@
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/spectrum/spectrum.h"
+#include "spectrad/texture/texture.h"
 
 namespace spectrad::api {
 
@@ -32,6 +33,12 @@ struct DivergeRequest {
   /// Instead of samples: "colorchecker" (the 24 patches, spectra/colorchecker_n_ohta1997.csv) or
   /// a spectral OpenEXR of a chart (texture::chart_patch_spectra: 6 x 4 patches).
   std::optional<std::string> chart;
+  /// Instead of samples: every pixel of a spectral OpenEXR (api/diverge_image.h), its RGB model
+  /// `image_rgb`; `output` the EXR of its maps.
+  std::optional<std::string> image;
+  texture::SpectralRgb image_rgb = texture::SpectralRgb::Spectra;
+  std::optional<std::string> output;
+  bool force = false;
   RgbSpace space = RgbSpace::LinRec709;
   ObserverId observer = ObserverId::Cie1931_2;
   AdaptationMethod adapt = AdaptationMethod::None;  ///< the display colours' adaptation to D65

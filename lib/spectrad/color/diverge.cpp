@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "spectrad/color/batch.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
@@ -9,6 +10,7 @@
 #include "spectrad/color/rgb_model.h"
 #include "spectrad/color/tristimulus.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/parallel.h"
 #include "spectrad/spectrum/analytic.h"
 #include "spectrad/spectrum/catalog.h"
 
@@ -29,6 +31,45 @@ std::vector<Spectrum> default_diverge_samples() {
 std::vector<Spectrum> default_diverge_illuminants() {
   std::vector<Spectrum> out;
   for (const char* n : {"D65", "A", "F2", "F7", "F11"}) out.push_back(resolve_spectrum(n));
+  return out;
+}
+
+PixelDivergence diverge_pixels(const float* values, std::size_t pixels, const std::vector<double>& nm,
+                               const Spectrum& illuminant, RgbSpace space, ObserverId obs, const float* stored_rgb) {
+  const WavelengthGrid grid = WavelengthGrid::irregular(nm);
+  // The table's method (Auto, resolved for the grid and the light: the CIE summation on the CMF
+  // tables' lattice, else exact), so a pixel gets the numbers diverge() gives its spectrum.
+  const GridTristimulus gt =
+      GridTristimulus::reflective(grid, illuminant, observer(obs), TristimulusMethod::Auto, Extrapolation::Clamp);
+  const auto A = gt.matrix() * 0.01;  // Y = 1 for the perfect diffuser
+  const std::size_t L = nm.size();
+  Eigen::Matrix<double, 3, Eigen::Dynamic> M(3, static_cast<Eigen::Index>(L));
+  if (!stored_rgb)
+    for (std::size_t k = 0; k < L; ++k) {
+      std::vector<double> hat(L, 0.0);
+      hat[k] = 1.0;
+      M.col(static_cast<Eigen::Index>(k)) =
+          rgb_model_reflectance(Spectrum(grid, hat, Extrapolation::Clamp, {"hat", "reflectance", "1", ""}), space, obs);
+    }
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(space);
+  PixelDivergence out;
+  out.white = scaled(gt.white(), 0.01);
+  const Eigen::Vector3d e = N.inverse() * v3(out.white);  // the light's RGB-model value at Y = 1
+  out.spectral.resize(pixels);
+  out.rgb.resize(pixels);
+  out.delta_e2000.resize(pixels);
+  numeric::parallel_for(pixels, 4096, [&](std::size_t b, std::size_t end) {
+    Eigen::VectorXd v(static_cast<Eigen::Index>(L));
+    for (std::size_t i = b; i < end; ++i) {
+      for (std::size_t k = 0; k < L; ++k) v[static_cast<Eigen::Index>(k)] = values[i * L + k];
+      out.spectral[i] = xyz3(A * v);
+      const Eigen::Vector3d rho = stored_rgb
+                                      ? Eigen::Vector3d(stored_rgb[3 * i], stored_rgb[3 * i + 1], stored_rgb[3 * i + 2])
+                                      : Eigen::Vector3d(M * v);
+      out.rgb[i] = xyz3(N * rho.cwiseProduct(e));
+      out.delta_e2000[i] = delta_e_2000(to_Lab(out.spectral[i], out.white), to_Lab(out.rgb[i], out.white));
+    }
+  });
   return out;
 }
 

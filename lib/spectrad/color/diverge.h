@@ -63,6 +63,24 @@ struct DivergeReport {
 
 DivergeReport diverge(const DivergeOptions& options);
 
+/// The same comparison for every pixel of a spectral reflectance image: `values` holds
+/// `pixels` rows of nm.size() samples (piecewise linear between them, held beyond: a spectral
+/// texture's reading, texture/texture.h); XYZ with Y = 1 for the illuminant's white, CIEDE2000
+/// relative to that white. A pixel's RGB model is its spectrum's RGB-model reflectance, or
+/// `stored_rgb` (3 linear working-space values per pixel) when given. Both sides are linear in
+/// the samples (one 3 x L matrix each, built once: color/batch.h's GridTristimulus, the
+/// reflectances of the samples' hat functions), so a 600 x 400 image costs milliseconds;
+/// threaded as numeric/parallel.h. The tristimulus method is diverge()'s (Auto), so each pixel
+/// has the numbers diverge() gives its spectrum as a sample.
+struct PixelDivergence {
+  std::vector<XYZ> spectral, rgb;
+  std::vector<double> delta_e2000;
+  XYZ white;  ///< the illuminant's (Y = 1)
+};
+PixelDivergence diverge_pixels(const float* values, std::size_t pixels, const std::vector<double>& nm,
+                               const Spectrum& illuminant, RgbSpace space, ObserverId obs,
+                               const float* stored_rgb = nullptr);
+
 /// Default inputs of `spectrad diverge`: TCS01..TCS14 and D65, A, F2, F7, F11.
 std::vector<Spectrum> default_diverge_samples();
 std::vector<Spectrum> default_diverge_illuminants();
