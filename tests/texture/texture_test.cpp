@@ -10,13 +10,17 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <Eigen/LU>
+#include "spectrad/api/render_job.h"
 #include "spectrad/color/color_space.h"
+#include "spectrad/color/coordinates.h"
+#include "spectrad/color/delta_e.h"
 #include "spectrad/color/observer.h"
 #include "spectrad/color/rgb_model.h"
 #include "spectrad/color/sigmoid.h"
@@ -799,6 +803,74 @@ TEST_CASE("textures: an environment map is sampled by its luminance with a consi
   const double want = (rgb_to_native_xyz_matrix(RgbSpace::LinRec709).row(1) * E_up)(0) * 0.5 / kPi;
   INFO("rendered Y " << m << " +- " << se << " against rho E / pi = " << want);
   CHECK(std::abs(m - want) < 4 * se + 1e-3 * want);
+}
+
+TEST_CASE("textures: the ColorChecker scene reports each patch's Delta E of the mean colours, as the exact means give",
+          "[texture][chart][render]") {
+  // scenes/examples/colorchecker.json: the measured chart as a spectral texture and its 8-bit
+  // sRGB version, under a directional A at normal incidence, direct light only: every patch's
+  // radiance is R E / pi. Truth per patch: the spectral side's mean XYZ by integrating
+  // K_m R(lambda) E(lambda) cmf / pi (R the shipped spectrum for the spectral chart, the
+  // texture's own fitted reflectance for the sRGB one), the RGB model's N (rho (x) e) / pi (rho
+  // the texel's RGB, e the light's); the CIEDE2000 of the two against the render's white must
+  // lie within the render's own 3.5 standard errors of its per-cell value (the RGB side has no
+  // noise here, the spectral side the hero wavelengths').
+  api::RenderRequest q;
+  q.scene = std::string(SPECTRAD_TEST_DATA) + "/../../../scenes/examples/colorchecker.json";
+  q.settings.spp = 16;
+  const api::RenderResult r = api::render_scene(q);
+  const scene::Scene& s = r.scene;
+  REQUIRE(r.comparison);
+  REQUIRE(r.cells);
+  const XYZ white = r.comparison->white;
+  const Observer& obs = observer(ObserverId::Cie1931_2);
+  const Spectrum& E = s.lights[0].emission.spectral;
+  const Eigen::Vector3d e = s.lights[0].emission.rgb;
+  const Eigen::Matrix3d N = rgb_to_native_xyz_matrix(s.space);
+  auto spectral_xyz = [&](const std::function<double(double)>& R) {
+    auto channel = [&](auto cmf) {
+      return constants::kKm / kPi *
+             integrate(
+                 Spectrum::analytic([&](double nm) { return R(nm) * E(nm) * cmf(nm); }, 360, 830, Extrapolation::Zero),
+                 360, 830);
+    };
+    return XYZ{channel([&](double nm) { return obs.x(nm); }), channel([&](double nm) { return obs.y(nm); }),
+               channel([&](double nm) { return obs.z(nm); })};
+  };
+  const auto& patches = colorchecker_spectra();
+  const auto& srgb8 = *s.materials[1].colour_textures.at(0).texture;
+  int checked = 0;
+  double worst_z = 0.0;
+  for (const auto& row : r.report["per_cell"]) {
+    const std::string cell = row["cell"];
+    const bool spectral = cell.rfind("spectral: ", 0) == 0;
+    const std::string patch = cell.substr(cell.find(": ") + 2);
+    const auto it = std::find_if(patches.begin(), patches.end(), [&](const Spectrum& p) { return p.name() == patch; });
+    REQUIRE(it != patches.end());
+    const auto k = static_cast<int>(it - patches.begin());
+    const Vec2 uv((k % 6 + 0.5) / 6.0, 1.0 - (k / 6 + 0.5) / 4.0);  // the patch's texel centre
+    XYZ a;
+    Eigen::Vector3d rho;
+    if (spectral) {
+      a = spectral_xyz([&](double nm) { return (*it)(nm); });
+      rho = rgb_model_reflectance(*it, s.space);
+    } else {
+      const Spectrum fit = srgb8.spectral(uv, 0.0).spectrum();
+      a = spectral_xyz([&](double nm) { return fit(nm); });
+      rho = srgb8.rgb(uv, 0.0);
+    }
+    const Eigen::Vector3d b = N * rho.cwiseProduct(e) / kPi;
+    const double want = delta_e_2000(to_Lab(a, white), to_Lab(XYZ{b[0], b[1], b[2]}, white));
+    const double got = row["delta_e2000_of_mean"].get<double>(), se = row["delta_e2000_of_mean_se"].get<double>();
+    INFO(cell << ": rendered " << got << " +- " << se << ", exact means " << want);
+    CHECK(std::abs(got - want) <= 3.5 * se);
+    CHECK(row["pixels"].get<long long>() > 300);
+    worst_z = std::max(worst_z, std::abs(got - want) / se);
+    ++checked;
+  }
+  CHECK(checked == 48);
+  INFO("worst |z| " << worst_z);
+  CHECK(worst_z > 0.0);
 }
 
 TEST_CASE("textures: bad files and values are refused, naming the file and the field", "[texture][errors]") {

@@ -354,6 +354,13 @@ RenderResult render_scene(const RenderRequest& q, const RunContext& context, con
   r.object_ids = render::object_ids(sc);
   if (r.spectral && r.rgb)
     r.comparison = render::compare(sc, *r.spectral, *r.rgb, r.object_ids, pair ? &pair->cross : nullptr);
+  if (r.comparison) {  // objects with report cells: the same comparison by cell (scene::Object)
+    std::vector<std::string> names;
+    const std::vector<int> cells = render::cell_ids(sc, names);
+    if (!names.empty())
+      r.cells =
+          render::compare_images(*r.spectral, *r.rgb, r.comparison->white, cells, names, pair ? &pair->cross : nullptr);
+  }
   r.white =
       r.comparison ? r.comparison->white : render::scene_white(sc, r.spectral ? *r.spectral : *r.rgb, &r.object_ids);
   const double cmp_s = since(t_cmp);
@@ -404,6 +411,7 @@ RenderResult render_scene(const RenderRequest& q, const RunContext& context, con
   j["rgb_model"] = rgb_model_definition(sc.space);
   j["white"] = {{"XYZ", xyz_json(r.white)}, {"source", r.comparison ? r.comparison->white_source : "scene white"}};
   if (r.comparison) j.update(comparison_json(*r.comparison, r.adaptive));
+  if (r.cells) j["per_cell"] = detail::group_rows(*r.cells, "cell");
   if (r.adaptive) {
     const render::AdaptiveOptions& ad = *r.adaptive;
     j["adaptive"] = {{"target_noise", ad.target_noise},

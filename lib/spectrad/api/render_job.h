@@ -56,6 +56,8 @@ struct RenderResult {
   std::optional<render::Image> spectral, rgb;
   std::optional<render::Comparison> comparison;
   std::optional<render::AdaptiveOptions> adaptive;
+  /// The comparison by report cell (objects with report_cells; per_cell in the report), if any.
+  std::optional<render::Comparison> cells;
   std::vector<int> object_ids;  ///< per pixel: an index into scene.objects, -1 for the background
   XYZ white;                    ///< the Delta E's white (absolute)
   Report report;

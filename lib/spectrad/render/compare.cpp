@@ -108,6 +108,7 @@ Comparison compare_images(const Image& a, const Image& b, const XYZ& white, cons
     double noise2 = 0, de2 = 0;
   };
   std::vector<Group> groups(names.size());
+  Group none;  // the pixels of group -1: in the image's statistics, in no row
   double noise2 = 0, de2 = 0;
   long long at_alpha = 0;
   Significance sig;
@@ -116,8 +117,8 @@ Comparison compare_images(const Image& a, const Image& b, const XYZ& white, cons
     c.delta_e2000[i] = static_cast<float>(de);
     all[i] = de;
     const int gi = group[i];
-    if (gi < 0 || gi >= static_cast<int>(names.size())) throw Error("compare: pixel group out of range");
-    Group& g = groups[static_cast<std::size_t>(gi)];
+    if (gi < -1 || gi >= static_cast<int>(names.size())) throw Error("compare: pixel group out of range");
+    Group& g = gi < 0 ? none : groups[static_cast<std::size_t>(gi)];
     g.de.push_back(de);
     g.sa += Eigen::Vector3d(a.xyz[i].X, a.xyz[i].Y, a.xyz[i].Z);
     g.sb += Eigen::Vector3d(b.xyz[i].X, b.xyz[i].Y, b.xyz[i].Z);

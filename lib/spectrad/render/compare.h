@@ -85,7 +85,8 @@ struct Comparison {
 };
 
 /// Two images of one size against a given white; `group` holds each pixel's index into
-/// `group_names` (the rows of per_material, in that order; groups without pixels left out);
+/// `group_names` (the rows of per_material, in that order; groups without pixels left out), or
+/// -1 for a pixel in no row (counted in the image's statistics only);
 /// `cross`, when given, each pixel's cross-covariance of the two means (render/adaptive.h).
 Comparison compare_images(const Image& a, const Image& b, const XYZ& white, const std::vector<int>& group,
                           const std::vector<std::string>& group_names,

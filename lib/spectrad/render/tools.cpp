@@ -1,8 +1,10 @@
 #include "spectrad/render/tools.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
@@ -23,6 +25,46 @@ std::vector<int> object_ids(const scene::Scene& s) {
       if (h)
         ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.camera.width) + static_cast<std::size_t>(x)] =
             s.shapes[static_cast<std::size_t>(h->shape)].object;
+    }
+  return ids;
+}
+
+std::vector<int> cell_ids(const scene::Scene& s, std::vector<std::string>& names) {
+  std::vector<int> ids(static_cast<std::size_t>(s.camera.width) * static_cast<std::size_t>(s.camera.height), -1);
+  // The cell a ray sees: (object, column, row), or object -1.
+  auto cell_at = [&](double px, double py) -> std::array<int, 3> {
+    const auto h = s.accel().intersect(s.camera.ray(px, py));
+    if (!h) return {-1, 0, 0};
+    const geometry::Shape& sh = s.shapes[static_cast<std::size_t>(h->shape)];
+    if (sh.object < 0) return {-1, 0, 0};
+    const scene::Object& o = s.objects[static_cast<std::size_t>(sh.object)];
+    if (o.cells_u < 1 || o.cells_v < 1) return {-1, 0, 0};
+    const Eigen::Vector2d uv = geometry::surface_uv(sh, *h);
+    return {sh.object, std::clamp(static_cast<int>(std::floor(uv.x() * o.cells_u)), 0, o.cells_u - 1),
+            std::clamp(static_cast<int>(std::floor((1.0 - uv.y()) * o.cells_v)), 0, o.cells_v - 1)};
+  };
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      // A pixel belongs to a cell when its centre and its four corners all see it: no jittered
+      // sample of it reaches a neighbouring cell (whose colour would bias the cell's mean).
+      const std::array<int, 3> c = cell_at(x + 0.5, y + 0.5);
+      if (c[0] < 0) continue;
+      bool inside = true;
+      for (const auto& [dx, dy] : {std::pair{0, 0}, std::pair{1, 0}, std::pair{0, 1}, std::pair{1, 1}})
+        inside = inside && cell_at(x + dx, y + dy) == c;
+      if (!inside) continue;
+      const scene::Object& o = s.objects[static_cast<std::size_t>(c[0])];
+      const int col = c[1], row = c[2];
+      const std::size_t k =
+          static_cast<std::size_t>(row) * static_cast<std::size_t>(o.cells_u) + static_cast<std::size_t>(col);
+      const std::string name =
+          o.name + ": " +
+          (k < o.cell_names.size() ? o.cell_names[k]
+                                   : "cell (" + std::to_string(col) + ", " + std::to_string(row) + ")");
+      auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) it = names.insert(names.end(), name);
+      ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(s.camera.width) + static_cast<std::size_t>(x)] =
+          static_cast<int>(it - names.begin());
     }
   return ids;
 }

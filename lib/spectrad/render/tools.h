@@ -11,6 +11,12 @@ namespace spectrad::render {
 
 /// The scene object seen through each pixel's centre (-1 = nothing), for per-object reports.
 std::vector<int> object_ids(const scene::Scene& scene);
+/// Per pixel, the index into `names` of the report cell it sees wholly (its centre's and its four
+/// corners' primary rays all in one cell; pixels across a cell's edge are in none): an object
+/// with report cells (scene::Object::cells) is cut into cells_u x cells_v equal cells of
+/// its texture space, counted row by row from the top left (v = 1), named "<object>: <cell>";
+/// -1 elsewhere. `names` lists the cells seen, in order of first appearance.
+std::vector<int> cell_ids(const scene::Scene& scene, std::vector<std::string>& names);
 
 /// A pixel's spectral radiance [W m^-2 sr^-1 nm^-1] at `nm` (all wavelengths carried on
 /// every path, no hero sampling), averaged over `spp` camera samples with the render's

@@ -165,6 +165,11 @@ struct Object {
   std::string name;
   int material = -1;
   int light = -1;  ///< area light index, -1 if none
+  /// Report cells (the JSON "report_cells": [cols, rows] or "colorchecker"): the render report's
+  /// per_cell rows cut the object's pixels into cols x rows cells of its texture space, row by
+  /// row from the top left; `cell_names` (as many, or empty: "cell (i, j)") name them.
+  int cells_u = 0, cells_v = 0;
+  std::vector<std::string> cell_names;
 };
 
 class Scene {

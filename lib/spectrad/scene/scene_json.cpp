@@ -169,6 +169,34 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     if (it == material_names.end()) o.fail("no material named '" + mat + "'", "material");
     obj.material = static_cast<int>(it - material_names.begin());
   }
+  if (o.has("report_cells")) {  // the report's per_cell rows (scene::Object)
+    const json& rc = o.raw("report_cells");
+    if (rc.is_string()) {
+      if (rc.get<std::string>() != "colorchecker")
+        o.fail("must be [cols, rows] or \"colorchecker\" (6 x 4, the patches' names)", "report_cells");
+      obj.cells_u = 6;
+      obj.cells_v = 4;
+      for (const Spectrum& p : colorchecker_spectra()) obj.cell_names.push_back(p.name());
+    } else {
+      if (!rc.is_array() || rc.size() != 2 || !rc[0].is_number_integer() || !rc[1].is_number_integer() ||
+          rc[0].get<long>() < 1 || rc[1].get<long>() < 1 || rc[0].get<long>() > 64 || rc[1].get<long>() > 64)
+        o.fail("must be [cols, rows], whole numbers in [1, 64], or \"colorchecker\"", "report_cells");
+      obj.cells_u = rc[0].get<int>();
+      obj.cells_v = rc[1].get<int>();
+    }
+    if (o.has("cell_names")) {
+      const json& cn = o.raw("cell_names");
+      if (!cn.is_array() || cn.size() != static_cast<std::size_t>(obj.cells_u * obj.cells_v))
+        o.fail("must name every cell (" + std::to_string(obj.cells_u * obj.cells_v) + " strings)", "cell_names");
+      obj.cell_names.clear();
+      for (const auto& n : cn) {
+        if (!n.is_string()) o.fail("must be strings", "cell_names");
+        obj.cell_names.push_back(n.get<std::string>());
+      }
+    }
+  } else if (o.has("cell_names")) {
+    o.fail("names the cells of report_cells, which is not given", "cell_names");
+  }
   const std::size_t first = s.shapes.size();
   Shape sh;
   sh.material = obj.material;

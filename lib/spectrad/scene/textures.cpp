@@ -1,7 +1,13 @@
 // Textured material parameters in scene files (docs/textures.md, docs/scene-format.md): the
 // JSON forms of a texture, read into texture/texture.h's objects. Every error names the scene
 // and the JSON path; errors about an image name the image file too.
+#include <algorithm>
+#include <cmath>
+
+#include "spectrad/color/color_space.h"
+#include "spectrad/color/rgb_model.h"
 #include "spectrad/scene/detail/json_values.h"
+#include "spectrad/spectrum/catalog.h"
 #include "spectrad/texture/image.h"
 #include "spectrad/texture/texture.h"
 
@@ -59,16 +65,62 @@ texture::Sampling sampling(Obj& o) {
 }  // namespace
 
 bool is_texture(const json& v) {
-  return v.is_object() && (v.contains("texture") || v.contains("checkerboard") || v.contains("uv_grid"));
+  return v.is_object() &&
+         (v.contains("texture") || v.contains("checkerboard") || v.contains("uv_grid") || v.contains("chart"));
 }
+
+namespace {
+// The built-in chart {"chart": "colorchecker", "as": "spectral" | "srgb8"}: 6 x 4 texels, one per
+// patch, row by row from the top left (N. Ohta 1997's 24 spectra, spectra/), nearest-filtered
+// unless the texture says otherwise. "spectral": a spectral image of the measured spectra at
+// their own 5 nm samples; "srgb8": what an artist would paint from them, each patch's RGB-model
+// colour in linear Rec. 709 under D65 (the reflectance's sRGB), sRGB-encoded and rounded to 8
+// bits, read back as an 8-bit sRGB texture.
+texture::TexturePtr chart_texture(const Context& c, Obj& o, const std::string& path) {
+  const std::string name = o.str("chart");
+  if (name != "colorchecker") o.fail("'" + name + "' is not a built-in chart (colorchecker)", "chart");
+  const std::string as = o.str("as", "spectral");
+  if (as != "spectral" && as != "srgb8") o.fail("must be \"spectral\" or \"srgb8\"", "as");
+  texture::Sampling s = sampling(o);
+  if (!o.has("filter")) s.filter = texture::Filter::Nearest;
+  const std::vector<Spectrum>& patches = colorchecker_spectra();
+  texture::Image im;
+  im.width = 6;
+  im.height = 4;
+  const InputLocation where{c.source, 0, path};
+  if (as == "spectral") {
+    im.path = "<colorchecker spectra>";
+    im.float_data = true;
+    for (int nm = 380; nm <= 780; nm += 5) im.channel_names.push_back("T." + std::to_string(nm) + "nm");
+    im.channels = static_cast<int>(im.channel_names.size());
+    for (const Spectrum& p : patches)
+      for (int nm = 380; nm <= 780; nm += 5) im.pixels.push_back(static_cast<float>(p(nm)));
+    return texture::make_spectral_image(im, s, c.space, texture::SpectralRgb::Spectra, where);
+  }
+  im.path = "<colorchecker srgb8>";
+  im.channels = 3;
+  im.channel_names = {"R", "G", "B"};
+  for (const Spectrum& p : patches) {
+    const Eigen::Vector3d rgb = rgb_model_reflectance(p, RgbSpace::LinRec709, c.observer);
+    for (int k = 0; k < 3; ++k)
+      im.pixels.push_back(static_cast<float>(std::round(255.0 * srgb_encode(std::clamp(rgb[k], 0.0, 1.0))) / 255.0));
+  }
+  texture::RgbImageOptions opt;
+  opt.sampling = s;
+  opt.space = "srgb";
+  return texture::make_rgb_image(im, opt, c.space, where);
+}
+}  // namespace
 
 texture::TexturePtr colour_texture(const Context& c, const json& v, const std::string& path) {
   Obj o(v, path, c.source);
   int forms = 0;
-  for (const char* k : {"texture", "checkerboard", "uv_grid"}) forms += o.has(k) ? 1 : 0;
-  if (forms != 1) o.fail("needs exactly one of texture, checkerboard, uv_grid");
+  for (const char* k : {"texture", "checkerboard", "uv_grid", "chart"}) forms += o.has(k) ? 1 : 0;
+  if (forms != 1) o.fail("needs exactly one of texture, checkerboard, uv_grid, chart");
   texture::TexturePtr t;
-  if (o.has("checkerboard")) {
+  if (o.has("chart")) {
+    t = chart_texture(c, o, path);
+  } else if (o.has("checkerboard")) {
     const json& pair = o.raw("checkerboard");
     if (!pair.is_array() || pair.size() != 2) o.fail("must be an array of two reflectances", "checkerboard");
     const ParamPair a = reflectance_param(c, pair[0], o.at("checkerboard") + "[0]");
