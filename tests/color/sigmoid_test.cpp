@@ -165,3 +165,23 @@ TEST_CASE("sigmoid tables: the binary form is checked when read", "[sigmoid]") {
   space[24] = 'x';
   CHECK_THROWS_WITH(SigmoidTable::parse(space, "t.sigmoid"), Catch::Contains("space"));
 }
+
+TEST_CASE("sigmoid: the batch evaluation equals the pointwise one, tail rule and ends included", "[color][sigmoid]") {
+  // accumulate() is operator() inlined over many wavelengths (the texture's lookups).
+  std::vector<double> nm;
+  for (double l = 300; l <= 900; l += 7.3) nm.push_back(l);
+  for (const Eigen::Vector3d& c :
+       {Eigen::Vector3d(-20, 18, -3), Eigen::Vector3d(50, -40, 5), Eigen::Vector3d(0, 0, 1e200)}) {
+    SigmoidPolynomial s;
+    s.c = c;
+    s.tail_cap = 0.3;
+    std::vector<double> out(nm.size(), 1.0), w(nm.size());
+    for (std::size_t j = 0; j < nm.size(); ++j) w[j] = 0.5 + 0.01 * static_cast<double>(j);
+    s.accumulate(nm.data(), nm.size(), 2.0, out.data(), w.data());
+    for (std::size_t j = 0; j < nm.size(); ++j) CHECK(out[j] == Approx(1.0 + 2.0 * w[j] * s(nm[j])).epsilon(1e-14));
+  }
+  const SigmoidPolynomial g = SigmoidPolynomial::constant(0.4);
+  std::vector<double> out(nm.size(), 0.0);
+  g.accumulate(nm.data(), nm.size(), 1.0, out.data());
+  for (const double v : out) CHECK(v == 0.4);
+}

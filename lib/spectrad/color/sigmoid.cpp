@@ -37,7 +37,8 @@ double lab_f_prime(double t) {
 }  // namespace
 
 double sigmoid(double x) {
-  if (std::isinf(x)) return x > 0 ? 1.0 : 0.0;
+  // Beyond |x| = 1e150, x^2 overflows (x / sqrt(inf) would give 1/2): the limits, as for +-inf.
+  if (!(std::abs(x) < 1e150)) return x > 0 ? 1.0 : 0.0;
   return 0.5 + x / (2.0 * std::sqrt(1.0 + x * x));
 }
 

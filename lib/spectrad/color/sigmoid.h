@@ -29,7 +29,10 @@
 // (below), chain by chain along z from k = res / 5 up and then down, each fit starting from
 // its neighbour's coefficients (the paper's Sec. 4). The tables of every working space are
 // made at build time by `spectrad-rgb2spec` and embedded in the library.
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -58,6 +61,24 @@ struct SigmoidPolynomial {
   double operator()(double nm) const;
   /// As a Spectrum (analytic, 360-830 nm, held beyond).
   Spectrum spectrum(std::string name = "jakob-hanika2019") const;
+  /// out[j] += w R(nm[j]) (times weight[j] when given) for j < n: operator() over a set of
+  /// wavelengths, inline and without branches in the loop (a texture's lookups at a path
+  /// vertex); the same values to rounding.
+  void accumulate(const double* nm, std::size_t n, double w, double* out, const double* weight = nullptr) const {
+    constexpr double lo = 360.0, span = 470.0;  // t in [0, 1] over 360-830 nm (operator())
+    if (flat) {
+      for (std::size_t j = 0; j < n; ++j) out[j] += w * flat_value * (weight ? weight[j] : 1.0);
+      return;
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      const double t = std::clamp((nm[j] - lo) / span, 0.0, 1.0);
+      const double x = (c.x() * t + c.y()) * t + c.z();
+      // The sigmoid, with |x| beyond 1e150 (where x^2 overflows) taken at its limits.
+      double r = std::abs(x) < 1e150 ? 0.5 + x / (2.0 * std::sqrt(1.0 + x * x)) : (x > 0.0 ? 1.0 : 0.0);
+      r = nm[j] > kSigmoidTailNm ? std::min(r, tail_cap) : r;
+      out[j] += w * r * (weight ? weight[j] : 1.0);
+    }
+  }
 };
 
 /// S(x) = 1/2 + x / (2 sqrt(1 + x^2)): the paper's sigmoid, R^1 -> (0, 1).

@@ -62,9 +62,7 @@ SampledSpectrum Param::at(const SampledWavelengths& l) const {
       // times (each light, the sample) at one wavelength set.
       if (memo_find(uid_, l, v)) return v;
       v.setZero();
-      for (int k = 0; k < texels_.n; ++k)
-        texels_.source->accumulate(texels_.texel[static_cast<std::size_t>(k)],
-                                   texels_.weight[static_cast<std::size_t>(k)], l, v.data());
+      texels_.source->accumulate_mix(texels_, l, v.data());
       memo_store(uid_, l, v);
       return v;
     }

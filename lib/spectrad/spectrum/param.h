@@ -33,6 +33,9 @@ class TexelSource {
   virtual ~TexelSource() = default;
   /// out[j] += w * R_texel(l.nm(j)) for every slot j of `l`.
   virtual void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const = 0;
+  /// out[j] += sum over the mix's texels of weight * R_texel(l.nm(j)): accumulate() for each,
+  /// or fewer evaluations where a source knows texels with the same spectrum (defined below).
+  virtual void accumulate_mix(const struct TexelMix& m, const SampledWavelengths& l, double* out) const;
   /// R_texel(nm).
   virtual double value(std::uint32_t texel, double nm) const = 0;
   /// The texel's mean over 380-780 nm, and its smallest and largest value over 360-830 nm.
@@ -50,6 +53,11 @@ struct TexelMix {
   std::array<double, kMax> weight{};
   int n = 0;
 };
+
+inline void TexelSource::accumulate_mix(const TexelMix& m, const SampledWavelengths& l, double* out) const {
+  for (int k = 0; k < m.n; ++k)
+    accumulate(m.texel[static_cast<std::size_t>(k)], m.weight[static_cast<std::size_t>(k)], l, out);
+}
 
 class Param {
  public:

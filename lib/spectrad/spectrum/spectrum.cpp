@@ -53,14 +53,23 @@ struct Spectrum::Impl {
   }
 };
 
-Spectrum::Spectrum() {
-  auto impl = std::make_shared<Impl>();
-  impl->f = [](double) { return 0.0; };
-  impl->lo = 0.0;
-  impl->hi = std::numeric_limits<double>::infinity();
-  impl->info.name = "zero";
-  impl_ = std::move(impl);
+// The zero spectrum's state, for default-constructed spectra: they hold no pointer at all (a
+// Param holds a Spectrum, and a textured material builds Params at every hit: neither an
+// allocation nor a reference count per construction; one shared pointer for all of them made
+// every copy's count a contended cache line across the render's threads).
+const Spectrum::Impl& Spectrum::zero_impl() {
+  static const Impl zero = [] {
+    Impl z;
+    z.f = [](double) { return 0.0; };
+    z.lo = 0.0;
+    z.hi = std::numeric_limits<double>::infinity();
+    z.info.name = "zero";
+    return z;
+  }();
+  return zero;
 }
+
+Spectrum::Spectrum() = default;
 
 Spectrum::Spectrum(WavelengthGrid grid, std::vector<double> values, Extrapolation extrapolation, SpectrumInfo info) {
   if (grid.empty()) throw InputError({info.source, 0, info.name}, "a spectrum needs at least one wavelength");
@@ -97,27 +106,27 @@ Spectrum Spectrum::analytic(Function f, double lo_nm, double hi_nm, Extrapolatio
   return Spectrum(std::shared_ptr<const Impl>(std::move(impl)));
 }
 
-bool Spectrum::is_tabulated() const noexcept { return impl_->tabulated; }
+bool Spectrum::is_tabulated() const noexcept { return impl().tabulated; }
 const WavelengthGrid& Spectrum::grid() const {
-  if (!impl_->tabulated) throw std::logic_error("spectrum '" + name() + "' is not tabulated");
-  return impl_->grid;
+  if (!impl().tabulated) throw std::logic_error("spectrum '" + name() + "' is not tabulated");
+  return impl().grid;
 }
-std::span<const double> Spectrum::values() const { return impl_->values; }
-std::span<const double> Spectrum::knots() const noexcept { return impl_->knots; }
-double Spectrum::domain_min() const noexcept { return impl_->lo; }
-double Spectrum::domain_max() const noexcept { return impl_->hi; }
-Extrapolation Spectrum::extrapolation() const noexcept { return impl_->extrapolation; }
-const SpectrumInfo& Spectrum::info() const noexcept { return impl_->info; }
+std::span<const double> Spectrum::values() const { return impl().values; }
+std::span<const double> Spectrum::knots() const noexcept { return impl().knots; }
+double Spectrum::domain_min() const noexcept { return impl().lo; }
+double Spectrum::domain_max() const noexcept { return impl().hi; }
+Extrapolation Spectrum::extrapolation() const noexcept { return impl().extrapolation; }
+const SpectrumInfo& Spectrum::info() const noexcept { return impl().info; }
 
 double Spectrum::operator()(double nm) const {
-  const Impl& s = *impl_;
+  const Impl& s = impl();
   if (nm >= s.lo && nm <= s.hi) [[likely]]
     return s.inside(nm);
   return outside(s, nm);
 }
 
 void Spectrum::evaluate(std::span<const double> nm, double* out) const {
-  const Impl& s = *impl_;
+  const Impl& s = impl();
   if (!s.tabulated || !(s.step > 0.0)) {
     for (std::size_t q = 0; q < nm.size(); ++q) out[q] = (*this)(nm[q]);
     return;
@@ -152,8 +161,8 @@ void Spectrum::evaluate(std::span<const double> nm, double* out) const {
 }
 
 bool Spectrum::defined_on(double lo_nm, double hi_nm) const noexcept {
-  if (impl_->extrapolation != Extrapolation::Error) return true;
-  return lo_nm >= impl_->lo - 1e-9 && hi_nm <= impl_->hi + 1e-9;
+  if (impl().extrapolation != Extrapolation::Error) return true;
+  return lo_nm >= impl().lo - 1e-9 && hi_nm <= impl().hi + 1e-9;
 }
 
 Spectrum Spectrum::sampled(const WavelengthGrid& g) const {
@@ -170,7 +179,7 @@ Spectrum Spectrum::resampled(const WavelengthGrid& g) const {
     const double b = j + 1 == g.size() ? g[j] : 0.5 * (g[j] + g[j + 1]);
     std::size_t inside_samples = 0;
     if (is_tabulated()) {
-      const auto src = impl_->grid.nm();
+      const auto src = impl().grid.nm();
       inside_samples = static_cast<std::size_t>(std::upper_bound(src.begin(), src.end(), b) -
                                                 std::lower_bound(src.begin(), src.end(), a));
     }
@@ -185,25 +194,25 @@ Spectrum Spectrum::resampled(const WavelengthGrid& g) const {
 }
 
 Spectrum Spectrum::scaled(double factor) const {
-  if (impl_->tabulated) {
-    std::vector<double> v = impl_->values;
+  if (impl().tabulated) {
+    std::vector<double> v = impl().values;
     for (double& x : v) x *= factor;
-    return Spectrum(impl_->grid, std::move(v), extrapolation(), info());
+    return Spectrum(impl().grid, std::move(v), extrapolation(), info());
   }
-  auto impl = std::make_shared<Impl>(*impl_);
-  Function f = impl_->f;
+  auto impl = std::make_shared<Impl>(this->impl());
+  Function f = impl->f;
   impl->f = [f, factor](double nm) { return factor * f(nm); };
   return Spectrum(std::shared_ptr<const Impl>(std::move(impl)));
 }
 
 Spectrum Spectrum::with_extrapolation(Extrapolation e) const {
-  auto impl = std::make_shared<Impl>(*impl_);
+  auto impl = std::make_shared<Impl>(this->impl());
   impl->extrapolation = e;
   return Spectrum(std::shared_ptr<const Impl>(std::move(impl)));
 }
 
 Spectrum Spectrum::with_info(SpectrumInfo info) const {
-  auto impl = std::make_shared<Impl>(*impl_);
+  auto impl = std::make_shared<Impl>(this->impl());
   impl->info = std::move(info);
   return Spectrum(std::shared_ptr<const Impl>(std::move(impl)));
 }

@@ -98,6 +98,8 @@ class Spectrum {
  private:
   struct Impl;
   explicit Spectrum(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  static const Impl& zero_impl();
+  const Impl& impl() const { return impl_ ? *impl_ : zero_impl(); }
   static double outside(const Impl& s, double nm);  ///< operator() beyond the domain
   std::shared_ptr<const Impl> impl_;
 };

@@ -72,6 +72,7 @@ const Vocabulary<SpectralRgb>& spectral_rgb_names() {
 namespace {
 // A texel index along one axis of n texels, or -1 for Wrap::Black outside.
 long wrap_index(long i, long n, Wrap w) {
+  if (i >= 0 && i < n) return i;  // inside: every mode keeps it (and no division is needed)
   switch (w) {
     case Wrap::Repeat: return ((i % n) + n) % n;
     case Wrap::Clamp: return std::clamp(i, 0L, n - 1);
@@ -333,17 +334,44 @@ class RgbImage final : public ImageTexture {
   using ImageTexture::ImageTexture;
 
   void accumulate(std::uint32_t texel, double w, const SampledWavelengths& l, double* out) const override {
-    const std::uint32_t k = index_[texel];
-    const SigmoidPolynomial& s = colours_[k];
-    const double a = w * norm_[k];
-    if (white_)
-      for (std::size_t j = 0; j < l.size(); ++j) out[j] += a * s(l.nm(j)) * (*white_)(l.nm(j));
-    else
-      for (std::size_t j = 0; j < l.size(); ++j) out[j] += a * s(l.nm(j));
+    accumulate_colour(index_[texel], w, l, out);
+  }
+  // out[j] += w R_k(l.nm(j)) for distinct colour k.
+  void accumulate_colour(std::uint32_t k, double w, const SampledWavelengths& l, double* out) const {
+    const std::span<const double> nm = l.nm();
+    if (!white_) {
+      colours_[k].accumulate(nm.data(), nm.size(), w * norm_[k], out);
+      return;
+    }
+    std::array<double, 64> W;  // the white at the wavelengths, a chunk at a time
+    for (std::size_t b = 0; b < nm.size(); b += W.size()) {
+      const std::size_t m = std::min(W.size(), nm.size() - b);
+      for (std::size_t j = 0; j < m; ++j) W[j] = (*white_)(nm[b + j]);
+      colours_[k].accumulate(nm.data() + b, m, w * norm_[k], out + b, W.data());
+    }
   }
   double value(std::uint32_t texel, double nm) const override {
     const std::uint32_t k = index_[texel];
     return norm_[k] * colours_[k](nm) * (white_ ? (*white_)(nm) : 1.0);
+  }
+  // Texels of one distinct colour are evaluated once with their weights summed (a footprint
+  // inside a region of one colour, as in most of a painted or 8-bit texture, costs one texel).
+  void accumulate_mix(const TexelMix& m, const SampledWavelengths& l, double* out) const override {
+    std::array<std::uint32_t, TexelMix::kMax> colour{};
+    std::array<double, TexelMix::kMax> weight{};
+    int n = 0;
+    for (int i = 0; i < m.n; ++i) {
+      const std::uint32_t k = index_[m.texel[static_cast<std::size_t>(i)]];
+      int j = 0;
+      while (j < n && colour[static_cast<std::size_t>(j)] != k) ++j;
+      if (j == n) {
+        colour[static_cast<std::size_t>(n)] = k;
+        weight[static_cast<std::size_t>(n++)] = 0.0;
+      }
+      weight[static_cast<std::size_t>(j)] += m.weight[static_cast<std::size_t>(i)];
+    }
+    for (int j = 0; j < n; ++j)
+      accumulate_colour(colour[static_cast<std::size_t>(j)], weight[static_cast<std::size_t>(j)], l, out);
   }
   double mean(std::uint32_t texel) const override { return bounds_[index_[texel]][0]; }
   double min(std::uint32_t texel) const override { return bounds_[index_[texel]][1]; }
