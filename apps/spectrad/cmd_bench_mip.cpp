@@ -147,7 +147,9 @@ Json mip_bench(bool quick) {
        oiio(OIIO::TextureOpt::MipModeDefault, OIIO::TextureOpt::InterpSmartBicubic)},
   };
   Json rows = Json::array();
-  for (const auto& [label, f] : filters) {
+  for (const auto& entry : filters) {
+    const std::string& label = entry.first;
+    const LookupFn& f = entry.second;  // a named reference: lambdas cannot capture structured bindings (clang)
     double sq = 0.0, worst = 0.0;
     for (const Lookup& l : look) {
       const Eigen::Vector3d got = f(l);

@@ -105,7 +105,9 @@ py::object take_arrays(const py::handle& o, SceneArrays& out, bool emission, con
     const bool array = d.contains("texture") && py::isinstance<py::array>(d["texture"]);
     for (const auto& [k, v] : d) {
       const std::string key = py::str(k).cast<std::string>();
-      const std::string at = path.empty() ? key : path + "." + key;
+      std::string at = path;
+      if (!at.empty()) at += ".";
+      at += key;
       if (array && (key == "wavelengths_nm" || key == "channel_names")) continue;
       if (array && key == "texture") {
         const std::string name = "<array " + std::to_string(out.images.size()) + ">";

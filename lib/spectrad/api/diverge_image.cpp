@@ -1,6 +1,7 @@
 #include "spectrad/api/diverge_image.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <Eigen/LU>
@@ -19,7 +20,7 @@ constexpr const char* kJob = "diverge";
 Report map_stats(const std::vector<double>& d, int width) {
   std::vector<double> s = d;
   std::sort(s.begin(), s.end());
-  auto q = [&](double p) { return s[static_cast<std::size_t>(p * static_cast<double>(s.size() - 1) + 0.5)]; };
+  auto q = [&](double p) { return s[static_cast<std::size_t>(std::lround(p * static_cast<double>(s.size() - 1)))]; };
   double sum = 0.0;
   for (const double v : d) sum += v;
   const auto worst = static_cast<std::size_t>(std::max_element(d.begin(), d.end()) - d.begin());

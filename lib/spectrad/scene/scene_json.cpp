@@ -186,7 +186,7 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     }
     if (o.has("cell_names")) {
       const json& cn = o.raw("cell_names");
-      if (!cn.is_array() || cn.size() != static_cast<std::size_t>(obj.cells_u * obj.cells_v))
+      if (!cn.is_array() || cn.size() != static_cast<std::size_t>(obj.cells_u) * static_cast<std::size_t>(obj.cells_v))
         o.fail("must name every cell (" + std::to_string(obj.cells_u * obj.cells_v) + " strings)", "cell_names");
       obj.cell_names.clear();
       for (const auto& n : cn) {
