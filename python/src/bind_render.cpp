@@ -120,13 +120,13 @@ py::object take_arrays(const py::handle& o, SceneArrays& out, bool emission, con
       }
       copy[k] = take_arrays(v, out, emission || key == "emission" || key == "radiance", at);
     }
-    return std::move(copy);
+    return copy;
   }
   if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
     py::list copy;
     std::size_t i = 0;
     for (const auto& v : o) copy.append(take_arrays(v, out, emission, path + "[" + std::to_string(i++) + "]"));
-    return std::move(copy);
+    return copy;
   }
   return py::reinterpret_borrow<py::object>(o);
 }
