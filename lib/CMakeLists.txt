@@ -72,6 +72,8 @@ add_library(spectrad_objects OBJECT
   spectrad/color/upsample.cpp
   spectrad/color/sigmoid.cpp
   spectrad/texture/image.cpp
+  spectrad/texture/footprint.cpp
+  spectrad/texture/procedural.cpp
   spectrad/texture/texture.cpp
   spectrad/render/phong_shade.cpp
   spectrad/render/shade_mesh.cpp

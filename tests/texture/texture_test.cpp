@@ -730,7 +730,7 @@ TEST_CASE("textures: an environment map is sampled by its luminance with a consi
     for (int x = 0; x < W; ++x)
       for (int c = 0; c < 3; ++c)
         px[(static_cast<std::size_t>(y) * W + x) * 3 + c] =
-            y == 3 ? 0.0f : (x == 2 && y == 0 ? 20.0f : 0.1f * (1 + x) * (1 + c));
+            y == 3 ? 0.0f : (x == 2 && y == 0 ? 20.0f : 0.1f * static_cast<float>((1 + x) * (1 + c)));
   write_image("sky.exr", W, H, 3, px);
   const char* json = R"({
     "camera": {"eye": [0, -1, 1], "look_at": [0, 0, 0], "up": [0, 0, 1], "width": 16, "height": 16},

@@ -218,7 +218,7 @@ texture::TexturePtr emission_texture(const Context& c, const json& v, const std:
     t = texture::make_rgb_emission_image(im, opt, c.space, c.observer, scale, where);
   }
   o.done();
-  const auto m = t->mean();
+  const auto m = t->average();
   if (!m || !(t->max_value() > 0.0)) o.fail("'" + file + "' emits nothing (every texel is black)", "texture");
   mean.spectral = m->first;
   mean.rgb = m->second;

@@ -115,7 +115,7 @@ class Texture {
   /// An image's mean over its texels in each model (its spectral texels' mean spectrum, its
   /// linear RGB's mean); nothing for a procedural texture. An emission's representative for
   /// what reads a light's spectrum as a whole (wavelength sampling, the render plan).
-  virtual std::optional<std::pair<Spectrum, Eigen::Vector3d>> mean() const { return std::nullopt; }
+  virtual std::optional<std::pair<Spectrum, Eigen::Vector3d>> average() const { return std::nullopt; }
   /// An image's width and height in texels (level 0); {0, 0} for a procedural texture.
   virtual std::pair<int, int> size() const { return {0, 0}; }
 };
