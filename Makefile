@@ -37,9 +37,11 @@ SAN_BUILD ?= build-sanitize
 # The instrumented builds reuse the release build's sigmoid tables when it has them (fitting
 # them under the sanitizers takes minutes; the tables test refits chains in every build).
 SIGMOID_TABLES = $(if $(wildcard $(BUILD)/lib/sigmoid/lin_p3d65.sigmoid),-DSPECTRAD_SIGMOID_TABLES_DIR=$(abspath $(BUILD))/lib/sigmoid)
-# Instrumented builds at -O1 with line tables only (-g1): half the compile time of -O2 -g on
-# CI's two cores, and the sanitizers' reports keep their file:line stacks.
-SAN_OPT = -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+# Instrumented builds with line tables only (-g1): a quarter less compile time than -g on CI's
+# two cores (22.8 s against 29.5 s for scene_json.cpp), the sanitizers' reports keep their
+# file:line stacks. -O1 would halve the compile time but made the sanitized cli test run
+# 1119 s instead of 485 s, more than it saved.
+SAN_OPT = -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 test-sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(SAN_OPT) $(SIGMOID_TABLES) $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS)

@@ -105,7 +105,11 @@ Json mip_bench(bool quick) {
       std::filesystem::remove(p, ec);
     }
   } remove{path};
-  OIIO::TextureSystem* ts = OIIO::TextureSystem::create(false);
+  // The process's shared TextureSystem, never destroyed here: OpenImageIO 2.4's
+  // TextureSystem::destroy deletes its implementation through a pointer of another type
+  // (AddressSanitizer: new-delete-type-mismatch, inside libOpenImageIO), and the shared one is
+  // OpenImageIO's to keep until exit.
+  OIIO::TextureSystem* ts = OIIO::TextureSystem::create(true);
   ts->attribute("automip", 1);
   const OIIO::ustring name(path);
 
@@ -175,7 +179,7 @@ Json mip_bench(bool quick) {
     g_sink = g_sink + ours->spectral({l.u, l.v}, l.w / n).at(wl)[0];
     k = k + 1 == look.size() ? 0 : k + 1;
   });
-  OIIO::TextureSystem::destroy(ts);
+  ts->invalidate(name);  // the temporary file goes away below; forget it
   return Json{{"image", Json{{"size", n}, {"texels", texels}}},
               {"lookups", look.size()},
               {"spectrad_load_s", ours_load},
