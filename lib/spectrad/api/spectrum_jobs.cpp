@@ -157,6 +157,21 @@ Report spectrum_show(const SpectrumShowRequest& q) {
   return {{"spectra", arr}, {"y_label", y_label}};
 }
 
+namespace {
+// The image request of a diverge request that names an image (its illuminants loaded).
+DivergeImageRequest image_request(const DivergeRequest& q, std::vector<Spectrum> illuminants) {
+  DivergeImageRequest r;
+  r.path = q.image;
+  r.illuminants = std::move(illuminants);
+  r.space = q.space;
+  r.observer = q.observer;
+  r.rgb = q.image_rgb;
+  r.output = q.output;
+  r.force = q.force;
+  return r;
+}
+}  // namespace
+
 Report diverge(const DivergeRequest& q) {
   if (q.extrapolate != Extrapolation::Error && q.extrapolate != Extrapolation::Clamp)
     throw InputError({kDiverge, 0, "extrapolate"}, "files are read with error or nearest");
@@ -168,15 +183,7 @@ Report diverge(const DivergeRequest& q) {
   if (q.image) {
     if (q.chart || q.samples)
       throw InputError({kDiverge, 0, "image"}, "takes the place of `samples` and `chart`: give one of them");
-    DivergeImageRequest r;
-    r.path = q.image;
-    r.illuminants = d.illuminants;
-    r.space = q.space;
-    r.observer = q.observer;
-    r.rgb = q.image_rgb;
-    r.output = q.output;
-    r.force = q.force;
-    return diverge_image(r).report;
+    return diverge_image(image_request(q, d.illuminants)).report;
   }
   if (q.output) throw InputError({kDiverge, 0, "output"}, "is for image: the samples' table is the report");
   if (q.chart && q.samples) throw InputError({kDiverge, 0, "chart"}, "takes the place of `samples`: give one of them");
@@ -241,20 +248,34 @@ Job make_spectrum_show_job() {
        {{"spectra", S{"blackbody:3000"}}, {"step_nm", 50.0}}}};
 }
 
+namespace {
+// The job's request from its bound arguments (one reading for the job and for
+// diverge_image_request).
+DivergeRequest diverge_request(const Bound& b) {
+  DivergeRequest q;
+  q.illuminants = b.names("illuminant");
+  q.samples = b.names("samples");
+  q.chart = b.text("chart");
+  q.image = b.text("image");
+  q.image_rgb = texture::spectral_rgb_names().parse(*b.choice("image_rgb"), kDiverge, "image_rgb");
+  q.output = b.text("output");
+  q.force = b.flag("force");
+  q.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
+  q.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
+  q.adapt = adaptation_names().parse(*b.choice("adapt"), kDiverge, "adapt");
+  q.double_precision = b.flag("double");
+  q.ocio_config = b.text("ocio_config");
+  q.extrapolate = file_extrapolation_names().parse(*b.choice("extrapolate"), kDiverge, "extrapolate");
+  return q;
+}
+}  // namespace
+
 DivergeImageRequest diverge_image_request(const Bound& b) {
-  if (b.names("samples") || b.text("chart"))
+  const DivergeRequest q = diverge_request(b);
+  if (q.samples || q.chart)
     throw InputError({kDiverge, 0, "image"}, "takes the place of `samples` and `chart`: give one of them");
-  const Extrapolation e = file_extrapolation_names().parse(*b.choice("extrapolate"), kDiverge, "extrapolate");
-  DivergeImageRequest r;
-  r.path = b.text("image");
-  const auto il = b.names("illuminant");
-  r.illuminants = il ? load(*il, "illuminant", e) : default_diverge_illuminants();
-  r.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
-  r.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
-  r.rgb = texture::spectral_rgb_names().parse(*b.choice("image_rgb"), kDiverge, "image_rgb");
-  r.output = b.text("output");
-  r.force = b.flag("force");
-  return r;
+  return image_request(
+      q, q.illuminants ? load(*q.illuminants, "illuminant", q.extrapolate) : default_diverge_illuminants());
 }
 
 Job make_diverge_job() {
@@ -262,23 +283,7 @@ Job make_diverge_job() {
   return {kDiverge,
           "RGB vs spectral: Delta E 2000 for samples x illuminants",
           diverge_params(),
-          [](const Bound& b) {
-            DivergeRequest q;
-            q.illuminants = b.names("illuminant");
-            q.samples = b.names("samples");
-            q.chart = b.text("chart");
-            q.image = b.text("image");
-            q.image_rgb = texture::spectral_rgb_names().parse(*b.choice("image_rgb"), kDiverge, "image_rgb");
-            q.output = b.text("output");
-            q.force = b.flag("force");
-            q.space = rgb_space_names().parse(*b.choice("space"), kDiverge, "space");
-            q.observer = observer_names().parse(*b.choice("observer"), kDiverge, "observer");
-            q.adapt = adaptation_names().parse(*b.choice("adapt"), kDiverge, "adapt");
-            q.double_precision = b.flag("double");
-            q.ocio_config = b.text("ocio_config");
-            q.extrapolate = file_extrapolation_names().parse(*b.choice("extrapolate"), kDiverge, "extrapolate");
-            return diverge(q);
-          },
+          [](const Bound& b) { return diverge(diverge_request(b)); },
           {{{"illuminant", S{"F11"}}, {"samples", S{"TCS09", "TCS12"}}, {"double", true}},
            {{"illuminant", S{"A", "D65"}}, {"samples", S{"TCS01"}}, {"space", std::string("acescg")}},
            {{"illuminant", S{"A", "F11", "LED-B3"}}, {"chart", std::string("colorchecker")}}}};
