@@ -171,8 +171,9 @@ nlohmann::ordered_json light_schema() {
     }
     // An environment's radiance may also be a map (light::EnvMapLight, docs/textures.md).
     use(t->emission_key,
-        t->environment ? J{{"oneOf", J::array({J{{"$ref", "#/$defs/emission"}}, J{{"$ref", "#/$defs/emission_texture"}}})}}
-                       : J{{"$ref", "#/$defs/emission"}},
+        t->environment
+            ? J{{"oneOf", J::array({J{{"$ref", "#/$defs/emission"}}, J{{"$ref", "#/$defs/emission_texture"}}})}}
+            : J{{"$ref", "#/$defs/emission"}},
         emission_meaning(t->emission_key), t->name);
     required.push_back(t->emission_key);
     J then{{"required", required}};
