@@ -143,6 +143,7 @@ add_library(spectrad_objects OBJECT
   spectrad/render/plan.cpp
   spectrad/render/compare.cpp
   spectrad/render/adaptive.cpp
+  spectrad/render/shard.cpp
   spectrad/render/preview.cpp
   spectrad/render/output.cpp
   spectrad/io/png.cpp
@@ -166,6 +167,8 @@ add_library(spectrad_objects OBJECT
   spectrad/api/diverge_image.cpp
   spectrad/api/render_request.cpp
   spectrad/api/render_job.cpp
+  spectrad/api/part_file.cpp
+  spectrad/api/shard_jobs.cpp
   spectrad/api/comparison_report.cpp
   spectrad/api/compare_job.cpp
   spectrad/api/shade_job.cpp

@@ -69,7 +69,9 @@ add_executable(spectrad_tests
   numeric/quadrature_test.cpp
   numeric/cubature_test.cpp
   render/adaptive_test.cpp
-  render/compare_test.cpp)
+  render/compare_test.cpp
+  render/shard_test.cpp
+  api/shard_jobs_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 PkgConfig::OIIO spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(spectrad_tests PRIVATE

@@ -59,7 +59,24 @@ void print_comparison(const Json& r) {
   }
 }
 
+void print_part(const Json& r) {
+  const Json& c = r["counters"];
+  if (r.contains("pilot")) {
+    std::cout << "pilot of " << r["scene"].get<std::string>() << "  " << r["width"] << "x" << r["height"]
+              << ", target noise " << fmt(num(r["target_noise"])) << ": planned spp mean "
+              << fmt(num(r["planned_spp"]["mean"]), 4) << " max " << r["planned_spp"]["max"] << ", at max spp "
+              << r["pixels_at_max_spp"] << " px; " << fmt(num(r["timing_s"]["total"]), 3)
+              << " s\nwrote: " << r["pilot"].get<std::string>() << "\n";
+    return;
+  }
+  std::cout << "shard " << r["shard"].get<std::string>() << " of " << r["scene"].get<std::string>() << "  "
+            << r["width"] << "x" << r["height"] << " (" << r["plan"].get<std::string>() << "): " << r["samples"]
+            << " samples, " << fmt(num(r["timing_s"]["total"]), 3) << " s; counters: nan " << c["nan"] << ", inf "
+            << c["inf"] << ", zero_pdf " << c["zero_pdf"] << "\nwrote: " << r["part"].get<std::string>() << "\n";
+}
+
 void print_render(const Json& r) {
+  if (r.contains("part") || r.contains("pilot")) return print_part(r);
   if (!r.contains("width")) return print_plan(r);  // the dry run
   std::cout << "scene: " << r["scene"].get<std::string>() << "  " << r["width"] << "x" << r["height"] << ", "
             << (r["spp"].is_null() ? std::string("adaptive") : r["spp"].dump()) << " spp, " << r["bounces"]
@@ -74,6 +91,12 @@ void print_render(const Json& r) {
   std::cout << "timing: render " << fmt(num(r["timing_s"]["render"]), 3) << " s, total "
             << fmt(num(r["timing_s"]["total"]), 3) << " s; counters: nan " << c["nan"] << ", inf " << c["inf"]
             << ", zero_pdf " << c["zero_pdf"] << "\n";
+  if (r.contains("merge")) {
+    const Json& m = r["merge"];
+    std::cout << "merged " << m["shards"] << " shards: their render time "
+              << fmt(num(m["timing_s"]["render_summed"]), 3) << " s in all, read and pooled in "
+              << fmt(num(m["timing_s"]["read_and_pool"]), 3) << " s\n";
+  }
   std::cout << "wrote:";
   for (const auto& p : r["outputs"]) std::cout << " " << p.get<std::string>();
   std::cout << "\n";
@@ -91,6 +114,9 @@ void register_render(CLI::App& app) {
   hooks.prepare = ocio_from_environment("ocio_config");
   CLI::App* cmd = add_job_command(app, api::job("render"), print_render, hooks);
   cmd->add_flag("--print-default-scene", *dump, "Print the built-in default scene's JSON and exit");
+  JobHooks merge_hooks;
+  merge_hooks.prepare = ocio_from_environment("ocio_config");
+  add_job_command(app, api::job("merge"), print_render, merge_hooks);
 }
 
 }  // namespace spectrad::cli

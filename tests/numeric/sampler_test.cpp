@@ -131,18 +131,25 @@ TEST_CASE("sobol: the scrambles make each point uniform, and the estimate of an 
   CHECK(var < 0.1 * var_iid);
 }
 
-TEST_CASE("sampler: the independent kind is the generator's stream; Sobol' dimensions are decisions",
+TEST_CASE("sampler: the independent kind is a generator per sample; Sobol' dimensions are decisions",
           "[numeric][sampler][statistics]") {
-  // Independent: the requests draw the SplitMix64 stream in order, whatever the dimension.
+  // Independent: within sample k the requests draw the SplitMix64 stream seeded by
+  // make_seed(seed, k, 0, 0x51a7) in order, whatever the dimension; sample k does not depend
+  // on the samples before it (a shard starts at its own k, render/shard.h).
   {
     PathSampler ps(SamplerKind::Independent, 42, 2);
-    Rng r(42);
+    Rng r(make_seed(42, 0, 0, 0x51a7));
     ps.start(0);
     CHECK(ps.get1d(7) == r.uniform());
     const Eigen::Vector2d a = ps.get2d(3), b = r.uv();
     CHECK(a == b);
     ps.start(1);
-    CHECK(ps.get1d(7) == r.uniform());
+    Rng r1(make_seed(42, 1, 0, 0x51a7));
+    const double first_of_1 = r1.uniform();
+    CHECK(ps.get1d(7) == first_of_1);
+    PathSampler fresh(SamplerKind::Independent, 42, 2);
+    fresh.start(1);
+    CHECK(fresh.get1d(0) == first_of_1);
   }
   // Sobol': a value depends on (seed, index, dimension) only, not on the call order.
   {

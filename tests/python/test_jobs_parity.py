@@ -102,6 +102,12 @@ def compare_inputs():
     spectrad.run("render", size="16x12", spp=16, seed=2, output="a2.exr", no_png=True)
 
 
+def merge_inputs():
+    """merge's examples read p0.exr and p1.exr: the two shards of a small render."""
+    for k in (0, 1):
+        spectrad.run("render", size="8x6", spp=16, shard=f"{k}/2", output=f"p{k}.exr")
+
+
 def shade_inputs():
     """shade's examples read v.csv: four vertices of a unit sphere, [x,y,z,nx,ny,nz]."""
     rows = [(0, 0, 1), (0.6, 0, 0.8), (0, -0.6, 0.8), (0.48, 0.36, 0.8)]
@@ -110,7 +116,7 @@ def shade_inputs():
 
 
 # The files a job's examples read, made in each fresh folder before the job runs there.
-INPUTS = {"compare": compare_inputs, "shade": shade_inputs}
+INPUTS = {"compare": compare_inputs, "shade": shade_inputs, "merge": merge_inputs}
 
 
 def in_fresh_folder(fn, job=None):

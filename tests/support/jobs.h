@@ -49,6 +49,14 @@ inline void make_example_inputs(const std::string& job) {
     std::ofstream("v.csv") << "x,y,z,nx,ny,nz\n0,0,1,0,0,1\n0.6,0,0.8,0.6,0,0.8\n0,-0.6,0.8,0,-0.6,0.8\n";
     return;
   }
+  if (job == "merge") {  // the merge job's example parts: two shards of a small render
+    for (const char* shard : {"0/2", "1/2"})
+      api::job("render").run({{"size", std::string("8x6")},
+                              {"spp", 16.0},
+                              {"shard", std::string(shard)},
+                              {"output", std::string(shard[0] == '0' ? "p0.exr" : "p1.exr")}});
+    return;
+  }
   if (job != "compare") return;
   for (const auto& [file, seed] : {std::pair{"a.exr", 1.0}, std::pair{"a2.exr", 2.0}})
     api::job("render").run({{"size", std::string("16x12")},

@@ -31,6 +31,7 @@ Job make_brdf_albedo_job();
 Job make_brdf_check_job();
 Job make_render_job();
 Job make_compare_job();
+Job make_merge_job();
 Job make_shade_job();
 
 Bound::Bound(const std::string& job, const std::vector<ParamSpec>& params, const Args& args)
@@ -183,6 +184,7 @@ const std::vector<Job>& jobs() {
       make_spectrum_show_job(),           // spectrum_jobs.cpp
       make_diverge_job(),                 // spectrum_jobs.cpp
       make_render_job(),                  // render_job.cpp
+      make_merge_job(),                   // shard_jobs.cpp
       make_compare_job(),                 // compare_job.cpp
       make_shade_job(),                   // shade_job.cpp
   };

@@ -7,6 +7,8 @@
 #include <map>
 
 #include "spectrad/api/detail/comparison_report.h"
+#include "spectrad/api/detail/render_steps.h"
+#include "spectrad/api/shard_jobs.h"
 #include "spectrad/api/vocabularies.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/observer.h"
@@ -213,6 +215,14 @@ const std::vector<ParamSpec>& render_params() {
         flag("force", "replace existing outputs"),
         param("ocio_config", Kind::Text, "",
               "an OpenColorIO config for the previews (default: the built-in; the command line reads $OCIO)"),
+        param("shard", Kind::Text, "",
+              "K/N: render shard K of N (from 0) of every pixel's samples into a part file for `merge` "
+              "(default output <scene>-part-K-of-N.exr)"),
+        flag("pilot",
+             "adaptive: run the pilot only and write its per-pixel counts (default <scene>-pilot.exr) for the "
+             "shards' `sample_plan`"),
+        param("sample_plan", Kind::Text, "",
+              "adaptive with `shard`: the pilot's plan (a render with `pilot` writes it)"),
     };
   }();
   return p;
@@ -300,56 +310,63 @@ Report render_plan(const RenderRequest& q) {
           {"lambda_max", p.lambda_max}};
 }
 
-RenderResult render_scene(const RenderRequest& q, const RunContext& context, const std::function<void()>& ready) {
-  const auto t_start = Clock::now();
+namespace detail {
+
+RenderResult prepare_render(const RenderRequest& q, RenderSteps& steps) {
+  steps.start = Clock::now();
   validate(q);
   RenderResult r;
   r.scene = request_scene(q);
-  const double load_s = since(t_start);
+  steps.load_s = since(steps.start);
   const scene::Scene& sc = r.scene;
   r.options = request_options(q, sc);
   r.spectral_model = q.model;
   render::RenderOptions& ro = r.options;
-  ro.cancel = context.cancel;
-  std::optional<render::WavelengthChoice> choice;
   if (q.target_delta_e) {
-    choice = render::choose_wavelength_count(sc, ro, *q.target_delta_e);
-    ro.wavelengths = choice->wavelengths;
+    steps.choice = render::choose_wavelength_count(sc, ro, *q.target_delta_e);
+    ro.wavelengths = steps.choice->wavelengths;
   }
   r.adaptive = adaptive_options(q, sc);
   for (const auto& [x, y] : q.probes)
     if (x >= sc.camera.width || y >= sc.camera.height)
       refuse("probe", std::to_string(x) + "," + std::to_string(y) + " is outside the " +
                           std::to_string(sc.camera.width) + "x" + std::to_string(sc.camera.height) + " image");
-  if (ready) ready();
+  return r;
+}
 
-  const auto progress = [&](const std::string& stage) -> std::function<void(int, int)> {
-    if (!context.progress) return {};
-    return [&context, stage](int d, int t) { context.progress(stage, d, t); };
-  };
-  const std::string spectral_name = render::to_string(q.model);
-  std::optional<render::PairResult> pair;
+std::vector<render::RenderOptions> model_options(const RenderRequest& q, const RenderResult& r) {
+  std::vector<render::RenderOptions> out;
+  const render::RenderOptions& ro = r.options;
   if (q.mode == RenderMode::Both) {
-    // Both models together, pixel by pixel (paired samples, render/adaptive.h).
     render::RenderOptions so = ro, rgbo = ro;
     so.model = q.model;
     so.spectral_bins = q.spectral_channels;
     rgbo.model = render::ColorModel::Rgb;
-    so.progress = progress(spectral_name + "+rgb");
-    if (r.adaptive && context.note)
-      context.note("adaptive: a pilot of " + std::to_string(r.adaptive->pilot_spp) +
-                   " spp, then each pixel to a noise of " + short_number(r.adaptive->target_noise));
-    pair = render::render_pair(sc, so, rgbo, r.adaptive);
-    r.spectral = std::move(pair->spectral);
-    r.rgb = std::move(pair->rgb);
+    out = {so, rgbo};
   } else {
     render::RenderOptions mo = ro;
     const bool rgb = q.mode == RenderMode::Rgb;
     mo.model = rgb ? render::ColorModel::Rgb : q.model;
     mo.spectral_bins = rgb ? 0 : q.spectral_channels;
-    mo.progress = progress(rgb ? "rgb" : spectral_name);
-    (rgb ? r.rgb : r.spectral) = render::render(sc, mo);
+    out = {mo};
   }
+  return out;
+}
+
+std::function<void(int, int)> stage_progress(const RunContext& context, const std::string& stage) {
+  if (!context.progress) return {};
+  return [&context, stage](int d, int t) { context.progress(stage, d, t); };
+}
+
+std::string stage_name(const RenderRequest& q) {
+  const std::string spectral_name = render::to_string(q.model);
+  return q.mode == RenderMode::Both ? spectral_name + "+rgb" : q.mode == RenderMode::Rgb ? "rgb" : spectral_name;
+}
+
+void analyze_render(RenderResult& r, const RenderRequest& q, const render::PairResult* pair, const RenderSteps& steps) {
+  const scene::Scene& sc = r.scene;
+  const render::RenderOptions& ro = r.options;
+  const std::string spectral_name = render::to_string(q.model);
   const auto t_cmp = Clock::now();
   r.object_ids = render::object_ids(sc);
   if (r.spectral && r.rgb)
@@ -389,7 +406,6 @@ RenderResult render_scene(const RenderRequest& q, const RunContext& context, con
     p["object"] = id >= 0 ? sc.objects[static_cast<std::size_t>(id)].name : "background";
     probes.push_back(p);
   }
-
   Report& j = r.report;
   j["scene"] = sc.source;
   j["width"] = sc.camera.width;
@@ -435,7 +451,7 @@ RenderResult render_scene(const RenderRequest& q, const RunContext& context, con
                        {"input", p.description},
                        {"round_trip_delta_e2000", p.upsample_delta_e2000}});
   j["upsampling_round_trip"] = ups;
-  Report timing{{"load", load_s}};
+  Report timing{{"load", steps.load_s}};
   double render_s = 0.0;
   render::Counters total;
   for (const auto& [im, key] : {std::pair{&r.spectral, "render_spectral"}, std::pair{&r.rgb, "render_rgb"}})
@@ -451,17 +467,43 @@ RenderResult render_scene(const RenderRequest& q, const RunContext& context, con
   j["counters"] = {{"nan", total.nan}, {"inf", total.inf}, {"zero_pdf", total.zero_pdf}};
   j["probes"] = probes;
   j["plan"] = any.plan;
-  if (choice) {
+  if (steps.choice) {
+    const render::WavelengthChoice& choice = *steps.choice;
     Report tried = Report::array();
-    for (const auto& [n, de] : choice->tried) tried.push_back({{"wavelengths", n}, {"delta_e2000", de}});
-    j["wavelength_choice"] = {{"target_delta_e", choice->target_delta_e},
-                              {"wavelengths", choice->wavelengths},
-                              {"predicted_delta_e", choice->predicted_delta_e},
+    for (const auto& [n, de] : choice.tried) tried.push_back({{"wavelengths", n}, {"delta_e2000", de}});
+    j["wavelength_choice"] = {{"target_delta_e", choice.target_delta_e},
+                              {"wavelengths", choice.wavelengths},
+                              {"predicted_delta_e", choice.predicted_delta_e},
                               {"tried", tried}};
   }
-  timing["total"] = since(t_start);
+  timing["total"] = since(steps.start);
   j["timing_s"] = timing;
-  detail::require_finite(j, "the render's report");
+}
+
+}  // namespace detail
+
+RenderResult render_scene(const RenderRequest& q, const RunContext& context, const std::function<void()>& ready) {
+  detail::RenderSteps steps;
+  RenderResult r = detail::prepare_render(q, steps);
+  r.options.cancel = context.cancel;
+  if (ready) ready();
+  std::vector<render::RenderOptions> models = detail::model_options(q, r);
+  for (auto& m : models) m.cancel = context.cancel;
+  models[0].progress = detail::stage_progress(context, detail::stage_name(q));
+  std::optional<render::PairResult> pair;
+  if (q.mode == RenderMode::Both) {
+    // Both models together, pixel by pixel (paired samples, render/adaptive.h).
+    if (r.adaptive && context.note)
+      context.note("adaptive: a pilot of " + std::to_string(r.adaptive->pilot_spp) +
+                   " spp, then each pixel to a noise of " + short_number(r.adaptive->target_noise));
+    pair = render::render_pair(r.scene, models[0], models[1], r.adaptive);
+    r.spectral = std::move(pair->spectral);
+    r.rgb = std::move(pair->rgb);
+  } else {
+    (q.mode == RenderMode::Rgb ? r.rgb : r.spectral) = render::render(r.scene, models[0]);
+  }
+  detail::analyze_render(r, q, pair ? &*pair : nullptr, steps);
+  detail::require_finite(r.report, "the render's report");
   return r;
 }
 
@@ -578,6 +620,7 @@ Job make_render_job() {
   job.run_in_context = [](const Bound& b, const RunContext& context) {
     const RenderRequest q = render_request(b);
     if (b.flag("plan")) return render_plan(q);
+    if (b.given("shard") || b.flag("pilot") || b.given("sample_plan")) return render_part(b, q, context);
     const RenderOutputRequest o = render_output_request(b);
     const std::vector<std::string> paths = render_output_paths(q, o);
     RenderResult r = render_scene(q, context, [&] { refuse_existing(paths, o.force); });

@@ -20,8 +20,14 @@ namespace spectrad::io {
 void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
   if (im.width <= 0 || im.height <= 0 || im.width > 65536 || im.height > 65536)
     throw InputError({path, 0, "size"}, "image size must be in [1, 65536] per side");
-  if (im.channels.empty()) throw InputError({path, 0, "channels"}, "no channels");
+  if (im.channels.empty() && im.uint_channels.empty()) throw InputError({path, 0, "channels"}, "no channels");
   const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
+  for (const auto& [name, data] : im.uint_channels) {
+    if (im.channels.count(name)) throw InputError({path, 0, name}, "channel given both as float and as uint");
+    if (data.size() != n)
+      throw InputError({path, 0, name},
+                       "channel has " + std::to_string(data.size()) + " values for " + std::to_string(n) + " pixels");
+  }
   for (const auto& [name, data] : im.channels) {
     if (data.size() != n)
       throw InputError({path, 0, name},
@@ -48,6 +54,11 @@ void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
             fb.insert(c, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(data.data())),
                                     sizeof(float), sizeof(float) * static_cast<std::size_t>(im.width)));
           }
+          for (const auto& [c, data] : im.uint_channels) {
+            header.channels().insert(c, Imf::Channel(Imf::UINT));
+            fb.insert(c, Imf::Slice(Imf::UINT, const_cast<char*>(reinterpret_cast<const char*>(data.data())),
+                                    sizeof(std::uint32_t), sizeof(std::uint32_t) * static_cast<std::size_t>(im.width)));
+          }
           Imf::OutputFile file(tmp.c_str(), header);
           file.setFrameBuffer(fb);
           file.writePixels(im.height);
@@ -58,7 +69,7 @@ void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
       overwrite, ".exr");
 }
 
-ExrImage read_exr(const std::string& path, long max_pixels) {
+ExrImage read_exr(const std::string& path, long max_pixels, bool pixels) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError({path, 0, ""}, "no such file");
   try {
@@ -73,17 +84,27 @@ ExrImage read_exr(const std::string& path, long max_pixels) {
                                                     std::to_string(max_pixels));
     const std::size_t n = static_cast<std::size_t>(im.width) * im.height;
     Imf::FrameBuffer fb;
-    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+    const std::ptrdiff_t origin =
+        static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * im.width;
+    for (auto it = file.header().channels().begin(); pixels && it != file.header().channels().end(); ++it) {
+      if (it.channel().type == Imf::UINT) {
+        auto& u = im.uint_channels[it.name()];
+        u.assign(n, 0u);
+        char* base = reinterpret_cast<char*>(u.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(std::uint32_t));
+        fb.insert(it.name(), Imf::Slice(Imf::UINT, base, sizeof(std::uint32_t),
+                                        sizeof(std::uint32_t) * static_cast<std::size_t>(im.width)));
+        continue;
+      }
       auto& v = im.channels[it.name()];
       v.assign(n, 0.0f);
-      char* base = reinterpret_cast<char*>(v.data()) -
-                   (static_cast<std::ptrdiff_t>(dw.min.x) + static_cast<std::ptrdiff_t>(dw.min.y) * im.width) *
-                       static_cast<std::ptrdiff_t>(sizeof(float));
+      char* base = reinterpret_cast<char*>(v.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(float));
       fb.insert(it.name(),
                 Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(im.width)));
     }
-    file.setFrameBuffer(fb);
-    file.readPixels(dw.min.y, dw.max.y);
+    if (pixels) {
+      file.setFrameBuffer(fb);
+      file.readPixels(dw.min.y, dw.max.y);
+    }
     for (auto it = file.header().begin(); it != file.header().end(); ++it)
       if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
         im.attributes[it.name()] = s->value();

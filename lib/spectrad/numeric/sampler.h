@@ -2,8 +2,10 @@
 // The random numbers of one camera-sample stream: a pixel's replicate (render/renderer.h).
 //
 // Two kinds, selected per render (RenderOptions::sampler):
-//   independent  SplitMix64 (numeric/random.h): every request the next uniform, whatever its
-//                dimension; the samples of a stream are i.i.d.
+//   independent  SplitMix64 (numeric/random.h): within a sample every request the next uniform,
+//                whatever its dimension; each sample k its own generator, seeded by hash(stream
+//                seed, k), so the samples of a stream are i.i.d. and any sample can be drawn
+//                without the ones before it (a shard's range, render/shard.h).
 //   sobol        a padded, Owen-scrambled Sobol' sequence (as pbrt-v4's PaddedSobolSampler;
 //                Pharr, Jakob & Humphreys, pbrt 4th ed., Sec. 8.7.3): every request
 //                dimension d draws from the 2D Sobol' sequence (dimensions 0 and 1), Owen-
@@ -65,6 +67,7 @@ class PathSampler {
   /// A stream of `count` samples (>= 1; the Sobol' index permutation's length) from `seed`.
   PathSampler(SamplerKind kind, std::uint64_t seed, int count)
       : rng_(seed),
+        base_(seed),
         seed_(mix32(static_cast<std::uint32_t>(seed ^ (seed >> 32)))),
         count_(static_cast<std::uint32_t>(count < 1 ? 1 : count)),
         kind_(kind) {}
@@ -76,8 +79,12 @@ class PathSampler {
     log2c_ = bits;
     morton_ = morton;
   }
-  /// Begins sample `index` (< count) of the stream (the independent stream just goes on).
-  void start(std::uint32_t index) { index_ = index; }
+  /// Begins sample `index` of the stream (< count for the Sobol' kinds' permutation; the
+  /// independent kind reseeds from (seed, index)).
+  void start(std::uint32_t index) {
+    index_ = index;
+    if (kind_ == SamplerKind::Independent) rng_ = Rng(make_seed(base_, index, 0, 0x51a7ull));
+  }
   /// Uniform on [0, 1) for decision `dim` of the current sample.
   double get1d(std::uint32_t dim) {
     if (kind_ == SamplerKind::Independent) return ++draws_, rng_.uniform();
@@ -124,6 +131,7 @@ class PathSampler {
   // seed_ is already a hash (of the stream seed): one mix per dimension suffices.
   std::uint32_t dim_seed(std::uint32_t dim) const { return mix32(seed_ + dim * 0x9e3779b9u); }
   Rng rng_;
+  std::uint64_t base_;
   std::uint32_t seed_;
   std::uint32_t count_, index_ = 0;
   std::uint64_t morton_ = 0;

@@ -36,6 +36,7 @@
 
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
+#include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
 
 namespace spectrad::render {
@@ -73,5 +74,34 @@ PairResult render_pair(const scene::Scene& scene, const RenderOptions& spectral,
 
 /// InputError (context "adaptive options") for options out of range.
 void check_adaptive_options(const AdaptiveOptions& a);
+
+/// The pilot's outcome: each pixel's count for the main stage, and what the report gives of it.
+struct AdaptivePlan {
+  AdaptiveOptions options;
+  std::vector<int> need;  ///< per pixel, row-major: the main stage's sample pairs
+  XYZ white;              ///< the criterion's white
+  long long pixels_at_max = 0;
+  double seconds = 0;
+  int threads = 0;
+  Counters spectral, rgb;  ///< the pilot's samples
+};
+/// The pilot alone (render_pair's stage 1, the same numbers): the plan a sharded adaptive render
+/// takes its counts from (render/shard.h). Progress and cancellation as render_pair.
+AdaptivePlan adaptive_plan(const scene::Scene& scene, const RenderOptions& spectral, const RenderOptions& rgb,
+                           const AdaptiveOptions& adaptive);
+/// The main stage's units of a pixel whose count is `need` (appended to `out`): round r
+/// (pass 2 + r) adds min(pilot_spp 2^r, what is left), in replicates of the size
+/// replicates_for(need) gives, so the pixel ends with replicates as a fixed count of `need`
+/// would have them (render/film.h).
+void adaptive_units(int need, int pilot_spp, std::vector<Unit>& out);
+
+/// Closes the open replicate of a pixel's two models (s spectral, r RGB, from films fs, fr)
+/// and adds its term n m_s m_r^T to `cross`.
+void close_pair_unit(const Film& fs, const Film& fr, Film::Pixel& s, Film::Pixel& r, Eigen::Matrix3d& cross);
+/// The cross-covariance of the two means in XYZ, the replicate estimator of film.h over the
+/// pairs' replicates: (sum n_r m_s,r m_r,r^T - N m_s m_r^T) / ((R - 1) N), the RGB side through
+/// N (rgb_to_xyz); zero with fewer than two replicates. The replicates must be closed.
+Eigen::Matrix3d cross_covariance(const Film::Pixel& s, const Film::Pixel& r, const Eigen::Matrix3d& cross,
+                                 const Eigen::Matrix3d& rgb_to_xyz);
 
 }  // namespace spectrad::render

@@ -81,7 +81,6 @@ Eigen::Vector3d Film::add(Pixel& px, const SampledSpectrum& L, const SampledWave
     ++c.inf;
     return Eigen::Vector3d::Zero();
   }
-  px.sum += v;
   px.rep_sum += v;
   if (bins_ > 0 && !l.is_rgb())
     for (std::size_t q = 0; q < l.size(); ++q) {
@@ -93,12 +92,28 @@ Eigen::Vector3d Film::add(Pixel& px, const SampledSpectrum& L, const SampledWave
 
 Eigen::Vector3d Film::end_replicate(Pixel& px) const {
   if (px.rep_taken == 0) return Eigen::Vector3d::Zero();
+  // The pixel's sum is the sum of its replicates' (so pooled shards, each holding a share of
+  // every replicate, close the same way: render/shard.h).
+  px.sum += px.rep_sum;
   Eigen::Vector3d m = px.rep_sum / px.rep_taken;
   px.rep_sq.noalias() += px.rep_taken * m * m.transpose();
   ++px.replicates;
   px.rep_sum.setZero();
   px.rep_taken = 0;
   return m;
+}
+
+std::pair<Eigen::Vector3d, int> Film::take_open(Pixel& px) const {
+  std::pair<Eigen::Vector3d, int> r{px.rep_sum, px.rep_taken};
+  px.rep_sum.setZero();
+  px.rep_taken = 0;
+  return r;
+}
+
+void Film::open(Pixel& px, const Eigen::Vector3d& sum, int taken) const {
+  px.rep_sum = sum;
+  px.rep_taken = taken;
+  px.taken += taken;
 }
 
 void Film::write(int x, int y, Pixel px) {

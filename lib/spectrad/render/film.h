@@ -21,6 +21,7 @@
 // radiance in equal bins.
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -77,7 +78,7 @@ class Film {
 
   /// One pixel's running sums (a worker keeps one and resets it per pixel).
   struct Pixel {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();      ///< of the closed replicates
     int taken = 0;                                      ///< camera samples taken (dropped ones included)
     Eigen::Vector3d rep_sum = Eigen::Vector3d::Zero();  ///< the open replicate's sum
     int rep_taken = 0;
@@ -94,6 +95,12 @@ class Film {
                       const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const;
   /// Closes the pixel's open replicate; returns its mean (zero if it was empty).
   Eigen::Vector3d end_replicate(Pixel& px) const;
+  /// The open replicate's sum and samples taken, which it clears without closing (a shard's
+  /// share of a replicate, render/shard.h).
+  std::pair<Eigen::Vector3d, int> take_open(Pixel& px) const;
+  /// Opens a replicate holding `sum` over `taken` samples (pooled shards' shares; the pixel's
+  /// count grows by `taken`): closing it is what closing the samples added one by one does.
+  void open(Pixel& px, const Eigen::Vector3d& sum, int taken) const;
   /// Stores the pixel's means and covariance (an open replicate counts as closed; distinct
   /// pixels may be written from different threads).
   void write(int x, int y, Pixel px);

@@ -50,11 +50,17 @@ ModelRenderer::Stream ModelRenderer::stream(int x, int y, std::uint64_t pass, in
                 ? numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, 0, 0, id), count,
                                        numeric::morton2d(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y)))
                 : numeric::PathSampler(o_.sampler, numeric::make_seed(o_.seed, ux, uy, id), count),
-            numeric::Rng(numeric::make_seed(o_.seed, ux, uy, id + 1)),
+            numeric::make_seed(o_.seed, ux, uy, id + 1),
             {},
             0};
-  st.off = WavelengthSampler::offsets(st.lam);
+  numeric::Rng lam(st.lam_seed);
+  st.off = WavelengthSampler::offsets(lam);
   return st;
+}
+
+void fixed_units(int count, std::uint64_t pass, std::vector<Unit>& out) {
+  const int reps = replicates_for(count);
+  for (int r = 0; r < reps; ++r) out.push_back(Unit{pass, r, replicate_size(count, reps, r)});
 }
 
 Eigen::Vector3d ModelRenderer::add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& sc,
@@ -63,22 +69,32 @@ Eigen::Vector3d ModelRenderer::add_sample(const Film& film, int x, int y, Stream
   st.path.start(static_cast<std::uint32_t>(st.k));
   const Eigen::Vector2d j = o_.jitter ? st.path.get2d(kPixelDim) : Eigen::Vector2d(0.5, 0.5);
   const geometry::Ray ray = s_.camera.ray(x + j[0], y + j[1]);
-  if (ws_)
-    ws_->draw(st.off, st.k, st.lam, sc.l, sc.cmf_km);
-  else
+  if (ws_) {
+    // A generator per sample (the bands' rotation), so that any sample can be drawn alone.
+    numeric::Rng lam(numeric::make_seed(st.lam_seed, static_cast<std::uint64_t>(st.k), 0, 0));
+    ws_->draw(st.off, st.k, lam, sc.l, sc.cmf_km);
+  } else
     sc.l = SampledWavelengths::rgb();
   ++st.k;
   const SampledSpectrum L = integ_->radiance(ray, sc.l, st.path, c);
   return film.add(px, L, sc.l, sc.cmf_km, c);
 }
 
+void ModelRenderer::add_unit(const Film& film, int x, int y, const Unit& u, int lo, int hi, Film::Pixel& px,
+                             Scratch& sc, Counters& c) const {
+  if (lo >= hi) return;
+  Stream st = stream(x, y, u.pass, u.replicate, u.size);
+  st.k = lo;
+  while (st.k < hi) add_sample(film, x, y, st, px, sc, c);
+}
+
 void ModelRenderer::add_samples(const Film& film, int x, int y, int count, std::uint64_t pass, Film::Pixel& px,
                                 Scratch& sc, Counters& c) const {
-  const int reps = replicates_for(count);
-  for (int r = 0; r < reps; ++r) {
-    const int m = replicate_size(count, reps, r);
-    Stream st = stream(x, y, pass, r, m);
-    for (int k = 0; k < m; ++k) add_sample(film, x, y, st, px, sc, c);
+  thread_local std::vector<Unit> units;
+  units.clear();
+  fixed_units(count, pass, units);
+  for (const Unit& u : units) {
+    add_unit(film, x, y, u, 0, u.size, px, sc, c);
     film.end_replicate(px);
   }
 }

@@ -17,8 +17,10 @@
 // pass) (numeric/random.h), so the image does not depend on the thread count or
 // scheduling; both colour models use the same seeds, so their camera rays coincide.
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "spectrad/numeric/random.h"
 #include "spectrad/numeric/sampler.h"
@@ -43,6 +45,19 @@ inline int replicates_for(int count) { return count < 16 ? 1 : std::min(8, count
 /// Replicate r's share of `count` samples in `reps` replicates.
 inline int replicate_size(int count, int reps, int r) { return count / reps + (r < count % reps ? 1 : 0); }
 
+/// A unit of a pixel's samples: replicate `replicate` of pass `pass`, `size` samples drawn
+/// from one stream (ModelRenderer::stream). A pixel's samples are a list of units, each
+/// closed as one replicate of the covariance's estimator (render/film.h); a shard takes a
+/// range of every unit (render/shard.h).
+struct Unit {
+  std::uint64_t pass = 0;
+  int replicate = 0;
+  int size = 0;
+};
+/// The units of a fixed count from pass `pass`: replicates_for(count) replicates of
+/// replicate_size() samples each (appended to `out`).
+void fixed_units(int count, std::uint64_t pass, std::vector<Unit>& out);
+
 class PathIntegrator;
 struct Plan;
 
@@ -66,9 +81,9 @@ class ModelRenderer {
   /// pixel, pass and replicate start alike).
   struct Stream {
     numeric::PathSampler path;  ///< the pixel position and the path's decisions
-    numeric::Rng lam;           ///< the wavelength sequence's rotations
+    std::uint64_t lam_seed;     ///< the wavelength sequence's (its rotations; a sample's band choice)
     WavelengthSampler::Offsets off;
-    int k = 0;  ///< samples drawn
+    int k = 0;  ///< the next sample's index
   };
   /// `count`: the samples the replicate will take (the Sobol' sampler permutes that many).
   Stream stream(int x, int y, std::uint64_t pass, int replicate, int count) const;
@@ -76,8 +91,12 @@ class ModelRenderer {
   /// make_film()); returns the value added (zero when dropped, Film::add).
   Eigen::Vector3d add_sample(const Film& film, int x, int y, Stream& st, Film::Pixel& px, Scratch& scratch,
                              Counters& c) const;
-  /// `count` samples of pixel (x, y) from pass `pass`, as replicates_for(count) replicates
-  /// of sizes differing by at most one, each closed (Film::end_replicate).
+  /// Samples [lo, hi) of unit `u` of pixel (x, y) into px's open replicate (left open): each
+  /// sample k is the one a render of the whole unit draws at k.
+  void add_unit(const Film& film, int x, int y, const Unit& u, int lo, int hi, Film::Pixel& px, Scratch& scratch,
+                Counters& c) const;
+  /// `count` samples of pixel (x, y) from pass `pass`: its fixed_units(), each closed
+  /// (Film::end_replicate).
   void add_samples(const Film& film, int x, int y, int count, std::uint64_t pass, Film::Pixel& px, Scratch& scratch,
                    Counters& c) const;
   Film make_film() const;

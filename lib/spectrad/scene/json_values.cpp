@@ -2,6 +2,7 @@
 // (json_values.h).
 #include "spectrad/scene/detail/json_values.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -20,9 +21,16 @@ namespace spectrad::scene::json_values {
 
 using constants::kPi;
 
+void Context::read(const std::string& file) const {
+  if (files_read && std::find(files_read->begin(), files_read->end(), file) == files_read->end())
+    files_read->push_back(file);
+}
+
 std::string scene_file(const Context& c, const std::string& file) {
-  if (std::filesystem::path(file).is_absolute()) return file;
-  return (std::filesystem::path(c.base_dir) / file).string();
+  std::string path =
+      std::filesystem::path(file).is_absolute() ? file : (std::filesystem::path(c.base_dir) / file).string();
+  c.read(path);
+  return path;
 }
 
 Spectrum named_spectrum(const Context& c, const std::string& name, const std::string& path) {
@@ -33,6 +41,9 @@ Spectrum named_spectrum(const Context& c, const std::string& name, const std::st
     std::error_code ec;
     if (std::filesystem::exists(std::filesystem::path(c.base_dir) / file, ec)) n = candidate.string();
   }
+  std::error_code ec;
+  if (!file.empty() && std::filesystem::is_regular_file(n.substr(0, n.rfind('#')), ec))
+    c.read(n.substr(0, n.rfind('#')));
   try {
     return spectrum_or_metal(n, path, c.files);
   } catch (const InputError& e) {

@@ -181,6 +181,9 @@ class Scene {
   Scene& operator=(Scene&&) = default;
 
   std::string source;  ///< file path or "<builtin:default>"
+  /// The files the scene read besides its own text (meshes, textures, spectra, tables), as
+  /// resolved, in the order first read: what a render's identity hashes (api/part_file.h).
+  std::vector<std::string> files;
   Camera camera;
   RenderDefaults defaults;
   RgbSpace space = RgbSpace::LinRec709;

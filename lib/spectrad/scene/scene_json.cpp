@@ -345,6 +345,7 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
   Scene s;
   s.source = source;
   Context c{source, base_dir};
+  c.files_read = &s.files;
   Obj top(root, "", source);
   top.mark("description");
   if (top.has("description") && !root.at("description").is_string()) top.fail("must be a string", "description");

@@ -124,6 +124,9 @@ struct Context {
   /// Spectra read from files: Error, or Clamp ("extrapolate": "nearest", CIE 15 Sec. 7.2.2.1).
   Extrapolation files = Extrapolation::Error;
   const std::map<std::string, texture::Image>* images = nullptr;  ///< SceneOverrides::images
+  std::vector<std::string>* files_read = nullptr;                 ///< Scene::files, appended to
+  /// Records a file the scene reads (once).
+  void read(const std::string& file) const;
 };
 
 // Runs `f`, turning an input error of the library (which names a field, not where in the
