@@ -32,7 +32,10 @@ test: build
 
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
 # fails its test). The docs label (the docs' commands, covered by the cli test under the
-# sanitizers too) is left to `make test`.
+# sanitizers too) is left to `make test`. Built with clang (the release build is GCC's, so both
+# compilers build every test), with libFuzzer's coverage instrumentation as well: the same build
+# is the fuzz targets' (`make fuzz`), so CI compiles the library twice, not three times (clang
+# built it in 17 min of CPU against GCC's 33 with the sanitizers, measured on CI's two cores).
 SAN_BUILD ?= build-sanitize
 # The instrumented builds reuse the release build's sigmoid tables when it has them (fitting
 # them under the sanitizers takes minutes; the tables test refits chains in every build).
@@ -42,8 +45,10 @@ SIGMOID_TABLES = $(if $(wildcard $(BUILD)/lib/sigmoid/lin_p3d65.sigmoid),-DSPECT
 # file:line stacks. -O1 would halve the compile time but made the sanitized cli test run
 # 1119 s instead of 485 s, more than it saved.
 SAN_OPT = -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
+SAN_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DSPECTRAD_SANITIZE=ON -DSPECTRAD_FUZZ=ON $(SAN_OPT) $(SIGMOID_TABLES) $(CMAKE_FLAGS)
 test-sanitize: deps
-	cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_SANITIZE=ON $(SAN_OPT) $(SIGMOID_TABLES) $(CMAKE_FLAGS)
+	$(SAN_CONFIGURE)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -58,14 +63,14 @@ lint: deps
 # libFuzzer targets (clang): each runs FUZZ_SECONDS from its corpus in tests/fuzz/corpus;
 # new interesting inputs go to $(FUZZ_BUILD)/corpus-<target> (copy the useful ones, and
 # every crash, into the corpus). `make fuzz-smoke` is CI's short, reproducible run.
-FUZZ_BUILD ?= build-fuzz
+# The targets are built in the sanitizer build (SAN_BUILD: ASan + UBSan + coverage).
+FUZZ_BUILD = $(SAN_BUILD)
 FUZZ_SECONDS ?= 300
 FUZZ_FLAGS ?=
 FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj texture_names
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPECTRAD_FUZZ=ON $(SAN_OPT) $(SIGMOID_TABLES) \
-	  -DSPECTRAD_BUILD_APPS=OFF -DSPECTRAD_BUILD_TESTS=OFF
-	cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	$(SAN_CONFIGURE)
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_BUILD)/corpus-$$t $(FUZZ_BUILD)/artifacts; \
 	  echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \

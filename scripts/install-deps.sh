@@ -6,7 +6,8 @@ PKGS=(build-essential cmake ninja-build pkg-config python3
       libcli11-dev nlohmann-json3-dev libpng-dev libopenimageio-dev librsvg2-dev python3-jsonschema python3-scipy
       python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-nbclient python3-nbformat
       python3-ipykernel
-      clang libclang-rt-dev clang-format clang-tidy gnuplot-nox)
+      clang libclang-rt-dev clang-format clang-tidy gnuplot-nox
+      slurmctld slurmd slurm-client munge python3-distributed python3-dask parallel)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

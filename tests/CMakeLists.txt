@@ -145,3 +145,16 @@ add_test(NAME consumer
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer PROPERTIES LABELS install)
 endif()
+
+# Distributed runs (issue 29): a single-node Slurm cluster (munged, slurmctld, slurmd started and
+# stopped by the test) running a job array of shards and a merge, and a Dask LocalCluster of
+# worker processes for the Python path. Label `distributed`.
+if(SPECTRAD_HAVE_PYTHON AND TARGET spectrad_cli)
+  foreach(name slurm dask)
+    add_test(NAME distributed-${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/distributed/test_${name}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/distributed)
+    set_tests_properties(distributed-${name} PROPERTIES LABELS distributed TIMEOUT 900
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};SPECTRAD_BIN=$<TARGET_FILE:spectrad_cli>")
+  endforeach()
+endif()

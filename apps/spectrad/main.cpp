@@ -16,6 +16,7 @@
 #include "spectrad/api/job.h"
 #include "spectrad/api/sweep.h"
 #include "spectrad/error.h"
+#include "spectrad/io/text.h"
 #include "spectrad/render/renderer.h"
 
 namespace {
@@ -128,14 +129,18 @@ std::string sweep_value(double v) {
 }
 
 constexpr const char* kSweepUsage =
-    "usage: spectrad sweep NAME=START:STOP:N|NAME=v1,v2,... [...] [--json] -- SUBCOMMAND ARGS...\n"
+    "usage: spectrad sweep NAME=START:STOP:N|NAME=v1,v2,... [...] [--json] [--shard K/N] -- SUBCOMMAND ARGS...\n"
+    "       spectrad sweep --merge SHARD.json... [--json] [--plot OUT.svg]\n"
     "  runs the job SUBCOMMAND (any subcommand but list, bench, stress and the brdf listings) for N values\n"
     "  from START to STOP (evenly spaced; N = 1: START) or the listed values, at every point of the grid\n"
     "  (the first NAME slowest), in this process: {NAME} in ARGS takes the value (e.g. --position\n"
     "  0,0,{d}), else NAME is the parameter it sets (--NAME); prints the runs' scalar report fields as\n"
     "  CSV (or JSON rows with --json)\n"
     "  --plot OUT.svg|OUT.png  also plot the numeric fields against the first NAME (--y F1,F2: which;\n"
-    "                          default: those that vary); --force replaces an existing plot\n";
+    "                          default: those that vary); --force replaces an existing plot\n"
+    "  --shard K/N             only shard K of N of the grid's points (in grid order), printed as JSON\n"
+    "                          with what --merge needs (docs/distributed.md)\n"
+    "  --merge SHARD.json...   join the shards' JSON (every shard once, any order) into the sweep's table\n";
 
 int sweep_usage(const std::string& why) {
   std::cerr << "spectrad: error: sweep: " << why << "\n" << kSweepUsage;
@@ -198,14 +203,60 @@ void sweep_plot(const std::vector<SweepAxis>& axes, const std::vector<std::strin
                             "--plot");
 }
 
+// The sweep's table (CSV, or JSON rows with --json) and its plot; `command` is echoed in the JSON.
+int print_sweep(const nlohmann::ordered_json& report, const std::vector<SweepAxis>& axes,
+                const std::vector<std::string>& command, bool json, const std::string& plot,
+                const std::string& y_fields, bool force);
+
+std::vector<SweepAxis> axes_of(const nlohmann::ordered_json& identity) {
+  std::vector<SweepAxis> axes;
+  for (const auto& a : identity.at("axes"))
+    axes.push_back({a.at("name").get<std::string>(), a.at("values").get<std::vector<double>>()});
+  return axes;
+}
+
+// spectrad sweep --merge FILES...: the shards' reports joined (api::merge_sweeps).
+int merge_sweep_files(const std::vector<std::string>& files, bool json, const std::string& plot,
+                      const std::string& y_fields, bool force) {
+  std::vector<std::pair<std::string, nlohmann::ordered_json>> parts;
+  try {
+    for (const auto& f : files) {
+      nlohmann::ordered_json j;
+      try {
+        j = nlohmann::ordered_json::parse(spectrad::read_text_file(f));
+      } catch (const nlohmann::ordered_json::exception& e) {
+        throw spectrad::InputError({f, 0, "json"}, std::string("is not JSON: ") + e.what());
+      }
+      parts.emplace_back(f, std::move(j));
+    }
+    const nlohmann::ordered_json merged = spectrad::api::merge_sweeps(parts);
+    std::vector<std::string> command;
+    if (parts[0].second.contains("command")) command = parts[0].second["command"].get<std::vector<std::string>>();
+    return print_sweep(merged, axes_of(parts[0].second.at("identity")), command, json, plot, y_fields, force);
+  } catch (const spectrad::InputError& e) {
+    std::cerr << "spectrad: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
 int run_sweep(int argc, char** argv) {
   std::vector<SweepAxis> axes;
-  bool json = false, force = false;
-  std::string plot, y_fields;
+  bool json = false, force = false, merge = false;
+  std::string plot, y_fields, shard_text;
+  std::vector<std::string> merge_files;
   int i = 2;
   for (; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--") break;
+    if (a == "--merge") {
+      merge = true;
+      continue;
+    }
+    if (a == "--shard") {
+      if (i + 1 >= argc) return sweep_usage("--shard needs K/N");
+      shard_text = argv[++i];
+      continue;
+    }
     if (a == "--json") {
       json = true;
       continue;
@@ -223,11 +274,30 @@ int run_sweep(int argc, char** argv) {
       std::cout << "Run a job over a grid of its numeric parameters, in one process\n" << kSweepUsage;
       return 0;
     }
+    if (merge) {
+      merge_files.push_back(a);
+      continue;
+    }
     try {
       axes.push_back(spectrad::api::parse_sweep_axis(a));
     } catch (const spectrad::InputError& e) {
       return sweep_usage(e.reason());
     }
+  }
+  if (merge) {
+    if (i < argc) return sweep_usage("--merge joins shards' JSON files: no subcommand after --");
+    if (!shard_text.empty()) return sweep_usage("--merge joins the shards: not with --shard");
+    if (merge_files.empty()) return sweep_usage("--merge needs the shards' JSON files");
+    return merge_sweep_files(merge_files, json, plot, y_fields, force);
+  }
+  spectrad::render::Shard shard;
+  if (!shard_text.empty()) {
+    try {
+      shard = spectrad::render::parse_shard(shard_text, "sweep", "--shard");
+    } catch (const spectrad::InputError& e) {
+      return sweep_usage(e.reason());
+    }
+    if (!plot.empty()) return sweep_usage("a shard holds part of the grid: plot the merged sweep (--merge ... --plot)");
   }
   if (axes.empty()) return sweep_usage("no NAME=START:STOP:N to sweep");
   if (i >= argc - 1) return sweep_usage("no subcommand after --");
@@ -262,11 +332,24 @@ int run_sweep(int argc, char** argv) {
   if (!captured.job) return 0;  // --help, or the default scene printed: nothing to sweep
   nlohmann::ordered_json report;
   try {
-    report = spectrad::api::sweep({captured.job->name, axes, captured.args});
+    report = spectrad::api::sweep({captured.job->name, axes, captured.args, shard});
   } catch (const spectrad::InputError& e) {
     std::cerr << "spectrad: error: " << e.what() << "\n";
     return 2;
   }
+  if (shard.count > 1) {  // the part: JSON with what the merge checks
+    nlohmann::ordered_json j;
+    j["command"] = command;
+    for (const char* k : {"job", "axes", "fields", "rows", "shard", "points", "identity"}) j[k] = report[k];
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  return print_sweep(report, axes, command, json, plot, y_fields, force);
+}
+
+int print_sweep(const nlohmann::ordered_json& report, const std::vector<SweepAxis>& axes,
+                const std::vector<std::string>& command, bool json, const std::string& plot,
+                const std::string& y_fields, bool force) {
   std::vector<std::string> keys = report["fields"].get<std::vector<std::string>>();
   std::vector<nlohmann::ordered_json> rows(report["rows"].begin(), report["rows"].end());
   if (!plot.empty()) try {

@@ -225,9 +225,11 @@ void bind_jobs(py::module_& m) {
       "(the JSON `spectrad <job> --json` prints).");
   m.def(
       "sweep",
-      [](const std::string& job, const py::dict& axes, const py::kwargs& kw) {
+      [](const std::string& job, const py::dict& axes, const py::object& sweep_shard, const py::kwargs& kw) {
         api::SweepRequest q;
         q.job = api::job(job).name;
+        if (!sweep_shard.is_none())
+          q.shard = render::parse_shard(py::str(sweep_shard).cast<std::string>(), "sweep", "sweep_shard");
         for (const auto& [k, v] : axes) {
           const std::string name = py::str(k);
           if (py::isinstance<py::str>(v)) {  // "START:STOP:N" or "v1,v2,...", as on the command line
@@ -253,11 +255,29 @@ void bind_jobs(py::module_& m) {
         }
         return to_python(r);
       },
-      py::arg("job"), py::arg("axes"),
+      py::arg("job"), py::arg("axes"), py::kw_only(), py::arg("sweep_shard") = py::none(),
       "Runs a job over a grid of its numeric parameters (the command line's `spectrad sweep`): axes maps a "
       "parameter's name (or a {NAME} written in a text argument, e.g. position='0,0,{d}') to its values, a "
       "sequence of numbers or 'START:STOP:N'; the first axis varies slowest. The other keywords are the job's. "
-      "Returns {job, axes, fields, rows}: one row per point, the axes' values and the report's scalar fields.");
+      "Returns {job, axes, fields, rows}: one row per point, the axes' values and the report's scalar fields. "
+      "sweep_shard='K/N': only shard K of N of the points (the command line's --shard), with what "
+      "merge_sweeps needs (shard, points, identity, each row's point).");
+  m.def(
+      "merge_sweeps",
+      [](const py::list& parts) {
+        std::vector<std::pair<std::string, api::Report>> ps;
+        const py::object dumps = py::module_::import("json").attr("dumps");
+        for (std::size_t k = 0; k < parts.size(); ++k) {
+          const py::object p = parts[k];
+          ps.emplace_back("parts[" + std::to_string(k) + "]",
+                          api::Report::parse(dumps(p, py::arg("allow_nan") = false).cast<std::string>()));
+        }
+        return to_python(api::merge_sweeps(ps));
+      },
+      py::arg("parts"),
+      "Joins the shards of one sweep (spectrad.sweep(..., sweep_shard='K/N') reports, any order, every shard "
+      "once) into the whole sweep's {job, axes, fields, rows}, rows in grid order. ValueError naming the part "
+      "and its field for another sweep's, a repeated or a missing shard.");
   for (const api::Job& j : api::jobs()) {
     // A job with a richer function of its own (spectrad.render: the images too) keeps it.
     if (py::hasattr(m, j.python_name().c_str())) continue;

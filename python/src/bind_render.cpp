@@ -9,6 +9,7 @@
 #include "common.h"
 #include "spectrad/api/diverge_image.h"
 #include "spectrad/api/render_job.h"
+#include "spectrad/api/shard_jobs.h"
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/light/delta.h"
@@ -216,6 +217,19 @@ py::object run_render(const py::object& scene_arg, const py::object& progress, c
   if (!arrays.images.empty())
     q.overrides.images = std::make_shared<const std::map<std::string, texture::Image>>(std::move(arrays.images));
   if (b.flag("plan")) return to_python(api::render_plan(q));
+  if (b.given("shard") || b.flag("pilot") || b.given("sample_plan")) {  // a part or a pilot plan: its report
+    std::atomic<bool> cancel{false};
+    const api::RunContext context = interruptible(cancel, progress);
+    api::Report rep;
+    try {
+      py::gil_scoped_release release;
+      rep = api::render_part(b, q, context);
+    } catch (const render::Cancelled& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
+      throw py::error_already_set();
+    }
+    return to_python(rep);
+  }
   const bool write = b.given("output");
   const api::RenderOutputRequest o = api::render_output_request(b);
   const std::vector<std::string> paths = write ? api::render_output_paths(q, o) : std::vector<std::string>{};

@@ -70,3 +70,42 @@ TEST_CASE("sweep: a failing point ends it, named; an axis must set something", "
   const api::Report r = api::sweep(o);
   CHECK(r["rows"][1]["R"].get<double>() == Approx(1.0 / 9.0).epsilon(1e-14));  // ((n - 1) / (n + 1))^2, n = 2
 }
+
+TEST_CASE("sweep: shards of the grid join to the whole sweep; another sweep's, a repeated or a missing one is named",
+          "[api][sweep][shard]") {
+  // 3 x 5 = 15 points in 4 shards (uneven: 3, 4, 4, 4), joined in any order.
+  api::SweepRequest q{"optics fresnel",
+                      {api::parse_sweep_axis("angle-deg=0:80:5"), api::parse_sweep_axis("outside-ior=1,1.2,1.33")},
+                      {{"ior", std::vector<double>{1.5}}}};
+  const api::Report whole = api::sweep(q);
+  std::vector<std::pair<std::string, api::Report>> parts;
+  for (int k : {3, 1, 0, 2}) {
+    q.shard = render::Shard{k, 4};
+    parts.emplace_back("s" + std::to_string(k), api::sweep(q));
+    const auto [lo, hi] = render::shard_range(15, q.shard);
+    CHECK(parts.back().second.at("rows").size() == static_cast<std::size_t>(hi - lo));
+    CHECK(parts.back().second.at("rows")[0].at("point") == lo);
+  }
+  CHECK(api::merge_sweeps(parts) == whole);
+  // a shard missing, repeated, of another count, of another sweep (another argument)
+  auto refused = [](std::vector<std::pair<std::string, api::Report>> ps) {
+    try {
+      api::merge_sweeps(ps);
+    } catch (const InputError& e) {
+      return e.where().source + ":" + e.where().field;
+    }
+    return std::string("accepted");
+  };
+  CHECK(refused({parts[0], parts[1], parts[2]}) == "sweep:parts");
+  CHECK(refused({parts[0], parts[1], parts[2], parts[3], {"again", parts[1].second}}) == "again:shard");
+  q.shard = render::Shard{0, 3};
+  CHECK(refused({parts[0], parts[1], parts[2], {"of3", api::sweep(q)}}) == "of3:shard");
+  q.shard = render::Shard{2, 4};
+  q.args = {{"ior", std::vector<double>{1.6}}};
+  std::vector<std::pair<std::string, api::Report>> other = {parts[0], parts[1], parts[3], {"other", api::sweep(q)}};
+  CHECK(refused(other) == "other:identity");
+  api::Report cut = parts[0].second;
+  cut["rows"].erase(0);
+  CHECK(refused({{"cut", cut}, parts[1], parts[2], parts[3]}) == "cut:rows");
+  CHECK(refused({{"whole", whole}}) == "whole:shard");
+}

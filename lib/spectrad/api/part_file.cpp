@@ -48,7 +48,7 @@ std::string content_digest(const io::ExrImage& im, const std::string& prefix) {
     if (k.rfind(prefix, 0) == 0 && k != prefix + "digest") d.add(k).add(v);
   for (const auto& [name, words] : im.uint_channels) {
     d.add(name);
-    d.add(words.data(), words.size() * sizeof(std::uint32_t));
+    d.add_words(words.data(), words.size());
   }
   return d.hex();
 }
@@ -355,7 +355,14 @@ void write_part(const std::string& path, const PartFile& p, bool overwrite) {
 }
 
 PartFile read_part(const std::string& path, bool data) {
-  const io::ExrImage im = io::read_exr(path, 64L * 1024 * 1024, data);
+  PartFile p;
+  io::ExrImage scratch;
+  read_part_into(path, p, scratch, data);
+  return p;
+}
+
+void read_part_into(const std::string& path, PartFile& p, io::ExrImage& im, bool data) {
+  io::read_exr_into(path, im, 64L * 1024 * 1024, data);
   const Reader r{im, path, kPart};
   const auto f = im.attributes.find(std::string(kPart) + "format");
   if (f == im.attributes.end() || f->second != kPartFormat)
@@ -363,7 +370,8 @@ PartFile read_part(const std::string& path, bool data) {
                                               ? "missing: not a spectrad part file"
                                               : "'" + f->second + "' is not '" + kPartFormat + "'");
   if (data) r.check_digest();
-  PartFile p;
+  std::vector<render::PartSums> models = std::move(p.models);  // their storage reused
+  p = PartFile{};
   p.path = path;
   p.identity = r.json("identity");
   p.request = r.json("request");
@@ -394,6 +402,12 @@ PartFile read_part(const std::string& path, bool data) {
   for (const std::string side : {"spectral", "rgb"}) {
     if (sides.find(side) == std::string::npos) continue;
     render::PartSums m;
+    if (!models.empty()) {
+      m = std::move(models.front());
+      models.erase(models.begin());
+    }
+    m.plan.clear();
+    m.bin_count = 0;
     m.model = side == "rgb" ? render::ColorModel::Rgb : render::ColorModel::Spectral;
     m.width = im.width;
     m.height = im.height;
@@ -405,9 +419,10 @@ PartFile read_part(const std::string& path, bool data) {
     for (const auto& s : notes) m.plan.push_back(s.is_string() ? s.get<std::string>() : s.dump());
     if (data) {
       while (im.uint_channels.count(side + ".bin" + std::to_string(m.bin_count) + ".hi")) ++m.bin_count;
-      m.sum.assign(n * static_cast<std::size_t>(slots) * 3, 0.0);
-      m.taken.assign(n * static_cast<std::size_t>(slots), 0);
-      m.bins.assign(n * static_cast<std::size_t>(m.bin_count), 0.0);
+      // Every element is read below: sized, not zeroed.
+      m.sum.resize(n * static_cast<std::size_t>(slots) * 3);
+      m.taken.resize(n * static_cast<std::size_t>(slots));
+      m.bins.resize(n * static_cast<std::size_t>(m.bin_count));
       for (int j = 0; j < slots; ++j) {
         const std::string u = side + ".u" + std::to_string(j);
         const auto& c = r.channel(u + ".n");
@@ -423,7 +438,6 @@ PartFile read_part(const std::string& path, bool data) {
     p.models.push_back(std::move(m));
   }
   if (data && p.plan.rfind("adaptive", 0) == 0) p.need = get_need(r, 1 << 20);
-  return p;
 }
 
 void write_pilot(const std::string& path, const PilotFile& p, bool overwrite) {

@@ -28,6 +28,7 @@
 
 #include "spectrad/api/job.h"
 #include "spectrad/api/render_job.h"
+#include "spectrad/io/exr.h"
 #include "spectrad/render/adaptive.h"
 #include "spectrad/render/shard.h"
 
@@ -66,6 +67,8 @@ void write_part(const std::string& path, const PartFile& part, bool overwrite);
 /// InputError naming the file and the attribute or channel otherwise. `data` false: the
 /// attributes only (the channels are neither read nor checked).
 PartFile read_part(const std::string& path, bool data = true);
+/// The same into `part`, reusing its sums' storage and `scratch`'s (parts read in turn).
+void read_part_into(const std::string& path, PartFile& part, io::ExrImage& scratch, bool data = true);
 
 struct PilotFile {
   std::string path;

@@ -61,20 +61,34 @@ std::string output_of(const RenderRequest& q, const RenderOutputRequest& o, cons
 // The pixel's units in a shard: each taken count against the shard's range (a part holding
 // other counts is refused, naming the channel and pixel).
 void check_part_counts(const PartFile& p, const render::SamplePlan& plan) {
+  // A pixel's shares depend on its count alone: each count's once.
+  std::map<int, std::vector<int>> share_of;
   std::vector<render::Unit> units;
+  const auto shares = [&](std::size_t i, int slots) -> const std::vector<int>& {
+    const int count = plan.need.empty() ? plan.spp : plan.need[i];
+    auto it = share_of.find(count);
+    if (it != share_of.end()) return it->second;
+    units.clear();
+    plan.units(i, units);
+    if (static_cast<int>(units.size()) > slots)
+      throw InputError({p.path, 0, "spectrad.part.slots"}, "has " + std::to_string(slots) +
+                                                               " unit slots where the plan's " + std::to_string(count) +
+                                                               " samples need " + std::to_string(units.size()));
+    std::vector<int> w(static_cast<std::size_t>(slots), 0);
+    for (std::size_t j = 0; j < units.size(); ++j) {
+      const auto [lo, hi] = render::shard_range(units[j].size, p.shard);
+      w[j] = hi - lo;
+    }
+    return share_of.emplace(count, std::move(w)).first->second;
+  };
   for (const render::PartSums& m : p.models) {
     const std::string side = m.model == render::ColorModel::Rgb ? "rgb" : "spectral";
     for (int y = 0; y < m.height; ++y)
       for (int x = 0; x < m.width; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(m.width) + x;
-        units.clear();
-        plan.units(i, units);
+        const std::vector<int>& want_of = shares(i, m.slots);
         for (int j = 0; j < m.slots; ++j) {
-          int want = 0;
-          if (j < static_cast<int>(units.size())) {
-            const auto [lo, hi] = render::shard_range(units[static_cast<std::size_t>(j)].size, p.shard);
-            want = hi - lo;
-          }
+          const int want = want_of[static_cast<std::size_t>(j)];
           const std::uint32_t got = m.taken[i * static_cast<std::size_t>(m.slots) + static_cast<std::size_t>(j)];
           if (got != static_cast<std::uint32_t>(want))
             throw InputError({p.path, 0, side + ".u" + std::to_string(j) + ".n"},
@@ -105,6 +119,10 @@ Report render_part(const Bound& b, const RenderRequest& q, const RunContext& con
   if (pilot && shard_text) refuse(kRender, "pilot", "writes the plan that the shards read: not with `shard`");
   if (plan_file && !shard_text) refuse(kRender, "sample_plan", "is read by a shard: give `shard` too");
   const render::Shard shard = shard_text ? render::parse_shard(*shard_text, kRender, "shard") : render::Shard{};
+  if (q.overrides.images && !q.overrides.images->empty())
+    refuse(kRender, shard_text ? "shard" : "pilot",
+           "needs the scene's textures as files (a merge reloads the scene from its files; arrays in memory do not "
+           "travel)");
   const RenderOutputRequest o = render_output_request(b);
   detail::RenderSteps steps;
   RenderResult r = detail::prepare_render(q, steps);
@@ -251,9 +269,11 @@ RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
   double seconds = 0;
   int threads = 0;
   Report order = Report::array();
+  PartFile p;
+  io::ExrImage scratch;
   for (const auto& [index, k] : by_shard) {
     if (context.cancel && context.cancel->load()) throw render::Cancelled("merge cancelled; no output was written");
-    PartFile p = read_part(heads[k].path, true);
+    read_part_into(heads[k].path, p, scratch, true);
     if (index == 0) {
       plan = plan_of(r, p.need);
       pilot = p.pilot;
@@ -262,7 +282,7 @@ RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
       throw InputError({p.path, 0, "plan.need"}, "the counts are not those of the plan '" + p.plan + "'");
     check_part_counts(p, plan);
     if (pooled.empty())
-      pooled = std::move(p.models);
+      pooled = p.models;
     else
       for (std::size_t mi = 0; mi < pooled.size(); ++mi) render::pool_into(pooled[mi], p.models[mi]);
     seconds += p.seconds;

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <type_traits>
+#include <variant>
 
 #include "spectrad/error.h"
 
@@ -99,6 +102,31 @@ SweepAxis parse_sweep_axis(const std::string& a) {
   return ax;
 }
 
+namespace {
+
+Report value_json(const Value& v) {
+  return std::visit(
+      [](const auto& x) -> Report {
+        using T = std::decay_t<decltype(x)>;
+        if constexpr (std::is_same_v<T, std::monostate>)
+          return nullptr;
+        else
+          return Report(x);
+      },
+      v);
+}
+
+// What every shard of one sweep shares: the version, the job, the axes and their values, the
+// other arguments (in the order given).
+Report sweep_identity(const SweepRequest& q) {
+  Report axes = Report::array(), args = Report::array();
+  for (const SweepAxis& ax : q.axes) axes.push_back({{"name", ax.name}, {"values", ax.values}});
+  for (const Arg& a : q.args) args.push_back({{"name", a.name}, {"value", value_json(a.value)}});
+  return {{"version", version()}, {"job", q.job}, {"axes", axes}, {"args", args}};
+}
+
+}  // namespace
+
 Report sweep(const SweepRequest& q, const RunContext& context) {
   const Job& job = api::job(q.job);
   if (q.axes.empty()) refuse("no axis to sweep: give NAME=START:STOP:N or NAME=v1,v2,...");
@@ -112,9 +140,12 @@ Report sweep(const SweepRequest& q, const RunContext& context) {
   }
   std::vector<std::string> fields;
   Report rows = Report::array();
-  for (std::size_t p = 0; p < points; ++p) {
+  const bool sharded = q.shard.count > 1;
+  const auto [first, last] = render::shard_range(static_cast<int>(points), q.shard);
+  for (auto p = static_cast<std::size_t>(first); p < static_cast<std::size_t>(last); ++p) {
     Args args = q.args;
     Report row = Report::object();
+    if (sharded) row["point"] = p;
     std::string where;
     std::size_t rest = p;
     std::vector<std::size_t> index(q.axes.size());
@@ -153,7 +184,77 @@ Report sweep(const SweepRequest& q, const RunContext& context) {
   }
   Report axes = Report::array();
   for (const SweepAxis& ax : q.axes) axes.push_back(ax.name);
-  return {{"job", job.name}, {"axes", axes}, {"fields", fields}, {"rows", rows}};
+  Report r{{"job", job.name}, {"axes", axes}, {"fields", fields}, {"rows", rows}};
+  if (sharded) {
+    r["shard"] = render::to_string(q.shard);
+    r["points"] = points;
+    r["identity"] = sweep_identity(q);
+  }
+  return r;
+}
+
+Report merge_sweeps(const std::vector<std::pair<std::string, Report>>& parts) {
+  if (parts.empty()) throw InputError({kSweep, 0, "parts"}, "give the shards' reports");
+  struct Part {
+    const std::string* name;
+    const Report* r;
+    render::Shard shard;
+  };
+  std::vector<Part> ps;
+  for (const auto& [name, r] : parts) {
+    for (const char* key : {"shard", "points", "identity", "rows", "fields", "job", "axes"})
+      if (!r.is_object() || !r.contains(key))
+        throw InputError({name, 0, key}, "missing: not a sweep shard's report (sweep with `shard`)");
+    if (!r.at("shard").is_string()) throw InputError({name, 0, "shard"}, "is not K/N");
+    ps.push_back({&name, &r, render::parse_shard(r.at("shard").get<std::string>(), name, "shard")});
+  }
+  const Part& a = ps.front();
+  std::map<int, const Part*> by;
+  for (const Part& p : ps) {
+    if (*p.r->find("identity") != a.r->at("identity"))
+      throw InputError({*p.name, 0, "identity"}, "is another sweep's (" + *a.name +
+                                                     " has another job, axes, "
+                                                     "arguments or version)");
+    if (p.shard.count != a.shard.count)
+      throw InputError({*p.name, 0, "shard"}, "is shard " + render::to_string(p.shard) + " where " + *a.name +
+                                                  " is of " + std::to_string(a.shard.count));
+    if (by.count(p.shard.index))
+      throw InputError({*p.name, 0, "shard"},
+                       "shard " + render::to_string(p.shard) + " again (" + *by[p.shard.index]->name + " is it too)");
+    by[p.shard.index] = &p;
+  }
+  if (static_cast<int>(by.size()) != a.shard.count) {
+    std::string missing;
+    for (int s = 0; s < a.shard.count && missing.size() < 200; ++s)
+      if (!by.count(s)) missing += (missing.empty() ? "" : ", ") + std::to_string(s);
+    throw InputError({kSweep, 0, "parts"}, "shard(s) " + missing + " of " + std::to_string(a.shard.count) +
+                                               " missing (" + std::to_string(by.size()) + " given)");
+  }
+  // Rows in grid order, each shard's the points its range holds; the fields in the order first seen.
+  const auto points = a.r->at("points").get<std::size_t>();
+  Report rows = Report::array();
+  std::vector<std::string> fields;
+  for (const auto& [index, p] : by) {
+    const auto [lo, hi] = render::shard_range(static_cast<int>(points), p->shard);
+    const Report& rs = p->r->at("rows");
+    if (!rs.is_array() || rs.size() != static_cast<std::size_t>(hi - lo))
+      throw InputError({*p->name, 0, "rows"}, "has " + std::to_string(rs.is_array() ? rs.size() : 0) +
+                                                  " rows where shard " + render::to_string(p->shard) + " of " +
+                                                  std::to_string(points) + " points has " + std::to_string(hi - lo));
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+      const Report& row = rs[k];
+      if (!row.is_object() || !row.contains("point") || row.at("point") != lo + static_cast<int>(k))
+        throw InputError({*p->name, 0, "rows"}, "row " + std::to_string(k) + " is not point " +
+                                                    std::to_string(lo + static_cast<int>(k)) + " of the grid");
+      Report out = row;
+      out.erase("point");
+      rows.push_back(std::move(out));
+    }
+    for (const auto& f : p->r->at("fields"))
+      if (std::find(fields.begin(), fields.end(), f.get<std::string>()) == fields.end())
+        fields.push_back(f.get<std::string>());
+  }
+  return {{"job", a.r->at("job")}, {"axes", a.r->at("axes")}, {"fields", fields}, {"rows", rows}};
 }
 
 }  // namespace spectrad::api

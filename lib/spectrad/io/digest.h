@@ -17,6 +17,12 @@ class Digest {
     for (std::size_t i = 0; i < bytes; ++i) h_ = (h_ ^ p[i]) * 1099511628211ull;
     return *this;
   }
+  /// 32-bit words, one FNV-1a step per word instead of per byte (a quarter of the steps for
+  /// the channels of a part file; a different digest than add() of the same bytes).
+  Digest& add_words(const std::uint32_t* w, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ w[i]) * 1099511628211ull;
+    return *this;
+  }
   /// A string with its length first, so that ("ab", "c") and ("a", "bc") differ.
   Digest& add(std::string_view s) {
     const std::uint64_t n = s.size();

@@ -70,12 +70,29 @@ void write_exr(const std::string& path, const ExrImage& im, bool overwrite) {
 }
 
 ExrImage read_exr(const std::string& path, long max_pixels, bool pixels) {
+  ExrImage im;
+  read_exr_into(path, im, max_pixels, pixels);
+  return im;
+}
+
+void read_exr_into(const std::string& path, ExrImage& im, long max_pixels, bool pixels) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError({path, 0, ""}, "no such file");
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
-    ExrImage im;
+    // Keep the storage of the channels this file has too; drop the others.
+    std::map<std::string, std::vector<float>> floats;
+    std::map<std::string, std::vector<std::uint32_t>> uints;
+    for (auto it = file.header().channels().begin(); pixels && it != file.header().channels().end(); ++it) {
+      const bool uint = it.channel().type == Imf::UINT;
+      if (uint && im.uint_channels.count(it.name())) uints[it.name()] = std::move(im.uint_channels[it.name()]);
+      if (!uint && im.channels.count(it.name())) floats[it.name()] = std::move(im.channels[it.name()]);
+    }
+    im.channels = std::move(floats);
+    im.uint_channels = std::move(uints);
+    im.attributes.clear();
+    im.chromaticities.reset();
     im.width = dw.max.x - dw.min.x + 1;
     im.height = dw.max.y - dw.min.y + 1;
     if (im.width <= 0 || im.height <= 0 || static_cast<long>(im.width) * im.height > max_pixels)
@@ -89,14 +106,14 @@ ExrImage read_exr(const std::string& path, long max_pixels, bool pixels) {
     for (auto it = file.header().channels().begin(); pixels && it != file.header().channels().end(); ++it) {
       if (it.channel().type == Imf::UINT) {
         auto& u = im.uint_channels[it.name()];
-        u.assign(n, 0u);
+        u.resize(n);  // every value is read
         char* base = reinterpret_cast<char*>(u.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(std::uint32_t));
         fb.insert(it.name(), Imf::Slice(Imf::UINT, base, sizeof(std::uint32_t),
                                         sizeof(std::uint32_t) * static_cast<std::size_t>(im.width)));
         continue;
       }
       auto& v = im.channels[it.name()];
-      v.assign(n, 0.0f);
+      v.resize(n);
       char* base = reinterpret_cast<char*>(v.data()) - origin * static_cast<std::ptrdiff_t>(sizeof(float));
       fb.insert(it.name(),
                 Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * static_cast<std::size_t>(im.width)));
@@ -113,7 +130,6 @@ ExrImage read_exr(const std::string& path, long max_pixels, bool pixels) {
       im.chromaticities =
           std::array<float, 8>{c.red.x, c.red.y, c.green.x, c.green.y, c.blue.x, c.blue.y, c.white.x, c.white.y};
     }
-    return im;
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {

@@ -34,5 +34,8 @@ void write_exr(const std::string& path, const ExrImage& image, bool overwrite = 
 /// `max_pixels` are refused before allocating (InputError).
 /// `pixels` false: the size and attributes only (no channel is read).
 ExrImage read_exr(const std::string& path, long max_pixels = 64L * 1024 * 1024, bool pixels = true);
+/// The same into `im`, reusing its channels' storage where names and sizes repeat (many files
+/// of one layout read in turn: the pages are not allocated, faulted and zeroed again).
+void read_exr_into(const std::string& path, ExrImage& im, long max_pixels = 64L * 1024 * 1024, bool pixels = true);
 
 }  // namespace spectrad::io

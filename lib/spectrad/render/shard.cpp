@@ -105,6 +105,7 @@ std::vector<PartSums> render_shard(const scene::Scene& s, const std::vector<Rend
   }
   std::mutex mu;
   std::vector<double> seconds(models.size(), 0.0);
+  const auto t_start = Clock::now();
   for_each_tile(
       w, h, first.tile, first.threads,
       [&](int x0, int y0, int x1, int y1) {
@@ -144,7 +145,12 @@ std::vector<PartSums> render_shard(const scene::Scene& s, const std::vector<Rend
       },
       first.progress, first.cancel);
   if (first.cancel && first.cancel->load()) throw Cancelled("render cancelled; no output was written");
-  for (std::size_t m = 0; m < models.size(); ++m) parts[m].seconds = seconds[m];
+  // Wall-clock seconds of each model: the shard's, split by the models' summed thread times
+  // (render_pair's rule).
+  const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
+  double total = 1e-12;
+  for (double s : seconds) total += s;
+  for (std::size_t m = 0; m < models.size(); ++m) parts[m].seconds = wall * seconds[m] / total;
   return parts;
 }
 
