@@ -60,6 +60,11 @@ void print_comparison(const Json& r) {
 }
 
 void print_part(const Json& r) {
+  if (r.contains("parts")) {  // merge --partial
+    std::cout << "pooled " << r["parts"].size() << " parts (shards " << r["shards"].get<std::string>() << ") in "
+              << fmt(num(r["timing_s"]["read_and_pool"]), 3) << " s\nwrote: " << r["part"].get<std::string>() << "\n";
+    return;
+  }
   const Json& c = r["counters"];
   if (r.contains("pilot")) {
     std::cout << "pilot of " << r["scene"].get<std::string>() << "  " << r["width"] << "x" << r["height"]

@@ -223,3 +223,56 @@ TEST_CASE("part files: the request survives its JSON, and the identity names wha
   CHECK(api::identity_difference(a, b, "B") == "seed is 1 where B has 2");
   CHECK(api::identity_difference(a, a, "B").empty());
 }
+
+TEST_CASE("merge: a tree of merges (partial merges into parts) gives the one-process render", "[api][shard]") {
+  const test::InFreshFolder folder("spectrad-shard-tree");
+  write_scene();
+  const api::Report one = api::job("render").run(with(kRender, {{"output", std::string("one.exr")}}));
+  for (int k = 0; k < 6; ++k) shard(k, 6);
+  auto partial = [](const std::vector<std::string>& parts, const std::string& out) {
+    return api::job("merge").run({{"parts", parts}, {"output", out}, {"partial", true}});
+  };
+  CHECK(partial({"p2.exr", "p0.exr", "p1.exr"}, "g0.exr").at("shards") == "0-2/6");
+  CHECK(partial({"p4.exr", "p3.exr"}, "g1.exr").at("shards") == "3-4/6");
+  CHECK(api::read_part("g0.exr", false).shard.text() == "0-2/6");
+  // a part again inside a group, and a gap, are named
+  try {
+    partial({"g0.exr", "p1.exr"}, "bad.exr");
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK(e.where().field == "spectrad.part.shard");
+    CHECK(std::string(e.what()).find("shard 1/6 again") != std::string::npos);
+  }
+  auto [where, why] = merge_refusal({"g0.exr", "p5.exr"});
+  CHECK(where == "merge:parts");
+  CHECK(why.find("shard(s) 3-4 of 6 missing (4 given)") != std::string::npos);
+  CHECK(!std::filesystem::exists("bad.exr"));
+  const api::Report m = merge({"p5.exr", "g1.exr", "g0.exr"});
+  CHECK(m.at("samples") == one.at("samples"));
+  CHECK(m.at("merge").at("parts") == api::Report::array({"g0.exr", "g1.exr", "p5.exr"}));
+  const io::ExrImage a = io::read_exr("m.exr"), b = io::read_exr("one.exr");
+  int bad = 0;
+  for (const auto& [name, data] : b.channels)
+    for (std::size_t i = 0; i < data.size(); ++i) bad += !near_float(a.channels.at(name)[i], data[i]);
+  CHECK(bad == 0);
+}
+
+TEST_CASE("part files: shard sets parse, print and hold the shares of their shards", "[api][shard]") {
+  const api::ShardSet s = api::parse_shard_set("0-3,7/8", "p.exr", "spectrad.part.shard");
+  CHECK(s.text() == "0-3,7/8");
+  CHECK(s.size() == 5);
+  CHECK(api::parse_shard_set("2/5", "p", "f").text() == "2/5");
+  CHECK(api::parse_shard_set("1,2,3/5", "p", "f").text() == "1-3/5");  // adjacent ranges joined
+  for (const char* bad : {"3,1/8", "0-3,2/8", "8/8", "0-8/8", "a/8", "1-/8", "/8", "1"})
+    CHECK(test::refusal([&] { api::parse_shard_set(bad, "p", "f"); }).first == "f");
+  // share: the telescoped sum of the shards' ranges
+  for (int size = 1; size < 40; ++size) {
+    int want = 0;
+    for (int k : {0, 1, 2, 3, 7}) {
+      const auto [lo, hi] = render::shard_range(size, render::Shard{k, 8});
+      want += hi - lo;
+    }
+    CHECK(s.share(size) == want);
+  }
+  CHECK(s.joined(api::parse_shard_set("4-6/8", "p", "f")).text() == "0-7/8");
+}

@@ -417,6 +417,22 @@ expect_error "missing file" 2 "/nonexistent/x.csv: no such file" -- color xyz --
 OCIO=/nonexistent/config.ocio "$BIN" diverge --json >"$TMP/out" 2>"$TMP/err"; rc=$?
 { [ "$rc" -eq 2 ] && [ ! -s "$TMP/out" ] && grep -q "/nonexistent/config.ocio" "$TMP/err"; } && ok || bad "bad \$OCIO: rc $rc"
 
+# --- render --shard and merge (docs/distributed.md) ----------------------------------------
+# Exit 2 with the part and its field named, stdout empty, nothing written.
+for k in 0 1 2; do "$BIN" render --size 12x9 --spp 16 --shard "$k/3" -o "$TMP/sh-$k.exr" --quiet >/dev/null || bad "shard $k"; done
+expect_json "merge of three shards" 'd["merge"]["shards"]==3 and d["samples"]==12*9*16*2' -- merge "$TMP/sh-2.exr" "$TMP/sh-0.exr" "$TMP/sh-1.exr" -o "$TMP/sh.exr" --no-png --quiet --json
+expect_error "merge: a missing shard is named" 2 "shard(s) 1 of 3 missing" -- merge "$TMP/sh-0.exr" "$TMP/sh-2.exr" -o "$TMP/sh-gap.exr" --no-png
+expect_error "merge: a shard twice" 2 "shard 0/3 again" -- merge "$TMP/sh-0.exr" "$TMP/sh-0.exr" "$TMP/sh-1.exr" "$TMP/sh-2.exr" -o "$TMP/sh-twice.exr" --no-png
+head -c 2000 "$TMP/sh-1.exr" >"$TMP/sh-cut.exr"
+expect_error "merge: a part cut short names the file" 2 "sh-cut.exr" -- merge "$TMP/sh-0.exr" "$TMP/sh-cut.exr" "$TMP/sh-2.exr" -o "$TMP/sh-cut-out.exr" --no-png
+expect_error "merge: not a part" 2 "spectrad.part.format" -- merge "$TMP/sh.exr" -o "$TMP/sh-notpart.exr" --no-png
+if ls "$TMP"/sh-gap* "$TMP"/sh-twice* "$TMP"/sh-cut-out* "$TMP"/sh-notpart* >/dev/null 2>&1; then bad "a refused merge wrote a file"; else ok; fi
+expect_error "render --shard: K beyond N" 2 "--shard" -- render --size 12x9 --spp 16 --shard 3/3 -o "$TMP/sh-bad.exr"
+expect_error "render --pilot needs --target-noise" 2 "--target-noise" -- render --size 12x9 --spp 16 --pilot -o "$TMP/pl.exr"
+"$BIN" sweep angle-deg=0:80:5 --shard 0/2 -- optics fresnel --ior 1.5 >"$TMP/sw-0.json" || bad "sweep shard"
+expect_error "sweep --merge: a missing shard" 2 "shard(s) 1 of 2 missing" -- sweep --merge "$TMP/sw-0.json"
+expect_error "sweep --merge: a missing file is named" 2 "no-such-sweep.json" -- sweep --merge "$TMP/no-such-sweep.json"
+
 # --- render ----------------------------------------------------------------------------
 # The default scene, small: the JSON summary's keys are the contract.
 expect_json "render default scene summary keys" 'set(["mean","p95","max","frac_gt_1","frac_gt_2_3"]) <= d["delta_e2000"].keys() and len(d["outputs"])==5 and d["counters"]=={"nan":0,"inf":0,"zero_pdf":0} and "render" in d["timing_s"] and len(d["per_material"])>=18 and d["probes"][0]["object"]=="wall" and len(d["probes"][0]["radiance"]["values"])==95 and len(d["probes"][0]["rgb_rgb"])==3 and len(d["probes"][0]["XYZ"])==3' -- render --size 64x48 --spp 2 --quiet --probe 32,2 -o "$TMP/def.exr" --json

@@ -290,3 +290,29 @@ def test_diverge_image_of_an_array_matches_the_samples_table(sd):
         bad = cube.copy()
         bad[0, 1, 3] = np.inf
         sd.diverge_image(bad, wavelengths_nm=list(nm))
+
+
+def test_render_shards_write_parts_that_merge(sd, tmp_path):
+    """spectrad.render with `shard` writes the part and returns its report; spectrad.merge of the
+    parts is the one-process render (docs/distributed.md)."""
+    parts = []
+    for k in range(2):
+        r = sd.render(None, size="8x6", spp=16, shard=f"{k}/2", output=str(tmp_path / f"p{k}.exr"))
+        assert r["part"] == str(tmp_path / f"p{k}.exr") and r["shard"] == f"{k}/2"
+        parts.append(r["part"])
+    merged = sd.merge(parts=parts, output=str(tmp_path / "m.exr"), no_png=True)
+    one = sd.render(None, size="8x6", spp=16)["report"]
+    assert merged["samples"] == one["samples"]
+    assert merged["delta_e2000"]["mean"] == pytest.approx(one["delta_e2000"]["mean"], rel=1e-9)
+    with pytest.raises(ValueError, match="shard"):
+        sd.render(None, size="8x6", spp=16, shard="2/2", output=str(tmp_path / "bad.exr"))
+    with pytest.raises(ValueError, match="missing"):
+        sd.merge(parts=parts[:1], output=str(tmp_path / "m1.exr"))
+    # a texture in memory cannot travel with a part
+    scene = {"camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0], "width": 8, "height": 6},
+             "materials": [{"name": "t", "type": "lambert",
+                            "albedo": {"texture": np.full((4, 4, 3), 0.5), "color_space": "lin_rec709"}}],
+             "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "t"}],
+             "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"spectrum": "D65", "intensity_cd": 5}}]}
+    with pytest.raises(ValueError, match="textures as files"):
+        sd.render(scene, spp=16, shard="0/2", output=str(tmp_path / "tex.exr"))

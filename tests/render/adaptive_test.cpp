@@ -13,30 +13,14 @@
 #include "spectrad/render/preview.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/scene.h"
+#include "support/plane_scene.h"
 
 using namespace spectrad;
 using namespace spectrad::render;
 using spectrad::constants::kPi;
+using spectrad::test::plane_luminance;
 
 namespace {
-
-// A Lambertian plane (albedo 0.6) under a point light of luminous intensity 10 cd with the
-// CIE F11 spectrum at (0.3, -0.2, 1.5).
-const char* kF11Plane = R"({
-  "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 24, "height": 18},
-  "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
-  "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
-  "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"spectrum": "F11", "intensity_cd": 10}}]})";
-
-// Luminance [cd m^-2] of the plane through the pixel centre: rho/pi I_v cos / r^2.
-std::optional<double> plane_luminance(const scene::Scene& s, int x, int y) {
-  const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
-  if (!(r.d.z() < 0.0)) return std::nullopt;
-  const scene::Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
-  const scene::Vec3 to = scene::Vec3(0.3, -0.2, 1.5) - p;
-  const double r2 = to.squaredNorm();
-  return 0.6 / kPi * 10.0 * (to.z() / std::sqrt(r2)) / r2;
-}
 
 std::pair<RenderOptions, RenderOptions> pair_options(int spp, std::uint64_t seed = 1) {
   RenderOptions so, ro;
@@ -98,7 +82,7 @@ TEST_CASE("adaptive: unbiased against rho/pi I cos/r^2 on a plane under an F11 p
   // Jitter off: every camera ray goes through the pixel centre, so each pixel's exact
   // luminance is the closed form; the spectral side keeps its wavelength noise (the
   // visible density on a line spectrum), whose size the adaptive counts follow.
-  const scene::Scene s = scene::parse_scene(kF11Plane, "f11plane.json");
+  const scene::Scene s = scene::parse_scene(test::kF11Plane, "f11plane.json");
   auto [so, ro] = pair_options(1);
   so.jitter = ro.jitter = false;
   so.bounces = ro.bounces = 0;
@@ -259,7 +243,7 @@ TEST_CASE("delta E map: viridis end points, fixed scale, legible at any size", "
 
 TEST_CASE("adaptive: progress covers the whole render, pilot and rounds, in proportion to the samples",
           "[render][adaptive]") {
-  const scene::Scene s = scene::parse_scene(kF11Plane, "f11plane.json");
+  const scene::Scene s = scene::parse_scene(test::kF11Plane, "f11plane.json");
   auto [so, ro] = pair_options(1);
   so.bounces = ro.bounces = 0;
   so.wavelengths = 4;

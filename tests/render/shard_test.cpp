@@ -15,10 +15,12 @@
 #include "spectrad/render/renderer.h"
 #include "spectrad/render/shard.h"
 #include "spectrad/scene/scene.h"
+#include "support/plane_scene.h"
 
 using namespace spectrad;
 using namespace spectrad::render;
 using spectrad::constants::kPi;
+using spectrad::test::plane_luminance;
 
 namespace {
 
@@ -31,23 +33,6 @@ const char* kScene = R"({
   "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"},
              {"type": "sphere", "center": [0, 0, 0.5], "radius": 0.5, "material": "g"}],
   "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"spectrum": "F11", "intensity_cd": 10}}]})";
-
-// The plane alone (closed form below).
-const char* kPlane = R"({
-  "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "width": 24, "height": 18},
-  "materials": [{"name": "m", "type": "lambert", "albedo": 0.6}],
-  "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "m"}],
-  "lights": [{"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"spectrum": "F11", "intensity_cd": 10}}]})";
-
-// Luminance [cd m^-2] of the plane through the pixel centre: rho/pi I_v cos / r^2.
-std::optional<double> plane_luminance(const scene::Scene& s, int x, int y) {
-  const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
-  if (!(r.d.z() < 0.0)) return std::nullopt;
-  const scene::Vec3 p = r.o - r.o.z() / r.d.z() * r.d;
-  const scene::Vec3 to = scene::Vec3(0.3, -0.2, 1.5) - p;
-  const double r2 = to.squaredNorm();
-  return 0.6 / kPi * 10.0 * (to.z() / std::sqrt(r2)) / r2;
-}
 
 RenderOptions options(ColorModel m, numeric::SamplerKind k, int spp) {
   RenderOptions o;
@@ -233,7 +218,7 @@ TEST_CASE("shard: a missing or repeated shard is caught when the units are close
 
 TEST_CASE("shard: an adaptive render through a pilot plan, 4 shards and a merge is unbiased (plane under a light)",
           "[render][shard][adaptive][statistics]") {
-  const scene::Scene s = scene::parse_scene(kPlane, "plane.json");
+  const scene::Scene s = scene::parse_scene(test::kF11Plane, "plane.json");
   RenderOptions so = options(ColorModel::Spectral, numeric::SamplerKind::Sobol, 1);
   RenderOptions ro = options(ColorModel::Rgb, numeric::SamplerKind::Sobol, 1);
   so.spectral_bins = 0;

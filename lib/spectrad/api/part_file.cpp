@@ -1,5 +1,6 @@
 #include "spectrad/api/part_file.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -157,6 +158,21 @@ std::vector<int> get_need(const Reader& r, int max_spp) {
   return need;
 }
 
+// The sampling settings both the identity (resolved: render::RenderOptions) and the request (as
+// given: RenderSettings) record, under the same keys.
+template <class Settings>
+void sampling_json(Report& j, const Settings& s) {
+  j["wavelengths"] = s.wavelengths;
+  j["bounces"] = s.bounces;
+  j["seed"] = s.seed;
+  j["lambda_min"] = s.lambda_min;
+  j["lambda_max"] = s.lambda_max;
+  j["wavelength_density"] = render::to_string(s.density);
+  j["sampler"] = render::to_string(s.sampler);
+  j["dispersion"] = render::to_string(s.dispersion);
+  j["split_children"] = s.split_children;
+}
+
 template <class T>
 std::optional<T> opt(const Report& j, const char* key) {
   if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
@@ -164,6 +180,68 @@ std::optional<T> opt(const Report& j, const char* key) {
 }
 
 }  // namespace
+
+std::string ShardSet::text() const {
+  std::string s;
+  for (const auto& [a, b] : ranges)
+    s += (s.empty() ? "" : ",") + std::to_string(a) + (b - a > 1 ? "-" + std::to_string(b - 1) : "");
+  return s + "/" + std::to_string(count);
+}
+
+int ShardSet::size() const {
+  int n = 0;
+  for (const auto& [a, b] : ranges) n += b - a;
+  return n;
+}
+
+int ShardSet::share(int size) const {
+  int n = 0;
+  for (const auto& [a, b] : ranges)
+    n += static_cast<int>(static_cast<long long>(size) * b / count - static_cast<long long>(size) * a / count);
+  return n;
+}
+
+ShardSet ShardSet::joined(const ShardSet& o) const {
+  ShardSet u{count, ranges};
+  u.ranges.insert(u.ranges.end(), o.ranges.begin(), o.ranges.end());
+  std::sort(u.ranges.begin(), u.ranges.end());
+  std::vector<std::pair<int, int>> merged;
+  for (const auto& r : u.ranges)
+    if (!merged.empty() && merged.back().second == r.first)
+      merged.back().second = r.second;
+    else
+      merged.push_back(r);
+  u.ranges = std::move(merged);
+  return u;
+}
+
+ShardSet parse_shard_set(std::string_view text, const std::string& where, const std::string& field) {
+  const std::size_t slash = text.rfind('/');
+  const auto bad = [&](const std::string& why) -> void {
+    throw InputError({where, 0, field}, "'" + std::string(text) + "' " + why);
+  };
+  if (slash == std::string_view::npos) bad("is not K/N or a-b,c/N");
+  // The count and each index through render::parse_shard's rules ("K/N").
+  const std::string n = std::string(text.substr(slash + 1));
+  ShardSet s;
+  s.count = render::parse_shard("0/" + n, where, field).count;
+  const std::string_view list = text.substr(0, slash);
+  std::size_t at = 0;
+  while (at <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', at), list.size());
+    const std::string_view item = list.substr(at, comma - at);
+    const std::size_t dash = item.find('-');
+    const int a = render::parse_shard(std::string(item.substr(0, dash)) + "/" + n, where, field).index;
+    const int b = dash == std::string_view::npos
+                      ? a
+                      : render::parse_shard(std::string(item.substr(dash + 1)) + "/" + n, where, field).index;
+    if (b < a || (!s.ranges.empty() && a < s.ranges.back().second)) bad("does not list its shards ascending and apart");
+    s.ranges.emplace_back(a, b + 1);
+    at = comma + 1;
+  }
+  s = ShardSet{s.count, {}}.joined(s);
+  return s;
+}
 
 std::string scene_digest(const RenderRequest& q, const scene::Scene& sc) {
   io::Digest d;
@@ -199,15 +277,7 @@ Report render_identity(const RenderRequest& q, const scene::Scene& sc, const ren
                               {"min_spp", ad->min_spp},
                               {"max_spp", ad->max_spp}}
                      : Report(nullptr);
-  j["wavelengths"] = ro.wavelengths;
-  j["bounces"] = ro.bounces;
-  j["seed"] = ro.seed;
-  j["lambda_min"] = ro.lambda_min;
-  j["lambda_max"] = ro.lambda_max;
-  j["wavelength_density"] = render::to_string(ro.density);
-  j["sampler"] = render::to_string(ro.sampler);
-  j["dispersion"] = render::to_string(ro.dispersion);
-  j["split_children"] = ro.split_children;
+  sampling_json(j, ro);
   j["observer"] = observer_names().name_of(sc.observer);
   j["space"] = rgb_space_names().name_of(sc.space);
   j["upsampling"] = upsample_method_names().name_of(sc.upsampling);
@@ -231,15 +301,7 @@ Report request_json(const RenderRequest& q) {
   j["model"] = render::to_string(q.model);
   const RenderSettings& s = q.settings;
   j["spp"] = s.spp;
-  j["wavelengths"] = s.wavelengths;
-  j["bounces"] = s.bounces;
-  j["seed"] = s.seed;
-  j["lambda_min"] = s.lambda_min;
-  j["lambda_max"] = s.lambda_max;
-  j["wavelength_density"] = render::to_string(s.density);
-  j["sampler"] = render::to_string(s.sampler);
-  j["dispersion"] = render::to_string(s.dispersion);
-  j["split_children"] = s.split_children;
+  sampling_json(j, s);
   j["spectral_channels"] = q.spectral_channels;
   j["target_delta_e"] = q.target_delta_e ? Report(*q.target_delta_e) : Report(nullptr);
   j["target_noise"] = q.target_noise ? Report(*q.target_noise) : Report(nullptr);
@@ -339,7 +401,7 @@ void write_part(const std::string& path, const PartFile& p, bool overwrite) {
   im.attributes[pre + "version"] = version();
   im.attributes[pre + "identity"] = p.identity.dump();
   im.attributes[pre + "request"] = p.request.dump();
-  im.attributes[pre + "shard"] = render::to_string(p.shard);
+  im.attributes[pre + "shard"] = p.shard.text();
   im.attributes[pre + "plan"] = p.plan;
   im.attributes[pre + "pilotSpp"] = std::to_string(p.pilot_spp);
   im.attributes[pre + "models"] = sides;
@@ -376,7 +438,7 @@ void read_part_into(const std::string& path, PartFile& p, io::ExrImage& im, bool
   p.identity = r.json("identity");
   p.request = r.json("request");
   if (!p.identity.is_object()) r.fail(std::string(kPart) + "identity", "is not a JSON object");
-  p.shard = render::parse_shard(r.text("shard"), path, std::string(kPart) + "shard");
+  p.shard = parse_shard_set(r.text("shard"), path, std::string(kPart) + "shard");
   p.plan = r.text("plan");
   p.pilot_spp = static_cast<int>(r.number("pilotSpp"));
   p.seconds = r.number("seconds");

@@ -45,11 +45,29 @@ std::string scene_digest(const RenderRequest& q, const scene::Scene& sc);
 Report request_json(const RenderRequest& q);
 RenderRequest request_from_json(const Report& j, const std::string& where);
 
+/// The shards a part holds: one (a shard's own part) or several pooled (a merge with `partial`,
+/// for a tree of merges). Text: "K/N", or the shards' indices and inclusive ranges "0-3,7/N".
+struct ShardSet {
+  int count = 1;                            ///< N
+  std::vector<std::pair<int, int>> ranges;  ///< disjoint [a, b), sorted
+  static ShardSet of(const render::Shard& s) { return {s.count, {{s.index, s.index + 1}}}; }
+  std::string text() const;
+  int size() const;  ///< shards held
+  int first() const { return ranges.empty() ? 0 : ranges.front().first; }
+  /// The samples of a unit of `size` the shards hold: sum over [a, b) of floor(size b / N) -
+  /// floor(size a / N) (render/shard.h's ranges, telescoped).
+  int share(int size) const;
+  /// The union with `o` (disjoint: the caller checks).
+  ShardSet joined(const ShardSet& o) const;
+};
+/// "K/N" or "a-b,c,.../N" (0 <= indices < N <= 2^20, ascending, disjoint); InputError (where, field).
+ShardSet parse_shard_set(std::string_view text, const std::string& where, const std::string& field);
+
 struct PartFile {
   std::string path;
   Report identity;
   Report request;  ///< request_json of the render
-  render::Shard shard;
+  ShardSet shard;
   std::vector<render::PartSums> models;  ///< the spectral side first when both
   std::vector<int> need;                 ///< adaptive: the plan's counts (empty: fixed)
   int pilot_spp = 0;                     ///< adaptive: the plan's round base

@@ -75,10 +75,7 @@ void check_part_counts(const PartFile& p, const render::SamplePlan& plan) {
                                                                " unit slots where the plan's " + std::to_string(count) +
                                                                " samples need " + std::to_string(units.size()));
     std::vector<int> w(static_cast<std::size_t>(slots), 0);
-    for (std::size_t j = 0; j < units.size(); ++j) {
-      const auto [lo, hi] = render::shard_range(units[j].size, p.shard);
-      w[j] = hi - lo;
-    }
+    for (std::size_t j = 0; j < units.size(); ++j) w[j] = p.shard.share(units[j].size);
     return share_of.emplace(count, std::move(w)).first->second;
   };
   for (const render::PartSums& m : p.models) {
@@ -93,7 +90,7 @@ void check_part_counts(const PartFile& p, const render::SamplePlan& plan) {
           if (got != static_cast<std::uint32_t>(want))
             throw InputError({p.path, 0, side + ".u" + std::to_string(j) + ".n"},
                              "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") has " + std::to_string(got) +
-                                 " samples where shard " + render::to_string(p.shard) + " of the plan takes " +
+                                 " samples where shard(s) " + p.shard.text() + " of the plan take " +
                                  std::to_string(want));
         }
       }
@@ -181,7 +178,7 @@ Report render_part(const Bound& b, const RenderRequest& q, const RunContext& con
   pf.path = path;
   pf.identity = identity;
   pf.request = request_json(q);
-  pf.shard = shard;
+  pf.shard = ShardSet::of(shard);
   pf.models = render::render_shard(r.scene, models, sp, shard);
   pf.need = need;
   pf.pilot_spp = sp.pilot_spp;
@@ -213,46 +210,137 @@ const std::vector<ParamSpec>& merge_params() {
     // The outputs' parameters are the render's own (one meaning, one check).
     for (const char* name : {"output", "force", "no_png", "delta_e_scale", "ocio_config"})
       out.push_back(find_param(render_params(), name));
+    out.push_back(param("partial", Kind::Flag, "",
+                        "pool the parts given (any shards of one render, each once) into one part for a later merge "
+                        "(a tree of merges), not the render's files"));
     return out;
   }();
   return p;
 }
 
-RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
-                         const std::function<void(const RenderRequest&)>& ready) {
-  const auto t0 = Clock::now();
-  if (m.parts.empty()) refuse(kMerge, "parts", "give the part files");
-  std::vector<PartFile> heads;
-  for (const std::string& path : m.parts) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) refuse(kMerge, "parts", "'" + path + "': no such file");
-    heads.push_back(read_part(path, false));
+namespace {
+
+// The sample plan a part's identity and counts describe (its `plan` label must agree).
+render::SamplePlan plan_from(const Report& identity, const std::vector<int>& need) {
+  render::SamplePlan sp;
+  if (identity.at("adaptive").is_null()) {
+    sp.spp = identity.at("spp").get<int>();
+  } else {
+    sp.need = need;
+    sp.pilot_spp = identity.at("adaptive").at("pilot_spp").get<int>();
   }
+  return sp;
+}
+
+// The parts' headers checked against each other: one render, one shard count and plan, no shard
+// twice; with `complete`, every shard. Returns the parts' indices in shard order.
+std::vector<std::size_t> check_heads(const std::vector<PartFile>& heads, bool complete) {
   const PartFile& first = heads[0];
-  std::map<int, std::size_t> by_shard;
+  std::vector<std::pair<std::pair<int, int>, std::size_t>> held;  // ([a, b), part)
   for (std::size_t k = 0; k < heads.size(); ++k) {
     const PartFile& h = heads[k];
     if (const std::string d = identity_difference(h.identity, first.identity, first.path); !d.empty())
       throw InputError({h.path, 0, "spectrad.part.identity"}, "is a part of another render: " + d);
     if (h.shard.count != first.shard.count)
-      throw InputError({h.path, 0, "spectrad.part.shard"}, "is shard " + render::to_string(h.shard) + " where " +
-                                                               first.path + " is of " +
-                                                               std::to_string(first.shard.count) + " shards");
+      throw InputError({h.path, 0, "spectrad.part.shard"}, "is shard " + h.shard.text() + " where " + first.path +
+                                                               " is of " + std::to_string(first.shard.count) +
+                                                               " shards");
     if (h.plan != first.plan)
       throw InputError({h.path, 0, "spectrad.part.plan"},
                        "'" + h.plan + "' is another sample plan than " + first.path + "'s '" + first.plan + "'");
-    if (const auto it = by_shard.find(h.shard.index); it != by_shard.end())
-      throw InputError({h.path, 0, "spectrad.part.shard"},
-                       "shard " + render::to_string(h.shard) + " again (" + heads[it->second].path + " is it too)");
-    by_shard[h.shard.index] = k;
+    for (const auto& r : h.shard.ranges) held.push_back({r, k});
   }
-  if (static_cast<int>(by_shard.size()) != first.shard.count) {
+  std::sort(held.begin(), held.end());
+  for (std::size_t i = 1; i < held.size(); ++i)
+    if (held[i].first.first < held[i - 1].first.second) {
+      const PartFile& a = heads[held[i - 1].second];
+      const PartFile& b = heads[held[i].second];
+      throw InputError({b.path, 0, "spectrad.part.shard"},
+                       "shard " + std::to_string(held[i].first.first) + "/" + std::to_string(first.shard.count) +
+                           " again (" + (&a == &b ? std::string("listed twice") : a.path + " holds it too") + ")");
+    }
+  if (complete) {
     std::string missing;
-    for (int s = 0; s < first.shard.count && missing.size() < 200; ++s)
-      if (!by_shard.count(s)) missing += (missing.empty() ? "" : ", ") + std::to_string(s);
-    throw InputError({kMerge, 0, "parts"}, "shard(s) " + missing + " of " + std::to_string(first.shard.count) +
-                                               " missing (" + std::to_string(by_shard.size()) + " given)");
+    int next = 0, have = 0;
+    const auto gap = [&](int a, int b) {
+      if (a < b && missing.size() < 200)
+        missing += (missing.empty() ? "" : ", ") + std::to_string(a) + (b - a > 1 ? "-" + std::to_string(b - 1) : "");
+    };
+    for (const auto& [r, k] : held) {
+      gap(next, r.first);
+      next = r.second;
+      have += r.second - r.first;
+    }
+    gap(next, first.shard.count);
+    if (!missing.empty())
+      throw InputError({kMerge, 0, "parts"}, "shard(s) " + missing + " of " + std::to_string(first.shard.count) +
+                                                 " missing (" + std::to_string(have) + " given)");
   }
+  // In shard order (each part by its first shard): the sums' association does not depend on the
+  // order the parts are given in.
+  std::vector<std::size_t> order(heads.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t x, std::size_t y) { return heads[x].shard.first() < heads[y].shard.first(); });
+  return order;
+}
+
+// The parts' data pooled, in shard order, each part checked (digest, plan, counts).
+struct PooledParts {
+  PartFile sum;  ///< models pooled; shard the union; seconds summed; threads the most
+  render::SamplePlan plan;
+  Report paths = Report::array();  ///< in the order pooled
+  double seconds = 0;              ///< reading and pooling
+};
+
+PooledParts pool_parts(const std::vector<PartFile>& heads, const std::vector<std::size_t>& order,
+                       const RunContext& context) {
+  const auto t0 = Clock::now();
+  PooledParts out;
+  PartFile p;
+  io::ExrImage scratch;
+  for (const std::size_t k : order) {
+    if (context.cancel && context.cancel->load()) throw render::Cancelled("merge cancelled; no output was written");
+    read_part_into(heads[k].path, p, scratch, true);
+    const render::SamplePlan plan = plan_from(p.identity, p.need);
+    if (plan_label(plan) != p.plan)
+      throw InputError({p.path, 0, "plan.need"}, "the counts are not those of the plan '" + p.plan + "'");
+    check_part_counts(p, plan);
+    if (out.paths.empty()) {
+      out.sum = p;
+      out.plan = plan;
+    } else {
+      for (std::size_t mi = 0; mi < out.sum.models.size(); ++mi) render::pool_into(out.sum.models[mi], p.models[mi]);
+      out.sum.shard = out.sum.shard.joined(p.shard);
+      out.sum.seconds += p.seconds;
+      out.sum.threads = std::max(out.sum.threads, p.threads);
+    }
+    out.paths.push_back(p.path);
+    if (context.progress) context.progress("merge", static_cast<int>(out.paths.size()), static_cast<int>(order.size()));
+  }
+  out.seconds = since(t0);
+  return out;
+}
+
+std::vector<PartFile> read_heads(const std::vector<std::string>& parts) {
+  if (parts.empty()) refuse(kMerge, "parts", "give the part files");
+  std::vector<PartFile> heads;
+  for (const std::string& path : parts) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) refuse(kMerge, "parts", "'" + path + "': no such file");
+    heads.push_back(read_part(path, false));
+  }
+  return heads;
+}
+
+}  // namespace
+
+RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
+                         const std::function<void(const RenderRequest&)>& ready) {
+  const auto t0 = Clock::now();
+  const std::vector<PartFile> heads = read_heads(m.parts);
+  const std::vector<std::size_t> order = check_heads(heads, true);
+  const PartFile& first = heads[0];
   const RenderRequest q = request_from_json(first.request, first.path);
   detail::RenderSteps steps;
   RenderResult r = detail::prepare_render(q, steps);
@@ -261,40 +349,14 @@ RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
       !d.empty())
     throw InputError({r.scene.source, 0, "scene"}, "is not what the parts were rendered from: " + d);
   if (ready) ready(q);
-  // Pooled in shard order (the sums' association does not depend on the order given).
-  const auto t_pool = Clock::now();
-  std::vector<render::PartSums> pooled;
-  render::SamplePlan plan;
-  Report pilot = nullptr;
-  double seconds = 0;
-  int threads = 0;
-  Report order = Report::array();
-  PartFile p;
-  io::ExrImage scratch;
-  for (const auto& [index, k] : by_shard) {
-    if (context.cancel && context.cancel->load()) throw render::Cancelled("merge cancelled; no output was written");
-    read_part_into(heads[k].path, p, scratch, true);
-    if (index == 0) {
-      plan = plan_of(r, p.need);
-      pilot = p.pilot;
-    }
-    if (plan_label(plan_of(r, p.need)) != p.plan)
-      throw InputError({p.path, 0, "plan.need"}, "the counts are not those of the plan '" + p.plan + "'");
-    check_part_counts(p, plan);
-    if (pooled.empty())
-      pooled = p.models;
-    else
-      for (std::size_t mi = 0; mi < pooled.size(); ++mi) render::pool_into(pooled[mi], p.models[mi]);
-    seconds += p.seconds;
-    threads = std::max(threads, p.threads);
-    order.push_back(p.path);
-    if (context.progress) context.progress("merge", static_cast<int>(order.size()), first.shard.count);
-  }
-  const double pool_s = since(t_pool);
+  PooledParts pooled = pool_parts(heads, order, context);
+  const render::SamplePlan& plan = pooled.plan;
+  const Report& pilot = pooled.sum.pilot;
+  const double seconds = pooled.sum.seconds;
   const std::vector<render::RenderOptions> models = detail::model_options(q, r);
-  render::Pooled done = render::finish_pooled(r.scene, pooled, models, plan);
+  render::Pooled done = render::finish_pooled(r.scene, pooled.sum.models, models, plan);
   std::optional<render::PairResult> pair;
-  for (render::Image& im : done.images) im.threads_used = threads;
+  for (render::Image& im : done.images) im.threads_used = pooled.sum.threads;
   if (!pilot.is_null()) {  // the pilot's samples count in the render's, as in one process
     const Report& c = pilot.at("counters");
     done.images[0].counters += counters_of(c.at("spectral"));
@@ -322,10 +384,28 @@ RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
     (q.mode == RenderMode::Rgb ? r.rgb : r.spectral) = std::move(done.images[0]);
   }
   detail::analyze_render(r, q, pair ? &*pair : nullptr, steps);
-  r.report["merge"] = {{"shards", first.shard.count},
-                       {"parts", order},
-                       {"timing_s", {{"render_summed", seconds}, {"read_and_pool", pool_s}, {"total", since(t0)}}}};
+  r.report["merge"] = {
+      {"shards", first.shard.count},
+      {"parts", pooled.paths},
+      {"timing_s", {{"render_summed", seconds}, {"read_and_pool", pooled.seconds}, {"total", since(t0)}}}};
   return r;
+}
+
+Report merge_partial(const MergeRequest& m, const std::string& output, bool force, const RunContext& context) {
+  if (std::filesystem::path(output).extension() != ".exr")
+    refuse(kMerge, "output", "'" + output + "' must end in .exr");
+  std::error_code ec;
+  if (!force && std::filesystem::exists(output, ec))
+    refuse(kMerge, "output", "'" + output + "' exists (`force` replaces it)");
+  const std::vector<PartFile> heads = read_heads(m.parts);
+  const std::vector<std::size_t> order = check_heads(heads, false);
+  PooledParts pooled = pool_parts(heads, order, context);
+  pooled.sum.path = output;
+  write_part(output, pooled.sum, force);
+  return {{"part", output},
+          {"shards", pooled.sum.shard.text()},
+          {"parts", pooled.paths},
+          {"timing_s", {{"read_and_pool", pooled.seconds}}}};
 }
 
 MergeRequest merge_request(const Bound& b) {
@@ -346,6 +426,10 @@ Job make_merge_job() {
   job.run_in_context = [](const Bound& b, const RunContext& context) {
     const MergeRequest m = merge_request(b);
     const RenderOutputRequest o = render_output_request(b);
+    if (b.flag("partial")) {
+      if (!o.output) refuse(kMerge, "output", "a partial merge is a part: name it (`output`)");
+      return merge_partial(m, *o.output, o.force, context);
+    }
     std::vector<std::string> paths;
     RenderResult r = merge_parts(m, context, [&](const RenderRequest& q) {
       paths = render_output_paths(q, o);

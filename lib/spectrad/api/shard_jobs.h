@@ -33,6 +33,10 @@ struct MergeRequest {
 /// and the scene loaded, before the data are read (the job checks its outputs there).
 RenderResult merge_parts(const MergeRequest& m, const RunContext& context = {},
                          const std::function<void(const RenderRequest&)>& ready = {});
+/// The parts (any shards of one render, each once) pooled into one part at `output` (the merge
+/// job's `partial`: a level of a tree of merges); its shard attribute lists the shards it holds.
+/// The report: part, shards, parts (in the order pooled), timing_s.
+Report merge_partial(const MergeRequest& m, const std::string& output, bool force, const RunContext& context = {});
 MergeRequest merge_request(const Bound& b);
 const std::vector<ParamSpec>& merge_params();
 
