@@ -49,8 +49,8 @@ if(SPECTRAD_SANITIZE OR SPECTRAD_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
       message(FATAL_ERROR "SPECTRAD_FUZZ needs clang (CXX=clang++); libFuzzer is part of compiler-rt")
     endif()
-    # Coverage instrumentation for the library; the targets link libFuzzer's main.
-    list(APPEND SPECTRAD_SAN_FLAGS -fsanitize=fuzzer-no-link)
+    # Coverage instrumentation for the readers the targets fuzz (lib/CMakeLists.txt lists them);
+    # the targets link libFuzzer's main.
   endif()
   add_compile_options(${SPECTRAD_SAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)

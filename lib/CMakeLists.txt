@@ -238,6 +238,20 @@ foreach(t IN LISTS _library_targets)
   target_link_libraries(${t} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
     PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG PkgConfig::OIIO $<BUILD_INTERFACE:spectrad::warnings>)
 endforeach()
+# Fuzzing (tests/fuzz): libFuzzer's coverage instrumentation for the sources the fuzz targets
+# exercise, the readers and their parsing of values, so that fuzzing is guided there. The rest
+# (the renderer's loops, which the sanitized tests run for minutes in the same build) is left
+# uninstrumented: with everything instrumented the sanitized cli test took 1150 s, against 485 s
+# without coverage (measured on this machine).
+if(SPECTRAD_FUZZ)
+  set(_fuzzed io/text.cpp io/numeric_csv.cpp io/mesh.cpp spectrum/cgats.cpp spectrum/csv.cpp spectrum/catalog.cpp
+      scene/scene_json.cpp scene/json_values.cpp scene/light_types.cpp scene/lights/point.cpp scene/lights/spot.cpp
+      scene/lights/directional.cpp scene/lights/environment.cpp scene/textures.cpp render/shade_mesh.cpp
+      color/sigmoid.cpp brdf/merl.cpp brdf/table.cpp texture/image.cpp texture/texture.cpp)
+  list(TRANSFORM _fuzzed PREPEND spectrad/)
+  set_source_files_properties(${_fuzzed} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
+
 # The version (CHANGELOG.md's newest release; `spectrad --version`, spectrad.__version__).
 set_source_files_properties(spectrad/api/job.cpp PROPERTIES COMPILE_DEFINITIONS "SPECTRAD_VERSION=\"${PROJECT_VERSION}\"")
 

@@ -84,7 +84,7 @@ if(SPECTRAD_BUILD_APPS)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME docs COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_docs.py
            --bin $<TARGET_FILE:spectrad_cli> --docs ${PROJECT_SOURCE_DIR}/docs)
-  set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 1200)
+  set_tests_properties(docs PROPERTIES LABELS docs TIMEOUT 1200 COST 5000)
   # The docs' BRDF tables and the schema's material definitions equal the registry's.
   add_test(NAME registry-docs COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/registry_docs.py
            $<TARGET_FILE:spectrad_cli> ${PROJECT_SOURCE_DIR}/docs --check)
@@ -107,7 +107,9 @@ if(SPECTRAD_BUILD_APPS)
   endif()
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:spectrad_cli>
            ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
-  set_tests_properties(cli PROPERTIES LABELS cli)
+  # The longest single test (minutes under the sanitizers): started first, so that the rest of
+  # the suite runs beside it instead of after it on a clean checkout with no cost data.
+  set_tests_properties(cli PROPERTIES LABELS cli COST 10000)
 endif()
 
 # The Python module's pytest suite (tests/python, one ctest test per file so they run in
@@ -127,10 +129,13 @@ if(SPECTRAD_HAVE_PYTHON)
     endif()
     set_tests_properties(python-${name} PROPERTIES LABELS python
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};SPECTRAD_BIN=${_bin}")
+    if(name STREQUAL "test_jobs_parity")  # minutes: started first (see the cli test's COST)
+      set_tests_properties(python-${name} PROPERTIES COST 10000)
+    endif()
   endforeach()
   add_test(NAME notebooks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py
            --notebooks ${PROJECT_SOURCE_DIR}/docs/notebooks --work ${CMAKE_CURRENT_BINARY_DIR}/notebooks-run)
-  set_tests_properties(notebooks PROPERTIES LABELS python TIMEOUT 900
+  set_tests_properties(notebooks PROPERTIES LABELS python TIMEOUT 900 COST 5000
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
 endif()
 

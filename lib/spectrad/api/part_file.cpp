@@ -392,9 +392,13 @@ void write_part(const std::string& path, const PartFile& p, bool overwrite) {
     for (int b = 0; b < m.bin_count; ++b)
       put_double(im, side + ".bin" + std::to_string(b), m.bins, static_cast<std::size_t>(m.bin_count),
                  static_cast<std::size_t>(b));
-    im.attributes[pre + "counters." + side] = counters_json(m.counters).dump();
-    im.attributes[pre + "seconds." + side] = short_number(m.seconds);
-    im.attributes[pre + "notes." + side] = Report(m.plan).dump();
+    for (const auto& [what, value] :
+         {std::pair{"counters.", counters_json(m.counters).dump()}, std::pair{"seconds.", short_number(m.seconds)},
+          std::pair{"notes.", Report(m.plan).dump()}}) {
+      std::string key = pre;
+      key.append(what).append(side);
+      im.attributes[key] = value;
+    }
   }
   if (!p.need.empty()) put_need(im, p.need);
   im.attributes[pre + "format"] = kPartFormat;
@@ -433,7 +437,8 @@ void read_part_into(const std::string& path, PartFile& p, io::ExrImage& im, bool
                                               : "'" + f->second + "' is not '" + kPartFormat + "'");
   if (data) r.check_digest();
   std::vector<render::PartSums> models = std::move(p.models);  // their storage reused
-  p = PartFile{};
+  p.models.clear();
+  p.need.clear();
   p.path = path;
   p.identity = r.json("identity");
   p.request = r.json("request");

@@ -63,7 +63,9 @@ struct ShardSet {
 /// "K/N" or "a-b,c,.../N" (0 <= indices < N <= 2^20, ascending, disjoint); InputError (where, field).
 ShardSet parse_shard_set(std::string_view text, const std::string& where, const std::string& field);
 
-struct PartFile {
+// (bugprone-exception-escape: the implicit moves hold nlohmann::json values, whose destruction may
+// allocate in the library's iterative destroy; a failed allocation there ends the program anyway.)
+struct PartFile {  // NOLINT(bugprone-exception-escape)
   std::string path;
   Report identity;
   Report request;  ///< request_json of the render
@@ -88,7 +90,7 @@ PartFile read_part(const std::string& path, bool data = true);
 /// The same into `part`, reusing its sums' storage and `scratch`'s (parts read in turn).
 void read_part_into(const std::string& path, PartFile& part, io::ExrImage& scratch, bool data = true);
 
-struct PilotFile {
+struct PilotFile {  // NOLINT(bugprone-exception-escape): as PartFile
   std::string path;
   Report identity;
   Report request;

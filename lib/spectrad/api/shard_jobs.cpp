@@ -50,7 +50,7 @@ std::string default_stem(const RenderRequest& q) {
 }
 
 std::string output_of(const RenderRequest& q, const RenderOutputRequest& o, const std::string& suffix) {
-  const std::string path = o.output ? *o.output : default_stem(q) + suffix;
+  std::string path = o.output ? *o.output : default_stem(q) + suffix;
   if (std::filesystem::path(path).extension() != ".exr") refuse(kRender, "output", "'" + path + "' must end in .exr");
   std::error_code ec;
   if (!o.force && std::filesystem::exists(path, ec))

@@ -114,6 +114,7 @@ std::vector<PartSums> render_shard(const scene::Scene& s, const std::vector<Rend
         std::vector<double> t(models.size(), 0.0);
         std::vector<Unit> units;
         std::vector<Film::Pixel> px;
+        px.reserve(films.size());
         for (const Film& f : films) px.push_back(f.pixel());
         for (int y = y0; y < y1; ++y)
           for (int x = x0; x < x1; ++x) {
@@ -181,6 +182,7 @@ Pooled finish_pooled(const scene::Scene& s, const std::vector<PartSums>& pooled,
   if (pair) out.cross.assign(n, std::array<float, 9>{});
   std::vector<Unit> units;
   std::vector<Film::Pixel> px;
+  px.reserve(films.size());
   for (const Film& f : films) px.push_back(f.pixel());
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
