@@ -322,6 +322,7 @@ RenderResult prepare_render(const RenderRequest& q, RenderSteps& steps) {
   r.options = request_options(q, sc);
   r.spectral_model = q.model;
   render::RenderOptions& ro = r.options;
+  ro.cancel = steps.cancel;
   if (q.target_delta_e) {
     steps.choice = render::choose_wavelength_count(sc, ro, *q.target_delta_e);
     ro.wavelengths = steps.choice->wavelengths;
@@ -484,8 +485,8 @@ void analyze_render(RenderResult& r, const RenderRequest& q, const render::PairR
 
 RenderResult render_scene(const RenderRequest& q, const RunContext& context, const std::function<void()>& ready) {
   detail::RenderSteps steps;
+  steps.cancel = context.cancel;
   RenderResult r = detail::prepare_render(q, steps);
-  r.options.cancel = context.cancel;
   if (ready) ready();
   std::vector<render::RenderOptions> models = detail::model_options(q, r);
   for (auto& m : models) m.cancel = context.cancel;

@@ -122,6 +122,7 @@ Report render_part(const Bound& b, const RenderRequest& q, const RunContext& con
            "travel)");
   const RenderOutputRequest o = render_output_request(b);
   detail::RenderSteps steps;
+  steps.cancel = context.cancel;
   RenderResult r = detail::prepare_render(q, steps);
   if (r.adaptive && r.adaptive->time_limit_s > 0.0)
     refuse(kRender, "time_limit",

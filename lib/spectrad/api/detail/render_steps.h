@@ -1,6 +1,7 @@
 #pragma once
 // The render job's steps, shared by the one-process render (render_job.cpp) and the sharded one
 // and its merge (shard_jobs.cpp), so that a merged render's report is made by the same code.
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <optional>
@@ -12,6 +13,7 @@
 namespace spectrad::api::detail {
 
 struct RenderSteps {
+  const std::atomic<bool>* cancel = nullptr;  ///< set by the caller: the options' (the wavelength choice's too)
   std::chrono::steady_clock::time_point start;
   double load_s = 0;
   std::optional<render::WavelengthChoice> choice;
