@@ -33,9 +33,10 @@ test: build
 # The whole test suite built with AddressSanitizer + UndefinedBehaviorSanitizer (any report
 # fails its test). The docs label (the docs' commands, covered by the cli test under the
 # sanitizers too) is left to `make test`. Built with clang (the release build is GCC's, so both
-# compilers build every test), with libFuzzer's coverage instrumentation as well: the same build
-# is the fuzz targets' (`make fuzz`), so CI compiles the library twice, not three times (clang
-# built it in 17 min of CPU against GCC's 33 with the sanitizers, measured on CI's two cores).
+# compilers build every test), with libFuzzer's coverage instrumentation on the fuzzed readers
+# (lib/CMakeLists.txt): the same build is the fuzz targets' (`make fuzz`), so CI compiles the
+# library twice, not three times (clang built it in 17 min of CPU against GCC's 33 with the
+# sanitizers, measured on this machine's two cores).
 SAN_BUILD ?= build-sanitize
 # The instrumented builds reuse the release build's sigmoid tables when it has them (fitting
 # them under the sanitizers takes minutes; the tables test refits chains in every build).
