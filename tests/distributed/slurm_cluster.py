@@ -18,7 +18,7 @@ import tempfile
 import time
 
 SLURM_CONF = """ClusterName=spectradtest
-SlurmctldHost={host}
+SlurmctldHost={host}(127.0.0.1)
 SlurmctldPort={ctld_port}
 SlurmdPort={d_port}
 AuthType=auth/munge
@@ -46,7 +46,7 @@ InactiveLimit=0
 MinJobAge=600
 KillWait=2
 Waittime=0
-NodeName={host} CPUs={cpus} State=UNKNOWN
+NodeName={host} NodeAddr=127.0.0.1 CPUs={cpus} State=UNKNOWN
 PartitionName=debug Nodes={host} Default=YES MaxTime=INFINITE State=UP
 """
 
@@ -82,7 +82,9 @@ class SlurmCluster:
         os.chmod(key, 0o400)
         self.conf = os.path.join(d, "slurm.conf")
         with open(self.conf, "w") as f:
-            f.write(SLURM_CONF.format(host=socket.gethostname(), dir=d, cpus=self.cpus, ctld_port=free_port(),
+            # the short host name (Slurm's), addressed on the loopback: no DNS needed
+            self.host = socket.gethostname().split(".")[0]
+            f.write(SLURM_CONF.format(host=self.host, dir=d, cpus=self.cpus, ctld_port=free_port(),
                                       d_port=free_port()))
         self.env = dict(os.environ, SLURM_CONF=self.conf)
         try:
@@ -92,7 +94,7 @@ class SlurmCluster:
             self._wait_for(lambda: os.path.exists(f"{d}/munge/sock"), "munged's socket")
             self._start(["slurmctld", "-D", "-i"], "slurmctld")
             self._wait_for(lambda: self._ok(["scontrol", "ping"], "UP"), "slurmctld")
-            self._start(["slurmd", "-D"], "slurmd")
+            self._start(["slurmd", "-D", "-N", self.host], "slurmd")
             self._wait_for(lambda: self._ok(["sinfo", "-h", "-o", "%T"], "idle"), "the node to be idle")
         except BaseException:
             self.__exit__(None, None, None)
