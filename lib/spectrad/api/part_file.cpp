@@ -54,10 +54,6 @@ std::string content_digest(const io::ExrImage& im, const std::string& prefix) {
   return d.hex();
 }
 
-Report counters_json(const render::Counters& c) {
-  return {{"nan", c.nan}, {"inf", c.inf}, {"zero_pdf", c.zero_pdf}, {"samples", c.samples}, {"rays", c.rays}};
-}
-
 // Reading one file's attributes: each named in the refusal.
 struct Reader {
   const io::ExrImage& im;
@@ -241,6 +237,20 @@ ShardSet parse_shard_set(std::string_view text, const std::string& where, const 
   }
   s = ShardSet{s.count, {}}.joined(s);
   return s;
+}
+
+Report counters_json(const render::Counters& c) {
+  return {{"nan", c.nan}, {"inf", c.inf}, {"zero_pdf", c.zero_pdf}, {"samples", c.samples}, {"rays", c.rays}};
+}
+
+render::Counters counters_from_json(const Report& j) {
+  render::Counters c;
+  c.nan = j.at("nan").get<long long>();
+  c.inf = j.at("inf").get<long long>();
+  c.zero_pdf = j.at("zero_pdf").get<long long>();
+  c.samples = j.at("samples").get<long long>();
+  c.rays = j.at("rays").get<long long>();
+  return c;
 }
 
 std::string scene_digest(const RenderRequest& q, const scene::Scene& sc) {

@@ -102,6 +102,11 @@ PilotFile read_pilot(const std::string& path);
 /// The plan's label in parts ("fixed 64", "adaptive 0123456789abcdef").
 std::string plan_label(const render::SamplePlan& plan);
 
+/// A render's counters as the parts record them ({nan, inf, zero_pdf, samples, rays}), and back
+/// (Report::exception for a missing key).
+Report counters_json(const render::Counters& c);
+render::Counters counters_from_json(const Report& j);
+
 /// The first key whose value differs between two identities, as "key is A where B has C"; empty
 /// when they are equal.
 std::string identity_difference(const Report& a, const Report& b, const std::string& b_name);

@@ -25,20 +25,6 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
   throw InputError({job, 0, field}, why);
 }
 
-Report counters_json(const render::Counters& c) {
-  return {{"nan", c.nan}, {"inf", c.inf}, {"zero_pdf", c.zero_pdf}, {"samples", c.samples}, {"rays", c.rays}};
-}
-
-render::Counters counters_of(const Report& j) {
-  render::Counters c;
-  c.nan = j.at("nan").get<long long>();
-  c.inf = j.at("inf").get<long long>();
-  c.zero_pdf = j.at("zero_pdf").get<long long>();
-  c.samples = j.at("samples").get<long long>();
-  c.rays = j.at("rays").get<long long>();
-  return c;
-}
-
 int hardware_threads(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
@@ -360,8 +346,8 @@ RenderResult merge_parts(const MergeRequest& m, const RunContext& context,
   for (render::Image& im : done.images) im.threads_used = pooled.sum.threads;
   if (!pilot.is_null()) {  // the pilot's samples count in the render's, as in one process
     const Report& c = pilot.at("counters");
-    done.images[0].counters += counters_of(c.at("spectral"));
-    if (done.images.size() == 2) done.images[1].counters += counters_of(c.at("rgb"));
+    done.images[0].counters += counters_from_json(c.at("spectral"));
+    if (done.images.size() == 2) done.images[1].counters += counters_from_json(c.at("rgb"));
   }
   if (q.mode == RenderMode::Both) {
     pair.emplace();
