@@ -97,6 +97,26 @@ Spectrum parameter_spectrum(const Context& c, const json& v, const std::string& 
     }
     return named_spectrum(c, name, path);
   }
+  if (v.is_array()) {
+    // Inline samples [[nm, value], ...]: piecewise linear, as a file's (its extrapolation rule).
+    if (v.size() < 2) throw InputError({c.source, 0, path}, "inline samples need at least two [nm, value] pairs");
+    std::vector<double> nm, val;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const json& e = v[i];
+      const std::string ip = path + "[" + std::to_string(i) + "]";
+      if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number() ||
+          !std::isfinite(e[0].get<double>()) || !std::isfinite(e[1].get<double>()))
+        throw InputError({c.source, 0, ip}, "must be [wavelength_nm, value], two finite numbers");
+      if (!nm.empty() && !(e[0].get<double>() > nm.back()))
+        throw InputError({c.source, 0, ip}, "wavelengths must increase");
+      if (role != Role::Index && e[1].get<double>() < 0.0) throw InputError({c.source, 0, ip}, "must be >= 0");
+      nm.push_back(e[0].get<double>());
+      val.push_back(e[1].get<double>());
+    }
+    if (!(nm.front() > 0.0)) throw InputError({c.source, 0, path + "[0]"}, "wavelengths must be > 0 nm");
+    desc = "inline samples " + std::to_string(nm.front()) + "-" + std::to_string(nm.back()) + " nm";
+    return Spectrum(WavelengthGrid::irregular(nm), val, c.files, {"inline", "", "", "the scene's samples"});
+  }
   if (!v.is_object()) throw InputError({c.source, 0, path}, "must be a number, a spectrum name or file, or an object");
   Obj o(v, path, c.source);
   int forms = 0;

@@ -57,8 +57,9 @@ brdf::BuiltModel Material::at(const Vec2& uv, double width, bool rgb_model) cons
 Ray Camera::ray(double x, double y) const {
   // Pinhole: the image plane at unit distance spans tan(fov/2) vertically.
   const Vec3 w = (look_at - eye).normalized();
-  const Vec3 u = w.cross(up).normalized();  // image right
-  const Vec3 v = u.cross(w);                // image up
+  const Vec3 right = w.cross(up).normalized();  // image right of a right-handed camera
+  const Vec3 v = right.cross(w);                // image up
+  const Vec3 u = left_handed ? Vec3(-right) : right;
   const double th = std::tan(0.5 * fov_deg * constants::kDegree);
   const double aspect = static_cast<double>(width) / height;
   const double sx = (2.0 * x / width - 1.0) * th * aspect;

@@ -13,6 +13,7 @@
 #include "spectrad/color/observer.h"
 #include "spectrad/color/upsample.h"
 #include "spectrad/error.h"
+#include "spectrad/io/mesh.h"
 #include "spectrad/scene/scene.h"
 #include "spectrad/texture/texture.h"
 
@@ -162,6 +163,26 @@ texture::ScalarTexturePtr number_texture(const Context& c, const json& v, const 
 texture::TexturePtr emission_texture(const Context& c, const json& v, const std::string& path, ParamPair& mean,
                                      bool environment = false);
 ParamPair index_param(const Context& c, const json& v, const std::string& path);
+
+// A mesh shape's geometry given inline ("positions", "indices", optional "normals", "uv": flat
+// arrays) and its placement ("scale" and "translate", or an affine 4 x 4 "transform", row by row;
+// "flip_normals") (scene/mesh_json.cpp).
+struct MeshPlacement {
+  bool transformed = false;
+  double scale = 1.0;
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity(), normals = Eigen::Matrix3d::Identity();
+  Vec3 offset = Vec3::Zero();
+  bool mirrors = false;  ///< the transform's determinant is negative
+  bool flip = false;     ///< flip_normals: the winding and the vertex normals reversed
+  Vec3 point(const Vec3& p) const { return transformed ? Vec3(linear * p + offset) : Vec3(scale * p + offset); }
+  /// A vertex normal, placed (the inverse transpose) and normalised.
+  Vec3 normal(const Vec3& n) const {
+    const Vec3 v = transformed ? Vec3((normals * n).normalized()) : n.normalized();
+    return flip ? Vec3(-v) : v;
+  }
+};
+io::Mesh inline_mesh(Obj& o);
+MeshPlacement mesh_placement(Obj& o);
 
 enum class EmitterGeometry { Point, Spot, Directional, Environment, Area };
 
