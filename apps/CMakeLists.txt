@@ -11,6 +11,7 @@ add_executable(spectrad_cli
   spectrad/cmd_shade.cpp
   spectrad/cmd_render.cpp
   spectrad/cmd_compare.cpp
+  spectrad/cmd_convert.cpp
   spectrad/cmd_bench.cpp
   spectrad/cmd_bench_mip.cpp
   spectrad/cmd_bench_render.cpp

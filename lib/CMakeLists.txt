@@ -138,6 +138,10 @@ add_library(spectrad_objects OBJECT
   spectrad/scene/lights/environment.cpp
   spectrad/scene/json_values.cpp
   spectrad/scene/textures.cpp
+  spectrad/scene/mesh_json.cpp
+  spectrad/scene/import/import.cpp
+  spectrad/scene/import/pbrt_import.cpp
+  spectrad/scene/import/pbrt_values.cpp
   spectrad/render/options.cpp
   spectrad/render/wavelengths.cpp
   spectrad/render/path.cpp
@@ -175,6 +179,7 @@ add_library(spectrad_objects OBJECT
   spectrad/api/shard_jobs.cpp
   spectrad/api/comparison_report.cpp
   spectrad/api/compare_job.cpp
+  spectrad/api/convert_job.cpp
   spectrad/api/shade_job.cpp
   spectrad/api/shade_language.cpp
   spectrad/api/sweep.cpp
@@ -250,7 +255,7 @@ endforeach()
 if(SPECTRAD_FUZZ)
   set(_fuzzed io/text.cpp io/numeric_csv.cpp io/mesh.cpp spectrum/cgats.cpp spectrum/csv.cpp spectrum/catalog.cpp spectrum/bispectral.cpp scene/pbrt_parser.cpp
       scene/scene_json.cpp scene/json_values.cpp scene/light_types.cpp scene/lights/point.cpp scene/lights/spot.cpp
-      scene/lights/directional.cpp scene/lights/environment.cpp scene/textures.cpp render/shade_mesh.cpp
+      scene/lights/directional.cpp scene/lights/environment.cpp scene/textures.cpp scene/mesh_json.cpp scene/import/import.cpp scene/import/pbrt_import.cpp scene/import/pbrt_values.cpp render/shade_mesh.cpp
       color/sigmoid.cpp brdf/merl.cpp brdf/table.cpp texture/image.cpp texture/texture.cpp)
   list(TRANSFORM _fuzzed PREPEND spectrad/)
   set_source_files_properties(${_fuzzed} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)

@@ -68,6 +68,9 @@ void register_brdf(CLI::App& app);
 void register_shade(CLI::App& app);
 void register_render(CLI::App& app);
 void register_compare(CLI::App& app);
+void register_convert(CLI::App& app);
+/// An imported scene's report (render, convert): its format and every skipped item.
+void print_import(const Json& imp);
 void register_bench(CLI::App& app);
 void register_stress(CLI::App& app);
 void register_list(CLI::App& app);

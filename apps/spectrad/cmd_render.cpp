@@ -87,6 +87,7 @@ void print_render(const Json& r) {
             << (r["spp"].is_null() ? std::string("adaptive") : r["spp"].dump()) << " spp, " << r["bounces"]
             << " bounces, " << r["spectral_model"].get<std::string>() << " with " << r["wavelengths"]
             << " wavelengths, " << r["space"].get<std::string>() << ", " << r["observer"].get<std::string>() << "\n";
+  if (r.contains("import")) print_import(r["import"]);
   if (r.contains("per_material")) print_comparison(r);
   for (const auto& p : r["probes"])
     std::cout << "probe (" << p["x"] << ", " << p["y"] << ") " << p["object"].get<std::string>() << ": "

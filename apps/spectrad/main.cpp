@@ -72,6 +72,7 @@ int run(int argc, char** argv) {
     spectrad::cli::register_shade(app);
     spectrad::cli::register_render(app);
     spectrad::cli::register_compare(app);
+    spectrad::cli::register_convert(app);
     spectrad::cli::register_bench(app);
     spectrad::cli::register_stress(app);
     spectrad::cli::register_list(app);

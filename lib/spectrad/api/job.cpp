@@ -31,6 +31,7 @@ Job make_brdf_albedo_job();
 Job make_brdf_check_job();
 Job make_render_job();
 Job make_compare_job();
+Job make_convert_job();
 Job make_merge_job();
 Job make_shade_job();
 
@@ -186,6 +187,7 @@ const std::vector<Job>& jobs() {
       make_render_job(),                  // render_job.cpp
       make_merge_job(),                   // shard_jobs.cpp
       make_compare_job(),                 // compare_job.cpp
+      make_convert_job(),                 // convert_job.cpp
       make_shade_job(),                   // shade_job.cpp
   };
   return all;

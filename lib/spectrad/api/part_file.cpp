@@ -307,6 +307,7 @@ Report request_json(const RenderRequest& q) {
   j["space"] = o.space ? Report(rgb_space_names().name_of(*o.space)) : Report(nullptr);
   j["upsampling"] = o.upsampling ? Report(upsample_method_names().name_of(*o.upsampling)) : Report(nullptr);
   j["extrapolate"] = o.extrapolate ? Report(file_extrapolation_names().name_of(*o.extrapolate)) : Report(nullptr);
+  j["lenient"] = o.lenient;
   j["size"] = q.size ? Report(*q.size) : Report(nullptr);
   j["mode"] = render_mode_names().name_of(q.mode);
   j["model"] = render::to_string(q.model);
@@ -333,6 +334,7 @@ RenderRequest request_from_json(const Report& j, const std::string& where) {
     q.scene_json = opt<std::string>(j, "scene_json");
     q.overrides = scene_overrides(opt<std::string>(j, "observer"), opt<std::string>(j, "space"),
                                   opt<std::string>(j, "upsampling"), opt<std::string>(j, "extrapolate"), where);
+    q.overrides.lenient = j.value("lenient", false);
     q.size = opt<std::string>(j, "size");
     q.mode = render_mode_names().parse(j.at("mode").get<std::string>(), where, "mode");
     q.model = spectral_model(j.at("model").get<std::string>(), where);

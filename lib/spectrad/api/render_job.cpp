@@ -8,6 +8,7 @@
 
 #include "spectrad/api/detail/bispectral_report.h"
 #include "spectrad/api/detail/comparison_report.h"
+#include "spectrad/api/detail/import_report.h"
 #include "spectrad/api/detail/render_steps.h"
 #include "spectrad/api/shard_jobs.h"
 #include "spectrad/api/vocabularies.h"
@@ -214,6 +215,7 @@ const std::vector<ParamSpec>& render_params() {
         number("delta_e_scale", "1", "the Delta E maps' full scale (0: the fixed default, 10)", Range::non_negative(),
                0.0),
         flag("no_png", "do not write the PNG previews"),
+        flag("lenient", "an imported scene (.pbrt): render without what the import does not support, listed"),
         flag("plan", "report what the render would skip and why (render/plan.h), and render nothing"),
         flag("no_plan", "do the full computation (no skipped work), for comparisons"),
         flag("force", "replace existing outputs"),
@@ -238,6 +240,7 @@ RenderRequest render_request(const Bound& b) {
   q.scene_json = b.text("scene_json");
   q.overrides =
       scene_overrides(b.choice("observer"), b.choice("space"), b.choice("upsampling"), b.choice("extrapolate"), kJob);
+  q.overrides.lenient = b.flag("lenient");
   q.size = b.text("size");
   q.mode = render_mode_names().parse(*b.choice("mode"), kJob, "mode");
   q.model = spectral_model(*b.choice("model"), kJob);
@@ -433,6 +436,7 @@ void analyze_render(RenderResult& r, const RenderRequest& q, const render::PairR
   j["upsampling"] = to_string(sc.upsampling);
   j["rgb_model"] = rgb_model_definition(sc.space);
   if (Report f = fluorescent_materials_json(sc); !f.empty()) j["fluorescent_materials"] = f;
+  if (sc.imported) j["import"] = import_json(*sc.imported);
   j["white"] = {{"XYZ", xyz_json(r.white)}, {"source", r.comparison ? r.comparison->white_source : "scene white"}};
   if (r.comparison) j.update(comparison_json(*r.comparison, r.adaptive));
   if (r.cells) j["per_cell"] = detail::group_rows(*r.cells, "cell");

@@ -32,6 +32,7 @@
 #include "spectrad/geometry/bvh.h"
 #include "spectrad/geometry/shape.h"
 #include "spectrad/light/light.h"
+#include "spectrad/scene/import.h"
 #include "spectrad/scene/light_types.h"
 #include "spectrad/spectrum/bispectral.h"
 #include "spectrad/spectrum/param.h"
@@ -159,6 +160,9 @@ struct Camera {
   Vec3 eye = Vec3(0, -5, 1), look_at = Vec3::Zero(), up = Vec3::UnitZ();
   double fov_deg = 40.0;  ///< vertical field of view
   int width = 320, height = 240;
+  /// The image's right is up x forward instead of forward x up: the image a left-handed camera
+  /// space gives (pbrt-v4's LookAt; docs/scene-import.md "Handedness"), mirrored left to right.
+  bool left_handed = false;
   /// The primary ray through image position (x, y) in pixels (0,0 = top left corner).
   Ray ray(double x, double y) const;
 };
@@ -200,6 +204,9 @@ class Scene {
   /// The files the scene read besides its own text (meshes, textures, spectra, tables), as
   /// resolved, in the order first read: what a render's identity hashes (api/part_file.h).
   std::vector<std::string> files;
+  /// A scene imported from another renderer's format (scene/import.h): what was skipped
+  /// (lenient) and what the mapping assumed; none for a spectrad JSON scene.
+  std::optional<ImportReport> imported;
   Camera camera;
   RenderDefaults defaults;
   RgbSpace space = RgbSpace::LinRec709;
@@ -242,6 +249,9 @@ struct SceneOverrides {
   std::optional<RgbSpace> space;
   std::optional<UpsampleMethod> upsampling;
   std::optional<Extrapolation> extrapolate;  ///< --extrapolate: spectra read from files
+  /// --lenient: an imported scene (pbrt-v4, Mitsuba 3) renders without what its import does not
+  /// support, each item listed (Scene::imported); else such an item is an error.
+  bool lenient = false;
   /// Images given in memory (the Python module's numpy arrays): a texture whose "texture" names
   /// one of them reads it instead of a file (texture::check_image checks it as a file's).
   std::shared_ptr<const std::map<std::string, texture::Image>> images;

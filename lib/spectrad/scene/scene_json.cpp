@@ -267,15 +267,26 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
     sh.n = o.unit("normal");
     s.shapes.push_back(sh);
   } else if (type == "mesh") {
-    const std::string file = scene_file(c, o.str("file"));
-    const double scale = o.positive("scale", 1.0);
-    const Vec3 t = o.vec3("translate", Vec3::Zero());
-    const io::Mesh mesh = io::read_mesh(file);
+    const io::Mesh mesh = o.has("file") ? io::read_mesh(scene_file(c, o.str("file"))) : inline_mesh(o);
     const bool normals = !mesh.normals.empty() && o.boolean("smooth", true);
     if (!o.has("smooth")) o.mark("smooth");
-    for (const auto& tri : mesh.triangles) {
-      const Vec3 a = scale * mesh.positions[tri[0]] + t, b = scale * mesh.positions[tri[1]] + t,
-                 d = scale * mesh.positions[tri[2]] + t;
+    const bool face_forward = o.boolean("face_forward", false);
+    MeshPlacement place = mesh_placement(o);
+    if (face_forward && !mesh.normals.empty()) place.flip = false;  // the normals decide
+    for (auto tri : mesh.triangles) {
+      // The front follows the placed object (a mirroring placement reverses the winding);
+      // flip_normals turns it; face_forward puts it on its vertex normals' side (pbrt-v4's rule).
+      // (In object space: a mirroring placement reverses every winding's orientation.)
+      bool swap = place.mirrors != place.flip;
+      if (face_forward && !mesh.normals.empty()) {
+        const Vec3 ns = mesh.normals[tri[0]] + mesh.normals[tri[1]] + mesh.normals[tri[2]];
+        const Vec3 ng =
+            (mesh.positions[tri[1]] - mesh.positions[tri[0]]).cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+        swap = place.mirrors != ((place.flip ? -1.0 : 1.0) * ng.dot(ns) < 0.0);
+      }
+      if (swap) std::swap(tri[1], tri[2]);
+      const Vec3 a = place.point(mesh.positions[tri[0]]), b = place.point(mesh.positions[tri[1]]),
+                 d = place.point(mesh.positions[tri[2]]);
       Shape tr = geometry::make_triangle(a, b, d);  // the mesh's vertices exactly (watertight)
       tr.material = sh.material;
       tr.emitter = sh.emitter;
@@ -283,9 +294,9 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
       if (!(tr.u.cross(tr.v).norm() > 0.0)) continue;  // degenerate triangles hold no area
       if (normals) {
         tr.has_vertex_normals = true;
-        tr.n0 = mesh.normals[tri[0]].normalized();
-        tr.n1 = mesh.normals[tri[1]].normalized();
-        tr.n2 = mesh.normals[tri[2]].normalized();
+        tr.n0 = place.normal(mesh.normals[tri[0]]);
+        tr.n1 = place.normal(mesh.normals[tri[1]]);
+        tr.n2 = place.normal(mesh.normals[tri[2]]);
         if (!tr.n0.allFinite() || !tr.n1.allFinite() || !tr.n2.allFinite()) tr.has_vertex_normals = false;
       }
       if (!mesh.uvs.empty()) {
@@ -296,7 +307,8 @@ void parse_shape(const Context& c, const json& j, const std::string& path, Scene
       }
       s.shapes.push_back(tr);
     }
-    if (s.shapes.size() == first) o.fail("the mesh has no triangle with non-zero area", "file");
+    if (s.shapes.size() == first)
+      o.fail("the mesh has no triangle with non-zero area", o.has("file") ? "file" : "indices");
   } else {
     o.fail("unknown shape type '" + type + "' (sphere, quad, disk, plane, mesh)", "type");
   }
@@ -426,6 +438,9 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
     if (!(s.camera.fov_deg > 0.0 && s.camera.fov_deg < 180.0)) cam.fail("must be in (0, 180)", "fov_deg");
     s.camera.width = cam.integer("width", 320, 1, 16384);
     s.camera.height = cam.integer("height", 240, 1, 16384);
+    const std::string hand = cam.str("handedness", "right");
+    if (hand != "right" && hand != "left") cam.fail("must be \"right\" or \"left\"", "handedness");
+    s.camera.left_handed = hand == "left";
     if (static_cast<long>(s.camera.width) * s.camera.height > scene::kMaxPixels)
       cam.fail("more than 16 Mpixel (4096 x 4096)", "width");
     const Vec3 fwd = s.camera.look_at - s.camera.eye;
@@ -483,6 +498,18 @@ Scene parse_scene(std::string_view text, const std::string& source, const std::s
 }
 
 Scene load_scene(const std::string& path, const SceneOverrides& overrides) {
+  if (is_imported_scene(path)) {
+    const ImportedScene im = import_scene(path, overrides.lenient);
+    Scene s;
+    try {
+      s = parse_scene(im.json_text, path, im.base_dir, overrides);
+    } catch (const InputError& e) {
+      throw imported_error(im, e);
+    }
+    s.files.insert(s.files.begin(), im.files.begin(), im.files.end());
+    s.imported = im.report;
+    return s;
+  }
   const std::string text = read_text_file(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
   return parse_scene(text, path, dir.empty() ? "." : dir, overrides);
