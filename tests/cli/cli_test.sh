@@ -632,6 +632,21 @@ expect_error "a scene's matrix whose wavelengths decrease: file, line, field; no
 if [ ! -e "$TMP/fl_bad.exr" ]; then ok; else bad "a refused fluorescent scene wrote its EXR"; fi
 sed -i 's/m_dec.csv/postit-pink/' "$TMP/fl_scene.json"
 expect_json "a fluorescent scene renders: its matrix reported, --fluorescence split taken" 'd["fluorescence"]=="split" and d["fluorescent_materials"][0]["matrix"]=="postit-pink" and d["fluorescent_materials"][0]["rgb_model"].startswith("matrix") and d["counters"]["nan"]==0' -- render "$TMP/fl_scene.json" -o "$TMP/fl.exr" --spp 4 --fluorescence split --json --quiet
+# --- pbrt-v4 import (issue 31) -----------------------------------------------------
+PB="$ROOT/tests/scene/data/pbrt"
+printf 'LookAt 0 -4 1  0 0 0.5  0 0 1\nCamera "perspective"\nFilm "rgb" "integer xresolution" [8] "integer yresolution" [6]\nWorldBegin\nLightSource "point" "point3 from" [1 -2 3]\nShape "cylinder"\nShape "sphere" "float radius" [0.5]\n' > "$TMP/cyl.pbrt"
+expect_error "pbrt: an unsupported shape is named with its file and line; nothing written" 2 "cyl.pbrt:6: field 'Shape \"cylinder\"'" -- render "$TMP/cyl.pbrt" -o "$TMP/cyl.exr"
+if [ ! -e "$TMP/cyl.exr" ]; then ok; else bad "a refused pbrt scene wrote its EXR"; fi
+expect_json "pbrt --lenient renders and lists the skipped shape with its line" 'd["import"]["format"]=="pbrt-v4" and d["import"]["skipped"][0]["line"]==6 and d["import"]["skipped"][0]["item"]=="Shape \"cylinder\""' -- render "$TMP/cyl.pbrt" -o "$TMP/cyl.exr" --spp 2 --lenient --json --quiet
+mkdir -p "$TMP/conv"
+expect_json "convert writes the JSON scene with its files relative to the output" 'd["shapes"]==3 and d["output"].endswith("meshes.json")' -- convert "$PB/meshes.pbrt" -o "$TMP/conv/meshes.json" --json
+"$PYJS" "$ROOT/tests/cli/validate_scene.py" "$ROOT/docs/scene.schema.json" "$TMP/conv/meshes.json" && ok || bad "a converted scene does not validate against the schema"
+python3 -c "import json,os,sys; s=json.load(open(sys.argv[1])); f=[x['file'] for x in s['shapes'] if 'file' in x][0]; sys.exit(0 if not os.path.isabs(f) and os.path.isfile(os.path.join(os.path.dirname(sys.argv[1]), f)) else 1)" "$TMP/conv/meshes.json" && ok || bad "convert's mesh file is not relative to the output"
+"$BIN" render "$TMP/conv/meshes.json" -o "$TMP/conv/a.exr" --spp 2 --seed 4 --no-png --json --quiet > "$TMP/conv/a.json" 2>/dev/null && ok || bad "the converted scene does not render"
+"$BIN" render "$PB/meshes.pbrt" -o "$TMP/conv/b.exr" --spp 2 --seed 4 --no-png --json --quiet > "$TMP/conv/b.json" 2>/dev/null && ok || bad "the pbrt scene does not render"
+expect_json "the converted scene renders the pbrt scene's image (Delta E 0 everywhere)" 'd["delta_e2000"]["max"]==0' -- compare "$TMP/conv/a.exr" "$TMP/conv/b.exr" --layer-a XYZ --layer-b XYZ -o "$TMP/conv/ab.exr" --no-png --json
+expect_error "convert refuses to replace its output without --force" 2 "force" -- convert "$PB/meshes.pbrt" -o "$TMP/conv/meshes.json"
+expect_error "convert names what it cannot read" 2 "cyl.pbrt:6" -- convert "$TMP/cyl.pbrt"
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

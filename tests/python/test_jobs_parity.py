@@ -115,8 +115,15 @@ def shade_inputs():
         f.write("x,y,z,nx,ny,nz\n" + "".join(f"{x},{y},{z},{x},{y},{z}\n" for x, y, z in rows))
 
 
+def convert_inputs():
+    """convert's examples read s.pbrt: a small pbrt-v4 scene."""
+    with open("s.pbrt", "w") as f:
+        f.write('LookAt 0 -4 1 0 0 0.5 0 0 1\nCamera "perspective" "float fov" [40]\nWorldBegin\n'
+                'LightSource "point" "point3 from" [1 -2 3]\nShape "sphere" "float radius" [0.5]\n')
+
+
 # The files a job's examples read, made in each fresh folder before the job runs there.
-INPUTS = {"compare": compare_inputs, "shade": shade_inputs, "merge": merge_inputs}
+INPUTS = {"compare": compare_inputs, "shade": shade_inputs, "merge": merge_inputs, "convert": convert_inputs}
 
 
 def in_fresh_folder(fn, job=None):

@@ -57,6 +57,12 @@ inline void make_example_inputs(const std::string& job) {
                               {"output", std::string(shard[0] == '0' ? "p0.exr" : "p1.exr")}});
     return;
   }
+  if (job == "convert") {  // a small pbrt-v4 scene
+    std::ofstream("s.pbrt") << "LookAt 0 -4 1 0 0 0.5 0 0 1\nCamera \"perspective\" \"float fov\" [40]\n"
+                               "WorldBegin\nLightSource \"point\" \"point3 from\" [1 -2 3]\n"
+                               "Shape \"sphere\" \"float radius\" [0.5]\n";
+    return;
+  }
   if (job != "compare") return;
   for (const auto& [file, seed] : {std::pair{"a.exr", 1.0}, std::pair{"a2.exr", 2.0}})
     api::job("render").run({{"size", std::string("16x12")},
