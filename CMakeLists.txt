@@ -75,6 +75,8 @@ pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR>=3.1)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng>=1.6)
 # Textures are read through OpenImageIO (PNG, JPEG, TIFF, EXR, HDR): no decoder of our own.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+# Mitsuba 3 scenes are XML (scene/import): pugixml reads them, with offsets for line numbers.
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml>=1.11)
 
 add_subdirectory(lib)
 if(SPECTRAD_BUILD_APPS)

@@ -245,7 +245,8 @@ foreach(t IN LISTS _library_targets)
   endif()
   # nlohmann_json is public: the jobs' reports (api/job.h) are its ordered_json.
   target_link_libraries(${t} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-    PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG PkgConfig::OIIO $<BUILD_INTERFACE:spectrad::warnings>)
+    PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG PkgConfig::OIIO PkgConfig::PUGIXML
+            $<BUILD_INTERFACE:spectrad::warnings>)
 endforeach()
 # Fuzzing (tests/fuzz): libFuzzer's coverage instrumentation for the sources the fuzz targets
 # exercise, the readers and their parsing of values, so that fuzzing is guided there. The rest

@@ -13,47 +13,14 @@
 
 namespace spectrad::scene::pbrt {
 
-namespace {
-
+using import_detail::apply_point;
+using import_detail::is_identity;
+using import_detail::row_major;
+using import_detail::similarity_scale;
+using import_detail::vec;
 constexpr double kPi = constants::kPi;
 
-// sin and cos of an angle in degrees, exact at multiples of 90 degrees (so that Rotate 90 keeps
-// integer coordinates integer, as a hand-written scene has them).
-std::pair<double, double> sin_cos_deg(double deg) {
-  const double q = deg / 90.0;
-  if (q == std::round(q) && std::abs(q) < 1e9) {
-    const long k = ((static_cast<long>(q) % 4) + 4) % 4;
-    static constexpr double s[4] = {0, 1, 0, -1}, c[4] = {1, 0, -1, 0};
-    return {s[k], c[k]};
-  }
-  return {std::sin(deg * constants::kDegree), std::cos(deg * constants::kDegree)};
-}
-
-json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
-
-Vec3 apply_point(const Mat4& m, const Vec3& p) { return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>(); }
-
-bool is_identity(const Mat4& m) { return m == Mat4::Identity(); }
-
-json row_major(const Mat4& m) {
-  json a = json::array();
-  for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) a.push_back(m(r, c));
-  return a;
-}
-
-// The uniform scale s of a similarity (rotation x s, possibly mirrored), or none.
-std::optional<double> similarity_scale(const Eigen::Matrix3d& l) {
-  const double s = l.col(0).norm();
-  if (!(s > 0.0)) return std::nullopt;
-  const Eigen::Matrix3d g = l.transpose() * l / (s * s);
-  if ((g - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9) return std::nullopt;
-  return s;
-}
-
-}  // namespace
-
-Importer::Importer(const std::string& path, bool lenient) : path_(path), lenient_(lenient) {
+Importer::Importer(const std::string& path, bool lenient) : path_(path), report_(out_, lenient) {
   const std::string d = std::filesystem::path(path).parent_path().string();
   dir_ = d.empty() ? "." : d;
   out_.base_dir = dir_;
@@ -66,21 +33,15 @@ std::string Importer::label(const Directive& d) {
 }
 
 void Importer::skip(const Directive& d, const std::string& reason) const {
-  if (!lenient_) throw InputError({d.file, d.line, label(d)}, reason);
-  out_.report.skipped.push_back({d.file, d.line, label(d), reason});
-  throw SkipDirective{};
+  report_.skip({d.file, d.line, label(d)}, reason);
 }
 
 void Importer::ignore(const Directive& d, const std::string& param, const std::string& reason) const {
-  const std::string item = label(d) + " " + param;
-  if (!lenient_) throw InputError({d.file, d.line, item}, reason);
-  out_.report.skipped.push_back({d.file, d.line, item, reason + " (ignored)"});
+  report_.ignore({d.file, d.line, label(d) + " " + param}, reason);
 }
 
 void Importer::note(const Directive& d, const std::string& what, const std::string& text) const {
-  for (const ImportItem& n : out_.report.notes)
-    if (n.item == what && n.reason == text) return;  // once per kind
-  out_.report.notes.push_back({d.file, d.line, what, text});
+  report_.note({d.file, d.line, what}, text);
 }
 
 void Importer::bad(const Directive& d, const std::string& param, const std::string& reason) const {
@@ -114,14 +75,9 @@ void Importer::directive(const Directive& d) {
       m.diagonal().head<3>() = Vec3(a[0], a[1], a[2]);
       if (a[0] * a[1] * a[2] == 0.0) bad(d, "", "a scale by 0 flattens everything after it");
     } else if (n == "Rotate") {
-      Vec3 axis(a[1], a[2], a[3]);
+      const Vec3 axis(a[1], a[2], a[3]);
       if (!(axis.norm() > 0.0)) bad(d, "", "the rotation axis is the zero vector");
-      axis.normalize();
-      const auto [s, c] = sin_cos_deg(a[0]);
-      Eigen::Matrix3d k;
-      k << 0, -axis.z(), axis.y(), axis.z(), 0, -axis.x(), -axis.y(), axis.x(), 0;
-      // Rodrigues: R = cos I + sin [a]x + (1 - cos) a a^T (pbrt-v4 Rotate).
-      m.topLeftCorner<3, 3>() = c * Eigen::Matrix3d::Identity() + s * k + (1.0 - c) * axis * axis.transpose();
+      m.topLeftCorner<3, 3>() = import_detail::rotation(a[0], axis);  // pbrt-v4 Rotate
     } else if (n == "LookAt") {
       const Vec3 eye(a[0], a[1], a[2]), look(a[3], a[4], a[5]), up(a[6], a[7], a[8]);
       const Vec3 dir = look - eye;
@@ -605,7 +561,7 @@ ImportedScene Importer::run(const std::string* text) {
   for (const Directive& d : directives_) {
     try {
       directive(d);
-    } catch (const SkipDirective&) {
+    } catch (const import_detail::SkipItem&) {
       // recorded by skip()
     }
   }

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "spectrad/scene/import.h"
+#include "spectrad/scene/import/common.h"
 #include "spectrad/scene/pbrt_parser.h"
 
 namespace spectrad::scene::pbrt {
@@ -22,9 +23,6 @@ namespace spectrad::scene::pbrt {
 using json = nlohmann::json;
 using Mat4 = Eigen::Matrix4d;
 using Vec3 = Eigen::Vector3d;
-
-/// Thrown (lenient only) to leave one directive out; the walk records it and goes on.
-struct SkipDirective {};
 
 /// What a spectrum parameter is for: pbrt-v4's SpectrumType (Albedo: at most 1; Unbounded;
 /// Illuminant: normalised by the light).
@@ -44,7 +42,7 @@ class Importer {
   ImportedScene run(const std::string* text = nullptr);
 
   // ---- reporting (pbrt_import.cpp) -------------------------------------------------------
-  /// A directive outside the subset: InputError, or (lenient) SkipDirective after recording it.
+  /// A directive outside the subset: InputError, or (lenient) SkipItem after recording it.
   [[noreturn]] void skip(const Directive& d, const std::string& reason) const;
   /// A parameter outside the subset: InputError, or (lenient) recorded and ignored.
   void ignore(const Directive& d, const std::string& param, const std::string& reason) const;
@@ -86,8 +84,8 @@ class Importer {
   void finish_camera();
 
   std::string path_, dir_;
-  bool lenient_;
   mutable ImportedScene out_;
+  import_detail::Reporter report_;
   json doc_ = json::object();
   std::vector<Directive> directives_;
   State state_;

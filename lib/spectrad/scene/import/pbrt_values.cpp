@@ -174,8 +174,7 @@ json Importer::light_spectrum(const Directive& d, const char* name, const std::s
       // pbrt-v4 normalises an RGB light by its illuminant alone (SpectrumToPhotometric of an
       // RGBIlluminantSpectrum), so the light's luminance is total x the RGB's relative luminance.
       const Eigen::Vector3d rgb(v["rgb"][0].get<double>(), v["rgb"][1].get<double>(), v["rgb"][2].get<double>());
-      const Eigen::RowVector3d y = rgb_to_native_xyz_matrix(space_of(color_space_)).row(1);
-      const double rel = y.dot(rgb) / y.sum();
+      const double rel = import_detail::relative_luminance(rgb, space_of(color_space_));
       if (!(rel > 0.0)) skip(d, "the light emits nothing (RGB 0)");
       total *= rel;
       e = v;
@@ -286,7 +285,7 @@ std::string Importer::material_for(const State& s) {
                                                   : s.material;
     try {
       m.json_name = make_material(*m.d, m.type, name);
-    } catch (const SkipDirective&) {
+    } catch (const import_detail::SkipItem&) {
       // Lenient: the material was listed as skipped; its shapes take pbrt's default diffuse.
       m.json_name = material_for(State{});
       out_.report.skipped.back().reason += "; its shapes get the default diffuse (reflectance 0.5)";
