@@ -142,6 +142,8 @@ add_library(spectrad_objects OBJECT
   spectrad/scene/import/import.cpp
   spectrad/scene/import/pbrt_import.cpp
   spectrad/scene/import/pbrt_values.cpp
+  spectrad/scene/import/mitsuba_import.cpp
+  spectrad/scene/import/mitsuba_values.cpp
   spectrad/render/options.cpp
   spectrad/render/wavelengths.cpp
   spectrad/render/path.cpp
@@ -256,7 +258,7 @@ endforeach()
 if(SPECTRAD_FUZZ)
   set(_fuzzed io/text.cpp io/numeric_csv.cpp io/mesh.cpp spectrum/cgats.cpp spectrum/csv.cpp spectrum/catalog.cpp spectrum/bispectral.cpp scene/pbrt_parser.cpp
       scene/scene_json.cpp scene/json_values.cpp scene/light_types.cpp scene/lights/point.cpp scene/lights/spot.cpp
-      scene/lights/directional.cpp scene/lights/environment.cpp scene/textures.cpp scene/mesh_json.cpp scene/import/import.cpp scene/import/pbrt_import.cpp scene/import/pbrt_values.cpp render/shade_mesh.cpp
+      scene/lights/directional.cpp scene/lights/environment.cpp scene/textures.cpp scene/mesh_json.cpp scene/import/import.cpp scene/import/pbrt_import.cpp scene/import/pbrt_values.cpp scene/import/mitsuba_import.cpp scene/import/mitsuba_values.cpp render/shade_mesh.cpp
       color/sigmoid.cpp brdf/merl.cpp brdf/table.cpp texture/image.cpp texture/texture.cpp)
   list(TRANSFORM _fuzzed PREPEND spectrad/)
   set_source_files_properties(${_fuzzed} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)

@@ -76,6 +76,7 @@ add_executable(spectrad_tests
   render/fluorescence_test.cpp
   scene/pbrt_parser_test.cpp
   scene/pbrt_import_test.cpp
+  scene/mitsuba_import_test.cpp
   api/shard_jobs_test.cpp)
 target_link_libraries(spectrad_tests PRIVATE spectrad::spectrad Catch2::Catch2 PkgConfig::OIIO spectrad::warnings)
 target_include_directories(spectrad_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,51 +16,16 @@
 #include "spectrad/scene/import.h"
 #include "spectrad/scene/scene.h"
 #include "support/input_error.h"
+#include "support/scene_files.h"
 
 using namespace spectrad;
-namespace fs = std::filesystem;
+using test::draw;
+using test::same_image;
+using test::TempScene;
 
 namespace {
 
 const std::string kData = std::string(SPECTRAD_SOURCE_DIR) + "/tests/scene/data/pbrt/";
-
-render::Image draw(const scene::Scene& s, render::ColorModel model, int spp = 2) {
-  render::RenderOptions o;
-  o.model = model;
-  o.spp = spp;
-  o.threads = 2;
-  o.bounces = 2;
-  o.wavelengths = 4;
-  o.seed = 5;
-  return render::render(s, o);
-}
-
-void same_image(const render::Image& a, const render::Image& b) {
-  REQUIRE(a.xyz.size() == b.xyz.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < a.xyz.size(); ++i)
-    if (!(a.xyz[i].X == b.xyz[i].X && a.xyz[i].Y == b.xyz[i].Y && a.xyz[i].Z == b.xyz[i].Z)) ++differ;
-  CHECK(differ == 0);
-  double sum = 0.0;
-  for (const XYZ& x : a.xyz) sum += x.Y;
-  CHECK(sum > 0.0);  // not two black images
-}
-
-// A pbrt scene written to a temporary folder (beside copies of the data files it names).
-struct TempScene {
-  fs::path dir;
-  std::string path;
-  explicit TempScene(const std::string& text, const std::string& name = "s.pbrt") {
-    dir = fs::temp_directory_path() / ("spectrad-pbrt-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(dir);
-    path = (dir / name).string();
-    std::ofstream(path) << text;
-  }
-  ~TempScene() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-};
 
 const char* kHead = R"(LookAt 0 -4 1  0 0 0.5  0 0 1
 Camera "perspective" "float fov" [40]

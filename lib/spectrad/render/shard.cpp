@@ -150,7 +150,7 @@ std::vector<PartSums> render_shard(const scene::Scene& s, const std::vector<Rend
   // (render_pair's rule).
   const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();
   double total = 1e-12;
-  for (double s : seconds) total += s;
+  for (double sec : seconds) total += sec;
   for (std::size_t m = 0; m < models.size(); ++m) parts[m].seconds = wall * seconds[m] / total;
   return parts;
 }

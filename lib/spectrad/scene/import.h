@@ -42,7 +42,7 @@ struct ImportedScene {
   std::vector<std::string> files;
 };
 
-/// Whether `path` is a format an importer reads (by extension: .pbrt, .xml).
+/// Whether `path` is a format an importer reads (by extension: .pbrt, .xml for Mitsuba 3).
 bool is_imported_scene(const std::string& path);
 
 /// Reads a pbrt-v4 or Mitsuba 3 scene file (by extension) into a spectrad scene.
@@ -51,6 +51,8 @@ ImportedScene import_pbrt(const std::string& path, bool lenient);
 /// The same for a pbrt-v4 text in memory, read as if it were the file `path` (its includes and
 /// files resolve against path's folder): the fuzz target's entry.
 ImportedScene import_pbrt_text(const std::string& text, const std::string& path, bool lenient);
+ImportedScene import_mitsuba(const std::string& path, bool lenient);
+ImportedScene import_mitsuba_text(const std::string& text, const std::string& path, bool lenient);
 
 /// An error the scene reader raised on an imported scene's JSON, moved to the imported file's
 /// line when its JSON path is one of `s.origins` (else unchanged).

@@ -10,6 +10,10 @@ namespace pbrt {
 ImportedScene import(const std::string& path, bool lenient);  // pbrt_import.cpp
 ImportedScene import_text(const std::string& text, const std::string& path, bool lenient);
 }  // namespace pbrt
+namespace mitsuba {
+ImportedScene import(const std::string& path, bool lenient);  // mitsuba_import.cpp
+ImportedScene import_text(const std::string& text, const std::string& path, bool lenient);
+}  // namespace mitsuba
 
 namespace {
 std::string extension(const std::string& path) {
@@ -19,9 +23,13 @@ std::string extension(const std::string& path) {
 }
 }  // namespace
 
-bool is_imported_scene(const std::string& path) { return extension(path) == ".pbrt"; }
+bool is_imported_scene(const std::string& path) { return extension(path) == ".pbrt" || extension(path) == ".xml"; }
 
 ImportedScene import_pbrt(const std::string& path, bool lenient) { return pbrt::import(path, lenient); }
+ImportedScene import_mitsuba(const std::string& path, bool lenient) { return mitsuba::import(path, lenient); }
+ImportedScene import_mitsuba_text(const std::string& text, const std::string& path, bool lenient) {
+  return mitsuba::import_text(text, path, lenient);
+}
 ImportedScene import_pbrt_text(const std::string& text, const std::string& path, bool lenient) {
   return pbrt::import_text(text, path, lenient);
 }
@@ -29,7 +37,8 @@ ImportedScene import_pbrt_text(const std::string& text, const std::string& path,
 ImportedScene import_scene(const std::string& path, bool lenient) {
   const std::string e = extension(path);
   if (e == ".pbrt") return import_pbrt(path, lenient);
-  throw InputError({path, 0, "scene"}, "not a scene format spectrad imports (.pbrt)");
+  if (e == ".xml") return import_mitsuba(path, lenient);
+  throw InputError({path, 0, "scene"}, "not a scene format spectrad imports (.pbrt, Mitsuba 3 .xml)");
 }
 
 InputError imported_error(const ImportedScene& s, const InputError& e) {
