@@ -72,7 +72,7 @@ lint: deps
 FUZZ_BUILD = $(SAN_BUILD)
 FUZZ_SECONDS ?= 300
 FUZZ_FLAGS ?=
-FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj texture_names bispectral pbrt
+FUZZ_TARGETS = csv cgats scene obj ply merl brdf_table shade_obj texture_names bispectral pbrt mitsuba
 fuzz: deps
 	$(SAN_CONFIGURE)
 	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))

@@ -647,6 +647,9 @@ python3 -c "import json,os,sys; s=json.load(open(sys.argv[1])); f=[x['file'] for
 expect_json "the converted scene renders the pbrt scene's image (Delta E 0 everywhere)" 'd["delta_e2000"]["max"]==0' -- compare "$TMP/conv/a.exr" "$TMP/conv/b.exr" --layer-a XYZ --layer-b XYZ -o "$TMP/conv/ab.exr" --no-png --json
 expect_error "convert refuses to replace its output without --force" 2 "force" -- convert "$PB/meshes.pbrt" -o "$TMP/conv/meshes.json"
 expect_error "convert names what it cannot read" 2 "cyl.pbrt:6" -- convert "$TMP/cyl.pbrt"
+printf '<scene version="3.0.0">\n<sensor type="perspective"><float name="fov" value="40"/></sensor>\n<shape type="sphere"><bsdf type="roughplastic"/></shape>\n<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>\n</scene>\n' > "$TMP/pl.xml"
+expect_error "Mitsuba: an unsupported BSDF is named with its file and line" 2 "pl.xml:3: field 'bsdf \"roughplastic\"'" -- render "$TMP/pl.xml" -o "$TMP/pl.exr"
+expect_json "Mitsuba --lenient renders with the default diffuse and lists the BSDF" 'd["import"]["format"]=="mitsuba3" and d["import"]["skipped"][0]["line"]==3 and "default diffuse" in d["import"]["skipped"][0]["reason"]' -- render "$TMP/pl.xml" -o "$TMP/pl.exr" --size 8x6 --spp 2 --lenient --json --quiet
 "$BIN" --help >/dev/null && ok || bad "--help exit 0"
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -1,6 +1,6 @@
 # Fuzz targets (issue 7): libFuzzer binaries with SPECTRAD_FUZZ=ON (clang), and in every
 # test build the corpus replay that keeps each corpus input as a regression test.
-set(SPECTRAD_FUZZ_TARGETS csv cgats scene obj ply merl brdf_table shade_obj texture_names bispectral pbrt)
+set(SPECTRAD_FUZZ_TARGETS csv cgats scene obj ply merl brdf_table shade_obj texture_names bispectral pbrt mitsuba)
 if(SPECTRAD_FUZZ)
   foreach(t IN LISTS SPECTRAD_FUZZ_TARGETS)
     add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -141,5 +141,6 @@ TEST_CASE("Mitsuba import: outside the subset, the file, line and plugin are nam
   CHECK(s.imported->skipped[1].line == 10);
   CHECK_THAT(s.imported->skipped[1].reason, Catch::Contains("ignored"));
   CHECK(s.imported->skipped[2].line == 11);
-  CHECK(s.objects.size() == 1);  // the sphere with its property ignored
+  CHECK_THAT(s.imported->skipped[2].reason, Catch::Contains("default diffuse"));
+  CHECK(s.objects.size() == 2);  // the sphere with its property ignored, the plastic one as diffuse
 }

@@ -147,3 +147,73 @@ TEST_CASE("scene JSON: the default scene has what the issue asks for", "[scene]"
   CHECK(s.lights[0].emission.description.find("D65") != std::string::npos);
   CHECK(s.defaults.bounces >= 2);  // inter-reflection
 }
+
+namespace {
+// A scene of one mesh entry `mesh` (its other keys) under a point light.
+std::string with_mesh(const std::string& mesh) {
+  return R"({"camera": {"eye": [0, -3, 1], "look_at": [0, 0, 0], "width": 8, "height": 6},
+    "materials": [{"name": "white", "type": "lambert", "albedo": 0.5}],
+    "shapes": [{"type": "mesh", "material": "white", )" +
+         mesh + R"(}],
+    "lights": [{"type": "point", "position": [0, 0, 2], "intensity": {"spectrum": "D65", "scale": 0.01}}]})";
+}
+// The front normal (edge_u x edge_v) of the scene's first triangle, normalised.
+Vec3 front(const Scene& s) { return s.shapes.at(0).u.cross(s.shapes.at(0).v).normalized(); }
+}  // namespace
+
+TEST_CASE("scene JSON: inline meshes, their transform and which side is their front", "[scene]") {
+  // A triangle in z = 0, counter-clockwise seen from +z: its front is +z.
+  const std::string tri = R"("positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "indices": [0, 1, 2])";
+  const Scene plain = parse_scene(with_mesh(tri), "m.json");
+  CHECK((front(plain) - Vec3::UnitZ()).norm() < 1e-15);
+  // A transform places the vertices (here: x scaled by 2, translated by (1, 2, 3)).
+  const Scene moved =
+      parse_scene(with_mesh(tri + R"(, "transform": [2, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1])"), "m.json");
+  CHECK(moved.shapes.at(0).p == Vec3(1, 2, 3));
+  CHECK(moved.shapes.at(0).p + moved.shapes.at(0).u == Vec3(3, 2, 3));
+  CHECK(moved.shapes.at(0).p + moved.shapes.at(0).v == Vec3(1, 3, 3));
+  // A mirror (x -> -x) keeps the object's front (+z), flip_normals turns it.
+  const std::string mirror = R"(, "transform": [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])";
+  CHECK((front(parse_scene(with_mesh(tri + mirror), "m.json")) - Vec3::UnitZ()).norm() < 1e-15);
+  CHECK((front(parse_scene(with_mesh(tri + mirror + R"(, "flip_normals": true)"), "m.json")) + Vec3::UnitZ()).norm() <
+        1e-15);
+  // face_forward: the front on the vertex normals' side (-z here), whatever the winding.
+  const std::string down = R"(, "normals": [0, 0, -1, 0, 0, -1, 0, 0, -1], "face_forward": true)";
+  CHECK((front(parse_scene(with_mesh(tri + down), "m.json")) + Vec3::UnitZ()).norm() < 1e-15);
+  CHECK((front(parse_scene(with_mesh(tri + down + mirror), "m.json")) + Vec3::UnitZ()).norm() < 1e-15);
+  // Refusals name the field.
+  CHECK(error_of(with_mesh(R"("positions": [0, 0, 0, 1, 0], "indices": [0, 1, 2])")).rfind("shapes[0].positions:", 0) ==
+        0);
+  CHECK(error_of(with_mesh(R"("positions": [0, 0, 0, 1, 0, 0, 0, 1, 0], "indices": [0, 1, 3])"))
+            .rfind("shapes[0].indices: item 2", 0) == 0);
+  CHECK(
+      error_of(with_mesh(tri + R"(, "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 1])")).find("affine") !=
+      std::string::npos);
+  CHECK(error_of(with_mesh(tri + R"(, "transform": [1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])"))
+            .find("singular") != std::string::npos);
+  CHECK(error_of(with_mesh(tri + R"(, "scale": 2, "transform": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1])"))
+            .find("either") != std::string::npos);
+}
+
+TEST_CASE("scene JSON: inline spectral samples and the left-handed camera", "[scene]") {
+  std::string s = kMinimal;
+  const std::string grey = R"("albedo": 0.5)";
+  s.replace(s.find(grey), grey.size(), R"("albedo": [[360, 0.2], [600, 0.6], [830, 0.4]])");
+  const Scene sc = parse_scene(s, "s.json");
+  CHECK(sc.materials[0].params.at(0).second.spectral(480.0) == Approx(0.4).epsilon(1e-12));  // linear between samples
+  std::string bad = kMinimal;
+  bad.replace(bad.find(grey), grey.size(), R"("albedo": [[500, 0.2], [400, 0.6]])");
+  CHECK(error_of(bad) == "materials[0].albedo[1]: wavelengths must increase");
+  // A left-handed camera's rays are the right-handed camera's mirrored about the view plane.
+  std::string left = kMinimal;
+  left.replace(left.find("\"height\": 6"), 11, "\"height\": 6, \"handedness\": \"left\"");
+  const Scene l = parse_scene(left, "l.json"), r = parse_scene(kMinimal, "r.json");
+  CHECK(l.camera.left_handed);
+  for (const double x : {0.0, 1.5, 4.0, 7.25}) {
+    const Vec3 dl = l.camera.ray(x, 2.5).d, dr = r.camera.ray(8.0 - x, 2.5).d;
+    CHECK((dl - dr).norm() < 1e-15);
+  }
+  std::string wrong = kMinimal;
+  wrong.replace(wrong.find("\"height\": 6"), 11, "\"height\": 6, \"handedness\": \"up\"");
+  CHECK(error_of(wrong) == "camera.handedness: must be \"right\" or \"left\"");
+}

@@ -235,7 +235,14 @@ void Importer::shape(const Node& n) {
   const Mat4 m = p.count("to_world") ? transform(p.at("to_world")) : Mat4::Identity();
   const Eigen::Matrix3d l = m.topLeftCorner<3, 3>();
   const bool mirrors = l.determinant() < 0.0, flip = boolean(p, "flip_normals", false);
-  const std::string mat = bsdf ? material(*bsdf) : material(Node());
+  std::string mat;
+  try {
+    mat = bsdf ? material(*bsdf) : material(Node());
+  } catch (const import_detail::SkipItem&) {
+    // Lenient: the BSDF was listed as skipped; the shape takes Mitsuba's default diffuse.
+    mat = material(Node());
+    out_.report.skipped.back().reason += "; its shape gets the default diffuse (reflectance 0.5)";
+  }
   const bool textured = [&] {
     for (const auto& x : doc_["materials"])
       if (x["name"] == mat)

@@ -300,7 +300,7 @@ void Importer::finish_camera() {
     cam["eye"] = vec(camera_lookat_->eye);
     cam["look_at"] = vec(camera_lookat_->look);
     cam["up"] = vec(camera_lookat_->up);
-    cam["handedness"] = camera_lookat_->mirrored ? "right" : "left";
+    if (!camera_lookat_->mirrored) cam["handedness"] = "left";  // right is the default
   } else {
     const Mat4 wc = cw.inverse();
     const Eigen::Matrix3d l = wc.topLeftCorner<3, 3>();
@@ -314,7 +314,7 @@ void Importer::finish_camera() {
     cam["eye"] = vec(eye);
     cam["look_at"] = vec(eye + f / nf);
     cam["up"] = vec(up / nu);
-    cam["handedness"] = right.dot(f.cross(up)) > 0.0 ? "right" : "left";
+    if (right.dot(f.cross(up)) < 0.0) cam["handedness"] = "left";
   }
   cam["fov_deg"] = fov_v;
   cam["width"] = width_;

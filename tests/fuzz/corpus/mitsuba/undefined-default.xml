@@ -1,0 +1,1 @@
+<scene version="3.0.0"><sensor type="perspective"><float name="fov" value="$x"/></sensor></scene>
