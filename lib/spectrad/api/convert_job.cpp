@@ -35,7 +35,7 @@ void rebase(Report& j, const fs::path& from, const fs::path& to) {
 // JSON laid out as the project's scenes are: a value on one line when it fits in 120 columns,
 // else one member per line.
 std::string layout(const Report& v, std::size_t indent, std::size_t prefix) {
-  const std::string one = v.dump();
+  std::string one = v.dump();
   if ((!v.is_object() && !v.is_array()) || v.empty() || indent + prefix + one.size() + 1 <= 120) {
     if (!v.is_object() && !v.is_array()) return one;
     // nlohmann's compact form has no spaces after ',' and ':'; add them.

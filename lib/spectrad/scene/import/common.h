@@ -72,6 +72,12 @@ inline Eigen::Matrix3d rotation(double deg, Vec3 axis) {
   return c * Eigen::Matrix3d::Identity() + s * k + (1.0 - c) * axis * axis.transpose();
 }
 
+/// v when it is a whole number in [lo, hi] (checked before any conversion to int), else none.
+inline std::optional<int> whole_in(double v, int lo, int hi) {
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) return std::nullopt;
+  return static_cast<int>(v);
+}
+
 inline json vec(const Vec3& v) { return json::array({v.x(), v.y(), v.z()}); }
 inline Vec3 apply_point(const Mat4& m, const Vec3& p) { return m.topLeftCorner<3, 3>() * p + m.topRightCorner<3, 1>(); }
 inline bool is_identity(const Mat4& m) { return m == Mat4::Identity(); }

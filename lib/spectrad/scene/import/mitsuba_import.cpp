@@ -71,7 +71,7 @@ void Importer::scene_children(const Node& scene) {
             given.is_absolute() ? given : std::filesystem::path(here->path).parent_path() / given;
         for (const auto& d : docs_)
           if (d->path == file.string()) bad(c, "'" + file.string() + "' includes itself");
-        if (docs_.size() > kMaxIncludeDepth * 4) bad(c, "more than 128 included files");
+        if (docs_.size() > std::size_t{kMaxIncludeDepth} * 4) bad(c, "more than 128 included files");
         std::error_code ec;
         if (!std::filesystem::is_regular_file(file, ec)) bad(c, "no file '" + file.string() + "'");
         auto d = std::make_unique<Doc>();
@@ -151,17 +151,20 @@ void Importer::sensor(const Node& n) {
     const auto fp =
         properties(f, {"width", "height", "rfilter", "file_format", "pixel_format", "component_format", "banner",
                        "sample_border", "compensate", "crop_offset_x", "crop_offset_y", "crop_width", "crop_height"});
-    w = static_cast<int>(number(fp, "width", 768));
-    h = static_cast<int>(number(fp, "height", 576));
-    if (w < 1 || h < 1 || w > 16384 || h > 16384) bad(f, "width and height must be in [1, 16384]");
+    const auto fw = import_detail::whole_in(number(fp, "width", 768), 1, 16384);
+    const auto fh = import_detail::whole_in(number(fp, "height", 576), 1, 16384);
+    if (!fw || !fh) bad(f, "width and height must be whole numbers in [1, 16384]");
+    w = *fw;
+    h = *fh;
     for (const char* k : {"crop_offset_x", "crop_offset_y", "crop_width", "crop_height"})
       if (fp.count(k)) ignore(fp.at(k), "crop windows are not supported");
     if (fp.count("rfilter")) note(fp.at("rfilter"), "spectrad averages over each pixel's square (a box filter)");
   }
   if (p.count("sampler")) {
     const auto sp = properties(p.at("sampler"), {"sample_count", "seed", "scramble_seed", "jitter"});
-    if (sp.count("sample_count")) doc_["render"]["spp"] = static_cast<int>(number(sp, "sample_count", 4));
-    if (sp.count("seed")) doc_["render"]["seed"] = static_cast<int>(number(sp, "seed", 0));
+    // (The scene reader checks the ranges.)
+    if (sp.count("sample_count")) doc_["render"]["spp"] = number(sp, "sample_count", 4);
+    if (sp.count("seed")) doc_["render"]["seed"] = number(sp, "seed", 0);
     note(p.at("sampler"), "spectrad's own sampler (Owen-scrambled Sobol'); sample_count is the spp");
   }
   if (!p.count("fov")) skip(n, "spectrad reads the sensor's fov (a focal_length is not read)");
@@ -260,7 +263,7 @@ void Importer::shape(const Node& n) {
                   " under a rotation: spectrad's (u, v) on it are about the world axes, Mitsuba's about the object's");
     return *k;
   };
-  const auto mesh = [&](std::vector<double> pos, std::vector<double> idx, std::vector<double> uv) {
+  const auto mesh = [&](const std::vector<double>& pos, const std::vector<double>& idx, const std::vector<double>& uv) {
     sh["type"] = "mesh";
     sh["positions"] = pos;
     sh["indices"] = idx;

@@ -168,17 +168,17 @@ Mat4 Importer::transform(const Node& t) const {
       if (k.prod() == 0.0) bad(c, "a scale by 0 flattens the object");
       s.diagonal().head<3>() = k;
     } else if (op == "rotate") {
-      const Vec3 axis = c.attribute("value") ? vector(c) : vector(c);
+      const Vec3 axis = vector(c);  // x, y, z or value="x, y, z"
       if (!(axis.norm() > 0.0)) bad(c, "the rotation axis is the zero vector");
       s.topLeftCorner<3, 3>() = import_detail::rotation(number_of(c, "angle"), axis);
     } else if (op == "matrix") {
       const std::vector<double> v = numbers_in(attr(c, "value"));
       if (v.size() == 16) {
-        for (int r = 0; r < 4; ++r)
-          for (int k = 0; k < 4; ++k) s(r, k) = v[static_cast<std::size_t>(4 * r + k)];  // row by row
+        for (std::size_t r = 0; r < 4; ++r)
+          for (std::size_t k = 0; k < 4; ++k) s(static_cast<int>(r), static_cast<int>(k)) = v[4 * r + k];  // row by row
       } else if (v.size() == 9) {
-        for (int r = 0; r < 3; ++r)
-          for (int k = 0; k < 3; ++k) s(r, k) = v[static_cast<std::size_t>(3 * r + k)];
+        for (std::size_t r = 0; r < 3; ++r)
+          for (std::size_t k = 0; k < 3; ++k) s(static_cast<int>(r), static_cast<int>(k)) = v[3 * r + k];
       } else {
         bad(c, "a matrix is 16 (or 9) numbers, row by row");
       }
@@ -315,7 +315,8 @@ json Importer::texture(const Node& t) const {
     // Mitsuba: color0 where frac(u) and frac(v) are on the same side of 1/2: 2 x 2 checks per unit.
     // With v turned over, which colour starts depends on whether 2 s_v is odd.
     const double n = 2.0 * sv;
-    if (n != std::round(n)) skip(t, "a checkerboard whose v scale is not a multiple of 1/2 is not supported");
+    if (n != std::round(n) || std::abs(n) > 1e6)
+      skip(t, "a checkerboard whose v scale is not a multiple of 1/2 (up to 5e5) is not supported");
     const bool odd = static_cast<long>(std::abs(n)) % 2 == 1;
     return json{{"checkerboard", odd ? json::array({a, b}) : json::array({b, a})}, {"checks", {2.0 * su, n}}};
   }
@@ -360,7 +361,7 @@ std::string Importer::material(const Node& b) {
     }
     if (count != 1) skip(b, "a twosided BSDF with two different sides is not supported");
     note(b, "twosided: spectrad's opaque surfaces reflect on both sides");
-    const std::string inner_name = material(inner);
+    std::string inner_name = material(inner);
     materials_[b.internal_object()] = inner_name;
     return inner_name;
   }

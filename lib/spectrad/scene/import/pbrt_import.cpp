@@ -96,8 +96,8 @@ void Importer::directive(const Directive& d) {
       if (was_lookat_candidate) lookat_ = LookAt{eye, look, up, lookat_mirror_pending_};
     } else if (n == "Transform" || n == "ConcatTransform") {
       // The 16 numbers are the matrix column by column (pbrt-v4 transposes them on reading).
-      for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) m(r, c) = a[static_cast<std::size_t>(4 * c + r)];
+      for (std::size_t c = 0; c < 4; ++c)
+        for (std::size_t r = 0; r < 4; ++r) m(static_cast<int>(r), static_cast<int>(c)) = a[4 * c + r];
       if (m.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) skip(d, "a projective transform (spectrad's are affine)");
       if (!(std::abs(m.topLeftCorner<3, 3>().determinant()) > 0.0)) bad(d, "", "a singular matrix");
     }
@@ -128,6 +128,7 @@ void Importer::directive(const Directive& d) {
     if (d.strings.empty() || d.strings[0] != "All")
       skip(d, "motion blur (a transform at the end time) is not supported");
   } else if (n == "Option") {
+    if (d.params.size() != 1) bad(d, "", "an Option sets one parameter");
     const Param& p = d.params.front();
     if (p.name == "seed") {
       doc_["render"]["seed"] = number(d, "seed", 0.0);
@@ -153,10 +154,11 @@ void Importer::directive(const Directive& d) {
       skip(d, "only the rgb and spectral films are read (spectrad writes its own outputs)");
     only(d, {"xresolution", "yresolution", "filename", "iso", "exposuretime", "whitebalance", "sensor", "diagonal",
              "savefp16", "maxcomponentvalue", "nbuckets", "lambdamin", "lambdamax"});
-    width_ = static_cast<int>(number(d, "xresolution", 1280));
-    height_ = static_cast<int>(number(d, "yresolution", 720));
-    if (width_ < 1 || height_ < 1 || width_ > 16384 || height_ > 16384)
-      bad(d, "xresolution", "the resolution must be in [1, 16384]");
+    const auto w = import_detail::whole_in(number(d, "xresolution", 1280), 1, 16384);
+    const auto h = import_detail::whole_in(number(d, "yresolution", 720), 1, 16384);
+    if (!w || !h) bad(d, "xresolution", "the resolution must be whole numbers in [1, 16384]");
+    width_ = *w;
+    height_ = *h;
     if (d.param("filename")) note(d, "Film filename", "spectrad names its outputs itself (render -o)");
     if (number(d, "iso", 100) != 100 || number(d, "exposuretime", 1) != 1)
       ignore(d, "iso/exposuretime", "the film's exposure scale is not applied (spectrad reports radiance)");
@@ -169,7 +171,7 @@ void Importer::directive(const Directive& d) {
     need_world(false);
     if (const Param* p = d.param("pixelsamples")) {
       (void)p;
-      doc_["render"]["spp"] = static_cast<int>(number(d, "pixelsamples", 16));
+      doc_["render"]["spp"] = number(d, "pixelsamples", 16);  // the scene reader checks it
     }
     note(d, label(d), "spectrad's own sampler (Owen-scrambled Sobol'); pixelsamples is the spp");
   } else if (n == "Integrator") {
@@ -220,6 +222,7 @@ void Importer::directive(const Directive& d) {
     stack_.push_back(state_);
   } else if (n == "ObjectEnd") {
     if (open_object_.empty()) bad(d, "", "ObjectEnd without ObjectBegin");
+    if (stack_.empty()) bad(d, "", "an AttributeEnd inside the object closed its ObjectBegin");
     open_object_.clear();
     state_ = stack_.back();
     stack_.pop_back();
@@ -494,7 +497,7 @@ void Importer::light(const Directive& d, const State& s) {
   const double scale = number(d, "scale", 1.0);
   // Directions as the transform gives them (the scene reader normalises them).
   const auto direction = [&](const Vec3& v) {
-    const Vec3 w = l * v;
+    Vec3 w = l * v;
     if (!(w.norm() > 0.0)) bad(d, "to", "from and to coincide");
     return w;
   };
