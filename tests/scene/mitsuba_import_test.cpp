@@ -6,10 +6,15 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/io/exr.h"
+#include "spectrad/light/light.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/scene/import.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/sampled.h"
 #include "support/input_error.h"
 #include "support/scene_files.h"
 
@@ -112,8 +117,8 @@ TEST_CASE("Mitsuba import: outside the subset, the file, line and plugin are nam
       {"<shape type=\"sphere\"><bsdf type=\"plastic\"/></shape>\n", "bsdf \"plastic\"", "coated diffuse", 9},
       {"<shape type=\"sphere\"><bsdf type=\"roughdielectric\"/></shape>\n", "bsdf \"roughdielectric\"", "smooth", 9},
       {"<shape type=\"sphere\"><float name=\"wobble\" value=\"1\"/></shape>\n", "float \"wobble\"", "does not map", 9},
-      {"<emitter type=\"envmap\"><string name=\"filename\" value=\"sky.exr\"/></emitter>\n", "emitter \"envmap\"", "+y",
-       9},
+      {"<emitter type=\"envmap\"><string name=\"filename\" value=\"sky.exr\"/></emitter>\n", "string \"filename\"",
+       "no file", 9},
       {"<emitter type=\"spot\"><rgb name=\"intensity\" value=\"1\"/></emitter>\n", "emitter \"spot\"", "linearly", 9},
       {"<shape type=\"sphere\"><bsdf type=\"conductor\"><string name=\"material\" value=\"Cr\"/></bsdf></shape>\n",
        "bsdf \"conductor\"", "Cr", 9},
@@ -143,4 +148,42 @@ TEST_CASE("Mitsuba import: outside the subset, the file, line and plugin are nam
   CHECK(s.imported->skipped[2].line == 11);
   CHECK_THAT(s.imported->skipped[2].reason, Catch::Contains("default diffuse"));
   CHECK(s.objects.size() == 2);  // the sphere with its property ignored, the plastic one as diffuse
+}
+
+TEST_CASE("Mitsuba import: an envmap is looked up where Mitsuba 3 looks it up", "[scene][import]") {
+  // An 8 x 4 map whose texel (x, y) holds R = (x + 1) / 16, G = (y + 1) / 8, B = 1/4 (linear), so
+  // the RGB radiance in a direction names the texel found there. Mitsuba 3's envmap.cpp: in the
+  // local frame v = to_world^-1 d, (u, v) = (atan2(v_x, -v_z) / 2 pi, acos(v_y) / pi), row 0 at
+  // the top; at a texel's centre the bilinear lookup is that texel alone.
+  TempScene t(with_sensor("<emitter type=\"envmap\"><string name=\"filename\" value=\"sky.exr\"/>"
+                          "<transform name=\"to_world\"><rotate x=\"1\" y=\"2\" z=\"0.5\" angle=\"37\"/></transform>"
+                          "</emitter>\n"),
+              "s.xml");
+  io::ExrImage im;
+  im.width = 8;
+  im.height = 4;
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) {
+      im.channels["R"].push_back(static_cast<float>((x + 1) / 16.0));
+      im.channels["G"].push_back(static_cast<float>((y + 1) / 8.0));
+      im.channels["B"].push_back(0.25F);
+    }
+  io::write_exr((t.dir / "sky.exr").string(), im);
+  const scene::Scene s = scene::load_scene(t.path);
+  REQUIRE(s.lights.size() == 2);
+  const light::Light& env = *s.emitters()[1];
+  const Eigen::Matrix3d to_world =
+      Eigen::AngleAxisd(37.0 * constants::kDegree, Eigen::Vector3d(1, 2, 0.5).normalized()).toRotationMatrix();
+  const SampledWavelengths rgb = SampledWavelengths::rgb();
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) {
+      const double u = (x + 0.5) / 8, v = (y + 0.5) / 4;
+      const double phi = 2 * constants::kPi * u, theta = constants::kPi * v;
+      // Mitsuba's local direction of (u, v): v_y = cos theta, (v_x, -v_z) = sin theta (sin phi, cos phi).
+      const Eigen::Vector3d local(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+      const SampledSpectrum L = env.radiance(Eigen::Vector3d::Zero(), to_world * local, rgb);
+      INFO("texel " << x << ", " << y);
+      CHECK(L[0] / L[2] == Approx(4.0 * (x + 1) / 16.0).epsilon(1e-6));
+      CHECK(L[1] / L[2] == Approx(4.0 * (y + 1) / 8.0).epsilon(1e-6));
+    }
 }

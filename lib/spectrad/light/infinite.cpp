@@ -57,10 +57,13 @@ std::pair<int, double> invert(const double* cdf, int n, double x) {
 }
 }  // namespace
 
-EnvMapLight::EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean, std::string name)
-    : map_(std::move(map)), mean_(std::move(mean)), name_(std::move(name)) {
+EnvMapLight::EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean, std::string name,
+                         std::optional<Eigen::Matrix3d> frame)
+    : map_(std::move(map)), mean_(std::move(mean)), name_(std::move(name)), frame_(std::move(frame)) {
   const InputLocation where{"environment map", 0, "radiance"};
   if (!map_) throw InputError(where, "needs an image");
+  if (frame_ && !((frame_->transpose() * *frame_ - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9))
+    throw InputError({"environment map", 0, "frame"}, "must be an orthogonal matrix");
   std::tie(w_, h_) = map_->size();
   const std::size_t n = static_cast<std::size_t>(w_) * static_cast<std::size_t>(h_);
   if (w_ < 1 || h_ < 1 || weights.size() != n) throw InputError(where, "needs one weight per texel of an image");
@@ -114,17 +117,19 @@ LightSample EnvMapLight::sample(const Vec3&, const Vec2& u, const SampledWavelen
   const double theta = kPi * (y + dv) / h_, phi = 2.0 * kPi * (x + du) / w_;
   const double st = std::sin(theta);
   if (!(st > 0.0)) return s;
-  s.wi = Vec3(st * std::cos(phi), st * std::sin(phi), std::cos(theta));
+  const Vec3 m(st * std::cos(phi), st * std::sin(phi), std::cos(theta));  // in the map's frame
+  s.wi = frame_ ? Vec3(frame_->transpose() * m) : m;                      // an orthogonal frame keeps solid angles
   // The density of the cell pdf() finds for wi: the same one up to rounding at a cell's edge,
   // where it keeps sample() and pdf() consistent for MIS.
   s.pdf = pdf(Vec3::Zero(), s.wi);
   if (!(s.pdf > 0.0)) return s;
-  s.L = texture::emission_at(*map_, direction_uv(s.wi), l);
+  s.L = texture::emission_at(*map_, direction_uv(to_map(s.wi)), l);
   s.valid = true;
   return s;
 }
 
-double EnvMapLight::pdf(const Vec3&, const Vec3& w, const SurfacePoint*) const {
+double EnvMapLight::pdf(const Vec3&, const Vec3& world, const SurfacePoint*) const {
+  const Vec3 w = to_map(world);
   const double z = std::clamp(w.z(), -1.0, 1.0), st = std::sqrt(std::max(0.0, 1.0 - z * z));
   if (!(st > 0.0)) return 0.0;
   const Vec2 uv = direction_uv(w);
@@ -136,7 +141,7 @@ double EnvMapLight::pdf(const Vec3&, const Vec3& w, const SurfacePoint*) const {
 
 SampledSpectrum EnvMapLight::radiance(const Vec3&, const Vec3& w, const SampledWavelengths& l,
                                       const SurfacePoint*) const {
-  return texture::emission_at(*map_, direction_uv(w), l);
+  return texture::emission_at(*map_, direction_uv(to_map(w)), l);
 }
 
 ConeLight::ConeLight(const Vec3& axis, double half_angle, Emission radiance, std::string name)

@@ -22,8 +22,11 @@
 //                     sampled uniformly in the cone (pdf 1 / (2 pi (1 - cos half_angle))). Its
 //                     irradiance is that of a sphere of the same angular radius
 //                     (radiometry/analytic_sources.h irradiance_sphere).
+#include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "spectrad/light/light.h"
 #include "spectrad/texture/texture.h"
@@ -51,9 +54,12 @@ class EnvironmentLight final : public Light {
 class EnvMapLight final : public Light {
  public:
   /// `weights`: one per texel cell of the map's width x height (row 0 at the top), >= 0 with a
-  /// positive sum; `mean` the map's mean emission (emission()). InputError otherwise.
+  /// positive sum; `mean` the map's mean emission (emission()). `frame`: an orthogonal matrix
+  /// taking a world direction to the map's coordinates, in which the map's zenith is +z and u grows
+  /// from +x towards +y (a rotation, or with a reflection a map whose u runs the other way, as
+  /// Mitsuba 3's); none: the world's. InputError otherwise.
   EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean,
-              std::string name = "environment");
+              std::string name = "environment", std::optional<Eigen::Matrix3d> frame = std::nullopt);
   std::string name() const override { return name_; }
   unsigned flags() const override { return kInfinite; }
   const Emission& emission() const override { return mean_; }
@@ -70,6 +76,8 @@ class EnvMapLight final : public Light {
   std::vector<double> p_uv_;      ///< the density over (u, v) in each cell (mean 1)
   Emission mean_;
   std::string name_;
+  std::optional<Eigen::Matrix3d> frame_;
+  Vec3 to_map(const Vec3& w) const { return frame_ ? Vec3(*frame_ * w) : w; }
 };
 
 class ConeLight final : public Light {

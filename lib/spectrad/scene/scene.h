@@ -143,6 +143,9 @@ struct Light {
   /// luminance, the RGB model's Y (the sampling weights); none for a uniform light.
   texture::TexturePtr map;
   std::vector<double> map_weights;
+  /// An environment map's frame (the JSON "frame", 9 numbers row by row): world directions to
+  /// the map's coordinates (light::EnvMapLight); none: the world's.
+  std::optional<Eigen::Matrix3d> map_frame;
 };
 
 /// An emitting shape: uniform radiance on the front side (quad, disk, triangle: the side

@@ -338,13 +338,11 @@ void Importer::shape(const Node& n) {
 
 void Importer::emitter(const Node& n) {
   const std::string type = attr(n, "type");
-  if (type == "envmap")
-    skip(n, "envmap is not read: its latitude-longitude map has +y as its pole, spectrad's environment maps +z");
-  if (type != "point" && type != "spot" && type != "directional" && type != "constant")
+  if (type != "envmap" && type != "point" && type != "spot" && type != "directional" && type != "constant")
     skip(n, "spectrad's import reads point, spot, directional and constant emitters (and area emitters)");
   json li = json::object();
   const auto p = properties(n, {"to_world", "position", "direction", "intensity", "irradiance", "radiance",
-                                "cutoff_angle", "beam_width", "scale"});
+                                "cutoff_angle", "beam_width", "scale", "filename", "filter_type", "mis_compensation"});
   const Mat4 m = p.count("to_world") ? transform(p.at("to_world")) : Mat4::Identity();
   const Eigen::Matrix3d l = m.topLeftCorner<3, 3>();
   if (type == "point") {
@@ -370,6 +368,28 @@ void Importer::emitter(const Node& n) {
     li["direction"] = vec(p.count("direction") ? vector(p.at("direction")) : Vec3(l * Vec3::UnitZ()));
     if (!p.count("irradiance")) bad(n, "a directional emitter needs an irradiance");
     li["irradiance"] = emission(p, "irradiance", n);
+  } else if (type == "envmap") {
+    // Mitsuba 3's envmap: a latitude-longitude image whose pole (its top row) is the local +y, with
+    // u = atan2(x, -z) / 2 pi (envmap.cpp); spectrad's map has +z at the top and u = atan2(y, x) /
+    // 2 pi. In spectrad's map coordinates (x, y, z) = (-v_z, v_x, v_y) of Mitsuba's local v: the
+    // frame P to_world^-1 (P has determinant -1: the two maps' u run opposite ways).
+    const std::optional<double> k = similarity_scale(l);
+    if (!k || std::abs(*k - 1.0) > 1e-9) skip(n, "an envmap's to_world must be a rotation");
+    Eigen::Matrix3d pm;
+    pm << 0, 0, -1, 1, 0, 0, 0, 1, 0;
+    const Eigen::Matrix3d f = pm * l.transpose();
+    const std::string file = text(p, "filename", "");
+    if (file.empty()) bad(n, "an envmap needs a filename");
+    json tex{{"texture", rel_file(p.at("filename"), file)}, {"filter", text(p, "filter_type", "bilinear")}};
+    if (tex["filter"] != "bilinear" && tex["filter"] != "nearest")
+      bad(p.at("filter_type"), "must be bilinear or nearest");
+    const double s = number(p, "scale", 1.0);
+    if (!(s > 0.0)) bad(p.at("scale"), "must be > 0");
+    tex["scale"] = s * emission_scale_;  // RGB texels in Mitsuba's normalised luminance (emission())
+    li["type"] = "environment";
+    li["radiance"] = tex;
+    li["frame"] = json::array({f(0, 0), f(0, 1), f(0, 2), f(1, 0), f(1, 1), f(1, 2), f(2, 0), f(2, 1), f(2, 2)});
+    note(n, "Mitsuba's latitude-longitude map in spectrad's orientation (the light's frame)");
   } else {  // constant
     li["type"] = "environment";
     if (!p.count("radiance")) bad(n, "a constant emitter needs a radiance");

@@ -1,5 +1,7 @@
 // "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction, or an environment
 // map (a latitude-longitude emission texture, light/infinite.h EnvMapLight).
+#include <cmath>
+
 #include "spectrad/light/infinite.h"
 #include "spectrad/scene/detail/json_values.h"
 #include "spectrad/scene/light_types.h"
@@ -11,11 +13,27 @@ LightType environment_light_type() {
           "uniform radiance from every direction [W/(m^2 sr) per nm]",
           "radiance",
           true,
-          [](json_values::Obj&, Light&) {
+          [](json_values::Obj& o, Light& l) {
+            if (o.has("frame")) {
+              // World directions to the map's coordinates: an orthogonal 3 x 3 matrix, row by row.
+              const json_values::json& f = o.raw("frame");
+              if (!f.is_array() || f.size() != 9) o.fail("must be 9 numbers, a 3 x 3 matrix row by row", "frame");
+              Eigen::Matrix3d m;
+              for (int i = 0; i < 9; ++i) {
+                const json_values::json& v = f[static_cast<std::size_t>(i)];
+                if (!v.is_number() || !std::isfinite(v.get<double>())) o.fail("must be finite numbers", "frame");
+                m(i / 3, i % 3) = v.get<double>();
+              }
+              if (!((m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9))
+                o.fail("must be orthogonal (a rotation, possibly with a reflection)", "frame");
+              l.map_frame = m;
+            }
             return json_values::EmissionGeometry{json_values::EmitterGeometry::Environment, 0.0, 0.0};
           },
           [](const Light& l) -> light::LightPtr {
-            if (l.map) return std::make_shared<light::EnvMapLight>(l.map, l.map_weights, l.emission.emission(), l.name);
+            if (l.map)
+              return std::make_shared<light::EnvMapLight>(l.map, l.map_weights, l.emission.emission(), l.name,
+                                                          l.map_frame);
             return std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name);
           }};
 }
