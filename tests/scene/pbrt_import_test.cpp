@@ -11,10 +11,14 @@
 
 #include "spectrad/color/color_space.h"
 #include "spectrad/color/tristimulus.h"
+#include "spectrad/io/exr.h"
+#include "spectrad/light/infinite.h"
 #include "spectrad/numeric/constants.h"
+#include "spectrad/numeric/random.h"
 #include "spectrad/render/renderer.h"
 #include "spectrad/scene/import.h"
 #include "spectrad/scene/scene.h"
+#include "spectrad/spectrum/sampled.h"
 #include "support/input_error.h"
 #include "support/scene_files.h"
 
@@ -154,7 +158,7 @@ TEST_CASE("pbrt import: outside the subset, the file, line and item are named; l
       {"Shape \"sphere\" \"float radius\" [1] \"float wobble\" [2]\n", "Shape \"sphere\" \"float wobble\"",
        "does not map", 6},
       {"LightSource \"goniometric\"\n", "LightSource \"goniometric\"", "point, spot", 6},
-      {"LightSource \"infinite\" \"string filename\" \"sky.exr\"\n", "LightSource \"infinite\"", "octahedral", 6},
+      {"LightSource \"infinite\" \"string filename\" \"sky.exr\"\n", "LightSource \"infinite\" filename", "no file", 6},
       {"MakeNamedMedium \"fog\" \"string type\" \"homogeneous\"\n", "MakeNamedMedium \"fog\"", "media", 6},
       {"Material \"dielectric\" \"float roughness\" [0.1]\nShape \"sphere\"\n", "Material \"dielectric\"", "smooth", 6},
       {"Material \"conductor\" \"spectrum eta\" \"metal-CuZn-eta\" \"spectrum k\" \"metal-CuZn-k\"\nShape \"sphere\"\n",
@@ -205,4 +209,70 @@ TEST_CASE("pbrt import: a camera given as a matrix, mirrored or not, reads as ey
     CHECK(s.camera.fov_deg == 90.0);
     CHECK(s.camera.width == 1280);
   }
+}
+
+TEST_CASE("pbrt import: an image environment is pbrt-v4's equal-area octahedral map, in the light's frame",
+          "[scene][import]") {
+  // A 9 x 9 map whose texel (x, y) holds R = (x + 1) / 16, G = (y + 1) / 16, B = 1/4: the RGB
+  // radiance names the texel found in a direction. Clarberg 2008's map (pbrt-v4): the square's
+  // centre is +z, the corners -z, the edges' midpoints +x (s = 1), -x (s = 0), +y (t = 1, the
+  // image's last row) and -y (t = 0, its first).
+  io::ExrImage im;
+  im.width = im.height = 9;
+  for (int y = 0; y < 9; ++y)
+    for (int x = 0; x < 9; ++x) {
+      im.channels["R"].push_back(static_cast<float>((x + 1) / 16.0));
+      im.channels["G"].push_back(static_cast<float>((y + 1) / 16.0));
+      im.channels["B"].push_back(0.25F);
+    }
+  const auto texel_at = [](const light::Light& env, const Eigen::Vector3d& d) {
+    const SampledSpectrum L = env.radiance(Eigen::Vector3d::Zero(), d, SampledWavelengths::rgb());
+    return std::pair<long, long>{std::lround(4.0 * L[0] / L[2] - 1.0), std::lround(4.0 * L[1] / L[2] - 1.0)};
+  };
+  for (const bool rotated : {false, true}) {
+    TempScene t(
+        std::string(kHead).substr(0, std::string(kHead).rfind("LightSource")) + (rotated ? "Rotate 90 0 0 1\n" : "") +
+        "LightSource \"infinite\" \"string filename\" \"sky.exr\" \"float scale\" [2]\nIdentity\nShape \"sphere\"\n");
+    io::write_exr((t.dir / "sky.exr").string(), im);
+    const scene::Scene s = scene::load_scene(t.path);
+    REQUIRE(s.lights.size() == 1);
+    const light::Light& env = *s.emitters()[0];
+    // Rotate 90 about z takes the light's +x to the world's +y: a world direction d is the
+    // light's R^-1 d.
+    const auto world = [&](const Eigen::Vector3d& local) {
+      return rotated ? Eigen::Vector3d(-local.y(), local.x(), local.z()) : local;
+    };
+    INFO("rotated " << rotated);
+    CHECK(texel_at(env, world({0, 0, 1})) == std::pair<long, long>{4, 4});
+    CHECK(texel_at(env, world({1, 0, 0})) == std::pair<long, long>{8, 4});
+    CHECK(texel_at(env, world({-1, 0, 0})) == std::pair<long, long>{0, 4});
+    CHECK(texel_at(env, world({0, 1, 0})) == std::pair<long, long>{4, 8});
+    CHECK(texel_at(env, world({0, -1, 0})) == std::pair<long, long>{4, 0});
+    CHECK(texel_at(env, world({0, 0, -1})).first % 8 == 0);  // a corner
+    // The unit: scale x the texel, in the RGB model (1 = the white's 1 cd/m^2, pbrt's 1 nit).
+    const SampledSpectrum L = env.radiance(Eigen::Vector3d::Zero(), world({0, 0, 1}), SampledWavelengths::rgb());
+    CHECK(L[2] == Approx(2.0 * 0.25).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("environment maps: the equal-area octahedral map and its sampling density", "[light]") {
+  // Round trip square -> sphere -> square, unit vectors, and a density that integrates to 1 with
+  // sample() and pdf() agreeing (Clarberg 2008: each texel the same solid angle).
+  numeric::Rng rng(7);
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector2d st(rng.uniform(), rng.uniform());
+    const Eigen::Vector3d w = light::equal_area_square_to_sphere(st);
+    CHECK(std::abs(w.norm() - 1.0) < 1e-12);
+    CHECK((light::equal_area_sphere_to_square(w) - st).norm() < 1e-9);
+  }
+  // Equal area: a uniform square sample is a uniform sphere sample (chi^2 over 8 z bands).
+  std::array<int, 8> bands{};
+  const int n = 80000;
+  for (int i = 0; i < n; ++i) {
+    const double z = light::equal_area_square_to_sphere({rng.uniform(), rng.uniform()}).z();
+    ++bands[static_cast<std::size_t>(std::min(7, static_cast<int>((z + 1.0) * 4.0)))];
+  }
+  double chi2 = 0.0;
+  for (const int b : bands) chi2 += (b - n / 8.0) * (b - n / 8.0) / (n / 8.0);
+  CHECK(chi2 < 24.3);  // chi^2 with 7 degrees of freedom, p = 0.001
 }

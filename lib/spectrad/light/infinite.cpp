@@ -47,6 +47,40 @@ Vec2 direction_uv(const Vec3& w) {
   return {u, 1.0 - std::acos(std::clamp(w.z(), -1.0, 1.0)) / kPi};
 }
 
+}  // namespace
+
+// Clarberg 2008, "Fast equal-area mapping of the (hemi)sphere using SIMD" (the octahedral
+// variant pbrt-v4 uses for its environment images): the square's diamond |u'| + |v'| <= 1 (u' =
+// 2s - 1, v' = 2t - 1) is the upper hemisphere, r = 1 - |1 - |u'| - |v'|| the radius in the
+// square, z = +-(1 - r^2), the azimuth linear along the diamond's edges.
+Vec3 equal_area_square_to_sphere(const Vec2& st) {
+  const double u = 2.0 * st.x() - 1.0, v = 2.0 * st.y() - 1.0, up = std::abs(u), vp = std::abs(v);
+  const double signed_distance = 1.0 - (up + vp), d = std::abs(signed_distance), r = 1.0 - d;
+  const double phi = (r == 0.0 ? 1.0 : (vp - up) / r + 1.0) * kPi / 4.0;
+  const double z = std::copysign(1.0 - r * r, signed_distance);
+  const double c = std::copysign(std::cos(phi), u), s = std::copysign(std::sin(phi), v);
+  const double k = r * std::sqrt(std::max(0.0, 2.0 - r * r));
+  return {c * k, s * k, z};
+}
+
+Vec2 equal_area_sphere_to_square(const Vec3& w) {
+  const double x = std::abs(w.x()), y = std::abs(w.y()), z = std::abs(w.z());
+  const double r = std::sqrt(std::max(0.0, 1.0 - z));
+  const double a = std::max(x, y), b = a == 0.0 ? 0.0 : std::min(x, y) / a;
+  double phi = std::atan(b) * 2.0 / kPi;
+  if (x < y) phi = 1.0 - phi;
+  double v = phi * r, u = r - v;
+  if (w.z() < 0.0) {
+    std::swap(u, v);
+    u = 1.0 - u;
+    v = 1.0 - v;
+  }
+  u = std::copysign(u, w.x());
+  v = std::copysign(v, w.y());
+  return {std::clamp(0.5 * (u + 1.0), 0.0, 1.0), std::clamp(0.5 * (v + 1.0), 0.0, 1.0)};
+}
+
+namespace {
 // The entry k with cdf[k] <= x < cdf[k + 1] (cdf increasing from 0 to 1, n + 1 entries) and
 // x's place inside it in [0, 1).
 std::pair<int, double> invert(const double* cdf, int n, double x) {
@@ -58,8 +92,12 @@ std::pair<int, double> invert(const double* cdf, int n, double x) {
 }  // namespace
 
 EnvMapLight::EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean, std::string name,
-                         std::optional<Eigen::Matrix3d> frame)
-    : map_(std::move(map)), mean_(std::move(mean)), name_(std::move(name)), frame_(std::move(frame)) {
+                         std::optional<Eigen::Matrix3d> frame, EnvMapping mapping)
+    : map_(std::move(map)),
+      mean_(std::move(mean)),
+      name_(std::move(name)),
+      frame_(std::move(frame)),
+      mapping_(mapping) {
   const InputLocation where{"environment map", 0, "radiance"};
   if (!map_) throw InputError(where, "needs an image");
   if (frame_ && !((frame_->transpose() * *frame_ - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-9))
@@ -75,10 +113,12 @@ EnvMapLight::EnvMapLight(texture::TexturePtr map, const std::vector<double>& wei
   mean_w /= static_cast<double>(n);
   if (!(mean_w > 0.0)) throw InputError(where, "the map emits nothing");
   // Each cell's weight: the largest of its 3 x 3 neighbourhood (u wraps, v clamps) plus a floor,
-  // times sin(theta) at the row's centre (the solid angle a cell covers).
+  // times the solid angle a cell covers (latitude-longitude: sin(theta) at the row's centre;
+  // equal-area: the same for all).
+  const bool equal_area = mapping_ == EnvMapping::EqualAreaOctahedral;
   std::vector<double> f(n);
   for (int y = 0; y < h_; ++y) {
-    const double s = std::sin(kPi * (y + 0.5) / h_);
+    const double s = equal_area ? 1.0 : std::sin(kPi * (y + 0.5) / h_);
     for (int x = 0; x < w_; ++x) {
       double m = 0.0;
       for (int dy = -1; dy <= 1; ++dy)
@@ -114,22 +154,40 @@ LightSample EnvMapLight::sample(const Vec3&, const Vec2& u, const SampledWavelen
   LightSample s;
   const auto [y, dv] = invert(row_cdf_.data(), h_, u[1]);
   const auto [x, du] = invert(&cell_cdf_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_ + 1)], w_, u[0]);
-  const double theta = kPi * (y + dv) / h_, phi = 2.0 * kPi * (x + du) / w_;
-  const double st = std::sin(theta);
-  if (!(st > 0.0)) return s;
-  const Vec3 m(st * std::cos(phi), st * std::sin(phi), std::cos(theta));  // in the map's frame
-  s.wi = frame_ ? Vec3(frame_->transpose() * m) : m;                      // an orthogonal frame keeps solid angles
+  Vec3 m;  // in the map's frame
+  if (mapping_ == EnvMapping::EqualAreaOctahedral) {
+    m = equal_area_square_to_sphere(Vec2((x + du) / w_, (y + dv) / h_));
+  } else {
+    const double theta = kPi * (y + dv) / h_, phi = 2.0 * kPi * (x + du) / w_;
+    const double st = std::sin(theta);
+    if (!(st > 0.0)) return s;
+    m = Vec3(st * std::cos(phi), st * std::sin(phi), std::cos(theta));
+  }
+  s.wi = frame_ ? Vec3(frame_->transpose() * m) : m;  // an orthogonal frame keeps solid angles
   // The density of the cell pdf() finds for wi: the same one up to rounding at a cell's edge,
   // where it keeps sample() and pdf() consistent for MIS.
   s.pdf = pdf(Vec3::Zero(), s.wi);
   if (!(s.pdf > 0.0)) return s;
-  s.L = texture::emission_at(*map_, direction_uv(to_map(s.wi)), l);
+  s.L = texture::emission_at(*map_, uv_of(to_map(s.wi)), l);
   s.valid = true;
   return s;
 }
 
+Vec2 EnvMapLight::uv_of(const Vec3& m) const {
+  if (mapping_ == EnvMapping::LatLong) return direction_uv(m);
+  const Vec2 st = equal_area_sphere_to_square(m);
+  return {st.x(), 1.0 - st.y()};  // t runs down the image; the texture's v up
+}
+
 double EnvMapLight::pdf(const Vec3&, const Vec3& world, const SurfacePoint*) const {
   const Vec3 w = to_map(world);
+  if (mapping_ == EnvMapping::EqualAreaOctahedral) {
+    // Equal area: each cell covers 4 pi / texels sr, so the density is p_uv / (4 pi).
+    const Vec2 st = equal_area_sphere_to_square(w);
+    const int x = std::min(w_ - 1, static_cast<int>(st.x() * w_)), y = std::min(h_ - 1, static_cast<int>(st.y() * h_));
+    return p_uv_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) + static_cast<std::size_t>(x)] /
+           (4.0 * kPi);
+  }
   const double z = std::clamp(w.z(), -1.0, 1.0), st = std::sqrt(std::max(0.0, 1.0 - z * z));
   if (!(st > 0.0)) return 0.0;
   const Vec2 uv = direction_uv(w);
@@ -141,7 +199,7 @@ double EnvMapLight::pdf(const Vec3&, const Vec3& world, const SurfacePoint*) con
 
 SampledSpectrum EnvMapLight::radiance(const Vec3&, const Vec3& w, const SampledWavelengths& l,
                                       const SurfacePoint*) const {
-  return texture::emission_at(*map_, direction_uv(to_map(w)), l);
+  return texture::emission_at(*map_, uv_of(to_map(w)), l);
 }
 
 ConeLight::ConeLight(const Vec3& axis, double half_angle, Emission radiance, std::string name)

@@ -51,6 +51,17 @@ class EnvironmentLight final : public Light {
   std::string name_;
 };
 
+/// How an environment map's image covers the sphere: latitude-longitude (row 0 the zenith, u the
+/// azimuth; every renderer's classic), or Clarberg 2008's equal-area octahedral square (pbrt-v4's
+/// environment images: the centre the zenith +z, the corners the nadir, every texel the same solid
+/// angle 4 pi / texels).
+enum class EnvMapping { LatLong, EqualAreaOctahedral };
+
+/// Clarberg 2008's equal-area map of the square [0, 1]^2 (row 0 = t 0 at the top, as pbrt-v4's
+/// images) onto the unit sphere and back (pbrt-v4 EqualAreaSquareToSphere / EqualAreaSphereToSquare).
+Vec3 equal_area_square_to_sphere(const Vec2& st);
+Vec2 equal_area_sphere_to_square(const Vec3& w);
+
 class EnvMapLight final : public Light {
  public:
   /// `weights`: one per texel cell of the map's width x height (row 0 at the top), >= 0 with a
@@ -59,7 +70,8 @@ class EnvMapLight final : public Light {
   /// from +x towards +y (a rotation, or with a reflection a map whose u runs the other way, as
   /// Mitsuba 3's); none: the world's. InputError otherwise.
   EnvMapLight(texture::TexturePtr map, const std::vector<double>& weights, Emission mean,
-              std::string name = "environment", std::optional<Eigen::Matrix3d> frame = std::nullopt);
+              std::string name = "environment", std::optional<Eigen::Matrix3d> frame = std::nullopt,
+              EnvMapping mapping = EnvMapping::LatLong);
   std::string name() const override { return name_; }
   unsigned flags() const override { return kInfinite; }
   const Emission& emission() const override { return mean_; }
@@ -77,7 +89,10 @@ class EnvMapLight final : public Light {
   Emission mean_;
   std::string name_;
   std::optional<Eigen::Matrix3d> frame_;
+  EnvMapping mapping_ = EnvMapping::LatLong;
   Vec3 to_map(const Vec3& w) const { return frame_ ? Vec3(*frame_ * w) : w; }
+  /// The texture's (u, v) (v = 0 at the image's bottom) of a direction in the map's frame.
+  Vec2 uv_of(const Vec3& m) const;
 };
 
 class ConeLight final : public Light {

@@ -31,6 +31,7 @@
 #include "spectrad/color/upsample.h"
 #include "spectrad/geometry/bvh.h"
 #include "spectrad/geometry/shape.h"
+#include "spectrad/light/infinite.h"
 #include "spectrad/light/light.h"
 #include "spectrad/scene/import.h"
 #include "spectrad/scene/light_types.h"
@@ -146,6 +147,8 @@ struct Light {
   /// An environment map's frame (the JSON "frame", 9 numbers row by row): world directions to
   /// the map's coordinates (light::EnvMapLight); none: the world's.
   std::optional<Eigen::Matrix3d> map_frame;
+  /// How the map covers the sphere (the JSON "mapping": "latlong" or "equal-area-octahedral").
+  light::EnvMapping map_mapping = light::EnvMapping::LatLong;
 };
 
 /// An emitting shape: uniform radiance on the front side (quad, disk, triangle: the side

@@ -534,15 +534,32 @@ void Importer::light(const Directive& d, const State& s) {
   } else if (type == "infinite") {
     only(d, {"L", "scale", "illuminance", "filename", "portal"});
     if (d.param("portal")) ignore(d, "portal", "portals are not supported");
-    if (d.param("filename"))
-      skip(d,
-           "image environments (pbrt-v4's equal-area octahedral maps) are not read; spectrad's environment "
-           "maps are latitude-longitude");
     const double e = number(d, "illuminance", -1.0);
     li["type"] = "environment";
-    // pbrt-v4 UniformInfiniteLight: L normalised, x scale; illuminance E: x E / pi (the
-    // illuminance of uniform radiance on an upward patch is pi L).
-    li["radiance"] = light_spectrum(d, "L", "luminance_cd_m2", scale * (e > 0.0 ? e / kPi : 1.0));
+    if (d.param("filename")) {
+      // pbrt-v4's ImageInfiniteLight: an equal-area octahedral image (Clarberg 2008) in the light's
+      // frame, RGB texels as RGBIlluminantSpectrum normalised by the colour space's illuminant, so a
+      // texel's luminance is scale x its relative luminance: spectrad's RGB emission texel.
+      if (d.param("L")) bad(d, "L", "give either L or filename");
+      if (e > 0.0) skip(d, "an image environment's illuminance target is not supported (give scale)");
+      const std::optional<double> k = similarity_scale(l);
+      if (!k || std::abs(*k - 1.0) > 1e-9) skip(d, "an image environment's transform must be a rotation");
+      li["radiance"] = json{{"texture", rel_file(d, "filename", text(d, "filename", ""))},
+                            {"wrap", "clamp"},
+                            {"filter", "bilinear"},
+                            {"scale", scale}};
+      li["mapping"] = "equal-area-octahedral";
+      if (!is_identity(s.ctm)) {
+        const Eigen::Matrix3d f = l.transpose();  // world directions to the light's frame
+        li["frame"] = json::array({f(0, 0), f(0, 1), f(0, 2), f(1, 0), f(1, 1), f(1, 2), f(2, 0), f(2, 1), f(2, 2)});
+      }
+      note(d, label(d) + " filename",
+           "bilinear lookups clamp at the square's edges (pbrt-v4 wraps them across the octahedron)");
+    } else {
+      // pbrt-v4 UniformInfiniteLight: L normalised, x scale; illuminance E: x E / pi (the
+      // illuminance of uniform radiance on an upward patch is pi L).
+      li["radiance"] = light_spectrum(d, "L", "luminance_cd_m2", scale * (e > 0.0 ? e / kPi : 1.0));
+    }
   } else {
     skip(d, "spectrad's import reads point, spot, distant and infinite lights (and diffuse area lights)");
   }

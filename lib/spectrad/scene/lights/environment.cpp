@@ -28,12 +28,18 @@ LightType environment_light_type() {
                 o.fail("must be orthogonal (a rotation, possibly with a reflection)", "frame");
               l.map_frame = m;
             }
+            const std::string mapping = o.str("mapping", "latlong");
+            if (mapping != "latlong" && mapping != "equal-area-octahedral")
+              o.fail("must be \"latlong\" or \"equal-area-octahedral\"", "mapping");
+            if (mapping != "latlong" && !json_values::is_texture(o.raw("radiance")))
+              o.fail("applies to an environment map (a radiance texture)", "mapping");
+            l.map_mapping = mapping == "latlong" ? light::EnvMapping::LatLong : light::EnvMapping::EqualAreaOctahedral;
             return json_values::EmissionGeometry{json_values::EmitterGeometry::Environment, 0.0, 0.0};
           },
           [](const Light& l) -> light::LightPtr {
             if (l.map)
               return std::make_shared<light::EnvMapLight>(l.map, l.map_weights, l.emission.emission(), l.name,
-                                                          l.map_frame);
+                                                          l.map_frame, l.map_mapping);
             return std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name);
           }};
 }
