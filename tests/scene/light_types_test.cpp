@@ -20,8 +20,10 @@ namespace {
 
 // A value inside a key's range (a vec3 other keys do not make degenerate).
 std::string value_of(const LightKey& k, const std::string& name) {
-  if (std::string(k.value) == "vec3")
-    return name == "look_at" ? "[0, 0, 0]" : name == "position" ? "[0, 0, 2]" : "[0, 0, -1]";
+  const std::string kind = k.value;
+  if (kind == "vec3") return name == "look_at" ? "[0, 0, 0]" : name == "position" ? "[0, 0, 2]" : "[0, 0, -1]";
+  if (kind == "matrix3") return "[0, 1, 0, -1, 0, 0, 0, 0, 1]";                              // a rotation
+  if (kind.rfind("enum:", 0) == 0) return "\"" + kind.substr(5, kind.find(',') - 5) + "\"";  // the first
   const double lo = k.minimum > -1e308 ? k.minimum : 0.0, hi = k.maximum < 1e308 ? k.maximum : lo + 2.0;
   return std::to_string(0.5 * (lo + hi));
 }

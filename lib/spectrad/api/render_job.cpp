@@ -148,7 +148,9 @@ Report comparison_json(const render::Comparison& cmp, const std::optional<render
 
 const std::vector<ParamSpec>& render_params() {
   static const std::vector<ParamSpec> p = [] {
-    ParamSpec scene = param("scene", Kind::Text, "", "a scene file (docs/scene-format.md); none: the built-in default");
+    ParamSpec scene = param("scene", Kind::Text, "",
+                            "a scene file: spectrad JSON (docs/scene-format.md), pbrt-v4 .pbrt or Mitsuba 3 .xml "
+                            "(docs/scene-import.md); none: the built-in default");
     scene.positional = true;
     ParamSpec output = param("output", Kind::Text, "",
                              "the EXR (default spectrad-default.exr, or <scene>.exr); the PNGs and the summary go "

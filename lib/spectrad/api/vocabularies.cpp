@@ -159,7 +159,21 @@ nlohmann::ordered_json light_schema() {
     types.push_back(t->name);
     J required = J::array(), any_of = J::array();
     for (const scene::LightKey& k : t->keys) {
-      J value = std::string(k.value) == "vec3" ? J{{"$ref", "#/$defs/vec3"}} : J{{"type", "number"}};
+      const std::string kind = k.value;
+      J value = kind == "vec3" ? J{{"$ref", "#/$defs/vec3"}}
+                : kind == "matrix3"
+                    ? J{{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 9}, {"maxItems", 9}}
+                    : J{{"type", "number"}};
+      if (kind.rfind("enum:", 0) == 0) {
+        J names = J::array();
+        std::string rest = kind.substr(5);
+        for (std::size_t at = 0; at != std::string::npos;) {
+          const std::size_t comma = rest.find(',', at);
+          names.push_back(rest.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+          at = comma == std::string::npos ? comma : comma + 1;
+        }
+        value = J{{"enum", names}};
+      }
       if (k.minimum > -1e308) value[k.exclusive_minimum ? "exclusiveMinimum" : "minimum"] = k.minimum;
       if (k.maximum < 1e308) value["maximum"] = k.maximum;
       use(k.name, value, k.description, t->name);

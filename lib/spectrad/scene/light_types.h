@@ -28,7 +28,9 @@ struct EmissionGeometry;
 /// one refused when missing, no other accepted).
 struct LightKey {
   const char* name;
-  const char* value;        ///< the schema's kind of value: "vec3" (three numbers) or "number"
+  /// The schema's kind of value: "vec3" (three numbers), "number", "matrix3" (nine numbers, a 3 x 3
+  /// matrix row by row) or "enum:a,b,..." (one of those strings).
+  const char* value;
   const char* description;  ///< one line, with its unit
   bool required = true;
   const char* instead = nullptr;  ///< a key that may be given in its place (spot: look_at for direction)

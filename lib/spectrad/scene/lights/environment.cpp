@@ -1,5 +1,6 @@
 // "environment": uniform radiance L [W/(m^2 sr) per nm] from every direction, or an environment
-// map (a latitude-longitude emission texture, light/infinite.h EnvMapLight).
+// map (a latitude-longitude or equal-area octahedral emission texture in its frame, light/infinite.h
+// EnvMapLight).
 #include <cmath>
 
 #include "spectrad/light/infinite.h"
@@ -41,7 +42,11 @@ LightType environment_light_type() {
               return std::make_shared<light::EnvMapLight>(l.map, l.map_weights, l.emission.emission(), l.name,
                                                           l.map_frame, l.map_mapping);
             return std::make_shared<light::EnvironmentLight>(l.emission.emission(), l.name);
-          }};
+          },
+          {{"frame", "matrix3",
+            "an environment map's frame: world directions to the map's coordinates (orthogonal, row by row)", false},
+           {"mapping", "enum:latlong,equal-area-octahedral",
+            "how an environment map covers the sphere (default latlong; equal-area-octahedral: pbrt-v4's)", false}}};
 }
 
 }  // namespace spectrad::scene
