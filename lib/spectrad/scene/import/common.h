@@ -97,6 +97,29 @@ inline std::optional<double> similarity_scale(const Eigen::Matrix3d& l) {
   return s;
 }
 
+/// Whether the JSON material `name` of `materials` has a texture (an image or a checkerboard).
+inline bool is_textured(const json& materials, const std::string& name) {
+  for (const json& m : materials)
+    if (m.value("name", "") == name) {
+      const std::string text = m.dump();
+      return text.find("\"texture\"") != std::string::npos || text.find("\"checkerboard\"") != std::string::npos;
+    }
+  return false;
+}
+
+/// The uniform scale of the placement `l` of a sphere or disk (`what`), or (second) why it cannot
+/// be one: a non-uniform scale or shear, or a rotation of a textured one, whose (u, v) spectrad
+/// takes about the world axes where `format` takes them about the object's.
+inline std::pair<double, std::string> placed_scale(const Eigen::Matrix3d& l, bool textured, const std::string& what,
+                                                   const std::string& format) {
+  const std::optional<double> k = similarity_scale(l);
+  if (!k) return {0.0, "a " + what + " under a non-uniform scale or shear is not supported"};
+  if (textured && (l / *k - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-12)
+    return {0.0, "a textured " + what + " under a rotation: spectrad's (u, v) on it are about the world axes, " +
+                     format + " about the object's"};
+  return {*k, ""};
+}
+
 /// The luminance of linear RGB relative to the space's white (the Y row of RGB -> XYZ over its sum).
 inline double relative_luminance(const Eigen::Vector3d& rgb, RgbSpace space) {
   const Eigen::RowVector3d y = rgb_to_native_xyz_matrix(space).row(1);

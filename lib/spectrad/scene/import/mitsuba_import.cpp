@@ -246,22 +246,14 @@ void Importer::shape(const Node& n) {
     mat = material(Node());
     out_.report.skipped.back().reason += "; its shape gets the default diffuse (reflectance 0.5)";
   }
-  const bool textured = [&] {
-    for (const auto& x : doc_["materials"])
-      if (x["name"] == mat)
-        return x.dump().find("\"texture\"") != std::string::npos || x.dump().find("checkerboard") != std::string::npos;
-    return false;
-  }();
+  const bool textured = import_detail::is_textured(doc_["materials"], mat);
   const bool emits = static_cast<bool>(emitter_node);
   json sh = json::object();
   sh["name"] = type + "@" + std::filesystem::path(at(n).source).filename().string() + ":" + std::to_string(at(n).line);
   const auto rigid = [&](const char* what) {
-    const std::optional<double> k = similarity_scale(l);
-    if (!k) skip(n, std::string("a ") + what + " under a non-uniform scale or shear is not supported");
-    if (textured && (l / *k - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-12)
-      skip(n, std::string("a textured ") + what +
-                  " under a rotation: spectrad's (u, v) on it are about the world axes, Mitsuba's about the object's");
-    return *k;
+    const auto [k, why] = import_detail::placed_scale(l, textured, what, "Mitsuba's");
+    if (!why.empty()) skip(n, why);
+    return k;
   };
   const auto mesh = [&](const std::vector<double>& pos, const std::vector<double>& idx, const std::vector<double>& uv) {
     sh["type"] = "mesh";

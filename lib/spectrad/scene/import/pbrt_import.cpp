@@ -338,20 +338,11 @@ void Importer::shape(const Directive& d, const State& s) {
   if (d.param("displacement")) ignore(d, "displacement", "displacement is not supported");
   const bool emits = s.area != nullptr;
   const std::string material = material_for(s);
-  const bool textured = !material.empty() && [&] {
-    for (const auto& m : doc_["materials"])
-      if (m["name"] == material)
-        return m.dump().find("\"texture\"") != std::string::npos ||
-               m.dump().find("\"checkerboard\"") != std::string::npos;
-    return false;
-  }();
+  const bool textured = !material.empty() && import_detail::is_textured(doc_["materials"], material);
   const auto rigid_scale = [&](const char* what) {
-    const std::optional<double> k = similarity_scale(l);
-    if (!k) skip(d, std::string("a ") + what + " under a non-uniform scale or shear (an ellipsoid) is not supported");
-    if (textured && (l / *k - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-12)
-      skip(d, std::string("a textured ") + what +
-                  " under a rotation: spectrad's (u, v) on it are about the world axes, pbrt's about the object's");
-    return *k;
+    const auto [k, why] = import_detail::placed_scale(l, textured, what, "pbrt's");
+    if (!why.empty()) skip(d, why);
+    return k;
   };
   if (type == "sphere") {
     only(d, {"radius", "zmin", "zmax", "phimax", "alpha"});
