@@ -2,6 +2,7 @@
 // What the importers of scene/import share (internal): the report of skipped and noted items, and
 // the geometry and colour helpers both formats need.
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -51,6 +52,16 @@ class Reporter {
   bool lenient_;
 };
 
+/// Starts the report of importing `path` in `format`; returns the folder its relative file names
+/// resolve against ("." for a bare file name), which is also the imported scene's base_dir.
+inline std::string begin_import(ImportedScene& out, const std::string& path, const char* format) {
+  const std::string d = std::filesystem::path(path).parent_path().string();
+  out.base_dir = d.empty() ? "." : d;
+  out.report.format = format;
+  out.report.source = path;
+  return out.base_dir;
+}
+
 /// sin and cos of an angle in degrees, exact at multiples of 90 degrees (so that a rotation by 90
 /// keeps integer coordinates integer, as a hand-written scene has them).
 inline std::pair<double, double> sin_cos_deg(double deg) {
@@ -97,14 +108,10 @@ inline std::optional<double> similarity_scale(const Eigen::Matrix3d& l) {
   return s;
 }
 
-/// Whether the JSON material `name` of `materials` has a texture (an image or a checkerboard).
-inline bool is_textured(const json& materials, const std::string& name) {
-  for (const json& m : materials)
-    if (m.value("name", "") == name) {
-      const std::string text = m.dump();
-      return text.find("\"texture\"") != std::string::npos || text.find("\"checkerboard\"") != std::string::npos;
-    }
-  return false;
+/// Whether a JSON material has a texture (an image or a checkerboard): checked once, as it is made.
+inline bool has_texture(const json& material) {
+  const std::string text = material.dump();
+  return text.find("\"texture\"") != std::string::npos || text.find("\"checkerboard\"") != std::string::npos;
 }
 
 /// The uniform scale of the placement `l` of a sphere or disk (`what`), or (second) why it cannot

@@ -24,11 +24,7 @@ constexpr int kMaxIncludeDepth = 32;
 }  // namespace
 
 Importer::Importer(const std::string& path, bool lenient) : path_(path), report_(out_, lenient) {
-  const std::string d = std::filesystem::path(path).parent_path().string();
-  dir_ = d.empty() ? "." : d;
-  out_.base_dir = dir_;
-  out_.report.format = "mitsuba3";
-  out_.report.source = path;
+  dir_ = import_detail::begin_import(out_, path, "mitsuba3");
 }
 
 const Importer::Doc* Importer::doc_of(const Node& n) const {
@@ -246,7 +242,7 @@ void Importer::shape(const Node& n) {
     mat = material(Node());
     out_.report.skipped.back().reason += "; its shape gets the default diffuse (reflectance 0.5)";
   }
-  const bool textured = import_detail::is_textured(doc_["materials"], mat);
+  const bool textured = textured_.count(mat) != 0;
   const bool emits = static_cast<bool>(emitter_node);
   json sh = json::object();
   sh["name"] = type + "@" + std::filesystem::path(at(n).source).filename().string() + ":" + std::to_string(at(n).line);

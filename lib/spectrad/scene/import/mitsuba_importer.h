@@ -83,6 +83,7 @@ class Importer {
   std::map<std::string, Node> ids_;
   std::map<const void*, std::string> materials_;  ///< a <bsdf> node -> its JSON material
   std::set<std::string> material_names_;
+  std::set<std::string> textured_;  ///< the JSON materials with a texture (import_detail::has_texture)
   bool have_camera_ = false;
   double emission_scale_ = 0.0;  ///< K_m x the integral of y-bar: an RGB emission's unit (mitsuba_values.cpp)
 };

@@ -437,6 +437,7 @@ std::string Importer::material(const Node& b) {
   materials_[b.internal_object()] = name;
   out_.origins.emplace_back("materials[" + std::to_string(doc_["materials"].size()) + "]", at(b));
   material_names_.insert(name);
+  if (import_detail::has_texture(m)) textured_.insert(name);
   doc_["materials"].push_back(m);
   return name;
 }

@@ -21,11 +21,7 @@ using import_detail::vec;
 constexpr double kPi = constants::kPi;
 
 Importer::Importer(const std::string& path, bool lenient) : path_(path), report_(out_, lenient) {
-  const std::string d = std::filesystem::path(path).parent_path().string();
-  dir_ = d.empty() ? "." : d;
-  out_.base_dir = dir_;
-  out_.report.format = "pbrt-v4";
-  out_.report.source = path;
+  dir_ = import_detail::begin_import(out_, path, "pbrt-v4");
 }
 
 std::string Importer::label(const Directive& d) {
@@ -338,7 +334,7 @@ void Importer::shape(const Directive& d, const State& s) {
   if (d.param("displacement")) ignore(d, "displacement", "displacement is not supported");
   const bool emits = s.area != nullptr;
   const std::string material = material_for(s);
-  const bool textured = !material.empty() && import_detail::is_textured(doc_["materials"], material);
+  const bool textured = textured_.count(material) != 0;
   const auto rigid_scale = [&](const char* what) {
     const auto [k, why] = import_detail::placed_scale(l, textured, what, "pbrt's");
     if (!why.empty()) skip(d, why);

@@ -113,6 +113,7 @@ class Importer {
   };
   std::map<std::string, MaterialDef> materials_;
   std::set<std::string> json_material_names_;
+  std::set<std::string> textured_;  ///< the JSON materials with a texture (import_detail::has_texture)
   std::map<std::string, const Directive*> float_textures_, spectrum_textures_;
   // Instancing: the shapes of ObjectBegin ... ObjectEnd with their states, replayed per instance.
   std::map<std::string, std::vector<std::pair<const Directive*, State>>> objects_;

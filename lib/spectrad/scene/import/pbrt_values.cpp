@@ -378,6 +378,7 @@ std::string Importer::make_material(const Directive& d, const std::string& type,
   out_.origins.emplace_back("materials[" + std::to_string(doc_["materials"].size()) + "]",
                             InputLocation{d.file, d.line, label(d)});
   json_material_names_.insert(name);
+  if (import_detail::has_texture(m)) textured_.insert(name);
   doc_["materials"].push_back(m);
   return name;
 }
