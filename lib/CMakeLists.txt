@@ -40,6 +40,16 @@ add_custom_command(OUTPUT ${_embedded_cpp}
   DEPENDS ${_embed_deps} ${PROJECT_SOURCE_DIR}/cmake/embed_tables.cmake
   COMMENT "Embedding CIE tables from ${SPECTRAD_COLORD_DIR}" VERBATIM)
 
+# The hot kernels' paths for wider vector units, picked at run time (numeric/simd.h): each
+# file is the portable one's code compiled for its instruction set.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(_simd_sources spectrad/color/color_kernels_avx2.cpp spectrad/color/color_kernels_avx512.cpp)
+  set_source_files_properties(spectrad/color/color_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(spectrad/color/color_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq")
+else()
+  set(_simd_sources "")
+endif()
+
 # The library's code as objects: the static library below adds the embedded sigmoid tables;
 # the table generator (tools/rgb2spec) links the same objects without them.
 add_library(spectrad_objects OBJECT
@@ -158,8 +168,11 @@ add_library(spectrad_objects OBJECT
   spectrad/render/output.cpp
   spectrad/io/png.cpp
   spectrad/color/xyz_kernel.cpp
+  spectrad/color/color_kernels.cpp
+  spectrad/color/color_kernels_portable.cpp
   spectrad/color/batch.cpp
   spectrad/numeric/parallel.cpp
+  spectrad/numeric/simd.cpp
   spectrad/validate/bench_suite.cpp
   spectrad/validate/stress.cpp
   spectrad/api/params.cpp
@@ -185,6 +198,7 @@ add_library(spectrad_objects OBJECT
   spectrad/api/shade_job.cpp
   spectrad/api/shade_language.cpp
   spectrad/api/sweep.cpp
+  ${_simd_sources}
   ${_embedded_cpp})
 
 # ---- the Jakob-Hanika sigmoid tables (color/sigmoid.h), fitted at build time ----------------

@@ -22,6 +22,7 @@ add_executable(spectrad_tests
   texture/texture_test.cpp
   color/tristimulus_test.cpp
   color/batch_test.cpp
+  color/color_kernels_test.cpp
   color/delta_e_test.cpp
   color/adaptation_test.cpp
   color/cct_test.cpp
@@ -69,6 +70,7 @@ add_executable(spectrad_tests
   numeric/statistics_test.cpp
   numeric/sampler_test.cpp
   numeric/quadrature_test.cpp
+  numeric/simd_test.cpp
   numeric/cubature_test.cpp
   render/adaptive_test.cpp
   render/compare_test.cpp

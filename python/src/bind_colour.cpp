@@ -47,6 +47,21 @@ XYZ xyz_of(const Array& a, const char* what) {
   return {v[0], v[1], v[2]};
 }
 
+/// (..., 3) XYZ -> (..., 3) coordinates by a batch function of color/batch.h.
+Array coordinate_rows(const Array& a, const Array& white, int threads,
+                      void (*batch)(const double*, std::size_t, const XYZ&, double*, int)) {
+  const XYZ w = xyz_of(white, "white");
+  const Rows r = rows_of(a, 3, "XYZ");
+  Array out = make_array(r.lead, {3});
+  const double* p = a.data();
+  double* o = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    batch(p, r.n, w, o, threads);
+  }
+  return out;
+}
+
 Array xyz_arrays(const Array& values, const Array& nm, const std::optional<SpectrumArg>& illuminant,
                  const std::string& obs_name, const std::string& method, const std::string& scale,
                  const std::string& extrapolation, int threads, bool bandpass) {
@@ -221,14 +236,10 @@ Threaded (threads=0: all cores) with the GIL released. Returns (..., 3).)");
       py::arg("XYZ"), "(..., 3) XYZ -> CIE 1976 UCS (u', v') (CIE 15:2004 eq. 8.8).");
   m.def(
       "Lab",
-      [](const Array& a, const Array& white) {
-        const XYZ w = xyz_of(white, "white");
-        return map_rows<3, 3>(a, "XYZ", [w](const double* p, double* o) {
-          const Lab c = to_Lab({p[0], p[1], p[2]}, w);
-          o[0] = c.L, o[1] = c.a, o[2] = c.b;
-        });
-      },
-      py::arg("XYZ"), py::arg("white"), "(..., 3) XYZ -> CIELAB relative to `white` (CIE 15:2004 eqs. 8.1-8.6).");
+      [](const Array& a, const Array& white, int threads) { return coordinate_rows(a, white, threads, lab_batch); },
+      py::arg("XYZ"), py::arg("white"), py::arg("threads") = 0,
+      "(..., 3) XYZ -> CIELAB relative to `white` (CIE 15:2004 eqs. 8.1-8.6). Vectorised and threaded\n"
+      "(threads=0: all cores) with the GIL released.");
   m.def(
       "Lab_to_XYZ",
       [](const Array& a, const Array& white) {
@@ -241,14 +252,10 @@ Threaded (threads=0: all cores) with the GIL released. Returns (..., 3).)");
       py::arg("Lab"), py::arg("white"));
   m.def(
       "Luv",
-      [](const Array& a, const Array& white) {
-        const XYZ w = xyz_of(white, "white");
-        return map_rows<3, 3>(a, "XYZ", [w](const double* p, double* o) {
-          const Luv c = to_Luv({p[0], p[1], p[2]}, w);
-          o[0] = c.L, o[1] = c.u, o[2] = c.v;
-        });
-      },
-      py::arg("XYZ"), py::arg("white"), "(..., 3) XYZ -> CIELUV relative to `white` (CIE 15:2004 eqs. 8.9-8.11).");
+      [](const Array& a, const Array& white, int threads) { return coordinate_rows(a, white, threads, luv_batch); },
+      py::arg("XYZ"), py::arg("white"), py::arg("threads") = 0,
+      "(..., 3) XYZ -> CIELUV relative to `white` (CIE 15:2004 eqs. 8.9-8.11). Vectorised and threaded\n"
+      "(threads=0: all cores) with the GIL released.");
   m.def(
       "LCh",
       [](const Array& a) {

@@ -1,9 +1,14 @@
 // The spectrad Python module (the compiled part, spectrad._core; python/spectrad/__init__.py
 // re-exports it). docs/python.md is its guide.
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <pybind11/stl.h>
 
 #include "common.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/simd.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/spectrum/catalog.h"
 #include "spectrad/spectrum/spectrum.h"
@@ -89,4 +94,16 @@ PYBIND11_MODULE(_core, m) {
   bind_brdf(m);
   bind_render(m);
   bind_jobs(m);
+  m.def(
+      "simd_path", [] { return std::string(spectrad::simd::to_string(spectrad::simd::active_isa())); },
+      "The instruction-set path the vectorised kernels take here: 'portable', 'avx2' or 'avx512' (the widest\n"
+      "this CPU runs, capped by the environment variable SPECTRAD_SIMD; every path gives the same results).");
+  m.def(
+      "simd_paths",
+      [] {
+        std::vector<std::string> out;
+        for (auto i : spectrad::simd::supported_isas()) out.emplace_back(spectrad::simd::to_string(i));
+        return out;
+      },
+      "The instruction-set paths this CPU and build run, narrowest first.");
 }

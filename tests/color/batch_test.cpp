@@ -107,7 +107,8 @@ TEST_CASE("batch Delta E equals the pairwise formulas and reproduces Sharma 2005
   std::vector<double> out(n);
   delta_e_batch(a.data(), 3, b.data(), 3, n, out.data());
   for (std::size_t i = 0; i < n; ++i) CHECK(out[i] == Approx(t.num(i, "dE00")).epsilon(0).margin(5e-5));
-  // Many pairs on two threads: each equals its own call; stride 0 repeats one reference.
+  // Many pairs on two threads: each equals its own call (CIEDE2000 to the vectorised kernel's
+  // 1e-12, color/detail/color_kernels.h); stride 0 repeats one reference.
   const auto x = random_rows(20000, 3, 3), y = random_rows(20000, 3, 4);
   std::vector<double> big(20000), one(20000);
   DeltaEBatchOptions o;
@@ -116,7 +117,8 @@ TEST_CASE("batch Delta E equals the pairwise formulas and reproduces Sharma 2005
   o.formula = DeltaEFormula::Cie76;
   delta_e_batch(x.data(), 3, y.data(), 0, 20000, one.data(), o);
   for (std::size_t i = 0; i < 20000; i += 997) {
-    CHECK(big[i] == delta_e_2000({x[3 * i], x[3 * i + 1], x[3 * i + 2]}, {y[3 * i], y[3 * i + 1], y[3 * i + 2]}));
+    CHECK(std::abs(big[i] - delta_e_2000({x[3 * i], x[3 * i + 1], x[3 * i + 2]},
+                                         {y[3 * i], y[3 * i + 1], y[3 * i + 2]})) <= 1e-12);
     CHECK(one[i] == delta_e_76({x[3 * i], x[3 * i + 1], x[3 * i + 2]}, {y[0], y[1], y[2]}));
   }
   std::vector<double> bad = a;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "spectrad/color/detail/color_kernels.h"
 #include "spectrad/error.h"
 #include "spectrad/numeric/parallel.h"
 
@@ -22,24 +23,8 @@ Spectrum representative(const WavelengthGrid& grid, Extrapolation e) {
 
 std::string row_text(std::size_t r) { return "row " + std::to_string(r); }
 
-/// The three dot products of one spectrum with the rows of W in one pass over its values:
-/// eight lanes per row (four SIMD packets under SSE2, two under AVX), so the three sums advance
-/// together and each value is loaded once (Eigen's GEMV walks the values three times, at
-/// 2.0e6 spectra/s on one core for 471 values against 3.2e6 here: docs/performance.md).
-Eigen::Vector3d fused_dot3(const double* wx, const double* wy, const double* wz, const double* v, Eigen::Index n) {
-  using A4 = Eigen::Array<double, 8, 1>;
-  A4 ax = A4::Zero(), ay = A4::Zero(), az = A4::Zero();
-  Eigen::Index k = 0;
-  for (; k + 8 <= n; k += 8) {
-    const Eigen::Map<const A4> x(v + k);
-    ax += x * Eigen::Map<const A4>(wx + k);
-    ay += x * Eigen::Map<const A4>(wy + k);
-    az += x * Eigen::Map<const A4>(wz + k);
-  }
-  Eigen::Vector3d s(ax.sum(), ay.sum(), az.sum());
-  for (; k < n; ++k) s += v[k] * Eigen::Vector3d(wx[k], wy[k], wz[k]);
-  return s;
-}
+/// Pairs per chunk of a threaded colour-difference or coordinate batch.
+constexpr std::size_t kGrainPairs = 4096;
 
 }  // namespace
 
@@ -101,9 +86,11 @@ void GridTristimulus::apply(const double* values, std::size_t rows, std::size_t 
   const auto L = static_cast<Eigen::Index>(size());
   if (rows > 0 && row_stride < size())
     throw std::invalid_argument("GridTristimulus::apply: row stride below the grid's size");
-  const double* wx = W_.data();
-  const double* wy = wx + L;
-  const double* wz = wy + L;
+  // The three dot products of a spectrum with W's rows in one pass over its values
+  // (color/detail/color_kernels.h dot3: Eigen's GEMV walks the values three times, at 2.0e6
+  // spectra/s on one core for 471 values against 3.2e6 for one pass: docs/performance.md).
+  const auto dot3 = color_kernels().dot3;
+  const double* w = W_.data();
   const std::size_t grain = std::max<std::size_t>(kGrainRows * 471 / std::max<std::size_t>(size(), 1), 16);
   numeric::parallel_for(
       rows, grain,
@@ -111,7 +98,7 @@ void GridTristimulus::apply(const double* values, std::size_t rows, std::size_t 
         for (std::size_t r = b; r < e; ++r) {
           const double* row = values + r * row_stride;
           Eigen::Map<Eigen::Vector3d> o(out + 3 * r);
-          o = fused_dot3(wx, wy, wz, row, L);
+          dot3(w, size(), row, o.data());
           // A NaN or Inf anywhere in the row reaches the sum (x 0 gives NaN too): one test
           // of the result finds it; the slow path names the first offending column.
           if (!std::isfinite(o[0] + o[1] + o[2])) {
@@ -157,8 +144,20 @@ const char* to_string(DeltaEFormula f) { return delta_e_formula_names().name_of(
 
 void delta_e_batch(const double* lab1, std::size_t stride1, const double* lab2, std::size_t stride2, std::size_t n,
                    double* out, const DeltaEBatchOptions& o) {
+  if (o.formula == DeltaEFormula::Ciede2000) {
+    const auto kernel = color_kernels().delta_e_2000;
+    const double k[3] = {o.ciede2000.kL, o.ciede2000.kC, o.ciede2000.kH};
+    numeric::parallel_for(
+        n, kGrainPairs,
+        [&](std::size_t b, std::size_t e) {
+          const std::size_t bad = kernel(lab1 + b * stride1, stride1, lab2 + b * stride2, stride2, e - b, out + b, k);
+          if (bad != e - b) throw InputError({"lab", 0, row_text(b + bad)}, "holds a value that is not finite");
+        },
+        o.threads);
+    return;
+  }
   numeric::parallel_for(
-      n, 4096,
+      n, kGrainPairs,
       [&](std::size_t b, std::size_t e) {
         for (std::size_t i = b; i < e; ++i) {
           const double* p = lab1 + i * stride1;
@@ -166,14 +165,24 @@ void delta_e_batch(const double* lab1, std::size_t stride1, const double* lab2, 
           const Lab a{p[0], p[1], p[2]}, c{q[0], q[1], q[2]};
           if (!std::isfinite(a.L + a.a + a.b + c.L + c.a + c.b))
             throw InputError({"lab", 0, row_text(i)}, "holds a value that is not finite");
-          switch (o.formula) {
-            case DeltaEFormula::Cie76: out[i] = delta_e_76(a, c); break;
-            case DeltaEFormula::Cie94: out[i] = delta_e_94(a, c, o.cie94); break;
-            case DeltaEFormula::Ciede2000: out[i] = delta_e_2000(a, c, o.ciede2000); break;
-          }
+          out[i] = o.formula == DeltaEFormula::Cie76 ? delta_e_76(a, c) : delta_e_94(a, c, o.cie94);
         }
       },
       o.threads);
+}
+
+void lab_batch(const double* xyz, std::size_t n, const XYZ& white, double* out, int threads) {
+  const auto kernel = color_kernels().lab;
+  const double w[3] = {white.X, white.Y, white.Z};
+  numeric::parallel_for(
+      n, kGrainPairs, [&](std::size_t b, std::size_t e) { kernel(xyz + 3 * b, e - b, w, out + 3 * b); }, threads);
+}
+
+void luv_batch(const double* xyz, std::size_t n, const XYZ& white, double* out, int threads) {
+  const auto kernel = color_kernels().luv;
+  const double w[3] = {white.X, white.Y, white.Z};
+  numeric::parallel_for(
+      n, kGrainPairs, [&](std::size_t b, std::size_t e) { kernel(xyz + 3 * b, e - b, w, out + 3 * b); }, threads);
 }
 
 }  // namespace spectrad

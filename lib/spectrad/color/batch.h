@@ -92,8 +92,16 @@ struct DeltaEBatchOptions {
 };
 /// out[i] = Delta E(lab1 row i, lab2 row i) for n pairs of (L*, a*, b*) rows; a stride of 3
 /// walks the rows, a stride of 0 repeats one colour (one reference against many). CIE94 takes
-/// lab1 as the reference. Non-finite input is an InputError naming the row.
+/// lab1 as the reference. Non-finite input is an InputError naming the row. CIEDE2000 runs in
+/// the vectorised kernel (color/detail/color_kernels.h) on the widest vector unit of the CPU:
+/// within 1e-12 of delta_e_2000 pair by pair, and the same bits on every CPU.
 void delta_e_batch(const double* lab1, std::size_t stride1, const double* lab2, std::size_t stride2, std::size_t n,
                    double* out, const DeltaEBatchOptions& o = {});
+
+/// CIELAB (CIE 15:2004 eqs. 8.1-8.6) and CIELUV (eqs. 8.9-8.11) of n rows of XYZ relative to
+/// `white`, threaded, in the vectorised kernels: as to_Lab / to_Luv (color/coordinates.h)
+/// row by row to a few ulp of the cube roots, the same bits on every CPU. NaN in, NaN out.
+void lab_batch(const double* xyz, std::size_t n, const XYZ& white, double* out, int threads = 0);
+void luv_batch(const double* xyz, std::size_t n, const XYZ& white, double* out, int threads = 0);
 
 }  // namespace spectrad

@@ -6,7 +6,21 @@
 #include "spectrad/numeric/constants.h"
 
 namespace spectrad {
-namespace {}
+namespace {
+
+/// Whether |h2' - h1'| <= 180 (Sharma et al. 2005 eqs. 10 and 14), from the hue difference
+/// d = h2' - h1' [deg] and the cross product a1' b2 - a2' b1 = C1' C2' sin(h2' - h1'). The angles
+/// decide, except within 1e-9 deg of the tie |d| = 180, where their rounding (about 6e-14 deg)
+/// would: there the cross product's sign does (d near +180: within iff sin d >= 0; near -180:
+/// iff sin d <= 0), and its zero, the exact antipodes of Sharma's pair 13 (a1' = -a2',
+/// b1 = -b2), is the tie, on the <= side. The vectorised kernel decides alike
+/// (color/detail/color_kernels_impl.h).
+bool hues_within_180(double d, double cross) {
+  if (std::abs(std::abs(d) - 180.0) >= 1e-9) return std::abs(d) <= 180.0;
+  return d >= 0.0 ? cross >= 0.0 : cross <= 0.0;
+}
+
+}  // namespace
 
 double delta_e_76(const Lab& a, const Lab& b) {
   const double dL = a.L - b.L, da = a.a - b.a, db = a.b - b.b;
@@ -47,20 +61,18 @@ double delta_e_2000(const Lab& c1, const Lab& c2, DeltaE2000Params p) {
   const double h1 = hue(c1.b, a1), h2 = hue(c2.b, a2);
 
   const double dL = c2.L - c1.L, dC = C2 - C1;
+  const bool within = hues_within_180(h2 - h1, a1 * c2.b - a2 * c1.b);
   double dh = 0.0;
   if (C1 * C2 != 0.0) {
     dh = h2 - h1;
-    if (dh > 180.0)
-      dh -= 360.0;
-    else if (dh < -180.0)
-      dh += 360.0;
+    if (!within) dh += dh > 0.0 ? -360.0 : 360.0;
   }
   const double dH = 2.0 * std::sqrt(C1 * C2) * std::sin(0.5 * dh * constants::kDegree);
 
   const double Lbar = 0.5 * (c1.L + c2.L), Cb = 0.5 * (C1 + C2);
   double hbar = h1 + h2;
   if (C1 * C2 != 0.0) {
-    if (std::abs(h1 - h2) <= 180.0)
+    if (within)
       hbar *= 0.5;
     else if (h1 + h2 < 360.0)
       hbar = 0.5 * (h1 + h2 + 360.0);
