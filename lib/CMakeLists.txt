@@ -43,9 +43,11 @@ add_custom_command(OUTPUT ${_embedded_cpp}
 # The hot kernels' paths for wider vector units, picked at run time (numeric/simd.h): each
 # file is the portable one's code compiled for its instruction set.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(_simd_sources spectrad/color/color_kernels_avx2.cpp spectrad/color/color_kernels_avx512.cpp)
-  set_source_files_properties(spectrad/color/color_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
-  set_source_files_properties(spectrad/color/color_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq")
+  set(_simd_avx2 spectrad/color/color_kernels_avx2.cpp spectrad/numeric/simd_probe_avx2.cpp)
+  set(_simd_avx512 spectrad/color/color_kernels_avx512.cpp spectrad/numeric/simd_probe_avx512.cpp)
+  set(_simd_sources ${_simd_avx2} ${_simd_avx512})
+  set_source_files_properties(${_simd_avx2} PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(${_simd_avx512} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq")
 else()
   set(_simd_sources "")
 endif()
@@ -173,7 +175,9 @@ add_library(spectrad_objects OBJECT
   spectrad/color/batch.cpp
   spectrad/numeric/parallel.cpp
   spectrad/numeric/simd.cpp
+  spectrad/numeric/simd_probe_portable.cpp
   spectrad/validate/bench_suite.cpp
+  spectrad/validate/simd_bench.cpp
   spectrad/validate/stress.cpp
   spectrad/api/params.cpp
   spectrad/api/job.cpp

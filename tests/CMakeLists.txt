@@ -142,6 +142,10 @@ if(SPECTRAD_HAVE_PYTHON)
       set_tests_properties(python-${name} PROPERTIES COST 10000)
     endif()
   endforeach()
+  # The bench's numpy side-by-side computes what it says (its numpy formulas against spectrad's).
+  add_test(NAME bench-numpy COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/python_batch_test.py
+           ${PROJECT_SOURCE_DIR}/bench/python_batch.py)
+  set_tests_properties(bench-numpy PROPERTIES LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}")
   add_test(NAME notebooks COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py
            --notebooks ${PROJECT_SOURCE_DIR}/docs/notebooks --work ${CMAKE_CURRENT_BINARY_DIR}/notebooks-run)
   set_tests_properties(notebooks PROPERTIES LABELS python TIMEOUT 900 COST 5000

@@ -18,6 +18,7 @@
 #include "spectrad/color/sigmoid.h"
 #include "spectrad/color/xyz_kernel.h"
 #include "spectrad/error.h"
+#include "spectrad/numeric/simd.h"
 #include "spectrad/optics/metals.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/renderer.h"
@@ -27,6 +28,7 @@
 #include "spectrad/spectrum/visible.h"
 #include "spectrad/texture/texture.h"
 #include "spectrad/validate/bench_suite.h"
+#include "spectrad/validate/simd_bench.h"
 
 namespace spectrad::cli {
 namespace {
@@ -140,6 +142,29 @@ Json kernels(const Machine& mc) {
                                                                     g_sink = g_sink + (h ? h->t : 0.0);
                                                                   })}});
   return out;
+}
+
+// The vectorised kernels on every instruction-set path against each path's probed peak
+// (validate/simd_bench.h).
+Json simd_rows(double min_time) {
+  const perf::SimdBench b = perf::run_simd_bench(min_time);
+  Json peaks = Json::object();
+  for (const auto& p : b.peaks)
+    peaks[simd::to_string(p.isa)] = Json{{"flops_per_s", p.flops_per_s},
+                                         {"divisions_per_s", p.divisions_per_s},
+                                         {"square_roots_per_s", p.square_roots_per_s}};
+  Json rows = Json::array();
+  for (const auto& r : b.rows)
+    rows.push_back(Json{{"name", r.name},
+                        {"isa", simd::to_string(r.isa)},
+                        {"per_s", r.per_s},
+                        {"flops", r.flops},
+                        {"divisions", r.divisions},
+                        {"square_roots", r.square_roots},
+                        {"bound_per_s", r.bound_per_s},
+                        {"fraction_of_bound", r.fraction_of_bound},
+                        {"limit", r.limit}});
+  return Json{{"active", simd::to_string(simd::active_isa())}, {"peaks", peaks}, {"rows", rows}};
 }
 
 // A bench render's options: `spp` samples, 8 wavelengths, `bounces`.
@@ -364,7 +389,10 @@ void run(const Options& o) {
                          {"reference_error", c.reference_error},
                          {"source", c.reference_source}});
   j["cases"] = cases;
-  if (want("kernels")) j["kernels"] = kernels(mc);
+  if (want("kernels")) {
+    j["kernels"] = kernels(mc);
+    j["simd"] = simd_rows(o.quick ? 0.05 : 0.2);
+  }
   j["machine"] =
       Json{{"clock_hz", mc.hz},
            {"isa", mc.isa},
@@ -450,6 +478,18 @@ void run(const Options& o) {
       std::cout << " (bound " << fmt(k["bound_per_s"].get<double>(), 4) << " /s, "
                 << fmt(100 * k["fraction_of_bound"].get<double>(), 3) << " %)";
     std::cout << "\n";
+  }
+  if (j.contains("simd")) {
+    std::cout << "simd paths (one thread; active " << j["simd"]["active"].get<std::string>() << "):\n";
+    for (const auto& [isa, p] : j["simd"]["peaks"].items())
+      std::cout << "  " << isa << " peak: " << fmt(p["flops_per_s"].get<double>(), 3) << " flops/s, "
+                << fmt(p["divisions_per_s"].get<double>(), 3) << " divisions/s, "
+                << fmt(p["square_roots_per_s"].get<double>(), 3) << " square roots/s\n";
+    for (const auto& r : j["simd"]["rows"])
+      std::cout << "  " << r["isa"].get<std::string>() << " " << r["name"].get<std::string>() << ": "
+                << fmt(r["per_s"].get<double>(), 4) << " /s (bound " << fmt(r["bound_per_s"].get<double>(), 4)
+                << " /s by " << r["limit"].get<std::string>() << ", "
+                << fmt(100 * r["fraction_of_bound"].get<double>(), 3) << " %)\n";
   }
   if (j.contains("render"))
     for (const Json* r : {&j["render"], &j["render"]["cornell_box"]}) {

@@ -71,6 +71,14 @@ expect_json "xyz daylight generator" 'abs(d["x"]-0.3457)<2e-4' -- color xyz --sp
 expect_json "delta-e 2000 (Sharma pair 1)" 'abs(d["delta_e"]-2.0425)<5e-5' -- color delta-e --lab1 50,2.6772,-79.7751 --lab2 50,0,-82.7485 --json
 expect_json "delta-e 76" 'abs(d["delta_e"]-13)<1e-12' -- color delta-e --lab1 50,1,2 --lab2 53,5,14 --formula 76 --json
 expect_json "delta-e pairs" 'len(d["delta_e"])==2 and abs(d["delta_e"][1]-2.8615)<5e-5' -- color delta-e --pairs "$DATA/pairs.csv" --json
+# SPECTRAD_SIMD caps the vector path: every path prints the same bits; a name that is no path is
+# refused with exit 2, naming the variable.
+default_pairs=$("$BIN" color delta-e --pairs "$DATA/pairs.csv" --json)
+for path in portable avx2 avx512; do
+  [ "$(SPECTRAD_SIMD=$path "$BIN" color delta-e --pairs "$DATA/pairs.csv" --json)" = "$default_pairs" ] && ok ||
+    bad "SPECTRAD_SIMD=$path changed color delta-e's output"
+done
+SPECTRAD_SIMD=avx1024 expect_error "SPECTRAD_SIMD names no path" 2 "SPECTRAD_SIMD" -- color delta-e --pairs "$DATA/pairs.csv" --json
 
 # --- instrument and peer files, --extrapolate (issue 17) ----------------------------
 expect_error "a 380-730 nm measurement is refused, naming the option" 2 "(--extrapolate)" -- color xyz --spectrum "$DATA/instrument_380_730.txt#2" --illuminant D65 --json
@@ -539,7 +547,7 @@ for f in "$ROOT"/scenes/examples/*.json; do
   expect_json "example $(basename "$f") renders" 'd["counters"]["nan"]==0 and d["delta_e2000"]["max"]>=0' -- render "$f" --size 40x30 --spp 2 --quiet -o "$TMP/ex-$(basename "$f" .json).exr" --json
 done
 # --- bench ----------------------------------------------------------------------------
-expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and d["render"]["spectral8_over_rgb"]>0 and len(d["outputs"]["plots"])>=6' -- bench --quick -o "$TMP/bench" --json
+expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and all(len([r for r in d["simd"]["rows"] if r["isa"]==p])==4 for p in d["simd"]["peaks"]) and all(r["per_s"]>0 and r["bound_per_s"]>0 for r in d["simd"]["rows"]) and d["render"]["spectral8_over_rgb"]>0 and len(d["outputs"]["plots"])>=6' -- bench --quick -o "$TMP/bench" --json
 [ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
 expect_error "bench unknown case" 2 "known: " -- bench --case ggx_a0.2_t60 -o "$TMP/bench2" --json
 expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json

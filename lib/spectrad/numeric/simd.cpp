@@ -2,7 +2,10 @@
 
 #include <cstdlib>
 
+#include <stdexcept>
+
 #include "spectrad/error.h"
+#include "spectrad/numeric/detail/simd_probe.h"
 
 namespace spectrad::simd {
 
@@ -72,6 +75,18 @@ Choice choose() {
   return c;
 }
 }  // namespace
+
+const Probe& probe(Isa isa) {
+  if (!supported(isa))
+    throw std::invalid_argument(std::string("simd::probe: this machine or build has no ") + to_string(isa) + " path");
+  switch (isa) {
+#if defined(__x86_64__)
+    case Isa::Avx2: return kProbeAvx2;
+    case Isa::Avx512: return kProbeAvx512;
+#endif
+    default: return kProbePortable;
+  }
+}
 
 Isa active_isa() {
   static const Choice c = choose();

@@ -78,13 +78,11 @@ inline vi to_int(vd x) { return bits(x + splat(6755399441055744.0)) - bits(splat
 /// 2^k for integer k in [-1022, 1023] (the exponent field written directly).
 inline vd pow2(vi k) { return from_bits((k + splat_i(1023)) << 52); }
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push  // GCC 12's avx512fintrin.h: _mm512_undefined_pd seen as uninitialized
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
 inline vd sqrt(vd x) {
 #if defined(__AVX512F__) && SPECTRAD_SIMD_LANES == 8
-  return _mm512_sqrt_pd(x);
+  // The masked form with every lane selected: GCC 12 reports _mm512_sqrt_pd's undefined
+  // pass-through operand as uninitialized wherever it is inlined.
+  return _mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xff), x);
 #elif defined(__AVX__) && SPECTRAD_SIMD_LANES == 4
   return _mm256_sqrt_pd(x);
 #elif defined(__SSE2__) && SPECTRAD_SIMD_LANES == 2
@@ -95,9 +93,6 @@ inline vd sqrt(vd x) {
   return r;
 #endif
 }
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
 
 inline vd load(const double* p) {
   vd v;
