@@ -17,6 +17,7 @@
 #include "spectrad/error.h"
 #include "spectrad/integrate/albedo.h"
 #include "spectrad/integrate/reflected.h"
+#include "spectrad/numeric/simd.h"
 #include "spectrad/radiometry/flux.h"
 #include "spectrad/render/options.h"
 #include "spectrad/render/phong_shade.h"
@@ -82,6 +83,7 @@ const std::vector<VocabularyInfo>& vocabularies() {
       adaptation_names().info(),
       cct_method_names().info(),
       delta_e_formula_names().info(),
+      simd::isa_names().info(),
       upsample_method_names().info(),
       file_extrapolation_names().info(),
       shade::encoding_names().info(),
