@@ -77,6 +77,24 @@ pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng>=1.6)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 # Mitsuba 3 scenes are XML (scene/import): pugixml reads them, with offsets for line numbers.
 pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml>=1.11)
+# Embree 3 (Debian libembree-dev) traverses large scenes behind geometry/bvh.h (BvhBackend) and is
+# the bench's reference for ray casting; without it the library's own BVH does everything.
+option(SPECTRAD_EMBREE "Use Embree 3 when it is found" ON)
+set(SPECTRAD_HAVE_EMBREE OFF)
+if(SPECTRAD_EMBREE)
+  find_package(embree 3 QUIET CONFIG)
+  if(embree_FOUND)
+    set(SPECTRAD_HAVE_EMBREE ON)
+  else()
+    message(WARNING "Embree 3 not found (Debian libembree-dev; make deps installs it): the library's own BVH "
+                    "traverses every scene and spectrad bench's embree section is skipped")
+  endif()
+endif()
+if(SPECTRAD_HAVE_EMBREE)
+  set(SPECTRAD_PC_EXTRA_LIBS "-lembree3")
+else()
+  set(SPECTRAD_PC_EXTRA_LIBS "")
+endif()
 
 add_subdirectory(lib)
 if(SPECTRAD_BUILD_APPS)

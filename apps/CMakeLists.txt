@@ -26,6 +26,14 @@ target_link_libraries(spectrad_cli PRIVATE spectrad::spectrad CLI11::CLI11 nlohm
                       spectrad::warnings)
 install(TARGETS spectrad_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# Embree 3 (Debian libembree-dev) for the bench's ray-casting side-by-side (`spectrad bench --only
+# embree`); optional: without it the section reports itself skipped.
+target_sources(spectrad_cli PRIVATE spectrad/cmd_bench_embree.cpp)
+if(SPECTRAD_HAVE_EMBREE)
+  target_link_libraries(spectrad_cli PRIVATE embree)
+  target_compile_definitions(spectrad_cli PRIVATE SPECTRAD_HAVE_EMBREE)
+endif()
+
 # The project's OCIO config, written by the tool itself from the library's definitions.
 set(_ocio_cfg ${CMAKE_CURRENT_BINARY_DIR}/ocio/config.ocio)
 add_custom_command(OUTPUT ${_ocio_cfg}

@@ -52,6 +52,11 @@ else()
   set(_simd_sources "")
 endif()
 
+set(_embree_sources "")
+if(SPECTRAD_HAVE_EMBREE)  # geometry/detail/embree_bvh.h
+  set(_embree_sources spectrad/geometry/embree_bvh.cpp)
+endif()
+
 # The library's code as objects: the static library below adds the embedded sigmoid tables;
 # the table generator (tools/rgb2spec) links the same objects without them.
 add_library(spectrad_objects OBJECT
@@ -203,6 +208,7 @@ add_library(spectrad_objects OBJECT
   spectrad/api/shade_language.cpp
   spectrad/api/sweep.cpp
   ${_simd_sources}
+  ${_embree_sources}
   ${_embedded_cpp})
 
 # ---- the Jakob-Hanika sigmoid tables (color/sigmoid.h), fitted at build time ----------------
@@ -267,6 +273,10 @@ foreach(t IN LISTS _library_targets)
   target_link_libraries(${t} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
     PRIVATE PkgConfig::OCIO PkgConfig::OPENEXR PkgConfig::PNG PkgConfig::OIIO PkgConfig::PUGIXML
             $<BUILD_INTERFACE:spectrad::warnings>)
+  if(SPECTRAD_HAVE_EMBREE)
+    target_link_libraries(${t} PRIVATE embree)
+    target_compile_definitions(${t} PRIVATE SPECTRAD_HAVE_EMBREE)
+  endif()
 endforeach()
 # Fuzzing (tests/fuzz): libFuzzer's coverage instrumentation for the sources the fuzz targets
 # exercise, the readers and their parsing of values, so that fuzzing is guided there. The rest

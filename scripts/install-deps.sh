@@ -3,7 +3,7 @@
 set -euo pipefail
 PKGS=(build-essential cmake ninja-build pkg-config python3
       libeigen3-dev libopenexr-dev libopencolorio-dev catch2 colord-data
-      libcli11-dev nlohmann-json3-dev libpng-dev libopenimageio-dev libpugixml-dev librsvg2-dev python3-jsonschema python3-scipy
+      libcli11-dev nlohmann-json3-dev libpng-dev libopenimageio-dev libpugixml-dev libembree-dev librsvg2-dev python3-jsonschema python3-scipy
       python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-nbclient python3-nbformat
       python3-ipykernel
       clang libclang-rt-dev clang-format clang-tidy gnuplot-nox

@@ -61,6 +61,7 @@ add_executable(spectrad_tests
   brdf/table_test.cpp
   brdf/rgb_model_test.cpp
   geometry/shape_test.cpp
+  geometry/embree_test.cpp
   scene/scene_test.cpp
   scene/light_types_test.cpp
   render/renderer_test.cpp

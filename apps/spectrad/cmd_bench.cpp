@@ -402,6 +402,7 @@ void run(const Options& o) {
   if (!o.no_render && o.cases.empty()) {
     if (want("render")) j["render"] = render_bench(o.quick);
     if (want("bvh")) j["bvh"] = bvh_bench(o.quick);
+    if (want("embree")) j["embree"] = embree_bench(o.quick);
     if (want("sampler")) j["sampler"] = sampler_bench(o.quick);
     if (want("textures")) j["textures"] = texture_bench(o.quick);
     if (want("fluorescence")) j["fluorescence"] = fluorescence_bench(o.quick);
@@ -496,7 +497,10 @@ void run(const Options& o) {
       const Json& lv = (*r)["equal_noise_levers"];
       std::cout << "render " << (*r)["scene"].get<std::string>() << ": per sample spectral(4)/rgb "
                 << fmt((*r)["spectral4_over_rgb"].get<double>(), 3) << ", spectral(8)/rgb "
-                << fmt((*r)["spectral8_over_rgb"].get<double>(), 3)
+                << fmt((*r)["spectral8_over_rgb"].get<double>(), 3) << " (rounds "
+                << fmt((*r)["ratio_spread"]["spectral8_over_rgb"]["min"].get<double>(), 3) << "-"
+                << fmt((*r)["ratio_spread"]["spectral8_over_rgb"]["max"].get<double>(), 3) << ", "
+                << (*r)["rounds"].get<int>() << " rounds of >= " << fmt((*r)["min_row_s"].get<double>(), 2) << " s)"
                 << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
                 << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "; Sobol'/independent time "
                 << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
@@ -504,6 +508,28 @@ void run(const Options& o) {
                 << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
                 << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
     }
+  if (j.contains("embree")) {
+    const Json& e = j["embree"];
+    if (e.contains("skipped")) {
+      std::cout << "embree: skipped (" << e["skipped"].get<std::string>() << ")\n";
+    } else {
+      for (const char* k : {"mesh", "default_scene"})
+        std::cout << "embree " << k << ": spectrad " << fmt(e[k]["spectrad_rays_per_s"].get<double>(), 3)
+                  << " rays/s, Embree " << fmt(e[k]["embree_rays_per_s"].get<double>(), 3) << " rays/s ("
+                  << fmt(e[k]["embree_over_spectrad"].get<double>(), 3) << "x); hit by one side only "
+                  << e[k]["agreement"]["hit_by_one_side_only"].get<long long>() << " of "
+                  << e[k]["agreement"]["rays"].get<long long>() << "\n";
+      std::cout << "embree backend (Embree's traversal, spectrad's double primitive tests) over the own BVH: mesh "
+                << fmt(e["mesh_backend"]["embree_backend_over_own"].get<double>(), 3) << "x (t differs on "
+                << e["mesh_backend"]["t_differs"].get<long long>() << " rays), default scene "
+                << fmt(e["default_scene_backend"]["embree_backend_over_own"].get<double>(), 3) << "x\n";
+      std::cout << "embree watertight: " << e["watertight"]["rays"].get<long long>()
+                << " rays through shared edges and vertices, misses: spectrad "
+                << e["watertight"]["spectrad_misses"].get<long long>() << ", Embree "
+                << e["watertight"]["embree_misses"].get<long long>() << ", Embree backend "
+                << e["watertight"]["embree_backend_misses"].get<long long>() << "\n";
+    }
+  }
   if (j.contains("render") && j["render"].contains("stages")) {
     const Json& st = j["render"]["stages"];
     std::cout << "render stages (default scene): primary " << fmt(st["primary_rays_per_s"].get<double>(), 3)
@@ -592,9 +618,11 @@ void register_bench(CLI::App& app) {
   cmd->add_option("--method", o->methods, "Only this method, e.g. lobe (repeatable)");
   cmd->add_option("-o,--output", o->out, "Folder for bench.csv, bench.json and the SVG plots")->capture_default_str();
   cmd->add_flag("--no-render", o->no_render, "Skip the render benchmark");
-  cmd->add_option("--only", o->only,
-                  "Only these sections (repeatable): integrals kernels render bvh sampler textures fluorescence scipy")
-      ->check(CLI::IsMember({"integrals", "kernels", "render", "bvh", "sampler", "textures", "fluorescence", "scipy"}));
+  cmd->add_option(
+         "--only", o->only,
+         "Only these sections (repeatable): integrals kernels render bvh embree sampler textures fluorescence scipy")
+      ->check(CLI::IsMember(
+          {"integrals", "kernels", "render", "bvh", "embree", "sampler", "textures", "fluorescence", "scipy"}));
   cmd->add_flag("--force", o->force, "Replace existing outputs");
   add_json_flag(*cmd, o->common);
   cmd->callback([o] { run(*o); });

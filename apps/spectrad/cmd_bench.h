@@ -24,6 +24,9 @@ double per_second(F&& f, double min_time = 0.2) {
 inline volatile double g_sink = 0.0;
 
 Json bvh_bench(bool quick);
+/// The BVH against Embree 3 (cmd_bench_embree.cpp): closest-hit rays per second on the same rays,
+/// the hits compared, watertightness; {"skipped": why} without Embree.
+Json embree_bench(bool quick);
 Json render_bench(bool quick);
 Json sampler_bench(bool quick);
 /// MIP-mapped lookups (cmd_bench_mip.cpp): spectrad's pyramid against OpenImageIO's

@@ -1,8 +1,10 @@
 // spectrad bench, the renderer's sections: the BVH on a large mesh, cost per colour model
 // and equal-noise ratios, and the samplers' variance against samples per pixel.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <string>
 
 #include "cmd_bench.h"
 #include "spectrad/color/coordinates.h"
@@ -167,23 +169,54 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"spectral16_split8", render::ColorModel::Spectral, 16}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
-  // Three rounds over all the configurations, each keeping its fastest: interleaved, a slow
-  // spell of this machine (runs swing by 20-30 %) slows every configuration of a round rather
-  // than all three repeats of one, which skewed the ratios (spectral (8) / RGB per sample read
-  // 1.15 and 1.74 on the same code in consecutive runs when each was timed three times in a row).
+  // Each row sized to take at least `min_row_s` (issue 32: the Cornell box's rows took 15 ms
+  // at 16 spp, and their per-sample ratio swung from 1.17 to 1.43 between runs): a pilot at
+  // 4 spp sets each configuration's spp.
+  const double min_row_s = quick ? 0.05 : 0.5;
+  const int rounds = quick ? 3 : 5;
+  std::vector<int> row_spp(configs.size());
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    set_spectral_memo(configs[i].memo);
+    const double t = render::render(timing_scene, options_for(timing_scene, configs[i], 4, 1)).seconds;
+    set_spectral_memo(true);
+    row_spp[i] = static_cast<int>(std::clamp(std::ceil(4.0 * 1.2 * min_row_s / std::max(t, 1e-4)), 4.0, 65536.0));
+  }
+  // Rounds over all the configurations, each keeping its fastest: interleaved, a slow spell of
+  // this machine (runs swing by 20-30 %) slows every configuration of a round rather than all
+  // repeats of one, which skewed the ratios (spectral (8) / RGB per sample read 1.15 and 1.74 on
+  // the same code in consecutive runs when each was timed three times in a row). Every round's
+  // time per sample is kept: its spread is reported with the rows and the ratios.
   std::vector<render::Image> fastest(configs.size());
-  for (int round = 0; round < 3; ++round)
+  std::vector<std::vector<double>> round_ps(configs.size());
+  for (int round = 0; round < rounds; ++round)
     for (std::size_t i = 0; i < configs.size(); ++i) {
       set_spectral_memo(configs[i].memo);
-      render::Image im = render::render(timing_scene, options_for(timing_scene, configs[i], quick ? 4 : 16, 1));
+      render::Image im = render::render(timing_scene, options_for(timing_scene, configs[i], row_spp[i], 1));
       set_spectral_memo(true);
+      round_ps[i].push_back(im.seconds / static_cast<double>(im.counters.samples));
       if (round == 0 || im.seconds < fastest[i].seconds) fastest[i] = std::move(im);
     }
+  auto index_of = [&](const char* name) {
+    for (std::size_t i = 0; i < configs.size(); ++i)
+      if (std::string(configs[i].name) == name) return i;
+    return std::size_t{0};
+  };
+  // A ratio of two configurations per round (the same round: the same spell of the machine),
+  // as {min, median, max} over the rounds.
+  auto ratio_spread = [&](const char* a, const char* b) {
+    const auto& x = round_ps[index_of(a)];
+    const auto& y = round_ps[index_of(b)];
+    std::vector<double> r;
+    for (std::size_t k = 0; k < x.size(); ++k) r.push_back(x[k] / y[k]);
+    std::sort(r.begin(), r.end());
+    return Json{{"min", r.front()}, {"median", r[r.size() / 2]}, {"max", r.back()}};
+  };
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const Config& c = configs[i];
     const render::Image& im = fastest[i];
     const double ps = im.seconds / static_cast<double>(im.counters.samples);
     per_sample[c.name] = ps;
+    const auto [lo, hi] = std::minmax_element(round_ps[i].begin(), round_ps[i].end());
     rows.push_back(
         Json{{"config", c.name},
              {"wavelengths", c.wavelengths},
@@ -194,17 +227,25 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
              {"threads", im.threads_used},
              {"samples", im.counters.samples},
              {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
+             {"spp", row_spp[i]},
              {"time_s", im.seconds},
-             {"time_per_sample_s", ps}});
+             {"time_per_sample_s", ps},
+             {"rounds_time_per_sample_s", round_ps[i]},
+             {"spread", *hi / *lo - 1.0}});
   }
   Json out{
       {"scene", timing_scene.source},
       {"rows", rows},
       {"spectral4_over_rgb", per_sample["spectral4"].get<double>() / per_sample["rgb"].get<double>()},
       {"spectral8_over_rgb", per_sample["spectral8"].get<double>() / per_sample["rgb"].get<double>()},
-      {"spectral16_split8_over_rgb", per_sample["spectral16_split8"].get<double>() / per_sample["rgb"].get<double>()}};
+      {"spectral16_split8_over_rgb", per_sample["spectral16_split8"].get<double>() / per_sample["rgb"].get<double>()},
+      {"min_row_s", min_row_s},
+      {"rounds", rounds},
+      {"ratio_spread", Json{{"spectral4_over_rgb", ratio_spread("spectral4", "rgb")},
+                            {"spectral8_over_rgb", ratio_spread("spectral8", "rgb")},
+                            {"spectral16_split8_over_rgb", ratio_spread("spectral16_split8", "rgb")}}}};
   if (threads_row) {
-    render::RenderOptions o = options_for(timing_scene, configs[2], quick ? 4 : 16, 1);
+    render::RenderOptions o = options_for(timing_scene, configs[2], row_spp[2], 1);
     o.threads = 1;
     const render::Image im = best_of_three(timing_scene, o);
     out["speedup_1_to_2_threads"] =

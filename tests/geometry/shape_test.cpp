@@ -279,16 +279,19 @@ TEST_CASE("geometry: watertight - rays at every shared edge and vertex of a clos
   const ClosedMesh m = closed_sphere(9, 17, 5);
   std::vector<Shape> shapes;
   for (const auto& t : m.f) shapes.push_back(make_triangle(m.v[t[0]], m.v[t[1]], m.v[t[2]]));
-  const Accelerator bvh(&shapes);
+  const Accelerator bvh(&shapes, {true, true, BvhBackend::Own});
+  // Embree's traversal over the same primitive tests (geometry/detail/embree_bvh.h), where built.
+  const Accelerator embree(&shapes, {true, true, BvhBackend::Embree});
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(0.0, 1.0);
-  long long rays = 0, missed_bvh = 0, missed_brute = 0;
+  long long rays = 0, missed_bvh = 0, missed_brute = 0, missed_embree = 0;
   auto shoot = [&](const Vec3& o, const Vec3& target) {
     Ray r;
     r.o = o;
     r.d = (target - o).normalized();
     ++rays;
     missed_bvh += !bvh.intersect(r);
+    missed_embree += !embree.intersect(r);
     bool any = false;
     for (const auto& s : shapes) any = any || intersect(s, r).has_value();
     missed_brute += !any;
@@ -301,10 +304,12 @@ TEST_CASE("geometry: watertight - rays at every shared edge and vertex of a clos
         for (double f : {0.5, 1.0 / 3.0, U(rng)}) shoot(o, a + f * (b - a));
       }
   }
-  INFO(rays << " rays: " << missed_brute << " missed (brute force), " << missed_bvh << " (BVH)");
+  INFO(rays << " rays: " << missed_brute << " missed (brute force), " << missed_bvh << " (BVH), " << missed_embree
+            << " (" << (embree.backend() == BvhBackend::Embree ? "Embree" : "BVH: no Embree in this build") << ")");
   CHECK(rays > 7000);
   CHECK(missed_brute == 0);
   CHECK(missed_bvh == 0);
+  CHECK(missed_embree == 0);
 }
 
 TEST_CASE("geometry: watertight - a closed box of quads has no gap at its edges and corners", "[geometry]") {

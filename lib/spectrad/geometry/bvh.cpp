@@ -1,5 +1,9 @@
 #include "spectrad/geometry/bvh.h"
 
+#if defined(SPECTRAD_HAVE_EMBREE)
+#include "spectrad/geometry/detail/embree_bvh.h"
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -72,10 +76,27 @@ Accelerator::Accelerator(const std::vector<Shape>* shapes, BvhOptions options)
       unbounded_.push_back(i);
     }
   }
-  if (!prims_.empty()) {
+  const bool embree =
+      embree_available() && !prims_.empty() &&
+      (opt_.backend == BvhBackend::Embree || (opt_.backend == BvhBackend::Auto && prims_.size() >= kEmbreeMinShapes));
+#if defined(SPECTRAD_HAVE_EMBREE)
+  if (embree) {
+    embree_ = std::make_shared<const detail::EmbreeBvh>(shapes_, prims_);
+    return;
+  }
+#endif
+  if (!prims_.empty() && !embree) {
     nodes_.reserve(2 * prims_.size());
     build(0, static_cast<std::uint32_t>(prims_.size()), b, 0);
   }
+}
+
+bool embree_available() {
+#if defined(SPECTRAD_HAVE_EMBREE)
+  return true;
+#else
+  return false;
+#endif
 }
 
 std::uint32_t Accelerator::build(std::uint32_t first, std::uint32_t count, std::vector<Bounds>& b, int depth) {
@@ -188,7 +209,11 @@ std::optional<Hit> Accelerator::traverse(const Ray& ray_in, TraversalStats* stat
   auto test = [&](std::uint32_t i) {
     if (stats) ++stats->primitive_tests;
     if (static_cast<int>(i) == ignore) return;
-    if (auto h = geometry::intersect(shapes_[i], ray)) {
+    // As near as the best so far counts too: `closer` breaks the tie by index.
+    Ray probe = ray;
+    if (!AnyHit && best) probe.t_max = std::nextafter(best->t, kInf);
+    auto h = geometry::intersect(shapes_[i], probe);
+    if (h && (AnyHit || closer(*h, static_cast<int>(i), best))) {
       h->shape = static_cast<int>(i);
       ray.t_max = h->t;
       best = h;
@@ -198,6 +223,12 @@ std::optional<Hit> Accelerator::traverse(const Ray& ray_in, TraversalStats* stat
     test(i);
     if (AnyHit && best) return best;
   }
+#if defined(SPECTRAD_HAVE_EMBREE)
+  if (embree_) {
+    if (AnyHit) return embree_->occluded(ray, ignore) ? std::optional<Hit>(Hit{}) : std::nullopt;
+    return embree_->intersect(ray, best, stats);
+  }
+#endif
   if (nodes_.empty()) return best;
   const Vec3 inv_d = ray.d.cwiseInverse();
   std::uint32_t stack[128];

@@ -9,6 +9,7 @@
 // the ray's direction there), so the first hits found shorten t_max early.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -35,11 +36,37 @@ struct Bounds {
   }
 };
 
+/// Whose hierarchy the bounded shapes are traversed with. Both test each primitive they reach
+/// with geometry::intersect in double precision and keep the closest hit by `closer`, so both
+/// give the same hits (tests/geometry/embree_test.cpp); Embree 3's (geometry/detail/embree_bvh.h)
+/// traverses 1.9x faster on a 10^6-triangle mesh (docs/performance.md).
+///   Auto    Embree when this build has it and the scene has at least kEmbreeMinShapes bounded
+///           shapes, else spectrad's own
+///   Own     spectrad's own (below)
+///   Embree  Embree's (InputError-free fallback: spectrad's own when the build lacks Embree)
+enum class BvhBackend { Auto, Own, Embree };
+/// Auto's threshold: below it the two traverse at about the same rate (docs/performance.md).
+inline constexpr std::size_t kEmbreeMinShapes = 64;
+/// True when the library was built with Embree 3.
+bool embree_available();
+
 /// The build and traversal choices (both on by default; off for the benchmark's before/after).
 struct BvhOptions {
   bool sah = true;         ///< false: median split on the longest centroid axis
   bool near_first = true;  ///< false: always the left child first
+  BvhBackend backend = BvhBackend::Auto;
 };
+
+/// The closest-hit rule of every traversal: a hit on shape i replaces `best` when it is nearer,
+/// or as near and i is the lower index, so that which of two surfaces at exactly the same
+/// distance is seen does not depend on the order a hierarchy visits them in.
+inline bool closer(const Hit& h, int i, const std::optional<Hit>& best) {
+  return !best || h.t < best->t || (h.t == best->t && i < best->shape);
+}
+
+namespace detail {
+class EmbreeBvh;
+}
 
 /// Work done by traversals (for benchmarks): box and primitive tests, rays.
 struct TraversalStats {
@@ -54,7 +81,8 @@ class Accelerator {
   Accelerator() = default;
   /// Over `shapes`, which must not be resized afterwards (moving the vector is fine).
   explicit Accelerator(const std::vector<Shape>* shapes, BvhOptions options = {});
-  /// Closest hit; with `stats`, the work is counted there.
+  /// Closest hit; with `stats`, the work is counted there (Embree's box tests are not seen:
+  /// only rays and primitive tests are counted on that backend).
   std::optional<Hit> intersect(const Ray& ray) const;
   std::optional<Hit> intersect(const Ray& ray, TraversalStats& stats) const;
   /// True if anything lies strictly between t_min and t_max (shadow rays).
@@ -66,6 +94,8 @@ class Accelerator {
   /// irradiance so).
   bool occluded(const Ray& ray, int ignore) const;
   std::size_t node_count() const { return nodes_.size(); }
+  /// The backend in use (Own or Embree).
+  BvhBackend backend() const { return embree_ ? BvhBackend::Embree : BvhBackend::Own; }
 
  private:
   struct Node {
@@ -81,6 +111,7 @@ class Accelerator {
   const Shape* shapes_ = nullptr;  ///< the vector's buffer (survives moves of the vector)
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> prims_, unbounded_;
+  std::shared_ptr<const detail::EmbreeBvh> embree_;  ///< set: Embree traverses the bounded shapes
 };
 
 }  // namespace spectrad::geometry
