@@ -43,8 +43,10 @@ add_custom_command(OUTPUT ${_embedded_cpp}
 # The hot kernels' paths for wider vector units, picked at run time (numeric/simd.h): each
 # file is the portable one's code compiled for its instruction set.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set(_simd_avx2 spectrad/color/color_kernels_avx2.cpp spectrad/numeric/simd_probe_avx2.cpp)
-  set(_simd_avx512 spectrad/color/color_kernels_avx512.cpp spectrad/numeric/simd_probe_avx512.cpp)
+  set(_simd_avx2 spectrad/color/color_kernels_avx2.cpp spectrad/numeric/simd_probe_avx2.cpp
+                 spectrad/optics/fresnel_kernels_avx2.cpp)
+  set(_simd_avx512 spectrad/color/color_kernels_avx512.cpp spectrad/numeric/simd_probe_avx512.cpp
+                   spectrad/optics/fresnel_kernels_avx512.cpp)
   set(_simd_sources ${_simd_avx2} ${_simd_avx512})
   set_source_files_properties(${_simd_avx2} PROPERTIES COMPILE_OPTIONS "-mavx2")
   set_source_files_properties(${_simd_avx512} PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq")
@@ -108,6 +110,8 @@ add_library(spectrad_objects OBJECT
   spectrad/radiometry/flux.cpp
   spectrad/optics/optics.cpp
   spectrad/optics/fresnel.cpp
+  spectrad/optics/fresnel_kernels.cpp
+  spectrad/optics/fresnel_kernels_portable.cpp
   spectrad/optics/dispersion.cpp
   spectrad/optics/metals.cpp
   spectrad/numeric/warp.cpp

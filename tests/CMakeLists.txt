@@ -41,6 +41,7 @@ add_executable(spectrad_tests
   radiometry/flux_test.cpp
   optics/optics_test.cpp
   optics/metals_test.cpp
+  optics/fresnel_kernels_test.cpp
   api/jobs_test.cpp
   api/color_jobs_test.cpp
   api/vocabulary_test.cpp

@@ -216,9 +216,9 @@ TEST_CASE("mesh: OBJ and PLY (ascii, binary) read to the same triangles; bad fil
   try {
     io::read_mesh("spectrad_mesh_bad.obj");
     FAIL("expected an InputError");
-  } catch (const InputError& e) {
-    CHECK(e.where().line == 4);
-    CHECK(std::string(e.what()).find("out of range") != std::string::npos);
+  } catch (const InputError& err) {
+    CHECK(err.where().line == 4);
+    CHECK(std::string(err.what()).find("out of range") != std::string::npos);
   }
   {
     std::ofstream f("spectrad_mesh_bad.ply");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "spectrad/optics/detail/fresnel_kernels.h"
 #include "spectrad/optics/fresnel.h"
 
 namespace spectrad::brdf {
@@ -22,7 +23,10 @@ SampledSpectrum FresnelSpec::eval(double c, const SampledWavelengths& l) const {
       if (!(outside > 0.0) || (v <= 0.0).any() || (kk < 0.0).any() || !v.isFinite().all() || !kk.isFinite().all())
         for (Eigen::Index j = 0; j < n; ++j) fresnel_conductor(c, outside, {v[j], kk[j]});  // throws the error
       const double inv = 1.0 / outside;
-      for (Eigen::Index j = 0; j < n; ++j) v[j] = fresnel_conductor_reflectance(c, v[j] * inv, kk[j] * inv);
+      const SampledSpectrum e = v * inv, kr = kk * inv;
+      // The whole set in one call, lanes across wavelengths (optics/detail/fresnel_kernels.h):
+      // fresnel_conductor_reflectance's bits for each.
+      fresnel_kernels().conductor_reflectance(c, e.data(), kr.data(), static_cast<std::size_t>(n), v.data());
       return v;
     }
     case Kind::Schlick: {

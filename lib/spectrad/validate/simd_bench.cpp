@@ -7,6 +7,8 @@
 
 #include "spectrad/color/detail/color_kernels.h"
 #include "spectrad/numeric/detail/simd_probe.h"
+#include "spectrad/optics/detail/fresnel_kernels.h"
+#include "spectrad/optics/metals.h"
 
 namespace spectrad::perf {
 namespace {
@@ -38,6 +40,9 @@ constexpr Counts kLab{111, 15, 0};
 constexpr Counts kLuv{49, 7, 0};
 constexpr std::size_t kSpectrum = 471;  // 360-830 nm at 1 nm
 constexpr Counts kXyz{6.0 * kSpectrum, 0, 0};
+// The conductor Fresnel of 8 wavelengths (optics/detail/fresnel_kernels_impl.h): 27 flops, 2
+// divisions and 2 square roots per wavelength.
+constexpr Counts kFresnel8{8 * 27, 8 * 2, 8 * 2};
 
 SimdKernelRow row(const char* name, simd::Isa isa, double per_s, Counts c, const SimdPeak& p) {
   SimdKernelRow r{name, isa, per_s, c.flops, c.divisions, c.square_roots, 0, 0, "flops"};
@@ -68,6 +73,10 @@ SimdBench run_simd_bench(double min_time_s) {
   for (auto& x : w) x = u(g);
   for (auto& x : spectra) x = u(g);
   const double k[3] = {1.0, 1.0, 1.0}, white[3] = {95.047, 100.0, 108.883};
+  // Gold's complex index at 8 wavelengths from 400 to 700 nm (the project's Rakic 1998 table).
+  double eta8[8], kap8[8];
+  const auto [n_au, k_au] = metal("Au").index_spectra();
+  for (int j = 0; j < 8; ++j) eta8[j] = n_au(400.0 + 300.0 * j / 7.0), kap8[j] = k_au(400.0 + 300.0 * j / 7.0);
   constexpr long kProbeIterations = 4096;
   for (simd::Isa isa : simd::supported_isas()) {
     const simd::Probe& pr = simd::probe(isa);
@@ -80,35 +89,29 @@ SimdBench run_simd_bench(double min_time_s) {
         per_call * calls_per_second([&] { g_keep = g_keep + pr.square_root(kProbeIterations); }, min_time_s);
     out.peaks.push_back(p);
     const ColorKernels& kk = color_kernels(isa);
-    const double xyz_rate = kSpectra * calls_per_second(
-                                           [&] {
-                                             for (std::size_t r = 0; r < kSpectra; ++r)
-                                               kk.dot3(w.data(), kSpectrum, spectra.data() + r * kSpectrum, &res[0]);
-                                             g_keep = g_keep + res[0];
-                                           },
-                                           min_time_s);
-    out.rows.push_back(row("spectrum_to_xyz_471", isa, xyz_rate, kXyz, p));
-    const double de = kPairs * calls_per_second(
-                                   [&] {
-                                     kk.delta_e_2000(lab1.data(), 3, lab2.data(), 3, kPairs, res.data(), k);
-                                     g_keep = g_keep + res[0];
-                                   },
-                                   min_time_s);
-    out.rows.push_back(row("delta_e2000", isa, de, kDeltaE2000, p));
-    const double lab = kPairs * calls_per_second(
-                                    [&] {
-                                      kk.lab(xyz.data(), kPairs, white, res.data());
-                                      g_keep = g_keep + res[0];
-                                    },
-                                    min_time_s);
-    out.rows.push_back(row("lab", isa, lab, kLab, p));
-    const double luv = kPairs * calls_per_second(
-                                    [&] {
-                                      kk.luv(xyz.data(), kPairs, white, res.data());
-                                      g_keep = g_keep + res[0];
-                                    },
-                                    min_time_s);
-    out.rows.push_back(row("luv", isa, luv, kLuv, p));
+    // Items per second of `call`, which computes `items` results into res.
+    auto measure = [&](const char* name, double items, Counts c, auto call) {
+      const double per_s = items * calls_per_second(
+                                       [&] {
+                                         call();
+                                         g_keep = g_keep + res[0];
+                                       },
+                                       min_time_s);
+      out.rows.push_back(row(name, isa, per_s, c, p));
+    };
+    measure("spectrum_to_xyz_471", kSpectra, kXyz, [&] {
+      for (std::size_t r = 0; r < kSpectra; ++r) kk.dot3(w.data(), kSpectrum, spectra.data() + r * kSpectrum, &res[0]);
+    });
+    measure("delta_e2000", kPairs, kDeltaE2000,
+            [&] { kk.delta_e_2000(lab1.data(), 3, lab2.data(), 3, kPairs, res.data(), k); });
+    measure("lab", kPairs, kLab, [&] { kk.lab(xyz.data(), kPairs, white, res.data()); });
+    measure("luv", kPairs, kLuv, [&] { kk.luv(xyz.data(), kPairs, white, res.data()); });
+    const FresnelKernels& fk = fresnel_kernels(isa);
+    double c = 0.1;
+    measure("fresnel_conductor_8wl", 1, kFresnel8, [&] {
+      c = c > 0.9 ? 0.1 : c + 0.01;
+      fk.conductor_reflectance(c, eta8, kap8, 8, res.data());
+    });
   }
   return out;
 }

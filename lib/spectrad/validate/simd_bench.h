@@ -25,7 +25,7 @@ struct SimdPeak {
 };
 
 struct SimdKernelRow {
-  std::string name;  ///< spectrum_to_xyz_471, delta_e2000, lab, luv
+  std::string name;  ///< spectrum_to_xyz_471, delta_e2000, lab, luv, fresnel_conductor_8wl
   simd::Isa isa = simd::Isa::Portable;
   double per_s = 0;                                   ///< items (spectra, pairs, rows) per second on one thread
   double flops = 0, divisions = 0, square_roots = 0;  ///< per item
