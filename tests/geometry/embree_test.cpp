@@ -122,6 +122,23 @@ TEST_CASE("Embree backend: the own BVH's hits to the bit and the same occlusion 
   CHECK(differ == 0);
   CHECK(occl_differ == 0);
   CHECK(ignore_differ == 0);
+  // Rays from a camera 10^5 scene sizes away (a float origin there is 6e-3 off: Embree's ray
+  // starts where the double ray enters the scene), and along the axes (zero direction components).
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  long long far_hits = 0, far_differ = 0;
+  for (int i = 0; i < 4000; ++i) {
+    Ray r;
+    const Vec3 target(2.5 * u(g), 2.5 * u(g), 2.5 * u(g));
+    r.o = i % 2 == 0 ? Vec3(3e5, -2e5, 1e5) : Vec3(target.x(), target.y(), 3e5);
+    r.d = (target - r.o).normalized();
+    if (i % 2 == 1) r.d = Vec3(0, 0, -1);
+    const auto a = own.intersect(r), b = emb.intersect(r);
+    far_hits += a.has_value();
+    far_differ += a.has_value() != b.has_value() || (a && (a->shape != b->shape || a->t != b->t));
+  }
+  CHECK(far_hits > 3000);
+  CHECK(far_differ == 0);
   // The work counter on the Embree backend: rays and primitive tests.
   TraversalStats st;
   (void)emb.intersect(random_rays(1).front(), st);

@@ -155,7 +155,7 @@ inline void dot3(const double* w, std::size_t L, const double* v, double* out) {
   }
   for (int c = 0; c < 3; ++c) {
     double s[kSums];
-    for (int j = 0; j < kVectors; ++j) store(s + j * kLanes, acc[c][j]);
+    for (int j = 0; j < kVectors; ++j) store(s + static_cast<std::size_t>(j * kLanes), acc[c][j]);
     for (int h = kSums / 2; h >= 1; h /= 2)  // pairwise: s[j] += s[j + h]
       for (int j = 0; j < h; ++j) s[j] += s[j + h];
     double sum = s[0];
