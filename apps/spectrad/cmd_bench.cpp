@@ -584,7 +584,12 @@ void run(const Options& o) {
       std::cout << "sampler " << f["sampler"].get<std::string>() << ", lamp " << f["lamp"].get<std::string>() << ", "
                 << f["model"].get<std::string>() << ": variance ~ N^" << fmt(f["slope_log_variance_Y"].get<double>(), 3)
                 << ", /" << fmt(f["variance_ratio_last_two_budgets"].get<double>(), 3) << " over the last 4x, "
-                << fmt(f["relative_variance_Y_last"].get<double>(), 3) << " at " << f["spp_last"] << " spp\n";
+                << fmt(f["relative_variance_Y_last"].get<double>(), 3) << " at " << f["spp_last"] << " spp; to "
+                << fmt(j["sampler"]["target_relative_variance_Y"].get<double>(), 2) << ": "
+                << fmt(f["time_to_target_s"].get<double>(), 3) << " s\n";
+  if (j.contains("sampler"))
+    for (const auto& [k, v] : j["sampler"]["time_to_target_spectral8_over_rgb"].items())
+      std::cout << "sampler " << k << ": spectral(8)/rgb time to equal variance " << fmt(v.get<double>(), 3) << "\n";
   if (j.contains("scipy")) {
     if (j["scipy"].contains("skipped"))
       std::cout << "scipy: skipped, " << j["scipy"]["skipped"].get<std::string>() << "\n";

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "cmd_bench.h"
 #include "spectrad/color/coordinates.h"
@@ -463,13 +464,27 @@ Json blue_noise_bench(bool quick) {
 Json sampler_bench(bool quick) {
   const std::vector<int> budgets = quick ? std::vector<int>{16, 64, 256} : std::vector<int>{16, 64, 256, 1024};
   Json rows = Json::array(), fits = Json::array();
-  for (const char* lamp : {"A", "F11"}) {
-    const scene::Scene sc = cornell_box(lamp, 32, 32);
+  // The Cornell box under a smooth (A, D65) and a spiky (F11) lamp, and the default scene
+  // (its F11 area lamp and D65 sky, gold and dispersive glass) at 32 x 24; --quick: A and F11.
+  std::vector<std::pair<std::string, scene::Scene>> scenes;
+  for (const char* lamp : {"A", "D65", "F11"})
+    if (!quick || std::string(lamp) != "D65") scenes.emplace_back(lamp, cornell_box(lamp, 32, 32));
+  if (!quick) {
+    scene::Scene d = scene::default_scene();
+    d.camera.width = 32;
+    d.camera.height = 24;
+    scenes.emplace_back("default-scene", std::move(d));
+  }
+  // Relative variance of Y the time-to-equal-noise figures are for.
+  constexpr double kTargetVariance = 1e-4;
+  for (const auto& [lamp_name, sc] : scenes) {
+    const char* lamp = lamp_name.c_str();
     for (const auto sampler :
          {numeric::SamplerKind::Independent, numeric::SamplerKind::Sobol, numeric::SamplerKind::ZSobol})
       for (const auto model : {render::ColorModel::Spectral, render::ColorModel::Rgb}) {
         std::vector<double> log_n, log_v;
         std::vector<double> var_y;
+        double last_time_per_sample = 0.0;
         for (int spp : budgets) {
           render::RenderOptions o;
           o.model = model;
@@ -497,6 +512,7 @@ Json sampler_bench(bool quick) {
                               {"relative_variance_Y", rel_y},
                               {"relative_variance_XYZ", rel_t},
                               {"variance_times_spp_Y", rel_y * spp}});
+          last_time_per_sample = im.seconds / static_cast<double>(im.counters.samples);
           log_n.push_back(std::log(static_cast<double>(spp)));
           log_v.push_back(std::log(rel_y));
           var_y.push_back(rel_y);
@@ -511,13 +527,23 @@ Json sampler_bench(bool quick) {
           sxy += log_n[i] * log_v[i];
         }
         const std::size_t last = var_y.size() - 1;
+        const double slope = (k * sxy - sx * sy) / (k * sxx - sx * sx);
+        // Time to the target relative variance of Y over the whole image: from the largest
+        // budget along the fitted law N^slope (the samples it needs times the time per sample
+        // measured there; pixels x spp samples per image).
+        const double pixels = static_cast<double>(sc.camera.width) * sc.camera.height;
+        const double n_target =
+            budgets.back() * std::pow(var_y[last] / kTargetVariance, -1.0 / std::min(slope, -1e-3));
         fits.push_back(Json{{"lamp", lamp},
+                            {"scene", lamp_name == "default-scene" ? "default" : "cornell_box"},
                             {"sampler", render::to_string(sampler)},
                             {"model", model == render::ColorModel::Rgb ? "rgb" : "spectral8"},
-                            {"slope_log_variance_Y", (k * sxy - sx * sy) / (k * sxx - sx * sx)},
+                            {"slope_log_variance_Y", slope},
                             {"variance_ratio_last_two_budgets", var_y[last - 1] / var_y[last]},
                             {"spp_last", budgets.back()},
-                            {"relative_variance_Y_last", var_y[last]}});
+                            {"relative_variance_Y_last", var_y[last]},
+                            {"time_per_sample_s", last_time_per_sample},
+                            {"time_to_target_s", n_target * pixels * last_time_per_sample}});
       }
   }
   // Sobol' against independent at the largest budget, per lamp and model.
@@ -528,8 +554,17 @@ Json sampler_bench(bool quick) {
           b["sampler"] == "sobol")
         gain[a["lamp"].get<std::string>() + "_" + a["model"].get<std::string>()] =
             a["relative_variance_Y_last"].get<double>() / b["relative_variance_Y_last"].get<double>();
+  // Spectral (8) over RGB in time to the target variance, per lamp (or scene) and sampler.
+  Json equal = Json::object();
+  for (const auto& a : fits)
+    for (const auto& b : fits)
+      if (a["lamp"] == b["lamp"] && a["sampler"] == b["sampler"] && a["model"] == "spectral8" && b["model"] == "rgb")
+        equal[a["lamp"].get<std::string>() + "_" + a["sampler"].get<std::string>()] =
+            a["time_to_target_s"].get<double>() / b["time_to_target_s"].get<double>();
   return Json{{"rows", rows},
               {"fits", fits},
+              {"target_relative_variance_Y", kTargetVariance},
+              {"time_to_target_spectral8_over_rgb", equal},
               {"variance_independent_over_sobol", gain},
               {"blue_noise", blue_noise_bench(quick)}};
 }

@@ -14,6 +14,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/detail/color_kernels.h"
+#include "spectrad/numeric/simd.h"
 #include "support/reference_data.h"
 
 using namespace spectrad;

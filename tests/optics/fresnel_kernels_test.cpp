@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spectrad/brdf/fresnel.h"
+#include "spectrad/numeric/simd.h"
 #include "spectrad/optics/detail/fresnel_kernels.h"
 #include "spectrad/optics/fresnel.h"
 #include "spectrad/optics/metals.h"

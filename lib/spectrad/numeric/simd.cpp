@@ -76,16 +76,17 @@ Choice choose() {
 }
 }  // namespace
 
-const Probe& probe(Isa isa) {
+void require(Isa isa, const char* family) {
   if (!supported(isa))
-    throw std::invalid_argument(std::string("simd::probe: this machine or build has no ") + to_string(isa) + " path");
-  switch (isa) {
+    throw std::invalid_argument(std::string(family) + ": this machine or build has no " + to_string(isa) + " path");
+}
+
+const Probe& probe(Isa isa) {
 #if defined(__x86_64__)
-    case Isa::Avx2: return kProbeAvx2;
-    case Isa::Avx512: return kProbeAvx512;
+  return table_for(isa, "simd::probe", kProbePortable, &kProbeAvx2, &kProbeAvx512);
+#else
+  return table_for<Probe>(isa, "simd::probe", kProbePortable, nullptr, nullptr);
 #endif
-    default: return kProbePortable;
-  }
 }
 
 Isa active_isa() {

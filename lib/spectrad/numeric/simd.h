@@ -42,4 +42,16 @@ std::vector<Isa> supported_isas();
 /// The path the kernels take: the widest supported, capped by SPECTRAD_SIMD.
 Isa active_isa();
 
+/// std::invalid_argument naming `family` and the path when supported(isa) is false.
+void require(Isa isa, const char* family);
+/// A kernel family's table for `isa` among its per-path tables (avx2, avx512: null in a build
+/// without them); require()s the path first.
+template <class Table>
+const Table& table_for(Isa isa, const char* family, const Table& portable, const Table* avx2, const Table* avx512) {
+  require(isa, family);
+  if (isa == Isa::Avx512 && avx512 != nullptr) return *avx512;
+  if (isa == Isa::Avx2 && avx2 != nullptr) return *avx2;
+  return portable;
+}
+
 }  // namespace spectrad::simd

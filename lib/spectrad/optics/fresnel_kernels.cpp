@@ -1,21 +1,15 @@
 #include "spectrad/optics/detail/fresnel_kernels.h"
 
-#include <stdexcept>
-#include <string>
+#include "spectrad/numeric/simd.h"
 
 namespace spectrad {
 
 const FresnelKernels& fresnel_kernels(simd::Isa isa) {
-  if (!simd::supported(isa))
-    throw std::invalid_argument(std::string("fresnel_kernels: this machine or build has no ") + simd::to_string(isa) +
-                                " path");
-  switch (isa) {
 #if defined(__x86_64__)
-    case simd::Isa::Avx2: return kFresnelKernelsAvx2;
-    case simd::Isa::Avx512: return kFresnelKernelsAvx512;
+  return simd::table_for(isa, "fresnel_kernels", kFresnelKernelsPortable, &kFresnelKernelsAvx2, &kFresnelKernelsAvx512);
+#else
+  return simd::table_for<FresnelKernels>(isa, "fresnel_kernels", kFresnelKernelsPortable, nullptr, nullptr);
 #endif
-    default: return kFresnelKernelsPortable;
-  }
 }
 
 const FresnelKernels& fresnel_kernels() {

@@ -9,7 +9,11 @@
 // in CIEDE2000, a few ulp of the cube roots in CIELAB and CIELUV.
 #include <cstddef>
 
-#include "spectrad/numeric/simd.h"
+// The instruction-set enum of numeric/simd.h, declared only: the per-path translation units that
+// include this header see no standard-library code (numeric/detail/simd_math.h).
+namespace spectrad::simd {
+enum class Isa;
+}
 
 namespace spectrad {
 

@@ -4,7 +4,12 @@
 // arithmetic bound its kernels are reported against. Each runs `iterations` rounds of eight
 // independent chains (enough to hide the latency of every unit here) and returns a value the
 // caller must use, so the work cannot be dropped.
-#include "spectrad/numeric/simd.h"
+
+// The instruction-set enum of numeric/simd.h, declared only: the per-path translation units that
+// include this header see no standard-library code (numeric/detail/simd_math.h).
+namespace spectrad::simd {
+enum class Isa;
+}
 
 namespace spectrad::simd {
 

@@ -6,7 +6,11 @@
 // gives that function's bits (tests/optics/fresnel_kernels_test.cpp).
 #include <cstddef>
 
-#include "spectrad/numeric/simd.h"
+// The instruction-set enum of numeric/simd.h, declared only: the per-path translation units that
+// include this header see no standard-library code (numeric/detail/simd_math.h).
+namespace spectrad::simd {
+enum class Isa;
+}
 
 namespace spectrad {
 
