@@ -391,7 +391,7 @@ void run(const Options& o) {
   j["cases"] = cases;
   if (want("kernels")) {
     j["kernels"] = kernels(mc);
-    j["simd"] = simd_rows(o.quick ? 0.05 : 0.2);
+    j["simd"] = simd_rows(o.quick ? 0.02 : 0.2);
   }
   j["machine"] =
       Json{{"clock_hz", mc.hz},

@@ -173,7 +173,7 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   // Each row sized to take at least `min_row_s` (issue 32: the Cornell box's rows took 15 ms
   // at 16 spp, and their per-sample ratio swung from 1.17 to 1.43 between runs): a pilot at
   // 4 spp sets each configuration's spp.
-  const double min_row_s = quick ? 0.05 : 0.5;
+  const double min_row_s = quick ? 0.02 : 0.5;
   const int rounds = quick ? 3 : 5;
   std::vector<int> row_spp(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) {
