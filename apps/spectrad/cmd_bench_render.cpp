@@ -532,8 +532,7 @@ Json sampler_bench(bool quick) {
         // budget along the fitted law N^slope (the samples it needs times the time per sample
         // measured there; pixels x spp samples per image).
         const double pixels = static_cast<double>(sc.camera.width) * sc.camera.height;
-        const double n_target =
-            budgets.back() * std::pow(var_y[last] / kTargetVariance, -1.0 / std::min(slope, -1e-3));
+        const double n_target = budgets.back() * std::pow(var_y[last] / kTargetVariance, -1.0 / std::min(slope, -1e-3));
         fits.push_back(Json{{"lamp", lamp},
                             {"scene", lamp_name == "default-scene" ? "default" : "cornell_box"},
                             {"sampler", render::to_string(sampler)},

@@ -7,8 +7,9 @@
 // shapes' double boxes rounded outwards and padded by 1e-6 of the scene's extent, which covers
 // the float ray's rounding (origin and direction within 6e-8 relative) along any distance
 // inside the scene: Embree's ray starts where the double ray enters the scene's padded box, so
-// its float origin lies in the scene however far away the ray's origin was. Built with one thread (builds are then deterministic and start no thread
-// pool). Compiled only when CMake finds Embree (SPECTRAD_HAVE_EMBREE).
+// its float origin lies in the scene however far away the ray's origin was. Built with one
+// thread (builds are then deterministic and start no thread pool). Compiled only when CMake
+// finds Embree (SPECTRAD_HAVE_EMBREE).
 #include <cstdint>
 #include <memory>
 #include <optional>
