@@ -43,7 +43,7 @@ struct Bounds {
 ///   Auto    Embree when this build has it and the scene has at least kEmbreeMinShapes bounded
 ///           shapes, else spectrad's own
 ///   Own     spectrad's own (below)
-///   Embree  Embree's (InputError-free fallback: spectrad's own when the build lacks Embree)
+///   Embree  Embree's (spectrad's own when the build lacks Embree: not an error)
 enum class BvhBackend { Auto, Own, Embree };
 /// Auto's threshold: below it the two traverse at about the same rate (docs/performance.md).
 inline constexpr std::size_t kEmbreeMinShapes = 64;
