@@ -494,11 +494,21 @@ Json sampler_bench(bool quick) {
           o.seed = 11;
           o.sampler = sampler;
           const render::Image im = render::render(sc, o);
-          double vy = 0, vt = 0, my = 0, mt = 0;
+          double vy = 0, vt = 0, my = 0, mt = 0, rxy = 0, rzy = 0;
+          long nr = 0;
           for (std::size_t i = 0; i < im.xyz.size(); ++i) {
             const auto& c = im.xyz_cov[i];
             vy += static_cast<double>(c[3]);
             vt += static_cast<double>(c[0]) + static_cast<double>(c[3]) + static_cast<double>(c[5]);
+            // How much of the noise is luminance (X, Y, Z errors together) and how much colour:
+            // the correlations of the X and Z errors with Y's (xyz_cov: XX, XY, XZ, YY, YZ, ZZ).
+            const double sxy = std::sqrt(static_cast<double>(c[0]) * static_cast<double>(c[3]));
+            const double szy = std::sqrt(static_cast<double>(c[5]) * static_cast<double>(c[3]));
+            if (sxy > 0.0 && szy > 0.0) {
+              rxy += static_cast<double>(c[1]) / sxy;
+              rzy += static_cast<double>(c[4]) / szy;
+              ++nr;
+            }
             my += im.xyz[i].Y;
             mt += im.xyz[i].X + im.xyz[i].Y + im.xyz[i].Z;
           }
@@ -511,7 +521,9 @@ Json sampler_bench(bool quick) {
                               {"time_s", im.seconds},
                               {"relative_variance_Y", rel_y},
                               {"relative_variance_XYZ", rel_t},
-                              {"variance_times_spp_Y", rel_y * spp}});
+                              {"variance_times_spp_Y", rel_y * spp},
+                              {"mean_correlation_XY", nr > 0 ? rxy / static_cast<double>(nr) : 0.0},
+                              {"mean_correlation_ZY", nr > 0 ? rzy / static_cast<double>(nr) : 0.0}});
           last_time_per_sample = im.seconds / static_cast<double>(im.counters.samples);
           log_n.push_back(std::log(static_cast<double>(spp)));
           log_v.push_back(std::log(rel_y));
