@@ -1,9 +1,12 @@
 #pragma once
 // spectrad bench's renderer sections (cmd_bench_render.cpp), each a JSON object whose keys
 // docs/performance.md lists; `quick` is the --quick subset.
+#include <array>
 #include <chrono>
+#include <vector>
 
 #include "cli_common.h"
+#include "spectrad/geometry/shape.h"
 
 namespace spectrad::cli {
 
@@ -22,6 +25,16 @@ double per_second(F&& f, double min_time = 0.2) {
 }
 /// Where the benchmarks' results go, so the optimiser keeps their work.
 inline volatile double g_sink = 0.0;
+
+/// An indexed triangle mesh (the vertices shared exactly between faces).
+struct IndexedMesh {
+  std::vector<geometry::Vec3> v;
+  std::vector<std::array<unsigned, 3>> f;
+};
+/// The bvh and embree sections' mesh (cmd_bench_embree.cpp): a sphere of rings x segs quads as
+/// triangles, radii jittered by 1 %, without the degenerate ones at the poles.
+IndexedMesh jittered_sphere(int rings, int segs);
+std::vector<geometry::Shape> triangles_of(const IndexedMesh& m);
 
 Json bvh_bench(bool quick);
 /// The BVH against Embree 3 (cmd_bench_embree.cpp): closest-hit rays per second on the same rays,

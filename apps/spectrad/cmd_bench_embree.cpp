@@ -24,19 +24,9 @@
 #endif
 
 namespace spectrad::cli {
-namespace {
 
-using Clock = std::chrono::steady_clock;
 using geometry::Vec3;
 
-/// An indexed triangle mesh (the vertices shared exactly between faces).
-struct IndexedMesh {
-  std::vector<Vec3> v;
-  std::vector<std::array<unsigned, 3>> f;
-};
-
-/// The bvh section's jittered sphere (cmd_bench_render.cpp): rings x segs quads as triangles,
-/// without the degenerate ones at the poles.
 IndexedMesh jittered_sphere(int rings, int segs) {
   using constants::kPi;
   IndexedMesh m;
@@ -56,6 +46,17 @@ IndexedMesh jittered_sphere(int rings, int segs) {
       }
   return m;
 }
+
+std::vector<geometry::Shape> triangles_of(const IndexedMesh& m) {
+  std::vector<geometry::Shape> out;
+  out.reserve(m.f.size());
+  for (const auto& t : m.f) out.push_back(geometry::make_triangle(m.v[t[0]], m.v[t[1]], m.v[t[2]]));
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
 
 /// The closed sphere of the watertightness test: rings x segs, a cap of triangles at each pole,
 /// radii jittered by up to 5 % so no face is symmetric (tests/geometry/shape_test.cpp).
@@ -253,12 +254,6 @@ class EmbreeScene {
   RTCScene scene_;
 };
 
-std::vector<geometry::Shape> triangles_of(const IndexedMesh& m) {
-  std::vector<geometry::Shape> out;
-  out.reserve(m.f.size());
-  for (const auto& t : m.f) out.push_back(geometry::make_triangle(m.v[t[0]], m.v[t[1]], m.v[t[2]]));
-  return out;
-}
 #endif
 
 }  // namespace

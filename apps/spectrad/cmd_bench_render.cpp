@@ -26,31 +26,14 @@ namespace spectrad::cli {
 // first).
 Json bvh_bench(bool quick) {
   using constants::kPi;
-  const int rings = quick ? 150 : 500, segs = quick ? 300 : 1000;
-  std::vector<geometry::Vec3> v;
-  numeric::Rng jit(7);
-  v.reserve(static_cast<std::size_t>(rings + 1) * static_cast<std::size_t>(segs));
-  for (int i = 0; i <= rings; ++i)
-    for (int k = 0; k < segs; ++k) {
-      const double th = kPi * i / rings, ph = 2 * kPi * k / segs, r = 1.0 + 0.01 * (jit.uniform() - 0.5);
-      v.emplace_back(r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th));
-    }
-  std::vector<geometry::Shape> tris;
-  auto at = [&](int i, int k) {
-    return v[static_cast<std::size_t>(i) * static_cast<std::size_t>(segs) + static_cast<std::size_t>(k % segs)];
-  };
-  for (int i = 0; i < rings; ++i)
-    for (int k = 0; k < segs; ++k) {
-      for (const auto& t : {std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k), at(i + 1, k + 1)},
-                            std::array<geometry::Vec3, 3>{at(i, k), at(i + 1, k + 1), at(i, k + 1)}})
-        if ((t[1] - t[0]).cross(t[2] - t[0]).norm() > 0.0) tris.push_back(geometry::make_triangle(t[0], t[1], t[2]));
-    }
+  const std::vector<geometry::Shape> tris = triangles_of(jittered_sphere(quick ? 150 : 500, quick ? 300 : 1000));
   Json rows = Json::array();
   const int rays = quick ? 20000 : 200000;
   for (const bool sah : {false, true})
     for (const bool near : {false, true}) {
       const auto t0 = std::chrono::steady_clock::now();
-      const geometry::Accelerator acc(&tris, geometry::BvhOptions{sah, near});
+      // The own BVH: its levers are what this section measures (Auto would take Embree here).
+      const geometry::Accelerator acc(&tris, geometry::BvhOptions{sah, near, geometry::BvhBackend::Own});
       const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       numeric::Rng rng(11);
       geometry::TraversalStats st;
