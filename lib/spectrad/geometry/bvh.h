@@ -45,7 +45,9 @@ struct Bounds {
 ///   Own     spectrad's own (below)
 ///   Embree  Embree's (spectrad's own when the build lacks Embree: not an error)
 enum class BvhBackend { Auto, Own, Embree };
-/// Auto's threshold: below it the two traverse at about the same rate (docs/performance.md).
+/// Auto's threshold, chosen between two measured points (docs/performance.md), not tuned finer:
+/// the default scene's 18 bounded shapes, where Embree ran 0.87-1.00x the own BVH, and meshes
+/// of 10^4 to 10^6 triangles, where it ran 1.6-1.7x.
 inline constexpr std::size_t kEmbreeMinShapes = 64;
 /// True when the library was built with Embree 3.
 bool embree_available();
