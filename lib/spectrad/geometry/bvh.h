@@ -47,7 +47,7 @@ struct Bounds {
 enum class BvhBackend { Auto, Own, Embree };
 /// Auto's threshold, chosen between two measured points (docs/performance.md), not tuned finer:
 /// the default scene's 18 bounded shapes, where Embree ran 0.87-1.00x the own BVH, and meshes
-/// of 10^4 to 10^6 triangles, where it ran 1.6-1.7x.
+/// of 9 x 10^4 and 10^6 triangles, where it ran 1.47x and 1.6-1.7x.
 inline constexpr std::size_t kEmbreeMinShapes = 64;
 /// True when the library was built with Embree 3.
 bool embree_available();
