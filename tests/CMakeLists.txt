@@ -24,6 +24,7 @@ add_executable(spectrad_tests
   color/batch_test.cpp
   color/color_kernels_test.cpp
   color/delta_e_test.cpp
+  color/difference_test.cpp
   color/adaptation_test.cpp
   color/cct_test.cpp
   color/astm_e2022_test.cpp

@@ -49,8 +49,12 @@ double delta_e_noise(const XYZ& m, const Eigen::Matrix3d& C_lab, const XYZ& whit
   for (int k = 0; k < 3; ++k) {
     const double lam = std::max(0.0, es.eigenvalues()[k]);
     if (lam == 0.0) continue;
-    const double d = delta_e_2000(as_lab(c), as_lab(c + std::sqrt(lam) * es.eigenvectors().col(k)));
-    s2 += d * d;
+    // Both ends of the axis: an eigenvector's sign is the solver's (it can flip with the last
+    // bit of C), and CIEDE2000 over a finite step is not symmetric in it; the mean of the two
+    // squares does not depend on the sign.
+    const Eigen::Vector3d step = std::sqrt(lam) * es.eigenvectors().col(k);
+    const double dp = delta_e_2000(as_lab(c), as_lab(c + step)), dm = delta_e_2000(as_lab(c), as_lab(c - step));
+    s2 += 0.5 * (dp * dp + dm * dm);
   }
   return std::sqrt(s2);
 }

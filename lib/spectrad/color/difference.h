@@ -7,8 +7,10 @@
 // (relative to `white`) by the Jacobian of XYZ -> L*a*b* (central differences; the delta
 // method, e.g. Casella & Berger, Statistical Inference, 2nd ed., Sec. 5.5.4).
 //   noise     the RMS CIEDE2000 of a perturbation with that covariance: with C_Lab = U diag(s)
-//             U^T, sqrt(sum_k dE00(Lab_m, Lab_m + sqrt(s_k) u_k)^2) (the CIEDE2000 metric
-//             locally quadratic, summed over the principal axes).
+//             U^T, sqrt(sum_k [dE00(Lab_m, Lab_m + sqrt(s_k) u_k)^2 + dE00(Lab_m, Lab_m -
+//             sqrt(s_k) u_k)^2] / 2) (the CIEDE2000 metric locally quadratic, summed over the
+//             principal axes; both ends of each, so that the sign the eigensolver gives u_k,
+//             which can flip with the last bit of C, does not matter).
 //   test      Hotelling's T^2 of the Lab difference d: T^2 = d^T (C_a + C_b)^-1 d, with
 //             T^2 (n - 3) / (3 (n - 1)) ~ F(3, n - 3) under "no difference" (Hotelling 1931;
 //             Anderson, An Introduction to Multivariate Statistical Analysis, 3rd ed.,
