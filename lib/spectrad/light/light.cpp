@@ -60,12 +60,22 @@ SampledSpectrum Emission::at(const SampledWavelengths& l) const {
     if (lookup_->table) table = &*lookup_->table;
   }
   const std::span<const double> all = l.nm();
-  if (!l.has_lines() && table != nullptr && std::all_of(all.begin(), all.end(), [this, table](double nm) {
-        return nm >= table->domain_min() && nm <= table->domain_max() && nm >= floor_nm_;
-      })) {
-    table->evaluate(all, v.data());  // no line slots, all inside the table: one pass
-    memo_store(uid_, l, v);
-    return v;
+  // No line slots and nothing below the floor: one pass over one table, the lookup table when
+  // it holds every wavelength, or a tabulated continuum itself (its evaluate() extrapolates
+  // as operator() does, to the same bits).
+  if (!l.has_lines() && std::all_of(all.begin(), all.end(), [this](double nm) { return nm >= floor_nm_; })) {
+    const Spectrum* one = nullptr;
+    if (table != nullptr && std::all_of(all.begin(), all.end(), [table](double nm) {
+          return nm >= table->domain_min() && nm <= table->domain_max();
+        }))
+      one = table;
+    else if (table == nullptr && continuum_.is_tabulated())
+      one = &continuum_;
+    if (one != nullptr) {
+      one->evaluate(all, v.data());
+      memo_store(uid_, l, v);
+      return v;
+    }
   }
   for (Eigen::Index q = 0; q < n; ++q) {
     const auto slot = static_cast<std::size_t>(q);

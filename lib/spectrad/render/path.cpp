@@ -44,22 +44,30 @@ SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, 
   return trace(v, l, smp, c);
 }
 
-SampledSpectrum PathIntegrator::split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp,
-                                      Counters& c) const {
-  // Each child follows one slot from the dispersive surface on, with the same random numbers
-  // (copies of the sampler): wavelengths close together then refract alike and take the same
-  // decisions, so the colour of what is seen through the glass is as coherent as for a
-  // non-dispersive path. With at most split_children slots, each slot has its child (its own
-  // estimator, no factor). With more, the slots form split_children groups of adjacent slots
-  // (the strata are in wavelength order) and each group's child follows one slot drawn
-  // uniformly in the group with weight (group size), the others getting 0: unbiased for
-  // every slot, and the rays behind the glass stay those of split_children slots while the
-  // rest of the image has all the slots' wavelength noise.
+SampledSpectrum PathIntegrator::split(const Vertex& at, const brdf::Brdf& b, const Frame& f, const Vec3& p,
+                                      const Vec3& ng, const Vec3& wo_l, const SampledWavelengths& l,
+                                      numeric::PathSampler& smp, Counters& c) const {
+  // The set chose transmission (trace()); `at.beta` holds each slot's (1 - F_j) / (1 - P).
+  // Each child refracts at its own slot's index and follows that slot on, with the same
+  // random numbers (copies of the sampler): wavelengths close together then refract alike and
+  // take the same decisions, so the colour of what is seen through the glass is as coherent
+  // as for a non-dispersive path. With at most split_children slots, each slot has its child
+  // (its own estimator, no factor). With more, the slots form split_children groups of
+  // adjacent slots (the strata are in wavelength order) and each group's child follows one
+  // slot drawn uniformly in the group with weight (group size), the others getting 0:
+  // unbiased for every slot, and the rays behind the glass stay those of split_children
+  // slots while the rest of the image has all the slots' wavelength noise.
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n);
   const Eigen::Index groups = std::clamp<Eigen::Index>(o_.split_children, 1, n);
   const double u = groups < n ? smp.get1d(path_dim(at.depth, 2)) : 0.0;
   numeric::PathSampler furthest = smp;
+  // The smooth dielectric (brdf/dielectric.cpp) transmits for u[0] >= its reflection
+  // probability, here the slot's own F_j, with weight (1 - F_j) / (1 - F_j) = 1: the largest
+  // u below 1 asks a single slot for its refraction. Where F_j = 1 (total internal reflection
+  // at lambda_j) it reflects instead, and the slot's transmission, of weight 1 - F_j = 0, has
+  // no child.
+  const Eigen::Vector2d transmit(std::nextafter(1.0, 0.0), 0.5);
   for (Eigen::Index g = 0; g < groups; ++g) {
     const Eigen::Index lo = g * n / groups, size = (g + 1) * n / groups - lo;
     const Eigen::Index j =
@@ -69,8 +77,14 @@ SampledSpectrum PathIntegrator::split(const Vertex& at, const SampledWavelengths
     SampledWavelengths lj;
     lj.add(l.nm(js), l.weight(js), l.is_line(js));
     lj.terminate_secondary();  // a single slot: nothing to terminate, nothing to split again
+    const brdf::Sample bj = b.sample(wo_l, transmit, lj);
+    if (!bj.valid) continue;
+    const Vec3 wi = f.to_world(bj.wi).normalized();
+    if (wi.dot(ng) >= 0.0) continue;
     Vertex v = at;
-    v.beta = SampledSpectrum::Constant(1, at.beta[j] * static_cast<double>(size));
+    v.ray = Ray{geometry::offset_origin(p, ng, -1.0), wi};
+    v.beta = SampledSpectrum::Constant(1, at.beta[j] * static_cast<double>(size) * bj.weight[0]);
+    v.depth = at.depth + 1;
     numeric::PathSampler sj = smp;
     L[j] = trace(v, lj, sj, c)[0];
     if (sj.draws() > furthest.draws()) furthest = sj;
@@ -103,12 +117,7 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       break;
     }
     const geometry::Shape& shape = s_.shapes[static_cast<std::size_t>(hit->shape)];
-    if (shape.material >= 0 && depth < o_.bounces + 1 && o_.dispersion == Dispersion::Split && !rgb_ && n > 1 &&
-        !l.secondary_terminated() && s_.materials[static_cast<std::size_t>(shape.material)].dispersive) {
-      v.hit = hit;  // the children start at this surface
-      return L + split(v, l, smp, c);
-    }
-    v.cone += spread_ * hit->t;  // the ray cone's width here (the children above add it themselves)
+    v.cone += spread_ * hit->t;  // the ray cone's width here
     if (shape.emitter >= 0) {
       const light::Light& e = s_.area_emitter(shape.emitter);
       const light::SurfacePoint sp{hit->p, hit->ng, hit->shape};
@@ -159,7 +168,11 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     if (o_.use_plan && depth == o_.bounces + 0 && (flags & brdf::kDelta) == 0 && s_.area_lights.empty() &&
         (!plan_.environment || closed_form))
       break;
-    if (mat.dispersive && !rgb_ && n > 1 && !l.secondary_terminated() && l.has_lines()) {  // Dispersion::Terminate
+    // A dispersive interface with more than one slot: Split (one child per slot or group once
+    // the set transmits) or Terminate (one slot on).
+    const bool dispersive = mat.dispersive && !rgb_ && n > 1 && !l.secondary_terminated();
+    const bool splits = dispersive && o_.dispersion == Dispersion::Split;
+    if (dispersive && !splits && l.has_lines()) {  // Dispersion::Terminate
       // A dispersive interface refracts each wavelength its own way: if it transmits, the
       // path keeps one slot. Without lines that is slot 0, the hero, whose density is p
       // (the leading stratum follows its own low-discrepancy sequence). With lines, choose
@@ -179,7 +192,10 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     const Vec3 wi = f.to_world(bs.wi).normalized();
     const bool transmitted = wi.dot(ng) < 0.0;
     if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
-    if (transmitted && mat.dispersive && !rgb_ && n > 1) beta *= l.terminate_secondary();
+    // The set's reflect-or-transmit choice is one (the sample's P, the mean F over the slots):
+    // a reflection keeps every slot on this path, as its direction does not depend on the
+    // wavelength; a transmission refracts each slot its own way.
+    if (transmitted && dispersive && !splits) beta *= l.terminate_secondary();
     v.prev_delta = bs.delta;
     v.prev_closed_form = closed_form;
     v.prev_pdf = bs.pdf;
@@ -190,6 +206,7 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       if (!(q > 0.0) || smp.get1d(path_dim(depth, 1)) >= q) break;
       beta /= q;
     }
+    if (transmitted && splits) return L + split(v, *b, f, p, ng, wo_l, l, smp, c);
   }
   return L;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "spectrad/color/bispectral.h"
@@ -97,19 +98,6 @@ double WavelengthSampler::Offsets::lead(int k) const {
   return u - std::floor(u);
 }
 
-inline WavelengthSampler::TableSample WavelengthSampler::sample_table(double u) const {
-  // The bin with cdf_[b] <= u < cdf_[b + 1] (the last bin for u >= its start), from the guide;
-  // the density is the bin's (piecewise constant), so it comes with the wavelength.
-  const std::size_t G = guide_.size() - 1;
-  std::size_t b = guide_[std::min(G, static_cast<std::size_t>(std::max(0.0, u) * static_cast<double>(G)))];
-  while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
-  while (pdf_[b] == 0.0 && b + 1 < pdf_.size()) ++b;  // u on a flat stretch of the CDF
-  const double f = inv_mass_[b] > 0.0 ? std::clamp((u - cdf_[b]) * inv_mass_[b], 0.0, 1.0) : 0.5;
-  const double nm = o_.lambda_min + (static_cast<double>(b) + f) * step_;
-  if (nm >= o_.lambda_max) return {o_.lambda_max, pdf_[b], b, 1.0};
-  return {nm, pdf_[b], b, f};
-}
-
 void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, SampledWavelengths& l,
                              std::vector<Eigen::Vector3d>& cmf_km) const {
   const int n = o_.wavelengths;
@@ -125,6 +113,10 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
     }
   } else {
     const double u = off.u0(k), inv_n = 1.0 / n;
+    const auto m = static_cast<double>(cells_.size());
+    const double w_scale = m * inv_n, inv_step = 1.0 / step_;
+    const std::size_t last_cell = cells_.empty() ? 0 : cells_.size() - 1;
+    const std::size_t last_node = node_cmf_km_.empty() ? 0 : node_cmf_km_.size() - 2;
     const int lead = std::min(n - 1, static_cast<int>(off.lead(k) * n));
     // Per-thread buffers (an array of kMaxWavelengths zeroed per draw cost more than the draw).
     thread_local std::vector<double> nm, weight;
@@ -138,20 +130,26 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
       // u by j / n instead would place the points at frac(n u) within the strata, which
       // clusters the golden-ratio points for n > 1.)
       const double uj = (static_cast<double>(j) + u) * inv_n;
-      if (cdf_.empty()) {
+      if (cells_.empty()) {
         nm[jj] = vis_.sample(uj);
         weight[jj] = inv_n / vis_.pdf(nm[jj]);
         cmf_km[jj] = km_cmf(obs_, nm[jj]);
         continue;
       }
-      const TableSample t = sample_table(uj);
-      nm[jj] = t.nm;
-      weight[jj] = inv_n / t.pdf;
+      // Cell k of M at position f in it: the wavelength, and the weight 1 / (n p) with
+      // p = 1 / (M width).
+      const double x = uj * m;
+      const std::size_t ci = std::min(last_cell, static_cast<std::size_t>(x));
+      const Cell& cell = cells_[ci];
+      nm[jj] = std::min(o_.lambda_max, cell.lo + (x - static_cast<double>(ci)) * cell.width);
+      weight[jj] = w_scale * cell.width;
       if (node_cmf_km_.empty()) {
-        cmf_km[jj] = km_cmf(obs_, t.nm);
+        cmf_km[jj] = km_cmf(obs_, nm[jj]);
       } else {
-        const Eigen::Vector3d& a = node_cmf_km_[t.bin];
-        cmf_km[jj] = a + t.frac * (node_cmf_km_[t.bin + 1] - a);
+        const double t = (nm[jj] - o_.lambda_min) * inv_step;
+        const std::size_t b = std::min(last_node, static_cast<std::size_t>(t));
+        const Eigen::Vector3d& a = node_cmf_km_[b];
+        cmf_km[jj] = a + (t - static_cast<double>(b)) * (node_cmf_km_[b + 1] - a);
       }
     }
     l.assign(nm, weight);
@@ -195,29 +193,32 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
   // table plus (1 - kMix) of the visible density's mass in each bin (exact, from its CDF).
   // Sampling and pdf are then a table lookup each, with no transcendental per wavelength,
   // and the stratified u maps monotonically onto the whole range.
-  cdf_.assign(static_cast<std::size_t>(nb) + 1, 0.0);
-  pdf_.resize(static_cast<std::size_t>(nb));
-  for (int b = 0; b < nb; ++b) {
-    const double x0 = o_.lambda_min + b * step_, x1 = b + 1 == nb ? o_.lambda_max : x0 + step_;
-    const double mass = kMix * dens[static_cast<std::size_t>(b)] / total + (1.0 - kMix) * vis_.mass(x0, x1);
-    pdf_[static_cast<std::size_t>(b)] = mass / step_;
-    cdf_[static_cast<std::size_t>(b) + 1] = cdf_[static_cast<std::size_t>(b)] + mass;
+  const auto bins = static_cast<std::size_t>(nb);
+  std::vector<double> cdf(bins + 1, 0.0), mass(bins);
+  for (std::size_t b = 0; b < bins; ++b) {
+    const double x0 = o_.lambda_min + static_cast<double>(b) * step_, x1 = b + 1 == bins ? o_.lambda_max : x0 + step_;
+    mass[b] = kMix * dens[b] / total + (1.0 - kMix) * vis_.mass(x0, x1);
+    cdf[b + 1] = cdf[b] + mass[b];
   }
-  cdf_.back() = 1.0;
-  // A guide table (Chen & Asau 1974's "index table"): guide_[k] is the bin holding u = k / G,
-  // so a lookup scans from there over a bin or two instead of a binary search.
-  const std::size_t G = 4 * pdf_.size();
-  guide_.resize(G + 1);
+  cdf.back() = 1.0;
+  // The inverse CDF at the cells' knots u = k / M (8 per bin, so a bin of average mass holds
+  // 8 cells and a line's bin many). Every bin has mass (the visible part), so the knots
+  // increase strictly and every cell has a width.
+  const std::size_t M = 8 * bins;
+  std::vector<double> knot(M + 1);
+  knot.front() = o_.lambda_min;
+  knot.back() = o_.lambda_max;
   std::size_t b = 0;
-  for (std::size_t k = 0; k <= G; ++k) {
-    const double u = static_cast<double>(k) / static_cast<double>(G);
-    while (b + 1 < pdf_.size() && cdf_[b + 1] <= u) ++b;
-    guide_[k] = static_cast<std::uint32_t>(b);
+  for (std::size_t k = 1; k < M; ++k) {
+    const double u = static_cast<double>(k) / static_cast<double>(M);
+    while (b + 1 < bins && cdf[b + 1] <= u) ++b;
+    const double f = std::clamp((u - cdf[b]) / mass[b], 0.0, 1.0);
+    knot[k] = std::min(o_.lambda_max, o_.lambda_min + (static_cast<double>(b) + f) * step_);
   }
-  inv_mass_.resize(pdf_.size());
-  for (std::size_t q = 0; q < pdf_.size(); ++q) {
-    const double width = cdf_[q + 1] - cdf_[q];
-    inv_mass_[q] = width > 0.0 ? 1.0 / width : 0.0;
+  cells_.resize(M);
+  for (std::size_t k = 0; k < M; ++k) {
+    cells_[k] = Cell{knot[k], knot[k + 1] - knot[k]};
+    if (!(cells_[k].width > 0.0)) throw std::logic_error("WavelengthSampler: a cell of the scene density has no width");
   }
   // The CMFs at the nodes, when interpolating them reproduces the observer's own linear
   // interpolation everywhere in the range: the observer's grid covers the range and each of
@@ -229,9 +230,9 @@ void WavelengthSampler::build_scene_density(const scene::Scene& s) {
   };
   if (og.size() >= 2 && og.step() > 0.0 && og.front() <= o_.lambda_min && og.back() >= o_.lambda_max &&
       on_node(og.step()) && on_node(og.front() - o_.lambda_min)) {
-    node_cmf_km_.resize(pdf_.size() + 1);
-    for (std::size_t q = 0; q <= pdf_.size(); ++q)
-      node_cmf_km_[q] = km_cmf(obs_, q == pdf_.size() ? o_.lambda_max : o_.lambda_min + static_cast<double>(q) * step_);
+    node_cmf_km_.resize(bins + 1);
+    for (std::size_t q = 0; q <= bins; ++q)
+      node_cmf_km_[q] = km_cmf(obs_, q == bins ? o_.lambda_max : o_.lambda_min + static_cast<double>(q) * step_);
   }
 }
 

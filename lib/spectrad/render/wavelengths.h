@@ -7,7 +7,11 @@
 //             the visible density p(lambda) proportional to sech^2(0.0072 (lambda - 538))
 //             (Radziszewski et al. 2009, as pbrt-v4 SampleVisibleWavelengths), normalised on
 //             [lambda_min, lambda_max] in closed form (the tanh antiderivative), or the scene
-//             density (options.h) as one 1 nm table holding both parts of its mixture. Slot j
+//             density (options.h): one 1 nm table holding both parts of its mixture, sampled
+//             through its inverse CDF at 8 knots per nm of range in u (equal-probability
+//             cells; within a cell the map is linear, so the density sampled and weighted is
+//             piecewise constant on the cells: the table's where a cell lies in one bin, the
+//             cell's mean where it spans several, positive everywhere). Slot j
 //             carries the estimator weight 1 / (N p(lambda_j)) [nm], so
 //             XYZ = K_m sum_j L(lambda_j) cmf(lambda_j) / (N p(lambda_j)) is unbiased. Which
 //             stratum leads (slot 0, the hero a dispersive interface keeps) follows its own
@@ -72,24 +76,22 @@ class WavelengthSampler {
 
  private:
   void build_scene_density(const scene::Scene& s);
-  /// The scene density's inverse CDF at u: the wavelength [nm], its density [1/nm], and the
-  /// bin and the position in it (in [0, 1]) the wavelength lies at.
-  struct TableSample {
-    double nm, pdf;
-    std::size_t bin;
-    double frac;
+  /// The scene density's equal-probability cells in u (header comment): cell k of M holds
+  /// u in [k / M, (k + 1) / M) and maps it linearly onto [lo, lo + width] [nm], so its
+  /// density is 1 / (M width) [1/nm]. One cache line per drawn wavelength, no search, no
+  /// branch that depends on u, no division (the table and guide lookups they replace took
+  /// 13 % of an RGB render's time at 16 wavelengths, docs/performance.md).
+  struct Cell {
+    double lo, width;
   };
-  TableSample sample_table(double u) const;
   RenderOptions o_;
   const Observer& obs_;
   VisibleDensity vis_;
-  std::vector<double> cdf_, pdf_;     ///< the scene density's 1 nm table (empty: visible density)
-  std::vector<std::uint32_t> guide_;  ///< cdf_'s guide table (build_scene_density)
-  std::vector<double> inv_mass_;      ///< 1 / (cdf_[b + 1] - cdf_[b]), 0 for an empty bin
-  /// K_m times the CMFs at the table's nodes lambda_min + b step, when the observer's linear
-  /// interpolation is linear between them (its knots are nodes: build_scene_density), so a
-  /// drawn wavelength's CMFs interpolate these with the bin and position it was drawn at;
-  /// empty otherwise (each wavelength's CMFs looked up).
+  std::vector<Cell> cells_;  ///< empty: the visible density
+  /// K_m times the CMFs at the 1 nm table's nodes lambda_min + b step, when the observer's
+  /// linear interpolation is linear between them (its knots are nodes: build_scene_density),
+  /// so a drawn wavelength's CMFs interpolate these in its node interval; empty otherwise
+  /// (each wavelength's CMFs looked up).
   std::vector<Eigen::Vector3d> node_cmf_km_;
   double step_ = 1.0;
   std::vector<double> band_nm_;

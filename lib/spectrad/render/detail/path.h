@@ -11,10 +11,13 @@
 // its emission with the complementary weight. Russian roulette from the third vertex with
 // survival probability min(0.95, max over slots of beta). bounces = 0 is direct lighting
 // only (plus emitters seen directly); bounces = n follows n reflections. At a dispersive
-// surface (RenderOptions::dispersion): Split (the default) continues one single-wavelength
-// path per slot from there, all with the same random numbers (with more slots than
-// RenderOptions::split_children, one per group of adjacent slots, drawn in the group and
-// weighted by its size); Terminate keeps one slot
+// surface (RenderOptions::dispersion) the choice of reflection or transmission is made once
+// for the set (probability the mean Fresnel reflectance P over the slots, weight F_j / P or
+// (1 - F_j) / (1 - P) per slot); a reflection keeps every slot on the path (its direction does
+// not depend on the wavelength). On transmission, Split (the default) continues one
+// single-wavelength path per slot, refracted at its own index, all with the same random
+// numbers (with more slots than RenderOptions::split_children, one per group of adjacent
+// slots, drawn in the group and weighted by its size); Terminate keeps one slot
 // (SampledWavelengths::terminate_secondary; with emission lines the kept slot is chosen
 // uniformly among all slots). On the default scene Split cut the noise of the Delta E map
 // (p95) from 6.3 to 1.25 at 64 spp for 21 % more spectral render time (docs/performance.md).
@@ -80,9 +83,13 @@ class PathIntegrator {
     double cone = 0.0;  ///< the ray cone's width at the ray's origin [m] (spread_)
   };
   SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
-  /// Dispersion::Split at a dispersive surface: one single-slot path per slot of `l`, or per
-  /// group of slots beyond RenderOptions::split_children.
-  SampledSpectrum split(const Vertex& at, const SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
+  /// Dispersion::Split at a dispersive surface `b` the set `l` transmits through (at p, frame
+  /// f): one single-slot path per slot, refracted at its own wavelength, or per group of slots
+  /// beyond RenderOptions::split_children. `at` is the vertex after the interface's weight
+  /// and Russian roulette (its ray unused).
+  SampledSpectrum split(const Vertex& at, const brdf::Brdf& b, const Frame& f, const scene::Vec3& p,
+                        const scene::Vec3& ng, const scene::Vec3& wo_l, const SampledWavelengths& l,
+                        numeric::PathSampler& smp, Counters& c) const;
   /// The ray cone's spread [rad] for texture filtering (Akenine-Moller et al. 2019, "Texture
   /// Level of Detail Strategies for Real-Time Ray Tracing", Ray Tracing Gems ch. 20): a pixel's
   /// angle 2 tan(fov / 2) / height, times pbrt-v4's max(1/8, 1/sqrt(spp)) (with spp samples
