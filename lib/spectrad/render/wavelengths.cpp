@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -115,16 +116,24 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
     const double u = off.u0(k), inv_n = 1.0 / n;
     const auto m = static_cast<double>(cells_.size());
     const double w_scale = m * inv_n, inv_step = 1.0 / step_;
-    const std::size_t last_cell = cells_.empty() ? 0 : cells_.size() - 1;
-    const std::size_t last_node = node_cmf_km_.empty() ? 0 : node_cmf_km_.size() - 2;
+    // Signed indices: their conversions from double are single instructions.
+    const auto last_cell = static_cast<std::int64_t>(cells_.size()) - 1;
+    const auto last_node = static_cast<std::int64_t>(node_cmf_km_.size()) - 2;
     const int lead = std::min(n - 1, static_cast<int>(off.lead(k) * n));
-    // Per-thread buffers (an array of kMaxWavelengths zeroed per draw cost more than the draw).
-    thread_local std::vector<double> nm, weight;
-    nm.resize(static_cast<std::size_t>(n));
-    weight.resize(static_cast<std::size_t>(n));
+    // Per-thread buffers (an array of kMaxWavelengths zeroed per draw cost more than the draw),
+    // through plain pointers (no thread-local lookup per slot).
+    thread_local std::vector<double> nm_buf, weight_buf;
+    nm_buf.resize(static_cast<std::size_t>(n));
+    weight_buf.resize(static_cast<std::size_t>(n));
     cmf_km.resize(static_cast<std::size_t>(n));
+    double* const nm = nm_buf.data();
+    double* const weight = weight_buf.data();
+    Eigen::Vector3d* const cmf = cmf_km.data();
+    const double lambda_min = o_.lambda_min, lambda_max = o_.lambda_max;
+    // Two passes, each over independent slots (short dependency chains the CPU overlaps): the
+    // wavelengths and weights, then their CMFs.
     int j = lead;
-    for (std::size_t jj = 0; jj < static_cast<std::size_t>(n); ++jj, j = j + 1 == n ? 0 : j + 1) {
+    for (int jj = 0; jj < n; ++jj, j = j + 1 == n ? 0 : j + 1) {
       // Stratum j of n, at the sample's offset u within it: over a pixel's samples u runs
       // through a rotated golden-ratio sequence, so each stratum is filled evenly. (Shifting
       // u by j / n instead would place the points at frac(n u) within the strata, which
@@ -133,26 +142,28 @@ void WavelengthSampler::draw(const Offsets& off, int k, numeric::Rng& rng, Sampl
       if (cells_.empty()) {
         nm[jj] = vis_.sample(uj);
         weight[jj] = inv_n / vis_.pdf(nm[jj]);
-        cmf_km[jj] = km_cmf(obs_, nm[jj]);
         continue;
       }
-      // Cell k of M at position f in it: the wavelength, and the weight 1 / (n p) with
+      // Cell ci of M at position x - ci in it: the wavelength, and the weight 1 / (n p) with
       // p = 1 / (M width).
       const double x = uj * m;
-      const std::size_t ci = std::min(last_cell, static_cast<std::size_t>(x));
-      const Cell& cell = cells_[ci];
-      nm[jj] = std::min(o_.lambda_max, cell.lo + (x - static_cast<double>(ci)) * cell.width);
+      const std::int64_t ci = std::min(last_cell, static_cast<std::int64_t>(x));
+      const Cell& cell = cells_[static_cast<std::size_t>(ci)];
+      nm[jj] = std::min(lambda_max, cell.lo + (x - static_cast<double>(ci)) * cell.width);
       weight[jj] = w_scale * cell.width;
-      if (node_cmf_km_.empty()) {
-        cmf_km[jj] = km_cmf(obs_, nm[jj]);
-      } else {
-        const double t = (nm[jj] - o_.lambda_min) * inv_step;
-        const std::size_t b = std::min(last_node, static_cast<std::size_t>(t));
-        const Eigen::Vector3d& a = node_cmf_km_[b];
-        cmf_km[jj] = a + (t - static_cast<double>(b)) * (node_cmf_km_[b + 1] - a);
+    }
+    if (node_cmf_km_.empty()) {
+      for (int jj = 0; jj < n; ++jj) cmf[jj] = km_cmf(obs_, nm[jj]);
+    } else {
+      const Eigen::Vector3d* const node = node_cmf_km_.data();
+      for (int jj = 0; jj < n; ++jj) {
+        const double t = (nm[jj] - lambda_min) * inv_step;
+        const std::int64_t b = std::min(last_node, static_cast<std::int64_t>(t));
+        const Eigen::Vector3d& a = node[b];
+        cmf[jj] = a + (t - static_cast<double>(b)) * (node[b + 1] - a);
       }
     }
-    l.assign(nm, weight);
+    l.assign(nm_buf, weight_buf);
   }
   for (std::size_t q = 0; q < line_nm_.size(); ++q) {
     l.add(line_nm_[q], 1.0, true);
