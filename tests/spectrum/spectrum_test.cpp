@@ -71,7 +71,9 @@ TEST_CASE("scaled, with_extrapolation and with_info make new values", "[spectrum
 
 TEST_CASE("evaluate over a set of wavelengths equals the lookup at each, on and off a regular grid") {
   // Linear interpolation's values at hand-computed points (the knots, midpoints, the ends),
-  // then evaluate() against operator() over a sweep that leaves the domain on both sides.
+  // then evaluate() against operator() over a sweep that leaves the domain on both sides: the
+  // same bits (the renderer's batches and single lookups must agree exactly), in chunks wholly
+  // inside the domain and in chunks that straddle its ends.
   const Spectrum reg(
       WavelengthGrid::regular(400.0, 700.0, 10.0),
       [] {
@@ -96,7 +98,7 @@ TEST_CASE("evaluate over a set of wavelengths equals the lookup at each, on and 
     s->evaluate(sweep, got.data());
     for (std::size_t i = 0; i < sweep.size(); ++i) {
       CAPTURE(sweep[i]);
-      CHECK(got[i] == Approx((*s)(sweep[i])).epsilon(1e-14).margin(1e-15));
+      CHECK(got[i] == (*s)(sweep[i]));
     }
   }
   // Between knots 400 and 410 of the regular table: v0 = 0.1, v1 = 0.42.
