@@ -52,7 +52,7 @@ test-sanitize: deps
 	$(SAN_CONFIGURE)
 	cmake --build $(SAN_BUILD) -j $(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 SPECTRAD_TEST_SANITIZED=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE docs -E '$(SAN_SKIP)'
 # Left to `make test`: three statistical tests that repeat the same estimators thousands of
 # times (290, 146 and 85 s of the instrumented suite's CPU, measured; their code paths run under

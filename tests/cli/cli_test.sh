@@ -547,7 +547,18 @@ for f in "$ROOT"/scenes/examples/*.json; do
   expect_json "example $(basename "$f") renders" 'd["counters"]["nan"]==0 and d["delta_e2000"]["max"]>=0' -- render "$f" --size 40x30 --spp 2 --quiet -o "$TMP/ex-$(basename "$f" .json).exr" --json
 done
 # --- bench ----------------------------------------------------------------------------
-expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and all(len([r for r in d["simd"]["rows"] if r["isa"]==p])==5 for p in d["simd"]["peaks"]) and all(r["per_s"]>0 and r["bound_per_s"]>0 for r in d["simd"]["rows"]) and d["render"]["spectral8_over_rgb"]>0 and all(r["nodes"]>0 for r in d["bvh"]["rows"]) and len(d["outputs"]["plots"])>=6' -- bench --quick -o "$TMP/bench" --json
+# Under the sanitizers (`make test-sanitize` sets SPECTRAD_TEST_SANITIZED) the bench leaves out
+# its render and sampler sections: they are renders, which the sanitized unit tests run, and
+# they took 232 s of the instrumented cli test (165 and 67 s, measured). `make test` checks the
+# whole contract.
+if [ -n "${SPECTRAD_TEST_SANITIZED:-}" ]; then
+  bench_only=(--only integrals --only kernels --only bvh --only embree --only textures --only fluorescence)
+  bench_render='"render" not in d'
+else
+  bench_only=()
+  bench_render='d["render"]["spectral8_over_rgb"]>0'
+fi
+expect_json "bench --quick JSON contract" 'all(set(["case","method","budget","time_s","error","error_estimate","evaluations"]) <= r.keys() for r in d["rows"]) and any(r["case"]=="ggx_a0.1_t60" for r in d["rows"]) and all(set(["name","per_s"]) <= k.keys() for k in d["kernels"]) and "bound_per_s" in d["kernels"][0] and all(len([r for r in d["simd"]["rows"] if r["isa"]==p])==5 for p in d["simd"]["peaks"]) and all(r["per_s"]>0 and r["bound_per_s"]>0 for r in d["simd"]["rows"]) and '"$bench_render"' and all(r["nodes"]>0 for r in d["bvh"]["rows"]) and len(d["outputs"]["plots"])>=6' -- bench --quick "${bench_only[@]}" -o "$TMP/bench" --json
 [ -s "$TMP/bench/bench.csv" ] && grep -q "<svg" "$TMP/bench/ggx_a0.1_t60.svg" && ok || bad "bench outputs"
 expect_error "bench unknown case" 2 "known: " -- bench --case ggx_a0.2_t60 -o "$TMP/bench2" --json
 expect_error "bench refuses to replace outputs" 2 "--force" -- bench --quick --case lambert_t60 -o "$TMP/bench" --json
