@@ -99,11 +99,8 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
   Ray& ray = v.ray;
   SampledSpectrum& beta = v.beta;
   for (int& depth = v.depth;; ++depth) {
-    if (!v.hit) {
-      ++c.rays;
-      v.hit = s_.accel().intersect(ray);
-    }
-    const auto hit = *std::exchange(v.hit, std::nullopt);
+    ++c.rays;
+    const std::optional<geometry::Hit> hit = s_.accel().intersect(ray);
     if (!hit) {
       for (const auto& e : s_.emitters()) {
         if (!e->is_infinite()) continue;

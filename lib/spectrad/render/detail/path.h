@@ -71,10 +71,9 @@ class PathIntegrator {
 
  private:
   struct Frame;
-  /// A path's state on arrival along `ray` (with its hit when already found).
+  /// A path's state on arrival along `ray`.
   struct Vertex {
     geometry::Ray ray;
-    std::optional<std::optional<geometry::Hit>> hit;
     SampledSpectrum beta;
     bool prev_delta = true, prev_closed_form = false;
     double prev_pdf = 0.0;
