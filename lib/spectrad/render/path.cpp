@@ -47,7 +47,8 @@ SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, 
 SampledSpectrum PathIntegrator::split(const Vertex& at, const brdf::Brdf& b, const Frame& f, const Vec3& p,
                                       const Vec3& ng, const Vec3& wo_l, const SampledWavelengths& l,
                                       numeric::PathSampler& smp, Counters& c) const {
-  // The set chose transmission (trace()); `at.beta` holds each slot's (1 - F_j) / (1 - P).
+  // The set chose transmission (trace()); `at.beta` carries each slot's transmission weight
+  // (1 - F_j) / (1 - P) and the Russian roulette's 1 / q.
   // Each child refracts at its own slot's index and follows that slot on, with the same
   // random numbers (copies of the sampler): wavelengths close together then refract alike and
   // take the same decisions, so the colour of what is seen through the glass is as coherent
