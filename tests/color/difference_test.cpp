@@ -11,6 +11,7 @@
 #include "spectrad/color/coordinates.h"
 #include "spectrad/color/delta_e.h"
 #include "spectrad/color/difference.h"
+#include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/random.h"
 
 using namespace spectrad;
@@ -26,7 +27,7 @@ std::pair<double, double> monte_carlo_de2(const Lab& c, const Eigen::Matrix3d& C
   double s = 0.0, s2 = 0.0;
   auto normal = [&rng] {  // Box-Muller
     const double u = 1.0 - rng.uniform(), v = rng.uniform();
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * 3.141592653589793 * v);
+    return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * constants::kPi * v);
   };
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d z(normal(), normal(), normal());

@@ -22,7 +22,6 @@
 //   lines     emission lines of the scene's lights inside the range are appended as exact
 //             slots (weight 1, the value an integral over the line).
 // The RGB model needs no sampler: its set is SampledWavelengths::rgb().
-#include <cstdint>
 #include <utility>
 #include <vector>
 
