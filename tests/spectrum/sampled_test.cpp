@@ -130,6 +130,16 @@ TEST_CASE("spectral memo: values are the direct evaluation's, never another cont
   CHECK((slot->at(l) == direct(gb, l)).all());
   CHECK((slot->at(l) != first).any());
   slot->~Param();
+  // Sets up to the memo's 32 inline slots are stored, larger ones evaluated each time: either
+  // way the direct values, the second (possibly memoised) call included.
+  for (int n : {16, 24, 32, 33, 48}) {
+    SampledWavelengths w;
+    for (int j = 0; j < n; ++j) w.add(380.0 + 400.0 * (j + 0.5) / n, 1.0);
+    for (int rep = 0; rep < 2; ++rep) {
+      CHECK((a.at(w) == direct(ga, w)).all());
+      CHECK((b.at(w) == direct(gb, w)).all());
+    }
+  }
   // With the memo off, the same values.
   set_spectral_memo(false);
   CHECK((a.at(l) == direct(ga, l)).all());

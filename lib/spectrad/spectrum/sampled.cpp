@@ -99,9 +99,10 @@ std::atomic<bool> g_memo_on{true};
 // while a scene loads, so up to kMemoEntries parameters and emissions each keep their own
 // entry, however many of them a path meets (a round robin of 8 would evict a scene's lights
 // once its paths met more than 8 spectra; the default scene's do not). An entry holds at most
-// kMemoSlots values: larger sets are not memoised.
+// kMemoSlots values: larger sets are not memoised. 32 (not 16): at 24 and 32 wavelengths the
+// memo saves 3.4 % and 4.4 % of the default scene's spectral render (docs/performance.md).
 constexpr std::size_t kMemoEntries = 64;
-constexpr Eigen::Index kMemoSlots = 16;
+constexpr Eigen::Index kMemoSlots = 32;
 struct MemoEntry {
   std::uint64_t key = 0, id = 0;
   Eigen::Index n = 0;
