@@ -502,11 +502,18 @@ void run(const Options& o) {
                 << fmt((*r)["ratio_spread"]["spectral8_over_rgb"]["max"].get<double>(), 3) << ", "
                 << (*r)["rounds"].get<int>() << " rounds of >= " << fmt((*r)["min_row_s"].get<double>(), 2) << " s)"
                 << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
-                << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << "; Sobol'/independent time "
-                << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
-                << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "
-                << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
-                << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
+                << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << ", spectral(16 split 8)/rgb "
+                << fmt((*r)["equal_noise_spectral16_split8_over_rgb"].get<double>(), 3) << " (seeds "
+                << fmt((*r)["equal_noise_seed_spread"]["spectral16_split8_over_rgb"]["min"].get<double>(), 3) << "-"
+                << fmt((*r)["equal_noise_seed_spread"]["spectral16_split8_over_rgb"]["max"].get<double>(), 3)
+                << "), spectral(24 split 8)/rgb "
+                << fmt((*r)["equal_noise_spectral24_split8_over_rgb"].get<double>(), 3) << " (seeds "
+                << fmt((*r)["equal_noise_seed_spread"]["spectral24_split8_over_rgb"]["min"].get<double>(), 3) << "-"
+                << fmt((*r)["equal_noise_seed_spread"]["spectral24_split8_over_rgb"]["max"].get<double>(), 3)
+                << "); Sobol'/independent time " << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3)
+                << " (spectral 8), " << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3)
+                << " (rgb); split/terminate " << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3)
+                << "; memo/none per sample " << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
     }
   if (j.contains("embree")) {
     const Json& e = j["embree"];

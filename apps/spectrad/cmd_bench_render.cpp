@@ -4,8 +4,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cmd_bench.h"
 #include "spectrad/color/coordinates.h"
@@ -132,11 +134,15 @@ double time_to(const std::vector<double>& t, const std::vector<double>& de, doub
   return t[i] * std::pow(de[i] / target, 1.0 / s);
 }
 
-// One scene's rows: time per sample per configuration (the fastest of three interleaved
+// One scene's rows: time per sample per configuration (the fastest of the interleaved
 // rounds), and equal noise:
 // each configuration against its own converged render (16x the largest budget, another
 // seed), mean CIEDE2000 over the pixels at the scene white, and its time to a mean Delta E
-// of 1 (its samples times its time per sample).
+// of 1 (its samples times its time per sample). The noise renders are repeated with several
+// seeds: the time to Delta E 1 is taken from the mean Delta E over the seeds at each budget,
+// and each seed's own ratio is reported as the spread (on the default scene one seed's ratio
+// of spectral (16 split 8) to RGB read 1.99 and another's 2.16: a few hundred pixels' mean
+// Delta E moves with the fireflies behind the glass).
 Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_scene, bool quick, bool threads_row) {
   const std::vector<Config> configs = {
       {"rgb", render::ColorModel::Rgb, 3},
@@ -150,7 +156,8 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
        false},
       {"spectral16", render::ColorModel::Spectral, 16, numeric::SamplerKind::Sobol, render::Dispersion::Split, true,
        16},
-      {"spectral16_split8", render::ColorModel::Spectral, 16}};
+      {"spectral16_split8", render::ColorModel::Spectral, 16},
+      {"spectral24_split8", render::ColorModel::Spectral, 24}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
   // Each row sized to take at least `min_row_s` (issue 32: the Cornell box's rows took 15 ms
@@ -223,11 +230,13 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"spectral4_over_rgb", per_sample["spectral4"].get<double>() / per_sample["rgb"].get<double>()},
       {"spectral8_over_rgb", per_sample["spectral8"].get<double>() / per_sample["rgb"].get<double>()},
       {"spectral16_split8_over_rgb", per_sample["spectral16_split8"].get<double>() / per_sample["rgb"].get<double>()},
+      {"spectral24_split8_over_rgb", per_sample["spectral24_split8"].get<double>() / per_sample["rgb"].get<double>()},
       {"min_row_s", min_row_s},
       {"rounds", rounds},
       {"ratio_spread", Json{{"spectral4_over_rgb", ratio_spread("spectral4", "rgb")},
                             {"spectral8_over_rgb", ratio_spread("spectral8", "rgb")},
-                            {"spectral16_split8_over_rgb", ratio_spread("spectral16_split8", "rgb")}}}};
+                            {"spectral16_split8_over_rgb", ratio_spread("spectral16_split8", "rgb")},
+                            {"spectral24_split8_over_rgb", ratio_spread("spectral24_split8", "rgb")}}}};
   if (threads_row) {
     render::RenderOptions o = options_for(timing_scene, configs[2], row_spp[2], 1);
     o.threads = 1;
@@ -236,31 +245,54 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
         (im.seconds / static_cast<double>(im.counters.samples)) / per_sample["spectral8"].get<double>();
   }
   const std::vector<int> budgets = quick ? std::vector<int>{16, 64} : std::vector<int>{16, 64, 128};
+  const std::vector<std::uint64_t> seeds =
+      quick ? std::vector<std::uint64_t>{7, 8} : std::vector<std::uint64_t>{7, 8, 9, 10};
   Json noise = Json::array(), to_one = Json::object();
+  std::vector<Json> to_one_seed(seeds.size(), Json::object());
   XYZ white{};
   for (const Config& c : configs) {
     if (!c.memo) continue;  // the memo changes time, not values: its equal-noise time is its per-sample ratio
     const render::Image ref = render::render(noise_scene, options_for(noise_scene, c, 16 * budgets.back(), 1000003));
     if (white.Y == 0.0) white = render::scene_white(noise_scene, ref);
-    // Times from the configuration's time per sample (the timing rows: best of three at a
-    // larger size; a 32 x 24 render's own clock is mostly thread start-up).
-    std::vector<double> t, de;
+    // Times from the configuration's time per sample (the timing rows: best of the rounds at
+    // a larger size; a 32 x 24 render's own clock is mostly thread start-up).
+    std::vector<double> t(budgets.size()), de_mean(budgets.size(), 0.0);
     const double ps = per_sample[c.name].get<double>();
-    for (int spp : budgets) {
-      const render::Image im = render::render(noise_scene, options_for(noise_scene, c, spp, 7));
-      t.push_back(ps * static_cast<double>(im.counters.samples));
-      de.push_back(mean_delta_e(im, ref, white));
-      noise.push_back(
-          Json{{"config", c.name}, {"spp", spp}, {"time_s", t.back()}, {"delta_e_vs_reference", de.back()}});
+    for (std::size_t s = 0; s < seeds.size(); ++s) {
+      std::vector<double> de;
+      for (std::size_t b = 0; b < budgets.size(); ++b) {
+        const render::Image im = render::render(noise_scene, options_for(noise_scene, c, budgets[b], seeds[s]));
+        t[b] = ps * static_cast<double>(im.counters.samples);
+        de.push_back(mean_delta_e(im, ref, white));
+        de_mean[b] += de.back() / static_cast<double>(seeds.size());
+        noise.push_back(Json{{"config", c.name},
+                             {"spp", budgets[b]},
+                             {"seed", seeds[s]},
+                             {"time_s", t[b]},
+                             {"delta_e_vs_reference", de.back()}});
+      }
+      to_one_seed[s][c.name] = time_to(t, de, 1.0);
     }
-    to_one[c.name] = time_to(t, de, 1.0);
+    to_one[c.name] = time_to(t, de_mean, 1.0);
   }
   out["equal_noise"] = noise;
+  out["noise_seeds"] = seeds;
   out["time_to_mean_delta_e_1_s"] = to_one;
   const double rgb_t = to_one["rgb"].get<double>();
   out["equal_noise_spectral8_over_rgb"] = to_one["spectral8"].get<double>() / rgb_t;
   out["equal_noise_spectral4_over_rgb"] = to_one["spectral4"].get<double>() / rgb_t;
   out["equal_noise_spectral16_split8_over_rgb"] = to_one["spectral16_split8"].get<double>() / rgb_t;
+  out["equal_noise_spectral24_split8_over_rgb"] = to_one["spectral24_split8"].get<double>() / rgb_t;
+  // Each seed's own ratio, as {min, median, max} over the seeds.
+  auto seed_spread = [&](const char* name) {
+    std::vector<double> r;
+    for (const Json& ts : to_one_seed) r.push_back(ts[name].get<double>() / ts["rgb"].get<double>());
+    std::sort(r.begin(), r.end());
+    return Json{{"min", r.front()}, {"median", r[r.size() / 2]}, {"max", r.back()}};
+  };
+  out["equal_noise_seed_spread"] = Json{{"spectral8_over_rgb", seed_spread("spectral8")},
+                                        {"spectral16_split8_over_rgb", seed_spread("spectral16_split8")},
+                                        {"spectral24_split8_over_rgb", seed_spread("spectral24_split8")}};
   out["equal_noise_levers"] = Json{{"sobol_over_independent_spectral8",
                                     to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
                                    {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
