@@ -286,6 +286,7 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   // Each seed's own ratio, as {min, median, max} over the seeds.
   auto seed_spread = [&](const char* name) {
     std::vector<double> r;
+    r.reserve(to_one_seed.size());
     for (const Json& ts : to_one_seed) r.push_back(ts[name].get<double>() / ts["rgb"].get<double>());
     std::sort(r.begin(), r.end());
     return Json{{"min", r.front()}, {"median", r[r.size() / 2]}, {"max", r.back()}};
