@@ -123,6 +123,14 @@ double mean_delta_e(const render::Image& a, const render::Image& b, const XYZ& w
   return sum / static_cast<double>(a.xyz.size());
 }
 
+// {min, median, max} of repeated figures (the median of an even count the mean of the middle two).
+Json spread(std::vector<double> r) {
+  std::sort(r.begin(), r.end());
+  const std::size_t h = r.size() / 2;
+  const double median = r.size() % 2 == 1 ? r[h] : 0.5 * (r[h - 1] + r[h]);
+  return Json{{"min", r.front()}, {"median", median}, {"max", r.back()}};
+}
+
 // Time for a configuration to reach a mean Delta E of `target` against its reference: from
 // the two budgets that bracket it, interpolated in log-log (noise ~ t^-s, s fitted there),
 // or extrapolated from the last two budgets.
@@ -141,8 +149,8 @@ double time_to(const std::vector<double>& t, const std::vector<double>& de, doub
 // of 1 (its samples times its time per sample). The noise renders are repeated with several
 // seeds: the time to Delta E 1 is taken from the mean Delta E over the seeds at each budget,
 // and each seed's own ratio is reported as the spread (on the default scene one seed's ratio
-// of spectral (16 split 8) to RGB read 1.99 and another's 2.16: a few hundred pixels' mean
-// Delta E moves with the fireflies behind the glass).
+// of spectral (16 split 8) to RGB read 1.99 and another's 2.16, Python-timed: the 768 pixels'
+// mean Delta E moves by 5-10 % between seeds, with the fireflies behind the glass).
 Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_scene, bool quick, bool threads_row) {
   const std::vector<Config> configs = {
       {"rgb", render::ColorModel::Rgb, 3},
@@ -198,9 +206,9 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
     const auto& x = round_ps[index_of(a)];
     const auto& y = round_ps[index_of(b)];
     std::vector<double> r;
+    r.reserve(x.size());
     for (std::size_t k = 0; k < x.size(); ++k) r.push_back(x[k] / y[k]);
-    std::sort(r.begin(), r.end());
-    return Json{{"min", r.front()}, {"median", r[r.size() / 2]}, {"max", r.back()}};
+    return spread(std::move(r));
   };
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const Config& c = configs[i];
@@ -288,8 +296,7 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
     std::vector<double> r;
     r.reserve(to_one_seed.size());
     for (const Json& ts : to_one_seed) r.push_back(ts[name].get<double>() / ts["rgb"].get<double>());
-    std::sort(r.begin(), r.end());
-    return Json{{"min", r.front()}, {"median", r[r.size() / 2]}, {"max", r.back()}};
+    return spread(std::move(r));
   };
   out["equal_noise_seed_spread"] = Json{{"spectral8_over_rgb", seed_spread("spectral8")},
                                         {"spectral16_split8_over_rgb", seed_spread("spectral16_split8")},
