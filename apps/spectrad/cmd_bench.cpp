@@ -492,6 +492,12 @@ void run(const Options& o) {
                 << " /s by " << r["limit"].get<std::string>() << ", "
                 << fmt(100 * r["fraction_of_bound"].get<double>(), 3) << " %)\n";
   }
+  // A configuration's equal-noise ratio over the seeds' mean dE, and its seeds' range.
+  auto with_seeds = [](const Json& r, const std::string& config) {
+    const Json& s = r["equal_noise_seed_spread"][config + "_over_rgb"];
+    return fmt(r["equal_noise_" + config + "_over_rgb"].get<double>(), 3) + " (seeds " +
+           fmt(s["min"].get<double>(), 3) + "-" + fmt(s["max"].get<double>(), 3) + ")";
+  };
   if (j.contains("render"))
     for (const Json* r : {&j["render"], &j["render"]["cornell_box"]}) {
       const Json& lv = (*r)["equal_noise_levers"];
@@ -503,17 +509,12 @@ void run(const Options& o) {
                 << (*r)["rounds"].get<int>() << " rounds of >= " << fmt((*r)["min_row_s"].get<double>(), 2) << " s)"
                 << "; at equal colour noise (mean dE 1) spectral(8)/rgb "
                 << fmt((*r)["equal_noise_spectral8_over_rgb"].get<double>(), 3) << ", spectral(16 split 8)/rgb "
-                << fmt((*r)["equal_noise_spectral16_split8_over_rgb"].get<double>(), 3) << " (seeds "
-                << fmt((*r)["equal_noise_seed_spread"]["spectral16_split8_over_rgb"]["min"].get<double>(), 3) << "-"
-                << fmt((*r)["equal_noise_seed_spread"]["spectral16_split8_over_rgb"]["max"].get<double>(), 3)
-                << "), spectral(24 split 8)/rgb "
-                << fmt((*r)["equal_noise_spectral24_split8_over_rgb"].get<double>(), 3) << " (seeds "
-                << fmt((*r)["equal_noise_seed_spread"]["spectral24_split8_over_rgb"]["min"].get<double>(), 3) << "-"
-                << fmt((*r)["equal_noise_seed_spread"]["spectral24_split8_over_rgb"]["max"].get<double>(), 3)
-                << "); Sobol'/independent time " << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3)
-                << " (spectral 8), " << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3)
-                << " (rgb); split/terminate " << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3)
-                << "; memo/none per sample " << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
+                << with_seeds(*r, "spectral16_split8") << ", spectral(24 split 8)/rgb "
+                << with_seeds(*r, "spectral24_split8") << "; Sobol'/independent time "
+                << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
+                << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "
+                << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
+                << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
     }
   if (j.contains("embree")) {
     const Json& e = j["embree"];
