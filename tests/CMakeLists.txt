@@ -78,6 +78,7 @@ add_executable(spectrad_tests
   render/adaptive_test.cpp
   render/compare_test.cpp
   render/shard_test.cpp
+  render/film_test.cpp
   render/fluorescence_test.cpp
   scene/pbrt_parser_test.cpp
   scene/pbrt_import_test.cpp

@@ -52,9 +52,18 @@ struct Pair {
 }  // namespace
 
 void close_pair_unit(const Film& fs, const Film& fr, Film::Pixel& s, Film::Pixel& r, Eigen::Matrix3d& cross) {
-  const int m = s.rep_taken;
-  const Eigen::Vector3d ma = fs.end_replicate(s), mb = fr.end_replicate(r);
-  cross.noalias() += m * ma * mb.transpose();
+  // The pairwise update of film.h for the co-moment: each replicate mean against its model's
+  // mean over the replicates closed before (the pair's replicates hold the same samples).
+  const int m = s.rep_taken, n0 = s.closed;
+  const bool update = m > 0 && n0 > 0 && r.closed == n0 && r.rep_taken == m;
+  Eigen::Vector3d ds = Eigen::Vector3d::Zero(), dr = Eigen::Vector3d::Zero();
+  if (update) {
+    ds = s.rep_sum / m - s.sum / n0;
+    dr = r.rep_sum / m - r.sum / n0;
+  }
+  fs.end_replicate(s);
+  fr.end_replicate(r);
+  if (update) cross.noalias() += (m * (n0 / static_cast<double>(n0 + m))) * ds * dr.transpose();
 }
 
 Eigen::Matrix3d cross_covariance(const Film::Pixel& s, const Film::Pixel& r, const Eigen::Matrix3d& cross,
@@ -62,8 +71,7 @@ Eigen::Matrix3d cross_covariance(const Film::Pixel& s, const Film::Pixel& r, con
   const double n = s.taken;
   const int R = s.replicates;
   if (R < 2 || r.replicates != R || r.taken != s.taken) return Eigen::Matrix3d::Zero();
-  const Eigen::Vector3d ms = s.sum / n, mr = r.sum / n;
-  return (cross - n * ms * mr.transpose()) / ((R - 1.0) * n) * N.transpose();
+  return cross / ((R - 1.0) * n) * N.transpose();
 }
 
 void adaptive_units(int need, int pilot_spp, std::vector<Unit>& out) {

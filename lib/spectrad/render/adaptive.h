@@ -96,10 +96,11 @@ AdaptivePlan adaptive_plan(const scene::Scene& scene, const RenderOptions& spect
 void adaptive_units(int need, int pilot_spp, std::vector<Unit>& out);
 
 /// Closes the open replicate of a pixel's two models (s spectral, r RGB, from films fs, fr)
-/// and adds its term n m_s m_r^T to `cross`.
+/// and adds its term to `cross`, the centred co-moment sum n_r (m_s,r - m_s)(m_r,r - m_r)^T by
+/// film.h's pairwise update.
 void close_pair_unit(const Film& fs, const Film& fr, Film::Pixel& s, Film::Pixel& r, Eigen::Matrix3d& cross);
 /// The cross-covariance of the two means in XYZ, the replicate estimator of film.h over the
-/// pairs' replicates: (sum n_r m_s,r m_r,r^T - N m_s m_r^T) / ((R - 1) N), the RGB side through
+/// pairs' replicates: sum n_r (m_s,r - m_s)(m_r,r - m_r)^T / ((R - 1) N), the RGB side through
 /// N (rgb_to_xyz); zero with fewer than two replicates. The replicates must be closed.
 Eigen::Matrix3d cross_covariance(const Film::Pixel& s, const Film::Pixel& r, const Eigen::Matrix3d& cross,
                                  const Eigen::Matrix3d& rgb_to_xyz);

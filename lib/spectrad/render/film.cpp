@@ -57,7 +57,8 @@ void Film::reset(Pixel& px) const {
   px.taken = 0;
   px.rep_sum.setZero();
   px.rep_taken = 0;
-  px.rep_sq.setZero();
+  px.rep_m2.setZero();
+  px.closed = 0;
   px.replicates = 0;
   std::fill(px.bins.begin(), px.bins.end(), 0.0);
 }
@@ -94,9 +95,14 @@ Eigen::Vector3d Film::end_replicate(Pixel& px) const {
   if (px.rep_taken == 0) return Eigen::Vector3d::Zero();
   // The pixel's sum is the sum of its replicates' (so pooled shards, each holding a share of
   // every replicate, close the same way: render/shard.h).
+  const Eigen::Vector3d m = px.rep_sum / px.rep_taken;
+  if (px.closed > 0) {  // the pairwise update (header comment)
+    const Eigen::Vector3d d = m - px.sum / px.closed;
+    const double w = px.rep_taken * (px.closed / static_cast<double>(px.closed + px.rep_taken));
+    px.rep_m2.noalias() += w * d * d.transpose();
+  }
   px.sum += px.rep_sum;
-  Eigen::Vector3d m = px.rep_sum / px.rep_taken;
-  px.rep_sq.noalias() += px.rep_taken * m * m.transpose();
+  px.closed += px.rep_taken;
   ++px.replicates;
   px.rep_sum.setZero();
   px.rep_taken = 0;
@@ -129,7 +135,7 @@ void Film::write(int x, int y, Pixel px) {
   std::array<float, 6> cv{};
   if (px.replicates >= 2) {
     // The replicate estimator (header comment); for the RGB model in XYZ through N (N C N^T).
-    Eigen::Matrix3d C = (px.rep_sq - n * mean * mean.transpose()) / ((px.replicates - 1.0) * n);
+    Eigen::Matrix3d C = px.rep_m2 / ((px.replicates - 1.0) * n);
     if (rgb) C = N_ * C * N_.transpose();
     cv = {static_cast<float>(C(0, 0)), static_cast<float>(C(0, 1)), static_cast<float>(C(0, 2)),
           static_cast<float>(C(1, 1)), static_cast<float>(C(1, 2)), static_cast<float>(C(2, 2))};

@@ -13,9 +13,14 @@
 // means are independent while the samples within a group are not (stratification makes
 // a group's mean better than i.i.d. samples would). With group sizes n_r, means m_r and
 // N = sum n_r, the covariance of the mean is
-//   C = (sum_r n_r m_r m_r^T - N m m^T) / ((R - 1) N)
+//   C = sum_r n_r (m_r - m)(m_r - m)^T / ((R - 1) N)
 // (the randomised-QMC replicate estimator, e.g. Owen, "Monte Carlo theory, methods and
-// examples", 2013, Sec. 17.2, weighted by group size), with R - 1 degrees of freedom;
+// examples", 2013, Sec. 17.2, weighted by group size), with R - 1 degrees of freedom; the sum
+// is accumulated as each replicate closes by the pairwise update of Chan, Golub & LeVeque
+// (1979, "Updating formulae and a pairwise algorithm for computing sample variances"):
+// n_r (N_0 / (N_0 + n_r)) d d^T with d = m_r minus the mean of the N_0 samples closed before,
+// so a noise far below the mean (a pixel whose colour is integrated exactly) loses no digits to
+// the cancellation of sum n_r m_r m_r^T - N m m^T;
 // an i.i.d. formula over the samples would overstate the noise of a stratified pixel (by
 // 9x in variance on a grey box under D65 at 32 samples, measured). Optionally the spectral
 // radiance in equal bins.
@@ -82,8 +87,10 @@ class Film {
     int taken = 0;                                      ///< camera samples taken (dropped ones included)
     Eigen::Vector3d rep_sum = Eigen::Vector3d::Zero();  ///< the open replicate's sum
     int rep_taken = 0;
-    Eigen::Matrix3d rep_sq = Eigen::Matrix3d::Zero();  ///< sum over closed replicates of n_r m_r m_r^T
-    int replicates = 0;                                ///< closed replicates
+    /// The closed replicates' centred second moment, sum n_r (m_r - m)(m_r - m)^T (header).
+    Eigen::Matrix3d rep_m2 = Eigen::Matrix3d::Zero();
+    int closed = 0;      ///< samples in the closed replicates
+    int replicates = 0;  ///< closed replicates
     std::vector<double> bins;
   };
   Pixel pixel() const;
