@@ -514,7 +514,9 @@ void run(const Options& o) {
                 << fmt(lv["sobol_over_independent_spectral8"].get<double>(), 3) << " (spectral 8), "
                 << fmt(lv["sobol_over_independent_rgb"].get<double>(), 3) << " (rgb); split/terminate "
                 << fmt(lv["split_over_terminate_spectral8"].get<double>(), 3) << "; memo/none per sample "
-                << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "\n";
+                << fmt(lv["memo_over_no_memo_spectral8"].get<double>(), 3) << "; exact/sampled direct colour time "
+                << fmt(lv["exact_over_sampled_direct_spectral16_split8"].get<double>(), 3)
+                << " (spectral 16 split 8)\n";
     }
   if (j.contains("embree")) {
     const Json& e = j["embree"];

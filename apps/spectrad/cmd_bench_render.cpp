@@ -92,6 +92,7 @@ struct Config {
   render::Dispersion dispersion = render::Dispersion::Split;
   bool memo = true;        ///< the per-sample memo of spectra (spectrum/sampled.h)
   int split_children = 8;  ///< render/options.h
+  render::DirectColour direct_colour = render::DirectColour::Exact;  ///< render/options.h
 };
 
 render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int spp, std::uint64_t seed) {
@@ -101,6 +102,7 @@ render::RenderOptions options_for(const scene::Scene& sc, const Config& c, int s
   o.sampler = c.sampler;
   o.dispersion = c.dispersion;
   o.split_children = c.split_children;
+  o.direct_colour = c.direct_colour;
   o.bounces = sc.defaults.bounces;
   o.spp = spp;
   o.seed = seed;
@@ -165,7 +167,9 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
       {"spectral16", render::ColorModel::Spectral, 16, numeric::SamplerKind::Sobol, render::Dispersion::Split, true,
        16},
       {"spectral16_split8", render::ColorModel::Spectral, 16},
-      {"spectral24_split8", render::ColorModel::Spectral, 24}};
+      {"spectral24_split8", render::ColorModel::Spectral, 24},
+      {"spectral16_split8_sampled_direct", render::ColorModel::Spectral, 16, numeric::SamplerKind::Sobol,
+       render::Dispersion::Split, true, 8, render::DirectColour::Sampled}};
   Json rows = Json::array(), per_sample = Json::object();
   (void)render::render(timing_scene, options_for(timing_scene, configs[0], 2, 1));  // warm-up (tables, caches)
   // Each row sized to take at least `min_row_s` (issue 32: the Cornell box's rows took 15 ms
@@ -223,6 +227,7 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
              {"dispersion", render::to_string(c.dispersion)},
              {"memo", c.memo},
              {"split_children", c.split_children},
+             {"direct_colour", render::to_string(c.direct_colour)},
              {"threads", im.threads_used},
              {"samples", im.counters.samples},
              {"rays_per_sample", static_cast<double>(im.counters.rays) / static_cast<double>(im.counters.samples)},
@@ -301,17 +306,20 @@ Json scene_bench(const scene::Scene& timing_scene, const scene::Scene& noise_sce
   out["equal_noise_seed_spread"] = Json{{"spectral8_over_rgb", seed_spread("spectral8")},
                                         {"spectral16_split8_over_rgb", seed_spread("spectral16_split8")},
                                         {"spectral24_split8_over_rgb", seed_spread("spectral24_split8")}};
-  out["equal_noise_levers"] = Json{{"sobol_over_independent_spectral8",
-                                    to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
-                                   {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
-                                   {"split_over_terminate_spectral8",
-                                    to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
-                                   {"memo_over_no_memo_spectral8", per_sample["spectral8"].get<double>() /
-                                                                       per_sample["spectral8_no_memo"].get<double>()},
-                                   {"split8_over_split16_spectral16",
-                                    to_one["spectral16_split8"].get<double>() / to_one["spectral16"].get<double>()},
-                                   {"spectral16_split8_over_spectral8",
-                                    to_one["spectral16_split8"].get<double>() / to_one["spectral8"].get<double>()}};
+  out["equal_noise_levers"] =
+      Json{{"sobol_over_independent_spectral8",
+            to_one["spectral8"].get<double>() / to_one["spectral8_independent"].get<double>()},
+           {"sobol_over_independent_rgb", rgb_t / to_one["rgb_independent"].get<double>()},
+           {"split_over_terminate_spectral8",
+            to_one["spectral8"].get<double>() / to_one["spectral8_terminate"].get<double>()},
+           {"memo_over_no_memo_spectral8",
+            per_sample["spectral8"].get<double>() / per_sample["spectral8_no_memo"].get<double>()},
+           {"split8_over_split16_spectral16",
+            to_one["spectral16_split8"].get<double>() / to_one["spectral16"].get<double>()},
+           {"spectral16_split8_over_spectral8",
+            to_one["spectral16_split8"].get<double>() / to_one["spectral8"].get<double>()},
+           {"exact_over_sampled_direct_spectral16_split8",
+            to_one["spectral16_split8"].get<double>() / to_one["spectral16_split8_sampled_direct"].get<double>()}};
   return out;
 }
 

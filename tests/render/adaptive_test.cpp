@@ -88,6 +88,7 @@ TEST_CASE("adaptive: unbiased against rho/pi I cos/r^2 on a plane under an F11 p
   so.bounces = ro.bounces = 0;
   so.wavelengths = 4;
   so.density = WavelengthDensity::Visible;
+  so.direct_colour = DirectColour::Sampled;  // the direct light's colour at the hero wavelengths: noise
   AdaptiveOptions a;
   a.target_noise = 2.0;
   a.max_spp = 4096;
@@ -119,16 +120,18 @@ TEST_CASE("adaptive: unbiased against rho/pi I cos/r^2 on a plane under an F11 p
 TEST_CASE("significance: no false alarms beyond the rate where the models agree, the patch where they do not",
           "[render][adaptive][statistics]") {
   // Flat spectra under D65: the RGB model is exact in expectation, only the noise differs
-  // (64 pairs: 8 replicates of 8), over 8 seeds. Measured over 100 seeds: 1.6 px per run
+  // (64 pairs: 8 replicates of 8), over 48 seeds. Measured over 100 seeds: 1.6 px per run
   // at alpha = 1e-3 (about 1.2 pixels have noise), and some pixel past the 5 % FDR in 11 %
   // of runs with either sampler (BH under the complete null promises at most 5 %): the
   // Hotelling test of 8 replicate means is slightly anti-conservative in the far tail
-  // (docs/performance.md).
+  // (docs/performance.md). Over these 48 seeds: 90 px at alpha (1.56x the nominal 57.6) with
+  // the direct light's colour exact and 90 with it sampled; 7 and 4 runs past the FDR.
   {
     const scene::Scene s = box("0.3", "D65");
     double at_alpha = 0, zs = 0, zz = 0, m = 0;
     int runs_flagged = 0;
-    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    constexpr int kSeeds = 48;
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
       auto [so, ro] = pair_options(64, seed);
       so.bounces = ro.bounces = 2;
       const PairResult p = render_pair(s, so, ro);
@@ -149,13 +152,14 @@ TEST_CASE("significance: no false alarms beyond the rate where the models agree,
       CHECK(std::abs(row(c, "patch").z) < 3.9);  // two-sided 1e-4 per run
     }
     const double zm = zs / m, zsd = std::sqrt(zz / m - zm * zm);
-    INFO("flat/D65 over 8 seeds: " << at_alpha << " px at alpha, " << runs_flagged
-                                   << " runs with a pixel past the FDR; z mean " << zm << " sd " << zsd);
-    // At alpha = 1e-3 over 8 x 1200 pixels at most 9.6 false positives expected; 20 or more
-    // has p < 1e-3 (Poisson).
-    CHECK(at_alpha < 20);
-    // At most 5 % of runs with any pixel past the FDR: 3 or more of 8 has p < 0.006.
-    CHECK(runs_flagged < 3);
+    INFO("flat/D65 over " << kSeeds << " seeds: " << at_alpha << " px at alpha, " << runs_flagged
+                          << " runs with a pixel past the FDR; z mean " << zm << " sd " << zsd);
+    // At alpha = 1e-3 over 48 x 1200 pixels 57.6 false positives are nominal: at most twice
+    // that (the far tail's excess above; at the measured 1.56x, 115 or more has p = 0.005).
+    CHECK(at_alpha < 2.0 * 1e-3 * 1200 * kSeeds);
+    // Runs with any pixel past the FDR: at the measured 11-15 %, 13 or more of 48 has p < 0.01;
+    // a broken test (every run flagged, or a quarter) fails.
+    CHECK(runs_flagged < 13);
     // Not vacuous: under "no difference" the z-scores spread like a standard normal's.
     CHECK(std::abs(zm) < 0.5);
     CHECK(zsd > 0.5);
@@ -247,7 +251,8 @@ TEST_CASE("adaptive: progress covers the whole render, pilot and rounds, in prop
   auto [so, ro] = pair_options(1);
   so.bounces = ro.bounces = 0;
   so.wavelengths = 4;
-  so.tile = ro.tile = 4;  // many tiles: many reports
+  so.direct_colour = DirectColour::Sampled;  // wavelength noise, so that the rounds go on
+  so.tile = ro.tile = 4;                     // many tiles: many reports
   std::vector<int> shares;
   so.progress = [&](int done, int total) {
     CHECK(total == 10000);

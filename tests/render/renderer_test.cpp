@@ -145,6 +145,7 @@ TEST_CASE("render: hero-wavelength XYZ is unbiased (t-test against the closed fo
   for (const auto density : {WavelengthDensity::Visible, WavelengthDensity::Scene}) {
     RenderOptions o = exact_options(ColorModel::Spectral);
     o.density = density;
+    o.direct_colour = DirectColour::Sampled;  // the hero estimator itself (the exact rule: next test case)
     o.spp = 4;
     o.seed = 11;
     const Image im = render::render(s, o);
@@ -163,6 +164,178 @@ TEST_CASE("render: hero-wavelength XYZ is unbiased (t-test against the closed fo
       CHECK(std::abs(m.mean - 1.0) < 4.0 * m.se);
       CHECK(m.se < 0.05);
     }
+  }
+}
+
+TEST_CASE("render: the first vertex's direct colour is integrated exactly (spectral plane, two lights)", "[render]") {
+  // TCS05 under a D65 directional light and an F11 point light, direct light only, one ray
+  // per pixel centre: with DirectColour::Exact every sample is the closed form
+  // K_m / pi int cmf rho (E cos + I cos / r^2) d lambda, whatever its 4 hero wavelengths.
+  const char* json = R"({
+    "camera": {"eye": [0, -3, 2], "look_at": [0, 0, 0], "fov_deg": 50, "width": 16, "height": 12},
+    "materials": [{"name": "tcs", "type": "lambert", "albedo": "TCS05"}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "tcs"}],
+    "lights": [{"type": "directional", "direction": [0.2, 0.3, -1], "irradiance": {"spectrum": "D65", "illuminance_lx": 1000}},
+               {"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"spectrum": "F11", "intensity_cd": 40}}]})";
+  const scene::Scene s = scene::parse_scene(json, "tcs05.json");
+  REQUIRE(s.emitters().size() == 2);
+  // The integrals by a 0.05 nm trapezoid sum of the scene's own spectra (not the renderer's
+  // rule; every table's knots lie on the sum's grid): K_m int cmf rho E d lambda per light.
+  const Observer& o = observer(ObserverId::Cie1931_2);
+  const Spectrum rho = resolve_spectrum("TCS05");
+  std::array<Eigen::Vector3d, 2> K{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (int k = 0; k <= 9400; ++k) {
+    const double nm = 360.0 + 0.05 * k, w = (k == 0 || k == 9400 ? 0.5 : 1.0) * 0.05;
+    const XYZ c = o.at(nm);
+    for (std::size_t i = 0; i < 2; ++i)
+      K[i] += w * rho(nm) * s.emitters()[i]->emission().continuum()(nm) * Eigen::Vector3d(c.X, c.Y, c.Z);
+  }
+  const Vec3 to_sun = Vec3(-0.2, -0.3, 1).normalized(), lamp(0.3, -0.2, 1.5);
+  RenderOptions opt = exact_options(ColorModel::Spectral);
+  opt.spp = 4;
+  opt.seed = 5;
+  const Image im = render::render(s, opt);
+  opt.direct_colour = DirectColour::Sampled;
+  const Image sampled = render::render(s, opt);
+  int checked = 0;
+  double worst = 0.0, sampled_worst = 0.0;
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      const geometry::Ray r = s.camera.ray(x + 0.5, y + 0.5);
+      if (!(r.d.z() < 0.0)) continue;
+      const Vec3 p = r.o - r.o.z() / r.d.z() * r.d, to = lamp - p;
+      const Eigen::Vector3d want =
+          constants::kKm / kPi * (K[0] * to_sun.z() + K[1] * (to.z() / to.norm()) / to.squaredNorm());
+      const std::size_t i = static_cast<std::size_t>(y) * s.camera.width + x;
+      const Eigen::Vector3d got(im.xyz[i].X, im.xyz[i].Y, im.xyz[i].Z);
+      const Eigen::Vector3d hero(sampled.xyz[i].X, sampled.xyz[i].Y, sampled.xyz[i].Z);
+      worst = std::max(worst, ((got - want).array() / want.array()).abs().maxCoeff());
+      sampled_worst = std::max(sampled_worst, ((hero - want).array() / want.array()).abs().maxCoeff());
+      // No wavelength noise left: the replicates agree to rounding (relative noise < 1e-6).
+      CHECK(im.xyz_cov[i][3] <= 1e-12 * want[1] * want[1]);
+      ++checked;
+    }
+  INFO("largest relative error: exact " << worst << ", sampled " << sampled_worst);
+  CHECK(checked > 100);
+  CHECK(worst < 1e-5);          // the trapezoid sum's own error is about 1e-6
+  CHECK(sampled_worst > 1e-3);  // the hero wavelengths' estimate of the same pixels is not exact
+}
+
+TEST_CASE("render: an area light of one colour seen directly is its radiance's exact XYZ", "[render]") {
+  // A one-sided F11 quad facing the camera, another turned away: the pixels that see the front
+  // are K_m int cmf L d lambda (a 0.05 nm trapezoid sum of the scene's own emission), those
+  // that see the back 0, whatever the hero wavelengths.
+  const char* json = R"({
+    "camera": {"eye": [0, -3, 0], "look_at": [0, 0, 0], "fov_deg": 50, "width": 16, "height": 12},
+    "shapes": [{"type": "quad", "corner": [-1.2, 0, -0.5], "edge_u": [1, 0, 0], "edge_v": [0, 0, 1],
+                "emission": {"spectrum": "F11", "luminance_cd_m2": 500}},
+               {"type": "quad", "corner": [0.2, 0, -0.5], "edge_u": [0, 0, 1], "edge_v": [1, 0, 0],
+                "emission": {"spectrum": "F11", "luminance_cd_m2": 500}}]})";
+  const scene::Scene s = scene::parse_scene(json, "lamp.json");
+  const Observer& o = observer(ObserverId::Cie1931_2);
+  const Spectrum& L = s.area_emitter(0).emission().continuum();
+  Eigen::Vector3d want = Eigen::Vector3d::Zero();
+  for (int k = 0; k <= 9400; ++k) {
+    const double nm = 360.0 + 0.05 * k, w = (k == 0 || k == 9400 ? 0.5 : 1.0) * 0.05;
+    const XYZ c = o.at(nm);
+    want += w * constants::kKm * L(nm) * Eigen::Vector3d(c.X, c.Y, c.Z);
+  }
+  RenderOptions opt = exact_options(ColorModel::Spectral);
+  opt.spp = 4;
+  const Image im = render::render(s, opt);
+  opt.direct_colour = DirectColour::Sampled;
+  const Image sampled = render::render(s, opt);
+  int front = 0, back = 0;
+  double sampled_worst = 0.0;
+  for (int y = 0; y < s.camera.height; ++y)
+    for (int x = 0; x < s.camera.width; ++x) {
+      const auto hit = s.accel().intersect(s.camera.ray(x + 0.5, y + 0.5));
+      if (!hit) continue;
+      const std::size_t i = static_cast<std::size_t>(y) * s.camera.width + x;
+      const Eigen::Vector3d got(im.xyz[i].X, im.xyz[i].Y, im.xyz[i].Z);
+      if (hit->front) {
+        CHECK((got - want).cwiseAbs().maxCoeff() < 1e-5 * want.maxCoeff());
+        sampled_worst = std::max(sampled_worst, std::abs(sampled.xyz[i].Z - want[2]) / want[2]);
+        ++front;
+      } else {
+        CHECK(got.cwiseAbs().maxCoeff() == 0.0);
+        ++back;
+      }
+    }
+  INFO(front << " pixels see the front, " << back << " the back; the hero estimate's worst Z error " << sampled_worst);
+  CHECK(front > 10);
+  CHECK(back > 10);
+  CHECK(sampled_worst > 1e-3);
+}
+
+TEST_CASE("render: the exact direct colour (first and second vertex) agrees with the hero estimator and is less noisy",
+          "[render][statistics]") {
+  // Two coloured Lambertian walls and a floor under an F11 point lamp and a D65 sun, one
+  // bounce, each camera ray through its pixel's centre: the first vertex's next-event terms
+  // are then exact and the second vertex's keep only the bounce's direction as noise. The
+  // image means of both rules over independent seeds differ by less than 4 standard errors
+  // (the replicates' covariance), per channel; the bounce's light is a third of the image's,
+  // so a wrong pair factor would show.
+  const char* json = R"({
+    "camera": {"eye": [0, -2.5, 1.2], "look_at": [0, 0.5, 0.5], "fov_deg": 55, "width": 24, "height": 18},
+    "materials": [{"name": "floor", "type": "lambert", "albedo": "TCS09"},
+                  {"name": "wall", "type": "lambert", "albedo": "TCS05"},
+                  {"name": "side", "type": "lambert", "albedo": 0.7}],
+    "shapes": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 1], "material": "floor"},
+               {"type": "quad", "corner": [-2, 1, 0], "edge_u": [4, 0, 0], "edge_v": [0, 0, 2], "material": "wall"},
+               {"type": "quad", "corner": [-1, -1, 0], "edge_u": [0, 2, 0], "edge_v": [0, 0, 2], "material": "side"}],
+    "lights": [{"type": "directional", "direction": [0.3, 1, -0.6], "irradiance": {"spectrum": "D65", "illuminance_lx": 300}},
+               {"type": "point", "position": [0.2, 0.3, 1.6], "intensity": {"spectrum": "F11", "intensity_cd": 200}}]})";
+  const scene::Scene s = scene::parse_scene(json, "walls.json");
+  RenderOptions o;
+  o.model = ColorModel::Spectral;
+  o.wavelengths = 4;
+  o.bounces = 1;
+  o.spp = 64;
+  o.jitter = false;
+  // Eight independent seeds per rule: the image means' spread is each rule's standard error,
+  // and each pixel's variance over the seeds its noise (not the replicates' own estimate).
+  constexpr int kSeeds = 8;
+  std::array<std::vector<Eigen::Vector3d>, 2> means;
+  std::array<Eigen::Vector3d, 2> pixel_var{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (int rule = 0; rule < 2; ++rule) {
+    o.direct_colour = rule == 0 ? DirectColour::Exact : DirectColour::Sampled;
+    std::vector<Image> ims;
+    for (int k = 0; k < kSeeds; ++k) {
+      o.seed = static_cast<std::uint64_t>(100 * rule + k + 1);
+      ims.push_back(render::render(s, o));
+    }
+    const std::size_t np = ims[0].xyz.size();
+    for (const Image& im : ims) {
+      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+      for (const XYZ& c : im.xyz) m += Eigen::Vector3d(c.X, c.Y, c.Z) / static_cast<double>(np);
+      means[rule].push_back(m);
+    }
+    for (std::size_t i = 0; i < np; ++i) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sq = Eigen::Vector3d::Zero();
+      for (const Image& im : ims) {
+        const Eigen::Vector3d v(im.xyz[i].X, im.xyz[i].Y, im.xyz[i].Z);
+        sum += v;
+        sq += v.cwiseProduct(v);
+      }
+      pixel_var[rule] += (sq - sum.cwiseProduct(sum) / kSeeds) / (kSeeds - 1.0) / static_cast<double>(np);
+    }
+  }
+  for (int c = 0; c < 3; ++c) {
+    std::array<MeanSe, 2> m;
+    for (int rule = 0; rule < 2; ++rule) {
+      std::vector<double> v;
+      for (const Eigen::Vector3d& x : means[rule]) v.push_back(x[c]);
+      m[rule] = mean_se(v);
+    }
+    const double se = std::hypot(m[0].se, m[1].se);
+    INFO("channel " << c << ": exact " << m[0].mean << ", sampled " << m[1].mean << " +- " << se
+                    << "; pixel variance exact " << pixel_var[0][c] << ", sampled " << pixel_var[1][c]);
+    CHECK(se < 3e-3 * m[1].mean);  // the test has power: a 1 % bias is over 3 standard errors
+    CHECK(std::abs(m[0].mean - m[1].mean) < 4.0 * se);
+    // The exact colour removes the direct light's wavelength noise; the bounce's direction
+    // stays the larger part here (measured: 0.73, 0.88, 0.86 of the sampled rule's variance).
+    CHECK(pixel_var[0][c] < 0.95 * pixel_var[1][c]);
   }
 }
 
@@ -227,6 +400,7 @@ TEST_CASE("render: a flat reflectance under D65 gives Delta E ~ 0 between the mo
   // per-pixel ratios, 4 sigma).
   RenderOptions h = exact_options(ColorModel::Spectral);
   h.spp = 16;
+  h.direct_colour = DirectColour::Sampled;
   const Image hs = render::render(s, h);
   std::vector<double> rx, rz;
   for (std::size_t i = 0; i < hs.xyz.size(); ++i)
@@ -612,7 +786,8 @@ TEST_CASE("plan: each skip gives the full computation's answer and saves work", 
   CHECK(pl.lambda_max < 600.0);
   RenderOptions h;
   h.model = ColorModel::Spectral;
-  h.density = WavelengthDensity::Visible;  // the scene density would already find the line
+  h.density = WavelengthDensity::Visible;   // the scene density would already find the line
+  h.direct_colour = DirectColour::Sampled;  // the wavelengths' noise is what pruning lowers
   h.spp = 4;
   h.bounces = 0;
   const Image a = render::render(ls, h);

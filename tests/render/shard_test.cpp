@@ -225,6 +225,7 @@ TEST_CASE("shard: an adaptive render through a pilot plan, 4 shards and a merge 
   so.jitter = ro.jitter = false;
   so.bounces = ro.bounces = 0;
   so.density = WavelengthDensity::Visible;
+  so.direct_colour = DirectColour::Sampled;  // the direct light's colour at the hero wavelengths: noise
   AdaptiveOptions a;
   a.target_noise = 2.0;
   const AdaptivePlan ap = adaptive_plan(s, so, ro, a);

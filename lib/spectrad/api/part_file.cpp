@@ -168,6 +168,7 @@ void sampling_json(Report& j, const Settings& s) {
   j["dispersion"] = render::to_string(s.dispersion);
   j["fluorescence"] = render::to_string(s.fluorescence);
   j["split_children"] = s.split_children;
+  j["direct_colour"] = render::to_string(s.direct_colour);
 }
 
 template <class T>
@@ -350,6 +351,8 @@ RenderRequest request_from_json(const Report& j, const std::string& where) {
     s.dispersion = render::parse_dispersion(j.at("dispersion").get<std::string>());
     s.fluorescence = render::parse_dispersion(j.value("fluorescence", std::string("terminate")));
     s.split_children = j.at("split_children").get<int>();
+    // Parts written before the option existed were rendered with the sampled estimator.
+    s.direct_colour = render::parse_direct_colour(j.value("direct_colour", std::string("sampled")));
     q.spectral_channels = j.at("spectral_channels").get<int>();
     q.target_delta_e = opt<double>(j, "target_delta_e");
     q.target_noise = opt<double>(j, "target_noise");

@@ -193,6 +193,11 @@ const std::vector<ParamSpec>& render_params() {
               "split: at most this many paths at a dispersive surface (with more wavelengths, one per group of "
               "adjacent wavelengths)",
               Range::closed(1, 1000), 8.0),
+        choice_param(
+            "direct_colour", render::direct_colour_names(),
+            "the spectral model's direct light at the first two vertices: exact (integrated over wavelength "
+            "where the surface is Lambertian and the light of one colour) or sampled (at the hero wavelengths)",
+            render::DirectColour::Exact),
         choice_param("observer", observer_names().info(), "the colour-matching functions (overrides the scene's)", ""),
         choice_param("space", rgb_space_names().info(), "the RGB working space (overrides the scene's)", ""),
         choice_param("upsampling", upsample_method_names().info(), "RGB inputs to spectra (overrides the scene's)", ""),
@@ -265,6 +270,7 @@ RenderRequest render_request(const Bound& b) {
   s.dispersion = render::dispersion_names().parse(*b.choice("dispersion"), kJob, "dispersion");
   s.fluorescence = render::dispersion_names().parse(*b.choice("fluorescence"), kJob, "fluorescence");
   s.split_children = static_cast<int>(*integer("split_children"));
+  s.direct_colour = render::direct_colour_names().parse(*b.choice("direct_colour"), kJob, "direct_colour");
   q.spectral_channels = static_cast<int>(*integer("spectral_channels"));
   // 0 is "not given" (as the command line has always read it).
   const auto positive = [&](const char* name) {
@@ -430,6 +436,7 @@ void analyze_render(RenderResult& r, const RenderRequest& q, const render::PairR
   j["dispersion"] = render::to_string(ro.dispersion);
   j["fluorescence"] = render::to_string(ro.fluorescence);
   j["split_children"] = ro.split_children;
+  j["direct_colour"] = render::to_string(ro.direct_colour);
   j["bounces"] = ro.bounces;
   j["seed"] = ro.seed;
   j["threads"] = any.threads_used;

@@ -66,6 +66,7 @@ render::RenderOptions render_options(const scene::Scene& sc, const RenderSetting
   ro.dispersion = s.dispersion;
   ro.fluorescence = s.fluorescence;
   ro.split_children = s.split_children;
+  ro.direct_colour = s.direct_colour;
   return ro;
 }
 

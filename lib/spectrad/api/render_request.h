@@ -44,6 +44,7 @@ struct RenderSettings {
   render::Dispersion dispersion = render::Dispersion::Split;
   render::Dispersion fluorescence = render::Dispersion::Terminate;  ///< at fluorescent surfaces (same rules)
   int split_children = 8;
+  render::DirectColour direct_colour = render::DirectColour::Exact;
 };
 
 /// The render options of `s` over the scene's defaults.

@@ -76,6 +76,7 @@ const std::vector<VocabularyInfo>& vocabularies() {
       render::sampler_names().info(),
       render::wavelength_density_names().info(),
       render::dispersion_names().info(),
+      render::direct_colour_names().info(),
       observer_names().info(),
       named_spectra(),
       tristimulus_method_names().info(),

@@ -92,6 +92,10 @@ class Brdf {
   virtual Sample sample(const Vec3& wo, const Vec2& u, const SampledWavelengths& l) const;
   /// Directional albedo rho(wo) in closed form, where one exists.
   virtual std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const;
+  /// A kLambertian model's reflectance rho as a parameter (eval() is rho / pi above both
+  /// horizons, 0 below): the renderer integrates its direct light over wavelength exactly
+  /// (render/detail/path.h). Null for every other model.
+  virtual const Param* lambert_albedo() const { return nullptr; }
   /// Values of u[0] where sample() switches between lobes (the sampling map is
   /// discontinuous there); quadrature over the sampling map splits at them.
   virtual std::vector<double> sample_breaks() const { return {}; }

@@ -23,6 +23,7 @@ class Lambert final : public Brdf {
   std::optional<SampledSpectrum> albedo(const Vec3& wo, const SampledWavelengths& l) const override {
     return !below_horizon(wo) ? rho_.at(l) : SampledSpectrum::Zero(l.size());
   }
+  const Param* lambert_albedo() const override { return &rho_; }
 
  private:
   Param rho_;

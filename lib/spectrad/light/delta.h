@@ -38,6 +38,7 @@ class PointLight final : public Light {
   std::string name() const override { return name_; }
   unsigned flags() const override { return kDelta; }
   const Emission& emission() const override { return I_; }
+  bool colour_uniform() const override { return true; }
   LightSample sample(const Vec3& p, const Vec2& u, const SampledWavelengths& l) const override;
   double pdf(const Vec3&, const Vec3&, const SurfacePoint*) const override { return 0.0; }
   SampledSpectrum radiance(const Vec3&, const Vec3&, const SampledWavelengths& l, const SurfacePoint*) const override {
@@ -62,6 +63,7 @@ class DirectionalLight final : public Light {
   std::string name() const override { return name_; }
   unsigned flags() const override { return kDelta; }
   const Emission& emission() const override { return E_; }
+  bool colour_uniform() const override { return true; }
   LightSample sample(const Vec3& p, const Vec2& u, const SampledWavelengths& l) const override;
   double pdf(const Vec3&, const Vec3&, const SurfacePoint*) const override { return 0.0; }
   SampledSpectrum radiance(const Vec3&, const Vec3&, const SampledWavelengths& l, const SurfacePoint*) const override {

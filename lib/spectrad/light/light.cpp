@@ -102,4 +102,8 @@ std::optional<SampledSpectrum> Light::irradiance(const Vec3&, const Vec3&, const
   return std::nullopt;
 }
 
+double Light::radiance_scale(const Vec3&, const Vec3&, const SurfacePoint*) const {
+  throw std::logic_error("light::Light::radiance_scale: '" + name() + "' is not a one-colour light with a surface");
+}
+
 }  // namespace spectrad::light

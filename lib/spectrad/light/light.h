@@ -133,6 +133,13 @@ class Light {
   virtual std::optional<SampledSpectrum> irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& l) const;
   /// irradiance() has a value at every point and normal (the render plan's closed forms rely on it).
   virtual bool irradiance_everywhere() const { return false; }
+  /// sample(p, u, l).L is emission().at(l) times sample's `scale` for every p and u (no texture
+  /// varies the colour over the light): the renderer may then integrate the light's colour over
+  /// wavelength exactly (render/detail/path.h).
+  virtual bool colour_uniform() const { return false; }
+  /// For a colour_uniform light with a surface: radiance(p, w, l, hit) is emission().at(l) times
+  /// this (1 where w reaches the emitting side, 0 otherwise). std::logic_error for other lights.
+  virtual double radiance_scale(const Vec3& p, const Vec3& w, const SurfacePoint* hit = nullptr) const;
 };
 
 using LightPtr = std::shared_ptr<const Light>;

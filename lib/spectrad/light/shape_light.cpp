@@ -102,6 +102,13 @@ SampledSpectrum ShapeLight::radiance(const Vec3& p, const Vec3& w, const Sampled
   return reached ? emitted(k, q.p, l) : SampledSpectrum::Zero(static_cast<Eigen::Index>(l.size()));
 }
 
+double ShapeLight::radiance_scale(const Vec3& p, const Vec3& w, const SurfacePoint* hit) const {
+  if (texture_) return Light::radiance_scale(p, w, hit);
+  std::size_t k = 0;
+  SurfacePoint q;
+  return find(p, w, hit, k, q) && (two_sided_ || w.dot(q.n) < 0.0) ? 1.0 : 0.0;  // as radiance()
+}
+
 std::optional<SampledSpectrum> ShapeLight::irradiance(const Vec3& p, const Vec3& n, const SampledWavelengths& l) const {
   if (texture_) return std::nullopt;  // the emission varies over the surface
   const Shape& s0 = shapes_.front();

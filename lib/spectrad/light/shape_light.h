@@ -34,6 +34,8 @@ class ShapeLight final : public Light {
   std::string name() const override { return name_; }
   unsigned flags() const override { return 0; }
   const Emission& emission() const override { return L_; }
+  bool colour_uniform() const override { return !texture_; }
+  double radiance_scale(const Vec3& p, const Vec3& w, const SurfacePoint* hit = nullptr) const override;
   LightSample sample(const Vec3& p, const Vec2& u, const SampledWavelengths& l) const override;
   double pdf(const Vec3& p, const Vec3& w, const SurfacePoint* hit = nullptr) const override;
   SampledSpectrum radiance(const Vec3& p, const Vec3& w, const SampledWavelengths& l,

@@ -64,14 +64,14 @@ void Film::reset(Pixel& px) const {
 }
 
 Eigen::Vector3d Film::add(Pixel& px, const SampledSpectrum& L, const SampledWavelengths& l,
-                          const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const {
+                          const std::vector<Eigen::Vector3d>& cmf_km, Counters& c, const Eigen::Vector3d& exact) const {
   ++px.taken;
   ++px.rep_taken;
   Eigen::Vector3d v;
   if (l.is_rgb()) {
     v = Eigen::Vector3d(L[0], L[1], L[2]);  // the channels; XYZ at write()
   } else {
-    v.setZero();
+    v = exact;
     for (std::size_t q = 0; q < l.size(); ++q) v += L[static_cast<Eigen::Index>(q)] * l.weight(q) * cmf_km[q];
   }
   if (v.hasNaN()) {

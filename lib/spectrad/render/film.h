@@ -97,9 +97,11 @@ class Film {
   void reset(Pixel& px) const;
   /// One camera sample of the pixel: radiance L at the slots of `l` (cmf_km per slot for
   /// wavelengths; unused for the RGB model). Returns the value added (XYZ, or the RGB
-  /// model's channels), zero for a dropped sample.
+  /// model's channels), zero for a dropped sample. `exact`: XYZ (K_m-scaled) the path
+  /// integrated over wavelength itself (PathIntegrator::radiance), added to the slots' sum.
   Eigen::Vector3d add(Pixel& px, const SampledSpectrum& L, const SampledWavelengths& l,
-                      const std::vector<Eigen::Vector3d>& cmf_km, Counters& c) const;
+                      const std::vector<Eigen::Vector3d>& cmf_km, Counters& c,
+                      const Eigen::Vector3d& exact = Eigen::Vector3d::Zero()) const;
   /// Closes the pixel's open replicate; returns its mean (zero if it was empty).
   Eigen::Vector3d end_replicate(Pixel& px) const;
   /// The open replicate's sum and samples taken, which it clears without closing (a shard's

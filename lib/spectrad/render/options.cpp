@@ -69,6 +69,24 @@ Dispersion parse_dispersion(std::string_view name, const std::string& field) {
 
 const char* to_string(Dispersion d) { return dispersion_names().name_of(d); }
 
+const Vocabulary<DirectColour>& direct_colour_names() {
+  static constexpr Entry<DirectColour> kTerms[] = {
+      {DirectColour::Exact,
+       {"exact", "the first vertex's direct light integrated over wavelength exactly (Lambertian, one-colour lights)",
+        ""}},
+      {DirectColour::Sampled, {"sampled", "the first vertex's direct light at the hero wavelengths too", ""}},
+  };
+  static constexpr Vocabulary<DirectColour> kVocabulary(
+      "direct-colour", "a direct-colour rule", "the spectral model's direct light at the first vertex", kTerms);
+  return kVocabulary;
+}
+
+DirectColour parse_direct_colour(std::string_view name, const std::string& field) {
+  return direct_colour_names().parse(name, "render options", field);
+}
+
+const char* to_string(DirectColour d) { return direct_colour_names().name_of(d); }
+
 const Vocabulary<numeric::SamplerKind>& sampler_names() {
   using numeric::SamplerKind;
   static constexpr Entry<SamplerKind> kTerms[] = {

@@ -39,6 +39,15 @@ enum class Dispersion { Split, Terminate };
 const Vocabulary<Dispersion>& dispersion_names();
 Dispersion parse_dispersion(std::string_view name, const std::string& field = "dispersion");
 const char* to_string(Dispersion d);
+/// The spectral model's direct light at the camera's first vertex (render/detail/path.h):
+/// Exact integrates the light's colour over wavelength in closed form where the surface is
+/// Lambertian and the light of one colour (only the geometry is sampled, as in the RGB model);
+/// Sampled carries it at the hero wavelengths like every other term (earlier releases'
+/// estimator; for studying wavelength noise).
+enum class DirectColour { Exact, Sampled };
+const Vocabulary<DirectColour>& direct_colour_names();
+DirectColour parse_direct_colour(std::string_view name, const std::string& field = "direct_colour");
+const char* to_string(DirectColour d);
 /// "independent" | "sobol" | "zsobol" (numeric/sampler.h); InputError naming `field` otherwise.
 const Vocabulary<numeric::SamplerKind>& sampler_names();
 numeric::SamplerKind parse_sampler(std::string_view name, const std::string& field = "sampler");
@@ -79,6 +88,7 @@ struct RenderOptions {
   /// Split with more slots than this: one child per group of adjacent slots, the slot it
   /// follows drawn uniformly in its group and weighted by the group's size (render/detail/path.h).
   int split_children = 8;
+  DirectColour direct_colour = DirectColour::Exact;
   int threads = 0;     ///< 0: all hardware threads
   int tile = 16;       ///< tile edge [pixels]
   bool jitter = true;  ///< false: every camera ray through the pixel centre (tests, hand checks)

@@ -6,9 +6,11 @@
 #include <optional>
 #include <utility>
 
+#include "spectrad/color/observer.h"
 #include "spectrad/numeric/constants.h"
 #include "spectrad/numeric/mis.h"
 #include "spectrad/numeric/warp.h"
+#include "spectrad/spectrum/integrate.h"
 
 namespace spectrad::render {
 
@@ -25,6 +27,141 @@ PathIntegrator::PathIntegrator(const scene::Scene& s, const RenderOptions& o, bo
     : s_(s), o_(o), plan_(plan), rgb_(rgb) {
   const double pixel = 2.0 * std::tan(0.5 * s.camera.fov_deg * constants::kDegree) / s.camera.height;
   spread_ = pixel * (o.jitter ? std::max(0.125, 1.0 / std::sqrt(static_cast<double>(std::max(1, o.spp)))) : 1.0);
+  if (!rgb && o.model == ColorModel::Spectral && o.direct_colour == DirectColour::Exact && o.spectral_bins == 0)
+    build_exact_direct();
+}
+
+namespace {
+
+/// Values of `f` at the rule's nodes, through a wavelength set per kMaxWavelengths nodes (the
+/// renderer's own evaluation: Param::at, Emission::at).
+template <class F>
+std::vector<double> at_nodes(const WavelengthRule& r, F&& f) {
+  std::vector<double> out(r.nodes.size());
+  const auto chunk = static_cast<std::size_t>(kMaxWavelengths);
+  for (std::size_t at = 0; at < r.nodes.size(); at += chunk) {
+    SampledWavelengths l;
+    const std::size_t end = std::min(r.nodes.size(), at + chunk);
+    for (std::size_t q = at; q < end; ++q) l.add(r.nodes[q], 1.0);
+    const SampledSpectrum v = f(l);
+    for (std::size_t q = at; q < end; ++q) out[q] = v[static_cast<Eigen::Index>(q - at)];
+  }
+  return out;
+}
+
+}  // namespace
+
+void PathIntegrator::build_exact_direct() {
+  const auto& emitters = s_.emitters();
+  const std::size_t M = s_.materials.size(), E = emitters.size();
+  const double lo = plan_.lambda_min, hi = plan_.lambda_max;
+  // The materials and lights that qualify (exact_k1_).
+  std::vector<const Param*> rho(M, nullptr);
+  std::size_t n_mat = 0, n_light = 0;
+  for (std::size_t m = 0; m < M; ++m) {
+    const scene::Material& mat = s_.materials[m];
+    if (mat.textured() || !mat.spectral || (mat.fluorescence && mat.fluorescence->fluorescent())) continue;
+    if ((mat.spectral->flags() & brdf::kLambertian) == 0) continue;
+    const Param* r = mat.spectral->lambert_albedo();
+    if (r == nullptr || (r->kind() != Param::Kind::Constant && r->kind() != Param::Kind::Spectral)) continue;
+    rho[m] = r;
+    ++n_mat;
+  }
+  std::vector<char> light_ok(E, 0);
+  for (std::size_t i = 0; i < E; ++i) {
+    const light::Light& e = *emitters[i];
+    light_ok[i] = !e.is_infinite() && e.colour_uniform() && e.emission().has_spectrum() && e.emission().lines().empty();
+    n_light += light_ok[i] ? 1 : 0;
+  }
+  if (n_light == 0) return;
+  // One rule for every product of the CMFs, two rhos and one emission (spectrum/integrate.h):
+  // the breakpoints of all of them, Gauss-Legendre points for degree 4 between them (12 on
+  // pieces of <= 1 nm if a factor is analytic). Exact for piecewise-linear tables.
+  const Observer& obs = observer(s_.observer);
+  std::vector<Spectrum> analytic;
+  std::vector<double> breaks;
+  auto add = [&](const Spectrum& sp) {
+    if (sp.is_tabulated())
+      breaks.insert(breaks.end(), sp.grid().nm().begin(), sp.grid().nm().end());
+    else
+      analytic.push_back(sp);
+  };
+  for (std::size_t m = 0; m < M; ++m)
+    if (rho[m] != nullptr && rho[m]->kind() == Param::Kind::Spectral) add(rho[m]->spectrum());
+  for (std::size_t i = 0; i < E; ++i)
+    if (light_ok[i]) {
+      add(emitters[i]->emission().continuum());
+      breaks.push_back(emitters[i]->emission().floor_nm());  // the continuum is 0 below it
+    }
+  std::vector<const Spectrum*> factors{&obs.y};
+  for (const Spectrum& sp : analytic) factors.push_back(&sp);
+  WavelengthRule r;
+  try {
+    r = product_rule(factors, lo, hi, breaks, 3);
+  } catch (const RangeError&) {
+    return;  // a factor not defined over the range: the sampled path reports it
+  }
+  const std::size_t N = r.nodes.size();
+  std::vector<Eigen::Vector3d> cmf(N);
+  for (std::size_t q = 0; q < N; ++q) {
+    const XYZ c = obs.at(r.nodes[q]);
+    cmf[q] = r.weights[q] * constants::kKm * Eigen::Vector3d(c.X, c.Y, c.Z);
+  }
+  // A spectrum not defined over the whole range (a measured file read with Extrapolation::Error)
+  // leaves its material or light to the sampled rule, which reports it if a path needs it.
+  std::vector<std::vector<double>> rv(M), ev(E);
+  for (std::size_t m = 0; m < M; ++m) {
+    if (rho[m] == nullptr) continue;
+    try {
+      rv[m] = at_nodes(r, [&](const SampledWavelengths& l) { return rho[m]->at(l); });
+    } catch (const RangeError&) {
+      rho[m] = nullptr;
+    }
+  }
+  for (std::size_t i = 0; i < E; ++i) {
+    if (!light_ok[i]) continue;
+    try {
+      ev[i] = at_nodes(r, [&](const SampledWavelengths& l) { return emitters[i]->emission().at(l); });
+    } catch (const RangeError&) {
+      light_ok[i] = 0;
+    }
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  exact_k0_.assign(E, Eigen::Vector3d::Constant(nan));
+  for (std::size_t i = 0; i < E; ++i) {
+    if (!light_ok[i]) continue;
+    Eigen::Vector3d k = Eigen::Vector3d::Zero();
+    for (std::size_t q = 0; q < N; ++q) k += ev[i][q] * cmf[q];
+    if (k.allFinite()) exact_k0_[i] = k;
+  }
+  exact_on_ = true;
+  exact_mat_.assign(M, 0);
+  for (std::size_t m = 0; m < M; ++m) exact_mat_[m] = rho[m] != nullptr ? 1 : 0;
+  exact_k1_.assign(M * E, Eigen::Vector3d::Constant(nan));
+  // The pairs' table only while it stays small (a scene of many materials keeps the first
+  // vertex's factors alone).
+  const bool pairs = n_mat * n_mat * n_light <= kMaxExactPairs;
+  if (pairs) exact_k2_.assign(M * M * E, Eigen::Vector3d::Constant(nan));
+  std::vector<double> t(N);
+  for (std::size_t m0 = 0; m0 < M; ++m0) {
+    if (rho[m0] == nullptr) continue;
+    for (std::size_t i = 0; i < E; ++i) {
+      if (!light_ok[i]) continue;
+      Eigen::Vector3d k = Eigen::Vector3d::Zero();
+      for (std::size_t q = 0; q < N; ++q) {
+        t[q] = rv[m0][q] * ev[i][q];
+        k += t[q] * cmf[q];
+      }
+      if (k.allFinite()) exact_k1_[m0 * E + i] = k / constants::kPi;
+      if (!pairs) continue;
+      for (std::size_t m1 = 0; m1 < M; ++m1) {
+        if (rho[m1] == nullptr) continue;
+        Eigen::Vector3d k2 = Eigen::Vector3d::Zero();
+        for (std::size_t q = 0; q < N; ++q) k2 += t[q] * rv[m1][q] * cmf[q];
+        if (k2.allFinite()) exact_k2_[(m0 * M + m1) * E + i] = k2 / (constants::kPi * constants::kPi);
+      }
+    }
+  }
 }
 
 const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside) const {
@@ -35,13 +172,17 @@ const brdf::Brdf* PathIntegrator::material(const scene::Material& m, bool inside
   return (rgb_ ? m.rgb : m.spectral).get();
 }
 
-SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp,
-                                         Counters& c) const {
+SampledSpectrum PathIntegrator::radiance(const Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c,
+                                         Eigen::Vector3d* exact) const {
   Vertex v;
   v.ray = ray;
   v.beta = SampledSpectrum::Ones(static_cast<Eigen::Index>(l.size()));
   v.prev_p = ray.o;
-  return trace(v, l, smp, c);
+  if (exact != nullptr) exact->setZero();
+  // Line slots carry the lines' exact integrals at their wavelengths, which the factors do not
+  // hold apart: such sets keep every term at the slots.
+  const bool exact_here = exact != nullptr && exact_on_ && !l.has_lines() && !l.is_rgb();
+  return trace(v, l, smp, c, exact_here ? exact : nullptr);
 }
 
 SampledSpectrum PathIntegrator::split(const Vertex& at, const brdf::Brdf& b, const Frame& f, const Vec3& p,
@@ -94,7 +235,8 @@ SampledSpectrum PathIntegrator::split(const Vertex& at, const brdf::Brdf& b, con
   return L;
 }
 
-SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const {
+SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c,
+                                      Eigen::Vector3d* exact) const {
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n);
   Ray& ray = v.ray;
@@ -120,7 +262,24 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       const light::Light& e = s_.area_emitter(shape.emitter);
       const light::SurfacePoint sp{hit->p, hit->ng, hit->shape};
       const double w = v.prev_delta ? 1.0 : numeric::power_heuristic(v.prev_pdf, e.pdf(v.prev_p, ray.d, &sp));
-      L += beta * e.radiance(v.prev_p, ray.d, l, &sp) * w;
+      // The exact factors: the emitter seen from the camera (beta 1), or found by the first
+      // vertex's own sampling (beta = g rho_0 / pi: exact_k1_, as its next-event term).
+      const Eigen::Vector3d* k = nullptr;
+      double ks = 1.0;
+      if (exact != nullptr) {
+        const std::size_t ei = s_.lights.size() + static_cast<std::size_t>(shape.emitter);
+        if (depth == 0) {
+          k = &exact_k0_[ei];
+        } else if (depth == 1 && v.exact_m >= 0) {
+          k = &exact_k1_[static_cast<std::size_t>(v.exact_m) * s_.emitters().size() + ei];
+          ks = v.exact_g;
+        }
+        if (k != nullptr && std::isnan((*k)[0])) k = nullptr;
+      }
+      if (k != nullptr)
+        *exact += *k * (ks * e.radiance_scale(v.prev_p, ray.d, &sp) * w);
+      else
+        L += beta * e.radiance(v.prev_p, ray.d, l, &sp) * w;
     }
     if (shape.material < 0 || depth >= o_.bounces + 1) break;
     const scene::Material& mat = s_.materials[static_cast<std::size_t>(shape.material)];
@@ -158,7 +317,22 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       L += fluorescent(v, mat, *b, f, p, ng, wo_l, l, smp, c, closed_form);
       break;
     }
-    if ((flags & brdf::kDelta) == 0) L += beta * direct(*b, f, p, ng, wo_l, l, smp, depth, c, closed_form);
+    if ((flags & brdf::kDelta) == 0) {
+      // The exact factors' row here, if any: the camera's first vertex (beta is 1 at every
+      // slot), or the second after a first one that had factors (beta = g rho_0 / pi).
+      const Eigen::Vector3d* row = nullptr;
+      double row_scale = 1.0;
+      const auto m = static_cast<std::size_t>(shape.material), ne = s_.emitters().size();
+      if (exact != nullptr && !mat.textured()) {
+        if (depth == 0) {
+          row = &exact_k1_[m * ne];
+        } else if (depth == 1 && v.exact_m >= 0 && !exact_k2_.empty()) {
+          row = &exact_k2_[(static_cast<std::size_t>(v.exact_m) * s_.materials.size() + m) * ne];
+          row_scale = v.exact_g;
+        }
+      }
+      L += beta * direct(*b, f, p, ng, wo_l, l, smp, depth, c, closed_form, row, row_scale, exact);
+    }
 
     // At the last vertex the continuation ray can only find emission (area lights, the
     // environment by MIS); with neither left to find, the plan does not trace it. Delta
@@ -187,6 +361,15 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       break;
     }
     beta *= bs.weight;
+    // The second vertex's pair factors: after this first vertex's own (Lambertian) sampling,
+    // beta = (cos / pdf) rho / pi at every slot.
+    v.exact_m = -1;
+    if (exact != nullptr && depth == 0 && !mat.textured() && !bs.delta &&
+        exact_mat_[static_cast<std::size_t>(shape.material)] != 0 && !brdf::below_horizon(bs.wi) &&
+        !brdf::below_horizon(wo_l)) {
+      v.exact_m = shape.material;
+      v.exact_g = bs.wi.z() / bs.pdf;
+    }
     const Vec3 wi = f.to_world(bs.wi).normalized();
     const bool transmitted = wi.dot(ng) < 0.0;
     if (transmitted && !transmits) break;  // a reflection model sampled below the surface: no light
@@ -225,13 +408,18 @@ bool PathIntegrator::visible(const Vec3& p, const Vec3& ng, const Vec3& wi, doub
 
 SampledSpectrum PathIntegrator::direct(const brdf::Brdf& b, const Frame& f, const Vec3& p, const Vec3& ng,
                                        const Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp,
-                                       int depth, Counters& c, bool closed_form_infinite) const {
+                                       int depth, Counters& c, bool closed_form_infinite,
+                                       const Eigen::Vector3d* exact_row, double exact_scale,
+                                       Eigen::Vector3d* exact) const {
   const auto n = static_cast<Eigen::Index>(l.size());
   SampledSpectrum L = SampledSpectrum::Zero(n);
   const bool delta_brdf = (b.flags() & brdf::kDelta) != 0;
   int slot = 3;
   for (const auto& e : s_.emitters()) {
     const int dim = slot++;
+    // This light's exact factor at this vertex (NaN: none).
+    const Eigen::Vector3d* k =
+        exact_row != nullptr && !std::isnan(exact_row[dim - 3][0]) ? &exact_row[dim - 3] : nullptr;
     if (closed_form_infinite && e->is_infinite()) {
       // Lambert under unoccluded infinite lights (the plan's rule): the hemisphere integral
       // of (rho / pi) cos L is (rho / pi) E with E the light's closed-form irradiance.
@@ -248,6 +436,13 @@ SampledSpectrum PathIntegrator::direct(const brdf::Brdf& b, const Frame& f, cons
     if (wl.z() <= 0.0 || s.wi.dot(ng) <= 0.0) continue;
     if (!visible(p, ng, s.wi, s.dist, c, s.shape)) continue;
     const double w = s.delta || delta_brdf ? 1.0 : numeric::power_heuristic(s.pdf, b.pdf(wl, wo_l));
+    if (k != nullptr) {
+      // f = rho / pi above both horizons (Brdf::lambert_albedo), L = E scale (colour_uniform):
+      // the sampled geometry times the colour's exact integral.
+      if (!brdf::below_horizon(wl) && !brdf::below_horizon(wo_l))
+        *exact += *k * (exact_scale * s.scale * wl.z() * w / s.pdf);
+      continue;
+    }
     L += b.eval(wl, wo_l, l) * s.L * (wl.z() * w / s.pdf);
   }
   return L;

@@ -76,8 +76,9 @@ Eigen::Vector3d ModelRenderer::add_sample(const Film& film, int x, int y, Stream
   } else
     sc.l = SampledWavelengths::rgb();
   ++st.k;
-  const SampledSpectrum L = integ_->radiance(ray, sc.l, st.path, c);
-  return film.add(px, L, sc.l, sc.cmf_km, c);
+  Eigen::Vector3d exact;
+  const SampledSpectrum L = integ_->radiance(ray, sc.l, st.path, c, &exact);
+  return film.add(px, L, sc.l, sc.cmf_km, c, exact);
 }
 
 void ModelRenderer::add_unit(const Film& film, int x, int y, const Unit& u, int lo, int hi, Film::Pixel& px,

@@ -40,6 +40,29 @@
 // rgb_matrix) is the same in three channels: next-event estimation applies A / pi to the
 // light's RGB, and the continuation follows one child per output channel j with throughput
 // beta_j A_j. (the row), or one channel chosen uniformly.
+//
+// The direct light's colour in closed form (RenderOptions::direct_colour Exact, the spectral
+// model; docs/theory.md B8). At the camera's first vertex beta is 1 at every slot, and where
+// the surface is Lambertian (f = rho(lambda) / pi, a constant or spectral rho, no texture, no
+// fluorescence) and a light's sample is L = E(lambda) s (Light::colour_uniform: the spectrum
+// does not vary over the light; not infinite, no lines), that light's next-event term is
+// G E(lambda) rho(lambda) / pi with G = s cos(theta) w / pdf the same at every wavelength. Its
+// contribution to the pixel's XYZ, K_m sum_j G E rho / pi cmf(lambda_j) / (N p(lambda_j)),
+// has the expectation over the wavelengths G K, K = K_m / pi int cmf rho E d lambda over the
+// plan's range: the path adds G K (exactly) instead, and only the geometry is sampled, as in
+// the RGB model. This is conditioning on the path's geometry (Owen 2013, "Monte Carlo theory,
+// methods and examples", sec. 8.7): the same expectation, a variance that is not larger. After
+// such a first vertex reflected by its own sampling, beta = (cos / pdf) rho_0 / pi at every slot,
+// and at a second Lambertian vertex the term is g G K2 with K2 = K_m / pi^2 int cmf rho_0 rho_1
+// E d lambda and g = cos / pdf of the first bounce; an area light of one colour seen from the
+// camera adds K0 = K_m int cmf E d lambda times its radiance_scale, and one found by that first
+// bounce's sample g K (its MIS weight as ever). The factors are integrated once per render
+// by the product rule of spectrum/integrate.h (Gauss-Legendre points between the knots of
+// every table: exact for piecewise-linear data), at the values the renderer itself takes
+// (Param::at, Emission::at). Every other term (deeper vertices, other materials, emission found
+// deeper, infinite or textured lights) stays at the hero wavelengths, and the film adds
+// both (Film::add's `exact`). Sets with line slots, the bands model and spectral bins use the
+// sampled rule throughout.
 #include "spectrad/numeric/sampler.h"
 #include "spectrad/render/film.h"
 #include "spectrad/render/options.h"
@@ -66,8 +89,11 @@ class PathIntegrator {
   /// SampledWavelengths::rgb()).
   PathIntegrator(const scene::Scene& s, const RenderOptions& o, bool rgb, const Plan& plan);
   /// Radiance along `ray` at the slots of `l`; `l` may be changed by a dispersive interface.
-  SampledSpectrum radiance(const geometry::Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp,
-                           Counters& c) const;
+  /// With `exact` (the spectral model's film), the direct light of the first vertex where it is
+  /// integrated over wavelength exactly (header comment) goes to *exact as K_m-scaled XYZ
+  /// instead of into the slots; *exact is set, not added to.
+  SampledSpectrum radiance(const geometry::Ray& ray, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c,
+                           Eigen::Vector3d* exact = nullptr) const;
 
  private:
   struct Frame;
@@ -80,8 +106,14 @@ class PathIntegrator {
     scene::Vec3 prev_p;
     int depth = 0;
     double cone = 0.0;  ///< the ray cone's width at the ray's origin [m] (spread_)
+    /// After a first vertex with exact factors (exact_k1_) that reflected by its own
+    /// sampling: its material, and g = cos / pdf of the sample, so beta = g rho / pi at every
+    /// slot (the second vertex's exact_k2_ apply); -1 otherwise.
+    int exact_m = -1;
+    double exact_g = 0.0;
   };
-  SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c) const;
+  SampledSpectrum trace(Vertex v, SampledWavelengths& l, numeric::PathSampler& smp, Counters& c,
+                        Eigen::Vector3d* exact = nullptr) const;
   /// Dispersion::Split at a dispersive surface `b` the set `l` transmits through (at p, frame
   /// f): one single-slot path per slot, refracted at its own wavelength, or per group of slots
   /// beyond RenderOptions::split_children. `at` is the vertex after the interface's weight
@@ -101,9 +133,30 @@ class PathIntegrator {
   /// lies on, is not tested (geometry::Accelerator::occluded).
   bool visible(const scene::Vec3& p, const scene::Vec3& ng, const scene::Vec3& wi, double dist, Counters& c,
                int light_shape = -1) const;
+  /// Next-event estimation at p. With `exact_row` (a row of exact_k1_ or exact_k2_, and
+  /// `exact`), the lights with a factor K there add exact_scale K times the sample's geometry
+  /// to *exact instead of their sampled radiance to the result.
   SampledSpectrum direct(const brdf::Brdf& b, const Frame& f, const scene::Vec3& p, const scene::Vec3& ng,
                          const scene::Vec3& wo_l, const SampledWavelengths& l, numeric::PathSampler& smp, int depth,
-                         Counters& c, bool closed_form_infinite) const;
+                         Counters& c, bool closed_form_infinite, const Eigen::Vector3d* exact_row = nullptr,
+                         double exact_scale = 1.0, Eigen::Vector3d* exact = nullptr) const;
+  /// Per material and emitter (row-major, materials x emitters): K_m / pi times the integral
+  /// over the plan's wavelength range of the CMFs times rho times the light's emission, for a
+  /// material whose spectral model is Lambert with a constant or spectral rho (no texture, no
+  /// fluorescence) and a light of one colour (Light::colour_uniform, no lines, not infinite);
+  /// NaN where the pair has no exact factor. Empty unless the spectral model's exact direct
+  /// light is on (RenderOptions::direct_colour) and something qualifies.
+  std::vector<Eigen::Vector3d> exact_k1_;
+  /// Per (first material, second material, emitter): K_m / pi^2 times the integral of the
+  /// CMFs times both rhos times the emission (the second vertex's direct light after a first
+  /// Lambertian bounce); empty when the qualifying materials^2 x lights exceed kMaxExactPairs.
+  std::vector<Eigen::Vector3d> exact_k2_;
+  static constexpr std::size_t kMaxExactPairs = 4096;
+  /// Per emitter: K_m times the integral of the CMFs times its emission (an area light seen
+  /// directly from the camera); NaN where the light does not qualify (as for exact_k1_).
+  std::vector<Eigen::Vector3d> exact_k0_;
+  std::vector<char> exact_mat_;  ///< per material: it has factors (Lambertian, untextured)
+  bool exact_on_ = false;        ///< some factor exists: radiance() passes `exact` on
   const brdf::Brdf* material(const scene::Material& m, bool inside) const;
   /// The rest of the path from a fluorescent vertex (header comment): next-event estimation
   /// and the continuation of both lobes, as their children.
@@ -113,6 +166,7 @@ class PathIntegrator {
   std::uint32_t fluo_dim(int depth, int k) const {
     return path_dim(depth, 3 + static_cast<int>(s_.emitters().size()) + k);
   }
+  void build_exact_direct();
   const scene::Scene& s_;
   const RenderOptions& o_;
   const Plan& plan_;
