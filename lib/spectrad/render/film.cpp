@@ -95,7 +95,7 @@ Eigen::Vector3d Film::end_replicate(Pixel& px) const {
   if (px.rep_taken == 0) return Eigen::Vector3d::Zero();
   // The pixel's sum is the sum of its replicates' (so pooled shards, each holding a share of
   // every replicate, close the same way: render/shard.h).
-  const Eigen::Vector3d m = px.rep_sum / px.rep_taken;
+  Eigen::Vector3d m = px.rep_sum / px.rep_taken;
   if (px.closed > 0) {  // the pairwise update (header comment)
     const Eigen::Vector3d d = m - px.sum / px.closed;
     const double w = px.rep_taken * (px.closed / static_cast<double>(px.closed + px.rep_taken));
