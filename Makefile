@@ -54,10 +54,10 @@ test-sanitize: deps
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 SPECTRAD_TEST_SANITIZED=1 \
 	  ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS) -LE docs -E '$(SAN_SKIP)'
-# Left to `make test`: three statistical tests that repeat the same estimators thousands of
-# times (290, 146 and 85 s of the instrumented suite's CPU, measured; their code paths run under
-# the sanitizers in the other albedo, sigmoid and harness tests).
-SAN_SKIP = albedo error estimates cover the true error|sigmoid tables: the round trip over a dense grid|harness: every physically based model passes every check
+# Left to `make test`: four statistical tests that repeat the same estimators thousands of
+# times (290, 146, 85 and 87 s of the instrumented suite's CPU, measured; their code paths run
+# under the sanitizers in the other albedo, sigmoid, harness and adaptive/significance tests).
+SAN_SKIP = albedo error estimates cover the true error|sigmoid tables: the round trip over a dense grid|harness: every physically based model passes every check|significance: no false alarms beyond the rate
 
 # clang-format check, the layer order of docs/architecture.md and clang-tidy (.clang-tidy's
 # checks) on lib/ and apps/; CI runs it. See scripts/lint.sh.
