@@ -57,7 +57,7 @@ void PathIntegrator::build_exact_direct() {
   const double lo = plan_.lambda_min, hi = plan_.lambda_max;
   // The materials and lights that qualify (exact_k1_).
   std::vector<const Param*> rho(M, nullptr);
-  std::size_t n_mat = 0, n_light = 0;
+  std::size_t n_light = 0;
   for (std::size_t m = 0; m < M; ++m) {
     const scene::Material& mat = s_.materials[m];
     if (mat.textured() || !mat.spectral || (mat.fluorescence && mat.fluorescence->fluorescent())) continue;
@@ -65,7 +65,6 @@ void PathIntegrator::build_exact_direct() {
     const Param* r = mat.spectral->lambert_albedo();
     if (r == nullptr || (r->kind() != Param::Kind::Constant && r->kind() != Param::Kind::Spectral)) continue;
     rho[m] = r;
-    ++n_mat;
   }
   std::vector<char> light_ok(E, 0);
   for (std::size_t i = 0; i < E; ++i) {
@@ -135,13 +134,18 @@ void PathIntegrator::build_exact_direct() {
     if (k.allFinite()) exact_k0_[i] = k;
   }
   exact_on_ = true;
-  exact_mat_.assign(M, 0);
-  for (std::size_t m = 0; m < M; ++m) exact_mat_[m] = rho[m] != nullptr ? 1 : 0;
+  // The qualifying materials' own numbering, for the pairs' table.
+  exact_mat_.assign(M, -1);
+  int n_q = 0;
+  for (std::size_t m = 0; m < M; ++m)
+    if (rho[m] != nullptr) exact_mat_[m] = n_q++;
+  const auto Q = static_cast<std::size_t>(n_q);
+  exact_q_ = n_q;
   exact_k1_.assign(M * E, Eigen::Vector3d::Constant(nan));
   // The pairs' table only while it stays small (a scene of many materials keeps the first
   // vertex's factors alone).
-  const bool pairs = n_mat * n_mat * n_light <= kMaxExactPairs;
-  if (pairs) exact_k2_.assign(M * M * E, Eigen::Vector3d::Constant(nan));
+  const bool pairs = Q * Q * n_light <= kMaxExactPairs;
+  if (pairs) exact_k2_.assign(Q * Q * E, Eigen::Vector3d::Constant(nan));
   std::vector<double> t(N);
   for (std::size_t m0 = 0; m0 < M; ++m0) {
     if (rho[m0] == nullptr) continue;
@@ -158,7 +162,8 @@ void PathIntegrator::build_exact_direct() {
         if (rho[m1] == nullptr) continue;
         Eigen::Vector3d k2 = Eigen::Vector3d::Zero();
         for (std::size_t q = 0; q < N; ++q) k2 += t[q] * rv[m1][q] * cmf[q];
-        if (k2.allFinite()) exact_k2_[(m0 * M + m1) * E + i] = k2 / (constants::kPi * constants::kPi);
+        const auto q0 = static_cast<std::size_t>(exact_mat_[m0]), q1 = static_cast<std::size_t>(exact_mat_[m1]);
+        if (k2.allFinite()) exact_k2_[(q0 * Q + q1) * E + i] = k2 / (constants::kPi * constants::kPi);
       }
     }
   }
@@ -326,8 +331,11 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
       if (exact != nullptr && !mat.textured()) {
         if (depth == 0) {
           row = &exact_k1_[m * ne];
-        } else if (depth == 1 && v.exact_m >= 0 && !exact_k2_.empty()) {
-          row = &exact_k2_[(static_cast<std::size_t>(v.exact_m) * s_.materials.size() + m) * ne];
+        } else if (depth == 1 && v.exact_m >= 0 && !exact_k2_.empty() && exact_mat_[m] >= 0) {
+          const auto Q = static_cast<std::size_t>(exact_q_);
+          row = &exact_k2_[(static_cast<std::size_t>(exact_mat_[static_cast<std::size_t>(v.exact_m)]) * Q +
+                            static_cast<std::size_t>(exact_mat_[m])) *
+                           ne];
           row_scale = v.exact_g;
         }
       }
@@ -365,7 +373,7 @@ SampledSpectrum PathIntegrator::trace(Vertex v, SampledWavelengths& l, numeric::
     // beta = (cos / pdf) rho / pi at every slot.
     v.exact_m = -1;
     if (exact != nullptr && depth == 0 && !mat.textured() && !bs.delta &&
-        exact_mat_[static_cast<std::size_t>(shape.material)] != 0 && !brdf::below_horizon(bs.wi) &&
+        exact_mat_[static_cast<std::size_t>(shape.material)] >= 0 && !brdf::below_horizon(bs.wi) &&
         !brdf::below_horizon(wo_l)) {
       v.exact_m = shape.material;
       v.exact_g = bs.wi.z() / bs.pdf;

@@ -147,7 +147,7 @@ class PathIntegrator {
   /// NaN where the pair has no exact factor. Empty unless the spectral model's exact direct
   /// light is on (RenderOptions::direct_colour) and something qualifies.
   std::vector<Eigen::Vector3d> exact_k1_;
-  /// Per (first material, second material, emitter): K_m / pi^2 times the integral of the
+  /// Per (first, second qualifying material: exact_mat_'s numbers; emitter): K_m / pi^2 times the integral of the
   /// CMFs times both rhos times the emission (the second vertex's direct light after a first
   /// Lambertian bounce); empty when the qualifying materials^2 x lights exceed kMaxExactPairs.
   std::vector<Eigen::Vector3d> exact_k2_;
@@ -155,8 +155,11 @@ class PathIntegrator {
   /// Per emitter: K_m times the integral of the CMFs times its emission (an area light seen
   /// directly from the camera); NaN where the light does not qualify (as for exact_k1_).
   std::vector<Eigen::Vector3d> exact_k0_;
-  std::vector<char> exact_mat_;  ///< per material: it has factors (Lambertian, untextured)
-  bool exact_on_ = false;        ///< some factor exists: radiance() passes `exact` on
+  /// Per material: its number among the materials with factors (Lambertian, untextured), -1
+  /// for the others; exact_k2_ is indexed by these numbers (exact_q_ of them).
+  std::vector<int> exact_mat_;
+  int exact_q_ = 0;
+  bool exact_on_ = false;  ///< some factor exists: radiance() passes `exact` on
   const brdf::Brdf* material(const scene::Material& m, bool inside) const;
   /// The rest of the path from a fluorescent vertex (header comment): next-event estimation
   /// and the continuation of both lobes, as their children.
