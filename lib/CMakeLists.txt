@@ -203,6 +203,7 @@ add_library(spectrad_objects OBJECT
   spectrad/api/diverge_image.cpp
   spectrad/api/render_request.cpp
   spectrad/api/render_job.cpp
+  spectrad/api/render_report.cpp
   spectrad/api/part_file.cpp
   spectrad/api/shard_jobs.cpp
   spectrad/api/comparison_report.cpp
