@@ -69,6 +69,21 @@ RenderOptions exact_options(ColorModel m) {
   return o;
 }
 
+// int cmf(lambda) f(lambda) d lambda over 360-830 nm (CIE 1931 2 deg, no K_m) by a 0.05 nm
+// trapezoid sum: independent of the renderer's product rule; every table's knots lie on its
+// grid, so its error is the curvature term, about 1e-6 relative.
+template <class F>
+Eigen::Vector3d trapezoid_cmf(F&& f) {
+  const Observer& o = observer(ObserverId::Cie1931_2);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k <= 9400; ++k) {
+    const double nm = 360.0 + 0.05 * k, w = (k == 0 || k == 9400 ? 0.5 : 1.0) * 0.05;
+    const XYZ c = o.at(nm);
+    sum += w * f(nm) * Eigen::Vector3d(c.X, c.Y, c.Z);
+  }
+  return sum;
+}
+
 struct MeanSe {
   double mean, se;
 };
@@ -179,17 +194,11 @@ TEST_CASE("render: the first vertex's direct colour is integrated exactly (spect
                {"type": "point", "position": [0.3, -0.2, 1.5], "intensity": {"spectrum": "F11", "intensity_cd": 40}}]})";
   const scene::Scene s = scene::parse_scene(json, "tcs05.json");
   REQUIRE(s.emitters().size() == 2);
-  // The integrals by a 0.05 nm trapezoid sum of the scene's own spectra (not the renderer's
-  // rule; every table's knots lie on the sum's grid): K_m int cmf rho E d lambda per light.
-  const Observer& o = observer(ObserverId::Cie1931_2);
+  // int cmf rho E d lambda per light, of the scene's own spectra (trapezoid_cmf).
   const Spectrum rho = resolve_spectrum("TCS05");
-  std::array<Eigen::Vector3d, 2> K{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  for (int k = 0; k <= 9400; ++k) {
-    const double nm = 360.0 + 0.05 * k, w = (k == 0 || k == 9400 ? 0.5 : 1.0) * 0.05;
-    const XYZ c = o.at(nm);
-    for (std::size_t i = 0; i < 2; ++i)
-      K[i] += w * rho(nm) * s.emitters()[i]->emission().continuum()(nm) * Eigen::Vector3d(c.X, c.Y, c.Z);
-  }
+  std::array<Eigen::Vector3d, 2> K;
+  for (std::size_t i = 0; i < 2; ++i)
+    K[i] = trapezoid_cmf([&](double nm) { return rho(nm) * s.emitters()[i]->emission().continuum()(nm); });
   const Vec3 to_sun = Vec3(-0.2, -0.3, 1).normalized(), lamp(0.3, -0.2, 1.5);
   RenderOptions opt = exact_options(ColorModel::Spectral);
   opt.spp = 4;
@@ -232,14 +241,8 @@ TEST_CASE("render: an area light of one colour seen directly is its radiance's e
                {"type": "quad", "corner": [0.2, 0, -0.5], "edge_u": [0, 0, 1], "edge_v": [1, 0, 0],
                 "emission": {"spectrum": "F11", "luminance_cd_m2": 500}}]})";
   const scene::Scene s = scene::parse_scene(json, "lamp.json");
-  const Observer& o = observer(ObserverId::Cie1931_2);
   const Spectrum& L = s.area_emitter(0).emission().continuum();
-  Eigen::Vector3d want = Eigen::Vector3d::Zero();
-  for (int k = 0; k <= 9400; ++k) {
-    const double nm = 360.0 + 0.05 * k, w = (k == 0 || k == 9400 ? 0.5 : 1.0) * 0.05;
-    const XYZ c = o.at(nm);
-    want += w * constants::kKm * L(nm) * Eigen::Vector3d(c.X, c.Y, c.Z);
-  }
+  const Eigen::Vector3d want = constants::kKm * trapezoid_cmf([&](double nm) { return L(nm); });
   RenderOptions opt = exact_options(ColorModel::Spectral);
   opt.spp = 4;
   const Image im = render::render(s, opt);
